@@ -1,0 +1,64 @@
+// A true separable Gaussian blur along one axis: one textureLoad per texel,
+// clamp-to-edge, weights exp(-k²/2σ²) normalised to sum to 1, the kernel cut
+// at 4σ (the tail beyond holds 6e-5 of the weight). σ is given in pixels of
+// the full-resolution output, so a half-resolution pass blurs the same amount.
+
+struct Frame {
+    view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    model: mat4x4<f32>,
+    normal_matrix: mat4x4<f32>,
+    camera_position: vec4<f32>,
+    light_direction: vec4<f32>,
+    light_ambient: vec4<f32>,
+    light_diffuse: vec4<f32>,
+    light_specular: vec4<f32>,
+    material_ambient: vec4<f32>,
+    material_diffuse: vec4<f32>,
+    material_specular: vec4<f32>,
+    resolution: vec2<f32>,
+    output_resolution: vec2<f32>,
+    time: f32,
+    shininess: f32,
+}
+
+struct Params {
+    /// Standard deviation in full-resolution pixels; 0 copies the input.
+    /// @range(0, 64) @default(4)
+    sigma: f32,
+    /// 1 blurs along x, 0 along y.
+    /// @range(0, 1) @default(1)
+    horizontal: u32,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(1) @binding(0) var<uniform> params: Params;
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let size = vec2<i32>(textureDimensions(source));
+    let centre = clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1);
+    let horizontal = params.horizontal != 0u;
+    let axis = select(vec2<i32>(0, 1), vec2<i32>(1, 0), horizontal);
+    let texels_per_pixel = select(f32(size.y) / frame.output_resolution.y, f32(size.x) / frame.output_resolution.x, horizontal);
+    let sigma = params.sigma * texels_per_pixel;
+    // A vanishing σ is the identity, not a division by zero.
+    if !(sigma > 1e-3) {
+        return textureLoad(source, centre, 0);
+    }
+    // Taps beyond the texture's length all clamp to the edge texel: no need to go further.
+    let radius = min(i32(ceil(4.0 * sigma)), max(size.x, size.y));
+    let falloff = -0.5 / (sigma * sigma);
+    var sum = vec4<f32>(0.0);
+    var weight_sum = 0.0;
+    for (var k = -radius; k <= radius; k++) {
+        let weight = exp(falloff * f32(k * k));
+        let tap = clamp(centre + k * axis, vec2<i32>(0), size - 1);
+        sum += weight * textureLoad(source, tap, 0);
+        weight_sum += weight;
+    }
+    // weight_sum >= 1: the centre tap alone weighs exp(0).
+    return sum / weight_sum;
+}

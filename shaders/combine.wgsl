@@ -1,0 +1,31 @@
+// The seed's combine (section 4.2.4): the original plus the three blur levels.
+// intensity = 1 and weights (1, 1, 1) is the seed's plain sum; the inputs may
+// have other sizes than the target and are sampled bilinearly.
+
+struct Params {
+    /// Scale of the whole bloom term (1 = the seed).
+    /// @range(0, 4) @default(1)
+    intensity: f32,
+    /// Weight of each blur level in the bloom term.
+    /// @range(0, 4) @default(1, 1, 1)
+    weights: vec3<f32>,
+}
+
+@group(1) @binding(0) var<uniform> params: Params;
+@group(2) @binding(0) var original: texture_2d<f32>;
+@group(2) @binding(1) var original_sampler: sampler;
+@group(2) @binding(2) var blur1: texture_2d<f32>;
+@group(2) @binding(3) var blur1_sampler: sampler;
+@group(2) @binding(4) var blur2: texture_2d<f32>;
+@group(2) @binding(5) var blur2_sampler: sampler;
+@group(2) @binding(6) var blur3: texture_2d<f32>;
+@group(2) @binding(7) var blur3_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let base = textureSampleLevel(original, original_sampler, uv, 0.0);
+    let bloom = params.weights.x * textureSampleLevel(blur1, blur1_sampler, uv, 0.0).rgb
+        + params.weights.y * textureSampleLevel(blur2, blur2_sampler, uv, 0.0).rgb
+        + params.weights.z * textureSampleLevel(blur3, blur3_sampler, uv, 0.0).rgb;
+    return vec4<f32>(base.rgb + params.intensity * bloom, base.a);
+}

@@ -1,0 +1,95 @@
+// Gouraud shading: the seed's Figure 1 comparison. The same lighting terms as
+// phong.wgsl, evaluated once per vertex and interpolated across the triangle,
+// so highlights smaller than a triangle are lost or smeared.
+
+struct Frame {
+    view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    model: mat4x4<f32>,
+    normal_matrix: mat4x4<f32>,
+    camera_position: vec4<f32>,
+    light_direction: vec4<f32>,
+    light_ambient: vec4<f32>,
+    light_diffuse: vec4<f32>,
+    light_specular: vec4<f32>,
+    material_ambient: vec4<f32>,
+    material_diffuse: vec4<f32>,
+    material_specular: vec4<f32>,
+    resolution: vec2<f32>,
+    output_resolution: vec2<f32>,
+    time: f32,
+    shininess: f32,
+}
+
+struct Params {
+    /// Ambient coefficient (the seed's Ka).
+    /// @range(0, 1) @default(0.2)
+    ka: f32,
+    /// Diffuse coefficient (the seed's Kd).
+    /// @range(0, 1) @default(0.8)
+    kd: f32,
+    /// Specular coefficient (the seed's Ks).
+    /// @range(0, 1) @default(0.6)
+    ks: f32,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(1) @binding(0) var<uniform> params: Params;
+
+struct VertexInput {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+}
+
+struct VertexOutput {
+    @builtin(position) @invariant clip_position: vec4<f32>,
+    @location(0) colour: vec3<f32>,
+}
+
+// normalize(0) is undefined (a NaN on most drivers): a zero vector stays zero.
+fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
+    let length_squared = dot(v, v);
+    if length_squared <= 1e-30 {
+        return vec3<f32>(0.0);
+    }
+    return v * inverseSqrt(length_squared);
+}
+
+// pow(x, y) is undefined for x < 0 and for x = 0 with y <= 0: take x^0 = 1 and 0^y = 0.
+fn safe_pow(base: f32, exponent: f32) -> f32 {
+    if exponent <= 0.0 {
+        return 1.0;
+    }
+    if base <= 0.0 {
+        return 0.0;
+    }
+    return pow(base, exponent);
+}
+
+@vertex
+fn vs_main(vertex: VertexInput) -> VertexOutput {
+    let world = frame.model * vec4<f32>(vertex.position, 1.0);
+    let normal = safe_normalize((frame.normal_matrix * vec4<f32>(vertex.normal, 0.0)).xyz);
+    let to_light = frame.light_direction.xyz;
+    let to_eye = safe_normalize(frame.camera_position.xyz - world.xyz);
+    let reflected = reflect(-to_light, normal);
+    let n_dot_l = dot(normal, to_light);
+
+    let ambient = params.ka * frame.material_ambient.rgb * frame.light_ambient.rgb;
+    let diffuse = params.kd * frame.material_diffuse.rgb * frame.light_diffuse.rgb
+        * clamp(n_dot_l, 0.0, 1.0);
+    let lobe = safe_pow(clamp(dot(reflected, to_eye), 0.0, 1.0), frame.shininess);
+    let specular = params.ks * frame.material_specular.rgb * frame.light_specular.rgb
+        * select(0.0, lobe, n_dot_l > 0.0);
+
+    var out: VertexOutput;
+    out.clip_position = frame.projection * (frame.view * world);
+    out.colour = ambient + diffuse + specular;
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
+    return vec4<f32>(in.colour, 1.0);
+}

@@ -1,0 +1,5 @@
+//! What the command-line subcommands do; `main.rs` only parses arguments and
+//! turns the errors returned here into one `error:` line and an exit status.
+
+pub mod check;
+pub mod render;

@@ -1,0 +1,10 @@
+//! The GPU: one instance, adapter, device and queue, made without a window
+//! for the command line and the tests; texture readback; pass timing.
+
+mod context;
+mod readback;
+mod timing;
+
+pub use context::{GpuContext, GpuError};
+pub use readback::{TextureData, read_texture};
+pub use timing::PassTimer;

@@ -1,0 +1,103 @@
+//! Reading a texture back to the CPU as linear float RGBA, whatever its
+//! format: the inspector's probe, the f64 comparisons and the file writers
+//! all see exactly what the texture holds.
+
+use super::{GpuContext, GpuError};
+
+/// A texture's texels as f32 RGBA, rows top to bottom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureData {
+    pub width: u32,
+    pub height: u32,
+    /// `width × height` texels, each `[r, g, b, a]`.
+    pub texels: Vec<[f32; 4]>,
+}
+
+impl TextureData {
+    /// A texture of one value everywhere.
+    pub fn filled(width: u32, height: u32, value: [f32; 4]) -> Self {
+        Self { width, height, texels: vec![value; width as usize * height as usize] }
+    }
+
+    /// The texel at column `x`, row `y`.
+    pub fn texel(&self, x: u32, y: u32) -> [f32; 4] {
+        self.texels[y as usize * self.width as usize + x as usize]
+    }
+}
+
+/// Bytes per texel of the colour formats a pass may write.
+fn bytes_per_texel(format: wgpu::TextureFormat) -> Option<u32> {
+    match format {
+        wgpu::TextureFormat::Rgba8Unorm => Some(4),
+        wgpu::TextureFormat::Rgba16Float => Some(8),
+        wgpu::TextureFormat::Rgba32Float => Some(16),
+        _ => None,
+    }
+}
+
+/// Copies mip level 0 of `texture` to the CPU and converts it to f32.
+pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture) -> Result<TextureData, GpuError> {
+    let format = texture.format();
+    let texel_size = bytes_per_texel(format)
+        .ok_or_else(|| GpuError::Readback(format!("reading back {format:?} textures is not supported")))?;
+    let (width, height) = (texture.width(), texture.height());
+    let unpadded_row = width * texel_size;
+    let padded_row = unpadded_row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+
+    let buffer = gpu.scoped("copying a texture for readback", |device| {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("readback") });
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        );
+        gpu.queue.submit([encoder.finish()]);
+        buffer
+    })?;
+
+    let (sender, receiver) = std::sync::mpsc::channel();
+    buffer.slice(..).map_async(wgpu::MapMode::Read, move |result| {
+        // The receiver waits below; a failed send only means it gave up.
+        let _ = sender.send(result);
+    });
+    gpu.wait_idle()?;
+    receiver
+        .recv()
+        .map_err(|error| GpuError::Readback(error.to_string()))?
+        .map_err(|error| GpuError::Readback(error.to_string()))?;
+
+    let mapped = buffer.slice(..).get_mapped_range().map_err(|error| GpuError::Readback(error.to_string()))?;
+    let mut texels = Vec::with_capacity(width as usize * height as usize);
+    for row in mapped.chunks_exact(padded_row as usize) {
+        let row = &row[..unpadded_row as usize];
+        match format {
+            wgpu::TextureFormat::Rgba8Unorm => {
+                texels.extend(row.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]].map(|byte| f32::from(byte) / 255.0)));
+            }
+            wgpu::TextureFormat::Rgba16Float => texels.extend(row.chunks_exact(8).map(|t| {
+                let channel = |i: usize| half::f16::from_le_bytes([t[2 * i], t[2 * i + 1]]).to_f32();
+                [channel(0), channel(1), channel(2), channel(3)]
+            })),
+            _ => texels.extend(row.chunks_exact(16).map(|t| {
+                let channel = |i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
+                [channel(0), channel(1), channel(2), channel(3)]
+            })),
+        }
+    }
+    drop(mapped);
+    buffer.unmap();
+    Ok(TextureData { width, height, texels })
+}

@@ -1,0 +1,36 @@
+//! Everything that can go wrong between a preset and its textures, each
+//! message naming the passes (and files) involved.
+
+use crate::gpu::GpuError;
+use crate::scene::ModelError;
+use crate::shader::Diagnostic;
+
+/// Why a graph could not be compiled, built or run.
+#[derive(Debug, thiserror::Error)]
+pub enum GraphError {
+    #[error("two passes are called {0:?}: pass names must be unique (each names a texture)")]
+    DuplicatePass(String),
+    #[error("pass {pass} reads {input:?}, which is not a pass of this preset")]
+    UnknownInput { pass: String, input: String },
+    #[error("{0:?} is not a pass of this preset (its passes: {1})")]
+    UnknownPass(String, String),
+    #[error("the passes {} form a cycle: each needs the next's output", .0.join(" → "))]
+    Cycle(Vec<String>),
+    #[error("pass {needed} is disabled, but {by} needs its output: enable it or remove it from {by}'s inputs")]
+    DisabledNeeded { needed: String, by: String },
+    #[error("pass {pass}: {reason}")]
+    Pass { pass: String, reason: String },
+    #[error("pass {pass}: {diagnostic}")]
+    Shader { pass: String, diagnostic: Diagnostic },
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
+}
+
+impl GraphError {
+    /// A pass-specific error with a reason.
+    pub fn pass(pass: &str, reason: impl Into<String>) -> Self {
+        GraphError::Pass { pass: pass.to_string(), reason: reason.into() }
+    }
+}

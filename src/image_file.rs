@@ -1,0 +1,133 @@
+//! Images on disk as linear float RGBA. PNG is 8-bit and sRGB-encoded
+//! (clamped to 0…1 on write, decoded to linear on read); EXR is linear
+//! float32 RGBA, exactly the texture's values both ways. Files are written
+//! atomically, so an interrupted write never leaves half an image.
+
+use std::io::Cursor;
+use std::path::Path;
+
+use crate::gpu::TextureData;
+use crate::preset::write_atomically;
+
+/// The file formats images are read from and written to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageKind {
+    Png,
+    Exr,
+}
+
+impl ImageKind {
+    /// The kind a path's extension names.
+    pub fn of(path: &Path) -> Option<Self> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "png" => Some(ImageKind::Png),
+            "exr" => Some(ImageKind::Exr),
+            _ => None,
+        }
+    }
+}
+
+/// The sRGB transfer function, linear → encoded, for values in 0…1.
+pub fn linear_to_srgb(linear: f32) -> f32 {
+    if linear <= 0.003_130_8 { 12.92 * linear } else { 1.055 * linear.powf(1.0 / 2.4) - 0.055 }
+}
+
+/// The sRGB transfer function, encoded → linear.
+pub fn srgb_to_linear(encoded: f32) -> f32 {
+    if encoded <= 0.040_45 { encoded / 12.92 } else { ((encoded + 0.055) / 1.055).powf(2.4) }
+}
+
+/// Writes `data` to `path` as PNG or EXR, chosen by the extension.
+pub fn write_image(path: &Path, data: &TextureData) -> Result<(), String> {
+    let kind = ImageKind::of(path).ok_or_else(|| format!("{}: the file name must end in .png or .exr", path.display()))?;
+    let mut bytes = Vec::new();
+    let result = match kind {
+        ImageKind::Exr => {
+            let raw: Vec<f32> = data.texels.iter().flatten().copied().collect();
+            image::Rgba32FImage::from_raw(data.width, data.height, raw)
+                .ok_or_else(|| "texel count does not match the size".to_string())?
+                .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::OpenExr)
+        }
+        ImageKind::Png => {
+            let raw: Vec<u8> = data
+                .texels
+                .iter()
+                .flat_map(|texel| {
+                    let encode = |value: f32, srgb: bool| {
+                        // NaN becomes 0 here; clamp keeps ±∞ and out-of-range values at the ends.
+                        let value = if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) };
+                        ((if srgb { linear_to_srgb(value) } else { value }) * 255.0).round() as u8
+                    };
+                    [encode(texel[0], true), encode(texel[1], true), encode(texel[2], true), encode(texel[3], false)]
+                })
+                .collect();
+            image::RgbaImage::from_raw(data.width, data.height, raw)
+                .ok_or_else(|| "texel count does not match the size".to_string())?
+                .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)
+        }
+    };
+    result.map_err(|e| format!("{}: cannot encode it: {e}", path.display()))?;
+    if let Some(parent) = path.parent().filter(|parent| !parent.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| format!("{}: cannot create the folder: {e}", parent.display()))?;
+    }
+    write_atomically(path, |file| std::io::Write::write_all(file, &bytes))
+        .map_err(|e| format!("{}: cannot write it: {e}", path.display()))
+}
+
+/// Reads a PNG (decoded from sRGB to linear) or EXR (as stored) file.
+pub fn read_image(path: &Path) -> Result<TextureData, String> {
+    let kind = ImageKind::of(path).ok_or_else(|| format!("{}: only .png and .exr images can be read", path.display()))?;
+    let image = image::ImageReader::open(path)
+        .map_err(|e| format!("{}: cannot open it: {e}", path.display()))?
+        .with_guessed_format()
+        .map_err(|e| format!("{}: cannot read it: {e}", path.display()))?
+        .decode()
+        .map_err(|e| format!("{}: not a readable {} image: {e}", path.display(), if kind == ImageKind::Png { "PNG" } else { "EXR" }))?;
+    let (width, height) = (image.width(), image.height());
+    if width == 0 || height == 0 {
+        return Err(format!("{}: the image is empty", path.display()));
+    }
+    let float = image.to_rgba32f();
+    let texels = float
+        .pixels()
+        .map(|pixel| {
+            let [r, g, b, a] = pixel.0;
+            match kind {
+                ImageKind::Png => [srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b), a],
+                ImageKind::Exr => [r, g, b, a],
+            }
+        })
+        .collect();
+    Ok(TextureData { width, height, texels })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exr_round_trips_exactly_and_png_to_8_bits() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let texels = vec![[0.0, 0.5, 1.0, 1.0], [2.5, -1.0, 1e-3, 0.25], [65504.0, 0.1, 0.2, 0.3], [0.7, 0.7, 0.7, 1.0]];
+        let data = TextureData { width: 2, height: 2, texels };
+        let exr = dir.path().join("a.exr");
+        write_image(&exr, &data).expect("writes");
+        assert_eq!(read_image(&exr).expect("reads"), data);
+        let png = dir.path().join("a.png");
+        write_image(&png, &data).expect("writes");
+        let back = read_image(&png).expect("reads");
+        let expected = data.texel(1, 1);
+        for c in 0..3 {
+            assert!((back.texel(1, 1)[c] - expected[c]).abs() < 4e-3);
+        }
+        assert_eq!(back.texel(1, 0)[0], 1.0, "values above 1 clamp");
+    }
+
+    #[test]
+    fn the_transfer_functions_invert_each_other() {
+        for i in 0..=100 {
+            let x = i as f32 / 100.0;
+            assert!((srgb_to_linear(linear_to_srgb(x)) - x).abs() < 1e-5);
+        }
+    }
+}

@@ -1,0 +1,118 @@
+//! The command line (see DESIGN.md for the contract); nothing else lives here.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use shaderlab::commands::{check, render};
+use shaderlab::gpu::{GpuContext, GpuError};
+
+/// A shader workbench: passes as data, every texture inspectable.
+#[derive(Parser)]
+#[command(name = "shaderlab", version, about)]
+struct Cli {
+    /// The preset the editor opens.
+    #[arg(long, default_value = "presets/bloom.ron")]
+    preset: PathBuf,
+    /// Save a screenshot of the editor window and exit.
+    #[arg(long, value_name = "FILE.png")]
+    screenshot: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a preset to PNG/EXR files without a window.
+    Render {
+        preset: PathBuf,
+        /// A .png or .exr file for one pass, or a folder for several.
+        #[arg(short, long)]
+        output: PathBuf,
+        #[command(flatten)]
+        options: RenderArgs,
+        /// Print one JSON object describing the render on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Validate a preset's shaders, or WGSL files, with naga.
+    Check {
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+    },
+}
+
+#[derive(clap::Args)]
+struct RenderArgs {
+    /// Output size, WIDTHxHEIGHT.
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(u32, u32)>,
+    /// A pass to write (repeatable), or `all`.
+    #[arg(long = "pass", value_name = "NAME|all")]
+    passes: Vec<String>,
+    /// PASS.PARAM=VALUE, or camera.*, light.*, material.* (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// PASS=FILE: the pass's output is the image's pixels (repeatable).
+    #[arg(long = "input", value_name = "PASS=FILE")]
+    inputs: Vec<String>,
+    /// A built-in model or an OBJ file.
+    #[arg(long, value_name = "NAME|PATH")]
+    model: Option<String>,
+}
+
+impl From<RenderArgs> for render::RenderOptions {
+    fn from(args: RenderArgs) -> Self {
+        Self { size: args.size, passes: args.passes, sets: args.sets, inputs: args.inputs, model: args.model }
+    }
+}
+
+fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let (width, height) = text.split_once(['x', 'X']).ok_or("expected WIDTHxHEIGHT, for example 512x512")?;
+    let parse = |part: &str| part.trim().parse::<u32>().ok().filter(|&n| n > 0);
+    match (parse(width), parse(height)) {
+        (Some(width), Some(height)) => Ok((width, height)),
+        _ => Err(format!("{text:?}: width and height must be whole numbers above 0")),
+    }
+}
+
+/// Exit status when no GPU adapter exists at all.
+const NO_ADAPTER: u8 = 2;
+
+fn main() -> ExitCode {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn,wgpu_hal=error,naga=error")).init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => Err(anyhow::anyhow!(
+            "the editor is not built yet; render headless with `shaderlab render {} -o out.png`",
+            cli.preset.display()
+        )),
+        Some(Command::Check { paths }) => {
+            let problems = check::run(&paths);
+            for problem in &problems {
+                eprintln!("error: {problem}");
+            }
+            return if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE };
+        }
+        Some(Command::Render { preset, output, options, json }) => GpuContext::new_headless()
+            .map_err(anyhow::Error::from)
+            .and_then(|gpu| render::run(&gpu, &preset, &output, &options.into()))
+            .and_then(|summary| {
+                if json {
+                    println!("{}", serde_json::to_string(&summary)?);
+                }
+                Ok(())
+            }),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            if matches!(error.downcast_ref::<GpuError>(), Some(GpuError::NoAdapter(_))) {
+                ExitCode::from(NO_ADAPTER)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}

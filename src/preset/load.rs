@@ -1,0 +1,180 @@
+//! Reading a preset file. Every error names the file, and the line and
+//! column where the parser knows them; loading never changes anything but
+//! its return value, so a failed load leaves the caller's current preset be.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::{PassKind, Preset};
+
+/// The newest preset version this build reads.
+pub const SUPPORTED_VERSION: u32 = 1;
+
+/// Largest width or height a preset may ask for before a device is known;
+/// the device's own limit is checked when the graph is built.
+const MAX_SIZE: u32 = 65536;
+
+/// RON as presets use it: `scene: "phong.wgsl"` rather than `Some("phong.wgsl")`.
+pub(super) fn ron_options() -> ron::Options {
+    ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+}
+
+/// Why a preset could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum PresetError {
+    #[error("{}: {reason}", path.display())]
+    Read { path: PathBuf, reason: String },
+    #[error("{}:{line}:{column}: {reason}", path.display())]
+    Parse { path: PathBuf, line: usize, column: usize, reason: String },
+    #[error("{}: {reason}", path.display())]
+    Invalid { path: PathBuf, reason: String },
+}
+
+/// Loads and checks the preset at `path`.
+pub fn load_preset(path: &Path) -> Result<Preset, PresetError> {
+    let bytes = std::fs::read(path).map_err(|e| PresetError::Read { path: path.to_path_buf(), reason: format!("cannot read it: {e}") })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
+        let column = valid.iter().rev().take_while(|&&b| b != b'\n').count() + 1;
+        PresetError::Parse { path: path.to_path_buf(), line, column, reason: "the file is not UTF-8 text".to_string() }
+    })?;
+    parse_preset(&text, path)
+}
+
+/// Parses and checks preset `text`; `path` is only used in messages.
+pub fn parse_preset(text: &str, path: &Path) -> Result<Preset, PresetError> {
+    let invalid = |reason: String| PresetError::Invalid { path: path.to_path_buf(), reason };
+    if text.trim().is_empty() {
+        return Err(invalid("the file is empty; a preset starts with `Preset(version: 1, …)`".to_string()));
+    }
+    // The version is read on its own first, so a newer file says so instead
+    // of failing on whatever field it added.
+    #[derive(Deserialize)]
+    #[serde(rename = "Preset")]
+    struct VersionOnly {
+        version: u32,
+    }
+    if let Ok(VersionOnly { version }) = ron_options().from_str::<VersionOnly>(text) {
+        if version > SUPPORTED_VERSION {
+            return Err(invalid(format!(
+                "version {version} is newer than this build reads (version {SUPPORTED_VERSION}); update shaderlab"
+            )));
+        }
+    }
+    let preset: Preset = ron_options().from_str(text).map_err(|error| PresetError::Parse {
+        path: path.to_path_buf(),
+        line: error.position.line,
+        column: error.position.col,
+        reason: error.code.to_string(),
+    })?;
+    check(&preset).map_err(invalid)?;
+    Ok(preset)
+}
+
+/// The checks a well-formed file must still pass.
+fn check(preset: &Preset) -> Result<(), String> {
+    if preset.version == 0 || preset.version > SUPPORTED_VERSION {
+        return Err(format!("version {} is not one this build reads (1 to {SUPPORTED_VERSION})", preset.version));
+    }
+    let (width, height) = preset.size;
+    if width == 0 || height == 0 || width > MAX_SIZE || height > MAX_SIZE {
+        return Err(format!("size ({width}, {height}): width and height must be 1 to {MAX_SIZE}"));
+    }
+    if preset.passes.is_empty() {
+        return Err("the preset has no passes".to_string());
+    }
+    let scene = &preset.scene;
+    let camera = &scene.camera;
+    let numbers = [
+        ("scene.camera.yaw", camera.yaw),
+        ("scene.camera.pitch", camera.pitch),
+        ("scene.camera.distance", camera.distance),
+        ("scene.camera.fov_y", camera.fov_y),
+        ("scene.camera.near", camera.near),
+        ("scene.camera.far", camera.far),
+        ("scene.material.shininess", scene.material.shininess),
+    ];
+    let vectors = [
+        ("scene.camera.target", &camera.target[..]),
+        ("scene.light.direction", &scene.light.direction[..]),
+        ("scene.light.ambient", &scene.light.ambient[..]),
+        ("scene.light.diffuse", &scene.light.diffuse[..]),
+        ("scene.light.specular", &scene.light.specular[..]),
+        ("scene.material.ambient", &scene.material.ambient[..]),
+        ("scene.material.diffuse", &scene.material.diffuse[..]),
+        ("scene.material.specular", &scene.material.specular[..]),
+        ("scene.background", &scene.background[..]),
+    ];
+    for (name, value) in numbers.into_iter().chain(vectors.into_iter().flat_map(|(name, values)| values.iter().map(move |v| (name, *v)))) {
+        if !value.is_finite() {
+            return Err(format!("{name} is {value}; it must be a finite number"));
+        }
+    }
+    for pass in &preset.passes {
+        let kind = pass.kind()?;
+        if !(pass.scale.is_finite() && pass.scale > 0.0 && pass.scale <= 4.0) {
+            return Err(format!("pass {}: scale {} must be above 0 and at most 4", pass.name, pass.scale));
+        }
+        if let Some((name, value)) = pass.params.iter().find(|(_, value)| !value.is_finite()) {
+            return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
+        }
+        if matches!(kind, PassKind::Scene(_) | PassKind::Image(_)) && !pass.inputs.is_empty() {
+            return Err(format!("pass {}: a scene or image pass reads no inputs, but it lists {:?}", pass.name, pass.inputs));
+        }
+    }
+    if preset.pass(&preset.output).is_none() {
+        return Err(format!("output {:?} is not one of the passes", preset.output));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MINIMAL: &str = r#"Preset(version: 1, name: "t", passes: [(name: "original", scene: "phong.wgsl")], output: "original")"#;
+
+    fn parse(text: &str) -> Result<Preset, PresetError> {
+        parse_preset(text, Path::new("test.ron"))
+    }
+
+    #[test]
+    fn a_minimal_preset_takes_the_defaults() {
+        let preset = parse(MINIMAL).expect("loads");
+        assert_eq!(preset.size, (1280, 720));
+        assert_eq!(preset.scene.model, "torus");
+        assert!(preset.passes[0].enabled);
+    }
+
+    #[test]
+    fn errors_name_the_file_and_position() {
+        let cases = [
+            ("", "empty"),
+            ("Preset(version: 1,", "test.ron:1:"),
+            (r#"Preset(version: 2, name: "t", passes: [], output: "x", shiny: 1)"#, "newer than this build reads (version 1)"),
+            (&MINIMAL.replace("name: \"t\"", "name: \"t\", colour: 3"), "colour"),
+            (&MINIMAL.replace("version: 1", "version: \"one\""), "test.ron:1:"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "shader: \"phong.wgsl\""), "shader"),
+            (&MINIMAL.replace(", output: \"original\"", ""), "output"),
+            (&MINIMAL.replace("name: \"t\"", "name: \"t\", size: (0, 10)"), "size"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"phong.wgsl\", params: {\"ka\": inf}"), "finite"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", filter: \"b.wgsl\""), "more than one kind"),
+        ];
+        for (text, expected) in cases {
+            let message = parse(text).expect_err(text).to_string();
+            assert!(message.starts_with("test.ron"), "{message}");
+            assert!(message.contains(expected), "{text:?} gave {message:?}, wanted {expected:?}");
+        }
+    }
+
+    #[test]
+    fn non_utf8_is_reported_with_its_line() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let path = dir.path().join("bad.ron");
+        std::fs::write(&path, b"Preset(\n  name: \"\xff\"").expect("write");
+        let message = load_preset(&path).expect_err("not UTF-8").to_string();
+        assert!(message.contains("bad.ron:2:") && message.contains("UTF-8"), "{message}");
+    }
+}

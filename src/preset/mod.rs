@@ -1,0 +1,13 @@
+//! Presets: the user's work as a RON file — passes, shaders, parameters,
+//! model, camera, light and size — loaded with errors that name the file and
+//! line, and saved atomically so that a failed save never loses the old file.
+
+mod load;
+mod overrides;
+mod save;
+mod schema;
+
+pub use overrides::apply_setting;
+pub use load::{PresetError, SUPPORTED_VERSION, load_preset, parse_preset};
+pub use save::{save_preset, to_text, write_atomically};
+pub use schema::{PassDesc, PassFormat, PassKind, Preset, SceneSettings};

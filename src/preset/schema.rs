@@ -1,0 +1,183 @@
+//! The preset format, version 1. Optional fields carry `#[serde(default)]`
+//! so older files keep loading; unknown fields are rejected by name. Paths
+//! (shaders, models, images) are relative to the preset file.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::scene::{Light, Material, OrbitCamera};
+use crate::shader::ParamValue;
+
+/// A whole preset.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Preset {
+    /// The format's version; this build reads up to `SUPPORTED_VERSION`.
+    pub version: u32,
+    /// A name for people.
+    pub name: String,
+    /// Width and height of the output in pixels.
+    #[serde(default = "default_size")]
+    pub size: (u32, u32),
+    /// What the scene passes draw.
+    #[serde(default)]
+    pub scene: SceneSettings,
+    /// The passes, in any order that respects their inputs.
+    pub passes: Vec<PassDesc>,
+    /// The pass whose texture is the result.
+    pub output: String,
+}
+
+fn default_size() -> (u32, u32) {
+    (1280, 720)
+}
+
+/// The model, camera, light, material and background of the scene passes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SceneSettings {
+    /// A built-in (`sphere`, `sphere:N`, `torus`, `cube`, `plane`) or an OBJ path.
+    pub model: String,
+    pub camera: OrbitCamera,
+    pub light: Light,
+    pub material: Material,
+    /// Linear RGBA the scene passes clear to.
+    pub background: [f32; 4],
+}
+
+impl Default for SceneSettings {
+    fn default() -> Self {
+        Self {
+            model: "torus".to_string(),
+            camera: OrbitCamera::default(),
+            light: Light::default(),
+            material: Material::default(),
+            background: [0.02, 0.02, 0.03, 1.0],
+        }
+    }
+}
+
+/// One pass. Exactly one of `scene`, `filter` and `image` says its kind.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PassDesc {
+    /// The pass's name, which is also the name of the texture it writes.
+    pub name: String,
+    /// A scene pass: draws the model with this WGSL file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene: Option<String>,
+    /// A filter pass: a full-screen pass of this WGSL file over `inputs`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub filter: Option<String>,
+    /// An image pass: the pixels of this PNG or EXR file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub image: Option<String>,
+    /// The passes whose textures this one reads, in binding order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub inputs: Vec<String>,
+    /// Parameter values by name; a missing one takes the shader's default.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub params: BTreeMap<String, ParamValue>,
+    /// A disabled pass does not run; nothing that runs may need it.
+    #[serde(default = "enabled_by_default", skip_serializing_if = "is_true")]
+    pub enabled: bool,
+    /// The texture format this pass writes.
+    #[serde(default, skip_serializing_if = "is_default_format")]
+    pub format: PassFormat,
+    /// Size relative to the preset's size (0.5 = half resolution).
+    #[serde(default = "full_scale", skip_serializing_if = "is_full_scale")]
+    pub scale: f32,
+}
+
+fn enabled_by_default() -> bool {
+    true
+}
+fn is_true(value: &bool) -> bool {
+    *value
+}
+fn full_scale() -> f32 {
+    1.0
+}
+fn is_full_scale(value: &f32) -> bool {
+    *value == 1.0
+}
+fn is_default_format(format: &PassFormat) -> bool {
+    *format == PassFormat::default()
+}
+
+/// What a pass is, borrowed from its description.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PassKind<'a> {
+    Scene(&'a str),
+    Filter(&'a str),
+    Image(&'a str),
+}
+
+impl PassDesc {
+    /// The pass's kind, or why it has none or several.
+    pub fn kind(&self) -> Result<PassKind<'_>, String> {
+        match (&self.scene, &self.filter, &self.image) {
+            (Some(shader), None, None) => Ok(PassKind::Scene(shader)),
+            (None, Some(shader), None) => Ok(PassKind::Filter(shader)),
+            (None, None, Some(path)) => Ok(PassKind::Image(path)),
+            (None, None, None) => {
+                Err(format!("pass {} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", image: \"….png\"", self.name))
+            }
+            _ => Err(format!("pass {} has more than one kind (scene, filter, image): give exactly one", self.name)),
+        }
+    }
+}
+
+/// The formats a pass may write.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum PassFormat {
+    /// Half floats: HDR values up to 65504 with 11 bits of precision.
+    #[default]
+    Rgba16Float,
+    /// Full floats, for passes whose precision matters.
+    Rgba32Float,
+    /// 8 bits per channel, values 0…1.
+    Rgba8Unorm,
+}
+
+impl PassFormat {
+    /// The wgpu format.
+    pub fn texture_format(self) -> wgpu::TextureFormat {
+        match self {
+            PassFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
+            PassFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
+            PassFormat::Rgba8Unorm => wgpu::TextureFormat::Rgba8Unorm,
+        }
+    }
+
+    /// The name used in manifests and `--json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            PassFormat::Rgba16Float => "rgba16float",
+            PassFormat::Rgba32Float => "rgba32float",
+            PassFormat::Rgba8Unorm => "rgba8unorm",
+        }
+    }
+
+    /// The largest finite value the format holds.
+    pub fn max_value(self) -> f32 {
+        match self {
+            PassFormat::Rgba16Float => 65504.0,
+            PassFormat::Rgba32Float => f32::MAX,
+            PassFormat::Rgba8Unorm => 1.0,
+        }
+    }
+}
+
+impl Preset {
+    /// The pass called `name`.
+    pub fn pass(&self, name: &str) -> Option<&PassDesc> {
+        self.passes.iter().find(|pass| pass.name == name)
+    }
+
+    /// The pass called `name`, to change it.
+    pub fn pass_mut(&mut self, name: &str) -> Option<&mut PassDesc> {
+        self.passes.iter_mut().find(|pass| pass.name == name)
+    }
+}

@@ -1,0 +1,283 @@
+//! Checking a shader against what its pass provides, before it replaces the
+//! running one: the entry points and their stages, the vertex inputs, the
+//! bind groups of the binding convention (shaders/README.md), and the
+//! fragment output. A mismatch names what was expected and what was found.
+
+use naga::{AddressSpace, Binding, ImageClass, ImageDimension, ScalarKind, ShaderStage, TypeInner};
+
+use super::Diagnostic;
+
+/// What a pass offers its shader.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PassInterface {
+    /// Draws the mesh: vertex inputs, `vs_main`/`fs_main`, optionally an
+    /// outline from `vs_outline`/`fs_outline` and a ramp at group 2.
+    Scene,
+    /// A full-screen pass over `inputs` textures, each at group 2 as a
+    /// texture (binding 2k) and a sampler (binding 2k + 1).
+    Filter { inputs: usize },
+}
+
+/// What the check found that the engine needs to know.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct InterfaceInfo {
+    /// The shader has `vs_outline` and `fs_outline`.
+    pub has_outline: bool,
+    /// The shader reads a ramp at `@group(2) @binding(0)` and a sampler at 1.
+    pub has_ramp: bool,
+}
+
+/// The vertex inputs a scene pass supplies, by location.
+const VERTEX_INPUTS: [(&str, u32); 3] = [("position: vec3<f32>", 3), ("normal: vec3<f32>", 3), ("uv: vec2<f32>", 2)];
+
+/// Checks `module` against `interface`; `frame_size` is the bytes of the
+/// engine's `Frame` uniform.
+pub fn check_interface(
+    module: &naga::Module,
+    source: &str,
+    path: &str,
+    interface: PassInterface,
+    frame_size: u32,
+) -> Result<InterfaceInfo, Diagnostic> {
+    let fail = |span: Option<naga::Span>, message: String| Diagnostic::at(path, source, span, message);
+    let entry = |name: &str| module.entry_points.iter().find(|entry| entry.name == name);
+    let mut info = InterfaceInfo::default();
+
+    let expect_stage = |name: &str, stage: ShaderStage| -> Result<&naga::EntryPoint, Diagnostic> {
+        let found = entry(name).ok_or_else(|| {
+            let present: Vec<&str> = module.entry_points.iter().map(|entry| entry.name.as_str()).collect();
+            fail(
+                None,
+                format!(
+                    "expected a {} entry point `{name}`, found {}",
+                    stage_name(stage),
+                    if present.is_empty() { "none".to_string() } else { present.join(", ") }
+                ),
+            )
+        })?;
+        if found.stage != stage {
+            return Err(fail(
+                entry_span(found),
+                format!("`{name}` must be a {} entry point, found a {} one", stage_name(stage), stage_name(found.stage)),
+            ));
+        }
+        Ok(found)
+    };
+
+    let fragment = expect_stage("fs_main", ShaderStage::Fragment)?;
+    check_fragment_output(module, fragment, &fail)?;
+    match interface {
+        PassInterface::Scene => {
+            let vertex = expect_stage("vs_main", ShaderStage::Vertex)?;
+            check_vertex_inputs(module, vertex, &fail)?;
+            match (entry("vs_outline"), entry("fs_outline")) {
+                (None, None) => {}
+                (Some(_), Some(_)) => {
+                    let outline_vertex = expect_stage("vs_outline", ShaderStage::Vertex)?;
+                    check_vertex_inputs(module, outline_vertex, &fail)?;
+                    let outline_fragment = expect_stage("fs_outline", ShaderStage::Fragment)?;
+                    check_fragment_output(module, outline_fragment, &fail)?;
+                    info.has_outline = true;
+                }
+                _ => return Err(fail(None, "an outline needs both `vs_outline` and `fs_outline`".to_string())),
+            }
+        }
+        PassInterface::Filter { .. } => {
+            for argument in &fragment.function.arguments {
+                check_filter_argument(module, argument, &fail)?;
+            }
+        }
+    }
+
+    let mut filter_bindings_seen = 0u32;
+    for (handle, global) in module.global_variables.iter() {
+        let Some(binding) = &global.binding else { continue };
+        let span = Some(module.global_variables.get_span(handle));
+        let name = global.name.as_deref().unwrap_or("?");
+        let inner = &module.types[global.ty].inner;
+        let at = format!("@group({}) @binding({}) var {name}", binding.group, binding.binding);
+        match (binding.group, binding.binding) {
+            (0, 0) => {
+                let size = inner.size(module.to_ctx());
+                if global.space != AddressSpace::Uniform || !matches!(inner, TypeInner::Struct { .. }) {
+                    return Err(fail(span, format!("{at}: expected `var<uniform> frame: Frame`")));
+                }
+                if size > frame_size {
+                    return Err(fail(
+                        span,
+                        format!("{at}: the Frame struct has {size} bytes; the engine provides {frame_size} (see shaders/README.md)"),
+                    ));
+                }
+            }
+            (1, 0) => {
+                if global.space != AddressSpace::Uniform {
+                    return Err(fail(span, format!("{at}: expected `var<uniform> params: Params`")));
+                }
+            }
+            (2, slot) => {
+                let wants_texture = slot % 2 == 0;
+                let allowed = match interface {
+                    PassInterface::Scene => slot < 2,
+                    PassInterface::Filter { inputs } => (slot as usize) < 2 * inputs,
+                };
+                if !allowed {
+                    let expected = match interface {
+                        PassInterface::Scene => "a scene pass has only its ramp at bindings 0 and 1".to_string(),
+                        PassInterface::Filter { inputs } => {
+                            format!("the pass lists {inputs} input(s), at bindings 0 to {}", (2 * inputs).saturating_sub(1))
+                        }
+                    };
+                    return Err(fail(span, format!("{at}: no such resource: {expected}")));
+                }
+                let fits = if wants_texture {
+                    matches!(
+                        inner,
+                        TypeInner::Image { dim: ImageDimension::D2, arrayed: false, class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false } }
+                    )
+                } else {
+                    matches!(inner, TypeInner::Sampler { comparison: false })
+                };
+                if !fits {
+                    let wanted = if wants_texture { "texture_2d<f32>" } else { "sampler" };
+                    return Err(fail(span, format!("{at}: expected a {wanted} here")));
+                }
+                filter_bindings_seen |= 1 << slot.min(31);
+                if interface == PassInterface::Scene {
+                    info.has_ramp = true;
+                }
+            }
+            (group, _) => {
+                return Err(fail(
+                    span,
+                    format!("{at}: group {group} is not in the binding convention (0 frame, 1 params, 2 textures)"),
+                ));
+            }
+        }
+    }
+    if let PassInterface::Filter { inputs } = interface {
+        let textures_read = (0..inputs).filter(|k| filter_bindings_seen & (1 << (2 * k).min(31)) != 0).count();
+        if textures_read < inputs {
+            return Err(fail(
+                None,
+                format!(
+                    "the pass lists {inputs} input(s) but the shader declares {textures_read} texture(s); input k is `@group(2) @binding(2k)`"
+                ),
+            ));
+        }
+    }
+    Ok(info)
+}
+
+fn stage_name(stage: ShaderStage) -> &'static str {
+    match stage {
+        ShaderStage::Vertex => "vertex",
+        ShaderStage::Fragment => "fragment",
+        _ => "compute",
+    }
+}
+
+/// Where an entry point's body starts: naga keeps spans per statement, not per function.
+fn entry_span(entry: &naga::EntryPoint) -> Option<naga::Span> {
+    entry.function.body.span_iter().next().map(|(_, span)| *span)
+}
+
+/// Every (location, type) an entry point's arguments or result bring, struct members included.
+fn locations(module: &naga::Module, binding: Option<&Binding>, ty: naga::Handle<naga::Type>) -> Vec<(u32, naga::Handle<naga::Type>)> {
+    match (binding, &module.types[ty].inner) {
+        (Some(Binding::Location { location, .. }), _) => vec![(*location, ty)],
+        (None, TypeInner::Struct { members, .. }) => {
+            members.iter().flat_map(|member| locations(module, member.binding.as_ref(), member.ty)).collect()
+        }
+        _ => Vec::new(),
+    }
+}
+
+fn float_vector(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Option<u32> {
+    match module.types[ty].inner {
+        TypeInner::Vector { size, scalar } if scalar.kind == ScalarKind::Float && scalar.width == 4 => Some(size as u32),
+        _ => None,
+    }
+}
+
+fn check_fragment_output(
+    module: &naga::Module,
+    entry: &naga::EntryPoint,
+    fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
+) -> Result<(), Diagnostic> {
+    let span = entry_span(entry);
+    let Some(result) = &entry.function.result else {
+        return Err(fail(span, format!("`{}` must return `@location(0) vec4<f32>`, found no output", entry.name)));
+    };
+    let outputs = locations(module, result.binding.as_ref(), result.ty);
+    match outputs[..] {
+        [(0, ty)] if float_vector(module, ty) == Some(4) => Ok(()),
+        _ => Err(fail(
+            span,
+            format!(
+                "`{}` must return `@location(0) vec4<f32>` (the pass writes one float RGBA target), found {}",
+                entry.name,
+                describe(module, &outputs)
+            ),
+        )),
+    }
+}
+
+fn check_vertex_inputs(
+    module: &naga::Module,
+    entry: &naga::EntryPoint,
+    fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
+) -> Result<(), Diagnostic> {
+    for argument in &entry.function.arguments {
+        for (location, ty) in locations(module, argument.binding.as_ref(), argument.ty) {
+            let fits = VERTEX_INPUTS.get(location as usize).is_some_and(|(_, size)| float_vector(module, ty) == Some(*size));
+            if !fits {
+                let expected: Vec<String> =
+                    VERTEX_INPUTS.iter().enumerate().map(|(i, (what, _))| format!("@location({i}) {what}")).collect();
+                return Err(fail(
+                    entry_span(entry),
+                    format!(
+                        "`{}` reads vertex input @location({location}) as {}; the mesh provides {}",
+                        entry.name,
+                        module.types[ty].name.clone().unwrap_or_else(|| type_name(module, ty)),
+                        expected.join(", ")
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_filter_argument(
+    module: &naga::Module,
+    argument: &naga::FunctionArgument,
+    fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
+) -> Result<(), Diagnostic> {
+    for (location, ty) in locations(module, argument.binding.as_ref(), argument.ty) {
+        if location != 0 || float_vector(module, ty) != Some(2) {
+            return Err(fail(
+                None,
+                format!(
+                    "`fs_main` reads @location({location}) as {}; a filter pass provides only `@location(0) uv: vec2<f32>`",
+                    type_name(module, ty)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn type_name(module: &naga::Module, ty: naga::Handle<naga::Type>) -> String {
+    match module.types[ty].inner {
+        TypeInner::Scalar(scalar) => format!("{:?}{}", scalar.kind, scalar.width * 8).to_lowercase(),
+        TypeInner::Vector { size, scalar } => format!("vec{}<{:?}{}>", size as u32, scalar.kind, scalar.width * 8).to_lowercase(),
+        _ => "another type".to_string(),
+    }
+}
+
+fn describe(module: &naga::Module, outputs: &[(u32, naga::Handle<naga::Type>)]) -> String {
+    if outputs.is_empty() {
+        return "no @location output".to_string();
+    }
+    outputs.iter().map(|(location, ty)| format!("@location({location}) {}", type_name(module, *ty))).collect::<Vec<_>>().join(", ")
+}

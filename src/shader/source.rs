@@ -1,0 +1,70 @@
+//! Where a shader's text comes from. A path in a preset resolves against the
+//! preset's folder; a bare built-in name (`phong.wgsl`) also resolves to the
+//! project's `shaders/` folder, and last to the copy embedded in the binary,
+//! so the binary works from any folder while hot reload edits the real file.
+
+use std::path::{Path, PathBuf};
+
+/// A shader's text and where it was read from.
+#[derive(Clone, Debug)]
+pub struct ShaderSource {
+    /// The file it came from; `None` for an embedded copy.
+    pub path: Option<PathBuf>,
+    /// The name shown in messages: the path, or `embedded:NAME`.
+    pub display_name: String,
+    pub text: String,
+}
+
+/// The shaders shipped in `shaders/`, embedded as the fallback.
+pub const BUILTIN_SHADERS: [(&str, &str); 9] = [
+    ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
+    ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
+    ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
+    ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
+    ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
+    ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
+    ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
+    ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
+    ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
+];
+
+/// The embedded copy of a built-in shader.
+pub fn embedded_shader(name: &str) -> Option<&'static str> {
+    BUILTIN_SHADERS.iter().find(|(builtin, _)| *builtin == name).map(|(_, text)| *text)
+}
+
+/// The project's own `shaders/` folder, where it still exists on disk.
+fn project_shader_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders")
+}
+
+/// The file `name` stands for when read from a preset in `base_dir`, or
+/// `None` where only the embedded copy exists.
+pub fn resolve_shader_path(name: &str, base_dir: &Path) -> Option<PathBuf> {
+    let beside = base_dir.join(name);
+    if beside.is_file() {
+        return Some(beside);
+    }
+    let bare = Path::new(name).components().count() == 1;
+    if bare {
+        for folder in [base_dir.join("../shaders"), base_dir.join("shaders"), project_shader_dir()] {
+            let candidate = folder.join(name);
+            if candidate.is_file() {
+                return Some(candidate);
+            }
+        }
+    }
+    None
+}
+
+/// Reads the shader `name` as seen from `base_dir`.
+pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, String> {
+    if let Some(path) = resolve_shader_path(name, base_dir) {
+        let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: cannot read it: {e}", path.display()))?;
+        return Ok(ShaderSource { display_name: path.display().to_string(), path: Some(path), text });
+    }
+    if let Some(text) = embedded_shader(name) {
+        return Ok(ShaderSource { path: None, display_name: format!("embedded:{name}"), text: text.to_string() });
+    }
+    Err(format!("shader {}: no such file", base_dir.join(name).display()))
+}
