@@ -39,7 +39,8 @@ pub fn srgb_to_linear(encoded: f32) -> f32 {
 
 /// Writes `data` to `path` as PNG or EXR, chosen by the extension.
 pub fn write_image(path: &Path, data: &TextureData) -> Result<(), String> {
-    let kind = ImageKind::of(path).ok_or_else(|| format!("{}: the file name must end in .png or .exr", path.display()))?;
+    let kind =
+        ImageKind::of(path).ok_or_else(|| format!("{}: the file name must end in .png or .exr", path.display()))?;
     let mut bytes = Vec::new();
     let result = match kind {
         ImageKind::Exr => {
@@ -76,13 +77,20 @@ pub fn write_image(path: &Path, data: &TextureData) -> Result<(), String> {
 
 /// Reads a PNG (decoded from sRGB to linear) or EXR (as stored) file.
 pub fn read_image(path: &Path) -> Result<TextureData, String> {
-    let kind = ImageKind::of(path).ok_or_else(|| format!("{}: only .png and .exr images can be read", path.display()))?;
+    let kind =
+        ImageKind::of(path).ok_or_else(|| format!("{}: only .png and .exr images can be read", path.display()))?;
     let image = image::ImageReader::open(path)
         .map_err(|e| format!("{}: cannot open it: {e}", path.display()))?
         .with_guessed_format()
         .map_err(|e| format!("{}: cannot read it: {e}", path.display()))?
         .decode()
-        .map_err(|e| format!("{}: not a readable {} image: {e}", path.display(), if kind == ImageKind::Png { "PNG" } else { "EXR" }))?;
+        .map_err(|e| {
+            format!(
+                "{}: not a readable {} image: {e}",
+                path.display(),
+                if kind == ImageKind::Png { "PNG" } else { "EXR" }
+            )
+        })?;
     let (width, height) = (image.width(), image.height());
     if width == 0 || height == 0 {
         return Err(format!("{}: the image is empty", path.display()));
@@ -108,7 +116,8 @@ mod tests {
     #[test]
     fn exr_round_trips_exactly_and_png_to_8_bits() {
         let dir = tempfile::tempdir().expect("temp dir");
-        let texels = vec![[0.0, 0.5, 1.0, 1.0], [2.5, -1.0, 1e-3, 0.25], [65504.0, 0.1, 0.2, 0.3], [0.7, 0.7, 0.7, 1.0]];
+        let texels =
+            vec![[0.0, 0.5, 1.0, 1.0], [2.5, -1.0, 1e-3, 0.25], [65504.0, 0.1, 0.2, 0.3], [0.7, 0.7, 0.7, 1.0]];
         let data = TextureData { width: 2, height: 2, texels };
         let exr = dir.path().join("a.exr");
         write_image(&exr, &data).expect("writes");
@@ -116,9 +125,8 @@ mod tests {
         let png = dir.path().join("a.png");
         write_image(&png, &data).expect("writes");
         let back = read_image(&png).expect("reads");
-        let expected = data.texel(1, 1);
-        for c in 0..3 {
-            assert!((back.texel(1, 1)[c] - expected[c]).abs() < 4e-3);
+        for (read, written) in back.texel(1, 1).iter().zip(data.texel(1, 1)).take(3) {
+            assert!((read - written).abs() < 4e-3);
         }
         assert_eq!(back.texel(1, 0)[0], 1.0, "values above 1 clamp");
     }

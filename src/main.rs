@@ -80,7 +80,8 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 const NO_ADAPTER: u8 = 2;
 
 fn main() -> ExitCode {
-    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn,wgpu_hal=error,naga=error")).init();
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn,wgpu_hal=error,naga=error"))
+        .init();
     let cli = Cli::parse();
     let result = match cli.command {
         None => Err(anyhow::anyhow!(

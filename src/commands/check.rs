@@ -44,7 +44,12 @@ fn check_preset(path: &Path) -> Vec<String> {
             Ok(PassKind::Filter(shader)) => (shader, PassInterface::Filter { inputs: pass.inputs.len() }),
             Ok(PassKind::Image(image)) => {
                 if !base_dir.join(image).is_file() {
-                    problems.push(format!("{}: pass {}: image {} does not exist", path.display(), pass.name, base_dir.join(image).display()));
+                    problems.push(format!(
+                        "{}: pass {}: image {} does not exist",
+                        path.display(),
+                        pass.name,
+                        base_dir.join(image).display()
+                    ));
                 }
                 continue;
             }

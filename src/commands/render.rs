@@ -92,7 +92,12 @@ pub struct RenderSummary {
 }
 
 /// Renders `preset_path` with `options` and writes the selected passes to `output`.
-pub fn run(gpu: &GpuContext, preset_path: &Path, output: &Path, options: &RenderOptions) -> anyhow::Result<RenderSummary> {
+pub fn run(
+    gpu: &GpuContext,
+    preset_path: &Path,
+    output: &Path,
+    options: &RenderOptions,
+) -> anyhow::Result<RenderSummary> {
     let prepared = prepare(preset_path, options)?;
     let request = request(&prepared, options)?;
     let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)
@@ -109,11 +114,20 @@ pub fn run(gpu: &GpuContext, preset_path: &Path, output: &Path, options: &Render
 }
 
 /// One pass to a `.png`/`.exr` file, or each pass to `NAME.png` and `NAME.exr` in a folder.
-pub fn write_outputs(gpu: &GpuContext, renderer: &Renderer, passes: &[String], output: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn write_outputs(
+    gpu: &GpuContext,
+    renderer: &Renderer,
+    passes: &[String],
+    output: &Path,
+) -> anyhow::Result<Vec<PathBuf>> {
     let mut written = Vec::new();
     if ImageKind::of(output).is_some() {
         if passes.len() != 1 {
-            bail!("{}: one file takes one pass, but {} were asked for; give a folder instead", output.display(), passes.len());
+            bail!(
+                "{}: one file takes one pass, but {} were asked for; give a folder instead",
+                output.display(),
+                passes.len()
+            );
         }
         write_image(output, &renderer.read(gpu, &passes[0])?).map_err(anyhow::Error::msg)?;
         written.push(output.to_path_buf());

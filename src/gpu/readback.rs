@@ -85,7 +85,8 @@ pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture) -> Result<Texture
         let row = &row[..unpadded_row as usize];
         match format {
             wgpu::TextureFormat::Rgba8Unorm => {
-                texels.extend(row.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]].map(|byte| f32::from(byte) / 255.0)));
+                texels
+                    .extend(row.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]].map(|byte| f32::from(byte) / 255.0)));
             }
             wgpu::TextureFormat::Rgba16Float => texels.extend(row.chunks_exact(8).map(|t| {
                 let channel = |i: usize| half::f16::from_le_bytes([t[2 * i], t[2 * i + 1]]).to_f32();

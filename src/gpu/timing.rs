@@ -82,13 +82,12 @@ impl PassTimer {
         let mapped = slice.get_mapped_range().map_err(|error| GpuError::Readback(error.to_string()))?;
         let stamps: Vec<u64> = mapped
             .chunks_exact(8)
-            .map(|bytes| u64::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3], bytes[4], bytes[5], bytes[6], bytes[7]]))
+            .map(|bytes| {
+                u64::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3], bytes[4], bytes[5], bytes[6], bytes[7]])
+            })
             .collect();
         drop(mapped);
         self.readback.unmap();
-        Ok(stamps
-            .chunks_exact(2)
-            .map(|pair| pair[1].saturating_sub(pair[0]) as f64 * self.period_ns / 1e6)
-            .collect())
+        Ok(stamps.chunks_exact(2).map(|pair| pair[1].saturating_sub(pair[0]) as f64 * self.period_ns / 1e6).collect())
     }
 }

@@ -10,7 +10,9 @@ use wgpu::util::DeviceExt;
 use super::{FRAME_UNIFORM_SIZE, GraphError};
 use crate::gpu::{GpuContext, TextureData};
 use crate::scene::Vertex;
-use crate::shader::{InterfaceInfo, ParamLayout, ParamValue, PassInterface, check_interface, load_shader, reflect_params, validate_wgsl};
+use crate::shader::{
+    InterfaceInfo, ParamLayout, ParamValue, PassInterface, check_interface, load_shader, reflect_params, validate_wgsl,
+};
 
 /// The depth format of scene passes.
 pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -48,7 +50,8 @@ impl SharedLayouts {
                 min_filter: wgpu::FilterMode::Linear,
                 ..Default::default()
             }),
-            nearest: device.create_sampler(&wgpu::SamplerDescriptor { label: Some("nearest clamp"), ..Default::default() }),
+            nearest: device
+                .create_sampler(&wgpu::SamplerDescriptor { label: Some("nearest clamp"), ..Default::default() }),
             fullscreen: device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("fullscreen.wgsl"),
                 source: wgpu::ShaderSource::Wgsl(fullscreen_source.into()),
@@ -72,7 +75,12 @@ pub(super) struct Target {
 }
 
 impl Target {
-    pub fn new(gpu: &GpuContext, name: &str, format: wgpu::TextureFormat, size: (u32, u32)) -> Result<Self, GraphError> {
+    pub fn new(
+        gpu: &GpuContext,
+        name: &str,
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+    ) -> Result<Self, GraphError> {
         let texture = gpu.scoped(&format!("creating the texture of pass {name}"), |device| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(name),
@@ -98,7 +106,11 @@ impl Target {
         gpu.queue.write_texture(
             target.texture.as_image_copy(),
             bytemuck::cast_slice(&data.texels),
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(data.width * 16), rows_per_image: Some(data.height) },
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(data.width * 16),
+                rows_per_image: Some(data.height),
+            },
             target.texture.size(),
         );
         Ok(target)
@@ -153,7 +165,8 @@ fn checked_shader(
     let source = load_shader(shader, base_dir).map_err(|reason| GraphError::pass(pass, reason))?;
     let shader_error = |diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic };
     let (module, _) = validate_wgsl(&source.display_name, &source.text).map_err(shader_error)?;
-    let info = check_interface(&module, &source.text, &source.display_name, interface, FRAME_UNIFORM_SIZE).map_err(shader_error)?;
+    let info = check_interface(&module, &source.text, &source.display_name, interface, FRAME_UNIFORM_SIZE)
+        .map_err(shader_error)?;
     let layout = reflect_params(&module, &source.text, &source.display_name).map_err(shader_error)?;
     // naga has checked it already; the scope catches whatever wgpu still refuses.
     let module = gpu.scoped(&format!("compiling {} for pass {pass}", source.display_name), |device| {
@@ -172,7 +185,9 @@ fn uniforms(
     layout: ParamLayout,
     values: &BTreeMap<String, ParamValue>,
 ) -> Result<PassUniforms, GraphError> {
-    let bytes = layout.pack(pass, values).map_err(|reason| GraphError::Pass { pass: pass.to_string(), reason: strip_pass(pass, reason) })?;
+    let bytes = layout
+        .pack(pass, values)
+        .map_err(|reason| GraphError::Pass { pass: pass.to_string(), reason: strip_pass(pass, reason) })?;
     let device = &gpu.device;
     let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("frame"),
@@ -216,7 +231,12 @@ fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
 
 fn sampler_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
     let kind = if filterable { wgpu::SamplerBindingType::Filtering } else { wgpu::SamplerBindingType::NonFiltering };
-    wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty: wgpu::BindingType::Sampler(kind), count: None }
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Sampler(kind),
+        count: None,
+    }
 }
 
 fn colour_target(format: wgpu::TextureFormat) -> [Option<wgpu::ColorTargetState>; 1] {
@@ -327,7 +347,8 @@ pub fn ramp_values(levels: f64) -> Vec<f64> {
 
 fn ramp_texture(device: &wgpu::Device, queue: &wgpu::Queue, levels: f64) -> wgpu::Texture {
     let values = ramp_values(levels);
-    let texels: Vec<u8> = values.iter().flat_map(|&v| [(v * 255.0).round() as u8; 3].into_iter().chain([255])).collect();
+    let texels: Vec<u8> =
+        values.iter().flat_map(|&v| [(v * 255.0).round() as u8; 3].into_iter().chain([255])).collect();
     device.create_texture_with_data(
         queue,
         &wgpu::TextureDescriptor {
@@ -368,19 +389,30 @@ pub(super) fn build_filter_pass(
                 [texture_entry(2 * k as u32, filterable), sampler_entry(2 * k as u32 + 1, filterable)]
             })
             .collect();
-        let inputs_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("inputs"), entries: &entries });
+        let inputs_layout = device
+            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("inputs"), entries: &entries });
         let group_entries: Vec<wgpu::BindGroupEntry> = inputs
             .iter()
             .enumerate()
             .flat_map(|(k, input)| {
                 let sampler = if shared.filterable(input.format) { &shared.linear } else { &shared.nearest };
                 [
-                    wgpu::BindGroupEntry { binding: 2 * k as u32, resource: wgpu::BindingResource::TextureView(&input.view) },
-                    wgpu::BindGroupEntry { binding: 2 * k as u32 + 1, resource: wgpu::BindingResource::Sampler(sampler) },
+                    wgpu::BindGroupEntry {
+                        binding: 2 * k as u32,
+                        resource: wgpu::BindingResource::TextureView(&input.view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2 * k as u32 + 1,
+                        resource: wgpu::BindingResource::Sampler(sampler),
+                    },
                 ]
             })
             .collect();
-        let inputs_group = device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some("inputs"), layout: &inputs_layout, entries: &group_entries });
+        let inputs_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("inputs"),
+            layout: &inputs_layout,
+            entries: &group_entries,
+        });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(pass),
             bind_group_layouts: &[Some(&shared.uniform), Some(&shared.uniform), Some(&inputs_layout)],

@@ -87,7 +87,9 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
         let is_injected = injected.contains(&pass.name);
         if !pass.enabled && !is_injected {
             return Err(match reader {
-                Some(reader) => GraphError::DisabledNeeded { needed: pass.name.clone(), by: preset.passes[reader].name.clone() },
+                Some(reader) => {
+                    GraphError::DisabledNeeded { needed: pass.name.clone(), by: preset.passes[reader].name.clone() }
+                }
                 None => GraphError::pass(&pass.name, "it is disabled, but it was asked for as an output"),
             });
         }

@@ -90,16 +90,22 @@ pub struct Renderer {
 impl Renderer {
     /// Compiles `preset` for `request` and builds every needed pass.
     /// Relative paths in the preset resolve against `base_dir`.
-    pub fn new(gpu: &GpuContext, preset: &Preset, base_dir: &Path, request: &RenderRequest) -> Result<Self, GraphError> {
+    pub fn new(
+        gpu: &GpuContext,
+        preset: &Preset,
+        base_dir: &Path,
+        request: &RenderRequest,
+    ) -> Result<Self, GraphError> {
         let injected: BTreeSet<String> = request.injected.keys().cloned().collect();
         let plan = compile_plan(preset, &request.outputs, &injected)?;
         let shared = SharedLayouts::new(gpu)?;
         let limit = gpu.device.limits().max_texture_dimension_2d;
 
         let mut passes: Vec<Option<RuntimePass>> = (0..preset.passes.len()).map(|_| None).collect();
-        let needs_mesh = plan.order.iter().any(|&i| {
-            plan.statuses[i] == PassStatus::Ran && matches!(preset.passes[i].kind(), Ok(PassKind::Scene(_)))
-        });
+        let needs_mesh = plan
+            .order
+            .iter()
+            .any(|&i| plan.statuses[i] == PassStatus::Ran && matches!(preset.passes[i].kind(), Ok(PassKind::Scene(_))));
         let mesh = if needs_mesh {
             let mesh = load_model(&preset.scene.model, base_dir)?;
             Some(upload_mesh(gpu, &mesh)?)
@@ -114,17 +120,22 @@ impl Renderer {
             if size.0 > limit || size.1 > limit {
                 return Err(GraphError::pass(
                     name,
-                    format!("its texture would be {}×{}, beyond this device's limit of {limit} pixels a side", size.0, size.1),
+                    format!(
+                        "its texture would be {}×{}, beyond this device's limit of {limit} pixels a side",
+                        size.0, size.1
+                    ),
                 ));
             }
             let kind = pass.kind().map_err(|reason| GraphError::pass(name, reason))?;
             let runtime = if let Some(data) = request.injected.get(name) {
-                let data = if (data.width, data.height) == size { data.clone() } else { super::resample_bilinear(data, size) };
+                let data =
+                    if (data.width, data.height) == size { data.clone() } else { super::resample_bilinear(data, size) };
                 RuntimePass { target: Target::from_data(gpu, name, &data)?, work: PassWork::Source }
             } else {
                 match kind {
                     PassKind::Image(path) => {
-                        let data = load_image_input(&base_dir.join(path), size).map_err(|reason| GraphError::pass(name, reason))?;
+                        let data = load_image_input(&base_dir.join(path), size)
+                            .map_err(|reason| GraphError::pass(name, reason))?;
                         RuntimePass { target: Target::from_data(gpu, name, &data)?, work: PassWork::Source }
                     }
                     PassKind::Scene(shader) => {
@@ -144,7 +155,8 @@ impl Renderer {
                                 })
                             })
                             .collect::<Result<_, _>>()?;
-                        let work = build_filter_pass(gpu, &shared, name, shader, base_dir, &pass.params, &target, &inputs)?;
+                        let work =
+                            build_filter_pass(gpu, &shared, name, shader, base_dir, &pass.params, &target, &inputs)?;
                         RuntimePass { target, work: PassWork::Filter(Box::new(work)) }
                     }
                 }
@@ -169,12 +181,12 @@ impl Renderer {
     /// Changes parameter `name` of pass `pass` for the next frame. The value
     /// is checked against the shader's reflected `Params` first.
     pub fn set_param(&mut self, gpu: &GpuContext, pass: &str, name: &str, value: ParamValue) -> Result<(), GraphError> {
-        let index = self
-            .preset
-            .passes
-            .iter()
-            .position(|p| p.name == pass)
-            .ok_or_else(|| GraphError::UnknownPass(pass.to_string(), self.preset.passes.iter().map(|p| p.name.clone()).collect::<Vec<_>>().join(", ")))?;
+        let index = self.preset.passes.iter().position(|p| p.name == pass).ok_or_else(|| {
+            GraphError::UnknownPass(
+                pass.to_string(),
+                self.preset.passes.iter().map(|p| p.name.clone()).collect::<Vec<_>>().join(", "),
+            )
+        })?;
         let uniforms = match self.passes[index].as_ref().map(|runtime| &runtime.work) {
             Some(PassWork::Scene(scene)) => &scene.uniforms,
             Some(PassWork::Filter(filter)) => &filter.uniforms,
@@ -233,7 +245,10 @@ impl Renderer {
                     })],
                     depth_stencil_attachment: depth_view.map(|view| wgpu::RenderPassDepthStencilAttachment {
                         view,
-                        depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            store: wgpu::StoreOp::Discard,
+                        }),
                         stencil_ops: None,
                     }),
                     timestamp_writes,
@@ -251,7 +266,8 @@ impl Renderer {
                         if let Some(group) = &scene.ramp_group {
                             render_pass.set_bind_group(2, group, &[]);
                         }
-                        let outline_width = uniforms.layout.value_of("outline_width", &pass.params).and_then(ParamValue::as_number);
+                        let outline_width =
+                            uniforms.layout.value_of("outline_width", &pass.params).and_then(ParamValue::as_number);
                         if let (Some(outline), Some(width)) = (&scene.outline, outline_width) {
                             // Width 0 draws nothing: skip the draw rather than run it for nothing.
                             if width > 0.0 {
@@ -298,7 +314,9 @@ impl Renderer {
 
     /// Reads the texture of pass `name` back to the CPU.
     pub fn read(&self, gpu: &GpuContext, name: &str) -> Result<TextureData, GraphError> {
-        let texture = self.texture(name).ok_or_else(|| GraphError::pass(name, "it has no texture in this plan (culled, disabled or unknown)"))?;
+        let texture = self
+            .texture(name)
+            .ok_or_else(|| GraphError::pass(name, "it has no texture in this plan (culled, disabled or unknown)"))?;
         Ok(read_texture(gpu, texture)?)
     }
 }

@@ -33,7 +33,8 @@ pub enum PresetError {
 
 /// Loads and checks the preset at `path`.
 pub fn load_preset(path: &Path) -> Result<Preset, PresetError> {
-    let bytes = std::fs::read(path).map_err(|e| PresetError::Read { path: path.to_path_buf(), reason: format!("cannot read it: {e}") })?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| PresetError::Read { path: path.to_path_buf(), reason: format!("cannot read it: {e}") })?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
@@ -56,12 +57,12 @@ pub fn parse_preset(text: &str, path: &Path) -> Result<Preset, PresetError> {
     struct VersionOnly {
         version: u32,
     }
-    if let Ok(VersionOnly { version }) = ron_options().from_str::<VersionOnly>(text) {
-        if version > SUPPORTED_VERSION {
-            return Err(invalid(format!(
-                "version {version} is newer than this build reads (version {SUPPORTED_VERSION}); update shaderlab"
-            )));
-        }
+    if let Ok(VersionOnly { version }) = ron_options().from_str::<VersionOnly>(text)
+        && version > SUPPORTED_VERSION
+    {
+        return Err(invalid(format!(
+            "version {version} is newer than this build reads (version {SUPPORTED_VERSION}); update shaderlab"
+        )));
     }
     let preset: Preset = ron_options().from_str(text).map_err(|error| PresetError::Parse {
         path: path.to_path_buf(),
@@ -107,7 +108,9 @@ fn check(preset: &Preset) -> Result<(), String> {
         ("scene.material.specular", &scene.material.specular[..]),
         ("scene.background", &scene.background[..]),
     ];
-    for (name, value) in numbers.into_iter().chain(vectors.into_iter().flat_map(|(name, values)| values.iter().map(move |v| (name, *v)))) {
+    for (name, value) in
+        numbers.into_iter().chain(vectors.into_iter().flat_map(|(name, values)| values.iter().map(move |v| (name, *v))))
+    {
         if !value.is_finite() {
             return Err(format!("{name} is {value}; it must be a finite number"));
         }
@@ -121,7 +124,10 @@ fn check(preset: &Preset) -> Result<(), String> {
             return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
         }
         if matches!(kind, PassKind::Scene(_) | PassKind::Image(_)) && !pass.inputs.is_empty() {
-            return Err(format!("pass {}: a scene or image pass reads no inputs, but it lists {:?}", pass.name, pass.inputs));
+            return Err(format!(
+                "pass {}: a scene or image pass reads no inputs, but it lists {:?}",
+                pass.name, pass.inputs
+            ));
         }
     }
     if preset.pass(&preset.output).is_none() {
@@ -134,7 +140,8 @@ fn check(preset: &Preset) -> Result<(), String> {
 mod tests {
     use super::*;
 
-    const MINIMAL: &str = r#"Preset(version: 1, name: "t", passes: [(name: "original", scene: "phong.wgsl")], output: "original")"#;
+    const MINIMAL: &str =
+        r#"Preset(version: 1, name: "t", passes: [(name: "original", scene: "phong.wgsl")], output: "original")"#;
 
     fn parse(text: &str) -> Result<Preset, PresetError> {
         parse_preset(text, Path::new("test.ron"))
@@ -153,7 +160,10 @@ mod tests {
         let cases = [
             ("", "empty"),
             ("Preset(version: 1,", "test.ron:1:"),
-            (r#"Preset(version: 2, name: "t", passes: [], output: "x", shiny: 1)"#, "newer than this build reads (version 1)"),
+            (
+                r#"Preset(version: 2, name: "t", passes: [], output: "x", shiny: 1)"#,
+                "newer than this build reads (version 1)",
+            ),
             (&MINIMAL.replace("name: \"t\"", "name: \"t\", colour: 3"), "colour"),
             (&MINIMAL.replace("version: 1", "version: \"one\""), "test.ron:1:"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "shader: \"phong.wgsl\""), "shader"),

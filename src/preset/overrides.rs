@@ -7,9 +7,14 @@ use crate::shader::ParamValue;
 /// Sets `key` to `value` in `preset`. Parameter names are checked against
 /// the shader when the graph is built; everything else is checked here.
 pub fn apply_setting(preset: &mut Preset, key: &str, value: &ParamValue) -> Result<(), String> {
-    let (owner, field) = key.split_once('.').ok_or_else(|| format!("--set {key}: the key must be PASS.PARAM, camera.*, light.* or material.*"))?;
+    let (owner, field) = key
+        .split_once('.')
+        .ok_or_else(|| format!("--set {key}: the key must be PASS.PARAM, camera.*, light.* or material.*"))?;
     let number = || -> Result<f32, String> {
-        let number = value.as_number().filter(|_| !matches!(value, ParamValue::Bool(_))).ok_or_else(|| format!("--set {key}: {value} is not a number"))?;
+        let number = value
+            .as_number()
+            .filter(|_| !matches!(value, ParamValue::Bool(_)))
+            .ok_or_else(|| format!("--set {key}: {value} is not a number"))?;
         finite(key, number as f32)
     };
     let vector3 = || -> Result<[f32; 3], String> {
@@ -40,9 +45,9 @@ pub fn apply_setting(preset: &mut Preset, key: &str, value: &ParamValue) -> Resu
         ("camera" | "light" | "material", _) => return Err(format!("--set {key}: {owner} has no field {field:?}")),
         (pass_name, param) => {
             let names: Vec<String> = preset.passes.iter().map(|pass| pass.name.clone()).collect();
-            let pass = preset
-                .pass_mut(pass_name)
-                .ok_or_else(|| format!("--set {key}: there is no pass {pass_name:?} (the passes: {})", names.join(", ")))?;
+            let pass = preset.pass_mut(pass_name).ok_or_else(|| {
+                format!("--set {key}: there is no pass {pass_name:?} (the passes: {})", names.join(", "))
+            })?;
             if !value.is_finite() {
                 return Err(format!("--set {key}: {value} is not finite"));
             }

@@ -24,7 +24,10 @@ pub fn to_text(preset: &Preset) -> Result<String, ron::Error> {
 
 /// Runs `write` on a temporary file beside `path`, then renames it over
 /// `path`. If `write` fails, the temporary file is removed and `path` is untouched.
-pub fn write_atomically(path: &Path, write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>) -> std::io::Result<()> {
+pub fn write_atomically(
+    path: &Path,
+    write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let folder = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),

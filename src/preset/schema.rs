@@ -121,9 +121,10 @@ impl PassDesc {
             (Some(shader), None, None) => Ok(PassKind::Scene(shader)),
             (None, Some(shader), None) => Ok(PassKind::Filter(shader)),
             (None, None, Some(path)) => Ok(PassKind::Image(path)),
-            (None, None, None) => {
-                Err(format!("pass {} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", image: \"….png\"", self.name))
-            }
+            (None, None, None) => Err(format!(
+                "pass {} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", image: \"….png\"",
+                self.name
+            )),
             _ => Err(format!("pass {} has more than one kind (scene, filter, image): give exactly one", self.name)),
         }
     }

@@ -1,2 +1,16 @@
 //! f64 versions of every built-in pass, evaluated on the CPU from the same
-//! inputs the GPU gets, to measure how far the GPU's output is from exact.
+//! inputs the GPU gets, to measure how far the GPU's output is from exact:
+//! the shading models from a captured G-buffer of barycentric coordinates,
+//! the post passes from the very texture the GPU read.
+
+mod bloom;
+mod compare;
+mod gbuffer;
+mod image;
+mod shading;
+
+pub use bloom::{box_blur, bright_pass, combine, gaussian_blur, gaussian_blur_2d, smoothstep_or_step};
+pub use compare::{ErrorStats, compare};
+pub use gbuffer::{GBuffer, capture_gbuffer};
+pub use image::Image64;
+pub use shading::{ShadedReference, ShadingModel, shade_gbuffer};

@@ -29,7 +29,11 @@ pub fn builtin_mesh(name: &str) -> Option<Result<Mesh, String>> {
             Ok(_) if !matches!(base, "sphere" | "torus") => {
                 return Some(Err(format!("the built-in model {base} takes no resolution")));
             }
-            _ => return Some(Err(format!("the resolution in {name:?} must be a whole number from 3 to {MAX_RESOLUTION}"))),
+            _ => {
+                return Some(Err(format!(
+                    "the resolution in {name:?} must be a whole number from 3 to {MAX_RESOLUTION}"
+                )));
+            }
         },
     };
     Some(Ok(match base {

@@ -36,7 +36,8 @@ impl OrbitCamera {
 
     /// The eye position in world space.
     pub fn eye(&self) -> Vec3 {
-        let (yaw, pitch) = (finite_or(self.yaw, 0.0).to_radians(), finite_or(self.pitch, 0.0).clamp(-89.9, 89.9).to_radians());
+        let (yaw, pitch) =
+            (finite_or(self.yaw, 0.0).to_radians(), finite_or(self.pitch, 0.0).clamp(-89.9, 89.9).to_radians());
         let distance = finite_or(self.distance, 3.0).max(Self::MIN_DISTANCE);
         let direction = Vec3::new(pitch.cos() * yaw.sin(), pitch.sin(), pitch.cos() * yaw.cos());
         Vec3::from(self.target) + distance * direction

@@ -51,7 +51,10 @@ pub fn load_obj(path: &Path) -> Result<Mesh, ModelError> {
         return Err(error(None, "it has no faces (is it an OBJ file?)".to_string()));
     }
     if let Some(&bad) = mesh.indices.iter().find(|&&i| i as usize >= mesh.positions.len()) {
-        return Err(error(None, format!("a face refers to vertex {bad}, beyond the {} there are", mesh.positions.len())));
+        return Err(error(
+            None,
+            format!("a face refers to vertex {bad}, beyond the {} there are", mesh.positions.len()),
+        ));
     }
 
     let file_normals = mesh.normals.clone();
@@ -94,17 +97,21 @@ fn scan(text: &str) -> Result<(), (usize, String)> {
             Some("f") => {
                 for corner in words {
                     let mut parts = corner.split('/');
-                    for (kind, defined) in [("vertex", positions), ("texture coordinate", texcoords), ("normal", normals)] {
+                    for (kind, defined) in
+                        [("vertex", positions), ("texture coordinate", texcoords), ("normal", normals)]
+                    {
                         let Some(part) = parts.next().filter(|part| !part.is_empty()) else { continue };
-                        let index: i64 = part
-                            .parse()
-                            .map_err(|_| (number, format!("face corner {corner:?} has a {kind} index that is not a number")))?;
+                        let index: i64 = part.parse().map_err(|_| {
+                            (number, format!("face corner {corner:?} has a {kind} index that is not a number"))
+                        })?;
                         // OBJ indices count from 1; negative ones count back from the last defined.
                         let resolved = if index < 0 { defined + index + 1 } else { index };
                         if resolved < 1 || resolved > defined {
                             return Err((
                                 number,
-                                format!("face corner {corner:?} refers to {kind} {index}, but only {defined} are defined above it"),
+                                format!(
+                                    "face corner {corner:?} refers to {kind} {index}, but only {defined} are defined above it"
+                                ),
                             ));
                         }
                     }

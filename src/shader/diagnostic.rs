@@ -100,7 +100,8 @@ mod tests {
 
     #[test]
     fn a_type_error_is_found_by_validation() {
-        let source = "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    let x: f32 = 1u;\n    return vec4<f32>(x);\n}\n";
+        let source =
+            "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    let x: f32 = 1u;\n    return vec4<f32>(x);\n}\n";
         let diagnostic = validate_wgsl("typed.wgsl", source).expect_err("invalid");
         assert_eq!(diagnostic.line, Some(3), "{}", diagnostic.render());
     }

@@ -58,7 +58,11 @@ pub fn check_interface(
         if found.stage != stage {
             return Err(fail(
                 entry_span(found),
-                format!("`{name}` must be a {} entry point, found a {} one", stage_name(stage), stage_name(found.stage)),
+                format!(
+                    "`{name}` must be a {} entry point, found a {} one",
+                    stage_name(stage),
+                    stage_name(found.stage)
+                ),
             ));
         }
         Ok(found)
@@ -105,7 +109,9 @@ pub fn check_interface(
                 if size > frame_size {
                     return Err(fail(
                         span,
-                        format!("{at}: the Frame struct has {size} bytes; the engine provides {frame_size} (see shaders/README.md)"),
+                        format!(
+                            "{at}: the Frame struct has {size} bytes; the engine provides {frame_size} (see shaders/README.md)"
+                        ),
                     ));
                 }
             }
@@ -124,7 +130,10 @@ pub fn check_interface(
                     let expected = match interface {
                         PassInterface::Scene => "a scene pass has only its ramp at bindings 0 and 1".to_string(),
                         PassInterface::Filter { inputs } => {
-                            format!("the pass lists {inputs} input(s), at bindings 0 to {}", (2 * inputs).saturating_sub(1))
+                            format!(
+                                "the pass lists {inputs} input(s), at bindings 0 to {}",
+                                (2 * inputs).saturating_sub(1)
+                            )
                         }
                     };
                     return Err(fail(span, format!("{at}: no such resource: {expected}")));
@@ -132,7 +141,11 @@ pub fn check_interface(
                 let fits = if wants_texture {
                     matches!(
                         inner,
-                        TypeInner::Image { dim: ImageDimension::D2, arrayed: false, class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false } }
+                        TypeInner::Image {
+                            dim: ImageDimension::D2,
+                            arrayed: false,
+                            class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false }
+                        }
                     )
                 } else {
                     matches!(inner, TypeInner::Sampler { comparison: false })
@@ -182,7 +195,11 @@ fn entry_span(entry: &naga::EntryPoint) -> Option<naga::Span> {
 }
 
 /// Every (location, type) an entry point's arguments or result bring, struct members included.
-fn locations(module: &naga::Module, binding: Option<&Binding>, ty: naga::Handle<naga::Type>) -> Vec<(u32, naga::Handle<naga::Type>)> {
+fn locations(
+    module: &naga::Module,
+    binding: Option<&Binding>,
+    ty: naga::Handle<naga::Type>,
+) -> Vec<(u32, naga::Handle<naga::Type>)> {
     match (binding, &module.types[ty].inner) {
         (Some(Binding::Location { location, .. }), _) => vec![(*location, ty)],
         (None, TypeInner::Struct { members, .. }) => {
@@ -194,7 +211,9 @@ fn locations(module: &naga::Module, binding: Option<&Binding>, ty: naga::Handle<
 
 fn float_vector(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Option<u32> {
     match module.types[ty].inner {
-        TypeInner::Vector { size, scalar } if scalar.kind == ScalarKind::Float && scalar.width == 4 => Some(size as u32),
+        TypeInner::Vector { size, scalar } if scalar.kind == ScalarKind::Float && scalar.width == 4 => {
+            Some(size as u32)
+        }
         _ => None,
     }
 }
@@ -229,7 +248,8 @@ fn check_vertex_inputs(
 ) -> Result<(), Diagnostic> {
     for argument in &entry.function.arguments {
         for (location, ty) in locations(module, argument.binding.as_ref(), argument.ty) {
-            let fits = VERTEX_INPUTS.get(location as usize).is_some_and(|(_, size)| float_vector(module, ty) == Some(*size));
+            let fits =
+                VERTEX_INPUTS.get(location as usize).is_some_and(|(_, size)| float_vector(module, ty) == Some(*size));
             if !fits {
                 let expected: Vec<String> =
                     VERTEX_INPUTS.iter().enumerate().map(|(i, (what, _))| format!("@location({i}) {what}")).collect();
@@ -270,7 +290,9 @@ fn check_filter_argument(
 fn type_name(module: &naga::Module, ty: naga::Handle<naga::Type>) -> String {
     match module.types[ty].inner {
         TypeInner::Scalar(scalar) => format!("{:?}{}", scalar.kind, scalar.width * 8).to_lowercase(),
-        TypeInner::Vector { size, scalar } => format!("vec{}<{:?}{}>", size as u32, scalar.kind, scalar.width * 8).to_lowercase(),
+        TypeInner::Vector { size, scalar } => {
+            format!("vec{}<{:?}{}>", size as u32, scalar.kind, scalar.width * 8).to_lowercase()
+        }
         _ => "another type".to_string(),
     }
 }
@@ -279,5 +301,9 @@ fn describe(module: &naga::Module, outputs: &[(u32, naga::Handle<naga::Type>)]) 
     if outputs.is_empty() {
         return "no @location output".to_string();
     }
-    outputs.iter().map(|(location, ty)| format!("@location({location}) {}", type_name(module, *ty))).collect::<Vec<_>>().join(", ")
+    outputs
+        .iter()
+        .map(|(location, ty)| format!("@location({location}) {}", type_name(module, *ty)))
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -230,7 +230,8 @@ fn components_of(value: &ParamValue, ty: ParamType) -> Result<Vec<f64>, String> 
         if ty.kind == ScalarKind::U32 && components.iter().any(|c| *c < 0.0 || *c > f64::from(u32::MAX)) {
             return Err(format!("{value} is outside 0…{}", u32::MAX));
         }
-        if ty.kind == ScalarKind::I32 && components.iter().any(|c| *c < f64::from(i32::MIN) || *c > f64::from(i32::MAX)) {
+        if ty.kind == ScalarKind::I32 && components.iter().any(|c| *c < f64::from(i32::MIN) || *c > f64::from(i32::MAX))
+        {
             return Err(format!("{value} is outside the range of i32"));
         }
     } else if let Some(bad) = components.iter().find(|c| !c.is_finite()) {
@@ -278,8 +279,9 @@ pub fn reflect_params(module: &naga::Module, source: &str, path: &str) -> Result
             .and_then(|docs| docs.struct_members.get(&(global.ty, index)))
             .cloned()
             .unwrap_or_default();
-        let annotations = parse_annotations(&docs, ty)
-            .map_err(|reason| super::Diagnostic::at(path, source, member_span, format!("parameter {name}: {reason}")))?;
+        let annotations = parse_annotations(&docs, ty).map_err(|reason| {
+            super::Diagnostic::at(path, source, member_span, format!("parameter {name}: {reason}"))
+        })?;
         params.push(ParamInfo {
             name,
             ty,
@@ -315,7 +317,10 @@ fn member_span(source: &str, struct_span: naga::Span, name: &str) -> Option<naga
     let mut offset = range.start;
     for line in body.split_inclusive('\n') {
         let trimmed = line.trim_start();
-        if !trimmed.starts_with("//") && trimmed.starts_with(name) && trimmed[name.len()..].trim_start().starts_with(':') {
+        if !trimmed.starts_with("//")
+            && trimmed.starts_with(name)
+            && trimmed[name.len()..].trim_start().starts_with(':')
+        {
             let start = offset + (line.len() - trimmed.len());
             return Some(naga::Span::new(start as u32, (start + name.len()) as u32));
         }
@@ -333,7 +338,11 @@ struct Annotations {
 
 /// Reads `@default(…)`, `@range(a, b)` and `@color` out of doc-comment lines.
 fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, String> {
-    let zero = if ty.components == 1 { ParamValue::Number(0.0) } else { ParamValue::Vector(vec![0.0; ty.components as usize]) };
+    let zero = if ty.components == 1 {
+        ParamValue::Number(0.0)
+    } else {
+        ParamValue::Vector(vec![0.0; ty.components as usize])
+    };
     let mut annotations = Annotations { default: zero, range: None, color: false, doc: String::new() };
     let mut prose = Vec::new();
     for line in lines {
@@ -369,7 +378,9 @@ fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, Str
                         _ => return Err(format!("@range({text}) needs two numbers, the first below the second")),
                     }
                 }
-                (other, _) => return Err(format!("unknown annotation @{other} (known: @default(…), @range(a, b), @color)")),
+                (other, _) => {
+                    return Err(format!("unknown annotation @{other} (known: @default(…), @range(a, b), @color)"));
+                }
             }
             rest = format!("{before}{after}");
         }

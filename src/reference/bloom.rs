@@ -1,0 +1,117 @@
+//! The post passes in f64: the bright pass, the seed's box blur (emulating
+//! the bilinear taps exactly as the GPU samples them, so it measures the
+//! shader and not a different filter), the Gaussian blur, and the combine.
+
+use super::Image64;
+
+/// `smoothstep(low, high, x)`, and a step at `low` where the edges meet or
+/// cross — brightpass.wgsl's definition of the case WGSL leaves undefined.
+pub fn smoothstep_or_step(low: f64, high: f64, x: f64) -> f64 {
+    if low >= high {
+        return if x >= low { 1.0 } else { 0.0 };
+    }
+    let t = ((x - low) / (high - low)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// The seed's bright pass: smoothstep(threshold, 1, c) per colour channel.
+pub fn bright_pass(source: &Image64, threshold: f64) -> Image64 {
+    source.map(|_, _, [r, g, b, a]| {
+        [
+            smoothstep_or_step(threshold, 1.0, r),
+            smoothstep_or_step(threshold, 1.0, g),
+            smoothstep_or_step(threshold, 1.0, b),
+            a,
+        ]
+    })
+}
+
+/// The seed's blur: 13 bilinear taps at (i − 6) × 0.1 × sample_distance in
+/// texture coordinates along one axis, averaged.
+pub fn box_blur(source: &Image64, sample_distance: f64, horizontal: bool) -> Image64 {
+    let (width, height) = (f64::from(source.width), f64::from(source.height));
+    source.map(|x, y, _| {
+        let (u, v) = ((f64::from(x) + 0.5) / width, (f64::from(y) + 0.5) / height);
+        let mut sum = [0.0; 4];
+        for i in 0..13 {
+            let offset = sample_distance * f64::from(i - 6) * 0.1;
+            let tap =
+                if horizontal { source.sample_bilinear(u + offset, v) } else { source.sample_bilinear(u, v + offset) };
+            for (total, value) in sum.iter_mut().zip(tap) {
+                *total += value;
+            }
+        }
+        sum.map(|s| s / 13.0)
+    })
+}
+
+/// A one-axis Gaussian of `sigma` texels with clamp-to-edge, weights
+/// normalised, the kernel cut at `radius` texels either side. σ ≤ 1e-3 is
+/// the identity, as in blur_gaussian.wgsl.
+pub fn gaussian_blur(source: &Image64, sigma: f64, horizontal: bool, radius: i64) -> Image64 {
+    if sigma <= 1e-3 {
+        return source.clone();
+    }
+    let weights: Vec<f64> = (-radius..=radius).map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp()).collect();
+    let total: f64 = weights.iter().sum();
+    source.map(|x, y, _| {
+        let mut sum = [0.0; 4];
+        for (k, weight) in (-radius..=radius).zip(&weights) {
+            let tap = if horizontal {
+                source.load(i64::from(x) + k, i64::from(y))
+            } else {
+                source.load(i64::from(x), i64::from(y) + k)
+            };
+            for (total, value) in sum.iter_mut().zip(tap) {
+                *total += weight * value;
+            }
+        }
+        sum.map(|s| s / total)
+    })
+}
+
+/// The separable 2D Gaussian of `sigma` texels, its kernel cut at `cut_sigmas` × σ.
+pub fn gaussian_blur_2d(source: &Image64, sigma: f64, cut_sigmas: f64) -> Image64 {
+    let radius = (cut_sigmas * sigma).ceil() as i64;
+    gaussian_blur(&gaussian_blur(source, sigma, true, radius), sigma, false, radius)
+}
+
+/// original + intensity × Σ weight_k × blur_k, alpha from the original.
+/// All images have the original's size.
+pub fn combine(original: &Image64, blurs: &[&Image64], intensity: f64, weights: &[f64]) -> Image64 {
+    original.map(|x, y, texel| {
+        let index = (y * original.width + x) as usize;
+        let mut out = texel;
+        for (blur, weight) in blurs.iter().zip(weights) {
+            for (value, blurred) in out[..3].iter_mut().zip(&blur.texels[index][..3]) {
+                *value += intensity * weight * blurred;
+            }
+        }
+        out
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_threshold_edge_case_is_a_step() {
+        assert_eq!(smoothstep_or_step(1.0, 1.0, 0.999), 0.0);
+        assert_eq!(smoothstep_or_step(1.0, 1.0, 1.0), 1.0);
+        assert_eq!(smoothstep_or_step(0.5, 1.0, 0.75), 0.5);
+    }
+
+    #[test]
+    fn blurs_keep_a_constant_image_constant() {
+        let mut image = Image64::new(9, 7);
+        image.texels.iter_mut().for_each(|t| *t = [0.25, 0.5, 1.0, 1.0]);
+        for blurred in [box_blur(&image, 0.3, true), gaussian_blur_2d(&image, 2.0, 4.0)] {
+            for texel in &blurred.texels {
+                for (value, expected) in texel.iter().zip(image.texels[0]) {
+                    assert!((value - expected).abs() < 1e-12);
+                }
+            }
+        }
+    }
+}

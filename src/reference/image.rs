@@ -1,0 +1,55 @@
+//! An f64 RGBA image with the two ways a shader reads a texture: an exact
+//! texel load and bilinear filtering with clamp-to-edge, as samplers do.
+
+use crate::gpu::TextureData;
+
+/// Linear RGBA in f64, rows top to bottom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image64 {
+    pub width: u32,
+    pub height: u32,
+    pub texels: Vec<[f64; 4]>,
+}
+
+impl From<&TextureData> for Image64 {
+    fn from(data: &TextureData) -> Self {
+        Self { width: data.width, height: data.height, texels: data.texels.iter().map(|t| t.map(f64::from)).collect() }
+    }
+}
+
+impl Image64 {
+    /// A black, transparent image.
+    pub fn new(width: u32, height: u32) -> Self {
+        Self { width, height, texels: vec![[0.0; 4]; width as usize * height as usize] }
+    }
+
+    /// The texel at (x, y), clamped to the edge.
+    pub fn load(&self, x: i64, y: i64) -> [f64; 4] {
+        let x = x.clamp(0, i64::from(self.width) - 1) as usize;
+        let y = y.clamp(0, i64::from(self.height) - 1) as usize;
+        self.texels[y * self.width as usize + x]
+    }
+
+    /// Bilinear filtering at texture coordinates (u, v), clamp-to-edge,
+    /// with texel centres at (i + 0.5) / size — what a linear sampler does.
+    pub fn sample_bilinear(&self, u: f64, v: f64) -> [f64; 4] {
+        let x = u * f64::from(self.width) - 0.5;
+        let y = v * f64::from(self.height) - 0.5;
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (x0, y0) = (x0 as i64, y0 as i64);
+        let [a, b, c, d] = [self.load(x0, y0), self.load(x0 + 1, y0), self.load(x0, y0 + 1), self.load(x0 + 1, y0 + 1)];
+        std::array::from_fn(|i| (a[i] * (1.0 - fx) + b[i] * fx) * (1.0 - fy) + (c[i] * (1.0 - fx) + d[i] * fx) * fy)
+    }
+
+    /// Applies `f` to each texel, with its coordinates.
+    pub fn map(&self, f: impl Fn(u32, u32, [f64; 4]) -> [f64; 4]) -> Self {
+        let texels = self
+            .texels
+            .iter()
+            .enumerate()
+            .map(|(i, &texel)| f(i as u32 % self.width, i as u32 / self.width, texel))
+            .collect();
+        Self { width: self.width, height: self.height, texels }
+    }
+}

@@ -1,0 +1,113 @@
+//! Every post pass of the bloom presets against its f64 reference, fed an
+//! exact image through `--input`-style injection. Each pass is compared with
+//! the reference applied to the GPU's own input texture, so an error is the
+//! pass's own and does not pile up along the chain.
+//!
+//! Bounds (lavapipe, llvmpipe 15): the passes write rgba16float, whose
+//! rounding step is 4.9e-4 relative; the figures measured are printed with
+//! `cargo test --test bloom_reference -- --nocapture`.
+
+mod common;
+
+use std::collections::BTreeMap;
+
+use shaderlab::gpu::TextureData;
+use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::reference::{Image64, box_blur, bright_pass, combine, compare, gaussian_blur, gaussian_blur_2d};
+
+const SIZE: (u32, u32) = (120, 80);
+
+/// A test image: a smooth gradient, a hard-edged rectangle just below the
+/// threshold and one above it, and a few HDR highlights.
+fn test_image() -> TextureData {
+    let (width, height) = SIZE;
+    let spots = [(30.0, 20.0, 3.0, 2.5), (80.0, 50.0, 5.0, 1.4), (100.0, 15.0, 1.5, 4.0)];
+    let texels = (0..height)
+        .flat_map(|y| (0..width).map(move |x| (x as f32, y as f32)))
+        .map(|(x, y)| {
+            let mut value = [0.6 * x / width as f32, 0.3 + 0.4 * y / height as f32, 0.5, 1.0];
+            if (10.0..40.0).contains(&x) && (50.0..70.0).contains(&y) {
+                value[..3].copy_from_slice(&[0.95, 0.85, 0.75]);
+            }
+            for (sx, sy, radius, peak) in spots {
+                let falloff = (-((x - sx).powi(2) + (y - sy).powi(2)) / (2.0 * radius * radius)).exp();
+                for channel in &mut value[..3] {
+                    *channel += peak * falloff;
+                }
+            }
+            value
+        })
+        .collect();
+    TextureData { width, height, texels }
+}
+
+struct Rendered {
+    textures: BTreeMap<String, Image64>,
+}
+
+impl Rendered {
+    fn get(&self, name: &str) -> &Image64 {
+        &self.textures[name]
+    }
+}
+
+fn render_all(preset: &str) -> Rendered {
+    let gpu = common::gpu();
+    let prepared = common::preset(preset, SIZE, &[], None);
+    let names: Vec<String> = prepared.preset.passes.iter().map(|pass| pass.name.clone()).collect();
+    let request = RenderRequest {
+        outputs: names.clone(),
+        injected: BTreeMap::from([("original".to_string(), test_image())]),
+        time: 0.0,
+    };
+    let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let textures =
+        names.iter().map(|name| (name.clone(), Image64::from(&renderer.read(&gpu, name).expect("reads")))).collect();
+    Rendered { textures }
+}
+
+fn check(label: &str, measured: &Image64, reference: &Image64, max_abs: f64) {
+    let stats = compare(measured, reference, |_, _| true);
+    println!("{label}: {stats:?}");
+    assert!(stats.max_abs <= max_abs, "{label}: max abs {} above {max_abs}", stats.max_abs);
+}
+
+#[test]
+fn seed_bloom_passes_match_their_references() {
+    let rendered = render_all("bloom-seed.ron");
+    let original = rendered.get("original");
+    assert_eq!(original.texels[0][1] as f32, test_image().texels[0][1], "the injected image is held exactly");
+    check("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
+    let levels = [("blur1", "bright", 0.01), ("blur2", "blur1", 0.02), ("blur3", "blur2", 0.04)];
+    for (level, source, distance) in levels {
+        let horizontal = format!("{level}_h");
+        check(&horizontal, rendered.get(&horizontal), &box_blur(rendered.get(source), distance, true), 1e-3);
+        check(level, rendered.get(level), &box_blur(rendered.get(&horizontal), distance, false), 1e-3);
+    }
+    let blurs = [rendered.get("blur1"), rendered.get("blur2"), rendered.get("blur3")];
+    check("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
+}
+
+#[test]
+fn gaussian_bloom_passes_match_their_references() {
+    let rendered = render_all("bloom.ron");
+    let original = rendered.get("original");
+    check("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
+    // σ in pixels of the 1280×720 preset; the passes run at the test's size but
+    // σ is in output pixels, so it is the same number of texels here.
+    for (level, sigma) in [("blur1", 2.6666667f32 as f64), ("blur2", 8.0), ("blur3", 24.0)] {
+        let bright = rendered.get("bright");
+        let horizontal = format!("{level}_h");
+        let radius = (4.0 * sigma).ceil() as i64;
+        check(&horizontal, rendered.get(&horizontal), &gaussian_blur(bright, sigma, true, radius), 1e-3);
+        check(level, rendered.get(level), &gaussian_blur(rendered.get(&horizontal), sigma, false, radius), 1e-3);
+        // Against an independent Gaussian, cut far beyond the shader's 4σ.
+        let exact = gaussian_blur_2d(bright, sigma, 8.0);
+        let stats = compare(rendered.get(level), &exact, |_, _| true);
+        println!("{level} against the exact Gaussian of bright: {stats:?}");
+        assert!(stats.rel_rms <= 1e-2, "{level}: relative RMS {}", stats.rel_rms);
+    }
+    let blurs = [rendered.get("blur1"), rendered.get("blur2"), rendered.get("blur3")];
+    check("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
+}
