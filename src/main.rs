@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{check, render};
+use shaderlab::commands::{check, export, render};
 use shaderlab::gpu::{GpuContext, GpuError};
 
 /// A shader workbench: passes as data, every texture inspectable.
@@ -34,6 +34,16 @@ enum Command {
         /// Print one JSON object describing the render on stdout.
         #[arg(long)]
         json: bool,
+    },
+    /// Export a preset to a folder that renders on its own: the preset, its
+    /// shaders and files, every pass as PNG and EXR, and manifest.json.
+    Export {
+        preset: PathBuf,
+        #[arg(long)]
+        dir: PathBuf,
+        /// Output size, WIDTHxHEIGHT.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
     },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
@@ -94,6 +104,12 @@ fn main() -> ExitCode {
                 eprintln!("error: {problem}");
             }
             return if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE };
+        }
+        Some(Command::Export { preset, dir, size }) => {
+            GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
+                let options = render::RenderOptions { size, ..Default::default() };
+                export::run(&gpu, &preset, &dir, &options).map(|_| ())
+            })
         }
         Some(Command::Render { preset, output, options, json }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)

@@ -2,4 +2,5 @@
 //! turns the errors returned here into one `error:` line and an exit status.
 
 pub mod check;
+pub mod export;
 pub mod render;

@@ -6,5 +6,5 @@ mod readback;
 mod timing;
 
 pub use context::{GpuContext, GpuError};
-pub use readback::{TextureData, read_texture};
+pub use readback::{TextureData, TextureStats, read_texture};
 pub use timing::PassTimer;

@@ -25,6 +25,54 @@ impl TextureData {
     }
 }
 
+/// Per-channel figures of a texture, over its finite texels.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct TextureStats {
+    pub min: [f32; 4],
+    pub max: [f32; 4],
+    pub mean: [f64; 4],
+    /// Channel values that are NaN, and that are ±∞, across all channels.
+    pub nan_count: usize,
+    pub infinite_count: usize,
+}
+
+impl TextureData {
+    /// Min, max and mean per channel (NaN and ∞ counted apart, not mixed in).
+    pub fn stats(&self) -> TextureStats {
+        let mut stats = TextureStats {
+            min: [f32::INFINITY; 4],
+            max: [f32::NEG_INFINITY; 4],
+            mean: [0.0; 4],
+            nan_count: 0,
+            infinite_count: 0,
+        };
+        let mut finite = [0usize; 4];
+        for texel in &self.texels {
+            for (channel, &value) in texel.iter().enumerate() {
+                if value.is_nan() {
+                    stats.nan_count += 1;
+                } else if value.is_infinite() {
+                    stats.infinite_count += 1;
+                } else {
+                    stats.min[channel] = stats.min[channel].min(value);
+                    stats.max[channel] = stats.max[channel].max(value);
+                    stats.mean[channel] += f64::from(value);
+                    finite[channel] += 1;
+                }
+            }
+        }
+        for (channel, &count) in finite.iter().enumerate() {
+            if count == 0 {
+                (stats.min[channel], stats.max[channel]) = (f32::NAN, f32::NAN);
+                stats.mean[channel] = f64::NAN;
+            } else {
+                stats.mean[channel] /= count as f64;
+            }
+        }
+        stats
+    }
+}
+
 /// Bytes per texel of the colour formats a pass may write.
 fn bytes_per_texel(format: wgpu::TextureFormat) -> Option<u32> {
     match format {

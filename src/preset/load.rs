@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::{PassKind, Preset};
+use crate::scene::{BUILTIN_MODELS, builtin_mesh};
+use crate::shader::{embedded_shader, resolve_shader_path};
 
 /// The newest preset version this build reads.
 pub const SUPPORTED_VERSION: u32 = 1;
@@ -41,7 +43,43 @@ pub fn load_preset(path: &Path) -> Result<Preset, PresetError> {
         let column = valid.iter().rev().take_while(|&&b| b != b'\n').count() + 1;
         PresetError::Parse { path: path.to_path_buf(), line, column, reason: "the file is not UTF-8 text".to_string() }
     })?;
-    parse_preset(&text, path)
+    let preset = parse_preset(&text, path)?;
+    let base_dir = path.parent().unwrap_or(Path::new(""));
+    check_files(&preset, base_dir).map_err(|reason| PresetError::Invalid { path: path.to_path_buf(), reason })?;
+    Ok(preset)
+}
+
+/// Every file the preset names must exist: shaders (beside the preset, or a
+/// built-in), images, and a model that is not built in. The message names
+/// the path as resolved.
+fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
+    for pass in &preset.passes {
+        match pass.kind()? {
+            PassKind::Scene(shader) | PassKind::Filter(shader) => {
+                if resolve_shader_path(shader, base_dir).is_none() && embedded_shader(shader).is_none() {
+                    return Err(format!(
+                        "pass {}: shader {} does not exist",
+                        pass.name,
+                        base_dir.join(shader).display()
+                    ));
+                }
+            }
+            PassKind::Image(image) => {
+                if !base_dir.join(image).is_file() {
+                    return Err(format!("pass {}: image {} does not exist", pass.name, base_dir.join(image).display()));
+                }
+            }
+        }
+    }
+    let model = &preset.scene.model;
+    if builtin_mesh(model).is_none() && !base_dir.join(model).is_file() {
+        return Err(format!(
+            "model {} does not exist (and is not one of {})",
+            base_dir.join(model).display(),
+            BUILTIN_MODELS.join(", ")
+        ));
+    }
+    Ok(())
 }
 
 /// Parses and checks preset `text`; `path` is only used in messages.
@@ -177,6 +215,19 @@ mod tests {
             assert!(message.starts_with("test.ron"), "{message}");
             assert!(message.contains(expected), "{text:?} gave {message:?}, wanted {expected:?}");
         }
+    }
+
+    #[test]
+    fn missing_files_are_named_as_resolved() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let path = dir.path().join("p.ron");
+        std::fs::write(&path, MINIMAL.replace("phong.wgsl", "shaders/mine.wgsl")).expect("write");
+        let message = load_preset(&path).expect_err("missing shader").to_string();
+        assert!(message.contains(&dir.path().join("shaders/mine.wgsl").display().to_string()), "{message}");
+        let text = MINIMAL.replace("name: \"t\"", "name: \"t\", scene: (model: \"models/gone.obj\")");
+        std::fs::write(&path, text).expect("write");
+        let message = load_preset(&path).expect_err("missing model").to_string();
+        assert!(message.contains("models/gone.obj") && message.contains("does not exist"), "{message}");
     }
 
     #[test]
