@@ -14,5 +14,6 @@ pub mod graph;
 pub mod image_file;
 pub mod preset;
 pub mod reference;
+pub mod reload;
 pub mod scene;
 pub mod shader;

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{check, export, render};
+use shaderlab::commands::{check, export, render, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 
 /// A shader workbench: passes as data, every texture inspectable.
@@ -44,6 +44,16 @@ enum Command {
         /// Output size, WIDTHxHEIGHT.
         #[arg(long, value_parser = parse_size)]
         size: Option<(u32, u32)>,
+    },
+    /// Render, then re-render on every save of a shader in use, printing one
+    /// JSON line per event; errors keep the last good output.
+    Watch {
+        preset: PathBuf,
+        /// A .png or .exr file for one pass, or a folder for several.
+        #[arg(short, long)]
+        output: PathBuf,
+        #[command(flatten)]
+        options: RenderArgs,
     },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
@@ -105,6 +115,9 @@ fn main() -> ExitCode {
             }
             return if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE };
         }
+        Some(Command::Watch { preset, output, options }) => GpuContext::new_headless()
+            .map_err(anyhow::Error::from)
+            .and_then(|gpu| watch::run(&gpu, &preset, &output, &options.into(), &mut std::io::stdout())),
         Some(Command::Export { preset, dir, size }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
                 let options = render::RenderOptions { size, ..Default::default() };

@@ -125,6 +125,17 @@ pub(super) enum PassWork {
     Filter(Box<FilterPass>),
 }
 
+impl PassWork {
+    /// The pass's uniforms, where it runs a shader.
+    pub fn uniforms(&self) -> Option<&PassUniforms> {
+        match self {
+            PassWork::Source => None,
+            PassWork::Scene(scene) => Some(&scene.uniforms),
+            PassWork::Filter(filter) => Some(&filter.uniforms),
+        }
+    }
+}
+
 /// A pass's uniforms: the frame at group 0, its parameters at group 1.
 pub(super) struct PassUniforms {
     pub frame_buffer: wgpu::Buffer,
@@ -243,18 +254,24 @@ fn colour_target(format: wgpu::TextureFormat) -> [Option<wgpu::ColorTargetState>
     [Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })]
 }
 
+/// What a pass is built from: its name, shader, parameter values and target.
+pub(super) struct PassSource<'a> {
+    pub name: &'a str,
+    pub shader: &'a str,
+    /// The folder the shader path resolves against.
+    pub base_dir: &'a Path,
+    pub values: &'a BTreeMap<String, ParamValue>,
+    pub target: &'a Target,
+}
+
 /// Builds a scene pass: its pipelines (the outline's too, where the shader
 /// has one), its ramp (where the shader reads one) and its uniforms.
-#[allow(clippy::too_many_arguments)]
 pub(super) fn build_scene_pass(
     gpu: &GpuContext,
     shared: &SharedLayouts,
-    pass: &str,
-    shader: &str,
-    base_dir: &Path,
-    values: &BTreeMap<String, ParamValue>,
-    target: &Target,
+    source: &PassSource,
 ) -> Result<ScenePass, GraphError> {
+    let PassSource { name: pass, shader, base_dir, values, target } = *source;
     let checked = checked_shader(gpu, pass, shader, base_dir, PassInterface::Scene)?;
     let uniforms = uniforms(gpu, shared, pass, checked.layout, values)?;
     let ramp_levels = uniforms.layout.value_of("levels", values).and_then(ParamValue::as_number).unwrap_or(7.0);
@@ -367,17 +384,13 @@ fn ramp_texture(device: &wgpu::Device, queue: &wgpu::Queue, levels: f64) -> wgpu
 }
 
 /// Builds a filter pass over `inputs` (in binding order).
-#[allow(clippy::too_many_arguments)]
 pub(super) fn build_filter_pass(
     gpu: &GpuContext,
     shared: &SharedLayouts,
-    pass: &str,
-    shader: &str,
-    base_dir: &Path,
-    values: &BTreeMap<String, ParamValue>,
-    target: &Target,
+    source: &PassSource,
     inputs: &[&Target],
 ) -> Result<FilterPass, GraphError> {
+    let PassSource { name: pass, shader, base_dir, values, target } = *source;
     let checked = checked_shader(gpu, pass, shader, base_dir, PassInterface::Filter { inputs: inputs.len() })?;
     let uniforms = uniforms(gpu, shared, pass, checked.layout, values)?;
     gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {

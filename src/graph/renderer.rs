@@ -3,17 +3,24 @@
 //! plan order, with timestamp queries around each, in one submission.
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use wgpu::util::DeviceExt;
 
-use super::pass_gpu::{PassWork, SharedLayouts, Target, build_filter_pass, build_scene_pass};
+use super::pass_gpu::{PassSource, PassWork, SharedLayouts, Target, build_filter_pass, build_scene_pass};
 use super::{FrameUniform, GraphError, PassStatus, Plan, compile_plan, load_image_input};
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
 use crate::preset::{PassKind, Preset};
 use crate::scene::{Mesh, load_model};
-use crate::shader::ParamValue;
+use crate::shader::{ParamValue, resolve_shader_path};
+
+fn component_count(value: &ParamValue) -> u32 {
+    match value {
+        ParamValue::Vector(values) => values.len() as u32,
+        _ => 1,
+    }
+}
 
 /// What to render.
 #[derive(Clone, Debug, Default)]
@@ -71,18 +78,21 @@ pub fn upload_mesh(gpu: &GpuContext, mesh: &Mesh) -> Result<MeshBuffers, GraphEr
     })?)
 }
 
-struct RuntimePass {
-    target: Target,
-    work: PassWork,
-}
-
-/// A preset built for the GPU, ready to render frames.
+/// A preset built for the GPU, ready to render frames. Each pass is rerun
+/// only when it, or something upstream of it, changed since the last frame.
 pub struct Renderer {
     preset: Preset,
+    base_dir: PathBuf,
     plan: Plan,
+    shared: SharedLayouts,
     mesh: Option<MeshBuffers>,
     /// By preset index; `None` for passes the plan does not need.
-    passes: Vec<Option<RuntimePass>>,
+    targets: Vec<Option<Target>>,
+    works: Vec<Option<PassWork>>,
+    /// The file each pass's shader was read from (`None`: embedded or no shader).
+    shader_paths: Vec<Option<PathBuf>>,
+    /// Passes changed since the last frame.
+    dirty: Vec<bool>,
     timer: Option<PassTimer>,
     time: f32,
 }
@@ -100,19 +110,16 @@ impl Renderer {
         let plan = compile_plan(preset, &request.outputs, &injected)?;
         let shared = SharedLayouts::new(gpu)?;
         let limit = gpu.device.limits().max_texture_dimension_2d;
+        let count = preset.passes.len();
 
-        let mut passes: Vec<Option<RuntimePass>> = (0..preset.passes.len()).map(|_| None).collect();
         let needs_mesh = plan
             .order
             .iter()
             .any(|&i| plan.statuses[i] == PassStatus::Ran && matches!(preset.passes[i].kind(), Ok(PassKind::Scene(_))));
-        let mesh = if needs_mesh {
-            let mesh = load_model(&preset.scene.model, base_dir)?;
-            Some(upload_mesh(gpu, &mesh)?)
-        } else {
-            None
-        };
+        let mesh = if needs_mesh { Some(upload_mesh(gpu, &load_model(&preset.scene.model, base_dir)?)?) } else { None };
 
+        let mut targets: Vec<Option<Target>> = (0..count).map(|_| None).collect();
+        let mut sources = vec![false; count];
         for &index in &plan.order {
             let pass = &preset.passes[index];
             let name = pass.name.as_str();
@@ -127,45 +134,86 @@ impl Renderer {
                 ));
             }
             let kind = pass.kind().map_err(|reason| GraphError::pass(name, reason))?;
-            let runtime = if let Some(data) = request.injected.get(name) {
+            targets[index] = Some(if let Some(data) = request.injected.get(name) {
+                sources[index] = true;
                 let data =
                     if (data.width, data.height) == size { data.clone() } else { super::resample_bilinear(data, size) };
-                RuntimePass { target: Target::from_data(gpu, name, &data)?, work: PassWork::Source }
+                Target::from_data(gpu, name, &data)?
+            } else if let PassKind::Image(path) = kind {
+                sources[index] = true;
+                let data =
+                    load_image_input(&base_dir.join(path), size).map_err(|reason| GraphError::pass(name, reason))?;
+                Target::from_data(gpu, name, &data)?
             } else {
-                match kind {
-                    PassKind::Image(path) => {
-                        let data = load_image_input(&base_dir.join(path), size)
-                            .map_err(|reason| GraphError::pass(name, reason))?;
-                        RuntimePass { target: Target::from_data(gpu, name, &data)?, work: PassWork::Source }
-                    }
-                    PassKind::Scene(shader) => {
-                        let target = Target::new(gpu, name, pass.format.texture_format(), size)?;
-                        let work = build_scene_pass(gpu, &shared, name, shader, base_dir, &pass.params, &target)?;
-                        RuntimePass { target, work: PassWork::Scene(Box::new(work)) }
-                    }
-                    PassKind::Filter(shader) => {
-                        let target = Target::new(gpu, name, pass.format.texture_format(), size)?;
-                        let inputs: Vec<&Target> = pass
-                            .inputs
-                            .iter()
-                            .map(|input| {
-                                let index = preset.passes.iter().position(|p| &p.name == input);
-                                index.and_then(|i| passes[i].as_ref()).map(|runtime| &runtime.target).ok_or_else(|| {
-                                    GraphError::UnknownInput { pass: name.to_string(), input: input.clone() }
-                                })
-                            })
-                            .collect::<Result<_, _>>()?;
-                        let work =
-                            build_filter_pass(gpu, &shared, name, shader, base_dir, &pass.params, &target, &inputs)?;
-                        RuntimePass { target, work: PassWork::Filter(Box::new(work)) }
-                    }
-                }
-            };
-            passes[index] = Some(runtime);
+                Target::new(gpu, name, pass.format.texture_format(), size)?
+            });
         }
-        let runnable = passes.iter().flatten().filter(|pass| !matches!(pass.work, PassWork::Source)).count();
-        let timer = PassTimer::new(gpu, runnable as u32);
-        Ok(Self { preset: preset.clone(), plan, mesh, passes, timer, time: request.time })
+
+        let mut renderer = Self {
+            preset: preset.clone(),
+            base_dir: base_dir.to_path_buf(),
+            plan,
+            shared,
+            mesh,
+            targets,
+            works: (0..count).map(|_| None).collect(),
+            shader_paths: vec![None; count],
+            dirty: vec![true; count],
+            timer: None,
+            time: request.time,
+        };
+        for index in renderer.plan.order.clone() {
+            let (work, path) =
+                if sources[index] { (PassWork::Source, None) } else { renderer.build_work(gpu, index)? };
+            renderer.works[index] = Some(work);
+            renderer.shader_paths[index] = path;
+        }
+        let runnable = renderer.works.iter().flatten().filter(|work| !matches!(work, PassWork::Source)).count();
+        renderer.timer = PassTimer::new(gpu, runnable as u32);
+        Ok(renderer)
+    }
+
+    /// Builds pass `index`'s pipeline from its shader as it is now on disk.
+    fn build_work(&self, gpu: &GpuContext, index: usize) -> Result<(PassWork, Option<PathBuf>), GraphError> {
+        let pass = &self.preset.passes[index];
+        let name = pass.name.as_str();
+        let target =
+            self.targets[index].as_ref().ok_or_else(|| GraphError::pass(name, "it has no texture in this plan"))?;
+        let kind = pass.kind().map_err(|reason| GraphError::pass(name, reason))?;
+        let path = match kind {
+            PassKind::Scene(shader) | PassKind::Filter(shader) => resolve_shader_path(shader, &self.base_dir),
+            PassKind::Image(_) => None,
+        };
+        let work = match kind {
+            PassKind::Image(_) => PassWork::Source,
+            PassKind::Scene(shader) | PassKind::Filter(shader) => {
+                let source = PassSource { name, shader, base_dir: &self.base_dir, values: &pass.params, target };
+                if matches!(kind, PassKind::Scene(_)) {
+                    PassWork::Scene(Box::new(build_scene_pass(gpu, &self.shared, &source)?))
+                } else {
+                    let inputs: Vec<&Target> = pass
+                        .inputs
+                        .iter()
+                        .map(|input| {
+                            self.index_of(input).and_then(|i| self.targets[i].as_ref()).ok_or_else(|| {
+                                GraphError::UnknownInput { pass: name.to_string(), input: input.clone() }
+                            })
+                        })
+                        .collect::<Result<_, _>>()?;
+                    PassWork::Filter(Box::new(build_filter_pass(gpu, &self.shared, &source, &inputs)?))
+                }
+            }
+        };
+        Ok((work, path))
+    }
+
+    fn index_of(&self, name: &str) -> Option<usize> {
+        self.preset.passes.iter().position(|pass| pass.name == name)
+    }
+
+    fn unknown_pass(&self, name: &str) -> GraphError {
+        let names: Vec<&str> = self.preset.passes.iter().map(|pass| pass.name.as_str()).collect();
+        GraphError::UnknownPass(name.to_string(), names.join(", "))
     }
 
     /// The compiled plan.
@@ -173,62 +221,163 @@ impl Renderer {
         &self.plan
     }
 
-    /// The preset as built.
+    /// The preset as built, with the parameter values set since.
     pub fn preset(&self) -> &Preset {
         &self.preset
+    }
+
+    /// The reflected parameters of pass `name` and their current values.
+    pub fn params(&self, name: &str) -> Option<(&crate::shader::ParamLayout, &BTreeMap<String, ParamValue>)> {
+        let index = self.index_of(name)?;
+        let uniforms = self.works[index].as_ref()?.uniforms()?;
+        Some((&uniforms.layout, &self.preset.passes[index].params))
+    }
+
+    /// The shader files on disk the built passes read, each with its passes.
+    pub fn shader_files(&self) -> BTreeMap<PathBuf, Vec<String>> {
+        let mut files: BTreeMap<PathBuf, Vec<String>> = BTreeMap::new();
+        for (index, path) in self.shader_paths.iter().enumerate() {
+            if let Some(path) = path {
+                files.entry(path.clone()).or_default().push(self.preset.passes[index].name.clone());
+            }
+        }
+        files
+    }
+
+    /// Marks pass `name` changed: it and everything downstream rerun next frame.
+    pub fn mark_dirty(&mut self, name: &str) -> Result<(), GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        self.dirty[index] = true;
+        Ok(())
+    }
+
+    /// Changes the scene (camera, light, material, model, background) for the
+    /// next frame: the scene passes, and what lies downstream, rerun.
+    pub fn set_scene(&mut self, gpu: &GpuContext, scene: crate::preset::SceneSettings) -> Result<(), GraphError> {
+        if scene == self.preset.scene {
+            return Ok(());
+        }
+        if scene.model != self.preset.scene.model && self.mesh.is_some() {
+            self.mesh = Some(upload_mesh(gpu, &load_model(&scene.model, &self.base_dir)?)?);
+        }
+        self.preset.scene = scene;
+        for (index, pass) in self.preset.passes.iter().enumerate() {
+            if matches!(pass.kind(), Ok(PassKind::Scene(_))) {
+                self.dirty[index] = true;
+            }
+        }
+        Ok(())
     }
 
     /// Changes parameter `name` of pass `pass` for the next frame. The value
     /// is checked against the shader's reflected `Params` first.
     pub fn set_param(&mut self, gpu: &GpuContext, pass: &str, name: &str, value: ParamValue) -> Result<(), GraphError> {
-        let index = self.preset.passes.iter().position(|p| p.name == pass).ok_or_else(|| {
-            GraphError::UnknownPass(
-                pass.to_string(),
-                self.preset.passes.iter().map(|p| p.name.clone()).collect::<Vec<_>>().join(", "),
-            )
-        })?;
-        let uniforms = match self.passes[index].as_ref().map(|runtime| &runtime.work) {
-            Some(PassWork::Scene(scene)) => &scene.uniforms,
-            Some(PassWork::Filter(filter)) => &filter.uniforms,
-            _ => return Err(GraphError::pass(pass, "it has no parameters in this plan")),
-        };
+        let index = self.index_of(pass).ok_or_else(|| self.unknown_pass(pass))?;
+        let uniforms = self.works[index]
+            .as_ref()
+            .and_then(PassWork::uniforms)
+            .ok_or_else(|| GraphError::pass(pass, "it has no parameters in this plan"))?;
         let mut values = self.preset.passes[index].params.clone();
         values.insert(name.to_string(), value);
         let bytes = uniforms.layout.pack(pass, &values).map_err(|reason| GraphError::pass(pass, reason))?;
         gpu.queue.write_buffer(&uniforms.params_buffer, 0, &bytes);
         self.preset.passes[index].params = values;
+        self.dirty[index] = true;
         Ok(())
     }
 
-    /// Runs every needed pass once.
+    /// Rebuilds pass `name` from its shader file as it is now. On any error
+    /// the last good pipeline stays and the error is returned. Parameter
+    /// values are kept by name: a member the shader dropped is dropped, one it
+    /// retyped is reset to its default; each such change is returned as a warning.
+    pub fn reload_pass(&mut self, gpu: &GpuContext, name: &str) -> Result<Vec<String>, GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        let kept = self.preset.passes[index].params.clone();
+        // Build against the values that still fit the new shader, so a removed member is no error.
+        let source = self.preset.passes[index].kind().ok().and_then(|kind| match kind {
+            PassKind::Scene(shader) | PassKind::Filter(shader) => Some(shader.to_string()),
+            PassKind::Image(_) => None,
+        });
+        let Some(shader) = source else { return Ok(Vec::new()) };
+        let layout = crate::shader::load_shader(&shader, &self.base_dir)
+            .ok()
+            .and_then(|source| {
+                let (module, _) = crate::shader::validate_wgsl(&source.display_name, &source.text).ok()?;
+                crate::shader::reflect_params(&module, &source.text, &source.display_name).ok()
+            })
+            .unwrap_or_default();
+        let mut warnings = Vec::new();
+        let mut values = BTreeMap::new();
+        for (param, value) in &kept {
+            match layout.get(param) {
+                None => warnings.push(format!(
+                    "pass {name}: parameter {param} is gone from the shader; its value {value} is dropped"
+                )),
+                Some(info) if info.ty.components != component_count(value) => warnings.push(format!(
+                    "pass {name}: parameter {param} is now {}; its value {value} is reset to the default {}",
+                    info.ty, info.default
+                )),
+                Some(_) => {
+                    values.insert(param.clone(), value.clone());
+                }
+            }
+        }
+        self.preset.passes[index].params = values;
+        match self.build_work(gpu, index) {
+            Ok((work, path)) => {
+                self.works[index] = Some(work);
+                self.shader_paths[index] = path.or(self.shader_paths[index].take());
+                self.dirty[index] = true;
+                Ok(warnings)
+            }
+            Err(error) => {
+                self.preset.passes[index].params = kept;
+                Err(error)
+            }
+        }
+    }
+
+    /// Runs the passes that changed since the last frame, and those downstream.
     pub fn render(&mut self, gpu: &GpuContext) -> Result<FrameReport, GraphError> {
         let start = Instant::now();
         let output_size = self.preset.size;
+        let mut changed = vec![false; self.preset.passes.len()];
+        for &index in &self.plan.order {
+            let upstream =
+                self.preset.passes[index].inputs.iter().any(|input| self.index_of(input).is_some_and(|i| changed[i]));
+            changed[index] = self.dirty[index] || upstream;
+        }
         let mut reports: Vec<PassReport> = self
             .preset
             .passes
             .iter()
             .zip(&self.plan.statuses)
-            .map(|(pass, &status)| PassReport { name: pass.name.clone(), status, ms: None, draws: 0 })
+            .enumerate()
+            .map(|(index, (pass, &status))| {
+                let status = if status == PassStatus::Ran && !changed[index] { PassStatus::Cached } else { status };
+                PassReport { name: pass.name.clone(), status, ms: None, draws: 0 }
+            })
             .collect();
         let mut timed_slots = Vec::new();
 
         let command_buffer = gpu.scoped("recording the frame", |device| {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
             for &index in &self.plan.order {
-                let Some(runtime) = &self.passes[index] else { continue };
+                if !changed[index] {
+                    continue;
+                }
+                let (Some(target), Some(work)) = (&self.targets[index], &self.works[index]) else { continue };
+                let Some(uniforms) = work.uniforms() else { continue };
                 let pass = &self.preset.passes[index];
-                let uniforms = match &runtime.work {
-                    PassWork::Source => continue,
-                    PassWork::Scene(scene) => &scene.uniforms,
-                    PassWork::Filter(filter) => &filter.uniforms,
-                };
-                let frame = FrameUniform::new(&self.preset.scene, runtime.target.size, output_size, self.time);
+                let frame = FrameUniform::new(&self.preset.scene, target.size, output_size, self.time);
                 gpu.queue.write_buffer(&uniforms.frame_buffer, 0, bytemuck::bytes_of(&frame));
                 let slot = timed_slots.len() as u32;
-                let timestamp_writes = self.timer.as_ref().map(|timer| timer.writes(slot));
-                timed_slots.push(index);
-                let (clear, depth_view) = match &runtime.work {
+                let timestamp_writes =
+                    self.timer.as_ref().filter(|timer| slot < timer.capacity()).map(|timer| timer.writes(slot));
+                if timestamp_writes.is_some() {
+                    timed_slots.push(index);
+                }
+                let (clear, depth_view) = match work {
                     PassWork::Scene(scene) => {
                         let [r, g, b, a] = self.preset.scene.background.map(f64::from);
                         (wgpu::Color { r, g, b, a }, Some(&scene.depth_view))
@@ -238,7 +387,7 @@ impl Renderer {
                 let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some(&pass.name),
                     color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &runtime.target.view,
+                        view: &target.view,
                         depth_slice: None,
                         resolve_target: None,
                         ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
@@ -258,7 +407,7 @@ impl Renderer {
                 render_pass.set_bind_group(0, &uniforms.frame_group, &[]);
                 render_pass.set_bind_group(1, &uniforms.params_group, &[]);
                 let draws = &mut reports[index].draws;
-                match &runtime.work {
+                match work {
                     PassWork::Scene(scene) => {
                         let Some(mesh) = &self.mesh else { continue };
                         render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));
@@ -303,13 +452,13 @@ impl Renderer {
         } else {
             gpu.wait_idle()?;
         }
+        self.dirty.iter_mut().for_each(|dirty| *dirty = false);
         Ok(FrameReport { passes: reports, wall_ms: start.elapsed().as_secs_f64() * 1e3 })
     }
 
     /// The texture of pass `name`, where the plan gave it one.
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
-        let index = self.preset.passes.iter().position(|pass| pass.name == name)?;
-        self.passes[index].as_ref().map(|runtime| &runtime.target.texture)
+        self.targets[self.index_of(name)?].as_ref().map(|target| &target.texture)
     }
 
     /// Reads the texture of pass `name` back to the CPU.

@@ -1,0 +1,9 @@
+// pass: filter 1
+// expect-line: 4
+// expect-message: texture_2d<f32>
+@group(2) @binding(0) var source: texture_2d<u32>;
+@group(2) @binding(1) var source_sampler: sampler;
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(textureLoad(source, vec2<i32>(0), 0));
+}

@@ -1,0 +1,11 @@
+// pass: filter 1
+// expect-line: 7
+// expect-message: var<uniform> params
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+struct Params { gain: f32 }
+@group(1) @binding(0) var<storage, read> params: Params;
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return textureSample(source, source_sampler, uv) * params.gain;
+}

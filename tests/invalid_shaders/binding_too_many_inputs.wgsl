@@ -1,0 +1,10 @@
+// pass: filter 1
+// expect-line: 6
+// expect-message: 1 input
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+@group(2) @binding(2) var extra: texture_2d<f32>;
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return textureSample(source, source_sampler, uv) + textureLoad(extra, vec2<i32>(0), 0);
+}

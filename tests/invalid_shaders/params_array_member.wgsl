@@ -1,0 +1,13 @@
+// pass: filter 1
+// expect-line: 7
+// expect-message: weights
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+struct Params {
+    weights: array<vec4<f32>, 4>,
+}
+@group(1) @binding(0) var<uniform> params: Params;
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return textureSample(source, source_sampler, uv) * params.weights[0];
+}
