@@ -8,6 +8,7 @@
 //! `reference` the f64 versions of every built-in pass, and `commands` what
 //! the command line runs.
 
+pub mod app;
 pub mod commands;
 pub mod gpu;
 pub mod graph;

@@ -104,10 +104,7 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     let result = match cli.command {
-        None => Err(anyhow::anyhow!(
-            "the editor is not built yet; render headless with `shaderlab render {} -o out.png`",
-            cli.preset.display()
-        )),
+        None => shaderlab::app::run(&cli.preset, cli.screenshot),
         Some(Command::Check { paths }) => {
             let problems = check::run(&paths);
             for problem in &problems {

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 
-use super::render::{RenderOptions, prepare, write_outputs};
+use super::render::{PreparedPreset, RenderOptions, prepare, write_outputs};
 use crate::gpu::{GpuContext, TextureStats};
 use crate::graph::{RenderRequest, Renderer};
 use crate::preset::{PassKind, Preset, load_preset, save_preset};
@@ -38,7 +38,11 @@ pub struct Manifest {
 
 /// Exports `preset_path` (with `options`' size and settings) to `dir`.
 pub fn run(gpu: &GpuContext, preset_path: &Path, dir: &Path, options: &RenderOptions) -> anyhow::Result<Manifest> {
-    let prepared = prepare(preset_path, options)?;
+    export(gpu, &prepare(preset_path, options)?, dir)
+}
+
+/// Exports a preset held in memory (the editor's, say) to `dir`.
+pub fn export(gpu: &GpuContext, prepared: &PreparedPreset, dir: &Path) -> anyhow::Result<Manifest> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the folder", dir.display()))?;
     let portable = self_contained(&prepared.preset, &prepared.base_dir, dir)?;
     let exported = dir.join("preset.ron");

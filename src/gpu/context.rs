@@ -27,6 +27,27 @@ pub enum GpuError {
     Readback(String),
 }
 
+/// The device the passes need from `adapter`: timestamp queries (pass
+/// timing) and filterable 32-bit float textures where the adapter has them,
+/// and its own texture size limit. The editor asks eframe for the same.
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    let wanted = wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::FLOAT32_FILTERABLE;
+    let limits = adapter.limits();
+    wgpu::DeviceDescriptor {
+        label: Some("shaderlab"),
+        required_features: adapter.features() & wanted,
+        required_limits: wgpu::Limits {
+            max_texture_dimension_2d: limits.max_texture_dimension_2d,
+            max_buffer_size: limits.max_buffer_size,
+            max_storage_buffer_binding_size: limits.max_storage_buffer_binding_size,
+            max_sampled_textures_per_shader_stage: limits.max_sampled_textures_per_shader_stage,
+            max_samplers_per_shader_stage: limits.max_samplers_per_shader_stage,
+            ..wgpu::Limits::default()
+        },
+        ..Default::default()
+    }
+}
+
 /// Picks the adapter named by `WGPU_ADAPTER_NAME` (a case-insensitive part
 /// of its name), or else wgpu's default. wgpu's own helper panics when the
 /// name matches nothing; this says which adapters there are instead.
@@ -84,24 +105,8 @@ impl GpuContext {
         let info = adapter.get_info();
         let adapter_name = format!("{} ({:?})", info.name, info.backend);
 
-        let wanted = wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::FLOAT32_FILTERABLE;
-        let required_features = adapter.features() & wanted;
-        let adapter_limits = adapter.limits();
-        let required_limits = wgpu::Limits {
-            max_texture_dimension_2d: adapter_limits.max_texture_dimension_2d,
-            max_buffer_size: adapter_limits.max_buffer_size,
-            max_storage_buffer_binding_size: adapter_limits.max_storage_buffer_binding_size,
-            max_sampled_textures_per_shader_stage: adapter_limits.max_sampled_textures_per_shader_stage,
-            max_samplers_per_shader_stage: adapter_limits.max_samplers_per_shader_stage,
-            ..wgpu::Limits::default()
-        };
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("shaderlab"),
-            required_features,
-            required_limits,
-            ..Default::default()
-        }))
-        .map_err(|error| GpuError::NoDevice { adapter: adapter_name, reason: error.to_string() })?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&device_descriptor(&adapter)))
+            .map_err(|error| GpuError::NoDevice { adapter: adapter_name, reason: error.to_string() })?;
         Ok(Self::from_parts(instance, adapter, device, queue))
     }
 

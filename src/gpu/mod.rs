@@ -5,6 +5,6 @@ mod context;
 mod readback;
 mod timing;
 
-pub use context::{GpuContext, GpuError};
+pub use context::{GpuContext, GpuError, device_descriptor};
 pub use readback::{TextureData, TextureStats, read_texture};
 pub use timing::PassTimer;

@@ -244,6 +244,19 @@ impl Renderer {
         files
     }
 
+    /// True when a pass changed since the last frame, so `render` has work to do.
+    pub fn needs_frame(&self) -> bool {
+        self.plan.order.iter().any(|&index| self.dirty[index])
+    }
+
+    /// Sets the time the `Frame` uniform carries; every pass reruns.
+    pub fn set_time(&mut self, time: f32) {
+        self.time = time;
+        for &index in &self.plan.order {
+            self.dirty[index] = true;
+        }
+    }
+
     /// Marks pass `name` changed: it and everything downstream rerun next frame.
     pub fn mark_dirty(&mut self, name: &str) -> Result<(), GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;

@@ -104,8 +104,8 @@ pub fn parse_preset(text: &str, path: &Path) -> Result<Preset, PresetError> {
     }
     let preset: Preset = ron_options().from_str(text).map_err(|error| PresetError::Parse {
         path: path.to_path_buf(),
-        line: error.position.line,
-        column: error.position.col,
+        line: error.span.start.line,
+        column: error.span.start.col,
         reason: error.code.to_string(),
     })?;
     check(&preset).map_err(invalid)?;

@@ -41,10 +41,21 @@ impl ShaderWatcher {
     /// Watches `files` (through their folders), reporting changes after
     /// `debounce` of quiet.
     pub fn new(files: impl IntoIterator<Item = PathBuf>, debounce: Duration) -> Result<Self, String> {
+        Self::with_wakeup(files, debounce, || {})
+    }
+
+    /// As `new`, calling `wake` from the watcher's thread on every event, so
+    /// that a reactive UI can repaint and call `wait` only then.
+    pub fn with_wakeup(
+        files: impl IntoIterator<Item = PathBuf>,
+        debounce: Duration,
+        wake: impl Fn() + Send + 'static,
+    ) -> Result<Self, String> {
         let (sender, events) = channel();
         let mut watcher = notify::recommended_watcher(move |event| {
             // The receiver lives as long as the watcher; a failed send means it is being dropped.
             let _ = sender.send(event);
+            wake();
         })
         .map_err(|e| format!("cannot start watching files: {e}"))?;
         let files: BTreeSet<PathBuf> = files.into_iter().map(|file| canonical(&file)).collect();

@@ -16,11 +16,12 @@ pub struct ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 9] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 10] = [
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
     ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
+    ("display.wgsl", include_str!("../../shaders/display.wgsl")),
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),

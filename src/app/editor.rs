@@ -1,0 +1,180 @@
+//! The eframe application: one wgpu device shared between egui and the
+//! passes (egui-wgpu's render state), a reactive frame loop that renders and
+//! repaints only when something changed, and the `--screenshot` mode.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use egui_dock::{DockArea, DockState, Style};
+
+use super::inspector::Inspector;
+use super::layout::{Panels, Tab, default_layout};
+use super::pass_list::PassList;
+use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
+use super::viewport::Viewport;
+use super::views::Views;
+use super::workbench::{Pending, Workbench};
+use crate::gpu::GpuContext;
+
+const LAYOUT_KEY: &str = "shaderlab layout";
+
+/// How a `--screenshot` run ended, read once the window has closed.
+pub type ScreenshotOutcome = Arc<Mutex<Option<Result<(), String>>>>;
+
+struct Screenshot {
+    path: PathBuf,
+    requested: bool,
+    outcome: ScreenshotOutcome,
+}
+
+/// The editor.
+pub struct EditorApp {
+    pub workbench: Workbench,
+    views: Views,
+    render_state: egui_wgpu::RenderState,
+    dock: DockState<Tab>,
+    pub pass_list: PassList,
+    pub viewport: Viewport,
+    pub inspector: Inspector,
+    recent: Vec<PathBuf>,
+    playing: bool,
+    started: Instant,
+    screenshot: Option<Screenshot>,
+    /// The user chose to close despite unsaved changes.
+    close_confirmed: bool,
+}
+
+impl EditorApp {
+    /// Opens `preset` in the window eframe made. With `screenshot`, the
+    /// window is captured to that file once every pass has rendered, then closed.
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        preset: &Path,
+        screenshot: Option<(PathBuf, ScreenshotOutcome)>,
+    ) -> Result<Self, String> {
+        let render_state =
+            cc.wgpu_render_state.clone().ok_or("eframe has no wgpu render state (the wgpu renderer is required)")?;
+        let gpu = GpuContext::from_parts(
+            render_state.instance.clone(),
+            render_state.adapter.clone(),
+            render_state.device.clone(),
+            render_state.queue.clone(),
+        );
+        let ctx = cc.egui_ctx.clone();
+        let workbench = Workbench::open(gpu, preset, Arc::new(move || ctx.request_repaint()))?;
+        let views = Views::new(&workbench).map_err(|e| e.to_string())?;
+        let storage = cc.storage;
+        let dock = storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).unwrap_or_else(default_layout);
+        let mut recent: Vec<PathBuf> = storage.and_then(|s| eframe::get_value(s, RECENT_KEY)).unwrap_or_default();
+        if let Ok(path) = std::path::absolute(preset) {
+            remember(&mut recent, path);
+        }
+        Ok(Self {
+            workbench,
+            views,
+            render_state,
+            dock,
+            pass_list: PassList::default(),
+            viewport: Viewport::default(),
+            inspector: Inspector::default(),
+            recent,
+            playing: false,
+            started: Instant::now(),
+            screenshot: screenshot.map(|(path, outcome)| Screenshot { path, requested: false, outcome }),
+            close_confirmed: false,
+        })
+    }
+
+    fn take_screenshot_when_ready(&mut self, ctx: &egui::Context) {
+        let Some(screenshot) = &mut self.screenshot else { return };
+        // Frames keep coming until the capture is done: the loop is otherwise reactive.
+        ctx.request_repaint();
+        if screenshot.requested {
+            return;
+        }
+        let ready = match &self.workbench.renderer {
+            Some(renderer) => !renderer.needs_frame() && self.workbench.generation >= 1,
+            None => {
+                let reason = self.workbench.log.last().map(|e| e.text.clone()).unwrap_or_default();
+                *screenshot.outcome.lock().unwrap_or_else(|p| p.into_inner()) =
+                    Some(Err(format!("the preset did not build: {reason}")));
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                return;
+            }
+        };
+        // One more frame after the passes are done, so the views show them.
+        if !ready || ctx.cumulative_frame_nr() < 3 {
+            return;
+        }
+        screenshot.requested = true;
+        let (path, outcome, ctx_for_close) = (screenshot.path.clone(), Arc::clone(&screenshot.outcome), ctx.clone());
+        ctx.request_screenshot(move |image| {
+            let [width, height] = image.size;
+            let bytes: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+            let result = image::RgbaImage::from_raw(width as u32, height as u32, bytes)
+                .ok_or_else(|| "the screenshot has the wrong size".to_string())
+                .and_then(|image| image.save(&path).map_err(|e| format!("{}: {e}", path.display())));
+            *outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(result);
+            ctx_for_close.send_viewport_cmd(egui::ViewportCommand::Close);
+        });
+    }
+}
+
+impl eframe::App for EditorApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        if self.playing
+            && let Some(renderer) = &mut self.workbench.renderer
+        {
+            renderer.set_time(self.started.elapsed().as_secs_f32());
+        }
+        self.workbench.frame();
+
+        if ctx.input(|input| input.viewport().close_requested())
+            && self.workbench.is_modified()
+            && !self.close_confirmed
+        {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.workbench.pending = Some(Pending::Quit);
+        }
+
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing);
+            if actions.reset_layout {
+                self.dock = default_layout();
+            }
+        });
+        egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
+        egui::CentralPanel::default().show(ui, |ui| {
+            let mut panels = Panels {
+                workbench: &mut self.workbench,
+                views: &mut self.views,
+                render_state: &self.render_state,
+                pass_list: &mut self.pass_list,
+                viewport: &mut self.viewport,
+                inspector: &mut self.inspector,
+            };
+            DockArea::new(&mut self.dock)
+                .style(Style::from_egui(ui.style()))
+                .show_leaf_close_all_buttons(false)
+                .show_close_buttons(false)
+                .show_inside(ui, &mut panels);
+        });
+        if unsaved_dialog(&ctx, &mut self.workbench) {
+            self.close_confirmed = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+
+        // Reactive: another frame only where something is left to do.
+        if self.playing || self.workbench.renderer.as_ref().is_some_and(|r| r.needs_frame()) {
+            ctx.request_repaint();
+        }
+        self.take_screenshot_when_ready(&ctx);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, LAYOUT_KEY, &self.dock);
+        eframe::set_value(storage, RECENT_KEY, &self.recent);
+    }
+}

@@ -1,0 +1,372 @@
+//! The texture inspector: any passes side by side (by default the seed's
+//! Figure 4: original, bright, the three blur levels, combine), sharing one
+//! zoom and pan; a click enlarges one. Each view has its own display
+//! controls. An A/B split compares two passes, or a pass with a pinned
+//! snapshot. The probe shows the float RGBA under the pointer in every pass
+//! at once; a click pins it. Statistics per pass, and export of a texture.
+
+use std::collections::BTreeMap;
+
+use super::display::{Channel, DisplaySettings};
+use super::image_view::{ZoomPan, fit, image_view};
+use super::views::{Shown, Views};
+use super::workbench::Workbench;
+use crate::gpu::TextureData;
+
+/// The passes shown by default, as in the seed's Figure 4.
+const DEFAULT_PASSES: [&str; 6] = ["original", "bright", "blur1", "blur2", "blur3", "combine"];
+
+/// The other side of the A/B split.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Compare {
+    Pass(String),
+    /// A copy of a pass's texture taken when it was pinned.
+    Snapshot,
+}
+
+/// An A/B split view.
+pub struct Split {
+    pub a: String,
+    pub b: Compare,
+    /// Where the divider stands, 0 (all B) … 1 (all A).
+    pub divider: f32,
+}
+
+/// The inspector's own state.
+pub struct Inspector {
+    /// The passes in the grid, in order.
+    pub chosen: Vec<String>,
+    pub zoom_pan: ZoomPan,
+    /// A pass shown alone, large.
+    pub enlarged: Option<String>,
+    pub settings: BTreeMap<String, DisplaySettings>,
+    /// The probe's position in texture coordinates, pinned by a click.
+    pub pinned: Option<[f32; 2]>,
+    /// Where the pointer hovered this frame, in texture coordinates.
+    pub hovered: Option<[f32; 2]>,
+    pub split: Option<Split>,
+    snapshot: Option<(String, wgpu::Texture)>,
+}
+
+impl Default for Inspector {
+    fn default() -> Self {
+        Self {
+            chosen: DEFAULT_PASSES.iter().map(|s| s.to_string()).collect(),
+            zoom_pan: ZoomPan::default(),
+            enlarged: None,
+            settings: BTreeMap::new(),
+            pinned: None,
+            hovered: None,
+            split: None,
+            snapshot: None,
+        }
+    }
+}
+
+/// Where texture coordinate `uv` falls in a texture of `size`.
+pub fn texel_at(uv: [f32; 2], size: (u32, u32)) -> (u32, u32) {
+    let coordinate = |u: f32, n: u32| ((u * n as f32).floor() as i64).clamp(0, i64::from(n) - 1) as u32;
+    (coordinate(uv[0], size.0), coordinate(uv[1], size.1))
+}
+
+fn format_texel(texel: [f32; 4]) -> [String; 4] {
+    texel.map(|v| if v.is_finite() && v.abs() < 1e4 { format!("{v:.5}") } else { format!("{v:e}") })
+}
+
+impl Inspector {
+    fn display_controls(ui: &mut egui::Ui, pass: &str, settings: &mut DisplaySettings) {
+        ui.vertical(|ui| {
+            egui::ComboBox::new(("channel", pass), "channel").selected_text(settings.channel.label()).show_ui(
+                ui,
+                |ui| {
+                    for channel in Channel::ALL {
+                        ui.selectable_value(&mut settings.channel, channel, channel.label());
+                    }
+                },
+            );
+            let exposure = ui.label("exposure");
+            ui.add(egui::DragValue::new(&mut settings.exposure).speed(0.05).suffix(" EV")).labelled_by(exposure.id);
+            let black = ui.label("black");
+            ui.add(egui::DragValue::new(&mut settings.black).speed(0.01)).labelled_by(black.id);
+            let white = ui.label("white");
+            ui.add(egui::DragValue::new(&mut settings.white).speed(0.01)).labelled_by(white.id);
+            ui.checkbox(&mut settings.flag_nan, "NaN");
+            ui.checkbox(&mut settings.flag_infinite, "∞");
+            ui.checkbox(&mut settings.flag_negative, "<0");
+        });
+    }
+
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        workbench: &mut Workbench,
+        views: &mut Views,
+        render_state: &egui_wgpu::RenderState,
+    ) {
+        let available = workbench.shown_passes();
+        self.chosen.retain(|pass| available.contains(pass));
+        if self.chosen.is_empty() {
+            self.chosen = available.clone();
+        }
+        // The tables are laid out before the images: they show where the pointer was last frame.
+        let last_hovered = self.hovered.take();
+        ui.horizontal_wrapped(|ui| {
+            ui.menu_button("Passes shown", |ui| {
+                for pass in &available {
+                    let mut on = self.chosen.contains(pass);
+                    if ui.checkbox(&mut on, pass).changed() {
+                        if on {
+                            self.chosen.push(pass.clone());
+                            self.chosen.sort_by_key(|p| available.iter().position(|a| a == p));
+                        } else {
+                            self.chosen.retain(|p| p != pass);
+                        }
+                    }
+                }
+            });
+            if ui.button("Reset zoom").clicked() {
+                self.zoom_pan = ZoomPan::default();
+            }
+            if self.enlarged.is_some() && ui.button("Back to the grid").clicked() {
+                self.enlarged = None;
+            }
+            let mut split_on = self.split.is_some();
+            if ui.checkbox(&mut split_on, "A/B split").changed() {
+                self.split = split_on.then(|| Split {
+                    a: self.chosen.first().cloned().unwrap_or_default(),
+                    b: Compare::Pass(self.chosen.last().cloned().unwrap_or_default()),
+                    divider: 0.5,
+                });
+            }
+            if self.pinned.is_some() && ui.button("Unpin probe").clicked() {
+                self.pinned = None;
+            }
+        });
+        ui.separator();
+
+        egui::Panel::bottom("probe and statistics").resizable(true).default_size(180.0).show(ui, |ui| {
+            self.tables(ui, workbench, self.pinned.or(last_hovered));
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            if self.split.is_some() {
+                self.split_ui(ui, workbench, views, render_state, &available);
+            } else if let Some(pass) = self.enlarged.clone() {
+                self.cell(ui, workbench, views, render_state, &pass, ui.available_size() - egui::vec2(0.0, 60.0));
+            } else {
+                self.grid(ui, workbench, views, render_state);
+            }
+        });
+    }
+
+    fn grid(
+        &mut self,
+        ui: &mut egui::Ui,
+        workbench: &mut Workbench,
+        views: &mut Views,
+        render_state: &egui_wgpu::RenderState,
+    ) {
+        let count = self.chosen.len().max(1);
+        let columns = (count as f32).sqrt().ceil() as usize;
+        let rows = count.div_ceil(columns);
+        let cell = egui::vec2(ui.available_width() / columns as f32 - 8.0, ui.available_height() / rows as f32 - 32.0);
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+            egui::Grid::new("inspector grid").num_columns(columns).show(ui, |ui| {
+                for (index, pass) in self.chosen.clone().iter().enumerate() {
+                    ui.vertical(|ui| self.cell(ui, workbench, views, render_state, pass, cell));
+                    if (index + 1) % columns == 0 {
+                        ui.end_row();
+                    }
+                }
+            });
+        });
+    }
+
+    fn cell(
+        &mut self,
+        ui: &mut egui::Ui,
+        workbench: &mut Workbench,
+        views: &mut Views,
+        render_state: &egui_wgpu::RenderState,
+        pass: &str,
+        space: egui::Vec2,
+    ) {
+        let settings = self.settings.entry(pass.to_string()).or_default();
+        ui.horizontal(|ui| {
+            ui.strong(pass);
+            ui.menu_button("view", |ui| Self::display_controls(ui, pass, settings))
+                .response
+                .on_hover_text(format!("channel, exposure, range and overlays of the {pass} view"));
+            if ui.small_button("export").on_hover_text(format!("export {pass} to PNG or EXR")).clicked() {
+                export_pass(workbench, pass);
+            }
+        });
+        let settings = *settings;
+        let Some(shown) = views.show(&format!("inspector {pass}"), pass, &settings, workbench, render_state) else {
+            ui.label("no texture");
+            return;
+        };
+        let view = image_view(
+            ui,
+            shown,
+            fit(space.max(egui::vec2(32.0, 32.0)), shown.size),
+            &mut self.zoom_pan,
+            true,
+            &format!("{pass} texture"),
+        );
+        self.track_probe(&view.response, shown, view.hovered_texel);
+        if view.response.clicked() {
+            self.pinned = self.hovered;
+        }
+        if view.response.double_clicked() {
+            self.enlarged = if self.enlarged.is_some() { None } else { Some(pass.to_string()) };
+        }
+    }
+
+    fn track_probe(&mut self, response: &egui::Response, shown: Shown, texel: Option<(u32, u32)>) {
+        if response.hovered()
+            && let Some((x, y)) = texel
+        {
+            self.hovered = Some([(x as f32 + 0.5) / shown.size.0 as f32, (y as f32 + 0.5) / shown.size.1 as f32]);
+        }
+    }
+
+    fn split_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        workbench: &mut Workbench,
+        views: &mut Views,
+        render_state: &egui_wgpu::RenderState,
+        available: &[String],
+    ) {
+        let Some(split) = &mut self.split else { return };
+        ui.horizontal_wrapped(|ui| {
+            egui::ComboBox::from_label("A").selected_text(&split.a).show_ui(ui, |ui| {
+                for pass in available {
+                    ui.selectable_value(&mut split.a, pass.clone(), pass);
+                }
+            });
+            let b_text = match &split.b {
+                Compare::Pass(pass) => pass.clone(),
+                Compare::Snapshot => "pinned snapshot".to_string(),
+            };
+            egui::ComboBox::from_label("B").selected_text(b_text).show_ui(ui, |ui| {
+                for pass in available {
+                    ui.selectable_value(&mut split.b, Compare::Pass(pass.clone()), pass);
+                }
+                if self.snapshot.is_some() {
+                    ui.selectable_value(&mut split.b, Compare::Snapshot, "pinned snapshot");
+                }
+            });
+            if ui.button("Pin snapshot of A").clicked()
+                && let Some(texture) = workbench.renderer.as_ref().and_then(|r| r.texture(&split.a))
+            {
+                self.snapshot = Some((split.a.clone(), copy_texture(workbench, texture)));
+                split.b = Compare::Snapshot;
+            }
+            let divider = ui.label("divider");
+            ui.add(egui::Slider::new(&mut split.divider, 0.0..=1.0)).labelled_by(divider.id);
+        });
+        let settings = DisplaySettings::default();
+        let Some(a) = views.show("split a", &split.a, &settings, workbench, render_state) else { return };
+        let b = match &split.b {
+            Compare::Pass(pass) => views.show("split b", pass, &settings, workbench, render_state),
+            Compare::Snapshot => self.snapshot.as_ref().and_then(|(_, texture)| {
+                views.show_texture("split snapshot", "snapshot", texture, &settings, workbench, render_state)
+            }),
+        };
+        let size = fit(ui.available_size() - egui::vec2(0.0, 8.0), a.size);
+        let view = image_view(ui, a, size, &mut self.zoom_pan, false, "A/B split");
+        if let Some(b) = b {
+            let rect = view.response.rect;
+            let cut = rect.min.x + rect.width() * split.divider;
+            let clip = egui::Rect::from_min_max(egui::pos2(cut, rect.min.y), rect.max);
+            ui.painter().with_clip_rect(clip).image(b.id, rect, self.zoom_pan.uv_rect(), egui::Color32::WHITE);
+            ui.painter().vline(cut, rect.y_range(), egui::Stroke::new(2.0, egui::Color32::WHITE));
+        }
+        if view.response.dragged()
+            && let Some(pointer) = view.response.interact_pointer_pos()
+        {
+            split.divider = ((pointer.x - view.response.rect.min.x) / view.response.rect.width()).clamp(0.0, 1.0);
+        }
+        self.track_probe(&view.response, a, view.hovered_texel);
+    }
+
+    fn tables(&self, ui: &mut egui::Ui, workbench: &mut Workbench, probe: Option<[f32; 2]>) {
+        egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
+            ui.strong(match (probe, self.pinned.is_some()) {
+                (Some(uv), true) => format!("Probe (pinned) at uv ({:.4}, {:.4})", uv[0], uv[1]),
+                (Some(uv), false) => format!("Probe at uv ({:.4}, {:.4}) — click to pin", uv[0], uv[1]),
+                (None, _) => "Probe: hover a texture".to_string(),
+            });
+            egui::Grid::new("probe").striped(true).num_columns(9).show(ui, |ui| {
+                for header in ["pass", "texel", "R", "G", "B", "A", "min RGBA", "max RGBA", "NaN / ∞"] {
+                    ui.strong(header);
+                }
+                ui.end_row();
+                for pass in workbench.shown_passes() {
+                    let Some(data) = workbench.texture_data(&pass) else { continue };
+                    let size = (data.width, data.height);
+                    ui.label(&pass);
+                    match probe {
+                        Some(uv) => {
+                            let (x, y) = texel_at(uv, size);
+                            ui.label(format!("({x}, {y})"));
+                            for value in format_texel(data.texel(x, y)) {
+                                ui.monospace(value);
+                            }
+                        }
+                        None => {
+                            for _ in 0..5 {
+                                ui.label("");
+                            }
+                        }
+                    }
+                    let stats = data.stats();
+                    ui.monospace(stats.min.map(|v| format!("{v:.3}")).join(" "));
+                    ui.monospace(stats.max.map(|v| format!("{v:.3}")).join(" "));
+                    ui.monospace(format!("{} / {}", stats.nan_count, stats.infinite_count));
+                    ui.end_row();
+                }
+            });
+        });
+    }
+}
+
+/// A copy of `texture` that later frames do not change.
+fn copy_texture(workbench: &Workbench, texture: &wgpu::Texture) -> wgpu::Texture {
+    let device = &workbench.gpu.device;
+    let copy = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("pinned snapshot"),
+        size: texture.size(),
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: texture.format(),
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_texture(texture.as_image_copy(), copy.as_image_copy(), texture.size());
+    workbench.gpu.queue.submit([encoder.finish()]);
+    copy
+}
+
+/// Asks for a file and writes pass `pass` to it as PNG or EXR.
+fn export_pass(workbench: &mut Workbench, pass: &str) {
+    let Some(path) = rfd::FileDialog::new()
+        .set_file_name(format!("{pass}.exr"))
+        .add_filter("EXR or PNG", &["exr", "png"])
+        .save_file()
+    else {
+        return;
+    };
+    let result = workbench
+        .texture_data(pass)
+        .cloned()
+        .ok_or_else(|| format!("{pass} has no texture"))
+        .and_then(|data: TextureData| crate::image_file::write_image(&path, &data));
+    match result {
+        Ok(()) => workbench.info(format!("wrote {pass} to {}", path.display())),
+        Err(error) => workbench.error(error, None),
+    }
+}

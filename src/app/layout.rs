@@ -1,0 +1,69 @@
+//! The editor's docked layout (egui_dock): which panels exist and where they
+//! start; the user's arrangement is saved with eframe's persistence.
+
+use egui_dock::{DockState, NodeIndex};
+
+use super::inspector::Inspector;
+use super::pass_list::PassList;
+use super::viewport::Viewport;
+use super::views::Views;
+use super::workbench::Workbench;
+
+/// The panels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum Tab {
+    Passes,
+    Viewport,
+    Inspector,
+    Parameters,
+    Log,
+    Timings,
+}
+
+/// Passes and parameters on the left, viewport and inspector in the middle,
+/// log and timings below.
+pub fn default_layout() -> DockState<Tab> {
+    let mut state = DockState::new(vec![Tab::Viewport, Tab::Inspector]);
+    let surface = state.main_surface_mut();
+    let [centre, left] = surface.split_left(NodeIndex::root(), 0.3, vec![Tab::Passes]);
+    surface.split_below(left, 0.45, vec![Tab::Parameters]);
+    surface.split_below(centre, 0.75, vec![Tab::Log, Tab::Timings]);
+    state
+}
+
+/// Everything a panel may touch while it draws.
+pub struct Panels<'a> {
+    pub workbench: &'a mut Workbench,
+    pub views: &'a mut Views,
+    pub render_state: &'a egui_wgpu::RenderState,
+    pub pass_list: &'a mut PassList,
+    pub viewport: &'a mut Viewport,
+    pub inspector: &'a mut Inspector,
+}
+
+impl egui_dock::TabViewer for Panels<'_> {
+    type Tab = Tab;
+
+    fn id(&mut self, tab: &mut Tab) -> egui::Id {
+        egui::Id::unique(*tab)
+    }
+
+    fn title(&mut self, tab: &mut Tab) -> egui::WidgetText {
+        format!("{tab:?}").into()
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, tab: &mut Tab) {
+        match tab {
+            Tab::Passes => self.pass_list.ui(ui, self.workbench),
+            Tab::Viewport => self.viewport.ui(ui, self.workbench, self.views, self.render_state),
+            Tab::Inspector => self.inspector.ui(ui, self.workbench, self.views, self.render_state),
+            Tab::Parameters => super::parameters::ui(ui, self.workbench),
+            Tab::Log => super::log_panel::ui(ui, self.workbench),
+            Tab::Timings => super::timings::ui(ui, self.workbench),
+        }
+    }
+
+    fn is_closeable(&self, _tab: &Tab) -> bool {
+        false
+    }
+}

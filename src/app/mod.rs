@@ -1,0 +1,67 @@
+//! The editor: an eframe workbench with the viewport, the node list of the
+//! passes, a side-by-side texture inspector with a pixel probe, parameter
+//! widgets built from the shaders, and live shader errors. One panel per
+//! file; the state they edit lives in `workbench`.
+
+mod display;
+mod editor;
+mod image_view;
+mod inspector;
+mod layout;
+mod log_panel;
+mod parameters;
+mod pass_list;
+mod timings;
+mod toolbar;
+mod viewport;
+mod views;
+mod workbench;
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+pub use display::{Channel, DisplaySettings};
+pub use editor::{EditorApp, ScreenshotOutcome};
+pub use inspector::{Compare, Inspector, Split, texel_at};
+pub use workbench::{Level, LogEntry, Pending, Workbench};
+
+/// eframe's wgpu setup: the same device features and limits the headless
+/// renderer asks for, so every pass runs in the editor as on the command line.
+pub fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.device_descriptor = Arc::new(crate::gpu::device_descriptor);
+    egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
+}
+
+/// Opens the editor on `preset`; with `screenshot`, captures the window to
+/// that PNG once every pass has rendered, and closes.
+pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> anyhow::Result<()> {
+    let outcome: ScreenshotOutcome = Arc::default();
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default().with_title("shaderlab").with_inner_size([1400.0, 900.0]),
+        renderer: eframe::Renderer::Wgpu,
+        wgpu_options: wgpu_configuration(),
+        // A screenshot run must not pick up (or overwrite) a user's saved layout.
+        persist_window: screenshot.is_none(),
+        ..Default::default()
+    };
+    let preset = preset.to_path_buf();
+    let capture = screenshot.clone().map(|path| (path, Arc::clone(&outcome)));
+    eframe::run_native(
+        "shaderlab",
+        options,
+        Box::new(move |cc| {
+            EditorApp::new(cc, &preset, capture)
+                .map(|app| Box::new(app) as Box<dyn eframe::App>)
+                .map_err(|reason| reason.into())
+        }),
+    )
+    .map_err(|error| anyhow::anyhow!("the editor window failed: {error}"))?;
+    if screenshot.is_some() {
+        return match outcome.lock().map_err(|_| anyhow::anyhow!("the screenshot outcome was poisoned"))?.take() {
+            Some(result) => result.map_err(anyhow::Error::msg),
+            None => Err(anyhow::anyhow!("the window closed before the screenshot was taken")),
+        };
+    }
+    Ok(())
+}

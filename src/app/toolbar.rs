@@ -1,0 +1,175 @@
+//! The toolbar (files, play/pause, layout) and the status bar (passes run
+//! and cached in the last frame), and the question asked before unsaved
+//! changes are lost.
+
+use std::path::PathBuf;
+
+use super::workbench::{Pending, Workbench};
+
+/// The toolbar's requests to the editor.
+#[derive(Default)]
+pub struct ToolbarActions {
+    pub reset_layout: bool,
+}
+
+/// Recent presets, newest first, as eframe's storage keeps them.
+pub const RECENT_KEY: &str = "shaderlab recent presets";
+const RECENT_COUNT: usize = 8;
+
+/// Puts `path` first in `recent`.
+pub fn remember(recent: &mut Vec<PathBuf>, path: PathBuf) {
+    recent.retain(|p| *p != path);
+    recent.insert(0, path);
+    recent.truncate(RECENT_COUNT);
+}
+
+fn preset_dialog() -> rfd::FileDialog {
+    rfd::FileDialog::new().add_filter("shaderlab preset", &["ron"])
+}
+
+/// Opens `path`, asking first when there are unsaved changes.
+pub fn request_open(workbench: &mut Workbench, path: PathBuf) {
+    if workbench.is_modified() {
+        workbench.pending = Some(Pending::Open(path));
+    } else {
+        workbench.load(&path);
+    }
+}
+
+fn save_as(workbench: &mut Workbench) -> bool {
+    let Some(path) = preset_dialog().set_file_name("preset.ron").save_file() else { return false };
+    match workbench.save(&path) {
+        Ok(()) => true,
+        Err(error) => {
+            workbench.error(error, None);
+            false
+        }
+    }
+}
+
+/// Saves to the preset's file, or asks for one.
+pub fn save(workbench: &mut Workbench) -> bool {
+    match workbench.preset_path.clone() {
+        Some(path) => match workbench.save(&path) {
+            Ok(()) => true,
+            Err(error) => {
+                workbench.error(error, None);
+                false
+            }
+        },
+        None => save_as(workbench),
+    }
+}
+
+pub fn toolbar(
+    ui: &mut egui::Ui,
+    workbench: &mut Workbench,
+    recent: &mut Vec<PathBuf>,
+    playing: &mut bool,
+) -> ToolbarActions {
+    let mut actions = ToolbarActions::default();
+    ui.horizontal_wrapped(|ui| {
+        if ui.button("Open…").clicked()
+            && let Some(path) = preset_dialog().pick_file()
+        {
+            remember(recent, path.clone());
+            request_open(workbench, path);
+        }
+        ui.menu_button("Recent", |ui| {
+            if recent.is_empty() {
+                ui.label("no recent presets");
+            }
+            for path in recent.clone() {
+                if ui.button(path.display().to_string()).clicked() {
+                    request_open(workbench, path);
+                    ui.close();
+                }
+            }
+        });
+        if ui.button("Save").clicked() {
+            save(workbench);
+        }
+        if ui.button("Save as…").clicked() {
+            save_as(workbench);
+        }
+        if ui.button("Export…").clicked()
+            && let Some(dir) = rfd::FileDialog::new().pick_folder()
+            && let Err(error) = workbench.export(&dir)
+        {
+            workbench.error(error, None);
+        }
+        ui.separator();
+        let label = if *playing { "Pause" } else { "Play" };
+        if ui.button(label).on_hover_text("advance the Frame's time every frame, for time-based shaders").clicked() {
+            *playing = !*playing;
+        }
+        if ui.button("Reset layout").clicked() {
+            actions.reset_layout = true;
+        }
+        ui.separator();
+        let name = workbench
+            .preset_path
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "untitled".into());
+        let full = workbench.preset_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
+        ui.label(format!("{name}{}", if workbench.is_modified() { " (modified)" } else { "" })).on_hover_text(full);
+    });
+    actions
+}
+
+pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
+    ui.horizontal(|ui| {
+        match &workbench.last_report {
+            Some(report) => {
+                let count = |status| report.passes.iter().filter(|p| p.status == status).count();
+                let draws: u32 = report.passes.iter().map(|p| p.draws).sum();
+                ui.label(format!(
+                    "last frame: {} passes run, {} cached, {} culled, {draws} draws",
+                    count(crate::graph::PassStatus::Ran),
+                    count(crate::graph::PassStatus::Cached),
+                    count(crate::graph::PassStatus::Culled),
+                ));
+            }
+            None => {
+                ui.label("no frame yet");
+            }
+        }
+        ui.separator();
+        ui.label(format!("{} ({})", workbench.gpu.adapter_name(), workbench.gpu.backend_name()));
+        ui.separator();
+        ui.label(format!("{} frames rendered", workbench.generation));
+    });
+}
+
+/// The question asked before unsaved changes are lost; returns true when
+/// the window should close now.
+pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> bool {
+    let Some(pending) = workbench.pending.clone() else { return false };
+    let mut close = false;
+    egui::Modal::new(egui::Id::unique("unsaved changes")).show(ctx, |ui| {
+        ui.heading("Unsaved changes");
+        ui.label("The preset has changes that are not saved.");
+        ui.horizontal(|ui| {
+            let mut proceed = false;
+            if ui.button("Save").clicked() {
+                proceed = save(workbench);
+            }
+            if ui.button("Discard").clicked() {
+                proceed = true;
+            }
+            if ui.button("Cancel").clicked() {
+                workbench.pending = None;
+            }
+            if proceed {
+                workbench.pending = None;
+                match pending {
+                    Pending::Open(path) => workbench.load(&path),
+                    Pending::Quit => close = true,
+                }
+            }
+        });
+    });
+    close
+}

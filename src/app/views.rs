@@ -1,0 +1,102 @@
+//! The on-screen textures of the passes: one display texture per place a
+//! pass is shown (the viewport, each inspector cell), redrawn on the GPU only
+//! when its pass produced a new frame or its display settings changed.
+
+use std::collections::HashMap;
+
+use super::display::{DISPLAY_FORMAT, DisplayPipeline, DisplaySettings};
+use super::workbench::Workbench;
+
+struct View {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    id: egui::TextureId,
+    /// (generation, pass, settings) last drawn.
+    drawn: Option<(u64, String, DisplaySettings)>,
+}
+
+/// Every view of a pass texture the editor shows.
+pub struct Views {
+    pipeline: DisplayPipeline,
+    views: HashMap<String, View>,
+}
+
+/// A shown texture: its egui id and its size in texels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shown {
+    pub id: egui::TextureId,
+    pub size: (u32, u32),
+}
+
+impl Views {
+    pub fn new(workbench: &Workbench) -> Result<Self, crate::gpu::GpuError> {
+        Ok(Self { pipeline: DisplayPipeline::new(&workbench.gpu)?, views: HashMap::new() })
+    }
+
+    /// The texture for the place `slot` showing `pass` with `settings`,
+    /// drawn if anything changed; `None` if the pass has no texture.
+    pub fn show(
+        &mut self,
+        slot: &str,
+        pass: &str,
+        settings: &DisplaySettings,
+        workbench: &Workbench,
+        render_state: &egui_wgpu::RenderState,
+    ) -> Option<Shown> {
+        let source = workbench.renderer.as_ref()?.texture(pass)?;
+        self.show_texture(slot, pass, source, settings, workbench, render_state)
+    }
+
+    /// As `show`, for a texture that is not a pass's (a pinned snapshot);
+    /// `key` tells its contents apart.
+    pub fn show_texture(
+        &mut self,
+        slot: &str,
+        key: &str,
+        source: &wgpu::Texture,
+        settings: &DisplaySettings,
+        workbench: &Workbench,
+        render_state: &egui_wgpu::RenderState,
+    ) -> Option<Shown> {
+        let size = (source.width(), source.height());
+        let gpu = &workbench.gpu;
+        let needs_new = self.views.get(slot).is_none_or(|view| (view.texture.width(), view.texture.height()) != size);
+        if needs_new {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(slot),
+                size: source.size(),
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: DISPLAY_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&Default::default());
+            let mut renderer = render_state.renderer.write();
+            let id = match self.views.get(slot) {
+                Some(old) => {
+                    renderer.update_egui_texture_from_wgpu_texture(
+                        &gpu.device,
+                        &view,
+                        wgpu::FilterMode::Nearest,
+                        old.id,
+                    );
+                    old.id
+                }
+                None => renderer.register_native_texture(&gpu.device, &view, wgpu::FilterMode::Nearest),
+            };
+            self.views.insert(slot.to_string(), View { texture, view, id, drawn: None });
+        }
+        let view = self.views.get_mut(slot)?;
+        let wanted = (workbench.generation, key.to_string(), *settings);
+        if view.drawn.as_ref() != Some(&wanted) {
+            if let Err(error) = self.pipeline.draw(gpu, source, &view.view, settings) {
+                log::error!("{error}");
+                return None;
+            }
+            view.drawn = Some(wanted);
+        }
+        Some(Shown { id: view.id, size })
+    }
+}

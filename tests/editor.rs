@@ -1,0 +1,137 @@
+//! The editor driven as a user would, with egui_kittest and its wgpu
+//! renderer on the real (software) adapter: select a pass, toggle it, change
+//! a parameter through its widget, probe a pixel in the inspector, break a
+//! shader on disk and watch the row turn to error while the picture stays.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui::Key;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shaderlab::app::{EditorApp, texel_at, wgpu_configuration};
+
+/// A copy of the seed's bloom at a small size in a temporary folder, with
+/// its bright pass reading a shader copied beside it (for the reload test).
+fn small_bloom(dir: &Path) -> PathBuf {
+    std::fs::create_dir_all(dir.join("shaders")).expect("folder");
+    std::fs::copy(common::project("shaders/brightpass.wgsl"), dir.join("shaders/brightpass.wgsl")).expect("copy");
+    let text = std::fs::read_to_string(common::project("presets/bloom-seed.ron"))
+        .expect("reads")
+        .replace("size: (1280, 720)", "size: (64, 48)")
+        .replace("filter: \"brightpass.wgsl\"", "filter: \"shaders/brightpass.wgsl\"");
+    let path = dir.join("bloom.ron");
+    std::fs::write(&path, text).expect("write");
+    path
+}
+
+fn editor(preset: &Path) -> Harness<'static, EditorApp> {
+    let preset = preset.to_path_buf();
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 860.0))
+        .wgpu_setup(wgpu_configuration().wgpu_setup)
+        // kittest's own check also lists egui_dock's unnamed splitters; `assert_named` checks ours.
+        .with_accessibility_check(false)
+        .build_eframe(move |cc| EditorApp::new(cc, &preset, None).expect("the editor opens"));
+    harness.run_steps(4);
+    assert_named(&harness);
+    harness
+}
+
+/// Every input widget of the editor has an accessible name. The only ones
+/// exempt are egui_dock's splitters between panels, which it leaves unnamed.
+fn assert_named(harness: &Harness<'_, EditorApp>) {
+    let unnamed: Vec<String> =
+        harness.unnamed_widgets().into_iter().filter(|widget| !widget.starts_with("Splitter")).collect();
+    assert!(unnamed.is_empty(), "widgets without an accessible name:\n{}", unnamed.join("\n"));
+}
+
+#[test]
+fn selecting_toggling_and_editing_a_parameter_change_the_output() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    assert!(harness.state().workbench.renderer.is_some(), "{:?}", harness.state().workbench.log);
+    assert_eq!(harness.state().workbench.generation, 1, "the first frame rendered every pass once");
+
+    harness.get_by_role_and_label(egui::Role::Button, "bright").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().workbench.selected.as_deref(), Some("bright"));
+    assert_named(&harness);
+
+    // The threshold slider, found by its label, moved with the keyboard.
+    let before = harness.state_mut().workbench.texture_data("bright").cloned().expect("bright");
+    harness.get_by_role_and_label(egui::Role::Slider, "threshold").focus();
+    harness.run_steps(1);
+    for _ in 0..20 {
+        harness.key_press(Key::ArrowLeft);
+        harness.run_steps(1);
+    }
+    harness.run_steps(2);
+    let threshold = harness.state().workbench.preset.pass("bright").and_then(|p| p.params.get("threshold")).cloned();
+    assert_ne!(threshold, Some(shaderlab::shader::ParamValue::Number(0.8)), "the slider changed the parameter");
+    assert!(harness.state().workbench.is_modified());
+    let after = harness.state_mut().workbench.texture_data("bright").cloned().expect("bright");
+    assert_ne!(before, after, "the pass's output changed");
+
+    // Disabling a pass that others read is refused with the reason; the output pass's own checkbox is not.
+    harness.get_by_label("enable bright").click();
+    harness.run_steps(2);
+    assert!(harness.state().workbench.preset.pass("bright").is_some_and(|p| p.enabled), "refused");
+    assert!(harness.state().workbench.log.iter().any(|e| e.text.contains("refused") && e.text.contains("bright")));
+}
+
+#[test]
+fn the_probe_shows_every_pass_at_the_hovered_texel() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    harness.get_by_label("Inspector").click();
+    harness.run_steps(3);
+    harness.get_by_label("combine texture").hover();
+    harness.run_steps(2);
+    let uv = harness.state().inspector.hovered.expect("the pointer is over a texture");
+    let (x, y) = texel_at(uv, (64, 48));
+    harness.get_by_label("combine texture").click();
+    harness.run_steps(2);
+    assert!(harness.state().inspector.pinned.is_some(), "a click pins the probe");
+    let texel = harness.state_mut().workbench.texel("original", x, y).expect("a texel");
+    let shown = format!("{:.5}", texel[0]);
+    assert!(harness.query_all_by_label(&shown).next().is_some(), "the probe shows {shown} for original at ({x}, {y})");
+    assert_named(&harness);
+    // The log names the temporary folder, which differs on every run.
+    harness.get_by_label("Clear").click();
+    harness.run_steps(2);
+    harness.snapshot("inspector_probe");
+}
+
+#[test]
+fn a_broken_shader_turns_its_row_to_error_and_the_picture_stays() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    let before = harness.state_mut().workbench.texture_data("combine").cloned().expect("combine");
+    std::fs::write(dir.path().join("shaders/brightpass.wgsl"), "@fragment fn fs_main( -> {").expect("write");
+    let started = Instant::now();
+    while !harness.state().workbench.pass_errors.contains_key("bright") {
+        assert!(started.elapsed() < Duration::from_secs(20), "no error after 20 s");
+        std::thread::sleep(Duration::from_millis(30));
+        harness.step();
+    }
+    harness.run_steps(2);
+    assert!(harness.query_by_label("error").is_some(), "the row shows an error badge");
+    let entry = harness
+        .state()
+        .workbench
+        .log
+        .iter()
+        .rev()
+        .find(|e| e.location.is_some())
+        .cloned()
+        .expect("an error with its line");
+    assert_eq!(entry.location.map(|(_, line, _)| line), Some(1));
+    assert_eq!(
+        harness.state_mut().workbench.texture_data("combine").cloned().expect("combine"),
+        before,
+        "the last good picture stays"
+    );
+}
