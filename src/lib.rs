@@ -9,6 +9,7 @@
 //! the command line runs.
 
 pub mod app;
+pub mod bench;
 pub mod commands;
 pub mod gpu;
 pub mod graph;

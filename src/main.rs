@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{check, export, render, watch};
+use shaderlab::commands::{bench, check, export, render, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 
 /// A shader workbench: passes as data, every texture inspectable.
@@ -54,6 +54,30 @@ enum Command {
         output: PathBuf,
         #[command(flatten)]
         options: RenderArgs,
+    },
+    /// Measure the bloom's blur variants, run time against error, and write a CSV and a plot.
+    Bench {
+        /// Sizes to measure (repeatable); default 512x512, 1280x720, 1920x1080.
+        #[arg(long = "size", value_parser = parse_size)]
+        sizes: Vec<(u32, u32)>,
+        /// Variants to measure (repeatable); default all.
+        #[arg(long = "variant")]
+        variants: Vec<String>,
+        /// An image to bloom instead of the rendered scene (PNG or EXR).
+        #[arg(long)]
+        input: Option<PathBuf>,
+        /// Write one CSV row per size and variant.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Write a log-log plot of time against error.
+        #[arg(long, value_name = "FILE.png")]
+        plot: Option<PathBuf>,
+        /// Timed frames per variant and size, after two warm-up frames.
+        #[arg(long, default_value_t = 10)]
+        frames: usize,
+        /// Also sweep σ from 2 to 64 pixels at the first size.
+        #[arg(long)]
+        sigma_sweep: bool,
     },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
@@ -115,6 +139,14 @@ fn main() -> ExitCode {
         Some(Command::Watch { preset, output, options }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)
             .and_then(|gpu| watch::run(&gpu, &preset, &output, &options.into(), &mut std::io::stdout())),
+        Some(Command::Bench { sizes, variants, input, csv, plot, frames, sigma_sweep }) => {
+            let sizes = if sizes.is_empty() { vec![(512, 512), (1280, 720), (1920, 1080)] } else { sizes };
+            let options = shaderlab::bench::BenchOptions { sizes, variants, input, frames: frames.max(1) };
+            let outputs = bench::BenchOutputs { csv, plot, sigma_sweep };
+            GpuContext::new_headless()
+                .map_err(anyhow::Error::from)
+                .and_then(|gpu| bench::run_bench(&gpu, &options, &outputs).map(|_| ()))
+        }
         Some(Command::Export { preset, dir, size }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
                 let options = render::RenderOptions { size, ..Default::default() };

@@ -9,62 +9,12 @@
 
 mod common;
 
-use std::collections::BTreeMap;
-
-use shaderlab::gpu::TextureData;
-use shaderlab::graph::{RenderRequest, Renderer};
 use shaderlab::reference::{Image64, box_blur, bright_pass, combine, compare, gaussian_blur, gaussian_blur_2d};
 
 const SIZE: (u32, u32) = (120, 80);
 
-/// A test image: a smooth gradient, a hard-edged rectangle just below the
-/// threshold and one above it, and a few HDR highlights.
-fn test_image() -> TextureData {
-    let (width, height) = SIZE;
-    let spots = [(30.0, 20.0, 3.0, 2.5), (80.0, 50.0, 5.0, 1.4), (100.0, 15.0, 1.5, 4.0)];
-    let texels = (0..height)
-        .flat_map(|y| (0..width).map(move |x| (x as f32, y as f32)))
-        .map(|(x, y)| {
-            let mut value = [0.6 * x / width as f32, 0.3 + 0.4 * y / height as f32, 0.5, 1.0];
-            if (10.0..40.0).contains(&x) && (50.0..70.0).contains(&y) {
-                value[..3].copy_from_slice(&[0.95, 0.85, 0.75]);
-            }
-            for (sx, sy, radius, peak) in spots {
-                let falloff = (-((x - sx).powi(2) + (y - sy).powi(2)) / (2.0 * radius * radius)).exp();
-                for channel in &mut value[..3] {
-                    *channel += peak * falloff;
-                }
-            }
-            value
-        })
-        .collect();
-    TextureData { width, height, texels }
-}
-
-struct Rendered {
-    textures: BTreeMap<String, Image64>,
-}
-
-impl Rendered {
-    fn get(&self, name: &str) -> &Image64 {
-        &self.textures[name]
-    }
-}
-
-fn render_all(preset: &str) -> Rendered {
-    let gpu = common::gpu();
-    let prepared = common::preset(preset, SIZE, &[], None);
-    let names: Vec<String> = prepared.preset.passes.iter().map(|pass| pass.name.clone()).collect();
-    let request = RenderRequest {
-        outputs: names.clone(),
-        injected: BTreeMap::from([("original".to_string(), test_image())]),
-        time: 0.0,
-    };
-    let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
-    renderer.render(&gpu).expect("renders");
-    let textures =
-        names.iter().map(|name| (name.clone(), Image64::from(&renderer.read(&gpu, name).expect("reads")))).collect();
-    Rendered { textures }
+fn render_all(preset: &str) -> common::Rendered {
+    common::render_injected(preset, SIZE)
 }
 
 fn check(label: &str, measured: &Image64, reference: &Image64, max_abs: f64) {
@@ -77,7 +27,11 @@ fn check(label: &str, measured: &Image64, reference: &Image64, max_abs: f64) {
 fn seed_bloom_passes_match_their_references() {
     let rendered = render_all("bloom-seed.ron");
     let original = rendered.get("original");
-    assert_eq!(original.texels[0][1] as f32, test_image().texels[0][1], "the injected image is held exactly");
+    assert_eq!(
+        original.texels[0][1] as f32,
+        common::test_image(SIZE).texels[0][1],
+        "the injected image is held exactly"
+    );
     check("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
     let levels = [("blur1", "bright", 0.01), ("blur2", "blur1", 0.02), ("blur3", "blur2", 0.04)];
     for (level, source, distance) in levels {

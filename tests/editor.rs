@@ -83,6 +83,23 @@ fn selecting_toggling_and_editing_a_parameter_change_the_output() {
 }
 
 #[test]
+fn an_idle_editor_runs_no_pass_and_asks_for_no_frame() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    let generation = harness.state().workbench.generation;
+    // `run` returns once no repaint is requested: a reactive editor settles at once.
+    let steps = harness.run();
+    assert!(steps <= 3, "the idle editor kept asking for frames ({steps} steps)");
+    harness.run_steps(10);
+    assert_eq!(harness.state().workbench.generation, generation, "no pass ran while nothing changed");
+    let mut scene = harness.state().workbench.preset.scene.clone();
+    scene.camera.yaw += 15.0;
+    harness.state_mut().workbench.set_scene(scene);
+    harness.run();
+    assert_eq!(harness.state().workbench.generation, generation + 1, "a camera change renders one frame");
+}
+
+#[test]
 fn the_probe_shows_every_pass_at_the_hovered_texel() {
     let dir = tempfile::tempdir().expect("temp dir");
     let mut harness = editor(&small_bloom(dir.path()));

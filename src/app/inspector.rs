@@ -298,8 +298,8 @@ impl Inspector {
                 (Some(uv), false) => format!("Probe at uv ({:.4}, {:.4}) — click to pin", uv[0], uv[1]),
                 (None, _) => "Probe: hover a texture".to_string(),
             });
-            egui::Grid::new("probe").striped(true).num_columns(9).show(ui, |ui| {
-                for header in ["pass", "texel", "R", "G", "B", "A", "min RGBA", "max RGBA", "NaN / ∞"] {
+            egui::Grid::new("probe").striped(true).num_columns(10).show(ui, |ui| {
+                for header in ["pass", "texel", "R", "G", "B", "A", "min RGBA", "max RGBA", "mean RGBA", "NaN / ∞"] {
                     ui.strong(header);
                 }
                 ui.end_row();
@@ -324,6 +324,7 @@ impl Inspector {
                     let stats = data.stats();
                     ui.monospace(stats.min.map(|v| format!("{v:.3}")).join(" "));
                     ui.monospace(stats.max.map(|v| format!("{v:.3}")).join(" "));
+                    ui.monospace(stats.mean.map(|v| format!("{v:.3}")).join(" "));
                     ui.monospace(format!("{} / {}", stats.nan_count, stats.infinite_count));
                     ui.end_row();
                 }

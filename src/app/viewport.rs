@@ -130,14 +130,14 @@ impl Viewport {
             ui.label(format!("{pass} has no picture yet (see the log)."));
             return;
         };
-        let size = if self.one_to_one {
-            egui::vec2(shown.size.0 as f32, shown.size.1 as f32) / ui.ctx().pixels_per_point()
-        } else {
-            fit(ui.available_size(), shown.size)
-        };
         let mut zoom_pan = ZoomPan::default();
-        let ImageResponse { response, .. } =
-            image_view(ui, shown, size, &mut zoom_pan, false, &format!("viewport showing {pass}"));
+        let label = format!("viewport showing {pass}");
+        let ImageResponse { response, .. } = if self.one_to_one {
+            let size = egui::vec2(shown.size.0 as f32, shown.size.1 as f32) / ui.ctx().pixels_per_point();
+            egui::ScrollArea::both().show(ui, |ui| image_view(ui, shown, size, &mut zoom_pan, false, &label)).inner
+        } else {
+            image_view(ui, shown, fit(ui.available_size(), shown.size), &mut zoom_pan, false, &label)
+        };
         let mut camera = workbench.preset.scene.camera.clone();
         if orbit(ui, &response, &mut camera) {
             let mut scene = workbench.preset.scene.clone();

@@ -1,6 +1,7 @@
 //! What the command-line subcommands do; `main.rs` only parses arguments and
 //! turns the errors returned here into one `error:` line and an exit status.
 
+pub mod bench;
 pub mod check;
 pub mod export;
 pub mod render;

@@ -76,19 +76,93 @@ pub fn gaussian_blur_2d(source: &Image64, sigma: f64, cut_sigmas: f64) -> Image6
     gaussian_blur(&gaussian_blur(source, sigma, true, radius), sigma, false, radius)
 }
 
-/// original + intensity × Σ weight_k × blur_k, alpha from the original.
-/// All images have the original's size.
+/// original + intensity × Σ weight_k × blur_k, alpha from the original. A
+/// level smaller than the original is sampled bilinearly at the original's
+/// texel centres, as combine.wgsl's sampler does (for equal sizes that is
+/// the texel itself).
 pub fn combine(original: &Image64, blurs: &[&Image64], intensity: f64, weights: &[f64]) -> Image64 {
+    let (width, height) = (f64::from(original.width), f64::from(original.height));
     original.map(|x, y, texel| {
-        let index = (y * original.width + x) as usize;
+        let (u, v) = ((f64::from(x) + 0.5) / width, (f64::from(y) + 0.5) / height);
         let mut out = texel;
         for (blur, weight) in blurs.iter().zip(weights) {
-            for (value, blurred) in out[..3].iter_mut().zip(&blur.texels[index][..3]) {
-                *value += intensity * weight * blurred;
+            let blurred = blur.sample_bilinear(u, v);
+            for (value, level) in out[..3].iter_mut().zip(&blurred[..3]) {
+                *value += intensity * weight * level;
             }
         }
         out
     })
+}
+
+/// blur_gaussian_linear.wgsl: the Gaussian of `sigma` texels cut at ⌈4σ⌉,
+/// with taps k and k + 1 merged into one bilinear tap at their weighted
+/// mean offset, sampled with clamp-to-edge.
+pub fn gaussian_blur_linear(source: &Image64, sigma: f64, horizontal: bool) -> Image64 {
+    if sigma <= 1e-3 {
+        return source.clone();
+    }
+    let radius = (4.0 * sigma).ceil() as i64;
+    let weight = |k: i64| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp();
+    let mut taps = vec![(0.0, 1.0)];
+    for k in (1..=radius).step_by(2) {
+        let (near, far) = (weight(k), if k < radius { weight(k + 1) } else { 0.0 });
+        let offset = (k as f64 * near + (k + 1) as f64 * far) / (near + far);
+        taps.push((offset, near + far));
+        taps.push((-offset, near + far));
+    }
+    let total: f64 = taps.iter().map(|(_, w)| w).sum();
+    let (width, height) = (f64::from(source.width), f64::from(source.height));
+    source.map(|x, y, _| {
+        let (u, v) = ((f64::from(x) + 0.5) / width, (f64::from(y) + 0.5) / height);
+        let mut sum = [0.0; 4];
+        for (offset, weight) in &taps {
+            let tap = if horizontal {
+                source.sample_bilinear(u + offset / width, v)
+            } else {
+                source.sample_bilinear(u, v + offset / height)
+            };
+            for (total, value) in sum.iter_mut().zip(tap) {
+                *total += weight * value;
+            }
+        }
+        sum.map(|s| s / total)
+    })
+}
+
+/// downsample.wgsl: each output texel the mean of the input texels whose
+/// centres fall inside it.
+pub fn box_downsample(source: &Image64, (width, height): (u32, u32)) -> Image64 {
+    let ratio = (f64::from(source.width) / f64::from(width), f64::from(source.height) / f64::from(height));
+    let span = |texel: u32, ratio: f64, limit: u32| {
+        let first = ((f64::from(texel) * ratio - 0.5).ceil().max(0.0) as i64).min(i64::from(limit));
+        let last = ((f64::from(texel + 1) * ratio - 0.5).ceil().max(0.0) as i64).min(i64::from(limit));
+        first..last
+    };
+    Image64::new(width, height).map(|x, y, _| {
+        let (columns, rows) = (span(x, ratio.0, source.width), span(y, ratio.1, source.height));
+        let count = (columns.end - columns.start) * (rows.end - rows.start);
+        if count == 0 {
+            return source.load((f64::from(x) * ratio.0) as i64, (f64::from(y) * ratio.1) as i64);
+        }
+        let mut sum = [0.0; 4];
+        for row in rows {
+            for column in columns.clone() {
+                for (total, value) in sum.iter_mut().zip(source.load(column, row)) {
+                    *total += value;
+                }
+            }
+        }
+        sum.map(|s| s / count as f64)
+    })
+}
+
+/// blur_gaussian_mip.wgsl's σ in texels of a level `factor` times smaller:
+/// what the box downsample ((f² − 1)/12) and the bilinear upsample (f²/6)
+/// contribute comes off the variance of `sigma` (full-resolution pixels).
+pub fn mip_sigma(sigma: f64, factor: f64) -> f64 {
+    let variance = sigma * sigma - (factor * factor - 1.0) / 12.0 - factor * factor / 6.0;
+    variance.max(0.0).sqrt() / factor
 }
 
 #[cfg(test)]

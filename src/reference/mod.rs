@@ -9,7 +9,10 @@ mod gbuffer;
 mod image;
 mod shading;
 
-pub use bloom::{box_blur, bright_pass, combine, gaussian_blur, gaussian_blur_2d, smoothstep_or_step};
+pub use bloom::{
+    box_blur, box_downsample, bright_pass, combine, gaussian_blur, gaussian_blur_2d, gaussian_blur_linear, mip_sigma,
+    smoothstep_or_step,
+};
 pub use compare::{ErrorStats, compare};
 pub use gbuffer::{GBuffer, capture_gbuffer};
 pub use image::Image64;

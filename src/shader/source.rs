@@ -16,12 +16,16 @@ pub struct ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 10] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 14] = [
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
+    ("blur_gaussian_linear.wgsl", include_str!("../../shaders/blur_gaussian_linear.wgsl")),
+    ("blur_gaussian_mip.wgsl", include_str!("../../shaders/blur_gaussian_mip.wgsl")),
     ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
+    ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
     ("display.wgsl", include_str!("../../shaders/display.wgsl")),
+    ("downsample.wgsl", include_str!("../../shaders/downsample.wgsl")),
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),

@@ -2,10 +2,13 @@
 //! building a preset from the project as the command line would.
 #![allow(dead_code)]
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use shaderlab::commands::render::{PreparedPreset, RenderOptions, prepare};
-use shaderlab::gpu::GpuContext;
+use shaderlab::gpu::{GpuContext, TextureData};
+use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::reference::Image64;
 
 /// The real adapter: lavapipe on a machine without a GPU.
 pub fn gpu() -> GpuContext {
@@ -38,4 +41,55 @@ pub fn binary() -> std::process::Command {
     let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_shaderlab"));
     command.current_dir(env!("CARGO_MANIFEST_DIR"));
     command
+}
+
+/// A test image: a smooth gradient, a hard-edged rectangle just below the
+/// bloom threshold and one above it, and a few HDR highlights.
+pub fn test_image((width, height): (u32, u32)) -> TextureData {
+    let spots = [(30.0, 20.0, 3.0, 2.5), (80.0, 50.0, 5.0, 1.4), (100.0, 15.0, 1.5, 4.0)];
+    let texels = (0..height)
+        .flat_map(|y| (0..width).map(move |x| (x as f32, y as f32)))
+        .map(|(x, y)| {
+            let mut value = [0.6 * x / width as f32, 0.3 + 0.4 * y / height as f32, 0.5, 1.0];
+            if (10.0..40.0).contains(&x) && (50.0..70.0).contains(&y) {
+                value[..3].copy_from_slice(&[0.95, 0.85, 0.75]);
+            }
+            for (sx, sy, radius, peak) in spots {
+                let falloff = (-((x - sx).powi(2) + (y - sy).powi(2)) / (2.0 * radius * radius)).exp();
+                for channel in &mut value[..3] {
+                    *channel += peak * falloff;
+                }
+            }
+            value
+        })
+        .collect();
+    TextureData { width, height, texels }
+}
+
+/// Every pass's texture of a bundled preset fed the test image as `original`.
+pub struct Rendered {
+    pub textures: BTreeMap<String, Image64>,
+}
+
+impl Rendered {
+    pub fn get(&self, name: &str) -> &Image64 {
+        &self.textures[name]
+    }
+}
+
+/// Renders every pass of `preset` at `size` with the test image injected as `original`.
+pub fn render_injected(preset: &str, size: (u32, u32)) -> Rendered {
+    let gpu = gpu();
+    let prepared = self::preset(preset, size, &[], None);
+    let names: Vec<String> = prepared.preset.passes.iter().map(|pass| pass.name.clone()).collect();
+    let request = RenderRequest {
+        outputs: names.clone(),
+        injected: BTreeMap::from([("original".to_string(), test_image(size))]),
+        time: 0.0,
+    };
+    let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let textures =
+        names.iter().map(|name| (name.clone(), Image64::from(&renderer.read(&gpu, name).expect("reads")))).collect();
+    Rendered { textures }
 }

@@ -1,0 +1,67 @@
+// The Gaussian of blur_gaussian.wgsl with half the taps: neighbouring taps k
+// and k + 1 merge into one bilinear tap at their weighted mean offset, since
+// linear filtering then returns exactly their weighted sum (D. Rákos,
+// "Efficient Gaussian blur with linear sampling", 2010). Clamp-to-edge
+// sampling keeps the edge exact: a pair past the edge reads the edge texel twice.
+
+struct Frame {
+    view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    model: mat4x4<f32>,
+    normal_matrix: mat4x4<f32>,
+    camera_position: vec4<f32>,
+    light_direction: vec4<f32>,
+    light_ambient: vec4<f32>,
+    light_diffuse: vec4<f32>,
+    light_specular: vec4<f32>,
+    material_ambient: vec4<f32>,
+    material_diffuse: vec4<f32>,
+    material_specular: vec4<f32>,
+    resolution: vec2<f32>,
+    output_resolution: vec2<f32>,
+    time: f32,
+    shininess: f32,
+}
+
+struct Params {
+    /// Standard deviation in full-resolution pixels; 0 copies the input.
+    /// @range(0, 64) @default(4)
+    sigma: f32,
+    /// 1 blurs along x, 0 along y.
+    /// @range(0, 1) @default(1)
+    horizontal: u32,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(1) @binding(0) var<uniform> params: Params;
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let size = vec2<f32>(textureDimensions(source));
+    let horizontal = params.horizontal != 0u;
+    let axis = select(vec2<f32>(0.0, 1.0), vec2<f32>(1.0, 0.0), horizontal);
+    let texels_per_pixel = select(size.y / frame.output_resolution.y, size.x / frame.output_resolution.x, horizontal);
+    let sigma = params.sigma * texels_per_pixel;
+    let centre = (floor(uv * size) + 0.5) / size;
+    if !(sigma > 1e-3) {
+        return textureSampleLevel(source, source_sampler, centre, 0.0);
+    }
+    let radius = min(i32(ceil(4.0 * sigma)), i32(max(size.x, size.y)));
+    let falloff = -0.5 / (sigma * sigma);
+    var sum = textureSampleLevel(source, source_sampler, centre, 0.0);
+    var weight_sum = 1.0;
+    for (var k = 1; k <= radius; k += 2) {
+        let near = exp(falloff * f32(k * k));
+        let far = select(0.0, exp(falloff * f32((k + 1) * (k + 1))), k + 1 <= radius);
+        let weight = near + far;
+        let offset = (f32(k) * near + f32(k + 1) * far) / weight;
+        let step = offset * axis / size;
+        sum += weight * (textureSampleLevel(source, source_sampler, centre + step, 0.0)
+            + textureSampleLevel(source, source_sampler, centre - step, 0.0));
+        weight_sum += 2.0 * weight;
+    }
+    // weight_sum >= 1: the centre tap alone weighs exp(0).
+    return sum / weight_sum;
+}

@@ -1,0 +1,14 @@
+//! `shaderlab bench`: blur variants of the bloom measured run time against
+//! error, in one run on one device — each variant's GPU time per pass, the
+//! time of a one-tap copy at the same size (so costs read as "copies"), and
+//! the error of its bloom term and of each blur level against an f64 target.
+
+mod plot;
+mod run;
+mod target;
+mod variants;
+
+pub use plot::write_plot;
+pub use run::{BenchOptions, BenchRow, SigmaRow, run, sigma_sweep, write_csv};
+pub use target::{BloomTarget, level_sigmas};
+pub use variants::{VARIANTS, Variant};

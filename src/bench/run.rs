@@ -1,0 +1,282 @@
+//! Measuring the variants: one device, one input per size, the target
+//! computed once per input, warm-up frames, then the median of the timed ones.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+
+use super::target::{BloomTarget, level_sigmas};
+use super::variants::{VARIANTS, Variant, variant};
+use crate::commands::render::{PreparedPreset, RenderOptions, prepare};
+use crate::gpu::{GpuContext, TextureData};
+use crate::graph::{RenderRequest, Renderer, load_image_input};
+use crate::reference::{ErrorStats, Image64, compare};
+use crate::shader::ParamValue;
+
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct BenchOptions {
+    pub sizes: Vec<(u32, u32)>,
+    /// Variant names; empty for all.
+    pub variants: Vec<String>,
+    /// An image to bloom instead of the rendered scene.
+    pub input: Option<PathBuf>,
+    /// Timed frames per variant and size (after two warm-up frames).
+    pub frames: usize,
+}
+
+/// One variant at one size.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct BenchRow {
+    pub size: (u32, u32),
+    pub variant: String,
+    /// GPU time of the post chain (bright, blur levels, combine), median, ms.
+    pub ms: f64,
+    /// Wall time of a frame, median, ms.
+    pub wall_ms: f64,
+    /// GPU time of a one-tap copy at the same size, median, ms.
+    pub copy_ms: f64,
+    /// `ms` in copies.
+    pub copies: f64,
+    /// Error of the bloom term (combine − original) against the target.
+    pub bloom: ErrorStats,
+    /// Relative RMS error of each blur level against the target's.
+    pub level_rel_rms: [f64; 3],
+    /// Median GPU ms of each pass that ran.
+    pub passes: Vec<(String, f64)>,
+}
+
+/// The post chain's cost at one σ (all three levels at that σ).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SigmaRow {
+    pub variant: String,
+    pub sigma: f64,
+    pub ms: f64,
+}
+
+fn median(mut values: Vec<f64>) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+fn project_preset(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(name)
+}
+
+fn prepared(name: &str, size: (u32, u32)) -> anyhow::Result<PreparedPreset> {
+    let path = project_preset(name);
+    prepare(&path, &RenderOptions { size: Some(size), ..Default::default() })
+        .with_context(|| format!("the benchmark reads its presets from {}", path.display()))
+}
+
+/// The default input: the Phong scene of the bloom presets, with its small
+/// bright highlights, rendered at `size`.
+fn input_image(gpu: &GpuContext, options: &BenchOptions, size: (u32, u32)) -> anyhow::Result<TextureData> {
+    if let Some(path) = &options.input {
+        return load_image_input(path, size).map_err(anyhow::Error::msg);
+    }
+    let scene = prepared("bloom.ron", size)?;
+    let request = RenderRequest { outputs: vec!["original".into()], ..Default::default() };
+    let mut renderer = Renderer::new(gpu, &scene.preset, &scene.base_dir, &request)?;
+    renderer.render(gpu)?;
+    Ok(renderer.read(gpu, "original")?)
+}
+
+/// Median GPU ms per pass and median wall ms over `frames` frames after two warm-up ones.
+fn time_frames(
+    gpu: &GpuContext,
+    renderer: &mut Renderer,
+    frames: usize,
+) -> anyhow::Result<(BTreeMap<String, f64>, f64)> {
+    let mut per_pass: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    let mut walls = Vec::new();
+    for frame in 0..frames + 2 {
+        // A new time dirties every pass: each frame reruns the whole chain.
+        renderer.set_time(frame as f32);
+        let report = renderer.render(gpu)?;
+        if frame < 2 {
+            continue;
+        }
+        walls.push(report.wall_ms);
+        for pass in report.passes {
+            if let Some(ms) = pass.ms {
+                per_pass.entry(pass.name).or_default().push(ms);
+            }
+        }
+    }
+    Ok((per_pass.into_iter().map(|(name, values)| (name, median(values))).collect(), median(walls)))
+}
+
+fn injected(original: &TextureData) -> BTreeMap<String, TextureData> {
+    BTreeMap::from([("original".to_string(), original.clone())])
+}
+
+/// The GPU ms of one copy pass over `original`.
+fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::Result<f64> {
+    let text = format!(
+        r#"Preset(version: 1, name: "copy", size: ({}, {}), passes: [
+            (name: "original", scene: "phong.wgsl"),
+            (name: "copy", filter: "copy.wgsl", inputs: ["original"]),
+        ], output: "copy")"#,
+        original.width, original.height
+    );
+    let preset = crate::preset::parse_preset(&text, Path::new("copy.ron"))?;
+    let request = RenderRequest { outputs: vec!["copy".into()], injected: injected(original), time: 0.0 };
+    let mut renderer = Renderer::new(gpu, &preset, Path::new(env!("CARGO_MANIFEST_DIR")), &request)?;
+    let (passes, _) = time_frames(gpu, &mut renderer, frames)?;
+    passes.get("copy").copied().context("the adapter has no timestamp queries: the benchmark needs them")
+}
+
+/// `image` at `size`, sampled bilinearly as combine samples a smaller level.
+fn at_size(image: &Image64, (width, height): (u32, u32)) -> Image64 {
+    if (image.width, image.height) == (width, height) {
+        return image.clone();
+    }
+    Image64::new(width, height).map(|x, y, _| {
+        image.sample_bilinear((f64::from(x) + 0.5) / f64::from(width), (f64::from(y) + 0.5) / f64::from(height))
+    })
+}
+
+/// A variant's renderer over `original`, its σ set for the size.
+fn variant_renderer(
+    gpu: &GpuContext,
+    variant: &Variant,
+    original: &TextureData,
+    sigmas: [f64; 3],
+) -> anyhow::Result<Renderer> {
+    let size = (original.width, original.height);
+    let mut prepared = prepared(variant.preset, size)?;
+    if variant.takes_sigma {
+        for (level, sigma) in sigmas.iter().enumerate() {
+            for pass in [format!("blur{}_h", level + 1), format!("blur{}", level + 1)] {
+                let desc = prepared
+                    .preset
+                    .pass_mut(&pass)
+                    .with_context(|| format!("{} has no pass {pass}", variant.preset))?;
+                desc.params.insert("sigma".into(), ParamValue::Number(*sigma));
+            }
+        }
+    }
+    // Full floats for combine: its f16 rounding of the original (about 5e-4 of
+    // values near 1) would otherwise swamp the error of a faint bloom term.
+    prepared.preset.pass_mut("combine").context("no combine pass")?.format = crate::preset::PassFormat::Rgba32Float;
+    let outputs = ["combine", "blur1", "blur2", "blur3"].map(String::from).to_vec();
+    let request = RenderRequest { outputs, injected: injected(original), time: 0.0 };
+    Ok(Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?)
+}
+
+fn chosen(options: &BenchOptions) -> anyhow::Result<Vec<Variant>> {
+    if options.variants.is_empty() {
+        return Ok(VARIANTS.to_vec());
+    }
+    options
+        .variants
+        .iter()
+        .map(|name| {
+            variant(name).with_context(|| {
+                let names: Vec<&str> = VARIANTS.iter().map(|v| v.name).collect();
+                format!("--variant {name}: no such variant (this build has {})", names.join(", "))
+            })
+        })
+        .collect()
+}
+
+/// Measures every chosen variant at every size.
+pub fn run(
+    gpu: &GpuContext,
+    options: &BenchOptions,
+    mut progress: impl FnMut(&BenchRow),
+) -> anyhow::Result<Vec<BenchRow>> {
+    let variants = chosen(options)?;
+    let mut rows = Vec::new();
+    for &size in &options.sizes {
+        let original = input_image(gpu, options, size)?;
+        let original64 = Image64::from(&original);
+        let target = BloomTarget::new(&original64);
+        let copy = copy_ms(gpu, &original, options.frames)?;
+        for variant in &variants {
+            let mut renderer = variant_renderer(gpu, variant, &original, level_sigmas(size.1))?;
+            let (passes, wall_ms) = time_frames(gpu, &mut renderer, options.frames)?;
+            let ms: f64 = passes.values().sum();
+            let combine = Image64::from(&renderer.read(gpu, "combine")?);
+            let bloom = combine.map(|x, y, texel| {
+                let base = original64.texels[(y * size.0 + x) as usize];
+                [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
+            });
+            let mut level_rel_rms = [0.0; 3];
+            for (level, error) in level_rel_rms.iter_mut().enumerate() {
+                let measured = at_size(&Image64::from(&renderer.read(gpu, &format!("blur{}", level + 1))?), size);
+                *error = compare(&measured, &target.levels[level], |_, _| true).rel_rms;
+            }
+            let row = BenchRow {
+                size,
+                variant: variant.name.to_string(),
+                ms,
+                wall_ms,
+                copy_ms: copy,
+                copies: ms / copy,
+                bloom: compare(&bloom, &target.bloom, |_, _| true),
+                level_rel_rms,
+                passes: passes.into_iter().collect(),
+            };
+            progress(&row);
+            rows.push(row);
+        }
+    }
+    Ok(rows)
+}
+
+/// The post chain's GPU ms with all levels at each σ, at `size`, for the
+/// variants that take σ: the exact Gaussian's cost grows with σ, the mip one's does not.
+pub fn sigma_sweep(
+    gpu: &GpuContext,
+    options: &BenchOptions,
+    size: (u32, u32),
+    sigmas: &[f64],
+) -> anyhow::Result<Vec<SigmaRow>> {
+    let original = input_image(gpu, options, size)?;
+    let mut rows = Vec::new();
+    for variant in chosen(options)?.iter().filter(|variant| variant.takes_sigma) {
+        for &sigma in sigmas {
+            let mut renderer = variant_renderer(gpu, variant, &original, [sigma; 3])?;
+            let (passes, _) = time_frames(gpu, &mut renderer, options.frames)?;
+            rows.push(SigmaRow { variant: variant.name.to_string(), sigma, ms: passes.values().sum() });
+        }
+    }
+    Ok(rows)
+}
+
+/// One CSV row per size and variant.
+pub fn write_csv(path: &Path, rows: &[BenchRow]) -> anyhow::Result<()> {
+    let mut text = String::from(
+        "size,variant,ms,copies,rel_rms,max_abs,psnr,wall_ms,copy_ms,ms_per_megapixel,level1_rel_rms,level2_rel_rms,level3_rel_rms,passes\n",
+    );
+    for row in rows {
+        let megapixels = f64::from(row.size.0) * f64::from(row.size.1) / 1e6;
+        let passes: Vec<String> = row.passes.iter().map(|(name, ms)| format!("{name}={ms:.4}")).collect();
+        text.push_str(&format!(
+            "{}x{},{},{:.4},{:.3},{:.6e},{:.6e},{:.2},{:.4},{:.4},{:.4},{:.6e},{:.6e},{:.6e},{}\n",
+            row.size.0,
+            row.size.1,
+            row.variant,
+            row.ms,
+            row.copies,
+            row.bloom.rel_rms,
+            row.bloom.max_abs,
+            row.bloom.psnr,
+            row.wall_ms,
+            row.copy_ms,
+            row.ms / megapixels,
+            row.level_rel_rms[0],
+            row.level_rel_rms[1],
+            row.level_rel_rms[2],
+            passes.join(";"),
+        ));
+    }
+    crate::preset::write_atomically(path, |file| std::io::Write::write_all(file, text.as_bytes()))
+        .with_context(|| format!("{}: cannot write it", path.display()))
+}
