@@ -19,3 +19,4 @@ pub mod reference;
 pub mod reload;
 pub mod scene;
 pub mod shader;
+pub mod stress;

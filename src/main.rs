@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, export, render, watch};
+use shaderlab::commands::{bench, check, export, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 
 /// A shader workbench: passes as data, every texture inspectable.
@@ -79,6 +79,12 @@ enum Command {
         #[arg(long)]
         sigma_sweep: bool,
     },
+    /// Run every preset and variant under hostile inputs; exit non-zero if a case fails.
+    Stress {
+        /// Print one JSON object instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
         #[arg(required = true)]
@@ -147,6 +153,11 @@ fn main() -> ExitCode {
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| bench::run_bench(&gpu, &options, &outputs).map(|_| ()))
         }
+        Some(Command::Stress { json }) => GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
+            let results = stress::run(&gpu, json, true)?;
+            let failed = results.iter().filter(|r| r.verdict == shaderlab::stress::Verdict::Fail).count();
+            if failed > 0 { Err(anyhow::anyhow!("{failed} stress case(s) failed")) } else { Ok(()) }
+        }),
         Some(Command::Export { preset, dir, size }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
                 let options = render::RenderOptions { size, ..Default::default() };

@@ -5,4 +5,5 @@ pub mod bench;
 pub mod check;
 pub mod export;
 pub mod render;
+pub mod stress;
 pub mod watch;

@@ -14,15 +14,13 @@ pub fn smoothstep_or_step(low: f64, high: f64, x: f64) -> f64 {
     t * t * (3.0 - 2.0 * t)
 }
 
-/// The seed's bright pass: smoothstep(threshold, 1, c) per colour channel.
+/// The seed's bright pass: smoothstep(threshold, 1, c) per colour channel,
+/// with brightpass.wgsl's guard: a NaN channel counts as 0, alpha is held in 0…1.
 pub fn bright_pass(source: &Image64, threshold: f64) -> Image64 {
+    let clean = |x: f64| if x.is_nan() { 0.0 } else { x };
     source.map(|_, _, [r, g, b, a]| {
-        [
-            smoothstep_or_step(threshold, 1.0, r),
-            smoothstep_or_step(threshold, 1.0, g),
-            smoothstep_or_step(threshold, 1.0, b),
-            a,
-        ]
+        let ramp = |x: f64| smoothstep_or_step(threshold, 1.0, clean(x));
+        [ramp(r), ramp(g), ramp(b), clean(a).clamp(0.0, 1.0)]
     })
 }
 
