@@ -4,8 +4,9 @@
 // has the target's size and is read texel for texel.
 
 struct Params {
-    /// Scale of the whole bloom term (1 = the seed).
-    /// @range(0, 4) @default(1)
+    /// Scale of the whole bloom term (1 = the seed); at 0 the blur levels are
+    /// not read, so the engine skips them and combine is a copy.
+    /// @range(0, 4) @default(1) @zero_skips_inputs(1, 2, 3)
     intensity: f32,
     /// Weight of each blur level in the bloom term.
     /// @range(0, 4) @default(1, 1, 1)

@@ -5,16 +5,10 @@
 
 mod common;
 
-use shaderlab::reference::{Image64, box_downsample, combine, compare, gaussian_blur, gaussian_blur_linear, mip_sigma};
+use shaderlab::reference::{box_downsample, combine, gaussian_blur, gaussian_blur_linear, mip_sigma};
 
 const SIZE: (u32, u32) = (128, 80);
 const SIGMAS: [f64; 3] = [2.6666667f32 as f64, 8.0, 24.0];
-
-fn check(label: &str, measured: &Image64, reference: &Image64, max_abs: f64) {
-    let stats = compare(measured, reference, |_, _| true);
-    println!("{label}: {stats:?}");
-    assert!(stats.max_abs <= max_abs, "{label}: max abs {} above {max_abs}", stats.max_abs);
-}
 
 #[test]
 fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
@@ -23,8 +17,8 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
     for (level, sigma) in SIGMAS.iter().enumerate() {
         let horizontal = format!("blur{}_h", level + 1);
         let vertical = format!("blur{}", level + 1);
-        check(&horizontal, rendered.get(&horizontal), &gaussian_blur_linear(bright, *sigma, true), 1e-3);
-        check(
+        common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur_linear(bright, *sigma, true), 1e-3);
+        common::assert_close(
             &vertical,
             rendered.get(&vertical),
             &gaussian_blur_linear(rendered.get(&horizontal), *sigma, false),
@@ -32,7 +26,7 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
         );
         // Merging taps changes nothing but rounding: the same as one tap per texel.
         let radius = (4.0 * sigma).ceil() as i64;
-        check(
+        common::assert_close(
             &format!("{vertical} vs one tap per texel"),
             rendered.get(&vertical),
             &gaussian_blur(&gaussian_blur(bright, *sigma, true, radius), *sigma, false, radius),
@@ -48,13 +42,18 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
     let mut levels = Vec::new();
     for (level, (sigma, factor)) in SIGMAS.iter().zip([2.0, 4.0, 16.0]).enumerate() {
         let down = rendered.get(&format!("level{}", level + 1));
-        check(&format!("level{}", level + 1), down, &box_downsample(bright, (down.width, down.height)), 1e-3);
+        common::assert_close(
+            &format!("level{}", level + 1),
+            down,
+            &box_downsample(bright, (down.width, down.height)),
+            1e-3,
+        );
         let texels = mip_sigma(*sigma, factor);
         let radius = (4.0 * texels).ceil() as i64;
         let horizontal = format!("blur{}_h", level + 1);
         let vertical = format!("blur{}", level + 1);
-        check(&horizontal, rendered.get(&horizontal), &gaussian_blur(down, texels, true, radius), 1e-3);
-        check(
+        common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur(down, texels, true, radius), 1e-3);
+        common::assert_close(
             &vertical,
             rendered.get(&vertical),
             &gaussian_blur(rendered.get(&horizontal), texels, false, radius),
@@ -63,7 +62,12 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
         levels.push(rendered.get(&vertical));
     }
     // combine upsamples the levels bilinearly.
-    check("combine", rendered.get("combine"), &combine(rendered.get("original"), &levels, 1.0, &[1.0; 3]), 4e-3);
+    common::assert_close(
+        "combine",
+        rendered.get("combine"),
+        &combine(rendered.get("original"), &levels, 1.0, &[1.0; 3]),
+        4e-3,
+    );
 }
 
 #[test]

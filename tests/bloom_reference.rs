@@ -9,18 +9,12 @@
 
 mod common;
 
-use shaderlab::reference::{Image64, box_blur, bright_pass, combine, compare, gaussian_blur, gaussian_blur_2d};
+use shaderlab::reference::{box_blur, bright_pass, combine, compare, gaussian_blur, gaussian_blur_2d};
 
 const SIZE: (u32, u32) = (120, 80);
 
 fn render_all(preset: &str) -> common::Rendered {
     common::render_injected(preset, SIZE)
-}
-
-fn check(label: &str, measured: &Image64, reference: &Image64, max_abs: f64) {
-    let stats = compare(measured, reference, |_, _| true);
-    println!("{label}: {stats:?}");
-    assert!(stats.max_abs <= max_abs, "{label}: max abs {} above {max_abs}", stats.max_abs);
 }
 
 #[test]
@@ -32,30 +26,40 @@ fn seed_bloom_passes_match_their_references() {
         common::test_image(SIZE).texels[0][1],
         "the injected image is held exactly"
     );
-    check("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
+    common::assert_close("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
     let levels = [("blur1", "bright", 0.01), ("blur2", "blur1", 0.02), ("blur3", "blur2", 0.04)];
     for (level, source, distance) in levels {
         let horizontal = format!("{level}_h");
-        check(&horizontal, rendered.get(&horizontal), &box_blur(rendered.get(source), distance, true), 1e-3);
-        check(level, rendered.get(level), &box_blur(rendered.get(&horizontal), distance, false), 1e-3);
+        common::assert_close(
+            &horizontal,
+            rendered.get(&horizontal),
+            &box_blur(rendered.get(source), distance, true),
+            1e-3,
+        );
+        common::assert_close(level, rendered.get(level), &box_blur(rendered.get(&horizontal), distance, false), 1e-3);
     }
     let blurs = [rendered.get("blur1"), rendered.get("blur2"), rendered.get("blur3")];
-    check("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
+    common::assert_close("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
 }
 
 #[test]
 fn gaussian_bloom_passes_match_their_references() {
     let rendered = render_all("bloom.ron");
     let original = rendered.get("original");
-    check("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
+    common::assert_close("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
     // σ in pixels of the 1280×720 preset; the passes run at the test's size but
     // σ is in output pixels, so it is the same number of texels here.
     for (level, sigma) in [("blur1", 2.6666667f32 as f64), ("blur2", 8.0), ("blur3", 24.0)] {
         let bright = rendered.get("bright");
         let horizontal = format!("{level}_h");
         let radius = (4.0 * sigma).ceil() as i64;
-        check(&horizontal, rendered.get(&horizontal), &gaussian_blur(bright, sigma, true, radius), 1e-3);
-        check(level, rendered.get(level), &gaussian_blur(rendered.get(&horizontal), sigma, false, radius), 1e-3);
+        common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur(bright, sigma, true, radius), 1e-3);
+        common::assert_close(
+            level,
+            rendered.get(level),
+            &gaussian_blur(rendered.get(&horizontal), sigma, false, radius),
+            1e-3,
+        );
         // Against an independent Gaussian, cut far beyond the shader's 4σ.
         let exact = gaussian_blur_2d(bright, sigma, 8.0);
         let stats = compare(rendered.get(level), &exact, |_, _| true);
@@ -63,5 +67,5 @@ fn gaussian_bloom_passes_match_their_references() {
         assert!(stats.rel_rms <= 1e-2, "{level}: relative RMS {}", stats.rel_rms);
     }
     let blurs = [rendered.get("blur1"), rendered.get("blur2"), rendered.get("blur3")];
-    check("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
+    common::assert_close("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
 }

@@ -75,11 +75,17 @@ fn selecting_toggling_and_editing_a_parameter_change_the_output() {
     let after = harness.state_mut().workbench.texture_data("bright").cloned().expect("bright");
     assert_ne!(before, after, "the pass's output changed");
 
-    // Disabling a pass that others read is refused with the reason; the output pass's own checkbox is not.
+    // Disabling a filter bypasses it: its readers see its input, and the output changes.
+    let combine = harness.state_mut().workbench.texture_data("combine").cloned().expect("combine");
     harness.get_by_label("enable bright").click();
+    harness.run_steps(3);
+    assert!(harness.state().workbench.preset.pass("bright").is_some_and(|p| !p.enabled), "bright is disabled");
+    assert_ne!(harness.state_mut().workbench.texture_data("combine").cloned().expect("combine"), combine);
+    // A scene pass that others read cannot be bypassed: refused, with the reason in the log.
+    harness.get_by_label("enable original").click();
     harness.run_steps(2);
-    assert!(harness.state().workbench.preset.pass("bright").is_some_and(|p| p.enabled), "refused");
-    assert!(harness.state().workbench.log.iter().any(|e| e.text.contains("refused") && e.text.contains("bright")));
+    assert!(harness.state().workbench.preset.pass("original").is_some_and(|p| p.enabled), "refused");
+    assert!(harness.state().workbench.log.iter().any(|e| e.text.contains("refused") && e.text.contains("original")));
 }
 
 #[test]

@@ -43,3 +43,42 @@ fn frames_rerun_only_what_changed() {
     let error = renderer.set_param(&gpu, "combine", "intensty", ParamValue::Number(1.0)).expect_err("unknown");
     assert!(error.to_string().contains("intensty"));
 }
+
+/// Intensity 0: combine reads no blur level, so the bright and blur passes
+/// are skipped and combine is a copy of the original; they rerun, with what
+/// changed meanwhile, once the intensity is back.
+#[test]
+fn intensity_zero_skips_the_bright_and_blur_passes() {
+    let gpu = common::gpu();
+    let prepared = common::preset("bloom.ron", (48, 32), &[], None);
+    let mut renderer =
+        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    renderer.set_param(&gpu, "combine", "intensity", ParamValue::Number(0.0)).expect("sets");
+    let report = renderer.render(&gpu).expect("renders");
+    assert_eq!(ran(&report), ["combine"]);
+    let skipped = report.passes.iter().filter(|p| p.status == PassStatus::Skipped).count();
+    assert_eq!(skipped, 7, "bright and the six blur passes");
+    assert_eq!(
+        renderer.read(&gpu, "combine").expect("reads"),
+        renderer.read(&gpu, "original").expect("reads"),
+        "a copy"
+    );
+
+    let mut scene = renderer.preset().scene.clone();
+    scene.camera.yaw += 20.0;
+    renderer.set_scene(&gpu, scene).expect("sets");
+    assert_eq!(
+        ran(&renderer.render(&gpu).expect("renders")),
+        ["original", "combine"],
+        "the skipped passes stay skipped"
+    );
+    assert!(!renderer.needs_frame(), "a skipped pass asks for no frame");
+
+    renderer.set_param(&gpu, "combine", "intensity", ParamValue::Number(1.0)).expect("sets");
+    assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), 8, "everything but the unchanged original");
+    let full = common::preset("bloom.ron", (48, 32), &["camera.yaw=50"], None);
+    let mut fresh = Renderer::new(&gpu, &full.preset, &full.base_dir, &RenderRequest::default()).expect("builds");
+    fresh.render(&gpu).expect("renders");
+    assert_eq!(renderer.read(&gpu, "combine").expect("reads"), fresh.read(&gpu, "combine").expect("reads"));
+}

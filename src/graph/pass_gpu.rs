@@ -67,6 +67,7 @@ impl SharedLayouts {
 }
 
 /// A pass's target texture and the view passes read it through.
+#[derive(Clone)]
 pub(super) struct Target {
     pub texture: wgpu::Texture,
     pub view: wgpu::TextureView,

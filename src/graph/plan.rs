@@ -35,12 +35,15 @@ pub struct Plan {
     pub order: Vec<usize>,
     /// The status of each pass of the preset, by index.
     pub statuses: Vec<PassStatus>,
+    /// For a disabled pass that an enabled one reads: the input whose
+    /// texture stands in for its own (the pass is bypassed).
+    pub bypassed: Vec<Option<usize>>,
 }
 
 impl Plan {
-    /// True when pass `index` has a texture this frame (it runs or is an input).
+    /// True when pass `index` has a texture this frame (it runs, is an input, or is bypassed).
     pub fn is_needed(&self, index: usize) -> bool {
-        matches!(self.statuses[index], PassStatus::Ran | PassStatus::Input)
+        matches!(self.statuses[index], PassStatus::Ran | PassStatus::Input) || self.bypassed[index].is_some()
     }
 }
 
@@ -82,16 +85,31 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
         let &index = index_of.get(name).ok_or_else(|| GraphError::UnknownPass(name.to_string(), all_names()))?;
         stack.push((index, None::<usize>));
     }
+    let mut bypassed = vec![None; preset.passes.len()];
     while let Some((index, reader)) = stack.pop() {
         let pass = &preset.passes[index];
         let is_injected = injected.contains(&pass.name);
         if !pass.enabled && !is_injected {
-            return Err(match reader {
-                Some(reader) => {
-                    GraphError::DisabledNeeded { needed: pass.name.clone(), by: preset.passes[reader].name.clone() }
+            match (reader, inputs_of[index].first()) {
+                // A disabled filter is bypassed: its readers see its first input.
+                (Some(_), Some(&input)) => {
+                    bypassed[index] = Some(input);
+                    if !needed[index] {
+                        needed[index] = true;
+                        stack.push((input, Some(index)));
+                    }
+                    continue;
                 }
-                None => GraphError::pass(&pass.name, "it is disabled, but it was asked for as an output"),
-            });
+                (Some(reader), None) => {
+                    return Err(GraphError::DisabledNeeded {
+                        needed: pass.name.clone(),
+                        by: preset.passes[reader].name.clone(),
+                    });
+                }
+                (None, _) => {
+                    return Err(GraphError::pass(&pass.name, "it is disabled, but it was asked for as an output"));
+                }
+            }
         }
         if needed[index] {
             continue;
@@ -108,13 +126,13 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
         .enumerate()
         .map(|(index, pass)| match (needed[index], injected.contains(&pass.name), pass.enabled) {
             (true, true, _) => PassStatus::Input,
-            (true, false, _) => PassStatus::Ran,
-            (false, _, false) => PassStatus::Disabled,
+            (true, false, true) => PassStatus::Ran,
+            (_, _, false) => PassStatus::Disabled,
             (false, _, true) => PassStatus::Culled,
         })
         .collect();
     let order = order_all.into_iter().filter(|&index| needed[index]).collect();
-    Ok(Plan { order, statuses })
+    Ok(Plan { order, statuses, bypassed })
 }
 
 /// Kahn's algorithm, taking ready passes in preset order so the order is
@@ -208,6 +226,16 @@ mod tests {
     }
 
     #[test]
+    fn a_disabled_filter_that_is_read_is_bypassed_by_its_first_input() {
+        let mut preset = bloom_like("");
+        preset.passes[1].enabled = false;
+        let plan = compile_plan(&preset, &[], &BTreeSet::new()).expect("compiles");
+        assert_eq!(plan.statuses[1], PassStatus::Disabled);
+        assert_eq!(plan.bypassed[1], Some(0), "bright stands for original");
+        assert_eq!(names(&preset, &plan), ["original", "bright", "blur", "combine"]);
+    }
+
+    #[test]
     fn graph_errors_name_the_passes() {
         let cases = [
             (r#"(name: "bright", filter: "x.wgsl", inputs: ["original"]),"#, "\"bright\""),
@@ -222,9 +250,9 @@ mod tests {
             assert!(error.contains(expected), "{extra}: {error}");
         }
         let mut preset = bloom_like("");
-        preset.passes[1].enabled = false;
+        preset.passes[0].enabled = false;
         let error = compile_plan(&preset, &[], &BTreeSet::new()).expect_err("disabled").to_string();
-        assert!(error.contains("bright is disabled") && error.contains("blur needs"), "{error}");
+        assert!(error.contains("original is disabled") && error.contains("needs"), "{error}");
         let error = compile_plan(&bloom_like(""), &["nope".to_string()], &BTreeSet::new()).expect_err("unknown");
         assert!(error.to_string().contains("\"nope\""));
     }

@@ -93,6 +93,8 @@ pub struct Renderer {
     shader_paths: Vec<Option<PathBuf>>,
     /// Passes changed since the last frame.
     dirty: Vec<bool>,
+    /// The passes asked for, by index.
+    outputs: Vec<usize>,
     timer: Option<PassTimer>,
     time: f32,
 }
@@ -134,6 +136,12 @@ impl Renderer {
                 ));
             }
             let kind = pass.kind().map_err(|reason| GraphError::pass(name, reason))?;
+            if let Some(input) = plan.bypassed[index] {
+                // A bypassed pass shows its input's texture; its readers bind that.
+                sources[index] = true;
+                targets[index] = targets[input].clone();
+                continue;
+            }
             targets[index] = Some(if let Some(data) = request.injected.get(name) {
                 sources[index] = true;
                 let data =
@@ -159,6 +167,15 @@ impl Renderer {
             works: (0..count).map(|_| None).collect(),
             shader_paths: vec![None; count],
             dirty: vec![true; count],
+            outputs: if request.outputs.is_empty() {
+                preset.passes.iter().position(|pass| pass.name == preset.output).into_iter().collect()
+            } else {
+                request
+                    .outputs
+                    .iter()
+                    .filter_map(|name| preset.passes.iter().position(|pass| &pass.name == name))
+                    .collect()
+            },
             timer: None,
             time: request.time,
         };
@@ -244,9 +261,58 @@ impl Renderer {
         files
     }
 
-    /// True when a pass changed since the last frame, so `render` has work to do.
+    /// True when a pass that is wanted changed since the last frame, so
+    /// `render` has work to do.
     pub fn needs_frame(&self) -> bool {
-        self.plan.order.iter().any(|&index| self.dirty[index])
+        let wanted = self.wanted();
+        self.plan.order.iter().any(|&index| self.dirty[index] && wanted[index])
+    }
+
+    /// The passes this frame needs, given the parameter values: the plan's,
+    /// less those that only feed inputs a zero parameter switches off
+    /// (`@zero_skips_inputs`: combine at intensity 0 reads no blur level).
+    fn wanted(&self) -> Vec<bool> {
+        let mut wanted = vec![false; self.preset.passes.len()];
+        for &output in &self.outputs {
+            wanted[output] = true;
+        }
+        for &index in self.plan.order.iter().rev() {
+            if !wanted[index] {
+                continue;
+            }
+            if let Some(input) = self.plan.bypassed[index] {
+                wanted[input] = true;
+                continue;
+            }
+            if matches!(self.works[index], Some(PassWork::Source)) {
+                continue;
+            }
+            let pass = &self.preset.passes[index];
+            let skipped: Vec<usize> = self.works[index]
+                .as_ref()
+                .and_then(PassWork::uniforms)
+                .map(|uniforms| {
+                    uniforms
+                        .layout
+                        .params
+                        .iter()
+                        .filter(|param| {
+                            uniforms.layout.value_of(&param.name, &pass.params).and_then(ParamValue::as_number)
+                                == Some(0.0)
+                        })
+                        .flat_map(|param| param.zero_skips.iter().copied())
+                        .collect()
+                })
+                .unwrap_or_default();
+            for (slot, input) in pass.inputs.iter().enumerate() {
+                if !skipped.contains(&slot)
+                    && let Some(input) = self.index_of(input)
+                {
+                    wanted[input] = true;
+                }
+            }
+        }
+        wanted
     }
 
     /// Sets the time the `Frame` uniform carries; every pass reruns.
@@ -354,12 +420,15 @@ impl Renderer {
     pub fn render(&mut self, gpu: &GpuContext) -> Result<FrameReport, GraphError> {
         let start = Instant::now();
         let output_size = self.preset.size;
+        let wanted = self.wanted();
         let mut changed = vec![false; self.preset.passes.len()];
         for &index in &self.plan.order {
             let upstream =
                 self.preset.passes[index].inputs.iter().any(|input| self.index_of(input).is_some_and(|i| changed[i]));
             changed[index] = self.dirty[index] || upstream;
         }
+        // A skipped pass keeps its change for the frame that wants it again.
+        let carried: Vec<bool> = changed.iter().zip(&wanted).map(|(&changed, &wanted)| changed && !wanted).collect();
         let mut reports: Vec<PassReport> = self
             .preset
             .passes
@@ -367,7 +436,11 @@ impl Renderer {
             .zip(&self.plan.statuses)
             .enumerate()
             .map(|(index, (pass, &status))| {
-                let status = if status == PassStatus::Ran && !changed[index] { PassStatus::Cached } else { status };
+                let status = match status {
+                    PassStatus::Ran if !wanted[index] => PassStatus::Skipped,
+                    PassStatus::Ran if !changed[index] => PassStatus::Cached,
+                    other => other,
+                };
                 PassReport { name: pass.name.clone(), status, ms: None, draws: 0 }
             })
             .collect();
@@ -376,7 +449,7 @@ impl Renderer {
         let command_buffer = gpu.scoped("recording the frame", |device| {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
             for &index in &self.plan.order {
-                if !changed[index] {
+                if !changed[index] || !wanted[index] {
                     continue;
                 }
                 let (Some(target), Some(work)) = (&self.targets[index], &self.works[index]) else { continue };
@@ -465,7 +538,7 @@ impl Renderer {
         } else {
             gpu.wait_idle()?;
         }
-        self.dirty.iter_mut().for_each(|dirty| *dirty = false);
+        self.dirty = carried;
         Ok(FrameReport { passes: reports, wall_ms: start.elapsed().as_secs_f64() * 1e3 })
     }
 

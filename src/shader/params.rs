@@ -162,6 +162,10 @@ pub struct ParamInfo {
     pub range: Option<(f64, f64)>,
     /// `@color`: edit as a colour.
     pub color: bool,
+    /// From `@zero_skips_inputs(k, …)`: while this parameter is zero the
+    /// pass does not read these inputs (by binding order), so what only
+    /// feeds them is skipped.
+    pub zero_skips: Vec<usize>,
     /// The doc comment without its annotations.
     pub doc: String,
 }
@@ -289,6 +293,7 @@ pub fn reflect_params(module: &naga::Module, source: &str, path: &str) -> Result
             default: annotations.default,
             range: annotations.range,
             color: annotations.color,
+            zero_skips: annotations.zero_skips,
             doc: annotations.doc,
         });
     }
@@ -333,6 +338,7 @@ struct Annotations {
     default: ParamValue,
     range: Option<(f64, f64)>,
     color: bool,
+    zero_skips: Vec<usize>,
     doc: String,
 }
 
@@ -343,7 +349,8 @@ fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, Str
     } else {
         ParamValue::Vector(vec![0.0; ty.components as usize])
     };
-    let mut annotations = Annotations { default: zero, range: None, color: false, doc: String::new() };
+    let mut annotations =
+        Annotations { default: zero, range: None, color: false, zero_skips: Vec::new(), doc: String::new() };
     let mut prose = Vec::new();
     for line in lines {
         let mut rest = line.trim_start_matches('/').trim().to_string();
@@ -378,8 +385,17 @@ fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, Str
                         _ => return Err(format!("@range({text}) needs two numbers, the first below the second")),
                     }
                 }
+                ("zero_skips_inputs", Some(text)) => {
+                    annotations.zero_skips = text
+                        .split(',')
+                        .map(|part| part.trim().parse::<usize>())
+                        .collect::<Result<_, _>>()
+                        .map_err(|_| format!("@zero_skips_inputs({text}) needs input indices (0, 1, …)"))?;
+                }
                 (other, _) => {
-                    return Err(format!("unknown annotation @{other} (known: @default(…), @range(a, b), @color)"));
+                    return Err(format!(
+                        "unknown annotation @{other} (known: @default(…), @range(a, b), @color, @zero_skips_inputs(k, …))"
+                    ));
                 }
             }
             rest = format!("{before}{after}");

@@ -93,3 +93,10 @@ pub fn render_injected(preset: &str, size: (u32, u32)) -> Rendered {
         names.iter().map(|name| (name.clone(), Image64::from(&renderer.read(&gpu, name).expect("reads")))).collect();
     Rendered { textures }
 }
+
+/// Asserts that `measured` is within `max_abs` of `reference` (RGB), printing the figures.
+pub fn assert_close(label: &str, measured: &Image64, reference: &Image64, max_abs: f64) {
+    let stats = shaderlab::reference::compare(measured, reference, |_, _| true);
+    println!("{label}: {stats:?}");
+    assert!(stats.max_abs <= max_abs, "{label}: max abs {} above {max_abs}", stats.max_abs);
+}
