@@ -127,7 +127,8 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::R
     let preset = crate::preset::parse_preset(&text, Path::new("copy.ron"))?;
     let request = RenderRequest { outputs: vec!["copy".into()], injected: injected(original), time: 0.0 };
     let mut renderer = Renderer::new(gpu, &preset, Path::new(env!("CARGO_MANIFEST_DIR")), &request)?;
-    let (passes, _) = time_frames(gpu, &mut renderer, frames)?;
+    // The unit every variant is counted in: worth more frames than one variant gets.
+    let (passes, _) = time_frames(gpu, &mut renderer, frames.max(30))?;
     passes.get("copy").copied().context("the adapter has no timestamp queries: the benchmark needs them")
 }
 
