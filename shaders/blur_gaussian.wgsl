@@ -1,7 +1,9 @@
 // A true separable Gaussian blur along one axis: one textureLoad per texel,
 // clamp-to-edge, weights exp(-k²/2σ²) normalised to sum to 1, the kernel cut
 // at 4σ (the tail beyond holds 6e-5 of the weight). σ is given in pixels of
-// the full-resolution output, so a half-resolution pass blurs the same amount.
+// the full-resolution output, so a half-resolution pass blurs the same amount;
+// on a downsampled level (`resampled`) the resampling's own blur comes off σ,
+// which is how the gaussian-mip variant (bloom-mip.ron) blurs its levels.
 
 struct Frame {
     view: mat4x4<f32>,
@@ -29,6 +31,10 @@ struct Params {
     /// 1 blurs along x, 0 along y.
     /// @range(0, 1) @default(1)
     horizontal: u32,
+    /// 1 when the pass runs on a box-downsampled level (downsample.wgsl) that
+    /// combine upsamples: their own blur is taken off σ (see below).
+    /// @range(0, 1) @default(0)
+    resampled: u32,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -42,8 +48,14 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let centre = clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1);
     let horizontal = params.horizontal != 0u;
     let axis = select(vec2<i32>(0, 1), vec2<i32>(1, 0), horizontal);
-    let texels_per_pixel = select(f32(size.y) / frame.output_resolution.y, f32(size.x) / frame.output_resolution.x, horizontal);
-    let sigma = params.sigma * texels_per_pixel;
+    // Full-resolution pixels per texel of this pass's input.
+    let factor = select(frame.output_resolution.y / f32(size.y), frame.output_resolution.x / f32(size.x), horizontal);
+    var variance = max(params.sigma, 0.0) * max(params.sigma, 0.0);
+    if params.resampled != 0u {
+        // The box downsample adds (f² − 1)/12 and the bilinear upsample a tent's f²/6.
+        variance -= (factor * factor - 1.0) / 12.0 + factor * factor / 6.0;
+    }
+    let sigma = sqrt(max(variance, 0.0)) / factor;
     // A vanishing σ is the identity, not a division by zero.
     if !(sigma > 1e-3) {
         return textureLoad(source, centre, 0);

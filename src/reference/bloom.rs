@@ -155,7 +155,7 @@ pub fn box_downsample(source: &Image64, (width, height): (u32, u32)) -> Image64 
     })
 }
 
-/// blur_gaussian_mip.wgsl's σ in texels of a level `factor` times smaller:
+/// blur_gaussian.wgsl's σ in texels with `resampled`, on a level `factor` times smaller:
 /// what the box downsample ((f² − 1)/12) and the bilinear upsample (f²/6)
 /// contribute comes off the variance of `sigma` (full-resolution pixels).
 pub fn mip_sigma(sigma: f64, factor: f64) -> f64 {

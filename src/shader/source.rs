@@ -16,11 +16,10 @@ pub struct ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 14] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 13] = [
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
     ("blur_gaussian_linear.wgsl", include_str!("../../shaders/blur_gaussian_linear.wgsl")),
-    ("blur_gaussian_mip.wgsl", include_str!("../../shaders/blur_gaussian_mip.wgsl")),
     ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
     ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
