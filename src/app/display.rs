@@ -145,27 +145,14 @@ impl DisplayPipeline {
                 bind_group_layouts: &[Some(&layout)],
                 immediate_size: 0,
             });
-            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("display"),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &fullscreen,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: None,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &display,
-                    entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(DISPLAY_FORMAT.into())],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
+            let pipeline = crate::graph::fullscreen_pipeline(
+                device,
+                "display",
+                &pipeline_layout,
+                &fullscreen,
+                &display,
+                DISPLAY_FORMAT,
+            );
             Self { pipeline, layout }
         })
     }

@@ -12,6 +12,6 @@ mod renderer;
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform};
 pub use image_input::{load_image_input, resample_bilinear};
-pub use pass_gpu::ramp_values;
+pub use pass_gpu::{DEPTH_FORMAT, depth_test, fullscreen_pipeline, ramp_values};
 pub use plan::{PassStatus, Plan, compile_plan};
 pub use renderer::{FrameReport, MeshBuffers, PassReport, RenderRequest, Renderer, scaled_size, upload_mesh};

@@ -15,7 +15,51 @@ use crate::shader::{
 };
 
 /// The depth format of scene passes.
-pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The depth test of every scene draw: nearer wins, and is written.
+pub fn depth_test() -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(true),
+        depth_compare: Some(wgpu::CompareFunction::Less),
+        stencil: Default::default(),
+        bias: Default::default(),
+    }
+}
+
+/// A full-screen pipeline: the engine's triangle (`fullscreen.wgsl`'s
+/// `vs_main`) then `fragment`'s `fs_main`, writing one `format` target.
+pub fn fullscreen_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    fullscreen: &wgpu::ShaderModule,
+    fragment: &wgpu::ShaderModule,
+    format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: fullscreen,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: fragment,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &colour_target(format),
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
 
 /// Layouts and samplers every pass shares.
 pub(super) struct SharedLayouts {
@@ -308,13 +352,7 @@ pub(super) fn build_scene_pass(
                     buffers: &buffers,
                 },
                 primitive: wgpu::PrimitiveState { cull_mode: Some(cull), ..Default::default() },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
+                depth_stencil: Some(depth_test()),
                 multisample: Default::default(),
                 fragment: Some(wgpu::FragmentState {
                     module: &checked.module,
@@ -432,28 +470,7 @@ pub(super) fn build_filter_pass(
             bind_group_layouts: &[Some(&shared.uniform), Some(&shared.uniform), Some(&inputs_layout)],
             immediate_size: 0,
         });
-        let targets = colour_target(target.format);
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(pass),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shared.fullscreen,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &checked.module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &targets,
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &checked.module, target.format);
         FilterPass { pipeline, inputs_group, uniforms }
     })
     .map_err(GraphError::from)

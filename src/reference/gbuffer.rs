@@ -130,13 +130,7 @@ pub fn capture_gbuffer(
                 })],
             },
             primitive: wgpu::PrimitiveState { cull_mode: Some(wgpu::Face::Back), ..Default::default() },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: wgpu::TextureFormat::Depth32Float,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
+            depth_stencil: Some(crate::graph::depth_test()),
             multisample: Default::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
@@ -168,7 +162,7 @@ pub fn capture_gbuffer(
             wgpu::TextureFormat::Rgba32Float,
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         );
-        let depth = texture(wgpu::TextureFormat::Depth32Float, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let depth = texture(crate::graph::DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
         let (target_view, depth_view) =
             (target.create_view(&Default::default()), depth.create_view(&Default::default()));
         let mut encoder = device.create_command_encoder(&Default::default());
