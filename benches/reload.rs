@@ -103,11 +103,11 @@ fn main() {
         "original",
         "params.ka",
     );
-    let bloom =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/bloom.ron")).expect("bloom.ron");
+    let bloom = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/bloom-gaussian.ron"))
+        .expect("bloom-gaussian.ron");
     measure(
         &gpu,
-        "combine.wgsl in bloom.ron at 1280×720 (combine alone reruns)",
+        "combine.wgsl in bloom-gaussian.ron at 1280×720 (combine alone reruns)",
         &bloom,
         "combine.wgsl",
         "combine",

@@ -44,7 +44,7 @@ fn seed_bloom_passes_match_their_references() {
 
 #[test]
 fn gaussian_bloom_passes_match_their_references() {
-    let rendered = render_all("bloom.ron");
+    let rendered = render_all("bloom-gaussian.ron");
     let original = rendered.get("original");
     common::assert_close("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
     // σ in pixels of the 1280×720 preset; the passes run at the test's size but

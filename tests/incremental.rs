@@ -50,7 +50,7 @@ fn frames_rerun_only_what_changed() {
 #[test]
 fn intensity_zero_skips_the_bright_and_blur_passes() {
     let gpu = common::gpu();
-    let prepared = common::preset("bloom.ron", (48, 32), &[], None);
+    let prepared = common::preset("bloom-gaussian.ron", (48, 32), &[], None);
     let mut renderer =
         Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
@@ -77,7 +77,7 @@ fn intensity_zero_skips_the_bright_and_blur_passes() {
 
     renderer.set_param(&gpu, "combine", "intensity", ParamValue::Number(1.0)).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), 8, "everything but the unchanged original");
-    let full = common::preset("bloom.ron", (48, 32), &["camera.yaw=50"], None);
+    let full = common::preset("bloom-gaussian.ron", (48, 32), &["camera.yaw=50"], None);
     let mut fresh = Renderer::new(&gpu, &full.preset, &full.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "combine").expect("reads"), fresh.read(&gpu, "combine").expect("reads"));

@@ -4,11 +4,13 @@
 //! the error of its bloom term and of each blur level against an f64 target.
 
 mod plot;
+mod pyramid;
 mod run;
 mod target;
 mod variants;
 
 pub use plot::write_plot;
+pub use pyramid::{MIN_LEVEL_TEXELS, PyramidFit, chain_passes, fit_weights, level_sizes, refit_preset};
 pub use run::{BenchOptions, BenchRow, SigmaRow, run, sigma_sweep, write_csv};
 pub use target::{BloomTarget, level_sigmas};
 pub use variants::{VARIANTS, Variant};

@@ -6,11 +6,13 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 
+use super::pyramid::refit_preset;
 use super::target::{BloomTarget, level_sigmas};
-use super::variants::{VARIANTS, Variant, variant};
+use super::variants::{Levels, VARIANTS, Variant, variant};
 use crate::commands::render::{PreparedPreset, RenderOptions, prepare};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
+use crate::reference::PyramidKernel;
 use crate::reference::{ErrorStats, Image64, compare};
 use crate::shader::ParamValue;
 
@@ -41,8 +43,9 @@ pub struct BenchRow {
     pub copies: f64,
     /// Error of the bloom term (combine − original) against the target.
     pub bloom: ErrorStats,
-    /// Relative RMS error of each blur level against the target's.
-    pub level_rel_rms: [f64; 3],
+    /// Relative RMS error of each blur level against the target's, for the
+    /// variants that have the levels as passes (a pyramid's are folded into its one chain).
+    pub level_rel_rms: Option<[f64; 3]>,
     /// Median GPU ms of each pass that ran.
     pub passes: Vec<(String, f64)>,
 }
@@ -142,32 +145,57 @@ fn at_size(image: &Image64, (width, height): (u32, u32)) -> Image64 {
     })
 }
 
-/// A variant's renderer over `original`, its σ set for the size.
+/// A variant's preset at `size`, its levels set for the three σ.
+fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> anyhow::Result<PreparedPreset> {
+    let mut prepared = prepared(variant.preset, size)?;
+    match variant.levels {
+        Levels::Fixed => {}
+        Levels::Gaussian => {
+            for (level, sigma) in sigmas.iter().enumerate() {
+                for pass in [format!("blur{}_h", level + 1), format!("blur{}", level + 1)] {
+                    let desc = prepared
+                        .preset
+                        .pass_mut(&pass)
+                        .with_context(|| format!("{} has no pass {pass}", variant.preset))?;
+                    desc.params.insert("sigma".into(), ParamValue::Number(*sigma));
+                }
+            }
+        }
+        Levels::Pyramid(kernel) => {
+            refit_preset(&mut prepared.preset, kernel, sigmas, kernel == PyramidKernel::CallOfDuty);
+        }
+    }
+    Ok(prepared)
+}
+
+/// A renderer of `prepared` over `original` that keeps the outputs the
+/// errors are taken on.
 fn variant_renderer(
     gpu: &GpuContext,
     variant: &Variant,
+    prepared: &PreparedPreset,
     original: &TextureData,
-    sigmas: [f64; 3],
 ) -> anyhow::Result<Renderer> {
-    let size = (original.width, original.height);
-    let mut prepared = prepared(variant.preset, size)?;
-    if variant.takes_sigma {
-        for (level, sigma) in sigmas.iter().enumerate() {
-            for pass in [format!("blur{}_h", level + 1), format!("blur{}", level + 1)] {
-                let desc = prepared
-                    .preset
-                    .pass_mut(&pass)
-                    .with_context(|| format!("{} has no pass {pass}", variant.preset))?;
-                desc.params.insert("sigma".into(), ParamValue::Number(*sigma));
-            }
-        }
+    let mut outputs = vec!["combine".to_string()];
+    if variant.has_separate_levels() {
+        outputs.extend(["blur1", "blur2", "blur3"].map(String::from));
     }
-    // Full floats for combine: its f16 rounding of the original (about 5e-4 of
-    // values near 1) would otherwise swamp the error of a faint bloom term.
-    prepared.preset.pass_mut("combine").context("no combine pass")?.format = crate::preset::PassFormat::Rgba32Float;
-    let outputs = ["combine", "blur1", "blur2", "blur3"].map(String::from).to_vec();
     let request = RenderRequest { outputs, injected: injected(original), time: 0.0 };
     Ok(Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?)
+}
+
+/// The same with combine in full floats, for the errors: its f16 rounding of
+/// the original (about 5e-4 of values near 1) would otherwise swamp the
+/// error of a faint bloom term. Timings use the preset's own format.
+fn accuracy_renderer(
+    gpu: &GpuContext,
+    variant: &Variant,
+    prepared: &PreparedPreset,
+    original: &TextureData,
+) -> anyhow::Result<Renderer> {
+    let mut prepared = prepared.clone();
+    prepared.preset.pass_mut("combine").context("no combine pass")?.format = crate::preset::PassFormat::Rgba32Float;
+    variant_renderer(gpu, variant, &prepared, original)
 }
 
 fn chosen(options: &BenchOptions) -> anyhow::Result<Vec<Variant>> {
@@ -200,19 +228,27 @@ pub fn run(
         let target = BloomTarget::new(&original64);
         let copy = copy_ms(gpu, &original, options.frames)?;
         for variant in &variants {
-            let mut renderer = variant_renderer(gpu, variant, &original, level_sigmas(size.1))?;
-            let (passes, wall_ms) = time_frames(gpu, &mut renderer, options.frames)?;
+            let prepared = variant_preset(variant, size, level_sigmas(size.1))?;
+            let mut timed = variant_renderer(gpu, variant, &prepared, &original)?;
+            let (passes, wall_ms) = time_frames(gpu, &mut timed, options.frames)?;
             let ms: f64 = passes.values().sum();
+            let mut renderer = accuracy_renderer(gpu, variant, &prepared, &original)?;
+            renderer.render(gpu)?;
             let combine = Image64::from(&renderer.read(gpu, "combine")?);
             let bloom = combine.map(|x, y, texel| {
                 let base = original64.texels[(y * size.0 + x) as usize];
                 [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
             });
-            let mut level_rel_rms = [0.0; 3];
-            for (level, error) in level_rel_rms.iter_mut().enumerate() {
-                let measured = at_size(&Image64::from(&renderer.read(gpu, &format!("blur{}", level + 1))?), size);
-                *error = compare(&measured, &target.levels[level], |_, _| true).rel_rms;
-            }
+            let level_rel_rms = if variant.has_separate_levels() {
+                let mut errors = [0.0; 3];
+                for (level, error) in errors.iter_mut().enumerate() {
+                    let measured = at_size(&Image64::from(&renderer.read(gpu, &format!("blur{}", level + 1))?), size);
+                    *error = compare(&measured, &target.levels[level], |_, _| true).rel_rms;
+                }
+                Some(errors)
+            } else {
+                None
+            };
             let row = BenchRow {
                 size,
                 variant: variant.name.to_string(),
@@ -232,7 +268,8 @@ pub fn run(
 }
 
 /// The post chain's GPU ms with all levels at each σ, at `size`, for the
-/// variants that take σ: the exact Gaussian's cost grows with σ, the mip one's does not.
+/// variants that take σ: the exact Gaussian's cost grows with σ, the mip
+/// ones' nearly not (a pyramid only grows a level each time σ doubles).
 pub fn sigma_sweep(
     gpu: &GpuContext,
     options: &BenchOptions,
@@ -241,9 +278,10 @@ pub fn sigma_sweep(
 ) -> anyhow::Result<Vec<SigmaRow>> {
     let original = input_image(gpu, options, size)?;
     let mut rows = Vec::new();
-    for variant in chosen(options)?.iter().filter(|variant| variant.takes_sigma) {
+    for variant in chosen(options)?.iter().filter(|variant| variant.takes_sigma()) {
         for &sigma in sigmas {
-            let mut renderer = variant_renderer(gpu, variant, &original, [sigma; 3])?;
+            let prepared = variant_preset(variant, size, [sigma; 3])?;
+            let mut renderer = variant_renderer(gpu, variant, &prepared, &original)?;
             let (passes, _) = time_frames(gpu, &mut renderer, options.frames)?;
             rows.push(SigmaRow { variant: variant.name.to_string(), sigma, ms: passes.values().sum() });
         }
@@ -259,8 +297,13 @@ pub fn write_csv(path: &Path, rows: &[BenchRow]) -> anyhow::Result<()> {
     for row in rows {
         let megapixels = f64::from(row.size.0) * f64::from(row.size.1) / 1e6;
         let passes: Vec<String> = row.passes.iter().map(|(name, ms)| format!("{name}={ms:.4}")).collect();
+        // A pyramid has no separate levels: their columns stay empty.
+        let levels = match row.level_rel_rms {
+            Some(errors) => errors.map(|error| format!("{error:.6e}")).join(","),
+            None => ",,".to_string(),
+        };
         text.push_str(&format!(
-            "{}x{},{},{:.4},{:.3},{:.6e},{:.6e},{:.2},{:.4},{:.4},{:.4},{:.6e},{:.6e},{:.6e},{}\n",
+            "{}x{},{},{:.4},{:.3},{:.6e},{:.6e},{:.2},{:.4},{:.4},{:.4},{},{}\n",
             row.size.0,
             row.size.1,
             row.variant,
@@ -272,9 +315,7 @@ pub fn write_csv(path: &Path, rows: &[BenchRow]) -> anyhow::Result<()> {
             row.wall_ms,
             row.copy_ms,
             row.ms / megapixels,
-            row.level_rel_rms[0],
-            row.level_rel_rms[1],
-            row.level_rel_rms[2],
+            levels,
             passes.join(";"),
         ));
     }

@@ -1,6 +1,21 @@
 //! The blur variants, each a preset of its own whose pass names follow the
-//! bloom contract (`bright`, `blur1`…`blur3`, `combine`), so every one is
-//! measured and compared the same way.
+//! bloom contract (`bright`, then the levels, then `combine`), so every one
+//! is measured and compared the same way.
+
+use crate::reference::PyramidKernel;
+
+/// How a variant makes its blur levels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Levels {
+    /// The seed's fixed box cascade, `blur1`…`blur3`: no σ to set.
+    Fixed,
+    /// `blur1`…`blur3`, each from a pair `blur<k>_h`, `blur<k>` taking `sigma`
+    /// (full-resolution pixels), set per size.
+    Gaussian,
+    /// A weighted downsample/upsample chain (`down<N>`, `up<N>`) whose one
+    /// output holds all three levels; refitted for every size and σ.
+    Pyramid(PyramidKernel),
+}
 
 /// One variant of the bloom's blur levels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -9,38 +24,59 @@ pub struct Variant {
     pub name: &'static str,
     /// Its preset, in the project's `presets/` folder.
     pub preset: &'static str,
-    /// Whether its levels take `sigma` (in full-resolution pixels), set per size.
-    pub takes_sigma: bool,
+    pub levels: Levels,
     pub description: &'static str,
 }
 
-/// The variants this build has. `pyramid` (a CoD: AW downsample chain with a
-/// Karis average and a tent upsample) and `dual` (Bjørge's dual filter) are
-/// not built yet.
-pub const VARIANTS: [Variant; 4] = [
+impl Variant {
+    /// Whether its levels follow the σ it is given.
+    pub fn takes_sigma(&self) -> bool {
+        self.levels != Levels::Fixed
+    }
+
+    /// Whether it has the three levels as passes of their own.
+    pub fn has_separate_levels(&self) -> bool {
+        !matches!(self.levels, Levels::Pyramid(_))
+    }
+}
+
+/// Every variant.
+pub const VARIANTS: [Variant; 6] = [
     Variant {
         name: "seed",
         preset: "bloom-seed.ron",
-        takes_sigma: false,
+        levels: Levels::Fixed,
         description: "the seed's 13-tap box cascade at full resolution (a box, not a Gaussian)",
     },
     Variant {
         name: "gaussian",
-        preset: "bloom.ron",
-        takes_sigma: true,
+        preset: "bloom-gaussian.ron",
+        levels: Levels::Gaussian,
         description: "separable Gaussian, one tap per texel to 4σ",
     },
     Variant {
         name: "gaussian-linear",
         preset: "bloom-linear.ron",
-        takes_sigma: true,
+        levels: Levels::Gaussian,
         description: "the same weights, bilinear taps merged in pairs (Rákos)",
     },
     Variant {
         name: "gaussian-mip",
         preset: "bloom-mip.ron",
-        takes_sigma: true,
+        levels: Levels::Gaussian,
         description: "each level blurred on a box-downsampled level (1/2, 1/4, 1/16), upsampled bilinearly",
+    },
+    Variant {
+        name: "pyramid",
+        preset: "bloom-pyramid.ron",
+        levels: Levels::Pyramid(PyramidKernel::CallOfDuty),
+        description: "CoD: AW 13-tap downsamples (Karis average first), 3×3 tent upsamples, fitted level weights",
+    },
+    Variant {
+        name: "dual",
+        preset: "bloom.ron",
+        levels: Levels::Pyramid(PyramidKernel::Dual),
+        description: "Bjørge's dual filter (5-tap down, 8-tap up) in the same weighted chain",
     },
 ];
 

@@ -16,8 +16,12 @@ pub struct BenchOutputs {
 
 fn print_row(row: &BenchRow) {
     let megapixels = f64::from(row.size.0) * f64::from(row.size.1) / 1e6;
+    let levels = match row.level_rel_rms {
+        Some(errors) => errors.map(|error| format!("{error:.2e}")).join(" "),
+        None => "(one chain for all three)".to_string(),
+    };
     println!(
-        "{:>9}  {:<16} {:>9.2} {:>7.2} {:>9.2} {:>10.3e} {:>10.3e} {:>7.1}   {:.2e} {:.2e} {:.2e}",
+        "{:>9}  {:<16} {:>9.2} {:>7.2} {:>9.2} {:>10.3e} {:>10.3e} {:>7.1}   {}",
         format!("{}x{}", row.size.0, row.size.1),
         row.variant,
         row.ms,
@@ -26,9 +30,7 @@ fn print_row(row: &BenchRow) {
         row.bloom.rel_rms,
         row.bloom.max_abs,
         row.bloom.psnr,
-        row.level_rel_rms[0],
-        row.level_rel_rms[1],
-        row.level_rel_rms[2],
+        levels,
     );
 }
 
@@ -42,7 +44,6 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
     for variant in VARIANTS {
         println!("  {:<16} {}", variant.name, variant.description);
     }
-    println!("not built yet: pyramid (CoD: AW 13-tap downsample + tent upsample), dual (Bjørge's dual filter)");
     println!(
         "\n{:>9}  {:<16} {:>9} {:>7} {:>9} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
         "size", "variant", "GPU ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"

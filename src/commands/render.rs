@@ -28,6 +28,7 @@ pub struct RenderOptions {
 }
 
 /// A preset with the command line's changes, and the folder its paths resolve against.
+#[derive(Clone)]
 pub struct PreparedPreset {
     pub preset: Preset,
     pub base_dir: PathBuf,

@@ -1,12 +1,13 @@
 //! f64 versions of every built-in pass, evaluated on the CPU from the same
 //! inputs the GPU gets, to measure how far the GPU's output is from exact:
 //! the shading models from a captured G-buffer of barycentric coordinates,
-//! the post passes from the very texture the GPU read.
+//! the post passes (and the pyramid blooms' chains) from the very texture the GPU read.
 
 mod bloom;
 mod compare;
 mod gbuffer;
 mod image;
+mod pyramid;
 mod shading;
 
 pub use bloom::{
@@ -16,4 +17,7 @@ pub use bloom::{
 pub use compare::{ErrorStats, compare};
 pub use gbuffer::{GBuffer, capture_gbuffer};
 pub use image::Image64;
+pub use pyramid::{
+    PyramidKernel, cod_downsample, dual_downsample, dual_upsample, pyramid_bloom, pyramid_downs, tent_upsample,
+};
 pub use shading::{ShadedReference, ShadingModel, shade_gbuffer};

@@ -16,7 +16,8 @@ pub struct ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 13] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 18] = [
+    ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
     ("blur_gaussian_linear.wgsl", include_str!("../../shaders/blur_gaussian_linear.wgsl")),
@@ -25,10 +26,14 @@ pub const BUILTIN_SHADERS: [(&str, &str); 13] = [
     ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
     ("display.wgsl", include_str!("../../shaders/display.wgsl")),
     ("downsample.wgsl", include_str!("../../shaders/downsample.wgsl")),
+    ("dual_down.wgsl", include_str!("../../shaders/dual_down.wgsl")),
+    ("dual_up.wgsl", include_str!("../../shaders/dual_up.wgsl")),
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
     ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
+    ("pyramid_down.wgsl", include_str!("../../shaders/pyramid_down.wgsl")),
+    ("pyramid_up.wgsl", include_str!("../../shaders/pyramid_up.wgsl")),
     ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
 ];
 

@@ -141,7 +141,7 @@ pub fn cases(max_texture: u32) -> Vec<StressCase> {
             cases.push(case);
         }
     }
-    let bloom = "bloom.ron";
+    let bloom = "bloom-gaussian.ron";
     let seed = "bloom-seed.ron";
     for (threshold, check) in [("0", None), ("1", Some(1.0)), ("1.5", Some(1.5)), ("-0.5", Some(-0.5))] {
         let mut case =

@@ -62,6 +62,12 @@ fn hostile_image(hostile: Hostile, (width, height): (u32, u32)) -> TextureData {
     data
 }
 
+/// Whether the pass `name` is a blur level of some variant: a `blur<k>` pass,
+/// a mip `level<k>`, or a pyramid's `down<N>`/`up<N>`.
+fn is_level(name: &str) -> bool {
+    ["blur", "level", "down", "up"].iter().any(|prefix| name.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty()))
+}
+
 fn fail(case: &StressCase, note: String) -> CaseResult {
     CaseResult {
         case: case.name.clone(),
@@ -182,9 +188,10 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
                 }
                 _ => None,
             },
-            Check::LevelsZero => ["blur1", "blur2", "blur3"]
+            Check::LevelsZero => textures
                 .iter()
-                .filter_map(|name| textures.get(*name))
+                .filter(|(name, _)| is_level(name))
+                .map(|(_, data)| data)
                 .flat_map(|data| data.texels.iter().flat_map(|t| t[..3].iter().map(|v| f64::from(v.abs()))))
                 .reduce(f64::max),
             Check::CombineIsOriginal => match (image("original"), image("combine")) {

@@ -1,0 +1,239 @@
+//! The pyramid variants' chains for a size and three σ: how deep the
+//! pyramid goes, the level weights fitted in f64 so that the weighted chain
+//! approximates the target's three Gaussians, and the passes that run it.
+//! The fit is a least-squares one over the responses to scattered impulses
+//! (highlights at every sub-texel phase), so it does not depend on the image.
+
+use std::collections::BTreeMap;
+
+use crate::preset::{PassDesc, PassFormat, Preset};
+use crate::reference::{Image64, PyramidKernel, pyramid_bloom, pyramid_downs};
+use crate::shader::ParamValue;
+
+/// The smallest level side worth a pass: below it a level is a few texels
+/// of nearly uniform colour, and a further level adds nothing but a pass.
+pub const MIN_LEVEL_TEXELS: u32 = 4;
+
+/// σ of the widest Gaussian a level of `level` halvings represents, in
+/// full-resolution pixels, beyond which the pyramid need not go deeper:
+/// one level past the widest σ is enough to carry its tail.
+fn deep_enough(level: usize, sigma_max: f64) -> bool {
+    f64::from(1u32 << level.min(30)) >= 2.0 * sigma_max
+}
+
+/// The sizes of levels 1, 2, … (each half the one before, as the preset's
+/// `scale` rounds them), down to where a level is a few texels or deep
+/// enough for `sigma_max`; at least two levels.
+pub fn level_sizes((width, height): (u32, u32), sigma_max: f64) -> Vec<(u32, u32)> {
+    let mut sizes = Vec::new();
+    for level in 1..=24 {
+        let size = crate::graph::scaled_size((width, height), 0.5f32.powi(level as i32));
+        if sizes.len() >= 2 && (size.0.min(size.1) < MIN_LEVEL_TEXELS || deep_enough(level - 1, sigma_max)) {
+            break;
+        }
+        sizes.push(size);
+    }
+    sizes
+}
+
+/// Fitted level weights and how well they fit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PyramidFit {
+    pub sizes: Vec<(u32, u32)>,
+    pub weights: Vec<f64>,
+    /// Relative RMS error of the fitted chain against the target on the impulses.
+    pub rel_rms: f64,
+}
+
+/// A deterministic scatter of unit impulses (red channel), one per cell of
+/// a grid, at pseudo-random positions inside, kept `margin` pixels from the edges.
+fn impulses((width, height): (u32, u32), margin: u32) -> Vec<(u32, u32)> {
+    let cell = (width.min(height) / 6).max(4);
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = |limit: u32| {
+        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        ((state >> 33) % u64::from(limit.max(1))) as u32
+    };
+    let mut points = Vec::new();
+    let (inner_w, inner_h) = (width.saturating_sub(2 * margin), height.saturating_sub(2 * margin));
+    for cell_y in 0..(inner_h / cell).max(1) {
+        for cell_x in 0..(inner_w / cell).max(1) {
+            let x = (margin + cell_x * cell + next(cell)).min(width - 1);
+            let y = (margin + cell_y * cell + next(cell)).min(height - 1);
+            points.push((x, y));
+        }
+    }
+    points
+}
+
+/// The target's bloom term for `points`: Σ over the three σ of a unit,
+/// normalised discrete Gaussian around each impulse, cut at 6σ.
+fn target_response(size: (u32, u32), points: &[(u32, u32)], sigmas: [f64; 3]) -> Vec<f64> {
+    let mut target = vec![0.0; size.0 as usize * size.1 as usize];
+    for sigma in sigmas {
+        let radius = (6.0 * sigma).ceil() as i64;
+        let kernel: Vec<f64> = if sigma <= 1e-3 {
+            vec![1.0]
+        } else {
+            (-radius..=radius).map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp()).collect()
+        };
+        let radius = (kernel.len() as i64 - 1) / 2;
+        let total: f64 = kernel.iter().sum();
+        for &(px, py) in points {
+            for (dy, wy) in (-radius..=radius).zip(&kernel) {
+                let y = i64::from(py) + dy;
+                if y < 0 || y >= i64::from(size.1) {
+                    continue;
+                }
+                for (dx, wx) in (-radius..=radius).zip(&kernel) {
+                    let x = i64::from(px) + dx;
+                    if x < 0 || x >= i64::from(size.0) {
+                        continue;
+                    }
+                    target[y as usize * size.0 as usize + x as usize] += wx * wy / (total * total);
+                }
+            }
+        }
+    }
+    target
+}
+
+/// The non-negative x that minimises xᵀ `gram` x − 2 `rhs`ᵀ x (least squares
+/// from its normal equations), by coordinate descent: a negative level weight
+/// would subtract a ring of darkness around every highlight.
+fn non_negative_least_squares(gram: &[Vec<f64>], rhs: &[f64]) -> Vec<f64> {
+    let mut x = vec![0.0; rhs.len()];
+    for _ in 0..10_000 {
+        let mut change: f64 = 0.0;
+        for i in 0..x.len() {
+            let others: f64 = (0..x.len()).filter(|&j| j != i).map(|j| gram[i][j] * x[j]).sum();
+            let next = ((rhs[i] - others) / gram[i][i]).max(0.0);
+            change = change.max((next - x[i]).abs());
+            x[i] = next;
+        }
+        if change < 1e-12 {
+            break;
+        }
+    }
+    x
+}
+
+/// The level weights that make the pyramid of `kernel` at `size` closest
+/// (non-negative least squares) to the three Gaussians of `sigmas` (full-resolution pixels).
+pub fn fit_weights(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3]) -> PyramidFit {
+    let sigma_max = sigmas.iter().copied().fold(0.0, f64::max);
+    let sizes = level_sizes(size, sigma_max);
+    let margin = ((6.0 * sigma_max).ceil() as u32).min(size.0.min(size.1) / 4);
+    let points = impulses(size, margin);
+    let mut image = Image64::new(size.0, size.1);
+    for &(x, y) in &points {
+        image.texels[(y * size.0 + x) as usize] = [1.0, 0.0, 0.0, 1.0];
+    }
+    let target = target_response(size, &points, sigmas);
+    let downs = pyramid_downs(&image, kernel, &sizes, false);
+    // The chain is linear in its weights: each level's response with weight 1 alone.
+    let responses: Vec<Vec<f64>> = (0..sizes.len())
+        .map(|level| {
+            let mut unit = vec![0.0; sizes.len()];
+            unit[level] = 1.0;
+            let bloom = pyramid_bloom(&downs, kernel, &unit);
+            let (width, height) = (f64::from(size.0), f64::from(size.1));
+            (0..size.1)
+                .flat_map(|y| (0..size.0).map(move |x| (x, y)))
+                .map(|(x, y)| bloom.sample_bilinear((f64::from(x) + 0.5) / width, (f64::from(y) + 0.5) / height)[0])
+                .collect()
+        })
+        .collect();
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let gram: Vec<Vec<f64>> = responses.iter().map(|a| responses.iter().map(|b| dot(a, b)).collect()).collect();
+    let rhs: Vec<f64> = responses.iter().map(|a| dot(a, &target)).collect();
+    let weights = non_negative_least_squares(&gram, &rhs);
+    let residual: f64 = (0..target.len())
+        .map(|i| {
+            let fitted: f64 = responses.iter().zip(&weights).map(|(r, w)| r[i] * w).sum();
+            (fitted - target[i]).powi(2)
+        })
+        .sum();
+    let rel_rms = (residual / dot(&target, &target)).sqrt();
+    PyramidFit { sizes, weights, rel_rms }
+}
+
+/// The shaders of a kernel's downsample and upsample passes.
+fn shaders(kernel: PyramidKernel) -> (&'static str, &'static str) {
+    match kernel {
+        PyramidKernel::CallOfDuty => ("pyramid_down.wgsl", "pyramid_up.wgsl"),
+        PyramidKernel::Dual => ("dual_down.wgsl", "dual_up.wgsl"),
+    }
+}
+
+fn filter(
+    name: String,
+    shader: &str,
+    inputs: Vec<String>,
+    params: BTreeMap<String, ParamValue>,
+    scale: f32,
+) -> PassDesc {
+    PassDesc {
+        name,
+        scene: None,
+        filter: Some(shader.to_string()),
+        image: None,
+        inputs,
+        params,
+        enabled: true,
+        format: PassFormat::default(),
+        scale,
+    }
+}
+
+/// The passes of the chain from `bright`: `down1`…`downN`, then `up{N−1}`…`up1`
+/// carrying the weighted levels back up; `up1` is what combine adds.
+pub fn chain_passes(kernel: PyramidKernel, fit: &PyramidFit, karis: bool) -> Vec<PassDesc> {
+    let (down_shader, up_shader) = shaders(kernel);
+    let levels = fit.sizes.len();
+    let scale = |level: usize| 0.5f32.powi(level as i32);
+    let mut passes = Vec::new();
+    for level in 1..=levels {
+        let source = if level == 1 { "bright".to_string() } else { format!("down{}", level - 1) };
+        let mut params = BTreeMap::new();
+        if kernel == PyramidKernel::CallOfDuty {
+            params.insert("karis".to_string(), ParamValue::Number(f64::from(u8::from(karis && level == 1))));
+        }
+        passes.push(filter(format!("down{level}"), down_shader, vec![source], params, scale(level)));
+    }
+    for level in (1..levels).rev() {
+        let coarse = if level + 1 == levels { format!("down{levels}") } else { format!("up{}", level + 1) };
+        let coarse_weight = if level + 1 == levels { fit.weights[levels - 1] } else { 1.0 };
+        let params = BTreeMap::from([
+            ("coarse_weight".to_string(), ParamValue::Number(coarse_weight)),
+            ("fine_weight".to_string(), ParamValue::Number(fit.weights[level - 1])),
+        ]);
+        passes.push(filter(
+            format!("up{level}"),
+            up_shader,
+            vec![coarse, format!("down{level}")],
+            params,
+            scale(level),
+        ));
+    }
+    passes
+}
+
+/// Whether `pass` belongs to a pyramid chain (`down<N>` or `up<N>`).
+fn is_chain_pass(pass: &PassDesc) -> bool {
+    ["down", "up"].iter().any(|prefix| {
+        pass.name.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
+    })
+}
+
+/// Replaces `preset`'s chain by the one fitted for its size and `sigmas`,
+/// keeping everything else (scene, bright pass, combine and their params).
+pub fn refit_preset(preset: &mut Preset, kernel: PyramidKernel, sigmas: [f64; 3], karis: bool) -> PyramidFit {
+    let fit = fit_weights(kernel, preset.size, sigmas);
+    let position = preset.passes.iter().position(is_chain_pass).unwrap_or(preset.passes.len());
+    preset.passes.retain(|pass| !is_chain_pass(pass));
+    let chain = chain_passes(kernel, &fit, karis);
+    let at = position.min(preset.passes.len());
+    preset.passes.splice(at..at, chain);
+    fit
+}
