@@ -2,6 +2,9 @@
 // evenly weighted bilinear taps at -0.6 … 0.6 × sample_distance in texture
 // coordinates, along one axis. The seed's text calls it Gaussian; the code is
 // a box, kept here on purpose. blur_gaussian.wgsl is the true Gaussian.
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Params {
     /// Spread of the taps in texture coordinates (the tap span is 1.2 × this).

@@ -4,6 +4,9 @@
 // the full-resolution output, so a half-resolution pass blurs the same amount;
 // on a downsampled level (`resampled`) the resampling's own blur comes off σ,
 // which is how the gaussian-mip variant (bloom-mip.ron) blurs its levels.
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Frame {
     view: mat4x4<f32>,

@@ -3,6 +3,9 @@
 // linear filtering then returns exactly their weighted sum (D. Rákos,
 // "Efficient Gaussian blur with linear sampling", 2010). Clamp-to-edge
 // sampling keeps the edge exact: a pair past the edge reads the edge texel twice.
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Frame {
     view: mat4x4<f32>,

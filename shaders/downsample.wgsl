@@ -1,6 +1,9 @@
 // A box downsample: each output texel is the mean of the input texels whose
 // centres fall inside it (an f × f block when the sizes divide). The first
 // step of gaussian-mip: blurring at a coarser level costs a fraction of the taps.
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Frame {
     view: mat4x4<f32>,

@@ -1,6 +1,9 @@
 // Bjørge's dual-filter downsample (ARM, SIGGRAPH 2015), one step of the dual
 // bloom: the centre tap (weight ½) and four diagonal bilinear taps one source
 // texel away (⅛ each) — five taps over a 4×4 texel footprint.
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;

@@ -3,6 +3,9 @@
 // each) and four diagonal ones half a texel away (2/12 each), plus this
 // level with its weight — the same weighted chain as pyramid_up.wgsl, with
 // weights fitted to the bloom's three Gaussians (src/bench/pyramid.rs).
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Params {
     /// Weight of the coarser input (1 inside the chain; the coarsest level's

@@ -2,6 +2,9 @@
 // step of the pyramid bloom: 13 bilinear taps over a 6×6 texel footprint,
 // grouped into five boxes of four — the inner one weighs ½, the four
 // overlapping outer ones ⅛ each — which keeps the chain from aliasing.
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Params {
     /// 1 weights each box by 1 / (1 + luma) and renormalises (the Karis

@@ -3,6 +3,9 @@
 // level with its weight. Carried up the chain, the result is a weighted sum
 // of every level; the weights are fitted to the bloom's three Gaussians
 // (src/bench/pyramid.rs).
+//
+// @zero_preserving: zero colour in gives zero colour out, so the engine may skip
+// this pass (its texture cleared) while everything it reads is known to be zero.
 
 struct Params {
     /// Weight of the coarser input (1 inside the chain; the coarsest level's

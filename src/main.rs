@@ -78,6 +78,10 @@ enum Command {
         /// Also sweep σ from 2 to 64 pixels at the first size.
         #[arg(long)]
         sigma_sweep: bool,
+        /// Instead: render bloom.ron this many frames at the first size (default
+        /// 64x64) and fail if live GPU objects or host memory grew.
+        #[arg(long, value_name = "FRAMES")]
+        soak: Option<usize>,
     },
     /// Run every preset and variant under hostile inputs; exit non-zero if a case fails.
     Stress {
@@ -145,7 +149,10 @@ fn main() -> ExitCode {
         Some(Command::Watch { preset, output, options }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)
             .and_then(|gpu| watch::run(&gpu, &preset, &output, &options.into(), &mut std::io::stdout())),
-        Some(Command::Bench { sizes, variants, input, csv, plot, frames, sigma_sweep }) => {
+        Some(Command::Bench { sizes, soak: Some(frames), .. }) => GpuContext::new_headless()
+            .map_err(anyhow::Error::from)
+            .and_then(|gpu| bench::run_soak(&gpu, sizes.first().copied().unwrap_or((64, 64)), frames)),
+        Some(Command::Bench { sizes, variants, input, csv, plot, frames, sigma_sweep, soak: None }) => {
             let sizes = if sizes.is_empty() { vec![(512, 512), (1280, 720), (1920, 1080)] } else { sizes };
             let options = shaderlab::bench::BenchOptions { sizes, variants, input, frames: frames.max(1) };
             let outputs = bench::BenchOutputs { csv, plot, sigma_sweep };

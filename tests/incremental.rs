@@ -82,3 +82,37 @@ fn intensity_zero_skips_the_bright_and_blur_passes() {
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "combine").expect("reads"), fresh.read(&gpu, "combine").expect("reads"));
 }
+
+/// Nothing to bloom: once the probe of the bright pass finds no texel above
+/// the threshold, the following frames skip the dual filter's chain (its
+/// textures cleared to zero instead) and combine's output is what the whole
+/// chain gives. When a highlight appears, the probe sees it in that frame and
+/// the frame after catches up, ending where a fresh render is.
+#[test]
+fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
+    let gpu = common::gpu();
+    let dim = common::preset("bloom.ron", (64, 48), &["original.ks=0", "original.kd=0.5"], None);
+    let request = RenderRequest { skip_zero_chains: true, ..Default::default() };
+    let mut renderer = Renderer::new(&gpu, &dim.preset, &dim.base_dir, &request).expect("builds");
+    let chain = dim.preset.passes.iter().filter(|p| p.name.starts_with("down") || p.name.starts_with("up")).count();
+    assert!(chain >= 4, "{chain}");
+    assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), chain + 3, "the first frame runs everything");
+    let full_chain = renderer.read(&gpu, "combine").expect("reads");
+
+    renderer.set_time(1.0);
+    let report = renderer.render(&gpu).expect("renders");
+    assert_eq!(ran(&report), ["original", "bright", "combine"], "the chain is skipped");
+    let skipped = report.passes.iter().filter(|p| p.status == PassStatus::Skipped).count();
+    assert_eq!(skipped, chain);
+    assert_eq!(renderer.read(&gpu, "combine").expect("reads"), full_chain, "the output is unchanged");
+    assert!(!renderer.needs_frame());
+
+    renderer.set_param(&gpu, "original", "ks", ParamValue::Number(0.6)).expect("sets");
+    assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["original", "bright", "combine"], "a frame late");
+    assert!(renderer.needs_frame(), "the probe saw the highlight: the chain has to catch up");
+    assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), chain + 1, "the chain and combine");
+    let lit = common::preset("bloom.ron", (64, 48), &["original.kd=0.5"], None);
+    let mut fresh = Renderer::new(&gpu, &lit.preset, &lit.base_dir, &RenderRequest::default()).expect("builds");
+    fresh.render(&gpu).expect("renders");
+    assert_eq!(renderer.read(&gpu, "combine").expect("reads"), fresh.read(&gpu, "combine").expect("reads"));
+}

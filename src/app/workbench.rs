@@ -165,7 +165,12 @@ impl Workbench {
     fn build(&self, preset: &Preset) -> Result<Renderer, GraphError> {
         // Every enabled pass is demanded: the inspector may show any of them.
         let outputs = preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
-        Renderer::new(&self.gpu, preset, &self.base_dir, &RenderRequest { outputs, ..Default::default() })
+        Renderer::new(
+            &self.gpu,
+            preset,
+            &self.base_dir,
+            &RenderRequest { outputs, skip_zero_chains: true, ..Default::default() },
+        )
     }
 
     fn install(&mut self, renderer: Renderer) {

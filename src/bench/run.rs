@@ -128,7 +128,7 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::R
         original.width, original.height
     );
     let preset = crate::preset::parse_preset(&text, Path::new("copy.ron"))?;
-    let request = RenderRequest { outputs: vec!["copy".into()], injected: injected(original), time: 0.0 };
+    let request = RenderRequest { outputs: vec!["copy".into()], injected: injected(original), ..Default::default() };
     let mut renderer = Renderer::new(gpu, &preset, Path::new(env!("CARGO_MANIFEST_DIR")), &request)?;
     // The unit every variant is counted in: worth more frames than one variant gets.
     let (passes, _) = time_frames(gpu, &mut renderer, frames.max(30))?;
@@ -180,7 +180,7 @@ fn variant_renderer(
     if variant.has_separate_levels() {
         outputs.extend(["blur1", "blur2", "blur3"].map(String::from));
     }
-    let request = RenderRequest { outputs, injected: injected(original), time: 0.0 };
+    let request = RenderRequest { outputs, injected: injected(original), ..Default::default() };
     Ok(Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?)
 }
 

@@ -80,6 +80,9 @@ pub const VARIANTS: [Variant; 6] = [
     },
 ];
 
+/// The variant bloom.ron runs: the fastest within 2 % of the target at 1080p.
+pub const DEFAULT_VARIANT: &str = "dual";
+
 /// The variant called `name`.
 pub fn variant(name: &str) -> Option<Variant> {
     VARIANTS.iter().copied().find(|variant| variant.name == name)

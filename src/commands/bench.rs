@@ -1,9 +1,13 @@
 //! `shaderlab bench`: prints the table of the blur variants (time against
-//! error), the σ sweep, and writes the CSV and the plot.
+//! error), the σ sweep, and writes the CSV and the plot; or, with `--soak`,
+//! runs the soak and fails if anything grew.
 
 use std::path::PathBuf;
 
-use crate::bench::{BenchOptions, BenchRow, VARIANTS, run, sigma_sweep, write_csv, write_plot};
+use crate::bench::{
+    BenchOptions, BenchRow, ScipyTiming, VARIANTS, level_sigmas, run, sigma_sweep, soak, time_scipy, write_csv,
+    write_plot,
+};
 use crate::gpu::GpuContext;
 
 /// The command's options besides those of the measurement.
@@ -34,6 +38,19 @@ fn print_row(row: &BenchRow) {
     );
 }
 
+/// SciPy's time for the three levels at `size`, against the default variant's.
+fn print_scipy(size: (u32, u32), rows: &[BenchRow]) {
+    let label = format!("SciPy gaussian_filter, the three levels at {}x{} (f32, CPU)", size.0, size.1);
+    match time_scipy(size, level_sigmas(size.1)) {
+        ScipyTiming::Measured(ms) => {
+            let default = rows.iter().find(|row| row.size == size && row.variant == crate::bench::DEFAULT_VARIANT);
+            let ratio = default.map(|row| format!(": {:.0}× the default's GPU time", ms / row.ms)).unwrap_or_default();
+            println!("\n{label}: {ms:.1} ms{ratio}");
+        }
+        ScipyTiming::Skipped(reason) => println!("\n{label}: skipped ({reason})"),
+    }
+}
+
 pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutputs) -> anyhow::Result<Vec<BenchRow>> {
     println!(
         "adapter: {} ({}); {} timed frames after 2 warm-up ones, medians",
@@ -49,6 +66,9 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         "size", "variant", "GPU ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"
     );
     let rows = run(gpu, options, print_row)?;
+    if let Some(&size) = options.sizes.last() {
+        print_scipy(size, &rows);
+    }
     if let (true, Some(&size)) = (outputs.sigma_sweep, options.sizes.first()) {
         println!("\nσ sweep at {}x{} (all three levels at σ), post chain GPU ms:", size.0, size.1);
         for row in sigma_sweep(gpu, options, size, &[2.0, 4.0, 8.0, 16.0, 32.0, 64.0])? {
@@ -64,4 +84,39 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         println!("wrote {}", path.display());
     }
     Ok(rows)
+}
+
+/// `bench --soak FRAMES`: the default bloom, `frames` frames at `size`.
+pub fn run_soak(gpu: &GpuContext, size: (u32, u32), frames: usize) -> anyhow::Result<()> {
+    let preset = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/bloom.ron");
+    println!("soak: {} × {frames} frames at {}x{} on {}", preset.display(), size.0, size.1, gpu.adapter_name());
+    let report = soak(gpu, &preset, size, frames)?;
+    println!("{:>18} {:>14} {:>14}", "", "after warm-up", "at the end");
+    let rows = [
+        ("buffers", report.start.buffers, report.end.buffers),
+        ("textures", report.start.textures, report.end.textures),
+        ("texture views", report.start.texture_views, report.end.texture_views),
+        ("bind groups", report.start.bind_groups, report.end.bind_groups),
+        ("render pipelines", report.start.render_pipelines, report.end.render_pipelines),
+        ("command encoders", report.start.command_encoders, report.end.command_encoders),
+        ("GPU bytes", report.start.gpu_bytes, report.end.gpu_bytes),
+    ];
+    for (name, start, end) in rows {
+        println!("{name:>18} {start:>14} {end:>14}");
+    }
+    let mib = |bytes: u64| bytes as f64 / 1048576.0;
+    println!(
+        "{:>18} {:>10.1} MiB {:>10.1} MiB",
+        "resident memory",
+        mib(report.start.resident_bytes),
+        mib(report.end.resident_bytes)
+    );
+    println!("mean wall time per frame: {:.2} ms", report.mean_frame_ms);
+    let growth = report.growth();
+    if growth.is_empty() {
+        println!("nothing grew");
+        Ok(())
+    } else {
+        anyhow::bail!("the soak grew: {}", growth.join("; "))
+    }
 }

@@ -79,7 +79,7 @@ pub fn request(prepared: &PreparedPreset, options: &RenderOptions) -> anyhow::Re
         let data = crate::graph::load_image_input(Path::new(file), size).map_err(anyhow::Error::msg)?;
         injected.insert(pass.to_string(), data);
     }
-    Ok(RenderRequest { outputs: selected_passes(&prepared.preset, options), injected, time: 0.0 })
+    Ok(RenderRequest { outputs: selected_passes(&prepared.preset, options), injected, ..Default::default() })
 }
 
 /// What a render did, for `--json`.

@@ -1,6 +1,7 @@
 //! The pass graph: a preset's passes compiled into a plan (checked, ordered,
 //! culled to what the requested outputs need), then built into GPU
-//! resources and executed, each pass writing the texture named after it.
+//! resources and executed, each pass writing the texture named after it,
+//! skipping what a frame does not need.
 
 mod error;
 mod frame;
@@ -8,6 +9,7 @@ mod image_input;
 mod pass_gpu;
 mod plan;
 mod renderer;
+mod zero_probe;
 
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform};

@@ -11,7 +11,8 @@ use super::{FRAME_UNIFORM_SIZE, GraphError};
 use crate::gpu::{GpuContext, TextureData};
 use crate::scene::Vertex;
 use crate::shader::{
-    InterfaceInfo, ParamLayout, ParamValue, PassInterface, check_interface, load_shader, reflect_params, validate_wgsl,
+    InterfaceInfo, ParamLayout, ParamValue, PassInterface, ShaderTraits, check_interface, load_shader, reflect_params,
+    shader_traits, validate_wgsl,
 };
 
 /// The depth format of scene passes.
@@ -179,6 +180,12 @@ impl PassWork {
             PassWork::Filter(filter) => Some(&filter.uniforms),
         }
     }
+
+    /// Whether all-zero inputs give it an all-zero output (a filter whose
+    /// shader says `// @zero_preserving`).
+    pub fn zero_preserving(&self) -> bool {
+        matches!(self, PassWork::Filter(filter) if filter.traits.zero_preserving)
+    }
 }
 
 /// A pass's uniforms: the frame at group 0, its parameters at group 1.
@@ -202,6 +209,8 @@ pub(super) struct FilterPass {
     pub pipeline: wgpu::RenderPipeline,
     pub inputs_group: wgpu::BindGroup,
     pub uniforms: PassUniforms,
+    /// What the shader declares about itself (`// @zero_preserving`).
+    pub traits: ShaderTraits,
 }
 
 /// A validated, interface-checked shader with its reflected parameters.
@@ -209,6 +218,7 @@ struct CheckedShader {
     module: wgpu::ShaderModule,
     layout: ParamLayout,
     info: InterfaceInfo,
+    traits: ShaderTraits,
 }
 
 fn checked_shader(
@@ -231,7 +241,7 @@ fn checked_shader(
             source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
         })
     })?;
-    Ok(CheckedShader { module, layout, info })
+    Ok(CheckedShader { module, layout, info, traits: shader_traits(&source.text) })
 }
 
 fn uniforms(
@@ -471,7 +481,7 @@ pub(super) fn build_filter_pass(
             immediate_size: 0,
         });
         let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &checked.module, target.format);
-        FilterPass { pipeline, inputs_group, uniforms }
+        FilterPass { pipeline, inputs_group, uniforms, traits: checked.traits }
     })
     .map_err(GraphError::from)
 }

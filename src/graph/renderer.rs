@@ -9,6 +9,7 @@ use std::time::Instant;
 use wgpu::util::DeviceExt;
 
 use super::pass_gpu::{PassSource, PassWork, SharedLayouts, Target, build_filter_pass, build_scene_pass};
+use super::zero_probe::{ZeroProbe, ZeroProbePipeline};
 use super::{FrameUniform, GraphError, PassStatus, Plan, compile_plan, load_image_input};
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
 use crate::preset::{PassKind, Preset};
@@ -31,6 +32,10 @@ pub struct RenderRequest {
     pub injected: BTreeMap<String, TextureData>,
     /// The time the `Frame` uniform carries, in seconds.
     pub time: f32,
+    /// Probe the passes that feed zero-preserving ones (the bright pass) and,
+    /// from the frame after one found nothing, skip those passes while it
+    /// stays so: worth it where frames repeat (the editor), not for one frame.
+    pub skip_zero_chains: bool,
 }
 
 /// What one pass did in a frame.
@@ -97,6 +102,13 @@ pub struct Renderer {
     outputs: Vec<usize>,
     timer: Option<PassTimer>,
     time: f32,
+    /// The probe of each pass that feeds zero-preserving ones, where asked for.
+    probes: Vec<Option<ZeroProbe>>,
+    probe_pipeline: Option<ZeroProbePipeline>,
+    /// What each probe found the last time its pass ran: `Some(true)` all zero.
+    all_zero: Vec<Option<bool>>,
+    /// Passes whose texture was cleared to zero since they last ran.
+    cleared: Vec<bool>,
 }
 
 impl Renderer {
@@ -178,6 +190,10 @@ impl Renderer {
             },
             timer: None,
             time: request.time,
+            probes: (0..count).map(|_| None).collect(),
+            probe_pipeline: None,
+            all_zero: vec![None; count],
+            cleared: vec![false; count],
         };
         for index in renderer.plan.order.clone() {
             let (work, path) =
@@ -187,7 +203,65 @@ impl Renderer {
         }
         let runnable = renderer.works.iter().flatten().filter(|work| !matches!(work, PassWork::Source)).count();
         renderer.timer = PassTimer::new(gpu, runnable as u32);
+        if request.skip_zero_chains {
+            renderer.build_probes(gpu)?;
+        }
         Ok(renderer)
+    }
+
+    /// A probe for each pass that runs a shader and is read by a
+    /// zero-preserving pass without being one itself: the bright pass.
+    fn build_probes(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
+        let mut probed = Vec::new();
+        for &index in &self.plan.order {
+            let Some(work) = &self.works[index] else { continue };
+            if matches!(work, PassWork::Source) || work.zero_preserving() {
+                continue;
+            }
+            let name = &self.preset.passes[index].name;
+            let read_by_zero_preserving = self.plan.order.iter().any(|&reader| {
+                self.preset.passes[reader].inputs.contains(name)
+                    && self.works[reader].as_ref().is_some_and(PassWork::zero_preserving)
+            });
+            if read_by_zero_preserving {
+                probed.push(index);
+            }
+        }
+        if probed.is_empty() {
+            return Ok(());
+        }
+        let pipeline = ZeroProbePipeline::new(gpu)?;
+        for index in probed {
+            let name = self.preset.passes[index].name.clone();
+            if let Some(target) = &self.targets[index] {
+                self.probes[index] = Some(pipeline.probe(gpu, &name, target)?);
+            }
+        }
+        self.probe_pipeline = Some(pipeline);
+        Ok(())
+    }
+
+    /// The zero-preserving passes whose inputs are all known to be zero, so
+    /// their output is: a probed input found nothing the last time it ran, or
+    /// is itself such a pass. They need not run; their texture is cleared.
+    fn zero_skipped(&self) -> Vec<bool> {
+        let mut known_zero = vec![false; self.preset.passes.len()];
+        let mut skipped = vec![false; self.preset.passes.len()];
+        for &index in &self.plan.order {
+            let pass = &self.preset.passes[index];
+            if self.all_zero[index] == Some(true) {
+                known_zero[index] = true;
+                continue;
+            }
+            let preserving = self.works[index].as_ref().is_some_and(PassWork::zero_preserving);
+            let inputs_zero = !pass.inputs.is_empty()
+                && pass.inputs.iter().all(|input| self.index_of(input).is_some_and(|i| known_zero[i]));
+            if preserving && inputs_zero {
+                known_zero[index] = true;
+                skipped[index] = true;
+            }
+        }
+        skipped
     }
 
     /// Builds pass `index`'s pipeline from its shader as it is now on disk.
@@ -264,8 +338,8 @@ impl Renderer {
     /// True when a pass that is wanted changed since the last frame, so
     /// `render` has work to do.
     pub fn needs_frame(&self) -> bool {
-        let wanted = self.wanted();
-        self.plan.order.iter().any(|&index| self.dirty[index] && wanted[index])
+        let (wanted, zero) = (self.wanted(), self.zero_skipped());
+        self.plan.order.iter().any(|&index| self.dirty[index] && wanted[index] && !zero[index])
     }
 
     /// The passes this frame needs, given the parameter values: the plan's,
@@ -421,6 +495,7 @@ impl Renderer {
         let start = Instant::now();
         let output_size = self.preset.size;
         let wanted = self.wanted();
+        let zero = self.zero_skipped();
         let mut changed = vec![false; self.preset.passes.len()];
         for &index in &self.plan.order {
             let upstream =
@@ -428,7 +503,8 @@ impl Renderer {
             changed[index] = self.dirty[index] || upstream;
         }
         // A skipped pass keeps its change for the frame that wants it again.
-        let carried: Vec<bool> = changed.iter().zip(&wanted).map(|(&changed, &wanted)| changed && !wanted).collect();
+        let carried: Vec<bool> =
+            (0..changed.len()).map(|index| changed[index] && (!wanted[index] || zero[index])).collect();
         let mut reports: Vec<PassReport> = self
             .preset
             .passes
@@ -437,7 +513,7 @@ impl Renderer {
             .enumerate()
             .map(|(index, (pass, &status))| {
                 let status = match status {
-                    PassStatus::Ran if !wanted[index] => PassStatus::Skipped,
+                    PassStatus::Ran if !wanted[index] || zero[index] => PassStatus::Skipped,
                     PassStatus::Ran if !changed[index] => PassStatus::Cached,
                     other => other,
                 };
@@ -445,6 +521,7 @@ impl Renderer {
             })
             .collect();
         let mut timed_slots = Vec::new();
+        let mut probed = Vec::new();
 
         let command_buffer = gpu.scoped("recording the frame", |device| {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
@@ -452,6 +529,15 @@ impl Renderer {
                 if !changed[index] || !wanted[index] {
                     continue;
                 }
+                if zero[index] {
+                    // Zero in, zero out: a clear instead of the pass, once.
+                    if let (false, Some(target)) = (self.cleared[index], &self.targets[index]) {
+                        clear_texture(&mut encoder, &self.preset.passes[index].name, &target.view);
+                        self.cleared[index] = true;
+                    }
+                    continue;
+                }
+                self.cleared[index] = false;
                 let (Some(target), Some(work)) = (&self.targets[index], &self.works[index]) else { continue };
                 let Some(uniforms) = work.uniforms() else { continue };
                 let pass = &self.preset.passes[index];
@@ -523,6 +609,11 @@ impl Renderer {
                     }
                     PassWork::Source => {}
                 }
+                drop(render_pass);
+                if let (Some(probe), Some(pipeline)) = (&self.probes[index], &self.probe_pipeline) {
+                    pipeline.record(&mut encoder, probe);
+                    probed.push(index);
+                }
             }
             if let Some(timer) = &self.timer {
                 timer.resolve(&mut encoder, timed_slots.len() as u32);
@@ -537,6 +628,12 @@ impl Renderer {
             }
         } else {
             gpu.wait_idle()?;
+        }
+        // Read a frame late: the next frame's skips follow what this one found.
+        for index in probed {
+            if let Some(probe) = &self.probes[index] {
+                self.all_zero[index] = Some(probe.read_all_zero(gpu)?);
+            }
         }
         self.dirty = carried;
         Ok(FrameReport { passes: reports, wall_ms: start.elapsed().as_secs_f64() * 1e3 })
@@ -554,6 +651,23 @@ impl Renderer {
             .ok_or_else(|| GraphError::pass(name, "it has no texture in this plan (culled, disabled or unknown)"))?;
         Ok(read_texture(gpu, texture)?)
     }
+}
+
+/// Records a render pass that only clears `view` to transparent black.
+fn clear_texture(encoder: &mut wgpu::CommandEncoder, label: &str, view: &wgpu::TextureView) {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), store: wgpu::StoreOp::Store },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
 }
 
 /// A pass's size: the preset's size times its scale, at least one pixel.

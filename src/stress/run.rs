@@ -114,7 +114,7 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
             let scale = prepared.preset.pass("original").map_or(1.0, |p| p.scale);
             injected.insert("original".to_string(), hostile_image(hostile, scaled_size(prepared.preset.size, scale)));
         }
-        let request = RenderRequest { outputs: outputs.clone(), injected, time: 0.0 };
+        let request = RenderRequest { outputs: outputs.clone(), injected, ..Default::default() };
         let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?;
         renderer.render(gpu)?;
         let mut textures = BTreeMap::new();

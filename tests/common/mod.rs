@@ -85,7 +85,7 @@ pub fn render_injected(preset: &str, size: (u32, u32)) -> Rendered {
     let request = RenderRequest {
         outputs: names.clone(),
         injected: BTreeMap::from([("original".to_string(), test_image(size))]),
-        time: 0.0,
+        ..Default::default()
     };
     let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
     renderer.render(&gpu).expect("renders");

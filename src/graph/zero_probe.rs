@@ -1,0 +1,139 @@
+//! Knowing when a chain has nothing to work on: a compute pass sets a flag
+//! when any texel of a probed pass (the bright pass) has colour, and the flag
+//! is read back after the frame. The renderer uses the answer in the next
+//! frame — a frame late, as a GPU would have it without stalling — to skip
+//! the zero-preserving passes downstream while their input is all zero.
+
+use crate::gpu::GpuContext;
+
+use super::GraphError;
+use super::pass_gpu::Target;
+
+/// The probe's pipeline, shared by every probed pass.
+pub(super) struct ZeroProbePipeline {
+    layout: wgpu::BindGroupLayout,
+    pipeline: wgpu::ComputePipeline,
+}
+
+/// One probed pass: its flag on the GPU, and a copy the CPU can map.
+pub(super) struct ZeroProbe {
+    group: wgpu::BindGroup,
+    flag: wgpu::Buffer,
+    readback: wgpu::Buffer,
+    size: (u32, u32),
+}
+
+impl ZeroProbePipeline {
+    pub fn new(gpu: &GpuContext) -> Result<Self, GraphError> {
+        Ok(gpu.scoped("building the zero probe", |device| {
+            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("zero probe"),
+                entries: &[
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 0,
+                        visibility: wgpu::ShaderStages::COMPUTE,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                            view_dimension: wgpu::TextureViewDimension::D2,
+                            multisampled: false,
+                        },
+                        count: None,
+                    },
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 1,
+                        visibility: wgpu::ShaderStages::COMPUTE,
+                        ty: wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Storage { read_only: false },
+                            has_dynamic_offset: false,
+                            min_binding_size: wgpu::BufferSize::new(4),
+                        },
+                        count: None,
+                    },
+                ],
+            });
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("nonzero_probe.wgsl"),
+                source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/nonzero_probe.wgsl").into()),
+            });
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("zero probe"),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            });
+            let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some("zero probe"),
+                layout: Some(&pipeline_layout),
+                module: &module,
+                entry_point: Some("probe"),
+                compilation_options: Default::default(),
+                cache: None,
+            });
+            Self { layout, pipeline }
+        })?)
+    }
+
+    /// A probe of `target`.
+    pub fn probe(&self, gpu: &GpuContext, name: &str, target: &Target) -> Result<ZeroProbe, GraphError> {
+        Ok(gpu.scoped(&format!("building the zero probe of pass {name}"), |device| {
+            let flag = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("zero probe flag"),
+                size: 4,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let readback = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("zero probe readback"),
+                size: 4,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("zero probe"),
+                layout: &self.layout,
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&target.view) },
+                    wgpu::BindGroupEntry { binding: 1, resource: flag.as_entire_binding() },
+                ],
+            });
+            ZeroProbe { group, flag, readback, size: target.size }
+        })?)
+    }
+
+    /// Records the probe after its pass: clear the flag, set it, copy it out.
+    pub fn record(&self, encoder: &mut wgpu::CommandEncoder, probe: &ZeroProbe) {
+        encoder.clear_buffer(&probe.flag, 0, None);
+        {
+            let mut pass = encoder
+                .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("zero probe"), timestamp_writes: None });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &probe.group, &[]);
+            pass.dispatch_workgroups(probe.size.0.div_ceil(8), probe.size.1.div_ceil(8), 1);
+        }
+        encoder.copy_buffer_to_buffer(&probe.flag, 0, &probe.readback, 0, 4);
+    }
+}
+
+impl ZeroProbe {
+    /// Whether the probed texture was all zero, once the frame that recorded
+    /// the probe has finished on the GPU.
+    pub fn read_all_zero(&self, gpu: &GpuContext) -> Result<bool, GraphError> {
+        let slice = self.readback.slice(..);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |result| {
+            let _ = sender.send(result);
+        });
+        gpu.wait_idle()?;
+        let readback_error = |reason: String| GraphError::Gpu(crate::gpu::GpuError::Readback(reason));
+        receiver
+            .recv()
+            .map_err(|_| readback_error("the zero probe was never mapped".into()))?
+            .map_err(|error| readback_error(error.to_string()))?;
+        let readback_error = |reason: String| GraphError::Gpu(crate::gpu::GpuError::Readback(reason));
+        let found = {
+            let bytes = slice.get_mapped_range().map_err(|error| readback_error(error.to_string()))?;
+            u32::from_le_bytes(bytes[..4].try_into().unwrap_or_default())
+        };
+        self.readback.unmap();
+        Ok(found == 0)
+    }
+}
