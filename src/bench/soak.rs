@@ -1,8 +1,11 @@
 //! The soak: thousands of frames of the default bloom at a small size,
 //! every pass rerun each frame and a parameter changed now and then, while
-//! counting what is alive — wgpu's own counts of buffers, textures, views,
-//! bind groups and pipelines, and the process's resident memory — so that a
-//! leak per frame shows as growth between the warm-up and the end.
+//! counting what is alive — wgpu's own counts of buffers, texture views,
+//! bind groups, pipelines and command encoders, the bytes of buffers and
+//! textures, and the process's resident memory — so that a leak per frame
+//! shows as growth between the warm-up and the end. (wgpu-hal 30's Vulkan
+//! backend counts texture memory but neither created textures nor memory
+//! allocations: texture views and GPU bytes stand for them.)
 
 use std::path::Path;
 
@@ -17,7 +20,6 @@ use crate::shader::ParamValue;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct LiveCounts {
     pub buffers: isize,
-    pub textures: isize,
     pub texture_views: isize,
     pub bind_groups: isize,
     pub render_pipelines: isize,
@@ -34,7 +36,6 @@ impl LiveCounts {
         let hal = gpu.device.get_internal_counters().hal;
         Self {
             buffers: hal.buffers.read(),
-            textures: hal.textures.read(),
             texture_views: hal.texture_views.read(),
             bind_groups: hal.bind_groups.read(),
             render_pipelines: hal.render_pipelines.read(),
@@ -45,10 +46,9 @@ impl LiveCounts {
     }
 
     /// The GPU objects, by name, for a report.
-    fn objects(&self) -> [(&'static str, isize); 7] {
+    fn objects(&self) -> [(&'static str, isize); 6] {
         [
             ("buffers", self.buffers),
-            ("textures", self.textures),
             ("texture views", self.texture_views),
             ("bind groups", self.bind_groups),
             ("render pipelines", self.render_pipelines),

@@ -94,7 +94,6 @@ pub fn run_soak(gpu: &GpuContext, size: (u32, u32), frames: usize) -> anyhow::Re
     println!("{:>18} {:>14} {:>14}", "", "after warm-up", "at the end");
     let rows = [
         ("buffers", report.start.buffers, report.end.buffers),
-        ("textures", report.start.textures, report.end.textures),
         ("texture views", report.start.texture_views, report.end.texture_views),
         ("bind groups", report.start.bind_groups, report.end.bind_groups),
         ("render pipelines", report.start.render_pipelines, report.end.render_pipelines),
