@@ -26,8 +26,9 @@ struct Frame {
 }
 
 struct Params {
-    /// Number of intensity levels in the generated ramp (the seed's Figure 3 uses 7).
-    /// @range(1, 16) @default(7)
+    /// Number of intensity levels in the generated ramp (the seed's Figure 3
+    /// uses 7); with one level the pipeline is compiled without the lookup.
+    /// @range(1, 16) @default(7) @specialise(RAMP, 1)
     levels: u32,
     /// Colour multiplied into the ramp (the seed's red, green, blue uniforms).
     /// @color @default(1, 0.55, 0.2)
@@ -42,6 +43,10 @@ struct Params {
 // The ramp this pass owns: a levels×1 texture, level i holding (i + 1) / levels.
 @group(2) @binding(0) var ramp: texture_2d<f32>;
 @group(2) @binding(1) var ramp_sampler: sampler;
+
+// False in the pipeline the engine compiles while levels is 1: a one-level
+// ramp holds 1 everywhere, so there is nothing to look up.
+override RAMP: bool = true;
 
 struct VertexInput {
     @location(0) position: vec3<f32>,
@@ -76,8 +81,11 @@ fn vs_main(vertex: VertexInput) -> VertexOutput {
 fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
     let normal = safe_normalize(in.world_normal);
     let n_dot_l = clamp(dot(normal, frame.light_direction.xyz), 0.0, 1.0);
-    let intensity = textureSampleLevel(ramp, ramp_sampler, vec2<f32>(n_dot_l, 0.5), 0.0);
-    return vec4<f32>(intensity.rgb * params.tint, 1.0);
+    var intensity = vec3<f32>(1.0);
+    if RAMP {
+        intensity = textureSampleLevel(ramp, ramp_sampler, vec2<f32>(n_dot_l, 0.5), 0.0).rgb;
+    }
+    return vec4<f32>(intensity * params.tint, 1.0);
 }
 
 @vertex

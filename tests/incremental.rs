@@ -116,3 +116,21 @@ fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "combine").expect("reads"), fresh.read(&gpu, "combine").expect("reads"));
 }
+
+/// The toon ramp is generated from `levels`: changing it on a running
+/// renderer gives the picture a fresh render at that count gives.
+#[test]
+fn changing_the_toon_levels_regenerates_the_ramp() {
+    let gpu = common::gpu();
+    let prepared = common::preset("toon.ron", (64, 48), &[], None);
+    let mut renderer =
+        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    renderer.set_param(&gpu, "original", "levels", ParamValue::Number(3.0)).expect("sets");
+    renderer.render(&gpu).expect("renders");
+    let three = common::preset("toon.ron", (64, 48), &["original.levels=3"], None);
+    let mut fresh = Renderer::new(&gpu, &three.preset, &three.base_dir, &RenderRequest::default()).expect("builds");
+    fresh.render(&gpu).expect("renders");
+    let output = &prepared.preset.output;
+    assert_eq!(renderer.read(&gpu, output).expect("reads"), fresh.read(&gpu, output).expect("reads"));
+}

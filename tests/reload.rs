@@ -182,7 +182,7 @@ fn a_changed_params_struct_keeps_values_by_name() {
     let text = std::fs::read_to_string(&shader)
         .expect("reads")
         .replace(
-            "@range(0, 1) @default(0.6)\n    ks: f32,\n}",
+            "@range(0, 1) @default(0.6) @specialise(SPECULAR)\n    ks: f32,\n}",
             "@default(0.6, 0.6)\n    ks: vec2<f32>,\n    /// @default(0.75)\n    rim: f32,\n}",
         )
         .replace("params.ks *", "params.ks.x *")

@@ -1,8 +1,9 @@
 //! Building one pass's GPU side: its target texture, its shader (validated by
 //! naga and checked against the pass's interface before wgpu sees it), its
-//! pipelines, uniform buffers and bind groups.
+//! pipelines (one per specialisation of a scene shader, compiled when first
+//! needed), uniform buffers and bind groups.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 
 use wgpu::util::DeviceExt;
@@ -197,12 +198,116 @@ pub(super) struct PassUniforms {
     pub layout: ParamLayout,
 }
 
-pub(super) struct ScenePass {
-    pub pipeline: wgpu::RenderPipeline,
+/// The pipelines of one specialisation of a scene shader.
+pub(super) struct ScenePipelines {
+    pub main: wgpu::RenderPipeline,
+    /// The inverted hull's, where the shader has `vs_outline`/`fs_outline`.
     pub outline: Option<wgpu::RenderPipeline>,
+}
+
+pub(super) struct ScenePass {
+    /// By the override constants switched off (`ParamLayout::switched_off`):
+    /// each combination is compiled once, when first needed.
+    pub variants: HashMap<Vec<String>, ScenePipelines>,
     pub ramp_group: Option<wgpu::BindGroup>,
     pub depth_view: wgpu::TextureView,
     pub uniforms: PassUniforms,
+    module: wgpu::ShaderModule,
+    layout: wgpu::PipelineLayout,
+    ramp_layout: wgpu::BindGroupLayout,
+    format: wgpu::TextureFormat,
+    has_outline: bool,
+    label: String,
+}
+
+impl ScenePass {
+    /// Compiles the variant with `off` switched off, unless it exists.
+    pub fn ensure_variant(&mut self, gpu: &GpuContext, off: &[String]) -> Result<(), GraphError> {
+        if self.variants.contains_key(off) {
+            return Ok(());
+        }
+        let constants: Vec<(&str, f64)> = off.iter().map(|name| (name.as_str(), 0.0)).collect();
+        let action = format!("specialising pass {} ({} off)", self.label, off.join(", "));
+        let pipelines = gpu.scoped(&action, |device| {
+            scene_pipelines(device, &self.label, &self.layout, &self.module, self.format, self.has_outline, &constants)
+        })?;
+        self.variants.insert(off.to_vec(), pipelines);
+        Ok(())
+    }
+
+    /// Regenerates the toon ramp for `levels`, where the shader reads one.
+    pub fn set_ramp_levels(&mut self, gpu: &GpuContext, shared: &SharedLayouts, levels: f64) {
+        if self.ramp_group.is_some() {
+            self.ramp_group = Some(ramp_group(&gpu.device, &gpu.queue, shared, &self.ramp_layout, levels));
+        }
+    }
+}
+
+fn ramp_group(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    shared: &SharedLayouts,
+    layout: &wgpu::BindGroupLayout,
+    levels: f64,
+) -> wgpu::BindGroup {
+    let ramp = ramp_texture(device, queue, levels);
+    let view = ramp.create_view(&Default::default());
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("ramp"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
+            wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&shared.nearest) },
+        ],
+    })
+}
+
+/// A scene shader's pipelines with the override `constants` given.
+fn scene_pipelines(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    format: wgpu::TextureFormat,
+    has_outline: bool,
+    constants: &[(&str, f64)],
+) -> ScenePipelines {
+    let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
+    let buffers = [Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &attributes,
+    })];
+    let targets = colour_target(format);
+    let compilation_options = || wgpu::PipelineCompilationOptions { constants, ..Default::default() };
+    let pipeline = |vertex: &str, fragment: &str, cull: wgpu::Face| {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(label),
+            layout: Some(layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some(vertex),
+                compilation_options: compilation_options(),
+                buffers: &buffers,
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: Some(cull), ..Default::default() },
+            depth_stencil: Some(depth_test()),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some(fragment),
+                compilation_options: compilation_options(),
+                targets: &targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    };
+    // The inverted hull: only its back faces show, around the silhouette.
+    ScenePipelines {
+        main: pipeline("vs_main", "fs_main", wgpu::Face::Back),
+        outline: has_outline.then(|| pipeline("vs_outline", "fs_outline", wgpu::Face::Front)),
+    }
 }
 
 pub(super) struct FilterPass {
@@ -344,51 +449,19 @@ pub(super) fn build_scene_pass(
             bind_group_layouts: &layouts,
             immediate_size: 0,
         });
-        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
-        let buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<Vertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &attributes,
-        })];
-        let targets = colour_target(target.format);
-        let pipeline = |vertex: &str, fragment: &str, cull: wgpu::Face| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(pass),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &checked.module,
-                    entry_point: Some(vertex),
-                    compilation_options: Default::default(),
-                    buffers: &buffers,
-                },
-                primitive: wgpu::PrimitiveState { cull_mode: Some(cull), ..Default::default() },
-                depth_stencil: Some(depth_test()),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &checked.module,
-                    entry_point: Some(fragment),
-                    compilation_options: Default::default(),
-                    targets: &targets,
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let main = pipeline("vs_main", "fs_main", wgpu::Face::Back);
-        // The inverted hull: only its back faces show, around the silhouette.
-        let outline = checked.info.has_outline.then(|| pipeline("vs_outline", "fs_outline", wgpu::Face::Front));
-        let ramp_group = checked.info.has_ramp.then(|| {
-            let ramp = ramp_texture(device, &gpu.queue, ramp_levels);
-            let view = ramp.create_view(&Default::default());
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("ramp"),
-                layout: &ramp_layout,
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
-                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&shared.nearest) },
-                ],
-            })
-        });
+        let off = uniforms.layout.switched_off(values);
+        let constants: Vec<(&str, f64)> = off.iter().map(|name| (name.as_str(), 0.0)).collect();
+        let pipelines = scene_pipelines(
+            device,
+            pass,
+            &layout,
+            &checked.module,
+            target.format,
+            checked.info.has_outline,
+            &constants,
+        );
+        let ramp_group =
+            checked.info.has_ramp.then(|| ramp_group(device, &gpu.queue, shared, &ramp_layout, ramp_levels));
         let depth = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("depth"),
             size: target.texture.size(),
@@ -399,7 +472,18 @@ pub(super) fn build_scene_pass(
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         });
-        ScenePass { pipeline: main, outline, ramp_group, depth_view: depth.create_view(&Default::default()), uniforms }
+        ScenePass {
+            variants: HashMap::from([(off, pipelines)]),
+            ramp_group,
+            depth_view: depth.create_view(&Default::default()),
+            uniforms,
+            module: checked.module,
+            layout,
+            ramp_layout,
+            format: target.format,
+            has_outline: checked.info.has_outline,
+            label: pass.to_string(),
+        }
     })
     .map_err(GraphError::from)
 }

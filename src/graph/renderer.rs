@@ -48,6 +48,10 @@ pub struct PassReport {
     pub ms: Option<f64>,
     /// Draw calls the pass recorded.
     pub draws: u32,
+    /// The override constants its pipeline was compiled with switched off
+    /// (`@specialise`): the work they guard was not in it.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub specialised: Vec<String>,
 }
 
 /// What a frame did.
@@ -324,6 +328,15 @@ impl Renderer {
         Some((&uniforms.layout, &self.preset.passes[index].params))
     }
 
+    /// How many specialisations of pass `name`'s pipelines are compiled (0 for
+    /// passes that are not scene passes).
+    pub fn compiled_variants(&self, name: &str) -> usize {
+        match self.index_of(name).and_then(|index| self.works[index].as_ref()) {
+            Some(PassWork::Scene(scene)) => scene.variants.len(),
+            _ => 0,
+        }
+    }
+
     /// The shader files on disk the built passes read, each with its passes.
     pub fn shader_files(&self) -> BTreeMap<PathBuf, Vec<String>> {
         let mut files: BTreeMap<PathBuf, Vec<String>> = BTreeMap::new();
@@ -434,6 +447,11 @@ impl Renderer {
         values.insert(name.to_string(), value);
         let bytes = uniforms.layout.pack(pass, &values).map_err(|reason| GraphError::pass(pass, reason))?;
         gpu.queue.write_buffer(&uniforms.params_buffer, 0, &bytes);
+        if let (Some(PassWork::Scene(scene)), "levels") = (&mut self.works[index], name) {
+            // The toon ramp is generated from `levels`: a new count, a new ramp.
+            let levels = scene.uniforms.layout.value_of("levels", &values).and_then(ParamValue::as_number);
+            scene.set_ramp_levels(gpu, &self.shared, levels.unwrap_or(7.0));
+        }
         self.preset.passes[index].params = values;
         self.dirty[index] = true;
         Ok(())
@@ -517,11 +535,24 @@ impl Renderer {
                     PassStatus::Ran if !changed[index] => PassStatus::Cached,
                     other => other,
                 };
-                PassReport { name: pass.name.clone(), status, ms: None, draws: 0 }
+                PassReport { name: pass.name.clone(), status, ms: None, draws: 0, specialised: Vec::new() }
             })
             .collect();
         let mut timed_slots = Vec::new();
         let mut probed = Vec::new();
+        // The specialisation each scene pass that runs needs, compiled before recording.
+        let mut variants: Vec<Vec<String>> = vec![Vec::new(); self.preset.passes.len()];
+        for &index in &self.plan.order {
+            if !changed[index] || !wanted[index] || zero[index] {
+                continue;
+            }
+            if let Some(PassWork::Scene(scene)) = &mut self.works[index] {
+                let off = scene.uniforms.layout.switched_off(&self.preset.passes[index].params);
+                scene.ensure_variant(gpu, &off)?;
+                reports[index].specialised = off.clone();
+                variants[index] = off;
+            }
+        }
 
         let command_buffer = gpu.scoped("recording the frame", |device| {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
@@ -581,7 +612,9 @@ impl Renderer {
                 let draws = &mut reports[index].draws;
                 match work {
                     PassWork::Scene(scene) => {
-                        let Some(mesh) = &self.mesh else { continue };
+                        let (Some(mesh), Some(pipelines)) = (&self.mesh, scene.variants.get(&variants[index])) else {
+                            continue;
+                        };
                         render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                         render_pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                         if let Some(group) = &scene.ramp_group {
@@ -589,7 +622,7 @@ impl Renderer {
                         }
                         let outline_width =
                             uniforms.layout.value_of("outline_width", &pass.params).and_then(ParamValue::as_number);
-                        if let (Some(outline), Some(width)) = (&scene.outline, outline_width) {
+                        if let (Some(outline), Some(width)) = (&pipelines.outline, outline_width) {
                             // Width 0 draws nothing: skip the draw rather than run it for nothing.
                             if width > 0.0 {
                                 render_pass.set_pipeline(outline);
@@ -597,7 +630,7 @@ impl Renderer {
                                 *draws += 1;
                             }
                         }
-                        render_pass.set_pipeline(&scene.pipeline);
+                        render_pass.set_pipeline(&pipelines.main);
                         render_pass.draw_indexed(0..mesh.index_count, 0, 0..1);
                         *draws += 1;
                     }

@@ -11,6 +11,6 @@ mod traits;
 
 pub use diagnostic::{Diagnostic, validate_wgsl};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
-pub use params::{ParamInfo, ParamLayout, ParamType, ParamValue, ScalarKind, reflect_params};
+pub use params::{ParamInfo, ParamLayout, ParamType, ParamValue, ScalarKind, Specialisation, reflect_params};
 pub use source::{BUILTIN_SHADERS, ShaderSource, embedded_shader, load_shader, resolve_shader_path};
 pub use traits::{ShaderTraits, shader_traits};

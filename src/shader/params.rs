@@ -166,8 +166,22 @@ pub struct ParamInfo {
     /// pass does not read these inputs (by binding order), so what only
     /// feeds them is skipped.
     pub zero_skips: Vec<usize>,
+    /// From `@specialise(NAME)` or `@specialise(NAME, V)`: while this
+    /// parameter is V (default 0), pipelines are compiled with the shader's
+    /// `override NAME: bool` set to false, so the work it guards is not in them.
+    pub specialise: Option<Specialisation>,
     /// The doc comment without its annotations.
     pub doc: String,
+}
+
+/// A parameter's value that switches a term off, and the override constant
+/// that compiles the term out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Specialisation {
+    /// The `override NAME: bool` of the shader.
+    pub constant: String,
+    /// The parameter's value at which the constant is false.
+    pub off_at: f64,
 }
 
 /// The reflected `Params` struct of one shader.
@@ -187,6 +201,23 @@ impl ParamLayout {
     /// The value of `name`: the one in `values`, else the shader's default.
     pub fn value_of<'a>(&'a self, name: &str, values: &'a BTreeMap<String, ParamValue>) -> Option<&'a ParamValue> {
         values.get(name).or_else(|| self.get(name).map(|param| &param.default))
+    }
+
+    /// The override constants `values` switch off (sorted): the key of the
+    /// pipeline variant they need, empty for the general one.
+    pub fn switched_off(&self, values: &BTreeMap<String, ParamValue>) -> Vec<String> {
+        let mut constants: Vec<String> = self
+            .params
+            .iter()
+            .filter_map(|param| {
+                let specialisation = param.specialise.as_ref()?;
+                let value = self.value_of(&param.name, values)?.as_number()?;
+                (value == specialisation.off_at).then(|| specialisation.constant.clone())
+            })
+            .collect();
+        constants.sort();
+        constants.dedup();
+        constants
     }
 
     /// Packs `values` (by name; missing ones take their defaults) into the
@@ -286,6 +317,23 @@ pub fn reflect_params(module: &naga::Module, source: &str, path: &str) -> Result
         let annotations = parse_annotations(&docs, ty).map_err(|reason| {
             super::Diagnostic::at(path, source, member_span, format!("parameter {name}: {reason}"))
         })?;
+        if let Some(specialisation) = &annotations.specialise {
+            let declared = module.overrides.iter().any(|(_, constant)| {
+                constant.name.as_deref() == Some(specialisation.constant.as_str())
+                    && matches!(module.types[constant.ty].inner, naga::TypeInner::Scalar(naga::Scalar::BOOL))
+            });
+            if !declared {
+                return Err(super::Diagnostic::at(
+                    path,
+                    source,
+                    member_span,
+                    format!(
+                        "parameter {name}: @specialise({0}) needs `override {0}: bool = true;` in the shader",
+                        specialisation.constant
+                    ),
+                ));
+            }
+        }
         params.push(ParamInfo {
             name,
             ty,
@@ -294,6 +342,7 @@ pub fn reflect_params(module: &naga::Module, source: &str, path: &str) -> Result
             range: annotations.range,
             color: annotations.color,
             zero_skips: annotations.zero_skips,
+            specialise: annotations.specialise,
             doc: annotations.doc,
         });
     }
@@ -339,6 +388,7 @@ struct Annotations {
     range: Option<(f64, f64)>,
     color: bool,
     zero_skips: Vec<usize>,
+    specialise: Option<Specialisation>,
     doc: String,
 }
 
@@ -349,8 +399,14 @@ fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, Str
     } else {
         ParamValue::Vector(vec![0.0; ty.components as usize])
     };
-    let mut annotations =
-        Annotations { default: zero, range: None, color: false, zero_skips: Vec::new(), doc: String::new() };
+    let mut annotations = Annotations {
+        default: zero,
+        range: None,
+        color: false,
+        zero_skips: Vec::new(),
+        specialise: None,
+        doc: String::new(),
+    };
     let mut prose = Vec::new();
     for line in lines {
         let mut rest = line.trim_start_matches('/').trim().to_string();
@@ -392,9 +448,29 @@ fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, Str
                         .collect::<Result<_, _>>()
                         .map_err(|_| format!("@zero_skips_inputs({text}) needs input indices (0, 1, …)"))?;
                 }
+                ("specialise", Some(text)) => {
+                    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+                    let constant = parts[0];
+                    let off_at = match parts[1..] {
+                        [] => Some(0.0),
+                        [value] => value.parse::<f64>().ok(),
+                        _ => None,
+                    };
+                    let valid_name = !constant.is_empty()
+                        && constant.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                        && !constant.starts_with(|c: char| c.is_ascii_digit());
+                    match off_at {
+                        Some(off_at) if valid_name => {
+                            annotations.specialise = Some(Specialisation { constant: constant.to_string(), off_at });
+                        }
+                        _ => {
+                            return Err(format!("@specialise({text}) needs a constant's name and optionally a number"));
+                        }
+                    }
+                }
                 (other, _) => {
                     return Err(format!(
-                        "unknown annotation @{other} (known: @default(…), @range(a, b), @color, @zero_skips_inputs(k, …))"
+                        "unknown annotation @{other} (known: @default(…), @range(a, b), @color, @zero_skips_inputs(k, …), @specialise(NAME[, V]))"
                     ));
                 }
             }
