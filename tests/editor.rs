@@ -12,6 +12,7 @@ use egui::Key;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shaderlab::app::{EditorApp, texel_at, wgpu_configuration};
+use shaderlab::graph::PassStatus;
 
 /// A copy of the seed's bloom at a small size in a temporary folder, with
 /// its bright pass reading a shader copied beside it (for the reload test).
@@ -103,6 +104,33 @@ fn an_idle_editor_runs_no_pass_and_asks_for_no_frame() {
     harness.state_mut().workbench.set_scene(scene);
     harness.run();
     assert_eq!(harness.state().workbench.generation, generation + 1, "a camera change renders one frame");
+}
+
+/// The editor's demand is what its panels show: with the viewport on the
+/// bright pass and the inspector on the original alone, a camera change runs
+/// those two and skips the blur levels and combine.
+#[test]
+fn the_editor_renders_only_what_it_shows() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    {
+        let app = harness.state_mut();
+        app.workbench.selected = Some("bright".to_string());
+        app.viewport.show_selected = true;
+        app.inspector.chosen = vec!["original".to_string()];
+        app.inspector.enlarged = None;
+        app.inspector.split = None;
+    }
+    harness.run_steps(3);
+    let mut scene = harness.state().workbench.preset.scene.clone();
+    scene.camera.yaw += 15.0;
+    harness.state_mut().workbench.set_scene(scene);
+    harness.run();
+    let report = harness.state().workbench.last_report.clone().expect("a frame");
+    let ran: Vec<&str> =
+        report.passes.iter().filter(|p| p.status == PassStatus::Ran).map(|p| p.name.as_str()).collect();
+    assert_eq!(ran, ["original", "bright"]);
+    assert!(report.passes.iter().any(|p| p.name == "combine" && p.status == PassStatus::Skipped));
 }
 
 #[test]

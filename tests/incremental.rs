@@ -134,3 +134,30 @@ fn changing_the_toon_levels_regenerates_the_ramp() {
     let output = &prepared.preset.output;
     assert_eq!(renderer.read(&gpu, output).expect("reads"), fresh.read(&gpu, output).expect("reads"));
 }
+
+/// Demand: with only the bright pass demanded (what the editor's panels
+/// show), a camera move reruns the original and the bright pass alone; the
+/// rest keeps its change and catches up once combine is demanded again.
+#[test]
+fn only_what_is_demanded_runs() {
+    let gpu = common::gpu();
+    let prepared = common::preset("bloom.ron", (48, 32), &[], None);
+    let all: Vec<String> = prepared.preset.passes.iter().map(|pass| pass.name.clone()).collect();
+    let request = RenderRequest { outputs: all, ..Default::default() };
+    let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    renderer.set_demand(["bright"]);
+    let mut scene = renderer.preset().scene.clone();
+    scene.camera.yaw += 20.0;
+    renderer.set_scene(&gpu, scene).expect("sets");
+    assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["original", "bright"]);
+    assert!(!renderer.needs_frame(), "nothing demanded is out of date");
+    renderer.set_demand(["combine"]);
+    assert!(renderer.needs_frame());
+    let report = renderer.render(&gpu).expect("renders");
+    assert_eq!(ran(&report).len(), prepared.preset.passes.len() - 2, "all but original and bright");
+    let moved = common::preset("bloom.ron", (48, 32), &["camera.yaw=50"], None);
+    let mut fresh = Renderer::new(&gpu, &moved.preset, &moved.base_dir, &RenderRequest::default()).expect("builds");
+    fresh.render(&gpu).expect("renders");
+    assert_eq!(renderer.read(&gpu, "combine").expect("reads"), fresh.read(&gpu, "combine").expect("reads"));
+}

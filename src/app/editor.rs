@@ -129,6 +129,8 @@ impl eframe::App for EditorApp {
         {
             renderer.set_time(self.started.elapsed().as_secs_f32());
         }
+        // Render what the panels showed last frame: a pass nobody looks at waits.
+        self.workbench.set_demand(self.views.take_shown());
         self.workbench.frame();
 
         if ctx.input(|input| input.viewport().close_requested())

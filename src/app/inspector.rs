@@ -13,8 +13,9 @@ use super::views::{Shown, Views};
 use super::workbench::Workbench;
 use crate::gpu::TextureData;
 
-/// The passes shown by default, as in the seed's Figure 4.
-const DEFAULT_PASSES: [&str; 6] = ["original", "bright", "blur1", "blur2", "blur3", "combine"];
+/// The passes shown by default, as in the seed's Figure 4 (a pyramid bloom
+/// has no blur1…3: its first level and its last two upsamples stand in).
+const DEFAULT_PASSES: [&str; 9] = ["original", "bright", "blur1", "blur2", "blur3", "down1", "up2", "up1", "combine"];
 
 /// The other side of the A/B split.
 #[derive(Clone, Debug, PartialEq)]
@@ -145,7 +146,7 @@ impl Inspector {
         ui.separator();
 
         egui::Panel::bottom("probe and statistics").resizable(true).default_size(180.0).show(ui, |ui| {
-            self.tables(ui, workbench, self.pinned.or(last_hovered));
+            self.tables(ui, workbench, views, self.pinned.or(last_hovered));
         });
         egui::CentralPanel::default().show(ui, |ui| {
             if self.split.is_some() {
@@ -291,7 +292,9 @@ impl Inspector {
         self.track_probe(&view.response, a, view.hovered_texel);
     }
 
-    fn tables(&self, ui: &mut egui::Ui, workbench: &mut Workbench, probe: Option<[f32; 2]>) {
+    /// The probe and statistics of every pass: they show every pass, so every
+    /// pass is demanded while they are on screen.
+    fn tables(&self, ui: &mut egui::Ui, workbench: &mut Workbench, views: &mut Views, probe: Option<[f32; 2]>) {
         egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
             ui.strong(match (probe, self.pinned.is_some()) {
                 (Some(uv), true) => format!("Probe (pinned) at uv ({:.4}, {:.4})", uv[0], uv[1]),
@@ -304,6 +307,7 @@ impl Inspector {
                 }
                 ui.end_row();
                 for pass in workbench.shown_passes() {
+                    views.mark_shown(&pass);
                     let Some(data) = workbench.texture_data(&pass) else { continue };
                     let size = (data.width, data.height);
                     ui.label(&pass);

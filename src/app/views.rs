@@ -1,8 +1,9 @@
 //! The on-screen textures of the passes: one display texture per place a
 //! pass is shown (the viewport, each inspector cell), redrawn on the GPU only
-//! when its pass produced a new frame or its display settings changed.
+//! when its pass produced a new frame or its display settings changed. What
+//! was shown in a frame is the renderer's demand in the next.
 
-use std::collections::HashMap;
+use std::collections::{BTreeSet, HashMap};
 
 use super::display::{DISPLAY_FORMAT, DisplayPipeline, DisplaySettings};
 use super::workbench::Workbench;
@@ -19,6 +20,8 @@ struct View {
 pub struct Views {
     pipeline: DisplayPipeline,
     views: HashMap<String, View>,
+    /// The passes shown since the last `take_shown`.
+    shown: BTreeSet<String>,
 }
 
 /// A shown texture: its egui id and its size in texels.
@@ -30,7 +33,17 @@ pub struct Shown {
 
 impl Views {
     pub fn new(workbench: &Workbench) -> Result<Self, crate::gpu::GpuError> {
-        Ok(Self { pipeline: DisplayPipeline::new(&workbench.gpu)?, views: HashMap::new() })
+        Ok(Self { pipeline: DisplayPipeline::new(&workbench.gpu)?, views: HashMap::new(), shown: BTreeSet::new() })
+    }
+
+    /// Counts `pass` as shown without drawing it (a table of its values).
+    pub fn mark_shown(&mut self, pass: &str) {
+        self.shown.insert(pass.to_string());
+    }
+
+    /// The passes shown since the last call: what the panels need rendered.
+    pub fn take_shown(&mut self) -> BTreeSet<String> {
+        std::mem::take(&mut self.shown)
     }
 
     /// The texture for the place `slot` showing `pass` with `settings`,
@@ -43,6 +56,7 @@ impl Views {
         workbench: &Workbench,
         render_state: &egui_wgpu::RenderState,
     ) -> Option<Shown> {
+        self.shown.insert(pass.to_string());
         let source = workbench.renderer.as_ref()?.texture(pass)?;
         self.show_texture(slot, pass, source, settings, workbench, render_state)
     }

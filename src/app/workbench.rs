@@ -163,7 +163,8 @@ impl Workbench {
     }
 
     fn build(&self, preset: &Preset) -> Result<Renderer, GraphError> {
-        // Every enabled pass is demanded: the inspector may show any of them.
+        // Every enabled pass is built, since the inspector may show any of them;
+        // each frame's demand is what the panels showed (`set_demand`).
         let outputs = preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
         Renderer::new(
             &self.gpu,
@@ -354,6 +355,14 @@ impl Workbench {
         match renderer.set_scene(&self.gpu, scene.clone()) {
             Ok(()) => self.preset.scene = scene,
             Err(error) => self.error(error.to_string(), None),
+        }
+    }
+
+    /// The passes the panels show: only they, and what they depend on, run.
+    /// Empty (nothing drawn yet) demands every enabled pass.
+    pub fn set_demand(&mut self, shown: std::collections::BTreeSet<String>) {
+        if let Some(renderer) = &mut self.renderer {
+            renderer.set_demand(shown.iter().map(String::as_str));
         }
     }
 

@@ -102,7 +102,10 @@ pub struct Renderer {
     shader_paths: Vec<Option<PathBuf>>,
     /// Passes changed since the last frame.
     dirty: Vec<bool>,
-    /// The passes asked for, by index.
+    /// The passes asked for when built, by index.
+    requested: Vec<usize>,
+    /// The passes demanded now (`set_demand`), by index: the requested ones
+    /// unless a demand was set.
     outputs: Vec<usize>,
     timer: Option<PassTimer>,
     time: f32,
@@ -183,6 +186,7 @@ impl Renderer {
             works: (0..count).map(|_| None).collect(),
             shader_paths: vec![None; count],
             dirty: vec![true; count],
+            requested: Vec::new(),
             outputs: if request.outputs.is_empty() {
                 preset.passes.iter().position(|pass| pass.name == preset.output).into_iter().collect()
             } else {
@@ -207,6 +211,7 @@ impl Renderer {
         }
         let runnable = renderer.works.iter().flatten().filter(|work| !matches!(work, PassWork::Source)).count();
         renderer.timer = PassTimer::new(gpu, runnable as u32);
+        renderer.requested = renderer.outputs.clone();
         if request.skip_zero_chains {
             renderer.build_probes(gpu)?;
         }
@@ -400,6 +405,21 @@ impl Renderer {
             }
         }
         wanted
+    }
+
+    /// Demands `passes` (those built; others are ignored) instead of the
+    /// outputs the renderer was built for, which no demand at all restores:
+    /// the next frames run only what they depend on, and a pass left out
+    /// keeps its change until it is demanded again.
+    pub fn set_demand<'a>(&mut self, passes: impl IntoIterator<Item = &'a str>) {
+        let mut demanded: Vec<usize> = passes
+            .into_iter()
+            .filter_map(|name| self.index_of(name))
+            .filter(|&index| self.targets[index].is_some())
+            .collect();
+        demanded.sort_unstable();
+        demanded.dedup();
+        self.outputs = if demanded.is_empty() { self.requested.clone() } else { demanded };
     }
 
     /// Sets the time the `Frame` uniform carries; every pass reruns.
