@@ -37,7 +37,8 @@ pub struct BenchRow {
     pub ms: f64,
     /// Wall time of a frame, median, ms.
     pub wall_ms: f64,
-    /// GPU time of a one-tap copy at the same size, median, ms.
+    /// GPU time of a one-tap copy at the same size, median, ms, measured
+    /// just before this variant.
     pub copy_ms: f64,
     /// `ms` in copies.
     pub copies: f64,
@@ -226,8 +227,10 @@ pub fn run(
         let original = input_image(gpu, options, size)?;
         let original64 = Image64::from(&original);
         let target = BloomTarget::new(&original64);
-        let copy = copy_ms(gpu, &original, options.frames)?;
         for variant in &variants {
+            // The unit, measured next to each variant: a software adapter's
+            // speed drifts over a run, and the ratio should not.
+            let copy = copy_ms(gpu, &original, options.frames)?;
             let prepared = variant_preset(variant, size, level_sigmas(size.1))?;
             let mut timed = variant_renderer(gpu, variant, &prepared, &original)?;
             let (passes, wall_ms) = time_frames(gpu, &mut timed, options.frames)?;
