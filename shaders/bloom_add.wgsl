@@ -22,8 +22,9 @@ fn is_nan(x: f32) -> bool {
     return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u;
 }
 
-// A NaN in the original stays out of the result; values beyond the half
-// float range are held at its edge instead of overflowing to ±∞.
+// A NaN in the sum (from the original: the bloom has none) becomes 0; values
+// beyond the half float range are held at its edge instead of overflowing
+// to ±∞. Once, on the sum: this pass is most of the chain's cost.
 fn sanitised(value: vec4<f32>) -> vec4<f32> {
     let cleaned = vec4<f32>(
         select(value.r, 0.0, is_nan(value.r)),
@@ -37,9 +38,9 @@ fn sanitised(value: vec4<f32>) -> vec4<f32> {
 @fragment
 fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     // The original has the target's size: load its texel, so that a NaN in it
-    // cannot leak into its neighbours through the filter before the guard.
+    // cannot leak into its neighbours through the filter.
     let size = vec2<i32>(textureDimensions(original));
-    let base = sanitised(textureLoad(original, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0));
+    let base = textureLoad(original, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0);
     let added = textureSampleLevel(bloom, bloom_sampler, uv, 0.0).rgb;
     return sanitised(vec4<f32>(base.rgb + params.intensity * added, base.a));
 }

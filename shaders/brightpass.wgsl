@@ -1,10 +1,16 @@
 // The seed's bright pass (section 4.2.2): smoothstep(threshold, 1, c) per
-// colour channel, alpha passed through. It runs at its input's size.
+// colour channel, alpha passed through. It runs at its input's size, or with
+// `average` at half of it, as the first level of a pyramid bloom.
 
 struct Params {
     /// Channel value where the ramp to full brightness starts.
     /// @range(0, 1) @default(0.7)
     threshold: f32,
+    /// 1 reads the input under this texel with one bilinear tap before the
+    /// ramp: at half the input's size, the mean of a 2×2 block (bevy's first
+    /// downsample thresholds the same way). A NaN texel then blanks its block.
+    /// @range(0, 1) @default(0)
+    average: u32,
 }
 
 @group(1) @binding(0) var<uniform> params: Params;
@@ -37,9 +43,15 @@ fn bright_ramp(low: f32, high: f32, x: f32) -> f32 {
 @fragment
 fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     // A texel load, not a filtered sample: a filter would mix a NaN neighbour in
-    // (NaN × 0 is NaN) before the guard below could see it.
+    // (NaN × 0 is NaN) before the guard below could see it — unless averaging
+    // was asked for, where a NaN stays inside the block it blanks.
     let size = vec2<i32>(textureDimensions(source));
-    let texel = textureLoad(source, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0);
+    var texel: vec4<f32>;
+    if params.average != 0u {
+        texel = textureSampleLevel(source, source_sampler, uv, 0.0);
+    } else {
+        texel = textureLoad(source, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0);
+    }
     let t = params.threshold;
     return vec4<f32>(
         bright_ramp(t, 1.0, sanitised(texel.r)),

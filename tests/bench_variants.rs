@@ -5,10 +5,10 @@
 
 mod common;
 
-use shaderlab::bench::{fit_weights, level_sigmas};
+use shaderlab::bench::{bright_halvings, fit_weights, level_sigmas};
 use shaderlab::reference::{
-    Image64, PyramidKernel, box_downsample, cod_downsample, combine, dual_downsample, dual_upsample, gaussian_blur,
-    gaussian_blur_linear, mip_sigma, tent_upsample,
+    Image64, PyramidKernel, box_downsample, bright_pass, bright_pass_averaged, cod_downsample, combine,
+    dual_downsample, dual_upsample, gaussian_blur, gaussian_blur_linear, mip_sigma, tent_upsample,
 };
 use shaderlab::shader::ParamValue;
 
@@ -87,6 +87,15 @@ fn check_pyramid(preset: &str, kernel: PyramidKernel) {
     let prepared = common::preset(preset, SIZE, &[], None);
     let levels = pyramid_depth(&rendered);
     assert!(levels >= 2, "{preset} has {levels} levels");
+    // The bright pass at full size, or averaging 2×2 blocks at half of it.
+    let bright = rendered.get("bright");
+    let original = rendered.get("original");
+    let expected = if (bright.width, bright.height) == (original.width, original.height) {
+        bright_pass(original, 0.8)
+    } else {
+        bright_pass_averaged(original, (bright.width, bright.height), 0.8)
+    };
+    common::assert_close("bright", bright, &expected, 1e-3);
     for level in 1..=levels {
         let name = format!("down{level}");
         let source = if level == 1 { rendered.get("bright") } else { rendered.get(&format!("down{}", level - 1)) };
@@ -153,7 +162,7 @@ fn the_pyramid_presets_carry_their_fitted_weights() {
     for (preset, kernel) in [("bloom-pyramid.ron", PyramidKernel::CallOfDuty), ("bloom.ron", PyramidKernel::Dual)] {
         let path = common::project(&format!("presets/{preset}"));
         let loaded = shaderlab::preset::load_preset(&path).expect("loads");
-        let fit = fit_weights(kernel, loaded.size, level_sigmas(loaded.size.1));
+        let fit = fit_weights(kernel, loaded.size, level_sigmas(loaded.size.1), bright_halvings(&loaded));
         let levels = fit.sizes.len();
         assert_eq!(loaded.passes.iter().filter(|pass| pass.name.starts_with("down")).count(), levels, "{preset}");
         let weight = |pass: &str, name: &str| match loaded.pass(pass).and_then(|p| p.params.get(name)) {

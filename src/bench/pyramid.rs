@@ -6,29 +6,38 @@
 
 use std::collections::BTreeMap;
 
+use crate::graph::scaled_size;
 use crate::preset::{PassDesc, PassFormat, Preset};
-use crate::reference::{Image64, PyramidKernel, pyramid_bloom, pyramid_downs};
+use crate::reference::{Image64, PyramidKernel, bilinear_resample, pyramid_bloom, pyramid_downs};
 use crate::shader::ParamValue;
 
 /// The smallest level side worth a pass: below it a level is a few texels
 /// of nearly uniform colour, and a further level adds nothing but a pass.
 pub const MIN_LEVEL_TEXELS: u32 = 4;
 
-/// σ of the widest Gaussian a level of `level` halvings represents, in
-/// full-resolution pixels, beyond which the pyramid need not go deeper:
-/// one level past the widest σ is enough to carry its tail.
-fn deep_enough(level: usize, sigma_max: f64) -> bool {
-    f64::from(1u32 << level.min(30)) >= 2.0 * sigma_max
+/// Whether a level `halvings` below full resolution is coarse enough for
+/// `sigma_max` (full-resolution pixels): its texels span σ. The pyramid goes
+/// one level past it to carry the widest Gaussian's tail.
+fn deep_enough(halvings: u32, sigma_max: f64) -> bool {
+    f64::from(1u32 << halvings.min(30)) >= sigma_max
+}
+
+/// The scale of level `level` (1 = the first downsample) of a chain whose
+/// bright pass is `bright_halvings` halvings below full resolution.
+fn level_scale(bright_halvings: u32, level: usize) -> f32 {
+    0.5f32.powi((bright_halvings + level as u32) as i32)
 }
 
 /// The sizes of levels 1, 2, … (each half the one before, as the preset's
-/// `scale` rounds them), down to where a level is a few texels or deep
-/// enough for `sigma_max`; at least two levels.
-pub fn level_sizes((width, height): (u32, u32), sigma_max: f64) -> Vec<(u32, u32)> {
+/// `scale` rounds them, below a bright pass `bright_halvings` halvings down),
+/// down to where a level is a few texels or deep enough for `sigma_max`; at
+/// least two levels.
+pub fn level_sizes((width, height): (u32, u32), sigma_max: f64, bright_halvings: u32) -> Vec<(u32, u32)> {
     let mut sizes = Vec::new();
     for level in 1..=24 {
-        let size = crate::graph::scaled_size((width, height), 0.5f32.powi(level as i32));
-        if sizes.len() >= 2 && (size.0.min(size.1) < MIN_LEVEL_TEXELS || deep_enough(level - 1, sigma_max)) {
+        let size = scaled_size((width, height), level_scale(bright_halvings, level));
+        let coarse_enough = deep_enough(bright_halvings + level as u32 - 1, sigma_max);
+        if sizes.len() >= 2 && (size.0.min(size.1) < MIN_LEVEL_TEXELS || coarse_enough) {
             break;
         }
         sizes.push(size);
@@ -39,6 +48,9 @@ pub fn level_sizes((width, height): (u32, u32), sigma_max: f64) -> Vec<(u32, u32
 /// Fitted level weights and how well they fit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PyramidFit {
+    /// Halvings from full resolution to the bright pass the chain starts from
+    /// (0, or 1 for a bright pass that averages at half resolution).
+    pub bright_halvings: u32,
     pub sizes: Vec<(u32, u32)>,
     pub weights: Vec<f64>,
     /// Relative RMS error of the fitted chain against the target on the impulses.
@@ -119,10 +131,13 @@ fn non_negative_least_squares(gram: &[Vec<f64>], rhs: &[f64]) -> Vec<f64> {
 }
 
 /// The level weights that make the pyramid of `kernel` at `size` closest
-/// (non-negative least squares) to the three Gaussians of `sigmas` (full-resolution pixels).
-pub fn fit_weights(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3]) -> PyramidFit {
+/// (non-negative least squares) to the three Gaussians of `sigmas`
+/// (full-resolution pixels), its chain starting from a bright pass
+/// `bright_halvings` halvings below full resolution (averaging, as
+/// brightpass.wgsl's `average` does).
+pub fn fit_weights(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3], bright_halvings: u32) -> PyramidFit {
     let sigma_max = sigmas.iter().copied().fold(0.0, f64::max);
-    let sizes = level_sizes(size, sigma_max);
+    let sizes = level_sizes(size, sigma_max, bright_halvings);
     let margin = ((6.0 * sigma_max).ceil() as u32).min(size.0.min(size.1) / 4);
     let points = impulses(size, margin);
     let mut image = Image64::new(size.0, size.1);
@@ -130,7 +145,8 @@ pub fn fit_weights(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3]) ->
         image.texels[(y * size.0 + x) as usize] = [1.0, 0.0, 0.0, 1.0];
     }
     let target = target_response(size, &points, sigmas);
-    let downs = pyramid_downs(&image, kernel, &sizes, false);
+    let bright = bilinear_resample(&image, scaled_size(size, level_scale(bright_halvings, 0)));
+    let downs = pyramid_downs(&bright, kernel, &sizes, false);
     // The chain is linear in its weights: each level's response with weight 1 alone.
     let responses: Vec<Vec<f64>> = (0..sizes.len())
         .map(|level| {
@@ -155,7 +171,13 @@ pub fn fit_weights(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3]) ->
         })
         .sum();
     let rel_rms = (residual / dot(&target, &target)).sqrt();
-    PyramidFit { sizes, weights, rel_rms }
+    // A coarsest level the fit gives no weight adds passes and nothing else.
+    let (mut sizes, mut weights) = (sizes, weights);
+    while sizes.len() > 2 && weights.last().is_some_and(|&weight| weight < 1e-9) {
+        sizes.pop();
+        weights.pop();
+    }
+    PyramidFit { bright_halvings, sizes, weights, rel_rms }
 }
 
 /// The shaders of a kernel's downsample and upsample passes.
@@ -191,7 +213,7 @@ fn filter(
 pub fn chain_passes(kernel: PyramidKernel, fit: &PyramidFit, karis: bool) -> Vec<PassDesc> {
     let (down_shader, up_shader) = shaders(kernel);
     let levels = fit.sizes.len();
-    let scale = |level: usize| 0.5f32.powi(level as i32);
+    let scale = |level: usize| level_scale(fit.bright_halvings, level);
     let mut passes = Vec::new();
     for level in 1..=levels {
         let source = if level == 1 { "bright".to_string() } else { format!("down{}", level - 1) };
@@ -226,10 +248,16 @@ fn is_chain_pass(pass: &PassDesc) -> bool {
     })
 }
 
+/// Halvings from full resolution to `preset`'s bright pass (0 at full size).
+pub fn bright_halvings(preset: &Preset) -> u32 {
+    let scale = preset.pass("bright").map_or(1.0, |pass| f64::from(pass.scale));
+    (1.0 / scale.clamp(1e-6, 1.0)).log2().round() as u32
+}
+
 /// Replaces `preset`'s chain by the one fitted for its size and `sigmas`,
 /// keeping everything else (scene, bright pass, combine and their params).
 pub fn refit_preset(preset: &mut Preset, kernel: PyramidKernel, sigmas: [f64; 3], karis: bool) -> PyramidFit {
-    let fit = fit_weights(kernel, preset.size, sigmas);
+    let fit = fit_weights(kernel, preset.size, sigmas, bright_halvings(preset));
     let position = preset.passes.iter().position(is_chain_pass).unwrap_or(preset.passes.len());
     preset.passes.retain(|pass| !is_chain_pass(pass));
     let chain = chain_passes(kernel, &fit, karis);

@@ -24,6 +24,23 @@ pub fn bright_pass(source: &Image64, threshold: f64) -> Image64 {
     })
 }
 
+/// `source` at `size`, one bilinear tap at each texel centre: what a pass
+/// sampling its input with a linear sampler sees (a 2×2 box at half the size).
+pub fn bilinear_resample(source: &Image64, (width, height): (u32, u32)) -> Image64 {
+    if (source.width, source.height) == (width, height) {
+        return source.clone();
+    }
+    Image64::new(width, height).map(|x, y, _| {
+        source.sample_bilinear((f64::from(x) + 0.5) / f64::from(width), (f64::from(y) + 0.5) / f64::from(height))
+    })
+}
+
+/// brightpass.wgsl with `average` at `size`: the ramp of the bilinearly
+/// resampled input (NaN where a block holds one, which the ramp turns to 0).
+pub fn bright_pass_averaged(source: &Image64, size: (u32, u32), threshold: f64) -> Image64 {
+    bright_pass(&bilinear_resample(source, size), threshold)
+}
+
 /// The seed's blur: 13 bilinear taps at (i − 6) × 0.1 × sample_distance in
 /// texture coordinates along one axis, averaged.
 pub fn box_blur(source: &Image64, sample_distance: f64, horizontal: bool) -> Image64 {

@@ -11,8 +11,8 @@ mod pyramid;
 mod shading;
 
 pub use bloom::{
-    box_blur, box_downsample, bright_pass, combine, gaussian_blur, gaussian_blur_2d, gaussian_blur_linear, mip_sigma,
-    smoothstep_or_step,
+    bilinear_resample, box_blur, box_downsample, bright_pass, bright_pass_averaged, combine, gaussian_blur,
+    gaussian_blur_2d, gaussian_blur_linear, mip_sigma, smoothstep_or_step,
 };
 pub use compare::{ErrorStats, compare};
 pub use gbuffer::{GBuffer, capture_gbuffer};
