@@ -5,7 +5,7 @@
 
 mod common;
 
-use shaderlab::bench::{bright_halvings, fit_weights, level_sigmas};
+use shaderlab::bench::{bright_halvings, fit_weights, halvings_for, level_sigmas};
 use shaderlab::reference::{
     Image64, PyramidKernel, box_downsample, bright_pass, bright_pass_averaged, cod_downsample, combine,
     dual_downsample, dual_upsample, gaussian_blur, gaussian_blur_linear, mip_sigma, tent_upsample,
@@ -162,7 +162,9 @@ fn the_pyramid_presets_carry_their_fitted_weights() {
     for (preset, kernel) in [("bloom-pyramid.ron", PyramidKernel::CallOfDuty), ("bloom.ron", PyramidKernel::Dual)] {
         let path = common::project(&format!("presets/{preset}"));
         let loaded = shaderlab::preset::load_preset(&path).expect("loads");
-        let fit = fit_weights(kernel, loaded.size, level_sigmas(loaded.size.1), bright_halvings(&loaded));
+        let sigmas = level_sigmas(loaded.size.1);
+        assert_eq!(bright_halvings(&loaded), halvings_for(sigmas), "{preset}: the bright pass where the fit puts it");
+        let fit = fit_weights(kernel, loaded.size, sigmas, bright_halvings(&loaded));
         let levels = fit.sizes.len();
         assert_eq!(loaded.passes.iter().filter(|pass| pass.name.starts_with("down")).count(), levels, "{preset}");
         let weight = |pass: &str, name: &str| match loaded.pass(pass).and_then(|p| p.params.get(name)) {

@@ -14,7 +14,7 @@ mod variants;
 
 pub use plot::write_plot;
 pub use pyramid::{
-    MIN_LEVEL_TEXELS, PyramidFit, bright_halvings, chain_passes, fit_weights, level_sizes, refit_preset,
+    MIN_LEVEL_TEXELS, PyramidFit, bright_halvings, chain_passes, fit_weights, halvings_for, level_sizes, refit_preset,
 };
 pub use run::{BenchOptions, BenchRow, SigmaRow, run, sigma_sweep, write_csv};
 pub use scipy::{ScipyTiming, time_scipy};

@@ -254,14 +254,56 @@ pub fn bright_halvings(preset: &Preset) -> u32 {
     (1.0 / scale.clamp(1e-6, 1.0)).log2().round() as u32
 }
 
+/// Where the chain's bright pass sits for `sigmas` (full-resolution pixels):
+/// as many halvings as keep the chain's finest level (one below the bright
+/// pass, where the upsamples end) at texels no wider than the narrowest σ.
+/// At most one: the bright pass averages with one bilinear tap, a 2×2 block.
+/// At 1080p (σ = 4 px) that is one — the bright pass at half size, the chain
+/// ending at a quarter; at 720p (σ = 2.7 px) none.
+pub fn halvings_for(sigmas: [f64; 3]) -> u32 {
+    u32::from(sigmas.iter().all(|&sigma| sigma >= 4.0))
+}
+
 /// Replaces `preset`'s chain by the one fitted for its size and `sigmas`,
-/// keeping everything else (scene, bright pass, combine and their params).
+/// its bright pass moved to the resolution `halvings_for` gives, keeping
+/// everything else (scene, bright threshold, combine and their params).
 pub fn refit_preset(preset: &mut Preset, kernel: PyramidKernel, sigmas: [f64; 3], karis: bool) -> PyramidFit {
-    let fit = fit_weights(kernel, preset.size, sigmas, bright_halvings(preset));
+    let halvings = halvings_for(sigmas);
+    if let Some(bright) = preset.pass_mut("bright") {
+        bright.scale = 0.5f32.powi(halvings as i32);
+        bright.params.insert("average".to_string(), ParamValue::Number(f64::from(u8::from(halvings > 0))));
+    }
+    let fit = fit_weights(kernel, preset.size, sigmas, halvings);
     let position = preset.passes.iter().position(is_chain_pass).unwrap_or(preset.passes.len());
     preset.passes.retain(|pass| !is_chain_pass(pass));
     let chain = chain_passes(kernel, &fit, karis);
     let at = position.min(preset.passes.len());
     preset.passes.splice(at..at, chain);
     fit
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bright_pass_moves_to_half_size_where_the_narrowest_sigma_allows() {
+        assert_eq!(halvings_for([4.0, 12.0, 36.0]), 1, "1080p");
+        assert_eq!(halvings_for([8.0 / 3.0, 8.0, 24.0]), 0, "720p");
+        assert_eq!(halvings_for([64.0; 3]), 1, "one bilinear tap averages 2×2, no more");
+        assert_eq!(halvings_for([f64::NAN; 3]), 0);
+    }
+
+    #[test]
+    fn the_pyramid_stops_at_a_few_texels_and_where_sigma_is_covered() {
+        // 1080p, σ up to 36 px: down to 1/64 (texels of 64 px ≥ 36), one past 1/32.
+        let sizes = level_sizes((1920, 1080), 36.0, 0);
+        assert_eq!(sizes.last(), Some(&(30, 17)), "{sizes:?}");
+        // A small image stops where a level would be under four texels a side.
+        let small = level_sizes((64, 48), 1000.0, 0);
+        assert!(small.iter().all(|&(w, h)| w.min(h) >= MIN_LEVEL_TEXELS), "{small:?}");
+        assert_eq!(small.last(), Some(&(8, 6)));
+        // Never fewer than two levels, however small.
+        assert_eq!(level_sizes((1, 1), 4.0, 0).len(), 2);
+    }
 }
