@@ -125,10 +125,12 @@ pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
             Some(report) => {
                 let count = |status| report.passes.iter().filter(|p| p.status == status).count();
                 let draws: u32 = report.passes.iter().map(|p| p.draws).sum();
+                let specialised = report.passes.iter().filter(|p| !p.specialised.is_empty()).count();
                 ui.label(format!(
-                    "last frame: {} passes run, {} cached, {} culled, {draws} draws",
+                    "last frame: {} passes run, {} cached, {} skipped, {} culled, {draws} draws, {specialised} specialised",
                     count(crate::graph::PassStatus::Ran),
                     count(crate::graph::PassStatus::Cached),
+                    count(crate::graph::PassStatus::Skipped),
                     count(crate::graph::PassStatus::Culled),
                 ));
             }
