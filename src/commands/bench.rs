@@ -38,6 +38,31 @@ fn print_row(row: &BenchRow) {
     );
 }
 
+/// The goals at `size` (1080p by default), for the rows measured there.
+fn print_goals(size: (u32, u32), rows: &[BenchRow]) {
+    let row = |name: &str| rows.iter().find(|row| row.size == size && row.variant == name);
+    let mark = |met: bool| if met { "met" } else { "NOT met" };
+    println!("\ngoals at {}x{}:", size.0, size.1);
+    if let Some(default) = row(crate::bench::DEFAULT_VARIANT) {
+        let error = default.bloom.rel_rms;
+        println!(
+            "  default ({}): {:.2} copies (≤ 4: {})",
+            default.variant,
+            default.copies,
+            mark(default.copies <= 4.0)
+        );
+        println!("  default: {:.2} % error (≤ 2 %: {})", 100.0 * error, mark(error <= 0.02));
+        if let Some(seed) = row("seed") {
+            let speedup = seed.ms / default.ms;
+            println!("  default: {speedup:.1}× the seed's chain (≥ 5×: {})", mark(speedup >= 5.0));
+        }
+    }
+    if let Some(gaussian) = row("gaussian") {
+        let error = gaussian.bloom.rel_rms;
+        println!("  gaussian: {:.3} % error (< 0.1 %: {})", 100.0 * error, mark(error < 1e-3));
+    }
+}
+
 /// SciPy's time for the three levels at `size`, against the default variant's.
 fn print_scipy(size: (u32, u32), rows: &[BenchRow]) {
     let label = format!("SciPy gaussian_filter, the three levels at {}x{} (f32, CPU)", size.0, size.1);
@@ -67,6 +92,7 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
     );
     let rows = run(gpu, options, print_row)?;
     if let Some(&size) = options.sizes.last() {
+        print_goals(size, &rows);
         print_scipy(size, &rows);
     }
     if let (true, Some(&size)) = (outputs.sigma_sweep, options.sizes.first()) {
