@@ -38,7 +38,10 @@ fn print_row(row: &BenchRow) {
     );
 }
 
-/// The goals at `size` (1080p by default), for the rows measured there.
+/// The size the speed and accuracy goals are stated at.
+const GOAL_SIZE: (u32, u32) = (1920, 1080);
+
+/// The goals (README, "Measured") checked on the rows measured at `size`.
 fn print_goals(size: (u32, u32), rows: &[BenchRow]) {
     let row = |name: &str| rows.iter().find(|row| row.size == size && row.variant == name);
     let mark = |met: bool| if met { "met" } else { "NOT met" };
@@ -91,8 +94,10 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         "size", "variant", "GPU ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"
     );
     let rows = run(gpu, options, print_row)?;
+    if options.sizes.contains(&GOAL_SIZE) {
+        print_goals(GOAL_SIZE, &rows);
+    }
     if let Some(&size) = options.sizes.last() {
-        print_goals(size, &rows);
         print_scipy(size, &rows);
     }
     if let (true, Some(&size)) = (outputs.sigma_sweep, options.sizes.first()) {
