@@ -210,3 +210,13 @@ fn the_benchmark_runs_in_smoke_mode() {
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(stdout.contains("gaussian-mip") && stdout.contains("dual") && stdout.contains("copies"), "{stdout}");
 }
+
+/// The soak in a few frames, so that the mode cannot rot: it counts live
+/// objects after its warm-up and at the end, and nothing may grow.
+#[test]
+fn the_soak_runs_in_smoke_mode() {
+    let output = common::binary().args(["bench", "--soak", "20", "--size", "16x16"]).output().expect("runs");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert!(stdout.contains("buffers") && stdout.contains("nothing grew"), "{stdout}");
+}
