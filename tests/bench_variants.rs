@@ -7,8 +7,8 @@ mod common;
 
 use shaderlab::bench::{bright_halvings, fit_weights, halvings_for, level_sigmas};
 use shaderlab::reference::{
-    Image64, PyramidKernel, box_downsample, bright_pass, bright_pass_averaged, cod_downsample, combine,
-    dual_downsample, dual_upsample, gaussian_blur, gaussian_blur_linear, mip_sigma, tent_upsample,
+    Image64, PyramidKernel, box_downsample, bright_pass_averaged, cod_downsample, combine, dual_downsample,
+    dual_upsample, gaussian_blur, gaussian_blur_linear, mip_sigma, tent_upsample,
 };
 use shaderlab::shader::ParamValue;
 
@@ -90,11 +90,7 @@ fn check_pyramid(preset: &str, kernel: PyramidKernel) {
     // The bright pass at full size, or averaging 2×2 blocks at half of it.
     let bright = rendered.get("bright");
     let original = rendered.get("original");
-    let expected = if (bright.width, bright.height) == (original.width, original.height) {
-        bright_pass(original, 0.8)
-    } else {
-        bright_pass_averaged(original, (bright.width, bright.height), 0.8)
-    };
+    let expected = bright_pass_averaged(original, (bright.width, bright.height), 0.8);
     common::assert_close("bright", bright, &expected, 1e-3);
     for level in 1..=levels {
         let name = format!("down{level}");

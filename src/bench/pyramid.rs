@@ -152,12 +152,9 @@ pub fn fit_weights(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3], br
         .map(|level| {
             let mut unit = vec![0.0; sizes.len()];
             unit[level] = 1.0;
-            let bloom = pyramid_bloom(&downs, kernel, &unit);
-            let (width, height) = (f64::from(size.0), f64::from(size.1));
-            (0..size.1)
-                .flat_map(|y| (0..size.0).map(move |x| (x, y)))
-                .map(|(x, y)| bloom.sample_bilinear((f64::from(x) + 0.5) / width, (f64::from(y) + 0.5) / height)[0])
-                .collect()
+            // Upsampled to the full size as combine samples it.
+            let bloom = bilinear_resample(&pyramid_bloom(&downs, kernel, &unit), size);
+            bloom.texels.iter().map(|texel| texel[0]).collect()
         })
         .collect();
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();

@@ -12,8 +12,7 @@ use super::variants::{Levels, VARIANTS, Variant, variant};
 use crate::commands::render::{PreparedPreset, RenderOptions, prepare};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
-use crate::reference::PyramidKernel;
-use crate::reference::{ErrorStats, Image64, compare};
+use crate::reference::{ErrorStats, Image64, PyramidKernel, bilinear_resample, compare};
 use crate::shader::ParamValue;
 
 /// What to measure.
@@ -136,16 +135,6 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::R
     passes.get("copy").copied().context("the adapter has no timestamp queries: the benchmark needs them")
 }
 
-/// `image` at `size`, sampled bilinearly as combine samples a smaller level.
-fn at_size(image: &Image64, (width, height): (u32, u32)) -> Image64 {
-    if (image.width, image.height) == (width, height) {
-        return image.clone();
-    }
-    Image64::new(width, height).map(|x, y, _| {
-        image.sample_bilinear((f64::from(x) + 0.5) / f64::from(width), (f64::from(y) + 0.5) / f64::from(height))
-    })
-}
-
 /// A variant's preset at `size`, its levels set for the three σ.
 fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> anyhow::Result<PreparedPreset> {
     let mut prepared = prepared(variant.preset, size)?;
@@ -245,7 +234,9 @@ pub fn run(
             let level_rel_rms = if variant.has_separate_levels() {
                 let mut errors = [0.0; 3];
                 for (level, error) in errors.iter_mut().enumerate() {
-                    let measured = at_size(&Image64::from(&renderer.read(gpu, &format!("blur{}", level + 1))?), size);
+                    // Sampled bilinearly at the full size, as combine samples a smaller level.
+                    let measured =
+                        bilinear_resample(&Image64::from(&renderer.read(gpu, &format!("blur{}", level + 1))?), size);
                     *error = compare(&measured, &target.levels[level], |_, _| true).rel_rms;
                 }
                 Some(errors)

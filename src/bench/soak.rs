@@ -46,7 +46,7 @@ impl LiveCounts {
     }
 
     /// The GPU objects, by name, for a report.
-    fn objects(&self) -> [(&'static str, isize); 6] {
+    pub fn objects(&self) -> [(&'static str, isize); 6] {
         [
             ("buffers", self.buffers),
             ("texture views", self.texture_views),

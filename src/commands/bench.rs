@@ -123,15 +123,7 @@ pub fn run_soak(gpu: &GpuContext, size: (u32, u32), frames: usize) -> anyhow::Re
     println!("soak: {} × {frames} frames at {}x{} on {}", preset.display(), size.0, size.1, gpu.adapter_name());
     let report = soak(gpu, &preset, size, frames)?;
     println!("{:>18} {:>14} {:>14}", "", "after warm-up", "at the end");
-    let rows = [
-        ("buffers", report.start.buffers, report.end.buffers),
-        ("texture views", report.start.texture_views, report.end.texture_views),
-        ("bind groups", report.start.bind_groups, report.end.bind_groups),
-        ("render pipelines", report.start.render_pipelines, report.end.render_pipelines),
-        ("command encoders", report.start.command_encoders, report.end.command_encoders),
-        ("GPU bytes", report.start.gpu_bytes, report.end.gpu_bytes),
-    ];
-    for (name, start, end) in rows {
+    for ((name, start), (_, end)) in report.start.objects().into_iter().zip(report.end.objects()) {
         println!("{name:>18} {start:>14} {end:>14}");
     }
     let mib = |bytes: u64| bytes as f64 / 1048576.0;

@@ -387,7 +387,7 @@ fn strip_pass(pass: &str, reason: String) -> String {
     reason.strip_prefix(&format!("pass {pass}: ")).map(str::to_string).unwrap_or(reason)
 }
 
-fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+pub(super) fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::FRAGMENT,

@@ -7,7 +7,7 @@
 use crate::gpu::GpuContext;
 
 use super::GraphError;
-use super::pass_gpu::Target;
+use super::pass_gpu::{Target, texture_entry};
 
 /// The probe's pipeline, shared by every probed pass.
 pub(super) struct ZeroProbePipeline {
@@ -29,16 +29,7 @@ impl ZeroProbePipeline {
             let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("zero probe"),
                 entries: &[
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 0,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                            view_dimension: wgpu::TextureViewDimension::D2,
-                            multisampled: false,
-                        },
-                        count: None,
-                    },
+                    wgpu::BindGroupLayoutEntry { visibility: wgpu::ShaderStages::COMPUTE, ..texture_entry(0, false) },
                     wgpu::BindGroupLayoutEntry {
                         binding: 1,
                         visibility: wgpu::ShaderStages::COMPUTE,

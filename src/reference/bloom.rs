@@ -35,8 +35,9 @@ pub fn bilinear_resample(source: &Image64, (width, height): (u32, u32)) -> Image
     })
 }
 
-/// brightpass.wgsl with `average` at `size`: the ramp of the bilinearly
-/// resampled input (NaN where a block holds one, which the ramp turns to 0).
+/// brightpass.wgsl at `size`: the ramp of the bilinearly resampled input
+/// (with `average` at half size, NaN where a block holds one, which the ramp
+/// turns to 0); at the input's own size, `bright_pass` itself.
 pub fn bright_pass_averaged(source: &Image64, size: (u32, u32), threshold: f64) -> Image64 {
     bright_pass(&bilinear_resample(source, size), threshold)
 }

@@ -9,7 +9,7 @@ use super::cases::{Check, Expect, Hostile, StressCase};
 use crate::commands::render::{RenderOptions, prepare};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, scaled_size};
-use crate::reference::{Image64, bright_pass, bright_pass_averaged, compare};
+use crate::reference::{Image64, bright_pass_averaged, compare};
 
 /// How a case ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -182,12 +182,8 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
         let error = match check {
             Check::BrightPass { threshold } => match (image("original"), image("bright")) {
                 (Some(original), Some(bright)) => {
-                    // A bright pass smaller than its input averages it (`average`).
-                    let reference = if (bright.width, bright.height) == (original.width, original.height) {
-                        bright_pass(&original, threshold)
-                    } else {
-                        bright_pass_averaged(&original, (bright.width, bright.height), threshold)
-                    };
+                    // At the input's size this is bright_pass; smaller, it averages (`average`).
+                    let reference = bright_pass_averaged(&original, (bright.width, bright.height), threshold);
                     let stats = compare(&bright, &reference, |_, _| true);
                     Some(stats.max_abs)
                 }
