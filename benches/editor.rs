@@ -24,7 +24,7 @@ fn main() {
 
     let mut frames = Vec::new();
     for frame in 0..10 {
-        let mut scene = harness.state().workbench.preset.scene.clone();
+        let mut scene = harness.state().workbench.preset().scene.clone();
         scene.camera.yaw += 5.0 + frame as f32;
         harness.state_mut().workbench.set_scene(scene);
         let started = Instant::now();

@@ -9,12 +9,11 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use shaderlab::commands::watch::DEBOUNCE;
 use shaderlab::gpu::GpuContext;
 use shaderlab::graph::{RenderRequest, Renderer};
 use shaderlab::preset::parse_preset;
-use shaderlab::reload::ShaderWatcher;
-use shaderlab::shader::validate_wgsl;
+use shaderlab::reload::{DEBOUNCE, ShaderWatcher};
+use shaderlab::shader::{ComposedShader, ShaderSource, validate};
 
 const SAVES: usize = 50;
 
@@ -65,7 +64,8 @@ fn measure(gpu: &GpuContext, label: &str, preset_text: &str, shader: &str, pass:
         let changes = watcher.wait(Duration::from_secs(10)).expect("watches");
         assert!(!changes.is_empty(), "the save was not seen");
         let seen = Instant::now();
-        validate_wgsl(shader, &text).expect("valid");
+        let saved_source = ShaderSource { path: Some(path.clone()), display_name: shader.to_string(), text };
+        validate(&ComposedShader::compose(&saved_source).expect("composes")).expect("valid");
         let validated = Instant::now();
         renderer.reload_pass(gpu, pass).expect("reloads");
         let reloaded = Instant::now();

@@ -7,24 +7,7 @@
 // @zero_preserving: zero colour in gives zero colour out, so the engine may skip
 // this pass (its texture cleared) while everything it reads is known to be zero.
 
-struct Frame {
-    view: mat4x4<f32>,
-    projection: mat4x4<f32>,
-    model: mat4x4<f32>,
-    normal_matrix: mat4x4<f32>,
-    camera_position: vec4<f32>,
-    light_direction: vec4<f32>,
-    light_ambient: vec4<f32>,
-    light_diffuse: vec4<f32>,
-    light_specular: vec4<f32>,
-    material_ambient: vec4<f32>,
-    material_diffuse: vec4<f32>,
-    material_specular: vec4<f32>,
-    resolution: vec2<f32>,
-    output_resolution: vec2<f32>,
-    time: f32,
-    shininess: f32,
-}
+#import shaderlab::frame
 
 struct Params {
     /// Standard deviation in full-resolution pixels; 0 copies the input.
@@ -35,7 +18,6 @@ struct Params {
     horizontal: u32,
 }
 
-@group(0) @binding(0) var<uniform> frame: Frame;
 @group(1) @binding(0) var<uniform> params: Params;
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;

@@ -2,6 +2,8 @@
 // colour channel, alpha passed through. It runs at its input's size, or with
 // `average` at half of it, as the first level of a pyramid bloom.
 
+#import shaderlab::guards
+
 struct Params {
     /// Channel value where the ramp to full brightness starts.
     /// @range(0, 1) @default(0.7)
@@ -16,19 +18,6 @@ struct Params {
 @group(1) @binding(0) var<uniform> params: Params;
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;
-
-// Bits, not comparisons: a compiler may fold x != x away under fast maths.
-fn is_nan(x: f32) -> bool {
-    return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u;
-}
-
-// The chain starts here, so hostile input stops here: a NaN texel becomes 0
-// instead of spreading through every blur level (bevy clamps its first
-// downsample for the same reason); ±∞ and huge values saturate the ramp as
-// any value above 1 does.
-fn sanitised(x: f32) -> f32 {
-    return select(x, 0.0, is_nan(x));
-}
 
 // WGSL's smoothstep is undefined when the edges meet or cross (threshold >= 1):
 // there it is defined as a step at the low edge, 1 where x >= low.
@@ -45,18 +34,21 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     // A texel load, not a filtered sample: a filter would mix a NaN neighbour in
     // (NaN × 0 is NaN) before the guard below could see it — unless averaging
     // was asked for, where a NaN stays inside the block it blanks.
-    let size = vec2<i32>(textureDimensions(source));
     var texel: vec4<f32>;
     if params.average != 0u {
         texel = textureSampleLevel(source, source_sampler, uv, 0.0);
     } else {
-        texel = textureLoad(source, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0);
+        texel = texel_under(source, uv);
     }
+    // The chain starts here, so hostile input stops here: a NaN texel becomes 0
+    // instead of spreading through every blur level (bevy clamps its first
+    // downsample for the same reason); ±∞ and huge values saturate the ramp as
+    // any value above 1 does.
     let t = params.threshold;
     return vec4<f32>(
-        bright_ramp(t, 1.0, sanitised(texel.r)),
-        bright_ramp(t, 1.0, sanitised(texel.g)),
-        bright_ramp(t, 1.0, sanitised(texel.b)),
-        clamp(sanitised(texel.a), 0.0, 1.0),
+        bright_ramp(t, 1.0, without_nan(texel.r)),
+        bright_ramp(t, 1.0, without_nan(texel.g)),
+        bright_ramp(t, 1.0, without_nan(texel.b)),
+        clamp(without_nan(texel.a), 0.0, 1.0),
     );
 }

@@ -3,6 +3,8 @@
 // have other sizes than the target and are sampled bilinearly; the original
 // has the target's size and is read texel for texel.
 
+#import shaderlab::guards
+
 struct Params {
     /// Scale of the whole bloom term (1 = the seed); at 0 the blur levels are
     /// not read, so the engine skips them and combine is a copy.
@@ -23,31 +25,11 @@ struct Params {
 @group(2) @binding(6) var blur3: texture_2d<f32>;
 @group(2) @binding(7) var blur3_sampler: sampler;
 
-// The largest finite half float: the default target format's range.
-const HALF_MAX: f32 = 65504.0;
-
-fn is_nan(x: f32) -> bool {
-    return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u;
-}
-
-// A NaN in the original stays out of the result; values beyond the half
-// float range are held at its edge instead of overflowing to ±∞.
-fn sanitised(value: vec4<f32>) -> vec4<f32> {
-    let cleaned = vec4<f32>(
-        select(value.r, 0.0, is_nan(value.r)),
-        select(value.g, 0.0, is_nan(value.g)),
-        select(value.b, 0.0, is_nan(value.b)),
-        select(value.a, 0.0, is_nan(value.a)),
-    );
-    return clamp(cleaned, vec4<f32>(-HALF_MAX), vec4<f32>(HALF_MAX));
-}
-
 @fragment
 fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     // The original has the target's size: load its texel, so that a NaN in it
     // cannot leak into its neighbours through the filter before the guard.
-    let size = vec2<i32>(textureDimensions(original));
-    let base = sanitised(textureLoad(original, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0));
+    let base = sanitised(texel_under(original, uv));
     let bloom = params.weights.x * textureSampleLevel(blur1, blur1_sampler, uv, 0.0).rgb
         + params.weights.y * textureSampleLevel(blur2, blur2_sampler, uv, 0.0).rgb
         + params.weights.z * textureSampleLevel(blur3, blur3_sampler, uv, 0.0).rgb;

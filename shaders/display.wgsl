@@ -3,6 +3,8 @@
 // luminance, sRGB-encoded into an 8-bit texture egui shows as it is. Texels
 // that are NaN, infinite or negative can be flagged in colour.
 
+#import shaderlab::guards
+
 struct Display {
     /// Stops: the value is multiplied by 2^exposure.
     exposure: f32,
@@ -18,16 +20,6 @@ struct Display {
 @group(0) @binding(0) var source: texture_2d<f32>;
 @group(0) @binding(1) var<uniform> display: Display;
 
-// NaN and infinity are told apart by their bits: comparisons with NaN may be
-// folded away by a compiler that assumes finite maths.
-fn is_nan(x: f32) -> bool {
-    return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u;
-}
-
-fn is_infinite(x: f32) -> bool {
-    return (bitcast<u32>(x) & 0x7fffffffu) == 0x7f800000u;
-}
-
 fn encode_srgb(linear: vec3<f32>) -> vec3<f32> {
     let low = linear * 12.92;
     let high = 1.055 * pow(linear, vec3<f32>(1.0 / 2.4)) - 0.055;
@@ -36,8 +28,7 @@ fn encode_srgb(linear: vec3<f32>) -> vec3<f32> {
 
 @fragment
 fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
-    let size = vec2<i32>(textureDimensions(source));
-    let texel = textureLoad(source, clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1), 0);
+    let texel = texel_under(source, uv);
     let any_nan = is_nan(texel.r) || is_nan(texel.g) || is_nan(texel.b) || is_nan(texel.a);
     let any_infinite = is_infinite(texel.r) || is_infinite(texel.g) || is_infinite(texel.b) || is_infinite(texel.a);
     let any_negative = texel.r < 0.0 || texel.g < 0.0 || texel.b < 0.0 || texel.a < 0.0;

@@ -5,26 +5,9 @@
 // @zero_preserving: zero colour in gives zero colour out, so the engine may skip
 // this pass (its texture cleared) while everything it reads is known to be zero.
 
-struct Frame {
-    view: mat4x4<f32>,
-    projection: mat4x4<f32>,
-    model: mat4x4<f32>,
-    normal_matrix: mat4x4<f32>,
-    camera_position: vec4<f32>,
-    light_direction: vec4<f32>,
-    light_ambient: vec4<f32>,
-    light_diffuse: vec4<f32>,
-    light_specular: vec4<f32>,
-    material_ambient: vec4<f32>,
-    material_diffuse: vec4<f32>,
-    material_specular: vec4<f32>,
-    resolution: vec2<f32>,
-    output_resolution: vec2<f32>,
-    time: f32,
-    shininess: f32,
-}
+#import shaderlab::frame
+#import shaderlab::guards
 
-@group(0) @binding(0) var<uniform> frame: Frame;
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;
 
@@ -45,7 +28,7 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let count = (last.x - first.x) * (last.y - first.y);
     // An output texel holding no input centre (upsampling) takes the nearest one.
     if count == 0 {
-        return textureLoad(source, clamp(vec2<i32>(floor(uv * vec2<f32>(input))), vec2<i32>(0), input - 1), 0);
+        return texel_under(source, uv);
     }
     return sum / f32(count);
 }

@@ -5,26 +5,7 @@
 // triangle's corners carrying (1,0,0), (0,1,0), (0,0,1); the position is
 // transformed exactly as the scene shaders do, so coverage matches theirs.
 
-struct Frame {
-    view: mat4x4<f32>,
-    projection: mat4x4<f32>,
-    model: mat4x4<f32>,
-    normal_matrix: mat4x4<f32>,
-    camera_position: vec4<f32>,
-    light_direction: vec4<f32>,
-    light_ambient: vec4<f32>,
-    light_diffuse: vec4<f32>,
-    light_specular: vec4<f32>,
-    material_ambient: vec4<f32>,
-    material_diffuse: vec4<f32>,
-    material_specular: vec4<f32>,
-    resolution: vec2<f32>,
-    output_resolution: vec2<f32>,
-    time: f32,
-    shininess: f32,
-}
-
-@group(0) @binding(0) var<uniform> frame: Frame;
+#import shaderlab::frame
 
 struct VertexInput {
     @location(0) position: vec3<f32>,

@@ -2,24 +2,8 @@
 // phong.wgsl, evaluated once per vertex and interpolated across the triangle,
 // so highlights smaller than a triangle are lost or smeared.
 
-struct Frame {
-    view: mat4x4<f32>,
-    projection: mat4x4<f32>,
-    model: mat4x4<f32>,
-    normal_matrix: mat4x4<f32>,
-    camera_position: vec4<f32>,
-    light_direction: vec4<f32>,
-    light_ambient: vec4<f32>,
-    light_diffuse: vec4<f32>,
-    light_specular: vec4<f32>,
-    material_ambient: vec4<f32>,
-    material_diffuse: vec4<f32>,
-    material_specular: vec4<f32>,
-    resolution: vec2<f32>,
-    output_resolution: vec2<f32>,
-    time: f32,
-    shininess: f32,
-}
+#import shaderlab::frame
+#import shaderlab::guards
 
 struct Params {
     /// Ambient coefficient (the seed's Ka).
@@ -34,7 +18,6 @@ struct Params {
     ks: f32,
 }
 
-@group(0) @binding(0) var<uniform> frame: Frame;
 @group(1) @binding(0) var<uniform> params: Params;
 
 // False in the pipeline the engine compiles while ks is 0: no reflection, no pow.
@@ -49,26 +32,6 @@ struct VertexInput {
 struct VertexOutput {
     @builtin(position) @invariant clip_position: vec4<f32>,
     @location(0) colour: vec3<f32>,
-}
-
-// normalize(0) is undefined (a NaN on most drivers): a zero vector stays zero.
-fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
-    let length_squared = dot(v, v);
-    if length_squared <= 1e-30 {
-        return vec3<f32>(0.0);
-    }
-    return v * inverseSqrt(length_squared);
-}
-
-// pow(x, y) is undefined for x < 0 and for x = 0 with y <= 0: take x^0 = 1 and 0^y = 0.
-fn safe_pow(base: f32, exponent: f32) -> f32 {
-    if exponent <= 0.0 {
-        return 1.0;
-    }
-    if base <= 0.0 {
-        return 0.0;
-    }
-    return pow(base, exponent);
 }
 
 @vertex

@@ -6,39 +6,22 @@
 // clip space, so its width is in pixels (wgpu has no wide lines). The engine
 // draws it first, from vs_outline/fs_outline, and skips it at width 0.
 
-struct Frame {
-    view: mat4x4<f32>,
-    projection: mat4x4<f32>,
-    model: mat4x4<f32>,
-    normal_matrix: mat4x4<f32>,
-    camera_position: vec4<f32>,
-    light_direction: vec4<f32>,
-    light_ambient: vec4<f32>,
-    light_diffuse: vec4<f32>,
-    light_specular: vec4<f32>,
-    material_ambient: vec4<f32>,
-    material_diffuse: vec4<f32>,
-    material_specular: vec4<f32>,
-    resolution: vec2<f32>,
-    output_resolution: vec2<f32>,
-    time: f32,
-    shininess: f32,
-}
+#import shaderlab::frame
+#import shaderlab::guards
 
 struct Params {
     /// Number of intensity levels in the generated ramp (the seed's Figure 3
     /// uses 7); with one level the pipeline is compiled without the lookup.
-    /// @range(1, 16) @default(7) @specialise(RAMP, 1)
+    /// @range(1, 16) @default(7) @specialise(RAMP, 1) @ramp_levels
     levels: u32,
     /// Colour multiplied into the ramp (the seed's red, green, blue uniforms).
     /// @color @default(1, 0.55, 0.2)
     tint: vec3<f32>,
     /// Outline width in pixels; 0 skips the outline draw.
-    /// @range(0, 16) @default(2)
+    /// @range(0, 16) @default(2) @zero_skips_outline
     outline_width: f32,
 }
 
-@group(0) @binding(0) var<uniform> frame: Frame;
 @group(1) @binding(0) var<uniform> params: Params;
 // The ramp this pass owns: a levels×1 texture, level i holding (i + 1) / levels.
 @group(2) @binding(0) var ramp: texture_2d<f32>;
@@ -57,15 +40,6 @@ struct VertexInput {
 struct VertexOutput {
     @builtin(position) @invariant clip_position: vec4<f32>,
     @location(0) world_normal: vec3<f32>,
-}
-
-// normalize(0) is undefined (a NaN on most drivers): a zero vector stays zero.
-fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
-    let length_squared = dot(v, v);
-    if length_squared <= 1e-30 {
-        return vec3<f32>(0.0);
-    }
-    return v * inverseSqrt(length_squared);
 }
 
 @vertex

@@ -4,10 +4,24 @@
 //! atomically, so an interrupted write never leaves half an image.
 
 use std::io::Cursor;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::gpu::TextureData;
 use crate::preset::write_atomically;
+
+/// Why an image could not be read or written: the file and the reason.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{}: {reason}", path.display())]
+pub struct ImageError {
+    pub path: PathBuf,
+    pub reason: String,
+}
+
+impl ImageError {
+    fn new(path: &Path, reason: impl Into<String>) -> Self {
+        Self { path: path.to_path_buf(), reason: reason.into() }
+    }
+}
 
 /// The file formats images are read from and written to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -38,15 +52,14 @@ pub fn srgb_to_linear(encoded: f32) -> f32 {
 }
 
 /// Writes `data` to `path` as PNG or EXR, chosen by the extension.
-pub fn write_image(path: &Path, data: &TextureData) -> Result<(), String> {
-    let kind =
-        ImageKind::of(path).ok_or_else(|| format!("{}: the file name must end in .png or .exr", path.display()))?;
+pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
+    let kind = ImageKind::of(path).ok_or_else(|| ImageError::new(path, "the file name must end in .png or .exr"))?;
     let mut bytes = Vec::new();
     let result = match kind {
         ImageKind::Exr => {
             let raw: Vec<f32> = data.texels.iter().flatten().copied().collect();
             image::Rgba32FImage::from_raw(data.width, data.height, raw)
-                .ok_or_else(|| "texel count does not match the size".to_string())?
+                .ok_or_else(|| ImageError::new(path, "texel count does not match the size"))?
                 .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::OpenExr)
         }
         ImageKind::Png => {
@@ -63,37 +76,34 @@ pub fn write_image(path: &Path, data: &TextureData) -> Result<(), String> {
                 })
                 .collect();
             image::RgbaImage::from_raw(data.width, data.height, raw)
-                .ok_or_else(|| "texel count does not match the size".to_string())?
+                .ok_or_else(|| ImageError::new(path, "texel count does not match the size"))?
                 .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)
         }
     };
-    result.map_err(|e| format!("{}: cannot encode it: {e}", path.display()))?;
+    result.map_err(|e| ImageError::new(path, format!("cannot encode it: {e}")))?;
     if let Some(parent) = path.parent().filter(|parent| !parent.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| format!("{}: cannot create the folder: {e}", parent.display()))?;
+        std::fs::create_dir_all(parent)
+            .map_err(|e| ImageError::new(parent, format!("cannot create the folder: {e}")))?;
     }
     write_atomically(path, |file| std::io::Write::write_all(file, &bytes))
-        .map_err(|e| format!("{}: cannot write it: {e}", path.display()))
+        .map_err(|e| ImageError::new(path, format!("cannot write it: {e}")))
 }
 
 /// Reads a PNG (decoded from sRGB to linear) or EXR (as stored) file.
-pub fn read_image(path: &Path) -> Result<TextureData, String> {
-    let kind =
-        ImageKind::of(path).ok_or_else(|| format!("{}: only .png and .exr images can be read", path.display()))?;
+pub fn read_image(path: &Path) -> Result<TextureData, ImageError> {
+    let kind = ImageKind::of(path).ok_or_else(|| ImageError::new(path, "only .png and .exr images can be read"))?;
     let image = image::ImageReader::open(path)
-        .map_err(|e| format!("{}: cannot open it: {e}", path.display()))?
+        .map_err(|e| ImageError::new(path, format!("cannot open it: {e}")))?
         .with_guessed_format()
-        .map_err(|e| format!("{}: cannot read it: {e}", path.display()))?
+        .map_err(|e| ImageError::new(path, format!("cannot read it: {e}")))?
         .decode()
         .map_err(|e| {
-            format!(
-                "{}: not a readable {} image: {e}",
-                path.display(),
-                if kind == ImageKind::Png { "PNG" } else { "EXR" }
-            )
+            let format = if kind == ImageKind::Png { "PNG" } else { "EXR" };
+            ImageError::new(path, format!("not a readable {format} image: {e}"))
         })?;
     let (width, height) = (image.width(), image.height());
     if width == 0 || height == 0 {
-        return Err(format!("{}: the image is empty", path.display()));
+        return Err(ImageError::new(path, "the image is empty"));
     }
     let float = image.to_rgba32f();
     let texels = float

@@ -2,11 +2,14 @@
 //! (a preset), each pass a WGSL file; every intermediate texture can be read
 //! back, compared with an f64 reference on the CPU, and written to a file.
 //!
-//! The rooms follow `DESIGN.md`: `gpu` owns the device, `scene` the meshes,
-//! camera, light and material, `shader` finding, validating and reflecting
-//! WGSL, `graph` the passes and their execution, `preset` the file format,
-//! `reference` the f64 versions of every built-in pass, and `commands` what
-//! the command line runs.
+//! The rooms (ARCHITECTURE.md maps them): `gpu` owns the device, `scene` the
+//! meshes, camera, light and material, `shader` finding, composing,
+//! validating and reflecting WGSL, `graph` the passes, their scheduling and
+//! execution, `preset` the file format, `job` a preset prepared, rendered and
+//! written or exported, `reload` hot reload, `reference` the f64 versions of
+//! every built-in pass, `bench` and `stress` what those commands measure,
+//! `app` the editor, and `commands` the command line's argument handling and
+//! printing, above everything else.
 
 pub mod app;
 pub mod bench;
@@ -14,6 +17,7 @@ pub mod commands;
 pub mod gpu;
 pub mod graph;
 pub mod image_file;
+pub mod job;
 pub mod preset;
 pub mod reference;
 pub mod reload;

@@ -1,4 +1,4 @@
-//! The command line (see DESIGN.md for the contract); nothing else lives here.
+//! The command line (its contract is in the README); nothing else lives here.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use shaderlab::commands::{bench, check, export, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
+use shaderlab::job::JobOptions;
 
 /// A shader workbench: passes as data, every texture inspectable.
 #[derive(Parser)]
@@ -115,7 +116,7 @@ struct RenderArgs {
     model: Option<String>,
 }
 
-impl From<RenderArgs> for render::RenderOptions {
+impl From<RenderArgs> for JobOptions {
     fn from(args: RenderArgs) -> Self {
         Self { size: args.size, passes: args.passes, sets: args.sets, inputs: args.inputs, model: args.model }
     }
@@ -160,26 +161,18 @@ fn main() -> ExitCode {
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| bench::run_bench(&gpu, &options, &outputs).map(|_| ()))
         }
-        Some(Command::Stress { json }) => GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
-            let results = stress::run(&gpu, json, true)?;
-            let failed = results.iter().filter(|r| r.verdict == shaderlab::stress::Verdict::Fail).count();
-            if failed > 0 { Err(anyhow::anyhow!("{failed} stress case(s) failed")) } else { Ok(()) }
-        }),
+        Some(Command::Stress { json }) => {
+            GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| stress::run(&gpu, json))
+        }
         Some(Command::Export { preset, dir, size }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
-                let options = render::RenderOptions { size, ..Default::default() };
-                export::run(&gpu, &preset, &dir, &options).map(|_| ())
+                let options = JobOptions { size, ..Default::default() };
+                export::run(&gpu, &preset, &dir, &options)
             })
         }
         Some(Command::Render { preset, output, options, json }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)
-            .and_then(|gpu| render::run(&gpu, &preset, &output, &options.into()))
-            .and_then(|summary| {
-                if json {
-                    println!("{}", serde_json::to_string(&summary)?);
-                }
-                Ok(())
-            }),
+            .and_then(|gpu| render::run(&gpu, &preset, &output, &options.into(), json)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -53,7 +53,7 @@ fn assert_named(harness: &Harness<'_, EditorApp>) {
 fn selecting_toggling_and_editing_a_parameter_change_the_output() {
     let dir = tempfile::tempdir().expect("temp dir");
     let mut harness = editor(&small_bloom(dir.path()));
-    assert!(harness.state().workbench.renderer.is_some(), "{:?}", harness.state().workbench.log);
+    assert!(harness.state().workbench.renderer().is_some(), "{:?}", harness.state().workbench.log);
     assert_eq!(harness.state().workbench.generation, 1, "the first frame rendered every pass once");
 
     harness.get_by_role_and_label(egui::Role::Button, "bright").click();
@@ -70,7 +70,7 @@ fn selecting_toggling_and_editing_a_parameter_change_the_output() {
         harness.run_steps(1);
     }
     harness.run_steps(2);
-    let threshold = harness.state().workbench.preset.pass("bright").and_then(|p| p.params.get("threshold")).cloned();
+    let threshold = harness.state().workbench.preset().pass("bright").and_then(|p| p.params.get("threshold")).cloned();
     assert_ne!(threshold, Some(shaderlab::shader::ParamValue::Number(0.8)), "the slider changed the parameter");
     assert!(harness.state().workbench.is_modified());
     let after = harness.state_mut().workbench.texture_data("bright").cloned().expect("bright");
@@ -80,12 +80,12 @@ fn selecting_toggling_and_editing_a_parameter_change_the_output() {
     let combine = harness.state_mut().workbench.texture_data("combine").cloned().expect("combine");
     harness.get_by_label("enable bright").click();
     harness.run_steps(3);
-    assert!(harness.state().workbench.preset.pass("bright").is_some_and(|p| !p.enabled), "bright is disabled");
+    assert!(harness.state().workbench.preset().pass("bright").is_some_and(|p| !p.enabled), "bright is disabled");
     assert_ne!(harness.state_mut().workbench.texture_data("combine").cloned().expect("combine"), combine);
     // A scene pass that others read cannot be bypassed: refused, with the reason in the log.
     harness.get_by_label("enable original").click();
     harness.run_steps(2);
-    assert!(harness.state().workbench.preset.pass("original").is_some_and(|p| p.enabled), "refused");
+    assert!(harness.state().workbench.preset().pass("original").is_some_and(|p| p.enabled), "refused");
     assert!(harness.state().workbench.log.iter().any(|e| e.text.contains("refused") && e.text.contains("original")));
 }
 
@@ -99,7 +99,7 @@ fn an_idle_editor_runs_no_pass_and_asks_for_no_frame() {
     assert!(steps <= 3, "the idle editor kept asking for frames ({steps} steps)");
     harness.run_steps(10);
     assert_eq!(harness.state().workbench.generation, generation, "no pass ran while nothing changed");
-    let mut scene = harness.state().workbench.preset.scene.clone();
+    let mut scene = harness.state().workbench.preset().scene.clone();
     scene.camera.yaw += 15.0;
     harness.state_mut().workbench.set_scene(scene);
     harness.run();
@@ -122,7 +122,7 @@ fn the_editor_renders_only_what_it_shows() {
         app.inspector.split = None;
     }
     harness.run_steps(3);
-    let mut scene = harness.state().workbench.preset.scene.clone();
+    let mut scene = harness.state().workbench.preset().scene.clone();
     scene.camera.yaw += 15.0;
     harness.state_mut().workbench.set_scene(scene);
     harness.run();

@@ -6,8 +6,7 @@
 
 use std::path::Path;
 
-use shaderlab::graph::FRAME_UNIFORM_SIZE;
-use shaderlab::shader::{Diagnostic, PassInterface, check_interface, reflect_params, validate_wgsl};
+use shaderlab::shader::{Diagnostic, PassInterface, ShaderSource, check_shader};
 
 struct Expectation {
     interface: PassInterface,
@@ -36,13 +35,8 @@ fn expectation(text: &str, path: &Path) -> Expectation {
 
 /// The first problem the engine finds in a shader, in the order it checks.
 fn first_problem(path: &str, text: &str, interface: PassInterface) -> Option<Diagnostic> {
-    let (module, _) = match validate_wgsl(path, text) {
-        Ok(parsed) => parsed,
-        Err(diagnostic) => return Some(diagnostic),
-    };
-    check_interface(&module, text, path, interface, FRAME_UNIFORM_SIZE)
-        .and_then(|_| reflect_params(&module, text, path))
-        .err()
+    let source = ShaderSource { path: None, display_name: path.to_string(), text: text.to_string() };
+    check_shader(&source, interface).err()
 }
 
 #[test]

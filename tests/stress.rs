@@ -3,12 +3,13 @@
 
 mod common;
 
-use shaderlab::stress::Verdict;
+use shaderlab::stress::{CaseSelection, Verdict, run_cases};
 
 #[test]
 fn every_stress_case_passes() {
     let gpu = common::gpu();
-    let results = shaderlab::commands::stress::run(&gpu, false, false).expect("runs");
+    let results = run_cases(&gpu, CaseSelection::Light, |result| println!("{}: {:?}", result.case, result.verdict))
+        .expect("runs");
     assert!(results.len() >= 60, "only {} cases", results.len());
     let failed: Vec<String> =
         results.iter().filter(|r| r.verdict == Verdict::Fail).map(|r| format!("{}: {}", r.case, r.note)).collect();

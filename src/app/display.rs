@@ -105,7 +105,7 @@ pub const DISPLAY_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 impl DisplayPipeline {
     pub fn new(gpu: &GpuContext) -> Result<Self, crate::gpu::GpuError> {
-        let display = crate::shader::embedded_shader("display.wgsl").unwrap_or_default();
+        let display = crate::shader::composed_builtin("display.wgsl").unwrap_or_default();
         let fullscreen = crate::shader::embedded_shader("fullscreen.wgsl").unwrap_or_default();
         gpu.scoped("creating the display pipeline", |device| {
             let module = |label: &str, source: &str| {
@@ -114,7 +114,7 @@ impl DisplayPipeline {
                     source: wgpu::ShaderSource::Wgsl(source.to_string().into()),
                 })
             };
-            let (display, fullscreen) = (module("display.wgsl", display), module("fullscreen.wgsl", fullscreen));
+            let (display, fullscreen) = (module("display.wgsl", &display), module("fullscreen.wgsl", fullscreen));
             let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("display"),
                 entries: &[

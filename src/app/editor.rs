@@ -20,7 +20,22 @@ use crate::gpu::GpuContext;
 const LAYOUT_KEY: &str = "shaderlab layout";
 
 /// How a `--screenshot` run ended, read once the window has closed.
-pub type ScreenshotOutcome = Arc<Mutex<Option<Result<(), String>>>>;
+pub type ScreenshotOutcome = Arc<Mutex<Option<Result<(), EditorError>>>>;
+
+/// Why the editor could not start or take its screenshot.
+#[derive(Debug, thiserror::Error)]
+pub enum EditorError {
+    #[error("eframe has no wgpu render state (the wgpu renderer is required)")]
+    NoWgpu,
+    #[error(transparent)]
+    Preset(#[from] crate::preset::PresetError),
+    #[error(transparent)]
+    Gpu(#[from] crate::gpu::GpuError),
+    #[error("the preset did not build: {0}")]
+    NotBuilt(String),
+    #[error("{}: cannot save the screenshot: {reason}", path.display())]
+    Screenshot { path: PathBuf, reason: String },
+}
 
 struct Screenshot {
     path: PathBuf,
@@ -52,9 +67,8 @@ impl EditorApp {
         cc: &eframe::CreationContext<'_>,
         preset: &Path,
         screenshot: Option<(PathBuf, ScreenshotOutcome)>,
-    ) -> Result<Self, String> {
-        let render_state =
-            cc.wgpu_render_state.clone().ok_or("eframe has no wgpu render state (the wgpu renderer is required)")?;
+    ) -> Result<Self, EditorError> {
+        let render_state = cc.wgpu_render_state.clone().ok_or(EditorError::NoWgpu)?;
         let gpu = GpuContext::from_parts(
             render_state.instance.clone(),
             render_state.adapter.clone(),
@@ -63,7 +77,7 @@ impl EditorApp {
         );
         let ctx = cc.egui_ctx.clone();
         let workbench = Workbench::open(gpu, preset, Arc::new(move || ctx.request_repaint()))?;
-        let views = Views::new(&workbench).map_err(|e| e.to_string())?;
+        let views = Views::new(&workbench)?;
         let storage = cc.storage;
         let dock = storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).unwrap_or_else(default_layout);
         let mut recent: Vec<PathBuf> = storage.and_then(|s| eframe::get_value(s, RECENT_KEY)).unwrap_or_default();
@@ -93,12 +107,12 @@ impl EditorApp {
         if screenshot.requested {
             return;
         }
-        let ready = match &self.workbench.renderer {
+        let ready = match self.workbench.renderer() {
             Some(renderer) => !renderer.needs_frame() && self.workbench.generation >= 1,
             None => {
                 let reason = self.workbench.log.last().map(|e| e.text.clone()).unwrap_or_default();
                 *screenshot.outcome.lock().unwrap_or_else(|p| p.into_inner()) =
-                    Some(Err(format!("the preset did not build: {reason}")));
+                    Some(Err(EditorError::NotBuilt(reason)));
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
                 return;
             }
@@ -112,9 +126,10 @@ impl EditorApp {
         ctx.request_screenshot(move |image| {
             let [width, height] = image.size;
             let bytes: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+            let failed = |reason: String| EditorError::Screenshot { path: path.clone(), reason };
             let result = image::RgbaImage::from_raw(width as u32, height as u32, bytes)
-                .ok_or_else(|| "the screenshot has the wrong size".to_string())
-                .and_then(|image| image.save(&path).map_err(|e| format!("{}: {e}", path.display())));
+                .ok_or_else(|| failed("the image has the wrong size".to_string()))
+                .and_then(|image| image.save(&path).map_err(|e| failed(e.to_string())));
             *outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(result);
             ctx_for_close.send_viewport_cmd(egui::ViewportCommand::Close);
         });
@@ -125,7 +140,7 @@ impl eframe::App for EditorApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         if self.playing
-            && let Some(renderer) = &mut self.workbench.renderer
+            && let Some(renderer) = self.workbench.renderer_mut()
         {
             renderer.set_time(self.started.elapsed().as_secs_f32());
         }
@@ -169,7 +184,7 @@ impl eframe::App for EditorApp {
         }
 
         // Reactive: another frame only where something is left to do.
-        if self.playing || self.workbench.renderer.as_ref().is_some_and(|r| r.needs_frame()) {
+        if self.playing || self.workbench.renderer().is_some_and(|r| r.needs_frame()) {
             ctx.request_repaint();
         }
         self.take_screenshot_when_ready(&ctx);

@@ -11,7 +11,6 @@ use super::display::{Channel, DisplaySettings};
 use super::image_view::{ZoomPan, fit, image_view};
 use super::views::{Shown, Views};
 use super::workbench::Workbench;
-use crate::gpu::TextureData;
 
 /// The passes shown by default, as in the seed's Figure 4 (a pyramid bloom
 /// has no blur1…3: its first level and its last two upsamples stand in).
@@ -259,7 +258,7 @@ impl Inspector {
                 }
             });
             if ui.button("Pin snapshot of A").clicked()
-                && let Some(texture) = workbench.renderer.as_ref().and_then(|r| r.texture(&split.a))
+                && let Some(texture) = workbench.renderer().and_then(|r| r.texture(&split.a))
             {
                 self.snapshot = Some((split.a.clone(), copy_texture(workbench, texture)));
                 split.b = Compare::Snapshot;
@@ -365,13 +364,11 @@ fn export_pass(workbench: &mut Workbench, pass: &str) {
     else {
         return;
     };
-    let result = workbench
-        .texture_data(pass)
-        .cloned()
-        .ok_or_else(|| format!("{pass} has no texture"))
-        .and_then(|data: TextureData| crate::image_file::write_image(&path, &data));
-    match result {
+    let Some(data) = workbench.texture_data(pass).cloned() else {
+        return workbench.error(format!("{pass} has no texture"), None);
+    };
+    match crate::image_file::write_image(&path, &data) {
         Ok(()) => workbench.info(format!("wrote {pass} to {}", path.display())),
-        Err(error) => workbench.error(error, None),
+        Err(error) => workbench.error(error.to_string(), None),
     }
 }

@@ -5,6 +5,7 @@
 
 mod display;
 mod editor;
+mod graph_edits;
 mod image_view;
 mod inspector;
 mod layout;
@@ -21,9 +22,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 pub use display::{Channel, DisplaySettings};
-pub use editor::{EditorApp, ScreenshotOutcome};
+pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
+pub use graph_edits::Refusal;
 pub use inspector::{Compare, Inspector, Split, texel_at};
-pub use workbench::{Level, LogEntry, Pending, Workbench};
+pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};
 
 /// eframe's wgpu setup: the same device features and limits the headless
 /// renderer asks for, so every pass runs in the editor as on the command line.
@@ -59,7 +61,7 @@ pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> anyhow::Result<()> {
     .map_err(|error| anyhow::anyhow!("the editor window failed: {error}"))?;
     if screenshot.is_some() {
         return match outcome.lock().map_err(|_| anyhow::anyhow!("the screenshot outcome was poisoned"))?.take() {
-            Some(result) => result.map_err(anyhow::Error::msg),
+            Some(result) => Ok(result?),
             None => Err(anyhow::anyhow!("the window closed before the screenshot was taken")),
         };
     }

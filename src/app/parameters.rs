@@ -100,8 +100,7 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
         if let Some(pass) = &selected {
             ui.heading(pass);
             let layout = workbench
-                .renderer
-                .as_ref()
+                .renderer()
                 .and_then(|r| r.params(pass))
                 .map(|(layout, values)| (layout.clone(), values.clone()));
             match layout {
@@ -130,7 +129,7 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
         }
         ui.separator();
         ui.heading("Scene");
-        let mut scene = workbench.preset.scene.clone();
+        let mut scene = workbench.preset().scene.clone();
         let mut changed = false;
         egui::Grid::new("scene").num_columns(2).show(ui, |ui| {
             let camera = &mut scene.camera;

@@ -34,12 +34,12 @@ fn badge(status: Option<PassStatus>, error: bool) -> (&'static str, egui::Color3
 impl PassList {
     pub fn ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
         let statuses: Vec<(String, Option<PassStatus>, Option<f64>)> = workbench
-            .preset
+            .preset()
             .passes
             .iter()
             .map(|pass| {
                 let report = workbench.last_report.as_ref().and_then(|r| r.passes.iter().find(|p| p.name == pass.name));
-                let plan_status = workbench.renderer.as_ref().and_then(|renderer| {
+                let plan_status = workbench.renderer().and_then(|renderer| {
                     let index = renderer.preset().passes.iter().position(|p| p.name == pass.name)?;
                     Some(renderer.plan().statuses[index])
                 });
@@ -52,7 +52,8 @@ impl PassList {
                 ui.strong(header);
             }
             ui.end_row();
-            for (pass, (name, status, ms)) in workbench.preset.passes.iter().zip(&statuses) {
+            let passes = workbench.preset().passes.clone();
+            for (pass, (name, status, ms)) in passes.iter().zip(&statuses) {
                 let mut enabled = pass.enabled;
                 let checkbox = ui.checkbox(&mut enabled, "");
                 checkbox.widget_info(|| {
@@ -88,7 +89,7 @@ impl PassList {
         }
 
         ui.separator();
-        let selected = workbench.selected.clone().unwrap_or_else(|| workbench.preset.output.clone());
+        let selected = workbench.selected.clone().unwrap_or_else(|| workbench.preset().output.clone());
         ui.horizontal_wrapped(|ui| {
             ui.menu_button("Add pass", |ui| {
                 for shader in FILTER_SHADERS {

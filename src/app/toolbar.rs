@@ -41,7 +41,7 @@ fn save_as(workbench: &mut Workbench) -> bool {
     match workbench.save(&path) {
         Ok(()) => true,
         Err(error) => {
-            workbench.error(error, None);
+            workbench.error(error.to_string(), None);
             false
         }
     }
@@ -53,7 +53,7 @@ pub fn save(workbench: &mut Workbench) -> bool {
         Some(path) => match workbench.save(&path) {
             Ok(()) => true,
             Err(error) => {
-                workbench.error(error, None);
+                workbench.error(error.to_string(), None);
                 false
             }
         },
@@ -96,7 +96,7 @@ pub fn toolbar(
             && let Some(dir) = rfd::FileDialog::new().pick_folder()
             && let Err(error) = workbench.export(&dir)
         {
-            workbench.error(error, None);
+            workbench.error(error.to_string(), None);
         }
         ui.separator();
         let label = if *playing { "Pause" } else { "Play" };

@@ -78,11 +78,11 @@ impl Viewport {
             ui.checkbox(&mut self.show_selected, "Show selected pass");
             ui.checkbox(&mut self.one_to_one, "1:1");
             if ui.button("Reset camera").clicked() {
-                let mut scene = workbench.preset.scene.clone();
+                let mut scene = workbench.preset().scene.clone();
                 scene.camera = OrbitCamera::default();
                 workbench.set_scene(scene);
             }
-            let model = workbench.preset.scene.model.clone();
+            let model = workbench.preset().scene.model.clone();
             let mut chosen = None;
             egui::ComboBox::from_label("Model").selected_text(&model).show_ui(ui, |ui| {
                 for builtin in BUILTIN_MODELS {
@@ -104,11 +104,11 @@ impl Viewport {
                 }
             });
             if let Some(model) = chosen {
-                let mut scene = workbench.preset.scene.clone();
+                let mut scene = workbench.preset().scene.clone();
                 scene.model = model;
                 workbench.set_scene(scene);
             }
-            let (width, height) = workbench.preset.size;
+            let (width, height) = workbench.preset().size;
             let mut size = None;
             egui::ComboBox::from_label("Size").selected_text(format!("{width}×{height}")).show_ui(ui, |ui| {
                 for (w, h) in SIZES {
@@ -125,7 +125,7 @@ impl Viewport {
             }
         });
         let pass = if self.show_selected { workbench.selected.clone() } else { None }
-            .unwrap_or_else(|| workbench.preset.output.clone());
+            .unwrap_or_else(|| workbench.preset().output.clone());
         let Some(shown) = views.show("viewport", &pass, &self.settings, workbench, render_state) else {
             ui.label(format!("{pass} has no picture yet (see the log)."));
             return;
@@ -138,9 +138,9 @@ impl Viewport {
         } else {
             image_view(ui, shown, fit(ui.available_size(), shown.size), &mut zoom_pan, false, &label)
         };
-        let mut camera = workbench.preset.scene.camera.clone();
+        let mut camera = workbench.preset().scene.camera.clone();
         if orbit(ui, &response, &mut camera) {
-            let mut scene = workbench.preset.scene.clone();
+            let mut scene = workbench.preset().scene.clone();
             scene.camera = camera;
             workbench.set_scene(scene);
         }

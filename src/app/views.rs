@@ -57,7 +57,7 @@ impl Views {
         render_state: &egui_wgpu::RenderState,
     ) -> Option<Shown> {
         self.shown.insert(pass.to_string());
-        let source = workbench.renderer.as_ref()?.texture(pass)?;
+        let source = workbench.renderer()?.texture(pass)?;
         self.show_texture(slot, pass, source, settings, workbench, render_state)
     }
 

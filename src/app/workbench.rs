@@ -1,25 +1,26 @@
-//! What the editor edits, apart from any widget: the preset, the renderer
-//! built from it, the selection, the log, hot reload, and readbacks for the
-//! probe and the statistics. The panels only read and call this; tests can
-//! drive it without a window.
+//! What the editor edits, apart from any widget: the preset (held by the
+//! renderer built from it, its one owner), the selection, the log, hot
+//! reload, and readbacks for the probe and the statistics. The panels only
+//! read and call this; tests can drive it without a window.
 
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::commands::render::PreparedPreset;
+use super::graph_edits::{self, Refusal};
 use crate::gpu::{GpuContext, TextureData, TextureStats};
 use crate::graph::{FrameReport, GraphError, PassStatus, RenderRequest, Renderer};
-use crate::preset::{PassDesc, Preset, SceneSettings, load_preset, save_preset, to_text};
-use crate::reload::{FileChange, ShaderWatcher, canonical};
+use crate::job::{Job, JobError};
+use crate::preset::{Preset, SceneSettings, load_preset, save_preset, to_text};
+use crate::reload::{ReloadEvent, Reloader};
 use crate::shader::ParamValue;
 
 /// How many frames the timings panel keeps.
 const TIMING_HISTORY: usize = 240;
 
-/// The debounce of the editor's file watcher.
-const DEBOUNCE: Duration = Duration::from_millis(20);
+/// A filter pass to start from: the input, passed through.
+const FILTER_TEMPLATE: &str = include_str!("../../shaders/filter_template.wgsl");
 
 /// How serious a log line is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,6 +48,22 @@ pub enum Pending {
     Quit,
 }
 
+/// The preset being edited, and who holds it: the renderer built from it,
+/// or, while no build has succeeded, the preset itself.
+pub enum Document {
+    Built(Box<Renderer>),
+    Unbuilt(Box<Preset>),
+}
+
+/// Why the editor could not save or export.
+#[derive(Debug, thiserror::Error)]
+pub enum WorkbenchError {
+    #[error("{}: cannot save: {reason}", path.display())]
+    Save { path: PathBuf, reason: String },
+    #[error(transparent)]
+    Export(#[from] Box<JobError>),
+}
+
 /// The editor's state.
 pub struct Workbench {
     pub gpu: GpuContext,
@@ -54,12 +71,10 @@ pub struct Workbench {
     pub preset_path: Option<PathBuf>,
     /// The folder the preset's paths resolve against.
     pub base_dir: PathBuf,
-    /// The preset as edited.
-    pub preset: Preset,
+    /// The preset as edited, held by its renderer once it builds.
+    document: Document,
     /// The text last saved or loaded, to tell whether there are unsaved changes.
     saved_text: String,
-    /// The renderer of the last preset that built; `None` if none has.
-    pub renderer: Option<Renderer>,
     /// The selected pass.
     pub selected: Option<String>,
     pub log: Vec<LogEntry>,
@@ -73,8 +88,7 @@ pub struct Workbench {
     pub generation: u64,
     /// Asked of the user before it happens.
     pub pending: Option<Pending>,
-    watcher: Option<ShaderWatcher>,
-    passes_of_file: BTreeMap<PathBuf, Vec<String>>,
+    reloader: Option<Reloader>,
     readbacks: HashMap<String, (u64, TextureData)>,
     wake: Arc<dyn Fn() + Send + Sync>,
 }
@@ -82,15 +96,17 @@ pub struct Workbench {
 impl Workbench {
     /// Opens the preset at `path`. `wake` is called from other threads when
     /// something (a saved shader) needs a frame.
-    pub fn open(gpu: GpuContext, path: &Path, wake: Arc<dyn Fn() + Send + Sync>) -> Result<Self, String> {
-        let preset = load_preset(path).map_err(|e| e.to_string())?;
+    pub fn open(
+        gpu: GpuContext,
+        path: &Path,
+        wake: Arc<dyn Fn() + Send + Sync>,
+    ) -> Result<Self, crate::preset::PresetError> {
+        let preset = load_preset(path)?;
         let mut workbench = Self {
             gpu,
             preset_path: Some(path.to_path_buf()),
             base_dir: path.parent().map(Path::to_path_buf).unwrap_or_default(),
             saved_text: to_text(&preset).unwrap_or_default(),
-            preset: preset.clone(),
-            renderer: None,
             selected: Some(preset.output.clone()),
             log: Vec::new(),
             pass_errors: BTreeMap::new(),
@@ -98,12 +114,12 @@ impl Workbench {
             timings: VecDeque::new(),
             generation: 0,
             pending: None,
-            watcher: None,
-            passes_of_file: BTreeMap::new(),
+            reloader: None,
             readbacks: HashMap::new(),
             wake,
+            document: Document::Unbuilt(Box::new(preset)),
         };
-        match workbench.build(&preset) {
+        match workbench.build(workbench.preset()) {
             Ok(renderer) => workbench.install(renderer),
             Err(error) => workbench.error(error.to_string(), None),
         }
@@ -123,9 +139,8 @@ impl Workbench {
         match self.build(&preset) {
             Ok(renderer) => {
                 self.saved_text = to_text(&preset).unwrap_or_default();
-                self.preset = preset;
                 self.preset_path = Some(path.to_path_buf());
-                self.selected = Some(self.preset.output.clone());
+                self.selected = Some(preset.output.clone());
                 self.pass_errors.clear();
                 self.install(renderer);
                 self.info(format!("opened {}", path.display()));
@@ -137,15 +152,40 @@ impl Workbench {
         }
     }
 
+    /// The preset as edited, parameter values and scene included.
+    pub fn preset(&self) -> &Preset {
+        match &self.document {
+            Document::Built(renderer) => renderer.preset(),
+            Document::Unbuilt(preset) => preset,
+        }
+    }
+
+    /// The renderer of the preset, once it has built.
+    pub fn renderer(&self) -> Option<&Renderer> {
+        match &self.document {
+            Document::Built(renderer) => Some(renderer),
+            Document::Unbuilt(_) => None,
+        }
+    }
+
+    /// The renderer, to change.
+    pub fn renderer_mut(&mut self) -> Option<&mut Renderer> {
+        match &mut self.document {
+            Document::Built(renderer) => Some(renderer),
+            Document::Unbuilt(_) => None,
+        }
+    }
+
     /// True when the preset differs from what was last saved or loaded.
     pub fn is_modified(&self) -> bool {
-        to_text(&self.preset).map(|text| text != self.saved_text).unwrap_or(true)
+        to_text(self.preset()).map(|text| text != self.saved_text).unwrap_or(true)
     }
 
     /// Saves to `path` atomically and makes it the preset's file.
-    pub fn save(&mut self, path: &Path) -> Result<(), String> {
-        save_preset(&self.preset, path).map_err(|e| format!("{}: cannot save: {e}", path.display()))?;
-        self.saved_text = to_text(&self.preset).unwrap_or_default();
+    pub fn save(&mut self, path: &Path) -> Result<(), WorkbenchError> {
+        save_preset(self.preset(), path)
+            .map_err(|error| WorkbenchError::Save { path: path.to_path_buf(), reason: error.to_string() })?;
+        self.saved_text = to_text(self.preset()).unwrap_or_default();
         if self.preset_path.as_deref() != Some(path) {
             // Relative paths were written for the old folder; a save elsewhere keeps them only if the folder is the same.
             self.preset_path = Some(path.to_path_buf());
@@ -155,9 +195,9 @@ impl Workbench {
     }
 
     /// Exports the preset as edited to `dir` (see `shaderlab export`).
-    pub fn export(&mut self, dir: &Path) -> Result<(), String> {
-        let prepared = PreparedPreset { preset: self.preset.clone(), base_dir: self.base_dir.clone() };
-        crate::commands::export::export(&self.gpu, &prepared, dir).map_err(|e| format!("{e:#}"))?;
+    pub fn export(&mut self, dir: &Path) -> Result<(), WorkbenchError> {
+        let job = Job { preset: self.preset().clone(), base_dir: self.base_dir.clone() };
+        crate::job::export(&self.gpu, &job, dir).map_err(Box::new)?;
         self.info(format!("exported to {}", dir.display()));
         Ok(())
     }
@@ -175,37 +215,33 @@ impl Workbench {
     }
 
     fn install(&mut self, renderer: Renderer) {
-        self.passes_of_file =
-            renderer.shader_files().into_iter().map(|(file, passes)| (canonical(&file), passes)).collect();
-        let wake = Arc::clone(&self.wake);
-        self.watcher = match ShaderWatcher::with_wakeup(self.passes_of_file.keys().cloned(), DEBOUNCE, move || wake()) {
-            Ok(watcher) => Some(watcher),
+        self.reloader = match Reloader::new(&renderer, Arc::clone(&self.wake)) {
+            Ok(reloader) => Some(reloader),
             Err(error) => {
                 self.warning(format!("hot reload is off: {error}"));
                 None
             }
         };
-        self.renderer = Some(renderer);
+        self.document = Document::Built(Box::new(renderer));
         self.readbacks.clear();
     }
 
     /// Applies a structural edit (passes, size): the graph is rebuilt from
     /// the edited preset; an edit that does not build is refused with the reason.
-    pub fn edit(&mut self, change: impl FnOnce(&mut Preset) -> Result<(), String>) -> Result<(), String> {
-        let mut candidate = self.preset.clone();
+    pub fn edit(&mut self, change: impl FnOnce(&mut Preset) -> Result<(), Refusal>) -> Result<(), Refusal> {
+        let mut candidate = self.preset().clone();
         change(&mut candidate)?;
-        let renderer = self.build(&candidate).map_err(|error| error.to_string())?;
-        self.preset = candidate;
+        let renderer = self.build(&candidate)?;
         self.pass_errors.clear();
         self.install(renderer);
-        if self.selected.as_ref().is_some_and(|selected| self.preset.pass(selected).is_none()) {
-            self.selected = Some(self.preset.output.clone());
+        if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
+            self.selected = Some(self.preset().output.clone());
         }
         Ok(())
     }
 
     /// Logs a refused edit.
-    pub fn edit_or_log(&mut self, what: &str, change: impl FnOnce(&mut Preset) -> Result<(), String>) {
+    pub fn edit_or_log(&mut self, what: &str, change: impl FnOnce(&mut Preset) -> Result<(), Refusal>) {
         if let Err(reason) = self.edit(change) {
             self.error(format!("{what} refused: {reason}"), None);
         }
@@ -213,103 +249,35 @@ impl Workbench {
 
     /// Enables or disables a pass.
     pub fn set_enabled(&mut self, pass: &str, enabled: bool) {
-        let name = pass.to_string();
-        self.edit_or_log(&format!("{} {pass}", if enabled { "enabling" } else { "disabling" }), move |preset| {
-            preset.pass_mut(&name).ok_or("no such pass")?.enabled = enabled;
-            Ok(())
-        });
+        let what = format!("{} {pass}", if enabled { "enabling" } else { "disabling" });
+        self.edit_or_log(&what, |preset| graph_edits::set_enabled(preset, pass, enabled));
     }
 
     /// Renames a pass and every reference to it.
     pub fn rename_pass(&mut self, old: &str, new: &str) {
-        let (old, new) = (old.to_string(), new.trim().to_string());
-        self.edit_or_log(&format!("renaming {old} to {new}"), |preset| {
-            if new.is_empty() || new.contains(|c: char| !(c.is_alphanumeric() || c == '_' || c == '-')) {
-                return Err("a pass name is letters, digits, _ and -".to_string());
-            }
-            if preset.pass(&new).is_some() {
-                return Err(format!("a pass called {new} exists already"));
-            }
-            for pass in &mut preset.passes {
-                if pass.name == old {
-                    pass.name = new.clone();
-                }
-                for input in &mut pass.inputs {
-                    if *input == old {
-                        *input = new.clone();
-                    }
-                }
-            }
-            if preset.output == old {
-                preset.output = new.clone();
-            }
-            Ok(())
-        });
-        if self.selected.as_deref() == Some(old.as_str()) && self.preset.pass(&new).is_some() {
-            self.selected = Some(new);
+        let new = new.trim();
+        self.edit_or_log(&format!("renaming {old} to {new}"), |preset| graph_edits::rename(preset, old, new));
+        if self.selected.as_deref() == Some(old) && self.preset().pass(new).is_some() {
+            self.selected = Some(new.to_string());
         }
     }
 
     /// Removes a pass; refused while another pass reads it.
     pub fn remove_pass(&mut self, name: &str) {
-        let name = name.to_string();
-        self.edit_or_log(&format!("removing {name}"), |preset| {
-            if preset.output == name {
-                return Err(format!("{name} is the preset's output"));
-            }
-            if let Some(reader) = preset.passes.iter().find(|pass| pass.inputs.contains(&name)) {
-                return Err(format!("{} reads it", reader.name));
-            }
-            preset.passes.retain(|pass| pass.name != name);
-            Ok(())
-        });
+        self.edit_or_log(&format!("removing {name}"), |preset| graph_edits::remove(preset, name));
     }
 
     /// Moves a pass one place up or down in the list; the graph's order follows its inputs.
     pub fn move_pass(&mut self, name: &str, up: bool) {
-        let name = name.to_string();
-        self.edit_or_log(&format!("moving {name}"), |preset| {
-            let index = preset.passes.iter().position(|pass| pass.name == name).ok_or("no such pass")?;
-            let other = if up { index.checked_sub(1) } else { Some(index + 1).filter(|&i| i < preset.passes.len()) };
-            let other = other.ok_or("it is already at the end")?;
-            if (up && preset.passes[index].inputs.contains(&preset.passes[other].name))
-                || (!up && preset.passes[other].inputs.contains(&name))
-            {
-                return Err("a pass stays after the passes it reads".to_string());
-            }
-            preset.passes.swap(index, other);
-            Ok(())
-        });
+        self.edit_or_log(&format!("moving {name}"), |preset| graph_edits::move_pass(preset, name, up));
     }
 
     /// Adds a filter pass running `shader` over `input`.
     pub fn add_filter_pass(&mut self, shader: &str, input: &str) {
-        let stem =
-            Path::new(shader).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "pass".into());
-        let name =
-            (1..).map(|n| format!("{stem}{n}")).find(|name| self.preset.pass(name).is_none()).unwrap_or_default();
-        let (shader, input) = (shader.to_string(), input.to_string());
-        let added = name.clone();
-        self.edit_or_log(&format!("adding {name}"), move |preset| {
-            let at = preset.passes.iter().position(|pass| pass.name == input).map_or(preset.passes.len(), |i| i + 1);
-            preset.passes.insert(
-                at,
-                PassDesc {
-                    name,
-                    scene: None,
-                    filter: Some(shader),
-                    image: None,
-                    inputs: vec![input],
-                    params: BTreeMap::new(),
-                    enabled: true,
-                    format: Default::default(),
-                    scale: 1.0,
-                },
-            );
-            Ok(())
-        });
-        if self.preset.pass(&added).is_some() {
-            self.selected = Some(added);
+        let name = graph_edits::free_name(self.preset(), shader);
+        self.edit_or_log(&format!("adding {name}"), |preset| graph_edits::add_filter(preset, &name, shader, input));
+        if self.preset().pass(&name).is_some() {
+            self.selected = Some(name);
         }
     }
 
@@ -338,30 +306,24 @@ impl Workbench {
 
     /// Sets a parameter of a pass; it applies at once.
     pub fn set_param(&mut self, pass: &str, name: &str, value: ParamValue) {
-        let Some(renderer) = &mut self.renderer else { return };
-        match renderer.set_param(&self.gpu, pass, name, value.clone()) {
-            Ok(()) => {
-                if let Some(desc) = self.preset.pass_mut(pass) {
-                    desc.params.insert(name.to_string(), value);
-                }
-            }
-            Err(error) => self.error(error.to_string(), None),
+        let Document::Built(renderer) = &mut self.document else { return };
+        if let Err(error) = renderer.set_param(&self.gpu, pass, name, value) {
+            self.error(error.to_string(), None);
         }
     }
 
     /// Changes the camera, light, material or model; it applies at once.
     pub fn set_scene(&mut self, scene: SceneSettings) {
-        let Some(renderer) = &mut self.renderer else { return };
-        match renderer.set_scene(&self.gpu, scene.clone()) {
-            Ok(()) => self.preset.scene = scene,
-            Err(error) => self.error(error.to_string(), None),
+        let Document::Built(renderer) = &mut self.document else { return };
+        if let Err(error) = renderer.set_scene(&self.gpu, scene) {
+            self.error(error.to_string(), None);
         }
     }
 
     /// The passes the panels show: only they, and what they depend on, run.
     /// Empty (nothing drawn yet) demands every enabled pass.
     pub fn set_demand(&mut self, shown: std::collections::BTreeSet<String>) {
-        if let Some(renderer) = &mut self.renderer {
+        if let Some(renderer) = self.renderer_mut() {
             renderer.set_demand(shown.iter().map(String::as_str));
         }
     }
@@ -370,7 +332,7 @@ impl Workbench {
     /// pass ran (the views then need redrawing).
     pub fn frame(&mut self) -> bool {
         self.poll_reload();
-        let Some(renderer) = &mut self.renderer else { return false };
+        let Document::Built(renderer) = &mut self.document else { return false };
         if !renderer.needs_frame() {
             return false;
         }
@@ -400,48 +362,38 @@ impl Workbench {
     }
 
     fn poll_reload(&mut self) {
-        let Some(watcher) = &self.watcher else { return };
-        let changes = match watcher.wait(Duration::ZERO) {
-            Ok(changes) => changes,
-            Err(error) => return self.error(error, None),
+        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
+        let events = match reloader.poll(&self.gpu, renderer, Duration::ZERO) {
+            Ok(events) => events,
+            Err(error) => return self.error(error.to_string(), None),
         };
-        for (path, change) in changes {
-            for pass in self.passes_of_file.get(&path).cloned().unwrap_or_default() {
-                if change == FileChange::Deleted {
+        for event in events {
+            match event {
+                ReloadEvent::Reloaded { pass, path, warnings, .. } => {
+                    self.pass_errors.remove(&pass);
+                    for warning in warnings {
+                        self.warning(warning);
+                    }
+                    self.info(format!("reloaded {pass} from {}", path.display()));
+                }
+                ReloadEvent::Deleted { pass, path } => {
                     let message =
                         format!("{} was deleted; the last good pipeline is kept until it is back", path.display());
-                    self.pass_errors.insert(pass.clone(), message.clone());
+                    self.pass_errors.insert(pass, message.clone());
                     self.error(message, None);
-                    continue;
                 }
-                let Some(renderer) = &mut self.renderer else { return };
-                match renderer.reload_pass(&self.gpu, &pass) {
-                    Ok(warnings) => {
-                        // Values dropped or reset by a changed `Params` leave the preset too.
-                        let values = renderer.params(&pass).map(|(_, values)| values.clone());
-                        if let (Some(values), Some(desc)) = (values, self.preset.pass_mut(&pass)) {
-                            desc.params = values;
-                        }
-                        self.pass_errors.remove(&pass);
-                        for warning in warnings {
-                            self.warning(warning);
-                        }
-                        self.info(format!("reloaded {pass} from {}", path.display()));
-                    }
-                    Err(error) => {
-                        let location = match &error {
-                            GraphError::Shader { diagnostic, .. } => diagnostic
+                ReloadEvent::Failed { pass, error, .. } => {
+                    let (text, location) = match &error {
+                        GraphError::Shader { pass, diagnostic } => (
+                            format!("pass {pass}: {}", diagnostic.render()),
+                            diagnostic
                                 .line
                                 .map(|line| (PathBuf::from(&diagnostic.path), line, diagnostic.column.unwrap_or(1))),
-                            _ => None,
-                        };
-                        let text = match &error {
-                            GraphError::Shader { pass, diagnostic } => format!("pass {pass}: {}", diagnostic.render()),
-                            other => other.to_string(),
-                        };
-                        self.pass_errors.insert(pass.clone(), text.clone());
-                        self.error(text, location);
-                    }
+                        ),
+                        other => (other.to_string(), None),
+                    };
+                    self.pass_errors.insert(pass, text.clone());
+                    self.error(text, location);
                 }
             }
         }
@@ -449,7 +401,7 @@ impl Workbench {
 
     /// The texels of pass `name` as of the current generation (read back once per generation).
     pub fn texture_data(&mut self, name: &str) -> Option<&TextureData> {
-        let renderer = self.renderer.as_ref()?;
+        let renderer = self.renderer()?;
         let fresh = self.readbacks.get(name).is_some_and(|(generation, _)| *generation == self.generation);
         if !fresh {
             let data = renderer.read(&self.gpu, name).ok()?;
@@ -471,8 +423,8 @@ impl Workbench {
 
     /// The names of the passes that have a texture now, in preset order.
     pub fn shown_passes(&self) -> Vec<String> {
-        let Some(renderer) = &self.renderer else { return Vec::new() };
-        self.preset
+        let Some(renderer) = self.renderer() else { return Vec::new() };
+        self.preset()
             .passes
             .iter()
             .filter(|pass| renderer.texture(&pass.name).is_some())
@@ -494,24 +446,3 @@ impl Workbench {
         self.log.push(LogEntry { level: Level::Error, text, location });
     }
 }
-
-/// A filter pass to start from: the input, passed through.
-const FILTER_TEMPLATE: &str = r#"// A new filter pass. Input k is @group(2) @binding(2k), its sampler 2k + 1;
-// see shaders/README.md for the binding convention.
-
-struct Params {
-    /// Scales the input.
-    /// @range(0, 2) @default(1)
-    gain: f32,
-}
-
-@group(1) @binding(0) var<uniform> params: Params;
-@group(2) @binding(0) var source: texture_2d<f32>;
-@group(2) @binding(1) var source_sampler: sampler;
-
-@fragment
-fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
-    let texel = textureSampleLevel(source, source_sampler, uv, 0.0);
-    return vec4<f32>(texel.rgb * params.gain, texel.a);
-}
-"#;

@@ -9,9 +9,9 @@ use anyhow::Context;
 use super::pyramid::refit_preset;
 use super::target::{BloomTarget, level_sigmas};
 use super::variants::{Levels, VARIANTS, Variant, variant};
-use crate::commands::render::{PreparedPreset, RenderOptions, prepare};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
+use crate::job::{Job, JobOptions};
 use crate::reference::{ErrorStats, Image64, PyramidKernel, bilinear_resample, compare};
 use crate::shader::ParamValue;
 
@@ -70,9 +70,9 @@ fn project_preset(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(name)
 }
 
-fn prepared(name: &str, size: (u32, u32)) -> anyhow::Result<PreparedPreset> {
+fn prepared(name: &str, size: (u32, u32)) -> anyhow::Result<Job> {
     let path = project_preset(name);
-    prepare(&path, &RenderOptions { size: Some(size), ..Default::default() })
+    Job::prepare(&path, &JobOptions { size: Some(size), ..Default::default() })
         .with_context(|| format!("the benchmark reads its presets from {}", path.display()))
 }
 
@@ -80,7 +80,7 @@ fn prepared(name: &str, size: (u32, u32)) -> anyhow::Result<PreparedPreset> {
 /// bright highlights, rendered at `size`.
 fn input_image(gpu: &GpuContext, options: &BenchOptions, size: (u32, u32)) -> anyhow::Result<TextureData> {
     if let Some(path) = &options.input {
-        return load_image_input(path, size).map_err(anyhow::Error::msg);
+        return Ok(load_image_input(path, size)?);
     }
     let scene = prepared("bloom.ron", size)?;
     let request = RenderRequest { outputs: vec!["original".into()], ..Default::default() };
@@ -136,7 +136,7 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::R
 }
 
 /// A variant's preset at `size`, its levels set for the three σ.
-fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> anyhow::Result<PreparedPreset> {
+fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> anyhow::Result<Job> {
     let mut prepared = prepared(variant.preset, size)?;
     match variant.levels {
         Levels::Fixed => {}
@@ -163,7 +163,7 @@ fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> anyh
 fn variant_renderer(
     gpu: &GpuContext,
     variant: &Variant,
-    prepared: &PreparedPreset,
+    prepared: &Job,
     original: &TextureData,
 ) -> anyhow::Result<Renderer> {
     let mut outputs = vec!["combine".to_string()];
@@ -180,7 +180,7 @@ fn variant_renderer(
 fn accuracy_renderer(
     gpu: &GpuContext,
     variant: &Variant,
-    prepared: &PreparedPreset,
+    prepared: &Job,
     original: &TextureData,
 ) -> anyhow::Result<Renderer> {
     let mut prepared = prepared.clone();

@@ -11,9 +11,9 @@ use std::path::Path;
 
 use anyhow::Context;
 
-use crate::commands::render::{RenderOptions, prepare};
 use crate::gpu::GpuContext;
 use crate::graph::{RenderRequest, Renderer};
+use crate::job::{Job, JobOptions};
 use crate::shader::ParamValue;
 
 /// What is alive at one moment.
@@ -110,7 +110,7 @@ const WARM_UP: usize = 100;
 /// every pass reruns) and, every 100 frames, a new bloom intensity (so the
 /// parameter path runs too), counting live objects after the warm-up and at the end.
 pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) -> anyhow::Result<SoakReport> {
-    let prepared = prepare(preset, &RenderOptions { size: Some(size), ..Default::default() })?;
+    let prepared = Job::prepare(preset, &JobOptions { size: Some(size), ..Default::default() })?;
     let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default())?;
     let mut start = None;
     let mut elapsed = 0.0;

@@ -3,9 +3,9 @@
 
 use std::path::Path;
 
-use crate::graph::{FRAME_UNIFORM_SIZE, compile_plan};
+use crate::graph::compile_plan;
 use crate::preset::{PassKind, load_preset};
-use crate::shader::{PassInterface, check_interface, load_shader, reflect_params, validate_wgsl};
+use crate::shader::{ComposedShader, PassInterface, ShaderSource, check_shader, load_shader, validate};
 
 /// Checks each of `paths` (presets or `.wgsl` files); returns one message per problem.
 pub fn run(paths: &[impl AsRef<Path>]) -> Vec<String> {
@@ -13,13 +13,13 @@ pub fn run(paths: &[impl AsRef<Path>]) -> Vec<String> {
     for path in paths {
         let path = path.as_ref();
         if path.extension().is_some_and(|extension| extension == "wgsl") {
-            match std::fs::read_to_string(path) {
-                Ok(text) => {
-                    if let Err(diagnostic) = validate_wgsl(&path.display().to_string(), &text) {
+            match ShaderSource::read(path) {
+                Ok(source) => {
+                    if let Err(diagnostic) = ComposedShader::compose(&source).and_then(|composed| validate(&composed)) {
                         problems.push(diagnostic.render());
                     }
                 }
-                Err(error) => problems.push(format!("{}: cannot read it: {error}", path.display())),
+                Err(error) => problems.push(error.to_string()),
             }
         } else {
             problems.extend(check_preset(path));
@@ -53,26 +53,22 @@ fn check_preset(path: &Path) -> Vec<String> {
                 }
                 continue;
             }
-            Err(reason) => {
-                problems.push(format!("{}: {reason}", path.display()));
+            Err(error) => {
+                problems.push(format!("{}: {error}", path.display()));
                 continue;
             }
         };
         let source = match load_shader(shader, base_dir) {
             Ok(source) => source,
-            Err(reason) => {
-                problems.push(format!("pass {}: {reason}", pass.name));
+            Err(error) => {
+                problems.push(format!("pass {}: {error}", pass.name));
                 continue;
             }
         };
-        let checked = validate_wgsl(&source.display_name, &source.text).and_then(|(module, _)| {
-            check_interface(&module, &source.text, &source.display_name, interface, FRAME_UNIFORM_SIZE)?;
-            reflect_params(&module, &source.text, &source.display_name)
-        });
-        match checked {
-            Ok(layout) => {
-                if let Err(reason) = layout.pack(&pass.name, &pass.params) {
-                    problems.push(format!("{}: {reason}", path.display()));
+        match check_shader(&source, interface) {
+            Ok(checked) => {
+                if let Err(error) = checked.layout.pack(&pass.params) {
+                    problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));
                 }
             }
             Err(diagnostic) => problems.push(format!("pass {}: {}", pass.name, diagnostic.render())),

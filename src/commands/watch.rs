@@ -4,99 +4,82 @@
 //! files keep the last good picture. This lets an author work in their own
 //! editor and image viewer, and makes reloading testable from outside.
 
-use std::collections::BTreeMap;
 use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Duration;
 
-use anyhow::Context;
 use serde_json::json;
 
-use super::render::{RenderOptions, prepare, request, write_outputs};
 use crate::gpu::GpuContext;
-use crate::graph::{GraphError, Renderer};
-use crate::reload::{FileChange, ShaderWatcher, canonical};
+use crate::graph::{FrameReport, GraphError, PassStatus};
+use crate::job::{Job, JobOptions, write_outputs};
+use crate::reload::{ReloadEvent, Reloader};
 
-/// Quiet time that ends a burst of file events: editors touch a file several times per save.
-pub const DEBOUNCE: Duration = Duration::from_millis(20);
-
-/// The `error` event for a failed reload of `pass`.
-fn error_event(pass: &str, error: &GraphError) -> serde_json::Value {
-    match error {
-        GraphError::Shader { diagnostic, .. } => json!({
+/// The JSON line of one reload event.
+fn event_line(event: &ReloadEvent) -> Vec<serde_json::Value> {
+    match event {
+        ReloadEvent::Reloaded { pass, warnings, ms, .. } => warnings
+            .iter()
+            .map(|warning| json!({"event": "warning", "pass": pass, "message": warning}))
+            .chain([json!({"event": "reloaded", "pass": pass, "ms": ms})])
+            .collect(),
+        ReloadEvent::Deleted { pass, path } => vec![json!({
+            "event": "error",
+            "pass": pass,
+            "path": path.display().to_string(),
+            "message": "the file was deleted; the last good pipeline is kept until it is back",
+        })],
+        ReloadEvent::Failed { pass, error: GraphError::Shader { diagnostic, .. }, .. } => vec![json!({
             "event": "error",
             "pass": pass,
             "path": diagnostic.path,
             "line": diagnostic.line,
             "column": diagnostic.column,
             "message": diagnostic.message,
-        }),
-        other => json!({"event": "error", "pass": pass, "message": other.to_string()}),
+        })],
+        ReloadEvent::Failed { pass, error, .. } => {
+            vec![json!({"event": "error", "pass": pass, "message": error.to_string()})]
+        }
     }
+}
+
+fn rendered_line(report: &FrameReport) -> serde_json::Value {
+    let runs = report.passes.iter().filter(|pass| pass.status == PassStatus::Ran).count();
+    json!({"event": "rendered", "ms": report.wall_ms, "passes_run": runs})
 }
 
 /// Renders, then watches and re-renders until the process is stopped.
 pub fn run(
     gpu: &GpuContext,
-    preset_path: &Path,
+    preset: &Path,
     output: &Path,
-    options: &RenderOptions,
+    options: &JobOptions,
     out: &mut impl Write,
 ) -> anyhow::Result<()> {
-    let prepared = prepare(preset_path, options)?;
-    let request = request(&prepared, options)?;
-    let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)
-        .with_context(|| preset_path.display().to_string())?;
-    let emit = |out: &mut dyn Write, value: serde_json::Value| -> anyhow::Result<()> {
+    let job = Job::prepare(preset, options)?;
+    let request = job.request(options)?;
+    let mut renderer = job.build(gpu, &request, preset)?;
+    let mut emit = |value: serde_json::Value| -> anyhow::Result<()> {
         writeln!(out, "{value}")?;
         Ok(out.flush()?)
     };
-
     // Watch before the first frame: a save made as soon as it is reported must not be missed.
-    let passes_of: BTreeMap<PathBuf, Vec<String>> =
-        renderer.shader_files().into_iter().map(|(file, passes)| (canonical(&file), passes)).collect();
-    let watcher = ShaderWatcher::new(passes_of.keys().cloned(), DEBOUNCE).map_err(anyhow::Error::msg)?;
-
+    let mut reloader = Reloader::new(&renderer, Arc::new(|| {}))?;
     let report = renderer.render(gpu)?;
     write_outputs(gpu, &renderer, &request.outputs, output)?;
-    emit(out, json!({"event": "rendered", "ms": report.wall_ms, "passes_run": runs(&report)}))?;
+    emit(rendered_line(&report))?;
     loop {
-        let changes = watcher.wait(Duration::from_secs(3600)).map_err(anyhow::Error::msg)?;
-        let mut reloaded = false;
-        for (path, change) in changes {
-            for pass in passes_of.get(&path).cloned().unwrap_or_default() {
-                let event = match change {
-                    FileChange::Deleted => json!({
-                        "event": "error",
-                        "pass": pass,
-                        "path": path.display().to_string(),
-                        "message": "the file was deleted; the last good pipeline is kept until it is back",
-                    }),
-                    FileChange::Modified => {
-                        let started = Instant::now();
-                        match renderer.reload_pass(gpu, &pass) {
-                            Ok(warnings) => {
-                                for warning in warnings {
-                                    emit(out, json!({"event": "warning", "pass": pass, "message": warning}))?;
-                                }
-                                reloaded = true;
-                                json!({"event": "reloaded", "pass": pass, "ms": started.elapsed().as_secs_f64() * 1e3})
-                            }
-                            Err(error) => error_event(&pass, &error),
-                        }
-                    }
-                };
-                emit(out, event)?;
+        let events = reloader.poll(gpu, &mut renderer, Duration::from_secs(3600))?;
+        for event in &events {
+            for line in event_line(event) {
+                emit(line)?;
             }
         }
-        if reloaded {
+        if events.iter().any(|event| matches!(event, ReloadEvent::Reloaded { .. })) {
             let report = renderer.render(gpu)?;
             write_outputs(gpu, &renderer, &request.outputs, output)?;
-            emit(out, json!({"event": "rendered", "ms": report.wall_ms, "passes_run": runs(&report)}))?;
+            emit(rendered_line(&report))?;
         }
     }
-}
-
-fn runs(report: &crate::graph::FrameReport) -> usize {
-    report.passes.iter().filter(|pass| pass.status == crate::graph::PassStatus::Ran).count()
 }

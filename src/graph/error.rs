@@ -2,8 +2,10 @@
 //! message naming the passes (and files) involved.
 
 use crate::gpu::GpuError;
+use crate::image_file::ImageError;
+use crate::preset::PassKindError;
 use crate::scene::ModelError;
-use crate::shader::Diagnostic;
+use crate::shader::{Diagnostic, ParamError, SourceError};
 
 /// Why a graph could not be compiled, built or run.
 #[derive(Debug, thiserror::Error)]
@@ -22,6 +24,14 @@ pub enum GraphError {
     Pass { pass: String, reason: String },
     #[error("pass {pass}: {diagnostic}")]
     Shader { pass: String, diagnostic: Diagnostic },
+    #[error("pass {pass}: {error}")]
+    Source { pass: String, error: SourceError },
+    #[error("pass {pass}: {error}")]
+    Param { pass: String, error: ParamError },
+    #[error(transparent)]
+    Kind(#[from] PassKindError),
+    #[error("pass {pass}: {error}")]
+    Image { pass: String, error: ImageError },
     #[error(transparent)]
     Model(#[from] ModelError),
     #[error(transparent)]

@@ -1,6 +1,7 @@
 //! The engine's `Frame` uniform at `@group(0) @binding(0)`: camera, light,
 //! material, target size and time, filled from the preset's scene. Its WGSL
-//! twin is the `struct Frame` at the top of every shader in shaders/.
+//! twin is `struct Frame` in shaders/lib/frame.wgsl, which shaders import;
+//! a test keeps the two the same member by member.
 
 use glam::{Mat3, Mat4, Vec4};
 
@@ -74,16 +75,36 @@ impl FrameUniform {
 
 #[cfg(test)]
 mod tests {
+    use std::mem::offset_of;
+
     use super::*;
 
-    /// The Rust struct and the WGSL `struct Frame` in every shader agree in size.
+    /// Every member of the WGSL `Frame` sits where the Rust struct puts it.
     #[test]
-    fn the_uniform_matches_the_wgsl_struct() {
-        let source = crate::shader::embedded_shader("phong.wgsl").expect("embedded");
-        let (module, _) = crate::shader::validate_wgsl("phong.wgsl", source).expect("valid");
-        let (_, frame) = module.types.iter().find(|(_, ty)| ty.name.as_deref() == Some("Frame")).expect("Frame");
-        let size = frame.inner.size(module.to_ctx());
+    fn the_uniform_matches_the_wgsl_struct_member_by_member() {
+        let offsets = [
+            ("view", offset_of!(FrameUniform, view)),
+            ("projection", offset_of!(FrameUniform, projection)),
+            ("model", offset_of!(FrameUniform, model)),
+            ("normal_matrix", offset_of!(FrameUniform, normal_matrix)),
+            ("camera_position", offset_of!(FrameUniform, camera_position)),
+            ("light_direction", offset_of!(FrameUniform, light_direction)),
+            ("light_ambient", offset_of!(FrameUniform, light_ambient)),
+            ("light_diffuse", offset_of!(FrameUniform, light_diffuse)),
+            ("light_specular", offset_of!(FrameUniform, light_specular)),
+            ("material_ambient", offset_of!(FrameUniform, material_ambient)),
+            ("material_diffuse", offset_of!(FrameUniform, material_diffuse)),
+            ("material_specular", offset_of!(FrameUniform, material_specular)),
+            ("resolution", offset_of!(FrameUniform, resolution)),
+            ("output_resolution", offset_of!(FrameUniform, output_resolution)),
+            ("time", offset_of!(FrameUniform, time)),
+            ("shininess", offset_of!(FrameUniform, shininess)),
+        ];
+        let wgsl = crate::shader::engine_frame();
+        let members: Vec<(&str, usize)> =
+            wgsl.members.iter().map(|member| (member.name.as_str(), member.offset as usize)).collect();
+        assert_eq!(members, offsets);
         // WGSL rounds the struct up to its 16-byte alignment; the Rust side pads explicitly.
-        assert_eq!(size.next_multiple_of(16), FRAME_UNIFORM_SIZE);
+        assert_eq!(wgsl.size.next_multiple_of(16), FRAME_UNIFORM_SIZE);
     }
 }

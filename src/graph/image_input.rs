@@ -6,10 +6,10 @@
 use std::path::Path;
 
 use crate::gpu::TextureData;
-use crate::image_file::read_image;
+use crate::image_file::{ImageError, read_image};
 
 /// Reads `path` and resamples it to `size` where it differs.
-pub fn load_image_input(path: &Path, size: (u32, u32)) -> Result<TextureData, String> {
+pub fn load_image_input(path: &Path, size: (u32, u32)) -> Result<TextureData, ImageError> {
     let data = read_image(path)?;
     Ok(if (data.width, data.height) == size { data } else { resample_bilinear(&data, size) })
 }

@@ -4,16 +4,34 @@
 //! skipping what a frame does not need.
 
 mod error;
+mod filter_pass;
 mod frame;
 mod image_input;
-mod pass_gpu;
+mod mesh_buffers;
 mod plan;
+mod ramp;
 mod renderer;
+mod scene_pass;
+mod schedule;
+mod shared;
+mod slot;
+mod target;
+mod uniforms;
+mod work;
 mod zero_probe;
 
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform};
 pub use image_input::{load_image_input, resample_bilinear};
-pub use pass_gpu::{DEPTH_FORMAT, depth_test, fullscreen_pipeline, ramp_values};
+pub use mesh_buffers::{MeshBuffers, upload_mesh};
 pub use plan::{PassStatus, Plan, compile_plan};
-pub use renderer::{FrameReport, MeshBuffers, PassReport, RenderRequest, Renderer, scaled_size, upload_mesh};
+pub use ramp::ramp_values;
+pub use renderer::{FrameReport, PassReport, RenderRequest, Renderer};
+pub use schedule::{Action, Decision, PassFacts, Schedule, SkipReason, WorkKind, schedule};
+pub use shared::{DEPTH_FORMAT, depth_test, fullscreen_pipeline};
+
+/// A pass's size: the preset's size times its scale, at least one pixel.
+pub fn scaled_size((width, height): (u32, u32), scale: f32) -> (u32, u32) {
+    let scaled = |n: u32| ((n as f64 * f64::from(scale)).round() as u32).max(1);
+    (scaled(width), scaled(height))
+}

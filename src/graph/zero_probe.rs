@@ -7,7 +7,8 @@
 use crate::gpu::GpuContext;
 
 use super::GraphError;
-use super::pass_gpu::{Target, texture_entry};
+use super::shared::texture_entry;
+use super::target::Target;
 
 /// The probe's pipeline, shared by every probed pass.
 pub(super) struct ZeroProbePipeline {

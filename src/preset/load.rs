@@ -54,7 +54,7 @@ pub fn load_preset(path: &Path) -> Result<Preset, PresetError> {
 /// the path as resolved.
 fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
     for pass in &preset.passes {
-        match pass.kind()? {
+        match pass.kind().map_err(|error| error.to_string())? {
             PassKind::Scene(shader) | PassKind::Filter(shader) => {
                 if resolve_shader_path(shader, base_dir).is_none() && embedded_shader(shader).is_none() {
                     return Err(format!(
@@ -154,7 +154,7 @@ fn check(preset: &Preset) -> Result<(), String> {
         }
     }
     for pass in &preset.passes {
-        let kind = pass.kind()?;
+        let kind = pass.kind().map_err(|error| error.to_string())?;
         if !(pass.scale.is_finite() && pass.scale > 0.0 && pass.scale <= 4.0) {
             return Err(format!("pass {}: scale {} must be above 0 and at most 4", pass.name, pass.scale));
         }

@@ -8,6 +8,6 @@ mod save;
 mod schema;
 
 pub use load::{PresetError, SUPPORTED_VERSION, load_preset, parse_preset};
-pub use overrides::apply_setting;
+pub use overrides::{SettingError, apply_setting};
 pub use save::{save_preset, to_text, write_atomically};
-pub use schema::{PassDesc, PassFormat, PassKind, Preset, SceneSettings};
+pub use schema::{PassDesc, PassFormat, PassKind, PassKindError, Preset, SceneSettings};

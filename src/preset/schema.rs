@@ -116,18 +116,24 @@ pub enum PassKind<'a> {
 
 impl PassDesc {
     /// The pass's kind, or why it has none or several.
-    pub fn kind(&self) -> Result<PassKind<'_>, String> {
+    pub fn kind(&self) -> Result<PassKind<'_>, PassKindError> {
         match (&self.scene, &self.filter, &self.image) {
             (Some(shader), None, None) => Ok(PassKind::Scene(shader)),
             (None, Some(shader), None) => Ok(PassKind::Filter(shader)),
             (None, None, Some(path)) => Ok(PassKind::Image(path)),
-            (None, None, None) => Err(format!(
-                "pass {} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", image: \"….png\"",
-                self.name
-            )),
-            _ => Err(format!("pass {} has more than one kind (scene, filter, image): give exactly one", self.name)),
+            (None, None, None) => Err(PassKindError::None(self.name.clone())),
+            _ => Err(PassKindError::Several(self.name.clone())),
         }
     }
+}
+
+/// Why a pass has no single kind.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PassKindError {
+    #[error("pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", image: \"….png\"")]
+    None(String),
+    #[error("pass {0} has more than one kind (scene, filter, image): give exactly one")]
+    Several(String),
 }
 
 /// The formats a pass may write.

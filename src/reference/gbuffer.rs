@@ -98,7 +98,7 @@ pub fn capture_gbuffer(
             triangle: triangle as u32,
         })
         .collect();
-    let source = crate::shader::embedded_shader("gbuffer.wgsl").unwrap_or_default();
+    let source = crate::shader::composed_builtin("gbuffer.wgsl").unwrap_or_default();
     let extent = wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 };
     let target = gpu.scoped("capturing the G-buffer", |device| {
         use wgpu::util::DeviceExt;

@@ -20,6 +20,19 @@ pub enum FileChange {
     Deleted,
 }
 
+/// Why watching failed.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum WatchError {
+    #[error("cannot start watching files: {0}")]
+    Start(String),
+    #[error("{}: cannot watch the folder: {reason}", folder.display())]
+    Folder { folder: PathBuf, reason: String },
+    #[error("file watching failed: {0}")]
+    Failed(String),
+    #[error("the file watcher stopped")]
+    Stopped,
+}
+
 /// Watches a set of files through their folders.
 pub struct ShaderWatcher {
     _watcher: notify::RecommendedWatcher,
@@ -40,7 +53,7 @@ pub fn canonical(path: &Path) -> PathBuf {
 impl ShaderWatcher {
     /// Watches `files` (through their folders), reporting changes after
     /// `debounce` of quiet.
-    pub fn new(files: impl IntoIterator<Item = PathBuf>, debounce: Duration) -> Result<Self, String> {
+    pub fn new(files: impl IntoIterator<Item = PathBuf>, debounce: Duration) -> Result<Self, WatchError> {
         Self::with_wakeup(files, debounce, || {})
     }
 
@@ -50,20 +63,20 @@ impl ShaderWatcher {
         files: impl IntoIterator<Item = PathBuf>,
         debounce: Duration,
         wake: impl Fn() + Send + 'static,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, WatchError> {
         let (sender, events) = channel();
         let mut watcher = notify::recommended_watcher(move |event| {
             // The receiver lives as long as the watcher; a failed send means it is being dropped.
             let _ = sender.send(event);
             wake();
         })
-        .map_err(|e| format!("cannot start watching files: {e}"))?;
+        .map_err(|e| WatchError::Start(e.to_string()))?;
         let files: BTreeSet<PathBuf> = files.into_iter().map(|file| canonical(&file)).collect();
         let folders: BTreeSet<PathBuf> = files.iter().filter_map(|file| file.parent().map(Path::to_path_buf)).collect();
         for folder in &folders {
             watcher
                 .watch(folder, RecursiveMode::NonRecursive)
-                .map_err(|e| format!("{}: cannot watch the folder: {e}", folder.display()))?;
+                .map_err(|e| WatchError::Folder { folder: folder.clone(), reason: e.to_string() })?;
         }
         Ok(Self { _watcher: watcher, events, files, debounce })
     }
@@ -76,7 +89,7 @@ impl ShaderWatcher {
     /// Waits up to `timeout` for a change to a watched file, then for the
     /// debounce time of quiet, and returns each changed file's final state.
     /// An empty map means nothing changed in time.
-    pub fn wait(&self, timeout: Duration) -> Result<BTreeMap<PathBuf, FileChange>, String> {
+    pub fn wait(&self, timeout: Duration) -> Result<BTreeMap<PathBuf, FileChange>, WatchError> {
         let mut touched = BTreeSet::new();
         let deadline = Instant::now() + timeout;
         // The first relevant event: wait as long as the caller allows.
@@ -85,7 +98,7 @@ impl ShaderWatcher {
             match self.events.recv_timeout(left) {
                 Ok(event) => self.collect(event, &mut touched)?,
                 Err(RecvTimeoutError::Timeout) => return Ok(BTreeMap::new()),
-                Err(RecvTimeoutError::Disconnected) => return Err("the file watcher stopped".to_string()),
+                Err(RecvTimeoutError::Disconnected) => return Err(WatchError::Stopped),
             }
         }
         // Then until the burst is over.
@@ -93,7 +106,7 @@ impl ShaderWatcher {
             match self.events.recv_timeout(self.debounce) {
                 Ok(event) => self.collect(event, &mut touched)?,
                 Err(RecvTimeoutError::Timeout) => break,
-                Err(RecvTimeoutError::Disconnected) => return Err("the file watcher stopped".to_string()),
+                Err(RecvTimeoutError::Disconnected) => return Err(WatchError::Stopped),
             }
         }
         Ok(touched
@@ -105,8 +118,8 @@ impl ShaderWatcher {
             .collect())
     }
 
-    fn collect(&self, event: notify::Result<notify::Event>, touched: &mut BTreeSet<PathBuf>) -> Result<(), String> {
-        let event = event.map_err(|e| format!("file watching failed: {e}"))?;
+    fn collect(&self, event: notify::Result<notify::Event>, touched: &mut BTreeSet<PathBuf>) -> Result<(), WatchError> {
+        let event = event.map_err(|e| WatchError::Failed(e.to_string()))?;
         if matches!(event.kind, notify::EventKind::Access(_)) {
             return Ok(());
         }

@@ -1,7 +1,10 @@
 //! naga's parse and validation errors as `path:line:column: message` with
-//! the source line and a caret under it, and as data for the editor.
+//! the source line and a caret under it, and as data for the editor; each
+//! placed in the file it lies in when the shader imports others.
 
 use naga::valid::{Capabilities, ValidationFlags, Validator};
+
+use super::ComposedShader;
 
 /// One error in a shader file.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -64,12 +67,13 @@ impl Diagnostic {
 }
 
 /// Parses (keeping `///` doc comments, which carry parameter hints) and
-/// validates `source`. The module and its layout info come back on success.
-pub fn validate_wgsl(path: &str, source: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
+/// validates a composed shader. The module and its layout info come back on
+/// success; an error is placed in the file it lies in.
+pub fn validate(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
     let options = naga::front::wgsl::Options { parse_doc_comments: true, ..naga::front::wgsl::Options::new() };
-    let module = naga::front::wgsl::Frontend::new_with_options(options).parse(source).map_err(|error| {
-        let location = error.location(source);
-        Diagnostic::from_location(path, source, location, error.message().to_string())
+    let module = naga::front::wgsl::Frontend::new_with_options(options).parse(&shader.text).map_err(|error| {
+        let span = error.labels().next().map(|(span, _)| span);
+        shader.diagnostic(span, error.message().to_string())
     })?;
     let info = Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&module).map_err(|error| {
         let mut message = error.as_inner().to_string();
@@ -78,7 +82,7 @@ pub fn validate_wgsl(path: &str, source: &str) -> Result<(naga::Module, naga::va
             message.push_str(&format!(": {inner}"));
             cause = inner.source();
         }
-        Diagnostic::from_location(path, source, error.location(source), message)
+        shader.diagnostic(error.spans().next().map(|(span, _)| *span), message)
     })?;
     Ok((module, info))
 }
@@ -87,10 +91,15 @@ pub fn validate_wgsl(path: &str, source: &str) -> Result<(naga::Module, naga::va
 mod tests {
     use super::*;
 
+    fn validate_text(path: &str, text: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
+        let source = super::super::ShaderSource { path: None, display_name: path.to_string(), text: text.to_string() };
+        validate(&ComposedShader::compose(&source)?)
+    }
+
     #[test]
     fn a_syntax_error_names_its_line_and_column() {
         let source = "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    return vec4<f32>(1.0) +;\n}\n";
-        let diagnostic = validate_wgsl("broken.wgsl", source).expect_err("invalid");
+        let diagnostic = validate_text("broken.wgsl", source).expect_err("invalid");
         assert_eq!(diagnostic.line, Some(3));
         let text = diagnostic.render();
         assert!(text.starts_with("broken.wgsl:3:"), "{text}");
@@ -102,7 +111,7 @@ mod tests {
     fn a_type_error_is_found_by_validation() {
         let source =
             "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    let x: f32 = 1u;\n    return vec4<f32>(x);\n}\n";
-        let diagnostic = validate_wgsl("typed.wgsl", source).expect_err("invalid");
+        let diagnostic = validate_text("typed.wgsl", source).expect_err("invalid");
         assert_eq!(diagnostic.line, Some(3), "{}", diagnostic.render());
     }
 }

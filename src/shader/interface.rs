@@ -5,7 +5,8 @@
 
 use naga::{AddressSpace, Binding, ImageClass, ImageDimension, ScalarKind, ShaderStage, TypeInner};
 
-use super::Diagnostic;
+use super::frame_check::check_frame;
+use super::{ComposedShader, Diagnostic};
 
 /// What a pass offers its shader.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,16 +31,13 @@ pub struct InterfaceInfo {
 /// The vertex inputs a scene pass supplies, by location.
 const VERTEX_INPUTS: [(&str, u32); 3] = [("position: vec3<f32>", 3), ("normal: vec3<f32>", 3), ("uv: vec2<f32>", 2)];
 
-/// Checks `module` against `interface`; `frame_size` is the bytes of the
-/// engine's `Frame` uniform.
+/// Checks `module`, parsed from `shader`, against `interface`.
 pub fn check_interface(
     module: &naga::Module,
-    source: &str,
-    path: &str,
+    shader: &ComposedShader,
     interface: PassInterface,
-    frame_size: u32,
 ) -> Result<InterfaceInfo, Diagnostic> {
-    let fail = |span: Option<naga::Span>, message: String| Diagnostic::at(path, source, span, message);
+    let fail = |span: Option<naga::Span>, message: String| shader.diagnostic(span, message);
     let entry = |name: &str| module.entry_points.iter().find(|entry| entry.name == name);
     let mut info = InterfaceInfo::default();
 
@@ -102,18 +100,10 @@ pub fn check_interface(
         let at = format!("@group({}) @binding({}) var {name}", binding.group, binding.binding);
         match (binding.group, binding.binding) {
             (0, 0) => {
-                let size = inner.size(module.to_ctx());
                 if global.space != AddressSpace::Uniform || !matches!(inner, TypeInner::Struct { .. }) {
                     return Err(fail(span, format!("{at}: expected `var<uniform> frame: Frame`")));
                 }
-                if size > frame_size {
-                    return Err(fail(
-                        span,
-                        format!(
-                            "{at}: the Frame struct has {size} bytes; the engine provides {frame_size} (see shaders/README.md)"
-                        ),
-                    ));
-                }
+                check_frame(module, shader, global.ty, span)?;
             }
             (1, 0) => {
                 if global.space != AddressSpace::Uniform {

@@ -1,16 +1,25 @@
 //! WGSL files: finding them (disk first, embedded copies as the fallback),
-//! validating them with naga before wgpu sees them, checking them against
-//! the binding convention of their pass, and reflecting their `Params` and
-//! what they declare about themselves.
+//! resolving their `#import`s, validating them with naga before wgpu sees
+//! them, checking them against the binding convention of their pass, and
+//! reflecting their `Params` and what they declare about themselves.
 
+mod annotations;
+mod check;
+mod compose;
 mod diagnostic;
+mod frame_check;
 mod interface;
+mod param_value;
 mod params;
 mod source;
 mod traits;
 
-pub use diagnostic::{Diagnostic, validate_wgsl};
+pub use check::{CheckedShader, check_shader, composed_builtin};
+pub use compose::{ComposedShader, engine_modules};
+pub use diagnostic::{Diagnostic, validate};
+pub use frame_check::{FrameLayout, FrameMember, engine_frame};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
-pub use params::{ParamInfo, ParamLayout, ParamType, ParamValue, ScalarKind, Specialisation, reflect_params};
-pub use source::{BUILTIN_SHADERS, ShaderSource, embedded_shader, load_shader, resolve_shader_path};
+pub use param_value::{ParamValue, ValueSyntaxError};
+pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
+pub use source::{BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, load_shader, resolve_shader_path};
 pub use traits::{ShaderTraits, shader_traits};

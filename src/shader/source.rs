@@ -2,6 +2,7 @@
 //! preset's folder; a bare built-in name (`phong.wgsl`) also resolves to the
 //! project's `shaders/` folder, and last to the copy embedded in the binary,
 //! so the binary works from any folder while hot reload edits the real file.
+//! The engine's importable modules (`shaders/lib/`) are embedded the same way.
 
 use std::path::{Path, PathBuf};
 
@@ -15,8 +16,26 @@ pub struct ShaderSource {
     pub text: String,
 }
 
+/// Why a shader's text could not be had.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum SourceError {
+    #[error("{}: cannot read it: {reason}", path.display())]
+    Unreadable { path: PathBuf, reason: String },
+    #[error("shader {}: no such file", path.display())]
+    Missing { path: PathBuf },
+}
+
+impl ShaderSource {
+    /// Reads the file at `path`.
+    pub fn read(path: &Path) -> Result<Self, SourceError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|error| SourceError::Unreadable { path: path.to_path_buf(), reason: error.to_string() })?;
+        Ok(Self { display_name: path.display().to_string(), path: Some(path.to_path_buf()), text })
+    }
+}
+
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 18] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 21] = [
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
@@ -31,6 +50,9 @@ pub const BUILTIN_SHADERS: [(&str, &str); 18] = [
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
+    ("lib/frame.wgsl", include_str!("../../shaders/lib/frame.wgsl")),
+    ("lib/guards.wgsl", include_str!("../../shaders/lib/guards.wgsl")),
+    ("lib/weighted_upsample.wgsl", include_str!("../../shaders/lib/weighted_upsample.wgsl")),
     ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
     ("pyramid_down.wgsl", include_str!("../../shaders/pyramid_down.wgsl")),
     ("pyramid_up.wgsl", include_str!("../../shaders/pyramid_up.wgsl")),
@@ -43,7 +65,7 @@ pub fn embedded_shader(name: &str) -> Option<&'static str> {
 }
 
 /// The project's own `shaders/` folder, where it still exists on disk.
-fn project_shader_dir() -> PathBuf {
+pub(super) fn project_shader_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders")
 }
 
@@ -67,13 +89,12 @@ pub fn resolve_shader_path(name: &str, base_dir: &Path) -> Option<PathBuf> {
 }
 
 /// Reads the shader `name` as seen from `base_dir`.
-pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, String> {
+pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceError> {
     if let Some(path) = resolve_shader_path(name, base_dir) {
-        let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: cannot read it: {e}", path.display()))?;
-        return Ok(ShaderSource { display_name: path.display().to_string(), path: Some(path), text });
+        return ShaderSource::read(&path);
     }
     if let Some(text) = embedded_shader(name) {
         return Ok(ShaderSource { path: None, display_name: format!("embedded:{name}"), text: text.to_string() });
     }
-    Err(format!("shader {}: no such file", base_dir.join(name).display()))
+    Err(SourceError::Missing { path: base_dir.join(name) })
 }

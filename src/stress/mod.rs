@@ -8,4 +8,4 @@ mod cases;
 mod run;
 
 pub use cases::{Check, Expect, Hostile, StressCase, cases};
-pub use run::{CaseResult, Verdict, run_case};
+pub use run::{CaseResult, CaseSelection, Verdict, run_case, run_cases};

@@ -6,9 +6,9 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
 use super::cases::{Check, Expect, Hostile, StressCase};
-use crate::commands::render::{RenderOptions, prepare};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, scaled_size};
+use crate::job::{Job, JobError, JobOptions};
 use crate::reference::{Image64, bright_pass_averaged, compare};
 
 /// How a case ended.
@@ -81,6 +81,38 @@ fn fail(case: &StressCase, note: String) -> CaseResult {
     }
 }
 
+/// Which cases to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CaseSelection {
+    All,
+    /// All but the heavy ones (a million triangles): a bounded run for the test suite.
+    Light,
+}
+
+/// Runs the selected cases in a scratch folder of their own, calling
+/// `each` with every result as it comes.
+pub fn run_cases(
+    gpu: &GpuContext,
+    selection: CaseSelection,
+    mut each: impl FnMut(&CaseResult),
+) -> std::io::Result<Vec<CaseResult>> {
+    let scratch = std::env::temp_dir().join(format!("shaderlab-stress-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch)?;
+    let max_texture = gpu.device.limits().max_texture_dimension_2d;
+    let results = super::cases(max_texture)
+        .iter()
+        .filter(|case| selection == CaseSelection::All || !case.heavy)
+        .map(|case| {
+            let result = run_case(gpu, case, &scratch);
+            each(&result);
+            result
+        })
+        .collect();
+    // Leftover generated models are harmless; the folder is per process.
+    let _ = std::fs::remove_dir_all(&scratch);
+    Ok(results)
+}
+
 /// Runs `case` (its generated files go to `scratch`), never panicking.
 pub fn run_case(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
     match catch_unwind(AssertUnwindSafe(|| judge(gpu, case, scratch))) {
@@ -104,9 +136,9 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
         }
         (None, model) => model.map(str::to_string),
     };
-    let options = RenderOptions { size: Some(case.size), sets: case.settings.clone(), model, ..Default::default() };
+    let options = JobOptions { size: Some(case.size), sets: case.settings.clone(), model, ..Default::default() };
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(case.preset);
-    let outcome = prepare(&path, &options).and_then(|prepared| {
+    let outcome = Job::prepare(&path, &options).and_then(|prepared| -> Result<_, JobError> {
         let outputs: Vec<String> =
             prepared.preset.passes.iter().filter(|p| p.enabled).map(|p| p.name.clone()).collect();
         let mut injected = BTreeMap::new();
@@ -132,9 +164,9 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
         (Ok(_), Expect::Error(expected)) => {
             return fail(case, format!("rendered, but an error with {expected:?} was expected"));
         }
-        (Err(error), Expect::Render) => return fail(case, format!("{error:#}")),
+        (Err(error), Expect::Render) => return fail(case, error.to_string()),
         (Err(error), Expect::Error(expected)) => {
-            let message = format!("{error:#}");
+            let message = error.to_string();
             let verdict = if message.contains(expected) { Verdict::Pass } else { Verdict::Fail };
             return CaseResult { verdict, note: format!("refused: {message}"), ..fail(case, String::new()) };
         }

@@ -5,9 +5,9 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use shaderlab::commands::render::{PreparedPreset, RenderOptions, prepare};
 use shaderlab::gpu::{GpuContext, TextureData};
 use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::job::{Job, JobOptions};
 use shaderlab::reference::Image64;
 
 /// The real adapter: lavapipe on a machine without a GPU.
@@ -26,14 +26,14 @@ pub fn shared_models() -> PathBuf {
 }
 
 /// A bundled preset at `size`, with `settings` applied (`KEY=VALUE`).
-pub fn preset(name: &str, size: (u32, u32), settings: &[&str], model: Option<&str>) -> PreparedPreset {
-    let options = RenderOptions {
+pub fn preset(name: &str, size: (u32, u32), settings: &[&str], model: Option<&str>) -> Job {
+    let options = JobOptions {
         size: Some(size),
         sets: settings.iter().map(|s| s.to_string()).collect(),
         model: model.map(str::to_string),
         ..Default::default()
     };
-    prepare(&project(&format!("presets/{name}")), &options).expect("the bundled preset loads")
+    Job::prepare(&project(&format!("presets/{name}")), &options).expect("the bundled preset loads")
 }
 
 /// The shaderlab binary.

@@ -1,6 +1,6 @@
 // pass: filter 1
-// expect-line: 7
-// expect-message: 1024 bytes
+// expect-line: 6
+// expect-message: the engine's is `view: mat4x4<f32>` at byte 0
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;
 struct Frame { data: array<vec4<f32>, 64> }

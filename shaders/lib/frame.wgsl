@@ -1,0 +1,26 @@
+// The engine's `Frame` uniform, the same for every pass: camera, light,
+// material, sizes and time. Its Rust twin is `FrameUniform` in
+// src/graph/frame.rs, checked against this file member by member. A shader
+// takes it with `#import shaderlab::frame`; one that declares its own
+// `struct Frame` instead is checked against this one member by member.
+
+struct Frame {
+    view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    model: mat4x4<f32>,
+    normal_matrix: mat4x4<f32>,
+    camera_position: vec4<f32>,
+    light_direction: vec4<f32>,
+    light_ambient: vec4<f32>,
+    light_diffuse: vec4<f32>,
+    light_specular: vec4<f32>,
+    material_ambient: vec4<f32>,
+    material_diffuse: vec4<f32>,
+    material_specular: vec4<f32>,
+    resolution: vec2<f32>,
+    output_resolution: vec2<f32>,
+    time: f32,
+    shininess: f32,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;

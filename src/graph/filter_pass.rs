@@ -1,0 +1,98 @@
+//! A filter pass: the engine's full-screen triangle and a filter shader's
+//! `fs_main` over the pass's inputs, each bound at group 2 as a texture
+//! (binding 2k) and a sampler (2k + 1).
+
+use std::collections::BTreeMap;
+
+use super::GraphError;
+use super::shared::{SharedLayouts, begin_colour_pass, fullscreen_pipeline, sampler_entry, texture_entry};
+use super::target::Target;
+use super::uniforms::PassUniforms;
+use super::work::CompiledShader;
+use crate::gpu::GpuContext;
+use crate::shader::{ParamValue, ShaderTraits};
+
+pub(super) struct FilterPass {
+    pipeline: wgpu::RenderPipeline,
+    inputs_group: wgpu::BindGroup,
+    pub uniforms: PassUniforms,
+    /// What the shader declares about itself (`// @zero_preserving`).
+    pub traits: ShaderTraits,
+    label: String,
+}
+
+impl FilterPass {
+    /// Builds the pass over `inputs` (in binding order).
+    pub fn new(
+        gpu: &GpuContext,
+        shared: &SharedLayouts,
+        pass: &str,
+        shader: CompiledShader,
+        values: &BTreeMap<String, ParamValue>,
+        target: &Target,
+        inputs: &[&Target],
+    ) -> Result<Self, GraphError> {
+        let CompiledShader { module, checked } = shader;
+        let uniforms = PassUniforms::new(gpu, shared, pass, checked.layout, values)?;
+        let traits = checked.traits;
+        Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
+            let entries: Vec<wgpu::BindGroupLayoutEntry> = inputs
+                .iter()
+                .enumerate()
+                .flat_map(|(k, input)| {
+                    let filterable = shared.filterable(input.format);
+                    [texture_entry(2 * k as u32, filterable), sampler_entry(2 * k as u32 + 1, filterable)]
+                })
+                .collect();
+            let inputs_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("inputs"),
+                entries: &entries,
+            });
+            let group_entries: Vec<wgpu::BindGroupEntry> = inputs
+                .iter()
+                .enumerate()
+                .flat_map(|(k, input)| {
+                    let sampler = if shared.filterable(input.format) { &shared.linear } else { &shared.nearest };
+                    [
+                        wgpu::BindGroupEntry {
+                            binding: 2 * k as u32,
+                            resource: wgpu::BindingResource::TextureView(&input.view),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 2 * k as u32 + 1,
+                            resource: wgpu::BindingResource::Sampler(sampler),
+                        },
+                    ]
+                })
+                .collect();
+            let inputs_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("inputs"),
+                layout: &inputs_layout,
+                entries: &group_entries,
+            });
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(pass),
+                bind_group_layouts: &[Some(&shared.uniform), Some(&shared.uniform), Some(&inputs_layout)],
+                immediate_size: 0,
+            });
+            let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &module, target.format);
+            FilterPass { pipeline, inputs_group, uniforms, traits, label: pass.to_string() }
+        })?)
+    }
+
+    /// Records the pass into `target`; returns the draws recorded.
+    pub fn record(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &Target,
+        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> u32 {
+        let mut render_pass =
+            begin_colour_pass(encoder, &self.label, &target.view, wgpu::Color::TRANSPARENT, None, timestamp_writes);
+        self.uniforms.bind(&mut render_pass);
+        render_pass.set_bind_group(2, &self.inputs_group, &[]);
+        render_pass.set_pipeline(&self.pipeline);
+        render_pass.draw(0..3, 0..1);
+        1
+    }
+}

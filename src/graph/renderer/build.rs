@@ -1,0 +1,173 @@
+//! Building a renderer: the plan compiled, a texture for every needed pass
+//! (given ones filled from their data), each pass's work built from its
+//! shader, the mesh uploaded where a scene pass runs, and the zero probes.
+
+use std::collections::BTreeSet;
+use std::path::Path;
+
+use super::Renderer;
+use crate::gpu::{GpuContext, PassTimer};
+use crate::graph::mesh_buffers::upload_mesh;
+use crate::graph::shared::SharedLayouts;
+use crate::graph::slot::PassSlot;
+use crate::graph::target::Target;
+use crate::graph::work::{BuiltWork, PassWork};
+use crate::graph::zero_probe::ZeroProbePipeline;
+use crate::graph::{GraphError, PassStatus, RenderRequest, compile_plan, load_image_input, resample_bilinear};
+use crate::preset::{PassKind, Preset};
+use crate::scene::load_model;
+
+impl Renderer {
+    /// Compiles `preset` for `request` and builds every needed pass.
+    /// Relative paths in the preset resolve against `base_dir`.
+    pub fn new(
+        gpu: &GpuContext,
+        preset: &Preset,
+        base_dir: &Path,
+        request: &RenderRequest,
+    ) -> Result<Self, GraphError> {
+        let injected: BTreeSet<String> = request.injected.keys().cloned().collect();
+        let plan = compile_plan(preset, &request.outputs, &injected)?;
+        let index_of = |name: &str| preset.passes.iter().position(|pass| pass.name == name);
+        let inputs: Vec<Vec<usize>> =
+            preset.passes.iter().map(|pass| pass.inputs.iter().filter_map(|input| index_of(input)).collect()).collect();
+        let runs_scene = plan
+            .order
+            .iter()
+            .any(|&i| plan.statuses[i] == PassStatus::Ran && matches!(preset.passes[i].kind(), Ok(PassKind::Scene(_))));
+        let mesh = if runs_scene { Some(upload_mesh(gpu, &load_model(&preset.scene.model, base_dir)?)?) } else { None };
+        let demanded: Vec<usize> = if request.outputs.is_empty() {
+            index_of(&preset.output).into_iter().collect()
+        } else {
+            request.outputs.iter().filter_map(|name| index_of(name)).collect()
+        };
+        let mut renderer = Self {
+            preset: preset.clone(),
+            base_dir: base_dir.to_path_buf(),
+            shared: SharedLayouts::new(gpu)?,
+            mesh,
+            slots: (0..preset.passes.len()).map(|_| PassSlot { dirty: true, ..Default::default() }).collect(),
+            inputs,
+            requested: demanded.clone(),
+            demanded,
+            timer: None,
+            time: request.time,
+            probe_pipeline: None,
+            plan,
+        };
+        let given = renderer.build_targets(gpu, request)?;
+        for index in renderer.plan.order.clone() {
+            if renderer.plan.bypassed[index].is_some() {
+                continue;
+            }
+            let built = if given[index] {
+                BuiltWork { work: PassWork::Source, files: Vec::new() }
+            } else {
+                renderer.build_work(gpu, index)?
+            };
+            renderer.slots[index].work = Some(built.work);
+            renderer.slots[index].files = built.files;
+        }
+        let runnable = renderer
+            .slots
+            .iter()
+            .filter(|slot| matches!(slot.work, Some(PassWork::Scene(_) | PassWork::Filter(_))))
+            .count();
+        renderer.timer = PassTimer::new(gpu, runnable as u32);
+        if request.skip_zero_chains {
+            renderer.build_probes(gpu)?;
+        }
+        Ok(renderer)
+    }
+
+    /// A texture for every pass the plan needs, in plan order (a bypassed
+    /// pass shares its input's); returns which passes' textures are given.
+    fn build_targets(&mut self, gpu: &GpuContext, request: &RenderRequest) -> Result<Vec<bool>, GraphError> {
+        let limit = gpu.device.limits().max_texture_dimension_2d;
+        let mut given = vec![false; self.preset.passes.len()];
+        for index in self.plan.order.clone() {
+            let pass = &self.preset.passes[index];
+            let name = pass.name.as_str();
+            let size = crate::graph::scaled_size(self.preset.size, pass.scale);
+            if size.0 > limit || size.1 > limit {
+                return Err(GraphError::pass(
+                    name,
+                    format!(
+                        "its texture would be {}×{}, beyond this device's limit of {limit} pixels a side",
+                        size.0, size.1
+                    ),
+                ));
+            }
+            let kind = pass.kind()?;
+            if let Some(input) = self.plan.bypassed[index] {
+                // A bypassed pass shows its input's texture; its readers bind that.
+                self.slots[index].target = self.slots[input].target.clone();
+                continue;
+            }
+            let target = if let Some(data) = request.injected.get(name) {
+                given[index] = true;
+                let data = if (data.width, data.height) == size { data.clone() } else { resample_bilinear(data, size) };
+                Target::from_data(gpu, name, &data)?
+            } else if let PassKind::Image(path) = kind {
+                given[index] = true;
+                let data = load_image_input(&self.base_dir.join(path), size)
+                    .map_err(|error| GraphError::Image { pass: name.to_string(), error })?;
+                Target::from_data(gpu, name, &data)?
+            } else {
+                Target::new(gpu, name, pass.format.texture_format(), size)?
+            };
+            self.slots[index].target = Some(target);
+        }
+        Ok(given)
+    }
+
+    /// Builds pass `index`'s work from its shader as it is now on disk.
+    pub(super) fn build_work(&self, gpu: &GpuContext, index: usize) -> Result<BuiltWork, GraphError> {
+        let pass = &self.preset.passes[index];
+        let name = pass.name.as_str();
+        let target = self.slots[index]
+            .target
+            .as_ref()
+            .ok_or_else(|| GraphError::pass(name, "it has no texture in this plan"))?;
+        let inputs = pass
+            .inputs
+            .iter()
+            .map(|input| {
+                self.index_of(input)
+                    .and_then(|i| self.slots[i].target.as_ref())
+                    .ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        PassWork::build(gpu, &self.shared, pass, &self.base_dir, target, &inputs)
+    }
+
+    /// A probe for each pass that runs a shader and is read by a
+    /// zero-preserving pass without being one itself: the bright pass.
+    fn build_probes(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
+        let preserving = |index: usize| self.slots[index].work.as_ref().is_some_and(PassWork::zero_preserving);
+        let probed: Vec<usize> = self
+            .plan
+            .order
+            .iter()
+            .copied()
+            .filter(|&index| {
+                let runs = matches!(self.slots[index].work, Some(PassWork::Scene(_) | PassWork::Filter(_)));
+                let read_by_preserving =
+                    self.plan.order.iter().any(|&reader| self.inputs[reader].contains(&index) && preserving(reader));
+                runs && !preserving(index) && read_by_preserving
+            })
+            .collect();
+        if probed.is_empty() {
+            return Ok(());
+        }
+        let pipeline = ZeroProbePipeline::new(gpu)?;
+        for index in probed {
+            let name = &self.preset.passes[index].name;
+            if let Some(target) = &self.slots[index].target {
+                self.slots[index].probe = Some(pipeline.probe(gpu, name, target)?);
+            }
+        }
+        self.probe_pipeline = Some(pipeline);
+        Ok(())
+    }
+}

@@ -1,0 +1,156 @@
+//! Changing a built renderer between frames: parameter values, the scene,
+//! the demand, the time, and a pass rebuilt from its saved shader. Each
+//! change marks what it touches; the next frame reruns that and what lies
+//! downstream.
+
+use std::collections::BTreeMap;
+
+use super::Renderer;
+use crate::gpu::GpuContext;
+use crate::graph::GraphError;
+use crate::graph::mesh_buffers::upload_mesh;
+use crate::graph::work::PassWork;
+use crate::preset::{PassKind, SceneSettings};
+use crate::scene::load_model;
+use crate::shader::{ParamLayout, ParamValue, PassInterface, check_shader, load_shader};
+
+impl Renderer {
+    /// Demands `passes` (those built; others are ignored) instead of the
+    /// outputs the renderer was built for, which no demand at all restores:
+    /// the next frames run only what they depend on, and a pass left out
+    /// keeps its change until it is demanded again.
+    pub fn set_demand<'a>(&mut self, passes: impl IntoIterator<Item = &'a str>) {
+        let mut demanded: Vec<usize> = passes
+            .into_iter()
+            .filter_map(|name| self.index_of(name))
+            .filter(|&index| self.slots[index].target.is_some())
+            .collect();
+        demanded.sort_unstable();
+        demanded.dedup();
+        self.demanded = if demanded.is_empty() { self.requested.clone() } else { demanded };
+    }
+
+    /// Sets the time the `Frame` uniform carries; every pass reruns.
+    pub fn set_time(&mut self, time: f32) {
+        self.time = time;
+        for &index in &self.plan.order {
+            self.slots[index].dirty = true;
+        }
+    }
+
+    /// Marks pass `name` changed: it and everything downstream rerun next frame.
+    pub fn mark_dirty(&mut self, name: &str) -> Result<(), GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        self.slots[index].dirty = true;
+        Ok(())
+    }
+
+    /// Changes the scene (camera, light, material, model, background) for the
+    /// next frame: the scene passes, and what lies downstream, rerun.
+    pub fn set_scene(&mut self, gpu: &GpuContext, scene: SceneSettings) -> Result<(), GraphError> {
+        if scene == self.preset.scene {
+            return Ok(());
+        }
+        if scene.model != self.preset.scene.model && self.mesh.is_some() {
+            self.mesh = Some(upload_mesh(gpu, &load_model(&scene.model, &self.base_dir)?)?);
+        }
+        self.preset.scene = scene;
+        for (slot, pass) in self.slots.iter_mut().zip(&self.preset.passes) {
+            if matches!(pass.kind(), Ok(PassKind::Scene(_))) {
+                slot.dirty = true;
+            }
+        }
+        Ok(())
+    }
+
+    /// Changes parameter `name` of pass `pass` for the next frame. The value
+    /// is checked against the shader's reflected `Params` first.
+    pub fn set_param(&mut self, gpu: &GpuContext, pass: &str, name: &str, value: ParamValue) -> Result<(), GraphError> {
+        let index = self.index_of(pass).ok_or_else(|| self.unknown_pass(pass))?;
+        let mut values = self.preset.passes[index].params.clone();
+        values.insert(name.to_string(), value);
+        let slot = &mut self.slots[index];
+        let uniforms = slot
+            .work
+            .as_ref()
+            .and_then(PassWork::uniforms)
+            .ok_or_else(|| GraphError::pass(pass, "it has no parameters in this plan"))?;
+        uniforms.write_params(gpu, pass, &values)?;
+        if let Some(PassWork::Scene(scene)) = &mut slot.work {
+            scene.update_ramp(gpu, &self.shared, &values);
+        }
+        self.preset.passes[index].params = values;
+        slot.dirty = true;
+        Ok(())
+    }
+
+    /// Rebuilds pass `name` from its shader file as it is now. On any error
+    /// the last good pipeline stays and the error is returned. Parameter
+    /// values are kept by name: a member the shader dropped is dropped, one it
+    /// retyped is reset to its default; each such change is returned as a warning.
+    pub fn reload_pass(&mut self, gpu: &GpuContext, name: &str) -> Result<Vec<String>, GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        let pass = &self.preset.passes[index];
+        let interface = match pass.kind() {
+            Ok(PassKind::Scene(_)) => PassInterface::Scene,
+            Ok(PassKind::Filter(_)) => PassInterface::Filter { inputs: pass.inputs.len() },
+            _ => return Ok(Vec::new()),
+        };
+        let shader = match pass.kind() {
+            Ok(PassKind::Scene(shader) | PassKind::Filter(shader)) => shader.to_string(),
+            _ => return Ok(Vec::new()),
+        };
+        // Build against the values that still fit the new shader, so a removed member is no error.
+        let layout = load_shader(&shader, &self.base_dir)
+            .ok()
+            .and_then(|source| check_shader(&source, interface).ok())
+            .map(|checked| checked.layout)
+            .unwrap_or_default();
+        let kept = pass.params.clone();
+        let (values, warnings) = values_for(name, &layout, &kept);
+        self.preset.passes[index].params = values;
+        match self.build_work(gpu, index) {
+            Ok(built) => {
+                let slot = &mut self.slots[index];
+                slot.work = Some(built.work);
+                if !built.files.is_empty() {
+                    slot.files = built.files;
+                }
+                slot.dirty = true;
+                Ok(warnings)
+            }
+            Err(error) => {
+                self.preset.passes[index].params = kept;
+                Err(error)
+            }
+        }
+    }
+}
+
+/// The values of `kept` that fit `layout`, and a warning for each dropped or reset one.
+fn values_for(
+    pass: &str,
+    layout: &ParamLayout,
+    kept: &BTreeMap<String, ParamValue>,
+) -> (BTreeMap<String, ParamValue>, Vec<String>) {
+    let mut warnings = Vec::new();
+    let mut values = BTreeMap::new();
+    for (param, value) in kept {
+        let components = match value {
+            ParamValue::Vector(values) => values.len() as u32,
+            _ => 1,
+        };
+        match layout.get(param) {
+            None => warnings
+                .push(format!("pass {pass}: parameter {param} is gone from the shader; its value {value} is dropped")),
+            Some(info) if info.ty.components != components => warnings.push(format!(
+                "pass {pass}: parameter {param} is now {}; its value {value} is reset to the default {}",
+                info.ty, info.default
+            )),
+            Some(_) => {
+                values.insert(param.clone(), value.clone());
+            }
+        }
+    }
+    (values, warnings)
+}

@@ -1,0 +1,154 @@
+//! A preset built for the GPU, ready to render frames: one slot per pass
+//! (its texture, its work, whether it changed), rebuilt in place as the
+//! preset's parameters, scene and shaders change. Building is `build.rs`,
+//! changing it `edit.rs`, a frame `frame.rs`: there the schedule
+//! (`../schedule.rs`) decides what each pass does, and each pass kind
+//! records itself. The renderer owns the preset it renders: parameter values
+//! live here and nowhere else.
+
+mod build;
+mod edit;
+mod frame;
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+use super::mesh_buffers::MeshBuffers;
+use super::shared::SharedLayouts;
+use super::slot::PassSlot;
+use super::work::PassWork;
+use super::zero_probe::ZeroProbePipeline;
+use super::{GraphError, PassStatus, Plan};
+use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
+use crate::preset::Preset;
+use crate::shader::{ParamLayout, ParamValue};
+
+/// What to render.
+#[derive(Clone, Debug, Default)]
+pub struct RenderRequest {
+    /// The passes whose textures are wanted; empty means the preset's output.
+    pub outputs: Vec<String>,
+    /// Passes whose texture is given (`--input`), replacing what they would compute.
+    pub injected: BTreeMap<String, TextureData>,
+    /// The time the `Frame` uniform carries, in seconds.
+    pub time: f32,
+    /// Probe the passes that feed zero-preserving ones (the bright pass) and,
+    /// from the frame after one found nothing, skip those passes while it
+    /// stays so: worth it where frames repeat (the editor), not for one frame.
+    pub skip_zero_chains: bool,
+}
+
+/// What one pass did in a frame.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct PassReport {
+    pub name: String,
+    pub status: PassStatus,
+    /// GPU time from timestamp queries, where the pass ran and the adapter has them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ms: Option<f64>,
+    /// Draw calls the pass recorded.
+    pub draws: u32,
+    /// The override constants its pipeline was compiled with switched off
+    /// (`@specialise`): the work they guard was not in it.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub specialised: Vec<String>,
+}
+
+/// What a frame did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameReport {
+    /// One entry per pass of the preset, in preset order.
+    pub passes: Vec<PassReport>,
+    /// Wall time of the frame from recording to the GPU finishing.
+    pub wall_ms: f64,
+}
+
+/// A preset built for the GPU. Each pass is rerun only when it, or something
+/// upstream of it, changed since the last frame.
+pub struct Renderer {
+    preset: Preset,
+    base_dir: PathBuf,
+    plan: Plan,
+    shared: SharedLayouts,
+    mesh: Option<MeshBuffers>,
+    /// By preset index.
+    slots: Vec<PassSlot>,
+    /// Each pass's inputs, by index, in binding order.
+    inputs: Vec<Vec<usize>>,
+    /// The passes asked for when built, by index.
+    requested: Vec<usize>,
+    /// The passes demanded now (`set_demand`), by index: the requested ones
+    /// unless a demand was set.
+    demanded: Vec<usize>,
+    timer: Option<PassTimer>,
+    time: f32,
+    probe_pipeline: Option<ZeroProbePipeline>,
+}
+
+impl Renderer {
+    fn index_of(&self, name: &str) -> Option<usize> {
+        self.preset.passes.iter().position(|pass| pass.name == name)
+    }
+
+    fn unknown_pass(&self, name: &str) -> GraphError {
+        let names: Vec<&str> = self.preset.passes.iter().map(|pass| pass.name.as_str()).collect();
+        GraphError::UnknownPass(name.to_string(), names.join(", "))
+    }
+
+    /// The compiled plan.
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// The preset as built, with the parameter values and scene set since:
+    /// the one copy of them.
+    pub fn preset(&self) -> &Preset {
+        &self.preset
+    }
+
+    /// The folder the preset's paths resolve against.
+    pub fn base_dir(&self) -> &Path {
+        &self.base_dir
+    }
+
+    /// The reflected parameters of pass `name` and their current values.
+    pub fn params(&self, name: &str) -> Option<(&ParamLayout, &BTreeMap<String, ParamValue>)> {
+        let index = self.index_of(name)?;
+        let uniforms = self.slots[index].work.as_ref()?.uniforms()?;
+        Some((&uniforms.layout, &self.preset.passes[index].params))
+    }
+
+    /// How many specialisations of pass `name`'s pipelines are compiled (0 for
+    /// passes that are not scene passes).
+    pub fn compiled_variants(&self, name: &str) -> usize {
+        match self.index_of(name).and_then(|index| self.slots[index].work.as_ref()) {
+            Some(PassWork::Scene(scene)) => scene.variant_count(),
+            _ => 0,
+        }
+    }
+
+    /// The shader files on disk the built passes read (their imports too),
+    /// each with its passes.
+    pub fn shader_files(&self) -> BTreeMap<PathBuf, BTreeSet<String>> {
+        let mut files: BTreeMap<PathBuf, BTreeSet<String>> = BTreeMap::new();
+        for (slot, pass) in self.slots.iter().zip(&self.preset.passes) {
+            for file in &slot.files {
+                files.entry(file.clone()).or_default().insert(pass.name.clone());
+            }
+        }
+        files
+    }
+
+    /// The texture of pass `name`, where the plan gave it one.
+    pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
+        self.slots[self.index_of(name)?].target.as_ref().map(|target| &target.texture)
+    }
+
+    /// Reads the texture of pass `name` back to the CPU.
+    pub fn read(&self, gpu: &GpuContext, name: &str) -> Result<TextureData, GraphError> {
+        let texture = self
+            .texture(name)
+            .ok_or_else(|| GraphError::pass(name, "it has no texture in this plan (culled, disabled or unknown)"))?;
+        Ok(read_texture(gpu, texture)?)
+    }
+}

@@ -1,0 +1,213 @@
+//! A scene pass: the mesh drawn with a scene shader (`vs_main`/`fs_main`),
+//! optionally its inverted-hull outline first (`vs_outline`/`fs_outline`)
+//! and a generated ramp at group 2. One set of pipelines per specialisation
+//! (`@specialise`), each compiled when a frame first needs it.
+
+use std::collections::{BTreeMap, HashMap};
+
+use super::GraphError;
+use super::mesh_buffers::MeshBuffers;
+use super::ramp::ramp_group;
+use super::schedule::Decision;
+use super::shared::{
+    DEPTH_FORMAT, SharedLayouts, begin_colour_pass, colour_target, depth_test, sampler_entry, texture_entry,
+};
+use super::target::Target;
+use super::uniforms::PassUniforms;
+use super::work::CompiledShader;
+use crate::gpu::GpuContext;
+use crate::scene::Vertex;
+use crate::shader::ParamValue;
+
+/// The pipelines of one specialisation of a scene shader.
+struct ScenePipelines {
+    main: wgpu::RenderPipeline,
+    /// The inverted hull's, where the shader has `vs_outline`/`fs_outline`.
+    outline: Option<wgpu::RenderPipeline>,
+}
+
+pub(super) struct ScenePass {
+    /// By the override constants switched off (`ParamLayout::switched_off`):
+    /// each combination is compiled once, when first needed.
+    variants: HashMap<Vec<String>, ScenePipelines>,
+    ramp_group: Option<wgpu::BindGroup>,
+    depth_view: wgpu::TextureView,
+    pub uniforms: PassUniforms,
+    module: wgpu::ShaderModule,
+    layout: wgpu::PipelineLayout,
+    ramp_layout: wgpu::BindGroupLayout,
+    format: wgpu::TextureFormat,
+    has_outline: bool,
+    label: String,
+}
+
+impl ScenePass {
+    /// Builds the pass from its compiled shader: its pipelines for `values`,
+    /// its ramp (where the shader reads one) and its uniforms.
+    pub fn new(
+        gpu: &GpuContext,
+        shared: &SharedLayouts,
+        pass: &str,
+        shader: CompiledShader,
+        values: &BTreeMap<String, ParamValue>,
+        target: &Target,
+    ) -> Result<Self, GraphError> {
+        let CompiledShader { module, checked } = shader;
+        let uniforms = PassUniforms::new(gpu, shared, pass, checked.layout, values)?;
+        let ramp_levels = uniforms.layout.ramp_levels(values);
+        let has_outline = checked.info.has_outline;
+        let mut scene = gpu.scoped(&format!("creating the pipelines of pass {pass}"), |device| {
+            let ramp_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("ramp"),
+                entries: &[texture_entry(0, false), sampler_entry(1, false)],
+            });
+            let mut layouts = vec![Some(&shared.uniform), Some(&shared.uniform)];
+            if checked.info.has_ramp {
+                layouts.push(Some(&ramp_layout));
+            }
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(pass),
+                bind_group_layouts: &layouts,
+                immediate_size: 0,
+            });
+            let ramp_group = ramp_levels
+                .filter(|_| checked.info.has_ramp)
+                .map(|levels| ramp_group(gpu, shared, &ramp_layout, levels));
+            let depth = device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("depth"),
+                size: target.texture.size(),
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: DEPTH_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            });
+            ScenePass {
+                variants: HashMap::new(),
+                ramp_group,
+                depth_view: depth.create_view(&Default::default()),
+                uniforms,
+                module,
+                layout,
+                ramp_layout,
+                format: target.format,
+                has_outline,
+                label: pass.to_string(),
+            }
+        })?;
+        let off = scene.uniforms.layout.switched_off(values);
+        scene.ensure_variant(gpu, &off)?;
+        Ok(scene)
+    }
+
+    /// How many specialisations are compiled.
+    pub fn variant_count(&self) -> usize {
+        self.variants.len()
+    }
+
+    /// Compiles the variant with `off` switched off, unless it exists.
+    pub fn ensure_variant(&mut self, gpu: &GpuContext, off: &[String]) -> Result<(), GraphError> {
+        if self.variants.contains_key(off) {
+            return Ok(());
+        }
+        let constants: Vec<(&str, f64)> = off.iter().map(|name| (name.as_str(), 0.0)).collect();
+        let action = if off.is_empty() {
+            format!("creating the pipelines of pass {}", self.label)
+        } else {
+            format!("specialising pass {} ({} off)", self.label, off.join(", "))
+        };
+        let pipelines = gpu.scoped(&action, |device| {
+            scene_pipelines(device, &self.label, &self.layout, &self.module, self.format, self.has_outline, &constants)
+        })?;
+        self.variants.insert(off.to_vec(), pipelines);
+        Ok(())
+    }
+
+    /// Regenerates the ramp for the levels `values` ask for, where the shader reads one.
+    pub fn update_ramp(&mut self, gpu: &GpuContext, shared: &SharedLayouts, values: &BTreeMap<String, ParamValue>) {
+        if let (Some(_), Some(levels)) = (&self.ramp_group, self.uniforms.layout.ramp_levels(values)) {
+            self.ramp_group = Some(ramp_group(gpu, shared, &self.ramp_layout, levels));
+        }
+    }
+
+    /// Records the pass as `decision` says; returns the draws recorded.
+    pub fn record(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &Target,
+        mesh: &MeshBuffers,
+        background: [f32; 4],
+        decision: &Decision,
+        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> u32 {
+        let [r, g, b, a] = background.map(f64::from);
+        let clear = wgpu::Color { r, g, b, a };
+        let mut render_pass =
+            begin_colour_pass(encoder, &self.label, &target.view, clear, Some(&self.depth_view), timestamp_writes);
+        let Some(pipelines) = self.variants.get(&decision.variant) else { return 0 };
+        self.uniforms.bind(&mut render_pass);
+        render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+        render_pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+        if let Some(group) = &self.ramp_group {
+            render_pass.set_bind_group(2, group, &[]);
+        }
+        let mut draws = 0;
+        if let (Some(outline), true) = (&pipelines.outline, decision.outline) {
+            render_pass.set_pipeline(outline);
+            render_pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            draws += 1;
+        }
+        render_pass.set_pipeline(&pipelines.main);
+        render_pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        draws + 1
+    }
+}
+
+/// A scene shader's pipelines with the override `constants` given.
+fn scene_pipelines(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    format: wgpu::TextureFormat,
+    has_outline: bool,
+    constants: &[(&str, f64)],
+) -> ScenePipelines {
+    let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
+    let buffers = [Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &attributes,
+    })];
+    let targets = colour_target(format);
+    let compilation_options = || wgpu::PipelineCompilationOptions { constants, ..Default::default() };
+    let pipeline = |vertex: &str, fragment: &str, cull: wgpu::Face| {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(label),
+            layout: Some(layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some(vertex),
+                compilation_options: compilation_options(),
+                buffers: &buffers,
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: Some(cull), ..Default::default() },
+            depth_stencil: Some(depth_test()),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some(fragment),
+                compilation_options: compilation_options(),
+                targets: &targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    };
+    // The inverted hull: only its back faces show, around the silhouette.
+    ScenePipelines {
+        main: pipeline("vs_main", "fs_main", wgpu::Face::Back),
+        outline: has_outline.then(|| pipeline("vs_outline", "fs_outline", wgpu::Face::Front)),
+    }
+}

@@ -1,0 +1,158 @@
+//! What every pass's GPU side shares: the uniform bind group layout, the two
+//! samplers, the engine's full-screen vertex stage, the depth test, and the
+//! small descriptors each pass kind builds its layouts and passes from.
+
+use super::GraphError;
+use crate::gpu::GpuContext;
+
+/// The depth format of scene passes.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The depth test of every scene draw: nearer wins, and is written.
+pub fn depth_test() -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(true),
+        depth_compare: Some(wgpu::CompareFunction::Less),
+        stencil: Default::default(),
+        bias: Default::default(),
+    }
+}
+
+/// A full-screen pipeline: the engine's triangle (`fullscreen.wgsl`'s
+/// `vs_main`) then `fragment`'s `fs_main`, writing one `format` target.
+pub fn fullscreen_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    fullscreen: &wgpu::ShaderModule,
+    fragment: &wgpu::ShaderModule,
+    format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: fullscreen,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: fragment,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &colour_target(format),
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// Layouts and samplers every pass shares.
+pub(super) struct SharedLayouts {
+    pub uniform: wgpu::BindGroupLayout,
+    pub linear: wgpu::Sampler,
+    pub nearest: wgpu::Sampler,
+    pub fullscreen: wgpu::ShaderModule,
+    /// Whether rgba32float textures may be sampled linearly on this device.
+    pub float32_filterable: bool,
+}
+
+impl SharedLayouts {
+    pub fn new(gpu: &GpuContext) -> Result<Self, GraphError> {
+        let fullscreen_source = crate::shader::embedded_shader("fullscreen.wgsl").unwrap_or_default();
+        Ok(gpu.scoped("creating the shared layouts", |device| Self {
+            uniform: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("uniform"),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                }],
+            }),
+            linear: device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some("linear clamp"),
+                mag_filter: wgpu::FilterMode::Linear,
+                min_filter: wgpu::FilterMode::Linear,
+                ..Default::default()
+            }),
+            nearest: device
+                .create_sampler(&wgpu::SamplerDescriptor { label: Some("nearest clamp"), ..Default::default() }),
+            fullscreen: device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("fullscreen.wgsl"),
+                source: wgpu::ShaderSource::Wgsl(fullscreen_source.into()),
+            }),
+            float32_filterable: device.features().contains(wgpu::Features::FLOAT32_FILTERABLE),
+        })?)
+    }
+
+    /// Whether a texture of `format` is sampled with filtering here.
+    pub fn filterable(&self, format: wgpu::TextureFormat) -> bool {
+        format != wgpu::TextureFormat::Rgba32Float || self.float32_filterable
+    }
+}
+
+pub(super) fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+pub(super) fn sampler_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+    let kind = if filterable { wgpu::SamplerBindingType::Filtering } else { wgpu::SamplerBindingType::NonFiltering };
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Sampler(kind),
+        count: None,
+    }
+}
+
+pub(super) fn colour_target(format: wgpu::TextureFormat) -> [Option<wgpu::ColorTargetState>; 1] {
+    [Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })]
+}
+
+/// Begins a render pass writing `view`, cleared to `clear`, with a depth
+/// attachment where one is given.
+pub(super) fn begin_colour_pass<'encoder>(
+    encoder: &'encoder mut wgpu::CommandEncoder,
+    label: &str,
+    view: &wgpu::TextureView,
+    clear: wgpu::Color,
+    depth: Option<&wgpu::TextureView>,
+    timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'encoder> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
+        })],
+        depth_stencil_attachment: depth.map(|view| wgpu::RenderPassDepthStencilAttachment {
+            view,
+            depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+            stencil_ops: None,
+        }),
+        timestamp_writes,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}

@@ -1,0 +1,29 @@
+//! Everything the renderer keeps of one pass between frames, in one place:
+//! its texture, its built work, the files it was built from, whether it
+//! changed, and what its zero probe last found.
+
+use std::path::PathBuf;
+
+use super::target::Target;
+use super::work::PassWork;
+use super::zero_probe::ZeroProbe;
+
+/// One pass of a built preset.
+#[derive(Default)]
+pub(super) struct PassSlot {
+    /// Its texture; `None` where the plan does not need the pass. A bypassed
+    /// pass holds its input's.
+    pub target: Option<Target>,
+    /// What it runs; `None` where the plan does not need it, or it is bypassed.
+    pub work: Option<PassWork>,
+    /// The shader files on disk it was built from (its imports too).
+    pub files: Vec<PathBuf>,
+    /// It changed since it last ran.
+    pub dirty: bool,
+    /// Its zero probe, where the renderer probes it.
+    pub probe: Option<ZeroProbe>,
+    /// The probe found its texture all zero the last time the pass ran.
+    pub probed_zero: bool,
+    /// Its texture was cleared to zero since it last ran.
+    pub cleared: bool,
+}

@@ -1,0 +1,62 @@
+//! A pass's target: the texture named after the pass, which it writes and
+//! its readers, the inspector and the readbacks read.
+
+use super::GraphError;
+use crate::gpu::{GpuContext, TextureData};
+
+/// A pass's target texture and the view passes read it through.
+#[derive(Clone)]
+pub(super) struct Target {
+    pub texture: wgpu::Texture,
+    pub view: wgpu::TextureView,
+    pub format: wgpu::TextureFormat,
+    pub size: (u32, u32),
+}
+
+impl Target {
+    pub fn new(
+        gpu: &GpuContext,
+        name: &str,
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+    ) -> Result<Self, GraphError> {
+        let texture = gpu.scoped(&format!("creating the texture of pass {name}"), |device| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(name),
+                size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::TEXTURE_BINDING
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            })
+        })?;
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        Ok(Self { texture, view, format, size })
+    }
+
+    /// A target holding `data` exactly, as rgba32float.
+    pub fn from_data(gpu: &GpuContext, name: &str, data: &TextureData) -> Result<Self, GraphError> {
+        let target = Self::new(gpu, name, wgpu::TextureFormat::Rgba32Float, (data.width, data.height))?;
+        gpu.queue.write_texture(
+            target.texture.as_image_copy(),
+            bytemuck::cast_slice(&data.texels),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(data.width * 16),
+                rows_per_image: Some(data.height),
+            },
+            target.texture.size(),
+        );
+        Ok(target)
+    }
+
+    /// Records a render pass that only clears the texture to transparent black.
+    pub fn record_clear(&self, encoder: &mut wgpu::CommandEncoder, label: &str) {
+        super::shared::begin_colour_pass(encoder, label, &self.view, wgpu::Color::TRANSPARENT, None, None);
+    }
+}

@@ -1,0 +1,117 @@
+//! What a pass does each frame, by kind, and building it from its
+//! description: a given texture (nothing to run), a scene pass or a filter
+//! pass. A new pass kind is a new variant here, its own file beside
+//! `scene_pass.rs` and `filter_pass.rs`, and its arm where the renderer
+//! records.
+
+use std::path::{Path, PathBuf};
+
+use super::GraphError;
+use super::filter_pass::FilterPass;
+use super::scene_pass::ScenePass;
+use super::schedule::WorkKind;
+use super::shared::SharedLayouts;
+use super::target::Target;
+use super::uniforms::PassUniforms;
+use crate::gpu::GpuContext;
+use crate::preset::{PassDesc, PassKind};
+use crate::shader::{CheckedShader, PassInterface, check_shader, load_shader};
+
+/// What a pass does each frame.
+pub(super) enum PassWork {
+    /// Its texture came from a file; nothing to run.
+    Source,
+    Scene(Box<ScenePass>),
+    Filter(Box<FilterPass>),
+}
+
+/// A checked shader and its wgpu module.
+pub(super) struct CompiledShader {
+    pub module: wgpu::ShaderModule,
+    /// What the checks found; its naga module has gone to wgpu.
+    pub checked: CheckedShader,
+}
+
+/// A pass's work, built, and the shader files it was built from.
+pub(super) struct BuiltWork {
+    pub work: PassWork,
+    pub files: Vec<PathBuf>,
+}
+
+impl PassWork {
+    /// Builds `pass`'s work from its shader as it is now, writing `target`
+    /// and reading `inputs` (in binding order). Paths resolve against `base_dir`.
+    pub fn build(
+        gpu: &GpuContext,
+        shared: &SharedLayouts,
+        pass: &PassDesc,
+        base_dir: &Path,
+        target: &Target,
+        inputs: &[&Target],
+    ) -> Result<BuiltWork, GraphError> {
+        let name = pass.name.as_str();
+        let kind = pass.kind()?;
+        let (shader, interface) = match kind {
+            PassKind::Image(_) => return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() }),
+            PassKind::Scene(shader) => (shader, PassInterface::Scene),
+            PassKind::Filter(shader) => (shader, PassInterface::Filter { inputs: inputs.len() }),
+        };
+        let compiled = compile(gpu, name, shader, base_dir, interface)?;
+        let files = compiled.checked.files.clone();
+        let work = match interface {
+            PassInterface::Scene => {
+                PassWork::Scene(Box::new(ScenePass::new(gpu, shared, name, compiled, &pass.params, target)?))
+            }
+            PassInterface::Filter { .. } => {
+                PassWork::Filter(Box::new(FilterPass::new(gpu, shared, name, compiled, &pass.params, target, inputs)?))
+            }
+        };
+        Ok(BuiltWork { work, files })
+    }
+
+    /// The pass's uniforms, where it runs a shader.
+    pub fn uniforms(&self) -> Option<&PassUniforms> {
+        match self {
+            PassWork::Source => None,
+            PassWork::Scene(scene) => Some(&scene.uniforms),
+            PassWork::Filter(filter) => Some(&filter.uniforms),
+        }
+    }
+
+    /// Whether all-zero inputs give it an all-zero output (a filter whose
+    /// shader says `// @zero_preserving`).
+    pub fn zero_preserving(&self) -> bool {
+        matches!(self, PassWork::Filter(filter) if filter.traits.zero_preserving)
+    }
+
+    /// Its kind, as scheduling sees it.
+    pub fn kind(&self) -> WorkKind {
+        match self {
+            PassWork::Source => WorkKind::Source,
+            PassWork::Scene(_) => WorkKind::Scene,
+            PassWork::Filter(_) => WorkKind::Filter,
+        }
+    }
+}
+
+/// Loads, checks and compiles `shader` for pass `pass`.
+fn compile(
+    gpu: &GpuContext,
+    pass: &str,
+    shader: &str,
+    base_dir: &Path,
+    interface: PassInterface,
+) -> Result<CompiledShader, GraphError> {
+    let source = load_shader(shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    let mut checked = check_shader(&source, interface)
+        .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
+    let module = std::mem::take(&mut checked.module);
+    // naga has checked it already; the scope catches whatever wgpu still refuses.
+    let module = gpu.scoped(&format!("compiling {} for pass {pass}", checked.name), |device| {
+        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&checked.name),
+            source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
+        })
+    })?;
+    Ok(CompiledShader { module, checked })
+}

@@ -1,0 +1,192 @@
+//! Exporting a session to a folder that stands on its own — the preset with
+//! the shaders (and the files they import), model and images it uses copied
+//! beside it and its paths rewritten, every pass as PNG and EXR, and a
+//! manifest with the adapter, each pass's time and format, and its
+//! per-channel figures. `shaderlab export` and the editor's export both
+//! come here.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use super::{Job, JobError, write_outputs};
+use crate::gpu::{GpuContext, TextureStats};
+use crate::graph::{PassStatus, RenderRequest, Renderer};
+use crate::preset::{PassKind, Preset, load_preset, save_preset, write_atomically};
+use crate::scene::builtin_mesh;
+use crate::shader::{ComposedShader, load_shader};
+
+/// One pass in the manifest.
+#[derive(Debug, serde::Serialize)]
+pub struct ManifestPass {
+    pub name: String,
+    pub format: String,
+    pub status: PassStatus,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ms: Option<f64>,
+    pub stats: TextureStats,
+}
+
+/// `DIR/manifest.json`.
+#[derive(Debug, serde::Serialize)]
+pub struct Manifest {
+    pub name: String,
+    pub size: (u32, u32),
+    pub adapter: String,
+    pub backend: String,
+    pub passes: Vec<ManifestPass>,
+}
+
+fn io_error(path: &Path, action: &'static str) -> impl FnOnce(std::io::Error) -> JobError + use<> {
+    let path = path.to_path_buf();
+    move |error| JobError::Io { path, action, reason: error.to_string() }
+}
+
+/// Exports `job` to `dir`.
+pub fn export(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobError> {
+    std::fs::create_dir_all(dir).map_err(io_error(dir, "cannot create the folder"))?;
+    let portable = self_contained(&job.preset, &job.base_dir, dir)?;
+    let exported = dir.join("preset.ron");
+    save_preset(&portable, &exported).map_err(io_error(&exported, "cannot write it"))?;
+
+    // Render what was written, not what is in memory: the folder must reproduce itself.
+    let preset = load_preset(&exported)?;
+    let passes: Vec<String> = preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+    let request = RenderRequest { outputs: passes.clone(), ..Default::default() };
+    let mut renderer = Renderer::new(gpu, &preset, dir, &request)
+        .map_err(|error| JobError::Build { preset: exported.clone(), error: Box::new(error) })?;
+    let report = renderer.render(gpu)?;
+    write_outputs(gpu, &renderer, &passes, &dir.join("passes"))?;
+
+    let mut manifest_passes = Vec::new();
+    for (pass, entry) in preset.passes.iter().zip(&report.passes) {
+        if !passes.contains(&pass.name) {
+            continue;
+        }
+        let stats = renderer.read(gpu, &pass.name)?.stats();
+        manifest_passes.push(ManifestPass {
+            name: pass.name.clone(),
+            format: pass.format.name().to_string(),
+            status: entry.status,
+            ms: entry.ms,
+            stats,
+        });
+    }
+    let manifest = Manifest {
+        name: preset.name.clone(),
+        size: preset.size,
+        adapter: gpu.adapter_name(),
+        backend: gpu.backend_name(),
+        passes: manifest_passes,
+    };
+    let manifest_path = dir.join("manifest.json");
+    let json = serde_json::to_string_pretty(&manifest).map_err(|error| JobError::Io {
+        path: manifest_path.clone(),
+        action: "cannot encode it",
+        reason: error.to_string(),
+    })?;
+    write_atomically(&manifest_path, |file| std::io::Write::write_all(file, json.as_bytes()))
+        .map_err(io_error(&manifest_path, "cannot write it"))?;
+    Ok(manifest)
+}
+
+/// Copies files into the export folder once each, under names that never
+/// overwrite one another.
+struct Placer<'a> {
+    dir: &'a Path,
+    /// By source file: the path it got, relative to `dir`.
+    copied: BTreeMap<PathBuf, String>,
+}
+
+impl Placer<'_> {
+    /// Copies `content` (from `source`) to `relative` in the folder, or under
+    /// a numbered name where a different file took that one; returns the path used.
+    fn place(&mut self, relative: &str, content: &[u8], source: PathBuf, renumber: bool) -> Result<String, JobError> {
+        if let Some(taken) = self.copied.get(&source) {
+            return Ok(taken.clone());
+        }
+        let (folder, file_name) = relative.rsplit_once('/').unwrap_or(("", relative));
+        let mut chosen = relative.to_string();
+        let mut counter = 2;
+        while self.copied.values().any(|taken| *taken == chosen) {
+            if !renumber {
+                return Err(JobError::Io {
+                    path: self.dir.join(relative),
+                    action: "cannot export it",
+                    reason: "two different files would land at this path".to_string(),
+                });
+            }
+            chosen = format!("{folder}/{counter}-{file_name}");
+            counter += 1;
+        }
+        let target = self.dir.join(&chosen);
+        std::fs::create_dir_all(target.parent().unwrap_or(self.dir))
+            .map_err(io_error(&target, "cannot create its folder"))?;
+        write_atomically(&target, |file| std::io::Write::write_all(file, content))
+            .map_err(io_error(&target, "cannot write it"))?;
+        self.copied.insert(source, chosen.clone());
+        Ok(chosen)
+    }
+
+    /// Copies the file at `path` into `folder`, keeping its name.
+    fn place_file(&mut self, folder: &str, name: &str, path: PathBuf) -> Result<String, JobError> {
+        let bytes = std::fs::read(&path).map_err(io_error(&path, "cannot read it"))?;
+        self.place(&format!("{folder}/{}", file_name(name)), &bytes, path, true)
+    }
+
+    /// Copies shader `shader` into `shaders/`, with the author's files it
+    /// imports at the same places relative to it.
+    fn place_shader(&mut self, shader: &str, base_dir: &Path) -> Result<String, JobError> {
+        let source = load_shader(shader, base_dir).map_err(|error| JobError::Io {
+            path: base_dir.join(shader),
+            action: "cannot export it",
+            reason: error.to_string(),
+        })?;
+        let origin = source.path.clone().unwrap_or_else(|| PathBuf::from(&source.display_name));
+        let placed =
+            self.place(&format!("shaders/{}", file_name(shader)), source.text.as_bytes(), origin.clone(), true)?;
+        let composed = ComposedShader::compose(&source).map_err(|diagnostic| JobError::Io {
+            path: origin.clone(),
+            action: "cannot export it",
+            reason: diagnostic.render(),
+        })?;
+        let root_folder = origin.parent().unwrap_or(Path::new(""));
+        let placed_folder = placed.rsplit_once('/').map_or("shaders", |(folder, _)| folder).to_string();
+        for imported in composed.imported_files() {
+            let relative = imported.strip_prefix(root_folder).map_err(|_| JobError::Io {
+                path: imported.clone(),
+                action: "cannot export it",
+                reason: format!(
+                    "{} imports it from outside its own folder; an export keeps imports beside the shader",
+                    origin.display()
+                ),
+            })?;
+            let bytes = std::fs::read(&imported).map_err(io_error(&imported, "cannot read it"))?;
+            let relative = format!("{placed_folder}/{}", relative.to_string_lossy().replace('\\', "/"));
+            self.place(&relative, &bytes, imported.clone(), false)?;
+        }
+        Ok(placed)
+    }
+}
+
+fn file_name(name: &str) -> String {
+    Path::new(name).file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| name.to_string())
+}
+
+/// A copy of `preset` whose files all live in `dir`: shaders in `shaders/`,
+/// images in `images/`, a model file in `models/`, the paths rewritten.
+fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset, JobError> {
+    let mut portable = preset.clone();
+    let mut placer = Placer { dir, copied: BTreeMap::new() };
+    for pass in &mut portable.passes {
+        match pass.kind().map_err(crate::graph::GraphError::from)? {
+            PassKind::Scene(shader) => pass.scene = Some(placer.place_shader(shader, base_dir)?),
+            PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),
+            PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
+        }
+    }
+    let model = &preset.scene.model;
+    if builtin_mesh(model).is_none() {
+        portable.scene.model = placer.place_file("models", model, base_dir.join(model))?;
+    }
+    Ok(portable)
+}

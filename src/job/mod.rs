@@ -1,0 +1,170 @@
+//! A render job: a preset with the changes a caller asks for (a size, a
+//! model, `--set` values, `--input` textures, the passes to write), ready to
+//! build, render and write — what `render`, `watch`, `export`, the benchmark,
+//! the stress suite and the editor's export share. The command line only
+//! parses its arguments into `JobOptions` and prints what comes back.
+
+mod export;
+mod outputs;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+pub use export::{Manifest, ManifestPass, export};
+pub use outputs::write_outputs;
+
+use crate::gpu::GpuContext;
+use crate::graph::{GraphError, PassReport, RenderRequest, Renderer, load_image_input, scaled_size};
+use crate::image_file::ImageError;
+use crate::preset::{Preset, PresetError, SettingError, apply_setting, load_preset};
+use crate::scene::BUILTIN_MODELS;
+use crate::shader::{ParamValue, ValueSyntaxError};
+
+/// Everything a job takes besides the preset.
+#[derive(Clone, Debug, Default)]
+pub struct JobOptions {
+    pub size: Option<(u32, u32)>,
+    /// Pass names to write; `all` for every enabled pass; empty for the output.
+    pub passes: Vec<String>,
+    /// `KEY=VALUE` settings.
+    pub sets: Vec<String>,
+    /// `PASS=FILE` inputs.
+    pub inputs: Vec<String>,
+    /// A built-in model's name, or an OBJ file relative to where the job runs.
+    pub model: Option<String>,
+}
+
+/// Why a job could not be prepared, run or written.
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    #[error(transparent)]
+    Preset(#[from] PresetError),
+    #[error("--set {setting}: expected KEY=VALUE")]
+    SettingSyntax { setting: String },
+    #[error("--set {key}: {error}")]
+    SettingValue { key: String, error: ValueSyntaxError },
+    #[error(transparent)]
+    Setting(#[from] SettingError),
+    #[error("--input {input}: {reason}")]
+    Input { input: String, reason: String },
+    #[error("model path {model}: {reason}")]
+    ModelPath { model: String, reason: String },
+    /// The preset did not build: `preset` names its file.
+    #[error("{}: {error}", preset.display())]
+    Build { preset: PathBuf, error: Box<GraphError> },
+    #[error(transparent)]
+    Graph(Box<GraphError>),
+    #[error(transparent)]
+    Image(#[from] ImageError),
+    #[error("{}: one file takes one pass, but {count} were asked for; give a folder instead", path.display())]
+    OneFileManyPasses { path: PathBuf, count: usize },
+    #[error("{}: {action}: {reason}", path.display())]
+    Io { path: PathBuf, action: &'static str, reason: String },
+}
+
+impl From<GraphError> for JobError {
+    fn from(error: GraphError) -> Self {
+        JobError::Graph(Box::new(error))
+    }
+}
+
+/// A preset with the caller's changes, and the folder its paths resolve against.
+#[derive(Clone, Debug)]
+pub struct Job {
+    pub preset: Preset,
+    pub base_dir: PathBuf,
+}
+
+impl Job {
+    /// Loads `path` and applies `options`' size, model and settings.
+    pub fn prepare(path: &Path, options: &JobOptions) -> Result<Self, JobError> {
+        let mut preset = load_preset(path)?;
+        let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        if let Some(size) = options.size {
+            preset.size = size;
+        }
+        if let Some(model) = &options.model {
+            let builtin = BUILTIN_MODELS.contains(&model.split(':').next().unwrap_or(model));
+            // A path on the command line is relative to where the command runs, not to the preset.
+            preset.scene.model = if builtin {
+                model.clone()
+            } else {
+                std::path::absolute(model)
+                    .map_err(|error| JobError::ModelPath { model: model.clone(), reason: error.to_string() })?
+                    .display()
+                    .to_string()
+            };
+        }
+        for setting in &options.sets {
+            let (key, value) =
+                setting.split_once('=').ok_or_else(|| JobError::SettingSyntax { setting: setting.clone() })?;
+            let value =
+                ParamValue::parse(value).map_err(|error| JobError::SettingValue { key: key.to_string(), error })?;
+            apply_setting(&mut preset, key, &value)?;
+        }
+        Ok(Self { preset, base_dir })
+    }
+
+    /// The passes whose textures `options` ask for.
+    pub fn selected_passes(&self, options: &JobOptions) -> Vec<String> {
+        let preset = &self.preset;
+        if options.passes.iter().any(|pass| pass == "all") {
+            return preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+        }
+        if options.passes.is_empty() { vec![preset.output.clone()] } else { options.passes.clone() }
+    }
+
+    /// The render request `options` make: outputs and `--input` textures.
+    pub fn request(&self, options: &JobOptions) -> Result<RenderRequest, JobError> {
+        let mut injected = BTreeMap::new();
+        for input in &options.inputs {
+            let input_error = |reason: String| JobError::Input { input: input.clone(), reason };
+            let (pass, file) = input.split_once('=').ok_or_else(|| input_error("expected PASS=FILE".into()))?;
+            let desc = self.preset.pass(pass).ok_or_else(|| {
+                let names: Vec<&str> = self.preset.passes.iter().map(|p| p.name.as_str()).collect();
+                input_error(format!("there is no pass {pass:?} (the passes: {})", names.join(", ")))
+            })?;
+            let data = load_image_input(Path::new(file), scaled_size(self.preset.size, desc.scale))?;
+            injected.insert(pass.to_string(), data);
+        }
+        Ok(RenderRequest { outputs: self.selected_passes(options), injected, ..Default::default() })
+    }
+
+    /// Builds the renderer for `request`; an error names the preset file `origin`.
+    pub fn build(&self, gpu: &GpuContext, request: &RenderRequest, origin: &Path) -> Result<Renderer, JobError> {
+        Renderer::new(gpu, &self.preset, &self.base_dir, request)
+            .map_err(|error| JobError::Build { preset: origin.to_path_buf(), error: Box::new(error) })
+    }
+}
+
+/// What a render did, for `--json`.
+#[derive(Debug, serde::Serialize)]
+pub struct RenderSummary {
+    pub adapter: String,
+    pub backend: String,
+    pub size: (u32, u32),
+    pub passes: Vec<PassReport>,
+    pub outputs: Vec<PathBuf>,
+}
+
+/// Renders the preset at `preset_path` with `options` once and writes the
+/// selected passes to `output` (a `.png`/`.exr` file for one pass, else a folder).
+pub fn render_to_files(
+    gpu: &GpuContext,
+    preset_path: &Path,
+    output: &Path,
+    options: &JobOptions,
+) -> Result<RenderSummary, JobError> {
+    let job = Job::prepare(preset_path, options)?;
+    let request = job.request(options)?;
+    let mut renderer = job.build(gpu, &request, preset_path)?;
+    let report = renderer.render(gpu)?;
+    let outputs = write_outputs(gpu, &renderer, &request.outputs, output)?;
+    Ok(RenderSummary {
+        adapter: gpu.adapter_name(),
+        backend: gpu.backend_name(),
+        size: job.preset.size,
+        passes: report.passes,
+        outputs,
+    })
+}

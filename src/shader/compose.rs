@@ -1,0 +1,283 @@
+//! `#import` for WGSL, so that what many shaders share (the engine's `Frame`,
+//! the NaN and range guards, the clamped texel load) is written once. A line
+//! of its own takes one of two forms:
+//!
+//! - `#import shaderlab::NAME` — the engine's module `shaders/lib/NAME.wgsl`
+//!   (the file on disk where the project's folder exists, else the copy
+//!   embedded in the binary);
+//! - `#import "PATH.wgsl"` — a file of the author's, relative to the file
+//!   that imports it.
+//!
+//! WGSL's module-scope declarations may come in any order, so composing needs
+//! no rewriting: the importing text stays where it is (each import line is
+//! blanked to spaces of the same length, so every byte and line keeps its
+//! place) and each imported module follows it once, in the order first
+//! imported, whatever imports it again (a cycle is harmless). A span in the
+//! composed text maps back to its own file through the segments, so an error
+//! inside an imported module names that module's file and line.
+
+use std::path::{Path, PathBuf};
+
+use super::Diagnostic;
+use super::source::{ShaderSource, embedded_shader, project_shader_dir};
+
+/// A shader with its imports resolved: the text naga parses, and where each
+/// part of it came from.
+#[derive(Clone, Debug)]
+pub struct ComposedShader {
+    /// The root file's text, then each imported module's.
+    pub text: String,
+    /// The root first, then the imported modules in the order they follow it.
+    segments: Vec<Segment>,
+}
+
+/// One file's part of the composed text.
+#[derive(Clone, Debug)]
+struct Segment {
+    /// Byte offset of its first byte in the composed text.
+    start: usize,
+    /// The name shown in messages: the path, or `embedded:NAME`.
+    name: String,
+    /// The file on disk it was read from, where there is one.
+    path: Option<PathBuf>,
+    /// The file's own text, import lines included.
+    text: String,
+    /// It is one of the engine's modules (`#import shaderlab::NAME`).
+    engine: bool,
+}
+
+/// What one `#import` line asks for.
+enum Import {
+    Engine(String),
+    File(String),
+}
+
+impl ComposedShader {
+    /// Resolves the imports of `root`, transitively. An import that cannot
+    /// be resolved is an error at its line.
+    pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
+        let mut composed = Self { text: String::new(), segments: Vec::new() };
+        let mut pending = vec![(root.clone(), false)];
+        while let Some((source, engine)) = pending.pop() {
+            let key = identity(source.path.as_deref(), &source.display_name);
+            if composed.segments.iter().any(|segment| identity(segment.path.as_deref(), &segment.name) == key) {
+                continue;
+            }
+            let imports = composed.append(&source, engine)?;
+            // Depth first, in the order written: the first import follows first.
+            pending.extend(imports.into_iter().rev());
+        }
+        Ok(composed)
+    }
+
+    /// Adds `source` after what is there, its import lines blanked, and
+    /// returns the modules it imports.
+    fn append(&mut self, source: &ShaderSource, engine: bool) -> Result<Vec<(ShaderSource, bool)>, Diagnostic> {
+        if !self.text.is_empty() && !self.text.ends_with('\n') {
+            self.text.push('\n');
+        }
+        let start = self.text.len();
+        let mut imports = Vec::new();
+        let mut offset = 0;
+        for line in source.text.split_inclusive('\n') {
+            let content = line.trim_end_matches(['\n', '\r']);
+            let trimmed = content.trim_start();
+            if let Some(argument) = trimmed.strip_prefix("#import") {
+                let at = offset + (content.len() - trimmed.len());
+                let span = naga::Span::new(at as u32, (at + trimmed.len()) as u32);
+                let fail = |message: String| Diagnostic::at(&source.display_name, &source.text, Some(span), message);
+                let import = parse_import(argument).map_err(fail)?;
+                let from_engine = matches!(import, Import::Engine(_));
+                imports.push((resolve(&import, source).map_err(fail)?, from_engine));
+                self.text.push_str(&" ".repeat(content.len()));
+                self.text.push_str(&line[content.len()..]);
+            } else {
+                self.text.push_str(line);
+            }
+            offset += line.len();
+        }
+        self.segments.push(Segment {
+            start,
+            name: source.display_name.clone(),
+            path: source.path.clone(),
+            text: source.text.clone(),
+            engine,
+        });
+        Ok(imports)
+    }
+
+    /// The root file's own text (its annotations are the shader's).
+    pub fn root_text(&self) -> &str {
+        self.segments.first().map_or("", |segment| segment.text.as_str())
+    }
+
+    /// The root file's name as shown in messages.
+    pub fn root_name(&self) -> &str {
+        self.segments.first().map_or("", |segment| segment.name.as_str())
+    }
+
+    /// The files on disk the shader was composed from, the root first: a
+    /// change to any of them changes the shader.
+    pub fn files(&self) -> Vec<PathBuf> {
+        self.segments.iter().filter_map(|segment| segment.path.clone()).collect()
+    }
+
+    /// The author's own files the shader imports, directly or not (the
+    /// engine's modules left out), as they were read.
+    pub fn imported_files(&self) -> Vec<PathBuf> {
+        self.segments
+            .iter()
+            .skip(1)
+            .filter(|segment| !segment.engine)
+            .filter_map(|segment| segment.path.clone())
+            .collect()
+    }
+
+    /// The segment holding composed byte `offset`.
+    fn segment_at(&self, offset: usize) -> Option<&Segment> {
+        self.segments.iter().rev().find(|segment| segment.start <= offset)
+    }
+
+    /// An error at `span` of the composed text, placed in the file the span
+    /// lies in; with no span, an error of the root file.
+    pub fn diagnostic(&self, span: Option<naga::Span>, message: String) -> Diagnostic {
+        let defined = span.filter(|span| span.is_defined()).and_then(|span| span.to_range());
+        match defined.and_then(|range| Some((self.segment_at(range.start)?, range))) {
+            Some((segment, range)) => {
+                let local = naga::Span::new((range.start - segment.start) as u32, (range.end - segment.start) as u32);
+                Diagnostic::at(&segment.name, &segment.text, Some(local), message)
+            }
+            None => Diagnostic::at(self.root_name(), self.root_text(), None, message),
+        }
+    }
+
+    /// The span of the line of the struct at `struct_span` that declares
+    /// member `name` (the struct's own span where the line is not found).
+    pub fn member_span(&self, struct_span: naga::Span, name: &str) -> Option<naga::Span> {
+        let range = struct_span.to_range()?;
+        let body = self.text.get(range.clone())?;
+        let mut offset = range.start;
+        for line in body.split_inclusive('\n') {
+            let trimmed = line.trim_start();
+            if !trimmed.starts_with("//")
+                && trimmed.starts_with(name)
+                && trimmed[name.len()..].trim_start().starts_with(':')
+            {
+                let start = offset + (line.len() - trimmed.len());
+                return Some(naga::Span::new(start as u32, (start + name.len()) as u32));
+            }
+            offset += line.len();
+        }
+        Some(struct_span)
+    }
+}
+
+/// What tells two files apart: the canonical path on disk, else the name.
+fn identity(path: Option<&Path>, name: &str) -> PathBuf {
+    path.and_then(|path| path.canonicalize().ok()).unwrap_or_else(|| PathBuf::from(name))
+}
+
+fn parse_import(argument: &str) -> Result<Import, String> {
+    let argument = argument.trim();
+    let engine = argument.strip_prefix("shaderlab::");
+    let file = argument.strip_prefix('"').and_then(|rest| rest.strip_suffix('"'));
+    if let Some(name) =
+        engine.filter(|name| !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+    {
+        return Ok(Import::Engine(name.to_string()));
+    }
+    if let Some(path) = file.filter(|path| !path.is_empty()) {
+        return Ok(Import::File(path.to_string()));
+    }
+    Err(format!(
+        "`#import {argument}`: an import is `#import shaderlab::NAME` (the engine's modules: {}) or `#import \"PATH.wgsl\"`",
+        engine_modules().join(", ")
+    ))
+}
+
+/// The names of the engine's modules, as `#import shaderlab::NAME` takes them.
+pub fn engine_modules() -> Vec<&'static str> {
+    super::BUILTIN_SHADERS.iter().filter_map(|(name, _)| name.strip_prefix("lib/")?.strip_suffix(".wgsl")).collect()
+}
+
+/// Reads what `import`, written in `importer`, names.
+fn resolve(import: &Import, importer: &ShaderSource) -> Result<ShaderSource, String> {
+    match import {
+        Import::Engine(name) => {
+            let file = format!("lib/{name}.wgsl");
+            let on_disk = project_shader_dir().join(&file);
+            if on_disk.is_file() {
+                return ShaderSource::read(&on_disk).map_err(|error| error.to_string());
+            }
+            embedded_shader(&file)
+                .map(|text| ShaderSource {
+                    path: None,
+                    display_name: format!("embedded:{file}"),
+                    text: text.to_string(),
+                })
+                .ok_or_else(|| {
+                    format!("there is no engine module shaderlab::{name} (there are: {})", engine_modules().join(", "))
+                })
+        }
+        Import::File(relative) => {
+            let Some(importer_path) = &importer.path else {
+                return Err(format!(
+                    "{} is embedded in the binary, so it cannot import the file {relative:?}",
+                    importer.display_name
+                ));
+            };
+            let folder = importer_path.parent().unwrap_or(Path::new(""));
+            ShaderSource::read(&folder.join(relative)).map_err(|error| error.to_string())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn source(name: &str, text: &str) -> ShaderSource {
+        ShaderSource { path: None, display_name: name.to_string(), text: text.to_string() }
+    }
+
+    #[test]
+    fn the_importing_text_keeps_every_byte_in_place() {
+        let root = source("root.wgsl", "#import shaderlab::guards\nfn f() -> f32 { return 1.0; }\n");
+        let composed = ComposedShader::compose(&root).expect("composes");
+        let (first_line, rest) = composed.text.split_once('\n').expect("lines");
+        assert_eq!(first_line.len(), "#import shaderlab::guards".len());
+        assert!(first_line.trim().is_empty());
+        assert!(rest.starts_with("fn f() -> f32"));
+        assert!(composed.text.contains("fn is_nan"), "the module follows");
+    }
+
+    #[test]
+    fn a_module_imported_twice_comes_once() {
+        let root = source("root.wgsl", "#import shaderlab::guards\n#import shaderlab::guards\n");
+        let composed = ComposedShader::compose(&root).expect("composes");
+        assert_eq!(composed.text.matches("fn is_nan").count(), 1);
+    }
+
+    #[test]
+    fn a_span_in_a_module_maps_to_the_module() {
+        let root = source("root.wgsl", "#import shaderlab::guards\n\nfn f() {}\n");
+        let composed = ComposedShader::compose(&root).expect("composes");
+        let at = composed.text.find("fn is_nan").expect("there");
+        let diagnostic = composed.diagnostic(Some(naga::Span::new(at as u32, at as u32 + 2)), "here".into());
+        assert!(diagnostic.path.ends_with("lib/guards.wgsl"), "{}", diagnostic.path);
+        let module_text = embedded_shader("lib/guards.wgsl").expect("embedded");
+        let line = module_text[..module_text.find("fn is_nan").expect("there")].lines().count() as u32 + 1;
+        assert_eq!(diagnostic.line, Some(line));
+        let in_root = composed.diagnostic(Some(naga::Span::new(27, 29)), "here".into());
+        assert_eq!((in_root.path.as_str(), in_root.line), ("root.wgsl", Some(3)));
+    }
+
+    #[test]
+    fn a_bad_import_is_an_error_at_its_line() {
+        for line in ["#import shaderlab::nowhere", "#import frame", "#import \"sibling.wgsl\""] {
+            let root = source("root.wgsl", &format!("fn f() {{}}\n  {line}\n"));
+            let diagnostic = ComposedShader::compose(&root).expect_err(line);
+            assert_eq!((diagnostic.line, diagnostic.column), (Some(2), Some(3)), "{line}: {}", diagnostic.render());
+        }
+    }
+}

@@ -1,0 +1,11 @@
+// pass: filter 1
+// expect-line: 5
+// expect-message: there is no engine module shaderlab::framee
+// A misspelt import is an error at its own line.
+#import shaderlab::framee
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return textureSample(source, source_sampler, uv);
+}
