@@ -5,6 +5,7 @@
 //! nothing changing.
 //!
 //! Run: `cargo bench --bench editor`.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 use std::path::Path;
 use std::time::Instant;

@@ -5,6 +5,7 @@
 //! debounce), naga (parse and validate), pipeline creation, and the render.
 //!
 //! Run: `cargo bench --bench reload`. Prints the median and the worst.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -101,7 +102,7 @@ fn main() {
         r#"Preset(version: 1, name: "bench", size: (1280, 720), passes: [(name: "original", scene: "phong.wgsl")], output: "original")"#,
         "phong.wgsl",
         "original",
-        "params.ka",
+        "phong_lighting(normal, to_eye)",
     );
     let bloom = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/bloom-gaussian.ron"))
         .expect("bloom-gaussian.ron");

@@ -8,6 +8,7 @@
 
 #import shaderlab::frame
 #import shaderlab::guards
+#import shaderlab::mesh
 
 struct Params {
     /// Number of intensity levels in the generated ramp (the seed's Figure 3
@@ -30,12 +31,6 @@ struct Params {
 // False in the pipeline the engine compiles while levels is 1: a one-level
 // ramp holds 1 everywhere, so there is nothing to look up.
 override RAMP: bool = true;
-
-struct VertexInput {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
-}
 
 struct VertexOutput {
     @builtin(position) @invariant clip_position: vec4<f32>,

@@ -2,6 +2,7 @@
 //! parameter reruns its pass and what lies downstream, the camera reruns
 //! everything that depends on the scene — and the picture is the same as a
 //! full render of the changed preset.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 mod common;
 

@@ -3,6 +3,7 @@
 //! points, wrong output types, unsupported `Params` members. Each file says in
 //! its first lines which pass it is written for, the line the error must be
 //! reported at, and a part of the message. Nothing may panic.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 use std::path::Path;
 

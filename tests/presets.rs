@@ -1,6 +1,7 @@
 //! Presets as files: every bundled preset renders, the format round-trips to
 //! the byte, no input makes the loader panic, and an exported folder renders
 //! to the same pixels wherever it is moved.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 mod common;
 

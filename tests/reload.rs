@@ -1,5 +1,6 @@
 //! Hot reload with real files in a temporary folder and real notify, through
 //! `shaderlab watch` as an author would run it beside their own editor.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 mod common;
 
@@ -14,7 +15,7 @@ use shaderlab::image_file::read_image;
 use shaderlab::shader::ParamValue;
 
 /// The line of phong.wgsl that produces the colour; each test edit replaces it.
-const COLOUR_LINE: &str = "    return vec4<f32>(ambient + diffuse + specular, 1.0);";
+const COLOUR_LINE: &str = "    return vec4<f32>(phong_lighting(normal, to_eye), 1.0);";
 
 struct Session {
     dir: tempfile::TempDir,
@@ -167,7 +168,11 @@ fn watch_reloads_keeps_the_last_good_picture_and_survives_deletion_and_bursts() 
 fn a_changed_params_struct_keeps_values_by_name() {
     let dir = tempfile::tempdir().expect("temp dir");
     let shader = dir.path().join("phong.wgsl");
-    std::fs::copy(common::project("shaders/phong.wgsl"), &shader).expect("copy");
+    // phong.wgsl with its lighting module written into it, so the test edits one file's Params.
+    let module = std::fs::read_to_string(common::project("shaders/lib/phong_lighting.wgsl")).expect("reads");
+    let phong = std::fs::read_to_string(common::project("shaders/phong.wgsl")).expect("reads");
+    assert!(phong.contains("#import shaderlab::phong_lighting"));
+    std::fs::write(&shader, phong.replace("#import shaderlab::phong_lighting", &module)).expect("writes");
     let preset = shaderlab::preset::parse_preset(
         r#"Preset(version: 1, name: "p", size: (16, 16),
             passes: [(name: "original", scene: "phong.wgsl", params: {"ka": 0.5, "kd": 0.25, "ks": 0.3})], output: "original")"#,

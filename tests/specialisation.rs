@@ -2,6 +2,7 @@
 //! off (`@specialise`) compiles a pipeline without that term through a WGSL
 //! override constant, cached per combination — and the picture is the one
 //! the general pipeline draws (a copy of the shader without the annotation).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 mod common;
 
@@ -27,19 +28,38 @@ fn render(dir: &Path, preset: &str, settings: &[&str]) -> (shaderlab::gpu::Textu
 }
 
 /// A folder holding `shader` as the project has it, and one holding it with
-/// `annotation` taken out (so it never specialises).
-fn with_and_without(shader: &str, annotation: &str) -> (tempfile::TempDir, tempfile::TempDir) {
-    let text = std::fs::read_to_string(common::project(&format!("shaders/{shader}"))).expect("reads");
-    assert!(text.contains(annotation), "{shader} has {annotation}");
+/// `annotation` taken out (so it never specialises). Where the annotation is
+/// in an engine module the shader imports (`module`), both folders hold a
+/// copy of that module, imported by file instead.
+fn with_and_without(shader: &str, module: Option<&str>, annotation: &str) -> (tempfile::TempDir, tempfile::TempDir) {
+    let mut text = std::fs::read_to_string(common::project(&format!("shaders/{shader}"))).expect("reads");
     let (with, without) = (tempfile::tempdir().expect("dir"), tempfile::tempdir().expect("dir"));
+    let annotated = match module {
+        Some(module) => {
+            let import = format!("#import shaderlab::{module}");
+            assert!(text.contains(&import), "{shader} imports {module}");
+            text = text.replace(&import, &format!("#import \"{module}.wgsl\""));
+            let module_text =
+                std::fs::read_to_string(common::project(&format!("shaders/lib/{module}.wgsl"))).expect("reads");
+            std::fs::write(with.path().join(format!("{module}.wgsl")), &module_text).expect("writes");
+            std::fs::write(without.path().join(format!("{module}.wgsl")), module_text.replace(annotation, ""))
+                .expect("writes");
+            std::fs::write(without.path().join(shader), &text).expect("writes");
+            module_text
+        }
+        None => {
+            std::fs::write(without.path().join(shader), text.replace(annotation, "")).expect("writes");
+            text.clone()
+        }
+    };
+    assert!(annotated.contains(annotation), "{shader} has {annotation}");
     std::fs::write(with.path().join(shader), &text).expect("writes");
-    std::fs::write(without.path().join(shader), text.replace(annotation, "")).expect("writes");
     (with, without)
 }
 
 #[test]
 fn ks_zero_compiles_phong_without_its_specular_term() {
-    let (with, without) = with_and_without("phong.wgsl", "@specialise(SPECULAR)");
+    let (with, without) = with_and_without("phong.wgsl", Some("phong_lighting"), "@specialise(SPECULAR)");
     let (specialised, off) = render(with.path(), "phong.ron", &["original.ks=0"]);
     assert_eq!(off, ["SPECULAR"]);
     let (general, off) = render(without.path(), "phong.ron", &["original.ks=0"]);
@@ -52,7 +72,7 @@ fn ks_zero_compiles_phong_without_its_specular_term() {
 
 #[test]
 fn a_one_level_ramp_compiles_toon_without_the_lookup() {
-    let (with, without) = with_and_without("toon.wgsl", "@specialise(RAMP, 1)");
+    let (with, without) = with_and_without("toon.wgsl", None, "@specialise(RAMP, 1)");
     let (specialised, off) = render(with.path(), "toon.ron", &["original.levels=1", "original.outline_width=0"]);
     assert_eq!(off, ["RAMP"]);
     let (general, _) = render(without.path(), "toon.ron", &["original.levels=1", "original.outline_width=0"]);

@@ -1,5 +1,6 @@
 //! The stress suite in its bounded form: every case but the heavy ones (a
 //! million-triangle mesh) at the cases' small sizes, on the real adapter.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 mod common;
 

@@ -6,5 +6,5 @@ mod readback;
 mod timing;
 
 pub use context::{GpuContext, GpuError, device_descriptor};
-pub use readback::{TextureData, TextureStats, read_texture};
+pub use readback::{TextureData, TextureStats, read_mapped, read_texture};
 pub use timing::PassTimer;

@@ -83,6 +83,33 @@ fn bytes_per_texel(format: wgpu::TextureFormat) -> Option<u32> {
     }
 }
 
+/// Maps the first `bytes` of `buffer` (MAP_READ, its copy submitted), waits
+/// for the GPU, and hands them to `read`; the buffer is unmapped after.
+pub fn read_mapped<T>(
+    gpu: &GpuContext,
+    buffer: &wgpu::Buffer,
+    bytes: u64,
+    read: impl FnOnce(&[u8]) -> T,
+) -> Result<T, GpuError> {
+    let slice = buffer.slice(..bytes);
+    let (sender, receiver) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |result| {
+        // The receiver waits below; a failed send only means it gave up.
+        let _ = sender.send(result);
+    });
+    gpu.wait_idle()?;
+    receiver
+        .recv()
+        .map_err(|error| GpuError::Readback(error.to_string()))?
+        .map_err(|error| GpuError::Readback(error.to_string()))?;
+    let value = {
+        let mapped = slice.get_mapped_range().map_err(|error| GpuError::Readback(error.to_string()))?;
+        read(&mapped)
+    };
+    buffer.unmap();
+    Ok(value)
+}
+
 /// Copies mip level 0 of `texture` to the CPU and converts it to f32.
 pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture) -> Result<TextureData, GpuError> {
     let format = texture.format();
@@ -116,37 +143,27 @@ pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture) -> Result<Texture
         buffer
     })?;
 
-    let (sender, receiver) = std::sync::mpsc::channel();
-    buffer.slice(..).map_async(wgpu::MapMode::Read, move |result| {
-        // The receiver waits below; a failed send only means it gave up.
-        let _ = sender.send(result);
-    });
-    gpu.wait_idle()?;
-    receiver
-        .recv()
-        .map_err(|error| GpuError::Readback(error.to_string()))?
-        .map_err(|error| GpuError::Readback(error.to_string()))?;
-
-    let mapped = buffer.slice(..).get_mapped_range().map_err(|error| GpuError::Readback(error.to_string()))?;
-    let mut texels = Vec::with_capacity(width as usize * height as usize);
-    for row in mapped.chunks_exact(padded_row as usize) {
-        let row = &row[..unpadded_row as usize];
-        match format {
-            wgpu::TextureFormat::Rgba8Unorm => {
-                texels
-                    .extend(row.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]].map(|byte| f32::from(byte) / 255.0)));
+    let texels = read_mapped(gpu, &buffer, u64::from(padded_row) * u64::from(height), |mapped| {
+        let mut texels = Vec::with_capacity(width as usize * height as usize);
+        for row in mapped.chunks_exact(padded_row as usize) {
+            let row = &row[..unpadded_row as usize];
+            match format {
+                wgpu::TextureFormat::Rgba8Unorm => {
+                    texels.extend(
+                        row.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]].map(|byte| f32::from(byte) / 255.0)),
+                    );
+                }
+                wgpu::TextureFormat::Rgba16Float => texels.extend(row.chunks_exact(8).map(|t| {
+                    let channel = |i: usize| half::f16::from_le_bytes([t[2 * i], t[2 * i + 1]]).to_f32();
+                    [channel(0), channel(1), channel(2), channel(3)]
+                })),
+                _ => texels.extend(row.chunks_exact(16).map(|t| {
+                    let channel = |i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
+                    [channel(0), channel(1), channel(2), channel(3)]
+                })),
             }
-            wgpu::TextureFormat::Rgba16Float => texels.extend(row.chunks_exact(8).map(|t| {
-                let channel = |i: usize| half::f16::from_le_bytes([t[2 * i], t[2 * i + 1]]).to_f32();
-                [channel(0), channel(1), channel(2), channel(3)]
-            })),
-            _ => texels.extend(row.chunks_exact(16).map(|t| {
-                let channel = |i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
-                [channel(0), channel(1), channel(2), channel(3)]
-            })),
         }
-    }
-    drop(mapped);
-    buffer.unmap();
+        texels
+    })?;
     Ok(TextureData { width, height, texels })
 }

@@ -68,26 +68,14 @@ impl PassTimer {
         if used == 0 {
             return Ok(Vec::new());
         }
-        let slice = self.readback.slice(..u64::from(used) * 16);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            // The receiver waits below; a failed send only means it gave up.
-            let _ = sender.send(result);
-        });
-        gpu.wait_idle()?;
-        receiver
-            .recv()
-            .map_err(|error| GpuError::Readback(error.to_string()))?
-            .map_err(|error| GpuError::Readback(error.to_string()))?;
-        let mapped = slice.get_mapped_range().map_err(|error| GpuError::Readback(error.to_string()))?;
-        let stamps: Vec<u64> = mapped
-            .chunks_exact(8)
-            .map(|bytes| {
-                u64::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3], bytes[4], bytes[5], bytes[6], bytes[7]])
-            })
-            .collect();
-        drop(mapped);
-        self.readback.unmap();
+        let stamps: Vec<u64> = super::read_mapped(gpu, &self.readback, u64::from(used) * 16, |mapped| {
+            mapped
+                .chunks_exact(8)
+                .map(|bytes| {
+                    u64::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3], bytes[4], bytes[5], bytes[6], bytes[7]])
+                })
+                .collect()
+        })?;
         Ok(stamps.chunks_exact(2).map(|pair| pair[1].saturating_sub(pair[0]) as f64 * self.period_ns / 1e6).collect())
     }
 }

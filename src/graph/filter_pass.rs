@@ -2,15 +2,12 @@
 //! `fs_main` over the pass's inputs, each bound at group 2 as a texture
 //! (binding 2k) and a sampler (2k + 1).
 
-use std::collections::BTreeMap;
-
 use super::GraphError;
-use super::shared::{SharedLayouts, begin_colour_pass, fullscreen_pipeline, sampler_entry, texture_entry};
+use super::shared::{begin_colour_pass, fullscreen_pipeline, sampler_entry, texture_entry};
 use super::target::Target;
 use super::uniforms::PassUniforms;
-use super::work::CompiledShader;
-use crate::gpu::GpuContext;
-use crate::shader::{ParamValue, ShaderTraits};
+use super::work::{CompiledShader, PassBuild};
+use crate::shader::ShaderTraits;
 
 pub(super) struct FilterPass {
     pipeline: wgpu::RenderPipeline,
@@ -23,17 +20,10 @@ pub(super) struct FilterPass {
 
 impl FilterPass {
     /// Builds the pass over `inputs` (in binding order).
-    pub fn new(
-        gpu: &GpuContext,
-        shared: &SharedLayouts,
-        pass: &str,
-        shader: CompiledShader,
-        values: &BTreeMap<String, ParamValue>,
-        target: &Target,
-        inputs: &[&Target],
-    ) -> Result<Self, GraphError> {
+    pub fn new(build: &PassBuild, shader: CompiledShader, inputs: &[&Target]) -> Result<Self, GraphError> {
+        let PassBuild { gpu, shared, name: pass, target, .. } = *build;
         let CompiledShader { module, checked } = shader;
-        let uniforms = PassUniforms::new(gpu, shared, pass, checked.layout, values)?;
+        let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
             let entries: Vec<wgpu::BindGroupLayoutEntry> = inputs

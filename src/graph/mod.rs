@@ -28,7 +28,7 @@ pub use plan::{PassStatus, Plan, compile_plan};
 pub use ramp::ramp_values;
 pub use renderer::{FrameReport, PassReport, RenderRequest, Renderer};
 pub use schedule::{Action, Decision, PassFacts, Schedule, SkipReason, WorkKind, schedule};
-pub use shared::{DEPTH_FORMAT, depth_test, fullscreen_pipeline};
+pub use shared::{DEPTH_FORMAT, begin_colour_pass, depth_test, fullscreen_pipeline};
 
 /// A pass's size: the preset's size times its scale, at least one pixel.
 pub fn scaled_size((width, height): (u32, u32), scale: f32) -> (u32, u32) {

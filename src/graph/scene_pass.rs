@@ -14,7 +14,7 @@ use super::shared::{
 };
 use super::target::Target;
 use super::uniforms::PassUniforms;
-use super::work::CompiledShader;
+use super::work::{CompiledShader, PassBuild};
 use crate::gpu::GpuContext;
 use crate::scene::Vertex;
 use crate::shader::ParamValue;
@@ -44,16 +44,10 @@ pub(super) struct ScenePass {
 impl ScenePass {
     /// Builds the pass from its compiled shader: its pipelines for `values`,
     /// its ramp (where the shader reads one) and its uniforms.
-    pub fn new(
-        gpu: &GpuContext,
-        shared: &SharedLayouts,
-        pass: &str,
-        shader: CompiledShader,
-        values: &BTreeMap<String, ParamValue>,
-        target: &Target,
-    ) -> Result<Self, GraphError> {
+    pub fn new(build: &PassBuild, shader: CompiledShader) -> Result<Self, GraphError> {
+        let PassBuild { gpu, shared, name: pass, values, target } = *build;
         let CompiledShader { module, checked } = shader;
-        let uniforms = PassUniforms::new(gpu, shared, pass, checked.layout, values)?;
+        let uniforms = build.uniforms(checked.layout)?;
         let ramp_levels = uniforms.layout.ramp_levels(values);
         let has_outline = checked.info.has_outline;
         let mut scene = gpu.scoped(&format!("creating the pipelines of pass {pass}"), |device| {

@@ -130,7 +130,7 @@ pub(super) fn colour_target(format: wgpu::TextureFormat) -> [Option<wgpu::ColorT
 
 /// Begins a render pass writing `view`, cleared to `clear`, with a depth
 /// attachment where one is given.
-pub(super) fn begin_colour_pass<'encoder>(
+pub fn begin_colour_pass<'encoder>(
     encoder: &'encoder mut wgpu::CommandEncoder,
     label: &str,
     view: &wgpu::TextureView,

@@ -4,6 +4,7 @@
 //! `scene_pass.rs` and `filter_pass.rs`, and its arm where the renderer
 //! records.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::GraphError;
@@ -15,7 +16,7 @@ use super::target::Target;
 use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
 use crate::preset::{PassDesc, PassKind};
-use crate::shader::{CheckedShader, PassInterface, check_shader, load_shader};
+use crate::shader::{CheckedShader, ParamLayout, ParamValue, PassInterface, check_shader, load_shader};
 
 /// What a pass does each frame.
 pub(super) enum PassWork {
@@ -30,6 +31,22 @@ pub(super) struct CompiledShader {
     pub module: wgpu::ShaderModule,
     /// What the checks found; its naga module has gone to wgpu.
     pub checked: CheckedShader,
+}
+
+/// What building one pass's work takes besides its shader.
+pub(super) struct PassBuild<'a> {
+    pub gpu: &'a GpuContext,
+    pub shared: &'a SharedLayouts,
+    pub name: &'a str,
+    pub values: &'a BTreeMap<String, ParamValue>,
+    pub target: &'a Target,
+}
+
+impl PassBuild<'_> {
+    /// The pass's uniforms for the reflected `layout`, holding its values.
+    pub fn uniforms(&self, layout: ParamLayout) -> Result<PassUniforms, GraphError> {
+        PassUniforms::new(self.gpu, self.shared, self.name, layout, self.values)
+    }
 }
 
 /// A pass's work, built, and the shader files it was built from.
@@ -58,13 +75,10 @@ impl PassWork {
         };
         let compiled = compile(gpu, name, shader, base_dir, interface)?;
         let files = compiled.checked.files.clone();
+        let build = PassBuild { gpu, shared, name, values: &pass.params, target };
         let work = match interface {
-            PassInterface::Scene => {
-                PassWork::Scene(Box::new(ScenePass::new(gpu, shared, name, compiled, &pass.params, target)?))
-            }
-            PassInterface::Filter { .. } => {
-                PassWork::Filter(Box::new(FilterPass::new(gpu, shared, name, compiled, &pass.params, target, inputs)?))
-            }
+            PassInterface::Scene => PassWork::Scene(Box::new(ScenePass::new(&build, compiled)?)),
+            PassInterface::Filter { .. } => PassWork::Filter(Box::new(FilterPass::new(&build, compiled, inputs)?)),
         };
         Ok(BuiltWork { work, files })
     }

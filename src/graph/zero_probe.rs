@@ -109,23 +109,9 @@ impl ZeroProbe {
     /// Whether the probed texture was all zero, once the frame that recorded
     /// the probe has finished on the GPU.
     pub fn read_all_zero(&self, gpu: &GpuContext) -> Result<bool, GraphError> {
-        let slice = self.readback.slice(..);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            let _ = sender.send(result);
-        });
-        gpu.wait_idle()?;
-        let readback_error = |reason: String| GraphError::Gpu(crate::gpu::GpuError::Readback(reason));
-        receiver
-            .recv()
-            .map_err(|_| readback_error("the zero probe was never mapped".into()))?
-            .map_err(|error| readback_error(error.to_string()))?;
-        let readback_error = |reason: String| GraphError::Gpu(crate::gpu::GpuError::Readback(reason));
-        let found = {
-            let bytes = slice.get_mapped_range().map_err(|error| readback_error(error.to_string()))?;
+        let found = crate::gpu::read_mapped(gpu, &self.readback, 4, |bytes| {
             u32::from_le_bytes(bytes[..4].try_into().unwrap_or_default())
-        };
-        self.readback.unmap();
+        })?;
         Ok(found == 0)
     }
 }

@@ -81,23 +81,7 @@ pub fn capture_gbuffer(
     size: (u32, u32),
 ) -> Result<GBuffer, GraphError> {
     let frame = FrameUniform::new(scene, size, size, 0.0);
-    let corners: Vec<CornerVertex> = mesh
-        .indices
-        .chunks_exact(3)
-        .enumerate()
-        .flat_map(|(triangle, indices)| {
-            (0..3).map(move |k| {
-                let mut barycentric = [0.0; 3];
-                barycentric[k] = 1.0;
-                (triangle, indices[k], barycentric)
-            })
-        })
-        .map(|(triangle, index, barycentric)| CornerVertex {
-            position: mesh.positions[index as usize].to_array(),
-            barycentric,
-            triangle: triangle as u32,
-        })
-        .collect();
+    let corners = corner_vertices(mesh);
     let source = crate::shader::composed_builtin("gbuffer.wgsl").unwrap_or_default();
     let extent = wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 };
     let target = gpu.scoped("capturing the G-buffer", |device| {
@@ -167,26 +151,14 @@ pub fn capture_gbuffer(
             (target.create_view(&Default::default()), depth.create_view(&Default::default()));
         let mut encoder = device.create_command_encoder(&Default::default());
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("gbuffer"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &target_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = crate::graph::begin_colour_pass(
+                &mut encoder,
+                "gbuffer",
+                &target_view,
+                wgpu::Color::TRANSPARENT,
+                Some(&depth_view),
+                None,
+            );
             pass.set_pipeline(&pipeline);
             pass.set_bind_group(0, &group, &[]);
             pass.set_vertex_buffer(0, vertices.slice(..));
@@ -197,4 +169,25 @@ pub fn capture_gbuffer(
     })?;
     let data = read_texture(gpu, &target)?;
     Ok(GBuffer { data, mesh: mesh.clone(), frame })
+}
+
+/// Every triangle's three corners on their own, each carrying its
+/// barycentric unit vector and the triangle's index.
+fn corner_vertices(mesh: &Mesh) -> Vec<CornerVertex> {
+    mesh.indices
+        .chunks_exact(3)
+        .enumerate()
+        .flat_map(|(triangle, indices)| {
+            (0..3).map(move |k| {
+                let mut barycentric = [0.0; 3];
+                barycentric[k] = 1.0;
+                (triangle, indices[k], barycentric)
+            })
+        })
+        .map(|(triangle, index, barycentric)| CornerVertex {
+            position: mesh.positions[index as usize].to_array(),
+            barycentric,
+            triangle: triangle as u32,
+        })
+        .collect()
 }

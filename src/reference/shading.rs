@@ -40,7 +40,7 @@ fn v3(values: [f32; 4]) -> DVec3 {
 }
 
 fn safe_normalize(v: DVec3) -> DVec3 {
-    if v.length_squared() <= 1e-30 { DVec3::ZERO } else { v.normalize() }
+    if v.length_squared() <= 1e-30 { DVec3::ZERO } else { v * v.length_recip() }
 }
 
 fn safe_pow(base: f64, exponent: f64) -> f64 {

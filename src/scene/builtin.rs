@@ -155,7 +155,7 @@ mod tests {
                 assert!(face.length() > 0.0, "{name}: a degenerate triangle");
                 if name == "torus" {
                     // Outward from the tube's centre line, not from the origin.
-                    let ring = Vec3::new(centroid.x, 0.0, centroid.z).normalize() * 0.7;
+                    let ring = Vec3::new(centroid.x, 0.0, centroid.z).normalize_or_zero() * 0.7;
                     assert!(face.dot(centroid - ring) > 0.0, "{name}: inward triangle");
                 } else if name == "plane" {
                     assert!(face.y > 0.0);

@@ -64,7 +64,7 @@ pub fn load_obj(path: &Path) -> Result<Mesh, ModelError> {
         // Keep every normal the file gives that can be used; replace the others.
         for (computed, given) in mesh.normals.iter_mut().zip(&file_normals) {
             if usable(given) {
-                *computed = given.normalize();
+                *computed = given.normalize_or_zero();
             }
         }
     }

@@ -4,41 +4,13 @@
 //! `@ramp_levels`, `@zero_skips_outline`). The engine knows parameters only
 //! through these, never by name.
 
-use super::params::{ParamType, components_of};
-use super::{ParamValue, Specialisation};
-
-/// What a member's doc comment says.
-pub(super) struct Annotations {
-    pub default: ParamValue,
-    pub range: Option<(f64, f64)>,
-    pub color: bool,
-    pub zero_skips: Vec<usize>,
-    pub specialise: Option<Specialisation>,
-    pub ramp_levels: bool,
-    pub zero_skips_outline: bool,
-    /// The prose, annotations taken out.
-    pub doc: String,
-}
+use super::params::components_of;
+use super::{ParamInfo, ParamValue, Specialisation};
 
 const KNOWN: &str = "@default(…), @range(a, b), @color, @zero_skips_inputs(k, …), @specialise(NAME[, V]), @ramp_levels, @zero_skips_outline";
 
-/// Reads the annotations out of doc-comment lines of a member of type `ty`.
-pub(super) fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annotations, String> {
-    let zero = if ty.components == 1 {
-        ParamValue::Number(0.0)
-    } else {
-        ParamValue::Vector(vec![0.0; ty.components as usize])
-    };
-    let mut annotations = Annotations {
-        default: zero,
-        range: None,
-        color: false,
-        zero_skips: Vec::new(),
-        specialise: None,
-        ramp_levels: false,
-        zero_skips_outline: false,
-        doc: String::new(),
-    };
+/// Reads the annotations out of a member's doc-comment lines into `info`.
+pub(super) fn parse_annotations(lines: &[String], info: &mut ParamInfo) -> Result<(), String> {
     let mut prose = Vec::new();
     for line in lines {
         let mut rest = line.trim_start_matches('/').trim().to_string();
@@ -55,7 +27,7 @@ pub(super) fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annot
                 arguments = Some(inner[..close].to_string());
                 after = &inner[close + 1..];
             }
-            apply(&mut annotations, name, arguments, ty)?;
+            apply(info, name, arguments)?;
             rest = format!("{before}{after}");
         }
         let rest = rest.trim();
@@ -63,20 +35,20 @@ pub(super) fn parse_annotations(lines: &[String], ty: ParamType) -> Result<Annot
             prose.push(rest.to_string());
         }
     }
-    annotations.doc = prose.join(" ");
-    Ok(annotations)
+    info.doc = prose.join(" ");
+    Ok(())
 }
 
-/// Takes one annotation `@name(arguments)` into `annotations`.
-fn apply(annotations: &mut Annotations, name: &str, arguments: Option<String>, ty: ParamType) -> Result<(), String> {
+/// Takes one annotation `@name(arguments)` into `info`.
+fn apply(info: &mut ParamInfo, name: &str, arguments: Option<String>) -> Result<(), String> {
     match (name, arguments) {
-        ("color", None) => annotations.color = true,
-        ("ramp_levels", None) => annotations.ramp_levels = true,
-        ("zero_skips_outline", None) => annotations.zero_skips_outline = true,
+        ("color", None) => info.color = true,
+        ("ramp_levels", None) => info.ramp_levels = true,
+        ("zero_skips_outline", None) => info.zero_skips_outline = true,
         ("default", Some(text)) => {
             let value = ParamValue::parse(&text).map_err(|reason| format!("@default: {reason}"))?;
-            components_of(&value, ty).map_err(|reason| format!("@default: {reason}"))?;
-            annotations.default = value;
+            components_of(&value, info.ty).map_err(|reason| format!("@default: {reason}"))?;
+            info.default = value;
         }
         ("range", Some(text)) => {
             let bounds: Vec<f64> = text
@@ -85,18 +57,18 @@ fn apply(annotations: &mut Annotations, name: &str, arguments: Option<String>, t
                 .collect::<Result<_, _>>()
                 .map_err(|_| format!("@range({text}) needs two numbers"))?;
             match bounds[..] {
-                [low, high] if low < high => annotations.range = Some((low, high)),
+                [low, high] if low < high => info.range = Some((low, high)),
                 _ => return Err(format!("@range({text}) needs two numbers, the first below the second")),
             }
         }
         ("zero_skips_inputs", Some(text)) => {
-            annotations.zero_skips = text
+            info.zero_skips = text
                 .split(',')
                 .map(|part| part.trim().parse::<usize>())
                 .collect::<Result<_, _>>()
                 .map_err(|_| format!("@zero_skips_inputs({text}) needs input indices (0, 1, …)"))?;
         }
-        ("specialise", Some(text)) => annotations.specialise = Some(specialisation(&text)?),
+        ("specialise", Some(text)) => info.specialise = Some(specialisation(&text)?),
         (other, _) => return Err(format!("unknown annotation @{other} (known: {KNOWN})")),
     }
     Ok(())

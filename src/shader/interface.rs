@@ -91,6 +91,19 @@ pub fn check_interface(
         }
     }
 
+    check_bindings(module, shader, interface, &fail, &mut info)?;
+    Ok(info)
+}
+
+/// The bind groups of the binding convention: frame, params, and the pass's
+/// textures and samplers (or a scene pass's ramp, which `info` records).
+fn check_bindings(
+    module: &naga::Module,
+    shader: &ComposedShader,
+    interface: PassInterface,
+    fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
+    info: &mut InterfaceInfo,
+) -> Result<(), Diagnostic> {
     let mut filter_bindings_seen = 0u32;
     for (handle, global) in module.global_variables.iter() {
         let Some(binding) = &global.binding else { continue };
@@ -168,7 +181,7 @@ pub fn check_interface(
             ));
         }
     }
-    Ok(info)
+    Ok(())
 }
 
 fn stage_name(stage: ShaderStage) -> &'static str {

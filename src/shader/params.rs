@@ -77,6 +77,30 @@ pub struct ParamInfo {
     pub doc: String,
 }
 
+impl ParamInfo {
+    /// A member before its doc comment is read: default zero, no hints.
+    pub(super) fn unannotated(name: String, ty: ParamType, offset: u32) -> Self {
+        let default = if ty.components == 1 {
+            ParamValue::Number(0.0)
+        } else {
+            ParamValue::Vector(vec![0.0; ty.components as usize])
+        };
+        Self {
+            name,
+            ty,
+            offset,
+            default,
+            range: None,
+            color: false,
+            zero_skips: Vec::new(),
+            specialise: None,
+            ramp_levels: false,
+            zero_skips_outline: false,
+            doc: String::new(),
+        }
+    }
+}
+
 /// A parameter's value that switches a term off, and the override constant
 /// that compiles the term out.
 #[derive(Clone, Debug, PartialEq)]
@@ -241,9 +265,11 @@ pub fn reflect_params(module: &naga::Module, shader: &ComposedShader) -> Result<
             .and_then(|docs| docs.struct_members.get(&(global.ty, index)))
             .cloned()
             .unwrap_or_default();
-        let annotations = parse_annotations(&docs, ty)
-            .map_err(|reason| shader.diagnostic(member_span, format!("parameter {name}: {reason}")))?;
-        if let Some(specialisation) = &annotations.specialise {
+        let mut info = ParamInfo::unannotated(name, ty, member.offset);
+        parse_annotations(&docs, &mut info)
+            .map_err(|reason| shader.diagnostic(member_span, format!("parameter {}: {reason}", info.name)))?;
+        let name = &info.name;
+        if let Some(specialisation) = &info.specialise {
             let declared = module.overrides.iter().any(|(_, constant)| {
                 constant.name.as_deref() == Some(specialisation.constant.as_str())
                     && matches!(module.types[constant.ty].inner, naga::TypeInner::Scalar(naga::Scalar::BOOL))
@@ -258,19 +284,7 @@ pub fn reflect_params(module: &naga::Module, shader: &ComposedShader) -> Result<
                 ));
             }
         }
-        params.push(ParamInfo {
-            name,
-            ty,
-            offset: member.offset,
-            default: annotations.default,
-            range: annotations.range,
-            color: annotations.color,
-            zero_skips: annotations.zero_skips,
-            specialise: annotations.specialise,
-            ramp_levels: annotations.ramp_levels,
-            zero_skips_outline: annotations.zero_skips_outline,
-            doc: annotations.doc,
-        });
+        params.push(info);
     }
     Ok(ParamLayout { size: *span, params })
 }

@@ -35,7 +35,7 @@ impl ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 21] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 23] = [
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
@@ -52,6 +52,8 @@ pub const BUILTIN_SHADERS: [(&str, &str); 21] = [
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
     ("lib/frame.wgsl", include_str!("../../shaders/lib/frame.wgsl")),
     ("lib/guards.wgsl", include_str!("../../shaders/lib/guards.wgsl")),
+    ("lib/mesh.wgsl", include_str!("../../shaders/lib/mesh.wgsl")),
+    ("lib/phong_lighting.wgsl", include_str!("../../shaders/lib/phong_lighting.wgsl")),
     ("lib/weighted_upsample.wgsl", include_str!("../../shaders/lib/weighted_upsample.wgsl")),
     ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
     ("pyramid_down.wgsl", include_str!("../../shaders/pyramid_down.wgsl")),

@@ -210,37 +210,7 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
         }
     }
     if let Some(check) = case.check {
-        let image = |name: &str| textures.get(name).map(Image64::from);
-        let error = match check {
-            Check::BrightPass { threshold } => match (image("original"), image("bright")) {
-                (Some(original), Some(bright)) => {
-                    // At the input's size this is bright_pass; smaller, it averages (`average`).
-                    let reference = bright_pass_averaged(&original, (bright.width, bright.height), threshold);
-                    let stats = compare(&bright, &reference, |_, _| true);
-                    Some(stats.max_abs)
-                }
-                _ => None,
-            },
-            Check::LevelsZero => textures
-                .iter()
-                .filter(|(name, _)| is_level(name))
-                .map(|(_, data)| data)
-                .flat_map(|data| data.texels.iter().flat_map(|t| t[..3].iter().map(|v| f64::from(v.abs()))))
-                .reduce(f64::max),
-            Check::CombineIsOriginal => match (image("original"), image("combine")) {
-                (Some(original), Some(combine)) => Some(compare(&combine, &original, |_, _| true).max_abs),
-                _ => None,
-            },
-            Check::BlurIsIdentity => {
-                let worst = first_input
-                    .iter()
-                    .filter(|(pass, _)| pass.starts_with("blur"))
-                    .filter_map(|(blurred, source)| Some((image(blurred)?, image(source)?)))
-                    .map(|(blurred, source)| compare(&blurred, &source, |_, _| true).max_abs)
-                    .fold(0.0, f64::max);
-                Some(worst)
-            }
-        };
+        let error = reference_error(check, &textures, &first_input);
         match error {
             Some(error) => {
                 result.reference_error = Some(error);
@@ -257,4 +227,44 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
         result.note = problems.join("; ");
     }
     result
+}
+
+/// The largest error of the passes `check` compares against their f64
+/// reference; `None` where a pass it needs is missing.
+fn reference_error(
+    check: Check,
+    textures: &BTreeMap<String, TextureData>,
+    first_input: &BTreeMap<String, String>,
+) -> Option<f64> {
+    let image = |name: &str| textures.get(name).map(Image64::from);
+    match check {
+        Check::BrightPass { threshold } => match (image("original"), image("bright")) {
+            (Some(original), Some(bright)) => {
+                // At the input's size this is bright_pass; smaller, it averages (`average`).
+                let reference = bright_pass_averaged(&original, (bright.width, bright.height), threshold);
+                let stats = compare(&bright, &reference, |_, _| true);
+                Some(stats.max_abs)
+            }
+            _ => None,
+        },
+        Check::LevelsZero => textures
+            .iter()
+            .filter(|(name, _)| is_level(name))
+            .map(|(_, data)| data)
+            .flat_map(|data| data.texels.iter().flat_map(|t| t[..3].iter().map(|v| f64::from(v.abs()))))
+            .reduce(f64::max),
+        Check::CombineIsOriginal => match (image("original"), image("combine")) {
+            (Some(original), Some(combine)) => Some(compare(&combine, &original, |_, _| true).max_abs),
+            _ => None,
+        },
+        Check::BlurIsIdentity => {
+            let worst = first_input
+                .iter()
+                .filter(|(pass, _)| pass.starts_with("blur"))
+                .filter_map(|(blurred, source)| Some((image(blurred)?, image(source)?)))
+                .map(|(blurred, source)| compare(&blurred, &source, |_, _| true).max_abs)
+                .fold(0.0, f64::max);
+            Some(worst)
+        }
+    }
 }
