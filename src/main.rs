@@ -139,7 +139,7 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     let result = match cli.command {
-        None => shaderlab::app::run(&cli.preset, cli.screenshot),
+        None => shaderlab::app::run(&cli.preset, cli.screenshot).map_err(anyhow::Error::from),
         Some(Command::Check { paths }) => {
             let problems = check::run(&paths);
             for problem in &problems {

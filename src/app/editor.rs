@@ -35,6 +35,10 @@ pub enum EditorError {
     NotBuilt(String),
     #[error("{}: cannot save the screenshot: {reason}", path.display())]
     Screenshot { path: PathBuf, reason: String },
+    #[error("the window closed before the screenshot was taken")]
+    NoScreenshot,
+    #[error("the editor window failed: {0}")]
+    Window(String),
 }
 
 struct Screenshot {

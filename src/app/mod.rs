@@ -37,7 +37,7 @@ pub fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
 
 /// Opens the editor on `preset`; with `screenshot`, captures the window to
 /// that PNG once every pass has rendered, and closes.
-pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> anyhow::Result<()> {
+pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> Result<(), EditorError> {
     let outcome: ScreenshotOutcome = Arc::default();
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default().with_title("shaderlab").with_inner_size([1400.0, 900.0]),
@@ -58,12 +58,14 @@ pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> anyhow::Result<()> {
                 .map_err(|reason| reason.into())
         }),
     )
-    .map_err(|error| anyhow::anyhow!("the editor window failed: {error}"))?;
+    .map_err(|error| EditorError::Window(error.to_string()))?;
     if screenshot.is_some() {
-        return match outcome.lock().map_err(|_| anyhow::anyhow!("the screenshot outcome was poisoned"))?.take() {
-            Some(result) => Ok(result?),
-            None => Err(anyhow::anyhow!("the window closed before the screenshot was taken")),
-        };
+        // A poisoned lock still holds the outcome the capture wrote.
+        return outcome
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+            .take()
+            .unwrap_or(Err(EditorError::NoScreenshot));
     }
     Ok(())
 }

@@ -4,6 +4,7 @@
 //! the error of its bloom term and of each blur level against an f64 target;
 //! and the soak, which counts what stays alive over thousands of frames.
 
+mod error;
 mod plot;
 mod pyramid;
 mod run;
@@ -12,6 +13,7 @@ mod soak;
 mod target;
 mod variants;
 
+pub use error::BenchError;
 pub use plot::write_plot;
 pub use pyramid::{
     MIN_LEVEL_TEXELS, PyramidFit, bright_halvings, chain_passes, fit_weights, halvings_for, level_sizes, refit_preset,

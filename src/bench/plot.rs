@@ -7,7 +7,7 @@ use std::path::Path;
 use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
 use image::{Rgba, RgbaImage};
 
-use super::BenchRow;
+use super::{BenchError, BenchRow};
 
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 640;
@@ -73,14 +73,14 @@ fn decades(low: f64, high: f64) -> (i32, i32) {
 }
 
 /// Writes the log-log plot of `rows` to `path`.
-pub fn write_plot(path: &Path, rows: &[BenchRow]) -> Result<(), String> {
-    let font =
-        FontRef::try_from_slice(epaint_default_fonts::HACK_REGULAR).map_err(|e| format!("the plot's font: {e}"))?;
+pub fn write_plot(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
+    let font = FontRef::try_from_slice(epaint_default_fonts::HACK_REGULAR)
+        .map_err(|e| BenchError::Plot(format!("its font: {e}")))?;
     let mut image = RgbaImage::from_pixel(WIDTH, HEIGHT, Rgba([255, 255, 255, 255]));
     let points: Vec<&BenchRow> =
         rows.iter().filter(|r| r.ms > 0.0 && r.bloom.rel_rms > 0.0 && r.ms.is_finite()).collect();
     if points.is_empty() {
-        return Err("no point to plot (every time or error was zero or not finite)".to_string());
+        return Err(BenchError::Plot("no point to plot (every time or error was zero or not finite)".to_string()));
     }
     let (x_low, x_high) =
         decades(points.iter().map(|r| r.ms).fold(f64::MAX, f64::min), points.iter().map(|r| r.ms).fold(0.0, f64::max));
@@ -140,5 +140,11 @@ pub fn write_plot(path: &Path, rows: &[BenchRow]) -> Result<(), String> {
         disc(&mut image, (left + plot_width - 190.0, y - 4.0), 5.0, PALETTE[index % PALETTE.len()]);
         text(&mut image, &font, (left + plot_width - 178.0, y + 1.0), 14.0, black, variant);
     }
-    image.save(path).map_err(|e| format!("{}: cannot write the plot: {e}", path.display()))
+    let write_error = |reason: String| BenchError::Write { path: path.to_path_buf(), reason };
+    let mut bytes = Vec::new();
+    image
+        .write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .map_err(|e| write_error(format!("cannot encode the plot: {e}")))?;
+    crate::preset::write_atomically(path, |file| std::io::Write::write_all(file, &bytes))
+        .map_err(|e| write_error(format!("cannot write the plot: {e}")))
 }

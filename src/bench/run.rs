@@ -4,8 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use anyhow::Context;
-
+use super::BenchError;
 use super::pyramid::refit_preset;
 use super::target::{BloomTarget, level_sigmas};
 use super::variants::{Levels, VARIANTS, Variant, variant};
@@ -70,15 +69,15 @@ fn project_preset(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(name)
 }
 
-fn prepared(name: &str, size: (u32, u32)) -> anyhow::Result<Job> {
+fn prepared(name: &str, size: (u32, u32)) -> Result<Job, BenchError> {
     let path = project_preset(name);
     Job::prepare(&path, &JobOptions { size: Some(size), ..Default::default() })
-        .with_context(|| format!("the benchmark reads its presets from {}", path.display()))
+        .map_err(|error| BenchError::Preset { path: path.clone(), error: Box::new(error) })
 }
 
 /// The default input: the Phong scene of the bloom presets, with its small
 /// bright highlights, rendered at `size`.
-fn input_image(gpu: &GpuContext, options: &BenchOptions, size: (u32, u32)) -> anyhow::Result<TextureData> {
+fn input_image(gpu: &GpuContext, options: &BenchOptions, size: (u32, u32)) -> Result<TextureData, BenchError> {
     if let Some(path) = &options.input {
         return Ok(load_image_input(path, size)?);
     }
@@ -94,7 +93,7 @@ fn time_frames(
     gpu: &GpuContext,
     renderer: &mut Renderer,
     frames: usize,
-) -> anyhow::Result<(BTreeMap<String, f64>, f64)> {
+) -> Result<(BTreeMap<String, f64>, f64), BenchError> {
     let mut per_pass: BTreeMap<String, Vec<f64>> = BTreeMap::new();
     let mut walls = Vec::new();
     for frame in 0..frames + 2 {
@@ -119,7 +118,7 @@ fn injected(original: &TextureData) -> BTreeMap<String, TextureData> {
 }
 
 /// The GPU ms of one copy pass over `original`.
-fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::Result<f64> {
+fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> Result<f64, BenchError> {
     let text = format!(
         r#"Preset(version: 1, name: "copy", size: ({}, {}), passes: [
             (name: "original", scene: "phong.wgsl"),
@@ -127,26 +126,26 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> anyhow::R
         ], output: "copy")"#,
         original.width, original.height
     );
-    let preset = crate::preset::parse_preset(&text, Path::new("copy.ron"))?;
+    let preset = crate::preset::parse_preset(&text, Path::new("copy.ron")).map_err(Box::new)?;
     let request = RenderRequest { outputs: vec!["copy".into()], injected: injected(original), ..Default::default() };
     let mut renderer = Renderer::new(gpu, &preset, Path::new(env!("CARGO_MANIFEST_DIR")), &request)?;
     // The unit every variant is counted in: worth more frames than one variant gets.
     let (passes, _) = time_frames(gpu, &mut renderer, frames.max(30))?;
-    passes.get("copy").copied().context("the adapter has no timestamp queries: the benchmark needs them")
+    passes.get("copy").copied().ok_or(BenchError::NoTimestamps)
 }
 
 /// A variant's preset at `size`, its levels set for the three σ.
-fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> anyhow::Result<Job> {
+fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> Result<Job, BenchError> {
     let mut prepared = prepared(variant.preset, size)?;
     match variant.levels {
         Levels::Fixed => {}
         Levels::Gaussian => {
             for (level, sigma) in sigmas.iter().enumerate() {
                 for pass in [format!("blur{}_h", level + 1), format!("blur{}", level + 1)] {
-                    let desc = prepared
-                        .preset
-                        .pass_mut(&pass)
-                        .with_context(|| format!("{} has no pass {pass}", variant.preset))?;
+                    let desc = prepared.preset.pass_mut(&pass).ok_or_else(|| BenchError::MissingPass {
+                        preset: variant.preset.to_string(),
+                        pass: pass.clone(),
+                    })?;
                     desc.params.insert("sigma".into(), ParamValue::Number(*sigma));
                 }
             }
@@ -165,7 +164,7 @@ fn variant_renderer(
     variant: &Variant,
     prepared: &Job,
     original: &TextureData,
-) -> anyhow::Result<Renderer> {
+) -> Result<Renderer, BenchError> {
     let mut outputs = vec!["combine".to_string()];
     if variant.has_separate_levels() {
         outputs.extend(["blur1", "blur2", "blur3"].map(String::from));
@@ -182,13 +181,17 @@ fn accuracy_renderer(
     variant: &Variant,
     prepared: &Job,
     original: &TextureData,
-) -> anyhow::Result<Renderer> {
+) -> Result<Renderer, BenchError> {
     let mut prepared = prepared.clone();
-    prepared.preset.pass_mut("combine").context("no combine pass")?.format = crate::preset::PassFormat::Rgba32Float;
+    prepared
+        .preset
+        .pass_mut("combine")
+        .ok_or_else(|| BenchError::MissingPass { preset: variant.preset.to_string(), pass: "combine".into() })?
+        .format = crate::preset::PassFormat::Rgba32Float;
     variant_renderer(gpu, variant, &prepared, original)
 }
 
-fn chosen(options: &BenchOptions) -> anyhow::Result<Vec<Variant>> {
+fn chosen(options: &BenchOptions) -> Result<Vec<Variant>, BenchError> {
     if options.variants.is_empty() {
         return Ok(VARIANTS.to_vec());
     }
@@ -196,9 +199,9 @@ fn chosen(options: &BenchOptions) -> anyhow::Result<Vec<Variant>> {
         .variants
         .iter()
         .map(|name| {
-            variant(name).with_context(|| {
+            variant(name).ok_or_else(|| {
                 let names: Vec<&str> = VARIANTS.iter().map(|v| v.name).collect();
-                format!("--variant {name}: no such variant (this build has {})", names.join(", "))
+                BenchError::UnknownVariant { name: name.clone(), known: names.join(", ") }
             })
         })
         .collect()
@@ -209,7 +212,7 @@ pub fn run(
     gpu: &GpuContext,
     options: &BenchOptions,
     mut progress: impl FnMut(&BenchRow),
-) -> anyhow::Result<Vec<BenchRow>> {
+) -> Result<Vec<BenchRow>, BenchError> {
     let variants = chosen(options)?;
     let mut rows = Vec::new();
     for &size in &options.sizes {
@@ -269,7 +272,7 @@ pub fn sigma_sweep(
     options: &BenchOptions,
     size: (u32, u32),
     sigmas: &[f64],
-) -> anyhow::Result<Vec<SigmaRow>> {
+) -> Result<Vec<SigmaRow>, BenchError> {
     let original = input_image(gpu, options, size)?;
     let mut rows = Vec::new();
     for variant in chosen(options)?.iter().filter(|variant| variant.takes_sigma()) {
@@ -284,7 +287,7 @@ pub fn sigma_sweep(
 }
 
 /// One CSV row per size and variant.
-pub fn write_csv(path: &Path, rows: &[BenchRow]) -> anyhow::Result<()> {
+pub fn write_csv(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
     let mut text = String::from(
         "size,variant,ms,copies,rel_rms,max_abs,psnr,wall_ms,copy_ms,ms_per_megapixel,level1_rel_rms,level2_rel_rms,level3_rel_rms,passes\n",
     );
@@ -314,5 +317,5 @@ pub fn write_csv(path: &Path, rows: &[BenchRow]) -> anyhow::Result<()> {
         ));
     }
     crate::preset::write_atomically(path, |file| std::io::Write::write_all(file, text.as_bytes()))
-        .with_context(|| format!("{}: cannot write it", path.display()))
+        .map_err(|error| BenchError::Write { path: path.to_path_buf(), reason: format!("cannot write it: {error}") })
 }

@@ -9,8 +9,7 @@
 
 use std::path::Path;
 
-use anyhow::Context;
-
+use super::BenchError;
 use crate::gpu::GpuContext;
 use crate::graph::{RenderRequest, Renderer};
 use crate::job::{Job, JobOptions};
@@ -109,8 +108,9 @@ const WARM_UP: usize = 100;
 /// Renders `preset` `frames` times at `size`, each frame with a new time (so
 /// every pass reruns) and, every 100 frames, a new bloom intensity (so the
 /// parameter path runs too), counting live objects after the warm-up and at the end.
-pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) -> anyhow::Result<SoakReport> {
-    let prepared = Job::prepare(preset, &JobOptions { size: Some(size), ..Default::default() })?;
+pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) -> Result<SoakReport, BenchError> {
+    let prepared = Job::prepare(preset, &JobOptions { size: Some(size), ..Default::default() })
+        .map_err(|error| BenchError::Preset { path: preset.to_path_buf(), error: Box::new(error) })?;
     let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default())?;
     let mut start = None;
     let mut elapsed = 0.0;
@@ -130,6 +130,6 @@ pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) ->
         }
     }
     gpu.wait_idle()?;
-    let start = start.context("no frames after the warm-up")?;
+    let start = start.ok_or(BenchError::NoFrames)?;
     Ok(SoakReport { frames, size, start, end: LiveCounts::now(gpu), mean_frame_ms: elapsed / frames.max(1) as f64 })
 }

@@ -111,7 +111,7 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         println!("\nwrote {}", path.display());
     }
     if let Some(path) = &outputs.plot {
-        write_plot(path, &rows).map_err(anyhow::Error::msg)?;
+        write_plot(path, &rows)?;
         println!("wrote {}", path.display());
     }
     Ok(rows)

@@ -4,7 +4,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::Mesh;
+use super::{Mesh, ModelError};
 
 /// The names `--model` and presets accept besides a file path.
 pub const BUILTIN_MODELS: [&str; 4] = ["sphere", "torus", "cube", "plane"];
@@ -14,7 +14,7 @@ const MAX_RESOLUTION: u32 = 4096;
 
 /// The built-in mesh `name` (`sphere`, `sphere:N`, `torus`, `torus:N`,
 /// `cube`, `plane`), or `None` if `name` is not one of them.
-pub fn builtin_mesh(name: &str) -> Option<Result<Mesh, String>> {
+pub fn builtin_mesh(name: &str) -> Option<Result<Mesh, ModelError>> {
     let (base, resolution) = match name.split_once(':') {
         Some((base, text)) => (base, Some(text)),
         None => (name, None),
@@ -27,12 +27,16 @@ pub fn builtin_mesh(name: &str) -> Option<Result<Mesh, String>> {
         Some(text) => match text.parse::<u32>() {
             Ok(n) if (3..=MAX_RESOLUTION).contains(&n) && matches!(base, "sphere" | "torus") => n,
             Ok(_) if !matches!(base, "sphere" | "torus") => {
-                return Some(Err(format!("the built-in model {base} takes no resolution")));
+                return Some(Err(ModelError::Builtin {
+                    name: name.to_string(),
+                    reason: format!("the built-in model {base} takes no resolution"),
+                }));
             }
             _ => {
-                return Some(Err(format!(
-                    "the resolution in {name:?} must be a whole number from 3 to {MAX_RESOLUTION}"
-                )));
+                return Some(Err(ModelError::Builtin {
+                    name: name.to_string(),
+                    reason: format!("the resolution must be a whole number from 3 to {MAX_RESOLUTION}"),
+                }));
             }
         },
     };

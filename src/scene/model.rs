@@ -19,7 +19,7 @@ pub enum ModelError {
 /// Loads the model `name`, resolving a relative path against `base_dir`.
 pub fn load_model(name: &str, base_dir: &Path) -> Result<Mesh, ModelError> {
     if let Some(result) = builtin_mesh(name) {
-        return result.map_err(|reason| ModelError::Builtin { name: name.to_string(), reason });
+        return result;
     }
     let path = base_dir.join(name);
     if !path.exists() {
