@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 
 use super::{Job, JobError, write_outputs};
 use crate::gpu::{GpuContext, TextureStats};
+use crate::image_file::ImageError;
 use crate::graph::{PassStatus, RenderRequest, Renderer};
 use crate::preset::{PassKind, Preset, load_preset, save_preset, write_atomically};
 use crate::scene::builtin_mesh;
@@ -41,8 +42,80 @@ fn io_error(path: &Path, action: &'static str) -> impl FnOnce(std::io::Error) ->
     move |error| JobError::Io { path, action, reason: error.to_string() }
 }
 
-/// Exports `job` to `dir`.
+/// Exports `job` to `dir`, whole or not at all: everything is written into a
+/// staging folder beside `dir`, which takes `dir`'s place only once complete
+/// (an earlier export there is replaced then, and only then); on any failure
+/// the staging folder is removed and `dir` is as it was. A `dir` that holds
+/// anything but an earlier export is refused rather than replaced.
 pub fn export(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobError> {
+    check_replaceable(dir)?;
+    let name = dir.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_else(|| "export".into());
+    let parent = match dir.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent).map_err(io_error(&parent, "cannot create the folder"))?;
+    let staging = parent.join(format!(".{name}.export-{}", std::process::id()));
+    // A staging folder left by a process of the same id that died is stale.
+    let _ = std::fs::remove_dir_all(&staging);
+    let exported = export_into(gpu, job, &staging).and_then(|manifest| {
+        replace(&staging, dir, &parent.join(format!(".{name}.replaced-{}", std::process::id())))?;
+        Ok(manifest)
+    });
+    exported.map_err(|error| {
+        let _ = std::fs::remove_dir_all(&staging);
+        named_for(error, &staging, dir)
+    })
+}
+
+/// `error` with paths inside `staging` given as the paths they would have had in `dir`.
+fn named_for(error: JobError, staging: &Path, dir: &Path) -> JobError {
+    let moved = |path: PathBuf| path.strip_prefix(staging).map_or(path.clone(), |rest| dir.join(rest));
+    match error {
+        JobError::Io { path, action, reason } => JobError::Io { path: moved(path), action, reason },
+        JobError::Image(ImageError { path, reason }) => JobError::Image(ImageError { path: moved(path), reason }),
+        JobError::Build { preset, error } => JobError::Build { preset: moved(preset), error },
+        other => other,
+    }
+}
+
+/// Refuses a `dir` that exists and holds anything but an earlier export.
+fn check_replaceable(dir: &Path) -> Result<(), JobError> {
+    let Ok(mut entries) = std::fs::read_dir(dir) else { return Ok(()) };
+    let empty = entries.next().is_none();
+    let an_export = dir.join("manifest.json").is_file() && dir.join("preset.ron").is_file();
+    if empty || an_export {
+        return Ok(());
+    }
+    Err(JobError::Io {
+        path: dir.to_path_buf(),
+        action: "cannot export into it",
+        reason: "it holds files that are not an export; give a new or empty folder".to_string(),
+    })
+}
+
+/// Moves the complete `staging` folder to `dir`, putting an earlier export
+/// aside at `aside` until the move has succeeded.
+fn replace(staging: &Path, dir: &Path, aside: &Path) -> Result<(), JobError> {
+    let earlier = dir.exists();
+    if earlier {
+        let _ = std::fs::remove_dir_all(aside);
+        std::fs::rename(dir, aside).map_err(io_error(dir, "cannot replace the earlier export"))?;
+    }
+    if let Err(error) = std::fs::rename(staging, dir) {
+        if earlier {
+            let _ = std::fs::rename(aside, dir);
+        }
+        return Err(io_error(dir, "cannot move the export into place")(error));
+    }
+    if earlier {
+        let _ = std::fs::remove_dir_all(aside);
+    }
+    Ok(())
+}
+
+/// Writes the whole export into `dir`.
+fn export_into(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobError> {
     std::fs::create_dir_all(dir).map_err(io_error(dir, "cannot create the folder"))?;
     let portable = self_contained(&job.preset, &job.base_dir, dir)?;
     let exported = dir.join("preset.ron");
