@@ -2,7 +2,8 @@
 //! errors, bindings that do not fit the pass, missing or misnamed entry
 //! points, wrong output types, unsupported `Params` members. Each file says in
 //! its first lines which pass it is written for, the line the error must be
-//! reported at, and a part of the message. Nothing may panic.
+//! reported at, and a part of the message. Every error names a line and a
+//! column; nothing may panic.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 use std::path::Path;
@@ -62,6 +63,7 @@ fn every_invalid_shader_is_reported_at_its_line() {
                     ));
                 }
                 assert!(rendered.starts_with(&name), "{rendered}");
+                assert!(diagnostic.line.is_some() && diagnostic.column.is_some(), "every error is located: {rendered}");
             }
         }
     }

@@ -119,7 +119,10 @@ fn compile(
     let source = load_shader(shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let mut checked = check_shader(&source, interface)
         .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
-    let module = std::mem::take(&mut checked.module);
+    let mut module = std::mem::take(&mut checked.module);
+    // What the imports brought and the pass does not use is not compiled:
+    // llvmpipe's cold compile grows with the module, and reloads pay it.
+    naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
     // naga has checked it already; the scope catches whatever wgpu still refuses.
     let module = gpu.scoped(&format!("compiling {} for pass {pass}", checked.name), |device| {
         device.create_shader_module(wgpu::ShaderModuleDescriptor {

@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 
 use super::{Job, JobError, write_outputs};
 use crate::gpu::{GpuContext, TextureStats};
-use crate::image_file::ImageError;
 use crate::graph::{PassStatus, RenderRequest, Renderer};
+use crate::image_file::ImageError;
 use crate::preset::{PassKind, Preset, load_preset, save_preset, write_atomically};
 use crate::scene::builtin_mesh;
 use crate::shader::{ComposedShader, load_shader};

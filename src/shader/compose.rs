@@ -139,7 +139,7 @@ impl ComposedShader {
     }
 
     /// An error at `span` of the composed text, placed in the file the span
-    /// lies in; with no span, an error of the root file.
+    /// lies in; with no span, at the top of the root file.
     pub fn diagnostic(&self, span: Option<naga::Span>, message: String) -> Diagnostic {
         let defined = span.filter(|span| span.is_defined()).and_then(|span| span.to_range());
         match defined.and_then(|range| Some((self.segment_at(range.start)?, range))) {
@@ -147,7 +147,11 @@ impl ComposedShader {
                 let local = naga::Span::new((range.start - segment.start) as u32, (range.end - segment.start) as u32);
                 Diagnostic::at(&segment.name, &segment.text, Some(local), message)
             }
-            None => Diagnostic::at(self.root_name(), self.root_text(), None, message),
+            // Nowhere better to point: the top of the shader's own file.
+            None => {
+                let top = (!self.root_text().is_empty()).then(|| naga::Span::new(0, 1));
+                Diagnostic::at(self.root_name(), self.root_text(), top, message)
+            }
         }
     }
 

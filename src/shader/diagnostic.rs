@@ -2,7 +2,7 @@
 //! the source line and a caret under it, and as data for the editor; each
 //! placed in the file it lies in when the shader imports others.
 
-use naga::valid::{Capabilities, ValidationFlags, Validator};
+use naga::valid::{Capabilities, ValidationError, ValidationFlags, Validator};
 
 use super::ComposedShader;
 
@@ -82,9 +82,90 @@ pub fn validate(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::M
             message.push_str(&format!(": {inner}"));
             cause = inner.source();
         }
-        shader.diagnostic(error.spans().next().map(|(span, _)| *span), message)
+        let span = error
+            .spans()
+            .next()
+            .map(|(span, _)| *span)
+            .or_else(|| fallback_span(&module, error.as_inner(), &shader.text));
+        shader.diagnostic(span, message)
     })?;
     Ok((module, info))
+}
+
+/// Where an error naga gives no span for lies: the declaration of the type,
+/// constant, global, function or entry point it names, found in the text
+/// where naga kept no span for it. `None` leaves the error at the top of the
+/// shader's own file.
+fn fallback_span(module: &naga::Module, error: &ValidationError, text: &str) -> Option<naga::Span> {
+    use naga::common::wgsl::TypeContext;
+    let defined = |span: naga::Span| span.is_defined().then_some(span);
+    match error {
+        ValidationError::Type { handle, name, .. } => defined(module.types.get_span(*handle))
+            .or_else(|| find_word(text, &format!("struct {name}")).filter(|_| !name.is_empty()))
+            .or_else(|| find_word(text, &module.to_ctx().type_to_string(*handle)))
+            .or_else(|| scalar_of(&module.types[*handle].inner).and_then(|scalar| find_word(text, scalar))),
+        ValidationError::Constant { handle, name, .. } => {
+            defined(module.constants.get_span(*handle)).or_else(|| find_word(text, &format!("const {name}")))
+        }
+        ValidationError::Override { handle, name, .. } => {
+            defined(module.overrides.get_span(*handle)).or_else(|| find_word(text, &format!("override {name}")))
+        }
+        ValidationError::GlobalVariable { handle, name, .. } => {
+            defined(module.global_variables.get_span(*handle)).or_else(|| find_word(text, name))
+        }
+        ValidationError::Function { handle, name, .. } => {
+            defined(module.functions.get_span(*handle)).or_else(|| find_word(text, &format!("fn {name}")))
+        }
+        ValidationError::EntryPoint { name, .. } => find_word(text, &format!("fn {name}")),
+        ValidationError::ConstExpression { handle, .. } | ValidationError::ArraySizeError { handle } => {
+            defined(module.global_expressions.get_span(*handle))
+        }
+        _ => None,
+    }
+}
+
+/// The WGSL name of the scalar a type is made of, for a type written out
+/// with no declaration of its own (`f64` inside `vec3<f64>`).
+fn scalar_of(inner: &naga::TypeInner) -> Option<&'static str> {
+    let scalar = match inner {
+        naga::TypeInner::Scalar(scalar)
+        | naga::TypeInner::Vector { scalar, .. }
+        | naga::TypeInner::Matrix { scalar, .. } => *scalar,
+        naga::TypeInner::Atomic(scalar) => *scalar,
+        _ => return None,
+    };
+    Some(match (scalar.kind, scalar.width) {
+        (naga::ScalarKind::Float, 8) => "f64",
+        (naga::ScalarKind::Float, 2) => "f16",
+        (naga::ScalarKind::Sint, 8) => "i64",
+        (naga::ScalarKind::Uint, 8) => "u64",
+        _ => return None,
+    })
+}
+
+/// The first place `needle` stands in `text` as whole words, outside `//` comments.
+pub(super) fn find_word(text: &str, needle: &str) -> Option<naga::Span> {
+    if needle.is_empty() {
+        return None;
+    }
+    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let code = line.split("//").next().unwrap_or("");
+        let mut from = 0;
+        while let Some(found) = code[from..].find(needle) {
+            let start = from + found;
+            let end = start + needle.len();
+            let before = code[..start].chars().next_back().is_none_or(|c| !is_ident(c));
+            let after = code[end..].chars().next().is_none_or(|c| !is_ident(c));
+            if before && after {
+                return Some(naga::Span::new((offset + start) as u32, (offset + end) as u32));
+            }
+            from = start + needle.len().max(1);
+        }
+        offset += line.len();
+    }
+    None
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@
 
 use naga::{AddressSpace, Binding, ImageClass, ImageDimension, ScalarKind, ShaderStage, TypeInner};
 
+use super::diagnostic::find_word;
 use super::frame_check::check_frame;
 use super::{ComposedShader, Diagnostic};
 
@@ -39,13 +40,15 @@ pub fn check_interface(
 ) -> Result<InterfaceInfo, Diagnostic> {
     let fail = |span: Option<naga::Span>, message: String| shader.diagnostic(span, message);
     let entry = |name: &str| module.entry_points.iter().find(|entry| entry.name == name);
+    // Where `fn NAME` is declared: naga keeps no span for an entry point itself.
+    let declared = |name: &str| find_word(&shader.text, &format!("fn {name}"));
     let mut info = InterfaceInfo::default();
 
     let expect_stage = |name: &str, stage: ShaderStage| -> Result<&naga::EntryPoint, Diagnostic> {
         let found = entry(name).ok_or_else(|| {
             let present: Vec<&str> = module.entry_points.iter().map(|entry| entry.name.as_str()).collect();
             fail(
-                None,
+                present.first().and_then(|other| declared(other)),
                 format!(
                     "expected a {} entry point `{name}`, found {}",
                     stage_name(stage),
@@ -81,12 +84,15 @@ pub fn check_interface(
                     check_fragment_output(module, outline_fragment, &fail)?;
                     info.has_outline = true;
                 }
-                _ => return Err(fail(None, "an outline needs both `vs_outline` and `fs_outline`".to_string())),
+                _ => {
+                    let half = declared("vs_outline").or_else(|| declared("fs_outline"));
+                    return Err(fail(half, "an outline needs both `vs_outline` and `fs_outline`".to_string()));
+                }
             }
         }
         PassInterface::Filter { .. } => {
             for argument in &fragment.function.arguments {
-                check_filter_argument(module, argument, &fail)?;
+                check_filter_argument(module, argument, declared("fs_main"), &fail)?;
             }
         }
     }
@@ -174,7 +180,7 @@ fn check_bindings(
         let textures_read = (0..inputs).filter(|k| filter_bindings_seen & (1 << (2 * k).min(31)) != 0).count();
         if textures_read < inputs {
             return Err(fail(
-                None,
+                find_word(&shader.text, "fn fs_main"),
                 format!(
                     "the pass lists {inputs} input(s) but the shader declares {textures_read} texture(s); input k is `@group(2) @binding(2k)`"
                 ),
@@ -274,12 +280,13 @@ fn check_vertex_inputs(
 fn check_filter_argument(
     module: &naga::Module,
     argument: &naga::FunctionArgument,
+    fs_main: Option<naga::Span>,
     fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
 ) -> Result<(), Diagnostic> {
     for (location, ty) in locations(module, argument.binding.as_ref(), argument.ty) {
         if location != 0 || float_vector(module, ty) != Some(2) {
             return Err(fail(
-                None,
+                fs_main,
                 format!(
                     "`fs_main` reads @location({location}) as {}; a filter pass provides only `@location(0) uv: vec2<f32>`",
                     type_name(module, ty)

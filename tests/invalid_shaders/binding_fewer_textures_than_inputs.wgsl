@@ -1,5 +1,5 @@
 // pass: filter 2
-// expect-line: none
+// expect-line: 7
 // expect-message: 2 input
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;

@@ -1,5 +1,5 @@
 // pass: scene
-// expect-line: none
+// expect-line: 9
 // expect-message: fs_outline
 @vertex
 fn vs_main(@location(0) position: vec3<f32>) -> @builtin(position) vec4<f32> {

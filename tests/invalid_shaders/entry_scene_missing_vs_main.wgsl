@@ -1,5 +1,5 @@
 // pass: scene
-// expect-line: none
+// expect-line: 5
 // expect-message: vs_main
 @vertex
 fn vertex_main(@location(0) position: vec3<f32>) -> @builtin(position) vec4<f32> {
