@@ -134,18 +134,36 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 /// Exit status when no GPU adapter exists at all.
 const NO_ADAPTER: u8 = 2;
 
+/// Mesa's window-system code warns on every device when `XDG_RUNTIME_DIR`
+/// is unset, which reaches a user's terminal from tools that open no window:
+/// give them a private one (the editor keeps the session's, whatever it is).
+fn private_runtime_dir() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|dir| !dir.is_empty()) {
+        return;
+    }
+    let user = std::env::var("USER").unwrap_or_else(|_| "user".into());
+    let dir = std::env::temp_dir().join(format!("shaderlab-runtime-{user}"));
+    let made = std::fs::create_dir_all(&dir).is_ok() && {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)).is_ok()
+    };
+    if made {
+        // SAFETY: called first thing in `main`, before any thread exists that could read the environment.
+        unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
+    }
+}
+
 fn main() -> ExitCode {
+    if std::env::args_os().nth(1).is_some_and(|first| !first.to_string_lossy().starts_with('-')) {
+        private_runtime_dir();
+    }
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn,wgpu_hal=error,naga=error"))
         .init();
     let cli = Cli::parse();
     let result = match cli.command {
         None => shaderlab::app::run(&cli.preset, cli.screenshot).map_err(anyhow::Error::from),
         Some(Command::Check { paths }) => {
-            let problems = check::run(&paths);
-            for problem in &problems {
-                eprintln!("error: {problem}");
-            }
-            return if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE };
+            return if check::run(&paths) { ExitCode::SUCCESS } else { ExitCode::FAILURE };
         }
         Some(Command::Watch { preset, output, options }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)

@@ -272,3 +272,27 @@ fn check_reports_shader_errors_at_their_line() {
         assert!(output.status.success(), "{preset}: {}", stderr(&output));
     }
 }
+
+#[test]
+fn check_says_what_it_checked_and_messages_show_tidy_paths() {
+    let output = run(&["check", "presets/bloom.ron", "shaders/copy.wgsl"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert_eq!(stdout.trim(), "checked 1 preset and 13 shaders: no problems");
+
+    // A preset beside a shaders/ folder: the broken shader is named as shaders/…, not presets/../shaders/….
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::create_dir_all(dir.path().join("presets")).expect("folder");
+    std::fs::create_dir_all(dir.path().join("shaders")).expect("folder");
+    std::fs::write(dir.path().join("shaders/brightpass.wgsl"), "this is not WGSL").expect("write");
+    std::fs::write(
+        dir.path().join("presets/p.ron"),
+        r#"Preset(version: 1, name: "p", passes: [(name: "original", scene: "phong.wgsl"),
+            (name: "bright", filter: "brightpass.wgsl", inputs: ["original"])], output: "bright")"#,
+    )
+    .expect("write");
+    let output = common::binary().args(["check", "presets/p.ron"]).current_dir(dir.path()).output().expect("runs");
+    let message = stderr(&output);
+    assert!(!output.status.success());
+    assert!(message.contains("shaders/brightpass.wgsl:1:") && !message.contains(".."), "{message}");
+}

@@ -84,25 +84,30 @@ impl Viewport {
             }
             let model = workbench.preset().scene.model.clone();
             let mut chosen = None;
-            egui::ComboBox::from_label("Model").selected_text(&model).show_ui(ui, |ui| {
-                for builtin in BUILTIN_MODELS {
-                    if ui.selectable_label(model == builtin, builtin).clicked() {
-                        chosen = Some(builtin.to_string());
+            let label = ui.label("Model");
+            egui::ComboBox::from_id_salt("model")
+                .selected_text(&model)
+                .show_ui(ui, |ui| {
+                    for builtin in BUILTIN_MODELS {
+                        if ui.selectable_label(model == builtin, builtin).clicked() {
+                            chosen = Some(builtin.to_string());
+                        }
                     }
-                }
-                for path in asset_models() {
-                    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                    if ui.selectable_label(false, name).clicked() {
-                        chosen = Some(path.display().to_string());
+                    for path in asset_models() {
+                        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                        if ui.selectable_label(false, name).clicked() {
+                            chosen = Some(path.display().to_string());
+                        }
                     }
-                }
-                if ui.button("OBJ file…").clicked() {
-                    chosen = rfd::FileDialog::new()
-                        .add_filter("Wavefront OBJ", &["obj"])
-                        .pick_file()
-                        .map(|p| p.display().to_string());
-                }
-            });
+                    if ui.button("OBJ file…").clicked() {
+                        chosen = rfd::FileDialog::new()
+                            .add_filter("Wavefront OBJ", &["obj"])
+                            .pick_file()
+                            .map(|p| p.display().to_string());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
             if let Some(model) = chosen {
                 let mut scene = workbench.preset().scene.clone();
                 scene.model = model;
@@ -110,13 +115,18 @@ impl Viewport {
             }
             let (width, height) = workbench.preset().size;
             let mut size = None;
-            egui::ComboBox::from_label("Size").selected_text(format!("{width}×{height}")).show_ui(ui, |ui| {
-                for (w, h) in SIZES {
-                    if ui.selectable_label((w, h) == (width, height), format!("{w}×{h}")).clicked() {
-                        size = Some((w, h));
+            let label = ui.label("Size");
+            egui::ComboBox::from_id_salt("size")
+                .selected_text(format!("{width}×{height}"))
+                .show_ui(ui, |ui| {
+                    for (w, h) in SIZES {
+                        if ui.selectable_label((w, h) == (width, height), format!("{w}×{h}")).clicked() {
+                            size = Some((w, h));
+                        }
                     }
-                }
-            });
+                })
+                .response
+                .labelled_by(label.id);
             if let Some(size) = size {
                 workbench.edit_or_log("changing the size", |preset| {
                     preset.size = size;

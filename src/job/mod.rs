@@ -4,12 +4,14 @@
 //! the stress suite and the editor's export share. The command line only
 //! parses its arguments into `JobOptions` and prints what comes back.
 
+mod check;
 mod export;
 mod outputs;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+pub use check::{CheckReport, check_paths};
 pub use export::{Manifest, ManifestPass, export};
 pub use outputs::write_outputs;
 

@@ -76,18 +76,45 @@ pub(super) fn project_shader_dir() -> PathBuf {
 pub fn resolve_shader_path(name: &str, base_dir: &Path) -> Option<PathBuf> {
     let beside = base_dir.join(name);
     if beside.is_file() {
-        return Some(beside);
+        return Some(tidy_file(&beside));
     }
     let bare = Path::new(name).components().count() == 1;
     if bare {
         for folder in [base_dir.join("../shaders"), base_dir.join("shaders"), project_shader_dir()] {
             let candidate = folder.join(name);
             if candidate.is_file() {
-                return Some(candidate);
+                return Some(tidy_file(&candidate));
             }
         }
     }
     None
+}
+
+/// The existing file `path`, tidied where the tidy path is the same file (a
+/// `..` after a link is left as it is).
+fn tidy_file(path: &Path) -> PathBuf {
+    let tidied = tidy(path);
+    let same = tidied.canonicalize().ok().is_some_and(|tidied| path.canonicalize().ok() == Some(tidied));
+    if same { tidied } else { path.to_path_buf() }
+}
+
+/// `path` with `.` dropped and each `dir/..` taken out, as messages should
+/// show it (`shaders/brightpass.wgsl`, not `presets/../shaders/brightpass.wgsl`).
+/// Lexical only: a `..` after a link may name another folder than the
+/// tidied path.
+pub fn tidy(path: &Path) -> PathBuf {
+    use std::path::Component;
+    let mut parts: Vec<Component> = Vec::new();
+    for component in path.components() {
+        match component {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(parts.last(), Some(Component::Normal(_))) => {
+                parts.pop();
+            }
+            other => parts.push(other),
+        }
+    }
+    if parts.is_empty() { PathBuf::from(".") } else { parts.iter().collect() }
 }
 
 /// Reads the shader `name` as seen from `base_dir`.
@@ -98,5 +125,19 @@ pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceEr
     if let Some(text) = embedded_shader(name) {
         return Ok(ShaderSource { path: None, display_name: format!("embedded:{name}"), text: text.to_string() });
     }
-    Err(SourceError::Missing { path: base_dir.join(name) })
+    Err(SourceError::Missing { path: tidy(&base_dir.join(name)) })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_are_shown_without_dot_dot() {
+        assert_eq!(tidy(Path::new("presets/../shaders/brightpass.wgsl")), Path::new("shaders/brightpass.wgsl"));
+        assert_eq!(tidy(Path::new("./a/./b.wgsl")), Path::new("a/b.wgsl"));
+        assert_eq!(tidy(Path::new("../up.wgsl")), Path::new("../up.wgsl"), "nothing to take it out of");
+        let resolved = resolve_shader_path("brightpass.wgsl", &project_shader_dir().join("../presets")).expect("found");
+        assert!(!resolved.to_string_lossy().contains(".."), "{}", resolved.display());
+    }
 }

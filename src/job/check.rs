@@ -1,0 +1,94 @@
+//! Checking without a GPU what presets use, or WGSL files on their own: the
+//! graph compiled, every shader composed, validated, checked against its
+//! pass and its parameter values packed — every problem found, not only the
+//! first, each naming its file and line.
+
+use std::path::Path;
+
+use crate::graph::compile_plan;
+use crate::preset::{PassKind, load_preset};
+use crate::shader::{ComposedShader, PassInterface, ShaderSource, check_shader, load_shader, validate};
+
+/// What a check looked at and what it found.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct CheckReport {
+    /// One message per problem.
+    pub problems: Vec<String>,
+    /// Presets read.
+    pub presets: usize,
+    /// Shaders checked: those the presets use and the WGSL files named.
+    pub shaders: usize,
+}
+
+/// Checks each of `paths`: a `.wgsl` file is validated on its own (imports
+/// resolved), anything else is read as a preset.
+pub fn check_paths(paths: &[impl AsRef<Path>]) -> CheckReport {
+    let mut report = CheckReport::default();
+    for path in paths {
+        let path = path.as_ref();
+        if path.extension().is_some_and(|extension| extension == "wgsl") {
+            report.shaders += 1;
+            match ShaderSource::read(path) {
+                Ok(source) => {
+                    if let Err(diagnostic) = ComposedShader::compose(&source).and_then(|composed| validate(&composed)) {
+                        report.problems.push(diagnostic.render());
+                    }
+                }
+                Err(error) => report.problems.push(error.to_string()),
+            }
+        } else {
+            check_preset(path, &mut report);
+        }
+    }
+    report
+}
+
+fn check_preset(path: &Path, report: &mut CheckReport) {
+    let preset = match load_preset(path) {
+        Ok(preset) => preset,
+        Err(error) => return report.problems.push(error.to_string()),
+    };
+    report.presets += 1;
+    let problems = &mut report.problems;
+    if let Err(error) = compile_plan(&preset, &[], &Default::default()) {
+        problems.push(format!("{}: {error}", path.display()));
+    }
+    let base_dir = path.parent().unwrap_or(Path::new("."));
+    for pass in &preset.passes {
+        let (shader, interface) = match pass.kind() {
+            Ok(PassKind::Scene(shader)) => (shader, PassInterface::Scene),
+            Ok(PassKind::Filter(shader)) => (shader, PassInterface::Filter { inputs: pass.inputs.len() }),
+            Ok(PassKind::Image(image)) => {
+                if !base_dir.join(image).is_file() {
+                    problems.push(format!(
+                        "{}: pass {}: image {} does not exist",
+                        path.display(),
+                        pass.name,
+                        base_dir.join(image).display()
+                    ));
+                }
+                continue;
+            }
+            Err(error) => {
+                problems.push(format!("{}: {error}", path.display()));
+                continue;
+            }
+        };
+        report.shaders += 1;
+        let source = match load_shader(shader, base_dir) {
+            Ok(source) => source,
+            Err(error) => {
+                problems.push(format!("pass {}: {error}", pass.name));
+                continue;
+            }
+        };
+        match check_shader(&source, interface) {
+            Ok(checked) => {
+                if let Err(error) = checked.layout.pack(&pass.params) {
+                    problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));
+                }
+            }
+            Err(diagnostic) => problems.push(format!("pass {}: {}", pass.name, diagnostic.render())),
+        }
+    }
+}
