@@ -265,6 +265,18 @@ mod tests {
         }
     }
 
+    /// The name of the first parameter of `layout` that `annotated` picks:
+    /// the engine, and so its tests, know parameters by their annotations.
+    fn param_where(layout: &ParamLayout, annotated: impl Fn(&crate::shader::ParamInfo) -> bool) -> String {
+        layout.params.iter().find(|param| annotated(param)).expect("an annotated parameter").name.clone()
+    }
+
+    /// Combine with its `@zero_skips_inputs` parameter (intensity) at zero.
+    fn without_bloom(bloom: &mut Bloom) {
+        let intensity = param_where(&bloom.combine, |param| !param.zero_skips.is_empty());
+        bloom.values[COMBINE].insert(intensity, ParamValue::Number(0.0));
+    }
+
     fn actions(schedule: &Schedule) -> Vec<Action> {
         schedule.decisions.iter().map(|decision| decision.action).collect()
     }
@@ -297,7 +309,7 @@ mod tests {
     #[test]
     fn a_change_kept_by_a_skipped_pass_does_not_rerun_its_readers() {
         let mut bloom = Bloom::new();
-        bloom.values[COMBINE].insert("intensity".into(), ParamValue::Number(0.0));
+        without_bloom(&mut bloom);
         let mut facts = bloom.facts();
         facts[1].dirty = true;
         facts[2].dirty = true;
@@ -322,7 +334,7 @@ mod tests {
     #[test]
     fn intensity_zero_skips_the_passes_that_only_feed_the_bloom() {
         let mut bloom = Bloom::new();
-        bloom.values[COMBINE].insert("intensity".into(), ParamValue::Number(0.0));
+        without_bloom(&mut bloom);
         let mut facts = bloom.facts();
         facts[0].dirty = true;
         let schedule = schedule(&ORDER, &facts, &[COMBINE]);
@@ -363,7 +375,8 @@ mod tests {
         let mut facts = bloom.facts();
         facts[0].dirty = true;
         assert!(schedule(&ORDER, &facts, &[COMBINE]).decisions[0].variant.is_empty());
-        bloom.values[0].insert("ks".into(), ParamValue::Number(0.0));
+        let specular = param_where(&bloom.scene, |param| param.specialise.is_some());
+        bloom.values[0].insert(specular, ParamValue::Number(0.0));
         let mut facts = bloom.facts();
         facts[0].dirty = true;
         assert_eq!(schedule(&ORDER, &facts, &[COMBINE]).decisions[0].variant, ["SPECULAR"]);
@@ -388,7 +401,8 @@ mod tests {
         };
         let drawn = BTreeMap::new();
         assert!(schedule(&[0], &facts(&drawn), &[0]).decisions[0].outline);
-        let none = BTreeMap::from([("outline_width".to_string(), ParamValue::Number(0.0))]);
+        let width = param_where(&toon, |param| param.zero_skips_outline);
+        let none = BTreeMap::from([(width, ParamValue::Number(0.0))]);
         assert!(!schedule(&[0], &facts(&none), &[0]).decisions[0].outline);
     }
 }
