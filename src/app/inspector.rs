@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 
 use super::display::{Channel, DisplaySettings};
 use super::image_view::{ZoomPan, fit, image_view};
-use super::views::{Shown, Views};
+use super::views::{Shown, TextureCanvas, Views};
 use super::workbench::Workbench;
 
 /// The passes shown by default, as in the seed's Figure 4 (a pyramid bloom
@@ -96,13 +96,8 @@ impl Inspector {
         });
     }
 
-    pub fn ui(
-        &mut self,
-        ui: &mut egui::Ui,
-        workbench: &mut Workbench,
-        views: &mut Views,
-        render_state: &egui_wgpu::RenderState,
-    ) {
+    pub fn ui(&mut self, ui: &mut egui::Ui, canvas: TextureCanvas<'_>) {
+        let TextureCanvas { workbench, views, render_state } = canvas;
         let available = workbench.shown_passes();
         self.chosen.retain(|pass| available.contains(pass));
         if self.chosen.is_empty() {

@@ -6,7 +6,7 @@ use egui_dock::{DockState, NodeIndex};
 use super::inspector::Inspector;
 use super::pass_list::PassList;
 use super::viewport::Viewport;
-use super::views::Views;
+use super::views::{TextureCanvas, Views};
 use super::workbench::Workbench;
 
 /// The panels.
@@ -55,8 +55,11 @@ impl egui_dock::TabViewer for Panels<'_> {
     fn ui(&mut self, ui: &mut egui::Ui, tab: &mut Tab) {
         match tab {
             Tab::Passes => self.pass_list.ui(ui, self.workbench),
-            Tab::Viewport => self.viewport.ui(ui, self.workbench, self.views, self.render_state),
-            Tab::Inspector => self.inspector.ui(ui, self.workbench, self.views, self.render_state),
+            Tab::Viewport | Tab::Inspector => {
+                let canvas =
+                    TextureCanvas { workbench: self.workbench, views: self.views, render_state: self.render_state };
+                if *tab == Tab::Viewport { self.viewport.ui(ui, canvas) } else { self.inspector.ui(ui, canvas) }
+            }
             Tab::Parameters => super::parameters::ui(ui, self.workbench),
             Tab::Log => super::log_panel::ui(ui, self.workbench),
             Tab::Timings => super::timings::ui(ui, self.workbench),

@@ -6,8 +6,7 @@ use std::path::PathBuf;
 
 use super::display::DisplaySettings;
 use super::image_view::{ImageResponse, ZoomPan, fit, image_view};
-use super::views::Views;
-use super::workbench::Workbench;
+use super::views::TextureCanvas;
 use crate::scene::{BUILTIN_MODELS, OrbitCamera};
 
 /// Output sizes the size picker offers.
@@ -67,13 +66,8 @@ fn orbit(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamera) -> 
 }
 
 impl Viewport {
-    pub fn ui(
-        &mut self,
-        ui: &mut egui::Ui,
-        workbench: &mut Workbench,
-        views: &mut Views,
-        render_state: &egui_wgpu::RenderState,
-    ) {
+    pub fn ui(&mut self, ui: &mut egui::Ui, canvas: TextureCanvas<'_>) {
+        let TextureCanvas { workbench, views, render_state } = canvas;
         ui.horizontal_wrapped(|ui| {
             ui.checkbox(&mut self.show_selected, "Show selected pass");
             ui.checkbox(&mut self.one_to_one, "1:1");

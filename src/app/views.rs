@@ -17,6 +17,14 @@ struct View {
 }
 
 /// Every view of a pass texture the editor shows.
+/// What a panel that draws textures works with: the state it edits, the
+/// views it draws through, and eframe's wgpu state they register with.
+pub struct TextureCanvas<'a> {
+    pub workbench: &'a mut Workbench,
+    pub views: &'a mut Views,
+    pub render_state: &'a egui_wgpu::RenderState,
+}
+
 pub struct Views {
     pipeline: DisplayPipeline,
     views: HashMap<String, View>,
