@@ -18,7 +18,7 @@ pub use plot::write_plot;
 pub use pyramid::{
     MIN_LEVEL_TEXELS, PyramidFit, bright_halvings, chain_passes, fit_weights, halvings_for, level_sizes, refit_preset,
 };
-pub use run::{BenchOptions, BenchRow, SigmaRow, run, sigma_sweep, write_csv};
+pub use run::{BenchOptions, BenchProgress, BenchRow, SigmaRow, run, sigma_sweep, write_csv};
 pub use scipy::{ScipyTiming, time_scipy};
 pub use soak::{LiveCounts, RESIDENT_SLACK_BYTES, SoakReport, soak};
 pub use target::{BloomTarget, level_sigmas};

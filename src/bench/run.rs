@@ -207,11 +207,20 @@ fn chosen(options: &BenchOptions) -> Result<Vec<Variant>, BenchError> {
         .collect()
 }
 
-/// Measures every chosen variant at every size.
+/// How far a benchmark has come, as it goes.
+#[derive(Clone, Copy, Debug)]
+pub enum BenchProgress<'a> {
+    /// `variant` at `size` is being measured (a slow one takes tens of seconds).
+    Measuring { size: (u32, u32), variant: &'a str },
+    /// A row is done.
+    Measured(&'a BenchRow),
+}
+
+/// Measures every chosen variant at every size, telling `progress` as it goes.
 pub fn run(
     gpu: &GpuContext,
     options: &BenchOptions,
-    mut progress: impl FnMut(&BenchRow),
+    mut progress: impl FnMut(BenchProgress),
 ) -> Result<Vec<BenchRow>, BenchError> {
     let variants = chosen(options)?;
     let mut rows = Vec::new();
@@ -220,6 +229,7 @@ pub fn run(
         let original64 = Image64::from(&original);
         let target = BloomTarget::new(&original64);
         for variant in &variants {
+            progress(BenchProgress::Measuring { size, variant: variant.name });
             // The unit, measured next to each variant: a software adapter's
             // speed drifts over a run, and the ratio should not.
             let copy = copy_ms(gpu, &original, options.frames)?;
@@ -257,7 +267,7 @@ pub fn run(
                 level_rel_rms,
                 passes: passes.into_iter().collect(),
             };
-            progress(&row);
+            progress(BenchProgress::Measured(&row));
             rows.push(row);
         }
     }

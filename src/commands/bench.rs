@@ -2,11 +2,12 @@
 //! error), the σ sweep, and writes the CSV and the plot; or, with `--soak`,
 //! runs the soak and fails if anything grew.
 
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use crate::bench::{
-    BenchOptions, BenchRow, ScipyTiming, VARIANTS, level_sigmas, run, sigma_sweep, soak, time_scipy, write_csv,
-    write_plot,
+    BenchOptions, BenchProgress, BenchRow, ScipyTiming, VARIANTS, level_sigmas, run, sigma_sweep, soak, time_scipy,
+    write_csv, write_plot,
 };
 use crate::gpu::GpuContext;
 
@@ -93,7 +94,20 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         "\n{:>9}  {:<16} {:>9} {:>7} {:>9} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
         "size", "variant", "GPU ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"
     );
-    let rows = run(gpu, options, print_row)?;
+    // A slow row takes tens of seconds: say which one is running, on a terminal only.
+    let terminal = std::io::stderr().is_terminal();
+    let rows = run(gpu, options, |progress| match progress {
+        BenchProgress::Measuring { size, variant } if terminal => {
+            eprint!("\r\x1b[2K  measuring {variant} at {}x{}…", size.0, size.1);
+        }
+        BenchProgress::Measuring { .. } => {}
+        BenchProgress::Measured(row) => {
+            if terminal {
+                eprint!("\r\x1b[2K");
+            }
+            print_row(row);
+        }
+    })?;
     if options.sizes.contains(&GOAL_SIZE) {
         print_goals(GOAL_SIZE, &rows);
     }
