@@ -134,6 +134,26 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 /// Exit status when no GPU adapter exists at all.
 const NO_ADAPTER: u8 = 2;
 
+/// Exit status when the GPU was lost while the command ran.
+const DEVICE_LOST: u8 = 3;
+
+/// The exit status of a failed command: 2 without an adapter, 3 when the
+/// device was lost, 1 otherwise.
+fn exit_status(error: &anyhow::Error) -> u8 {
+    let gpu_error = error.chain().find_map(|cause| {
+        cause
+            .downcast_ref::<GpuError>()
+            .or_else(|| cause.downcast_ref::<shaderlab::graph::GraphError>().and_then(|error| error.gpu()))
+            .or_else(|| cause.downcast_ref::<shaderlab::job::JobError>().and_then(|error| error.gpu()))
+            .or_else(|| cause.downcast_ref::<shaderlab::bench::BenchError>().and_then(|error| error.gpu()))
+    });
+    match gpu_error {
+        Some(GpuError::NoAdapter(_)) => NO_ADAPTER,
+        Some(GpuError::DeviceLost(_)) => DEVICE_LOST,
+        _ => 1,
+    }
+}
+
 /// Mesa's window-system code warns on every device when `XDG_RUNTIME_DIR`
 /// is unset, which reaches a user's terminal from tools that open no window:
 /// give them a private one (the editor keeps the session's, whatever it is).
@@ -196,11 +216,24 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("error: {error:#}");
-            if matches!(error.downcast_ref::<GpuError>(), Some(GpuError::NoAdapter(_))) {
-                ExitCode::from(NO_ADAPTER)
-            } else {
-                ExitCode::FAILURE
-            }
+            ExitCode::from(exit_status(&error))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use shaderlab::graph::GraphError;
+    use shaderlab::job::JobError;
+
+    #[test]
+    fn a_lost_device_exits_3_however_deep_the_error_is() {
+        let lost = || GraphError::Gpu(GpuError::DeviceLost("Destroyed".into()));
+        assert_eq!(exit_status(&anyhow::Error::from(JobError::from(lost()))), DEVICE_LOST);
+        let build = JobError::Build { preset: "p.ron".into(), error: Box::new(lost()) };
+        assert_eq!(exit_status(&anyhow::Error::from(build).context("rendering")), DEVICE_LOST);
+        assert_eq!(exit_status(&anyhow::Error::from(GpuError::NoAdapter("none".into()))), NO_ADAPTER);
+        assert_eq!(exit_status(&anyhow::anyhow!("anything else")), 1);
     }
 }

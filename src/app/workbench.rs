@@ -89,6 +89,8 @@ pub struct Workbench {
     /// Asked of the user before it happens.
     pub pending: Option<Pending>,
     reloader: Option<Reloader>,
+    /// The loss of the device has been logged.
+    device_lost_reported: bool,
     readbacks: HashMap<String, (u64, TextureData)>,
     wake: Arc<dyn Fn() + Send + Sync>,
 }
@@ -115,6 +117,7 @@ impl Workbench {
             generation: 0,
             pending: None,
             reloader: None,
+            device_lost_reported: false,
             readbacks: HashMap::new(),
             wake,
             document: Document::Unbuilt(Box::new(preset)),
@@ -331,6 +334,17 @@ impl Workbench {
     /// Handles saved shaders and renders what changed. Returns true when a
     /// pass ran (the views then need redrawing).
     pub fn frame(&mut self) -> bool {
+        if let Some(reason) = self.gpu.lost() {
+            // Nothing runs on a lost device; say so once. Recreating it is not built yet.
+            if !self.device_lost_reported {
+                self.device_lost_reported = true;
+                self.error(
+                    format!("the GPU was lost ({reason}); rendering has stopped: save your work and restart shaderlab"),
+                    None,
+                );
+            }
+            return false;
+        }
         self.poll_reload();
         let Document::Built(renderer) = &mut self.document else { return false };
         if !renderer.needs_frame() {

@@ -35,6 +35,18 @@ pub enum BenchError {
     Plot(String),
 }
 
+impl BenchError {
+    /// The GPU error behind this one, where there is one.
+    pub fn gpu(&self) -> Option<&GpuError> {
+        match self {
+            BenchError::Gpu(error) => Some(error),
+            BenchError::Graph(error) => error.gpu(),
+            BenchError::Preset { error, .. } => error.gpu(),
+            _ => None,
+        }
+    }
+}
+
 impl From<GraphError> for BenchError {
     fn from(error: GraphError) -> Self {
         BenchError::Graph(Box::new(error))

@@ -25,6 +25,10 @@ pub enum GpuError {
     /// Mapping a buffer for reading failed.
     #[error("GPU readback failed: {0}")]
     Readback(String),
+    /// The device is gone (a driver reset, a timeout, an unplugged GPU):
+    /// nothing more runs on it.
+    #[error("the GPU was lost ({0}); nothing more can run on this device")]
+    DeviceLost(String),
 }
 
 /// The device the passes need from `adapter`: timestamp queries (pass
@@ -79,6 +83,8 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
     /// Errors that escaped every error scope, oldest first.
     uncaptured: Arc<Mutex<Vec<String>>>,
+    /// Why the device was lost, once it has been.
+    lost: Arc<Mutex<Option<String>>>,
 }
 
 impl GpuContext {
@@ -127,7 +133,25 @@ impl GpuContext {
                 errors.push(message);
             }
         }));
-        Self { instance, adapter, device, queue, uncaptured }
+        let lost = Arc::new(Mutex::new(None));
+        let lost_sink = Arc::clone(&lost);
+        device.set_device_lost_callback(move |reason, message| {
+            log::error!("the GPU was lost: {reason:?} {message}");
+            if let Ok(mut lost) = lost_sink.lock() {
+                *lost = Some(if message.is_empty() { format!("{reason:?}") } else { format!("{reason:?}: {message}") });
+            }
+        });
+        Self { instance, adapter, device, queue, uncaptured, lost }
+    }
+
+    /// Why the device was lost, if it has been.
+    pub fn lost(&self) -> Option<String> {
+        self.lost.lock().map_or_else(|poisoned| poisoned.into_inner().clone(), |lost| lost.clone())
+    }
+
+    /// An error if the device is lost: work on it would fail or hang.
+    fn check_alive(&self) -> Result<(), GpuError> {
+        self.lost().map_or(Ok(()), |reason| Err(GpuError::DeviceLost(reason)))
     }
 
     /// The adapter's name, as `--json` and the manifest report it.
@@ -149,11 +173,14 @@ impl GpuContext {
     /// any error they catch, or any uncaptured error since the last call,
     /// into a `GpuError::Validation` naming `action`.
     pub fn scoped<T>(&self, action: &str, work: impl FnOnce(&wgpu::Device) -> T) -> Result<T, GpuError> {
+        self.check_alive()?;
         let out_of_memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let value = work(&self.device);
         let validation_error = pollster::block_on(validation.pop());
         let memory_error = pollster::block_on(out_of_memory.pop());
+        // A loss during the work shows as errors of every kind: report the loss.
+        self.check_alive()?;
         if let Some(error) = validation_error.or(memory_error) {
             return Err(GpuError::Validation { action: action.to_string(), message: error.to_string() });
         }
@@ -176,9 +203,9 @@ impl GpuContext {
 
     /// Blocks until the GPU has finished everything submitted so far.
     pub fn wait_idle(&self) -> Result<(), GpuError> {
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map(|_| ())
-            .map_err(|error| GpuError::Readback(error.to_string()))
+        self.check_alive()?;
+        let polled = self.device.poll(wgpu::PollType::wait_indefinitely());
+        self.check_alive()?;
+        polled.map(|_| ()).map_err(|error| GpuError::Readback(error.to_string()))
     }
 }

@@ -39,6 +39,14 @@ pub enum GraphError {
 }
 
 impl GraphError {
+    /// The GPU error behind this one, where there is one.
+    pub fn gpu(&self) -> Option<&GpuError> {
+        match self {
+            GraphError::Gpu(error) => Some(error),
+            _ => None,
+        }
+    }
+
     /// A pass-specific error with a reason.
     pub fn pass(pass: &str, reason: impl Into<String>) -> Self {
         GraphError::Pass { pass: pass.to_string(), reason: reason.into() }

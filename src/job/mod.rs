@@ -64,6 +64,16 @@ pub enum JobError {
     Io { path: PathBuf, action: &'static str, reason: String },
 }
 
+impl JobError {
+    /// The GPU error behind this one, where there is one.
+    pub fn gpu(&self) -> Option<&crate::gpu::GpuError> {
+        match self {
+            JobError::Graph(error) | JobError::Build { error, .. } => error.gpu(),
+            _ => None,
+        }
+    }
+}
+
 impl From<GraphError> for JobError {
     fn from(error: GraphError) -> Self {
         JobError::Graph(Box::new(error))
