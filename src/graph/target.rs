@@ -20,7 +20,15 @@ impl Target {
         format: wgpu::TextureFormat,
         size: (u32, u32),
     ) -> Result<Self, GraphError> {
-        let texture = gpu.scoped(&format!("creating the texture of pass {name}"), |device| {
+        let bytes = u64::from(size.0) * u64::from(size.1) * u64::from(format.block_copy_size(None).unwrap_or(16));
+        // An out-of-memory error then says how much was asked for.
+        let action = format!(
+            "creating the {}×{} {format:?} texture of pass {name} ({:.1} MiB)",
+            size.0,
+            size.1,
+            bytes as f64 / (1024.0 * 1024.0)
+        );
+        let texture = gpu.scoped(&action, |device| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(name),
                 size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
