@@ -187,3 +187,70 @@ fn a_broken_shader_turns_its_row_to_error_and_the_picture_stays() {
         "the last good picture stays"
     );
 }
+
+/// The value of the bright pass's threshold in the edited preset.
+fn threshold(harness: &Harness<'_, EditorApp>) -> Option<shaderlab::shader::ParamValue> {
+    harness.state().workbench.preset().pass("bright").and_then(|p| p.params.get("threshold")).cloned()
+}
+
+#[test]
+fn undo_after_a_slider_drag_restores_the_exact_value_in_one_step() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    harness.get_by_role_and_label(egui::Role::Button, "bright").click();
+    harness.run_steps(2);
+    let before = threshold(&harness);
+    let picture = harness.state_mut().workbench.texture_data("bright").cloned().expect("bright");
+
+    // A drag along the slider: many frames, many values, one step.
+    let rect = harness.get_by_role_and_label(egui::Role::Slider, "threshold").rect();
+    let start = rect.center();
+    let press = |harness: &mut Harness<'_, EditorApp>, pos: egui::Pos2, pressed: bool| {
+        harness.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        harness.run_steps(1);
+    };
+    harness.event(egui::Event::PointerMoved(start));
+    harness.run_steps(1);
+    press(&mut harness, start, true);
+    let mut values = Vec::new();
+    for step in 1..=8 {
+        harness.event(egui::Event::PointerMoved(start - egui::vec2(6.0 * step as f32, 0.0)));
+        harness.run_steps(1);
+        values.push(threshold(&harness));
+    }
+    press(&mut harness, start - egui::vec2(48.0, 0.0), false);
+    harness.run_steps(2);
+    let dragged = threshold(&harness);
+    values.dedup();
+    assert!(values.len() > 2, "the drag went through several values: {values:?}");
+    assert_ne!(dragged, before);
+
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::Z);
+    harness.run_steps(3);
+    assert_eq!(threshold(&harness), before, "one undo restores the value before the drag");
+    assert_eq!(harness.state_mut().workbench.texture_data("bright").cloned().expect("bright"), picture);
+    assert!(!harness.state().workbench.history.can_undo(), "the drag was one step");
+
+    harness.key_press_modifiers(egui::Modifiers::COMMAND | egui::Modifiers::SHIFT, Key::Z);
+    harness.run_steps(3);
+    assert_eq!(threshold(&harness), dragged, "redo brings the dragged value back");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::Z);
+    harness.run_steps(2);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::Y);
+    harness.run_steps(2);
+    assert_eq!(threshold(&harness), dragged, "Ctrl+Y redoes too");
+
+    // A graph edit is a step too: disabling a pass, undone, enables it again.
+    harness.get_by_label("enable bright").click();
+    harness.run_steps(3);
+    assert!(harness.state().workbench.preset().pass("bright").is_some_and(|p| !p.enabled));
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::Z);
+    harness.run_steps(3);
+    assert!(harness.state().workbench.preset().pass("bright").is_some_and(|p| p.enabled));
+    assert_eq!(threshold(&harness), dragged, "the undo of the edit leaves the value");
+}

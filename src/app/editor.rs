@@ -140,9 +140,39 @@ impl EditorApp {
     }
 }
 
+impl EditorApp {
+    /// Undo (Ctrl+Z), redo (Ctrl+Shift+Z, Ctrl+Y) and save (Ctrl+S), with the
+    /// platform's command key; left to a text field that has the keyboard.
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        let shortcut = |modifiers, key| egui::KeyboardShortcut::new(modifiers, key);
+        let command = egui::Modifiers::COMMAND;
+        // The most specific first: Ctrl+Shift+Z before Ctrl+Z.
+        let (redo, redo_y, undo, save) = ctx.input_mut(|input| {
+            (
+                input.consume_shortcut(&shortcut(command | egui::Modifiers::SHIFT, egui::Key::Z)),
+                input.consume_shortcut(&shortcut(command, egui::Key::Y)),
+                input.consume_shortcut(&shortcut(command, egui::Key::Z)),
+                input.consume_shortcut(&shortcut(command, egui::Key::S)),
+            )
+        });
+        if redo || redo_y {
+            self.workbench.redo();
+        } else if undo {
+            self.workbench.undo();
+        }
+        if save {
+            super::toolbar::save(&mut self.workbench);
+        }
+    }
+}
+
 impl eframe::App for EditorApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        self.shortcuts(&ctx);
         if self.playing
             && let Some(renderer) = self.workbench.renderer_mut()
         {
@@ -185,6 +215,11 @@ impl eframe::App for EditorApp {
         if unsaved_dialog(&ctx, &mut self.workbench) {
             self.close_confirmed = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+
+        // A drag's changes are one step until the pointer is released.
+        if !ctx.input(|input| input.pointer.any_down()) {
+            self.workbench.history.close();
         }
 
         // Reactive: another frame only where something is left to do.

@@ -6,6 +6,7 @@
 mod display;
 mod editor;
 mod graph_edits;
+mod history;
 mod image_view;
 mod inspector;
 mod layout;
@@ -24,6 +25,7 @@ use std::sync::Arc;
 pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
 pub use graph_edits::Refusal;
+pub use history::History;
 pub use inspector::{Compare, Inspector, Split, texel_at};
 pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};
 

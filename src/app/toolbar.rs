@@ -99,6 +99,17 @@ pub fn toolbar(
             workbench.error(error.to_string(), None);
         }
         ui.separator();
+        if ui.add_enabled(workbench.history.can_undo(), egui::Button::new("Undo")).on_hover_text("Ctrl+Z").clicked() {
+            workbench.undo();
+        }
+        if ui
+            .add_enabled(workbench.history.can_redo(), egui::Button::new("Redo"))
+            .on_hover_text("Ctrl+Shift+Z or Ctrl+Y")
+            .clicked()
+        {
+            workbench.redo();
+        }
+        ui.separator();
         let label = if *playing { "Pause" } else { "Play" };
         if ui.button(label).on_hover_text("advance the Frame's time every frame, for time-based shaders").clicked() {
             *playing = !*playing;

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use super::graph_edits::{self, Refusal};
+use super::history::History;
 use crate::gpu::{GpuContext, TextureData, TextureStats};
 use crate::graph::{FrameReport, GraphError, PassStatus, RenderRequest, Renderer};
 use crate::job::{Job, JobError};
@@ -88,6 +89,8 @@ pub struct Workbench {
     pub generation: u64,
     /// Asked of the user before it happens.
     pub pending: Option<Pending>,
+    /// Undo and redo of the changes to the preset.
+    pub history: History,
     reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
@@ -116,6 +119,7 @@ impl Workbench {
             timings: VecDeque::new(),
             generation: 0,
             pending: None,
+            history: History::default(),
             reloader: None,
             device_lost_reported: false,
             readbacks: HashMap::new(),
@@ -144,6 +148,7 @@ impl Workbench {
                 self.saved_text = to_text(&preset).unwrap_or_default();
                 self.preset_path = Some(path.to_path_buf());
                 self.selected = Some(preset.output.clone());
+                self.history.clear();
                 self.pass_errors.clear();
                 self.install(renderer);
                 self.info(format!("opened {}", path.display()));
@@ -232,9 +237,14 @@ impl Workbench {
     /// Applies a structural edit (passes, size): the graph is rebuilt from
     /// the edited preset; an edit that does not build is refused with the reason.
     pub fn edit(&mut self, change: impl FnOnce(&mut Preset) -> Result<(), Refusal>) -> Result<(), Refusal> {
-        let mut candidate = self.preset().clone();
+        let before = self.preset().clone();
+        let mut candidate = before.clone();
         change(&mut candidate)?;
+        if candidate == before {
+            return Ok(());
+        }
         let renderer = self.build(&candidate)?;
+        self.history.record(&before, None);
         self.pass_errors.clear();
         self.install(renderer);
         if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
@@ -310,16 +320,75 @@ impl Workbench {
     /// Sets a parameter of a pass; it applies at once.
     pub fn set_param(&mut self, pass: &str, name: &str, value: ParamValue) {
         let Document::Built(renderer) = &mut self.document else { return };
-        if let Err(error) = renderer.set_param(&self.gpu, pass, name, value) {
-            self.error(error.to_string(), None);
+        let before = renderer.preset().clone();
+        match renderer.set_param(&self.gpu, pass, name, value) {
+            Ok(()) => self.history.record(&before, Some(&format!("parameter {pass}.{name}"))),
+            Err(error) => self.error(error.to_string(), None),
         }
     }
 
     /// Changes the camera, light, material or model; it applies at once.
     pub fn set_scene(&mut self, scene: SceneSettings) {
         let Document::Built(renderer) = &mut self.document else { return };
-        if let Err(error) = renderer.set_scene(&self.gpu, scene) {
-            self.error(error.to_string(), None);
+        if scene == renderer.preset().scene {
+            return;
+        }
+        let before = renderer.preset().clone();
+        match renderer.set_scene(&self.gpu, scene) {
+            Ok(()) => self.history.record(&before, Some("scene")),
+            Err(error) => self.error(error.to_string(), None),
+        }
+    }
+
+    /// Undoes the last step (a parameter drag, a camera move, a graph edit).
+    pub fn undo(&mut self) {
+        let current = self.preset().clone();
+        if let Some(previous) = self.history.undo(&current) {
+            self.restore(previous);
+        }
+    }
+
+    /// Redoes the step undone last.
+    pub fn redo(&mut self) {
+        let current = self.preset().clone();
+        if let Some(next) = self.history.redo(&current) {
+            self.restore(next);
+        }
+    }
+
+    /// Makes `preset` the one edited: through the running renderer where
+    /// only values and the scene differ, else by a rebuild.
+    fn restore(&mut self, preset: Preset) {
+        let structure = |preset: &Preset| {
+            let mut bare = preset.clone();
+            bare.scene = Default::default();
+            bare.passes.iter_mut().for_each(|pass| pass.params.clear());
+            bare
+        };
+        let result = match &mut self.document {
+            Document::Built(renderer) if structure(renderer.preset()) == structure(&preset) => {
+                let changed: Vec<_> = preset
+                    .passes
+                    .iter()
+                    .zip(&renderer.preset().passes)
+                    .filter(|(wanted, now)| wanted.params != now.params)
+                    .map(|(wanted, _)| (wanted.name.clone(), wanted.params.clone()))
+                    .collect();
+                changed
+                    .into_iter()
+                    .try_for_each(|(pass, values)| renderer.set_params(&self.gpu, &pass, values))
+                    .and_then(|()| renderer.set_scene(&self.gpu, preset.scene.clone()))
+            }
+            _ => self.build(&preset).map(|renderer| {
+                self.pass_errors.clear();
+                self.install(renderer);
+            }),
+        };
+        if let Err(error) = result {
+            self.error(format!("undo or redo failed: {error}"), None);
+        }
+        if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
+            self.selected = Some(self.preset().output.clone());
         }
     }
 

@@ -69,6 +69,18 @@ impl Renderer {
         let index = self.index_of(pass).ok_or_else(|| self.unknown_pass(pass))?;
         let mut values = self.preset.passes[index].params.clone();
         values.insert(name.to_string(), value);
+        self.set_params(gpu, pass, values)
+    }
+
+    /// Replaces every parameter value of pass `pass` (missing ones take their
+    /// defaults) for the next frame, checked against the shader's `Params`.
+    pub fn set_params(
+        &mut self,
+        gpu: &GpuContext,
+        pass: &str,
+        values: BTreeMap<String, ParamValue>,
+    ) -> Result<(), GraphError> {
+        let index = self.index_of(pass).ok_or_else(|| self.unknown_pass(pass))?;
         let slot = &mut self.slots[index];
         let uniforms = slot
             .work
