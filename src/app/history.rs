@@ -5,6 +5,7 @@
 //! one thing in a row — the frames of a slider drag or a camera orbit — are
 //! one step, until the editor closes it (the pointer is released).
 
+use super::workbench::{Document, Workbench};
 use crate::preset::Preset;
 
 /// How many steps are kept.
@@ -68,6 +69,60 @@ impl History {
     /// Forgets every step (another preset was opened).
     pub fn clear(&mut self) {
         *self = Self::default();
+    }
+}
+
+impl Workbench {
+    /// Undoes the last step (a parameter drag, a camera move, a graph edit).
+    pub fn undo(&mut self) {
+        let current = self.preset().clone();
+        if let Some(previous) = self.history.undo(&current) {
+            self.restore(previous);
+        }
+    }
+
+    /// Redoes the step undone last.
+    pub fn redo(&mut self) {
+        let current = self.preset().clone();
+        if let Some(next) = self.history.redo(&current) {
+            self.restore(next);
+        }
+    }
+
+    /// Makes `preset` the one edited: through the running renderer where
+    /// only values and the scene differ, else by a rebuild.
+    fn restore(&mut self, preset: Preset) {
+        let structure = |preset: &Preset| {
+            let mut bare = preset.clone();
+            bare.scene = Default::default();
+            bare.passes.iter_mut().for_each(|pass| pass.params.clear());
+            bare
+        };
+        let result = match &mut self.document {
+            Document::Built(renderer) if structure(renderer.preset()) == structure(&preset) => {
+                let changed: Vec<_> = preset
+                    .passes
+                    .iter()
+                    .zip(&renderer.preset().passes)
+                    .filter(|(wanted, now)| wanted.params != now.params)
+                    .map(|(wanted, _)| (wanted.name.clone(), wanted.params.clone()))
+                    .collect();
+                changed
+                    .into_iter()
+                    .try_for_each(|(pass, values)| renderer.set_params(&self.gpu, &pass, values))
+                    .and_then(|()| renderer.set_scene(&self.gpu, preset.scene.clone()))
+            }
+            _ => self.build(&preset).map(|renderer| {
+                self.pass_errors.clear();
+                self.install(renderer);
+            }),
+        };
+        if let Err(error) = result {
+            self.error(format!("undo or redo failed: {error}"), None);
+        }
+        if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
+            self.selected = Some(self.preset().output.clone());
+        }
     }
 }
 

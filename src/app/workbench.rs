@@ -73,7 +73,7 @@ pub struct Workbench {
     /// The folder the preset's paths resolve against.
     pub base_dir: PathBuf,
     /// The preset as edited, held by its renderer once it builds.
-    document: Document,
+    pub(super) document: Document,
     /// The text last saved or loaded, to tell whether there are unsaved changes.
     saved_text: String,
     /// The selected pass.
@@ -210,7 +210,7 @@ impl Workbench {
         Ok(())
     }
 
-    fn build(&self, preset: &Preset) -> Result<Renderer, GraphError> {
+    pub(super) fn build(&self, preset: &Preset) -> Result<Renderer, GraphError> {
         // Every enabled pass is built, since the inspector may show any of them;
         // each frame's demand is what the panels showed (`set_demand`).
         let outputs = preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
@@ -222,7 +222,7 @@ impl Workbench {
         )
     }
 
-    fn install(&mut self, renderer: Renderer) {
+    pub(super) fn install(&mut self, renderer: Renderer) {
         self.reloader = match Reloader::new(&renderer, Arc::clone(&self.wake)) {
             Ok(reloader) => Some(reloader),
             Err(error) => {
@@ -337,58 +337,6 @@ impl Workbench {
         match renderer.set_scene(&self.gpu, scene) {
             Ok(()) => self.history.record(&before, Some("scene")),
             Err(error) => self.error(error.to_string(), None),
-        }
-    }
-
-    /// Undoes the last step (a parameter drag, a camera move, a graph edit).
-    pub fn undo(&mut self) {
-        let current = self.preset().clone();
-        if let Some(previous) = self.history.undo(&current) {
-            self.restore(previous);
-        }
-    }
-
-    /// Redoes the step undone last.
-    pub fn redo(&mut self) {
-        let current = self.preset().clone();
-        if let Some(next) = self.history.redo(&current) {
-            self.restore(next);
-        }
-    }
-
-    /// Makes `preset` the one edited: through the running renderer where
-    /// only values and the scene differ, else by a rebuild.
-    fn restore(&mut self, preset: Preset) {
-        let structure = |preset: &Preset| {
-            let mut bare = preset.clone();
-            bare.scene = Default::default();
-            bare.passes.iter_mut().for_each(|pass| pass.params.clear());
-            bare
-        };
-        let result = match &mut self.document {
-            Document::Built(renderer) if structure(renderer.preset()) == structure(&preset) => {
-                let changed: Vec<_> = preset
-                    .passes
-                    .iter()
-                    .zip(&renderer.preset().passes)
-                    .filter(|(wanted, now)| wanted.params != now.params)
-                    .map(|(wanted, _)| (wanted.name.clone(), wanted.params.clone()))
-                    .collect();
-                changed
-                    .into_iter()
-                    .try_for_each(|(pass, values)| renderer.set_params(&self.gpu, &pass, values))
-                    .and_then(|()| renderer.set_scene(&self.gpu, preset.scene.clone()))
-            }
-            _ => self.build(&preset).map(|renderer| {
-                self.pass_errors.clear();
-                self.install(renderer);
-            }),
-        };
-        if let Err(error) = result {
-            self.error(format!("undo or redo failed: {error}"), None);
-        }
-        if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
-            self.selected = Some(self.preset().output.clone());
         }
     }
 
