@@ -254,3 +254,84 @@ fn undo_after_a_slider_drag_restores_the_exact_value_in_one_step() {
     assert!(harness.state().workbench.preset().pass("bright").is_some_and(|p| p.enabled));
     assert_eq!(threshold(&harness), dragged, "the undo of the edit leaves the value");
 }
+
+#[test]
+fn every_shortcut_in_the_help_overlay_does_what_it_says() {
+    use shaderlab::app::{Command, SHORTCUTS};
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = small_bloom(dir.path());
+    let mut harness = editor(&preset);
+    let press = |harness: &mut Harness<'_, EditorApp>, modifiers: egui::Modifiers, key: Key| {
+        harness.key_press_modifiers(modifiers, key);
+        harness.run_steps(3);
+    };
+    let none = egui::Modifiers::NONE;
+
+    // F1 lists every shortcut with what it does; Escape closes the list.
+    press(&mut harness, none, Key::F1);
+    assert!(harness.state().help_open);
+    for entry in &SHORTCUTS {
+        assert!(harness.query_all_by_label(entry.does).next().is_some(), "the overlay lists {:?}", entry.command);
+    }
+    press(&mut harness, none, Key::Escape);
+    assert!(!harness.state().help_open);
+
+    // Each shortcut, found in the table, does what its line says. (Open, save
+    // as and export open the system's file dialogs, which a test cannot drive.)
+    let shortcut = |command: Command| {
+        SHORTCUTS.iter().find(|entry| entry.command == command).map(|entry| entry.shortcut).expect("in the table")
+    };
+    let run = |harness: &mut Harness<'_, EditorApp>, command: Command| {
+        let keys = shortcut(command);
+        press(harness, keys.modifiers, keys.logical_key);
+    };
+    run(&mut harness, Command::PlayPause);
+    assert!(harness.state().playing, "space plays");
+    run(&mut harness, Command::PlayPause);
+    assert!(!harness.state().playing, "and pauses");
+    press(&mut harness, none, Key::Num2);
+    assert_eq!(harness.state().workbench.selected.as_deref(), Some("bright"), "2 selects the second pass");
+    run(&mut harness, Command::ToggleSplit);
+    assert!(harness.state().inspector.split.is_some(), "B splits");
+    run(&mut harness, Command::ToggleSplit);
+    assert!(harness.state().inspector.split.is_none());
+    let in_front = harness.state().inspector_in_front();
+    run(&mut harness, Command::ToggleInspector);
+    assert_ne!(harness.state().inspector_in_front(), in_front, "I switches viewport and inspector");
+    run(&mut harness, Command::ToggleInspector);
+    assert_eq!(harness.state().inspector_in_front(), in_front);
+
+    let mut scene = harness.state().workbench.preset().scene.clone();
+    scene.camera.yaw += 40.0;
+    harness.state_mut().workbench.set_scene(scene);
+    harness.run_steps(2);
+    run(&mut harness, Command::ResetView);
+    assert_eq!(harness.state().workbench.preset().scene.camera, shaderlab::scene::OrbitCamera::default());
+    run(&mut harness, Command::Undo);
+    assert_ne!(harness.state().workbench.preset().scene.camera, shaderlab::scene::OrbitCamera::default(), "undo");
+    run(&mut harness, Command::Redo);
+    assert_eq!(harness.state().workbench.preset().scene.camera, shaderlab::scene::OrbitCamera::default(), "redo");
+
+    run(&mut harness, Command::ReloadAll);
+    assert!(
+        harness
+            .state()
+            .workbench
+            .log
+            .iter()
+            .any(|e| e.text.starts_with("reloaded ") && e.text.ends_with("passes from disk")),
+        "F5 reloads: {:?}",
+        harness.state().workbench.log.last()
+    );
+
+    harness.state_mut().workbench.set_param("bright", "threshold", shaderlab::shader::ParamValue::Number(0.25));
+    harness.run_steps(2);
+    assert!(harness.state().workbench.is_modified());
+    run(&mut harness, Command::Save);
+    assert!(!harness.state().workbench.is_modified(), "Ctrl+S saves");
+    let saved = shaderlab::preset::load_preset(&preset).expect("loads");
+    assert_eq!(
+        saved.pass("bright").and_then(|p| p.params.get("threshold")),
+        Some(&shaderlab::shader::ParamValue::Number(0.25))
+    );
+}

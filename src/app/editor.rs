@@ -11,6 +11,7 @@ use egui_dock::{DockArea, DockState, Style};
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout};
 use super::pass_list::PassList;
+use super::shortcuts::{Command, help_overlay, pressed};
 use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
 use super::viewport::Viewport;
 use super::views::Views;
@@ -57,7 +58,10 @@ pub struct EditorApp {
     pub viewport: Viewport,
     pub inspector: Inspector,
     recent: Vec<PathBuf>,
-    playing: bool,
+    /// Play: the Frame's time advances every frame.
+    pub playing: bool,
+    /// The keyboard shortcuts' overlay is open (F1).
+    pub help_open: bool,
     started: Instant,
     screenshot: Option<Screenshot>,
     /// The user chose to close despite unsaved changes.
@@ -98,6 +102,7 @@ impl EditorApp {
             inspector: Inspector::default(),
             recent,
             playing: false,
+            help_open: false,
             started: Instant::now(),
             screenshot: screenshot.map(|(path, outcome)| Screenshot { path, requested: false, outcome }),
             close_confirmed: false,
@@ -141,31 +146,57 @@ impl EditorApp {
 }
 
 impl EditorApp {
-    /// Undo (Ctrl+Z), redo (Ctrl+Shift+Z, Ctrl+Y) and save (Ctrl+S), with the
-    /// platform's command key; left to a text field that has the keyboard.
+    /// Does what the keyboard shortcuts pressed this frame ask for.
     fn shortcuts(&mut self, ctx: &egui::Context) {
-        if ctx.egui_wants_keyboard_input() {
-            return;
+        for command in pressed(ctx, self.help_open) {
+            match command {
+                Command::Open => super::toolbar::open_dialog(&mut self.workbench, &mut self.recent),
+                Command::Save => {
+                    super::toolbar::save(&mut self.workbench);
+                }
+                Command::SaveAs => {
+                    super::toolbar::save_as(&mut self.workbench);
+                }
+                Command::Export => super::toolbar::export_dialog(&mut self.workbench),
+                Command::Undo => self.workbench.undo(),
+                Command::Redo => self.workbench.redo(),
+                Command::ReloadAll => self.workbench.reload_all(),
+                Command::PlayPause => self.playing = !self.playing,
+                Command::SelectPass(place) => {
+                    if let Some(pass) = self.workbench.preset().passes.get(place) {
+                        self.workbench.selected = Some(pass.name.clone());
+                    }
+                }
+                Command::ToggleInspector => self.toggle_inspector(),
+                Command::ToggleSplit => self.inspector.toggle_split(),
+                Command::ResetView => {
+                    let mut scene = self.workbench.preset().scene.clone();
+                    scene.camera = crate::scene::OrbitCamera::default();
+                    self.workbench.set_scene(scene);
+                    self.inspector.zoom_pan = Default::default();
+                }
+                Command::Help => self.help_open = !self.help_open,
+            }
         }
-        let shortcut = |modifiers, key| egui::KeyboardShortcut::new(modifiers, key);
-        let command = egui::Modifiers::COMMAND;
-        // The most specific first: Ctrl+Shift+Z before Ctrl+Z.
-        let (redo, redo_y, undo, save) = ctx.input_mut(|input| {
-            (
-                input.consume_shortcut(&shortcut(command | egui::Modifiers::SHIFT, egui::Key::Z)),
-                input.consume_shortcut(&shortcut(command, egui::Key::Y)),
-                input.consume_shortcut(&shortcut(command, egui::Key::Z)),
-                input.consume_shortcut(&shortcut(command, egui::Key::S)),
-            )
-        });
-        if redo || redo_y {
-            self.workbench.redo();
-        } else if undo {
-            self.workbench.undo();
+    }
+
+    /// Brings the inspector to the front of its dock node, or the viewport
+    /// back where the inspector is in front.
+    fn toggle_inspector(&mut self) {
+        let Some(inspector) = self.dock.find_tab(&Tab::Inspector) else { return };
+        let in_front = self.dock.leaf(inspector.node_path()).is_ok_and(|leaf| leaf.active == inspector.tab);
+        let wanted = if in_front { self.dock.find_tab(&Tab::Viewport) } else { Some(inspector) };
+        if let Some(path) = wanted {
+            // A path just found is valid; nothing to report otherwise.
+            let _ = self.dock.set_active_tab(path);
         }
-        if save {
-            super::toolbar::save(&mut self.workbench);
-        }
+    }
+
+    /// Which tab is in front where the inspector is docked.
+    pub fn inspector_in_front(&self) -> bool {
+        self.dock
+            .find_tab(&Tab::Inspector)
+            .is_some_and(|path| self.dock.leaf(path.node_path()).is_ok_and(|leaf| leaf.active == path.tab))
     }
 }
 
@@ -212,6 +243,7 @@ impl eframe::App for EditorApp {
                 .show_close_buttons(false)
                 .show_inside(ui, &mut panels);
         });
+        help_overlay(&ctx, &mut self.help_open);
         if unsaved_dialog(&ctx, &mut self.workbench) {
             self.close_confirmed = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);

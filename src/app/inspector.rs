@@ -48,6 +48,20 @@ pub struct Inspector {
     snapshot: Option<(String, wgpu::Texture)>,
 }
 
+impl Inspector {
+    /// Turns the A/B split on (the first shown pass against the last) or off.
+    pub fn toggle_split(&mut self) {
+        self.split = match self.split {
+            Some(_) => None,
+            None => Some(Split {
+                a: self.chosen.first().cloned().unwrap_or_default(),
+                b: Compare::Pass(self.chosen.last().cloned().unwrap_or_default()),
+                divider: 0.5,
+            }),
+        };
+    }
+}
+
 impl Default for Inspector {
     fn default() -> Self {
         Self {
@@ -127,11 +141,7 @@ impl Inspector {
             }
             let mut split_on = self.split.is_some();
             if ui.checkbox(&mut split_on, "A/B split").changed() {
-                self.split = split_on.then(|| Split {
-                    a: self.chosen.first().cloned().unwrap_or_default(),
-                    b: Compare::Pass(self.chosen.last().cloned().unwrap_or_default()),
-                    divider: 0.5,
-                });
+                self.toggle_split();
             }
             if self.pinned.is_some() && ui.button("Unpin probe").clicked() {
                 self.pinned = None;

@@ -13,6 +13,7 @@ mod layout;
 mod log_panel;
 mod parameters;
 mod pass_list;
+mod shortcuts;
 mod timings;
 mod toolbar;
 mod viewport;
@@ -27,6 +28,7 @@ pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
 pub use graph_edits::Refusal;
 pub use history::History;
 pub use inspector::{Compare, Inspector, Split, texel_at};
+pub use shortcuts::{Command, SHORTCUTS, Shortcut};
 pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};
 
 /// eframe's wgpu setup: the same device features and limits the headless

@@ -36,7 +36,24 @@ pub fn request_open(workbench: &mut Workbench, path: PathBuf) {
     }
 }
 
-fn save_as(workbench: &mut Workbench) -> bool {
+/// Asks for a preset to open, and opens it (once unsaved changes are settled).
+pub fn open_dialog(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
+    if let Some(path) = preset_dialog().pick_file() {
+        remember(recent, path.clone());
+        request_open(workbench, path);
+    }
+}
+
+/// Asks for a folder and exports to it.
+pub fn export_dialog(workbench: &mut Workbench) {
+    if let Some(dir) = rfd::FileDialog::new().pick_folder()
+        && let Err(error) = workbench.export(&dir)
+    {
+        workbench.error(error.to_string(), None);
+    }
+}
+
+pub fn save_as(workbench: &mut Workbench) -> bool {
     let Some(path) = preset_dialog().set_file_name("preset.ron").save_file() else { return false };
     match workbench.save(&path) {
         Ok(()) => true,
@@ -69,11 +86,8 @@ pub fn toolbar(
 ) -> ToolbarActions {
     let mut actions = ToolbarActions::default();
     ui.horizontal_wrapped(|ui| {
-        if ui.button("Open…").clicked()
-            && let Some(path) = preset_dialog().pick_file()
-        {
-            remember(recent, path.clone());
-            request_open(workbench, path);
+        if ui.button("Open…").clicked() {
+            open_dialog(workbench, recent);
         }
         ui.menu_button("Recent", |ui| {
             if recent.is_empty() {
@@ -92,11 +106,8 @@ pub fn toolbar(
         if ui.button("Save as…").clicked() {
             save_as(workbench);
         }
-        if ui.button("Export…").clicked()
-            && let Some(dir) = rfd::FileDialog::new().pick_folder()
-            && let Err(error) = workbench.export(&dir)
-        {
-            workbench.error(error.to_string(), None);
+        if ui.button("Export…").clicked() {
+            export_dialog(workbench);
         }
         ui.separator();
         if ui.add_enabled(workbench.history.can_undo(), egui::Button::new("Undo")).on_hover_text("Ctrl+Z").clicked() {

@@ -340,6 +340,24 @@ impl Workbench {
         }
     }
 
+    /// Rebuilds every pass from its shader as it is on disk now (F5), as a
+    /// save of each would; the passes that fail keep their last good pipeline.
+    pub fn reload_all(&mut self) {
+        let Document::Built(renderer) = &mut self.document else { return };
+        let passes: Vec<String> = renderer.shader_files().into_values().flatten().collect();
+        let passes: std::collections::BTreeSet<String> = passes.into_iter().collect();
+        let mut failed = Vec::new();
+        for pass in &passes {
+            if let Err(error) = renderer.reload_pass(&self.gpu, pass) {
+                failed.push(error.to_string());
+            }
+        }
+        for error in &failed {
+            self.error(error.clone(), None);
+        }
+        self.info(format!("reloaded {} of {} passes from disk", passes.len() - failed.len(), passes.len()));
+    }
+
     /// The passes the panels show: only they, and what they depend on, run.
     /// Empty (nothing drawn yet) demands every enabled pass.
     pub fn set_demand(&mut self, shown: std::collections::BTreeSet<String>) {
