@@ -24,7 +24,14 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// A diagnostic at the byte `span` of `source`, or with no position.
     pub fn at(path: &str, source: &str, span: Option<naga::Span>, message: String) -> Self {
-        let location = span.filter(|span| span.is_defined()).map(|span| span.location(source));
+        // A span past the text, or inside a character, would panic naga's
+        // `location`: such a span is moved back to the last place it can mean.
+        let location = span.filter(|span| span.is_defined()).and_then(|span| {
+            let range = span.to_range()?;
+            let start = (0..=range.start.min(source.len())).rev().find(|&at| source.is_char_boundary(at))?;
+            let end = range.end.clamp(start, source.len());
+            Some(naga::Span::new(start as u32, end as u32).location(source))
+        });
         Self::from_location(path, source, location, message)
     }
 
@@ -186,6 +193,15 @@ mod tests {
         assert!(text.starts_with("broken.wgsl:3:"), "{text}");
         assert!(text.contains("return vec4<f32>(1.0) +;"), "{text}");
         assert!(text.contains('^'), "{text}");
+    }
+
+    #[test]
+    fn a_span_past_the_text_or_inside_a_character_is_placed_not_panicked_on() {
+        let text = "fn é() {}\n";
+        let beyond = Diagnostic::at("a.wgsl", text, Some(naga::Span::new(40, 44)), "x".into());
+        assert_eq!(beyond.line, Some(2));
+        let inside = Diagnostic::at("a.wgsl", text, Some(naga::Span::new(4, 5)), "x".into());
+        assert_eq!((inside.line, inside.column), (Some(1), Some(4)));
     }
 
     #[test]
