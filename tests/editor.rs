@@ -335,3 +335,23 @@ fn every_shortcut_in_the_help_overlay_does_what_it_says() {
         Some(&shaderlab::shader::ParamValue::Number(0.25))
     );
 }
+
+#[test]
+fn a_size_the_device_cannot_hold_is_refused_and_the_graph_stays() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    let limit = harness.state().workbench.gpu.device.limits().max_texture_dimension_2d;
+    let before = harness.state_mut().workbench.texture_data("combine").cloned().expect("combine");
+    let size = (limit + 1, 64);
+    harness.state_mut().workbench.edit_or_log("changing the size", |preset| {
+        preset.size = size;
+        Ok(())
+    });
+    harness.run_steps(2);
+    let workbench = &mut harness.state_mut().workbench;
+    assert_eq!(workbench.preset().size, (64, 48), "the edit is rolled back");
+    let refusal = workbench.log.last().map(|entry| entry.text.clone()).unwrap_or_default();
+    assert!(refusal.contains("refused") && refusal.contains(&format!("{}×64", limit + 1)), "{refusal}");
+    assert!(refusal.contains(&limit.to_string()), "names the device's limit: {refusal}");
+    assert_eq!(workbench.texture_data("combine").cloned().expect("combine"), before, "the previous graph renders on");
+}
