@@ -343,19 +343,16 @@ impl Workbench {
     /// Rebuilds every pass from its shader as it is on disk now (F5), as a
     /// save of each would; the passes that fail keep their last good pipeline.
     pub fn reload_all(&mut self) {
-        let Document::Built(renderer) = &mut self.document else { return };
-        let passes: Vec<String> = renderer.shader_files().into_values().flatten().collect();
-        let passes: std::collections::BTreeSet<String> = passes.into_iter().collect();
-        let mut failed = Vec::new();
-        for pass in &passes {
-            if let Err(error) = renderer.reload_pass(&self.gpu, pass) {
-                failed.push(error.to_string());
+        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
+        match reloader.reload_all(&self.gpu, renderer) {
+            Ok(events) => {
+                let count = events.len();
+                let failed = events.iter().filter(|event| matches!(event, ReloadEvent::Failed { .. })).count();
+                events.into_iter().for_each(|event| self.report(event));
+                self.info(format!("reloaded {} of {count} passes from disk", count - failed));
             }
+            Err(error) => self.error(error.to_string(), None),
         }
-        for error in &failed {
-            self.error(error.clone(), None);
-        }
-        self.info(format!("reloaded {} of {} passes from disk", passes.len() - failed.len(), passes.len()));
     }
 
     /// The passes the panels show: only they, and what they depend on, run.
@@ -416,34 +413,37 @@ impl Workbench {
             Ok(events) => events,
             Err(error) => return self.error(error.to_string(), None),
         };
-        for event in events {
-            match event {
-                ReloadEvent::Reloaded { pass, path, warnings, .. } => {
-                    self.pass_errors.remove(&pass);
-                    for warning in warnings {
-                        self.warning(warning);
-                    }
-                    self.info(format!("reloaded {pass} from {}", path.display()));
+        events.into_iter().for_each(|event| self.report(event));
+    }
+
+    /// Logs what a reload did to a pass, and keeps the pass's error row in step.
+    fn report(&mut self, event: ReloadEvent) {
+        match event {
+            ReloadEvent::Reloaded { pass, path, warnings, .. } => {
+                self.pass_errors.remove(&pass);
+                for warning in warnings {
+                    self.warning(warning);
                 }
-                ReloadEvent::Deleted { pass, path } => {
-                    let message =
-                        format!("{} was deleted; the last good pipeline is kept until it is back", path.display());
-                    self.pass_errors.insert(pass, message.clone());
-                    self.error(message, None);
-                }
-                ReloadEvent::Failed { pass, error, .. } => {
-                    let (text, location) = match &error {
-                        GraphError::Shader { pass, diagnostic } => (
-                            format!("pass {pass}: {}", diagnostic.render()),
-                            diagnostic
-                                .line
-                                .map(|line| (PathBuf::from(&diagnostic.path), line, diagnostic.column.unwrap_or(1))),
-                        ),
-                        other => (other.to_string(), None),
-                    };
-                    self.pass_errors.insert(pass, text.clone());
-                    self.error(text, location);
-                }
+                self.info(format!("reloaded {pass} from {}", path.display()));
+            }
+            ReloadEvent::Deleted { pass, path } => {
+                let message =
+                    format!("{} was deleted; the last good pipeline is kept until it is back", path.display());
+                self.pass_errors.insert(pass, message.clone());
+                self.error(message, None);
+            }
+            ReloadEvent::Failed { pass, error, .. } => {
+                let (text, location) = match &error {
+                    GraphError::Shader { pass, diagnostic } => (
+                        format!("pass {pass}: {}", diagnostic.render()),
+                        diagnostic
+                            .line
+                            .map(|line| (PathBuf::from(&diagnostic.path), line, diagnostic.column.unwrap_or(1))),
+                    ),
+                    other => (other.to_string(), None),
+                };
+                self.pass_errors.insert(pass, text.clone());
+                self.error(text, location);
             }
         }
     }

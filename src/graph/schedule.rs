@@ -26,7 +26,7 @@ pub enum WorkKind {
 #[derive(Clone, Debug)]
 pub struct PassFacts<'a> {
     /// The passes it reads, by index, in binding order.
-    pub inputs: Vec<usize>,
+    pub inputs: &'a [usize],
     /// Its status in the compiled plan.
     pub status: PassStatus,
     /// For a bypassed (disabled) pass: the input standing in for it.
@@ -244,7 +244,7 @@ mod tests {
 
         /// Every pass clean and needed.
         fn facts(&self) -> Vec<PassFacts<'_>> {
-            let pass = |inputs: Vec<usize>, kind, layout, zero_preserving, values| PassFacts {
+            let pass = |inputs: &'static [usize], kind, layout, zero_preserving, values| PassFacts {
                 inputs,
                 status: PassStatus::Ran,
                 bypassed: None,
@@ -257,10 +257,10 @@ mod tests {
                 cleared: false,
             };
             vec![
-                pass(vec![], WorkKind::Scene, &self.scene, false, &self.values[0]),
-                pass(vec![0], WorkKind::Filter, &self.bright, false, &self.values[1]),
-                pass(vec![1], WorkKind::Filter, &self.blur, true, &self.values[2]),
-                pass(vec![0, 2, 2, 2], WorkKind::Filter, &self.combine, false, &self.values[3]),
+                pass(&[], WorkKind::Scene, &self.scene, false, &self.values[0]),
+                pass(&[0], WorkKind::Filter, &self.bright, false, &self.values[1]),
+                pass(&[1], WorkKind::Filter, &self.blur, true, &self.values[2]),
+                pass(&[0, 2, 2, 2], WorkKind::Filter, &self.combine, false, &self.values[3]),
             ]
         }
     }
@@ -387,7 +387,7 @@ mod tests {
         let toon = layout("toon.wgsl", PassInterface::Scene);
         let facts = |values| {
             vec![PassFacts {
-                inputs: vec![],
+                inputs: &[],
                 status: PassStatus::Ran,
                 bypassed: None,
                 kind: WorkKind::Scene,

@@ -71,7 +71,32 @@ impl Reloader {
                 }
             }
         }
-        for (pass, path) in modified.into_iter().filter(|(pass, _)| !deleted.contains(pass)) {
+        let modified = modified.into_iter().filter(|(pass, _)| !deleted.contains(pass));
+        events.extend(self.reload(gpu, renderer, modified.collect())?);
+        Ok(events)
+    }
+
+    /// Reloads every pass built from a file on disk, as a save of each would (F5).
+    pub fn reload_all(&mut self, gpu: &GpuContext, renderer: &mut Renderer) -> Result<Vec<ReloadEvent>, WatchError> {
+        let mut passes: BTreeMap<String, PathBuf> = BTreeMap::new();
+        for (path, names) in &self.passes_of {
+            for pass in names {
+                passes.entry(pass.clone()).or_insert_with(|| path.clone());
+            }
+        }
+        self.reload(gpu, renderer, passes)
+    }
+
+    /// Rebuilds each pass from its shader (`path` the file that changed),
+    /// then watches what the shaders read now.
+    fn reload(
+        &mut self,
+        gpu: &GpuContext,
+        renderer: &mut Renderer,
+        passes: BTreeMap<String, PathBuf>,
+    ) -> Result<Vec<ReloadEvent>, WatchError> {
+        let mut events = Vec::new();
+        for (pass, path) in passes {
             let started = Instant::now();
             events.push(match renderer.reload_pass(gpu, &pass) {
                 Ok(warnings) => {

@@ -132,9 +132,11 @@ impl Renderer {
         let inputs = pass
             .inputs
             .iter()
-            .map(|input| {
-                self.index_of(input)
-                    .and_then(|i| self.slots[i].target.as_ref())
+            .zip(&self.inputs[index])
+            .map(|(input, &i)| {
+                self.slots[i]
+                    .target
+                    .as_ref()
                     .ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })
             })
             .collect::<Result<Vec<_>, _>>()?;

@@ -21,7 +21,7 @@ impl Renderer {
             .map(|(index, (slot, pass))| {
                 let work = slot.work.as_ref();
                 PassFacts {
-                    inputs: self.inputs[index].clone(),
+                    inputs: &self.inputs[index],
                     status: self.plan.statuses[index],
                     bypassed: self.plan.bypassed[index],
                     kind: work.map_or(WorkKind::Source, PassWork::kind),
