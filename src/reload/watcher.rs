@@ -65,13 +65,18 @@ impl ShaderWatcher {
         wake: impl Fn() + Send + 'static,
     ) -> Result<Self, WatchError> {
         let (sender, events) = channel();
-        let mut watcher = notify::recommended_watcher(move |event| {
+        let files: BTreeSet<PathBuf> = files.into_iter().map(|file| canonical(&file)).collect();
+        let watched = files.clone();
+        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+            // The folders also see reads and other files: those wake nobody.
+            if event.as_ref().is_ok_and(|event| !concerns(event, &watched)) {
+                return;
+            }
             // The receiver lives as long as the watcher; a failed send means it is being dropped.
             let _ = sender.send(event);
             wake();
         })
         .map_err(|e| WatchError::Start(e.to_string()))?;
-        let files: BTreeSet<PathBuf> = files.into_iter().map(|file| canonical(&file)).collect();
         let folders: BTreeSet<PathBuf> = files.iter().filter_map(|file| file.parent().map(Path::to_path_buf)).collect();
         for folder in &folders {
             watcher
@@ -120,17 +125,17 @@ impl ShaderWatcher {
 
     fn collect(&self, event: notify::Result<notify::Event>, touched: &mut BTreeSet<PathBuf>) -> Result<(), WatchError> {
         let event = event.map_err(|e| WatchError::Failed(e.to_string()))?;
-        if matches!(event.kind, notify::EventKind::Access(_)) {
-            return Ok(());
-        }
-        for path in event.paths {
-            let path = canonical(&path);
-            if self.files.contains(&path) {
-                touched.insert(path);
-            }
+        if concerns(&event, &self.files) {
+            touched.extend(event.paths.iter().map(|path| canonical(path)).filter(|path| self.files.contains(path)));
         }
         Ok(())
     }
+}
+
+/// Whether `event` may have changed one of `files`: not a read, and about one of them.
+fn concerns(event: &notify::Event, files: &BTreeSet<PathBuf>) -> bool {
+    !matches!(event.kind, notify::EventKind::Access(_))
+        && event.paths.iter().any(|path| files.contains(&canonical(path)))
 }
 
 #[cfg(test)]
@@ -159,5 +164,31 @@ mod tests {
         assert_eq!(changes.get(&canonical(&file)), Some(&FileChange::Deleted));
         std::fs::write(dir.path().join("other.txt"), "x").expect("write");
         assert!(watcher.wait(Duration::from_millis(200)).expect("waits").is_empty(), "other files are not reported");
+    }
+
+    #[test]
+    fn reads_and_other_files_wake_nobody() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let file = dir.path().join("a.wgsl");
+        std::fs::write(&file, "one").expect("write");
+        let wakes = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+        let counter = std::sync::Arc::clone(&wakes);
+        let _watcher = ShaderWatcher::with_wakeup([file.clone()], Duration::from_millis(30), move || {
+            counter.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        })
+        .expect("watches");
+        for _ in 0..5 {
+            std::fs::read_to_string(&file).expect("reads");
+        }
+        std::fs::write(dir.path().join("other.txt"), "x").expect("write");
+        std::thread::sleep(Duration::from_millis(200));
+        assert_eq!(
+            wakes.load(std::sync::atomic::Ordering::SeqCst),
+            0,
+            "a read or another file is no reason to repaint"
+        );
+        std::fs::write(&file, "two").expect("write");
+        std::thread::sleep(Duration::from_millis(200));
+        assert!(wakes.load(std::sync::atomic::Ordering::SeqCst) > 0, "a save wakes");
     }
 }
