@@ -2,9 +2,8 @@
 //! renderer on the real (software) adapter: select a pass, toggle it, change
 //! a parameter through its widget, probe a pixel in the inspector, break a
 //! shader on disk and watch the row turn to error while the picture stays.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};

@@ -1,8 +1,7 @@
 //! The stress suite in its bounded form: every case but the heavy ones (a
 //! million-triangle mesh) at the cases' small sizes, on the real adapter.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::stress::{CaseSelection, Verdict, run_cases};
 

@@ -2,9 +2,8 @@
 //! parameter reruns its pass and what lies downstream, the camera reruns
 //! everything that depends on the scene — and the picture is the same as a
 //! full render of the changed preset.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::graph::{FrameReport, PassStatus, RenderRequest, Renderer};
 use shaderlab::shader::ParamValue;

@@ -2,9 +2,8 @@
 //! same taps, the same bilinear sampling, the same downsampling), fed the
 //! test image; and the benchmark itself in a smoke mode so it cannot rot.
 //! Bounds: rgba16float rounding, as in bloom_reference.rs.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::bench::{bright_halvings, fit_weights, halvings_for, level_sigmas};
 use shaderlab::reference::{

@@ -4,7 +4,6 @@
 //! its first lines which pass it is written for, the line the error must be
 //! reported at, and a part of the message. Every error names a line and a
 //! column; nothing may panic.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 use std::path::Path;
 

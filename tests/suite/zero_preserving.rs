@@ -4,9 +4,8 @@
 //! ranges. The engine clears such a pass instead of running it while its
 //! inputs are known to be zero, so a false claim would change pictures; a new
 //! shader with one fails here.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::gpu::TextureData;
 use shaderlab::graph::{RenderRequest, Renderer};

@@ -2,9 +2,8 @@
 //! off (`@specialise`) compiles a pipeline without that term through a WGSL
 //! override constant, cached per combination — and the picture is the one
 //! the general pipeline draws (a copy of the shader without the annotation).
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -1,8 +1,7 @@
 //! Hot reload with real files in a temporary folder and real notify, through
 //! `shaderlab watch` as an author would run it beside their own editor.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};

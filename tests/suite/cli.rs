@@ -1,9 +1,8 @@
 //! The command line as tests outside the project use it (the README's contract): real
 //! binary, real files, real adapter. Errors must be one readable line naming
 //! the file or the passes, a non-zero exit, and never a panic.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::Output;

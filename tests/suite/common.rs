@@ -1,7 +1,5 @@
 //! Helpers the end-to-end tests share: the GPU, the project's folders, and
 //! building a preset from the project as the command line would.
-#![allow(dead_code)]
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

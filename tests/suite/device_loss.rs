@@ -2,9 +2,8 @@
 //! with `Device::destroy` on the real adapter: the next frame, readback or
 //! build reports `GpuError::DeviceLost` instead of hanging or panicking, and
 //! the command line maps it to exit status 3.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::gpu::GpuError;
 use shaderlab::graph::{RenderRequest, Renderer};

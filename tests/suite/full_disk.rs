@@ -3,9 +3,8 @@
 //! partial folder or file behind, and leave an earlier export or image as it
 //! was. Mounting needs root (CI runs as root); elsewhere the test says it
 //! could not mount and checks nothing.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -2,9 +2,8 @@
 //! and the engine's modules renders, reports an error inside the imported
 //! file at that file's line (in the library and on the command line),
 //! reloads when the imported file is saved, and exports with it.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::Path;

@@ -6,9 +6,8 @@
 //! Bounds (lavapipe, llvmpipe 15): the passes write rgba16float, whose
 //! rounding step is 4.9e-4 relative; the figures measured are printed with
 //! `cargo test --test bloom_reference -- --nocapture`.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::reference::{box_blur, bright_pass, combine, compare, gaussian_blur, gaussian_blur_2d};
 

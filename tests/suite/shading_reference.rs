@@ -5,9 +5,8 @@
 //! of 4.9e-4; 2.4e-4 rounding error per value near 0.5–1) and shades in f32.
 //! Lavapipe (llvmpipe 15, 256 bits) measured max abs errors of a few 1e-4 on
 //! the Phong and Gouraud images; the bounds leave a factor of about 3.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use shaderlab::graph::{RenderRequest, Renderer, ramp_values};
 use shaderlab::reference::{Image64, ShadingModel, capture_gbuffer, compare, shade_gbuffer};

@@ -1,9 +1,8 @@
 //! Presets as files: every bundled preset renders, the format round-trips to
 //! the byte, no input makes the loader panic, and an exported folder renders
 //! to the same pixels wherever it is moved.
-#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

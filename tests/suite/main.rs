@@ -1,0 +1,21 @@
+//! The integration suite, one binary: the command line, the editor, the references
+//! and the stress cases against the real software adapter. One binary links the
+//! engine once instead of once per file, which is most of a fresh build's time.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // A test fails by panicking.
+
+mod bench_variants;
+mod bloom_reference;
+mod cli;
+mod common;
+mod device_loss;
+mod editor;
+mod full_disk;
+mod imports;
+mod incremental;
+mod invalid_shaders;
+mod presets;
+mod reload;
+mod shading_reference;
+mod specialisation;
+mod stress;
+mod zero_preserving;
