@@ -51,6 +51,17 @@ pub fn srgb_to_linear(encoded: f32) -> f32 {
     if encoded <= 0.040_45 { encoded / 12.92 } else { ((encoded + 0.055) / 1.055).powf(2.4) }
 }
 
+/// A linear value as a display shows it: clamped to 0…1 (NaN as 0, ±∞ at
+/// the ends) and sRGB-encoded.
+pub fn linear_to_srgb_clamped(linear: f32) -> f32 {
+    linear_to_srgb(if linear.is_nan() { 0.0 } else { linear.clamp(0.0, 1.0) })
+}
+
+/// A value in 0…1 as an 8-bit code (NaN as 0, out-of-range values clamped).
+pub fn to_byte(value: f32) -> u8 {
+    ((if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) }) * 255.0).round() as u8
+}
+
 /// Writes `data` to `path` as PNG or EXR, chosen by the extension.
 pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
     let kind = ImageKind::of(path).ok_or_else(|| ImageError::new(path, "the file name must end in .png or .exr"))?;
@@ -67,12 +78,13 @@ pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
                 .texels
                 .iter()
                 .flat_map(|texel| {
-                    let encode = |value: f32, srgb: bool| {
-                        // NaN becomes 0 here; clamp keeps ±∞ and out-of-range values at the ends.
-                        let value = if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) };
-                        ((if srgb { linear_to_srgb(value) } else { value }) * 255.0).round() as u8
-                    };
-                    [encode(texel[0], true), encode(texel[1], true), encode(texel[2], true), encode(texel[3], false)]
+                    let [r, g, b, a] = *texel;
+                    [
+                        to_byte(linear_to_srgb_clamped(r)),
+                        to_byte(linear_to_srgb_clamped(g)),
+                        to_byte(linear_to_srgb_clamped(b)),
+                        to_byte(a),
+                    ]
                 })
                 .collect();
             image::RgbaImage::from_raw(data.width, data.height, raw)
@@ -91,6 +103,20 @@ pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
 
 /// Reads a PNG (decoded from sRGB to linear) or EXR (as stored) file.
 pub fn read_image(path: &Path) -> Result<TextureData, ImageError> {
+    let (mut data, kind) = read_stored(path)?;
+    if kind == ImageKind::Png {
+        for texel in &mut data.texels {
+            for channel in &mut texel[..3] {
+                *channel = srgb_to_linear(*channel);
+            }
+        }
+    }
+    Ok(data)
+}
+
+/// Reads a PNG or EXR file's values as stored: a PNG's 8-bit codes over
+/// 255 (still sRGB-encoded), an EXR's floats.
+pub fn read_stored(path: &Path) -> Result<(TextureData, ImageKind), ImageError> {
     let kind = ImageKind::of(path).ok_or_else(|| ImageError::new(path, "only .png and .exr images can be read"))?;
     let image = image::ImageReader::open(path)
         .map_err(|e| ImageError::new(path, format!("cannot open it: {e}")))?
@@ -105,18 +131,8 @@ pub fn read_image(path: &Path) -> Result<TextureData, ImageError> {
     if width == 0 || height == 0 {
         return Err(ImageError::new(path, "the image is empty"));
     }
-    let float = image.to_rgba32f();
-    let texels = float
-        .pixels()
-        .map(|pixel| {
-            let [r, g, b, a] = pixel.0;
-            match kind {
-                ImageKind::Png => [srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b), a],
-                ImageKind::Exr => [r, g, b, a],
-            }
-        })
-        .collect();
-    Ok(TextureData { width, height, texels })
+    let texels = image.to_rgba32f().pixels().map(|pixel| pixel.0).collect();
+    Ok((TextureData { width, height, texels }, kind))
 }
 
 #[cfg(test)]

@@ -14,6 +14,7 @@
 pub mod app;
 pub mod bench;
 pub mod commands;
+pub mod compare;
 pub mod gpu;
 pub mod graph;
 pub mod image_file;

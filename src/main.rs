@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, export, render, stress, watch};
+use shaderlab::commands::{bench, check, diff, export, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::JobOptions;
 
@@ -90,6 +90,24 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Compare image B with image A (PNG or EXR): max abs, mean abs, rel RMS,
+    /// PSNR and FLIP. Exit 0 within the limits given, 1 above one, 2 on an error.
+    Diff {
+        a: PathBuf,
+        b: PathBuf,
+        /// Print one JSON object instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Write FLIP's error map as a heat map (magma).
+        #[arg(long, value_name = "OUT.png")]
+        heatmap: Option<PathBuf>,
+        /// Fail (exit 1) when FLIP's mean is above this.
+        #[arg(long, value_name = "X")]
+        max_flip: Option<f64>,
+        /// Fail (exit 1) when the relative RMS error is above this.
+        #[arg(long, value_name = "X")]
+        max_rel_rms: Option<f64>,
+    },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
         #[arg(required = true)]
@@ -133,6 +151,9 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 
 /// Exit status when no GPU adapter exists at all.
 const NO_ADAPTER: u8 = 2;
+
+/// Exit status of `diff` when the images could not be compared (1 is a limit exceeded).
+const DIFF_TROUBLE: u8 = 2;
 
 /// Exit status when the GPU was lost while the command ran.
 const DEVICE_LOST: u8 = 3;
@@ -184,6 +205,17 @@ fn main() -> ExitCode {
         None => shaderlab::app::run(&cli.preset, cli.screenshot).map_err(anyhow::Error::from),
         Some(Command::Check { paths }) => {
             return if check::run(&paths) { ExitCode::SUCCESS } else { ExitCode::FAILURE };
+        }
+        Some(Command::Diff { a, b, json, heatmap, max_flip, max_rel_rms }) => {
+            let args = diff::DiffArgs { a, b, json, heatmap, max_flip, max_rel_rms };
+            return match diff::run(&args, &mut std::io::stdout()) {
+                Ok(true) => ExitCode::SUCCESS,
+                Ok(false) => ExitCode::FAILURE,
+                Err(error) => {
+                    eprintln!("error: {error:#}");
+                    ExitCode::from(DIFF_TROUBLE)
+                }
+            };
         }
         Some(Command::Watch { preset, output, options }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)

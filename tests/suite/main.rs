@@ -8,6 +8,7 @@ mod bloom_reference;
 mod cli;
 mod common;
 mod device_loss;
+mod diff;
 mod editor;
 mod full_disk;
 mod imports;
