@@ -11,6 +11,7 @@ use egui_dock::{DockArea, DockState, Style};
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout};
 use super::pass_list::PassList;
+use super::recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot};
 use super::shortcuts::{Command, help_overlay, pressed};
 use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
 use super::viewport::Viewport;
@@ -66,6 +67,11 @@ pub struct EditorApp {
     screenshot: Option<Screenshot>,
     /// The user chose to close despite unsaved changes.
     close_confirmed: bool,
+    /// Where the state goes when the device is lost and the window closes
+    /// to reopen on a new one (`app::run` reads it).
+    pub recovery: RecoverySlot,
+    /// Device losses recovered from before this window.
+    losses: u32,
 }
 
 impl EditorApp {
@@ -76,7 +82,40 @@ impl EditorApp {
         preset: &Path,
         screenshot: Option<(PathBuf, ScreenshotOutcome)>,
     ) -> Result<Self, EditorError> {
-        let render_state = cc.wgpu_render_state.clone().ok_or(EditorError::NoWgpu)?;
+        let (gpu, wake) = Self::device(cc)?;
+        let workbench = Workbench::open(gpu, preset, wake)?;
+        let storage = cc.storage;
+        let mut recent: Vec<PathBuf> = storage.and_then(|s| eframe::get_value(s, RECENT_KEY)).unwrap_or_default();
+        if let Ok(path) = std::path::absolute(preset) {
+            remember(&mut recent, path);
+        }
+        let panels = PanelState {
+            dock: storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).unwrap_or_else(default_layout),
+            pass_list: PassList::default(),
+            viewport: Viewport::default(),
+            inspector: Inspector::default(),
+            recent,
+            playing: false,
+            started: Instant::now(),
+        };
+        Self::assemble(cc, workbench, panels, 0, screenshot)
+    }
+
+    /// Reopens what a window whose device was lost kept, on the new device
+    /// eframe made for this window: the graph is rebuilt from the preset as edited.
+    pub fn recovered(
+        cc: &eframe::CreationContext<'_>,
+        recovery: Recovery,
+        screenshot: Option<(PathBuf, ScreenshotOutcome)>,
+    ) -> Result<Self, EditorError> {
+        let (gpu, wake) = Self::device(cc)?;
+        let workbench = Workbench::recovered(gpu, recovery.workbench, wake);
+        Self::assemble(cc, workbench, recovery.panels, recovery.losses, screenshot)
+    }
+
+    /// The device eframe made for this window, and how other threads wake it.
+    fn device(cc: &eframe::CreationContext<'_>) -> Result<(GpuContext, Arc<dyn Fn() + Send + Sync>), EditorError> {
+        let render_state = cc.wgpu_render_state.as_ref().ok_or(EditorError::NoWgpu)?;
         let gpu = GpuContext::from_parts(
             render_state.instance.clone(),
             render_state.adapter.clone(),
@@ -84,29 +123,67 @@ impl EditorApp {
             render_state.queue.clone(),
         );
         let ctx = cc.egui_ctx.clone();
-        let workbench = Workbench::open(gpu, preset, Arc::new(move || ctx.request_repaint()))?;
-        let views = Views::new(&workbench)?;
-        let storage = cc.storage;
-        let dock = storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).unwrap_or_else(default_layout);
-        let mut recent: Vec<PathBuf> = storage.and_then(|s| eframe::get_value(s, RECENT_KEY)).unwrap_or_default();
-        if let Ok(path) = std::path::absolute(preset) {
-            remember(&mut recent, path);
-        }
+        Ok((gpu, Arc::new(move || ctx.request_repaint())))
+    }
+
+    fn assemble(
+        cc: &eframe::CreationContext<'_>,
+        workbench: Workbench,
+        panels: PanelState,
+        losses: u32,
+        screenshot: Option<(PathBuf, ScreenshotOutcome)>,
+    ) -> Result<Self, EditorError> {
+        let render_state = cc.wgpu_render_state.clone().ok_or(EditorError::NoWgpu)?;
         Ok(Self {
+            views: Views::new(&workbench)?,
             workbench,
-            views,
             render_state,
-            dock,
-            pass_list: PassList::default(),
-            viewport: Viewport::default(),
-            inspector: Inspector::default(),
-            recent,
-            playing: false,
+            dock: panels.dock,
+            pass_list: panels.pass_list,
+            viewport: panels.viewport,
+            inspector: panels.inspector,
+            recent: panels.recent,
+            playing: panels.playing,
             help_open: false,
-            started: Instant::now(),
+            started: panels.started,
             screenshot: screenshot.map(|(path, outcome)| Screenshot { path, requested: false, outcome }),
             close_confirmed: false,
+            recovery: RecoverySlot::default(),
+            losses,
         })
+    }
+
+    /// True once the state has been handed over for a new window.
+    fn closing_for_recovery(&self) -> bool {
+        self.recovery.lock().map_or(true, |slot| slot.is_some())
+    }
+
+    /// On a lost device, keeps everything in `recovery` and closes the
+    /// window so that `app::run` reopens it on a new device. Returns true
+    /// when the window is closing for that.
+    fn recover_from_loss(&mut self, ctx: &egui::Context) -> bool {
+        if self.closing_for_recovery() {
+            return true;
+        }
+        let Some(reason) = self.workbench.gpu.poll_lost() else { return false };
+        if self.losses >= MAX_RECOVERIES || self.close_confirmed {
+            return false;
+        }
+        self.workbench.error(format!("the GPU was lost ({reason}); recreating it: the window reopens as it was"), None);
+        let panels = PanelState {
+            dock: std::mem::replace(&mut self.dock, default_layout()),
+            pass_list: std::mem::take(&mut self.pass_list),
+            viewport: std::mem::take(&mut self.viewport),
+            inspector: std::mem::take(&mut self.inspector).without_gpu_objects(),
+            recent: std::mem::take(&mut self.recent),
+            playing: self.playing,
+            started: self.started,
+        };
+        let recovery = Recovery { workbench: self.workbench.take_recovery(), panels, losses: self.losses + 1 };
+        *self.recovery.lock().unwrap_or_else(|poisoned| poisoned.into_inner()) = Some(Box::new(recovery));
+        self.close_confirmed = true;
+        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        true
     }
 
     fn take_screenshot_when_ready(&mut self, ctx: &egui::Context) {
@@ -180,6 +257,11 @@ impl EditorApp {
         }
     }
 
+    /// Puts the panels back where they first were (the toolbar's Reset layout).
+    pub fn reset_layout(&mut self) {
+        self.dock = default_layout();
+    }
+
     /// Brings the inspector to the front of its dock node, or the viewport
     /// back where the inspector is in front.
     fn toggle_inspector(&mut self) {
@@ -203,6 +285,9 @@ impl EditorApp {
 impl eframe::App for EditorApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if self.recover_from_loss(&ctx) {
+            return;
+        }
         self.shortcuts(&ctx);
         if self.playing
             && let Some(renderer) = self.workbench.renderer_mut()
@@ -224,7 +309,7 @@ impl eframe::App for EditorApp {
         egui::Panel::top("toolbar").show(ui, |ui| {
             let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing);
             if actions.reset_layout {
-                self.dock = default_layout();
+                self.reset_layout();
             }
         });
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
@@ -243,6 +328,7 @@ impl eframe::App for EditorApp {
                 .show_close_buttons(false)
                 .show_inside(ui, &mut panels);
         });
+        self.views.release_undrawn(&self.render_state);
         help_overlay(&ctx, &mut self.help_open);
         if unsaved_dialog(&ctx, &mut self.workbench) {
             self.close_confirmed = true;
@@ -262,6 +348,10 @@ impl eframe::App for EditorApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        if self.closing_for_recovery() {
+            // The layout travels to the next window, which saves it.
+            return;
+        }
         eframe::set_value(storage, LAYOUT_KEY, &self.dock);
         eframe::set_value(storage, RECENT_KEY, &self.recent);
     }

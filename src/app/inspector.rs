@@ -49,6 +49,18 @@ pub struct Inspector {
 }
 
 impl Inspector {
+    /// The inspector without what lives on the device (the pinned snapshot),
+    /// for a new device: a split against the snapshot compares with its pass.
+    pub fn without_gpu_objects(mut self) -> Self {
+        if let Some((pass, _)) = self.snapshot.take()
+            && let Some(split) = &mut self.split
+            && split.b == Compare::Snapshot
+        {
+            split.b = Compare::Pass(pass);
+        }
+        self
+    }
+
     /// Turns the A/B split on (the first shown pass against the last) or off.
     pub fn toggle_split(&mut self) {
         self.split = match self.split {

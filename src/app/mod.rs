@@ -13,6 +13,8 @@ mod layout;
 mod log_panel;
 mod parameters;
 mod pass_list;
+mod recovery;
+mod reloading;
 mod shortcuts;
 mod timings;
 mod toolbar;
@@ -28,6 +30,7 @@ pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
 pub use graph_edits::Refusal;
 pub use history::History;
 pub use inspector::{Compare, Inspector, Split, texel_at};
+pub use recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot, WorkbenchRecovery};
 pub use shortcuts::{Command, SHORTCUTS, Shortcut};
 pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};
 
@@ -40,29 +43,42 @@ pub fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
 }
 
 /// Opens the editor on `preset`; with `screenshot`, captures the window to
-/// that PNG once every pass has rendered, and closes.
+/// that PNG once every pass has rendered, and closes. A window whose device
+/// is lost closes with its state kept, and a new one opens on a new device.
 pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> Result<(), EditorError> {
     let outcome: ScreenshotOutcome = Arc::default();
-    let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default().with_title("shaderlab").with_inner_size([1400.0, 900.0]),
-        renderer: eframe::Renderer::Wgpu,
-        wgpu_options: wgpu_configuration(),
-        // A screenshot run must not pick up (or overwrite) a user's saved layout.
-        persist_window: screenshot.is_none(),
-        ..Default::default()
-    };
-    let preset = preset.to_path_buf();
-    let capture = screenshot.clone().map(|path| (path, Arc::clone(&outcome)));
-    eframe::run_native(
-        "shaderlab",
-        options,
-        Box::new(move |cc| {
-            EditorApp::new(cc, &preset, capture)
-                .map(|app| Box::new(app) as Box<dyn eframe::App>)
-                .map_err(|reason| reason.into())
-        }),
-    )
-    .map_err(|error| EditorError::Window(error.to_string()))?;
+    let mut resumed: Option<Box<Recovery>> = None;
+    loop {
+        let options = eframe::NativeOptions {
+            viewport: egui::ViewportBuilder::default().with_title("shaderlab").with_inner_size([1400.0, 900.0]),
+            renderer: eframe::Renderer::Wgpu,
+            wgpu_options: wgpu_configuration(),
+            // A screenshot run must not pick up (or overwrite) a user's saved layout.
+            persist_window: screenshot.is_none(),
+            ..Default::default()
+        };
+        let slot = RecoverySlot::default();
+        let (preset, capture, handed_over) = (preset.to_path_buf(), screenshot.clone(), Arc::clone(&slot));
+        let capture = capture.map(|path| (path, Arc::clone(&outcome)));
+        let kept = resumed.take();
+        eframe::run_native(
+            "shaderlab",
+            options,
+            Box::new(move |cc| {
+                let mut app = match kept {
+                    Some(recovery) => EditorApp::recovered(cc, *recovery, capture)?,
+                    None => EditorApp::new(cc, &preset, capture)?,
+                };
+                app.recovery = handed_over;
+                Ok(Box::new(app) as Box<dyn eframe::App>)
+            }),
+        )
+        .map_err(|error| EditorError::Window(error.to_string()))?;
+        resumed = slot.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take();
+        if resumed.is_none() {
+            break;
+        }
+    }
     if screenshot.is_some() {
         // A poisoned lock still holds the outcome the capture wrote.
         return outcome

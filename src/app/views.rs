@@ -30,6 +30,8 @@ pub struct Views {
     views: HashMap<String, View>,
     /// The passes shown since the last `take_shown`.
     shown: BTreeSet<String>,
+    /// The places drawn since the last `release_undrawn`.
+    drawn_slots: BTreeSet<String>,
 }
 
 /// A shown texture: its egui id and its size in texels.
@@ -41,12 +43,34 @@ pub struct Shown {
 
 impl Views {
     pub fn new(workbench: &Workbench) -> Result<Self, crate::gpu::GpuError> {
-        Ok(Self { pipeline: DisplayPipeline::new(&workbench.gpu)?, views: HashMap::new(), shown: BTreeSet::new() })
+        Ok(Self {
+            pipeline: DisplayPipeline::new(&workbench.gpu)?,
+            views: HashMap::new(),
+            shown: BTreeSet::new(),
+            drawn_slots: BTreeSet::new(),
+        })
     }
 
     /// Counts `pass` as shown without drawing it (a table of its values).
     pub fn mark_shown(&mut self, pass: &str) {
         self.shown.insert(pass.to_string());
+    }
+
+    /// Frees the views of places not drawn since the last call (a pass
+    /// removed, a cell no longer in the grid, a tab behind another), so that
+    /// what the editor holds on the GPU follows what it shows.
+    pub fn release_undrawn(&mut self, render_state: &egui_wgpu::RenderState) {
+        let drawn = std::mem::take(&mut self.drawn_slots);
+        let undrawn: Vec<String> = self.views.keys().filter(|slot| !drawn.contains(*slot)).cloned().collect();
+        if undrawn.is_empty() {
+            return;
+        }
+        let mut renderer = render_state.renderer.write();
+        for slot in undrawn {
+            if let Some(view) = self.views.remove(&slot) {
+                renderer.free_texture(&view.id);
+            }
+        }
     }
 
     /// The passes shown since the last call: what the panels need rendered.
@@ -80,6 +104,7 @@ impl Views {
         workbench: &Workbench,
         render_state: &egui_wgpu::RenderState,
     ) -> Option<Shown> {
+        self.drawn_slots.insert(slot.to_string());
         let size = (source.width(), source.height());
         let gpu = &workbench.gpu;
         let needs_new = self.views.get(slot).is_none_or(|view| (view.texture.width(), view.texture.height()) != size);

@@ -6,7 +6,6 @@
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::Duration;
 
 use super::graph_edits::{self, Refusal};
 use super::history::History;
@@ -14,7 +13,7 @@ use crate::gpu::{GpuContext, TextureData, TextureStats};
 use crate::graph::{FrameReport, GraphError, PassStatus, RenderRequest, Renderer};
 use crate::job::{Job, JobError};
 use crate::preset::{Preset, SceneSettings, load_preset, save_preset, to_text};
-use crate::reload::{ReloadEvent, Reloader};
+use crate::reload::Reloader;
 use crate::shader::ParamValue;
 
 /// How many frames the timings panel keeps.
@@ -75,7 +74,7 @@ pub struct Workbench {
     /// The preset as edited, held by its renderer once it builds.
     pub(super) document: Document,
     /// The text last saved or loaded, to tell whether there are unsaved changes.
-    saved_text: String,
+    pub(super) saved_text: String,
     /// The selected pass.
     pub selected: Option<String>,
     pub log: Vec<LogEntry>,
@@ -91,7 +90,7 @@ pub struct Workbench {
     pub pending: Option<Pending>,
     /// Undo and redo of the changes to the preset.
     pub history: History,
-    reloader: Option<Reloader>,
+    pub(super) reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
     readbacks: HashMap<String, (u64, TextureData)>,
@@ -107,11 +106,28 @@ impl Workbench {
         wake: Arc<dyn Fn() + Send + Sync>,
     ) -> Result<Self, crate::preset::PresetError> {
         let preset = load_preset(path)?;
+        let saved_text = to_text(&preset).unwrap_or_default();
+        let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut workbench = Self::start(gpu, preset, Some(path.to_path_buf()), base_dir, saved_text, wake);
+        workbench.info(format!("opened {}", path.display()));
+        Ok(workbench)
+    }
+
+    /// A workbench on `preset`, built where it builds; `saved_text` is the
+    /// text on disk that tells unsaved changes.
+    pub(super) fn start(
+        gpu: GpuContext,
+        preset: Preset,
+        preset_path: Option<PathBuf>,
+        base_dir: PathBuf,
+        saved_text: String,
+        wake: Arc<dyn Fn() + Send + Sync>,
+    ) -> Self {
         let mut workbench = Self {
             gpu,
-            preset_path: Some(path.to_path_buf()),
-            base_dir: path.parent().map(Path::to_path_buf).unwrap_or_default(),
-            saved_text: to_text(&preset).unwrap_or_default(),
+            preset_path,
+            base_dir,
+            saved_text,
             selected: Some(preset.output.clone()),
             log: Vec::new(),
             pass_errors: BTreeMap::new(),
@@ -130,8 +146,7 @@ impl Workbench {
             Ok(renderer) => workbench.install(renderer),
             Err(error) => workbench.error(error.to_string(), None),
         }
-        workbench.info(format!("opened {}", path.display()));
-        Ok(workbench)
+        workbench
     }
 
     /// Replaces the current preset with the one at `path`; on failure the
@@ -340,21 +355,6 @@ impl Workbench {
         }
     }
 
-    /// Rebuilds every pass from its shader as it is on disk now (F5), as a
-    /// save of each would; the passes that fail keep their last good pipeline.
-    pub fn reload_all(&mut self) {
-        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
-        match reloader.reload_all(&self.gpu, renderer) {
-            Ok(events) => {
-                let count = events.len();
-                let failed = events.iter().filter(|event| matches!(event, ReloadEvent::Failed { .. })).count();
-                events.into_iter().for_each(|event| self.report(event));
-                self.info(format!("reloaded {} of {count} passes from disk", count - failed));
-            }
-            Err(error) => self.error(error.to_string(), None),
-        }
-    }
-
     /// The passes the panels show: only they, and what they depend on, run.
     /// Empty (nothing drawn yet) demands every enabled pass.
     pub fn set_demand(&mut self, shown: std::collections::BTreeSet<String>) {
@@ -367,7 +367,8 @@ impl Workbench {
     /// pass ran (the views then need redrawing).
     pub fn frame(&mut self) -> bool {
         if let Some(reason) = self.gpu.lost() {
-            // Nothing runs on a lost device; say so once. Recreating it is not built yet.
+            // Nothing runs on a lost device; say so once. The editor recovers
+            // on a new device (`recovery`) until the device has failed too often.
             if !self.device_lost_reported {
                 self.device_lost_reported = true;
                 self.error(
@@ -403,47 +404,6 @@ impl Workbench {
             Err(error) => {
                 self.error(error.to_string(), None);
                 false
-            }
-        }
-    }
-
-    fn poll_reload(&mut self) {
-        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
-        let events = match reloader.poll(&self.gpu, renderer, Duration::ZERO) {
-            Ok(events) => events,
-            Err(error) => return self.error(error.to_string(), None),
-        };
-        events.into_iter().for_each(|event| self.report(event));
-    }
-
-    /// Logs what a reload did to a pass, and keeps the pass's error row in step.
-    fn report(&mut self, event: ReloadEvent) {
-        match event {
-            ReloadEvent::Reloaded { pass, path, warnings, .. } => {
-                self.pass_errors.remove(&pass);
-                for warning in warnings {
-                    self.warning(warning);
-                }
-                self.info(format!("reloaded {pass} from {}", path.display()));
-            }
-            ReloadEvent::Deleted { pass, path } => {
-                let message =
-                    format!("{} was deleted; the last good pipeline is kept until it is back", path.display());
-                self.pass_errors.insert(pass, message.clone());
-                self.error(message, None);
-            }
-            ReloadEvent::Failed { pass, error, .. } => {
-                let (text, location) = match &error {
-                    GraphError::Shader { pass, diagnostic } => (
-                        format!("pass {pass}: {}", diagnostic.render()),
-                        diagnostic
-                            .line
-                            .map(|line| (PathBuf::from(&diagnostic.path), line, diagnostic.column.unwrap_or(1))),
-                    ),
-                    other => (other.to_string(), None),
-                };
-                self.pass_errors.insert(pass, text.clone());
-                self.error(text, location);
             }
         }
     }

@@ -149,6 +149,16 @@ impl GpuContext {
         self.lost.lock().map_or_else(|poisoned| poisoned.into_inner().clone(), |lost| lost.clone())
     }
 
+    /// Asks wgpu, without waiting, to notice a loss (its callback runs when
+    /// the device is polled or work is submitted), then says why it was lost.
+    pub fn poll_lost(&self) -> Option<String> {
+        if self.lost().is_none() {
+            // An error here is the loss itself or nothing to poll; either way `lost` tells.
+            let _ = self.device.poll(wgpu::PollType::Poll);
+        }
+        self.lost()
+    }
+
     /// An error if the device is lost: work on it would fail or hang.
     fn check_alive(&self) -> Result<(), GpuError> {
         self.lost().map_or(Ok(()), |reason| Err(GpuError::DeviceLost(reason)))

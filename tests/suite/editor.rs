@@ -16,7 +16,7 @@ use shaderlab::graph::PassStatus;
 
 /// A copy of the seed's bloom at a small size in a temporary folder, with
 /// its bright pass reading a shader copied beside it (for the reload test).
-fn small_bloom(dir: &Path) -> PathBuf {
+pub fn small_bloom(dir: &Path) -> PathBuf {
     std::fs::create_dir_all(dir.join("shaders")).expect("folder");
     std::fs::copy(common::project("shaders/brightpass.wgsl"), dir.join("shaders/brightpass.wgsl")).expect("copy");
     let text = std::fs::read_to_string(common::project("presets/bloom-seed.ron"))
@@ -28,7 +28,7 @@ fn small_bloom(dir: &Path) -> PathBuf {
     path
 }
 
-fn editor(preset: &Path) -> Harness<'static, EditorApp> {
+pub fn editor(preset: &Path) -> Harness<'static, EditorApp> {
     let preset = preset.to_path_buf();
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 860.0))
@@ -354,3 +354,4 @@ fn a_size_the_device_cannot_hold_is_refused_and_the_graph_stays() {
     assert!(refusal.contains(&limit.to_string()), "names the device's limit: {refusal}");
     assert_eq!(workbench.texture_data("combine").cloned().expect("combine"), before, "the previous graph renders on");
 }
+

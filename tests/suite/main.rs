@@ -14,6 +14,7 @@ mod full_disk;
 mod imports;
 mod incremental;
 mod invalid_shaders;
+mod monkey;
 mod presets;
 mod reload;
 mod shading_reference;

@@ -106,6 +106,11 @@ impl Renderer {
         &self.preset
     }
 
+    /// The time the `Frame` uniform carries, in seconds.
+    pub fn time(&self) -> f32 {
+        self.time
+    }
+
     /// The folder the preset's paths resolve against.
     pub fn base_dir(&self) -> &Path {
         &self.base_dir

@@ -1,0 +1,68 @@
+//! What hot reload does to the workbench: shaders saved on disk (or all of
+//! them, F5) rebuilt through the one `Reloader`, each outcome logged with its
+//! location and kept in the pass's error row until the pass reloads.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use super::workbench::{Document, Workbench};
+use crate::graph::GraphError;
+use crate::reload::ReloadEvent;
+
+impl Workbench {
+    /// Rebuilds every pass from its shader as it is on disk now (F5), as a
+    /// save of each would; the passes that fail keep their last good pipeline.
+    pub fn reload_all(&mut self) {
+        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
+        match reloader.reload_all(&self.gpu, renderer) {
+            Ok(events) => {
+                let count = events.len();
+                let failed = events.iter().filter(|event| matches!(event, ReloadEvent::Failed { .. })).count();
+                events.into_iter().for_each(|event| self.report(event));
+                self.info(format!("reloaded {} of {count} passes from disk", count - failed));
+            }
+            Err(error) => self.error(error.to_string(), None),
+        }
+    }
+
+    pub(super) fn poll_reload(&mut self) {
+        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
+        let events = match reloader.poll(&self.gpu, renderer, Duration::ZERO) {
+            Ok(events) => events,
+            Err(error) => return self.error(error.to_string(), None),
+        };
+        events.into_iter().for_each(|event| self.report(event));
+    }
+
+    /// Logs what a reload did to a pass, and keeps the pass's error row in step.
+    fn report(&mut self, event: ReloadEvent) {
+        match event {
+            ReloadEvent::Reloaded { pass, path, warnings, .. } => {
+                self.pass_errors.remove(&pass);
+                for warning in warnings {
+                    self.warning(warning);
+                }
+                self.info(format!("reloaded {pass} from {}", path.display()));
+            }
+            ReloadEvent::Deleted { pass, path } => {
+                let message =
+                    format!("{} was deleted; the last good pipeline is kept until it is back", path.display());
+                self.pass_errors.insert(pass, message.clone());
+                self.error(message, None);
+            }
+            ReloadEvent::Failed { pass, error, .. } => {
+                let (text, location) = match &error {
+                    GraphError::Shader { pass, diagnostic } => (
+                        format!("pass {pass}: {}", diagnostic.render()),
+                        diagnostic
+                            .line
+                            .map(|line| (PathBuf::from(&diagnostic.path), line, diagnostic.column.unwrap_or(1))),
+                    ),
+                    other => (other.to_string(), None),
+                };
+                self.pass_errors.insert(pass, text.clone());
+                self.error(text, location);
+            }
+        }
+    }
+}
