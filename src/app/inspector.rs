@@ -7,7 +7,9 @@
 
 use std::collections::BTreeMap;
 
+use super::difference::Difference;
 use super::display::{Channel, DisplaySettings};
+use super::histogram::{Histogram, histogram_ui};
 use super::image_view::{ZoomPan, fit, image_view};
 use super::views::{Shown, TextureCanvas, Views};
 use super::workbench::Workbench;
@@ -24,12 +26,22 @@ pub enum Compare {
     Snapshot,
 }
 
+/// How the A/B split shows its pair.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SplitMode {
+    /// A left of the divider, B right of it.
+    Wipe,
+    /// |B − A| as a heat map, with the figures and FLIP.
+    Difference,
+}
+
 /// An A/B split view.
 pub struct Split {
     pub a: String,
     pub b: Compare,
     /// Where the divider stands, 0 (all B) … 1 (all A).
     pub divider: f32,
+    pub mode: SplitMode,
 }
 
 /// The inspector's own state.
@@ -45,6 +57,12 @@ pub struct Inspector {
     /// Where the pointer hovered this frame, in texture coordinates.
     pub hovered: Option<[f32; 2]>,
     pub split: Option<Split>,
+    /// The split's difference mode's figures and maps.
+    pub difference: Difference,
+    /// Histograms in log scale.
+    pub log_histogram: bool,
+    /// Each pass's histogram, with the frame and exposure it was counted at.
+    histograms: BTreeMap<String, ((u64, u32), Histogram)>,
     snapshot: Option<(String, wgpu::Texture)>,
 }
 
@@ -69,6 +87,7 @@ impl Inspector {
                 a: self.chosen.first().cloned().unwrap_or_default(),
                 b: Compare::Pass(self.chosen.last().cloned().unwrap_or_default()),
                 divider: 0.5,
+                mode: SplitMode::Wipe,
             }),
         };
     }
@@ -84,6 +103,9 @@ impl Default for Inspector {
             pinned: None,
             hovered: None,
             split: None,
+            difference: Difference::default(),
+            log_histogram: false,
+            histograms: BTreeMap::new(),
             snapshot: None,
         }
     }
@@ -126,6 +148,7 @@ impl Inspector {
         let TextureCanvas { workbench, views, render_state } = canvas;
         let available = workbench.shown_passes();
         self.chosen.retain(|pass| available.contains(pass));
+        self.histograms.retain(|pass, _| available.contains(pass));
         if self.chosen.is_empty() {
             self.chosen = available.clone();
         }
@@ -207,17 +230,21 @@ impl Inspector {
         pass: &str,
         space: egui::Vec2,
     ) {
-        let settings = self.settings.entry(pass.to_string()).or_default();
+        let mut settings = self.settings.get(pass).copied().unwrap_or_default();
         ui.horizontal(|ui| {
             ui.strong(pass);
-            ui.menu_button("view", |ui| Self::display_controls(ui, pass, settings))
-                .response
-                .on_hover_text(format!("channel, exposure, range and overlays of the {pass} view"));
+            ui.menu_button("view", |ui| {
+                Self::display_controls(ui, pass, &mut settings);
+                ui.separator();
+                self.histogram_controls(ui, workbench, pass, &mut settings);
+            })
+            .response
+            .on_hover_text(format!("channel, exposure, range, histogram and overlays of the {pass} view"));
             if ui.small_button("export").on_hover_text(format!("export {pass} to PNG or EXR")).clicked() {
                 export_pass(workbench, pass);
             }
         });
-        let settings = *settings;
+        self.settings.insert(pass.to_string(), settings);
         let Some(shown) = views.show(&format!("inspector {pass}"), pass, &settings, workbench, render_state) else {
             ui.label("no texture");
             return;
@@ -237,6 +264,30 @@ impl Inspector {
         if view.response.double_clicked() {
             self.enlarged = if self.enlarged.is_some() { None } else { Some(pass.to_string()) };
         }
+    }
+
+    /// The histogram of `pass` (counted once per frame and exposure), its
+    /// black and white handles, the log switch and auto-fit.
+    fn histogram_controls(
+        &mut self,
+        ui: &mut egui::Ui,
+        workbench: &mut Workbench,
+        pass: &str,
+        settings: &mut DisplaySettings,
+    ) {
+        let key = (workbench.generation, settings.exposure.to_bits());
+        if self.histograms.get(pass).is_none_or(|(counted, _)| *counted != key) {
+            let Some(data) = workbench.texture_data(pass) else { return };
+            self.histograms.insert(pass.to_string(), (key, Histogram::of(data, settings.exposure)));
+        }
+        let Some((_, histogram)) = self.histograms.get(pass) else { return };
+        ui.horizontal(|ui| {
+            ui.checkbox(&mut self.log_histogram, "log scale");
+            if ui.button("auto-fit").on_hover_text("black and white at the smallest and largest value").clicked() {
+                histogram.fit(settings);
+            }
+        });
+        histogram_ui(ui, histogram, settings, self.log_histogram);
     }
 
     fn track_probe(&mut self, response: &egui::Response, shown: Shown, texel: Option<(u32, u32)>) {
@@ -280,9 +331,16 @@ impl Inspector {
                 self.snapshot = Some((split.a.clone(), copy_texture(workbench, texture)));
                 split.b = Compare::Snapshot;
             }
-            let divider = ui.label("divider");
-            ui.add(egui::Slider::new(&mut split.divider, 0.0..=1.0)).labelled_by(divider.id);
+            ui.selectable_value(&mut split.mode, SplitMode::Wipe, "wipe");
+            ui.selectable_value(&mut split.mode, SplitMode::Difference, "difference");
+            if split.mode == SplitMode::Wipe {
+                let divider = ui.label("divider");
+                ui.add(egui::Slider::new(&mut split.divider, 0.0..=1.0)).labelled_by(divider.id);
+            }
         });
+        if split.mode == SplitMode::Difference {
+            return self.difference_ui(ui, workbench, views);
+        }
         let settings = DisplaySettings::default();
         let Some(a) = views.show("split a", &split.a, &settings, workbench, render_state) else { return };
         let b = match &split.b {
@@ -306,6 +364,38 @@ impl Inspector {
             split.divider = ((pointer.x - view.response.rect.min.x) / view.response.rect.width()).clamp(0.0, 1.0);
         }
         self.track_probe(&view.response, a, view.hovered_texel);
+    }
+
+    /// The difference mode: the pair read back (once per frame that changed
+    /// them), the figures, and |B − A| or FLIP's map under one zoom and pan.
+    fn difference_ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench, views: &mut Views) {
+        let Some(split) = &self.split else { return };
+        views.mark_shown(&split.a);
+        let b_name = match &split.b {
+            Compare::Pass(pass) => {
+                views.mark_shown(pass);
+                pass.clone()
+            }
+            Compare::Snapshot => "pinned snapshot".to_string(),
+        };
+        let snapshot = &self.snapshot;
+        let key = (workbench.generation, split.a.clone(), b_name);
+        self.difference.update(ui.ctx(), key, || {
+            let a = workbench.texture_data(&split.a)?.clone();
+            let b = match &split.b {
+                Compare::Pass(pass) => workbench.texture_data(pass)?.clone(),
+                Compare::Snapshot => crate::gpu::read_texture(&workbench.gpu, &snapshot.as_ref()?.1).ok()?,
+            };
+            Some((a, b))
+        });
+        let Some(id) = self.difference.ui(ui) else { return };
+        let Some(size) = workbench.renderer().and_then(|r| r.texture(&split.a)).map(|t| (t.width(), t.height())) else {
+            return;
+        };
+        let shown = Shown { id, size };
+        let display = fit(ui.available_size() - egui::vec2(0.0, 8.0), size);
+        let view = image_view(ui, shown, display, &mut self.zoom_pan, true, "difference of B against A");
+        self.track_probe(&view.response, shown, view.hovered_texel);
     }
 
     /// The probe and statistics of every pass: they show every pass, so every

@@ -3,9 +3,11 @@
 //! widgets built from the shaders, and live shader errors. One panel per
 //! file; the state they edit lives in `workbench`.
 
+mod difference;
 mod display;
 mod editor;
 mod graph_edits;
+mod histogram;
 mod history;
 mod image_view;
 mod inspector;
@@ -29,7 +31,7 @@ pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
 pub use graph_edits::Refusal;
 pub use history::History;
-pub use inspector::{Compare, Inspector, Split, texel_at};
+pub use inspector::{Compare, Inspector, Split, SplitMode, texel_at};
 pub use recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot, WorkbenchRecovery};
 pub use shortcuts::{Command, SHORTCUTS, Shortcut};
 pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};

@@ -355,3 +355,59 @@ fn a_size_the_device_cannot_hold_is_refused_and_the_graph_stays() {
     assert_eq!(workbench.texture_data("combine").cloned().expect("combine"), before, "the previous graph renders on");
 }
 
+#[test]
+fn the_difference_mode_shows_the_figures_of_b_against_a() {
+    use shaderlab::app::{Compare, Split, SplitMode};
+    use shaderlab::compare::{Figures, displayed, flip};
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    if !harness.state().inspector_in_front() {
+        harness.key_press(Key::I);
+        harness.run_steps(2);
+    }
+    let split = Split { a: "original".into(), b: Compare::Pass("combine".into()), divider: 0.5, mode: SplitMode::Wipe };
+    harness.state_mut().inspector.split = Some(split);
+    harness.run_steps(2);
+    harness.get_by_label("difference").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().inspector.split.as_ref().map(|split| split.mode), Some(SplitMode::Difference));
+
+    let a = harness.state_mut().workbench.texture_data("original").cloned().expect("original");
+    let b = harness.state_mut().workbench.texture_data("combine").cloned().expect("combine");
+    let shown = harness.state().inspector.difference.figures.expect("figures for the pair");
+    assert_eq!(shown, Figures::of(&a, &b), "the figures are those of the two textures");
+    assert!(shown.max_abs > 0.0, "the bloom adds light");
+
+    // FLIP runs on a thread and shows when done.
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while harness.state().inspector.difference.flip_mean().is_none() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+    let expected = flip(&displayed(&a), &displayed(&b)).mean();
+    assert_eq!(harness.state().inspector.difference.flip_mean(), Some(expected));
+    harness.query_by_label_contains("FLIP 0.").expect("FLIP's mean is shown");
+}
+
+#[test]
+fn auto_fit_on_the_histogram_sets_black_and_white_to_the_range_shown() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    if !harness.state().inspector_in_front() {
+        harness.key_press(Key::I);
+        harness.run_steps(2);
+    }
+    let first = harness.state().inspector.chosen.first().cloned().expect("a pass in the grid");
+    harness.query_all_by_label("view").next().expect("a view menu").click();
+    harness.run_steps(2);
+    harness.get_by_label("histogram");
+    harness.get_by_label("auto-fit").click();
+    harness.run_steps(2);
+
+    let data = harness.state_mut().workbench.texture_data(&first).cloned().expect("its texture");
+    let values = data.texels.iter().flat_map(|texel| texel[..3].to_vec()).filter(|value| value.is_finite());
+    let (min, max) = values.fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let settings = harness.state().inspector.settings.get(&first).copied().expect("settings");
+    assert_eq!((settings.black, settings.white), (min, max), "{first}");
+}
