@@ -16,7 +16,7 @@ use super::shortcuts::{Command, help_overlay, pressed};
 use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
 use super::viewport::Viewport;
 use super::views::Views;
-use super::workbench::{Pending, Workbench};
+use super::workbench::{Pending, Wake, Workbench};
 use crate::gpu::GpuContext;
 
 const LAYOUT_KEY: &str = "shaderlab layout";
@@ -114,7 +114,7 @@ impl EditorApp {
     }
 
     /// The device eframe made for this window, and how other threads wake it.
-    fn device(cc: &eframe::CreationContext<'_>) -> Result<(GpuContext, Arc<dyn Fn() + Send + Sync>), EditorError> {
+    fn device(cc: &eframe::CreationContext<'_>) -> Result<(GpuContext, Wake), EditorError> {
         let render_state = cc.wgpu_render_state.as_ref().ok_or(EditorError::NoWgpu)?;
         let gpu = GpuContext::from_parts(
             render_state.instance.clone(),

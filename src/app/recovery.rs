@@ -17,7 +17,7 @@ use super::inspector::Inspector;
 use super::layout::Tab;
 use super::pass_list::PassList;
 use super::viewport::Viewport;
-use super::workbench::{LogEntry, Workbench};
+use super::workbench::{LogEntry, Wake, Workbench};
 use crate::gpu::GpuContext;
 use crate::graph::Renderer;
 use crate::preset::Preset;
@@ -86,7 +86,7 @@ impl Workbench {
     /// The workbench rebuilt on `gpu`, a new device, from what survived the
     /// old one. A build that fails now (a shader broken on disk since) is
     /// logged, and the preset is kept unbuilt as when opening it.
-    pub fn recovered(gpu: GpuContext, kept: WorkbenchRecovery, wake: Arc<dyn Fn() + Send + Sync>) -> Self {
+    pub fn recovered(gpu: GpuContext, kept: WorkbenchRecovery, wake: Wake) -> Self {
         let adapter = gpu.adapter_name();
         let mut workbench = Self::start(gpu, kept.preset, kept.preset_path, kept.base_dir, kept.saved_text, wake);
         let rebuilt = std::mem::replace(&mut workbench.log, kept.log);

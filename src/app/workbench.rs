@@ -22,6 +22,9 @@ const TIMING_HISTORY: usize = 240;
 /// A filter pass to start from: the input, passed through.
 const FILTER_TEMPLATE: &str = include_str!("../../shaders/filter_template.wgsl");
 
+/// Asks the editor for a frame from another thread (a saved shader).
+pub type Wake = Arc<dyn Fn() + Send + Sync>;
+
 /// How serious a log line is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Level {
@@ -94,17 +97,13 @@ pub struct Workbench {
     /// The loss of the device has been logged.
     device_lost_reported: bool,
     readbacks: HashMap<String, (u64, TextureData)>,
-    wake: Arc<dyn Fn() + Send + Sync>,
+    wake: Wake,
 }
 
 impl Workbench {
     /// Opens the preset at `path`. `wake` is called from other threads when
     /// something (a saved shader) needs a frame.
-    pub fn open(
-        gpu: GpuContext,
-        path: &Path,
-        wake: Arc<dyn Fn() + Send + Sync>,
-    ) -> Result<Self, crate::preset::PresetError> {
+    pub fn open(gpu: GpuContext, path: &Path, wake: Wake) -> Result<Self, crate::preset::PresetError> {
         let preset = load_preset(path)?;
         let saved_text = to_text(&preset).unwrap_or_default();
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -121,7 +120,7 @@ impl Workbench {
         preset_path: Option<PathBuf>,
         base_dir: PathBuf,
         saved_text: String,
-        wake: Arc<dyn Fn() + Send + Sync>,
+        wake: Wake,
     ) -> Self {
         let mut workbench = Self {
             gpu,

@@ -355,6 +355,14 @@ fn a_size_the_device_cannot_hold_is_refused_and_the_graph_stays() {
     assert_eq!(workbench.texture_data("combine").cloned().expect("combine"), before, "the previous graph renders on");
 }
 
+/// Puts the inspector in front of the viewport where they share a dock node.
+fn bring_inspector_to_front(harness: &mut Harness<'_, EditorApp>) {
+    if !harness.state().inspector_in_front() {
+        harness.key_press(Key::I);
+        harness.run_steps(2);
+    }
+}
+
 #[test]
 fn the_difference_mode_shows_the_figures_of_b_against_a() {
     use shaderlab::app::{Compare, Split, SplitMode};
@@ -362,10 +370,7 @@ fn the_difference_mode_shows_the_figures_of_b_against_a() {
 
     let dir = tempfile::tempdir().expect("temp dir");
     let mut harness = editor(&small_bloom(dir.path()));
-    if !harness.state().inspector_in_front() {
-        harness.key_press(Key::I);
-        harness.run_steps(2);
-    }
+    bring_inspector_to_front(&mut harness);
     let split = Split { a: "original".into(), b: Compare::Pass("combine".into()), divider: 0.5, mode: SplitMode::Wipe };
     harness.state_mut().inspector.split = Some(split);
     harness.run_steps(2);
@@ -394,10 +399,7 @@ fn the_difference_mode_shows_the_figures_of_b_against_a() {
 fn auto_fit_on_the_histogram_sets_black_and_white_to_the_range_shown() {
     let dir = tempfile::tempdir().expect("temp dir");
     let mut harness = editor(&small_bloom(dir.path()));
-    if !harness.state().inspector_in_front() {
-        harness.key_press(Key::I);
-        harness.run_steps(2);
-    }
+    bring_inspector_to_front(&mut harness);
     let first = harness.state().inspector.chosen.first().cloned().expect("a pass in the grid");
     harness.query_all_by_label("view").next().expect("a view menu").click();
     harness.run_steps(2);
