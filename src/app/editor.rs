@@ -8,8 +8,9 @@ use std::time::Instant;
 
 use egui_dock::{DockArea, DockState, Style};
 
+use super::code_panel::CodePanel;
 use super::inspector::Inspector;
-use super::layout::{Panels, Tab, default_layout};
+use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
 use super::recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot};
 use super::shortcuts::{Command, help_overlay, pressed};
@@ -58,6 +59,7 @@ pub struct EditorApp {
     pub pass_list: PassList,
     pub viewport: Viewport,
     pub inspector: Inspector,
+    pub code: CodePanel,
     recent: Vec<PathBuf>,
     /// Play: the Frame's time advances every frame.
     pub playing: bool,
@@ -90,10 +92,11 @@ impl EditorApp {
             remember(&mut recent, path);
         }
         let panels = PanelState {
-            dock: storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).unwrap_or_else(default_layout),
+            dock: storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).map_or_else(default_layout, with_every_tab),
             pass_list: PassList::default(),
             viewport: Viewport::default(),
             inspector: Inspector::default(),
+            code: CodePanel::default(),
             recent,
             playing: false,
             started: Instant::now(),
@@ -142,6 +145,7 @@ impl EditorApp {
             pass_list: panels.pass_list,
             viewport: panels.viewport,
             inspector: panels.inspector,
+            code: panels.code,
             recent: panels.recent,
             playing: panels.playing,
             help_open: false,
@@ -175,6 +179,7 @@ impl EditorApp {
             pass_list: std::mem::take(&mut self.pass_list),
             viewport: std::mem::take(&mut self.viewport),
             inspector: std::mem::take(&mut self.inspector).without_gpu_objects(),
+            code: std::mem::take(&mut self.code),
             recent: std::mem::take(&mut self.recent),
             playing: self.playing,
             started: self.started,
@@ -262,16 +267,18 @@ impl EditorApp {
         self.dock = default_layout();
     }
 
-    /// Brings the inspector to the front of its dock node, or the viewport
-    /// back where the inspector is in front.
-    fn toggle_inspector(&mut self) {
-        let Some(inspector) = self.dock.find_tab(&Tab::Inspector) else { return };
-        let in_front = self.dock.leaf(inspector.node_path()).is_ok_and(|leaf| leaf.active == inspector.tab);
-        let wanted = if in_front { self.dock.find_tab(&Tab::Viewport) } else { Some(inspector) };
-        if let Some(path) = wanted {
+    /// Brings `tab` to the front of its dock node.
+    pub fn show_tab(&mut self, tab: Tab) {
+        if let Some(path) = self.dock.find_tab(&tab) {
             // A path just found is valid; nothing to report otherwise.
             let _ = self.dock.set_active_tab(path);
         }
+    }
+
+    /// Brings the inspector to the front of its dock node, or the viewport
+    /// back where the inspector is in front.
+    fn toggle_inspector(&mut self) {
+        self.show_tab(if self.inspector_in_front() { Tab::Viewport } else { Tab::Inspector });
     }
 
     /// Which tab is in front where the inspector is docked.
@@ -321,6 +328,7 @@ impl eframe::App for EditorApp {
                 pass_list: &mut self.pass_list,
                 viewport: &mut self.viewport,
                 inspector: &mut self.inspector,
+                code: &mut self.code,
             };
             DockArea::new(&mut self.dock)
                 .style(Style::from_egui(ui.style()))
@@ -329,6 +337,9 @@ impl eframe::App for EditorApp {
                 .show_inside(ui, &mut panels);
         });
         self.views.release_undrawn(&self.render_state);
+        if self.workbench.code_request.is_some() {
+            self.show_tab(Tab::Code);
+        }
         help_overlay(&ctx, &mut self.help_open);
         if unsaved_dialog(&ctx, &mut self.workbench) {
             self.close_confirmed = true;

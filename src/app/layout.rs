@@ -3,6 +3,7 @@
 
 use egui_dock::{DockState, NodeIndex};
 
+use super::code_panel::CodePanel;
 use super::inspector::Inspector;
 use super::pass_list::PassList;
 use super::viewport::Viewport;
@@ -18,16 +19,31 @@ pub enum Tab {
     Parameters,
     Log,
     Timings,
+    Code,
 }
 
-/// Passes and parameters on the left, viewport and inspector in the middle,
-/// log and timings below.
+/// Passes and parameters on the left, viewport, inspector and code in the
+/// middle, log and timings below.
 pub fn default_layout() -> DockState<Tab> {
-    let mut state = DockState::new(vec![Tab::Viewport, Tab::Inspector]);
+    let mut state = DockState::new(vec![Tab::Viewport, Tab::Inspector, Tab::Code]);
     let surface = state.main_surface_mut();
     let [centre, left] = surface.split_left(NodeIndex::root(), 0.3, vec![Tab::Passes]);
     surface.split_below(left, 0.45, vec![Tab::Parameters]);
     surface.split_below(centre, 0.75, vec![Tab::Log, Tab::Timings]);
+    state
+}
+
+/// A layout saved before a panel existed gets it beside the viewport.
+pub fn with_every_tab(mut state: DockState<Tab>) -> DockState<Tab> {
+    if state.find_tab(&Tab::Code).is_none() {
+        match state.find_tab(&Tab::Viewport) {
+            Some(path) => {
+                state.set_focused_node_and_surface(path.node_path());
+                state.push_to_focused_leaf(Tab::Code);
+            }
+            None => state.push_to_first_leaf(Tab::Code),
+        }
+    }
     state
 }
 
@@ -39,6 +55,7 @@ pub struct Panels<'a> {
     pub pass_list: &'a mut PassList,
     pub viewport: &'a mut Viewport,
     pub inspector: &'a mut Inspector,
+    pub code: &'a mut CodePanel,
 }
 
 impl egui_dock::TabViewer for Panels<'_> {
@@ -63,6 +80,7 @@ impl egui_dock::TabViewer for Panels<'_> {
             Tab::Parameters => super::parameters::ui(ui, self.workbench),
             Tab::Log => super::log_panel::ui(ui, self.workbench),
             Tab::Timings => super::timings::ui(ui, self.workbench),
+            Tab::Code => self.code.ui(ui, self.workbench),
         }
     }
 

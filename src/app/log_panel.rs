@@ -1,5 +1,5 @@
 //! The log: what was loaded, reloaded, refused and why, shader errors with
-//! their file:line:column and source line, and a way to open the file.
+//! their file:line:column and source line, shown in the code panel or opened in an external editor.
 
 use super::workbench::{Level, Workbench};
 
@@ -30,6 +30,7 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
         ui.label(format!("{} entries", workbench.log.len()));
     });
     let mut failed = None;
+    let mut request = None;
     egui::ScrollArea::vertical().stick_to_bottom(true).auto_shrink([false, false]).show(ui, |ui| {
         for entry in &workbench.log {
             let colour = match entry.level {
@@ -38,6 +39,11 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
                 Level::Error => egui::Color32::from_rgb(240, 90, 80),
             };
             ui.horizontal(|ui| {
+                if let Some((path, line, _)) = &entry.location
+                    && ui.small_button("show").on_hover_text(format!("show line {line} in the code panel")).clicked()
+                {
+                    request = Some((path.clone(), *line));
+                }
                 if let Some((path, line, _)) = &entry.location
                     && ui
                         .small_button("open")
@@ -51,6 +57,9 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
             });
         }
     });
+    if request.is_some() {
+        workbench.code_request = request;
+    }
     if let Some(message) = failed {
         workbench.error(message, None);
     }

@@ -3,6 +3,7 @@
 //! widgets built from the shaders, and live shader errors. One panel per
 //! file; the state they edit lives in `workbench`.
 
+mod code_panel;
 mod difference;
 mod display;
 mod editor;
@@ -22,16 +23,19 @@ mod timings;
 mod toolbar;
 mod viewport;
 mod views;
+mod wgsl_highlight;
 mod workbench;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+pub use code_panel::CodePanel;
 pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
 pub use graph_edits::Refusal;
 pub use history::History;
 pub use inspector::{Compare, Inspector, Split, SplitMode, texel_at};
+pub use layout::Tab;
 pub use recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot, WorkbenchRecovery};
 pub use shortcuts::{Command, SHORTCUTS, Shortcut};
 pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};

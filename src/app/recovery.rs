@@ -12,6 +12,7 @@ use std::time::Instant;
 
 use egui_dock::DockState;
 
+use super::code_panel::CodePanel;
 use super::history::History;
 use super::inspector::Inspector;
 use super::layout::Tab;
@@ -47,6 +48,8 @@ pub struct PanelState {
     pub pass_list: PassList,
     pub viewport: Viewport,
     pub inspector: Inspector,
+    /// The code panel, its unsaved buffer included.
+    pub code: CodePanel,
     pub recent: Vec<PathBuf>,
     pub playing: bool,
     /// When Play's clock started.

@@ -93,6 +93,8 @@ pub struct Workbench {
     pub pending: Option<Pending>,
     /// Undo and redo of the changes to the preset.
     pub history: History,
+    /// A file and line the code panel is asked to show (a log line's "show").
+    pub code_request: Option<(PathBuf, u32)>,
     pub(super) reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
@@ -135,6 +137,7 @@ impl Workbench {
             generation: 0,
             pending: None,
             history: History::default(),
+            code_request: None,
             reloader: None,
             device_lost_reported: false,
             readbacks: HashMap::new(),

@@ -393,6 +393,9 @@ fn the_difference_mode_shows_the_figures_of_b_against_a() {
     let expected = flip(&displayed(&a), &displayed(&b)).mean();
     assert_eq!(harness.state().inspector.difference.flip_mean(), Some(expected));
     harness.query_by_label_contains("FLIP 0.").expect("FLIP's mean is shown");
+    harness.state_mut().workbench.log.clear();
+    harness.run_steps(1);
+    harness.snapshot("difference_mode");
 }
 
 #[test]
@@ -412,4 +415,72 @@ fn auto_fit_on_the_histogram_sets_black_and_white_to_the_range_shown() {
     let (min, max) = values.fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let settings = harness.state().inspector.settings.get(&first).copied().expect("settings");
     assert_eq!((settings.black, settings.white), (min, max), "{first}");
+}
+
+#[test]
+fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
+    use shaderlab::app::Tab;
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let shader = dir.path().join("shaders/brightpass.wgsl");
+    let mut harness = editor(&small_bloom(dir.path()));
+    harness.get_by_role_and_label(egui::Role::Button, "bright").click();
+    harness.run_steps(2);
+    harness.state_mut().show_tab(Tab::Code);
+    harness.run_steps(3);
+    let shown = harness.state().code.file.clone().expect("the selected pass's shader is shown");
+    assert_eq!(shown.canonicalize().ok(), shader.canonicalize().ok());
+    let original = std::fs::read_to_string(&shader).expect("reads");
+    let picture = harness.state_mut().workbench.texture_data("bright").cloned();
+
+    // To the first line, then type something that is not WGSL.
+    harness.get_by_label("Line").focus();
+    harness.run_steps(1);
+    harness.get_by_label("Line").type_text("1");
+    harness.key_press(Key::Enter);
+    harness.run_steps(2);
+    harness.event(egui::Event::Text("@@@ ".into()));
+    harness.run_steps(1);
+    std::thread::sleep(Duration::from_millis(400));
+    harness.run_steps(2);
+    let code = &harness.state().code;
+    assert!(code.text.starts_with("@@@ "), "typed at the start: {:?}", &code.text[..20.min(code.text.len())]);
+    assert_eq!(code.diagnostic.as_ref().and_then(|d| d.line), Some(1), "{:?}", code.diagnostic);
+    assert_eq!(std::fs::read_to_string(&shader).ok(), Some(original.clone()), "nothing written while typing");
+    assert_eq!(harness.state_mut().workbench.texture_data("bright").cloned(), picture, "the last good picture stays");
+    // The README's picture of it, without the (blinking) cursor.
+    harness.key_press(Key::Escape);
+    harness.state_mut().workbench.log.clear();
+    harness.run_steps(2);
+    harness.snapshot("code_panel_error");
+    harness.get_by_label("WGSL source").focus();
+    harness.run_steps(1);
+
+    // Fixed, with a comment of its own, and saved with Ctrl+S.
+    for _ in 0..4 {
+        harness.key_press(Key::Backspace);
+        harness.run_steps(1);
+    }
+    harness.event(egui::Event::Text("// edited in place\n".into()));
+    harness.run_steps(1);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::S);
+    harness.run_steps(1);
+    let expected = format!("// edited in place\n{original}");
+    assert_eq!(std::fs::read_to_string(&shader).ok(), Some(expected), "the new text is on disk");
+    let names: Vec<_> =
+        std::fs::read_dir(dir.path().join("shaders")).expect("lists").flatten().map(|e| e.file_name()).collect();
+    assert_eq!(names, ["brightpass.wgsl"], "no temporary file is left");
+
+    let deadline = Instant::now() + Duration::from_secs(10);
+    // The watcher's reload, and the buffer's own check once typing has paused.
+    let reloaded = |harness: &Harness<'_, EditorApp>| {
+        harness.state().workbench.log.iter().any(|entry| entry.text.starts_with("reloaded bright"))
+            && harness.state().code.diagnostic.is_none()
+    };
+    while !reloaded(&harness) && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(50));
+        harness.run_steps(1);
+    }
+    assert!(reloaded(&harness), "the watcher reloaded the pass: {:?}", harness.state().workbench.log);
+    assert!(harness.state().code.diagnostic.is_none() && !harness.state().code.is_modified());
 }

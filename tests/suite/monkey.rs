@@ -1,7 +1,8 @@
 //! The monkey: a seeded stream of random pointer and key events — moves,
 //! clicks, drags, wheel, keys, shortcuts, typed text — over every panel of
 //! the real editor on the real (software) adapter, on two presets. Nothing
-//! may panic, nothing may be logged but the refusals an edit can get, and
+//! may panic, nothing may be logged but the refusals an edit can get (and
+//! the errors of shaders it typed into and saved, in its own copies), and
 //! what is alive on the GPU must stay flat: counted with the editor put back
 //! in the same state at the start, every quarter and at the end.
 //!
@@ -68,13 +69,17 @@ fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
 
 /// True where a press at `pos` would land on a widget the monkey leaves alone.
 fn excluded_at(harness: &Harness<'_, EditorApp>, pos: Pos2) -> bool {
+    let project = env!("CARGO_MANIFEST_DIR");
     harness.root().children_recursive().any(|node| {
         let label = node.accesskit_node().label().unwrap_or_default();
+        // The project's own files (the engine's shader modules in the code
+        // panel's file list) are not the monkey's to edit.
+        let projects_file = label.starts_with(project);
         let too_large = label
             .split_once('×')
             .and_then(|(w, h)| Some(w.trim().parse::<u32>().ok()? * h.trim().parse::<u32>().ok()?))
             .is_some_and(|texels| texels > 256 * 256);
-        (EXCLUDED.contains(&label.as_str()) || too_large)
+        (EXCLUDED.contains(&label.as_str()) || too_large || projects_file)
             && node.accesskit_node().bounding_box().is_some()
             && node.rect().expand(2.0).contains(pos)
     })
@@ -179,16 +184,32 @@ fn frame_of_events(harness: &mut Harness<'_, EditorApp>, random: &mut Random, po
     count
 }
 
-/// Puts the editor back on the preset at `pristine`, panels as they first
-/// were, and counts what is alive once it has settled.
+/// The project's shaders (not its engine modules) copied to `dir/shaders`,
+/// where the preset there finds them first: what the monkey types into the
+/// code panel and saves lands there.
+fn copy_shaders(dir: &Path) {
+    let folder = dir.join("shaders");
+    std::fs::create_dir_all(&folder).expect("folder");
+    for entry in std::fs::read_dir(common::project("shaders")).expect("the project's shaders").flatten() {
+        if entry.path().extension().is_some_and(|extension| extension == "wgsl") {
+            std::fs::copy(entry.path(), folder.join(entry.file_name())).expect("copies");
+        }
+    }
+}
+
+/// Puts the editor back on the preset at `pristine` with its shaders as
+/// they first were, panels as they first were, and counts what is alive
+/// once it has settled.
 fn settle(harness: &mut Harness<'_, EditorApp>, pristine: &Path) -> LiveCounts {
     harness.event(Event::PointerGone);
     for button in [PointerButton::Primary, PointerButton::Secondary] {
         harness.event(Event::PointerButton { pos: Pos2::ZERO, button, pressed: false, modifiers: Modifiers::NONE });
     }
     harness.run_steps(1);
+    copy_shaders(pristine.parent().and_then(Path::parent).expect("the pristine copy's folder"));
     let app = harness.state_mut();
     app.workbench.load(pristine);
+    app.code = Default::default();
     app.inspector = Inspector::default();
     app.viewport = Default::default();
     app.pass_list = Default::default();
@@ -206,6 +227,7 @@ fn small_copy(dir: &Path, name: &str) -> (PathBuf, PathBuf) {
     let text = std::fs::read_to_string(common::project(&format!("presets/{name}")))
         .expect("reads")
         .replace("size: (1280, 720)", "size: (48, 32)");
+    copy_shaders(dir);
     let (edited, pristine) = (dir.join(name), dir.join("pristine").join(name));
     std::fs::create_dir_all(dir.join("pristine")).expect("folder");
     std::fs::write(&edited, &text).expect("writes");
@@ -246,6 +268,8 @@ fn monkey(preset: &str) {
         .log
         .iter()
         .filter(|entry| entry.level != Level::Info && !entry.text.contains(" refused: "))
+        // What it typed into a shader and saved may not compile: located, in its own copies.
+        .filter(|entry| !entry.location.as_ref().is_some_and(|(path, ..)| path.starts_with(dir.path())))
         .map(|entry| entry.text.clone())
         .collect();
     assert!(unexpected.is_empty(), "seed {seed}: logged beyond refusals:\n{}", unexpected.join("\n"));

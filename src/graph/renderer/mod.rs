@@ -144,6 +144,12 @@ impl Renderer {
         files
     }
 
+    /// The file pass `name`'s shader was composed from (not its imports),
+    /// where it is a file on disk.
+    pub fn shader_root(&self, name: &str) -> Option<&Path> {
+        self.slots[self.index_of(name)?].files.first().map(PathBuf::as_path)
+    }
+
     /// The texture of pass `name`, where the plan gave it one.
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
         self.slots[self.index_of(name)?].target.as_ref().map(|target| &target.texture)

@@ -1,0 +1,333 @@
+//! The code panel: a shader of the preset (the selected pass's by default,
+//! or any file it imports) edited in place, with line numbers, WGSL colour,
+//! find and go to line. The buffer is validated as you type (naga on the
+//! text, debounced, nothing written); its error is marked at its line with
+//! the message below. Ctrl+S (or Save) writes the file atomically, and the
+//! watcher reloads it through the one reload path a save from any editor
+//! takes. A change on disk replaces an unmodified buffer, and is asked about
+//! when the buffer has changes of its own.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant, SystemTime};
+
+use egui::text::{CCursor, CCursorRange};
+use egui::{Key, Modifiers};
+
+use super::wgsl_highlight::{ErrorMark, highlight};
+use super::workbench::Workbench;
+use crate::preset::{PassKind, write_atomically};
+use crate::shader::{Diagnostic, PassInterface, ShaderSource, check_shader, tidy};
+
+/// How long typing must pause before the buffer is validated.
+const CHECK_DELAY: Duration = Duration::from_millis(300);
+
+/// The text edit's id, for focus and cursor moves.
+const EDITOR_ID: &str = "code panel source";
+
+/// What is known of the file on disk.
+#[derive(Default)]
+struct OnDisk {
+    text: String,
+    modified: Option<SystemTime>,
+}
+
+/// The code panel's own state.
+#[derive(Default)]
+pub struct CodePanel {
+    /// The file shown.
+    pub file: Option<PathBuf>,
+    /// The text as edited.
+    pub text: String,
+    disk: OnDisk,
+    /// The buffer's error, from the last validation.
+    pub diagnostic: Option<Diagnostic>,
+    /// When the buffer is due to be validated (it changed, or was opened).
+    check_at: Option<Instant>,
+    /// Scroll to the cursor next frame (after a jump).
+    scroll_to_cursor: bool,
+    /// The file changed on disk while the buffer had changes of its own.
+    pub conflict: Option<String>,
+    find: String,
+    goto: String,
+    /// Where to put the cursor next frame (a character index).
+    jump_to: Option<usize>,
+}
+
+/// How the panel names `path`: from the preset's folder where it is inside it.
+fn shown_name(path: &Path, workbench: &Workbench) -> String {
+    let base = tidy(&workbench.base_dir);
+    let path = tidy(path);
+    path.strip_prefix(&base).unwrap_or(&path).display().to_string()
+}
+
+fn modified_time(path: &Path) -> Option<SystemTime> {
+    std::fs::metadata(path).and_then(|metadata| metadata.modified()).ok()
+}
+
+/// The character index where 1-based `line` starts.
+fn line_start(text: &str, line: u32) -> usize {
+    text.split_inclusive('\n').take(line.saturating_sub(1) as usize).map(|l| l.chars().count()).sum()
+}
+
+impl CodePanel {
+    /// True when the buffer differs from the file.
+    pub fn is_modified(&self) -> bool {
+        self.text != self.disk.text
+    }
+
+    /// Shows `path` (at 1-based `line`, if given), replacing the buffer.
+    pub fn open(&mut self, path: &Path, line: Option<u32>) -> Result<(), std::io::Error> {
+        let text = std::fs::read_to_string(path)?;
+        self.file = Some(path.to_path_buf());
+        self.disk = OnDisk { text: text.clone(), modified: modified_time(path) };
+        self.jump_to = line.map(|line| line_start(&text, line));
+        self.text = text;
+        self.conflict = None;
+        self.diagnostic = None;
+        self.check_at = Some(Instant::now());
+        Ok(())
+    }
+
+    /// Writes the buffer to its file, atomically; the watcher reloads the passes using it.
+    pub fn save(&mut self, workbench: &mut Workbench) {
+        let Some(path) = self.file.clone() else { return };
+        let written = write_atomically(&path, |file| std::io::Write::write_all(file, self.text.as_bytes()));
+        match written {
+            Ok(()) => {
+                self.disk = OnDisk { text: self.text.clone(), modified: modified_time(&path) };
+                self.conflict = None;
+                workbench.info(format!("saved {}", shown_name(&path, workbench)));
+            }
+            Err(error) => workbench.error(format!("{}: cannot save: {error}", shown_name(&path, workbench)), None),
+        }
+    }
+
+    /// The file of the selected pass's shader, where it has one on disk.
+    fn selected_file(workbench: &Workbench) -> Option<PathBuf> {
+        let selected = workbench.selected.as_deref()?;
+        workbench.renderer()?.shader_root(selected).map(Path::to_path_buf)
+    }
+
+    /// The pass whose root shader is the shown file, and its interface: what the buffer is checked as.
+    fn interface(&self, workbench: &Workbench) -> Option<PassInterface> {
+        let file = self.file.as_deref()?;
+        let renderer = workbench.renderer()?;
+        let pass = workbench.preset().passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(file))?;
+        match pass.kind().ok()? {
+            PassKind::Scene(_) => Some(PassInterface::Scene),
+            PassKind::Filter(_) => Some(PassInterface::Filter { inputs: pass.inputs.len() }),
+            PassKind::Image(_) => None,
+        }
+    }
+
+    /// Follows the selection, takes changes on disk, validates the buffer.
+    fn keep_up(&mut self, workbench: &mut Workbench) {
+        if let Some((path, line)) = workbench.code_request.take() {
+            if let Err(error) = self.open(&path, Some(line)) {
+                workbench.error(format!("{}: cannot open it: {error}", tidy(&path).display()), None);
+            }
+        } else if !self.is_modified()
+            && let Some(file) = Self::selected_file(workbench).filter(|file| self.file.as_ref() != Some(file))
+        {
+            // An unmodified buffer follows the selected pass.
+            let _ = self.open(&file, None);
+        }
+        if let Some(path) = self.file.clone()
+            && modified_time(&path) != self.disk.modified
+            && let Ok(text) = std::fs::read_to_string(&path)
+        {
+            if !self.is_modified() {
+                self.text = text.clone();
+                self.check_at = Some(Instant::now());
+            } else if text != self.disk.text {
+                self.conflict = Some(text.clone());
+            }
+            self.disk = OnDisk { text, modified: modified_time(&path) };
+        }
+        if self.check_at.is_some_and(|at| Instant::now() >= at) {
+            self.check_at = None;
+            self.diagnostic = self.check(workbench);
+        }
+    }
+
+    /// naga on the buffer as the pass using the file would compile it.
+    fn check(&self, workbench: &Workbench) -> Option<Diagnostic> {
+        let path = self.file.as_ref()?;
+        let interface = self.interface(workbench)?;
+        let source = ShaderSource {
+            path: Some(path.clone()),
+            display_name: shown_name(path, workbench),
+            text: self.text.clone(),
+        };
+        check_shader(&source, interface).err()
+    }
+
+    pub fn ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
+        self.keep_up(workbench);
+        if let Some(at) = self.check_at {
+            ui.ctx().request_repaint_after(at.saturating_duration_since(Instant::now()));
+        }
+        self.toolbar(ui, workbench);
+        if let Some(disk) = self.conflict.clone() {
+            ui.horizontal_wrapped(|ui| {
+                ui.colored_label(
+                    egui::Color32::from_rgb(230, 190, 80),
+                    "The file changed on disk, and this buffer has changes of its own.",
+                );
+                if ui.button("Keep mine").clicked() {
+                    self.conflict = None;
+                }
+                if ui.button("Take the disk's").clicked() {
+                    self.text = disk;
+                    self.conflict = None;
+                    self.check_at = Some(Instant::now() + CHECK_DELAY);
+                }
+            });
+        }
+        self.diagnostic_line(ui);
+        self.editor(ui, workbench);
+    }
+
+    fn toolbar(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
+        ui.horizontal_wrapped(|ui| {
+            let files: Vec<PathBuf> =
+                workbench.renderer().map(|r| r.shader_files().into_keys().collect()).unwrap_or_default();
+            let shown = self.file.as_deref().map_or("no file".to_string(), |file| shown_name(file, workbench));
+            let label = ui.label("File");
+            egui::ComboBox::from_id_salt("code file")
+                .selected_text(if self.is_modified() { format!("{shown} •") } else { shown })
+                .show_ui(ui, |ui| {
+                    for file in files {
+                        if ui
+                            .selectable_label(self.file.as_ref() == Some(&file), shown_name(&file, workbench))
+                            .clicked()
+                            && let Err(error) = self.open(&file, None)
+                        {
+                            workbench.error(format!("{}: cannot open it: {error}", tidy(&file).display()), None);
+                        }
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+            if ui
+                .add_enabled(self.is_modified(), egui::Button::new("Save"))
+                .on_hover_text("Ctrl+S in the text")
+                .clicked()
+            {
+                self.save(workbench);
+            }
+            let find = ui.label("Find");
+            let searched = ui.add(egui::TextEdit::singleline(&mut self.find).desired_width(100.0)).labelled_by(find.id);
+            // Enter is taken here: the text would otherwise get it once the cursor moves there.
+            let enter = |ui: &egui::Ui| ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Enter));
+            if (searched.lost_focus() && enter(ui)) || ui.button("Next").clicked() {
+                self.find_next(ui.ctx());
+            }
+            let goto = ui.label("Line");
+            let line = ui.add(egui::TextEdit::singleline(&mut self.goto).desired_width(40.0)).labelled_by(goto.id);
+            if line.lost_focus()
+                && enter(ui)
+                && let Ok(number) = self.goto.trim().parse::<u32>()
+            {
+                self.jump_to = Some(line_start(&self.text, number.max(1)));
+            }
+        });
+    }
+
+    /// Moves the cursor to the next occurrence of the find text after it.
+    fn find_next(&mut self, ctx: &egui::Context) {
+        if self.find.is_empty() {
+            return;
+        }
+        let id = egui::Id::unique(EDITOR_ID);
+        let cursor = egui::TextEdit::load_state(ctx, id)
+            .and_then(|state| state.cursor.char_range())
+            .map_or(0, |range| range.primary.index.into());
+        let from = self.text.char_indices().nth(cursor).map_or(self.text.len(), |(byte, _)| byte);
+        let found = self.text[from..].find(&self.find).map(|at| from + at).or_else(|| self.text.find(&self.find));
+        if let Some(byte) = found {
+            let start = self.text[..byte].chars().count();
+            self.jump_to = Some(start + self.find.chars().count());
+        }
+    }
+
+    fn diagnostic_line(&self, ui: &mut egui::Ui) {
+        let Some(diagnostic) = &self.diagnostic else {
+            if self.interface_known() {
+                ui.label("no errors");
+            }
+            return;
+        };
+        let place = match (diagnostic.line, diagnostic.column) {
+            (Some(line), Some(column)) => format!("{}:{line}:{column}: ", diagnostic.path),
+            _ => format!("{}: ", diagnostic.path),
+        };
+        ui.colored_label(egui::Color32::from_rgb(240, 90, 80), format!("{place}{}", diagnostic.message));
+        if let (Some(source), Some(column)) = (&diagnostic.source_line, diagnostic.column) {
+            let caret = format!(
+                "{}{}",
+                " ".repeat(column.saturating_sub(1) as usize),
+                "^".repeat(diagnostic.length.max(1) as usize)
+            );
+            ui.monospace(format!("{source}\n{caret}"));
+        }
+    }
+
+    fn interface_known(&self) -> bool {
+        self.file.is_some() && self.check_at.is_none()
+    }
+
+    fn editor(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
+        let id = egui::Id::unique(EDITOR_ID);
+        let font = egui::TextStyle::Monospace.resolve(ui.style());
+        let dark = ui.visuals().dark_mode;
+        // The error's line, in the shown file only (an error may be in an import).
+        let shown = self.file.as_deref().map(|file| shown_name(file, workbench));
+        let error = self
+            .diagnostic
+            .as_ref()
+            .filter(|d| shown.as_deref() == Some(d.path.as_str()))
+            .and_then(|d| Some(ErrorMark { line: d.line?, column: d.column.unwrap_or(1), length: d.length }));
+        let mut layouter = |ui: &egui::Ui, text: &dyn egui::TextBuffer, wrap_width: f32| {
+            let mut job = highlight(text.as_str(), font.clone(), dark, error);
+            job.wrap.max_width = wrap_width;
+            ui.fonts_mut(|fonts| fonts.layout_job(job))
+        };
+        if let Some(index) = self.jump_to.take()
+            && let Some(mut state) = egui::TextEdit::load_state(ui.ctx(), id)
+        {
+            state.cursor.set_char_range(Some(CCursorRange::one(CCursor::new(index))));
+            state.store(ui.ctx(), id);
+            ui.memory_mut(|memory| memory.request_focus(id));
+            self.scroll_to_cursor = true;
+        }
+        let lines = self.text.lines().count().max(1);
+        let numbers: String = (1..=lines).map(|n| format!("{n}\n")).collect();
+        egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
+            ui.horizontal_top(|ui| {
+                ui.add(egui::Label::new(egui::RichText::new(numbers).font(font.clone()).weak()).selectable(false));
+                let output = egui::TextEdit::multiline(&mut self.text)
+                    .id(id)
+                    .code_editor()
+                    .desired_width(f32::INFINITY)
+                    .desired_rows(20)
+                    .layouter(&mut layouter)
+                    .show(ui);
+                let response = output.response;
+                response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::MultilineTextInput, true, "WGSL source"));
+                if response.changed() {
+                    self.check_at = Some(Instant::now() + CHECK_DELAY);
+                }
+                if std::mem::take(&mut self.scroll_to_cursor)
+                    && let Some(range) = output.cursor_range
+                {
+                    let rect = output.galley.pos_from_cursor(range.primary);
+                    ui.scroll_to_rect(rect.translate(output.galley_pos.to_vec2()), Some(egui::Align::Center));
+                }
+                if response.has_focus() && ui.input_mut(|input| input.consume_key(Modifiers::COMMAND, Key::S)) {
+                    self.save(workbench);
+                }
+            });
+        });
+    }
+}
