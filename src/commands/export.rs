@@ -1,12 +1,31 @@
-//! `shaderlab export`: a preset to a folder that renders on its own.
+//! `shaderlab export`: a preset to a folder that renders on its own, with a
+//! progress line on a terminal (and nothing extra when stderr is piped).
 
+use std::io::IsTerminal;
 use std::path::Path;
 
 use crate::gpu::GpuContext;
-use crate::job::{Job, JobOptions, export};
+use crate::job::{ExportProgress, Job, JobOptions, export_telling};
 
 /// Exports `preset` (at `options`' size) to `dir`.
 pub fn run(gpu: &GpuContext, preset: &Path, dir: &Path, options: &JobOptions) -> anyhow::Result<()> {
-    export(gpu, &Job::prepare(preset, options)?, dir)?;
+    let terminal = std::io::stderr().is_terminal();
+    let job = Job::prepare(preset, options)?;
+    let exported = export_telling(gpu, &job, dir, |progress| {
+        if !terminal {
+            return;
+        }
+        match progress {
+            ExportProgress::Rendering => eprint!("\r\x1b[2K  rendering every pass…"),
+            ExportProgress::Writing { pass, done, total } => {
+                eprint!("\r\x1b[2K  writing {pass} ({} of {total})…", done + 1);
+            }
+            ExportProgress::Finishing => eprint!("\r\x1b[2K  writing the manifest…"),
+        }
+    });
+    if terminal {
+        eprint!("\r\x1b[2K");
+    }
+    exported?;
     Ok(())
 }

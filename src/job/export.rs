@@ -8,7 +8,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::{Job, JobError, write_outputs};
+use super::outputs::write_outputs_telling;
+use super::{Job, JobError};
 use crate::gpu::{GpuContext, TextureStats};
 use crate::graph::{PassStatus, RenderRequest, Renderer};
 use crate::image_file::ImageError;
@@ -48,6 +49,27 @@ fn io_error(path: &Path, action: &'static str) -> impl FnOnce(std::io::Error) ->
 /// the staging folder is removed and `dir` is as it was. A `dir` that holds
 /// anything but an earlier export is refused rather than replaced.
 pub fn export(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobError> {
+    export_telling(gpu, job, dir, |_| {})
+}
+
+/// What an export is doing, for a progress line.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ExportProgress {
+    /// Copying the preset's files and rendering every pass.
+    Rendering,
+    /// Writing pass `pass`, the `done + 1`-th of `total`.
+    Writing { pass: String, done: usize, total: usize },
+    /// Writing the manifest and moving the folder into place.
+    Finishing,
+}
+
+/// As `export`, telling `progress` what it is doing.
+pub fn export_telling(
+    gpu: &GpuContext,
+    job: &Job,
+    dir: &Path,
+    mut progress: impl FnMut(ExportProgress),
+) -> Result<Manifest, JobError> {
     check_replaceable(dir)?;
     let name = dir.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_else(|| "export".into());
     let parent = match dir.parent() {
@@ -58,7 +80,7 @@ pub fn export(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobEr
     let staging = parent.join(format!(".{name}.export-{}", std::process::id()));
     // A staging folder left by a process of the same id that died is stale.
     let _ = std::fs::remove_dir_all(&staging);
-    let exported = export_into(gpu, job, &staging).and_then(|manifest| {
+    let exported = export_into(gpu, job, &staging, &mut progress).and_then(|manifest| {
         replace(&staging, dir, &parent.join(format!(".{name}.replaced-{}", std::process::id())))?;
         Ok(manifest)
     });
@@ -115,7 +137,13 @@ fn replace(staging: &Path, dir: &Path, aside: &Path) -> Result<(), JobError> {
 }
 
 /// Writes the whole export into `dir`.
-fn export_into(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobError> {
+fn export_into(
+    gpu: &GpuContext,
+    job: &Job,
+    dir: &Path,
+    progress: &mut impl FnMut(ExportProgress),
+) -> Result<Manifest, JobError> {
+    progress(ExportProgress::Rendering);
     std::fs::create_dir_all(dir).map_err(io_error(dir, "cannot create the folder"))?;
     let portable = self_contained(&job.preset, &job.base_dir, dir)?;
     let exported = dir.join("preset.ron");
@@ -128,7 +156,12 @@ fn export_into(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobE
     let mut renderer = Renderer::new(gpu, &preset, dir, &request)
         .map_err(|error| JobError::Build { preset: exported.clone(), error: Box::new(error) })?;
     let report = renderer.render(gpu)?;
-    write_outputs(gpu, &renderer, &passes, &dir.join("passes"))?;
+    let mut done = 0;
+    write_outputs_telling(gpu, &renderer, &passes, &dir.join("passes"), |pass| {
+        progress(ExportProgress::Writing { pass: pass.to_string(), done, total: passes.len() });
+        done += 1;
+    })?;
+    progress(ExportProgress::Finishing);
 
     let mut manifest_passes = Vec::new();
     for (pass, entry) in preset.passes.iter().zip(&report.passes) {

@@ -12,8 +12,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 pub use check::{CheckReport, check_paths};
-pub use export::{Manifest, ManifestPass, export};
-pub use outputs::write_outputs;
+pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
+pub use outputs::{write_outputs, write_outputs_telling};
 
 use crate::gpu::GpuContext;
 use crate::graph::{GraphError, PassReport, RenderRequest, Renderer, load_image_input, scaled_size};

@@ -16,6 +16,17 @@ pub fn write_outputs(
     passes: &[String],
     output: &Path,
 ) -> Result<Vec<PathBuf>, JobError> {
+    write_outputs_telling(gpu, renderer, passes, output, |_| {})
+}
+
+/// As `write_outputs`, calling `writing` with each pass before its files are written.
+pub fn write_outputs_telling(
+    gpu: &GpuContext,
+    renderer: &Renderer,
+    passes: &[String],
+    output: &Path,
+    mut writing: impl FnMut(&str),
+) -> Result<Vec<PathBuf>, JobError> {
     if ImageKind::of(output).is_some() {
         let [pass] = passes else {
             return Err(JobError::OneFileManyPasses { path: output.to_path_buf(), count: passes.len() });
@@ -25,6 +36,7 @@ pub fn write_outputs(
     }
     let mut written = Vec::new();
     for pass in passes {
+        writing(pass);
         let data = renderer.read(gpu, pass)?;
         for extension in ["png", "exr"] {
             let path = output.join(format!("{pass}.{extension}"));

@@ -127,6 +127,7 @@ fn an_exported_folder_renders_to_the_same_pixels_elsewhere() {
         .output()
         .expect("runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(output.stderr.is_empty(), "piped, export prints no progress: {}", String::from_utf8_lossy(&output.stderr));
     for file in [
         "preset.ron",
         "manifest.json",
