@@ -15,7 +15,7 @@ use egui::{Key, Modifiers};
 
 use super::wgsl_highlight::{ErrorMark, highlight};
 use super::workbench::Workbench;
-use crate::preset::{PassKind, write_atomically};
+use crate::preset::write_atomically;
 use crate::shader::{Diagnostic, PassInterface, ShaderSource, check_shader, tidy};
 
 /// How long typing must pause before the buffer is validated.
@@ -113,11 +113,7 @@ impl CodePanel {
         let file = self.file.as_deref()?;
         let renderer = workbench.renderer()?;
         let pass = workbench.preset().passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(file))?;
-        match pass.kind().ok()? {
-            PassKind::Scene(_) => Some(PassInterface::Scene),
-            PassKind::Filter(_) => Some(PassInterface::Filter { inputs: pass.inputs.len() }),
-            PassKind::Image(_) => None,
-        }
+        pass.shader().ok().flatten().map(|(_, interface)| interface)
     }
 
     /// Follows the selection, takes changes on disk, validates the buffer.

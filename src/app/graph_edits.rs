@@ -98,6 +98,7 @@ pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) ->
             scene: None,
             filter: Some(shader.to_string()),
             image: None,
+            compute: None,
             inputs: vec![input.to_string()],
             params: BTreeMap::new(),
             enabled: true,

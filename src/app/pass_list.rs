@@ -70,6 +70,7 @@ impl PassList {
                 ui.label(match pass.kind() {
                     Ok(PassKind::Scene(_)) => "scene",
                     Ok(PassKind::Filter(_)) => "filter",
+                    Ok(PassKind::Compute(_)) => "compute",
                     Ok(PassKind::Image(_)) => "image",
                     Err(_) => "?",
                 });

@@ -197,6 +197,7 @@ fn filter(
         scene: None,
         filter: Some(shader.to_string()),
         image: None,
+        compute: None,
         inputs,
         params,
         enabled: true,

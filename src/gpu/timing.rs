@@ -54,6 +54,15 @@ impl PassTimer {
         }
     }
 
+    /// The same for a compute pass.
+    pub fn compute_writes(&self, slot: u32) -> wgpu::ComputePassTimestampWrites<'_> {
+        wgpu::ComputePassTimestampWrites {
+            query_set: &self.query_set,
+            beginning_of_pass_write_index: Some(slot * 2),
+            end_of_pass_write_index: Some(slot * 2 + 1),
+        }
+    }
+
     /// Records the copy of the first `used` slots' timestamps for reading.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder, used: u32) {
         if used == 0 {

@@ -3,7 +3,7 @@
 //! (binding 2k) and a sampler (2k + 1).
 
 use super::GraphError;
-use super::shared::{begin_colour_pass, fullscreen_pipeline, sampler_entry, texture_entry};
+use super::shared::{begin_colour_pass, fullscreen_pipeline, inputs_group};
 use super::target::Target;
 use super::uniforms::PassUniforms;
 use super::work::{CompiledShader, PassBuild};
@@ -26,40 +26,7 @@ impl FilterPass {
         let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
-            let entries: Vec<wgpu::BindGroupLayoutEntry> = inputs
-                .iter()
-                .enumerate()
-                .flat_map(|(k, input)| {
-                    let filterable = shared.filterable(input.format);
-                    [texture_entry(2 * k as u32, filterable), sampler_entry(2 * k as u32 + 1, filterable)]
-                })
-                .collect();
-            let inputs_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("inputs"),
-                entries: &entries,
-            });
-            let group_entries: Vec<wgpu::BindGroupEntry> = inputs
-                .iter()
-                .enumerate()
-                .flat_map(|(k, input)| {
-                    let sampler = if shared.filterable(input.format) { &shared.linear } else { &shared.nearest };
-                    [
-                        wgpu::BindGroupEntry {
-                            binding: 2 * k as u32,
-                            resource: wgpu::BindingResource::TextureView(&input.view),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 2 * k as u32 + 1,
-                            resource: wgpu::BindingResource::Sampler(sampler),
-                        },
-                    ]
-                })
-                .collect();
-            let inputs_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("inputs"),
-                layout: &inputs_layout,
-                entries: &group_entries,
-            });
+            let (inputs_layout, inputs_group) = inputs_group(device, shared, inputs);
             let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(pass),
                 bind_group_layouts: &[Some(&shared.uniform), Some(&shared.uniform), Some(&inputs_layout)],

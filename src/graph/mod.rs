@@ -3,6 +3,7 @@
 //! resources and executed, each pass writing the texture named after it,
 //! skipping what a frame does not need.
 
+mod compute_pass;
 mod error;
 mod filter_pass;
 mod frame;

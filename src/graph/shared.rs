@@ -3,6 +3,7 @@
 //! small descriptors each pass kind builds its layouts and passes from.
 
 use super::GraphError;
+use super::target::Target;
 use crate::gpu::GpuContext;
 
 /// The depth format of scene passes.
@@ -70,7 +71,7 @@ impl SharedLayouts {
                 label: Some("uniform"),
                 entries: &[wgpu::BindGroupLayoutEntry {
                     binding: 0,
-                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE,
                     ty: wgpu::BindingType::Buffer {
                         ty: wgpu::BufferBindingType::Uniform,
                         has_dynamic_offset: false,
@@ -101,10 +102,49 @@ impl SharedLayouts {
     }
 }
 
+/// The group-2 layout and bind group of a pass reading `inputs`: input k's
+/// texture at binding 2k, its sampler (linear where the format filters) at 2k + 1.
+pub(super) fn inputs_group(
+    device: &wgpu::Device,
+    shared: &SharedLayouts,
+    inputs: &[&Target],
+) -> (wgpu::BindGroupLayout, wgpu::BindGroup) {
+    let entries: Vec<wgpu::BindGroupLayoutEntry> = inputs
+        .iter()
+        .enumerate()
+        .flat_map(|(k, input)| {
+            let filterable = shared.filterable(input.format);
+            [texture_entry(2 * k as u32, filterable), sampler_entry(2 * k as u32 + 1, filterable)]
+        })
+        .collect();
+    let layout =
+        device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some("inputs"), entries: &entries });
+    let group_entries: Vec<wgpu::BindGroupEntry> = inputs
+        .iter()
+        .enumerate()
+        .flat_map(|(k, input)| {
+            let sampler = if shared.filterable(input.format) { &shared.linear } else { &shared.nearest };
+            [
+                wgpu::BindGroupEntry {
+                    binding: 2 * k as u32,
+                    resource: wgpu::BindingResource::TextureView(&input.view),
+                },
+                wgpu::BindGroupEntry { binding: 2 * k as u32 + 1, resource: wgpu::BindingResource::Sampler(sampler) },
+            ]
+        })
+        .collect();
+    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("inputs"),
+        layout: &layout,
+        entries: &group_entries,
+    });
+    (layout, group)
+}
+
 pub(super) fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
+        visibility: wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE,
         ty: wgpu::BindingType::Texture {
             sample_type: wgpu::TextureSampleType::Float { filterable },
             view_dimension: wgpu::TextureViewDimension::D2,
@@ -118,7 +158,7 @@ pub(super) fn sampler_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLa
     let kind = if filterable { wgpu::SamplerBindingType::Filtering } else { wgpu::SamplerBindingType::NonFiltering };
     wgpu::BindGroupLayoutEntry {
         binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
+        visibility: wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE,
         ty: wgpu::BindingType::Sampler(kind),
         count: None,
     }

@@ -19,7 +19,10 @@ impl Target {
         name: &str,
         format: wgpu::TextureFormat,
         size: (u32, u32),
+        storage: bool,
     ) -> Result<Self, GraphError> {
+        // Only a compute pass's texture is written as storage (which can cost a render target its compression).
+        let storage = if storage { wgpu::TextureUsages::STORAGE_BINDING } else { wgpu::TextureUsages::empty() };
         let bytes = u64::from(size.0) * u64::from(size.1) * u64::from(format.block_copy_size(None).unwrap_or(16));
         // An out-of-memory error then says how much was asked for.
         let action = format!(
@@ -39,7 +42,8 @@ impl Target {
                 usage: wgpu::TextureUsages::RENDER_ATTACHMENT
                     | wgpu::TextureUsages::TEXTURE_BINDING
                     | wgpu::TextureUsages::COPY_SRC
-                    | wgpu::TextureUsages::COPY_DST,
+                    | wgpu::TextureUsages::COPY_DST
+                    | storage,
                 view_formats: &[],
             })
         })?;
@@ -49,7 +53,7 @@ impl Target {
 
     /// A target holding `data` exactly, as rgba32float.
     pub fn from_data(gpu: &GpuContext, name: &str, data: &TextureData) -> Result<Self, GraphError> {
-        let target = Self::new(gpu, name, wgpu::TextureFormat::Rgba32Float, (data.width, data.height))?;
+        let target = Self::new(gpu, name, wgpu::TextureFormat::Rgba32Float, (data.width, data.height), false)?;
         gpu.queue.write_texture(
             target.texture.as_image_copy(),
             bytemuck::cast_slice(&data.texels),

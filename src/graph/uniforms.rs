@@ -75,4 +75,10 @@ impl PassUniforms {
         render_pass.set_bind_group(0, &self.frame_group, &[]);
         render_pass.set_bind_group(1, &self.params_group, &[]);
     }
+
+    /// Binds both groups on a compute pass.
+    pub fn bind_compute(&self, compute_pass: &mut wgpu::ComputePass<'_>) {
+        compute_pass.set_bind_group(0, &self.frame_group, &[]);
+        compute_pass.set_bind_group(1, &self.params_group, &[]);
+    }
 }

@@ -1,13 +1,14 @@
 //! What a pass does each frame, by kind, and building it from its
-//! description: a given texture (nothing to run), a scene pass or a filter
+//! description: a given texture (nothing to run), a scene, filter or compute
 //! pass. A new pass kind is a new variant here, its own file beside
-//! `scene_pass.rs` and `filter_pass.rs`, and its arm where the renderer
-//! records.
+//! `scene_pass.rs`, `filter_pass.rs` and `compute_pass.rs`, and its arm where
+//! the renderer records.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::GraphError;
+use super::compute_pass::ComputePass;
 use super::filter_pass::FilterPass;
 use super::scene_pass::ScenePass;
 use super::schedule::WorkKind;
@@ -15,7 +16,7 @@ use super::shared::SharedLayouts;
 use super::target::Target;
 use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
-use crate::preset::{PassDesc, PassKind};
+use crate::preset::PassDesc;
 use crate::shader::{CheckedShader, ParamLayout, ParamValue, PassInterface, check_shader, load_shader};
 
 /// What a pass does each frame.
@@ -24,6 +25,7 @@ pub(super) enum PassWork {
     Source,
     Scene(Box<ScenePass>),
     Filter(Box<FilterPass>),
+    Compute(Box<ComputePass>),
 }
 
 /// A checked shader and its wgpu module.
@@ -67,11 +69,8 @@ impl PassWork {
         inputs: &[&Target],
     ) -> Result<BuiltWork, GraphError> {
         let name = pass.name.as_str();
-        let kind = pass.kind()?;
-        let (shader, interface) = match kind {
-            PassKind::Image(_) => return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() }),
-            PassKind::Scene(shader) => (shader, PassInterface::Scene),
-            PassKind::Filter(shader) => (shader, PassInterface::Filter { inputs: inputs.len() }),
+        let Some((shader, interface)) = pass.shader()? else {
+            return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() });
         };
         let compiled = compile(gpu, name, shader, base_dir, interface)?;
         let files = compiled.checked.files.clone();
@@ -79,6 +78,7 @@ impl PassWork {
         let work = match interface {
             PassInterface::Scene => PassWork::Scene(Box::new(ScenePass::new(&build, compiled)?)),
             PassInterface::Filter { .. } => PassWork::Filter(Box::new(FilterPass::new(&build, compiled, inputs)?)),
+            PassInterface::Compute { .. } => PassWork::Compute(Box::new(ComputePass::new(&build, compiled, inputs)?)),
         };
         Ok(BuiltWork { work, files })
     }
@@ -89,6 +89,15 @@ impl PassWork {
             PassWork::Source => None,
             PassWork::Scene(scene) => Some(&scene.uniforms),
             PassWork::Filter(filter) => Some(&filter.uniforms),
+            PassWork::Compute(compute) => Some(&compute.uniforms),
+        }
+    }
+
+    /// A compute pass's workgroup size.
+    pub fn workgroup_size(&self) -> Option<[u32; 3]> {
+        match self {
+            PassWork::Compute(compute) => Some(compute.workgroup_size),
+            _ => None,
         }
     }
 
@@ -103,7 +112,8 @@ impl PassWork {
         match self {
             PassWork::Source => WorkKind::Source,
             PassWork::Scene(_) => WorkKind::Scene,
-            PassWork::Filter(_) => WorkKind::Filter,
+            // A compute pass is scheduled as a filter is: it runs when its inputs or values change.
+            PassWork::Filter(_) | PassWork::Compute(_) => WorkKind::Filter,
         }
     }
 }

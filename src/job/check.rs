@@ -7,7 +7,7 @@ use std::path::Path;
 
 use crate::graph::compile_plan;
 use crate::preset::{PassKind, load_preset};
-use crate::shader::{ComposedShader, PassInterface, ShaderSource, check_shader, load_shader, validate};
+use crate::shader::{ComposedShader, ShaderSource, check_shader, load_shader, validate};
 
 /// What a check looked at and what it found.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -56,8 +56,10 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
     let base_dir = path.parent().unwrap_or(Path::new("."));
     for pass in &preset.passes {
         let (shader, interface) = match pass.kind() {
-            Ok(PassKind::Scene(shader)) => (shader, PassInterface::Scene),
-            Ok(PassKind::Filter(shader)) => (shader, PassInterface::Filter { inputs: pass.inputs.len() }),
+            Ok(PassKind::Scene(_) | PassKind::Filter(_) | PassKind::Compute(_)) => match pass.shader() {
+                Ok(Some(shader)) => shader,
+                _ => continue,
+            },
             Ok(PassKind::Image(image)) => {
                 if !base_dir.join(image).is_file() {
                     problems.push(format!(

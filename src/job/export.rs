@@ -287,6 +287,7 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
         match pass.kind().map_err(crate::graph::GraphError::from)? {
             PassKind::Scene(shader) => pass.scene = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),
+            PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
         }
     }

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::scene::{Light, Material, OrbitCamera};
-use crate::shader::ParamValue;
+use crate::shader::{ParamValue, PassInterface};
 
 /// A whole preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -73,6 +73,9 @@ pub struct PassDesc {
     /// An image pass: the pixels of this PNG or EXR file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub image: Option<String>,
+    /// A compute shader (`cs_main`) writing the pass's texture as storage.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub compute: Option<String>,
     /// The passes whose textures this one reads, in binding order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub inputs: Vec<String>,
@@ -112,27 +115,44 @@ pub enum PassKind<'a> {
     Scene(&'a str),
     Filter(&'a str),
     Image(&'a str),
+    Compute(&'a str),
 }
 
 impl PassDesc {
     /// The pass's kind, or why it has none or several.
     pub fn kind(&self) -> Result<PassKind<'_>, PassKindError> {
-        match (&self.scene, &self.filter, &self.image) {
-            (Some(shader), None, None) => Ok(PassKind::Scene(shader)),
-            (None, Some(shader), None) => Ok(PassKind::Filter(shader)),
-            (None, None, Some(path)) => Ok(PassKind::Image(path)),
-            (None, None, None) => Err(PassKindError::None(self.name.clone())),
+        match (&self.scene, &self.filter, &self.image, &self.compute) {
+            (Some(shader), None, None, None) => Ok(PassKind::Scene(shader)),
+            (None, Some(shader), None, None) => Ok(PassKind::Filter(shader)),
+            (None, None, Some(path), None) => Ok(PassKind::Image(path)),
+            (None, None, None, Some(shader)) => Ok(PassKind::Compute(shader)),
+            (None, None, None, None) => Err(PassKindError::None(self.name.clone())),
             _ => Err(PassKindError::Several(self.name.clone())),
         }
+    }
+
+    /// The pass's shader and what the pass offers it; `None` for an image pass.
+    pub fn shader(&self) -> Result<Option<(&str, PassInterface)>, PassKindError> {
+        Ok(match self.kind()? {
+            PassKind::Scene(shader) => Some((shader, PassInterface::Scene)),
+            PassKind::Filter(shader) => Some((shader, PassInterface::Filter { inputs: self.inputs.len() })),
+            PassKind::Compute(shader) => Some((
+                shader,
+                PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
+            )),
+            PassKind::Image(_) => None,
+        })
     }
 }
 
 /// Why a pass has no single kind.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
-    #[error("pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", image: \"….png\"")]
+    #[error(
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", image: \"….png\""
+    )]
     None(String),
-    #[error("pass {0} has more than one kind (scene, filter, image): give exactly one")]
+    #[error("pass {0} has more than one kind (scene, filter, compute, image): give exactly one")]
     Several(String),
 }
 
@@ -155,6 +175,15 @@ impl PassFormat {
             PassFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
             PassFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
             PassFormat::Rgba8Unorm => wgpu::TextureFormat::Rgba8Unorm,
+        }
+    }
+
+    /// The format a compute pass declares its output storage texture with.
+    pub fn storage_format(self) -> naga::StorageFormat {
+        match self {
+            PassFormat::Rgba16Float => naga::StorageFormat::Rgba16Float,
+            PassFormat::Rgba32Float => naga::StorageFormat::Rgba32Float,
+            PassFormat::Rgba8Unorm => naga::StorageFormat::Rgba8Unorm,
         }
     }
 

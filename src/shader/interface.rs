@@ -18,6 +18,30 @@ pub enum PassInterface {
     /// A full-screen pass over `inputs` textures, each at group 2 as a
     /// texture (binding 2k) and a sampler (binding 2k + 1).
     Filter { inputs: usize },
+    /// `cs_main` run once per texel in 2D workgroups, reading `inputs` as a
+    /// filter does and writing `@group(3) @binding(0)`, a storage texture of
+    /// format `output`.
+    Compute { inputs: usize, output: naga::StorageFormat },
+}
+
+impl PassInterface {
+    /// The textures the pass binds at group 2 (a scene pass: none, its ramp aside).
+    fn inputs(self) -> Option<usize> {
+        match self {
+            PassInterface::Scene => None,
+            PassInterface::Filter { inputs } | PassInterface::Compute { inputs, .. } => Some(inputs),
+        }
+    }
+
+    /// The entry point that reads the inputs.
+    fn main(self) -> &'static str {
+        if matches!(self, PassInterface::Compute { .. }) { "cs_main" } else { "fs_main" }
+    }
+}
+
+/// A storage format as WGSL spells it.
+fn storage_name(format: naga::StorageFormat) -> String {
+    format!("{format:?}").to_lowercase()
 }
 
 /// What the check found that the engine needs to know.
@@ -27,6 +51,8 @@ pub struct InterfaceInfo {
     pub has_outline: bool,
     /// The shader reads a ramp at `@group(2) @binding(0)` and a sampler at 1.
     pub has_ramp: bool,
+    /// A compute shader's `@workgroup_size`.
+    pub workgroup_size: Option<[u32; 3]>,
 }
 
 /// The vertex inputs a scene pass supplies, by location.
@@ -69,31 +95,35 @@ pub fn check_interface(
         Ok(found)
     };
 
+    if let PassInterface::Compute { .. } = interface {
+        let compute = expect_stage("cs_main", ShaderStage::Compute)?;
+        check_compute_entry(module, compute, declared("cs_main"), &fail)?;
+        info.workgroup_size = Some(compute.workgroup_size);
+        check_bindings(module, shader, interface, &fail, &mut info)?;
+        return Ok(info);
+    }
     let fragment = expect_stage("fs_main", ShaderStage::Fragment)?;
     check_fragment_output(module, fragment, &fail)?;
-    match interface {
-        PassInterface::Scene => {
-            let vertex = expect_stage("vs_main", ShaderStage::Vertex)?;
-            check_vertex_inputs(module, vertex, &fail)?;
-            match (entry("vs_outline"), entry("fs_outline")) {
-                (None, None) => {}
-                (Some(_), Some(_)) => {
-                    let outline_vertex = expect_stage("vs_outline", ShaderStage::Vertex)?;
-                    check_vertex_inputs(module, outline_vertex, &fail)?;
-                    let outline_fragment = expect_stage("fs_outline", ShaderStage::Fragment)?;
-                    check_fragment_output(module, outline_fragment, &fail)?;
-                    info.has_outline = true;
-                }
-                _ => {
-                    let half = declared("vs_outline").or_else(|| declared("fs_outline"));
-                    return Err(fail(half, "an outline needs both `vs_outline` and `fs_outline`".to_string()));
-                }
+    if interface == PassInterface::Scene {
+        let vertex = expect_stage("vs_main", ShaderStage::Vertex)?;
+        check_vertex_inputs(module, vertex, &fail)?;
+        match (entry("vs_outline"), entry("fs_outline")) {
+            (None, None) => {}
+            (Some(_), Some(_)) => {
+                let outline_vertex = expect_stage("vs_outline", ShaderStage::Vertex)?;
+                check_vertex_inputs(module, outline_vertex, &fail)?;
+                let outline_fragment = expect_stage("fs_outline", ShaderStage::Fragment)?;
+                check_fragment_output(module, outline_fragment, &fail)?;
+                info.has_outline = true;
+            }
+            _ => {
+                let half = declared("vs_outline").or_else(|| declared("fs_outline"));
+                return Err(fail(half, "an outline needs both `vs_outline` and `fs_outline`".to_string()));
             }
         }
-        PassInterface::Filter { .. } => {
-            for argument in &fragment.function.arguments {
-                check_filter_argument(module, argument, declared("fs_main"), &fail)?;
-            }
+    } else {
+        for argument in &fragment.function.arguments {
+            check_filter_argument(module, argument, declared("fs_main"), &fail)?;
         }
     }
 
@@ -111,6 +141,7 @@ fn check_bindings(
     info: &mut InterfaceInfo,
 ) -> Result<(), Diagnostic> {
     let mut filter_bindings_seen = 0u32;
+    let mut output_seen = false;
     for (handle, global) in module.global_variables.iter() {
         let Some(binding) = &global.binding else { continue };
         let span = Some(module.global_variables.get_span(handle));
@@ -131,14 +162,14 @@ fn check_bindings(
             }
             (2, slot) => {
                 let wants_texture = slot % 2 == 0;
-                let allowed = match interface {
-                    PassInterface::Scene => slot < 2,
-                    PassInterface::Filter { inputs } => (slot as usize) < 2 * inputs,
+                let allowed = match interface.inputs() {
+                    None => slot < 2,
+                    Some(inputs) => (slot as usize) < 2 * inputs,
                 };
                 if !allowed {
-                    let expected = match interface {
-                        PassInterface::Scene => "a scene pass has only its ramp at bindings 0 and 1".to_string(),
-                        PassInterface::Filter { inputs } => {
+                    let expected = match interface.inputs() {
+                        None => "a scene pass has only its ramp at bindings 0 and 1".to_string(),
+                        Some(inputs) => {
                             format!(
                                 "the pass lists {inputs} input(s), at bindings 0 to {}",
                                 (2 * inputs).saturating_sub(1)
@@ -168,24 +199,114 @@ fn check_bindings(
                     info.has_ramp = true;
                 }
             }
+            (3, 0) if matches!(interface, PassInterface::Compute { .. }) => {
+                check_output(interface, inner, span, &at, fail)?;
+                output_seen = true;
+            }
             (group, _) => {
                 return Err(fail(
                     span,
-                    format!("{at}: group {group} is not in the binding convention (0 frame, 1 params, 2 textures)"),
+                    format!(
+                        "{at}: group {group} is not in the binding convention (0 frame, 1 params, 2 textures, 3 a compute pass's output at binding 0)"
+                    ),
                 ));
             }
         }
     }
-    if let PassInterface::Filter { inputs } = interface {
+    let main = find_word(&shader.text, &format!("fn {}", interface.main()));
+    if let Some(inputs) = interface.inputs() {
         let textures_read = (0..inputs).filter(|k| filter_bindings_seen & (1 << (2 * k).min(31)) != 0).count();
         if textures_read < inputs {
             return Err(fail(
-                find_word(&shader.text, "fn fs_main"),
+                main,
                 format!(
                     "the pass lists {inputs} input(s) but the shader declares {textures_read} texture(s); input k is `@group(2) @binding(2k)`"
                 ),
             ));
         }
+    }
+    if let PassInterface::Compute { output, .. } = interface
+        && !output_seen
+    {
+        return Err(fail(
+            main,
+            format!(
+                "a compute pass writes its texture through `@group(3) @binding(0) var output: texture_storage_2d<{}, write>`, which the shader does not declare",
+                storage_name(output)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// A compute pass's output: a 2D storage texture of the pass's format, written.
+fn check_output(
+    interface: PassInterface,
+    inner: &TypeInner,
+    span: Option<naga::Span>,
+    at: &str,
+    fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
+) -> Result<(), Diagnostic> {
+    let PassInterface::Compute { output, .. } = interface else { return Ok(()) };
+    let found = match inner {
+        TypeInner::Image { dim: ImageDimension::D2, arrayed: false, class: ImageClass::Storage { format, access } } => {
+            Some((*format, access.contains(naga::StorageAccess::STORE)))
+        }
+        _ => None,
+    };
+    match found {
+        Some((format, true)) if format == output => Ok(()),
+        Some((format, _)) if format != output => Err(fail(
+            span,
+            format!(
+                "{at}: the pass's texture is {}, the shader's {}: declare `texture_storage_2d<{}, write>` or set the pass's format",
+                storage_name(output),
+                storage_name(format),
+                storage_name(output)
+            ),
+        )),
+        _ => Err(fail(span, format!("{at}: expected `texture_storage_2d<{}, write>` here", storage_name(output)))),
+    }
+}
+
+/// `cs_main`: 2D workgroups, and only built-in inputs, the global invocation id among them.
+fn check_compute_entry(
+    module: &naga::Module,
+    entry: &naga::EntryPoint,
+    cs_main: Option<naga::Span>,
+    fail: &impl Fn(Option<naga::Span>, String) -> Diagnostic,
+) -> Result<(), Diagnostic> {
+    let [x, y, z] = entry.workgroup_size;
+    if z != 1 {
+        return Err(fail(
+            cs_main,
+            format!("`cs_main` has @workgroup_size({x}, {y}, {z}); a compute pass is 2D: the last size must be 1"),
+        ));
+    }
+    let mut builtins = Vec::new();
+    for argument in &entry.function.arguments {
+        let members: Vec<Option<&Binding>> = match (&argument.binding, &module.types[argument.ty].inner) {
+            (None, TypeInner::Struct { members, .. }) => members.iter().map(|member| member.binding.as_ref()).collect(),
+            (binding, _) => vec![binding.as_ref()],
+        };
+        for binding in members {
+            match binding {
+                Some(Binding::BuiltIn(builtin)) => builtins.push(*builtin),
+                _ => {
+                    return Err(fail(
+                        cs_main,
+                        "`cs_main` takes only built-in inputs (`@builtin(global_invocation_id) id: vec3<u32>`)"
+                            .to_string(),
+                    ));
+                }
+            }
+        }
+    }
+    if !builtins.contains(&naga::BuiltIn::GlobalInvocationId) {
+        return Err(fail(
+            cs_main,
+            "`cs_main` needs `@builtin(global_invocation_id) id: vec3<u32>`: the texel it writes".to_string(),
+        ));
     }
     Ok(())
 }

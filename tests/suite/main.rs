@@ -7,6 +7,7 @@ mod bench_variants;
 mod bloom_reference;
 mod cli;
 mod common;
+mod compute;
 mod device_loss;
 mod diff;
 mod editor;

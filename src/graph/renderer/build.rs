@@ -114,7 +114,7 @@ impl Renderer {
                     .map_err(|error| GraphError::Image { pass: name.to_string(), error })?;
                 Target::from_data(gpu, name, &data)?
             } else {
-                Target::new(gpu, name, pass.format.texture_format(), size)?
+                Target::new(gpu, name, pass.format.texture_format(), size, matches!(kind, PassKind::Compute(_)))?
             };
             self.slots[index].target = Some(target);
         }

@@ -12,7 +12,7 @@ use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::work::PassWork;
 use crate::preset::{PassKind, SceneSettings};
 use crate::scene::load_model;
-use crate::shader::{ParamLayout, ParamValue, PassInterface, check_shader, load_shader};
+use crate::shader::{ParamLayout, ParamValue, check_shader, load_shader};
 
 impl Renderer {
     /// Demands `passes` (those built; others are ignored) instead of the
@@ -103,15 +103,8 @@ impl Renderer {
     pub fn reload_pass(&mut self, gpu: &GpuContext, name: &str) -> Result<Vec<String>, GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let pass = &self.preset.passes[index];
-        let interface = match pass.kind() {
-            Ok(PassKind::Scene(_)) => PassInterface::Scene,
-            Ok(PassKind::Filter(_)) => PassInterface::Filter { inputs: pass.inputs.len() },
-            _ => return Ok(Vec::new()),
-        };
-        let shader = match pass.kind() {
-            Ok(PassKind::Scene(shader) | PassKind::Filter(shader)) => shader.to_string(),
-            _ => return Ok(Vec::new()),
-        };
+        let Ok(Some((shader, interface))) = pass.shader() else { return Ok(Vec::new()) };
+        let shader = shader.to_string();
         // Build against the values that still fit the new shader, so a removed member is no error.
         let layout = load_shader(&shader, &self.base_dir)
             .ok()

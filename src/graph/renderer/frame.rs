@@ -56,12 +56,14 @@ impl Renderer {
             .passes
             .iter()
             .zip(&schedule.decisions)
-            .map(|(pass, decision)| PassReport {
+            .zip(&self.slots)
+            .map(|((pass, decision), slot)| PassReport {
                 name: pass.name.clone(),
                 status: decision.action.status(),
                 ms: None,
                 draws: 0,
                 specialised: decision.variant.clone(),
+                workgroup_size: slot.work.as_ref().and_then(PassWork::workgroup_size),
             })
             .collect();
         // The specialisation each scene pass that runs needs, compiled before recording.
@@ -93,12 +95,10 @@ impl Renderer {
                 let Some(uniforms) = work.uniforms() else { continue };
                 uniforms
                     .write_frame(gpu, &FrameUniform::new(&self.preset.scene, target.size, self.preset.size, self.time));
-                let timestamp_writes = self
-                    .timer
-                    .as_ref()
-                    .filter(|timer| (timed.len() as u32) < timer.capacity())
-                    .map(|timer| timer.writes(timed.len() as u32));
-                if timestamp_writes.is_some() {
+                let timer = self.timer.as_ref().filter(|timer| (timed.len() as u32) < timer.capacity());
+                let slot_index = timed.len() as u32;
+                let timestamp_writes = timer.map(|timer| timer.writes(slot_index));
+                if timer.is_some() {
                     timed.push(index);
                 }
                 reports[index].draws = match work {
@@ -114,6 +114,9 @@ impl Renderer {
                         None => 0,
                     },
                     PassWork::Filter(filter) => filter.record(&mut encoder, target, timestamp_writes),
+                    PassWork::Compute(compute) => {
+                        compute.record(&mut encoder, target, timer.map(|timer| timer.compute_writes(slot_index)))
+                    }
                     PassWork::Source => 0,
                 };
                 if let (Some(probe), Some(pipeline)) = (&slot.probe, &self.probe_pipeline) {

@@ -52,6 +52,9 @@ pub struct PassReport {
     /// (`@specialise`): the work they guard was not in it.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub specialised: Vec<String>,
+    /// A compute pass's `@workgroup_size`; it dispatched ceil(size / it) workgroups.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub workgroup_size: Option<[u32; 3]>,
 }
 
 /// What a frame did.
