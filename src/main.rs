@@ -132,11 +132,21 @@ struct RenderArgs {
     /// A built-in model or an OBJ file.
     #[arg(long, value_name = "NAME|PATH")]
     model: Option<String>,
+    /// Render N frames (time += 1/60 s, the frame counter += 1 each) and write the last.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    frames: u32,
 }
 
 impl From<RenderArgs> for JobOptions {
     fn from(args: RenderArgs) -> Self {
-        Self { size: args.size, passes: args.passes, sets: args.sets, inputs: args.inputs, model: args.model }
+        Self {
+            size: args.size,
+            passes: args.passes,
+            sets: args.sets,
+            inputs: args.inputs,
+            model: args.model,
+            frames: args.frames,
+        }
     }
 }
 

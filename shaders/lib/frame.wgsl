@@ -1,5 +1,5 @@
 // The engine's `Frame` uniform, the same for every pass: camera, light,
-// material, sizes and time. Its Rust twin is `FrameUniform` in
+// material, sizes, time, the frame counter and the pointer. Its Rust twin is `FrameUniform` in
 // src/graph/frame.rs, checked against this file member by member. A shader
 // takes it with `#import shaderlab::frame`; one that declares its own
 // `struct Frame` instead is checked against this one member by member.
@@ -21,6 +21,11 @@ struct Frame {
     output_resolution: vec2<f32>,
     time: f32,
     shininess: f32,
+    /// Frames rendered since the start or the last reset: 0 on the first (Shadertoy's iFrame).
+    frame_index: u32,
+    /// The pointer over the viewport while its button is down, in output
+    /// pixels (y down), z = 1 while down; zero before (Shadertoy's iMouse).
+    pointer: vec4<f32>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

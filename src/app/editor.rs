@@ -17,7 +17,7 @@ use super::shortcuts::{Command, help_overlay, pressed};
 use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
 use super::viewport::Viewport;
 use super::views::Views;
-use super::workbench::{Pending, Wake, Workbench};
+use super::workbench::{Document, Pending, Wake, Workbench};
 use crate::gpu::GpuContext;
 
 const LAYOUT_KEY: &str = "shaderlab layout";
@@ -262,6 +262,26 @@ impl EditorApp {
         }
     }
 
+    /// One more frame while paused: time + 1/60 s, the frame counter + 1.
+    pub fn step_frame(&mut self) {
+        if let Some(renderer) = self.workbench.renderer_mut() {
+            let time = renderer.time() + 1.0 / 60.0;
+            renderer.advance_frame(time);
+            // Play resumes from here.
+            let elapsed = std::time::Duration::try_from_secs_f32(time).unwrap_or_default();
+            self.started = Instant::now().checked_sub(elapsed).unwrap_or_else(Instant::now);
+        }
+    }
+
+    /// Time and the frame counter to 0, feedback textures to zero.
+    pub fn reset_frames(&mut self) {
+        self.started = Instant::now();
+        let Document::Built(renderer) = &mut self.workbench.document else { return };
+        if let Err(error) = renderer.reset_frames(&self.workbench.gpu) {
+            self.workbench.error(error.to_string(), None);
+        }
+    }
+
     /// Puts the panels back where they first were (the toolbar's Reset layout).
     pub fn reset_layout(&mut self) {
         self.dock = default_layout();
@@ -299,7 +319,7 @@ impl eframe::App for EditorApp {
         if self.playing
             && let Some(renderer) = self.workbench.renderer_mut()
         {
-            renderer.set_time(self.started.elapsed().as_secs_f32());
+            renderer.advance_frame(self.started.elapsed().as_secs_f32());
         }
         // Render what the panels showed last frame: a pass nobody looks at waits.
         self.workbench.set_demand(self.views.take_shown());
@@ -317,6 +337,12 @@ impl eframe::App for EditorApp {
             let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing);
             if actions.reset_layout {
                 self.reset_layout();
+            }
+            if actions.step {
+                self.step_frame();
+            }
+            if actions.reset_frames {
+                self.reset_frames();
             }
         });
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));

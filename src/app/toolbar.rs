@@ -10,6 +10,10 @@ use super::workbench::{Pending, Workbench};
 #[derive(Default)]
 pub struct ToolbarActions {
     pub reset_layout: bool,
+    /// Render one more frame (Step, while paused).
+    pub step: bool,
+    /// Time and the frame counter back to 0, feedback textures to zero.
+    pub reset_frames: bool,
 }
 
 /// Recent presets, newest first, as eframe's storage keeps them.
@@ -122,8 +126,23 @@ pub fn toolbar(
         }
         ui.separator();
         let label = if *playing { "Pause" } else { "Play" };
-        if ui.button(label).on_hover_text("advance the Frame's time every frame, for time-based shaders").clicked() {
+        if ui
+            .button(label)
+            .on_hover_text("a new frame every frame: the Frame's time and frame counter advance, feedback passes run")
+            .clicked()
+        {
             *playing = !*playing;
+        }
+        if ui
+            .add_enabled(!*playing, egui::Button::new("Step"))
+            .on_hover_text("one more frame: time + 1/60 s, the frame counter + 1")
+            .clicked()
+        {
+            actions.step = true;
+        }
+        if ui.button("Reset time").on_hover_text("time and the frame counter to 0, feedback textures to zero").clicked()
+        {
+            actions.reset_frames = true;
         }
         if ui.button("Reset layout").clicked() {
             actions.reset_layout = true;

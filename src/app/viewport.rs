@@ -34,6 +34,29 @@ fn asset_models() -> Vec<PathBuf> {
     models
 }
 
+/// The `Frame`'s pointer: where the button is held down over the image, in
+/// output pixels (y down), z = 1 while down, 0 once released.
+fn track_pointer(
+    workbench: &mut super::workbench::Workbench,
+    response: &egui::Response,
+    texel: Option<(u32, u32)>,
+    shown: (u32, u32),
+) {
+    let output = workbench.preset().size;
+    let Some(renderer) = workbench.renderer_mut() else { return };
+    let mut pointer = renderer.pointer();
+    match (response.is_pointer_button_down_on(), texel) {
+        (true, Some((x, y))) => {
+            let scale =
+                |texel: u32, shown: u32, output: u32| (texel as f32 + 0.5) * output as f32 / shown.max(1) as f32;
+            pointer = [scale(x, shown.0, output.0), scale(y, shown.1, output.1), 1.0, 0.0];
+        }
+        (false, _) => pointer[2] = 0.0,
+        (true, None) => {}
+    }
+    renderer.set_pointer(pointer);
+}
+
 /// Orbits, zooms and pans `camera` from the pointer over `response`.
 fn orbit(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamera) -> bool {
     let mut changed = false;
@@ -136,12 +159,13 @@ impl Viewport {
         };
         let mut zoom_pan = ZoomPan::default();
         let label = format!("viewport showing {pass}");
-        let ImageResponse { response, .. } = if self.one_to_one {
+        let ImageResponse { response, hovered_texel } = if self.one_to_one {
             let size = egui::vec2(shown.size.0 as f32, shown.size.1 as f32) / ui.ctx().pixels_per_point();
             egui::ScrollArea::both().show(ui, |ui| image_view(ui, shown, size, &mut zoom_pan, false, &label)).inner
         } else {
             image_view(ui, shown, fit(ui.available_size(), shown.size), &mut zoom_pan, false, &label)
         };
+        track_pointer(workbench, &response, hovered_texel, shown.size);
         let mut camera = workbench.preset().scene.camera.clone();
         if orbit(ui, &response, &mut camera) {
             let mut scene = workbench.preset().scene.clone();

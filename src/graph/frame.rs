@@ -33,7 +33,12 @@ pub struct FrameUniform {
     /// Seconds since the editor started; 0 on the command line.
     pub time: f32,
     pub shininess: f32,
-    pub padding: [f32; 2],
+    /// Frames since the start or the last reset (0 on the first).
+    pub frame_index: u32,
+    pub padding: u32,
+    /// The pointer over the viewport while its button is down, in output
+    /// pixels (y down), z = 1 while down.
+    pub pointer: [f32; 4],
 }
 
 /// Bytes of the `Frame` uniform.
@@ -68,7 +73,9 @@ impl FrameUniform {
             output_resolution: [output.0 as f32, output.1 as f32],
             time,
             shininess: scene.material.shininess,
-            padding: [0.0; 2],
+            frame_index: 0,
+            padding: 0,
+            pointer: [0.0; 4],
         }
     }
 }
@@ -99,6 +106,8 @@ mod tests {
             ("output_resolution", offset_of!(FrameUniform, output_resolution)),
             ("time", offset_of!(FrameUniform, time)),
             ("shininess", offset_of!(FrameUniform, shininess)),
+            ("frame_index", offset_of!(FrameUniform, frame_index)),
+            ("pointer", offset_of!(FrameUniform, pointer)),
         ];
         let wgsl = crate::shader::engine_frame();
         let members: Vec<(&str, usize)> =

@@ -8,7 +8,7 @@
 use std::collections::{BTreeSet, HashMap};
 
 use super::GraphError;
-use crate::preset::Preset;
+use crate::preset::{Preset, input_pass};
 
 /// What happened to a pass in a frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -38,6 +38,9 @@ pub struct Plan {
     /// For a disabled pass that an enabled one reads: the input whose
     /// texture stands in for its own (the pass is bypassed).
     pub bypassed: Vec<Option<usize>>,
+    /// The passes a needed pass reads as the previous frame left them
+    /// (`NAME@prev`): their texture is kept a frame longer.
+    pub history: Vec<bool>,
 }
 
 impl Plan {
@@ -57,16 +60,27 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
         }
     }
     let all_names = || preset.passes.iter().map(|pass| pass.name.as_str()).collect::<Vec<_>>().join(", ");
+    // Every input, and the same-frame ones that order the passes (a pass may
+    // read its own or a later pass's previous frame: that is no cycle).
     let mut inputs_of = Vec::with_capacity(preset.passes.len());
-    for pass in &preset.passes {
-        let mut inputs = Vec::with_capacity(pass.inputs.len());
+    let mut same_frame_of = Vec::with_capacity(preset.passes.len());
+    let mut previous_read = vec![Vec::new(); preset.passes.len()];
+    for (reader, pass) in preset.passes.iter().enumerate() {
+        let (mut inputs, mut same_frame) = (Vec::with_capacity(pass.inputs.len()), Vec::new());
         for input in &pass.inputs {
+            let (name, previous) = input_pass(input);
             let &index = index_of
-                .get(input.as_str())
+                .get(name)
                 .ok_or_else(|| GraphError::UnknownInput { pass: pass.name.clone(), input: input.clone() })?;
             inputs.push(index);
+            if previous {
+                previous_read[index].push(reader);
+            } else {
+                same_frame.push(index);
+            }
         }
         inputs_of.push(inputs);
+        same_frame_of.push(same_frame);
     }
     for name in injected {
         if !index_of.contains_key(name.as_str()) {
@@ -74,7 +88,7 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
         }
     }
 
-    let order_all = topological_order(preset, &inputs_of)?;
+    let order_all = topological_order(preset, &same_frame_of)?;
 
     // Demand: walk back from the outputs; an injected pass stops the walk.
     let demanded: Vec<&str> =
@@ -132,7 +146,8 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
         })
         .collect();
     let order = order_all.into_iter().filter(|&index| needed[index]).collect();
-    Ok(Plan { order, statuses, bypassed })
+    let history = previous_read.iter().map(|readers| readers.iter().any(|&reader| needed[reader])).collect();
+    Ok(Plan { order, statuses, bypassed, history })
 }
 
 /// Kahn's algorithm, taking ready passes in preset order so the order is

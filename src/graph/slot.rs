@@ -26,4 +26,6 @@ pub(super) struct PassSlot {
     pub probed_zero: bool,
     /// Its texture was cleared to zero since it last ran.
     pub cleared: bool,
+    /// Its texture as the previous frame left it, where a pass reads it so (`NAME@prev`).
+    pub history: Option<Target>,
 }

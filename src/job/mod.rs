@@ -34,6 +34,9 @@ pub struct JobOptions {
     pub inputs: Vec<String>,
     /// A built-in model's name, or an OBJ file relative to where the job runs.
     pub model: Option<String>,
+    /// Frames to render (time advancing 1/60 s and the frame counter 1 each),
+    /// the last written; 0 and 1 both render one.
+    pub frames: u32,
 }
 
 /// Why a job could not be prepared, run or written.
@@ -170,7 +173,11 @@ pub fn render_to_files(
     let job = Job::prepare(preset_path, options)?;
     let request = job.request(options)?;
     let mut renderer = job.build(gpu, &request, preset_path)?;
-    let report = renderer.render(gpu)?;
+    let mut report = renderer.render(gpu)?;
+    for frame in 1..options.frames.max(1) {
+        renderer.advance_frame(frame as f32 / 60.0);
+        report = renderer.render(gpu)?;
+    }
     let outputs = write_outputs(gpu, &renderer, &request.outputs, output)?;
     Ok(RenderSummary {
         adapter: gpu.adapter_name(),

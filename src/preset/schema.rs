@@ -109,6 +109,18 @@ fn is_default_format(format: &PassFormat) -> bool {
     *format == PassFormat::default()
 }
 
+/// The suffix of an input that reads a pass's texture as the previous frame
+/// left it (`"accum@prev"`): feedback.
+pub const PREVIOUS_FRAME: &str = "@prev";
+
+/// The pass an input names, and whether it reads that pass's previous frame.
+pub fn input_pass(input: &str) -> (&str, bool) {
+    match input.strip_suffix(PREVIOUS_FRAME) {
+        Some(name) => (name, true),
+        None => (input, false),
+    }
+}
+
 /// What a pass is, borrowed from its description.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PassKind<'a> {

@@ -35,7 +35,8 @@ impl ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 23] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 24] = [
+    ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),

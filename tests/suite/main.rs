@@ -11,6 +11,7 @@ mod compute;
 mod device_loss;
 mod diff;
 mod editor;
+mod feedback;
 mod full_disk;
 mod imports;
 mod incremental;

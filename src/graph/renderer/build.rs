@@ -14,7 +14,7 @@ use crate::graph::target::Target;
 use crate::graph::work::{BuiltWork, PassWork};
 use crate::graph::zero_probe::ZeroProbePipeline;
 use crate::graph::{GraphError, PassStatus, RenderRequest, compile_plan, load_image_input, resample_bilinear};
-use crate::preset::{PassKind, Preset};
+use crate::preset::{PassKind, Preset, input_pass};
 use crate::scene::load_model;
 
 impl Renderer {
@@ -29,8 +29,11 @@ impl Renderer {
         let injected: BTreeSet<String> = request.injected.keys().cloned().collect();
         let plan = compile_plan(preset, &request.outputs, &injected)?;
         let index_of = |name: &str| preset.passes.iter().position(|pass| pass.name == name);
-        let inputs: Vec<Vec<usize>> =
-            preset.passes.iter().map(|pass| pass.inputs.iter().filter_map(|input| index_of(input)).collect()).collect();
+        let inputs: Vec<Vec<usize>> = preset
+            .passes
+            .iter()
+            .map(|pass| pass.inputs.iter().filter_map(|input| index_of(input_pass(input).0)).collect())
+            .collect();
         let runs_scene = plan
             .order
             .iter()
@@ -52,6 +55,8 @@ impl Renderer {
             demanded,
             timer: None,
             time: request.time,
+            frame_index: 0,
+            pointer: [0.0; 4],
             probe_pipeline: None,
             plan,
         };
@@ -71,7 +76,7 @@ impl Renderer {
         let runnable = renderer
             .slots
             .iter()
-            .filter(|slot| matches!(slot.work, Some(PassWork::Scene(_) | PassWork::Filter(_))))
+            .filter(|slot| matches!(slot.work, Some(PassWork::Scene(_) | PassWork::Filter(_) | PassWork::Compute(_))))
             .count();
         renderer.timer = PassTimer::new(gpu, runnable as u32);
         if request.skip_zero_chains {
@@ -116,6 +121,11 @@ impl Renderer {
             } else {
                 Target::new(gpu, name, pass.format.texture_format(), size, matches!(kind, PassKind::Compute(_)))?
             };
+            if self.plan.history[index] {
+                // What the pass left last frame: zero (wgpu clears new textures) until it has run once.
+                self.slots[index].history =
+                    Some(Target::new(gpu, &format!("{name}@prev"), target.format, target.size, false)?);
+            }
             self.slots[index].target = Some(target);
         }
         Ok(given)
@@ -134,10 +144,10 @@ impl Renderer {
             .iter()
             .zip(&self.inputs[index])
             .map(|(input, &i)| {
-                self.slots[i]
-                    .target
-                    .as_ref()
-                    .ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })
+                // `NAME@prev` binds the copy NAME's texture leaves at the end of each frame.
+                let slot = &self.slots[i];
+                let bound = if input_pass(input).1 { slot.history.as_ref() } else { slot.target.as_ref() };
+                bound.ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })
             })
             .collect::<Result<Vec<_>, _>>()?;
         PassWork::build(gpu, &self.shared, pass, &self.base_dir, target, &inputs)

@@ -9,6 +9,7 @@ use super::Renderer;
 use crate::gpu::GpuContext;
 use crate::graph::GraphError;
 use crate::graph::mesh_buffers::upload_mesh;
+use crate::graph::target::Target;
 use crate::graph::work::PassWork;
 use crate::preset::{PassKind, SceneSettings};
 use crate::scene::load_model;
@@ -35,6 +36,49 @@ impl Renderer {
         self.time = time;
         for &index in &self.plan.order {
             self.slots[index].dirty = true;
+        }
+    }
+
+    /// The next frame of an animation: time `time`, the frame counter one
+    /// more (feedback passes read what this one leaves); every pass reruns.
+    pub fn advance_frame(&mut self, time: f32) {
+        self.frame_index = self.frame_index.wrapping_add(1);
+        self.set_time(time);
+    }
+
+    /// Back to the first frame: time 0, the counter 0, and every texture
+    /// read as a previous frame (`NAME@prev`) zero again.
+    pub fn reset_frames(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
+        self.frame_index = 0;
+        self.set_time(0.0);
+        let histories: Vec<(&str, &Target)> = self
+            .slots
+            .iter()
+            .zip(&self.preset.passes)
+            .filter_map(|(slot, pass)| Some((pass.name.as_str(), slot.history.as_ref()?)))
+            .collect();
+        if histories.is_empty() {
+            return Ok(());
+        }
+        let commands = gpu.scoped("clearing the previous frames", |device| {
+            let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("reset") });
+            for (name, history) in &histories {
+                history.record_clear(&mut encoder, name);
+            }
+            encoder.finish()
+        })?;
+        gpu.scoped("clearing the previous frames", |_| gpu.queue.submit([commands]))?;
+        Ok(())
+    }
+
+    /// The pointer over the viewport (output pixels, y down; z = 1 while
+    /// its button is down); every pass reruns when it moved.
+    pub fn set_pointer(&mut self, pointer: [f32; 4]) {
+        if pointer != self.pointer {
+            self.pointer = pointer;
+            for &index in &self.plan.order {
+                self.slots[index].dirty = true;
+            }
         }
     }
 

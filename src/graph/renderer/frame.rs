@@ -10,6 +10,7 @@ use crate::gpu::GpuContext;
 use crate::graph::schedule::{Action, PassFacts, Schedule, WorkKind, schedule};
 use crate::graph::work::PassWork;
 use crate::graph::{FrameUniform, GraphError};
+use crate::preset::input_pass;
 
 impl Renderer {
     /// What the scheduler needs to know of each pass now.
@@ -27,7 +28,9 @@ impl Renderer {
                     kind: work.map_or(WorkKind::Source, PassWork::kind),
                     layout: work.and_then(PassWork::uniforms).map(|uniforms| &uniforms.layout),
                     values: &pass.params,
-                    zero_preserving: work.is_some_and(PassWork::zero_preserving),
+                    // A pass reading a previous frame is never taken as zero from its inputs.
+                    zero_preserving: work.is_some_and(PassWork::zero_preserving)
+                        && !pass.inputs.iter().any(|input| input_pass(input).1),
                     dirty: slot.dirty,
                     probed_zero: slot.probed_zero,
                     cleared: slot.cleared,
@@ -47,12 +50,9 @@ impl Renderer {
         self.schedule().has_work()
     }
 
-    /// Runs the passes that changed since the last frame, and those downstream.
-    pub fn render(&mut self, gpu: &GpuContext) -> Result<FrameReport, GraphError> {
-        let start = Instant::now();
-        let schedule = self.schedule();
-        let mut reports: Vec<PassReport> = self
-            .preset
+    /// Each pass's report as the schedule decided it, before it runs.
+    fn reports(&self, schedule: &Schedule) -> Vec<PassReport> {
+        self.preset
             .passes
             .iter()
             .zip(&schedule.decisions)
@@ -65,7 +65,30 @@ impl Renderer {
                 specialised: decision.variant.clone(),
                 workgroup_size: slot.work.as_ref().and_then(PassWork::workgroup_size),
             })
-            .collect();
+            .collect()
+    }
+
+    /// What this frame left, for the passes reading it next frame
+    /// (`NAME@prev`): recorded after every reader of this frame has read the last one.
+    fn record_history(&self, encoder: &mut wgpu::CommandEncoder, schedule: &Schedule) {
+        for &index in &self.plan.order {
+            let slot = &self.slots[index];
+            let changed = matches!(schedule.decisions[index].action, Action::Run | Action::Clear);
+            if let (true, Some(target), Some(history)) = (changed, &slot.target, &slot.history) {
+                encoder.copy_texture_to_texture(
+                    target.texture.as_image_copy(),
+                    history.texture.as_image_copy(),
+                    target.texture.size(),
+                );
+            }
+        }
+    }
+
+    /// Runs the passes that changed since the last frame, and those downstream.
+    pub fn render(&mut self, gpu: &GpuContext) -> Result<FrameReport, GraphError> {
+        let start = Instant::now();
+        let schedule = self.schedule();
+        let mut reports = self.reports(&schedule);
         // The specialisation each scene pass that runs needs, compiled before recording.
         for (slot, decision) in self.slots.iter_mut().zip(&schedule.decisions) {
             if let (Action::Run, Some(PassWork::Scene(scene))) = (decision.action, &mut slot.work) {
@@ -93,8 +116,14 @@ impl Renderer {
                 }
                 slot.cleared = false;
                 let Some(uniforms) = work.uniforms() else { continue };
-                uniforms
-                    .write_frame(gpu, &FrameUniform::new(&self.preset.scene, target.size, self.preset.size, self.time));
+                uniforms.write_frame(
+                    gpu,
+                    &FrameUniform {
+                        frame_index: self.frame_index,
+                        pointer: self.pointer,
+                        ..FrameUniform::new(&self.preset.scene, target.size, self.preset.size, self.time)
+                    },
+                );
                 let timer = self.timer.as_ref().filter(|timer| (timed.len() as u32) < timer.capacity());
                 let slot_index = timed.len() as u32;
                 let timestamp_writes = timer.map(|timer| timer.writes(slot_index));
@@ -124,6 +153,7 @@ impl Renderer {
                     probed.push(index);
                 }
             }
+            self.record_history(&mut encoder, &schedule);
             if let Some(timer) = &self.timer {
                 timer.resolve(&mut encoder, timed.len() as u32);
             }

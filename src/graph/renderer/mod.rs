@@ -85,6 +85,10 @@ pub struct Renderer {
     demanded: Vec<usize>,
     timer: Option<PassTimer>,
     time: f32,
+    /// Frames rendered since the start or the last reset of the frame counter.
+    frame_index: u32,
+    /// The pointer as `Frame` carries it.
+    pointer: [f32; 4],
     probe_pipeline: Option<ZeroProbePipeline>,
 }
 
@@ -112,6 +116,16 @@ impl Renderer {
     /// The time the `Frame` uniform carries, in seconds.
     pub fn time(&self) -> f32 {
         self.time
+    }
+
+    /// The pointer the `Frame` uniform carries.
+    pub fn pointer(&self) -> [f32; 4] {
+        self.pointer
+    }
+
+    /// The frame counter the `Frame` uniform carries.
+    pub fn frame_index(&self) -> u32 {
+        self.frame_index
     }
 
     /// The folder the preset's paths resolve against.

@@ -1,0 +1,115 @@
+//! Feedback: an input `NAME@prev` reads NAME as the previous frame left it.
+//! The bundled `accumulate.ron` (`accum` reads `["original", "accum@prev"]`,
+//! 0.5 × this frame + 0.5 × the last) gives (1 − 0.5^N) × original after
+//! `render --frames N`; with nothing changed and no new frame nothing reruns;
+//! a new frame reruns it; a reset starts from zero again.
+
+use shaderlab::graph::{PassStatus, RenderRequest, Renderer};
+use shaderlab::image_file::read_image;
+
+use crate::common;
+
+/// One unit in the last place of an rgba16float value, a rounding per frame.
+fn half_ulps(value: f32, ulps: f32) -> f32 {
+    value.abs() * 2f32.powi(-11) * ulps + 2f32.powi(-24)
+}
+
+#[test]
+fn accumulation_over_n_frames_gives_one_minus_a_half_to_the_n() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for frames in [1u32, 5] {
+        let out = dir.path().join(format!("frames{frames}"));
+        let output = common::binary()
+            .args(["render", "presets/accumulate.ron", "--size", "48x32", "--pass", "all", "--frames"])
+            .arg(frames.to_string())
+            .args(["-o", out.to_str().unwrap(), "--json"])
+            .output()
+            .expect("runs");
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let original = read_image(&out.join("original.exr")).expect("reads");
+        let accum = read_image(&out.join("accum.exr")).expect("reads");
+        let scale = 1.0 - 0.5f32.powi(frames as i32);
+        for (given, got) in original.texels.iter().zip(&accum.texels) {
+            for channel in 0..4 {
+                let expected = scale * given[channel];
+                // Each frame rounds once to f16 (half a unit), and the blend halves what came before.
+                assert!(
+                    (got[channel] - expected).abs() <= half_ulps(expected, 2.0),
+                    "{frames} frames: {} against {expected}",
+                    got[channel]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_feedback_pass_reruns_with_each_new_frame_and_only_then() {
+    let job = common::preset("accumulate.ron", (32, 24), &[], None);
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).expect("builds");
+    let accum = |renderer: &mut Renderer| {
+        let report = renderer.render(&gpu).expect("renders");
+        report.passes.iter().find(|pass| pass.name == "accum").map(|pass| pass.status)
+    };
+    assert_eq!(accum(&mut renderer), Some(PassStatus::Ran));
+    let first = renderer.read(&gpu, "accum").expect("reads");
+    assert_eq!(accum(&mut renderer), Some(PassStatus::Cached), "paused, nothing changed: nothing reruns");
+    renderer.advance_frame(1.0 / 60.0);
+    assert_eq!(renderer.frame_index(), 1);
+    assert_eq!(accum(&mut renderer), Some(PassStatus::Ran), "a new frame reruns it");
+    let second = renderer.read(&gpu, "accum").expect("reads");
+    assert_ne!(first, second, "it read what the first frame left");
+
+    renderer.reset_frames(&gpu).expect("resets");
+    assert_eq!(renderer.frame_index(), 0);
+    assert_eq!(accum(&mut renderer), Some(PassStatus::Ran));
+    assert_eq!(renderer.read(&gpu, "accum").expect("reads"), first, "a reset starts from zero again");
+}
+
+#[test]
+fn in_the_editor_play_reruns_the_feedback_pass_every_frame_and_pause_stops_it() {
+    use egui::Key;
+    use egui_kittest::kittest::Queryable;
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let text = std::fs::read_to_string(common::project("presets/accumulate.ron")).expect("reads");
+    let path = dir.path().join("accumulate.ron");
+    std::fs::write(&path, text.replace("size: (512, 512)", "size: (48, 32)")).expect("writes");
+    let mut harness = crate::editor::editor(&path);
+    let ran = |harness: &egui_kittest::Harness<'_, shaderlab::app::EditorApp>| {
+        harness.state().workbench.last_report.as_ref().and_then(|report| {
+            report.passes.iter().find(|pass| pass.name == "accum").map(|pass| pass.status == PassStatus::Ran)
+        })
+    };
+    let frames = |harness: &egui_kittest::Harness<'_, shaderlab::app::EditorApp>| {
+        harness.state().workbench.renderer().map(Renderer::frame_index)
+    };
+
+    harness.key_press(Key::Space);
+    harness.run_steps(1);
+    assert!(harness.state().playing);
+    let (start, generation) = (frames(&harness), harness.state().workbench.generation);
+    harness.run_steps(5);
+    assert_eq!(ran(&harness), Some(true));
+    assert_eq!(frames(&harness), start.map(|f| f + 5), "one frame per UI frame while playing");
+    assert_eq!(harness.state().workbench.generation, generation + 5, "accum reran in each");
+
+    harness.key_press(Key::Space);
+    harness.run_steps(2);
+    let (paused_at, generation) = (frames(&harness), harness.state().workbench.generation);
+    harness.run_steps(5);
+    assert_eq!(
+        (frames(&harness), harness.state().workbench.generation),
+        (paused_at, generation),
+        "paused: nothing reruns"
+    );
+
+    harness.get_by_label("Step").click();
+    harness.run_steps(2);
+    assert_eq!(frames(&harness), paused_at.map(|f| f + 1), "Step renders one frame");
+    assert_eq!(harness.state().workbench.generation, generation + 1);
+    harness.get_by_label("Reset time").click();
+    harness.run_steps(2);
+    assert_eq!(frames(&harness), Some(0));
+}
