@@ -105,8 +105,8 @@ impl SoakReport {
 /// Warm-up frames before the first count: pipelines, caches and pools settle.
 const WARM_UP: usize = 100;
 
-/// Renders `preset` `frames` times at `size`, each frame with a new time (so
-/// every pass reruns) and, every 100 frames, a new bloom intensity (so the
+/// Renders `preset` `frames` times at `size`, each a new frame (so every pass
+/// reruns, and feedback textures are refreshed) and, every 100 frames, a new bloom intensity (so the
 /// parameter path runs too), counting live objects after the warm-up and at the end.
 pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) -> Result<SoakReport, BenchError> {
     let prepared = Job::prepare(preset, &JobOptions { size: Some(size), ..Default::default() })
@@ -119,7 +119,7 @@ pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) ->
             gpu.wait_idle()?;
             start = Some(LiveCounts::now(gpu));
         }
-        renderer.set_time(frame as f32 / 60.0);
+        renderer.advance_frame(frame as f32 / 60.0);
         if frame % 100 == 50 && renderer.preset().pass("combine").is_some() {
             let intensity = 1.0 + (frame / 100 % 2) as f64 * 0.5;
             renderer.set_param(gpu, "combine", "intensity", ParamValue::Number(intensity))?;

@@ -131,11 +131,35 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
     Ok(rows)
 }
 
-/// `bench --soak FRAMES`: the default bloom, `frames` frames at `size`.
+/// The presets the soak runs: the default bloom, and the feedback example.
+const SOAKED: [&str; 2] = ["presets/bloom.ron", "presets/accumulate.ron"];
+
+/// `bench --soak FRAMES`: each of `SOAKED`, `frames` frames at `size`; fails if anything grew in either.
 pub fn run_soak(gpu: &GpuContext, size: (u32, u32), frames: usize) -> anyhow::Result<()> {
-    let preset = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/bloom.ron");
+    let mut grew = Vec::new();
+    for preset in SOAKED {
+        let preset = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(preset);
+        grew.extend(
+            soak_one(gpu, &preset, size, frames)?.into_iter().map(|line| format!("{}: {line}", preset.display())),
+        );
+    }
+    if grew.is_empty() {
+        println!("nothing grew");
+        Ok(())
+    } else {
+        anyhow::bail!("the soak grew: {}", grew.join("; "))
+    }
+}
+
+/// One preset's soak, printed; returns what grew.
+fn soak_one(
+    gpu: &GpuContext,
+    preset: &std::path::Path,
+    size: (u32, u32),
+    frames: usize,
+) -> anyhow::Result<Vec<String>> {
     println!("soak: {} × {frames} frames at {}x{} on {}", preset.display(), size.0, size.1, gpu.adapter_name());
-    let report = soak(gpu, &preset, size, frames)?;
+    let report = soak(gpu, preset, size, frames)?;
     println!("{:>18} {:>14} {:>14}", "", "after warm-up", "at the end");
     for ((name, start), (_, end)) in report.start.objects().into_iter().zip(report.end.objects()) {
         println!("{name:>18} {start:>14} {end:>14}");
@@ -147,12 +171,6 @@ pub fn run_soak(gpu: &GpuContext, size: (u32, u32), frames: usize) -> anyhow::Re
         mib(report.start.resident_bytes),
         mib(report.end.resident_bytes)
     );
-    println!("mean wall time per frame: {:.2} ms", report.mean_frame_ms);
-    let growth = report.growth();
-    if growth.is_empty() {
-        println!("nothing grew");
-        Ok(())
-    } else {
-        anyhow::bail!("the soak grew: {}", growth.join("; "))
-    }
+    println!("mean wall time per frame: {:.2} ms\n", report.mean_frame_ms);
+    Ok(report.growth())
 }

@@ -1,4 +1,5 @@
-//! f64 versions of every built-in pass, evaluated on the CPU from the same
+//! f64 versions of every built-in pass (the examples' compute vignette and
+//! feedback accumulation too), evaluated on the CPU from the same
 //! inputs the GPU gets, to measure how far the GPU's output is from exact:
 //! the shading models from a captured G-buffer of barycentric coordinates,
 //! the post passes (and the pyramid blooms' chains) from the very texture the GPU read.
@@ -9,6 +10,8 @@ mod gbuffer;
 mod image;
 mod pyramid;
 mod shading;
+mod temporal;
+mod vignette;
 
 pub use bloom::{
     bilinear_resample, box_blur, box_downsample, bright_pass, bright_pass_averaged, combine, gaussian_blur,
@@ -21,3 +24,5 @@ pub use pyramid::{
     PyramidKernel, cod_downsample, dual_downsample, dual_upsample, pyramid_bloom, pyramid_downs, tent_upsample,
 };
 pub use shading::{ShadedReference, ShadingModel, shade_gbuffer};
+pub use temporal::accumulate;
+pub use vignette::vignette;

@@ -215,4 +215,5 @@ fn the_soak_runs_in_smoke_mode() {
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
     assert!(stdout.contains("buffers") && stdout.contains("nothing grew"), "{stdout}");
+    assert!(stdout.contains("accumulate.ron"), "the feedback preset is soaked too: {stdout}");
 }

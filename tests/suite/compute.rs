@@ -177,3 +177,28 @@ fn a_compute_shader_writing_outside_its_texture_is_harmless() {
     );
     assert!(gpu.lost().is_none());
 }
+
+#[test]
+fn the_bundled_compute_vignette_matches_its_f64_reference() {
+    use shaderlab::reference::{Image64, vignette};
+
+    let job = common::preset("vignette.ron", (48, 36), &[], None);
+    let gpu = common::gpu();
+    let request = RenderRequest { outputs: vec!["original".into(), "vignette".into()], ..Default::default() };
+    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let original = Image64::from(&renderer.read(&gpu, "original").expect("reads"));
+    let expected = vignette(&original, 0.5);
+    let got = renderer.read(&gpu, "vignette").expect("reads");
+    for (got, expected) in got.texels.iter().zip(&expected.texels) {
+        for channel in 0..4 {
+            let bound = expected[channel].abs() * 2f64.powi(-10) + 2f64.powi(-24);
+            assert!(
+                (f64::from(got[channel]) - expected[channel]).abs() <= bound,
+                "{} against {}",
+                got[channel],
+                expected[channel]
+            );
+        }
+    }
+}

@@ -113,3 +113,31 @@ fn in_the_editor_play_reruns_the_feedback_pass_every_frame_and_pause_stops_it() 
     harness.run_steps(2);
     assert_eq!(frames(&harness), Some(0));
 }
+
+#[test]
+fn the_accumulation_matches_its_f64_reference_frame_by_frame() {
+    use shaderlab::reference::{Image64, accumulate};
+
+    let job = common::preset("accumulate.ron", (32, 24), &[], None);
+    let gpu = common::gpu();
+    let request = RenderRequest { outputs: vec!["original".into(), "accum".into()], ..Default::default() };
+    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let original = Image64::from(&renderer.read(&gpu, "original").expect("reads"));
+    let mut previous = Image64::new(original.width, original.height);
+    for frame in 1..=4 {
+        let got = renderer.read(&gpu, "accum").expect("reads");
+        // The reference runs from what the GPU kept (its f16 texture), so each frame's own error is measured.
+        let expected = accumulate(&original, &previous, 0.5);
+        for (got, expected) in got.texels.iter().zip(&expected.texels) {
+            for channel in 0..4 {
+                let error = (f64::from(got[channel]) - expected[channel]).abs();
+                // One unit in the last place: lavapipe truncates to f16 rather than rounding.
+                assert!(error <= expected[channel].abs() * 2f64.powi(-10) + 2f64.powi(-24), "frame {frame}: {error}");
+            }
+        }
+        previous = Image64::from(&got);
+        renderer.advance_frame(frame as f32 / 60.0);
+        renderer.render(&gpu).expect("renders");
+    }
+}
