@@ -204,7 +204,17 @@ fn private_runtime_dir() {
     }
 }
 
+/// Output piped into `head` and closed early ends the process quietly, as it
+/// ends `cat`: Rust ignores SIGPIPE, and then `println!` panics on the broken pipe.
+fn die_quietly_on_a_closed_pipe() {
+    // SAFETY: called first thing in `main`, before any thread exists; SIG_DFL is always a valid disposition.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    die_quietly_on_a_closed_pipe();
     if std::env::args_os().nth(1).is_some_and(|first| !first.to_string_lossy().starts_with('-')) {
         private_runtime_dir();
     }

@@ -41,7 +41,7 @@ impl Variant {
 }
 
 /// Every variant.
-pub const VARIANTS: [Variant; 6] = [
+pub const VARIANTS: [Variant; 7] = [
     Variant {
         name: "seed",
         preset: "bloom-seed.ron",
@@ -53,6 +53,12 @@ pub const VARIANTS: [Variant; 6] = [
         preset: "bloom-gaussian.ron",
         levels: Levels::Gaussian,
         description: "separable Gaussian, one tap per texel to 4σ",
+    },
+    Variant {
+        name: "gaussian-compute",
+        preset: "bloom-compute.ron",
+        levels: Levels::Gaussian,
+        description: "the same Gaussian as compute passes, each workgroup's row and reach in workgroup memory",
     },
     Variant {
         name: "gaussian-linear",

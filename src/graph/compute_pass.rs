@@ -9,6 +9,7 @@ use super::shared::inputs_group;
 use super::target::Target;
 use super::uniforms::PassUniforms;
 use super::work::{CompiledShader, PassBuild};
+use crate::shader::ShaderTraits;
 
 pub(super) struct ComputePass {
     pipeline: wgpu::ComputePipeline,
@@ -17,6 +18,8 @@ pub(super) struct ComputePass {
     pub uniforms: PassUniforms,
     /// The shader's `@workgroup_size`.
     pub workgroup_size: [u32; 3],
+    /// What the shader declares about itself (`// @zero_preserving`).
+    pub traits: ShaderTraits,
     label: String,
 }
 
@@ -45,6 +48,7 @@ impl ComputePass {
         let workgroup_size = checked.info.workgroup_size.unwrap_or([1, 1, 1]);
         check_workgroup(&gpu.device.limits(), pass, workgroup_size)?;
         let uniforms = build.uniforms(checked.layout)?;
+        let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
             let (inputs_layout, inputs_group) = inputs_group(device, shared, inputs);
             let output_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -86,7 +90,15 @@ impl ComputePass {
                 compilation_options: Default::default(),
                 cache: None,
             });
-            ComputePass { pipeline, inputs_group, output_group, uniforms, workgroup_size, label: pass.to_string() }
+            ComputePass {
+                pipeline,
+                inputs_group,
+                output_group,
+                uniforms,
+                workgroup_size,
+                traits,
+                label: pass.to_string(),
+            }
         })?)
     }
 

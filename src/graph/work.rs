@@ -101,10 +101,14 @@ impl PassWork {
         }
     }
 
-    /// Whether all-zero inputs give it an all-zero output (a filter whose
-    /// shader says `// @zero_preserving`).
+    /// Whether all-zero inputs give it an all-zero output (a filter or compute
+    /// pass whose shader says `// @zero_preserving`).
     pub fn zero_preserving(&self) -> bool {
-        matches!(self, PassWork::Filter(filter) if filter.traits.zero_preserving)
+        match self {
+            PassWork::Filter(filter) => filter.traits.zero_preserving,
+            PassWork::Compute(compute) => compute.traits.zero_preserving,
+            PassWork::Source | PassWork::Scene(_) => false,
+        }
     }
 
     /// Its kind, as scheduling sees it.

@@ -35,12 +35,14 @@ impl ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 25] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 28] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
     ("blur_gaussian.wgsl", include_str!("../../shaders/blur_gaussian.wgsl")),
+    ("blur_gaussian_columns.wgsl", include_str!("../../shaders/blur_gaussian_columns.wgsl")),
     ("blur_gaussian_linear.wgsl", include_str!("../../shaders/blur_gaussian_linear.wgsl")),
+    ("blur_gaussian_rows.wgsl", include_str!("../../shaders/blur_gaussian_rows.wgsl")),
     ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
     ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
@@ -52,6 +54,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 25] = [
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
     ("lib/frame.wgsl", include_str!("../../shaders/lib/frame.wgsl")),
+    ("lib/gaussian_tile.wgsl", include_str!("../../shaders/lib/gaussian_tile.wgsl")),
     ("lib/guards.wgsl", include_str!("../../shaders/lib/guards.wgsl")),
     ("lib/mesh.wgsl", include_str!("../../shaders/lib/mesh.wgsl")),
     ("lib/phong_lighting.wgsl", include_str!("../../shaders/lib/phong_lighting.wgsl")),

@@ -200,7 +200,7 @@ fn the_benchmark_runs_in_smoke_mode() {
     for column in ["size", "variant", "ms", "copies", "rel_rms", "max_abs", "psnr"] {
         assert!(header.contains(&column), "{column} missing from {header:?}");
     }
-    assert_eq!(text.lines().count(), 1 + 6, "one row per variant: {text}");
+    assert_eq!(text.lines().count(), 1 + shaderlab::bench::VARIANTS.len(), "one row per variant: {text}");
     assert!(text.contains("32x24,gaussian,"));
     assert!(plot.is_file());
     let stdout = String::from_utf8_lossy(&output.stdout);

@@ -295,3 +295,19 @@ fn check_says_what_it_checked_and_messages_show_tidy_paths() {
     assert!(!output.status.success());
     assert!(message.contains("shaders/brightpass.wgsl:1:") && !message.contains(".."), "{message}");
 }
+
+#[test]
+fn output_into_a_pipe_closed_early_ends_quietly() {
+    let mut child = common::binary()
+        .args(["render", "presets/phong.ron", "--size", "16x16", "-o"])
+        .arg(std::env::temp_dir().join(format!("shaderlab-pipe-{}.png", std::process::id())))
+        .arg("--json")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("runs");
+    drop(child.stdout.take());
+    let output = child.wait_with_output().expect("ends");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}

@@ -202,3 +202,20 @@ fn the_bundled_compute_vignette_matches_its_f64_reference() {
         }
     }
 }
+
+#[test]
+fn the_compute_gaussian_gives_the_fragment_gaussians_picture_bit_for_bit() {
+    let gpu = common::gpu();
+    let render = |name: &str| {
+        let job = common::preset(name, (320, 180), &[], None);
+        let outputs = ["blur1", "blur2", "blur3", "combine"].map(String::from).to_vec();
+        let request = RenderRequest { outputs: outputs.clone(), ..Default::default() };
+        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        renderer.render(&gpu).expect("renders");
+        outputs.iter().map(|pass| renderer.read(&gpu, pass).expect("reads")).collect::<Vec<_>>()
+    };
+    let (fragment, compute) = (render("bloom-gaussian.ron"), render("bloom-compute.ron"));
+    for (level, (fragment, compute)) in fragment.iter().zip(&compute).enumerate() {
+        assert!(fragment == compute, "level {level}: the same weights in the same order give the same texels");
+    }
+}

@@ -56,6 +56,7 @@ fn every_zero_preserving_shader_keeps_zero_at_zero() {
         let composed = ComposedShader::compose(&source).expect("composes");
         let (module, _) = validate(&composed).expect("valid");
         let inputs = input_count(&module);
+        let kind = if module.entry_points.iter().any(|entry| entry.name == "cs_main") { "compute" } else { "filter" };
         assert!(inputs > 0, "{name}: a zero-preserving shader reads inputs");
         let layout = shaderlab::shader::reflect_params(&module, &composed).expect("reflects");
         let input_passes: Vec<String> =
@@ -67,7 +68,7 @@ fn every_zero_preserving_shader_keeps_zero_at_zero() {
             let text = format!(
                 r#"Preset(version: 1, name: "zero", size: (32, 32), passes: [
                     {}
-                    (name: "pass", filter: {:?}, inputs: [{}], params: {{{}}}),
+                    (name: "pass", {kind}: {:?}, inputs: [{}], params: {{{}}}),
                 ], output: "pass")"#,
                 input_passes.join("\n"),
                 file.display().to_string(),

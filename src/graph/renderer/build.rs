@@ -163,7 +163,10 @@ impl Renderer {
             .iter()
             .copied()
             .filter(|&index| {
-                let runs = matches!(self.slots[index].work, Some(PassWork::Scene(_) | PassWork::Filter(_)));
+                let runs = matches!(
+                    self.slots[index].work,
+                    Some(PassWork::Scene(_) | PassWork::Filter(_) | PassWork::Compute(_))
+                );
                 let read_by_preserving =
                     self.plan.order.iter().any(|&reader| self.inputs[reader].contains(&index) && preserving(reader));
                 runs && !preserving(index) && read_by_preserving

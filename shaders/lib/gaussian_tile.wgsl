@@ -1,0 +1,64 @@
+// What the compute Gaussian blurs share (blur_gaussian_rows.wgsl,
+// blur_gaussian_columns.wgsl): the same blur as blur_gaussian.wgsl — one
+// texel per tap, clamp-to-edge, weights exp(-k²/2σ²) normalised, the kernel
+// cut at 4σ, σ in full-resolution pixels — but each workgroup of TILE
+// invocations first loads its line of texels and the kernel's reach on both
+// sides into workgroup memory once, and every tap then reads from there
+// instead of the texture. The importing file gives only the entry point: its
+// workgroup's shape and the axis it blurs along.
+
+#import shaderlab::frame
+
+/// Texels one workgroup blurs: its invocations, along the axis.
+const TILE: i32 = 128;
+/// The widest reach the workgroup's line holds, in this pass's texels: 4σ
+/// at σ = 64, the top of σ's range, at full resolution.
+const MAX_RADIUS: i32 = 256;
+
+struct Params {
+    /// Standard deviation in full-resolution pixels; 0 copies the input.
+    /// @range(0, 64) @default(4)
+    sigma: f32,
+}
+
+@group(1) @binding(0) var<uniform> params: Params;
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+@group(3) @binding(0) var output: texture_storage_2d<rgba16float, write>;
+
+var<workgroup> line: array<vec4<f32>, 640>;
+
+/// Blurs along `axis` the TILE texels from `origin`, this invocation the
+/// `local`-th of them. Every invocation of the workgroup calls it.
+fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
+    let size = vec2<i32>(textureDimensions(source));
+    let across = vec2<i32>(1) - axis;
+    let length = dot(size, axis);
+    // Full-resolution pixels per texel of the input, along the axis.
+    let factor = dot(frame.output_resolution, vec2<f32>(axis)) / f32(length);
+    let sigma = max(params.sigma, 0.0) / factor;
+    // A vanishing σ is the identity: no taps but the centre.
+    let reach = min(i32(ceil(4.0 * sigma)), max(size.x, size.y));
+    let radius = select(0, min(reach, MAX_RADIUS), sigma > 1e-3);
+    let start = dot(origin, axis) - radius;
+    let line_of = clamp(dot(origin, across), 0, dot(size, across) - 1);
+    for (var i = local; i < TILE + 2 * radius; i += TILE) {
+        let along = clamp(start + i, 0, length - 1);
+        line[i] = textureLoad(source, line_of * across + along * axis, 0);
+    }
+    workgroupBarrier();
+    let centre = dot(origin, axis) + local;
+    if centre >= length || dot(origin, across) >= dot(size, across) {
+        return;
+    }
+    let falloff = -0.5 / max(sigma * sigma, 1e-12);
+    var sum = vec4<f32>(0.0);
+    var weight_sum = 0.0;
+    for (var k = -radius; k <= radius; k++) {
+        let weight = exp(falloff * f32(k * k));
+        sum += weight * line[local + radius + k];
+        weight_sum += weight;
+    }
+    // weight_sum >= 1: the centre tap alone weighs exp(0).
+    textureStore(output, line_of * across + centre * axis, sum / weight_sum);
+}
