@@ -141,3 +141,34 @@ fn the_accumulation_matches_its_f64_reference_frame_by_frame() {
         renderer.render(&gpu).expect("renders");
     }
 }
+
+#[test]
+fn a_nan_that_enters_the_loop_is_gone_once_its_source_is() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // A source that is NaN on the first frame only, then 1.
+    std::fs::write(
+        dir.path().join("flash.wgsl"),
+        "#import shaderlab::frame\n\n@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {\n    \
+         let zero = frame.time * 0.0;\n    return select(vec4<f32>(1.0), vec4<f32>(zero / zero), frame.frame_index == 0u);\n}\n",
+    )
+    .expect("writes");
+    let text = r#"Preset(version: 1, name: "nan loop", size: (8, 8), passes: [
+        (name: "flash", filter: "flash.wgsl"),
+        (name: "accum", filter: "accumulate.wgsl", inputs: ["flash", "accum@prev"], params: {"history": 0.5}),
+    ], output: "accum")"#;
+    let preset = shaderlab::preset::parse_preset(text, &dir.path().join("nan.ron")).expect("parses");
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let first = renderer.read(&gpu, "accum").expect("reads");
+    assert!(first.texels.iter().all(|texel| texel[0].is_nan()), "the NaN entered the loop");
+    let mut expected = 0.0;
+    for frame in 1..=3 {
+        renderer.advance_frame(frame as f32 / 60.0);
+        renderer.render(&gpu).expect("renders");
+        // The NaN was read back as 0: 0.5, 0.75, 0.875.
+        expected = 0.5 + 0.5 * expected;
+        let texels = renderer.read(&gpu, "accum").expect("reads").texels;
+        assert!(texels.iter().all(|texel| (texel[0] - expected).abs() < 1e-3), "frame {frame}: {:?}", texels[0]);
+    }
+}
