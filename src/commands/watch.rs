@@ -1,5 +1,6 @@
 //! `shaderlab watch`: render, then re-render whenever a shader in use is
-//! saved, printing one JSON line per event on stdout. A shader that fails
+//! saved (and, for a preset with feedback, every new frame, 60 a second at
+//! most), printing one JSON line per event on stdout. A shader that fails
 //! to parse, validate or build keeps its last good pipeline, and the output
 //! files keep the last good picture. This lets an author work in their own
 //! editor and image viewer, and makes reloading testable from outside.
@@ -44,9 +45,15 @@ fn event_line(event: &ReloadEvent) -> Vec<serde_json::Value> {
     }
 }
 
-fn rendered_line(report: &FrameReport) -> serde_json::Value {
+fn rendered_line(report: &FrameReport, frame: u32) -> serde_json::Value {
     let runs = report.passes.iter().filter(|pass| pass.status == PassStatus::Ran).count();
-    json!({"event": "rendered", "ms": report.wall_ms, "passes_run": runs})
+    json!({"event": "rendered", "ms": report.wall_ms, "passes_run": runs, "frame": frame})
+}
+
+/// How long to wait for a save between frames: a feedback preset animates
+/// (a new frame every 1/60 s at most); any other waits for a save.
+fn frame_wait(animating: bool) -> Duration {
+    if animating { Duration::from_secs_f64(1.0 / 60.0) } else { Duration::from_secs(3600) }
 }
 
 /// Renders, then watches and re-renders until the process is stopped.
@@ -68,18 +75,24 @@ pub fn run(
     let mut reloader = Reloader::new(&renderer, Arc::new(|| {}))?;
     let report = renderer.render(gpu)?;
     write_outputs(gpu, &renderer, &request.outputs, output)?;
-    emit(rendered_line(&report))?;
+    emit(rendered_line(&report, renderer.frame_index()))?;
+    let animating = renderer.reads_previous_frames();
     loop {
-        let events = reloader.poll(gpu, &mut renderer, Duration::from_secs(3600))?;
+        let events = reloader.poll(gpu, &mut renderer, frame_wait(animating))?;
         for event in &events {
             for line in event_line(event) {
                 emit(line)?;
             }
         }
-        if events.iter().any(|event| matches!(event, ReloadEvent::Reloaded { .. })) {
+        let reloaded = events.iter().any(|event| matches!(event, ReloadEvent::Reloaded { .. }));
+        if animating {
+            let next = renderer.frame_index() + 1;
+            renderer.advance_frame(next as f32 / 60.0);
+        }
+        if animating || reloaded {
             let report = renderer.render(gpu)?;
             write_outputs(gpu, &renderer, &request.outputs, output)?;
-            emit(rendered_line(&report))?;
+            emit(rendered_line(&report, renderer.frame_index()))?;
         }
     }
 }

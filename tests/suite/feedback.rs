@@ -172,3 +172,28 @@ fn a_nan_that_enters_the_loop_is_gone_once_its_source_is() {
         assert!(texels.iter().all(|texel| (texel[0] - expected).abs() < 1e-3), "frame {frame}: {:?}", texels[0]);
     }
 }
+
+#[test]
+fn watch_runs_a_feedback_preset_frame_after_frame() {
+    use std::io::{BufRead, BufReader};
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut child = common::binary()
+        .args(["watch", "presets/accumulate.ron", "--size", "16x16", "-o"])
+        .arg(dir.path().join("out.exr"))
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("watch starts");
+    let stdout = child.stdout.take().expect("stdout");
+    let frames: Vec<u64> = BufReader::new(stdout)
+        .lines()
+        .map_while(Result::ok)
+        .filter_map(|line| serde_json::from_str::<serde_json::Value>(&line).ok())
+        .filter(|event| event["event"] == "rendered")
+        .filter_map(|event| event["frame"].as_u64())
+        .take(4)
+        .collect();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert_eq!(frames, [0, 1, 2, 3], "a new frame each time, without a save");
+}

@@ -123,6 +123,11 @@ impl Renderer {
         self.pointer
     }
 
+    /// Whether a pass reads a previous frame (`NAME@prev`): the preset animates.
+    pub fn reads_previous_frames(&self) -> bool {
+        self.plan.history.iter().any(|&kept| kept)
+    }
+
     /// The frame counter the `Frame` uniform carries.
     pub fn frame_index(&self) -> u32 {
         self.frame_index
