@@ -51,6 +51,9 @@ pub struct CodePanel {
     goto: String,
     /// Where to put the cursor next frame (a character index).
     jump_to: Option<usize>,
+    /// The selected pass the panel last followed: a file picked in the list
+    /// stays until the selection changes.
+    followed: Option<String>,
 }
 
 /// How the panel names `path`: from the preset's folder where it is inside it.
@@ -122,11 +125,14 @@ impl CodePanel {
             if let Err(error) = self.open(&path, Some(line)) {
                 workbench.error(format!("{}: cannot open it: {error}", tidy(&path).display()), None);
             }
-        } else if !self.is_modified()
-            && let Some(file) = Self::selected_file(workbench).filter(|file| self.file.as_ref() != Some(file))
-        {
-            // An unmodified buffer follows the selected pass.
-            let _ = self.open(&file, None);
+        } else if !self.is_modified() && workbench.selected != self.followed {
+            // An unmodified buffer follows the selected pass when the selection changes.
+            self.followed = workbench.selected.clone();
+            if let Some(file) = Self::selected_file(workbench).filter(|file| self.file.as_ref() != Some(file))
+                && let Err(error) = self.open(&file, None)
+            {
+                workbench.error(format!("{}: cannot open it: {error}", shown_name(&file, workbench)), None);
+            }
         }
         if let Some(path) = self.file.clone()
             && modified_time(&path) != self.disk.modified
