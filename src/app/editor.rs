@@ -169,7 +169,11 @@ impl EditorApp {
         if self.closing_for_recovery() {
             return true;
         }
-        let Some(reason) = self.workbench.gpu.poll_lost() else { return false };
+        // A frame that renders polls the device anyway (and so hears of a
+        // loss); an idle one asks without waiting.
+        let rendering = self.workbench.renderer().is_some_and(|renderer| renderer.needs_frame());
+        let lost = if rendering { self.workbench.gpu.lost() } else { self.workbench.gpu.poll_lost() };
+        let Some(reason) = lost else { return false };
         if self.losses >= MAX_RECOVERIES || self.close_confirmed {
             return false;
         }
