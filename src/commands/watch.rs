@@ -86,8 +86,7 @@ pub fn run(
         }
         let reloaded = events.iter().any(|event| matches!(event, ReloadEvent::Reloaded { .. }));
         if animating {
-            let next = renderer.frame_index() + 1;
-            renderer.advance_frame(next as f32 / 60.0);
+            renderer.next_frame();
         }
         if animating || reloaded {
             let report = renderer.render(gpu)?;

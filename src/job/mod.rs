@@ -174,8 +174,8 @@ pub fn render_to_files(
     let request = job.request(options)?;
     let mut renderer = job.build(gpu, &request, preset_path)?;
     let mut report = renderer.render(gpu)?;
-    for frame in 1..options.frames.max(1) {
-        renderer.advance_frame(frame as f32 / 60.0);
+    for _ in 1..options.frames.max(1) {
+        renderer.next_frame();
         report = renderer.render(gpu)?;
     }
     let outputs = write_outputs(gpu, &renderer, &request.outputs, output)?;

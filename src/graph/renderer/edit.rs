@@ -34,6 +34,11 @@ impl Renderer {
     /// Sets the time the `Frame` uniform carries; every pass reruns.
     pub fn set_time(&mut self, time: f32) {
         self.time = time;
+        self.mark_every_pass_dirty();
+    }
+
+    /// Every pass the plan runs reruns next frame (what the `Frame` they all read changed).
+    fn mark_every_pass_dirty(&mut self) {
         for &index in &self.plan.order {
             self.slots[index].dirty = true;
         }
@@ -44,6 +49,13 @@ impl Renderer {
     pub fn advance_frame(&mut self, time: f32) {
         self.frame_index = self.frame_index.wrapping_add(1);
         self.set_time(time);
+    }
+
+    /// The next frame at the command line's pace: frame counter n + 1 at n + 1
+    /// sixtieths of a second (`render --frames`, `watch`).
+    pub fn next_frame(&mut self) {
+        let next = self.frame_index.wrapping_add(1);
+        self.advance_frame(next as f32 / 60.0);
     }
 
     /// Back to the first frame: time 0, the counter 0, and every texture
@@ -76,9 +88,7 @@ impl Renderer {
     pub fn set_pointer(&mut self, pointer: [f32; 4]) {
         if pointer != self.pointer {
             self.pointer = pointer;
-            for &index in &self.plan.order {
-                self.slots[index].dirty = true;
-            }
+            self.mark_every_pass_dirty();
         }
     }
 
