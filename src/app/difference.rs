@@ -7,7 +7,7 @@
 
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-use crate::compare::{Figures, FlipMap, displayed, flip};
+use crate::compare::{Figures, FlipMap, displayed, flip, magma};
 use crate::gpu::TextureData;
 
 /// What a difference was computed from: the frame, A's name and B's.
@@ -35,11 +35,6 @@ impl Default for Difference {
     fn default() -> Self {
         Self { key: None, figures: None, heat: None, flip: FlipState::None, show_flip: false }
     }
-}
-
-/// FLIP's magma colour map, 256 entries of 8-bit RGB.
-fn magma() -> Vec<[u8; 3]> {
-    nv_flip::magma_lut().to_vec().chunks_exact(3).map(|rgb| [rgb[0], rgb[1], rgb[2]]).collect()
 }
 
 /// Values 0…1 through the magma map, as an egui image.

@@ -26,6 +26,16 @@ pub enum Compare {
     Snapshot,
 }
 
+impl Compare {
+    /// How the B picker names it.
+    fn label(&self) -> String {
+        match self {
+            Compare::Pass(pass) => pass.clone(),
+            Compare::Snapshot => "pinned snapshot".to_string(),
+        }
+    }
+}
+
 /// How the A/B split shows its pair.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SplitMode {
@@ -313,11 +323,7 @@ impl Inspector {
                     ui.selectable_value(&mut split.a, pass.clone(), pass);
                 }
             });
-            let b_text = match &split.b {
-                Compare::Pass(pass) => pass.clone(),
-                Compare::Snapshot => "pinned snapshot".to_string(),
-            };
-            egui::ComboBox::from_label("B").selected_text(b_text).show_ui(ui, |ui| {
+            egui::ComboBox::from_label("B").selected_text(split.b.label()).show_ui(ui, |ui| {
                 for pass in available {
                     ui.selectable_value(&mut split.b, Compare::Pass(pass.clone()), pass);
                 }
@@ -371,15 +377,11 @@ impl Inspector {
     fn difference_ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench, views: &mut Views) {
         let Some(split) = &self.split else { return };
         views.mark_shown(&split.a);
-        let b_name = match &split.b {
-            Compare::Pass(pass) => {
-                views.mark_shown(pass);
-                pass.clone()
-            }
-            Compare::Snapshot => "pinned snapshot".to_string(),
-        };
+        if let Compare::Pass(pass) = &split.b {
+            views.mark_shown(pass);
+        }
         let snapshot = &self.snapshot;
-        let key = (workbench.generation, split.a.clone(), b_name);
+        let key = (workbench.generation, split.a.clone(), split.b.label());
         self.difference.update(ui.ctx(), key, || {
             let a = workbench.texture_data(&split.a)?.clone();
             let b = match &split.b {

@@ -44,6 +44,11 @@ impl FlipMap {
     }
 }
 
+/// FLIP's magma colour map, 256 entries of 8-bit RGB, black (0) to yellow (1).
+pub fn magma() -> Vec<[u8; 3]> {
+    nv_flip::magma_lut().to_vec().chunks_exact(3).map(|rgb| [rgb[0], rgb[1], rgb[2]]).collect()
+}
+
 /// The 8-bit RGB of an image of displayed values (sRGB-encoded, 0…1).
 fn rgb8(image: &TextureData) -> nv_flip::FlipImageRgb8 {
     let bytes: Vec<u8> = image.texels.iter().flat_map(|texel| [texel[0], texel[1], texel[2]].map(to_byte)).collect();

@@ -10,7 +10,7 @@ mod flip;
 use std::path::{Path, PathBuf};
 
 pub use figures::Figures;
-pub use flip::{FlipMap, flip};
+pub use flip::{FlipMap, flip, magma};
 
 use crate::gpu::TextureData;
 use crate::image_file::{ImageError, ImageKind, linear_to_srgb_clamped, read_stored};
