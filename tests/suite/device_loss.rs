@@ -5,10 +5,9 @@
 //! device with everything as it was.
 
 use crate::common;
-use crate::editor::{editor, small_bloom};
+use crate::editor::{editor, editor_harness, small_bloom};
 
-use egui_kittest::Harness;
-use shaderlab::app::{EditorApp, wgpu_configuration};
+use shaderlab::app::EditorApp;
 use shaderlab::gpu::GpuError;
 use shaderlab::graph::{RenderRequest, Renderer};
 use shaderlab::shader::ParamValue;
@@ -51,11 +50,8 @@ fn the_editor_reopens_on_a_new_device_with_the_preset_parameters_and_selection_k
     assert_eq!(recovery.losses, 1);
     drop(harness);
 
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1280.0, 860.0))
-        .wgpu_setup(wgpu_configuration().wgpu_setup)
-        .with_accessibility_check(false)
-        .build_eframe(move |cc| EditorApp::recovered(cc, *recovery, None).expect("the editor reopens"));
+    let mut harness =
+        editor_harness().build_eframe(move |cc| EditorApp::recovered(cc, *recovery, None).expect("the editor reopens"));
     harness.run_steps(4);
     let workbench = &mut harness.state_mut().workbench;
     assert!(workbench.gpu.lost().is_none(), "a new device");

@@ -28,14 +28,19 @@ pub fn small_bloom(dir: &Path) -> PathBuf {
     path
 }
 
-pub fn editor(preset: &Path) -> Harness<'static, EditorApp> {
-    let preset = preset.to_path_buf();
-    let mut harness = Harness::builder()
+/// The harness the editor tests share: a 1280×860 window on the editor's own wgpu setup.
+pub fn editor_harness() -> egui_kittest::HarnessBuilder<EditorApp> {
+    Harness::builder()
         .with_size(egui::vec2(1280.0, 860.0))
         .wgpu_setup(wgpu_configuration().wgpu_setup)
         // kittest's own check also lists egui_dock's unnamed splitters; `assert_named` checks ours.
         .with_accessibility_check(false)
-        .build_eframe(move |cc| EditorApp::new(cc, &preset, None).expect("the editor opens"));
+}
+
+pub fn editor(preset: &Path) -> Harness<'static, EditorApp> {
+    let preset = preset.to_path_buf();
+    let mut harness =
+        editor_harness().build_eframe(move |cc| EditorApp::new(cc, &preset, None).expect("the editor opens"));
     harness.run_steps(4);
     assert_named(&harness);
     harness

@@ -18,10 +18,11 @@ use std::path::{Path, PathBuf};
 use egui::{Event, Key, Modifiers, PointerButton, Pos2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::NodeT;
-use shaderlab::app::{EditorApp, Inspector, Level, wgpu_configuration};
+use shaderlab::app::{EditorApp, Inspector, Level};
 use shaderlab::bench::LiveCounts;
 
 use crate::common;
+use crate::editor::editor_harness;
 
 /// Events per preset.
 const EVENTS: usize = 10_000;
@@ -32,7 +33,7 @@ const CHECKPOINTS: usize = 4;
 /// At most this many events reach one frame (each frame gets 1 … this many).
 const EVENTS_PER_FRAME: usize = 5;
 
-/// The window the harness gives the editor, in points.
+/// The window the harness gives the editor, in points (`editor_harness`'s).
 const WINDOW: (f32, f32) = (1280.0, 860.0);
 
 /// Labels of the widgets that open a native dialog or another program.
@@ -241,10 +242,7 @@ fn monkey(preset: &str) {
     println!("monkey on {preset}: seed {seed} (SHADERLAB_MONKEY_SEED={seed} replays it), {events} events");
     let dir = tempfile::tempdir().expect("temp dir");
     let (path, pristine) = small_copy(dir.path(), preset);
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(WINDOW.0, WINDOW.1))
-        .wgpu_setup(wgpu_configuration().wgpu_setup)
-        .with_accessibility_check(false)
+    let mut harness = editor_harness()
         // egui's own colour picker labels a button "📋", a glyph its bundled fonts lack: tofu, not a panic.
         .allow_missing_glyphs()
         .build_eframe(move |cc| EditorApp::new(cc, &path, None).expect("the editor opens"));
