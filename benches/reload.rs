@@ -108,10 +108,10 @@ fn main() {
         .expect("bloom-gaussian.ron");
     measure(
         &gpu,
-        "combine.wgsl in bloom-gaussian.ron at 1280×720 (combine alone reruns)",
+        "combine.wgsl in bloom-gaussian.ron at 1280×720 (the node's final pass alone reruns)",
         &bloom,
         "combine.wgsl",
-        "combine",
+        "bloom",
         "params.intensity",
     );
 }

@@ -5,7 +5,8 @@
 //! The rooms (ARCHITECTURE.md maps them): `gpu` owns the device, `scene` the
 //! meshes, camera, light and material, `shader` finding, composing,
 //! validating and reflecting WGSL, `graph` the passes, their scheduling and
-//! execution, `preset` the file format, `job` a preset prepared, rendered and
+//! execution, `effect` the nodes described by how they look (the bloom) turned
+//! into passes for the size they run at, `preset` the file format, `job` a preset prepared, rendered and
 //! written or exported, `reload` hot reload, `reference` the f64 versions of
 //! every built-in pass, `bench` and `stress` what those commands measure,
 //! `app` the editor, and `commands` the command line's argument handling and
@@ -15,6 +16,7 @@ pub mod app;
 pub mod bench;
 pub mod commands;
 pub mod compare;
+pub mod effect;
 pub mod gpu;
 pub mod graph;
 pub mod image_file;

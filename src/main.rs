@@ -58,12 +58,17 @@ enum Command {
     },
     /// Measure the bloom's blur variants, run time against error, and write a CSV and a plot.
     Bench {
-        /// Sizes to measure (repeatable); default 512x512, 1280x720, 1920x1080.
+        /// Sizes to measure (repeatable); default 320x180, 640x360, 1280x720,
+        /// 1920x1080 and 3840x2160.
         #[arg(long = "size", value_parser = parse_size)]
         sizes: Vec<(u32, u32)>,
-        /// Variants to measure (repeatable); default all.
+        /// Variants (the bloom node's methods) to measure (repeatable); default all.
         #[arg(long = "variant")]
         variants: Vec<String>,
+        /// A setting of the bloom node every variant runs (`bloom.sigma=a,b,c`,
+        /// `bloom.weights=…`, `bloom.threshold=…`); the target follows it.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
         /// An image to bloom instead of the rendered scene (PNG or EXR).
         #[arg(long)]
         input: Option<PathBuf>,
@@ -243,9 +248,9 @@ fn main() -> ExitCode {
         Some(Command::Bench { sizes, soak: Some(frames), .. }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)
             .and_then(|gpu| bench::run_soak(&gpu, sizes.first().copied().unwrap_or((64, 64)), frames)),
-        Some(Command::Bench { sizes, variants, input, csv, plot, frames, sigma_sweep, soak: None }) => {
-            let sizes = if sizes.is_empty() { vec![(512, 512), (1280, 720), (1920, 1080)] } else { sizes };
-            let options = shaderlab::bench::BenchOptions { sizes, variants, input, frames: frames.max(1) };
+        Some(Command::Bench { sizes, variants, sets, input, csv, plot, frames, sigma_sweep, soak: None }) => {
+            let sizes = if sizes.is_empty() { shaderlab::bench::DEFAULT_SIZES.to_vec() } else { sizes };
+            let options = shaderlab::bench::BenchOptions { sizes, variants, sets, input, frames: frames.max(1) };
             let outputs = bench::BenchOutputs { csv, plot, sigma_sweep };
             GpuContext::new_headless()
                 .map_err(anyhow::Error::from)

@@ -115,7 +115,8 @@ impl CodePanel {
     fn interface(&self, workbench: &Workbench) -> Option<PassInterface> {
         let file = self.file.as_deref()?;
         let renderer = workbench.renderer()?;
-        let pass = workbench.preset().passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(file))?;
+        let built = &renderer.expansion().preset;
+        let pass = built.passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(file))?;
         pass.shader().ok().flatten().map(|(_, interface)| interface)
     }
 

@@ -99,6 +99,7 @@ pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) ->
             filter: Some(shader.to_string()),
             image: None,
             compute: None,
+            effect: None,
             inputs: vec![input.to_string()],
             params: BTreeMap::new(),
             enabled: true,

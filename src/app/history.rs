@@ -120,7 +120,7 @@ impl Workbench {
         if let Err(error) = result {
             self.error(format!("undo or redo failed: {error}"), None);
         }
-        if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
+        if self.selected.as_ref().is_some_and(|selected| !self.knows_pass(selected)) {
             self.selected = Some(self.preset().output.clone());
         }
     }

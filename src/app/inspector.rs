@@ -14,9 +14,26 @@ use super::image_view::{ZoomPan, fit, image_view};
 use super::views::{Shown, TextureCanvas, Views};
 use super::workbench::Workbench;
 
-/// The passes shown by default, as in the seed's Figure 4 (a pyramid bloom
-/// has no blur1…3: its first level and its last two upsamples stand in).
-const DEFAULT_PASSES: [&str; 9] = ["original", "bright", "blur1", "blur2", "blur3", "down1", "up2", "up1", "combine"];
+/// The passes shown by default, as in the seed's Figure 4: the bloom's
+/// input, bright pass, levels and output, by the hand-wired chain's names
+/// and by a bloom node's (a pyramid has no blur1…3: its first level and its
+/// last two upsamples stand in).
+const DEFAULT_PASSES: [&str; 14] = [
+    "original",
+    "bright",
+    "blur1",
+    "blur2",
+    "blur3",
+    "combine",
+    "bloom-bright",
+    "bloom-blur1",
+    "bloom-blur2",
+    "bloom-blur3",
+    "bloom-down1",
+    "bloom-up2",
+    "bloom-up1",
+    "bloom",
+];
 
 /// The other side of the A/B split.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +75,9 @@ pub struct Split {
 pub struct Inspector {
     /// The passes in the grid, in order.
     pub chosen: Vec<String>,
+    /// The user picked the passes shown; until then they are the default's
+    /// among those built, following the graph as it changes.
+    pub customised: bool,
     pub zoom_pan: ZoomPan,
     /// A pass shown alone, large.
     pub enlarged: Option<String>,
@@ -107,6 +127,7 @@ impl Default for Inspector {
     fn default() -> Self {
         Self {
             chosen: DEFAULT_PASSES.iter().map(|s| s.to_string()).collect(),
+            customised: false,
             zoom_pan: ZoomPan::default(),
             enlarged: None,
             settings: BTreeMap::new(),
@@ -157,6 +178,10 @@ impl Inspector {
     pub fn ui(&mut self, ui: &mut egui::Ui, canvas: TextureCanvas<'_>) {
         let TextureCanvas { workbench, views, render_state } = canvas;
         let available = workbench.shown_passes();
+        if !self.customised {
+            // The default follows the graph: a node's levels change with its method and size.
+            self.chosen = available.iter().filter(|pass| DEFAULT_PASSES.contains(&pass.as_str())).cloned().collect();
+        }
         self.chosen.retain(|pass| available.contains(pass));
         self.histograms.retain(|pass, _| available.contains(pass));
         if self.chosen.is_empty() {
@@ -169,6 +194,7 @@ impl Inspector {
                 for pass in &available {
                     let mut on = self.chosen.contains(pass);
                     if ui.checkbox(&mut on, pass).changed() {
+                        self.customised = true;
                         if on {
                             self.chosen.push(pass.clone());
                             self.chosen.sort_by_key(|p| available.iter().position(|a| a == p));

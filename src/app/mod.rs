@@ -14,6 +14,7 @@ mod image_view;
 mod inspector;
 mod layout;
 mod log_panel;
+mod node_parameters;
 mod parameters;
 mod pass_list;
 mod recovery;

@@ -1,10 +1,14 @@
 //! The node list: one row per pass — enabled, name, kind, inputs, status,
-//! GPU time — and the edits of the graph (add, remove, reorder, rename),
-//! each refused with its reason when the graph would not build.
+//! GPU time — an effect node's generated passes under it (folded until
+//! opened), and the edits of the graph (add, remove, reorder, rename), each
+//! refused with its reason when the graph would not build.
+
+use std::collections::BTreeSet;
 
 use super::workbench::Workbench;
+use crate::effect::{BLOOM, BloomSettings, is_node};
 use crate::graph::PassStatus;
-use crate::preset::PassKind;
+use crate::preset::{PassDesc, PassKind};
 
 /// The filter shaders offered when adding a pass.
 const FILTER_SHADERS: [&str; 4] = ["brightpass.wgsl", "blur_box.wgsl", "blur_gaussian.wgsl", "combine.wgsl"];
@@ -14,6 +18,8 @@ const FILTER_SHADERS: [&str; 4] = ["brightpass.wgsl", "blur_box.wgsl", "blur_gau
 pub struct PassList {
     /// The new name being typed for the selected pass.
     rename: Option<String>,
+    /// The effect nodes whose generated passes are shown under them.
+    open_nodes: BTreeSet<String>,
 }
 
 fn badge(status: Option<PassStatus>, error: bool) -> (&'static str, egui::Color32) {
@@ -31,29 +37,68 @@ fn badge(status: Option<PassStatus>, error: bool) -> (&'static str, egui::Color3
     }
 }
 
+/// What a row shows of a pass as it ran: its status and GPU time.
+fn row_status(workbench: &Workbench, name: &str) -> (Option<PassStatus>, Option<f64>) {
+    let report = workbench.last_report.as_ref().and_then(|r| r.passes.iter().find(|p| p.name == name));
+    let plan_status = workbench.renderer().and_then(|renderer| {
+        let index = renderer.expansion().preset.passes.iter().position(|p| p.name == name)?;
+        Some(renderer.plan().statuses[index])
+    });
+    (report.map(|r| r.status).or(plan_status), report.and_then(|r| r.ms))
+}
+
+fn kind_label(pass: &PassDesc) -> String {
+    match pass.kind() {
+        Ok(PassKind::Scene(_)) => "scene".to_string(),
+        Ok(PassKind::Filter(_)) => "filter".to_string(),
+        Ok(PassKind::Compute(_)) => "compute".to_string(),
+        Ok(PassKind::Image(_)) => "image".to_string(),
+        Ok(PassKind::Effect(effect)) => match BloomSettings::from_params(&pass.params) {
+            Ok(settings) if effect == BLOOM => format!("{effect}: {}", settings.method.name()),
+            _ => effect.to_string(),
+        },
+        Err(_) => "?".to_string(),
+    }
+}
+
 impl PassList {
+    /// The status and GPU time cells of pass `name`.
+    fn status_cells(ui: &mut egui::Ui, workbench: &Workbench, name: &str, ms: Option<f64>, status: Option<PassStatus>) {
+        let error = workbench.pass_errors.get(name);
+        let (text, colour) = badge(status, error.is_some());
+        let badge = ui.colored_label(colour, text);
+        if let Some(message) = error {
+            badge.on_hover_text(message);
+        }
+        ui.label(ms.map(|ms| format!("{ms:.2}")).unwrap_or_default());
+    }
+
+    /// A selectable pass name.
+    fn name_cell(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench, name: &str, shown: &str) {
+        let selected = workbench.selected.as_deref() == Some(name);
+        if ui.selectable_label(selected, shown).clicked() {
+            workbench.selected = Some(name.to_string());
+            self.rename = None;
+        }
+    }
+
     pub fn ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
-        let statuses: Vec<(String, Option<PassStatus>, Option<f64>)> = workbench
-            .preset()
-            .passes
-            .iter()
-            .map(|pass| {
-                let report = workbench.last_report.as_ref().and_then(|r| r.passes.iter().find(|p| p.name == pass.name));
-                let plan_status = workbench.renderer().and_then(|renderer| {
-                    let index = renderer.preset().passes.iter().position(|p| p.name == pass.name)?;
-                    Some(renderer.plan().statuses[index])
-                });
-                (pass.name.clone(), report.map(|r| r.status).or(plan_status), report.and_then(|r| r.ms))
-            })
-            .collect();
+        let passes = workbench.preset().passes.clone();
+        // Each node's parts but the last, which is the node's own output, shown on its row.
+        let parts_of = |node: &str| -> Vec<PassDesc> {
+            let Some(renderer) = workbench.renderer() else { return Vec::new() };
+            renderer.expansion().passes_of(node).filter(|part| part.name != node).cloned().collect()
+        };
+        let parts: Vec<Vec<PassDesc>> =
+            passes.iter().map(|pass| if is_node(pass) { parts_of(&pass.name) } else { Vec::new() }).collect();
         let mut toggles = Vec::new();
         egui::Grid::new("passes").striped(true).num_columns(6).show(ui, |ui| {
             for header in ["on", "pass", "kind", "inputs", "status", "GPU ms"] {
                 ui.strong(header);
             }
             ui.end_row();
-            let passes = workbench.preset().passes.clone();
-            for (pass, (name, status, ms)) in passes.iter().zip(&statuses) {
+            for (pass, parts) in passes.iter().zip(&parts) {
+                let name = &pass.name;
                 let mut enabled = pass.enabled;
                 let checkbox = ui.checkbox(&mut enabled, "");
                 checkbox.widget_info(|| {
@@ -62,27 +107,44 @@ impl PassList {
                 if checkbox.on_hover_text(format!("enable {name}")).changed() {
                     toggles.push((name.clone(), enabled));
                 }
-                let selected = workbench.selected.as_deref() == Some(name.as_str());
-                if ui.selectable_label(selected, name).clicked() {
-                    workbench.selected = Some(name.clone());
-                    self.rename = None;
-                }
-                ui.label(match pass.kind() {
-                    Ok(PassKind::Scene(_)) => "scene",
-                    Ok(PassKind::Filter(_)) => "filter",
-                    Ok(PassKind::Compute(_)) => "compute",
-                    Ok(PassKind::Image(_)) => "image",
-                    Err(_) => "?",
+                let open = self.open_nodes.contains(name);
+                ui.horizontal(|ui| {
+                    if !parts.is_empty() {
+                        let arrow = if open { "⏷" } else { "⏵" };
+                        let toggle = ui.small_button(arrow).on_hover_text(format!("show the passes of {name}"));
+                        if toggle.clicked() {
+                            if open {
+                                self.open_nodes.remove(name);
+                            } else {
+                                self.open_nodes.insert(name.clone());
+                            }
+                        }
+                    }
+                    self.name_cell(ui, workbench, name, name);
                 });
+                ui.label(kind_label(pass));
                 ui.label(pass.inputs.join(", "));
-                let error = workbench.pass_errors.get(name);
-                let (text, colour) = badge(*status, error.is_some());
-                let badge = ui.colored_label(colour, text);
-                if let Some(message) = error {
-                    badge.on_hover_text(message);
+                let (status, mut ms) = row_status(workbench, name);
+                if !parts.is_empty() {
+                    // The node's time is all of its passes'.
+                    let parts_ms: f64 = parts.iter().filter_map(|part| row_status(workbench, &part.name).1).sum();
+                    ms = ms.map(|own| own + parts_ms);
                 }
-                ui.label(ms.map(|ms| format!("{ms:.2}")).unwrap_or_default());
+                Self::status_cells(ui, workbench, name, ms, status);
                 ui.end_row();
+                if !open {
+                    continue;
+                }
+                for part in parts {
+                    ui.label("");
+                    let shown = format!("  {}", part.name);
+                    self.name_cell(ui, workbench, &part.name, &shown);
+                    ui.label(kind_label(part));
+                    ui.label(part.inputs.join(", "));
+                    let (status, ms) = row_status(workbench, &part.name);
+                    Self::status_cells(ui, workbench, &part.name, ms, status);
+                    ui.end_row();
+                }
             }
         });
         for (name, enabled) in toggles {

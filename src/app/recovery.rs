@@ -95,7 +95,7 @@ impl Workbench {
         let rebuilt = std::mem::replace(&mut workbench.log, kept.log);
         workbench.log.extend(rebuilt);
         workbench.history = kept.history;
-        if kept.selected.as_ref().is_some_and(|name| workbench.preset().pass(name).is_some()) {
+        if kept.selected.as_ref().is_some_and(|name| workbench.knows_pass(name)) {
             workbench.selected = kept.selected;
         }
         if let Some(renderer) = workbench.renderer_mut() {

@@ -228,9 +228,10 @@ impl Workbench {
     }
 
     pub(super) fn build(&self, preset: &Preset) -> Result<Renderer, GraphError> {
-        // Every enabled pass is built, since the inspector may show any of them;
-        // each frame's demand is what the panels showed (`set_demand`).
-        let outputs = preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+        // Every enabled pass is built (a node's too), since the inspector may
+        // show any of them; each frame's demand is what the panels showed (`set_demand`).
+        let built = crate::effect::expand(preset)?.preset;
+        let outputs = built.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
         Renderer::new(
             &self.gpu,
             preset,
@@ -264,7 +265,7 @@ impl Workbench {
         self.history.record(&before, None);
         self.pass_errors.clear();
         self.install(renderer);
-        if self.selected.as_ref().is_some_and(|selected| self.preset().pass(selected).is_none()) {
+        if self.selected.as_ref().is_some_and(|selected| !self.knows_pass(selected)) {
             self.selected = Some(self.preset().output.clone());
         }
         Ok(())
@@ -340,7 +341,14 @@ impl Workbench {
         let before = renderer.preset().clone();
         match renderer.set_param(&self.gpu, pass, name, value) {
             Ok(()) => self.history.record(&before, Some(&format!("parameter {pass}.{name}"))),
-            Err(error) => self.error(error.to_string(), None),
+            Err(error) => return self.error(error.to_string(), None),
+        }
+        // An effect node's parameter may have rebuilt its passes from other shaders.
+        if let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &self.document)
+            && let Err(error) = reloader.follow(renderer)
+        {
+            self.warning(format!("hot reload is off: {error}"));
+            self.reloader = None;
         }
     }
 
@@ -433,9 +441,17 @@ impl Workbench {
     }
 
     /// The names of the passes that have a texture now, in preset order.
+    /// Whether `name` is a pass of the preset or one its effect nodes generate.
+    pub fn knows_pass(&self, name: &str) -> bool {
+        self.preset().pass(name).is_some()
+            || self.renderer().is_some_and(|renderer| renderer.expansion().preset.pass(name).is_some())
+    }
+
     pub fn shown_passes(&self) -> Vec<String> {
         let Some(renderer) = self.renderer() else { return Vec::new() };
-        self.preset()
+        renderer
+            .expansion()
+            .preset
             .passes
             .iter()
             .filter(|pass| renderer.texture(&pass.name).is_some())

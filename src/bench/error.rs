@@ -25,6 +25,8 @@ pub enum BenchError {
     NoTimestamps,
     #[error("{preset} has no pass {pass}")]
     MissingPass { preset: String, pass: String },
+    #[error("{preset}: the bloom node's settings: {reason}")]
+    Setting { preset: String, reason: String },
     #[error("--variant {name}: no such variant (this build has {known})")]
     UnknownVariant { name: String, known: String },
     #[error("no frames after the warm-up")]

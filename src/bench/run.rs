@@ -1,18 +1,30 @@
-//! Measuring the variants: one device, one input per size, the target
+//! Measuring the variants — the bloom node of `bloom.ron` with each of its
+//! methods, built for each size: one device, one input per size, the target
 //! computed once per input, warm-up frames, then the median of the timed ones.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::BenchError;
-use super::pyramid::refit_preset;
-use super::target::{BloomTarget, level_sigmas};
-use super::variants::{Levels, VARIANTS, Variant, variant};
+use super::target::BloomTarget;
+use crate::effect::{BLOOM, BloomMethod, BloomSettings, part_name};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
 use crate::job::{Job, JobOptions};
-use crate::reference::{ErrorStats, Image64, PyramidKernel, bilinear_resample, compare};
+use crate::reference::{ErrorStats, Image64, bilinear_resample, compare};
 use crate::shader::ParamValue;
+
+/// Every variant: each method of the bloom node.
+pub const VARIANTS: [BloomMethod; 7] = BloomMethod::ALL;
+
+/// The variant bloom.ron runs: the fastest within 2 % of the target at 1080p.
+pub const DEFAULT_VARIANT: &str = "dual";
+
+/// The preset whose bloom node every variant runs, its method set.
+const NODE_PRESET: &str = "bloom.ron";
+
+/// The sizes measured when none are given.
+pub const DEFAULT_SIZES: [(u32, u32); 5] = [(320, 180), (640, 360), (1280, 720), (1920, 1080), (3840, 2160)];
 
 /// What to measure.
 #[derive(Clone, Debug)]
@@ -20,6 +32,8 @@ pub struct BenchOptions {
     pub sizes: Vec<(u32, u32)>,
     /// Variant names; empty for all.
     pub variants: Vec<String>,
+    /// Settings (`KEY=VALUE`) of the node preset every variant runs.
+    pub sets: Vec<String>,
     /// An image to bloom instead of the rendered scene.
     pub input: Option<PathBuf>,
     /// Timed frames per variant and size (after two warm-up frames).
@@ -69,9 +83,9 @@ fn project_preset(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(name)
 }
 
-fn prepared(name: &str, size: (u32, u32)) -> Result<Job, BenchError> {
+fn prepared(name: &str, size: (u32, u32), sets: &[String]) -> Result<Job, BenchError> {
     let path = project_preset(name);
-    Job::prepare(&path, &JobOptions { size: Some(size), ..Default::default() })
+    Job::prepare(&path, &JobOptions { size: Some(size), sets: sets.to_vec(), ..Default::default() })
         .map_err(|error| BenchError::Preset { path: path.clone(), error: Box::new(error) })
 }
 
@@ -81,7 +95,7 @@ fn input_image(gpu: &GpuContext, options: &BenchOptions, size: (u32, u32)) -> Re
     if let Some(path) = &options.input {
         return Ok(load_image_input(path, size)?);
     }
-    let scene = prepared("bloom.ron", size)?;
+    let scene = prepared(NODE_PRESET, size, &[])?;
     let request = RenderRequest { outputs: vec!["original".into()], ..Default::default() };
     let mut renderer = Renderer::new(gpu, &scene.preset, &scene.base_dir, &request)?;
     renderer.render(gpu)?;
@@ -134,64 +148,67 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> Result<f6
     passes.get("copy").copied().ok_or(BenchError::NoTimestamps)
 }
 
-/// A variant's preset at `size`, its levels set for the three σ.
-fn variant_preset(variant: &Variant, size: (u32, u32), sigmas: [f64; 3]) -> Result<Job, BenchError> {
-    let mut prepared = prepared(variant.preset, size)?;
-    match variant.levels {
-        Levels::Fixed => {}
-        Levels::Gaussian => {
-            for (level, sigma) in sigmas.iter().enumerate() {
-                for pass in [format!("blur{}_h", level + 1), format!("blur{}", level + 1)] {
-                    let desc = prepared.preset.pass_mut(&pass).ok_or_else(|| BenchError::MissingPass {
-                        preset: variant.preset.to_string(),
-                        pass: pass.clone(),
-                    })?;
-                    desc.params.insert("sigma".into(), ParamValue::Number(*sigma));
-                }
-            }
-        }
-        Levels::Pyramid(kernel) => {
-            refit_preset(&mut prepared.preset, kernel, sigmas, kernel == PyramidKernel::CallOfDuty);
-        }
+/// The node preset at `size` with the options' settings, `method`, and
+/// where given the three σ (pixels); and the node's settings.
+fn variant_preset(
+    options: &BenchOptions,
+    method: BloomMethod,
+    size: (u32, u32),
+    sigmas: Option<[f64; 3]>,
+) -> Result<(Job, BloomSettings), BenchError> {
+    let mut prepared = prepared(NODE_PRESET, size, &options.sets)?;
+    let node = prepared
+        .preset
+        .pass_mut(BLOOM)
+        .ok_or_else(|| BenchError::MissingPass { preset: NODE_PRESET.to_string(), pass: BLOOM.into() })?;
+    node.params.insert("method".into(), ParamValue::Name(method.name().to_string()));
+    if let Some(sigmas) = sigmas {
+        let fractions = sigmas.map(|sigma| sigma / f64::from(size.1));
+        node.params.insert("sigma".into(), ParamValue::Vector(fractions.to_vec()));
     }
-    Ok(prepared)
+    let settings = BloomSettings::from_params(&node.params)
+        .map_err(|reason| BenchError::Setting { preset: NODE_PRESET.to_string(), reason })?;
+    Ok((prepared, settings))
+}
+
+/// The names of a method's three levels, where it has them as passes.
+fn level_passes(method: BloomMethod) -> Option<[String; 3]> {
+    method.has_separate_levels().then(|| std::array::from_fn(|level| part_name(BLOOM, &format!("blur{}", level + 1))))
 }
 
 /// A renderer of `prepared` over `original` that keeps the outputs the
 /// errors are taken on.
 fn variant_renderer(
     gpu: &GpuContext,
-    variant: &Variant,
+    method: BloomMethod,
     prepared: &Job,
     original: &TextureData,
 ) -> Result<Renderer, BenchError> {
-    let mut outputs = vec!["combine".to_string()];
-    if variant.has_separate_levels() {
-        outputs.extend(["blur1", "blur2", "blur3"].map(String::from));
-    }
+    let mut outputs = vec![BLOOM.to_string()];
+    outputs.extend(level_passes(method).into_iter().flatten());
     let request = RenderRequest { outputs, injected: injected(original), ..Default::default() };
     Ok(Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?)
 }
 
-/// The same with combine in full floats, for the errors: its f16 rounding of
-/// the original (about 5e-4 of values near 1) would otherwise swamp the
-/// error of a faint bloom term. Timings use the preset's own format.
+/// The same with the node's output in full floats, for the errors: its f16
+/// rounding of the original (about 5e-4 of values near 1) would otherwise
+/// swamp the error of a faint bloom term. Timings use the preset's own format.
 fn accuracy_renderer(
     gpu: &GpuContext,
-    variant: &Variant,
+    method: BloomMethod,
     prepared: &Job,
     original: &TextureData,
 ) -> Result<Renderer, BenchError> {
     let mut prepared = prepared.clone();
     prepared
         .preset
-        .pass_mut("combine")
-        .ok_or_else(|| BenchError::MissingPass { preset: variant.preset.to_string(), pass: "combine".into() })?
+        .pass_mut(BLOOM)
+        .ok_or_else(|| BenchError::MissingPass { preset: NODE_PRESET.to_string(), pass: BLOOM.into() })?
         .format = crate::preset::PassFormat::Rgba32Float;
-    variant_renderer(gpu, variant, &prepared, original)
+    variant_renderer(gpu, method, &prepared, original)
 }
 
-fn chosen(options: &BenchOptions) -> Result<Vec<Variant>, BenchError> {
+fn chosen(options: &BenchOptions) -> Result<Vec<BloomMethod>, BenchError> {
     if options.variants.is_empty() {
         return Ok(VARIANTS.to_vec());
     }
@@ -199,8 +216,8 @@ fn chosen(options: &BenchOptions) -> Result<Vec<Variant>, BenchError> {
         .variants
         .iter()
         .map(|name| {
-            variant(name).ok_or_else(|| {
-                let names: Vec<&str> = VARIANTS.iter().map(|v| v.name).collect();
+            BloomMethod::from_name(name).ok_or_else(|| {
+                let names: Vec<&str> = VARIANTS.iter().map(|method| method.name()).collect();
                 BenchError::UnknownVariant { name: name.clone(), known: names.join(", ") }
             })
         })
@@ -227,38 +244,38 @@ pub fn run(
     for &size in &options.sizes {
         let original = input_image(gpu, options, size)?;
         let original64 = Image64::from(&original);
-        let target = BloomTarget::new(&original64);
-        for variant in &variants {
-            progress(BenchProgress::Measuring { size, variant: variant.name });
+        let target = BloomTarget::new(&original64, &variant_preset(options, BloomMethod::Dual, size, None)?.1);
+        for &method in &variants {
+            progress(BenchProgress::Measuring { size, variant: method.name() });
             // The unit, measured next to each variant: a software adapter's
             // speed drifts over a run, and the ratio should not.
             let copy = copy_ms(gpu, &original, options.frames)?;
-            let prepared = variant_preset(variant, size, level_sigmas(size.1))?;
-            let mut timed = variant_renderer(gpu, variant, &prepared, &original)?;
+            let (prepared, _) = variant_preset(options, method, size, None)?;
+            let mut timed = variant_renderer(gpu, method, &prepared, &original)?;
             let (passes, wall_ms) = time_frames(gpu, &mut timed, options.frames)?;
             let ms: f64 = passes.values().sum();
-            let mut renderer = accuracy_renderer(gpu, variant, &prepared, &original)?;
+            let mut renderer = accuracy_renderer(gpu, method, &prepared, &original)?;
             renderer.render(gpu)?;
-            let combine = Image64::from(&renderer.read(gpu, "combine")?);
+            let combine = Image64::from(&renderer.read(gpu, BLOOM)?);
             let bloom = combine.map(|x, y, texel| {
                 let base = original64.texels[(y * size.0 + x) as usize];
                 [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
             });
-            let level_rel_rms = if variant.has_separate_levels() {
-                let mut errors = [0.0; 3];
-                for (level, error) in errors.iter_mut().enumerate() {
-                    // Sampled bilinearly at the full size, as combine samples a smaller level.
-                    let measured =
-                        bilinear_resample(&Image64::from(&renderer.read(gpu, &format!("blur{}", level + 1))?), size);
-                    *error = compare(&measured, &target.levels[level], |_, _| true).rel_rms;
+            let level_rel_rms = match level_passes(method) {
+                Some(levels) => {
+                    let mut errors = [0.0; 3];
+                    for (error, (pass, target)) in errors.iter_mut().zip(levels.iter().zip(&target.levels)) {
+                        // Sampled bilinearly at the full size, as the final pass samples a smaller level.
+                        let measured = bilinear_resample(&Image64::from(&renderer.read(gpu, pass)?), size);
+                        *error = compare(&measured, target, |_, _| true).rel_rms;
+                    }
+                    Some(errors)
                 }
-                Some(errors)
-            } else {
-                None
+                None => None,
             };
             let row = BenchRow {
                 size,
-                variant: variant.name.to_string(),
+                variant: method.name().to_string(),
                 ms,
                 wall_ms,
                 copy_ms: copy,
@@ -285,12 +302,12 @@ pub fn sigma_sweep(
 ) -> Result<Vec<SigmaRow>, BenchError> {
     let original = input_image(gpu, options, size)?;
     let mut rows = Vec::new();
-    for variant in chosen(options)?.iter().filter(|variant| variant.takes_sigma()) {
+    for method in chosen(options)? {
         for &sigma in sigmas {
-            let prepared = variant_preset(variant, size, [sigma; 3])?;
-            let mut renderer = variant_renderer(gpu, variant, &prepared, &original)?;
+            let (prepared, _) = variant_preset(options, method, size, Some([sigma; 3]))?;
+            let mut renderer = variant_renderer(gpu, method, &prepared, &original)?;
             let (passes, _) = time_frames(gpu, &mut renderer, options.frames)?;
-            rows.push(SigmaRow { variant: variant.name.to_string(), sigma, ms: passes.values().sum() });
+            rows.push(SigmaRow { variant: method.name().to_string(), sigma, ms: passes.values().sum() });
         }
     }
     Ok(rows)

@@ -39,31 +39,59 @@ fn print_row(row: &BenchRow) {
     );
 }
 
-/// The size the speed and accuracy goals are stated at.
+/// The size the speed goals are stated at.
 const GOAL_SIZE: (u32, u32) = (1920, 1080);
 
-/// The goals (README, "Measured") checked on the rows measured at `size`.
-fn print_goals(size: (u32, u32), rows: &[BenchRow]) {
+/// The speed goals (README, "Measured") checked on the rows measured at `size`.
+fn print_speed_goals(size: (u32, u32), rows: &[BenchRow]) {
     let row = |name: &str| rows.iter().find(|row| row.size == size && row.variant == name);
     let mark = |met: bool| if met { "met" } else { "NOT met" };
     println!("\ngoals at {}x{}:", size.0, size.1);
     if let Some(default) = row(crate::bench::DEFAULT_VARIANT) {
-        let error = default.bloom.rel_rms;
         println!(
-            "  default ({}): {:.2} copies (≤ 4: {})",
+            "  default ({}): {:.2} copies (≤ 3.3: {})",
             default.variant,
             default.copies,
-            mark(default.copies <= 4.0)
+            mark(default.copies <= 3.3)
         );
-        println!("  default: {:.2} % error (≤ 2 %: {})", 100.0 * error, mark(error <= 0.02));
         if let Some(seed) = row("seed") {
             let speedup = seed.ms / default.ms;
-            println!("  default: {speedup:.1}× the seed's chain (≥ 5×: {})", mark(speedup >= 5.0));
+            println!("  default: {speedup:.1}× the seed's chain (≥ 20×: {})", mark(speedup >= 20.0));
         }
     }
-    if let Some(gaussian) = row("gaussian") {
-        let error = gaussian.bloom.rel_rms;
-        println!("  gaussian: {:.3} % error (< 0.1 %: {})", 100.0 * error, mark(error < 1e-3));
+}
+
+/// The accuracy bounds (README, "Measured") checked on every row: the bloom
+/// term's relative RMS against the target.
+fn print_accuracy_goals(rows: &[BenchRow]) {
+    let bound = |variant: &str| match variant {
+        "gaussian" | "gaussian-linear" | "gaussian-compute" => Some(1e-3),
+        "gaussian-mip" => Some(5e-3),
+        "pyramid" | "dual" => Some(2e-2),
+        _ => None,
+    };
+    let missed: Vec<String> = rows
+        .iter()
+        .filter_map(|row| {
+            let bound = bound(&row.variant)?;
+            (row.bloom.rel_rms.is_nan() || row.bloom.rel_rms > bound).then(|| {
+                format!(
+                    "{} at {}x{}: {:.3} % (bound {} %)",
+                    row.variant,
+                    row.size.0,
+                    row.size.1,
+                    100.0 * row.bloom.rel_rms,
+                    100.0 * bound
+                )
+            })
+        })
+        .collect();
+    if missed.is_empty() {
+        println!(
+            "\naccuracy: every variant within its bound at every size (gaussian 0.1 %, gaussian-mip 0.5 %, pyramid and dual 2 %)"
+        );
+    } else {
+        println!("\naccuracy: NOT met by {}", missed.join("; "));
     }
 }
 
@@ -87,8 +115,8 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         gpu.backend_name(),
         options.frames
     );
-    for variant in VARIANTS {
-        println!("  {:<16} {}", variant.name, variant.description);
+    for method in VARIANTS {
+        println!("  {:<16} {}", method.name(), method.description());
     }
     println!(
         "\n{:>9}  {:<16} {:>9} {:>7} {:>9} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
@@ -108,8 +136,9 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
             print_row(row);
         }
     })?;
+    print_accuracy_goals(&rows);
     if options.sizes.contains(&GOAL_SIZE) {
-        print_goals(GOAL_SIZE, &rows);
+        print_speed_goals(GOAL_SIZE, &rows);
     }
     if let Some(&size) = options.sizes.last() {
         print_scipy(size, &rows);

@@ -21,6 +21,7 @@ mod uniforms;
 mod work;
 mod zero_probe;
 
+pub use crate::preset::scaled_size;
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform};
 pub use image_input::{load_image_input, resample_bilinear};
@@ -30,9 +31,3 @@ pub use ramp::ramp_values;
 pub use renderer::{FrameReport, PassReport, RenderRequest, Renderer};
 pub use schedule::{Action, Decision, PassFacts, Schedule, SkipReason, WorkKind, schedule};
 pub use shared::{DEPTH_FORMAT, begin_colour_pass, depth_test, fullscreen_pipeline};
-
-/// A pass's size: the preset's size times its scale, at least one pixel.
-pub fn scaled_size((width, height): (u32, u32), scale: f32) -> (u32, u32) {
-    let scaled = |n: u32| ((n as f64 * f64::from(scale)).round() as u32).max(1);
-    (scaled(width), scaled(height))
-}

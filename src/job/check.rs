@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use crate::effect::expand;
 use crate::graph::compile_plan;
 use crate::preset::{PassKind, load_preset};
 use crate::shader::{ComposedShader, ShaderSource, check_shader, load_shader, validate};
@@ -50,16 +51,23 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
     };
     report.presets += 1;
     let problems = &mut report.problems;
+    // Effect nodes are checked as the passes they make at the preset's size.
+    let preset = match expand(&preset) {
+        Ok(expansion) => expansion.preset,
+        Err(error) => return problems.push(format!("{}: {error}", path.display())),
+    };
     if let Err(error) = compile_plan(&preset, &[], &Default::default()) {
         problems.push(format!("{}: {error}", path.display()));
     }
     let base_dir = path.parent().unwrap_or(Path::new("."));
     for pass in &preset.passes {
         let (shader, interface) = match pass.kind() {
-            Ok(PassKind::Scene(_) | PassKind::Filter(_) | PassKind::Compute(_)) => match pass.shader() {
-                Ok(Some(shader)) => shader,
-                _ => continue,
-            },
+            Ok(PassKind::Scene(_) | PassKind::Filter(_) | PassKind::Compute(_) | PassKind::Effect(_)) => {
+                match pass.shader() {
+                    Ok(Some(shader)) => shader,
+                    _ => continue,
+                }
+            }
             Ok(PassKind::Image(image)) => {
                 if !base_dir.join(image).is_file() {
                     problems.push(format!(

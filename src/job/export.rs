@@ -151,7 +151,8 @@ fn export_into(
 
     // Render what was written, not what is in memory: the folder must reproduce itself.
     let preset = load_preset(&exported)?;
-    let passes: Vec<String> = preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+    let built = crate::effect::expand(&preset).map_err(crate::graph::GraphError::from)?.preset;
+    let passes: Vec<String> = built.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
     let request = RenderRequest { outputs: passes.clone(), ..Default::default() };
     let mut renderer = Renderer::new(gpu, &preset, dir, &request)
         .map_err(|error| JobError::Build { preset: exported.clone(), error: Box::new(error) })?;
@@ -164,7 +165,7 @@ fn export_into(
     progress(ExportProgress::Finishing);
 
     let mut manifest_passes = Vec::new();
-    for (pass, entry) in preset.passes.iter().zip(&report.passes) {
+    for (pass, entry) in built.passes.iter().zip(&report.passes) {
         if !passes.contains(&pass.name) {
             continue;
         }
@@ -289,6 +290,25 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
             PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
+            PassKind::Effect(_) => {}
+        }
+    }
+    // A node names no files, but its passes' shaders are found by their bare
+    // names in `shaders/`: carried there, the export renders as this project does.
+    let expanded = crate::effect::expand(preset).map_err(crate::graph::GraphError::from)?;
+    for pass in expanded.passes_of_every_node() {
+        if let Ok(Some((shader, _))) = pass.shader() {
+            let placed = placer.place_shader(shader, base_dir)?;
+            if placed != format!("shaders/{shader}") {
+                return Err(JobError::Io {
+                    path: dir.join("shaders").join(shader),
+                    action: "cannot export it",
+                    reason: format!(
+                        "pass {} needs it under this name, but a different file already took it",
+                        pass.name
+                    ),
+                });
+            }
         }
     }
     let model = &preset.scene.model;

@@ -15,6 +15,7 @@ pub use check::{CheckReport, check_paths};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
 pub use outputs::{write_outputs, write_outputs_telling};
 
+use crate::effect::expand;
 use crate::gpu::GpuContext;
 use crate::graph::{GraphError, PassReport, RenderRequest, Renderer, load_image_input, scaled_size};
 use crate::image_file::ImageError;
@@ -120,29 +121,40 @@ impl Job {
         Ok(Self { preset, base_dir })
     }
 
+    /// The preset's passes as they are built: its effect nodes expanded for its size.
+    pub fn expanded(&self) -> Result<Preset, JobError> {
+        Ok(expand(&self.preset).map_err(GraphError::from)?.preset)
+    }
+
+    /// The enabled passes as they are built, by name (`--pass all`).
+    pub fn enabled_passes(&self) -> Result<Vec<String>, JobError> {
+        let built = self.expanded()?;
+        Ok(built.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect())
+    }
+
     /// The passes whose textures `options` ask for.
-    pub fn selected_passes(&self, options: &JobOptions) -> Vec<String> {
-        let preset = &self.preset;
+    pub fn selected_passes(&self, options: &JobOptions) -> Result<Vec<String>, JobError> {
         if options.passes.iter().any(|pass| pass == "all") {
-            return preset.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+            return self.enabled_passes();
         }
-        if options.passes.is_empty() { vec![preset.output.clone()] } else { options.passes.clone() }
+        Ok(if options.passes.is_empty() { vec![self.preset.output.clone()] } else { options.passes.clone() })
     }
 
     /// The render request `options` make: outputs and `--input` textures.
     pub fn request(&self, options: &JobOptions) -> Result<RenderRequest, JobError> {
         let mut injected = BTreeMap::new();
+        let built = self.expanded()?;
         for input in &options.inputs {
             let input_error = |reason: String| JobError::Input { input: input.clone(), reason };
             let (pass, file) = input.split_once('=').ok_or_else(|| input_error("expected PASS=FILE".into()))?;
-            let desc = self.preset.pass(pass).ok_or_else(|| {
-                let names: Vec<&str> = self.preset.passes.iter().map(|p| p.name.as_str()).collect();
+            let desc = built.pass(pass).ok_or_else(|| {
+                let names: Vec<&str> = built.passes.iter().map(|p| p.name.as_str()).collect();
                 input_error(format!("there is no pass {pass:?} (the passes: {})", names.join(", ")))
             })?;
             let data = load_image_input(Path::new(file), scaled_size(self.preset.size, desc.scale))?;
             injected.insert(pass.to_string(), data);
         }
-        Ok(RenderRequest { outputs: self.selected_passes(options), injected, ..Default::default() })
+        Ok(RenderRequest { outputs: self.selected_passes(options)?, injected, ..Default::default() })
     }
 
     /// Builds the renderer for `request`; an error names the preset file `origin`.

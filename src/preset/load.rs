@@ -69,6 +69,8 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
                     return Err(format!("pass {}: image {} does not exist", pass.name, base_dir.join(image).display()));
                 }
             }
+            // Its passes use the engine's own shaders; its parameters are checked as it expands.
+            PassKind::Effect(_) => {}
         }
     }
     let model = &preset.scene.model;

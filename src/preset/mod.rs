@@ -10,4 +10,6 @@ mod schema;
 pub use load::{PresetError, SUPPORTED_VERSION, load_preset, parse_preset};
 pub use overrides::{SettingError, apply_setting};
 pub use save::{save_preset, to_text, write_atomically};
-pub use schema::{PREVIOUS_FRAME, PassDesc, PassFormat, PassKind, PassKindError, Preset, SceneSettings, input_pass};
+pub use schema::{
+    PREVIOUS_FRAME, PassDesc, PassFormat, PassKind, PassKindError, Preset, SceneSettings, input_pass, scaled_size,
+};

@@ -58,7 +58,8 @@ impl Default for SceneSettings {
     }
 }
 
-/// One pass. Exactly one of `scene`, `filter` and `image` says its kind.
+/// One pass. Exactly one of `scene`, `filter`, `compute`, `image` and
+/// `effect` says its kind.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PassDesc {
@@ -76,6 +77,10 @@ pub struct PassDesc {
     /// A compute shader (`cs_main`) writing the pass's texture as storage.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub compute: Option<String>,
+    /// An effect node (`bloom`): described by its parameters, turned into
+    /// passes for the size it runs at (`crate::effect`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effect: Option<String>,
     /// The passes whose textures this one reads, in binding order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub inputs: Vec<String>,
@@ -128,22 +133,29 @@ pub enum PassKind<'a> {
     Filter(&'a str),
     Image(&'a str),
     Compute(&'a str),
+    Effect(&'a str),
 }
 
 impl PassDesc {
     /// The pass's kind, or why it has none or several.
     pub fn kind(&self) -> Result<PassKind<'_>, PassKindError> {
-        match (&self.scene, &self.filter, &self.image, &self.compute) {
-            (Some(shader), None, None, None) => Ok(PassKind::Scene(shader)),
-            (None, Some(shader), None, None) => Ok(PassKind::Filter(shader)),
-            (None, None, Some(path), None) => Ok(PassKind::Image(path)),
-            (None, None, None, Some(shader)) => Ok(PassKind::Compute(shader)),
-            (None, None, None, None) => Err(PassKindError::None(self.name.clone())),
-            _ => Err(PassKindError::Several(self.name.clone())),
+        let kinds = [
+            self.scene.as_deref().map(PassKind::Scene),
+            self.filter.as_deref().map(PassKind::Filter),
+            self.image.as_deref().map(PassKind::Image),
+            self.compute.as_deref().map(PassKind::Compute),
+            self.effect.as_deref().map(PassKind::Effect),
+        ];
+        let mut given = kinds.into_iter().flatten();
+        match (given.next(), given.next()) {
+            (Some(kind), None) => Ok(kind),
+            (None, _) => Err(PassKindError::None(self.name.clone())),
+            (Some(_), Some(_)) => Err(PassKindError::Several(self.name.clone())),
         }
     }
 
-    /// The pass's shader and what the pass offers it; `None` for an image pass.
+    /// The pass's shader and what the pass offers it; `None` for an image
+    /// pass and an effect (whose passes have theirs).
     pub fn shader(&self) -> Result<Option<(&str, PassInterface)>, PassKindError> {
         Ok(match self.kind()? {
             PassKind::Scene(shader) => Some((shader, PassInterface::Scene)),
@@ -152,7 +164,7 @@ impl PassDesc {
                 shader,
                 PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
             )),
-            PassKind::Image(_) => None,
+            PassKind::Image(_) | PassKind::Effect(_) => None,
         })
     }
 }
@@ -161,10 +173,10 @@ impl PassDesc {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
     #[error(
-        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", image: \"….png\""
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", image: \"….png\", effect: \"bloom\""
     )]
     None(String),
-    #[error("pass {0} has more than one kind (scene, filter, compute, image): give exactly one")]
+    #[error("pass {0} has more than one kind (scene, filter, compute, image, effect): give exactly one")]
     Several(String),
 }
 
@@ -216,6 +228,12 @@ impl PassFormat {
             PassFormat::Rgba8Unorm => 1.0,
         }
     }
+}
+
+/// A pass's size: the preset's size times its scale, at least one pixel.
+pub fn scaled_size((width, height): (u32, u32), scale: f32) -> (u32, u32) {
+    let scaled = |n: u32| ((n as f64 * f64::from(scale)).round() as u32).max(1);
+    (scaled(width), scaled(height))
 }
 
 impl Preset {

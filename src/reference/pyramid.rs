@@ -8,7 +8,7 @@
 use super::Image64;
 
 /// Which downsample and upsample kernels a pyramid uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PyramidKernel {
     /// 13-tap downsample, 3×3 tent upsample (Jimenez, SIGGRAPH 2014).
     CallOfDuty,

@@ -45,6 +45,17 @@ impl Reloader {
         Ok(Self { watcher, passes_of, wake })
     }
 
+    /// Follows `renderer` after its passes changed (an effect node rebuilt):
+    /// the files it reads now are the ones watched.
+    pub fn follow(&mut self, renderer: &Renderer) -> Result<(), WatchError> {
+        let passes_of = files_of(renderer);
+        if passes_of.keys().ne(self.passes_of.keys()) {
+            self.watcher = watch(&passes_of, &self.wake)?;
+        }
+        self.passes_of = passes_of;
+        Ok(())
+    }
+
     /// Waits up to `timeout` for saves, then reloads each affected pass
     /// once. Empty when nothing changed in time.
     pub fn poll(

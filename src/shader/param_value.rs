@@ -1,5 +1,6 @@
 //! A parameter's value as presets, the command line and the editor hold it:
-//! a number, a switch, or a vector of 2 to 4 numbers, by name. What it means
+//! a number, a switch, a vector of 2 to 4 numbers, or a name (an effect's
+//! method), by name. What it means
 //! to a shader (its type and bytes) is `ParamLayout`'s business.
 
 use std::fmt;
@@ -21,6 +22,9 @@ pub enum ParamValue {
     Number(f64),
     /// Two to four components.
     Vector(Vec<f64>),
+    /// A word such as `dual`: a choice among an effect's named options. No
+    /// shader member takes one.
+    Name(String),
 }
 
 impl fmt::Display for ParamValue {
@@ -32,17 +36,20 @@ impl fmt::Display for ParamValue {
                 let parts: Vec<String> = values.iter().map(f64::to_string).collect();
                 write!(f, "{}", parts.join(","))
             }
+            ParamValue::Name(name) => write!(f, "{name}"),
         }
     }
 }
 
 impl ParamValue {
-    /// Parses the command line's form: a number, `true`/`false`, or `1,0.5,0.2`.
+    /// Parses the command line's form: a number, `true`/`false`, `1,0.5,0.2`,
+    /// or a name (`dual`: a letter, then letters, digits, `-` and `_`).
     pub fn parse(text: &str) -> Result<Self, ValueSyntaxError> {
         let text = text.trim();
         match text {
             "true" => return Ok(ParamValue::Bool(true)),
             "false" => return Ok(ParamValue::Bool(false)),
+            _ if is_name(text) => return Ok(ParamValue::Name(text.to_string())),
             _ => {}
         }
         let numbers: Result<Vec<f64>, _> = text.split(',').map(|part| part.trim().parse::<f64>()).collect();
@@ -52,16 +59,16 @@ impl ParamValue {
             Ok(numbers) => {
                 Err(ValueSyntaxError(format!("{text:?} has {} components; a vector has 2 to 4", numbers.len())))
             }
-            Err(_) => {
-                Err(ValueSyntaxError(format!("{text:?} is not a number, true/false, or a comma-separated vector")))
-            }
+            Err(_) => Err(ValueSyntaxError(format!(
+                "{text:?} is not a number, true/false, a comma-separated vector or a name"
+            ))),
         }
     }
 
     /// True when every number in it is finite.
     pub fn is_finite(&self) -> bool {
         match self {
-            ParamValue::Bool(_) => true,
+            ParamValue::Bool(_) | ParamValue::Name(_) => true,
             ParamValue::Number(value) => value.is_finite(),
             ParamValue::Vector(values) => values.iter().all(|v| v.is_finite()),
         }
@@ -72,9 +79,16 @@ impl ParamValue {
         match self {
             ParamValue::Bool(value) => Some(f64::from(u8::from(*value))),
             ParamValue::Number(value) => Some(*value),
-            ParamValue::Vector(_) => None,
+            ParamValue::Vector(_) | ParamValue::Name(_) => None,
         }
     }
+}
+
+/// Whether `text` reads as a name: a letter, then letters, digits, `-` and `_`.
+fn is_name(text: &str) -> bool {
+    let mut chars = text.chars();
+    chars.next().is_some_and(|first| first.is_ascii_alphabetic())
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
 }
 
 impl Serialize for ParamValue {
@@ -89,6 +103,7 @@ impl Serialize for ParamValue {
                 }
                 seq.end()
             }
+            ParamValue::Name(name) => serializer.serialize_str(name),
         }
     }
 }
@@ -99,7 +114,14 @@ impl<'de> Deserialize<'de> for ParamValue {
         impl<'de> Visitor<'de> for ValueVisitor {
             type Value = ParamValue;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a number, true/false, or a list of 2 to 4 numbers")
+                f.write_str("a number, true/false, a list of 2 to 4 numbers, or a name")
+            }
+            fn visit_str<E: de::Error>(self, value: &str) -> Result<ParamValue, E> {
+                if is_name(value) {
+                    Ok(ParamValue::Name(value.to_string()))
+                } else {
+                    Err(E::custom(format!("{value:?} is not a name (a letter, then letters, digits, - and _)")))
+                }
             }
             fn visit_bool<E: de::Error>(self, value: bool) -> Result<ParamValue, E> {
                 Ok(ParamValue::Bool(value))
@@ -137,6 +159,8 @@ mod tests {
         assert_eq!(ParamValue::parse("0.5"), Ok(ParamValue::Number(0.5)));
         assert_eq!(ParamValue::parse("true"), Ok(ParamValue::Bool(true)));
         assert_eq!(ParamValue::parse("1,0.5,0.2"), Ok(ParamValue::Vector(vec![1.0, 0.5, 0.2])));
-        assert!(ParamValue::parse("abc").is_err());
+        assert_eq!(ParamValue::parse("gaussian-mip"), Ok(ParamValue::Name("gaussian-mip".into())));
+        assert!(ParamValue::parse("1,a").is_err());
+        assert!(ParamValue::parse("-x").is_err());
     }
 }

@@ -208,6 +208,7 @@ impl ParamLayout {
 pub(super) fn components_of(value: &ParamValue, ty: ParamType) -> Result<Vec<f64>, String> {
     let components = match value {
         ParamValue::Vector(values) => values.clone(),
+        ParamValue::Name(name) => return Err(format!("{name} is a name; the shader wants {ty}")),
         other => vec![other.as_number().unwrap_or_default()],
     };
     if components.len() != ty.components as usize {

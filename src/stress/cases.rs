@@ -115,11 +115,6 @@ impl StressCase {
     }
 }
 
-/// σ settings of every blur pass of a Gaussian preset.
-fn all_sigmas(value: &str) -> Vec<String> {
-    (1..=3).flat_map(|k| [format!("blur{k}_h.sigma={value}"), format!("blur{k}.sigma={value}")]).collect()
-}
-
 /// Every case; `max_texture` is the device's largest texture side.
 pub fn cases(max_texture: u32) -> Vec<StressCase> {
     let mut cases = Vec::new();
@@ -134,9 +129,11 @@ pub fn cases(max_texture: u32) -> Vec<StressCase> {
         ("one NaN texel in black", Hostile::SingleNan, Some(Check::LevelsZero)),
         ("all white at 1e4", Hostile::Uniform(1e4), Some(Check::BrightPass { threshold: 0.8 })),
     ];
-    for variant in VARIANTS {
+    for method in VARIANTS {
+        let setting = format!("bloom.method={}", method.name());
         for (label, hostile, check) in inputs {
-            let mut case = StressCase::new(format!("{} / {label}", variant.name), variant.preset).input(hostile);
+            let mut case =
+                StressCase::new(format!("{} / {label}", method.name()), "bloom.ron").set(&[&setting]).input(hostile);
             case.check = check;
             cases.push(case);
         }
@@ -145,7 +142,7 @@ pub fn cases(max_texture: u32) -> Vec<StressCase> {
     let seed = "bloom-seed.ron";
     for (threshold, check) in [("0", None), ("1", Some(1.0)), ("1.5", Some(1.5)), ("-0.5", Some(-0.5))] {
         let mut case =
-            StressCase::new(format!("threshold {threshold}"), bloom).set(&[&format!("bright.threshold={threshold}")]);
+            StressCase::new(format!("threshold {threshold}"), bloom).set(&[&format!("bloom.threshold={threshold}")]);
         case.check = check.map(|threshold| Check::BrightPass { threshold });
         cases.push(case);
     }
@@ -158,14 +155,14 @@ pub fn cases(max_texture: u32) -> Vec<StressCase> {
             .set(&settings.iter().map(String::as_str).collect::<Vec<_>>());
         cases.push(if distance == "0" { case.check(Check::BlurIsIdentity) } else { case });
     }
-    for sigma in ["0", "0.1", "1000"] {
-        let settings = all_sigmas(sigma);
-        let case = StressCase::new(format!("sigma {sigma}"), bloom)
-            .set(&settings.iter().map(String::as_str).collect::<Vec<_>>());
+    // σ as fractions of the height: none, a tenth of a pixel here, the whole height.
+    for sigma in ["0", "0.003", "1"] {
+        let case =
+            StressCase::new(format!("sigma {sigma}"), bloom).set(&[&format!("bloom.sigma={sigma},{sigma},{sigma}")]);
         cases.push(if sigma == "0" { case.check(Check::BlurIsIdentity) } else { case });
     }
-    cases.push(StressCase::new("intensity 0", bloom).set(&["combine.intensity=0"]).check(Check::CombineIsOriginal));
-    cases.push(StressCase::new("intensity 1e6", bloom).set(&["combine.intensity=1e6"]));
+    cases.push(StressCase::new("intensity 0", bloom).set(&["bloom.intensity=0"]).check(Check::CombineIsOriginal));
+    cases.push(StressCase::new("intensity 1e6", bloom).set(&["bloom.intensity=1e6"]));
     for (name, settings) in [
         ("shininess 0", vec!["material.shininess=0"]),
         ("shininess 1e4", vec!["material.shininess=1e4"]),

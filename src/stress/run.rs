@@ -6,6 +6,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
 use super::cases::{Check, Expect, Hostile, StressCase};
+use crate::effect::{BLOOM, part_name};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, scaled_size};
 use crate::job::{Job, JobError, JobOptions};
@@ -65,7 +66,14 @@ fn hostile_image(hostile: Hostile, (width, height): (u32, u32)) -> TextureData {
 /// Whether the pass `name` is a blur level of some variant: a `blur<k>` pass,
 /// a mip `level<k>`, or a pyramid's `down<N>`/`up<N>`.
 fn is_level(name: &str) -> bool {
-    ["blur", "level", "down", "up"].iter().any(|prefix| name.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty()))
+    let part = bloom_part(name);
+    ["blur", "level", "down", "up"].iter().any(|prefix| part.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty()))
+}
+
+/// The part of the bloom a pass is, whether a bloom node generated it
+/// (`bloom-bright`) or it is wired by hand (`bright`, bloom-seed.ron).
+fn bloom_part(name: &str) -> &str {
+    name.strip_prefix(BLOOM).and_then(|rest| rest.strip_prefix('-')).unwrap_or(name)
 }
 
 fn fail(case: &StressCase, note: String) -> CaseResult {
@@ -139,8 +147,8 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
     let options = JobOptions { size: Some(case.size), sets: case.settings.clone(), model, ..Default::default() };
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(case.preset);
     let outcome = Job::prepare(&path, &options).and_then(|prepared| -> Result<_, JobError> {
-        let outputs: Vec<String> =
-            prepared.preset.passes.iter().filter(|p| p.enabled).map(|p| p.name.clone()).collect();
+        let outputs = prepared.enabled_passes()?;
+        let built = prepared.expanded()?;
         let mut injected = BTreeMap::new();
         if let Some(hostile) = case.input {
             let scale = prepared.preset.pass("original").map_or(1.0, |p| p.scale);
@@ -154,9 +162,9 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
             textures.insert(name.clone(), renderer.read(gpu, name)?);
         }
         let formats: BTreeMap<String, f32> =
-            prepared.preset.passes.iter().map(|p| (p.name.clone(), p.format.max_value())).collect();
+            built.passes.iter().map(|p| (p.name.clone(), p.format.max_value())).collect();
         let first_input: BTreeMap<String, String> =
-            prepared.preset.passes.iter().filter_map(|p| Some((p.name.clone(), p.inputs.first()?.clone()))).collect();
+            built.passes.iter().filter_map(|p| Some((p.name.clone(), p.inputs.first()?.clone()))).collect();
         Ok((textures, formats, first_input))
     });
     let (textures, formats, first_input) = match (outcome, &case.expect) {
@@ -237,8 +245,11 @@ fn reference_error(
     first_input: &BTreeMap<String, String>,
 ) -> Option<f64> {
     let image = |name: &str| textures.get(name).map(Image64::from);
+    // The bloom's parts under a node's names or a hand-wired chain's.
+    let part = |part: &str| image(&part_name(BLOOM, part)).or_else(|| image(part));
+    let output = || image(BLOOM).or_else(|| image("combine"));
     match check {
-        Check::BrightPass { threshold } => match (image("original"), image("bright")) {
+        Check::BrightPass { threshold } => match (image("original"), part("bright")) {
             (Some(original), Some(bright)) => {
                 // At the input's size this is bright_pass; smaller, it averages (`average`).
                 let reference = bright_pass_averaged(&original, (bright.width, bright.height), threshold);
@@ -253,14 +264,14 @@ fn reference_error(
             .map(|(_, data)| data)
             .flat_map(|data| data.texels.iter().flat_map(|t| t[..3].iter().map(|v| f64::from(v.abs()))))
             .reduce(f64::max),
-        Check::CombineIsOriginal => match (image("original"), image("combine")) {
+        Check::CombineIsOriginal => match (image("original"), output()) {
             (Some(original), Some(combine)) => Some(compare(&combine, &original, |_, _| true).max_abs),
             _ => None,
         },
         Check::BlurIsIdentity => {
             let worst = first_input
                 .iter()
-                .filter(|(pass, _)| pass.starts_with("blur"))
+                .filter(|(pass, _)| bloom_part(pass).starts_with("blur"))
                 .filter_map(|(blurred, source)| Some((image(blurred)?, image(source)?)))
                 .map(|(blurred, source)| compare(&blurred, &source, |_, _| true).max_abs)
                 .fold(0.0, f64::max);

@@ -5,28 +5,35 @@
 
 use crate::common;
 
-use shaderlab::bench::{bright_halvings, fit_weights, halvings_for, level_sigmas};
 use shaderlab::reference::{
     Image64, PyramidKernel, box_downsample, bright_pass_averaged, cod_downsample, combine, dual_downsample,
     dual_upsample, gaussian_blur, gaussian_blur_linear, mip_sigma, tent_upsample,
 };
-use shaderlab::shader::ParamValue;
 
 const SIZE: (u32, u32) = (128, 80);
-const SIGMAS: [f64; 3] = [2.6666667f32 as f64, 8.0, 24.0];
+
+/// The bloom node with `method` and σ of 2.7, 8 and 24 px at the test's
+/// height, wide enough for every method's shape (mip levels, a pyramid of
+/// several levels) at a test's size.
+fn node(preset: &str, method: &str) -> common::Rendered {
+    let fractions: Vec<String> = [8.0 / 3.0, 8.0, 24.0].iter().map(|px| (px / f64::from(SIZE.1)).to_string()).collect();
+    let sigma = format!("bloom.sigma={}", fractions.join(","));
+    common::render_injected_with(preset, SIZE, &[&sigma, &format!("bloom.method={method}")])
+}
 
 #[test]
 fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
-    let rendered = common::render_injected("bloom-linear.ron", SIZE);
-    let bright = rendered.get("bright");
-    for (level, sigma) in SIGMAS.iter().enumerate() {
-        let horizontal = format!("blur{}_h", level + 1);
-        let vertical = format!("blur{}", level + 1);
-        common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur_linear(bright, *sigma, true), 1e-3);
+    let rendered = node("bloom-linear.ron", "gaussian-linear");
+    let bright = rendered.get(&common::part("bright"));
+    for level in 1..=3 {
+        let vertical = common::part(&format!("blur{level}"));
+        let horizontal = format!("{vertical}_h");
+        let sigma = rendered.param(&vertical, "sigma");
+        common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur_linear(bright, sigma, true), 1e-3);
         common::assert_close(
             &vertical,
             rendered.get(&vertical),
-            &gaussian_blur_linear(rendered.get(&horizontal), *sigma, false),
+            &gaussian_blur_linear(rendered.get(&horizontal), sigma, false),
             1e-3,
         );
         // Merging taps changes nothing but rounding: the same as one tap per texel.
@@ -34,7 +41,7 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
         common::assert_close(
             &format!("{vertical} vs one tap per texel"),
             rendered.get(&vertical),
-            &gaussian_blur(&gaussian_blur(bright, *sigma, true, radius), *sigma, false, radius),
+            &gaussian_blur(&gaussian_blur(bright, sigma, true, radius), sigma, false, radius),
             2e-3,
         );
     }
@@ -42,21 +49,19 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
 
 #[test]
 fn gaussian_mip_matches_its_downsampled_emulation() {
-    let rendered = common::render_injected("bloom-mip.ron", SIZE);
-    let bright = rendered.get("bright");
+    let rendered = node("bloom-mip.ron", "gaussian-mip");
+    let bright = rendered.get(&common::part("bright"));
     let mut levels = Vec::new();
-    for (level, (sigma, factor)) in SIGMAS.iter().zip([2.0, 4.0, 16.0]).enumerate() {
-        let down = rendered.get(&format!("level{}", level + 1));
-        common::assert_close(
-            &format!("level{}", level + 1),
-            down,
-            &box_downsample(bright, (down.width, down.height)),
-            1e-3,
-        );
-        let texels = mip_sigma(*sigma, factor);
+    for level in 1..=3 {
+        let vertical = common::part(&format!("blur{level}"));
+        let horizontal = format!("{vertical}_h");
+        let sigma = rendered.param(&vertical, "sigma");
+        // Where σ is too narrow to downsample, the level blurs the bright pass itself.
+        let down = rendered.textures.get(&common::part(&format!("level{level}"))).unwrap_or(bright);
+        common::assert_close(&format!("level{level}"), down, &box_downsample(bright, (down.width, down.height)), 1e-3);
+        let factor = f64::from(SIZE.1) / f64::from(down.height);
+        let texels = if down.height == SIZE.1 { sigma } else { mip_sigma(sigma, factor) };
         let radius = (4.0 * texels).ceil() as i64;
-        let horizontal = format!("blur{}_h", level + 1);
-        let vertical = format!("blur{}", level + 1);
         common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur(down, texels, true, radius), 1e-3);
         common::assert_close(
             &vertical,
@@ -66,35 +71,36 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
         );
         levels.push(rendered.get(&vertical));
     }
-    // combine upsamples the levels bilinearly.
+    assert!(rendered.textures.contains_key(&common::part("level3")), "the widest level is blurred downsampled");
+    // The final pass upsamples the levels bilinearly.
     common::assert_close(
-        "combine",
-        rendered.get("combine"),
+        "bloom",
+        rendered.get("bloom"),
         &combine(rendered.get("original"), &levels, 1.0, &[1.0; 3]),
         4e-3,
     );
 }
 
-/// The number of levels of a pyramid preset (its `down<N>` passes).
+/// The number of levels of a pyramid node (its `down<N>` passes).
 fn pyramid_depth(rendered: &common::Rendered) -> usize {
-    (1..).take_while(|level| rendered.textures.contains_key(&format!("down{level}"))).count()
+    (1..).take_while(|level| rendered.textures.contains_key(&common::part(&format!("down{level}")))).count()
 }
 
-/// Checks every pass of a pyramid preset against the kernel's emulation,
-/// each fed the very textures the GPU read, then the combine.
-fn check_pyramid(preset: &str, kernel: PyramidKernel) {
-    let rendered = common::render_injected(preset, SIZE);
-    let prepared = common::preset(preset, SIZE, &[], None);
+/// Checks every pass of a pyramid node against the kernel's emulation,
+/// each fed the very textures the GPU read, then the final pass.
+fn check_pyramid(method: &str, kernel: PyramidKernel) {
+    let rendered = node("bloom.ron", method);
     let levels = pyramid_depth(&rendered);
-    assert!(levels >= 2, "{preset} has {levels} levels");
+    assert!(levels >= 2, "{method} has {levels} levels");
+    let part = |name: String| common::part(&name);
     // The bright pass at full size, or averaging 2×2 blocks at half of it.
-    let bright = rendered.get("bright");
+    let bright = rendered.get(&common::part("bright"));
     let original = rendered.get("original");
     let expected = bright_pass_averaged(original, (bright.width, bright.height), 0.8);
     common::assert_close("bright", bright, &expected, 1e-3);
     for level in 1..=levels {
-        let name = format!("down{level}");
-        let source = if level == 1 { rendered.get("bright") } else { rendered.get(&format!("down{}", level - 1)) };
+        let name = part(format!("down{level}"));
+        let source = if level == 1 { bright } else { rendered.get(&part(format!("down{}", level - 1))) };
         let down = rendered.get(&name);
         let size = (down.width, down.height);
         let expected = match kernel {
@@ -103,15 +109,12 @@ fn check_pyramid(preset: &str, kernel: PyramidKernel) {
         };
         common::assert_close(&name, down, &expected, 1e-3);
     }
-    let param = |pass: &str, name: &str| match prepared.preset.pass(pass).and_then(|p| p.params.get(name)) {
-        Some(ParamValue::Number(value)) => *value,
-        other => panic!("{pass}.{name}: {other:?}"),
-    };
     for level in (1..levels).rev() {
-        let name = format!("up{level}");
-        let coarse = if level + 1 == levels { format!("down{levels}") } else { format!("up{}", level + 1) };
-        let (coarse, fine) = (rendered.get(&coarse), rendered.get(&format!("down{level}")));
-        let (coarse_weight, fine_weight) = (param(&name, "coarse_weight"), param(&name, "fine_weight"));
+        let name = part(format!("up{level}"));
+        let coarse = if level + 1 == levels { part(format!("down{levels}")) } else { part(format!("up{}", level + 1)) };
+        let (coarse, fine) = (rendered.get(&coarse), rendered.get(&part(format!("down{level}"))));
+        let (coarse_weight, fine_weight) =
+            (rendered.param(&name, "coarse_weight"), rendered.param(&name, "fine_weight"));
         let expected = match kernel {
             PyramidKernel::CallOfDuty => tent_upsample(coarse, fine, coarse_weight, fine_weight),
             PyramidKernel::Dual => dual_upsample(coarse, fine, coarse_weight, fine_weight),
@@ -119,21 +122,21 @@ fn check_pyramid(preset: &str, kernel: PyramidKernel) {
         common::assert_close(&name, rendered.get(&name), &expected, 2e-3);
     }
     common::assert_close(
-        "combine",
-        rendered.get("combine"),
-        &combine(rendered.get("original"), &[rendered.get("up1")], 1.0, &[1.0]),
+        "bloom",
+        rendered.get("bloom"),
+        &combine(original, &[rendered.get(&common::part("up1"))], 1.0, &[1.0]),
         4e-3,
     );
 }
 
 #[test]
 fn pyramid_matches_its_emulation() {
-    check_pyramid("bloom-pyramid.ron", PyramidKernel::CallOfDuty);
+    check_pyramid("pyramid", PyramidKernel::CallOfDuty);
 }
 
 #[test]
 fn dual_matches_its_emulation() {
-    check_pyramid("bloom.ron", PyramidKernel::Dual);
+    check_pyramid("dual", PyramidKernel::Dual);
 }
 
 /// The Karis average on the first step holds a lone very bright texel back:
@@ -152,28 +155,34 @@ fn the_karis_average_tames_a_firefly() {
     assert!(total(&karis) * 4.0 < 1e4 * 0.3, "the Karis average left {}", total(&karis) * 4.0);
 }
 
-/// The weights in the pyramid presets are the fit at their own size.
+/// A level too narrow for a pyramid's half-resolution texels is blurred
+/// exactly, beside the chain that makes the others, and the final pass adds both.
 #[test]
-fn the_pyramid_presets_carry_their_fitted_weights() {
-    for (preset, kernel) in [("bloom-pyramid.ron", PyramidKernel::CallOfDuty), ("bloom.ron", PyramidKernel::Dual)] {
-        let path = common::project(&format!("presets/{preset}"));
-        let loaded = shaderlab::preset::load_preset(&path).expect("loads");
-        let sigmas = level_sigmas(loaded.size.1);
-        assert_eq!(bright_halvings(&loaded), halvings_for(sigmas), "{preset}: the bright pass where the fit puts it");
-        let fit = fit_weights(kernel, loaded.size, sigmas, bright_halvings(&loaded));
-        let levels = fit.sizes.len();
-        assert_eq!(loaded.passes.iter().filter(|pass| pass.name.starts_with("down")).count(), levels, "{preset}");
-        let weight = |pass: &str, name: &str| match loaded.pass(pass).and_then(|p| p.params.get(name)) {
-            Some(ParamValue::Number(value)) => *value,
-            other => panic!("{preset}: {pass}.{name}: {other:?}"),
-        };
-        let mut carried = vec![weight(&format!("up{}", levels - 1), "coarse_weight")];
-        carried.extend((1..levels).rev().map(|level| weight(&format!("up{level}"), "fine_weight")));
-        carried.reverse();
-        for (level, (carried, fitted)) in carried.iter().zip(&fit.weights).enumerate() {
-            assert!((carried - fitted).abs() < 1e-4, "{preset} level {}: {carried} vs the fit's {fitted}", level + 1);
-        }
+fn a_pyramid_blurs_a_level_too_narrow_for_it_exactly() {
+    // At 80 px high the default σ are 0.3, 0.9 and 2.7 px: the dual chain takes none below 2.5 px.
+    let rendered = common::render_injected("bloom.ron", SIZE);
+    let bright = rendered.get(&common::part("bright"));
+    let mut levels = Vec::new();
+    for level in 1..=2 {
+        let vertical = common::part(&format!("blur{level}"));
+        let sigma = rendered.param(&vertical, "sigma");
+        assert!(
+            (sigma - 4.0 / 1080.0 * [1.0, 3.0][level - 1] * f64::from(SIZE.1)).abs() < 1e-9,
+            "{vertical}: σ {sigma}"
+        );
+        let radius = (4.0 * sigma).ceil() as i64;
+        let exact = gaussian_blur(&gaussian_blur(bright, sigma, true, radius), sigma, false, radius);
+        common::assert_close(&vertical, rendered.get(&vertical), &exact, 2e-3);
+        levels.push(rendered.get(&vertical));
     }
+    levels.push(rendered.get(&common::part("up1")));
+    let weights = [1.0; 3];
+    common::assert_close(
+        "bloom",
+        rendered.get("bloom"),
+        &combine(rendered.get("original"), &levels, 1.0, &weights),
+        4e-3,
+    );
 }
 
 #[test]

@@ -42,30 +42,37 @@ fn seed_bloom_passes_match_their_references() {
     common::assert_close("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
 }
 
+/// σ of 2.7, 8 and 24 px at the test's height, as the bloom node takes them.
+fn sigma_setting(height: u32) -> String {
+    let fractions: Vec<String> = [8.0 / 3.0, 8.0, 24.0].iter().map(|px| (px / f64::from(height)).to_string()).collect();
+    format!("bloom.sigma={}", fractions.join(","))
+}
+
 #[test]
 fn gaussian_bloom_passes_match_their_references() {
-    let rendered = render_all("bloom-gaussian.ron");
+    let rendered = common::render_injected_with("bloom-gaussian.ron", SIZE, &[&sigma_setting(SIZE.1)]);
     let original = rendered.get("original");
-    common::assert_close("bright", rendered.get("bright"), &bright_pass(original, 0.8), 1e-3);
-    // σ in pixels of the 1280×720 preset; the passes run at the test's size but
-    // σ is in output pixels, so it is the same number of texels here.
-    for (level, sigma) in [("blur1", 2.6666667f32 as f64), ("blur2", 8.0), ("blur3", 24.0)] {
-        let bright = rendered.get("bright");
+    let bright = rendered.get(&common::part("bright"));
+    common::assert_close("bright", bright, &bright_pass(original, 0.8), 1e-3);
+    for (level, expected) in [(1, 8.0 / 3.0), (2, 8.0), (3, 24.0)] {
+        let level = common::part(&format!("blur{level}"));
+        let sigma = rendered.param(&level, "sigma");
+        assert!((sigma - expected).abs() < 1e-9, "{level}: σ {sigma} px, not {expected}");
         let horizontal = format!("{level}_h");
         let radius = (4.0 * sigma).ceil() as i64;
         common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur(bright, sigma, true, radius), 1e-3);
         common::assert_close(
-            level,
-            rendered.get(level),
+            &level,
+            rendered.get(&level),
             &gaussian_blur(rendered.get(&horizontal), sigma, false, radius),
             1e-3,
         );
         // Against an independent Gaussian, cut far beyond the shader's 4σ.
         let exact = gaussian_blur_2d(bright, sigma, 8.0);
-        let stats = compare(rendered.get(level), &exact, |_, _| true);
+        let stats = compare(rendered.get(&level), &exact, |_, _| true);
         println!("{level} against the exact Gaussian of bright: {stats:?}");
         assert!(stats.rel_rms <= 1e-2, "{level}: relative RMS {}", stats.rel_rms);
     }
-    let blurs = [rendered.get("blur1"), rendered.get("blur2"), rendered.get("blur3")];
-    common::assert_close("combine", rendered.get("combine"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
+    let blurs = [1, 2, 3].map(|level| rendered.get(&common::part(&format!("blur{level}"))));
+    common::assert_close("bloom", rendered.get("bloom"), &combine(original, &blurs, 1.0, &[1.0; 3]), 4e-3);
 }

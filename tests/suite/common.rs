@@ -65,22 +65,43 @@ pub fn test_image((width, height): (u32, u32)) -> TextureData {
     TextureData { width, height, texels }
 }
 
-/// Every pass's texture of a bundled preset fed the test image as `original`.
+/// The name of part `part` of the bloom node of the bundled presets (`bloom-bright`).
+pub fn part(part: &str) -> String {
+    shaderlab::effect::part_name(shaderlab::effect::BLOOM, part)
+}
+
+/// Every pass's texture of a bundled preset fed the test image as
+/// `original`, with the passes as they were built (a node's too).
 pub struct Rendered {
     pub textures: BTreeMap<String, Image64>,
+    pub built: shaderlab::preset::Preset,
 }
 
 impl Rendered {
     pub fn get(&self, name: &str) -> &Image64 {
-        &self.textures[name]
+        self.textures.get(name).unwrap_or_else(|| panic!("no pass {name} among {:?}", self.textures.keys()))
+    }
+
+    /// Number parameter `name` of built pass `pass`.
+    pub fn param(&self, pass: &str, name: &str) -> f64 {
+        match self.built.pass(pass).and_then(|p| p.params.get(name)) {
+            Some(shaderlab::shader::ParamValue::Number(value)) => *value,
+            other => panic!("{pass}.{name}: {other:?}"),
+        }
     }
 }
 
 /// Renders every pass of `preset` at `size` with the test image injected as `original`.
 pub fn render_injected(preset: &str, size: (u32, u32)) -> Rendered {
+    render_injected_with(preset, size, &[])
+}
+
+/// The same with `settings` applied (`KEY=VALUE`).
+pub fn render_injected_with(preset: &str, size: (u32, u32), settings: &[&str]) -> Rendered {
     let gpu = gpu();
-    let prepared = self::preset(preset, size, &[], None);
-    let names: Vec<String> = prepared.preset.passes.iter().map(|pass| pass.name.clone()).collect();
+    let prepared = self::preset(preset, size, settings, None);
+    let built = prepared.expanded().expect("expands");
+    let names: Vec<String> = built.passes.iter().map(|pass| pass.name.clone()).collect();
     let request = RenderRequest {
         outputs: names.clone(),
         injected: BTreeMap::from([("original".to_string(), test_image(size))]),
@@ -90,7 +111,7 @@ pub fn render_injected(preset: &str, size: (u32, u32)) -> Rendered {
     renderer.render(&gpu).expect("renders");
     let textures =
         names.iter().map(|name| (name.clone(), Image64::from(&renderer.read(&gpu, name).expect("reads")))).collect();
-    Rendered { textures }
+    Rendered { textures, built }
 }
 
 /// Asserts that `measured` is within `max_abs` of `reference` (RGB), printing the figures.

@@ -208,7 +208,8 @@ fn the_compute_gaussian_gives_the_fragment_gaussians_picture_bit_for_bit() {
     let gpu = common::gpu();
     let render = |name: &str| {
         let job = common::preset(name, (320, 180), &[], None);
-        let outputs = ["blur1", "blur2", "blur3", "combine"].map(String::from).to_vec();
+        let mut outputs: Vec<String> = (1..=3).map(|level| common::part(&format!("blur{level}"))).collect();
+        outputs.push("bloom".to_string());
         let request = RenderRequest { outputs: outputs.clone(), ..Default::default() };
         let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
         renderer.render(&gpu).expect("renders");

@@ -25,7 +25,7 @@ fn a_lost_device_is_reported_as_lost_by_every_later_call() {
     let error = renderer.render(&gpu).expect_err("the device is gone");
     assert!(matches!(error.gpu(), Some(GpuError::DeviceLost(_))), "{error}");
     assert!(gpu.lost().is_some_and(|reason| reason.contains("Destroyed")), "{:?}", gpu.lost());
-    let read = renderer.read(&gpu, "combine").expect_err("nothing to read back");
+    let read = renderer.read(&gpu, "bloom").expect_err("nothing to read back");
     assert!(matches!(read.gpu(), Some(GpuError::DeviceLost(_))), "{read}");
     let build = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).err().expect("no build");
     assert!(matches!(build.gpu(), Some(GpuError::DeviceLost(_))), "{build}");

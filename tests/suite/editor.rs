@@ -123,6 +123,7 @@ fn the_editor_renders_only_what_it_shows() {
         app.workbench.selected = Some("bright".to_string());
         app.viewport.show_selected = true;
         app.inspector.chosen = vec!["original".to_string()];
+        app.inspector.customised = true;
         app.inspector.enlarged = None;
         app.inspector.split = None;
     }

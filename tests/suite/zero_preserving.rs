@@ -96,5 +96,6 @@ fn ron_value(value: &ParamValue) -> String {
         ParamValue::Vector(values) => {
             format!("({})", values.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(", "))
         }
+        ParamValue::Name(name) => format!("{name:?}"),
     }
 }

@@ -6,6 +6,7 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 use super::Renderer;
+use crate::effect::expand;
 use crate::gpu::{GpuContext, PassTimer};
 use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::shared::SharedLayouts;
@@ -18,14 +19,30 @@ use crate::preset::{PassKind, Preset, input_pass};
 use crate::scene::load_model;
 
 impl Renderer {
-    /// Compiles `preset` for `request` and builds every needed pass.
-    /// Relative paths in the preset resolve against `base_dir`.
+    /// Compiles `preset` for `request` and builds every needed pass, its
+    /// effect nodes expanded for its size. Relative paths in the preset
+    /// resolve against `base_dir`.
     pub fn new(
         gpu: &GpuContext,
         preset: &Preset,
         base_dir: &Path,
         request: &RenderRequest,
     ) -> Result<Self, GraphError> {
+        Self::assemble(gpu, preset.clone(), base_dir, request.clone(), None)
+    }
+
+    /// Builds `authored` as `new` does, taking from `old` each pass whose
+    /// description and inputs are unchanged (its texture, its pipelines, what
+    /// it last rendered): only what a change reaches is built and rerun.
+    pub(super) fn assemble(
+        gpu: &GpuContext,
+        authored: Preset,
+        base_dir: &Path,
+        request: RenderRequest,
+        mut old: Option<&mut Renderer>,
+    ) -> Result<Self, GraphError> {
+        let built = expand(&authored)?;
+        let preset = &built.preset;
         let injected: BTreeSet<String> = request.injected.keys().cloned().collect();
         let plan = compile_plan(preset, &request.outputs, &injected)?;
         let index_of = |name: &str| preset.passes.iter().position(|pass| pass.name == name);
@@ -38,18 +55,22 @@ impl Renderer {
             .order
             .iter()
             .any(|&i| plan.statuses[i] == PassStatus::Ran && matches!(preset.passes[i].kind(), Ok(PassKind::Scene(_))));
-        let mesh = if runs_scene { Some(upload_mesh(gpu, &load_model(&preset.scene.model, base_dir)?)?) } else { None };
+        let kept_mesh = old.as_mut().filter(|old| old.built.preset.scene.model == preset.scene.model);
+        let mesh = match kept_mesh.and_then(|old| old.mesh.take()) {
+            Some(mesh) if runs_scene => Some(mesh),
+            _ if runs_scene => Some(upload_mesh(gpu, &load_model(&preset.scene.model, base_dir)?)?),
+            _ => None,
+        };
         let demanded: Vec<usize> = if request.outputs.is_empty() {
             index_of(&preset.output).into_iter().collect()
         } else {
             request.outputs.iter().filter_map(|name| index_of(name)).collect()
         };
+        let slots = (0..preset.passes.len()).map(|_| PassSlot { dirty: true, ..Default::default() }).collect();
         let mut renderer = Self {
-            preset: preset.clone(),
-            base_dir: base_dir.to_path_buf(),
             shared: SharedLayouts::new(gpu)?,
             mesh,
-            slots: (0..preset.passes.len()).map(|_| PassSlot { dirty: true, ..Default::default() }).collect(),
+            slots,
             inputs,
             requested: demanded.clone(),
             demanded,
@@ -59,10 +80,18 @@ impl Renderer {
             pointer: [0.0; 4],
             probe_pipeline: None,
             plan,
+            authored,
+            built,
+            request,
+            base_dir: base_dir.to_path_buf(),
         };
-        let given = renderer.build_targets(gpu, request)?;
+        let reused = match old {
+            Some(old) => renderer.take_unchanged(old),
+            None => vec![false; renderer.slots.len()],
+        };
+        let given = renderer.build_targets(gpu, &reused)?;
         for index in renderer.plan.order.clone() {
-            if renderer.plan.bypassed[index].is_some() {
+            if renderer.plan.bypassed[index].is_some() || reused[index] {
                 continue;
             }
             let built = if given[index] {
@@ -79,21 +108,49 @@ impl Renderer {
             .filter(|slot| matches!(slot.work, Some(PassWork::Scene(_) | PassWork::Filter(_) | PassWork::Compute(_))))
             .count();
         renderer.timer = PassTimer::new(gpu, runnable as u32);
-        if request.skip_zero_chains {
+        if renderer.request.skip_zero_chains {
             renderer.build_probes(gpu)?;
         }
         Ok(renderer)
     }
 
-    /// A texture for every pass the plan needs, in plan order (a bypassed
-    /// pass shares its input's); returns which passes' textures are given.
-    fn build_targets(&mut self, gpu: &GpuContext, request: &RenderRequest) -> Result<Vec<bool>, GraphError> {
-        let limit = gpu.device.limits().max_texture_dimension_2d;
-        let mut given = vec![false; self.preset.passes.len()];
+    /// Moves into this renderer the slots of `old` whose pass is the same
+    /// (description, size, inputs, all of them taken too) and ran there
+    /// unbypassed; returns which were taken, by index.
+    fn take_unchanged(&mut self, old: &mut Renderer) -> Vec<bool> {
+        let mut taken = vec![false; self.slots.len()];
         for index in self.plan.order.clone() {
-            let pass = &self.preset.passes[index];
+            let pass = &self.built.preset.passes[index];
+            let Some(was) = old.index_of(&pass.name) else { continue };
+            let same = old.built.preset.passes[was] == *pass
+                && old.built.preset.size == self.built.preset.size
+                && old.plan.bypassed[was].is_none()
+                && self.plan.bypassed[index].is_none()
+                && old.plan.history[was] == self.plan.history[index]
+                && !self.request.injected.contains_key(&pass.name)
+                && self.inputs[index].iter().all(|&input| taken[input]);
+            let slot = &mut old.slots[was];
+            if same && slot.target.is_some() && slot.work.is_some() {
+                self.slots[index] = PassSlot { probe: None, ..std::mem::take(slot) };
+                taken[index] = true;
+            }
+        }
+        taken
+    }
+
+    /// A texture for every pass the plan needs and `reused` does not give,
+    /// in plan order (a bypassed pass shares its input's); returns which
+    /// passes' textures are given.
+    fn build_targets(&mut self, gpu: &GpuContext, reused: &[bool]) -> Result<Vec<bool>, GraphError> {
+        let limit = gpu.device.limits().max_texture_dimension_2d;
+        let mut given = vec![false; self.built.preset.passes.len()];
+        for index in self.plan.order.clone() {
+            if reused[index] {
+                continue;
+            }
+            let pass = &self.built.preset.passes[index];
             let name = pass.name.as_str();
-            let size = crate::graph::scaled_size(self.preset.size, pass.scale);
+            let size = crate::graph::scaled_size(self.built.preset.size, pass.scale);
             if size.0 > limit || size.1 > limit {
                 return Err(GraphError::pass(
                     name,
@@ -109,7 +166,7 @@ impl Renderer {
                 self.slots[index].target = self.slots[input].target.clone();
                 continue;
             }
-            let target = if let Some(data) = request.injected.get(name) {
+            let target = if let Some(data) = self.request.injected.get(name) {
                 given[index] = true;
                 let data = if (data.width, data.height) == size { data.clone() } else { resample_bilinear(data, size) };
                 Target::from_data(gpu, name, &data)?
@@ -133,7 +190,7 @@ impl Renderer {
 
     /// Builds pass `index`'s work from its shader as it is now on disk.
     pub(super) fn build_work(&self, gpu: &GpuContext, index: usize) -> Result<BuiltWork, GraphError> {
-        let pass = &self.preset.passes[index];
+        let pass = &self.built.preset.passes[index];
         let name = pass.name.as_str();
         let target = self.slots[index]
             .target
@@ -177,7 +234,7 @@ impl Renderer {
         }
         let pipeline = ZeroProbePipeline::new(gpu)?;
         for index in probed {
-            let name = &self.preset.passes[index].name;
+            let name = &self.built.preset.passes[index].name;
             if let Some(target) = &self.slots[index].target {
                 self.slots[index].probe = Some(pipeline.probe(gpu, name, target)?);
             }

@@ -17,7 +17,7 @@ impl Renderer {
     fn facts(&self) -> Vec<PassFacts<'_>> {
         self.slots
             .iter()
-            .zip(&self.preset.passes)
+            .zip(&self.built.preset.passes)
             .enumerate()
             .map(|(index, (slot, pass))| {
                 let work = slot.work.as_ref();
@@ -52,7 +52,8 @@ impl Renderer {
 
     /// Each pass's report as the schedule decided it, before it runs.
     fn reports(&self, schedule: &Schedule) -> Vec<PassReport> {
-        self.preset
+        self.built
+            .preset
             .passes
             .iter()
             .zip(&schedule.decisions)
@@ -107,7 +108,7 @@ impl Renderer {
                 match decision.action {
                     Action::Clear => {
                         // Zero in, zero out: a clear instead of the pass, once.
-                        target.record_clear(&mut encoder, &self.preset.passes[index].name);
+                        target.record_clear(&mut encoder, &self.built.preset.passes[index].name);
                         slot.cleared = true;
                         continue;
                     }
@@ -121,7 +122,7 @@ impl Renderer {
                     &FrameUniform {
                         frame_index: self.frame_index,
                         pointer: self.pointer,
-                        ..FrameUniform::new(&self.preset.scene, target.size, self.preset.size, self.time)
+                        ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
                     },
                 );
                 let timer = self.timer.as_ref().filter(|timer| (timed.len() as u32) < timer.capacity());
@@ -136,7 +137,7 @@ impl Renderer {
                             &mut encoder,
                             target,
                             mesh,
-                            self.preset.scene.background,
+                            self.built.preset.scene.background,
                             decision,
                             timestamp_writes,
                         ),

@@ -4,7 +4,9 @@
 //! changing it `edit.rs`, a frame `frame.rs`: there the schedule
 //! (`../schedule.rs`) decides what each pass does, and each pass kind
 //! records itself. The renderer owns the preset it renders: parameter values
-//! live here and nowhere else.
+//! live here and nowhere else. It keeps the preset as authored (effect nodes
+//! and all) and its expansion (`crate::effect`), whose ordinary passes are
+//! what the slots, the plan and the schedule index.
 
 mod build;
 mod edit;
@@ -19,6 +21,7 @@ use super::slot::PassSlot;
 use super::work::PassWork;
 use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
+use crate::effect::Expansion;
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
 use crate::preset::Preset;
 use crate::shader::{ParamLayout, ParamValue};
@@ -69,7 +72,14 @@ pub struct FrameReport {
 /// A preset built for the GPU. Each pass is rerun only when it, or something
 /// upstream of it, changed since the last frame.
 pub struct Renderer {
-    preset: Preset,
+    /// The preset as authored: what `preset()` shows and the editor saves.
+    authored: Preset,
+    /// Its effects expanded for its size: the passes that are built. A
+    /// pass that is no node's holds the same values as in `authored`.
+    built: Expansion,
+    /// What the renderer was asked for, kept to rebuild when a node's
+    /// passes change shape.
+    request: RenderRequest,
     base_dir: PathBuf,
     plan: Plan,
     shared: SharedLayouts,
@@ -94,11 +104,11 @@ pub struct Renderer {
 
 impl Renderer {
     fn index_of(&self, name: &str) -> Option<usize> {
-        self.preset.passes.iter().position(|pass| pass.name == name)
+        self.built.preset.passes.iter().position(|pass| pass.name == name)
     }
 
     fn unknown_pass(&self, name: &str) -> GraphError {
-        let names: Vec<&str> = self.preset.passes.iter().map(|pass| pass.name.as_str()).collect();
+        let names: Vec<&str> = self.built.preset.passes.iter().map(|pass| pass.name.as_str()).collect();
         GraphError::UnknownPass(name.to_string(), names.join(", "))
     }
 
@@ -107,10 +117,16 @@ impl Renderer {
         &self.plan
     }
 
-    /// The preset as built, with the parameter values and scene set since:
-    /// the one copy of them.
+    /// The preset as authored, with the parameter values and scene set
+    /// since: the one copy of them.
     pub fn preset(&self) -> &Preset {
-        &self.preset
+        &self.authored
+    }
+
+    /// The preset with its effect nodes expanded for its size: every pass
+    /// that is built, each node's generated ones where the node stands.
+    pub fn expansion(&self) -> &Expansion {
+        &self.built
     }
 
     /// The time the `Frame` uniform carries, in seconds.
@@ -142,7 +158,7 @@ impl Renderer {
     pub fn params(&self, name: &str) -> Option<(&ParamLayout, &BTreeMap<String, ParamValue>)> {
         let index = self.index_of(name)?;
         let uniforms = self.slots[index].work.as_ref()?.uniforms()?;
-        Some((&uniforms.layout, &self.preset.passes[index].params))
+        Some((&uniforms.layout, &self.built.preset.passes[index].params))
     }
 
     /// How many specialisations of pass `name`'s pipelines are compiled (0 for
@@ -158,7 +174,7 @@ impl Renderer {
     /// each with its passes.
     pub fn shader_files(&self) -> BTreeMap<PathBuf, BTreeSet<String>> {
         let mut files: BTreeMap<PathBuf, BTreeSet<String>> = BTreeMap::new();
-        for (slot, pass) in self.slots.iter().zip(&self.preset.passes) {
+        for (slot, pass) in self.slots.iter().zip(&self.built.preset.passes) {
             for file in &slot.files {
                 files.entry(file.clone()).or_default().insert(pass.name.clone());
             }

@@ -1,0 +1,283 @@
+//! The passes a bloom node generates for the size it runs at: a bright
+//! pass (`NODE-bright`), the levels its method makes, and the final pass
+//! (named as the node) adding input + intensity × the weighted levels.
+//! Every number here follows the size: σ in pixels is the node's fraction
+//! of the height, a pyramid's depth and weights are fitted for it, a mip
+//! level sits where its σ spans a texel or two.
+
+use std::collections::BTreeMap;
+
+use super::bloom::{BLOOM, BloomMethod, BloomSettings};
+use super::pyramid::{chain_passes, fit_pyramid, halvings_for, level_scale};
+use super::{EffectError, compute, filter, part_name, single_input};
+use crate::preset::PassDesc;
+use crate::reference::PyramidKernel;
+use crate::shader::ParamValue;
+
+/// Standard deviation of the seed's 13-tap box in units of its spacing:
+/// 13 even taps have variance (13² − 1)/12 = 14 spacings².
+const SEED_BOX_SIGMA_PER_SPACING: f64 = 3.741_657_386_773_941_3;
+
+/// The seed's tap spacing in texture coordinates per unit of `sample_distance`.
+const SEED_TAP_SPACING: f64 = 0.1;
+
+/// σ (pixels) below which a pyramid method blurs a level exactly, by
+/// kernel: the chain ends at half resolution, whose texels are two pixels
+/// wide. Measured (`bench --size 320x180 --size 640x360`): the dual chain
+/// fits a 1.3 px level worse than the exact blur does (1.75 % against
+/// 0.61 % at 640×360) and a 2 px one too (2.8 % against 1.1 % at 320×180);
+/// the pyramid's tent fits 1.3 px better alone (1.2 % against 2.1 %).
+fn exact_below_pixels(kernel: PyramidKernel) -> f64 {
+    match kernel {
+        PyramidKernel::Dual => 2.5,
+        PyramidKernel::CallOfDuty => 1.0,
+    }
+}
+
+/// The fewest texels a mip level's σ may span: below it the box
+/// downsample and the bilinear upsample alone blur more than the level asks.
+const MIP_TEXELS_PER_SIGMA: f64 = 1.25;
+
+fn number(value: f64) -> ParamValue {
+    ParamValue::Number(value)
+}
+
+fn flag(on: bool) -> ParamValue {
+    ParamValue::Number(f64::from(u8::from(on)))
+}
+
+/// The seed's `sample_distance` per level: the one whose cascade (each level
+/// blurring the one before) has the asked σ vertically — a box of spacing
+/// 0.1 × sample_distance × height pixels has σ = √14 of those spacings, and
+/// variances add. Independent of the size: the seed's offsets are in
+/// texture coordinates, so its look is the same at every size (horizontally
+/// its pixels are width/height wider, as the seed's are).
+pub fn seed_sample_distances(sigma: [f64; 3]) -> [f64; 3] {
+    let mut before = 0.0;
+    sigma.map(|fraction| {
+        let added = (fraction * fraction - before * before).max(0.0).sqrt();
+        before = fraction.max(before);
+        added / (SEED_TAP_SPACING * SEED_BOX_SIGMA_PER_SPACING)
+    })
+}
+
+/// How many times smaller than the full size gaussian-mip blurs a level of
+/// `sigma` pixels: the largest power of two at which σ still spans
+/// `MIP_TEXELS_PER_SIGMA` texels, keeping the level at least four texels a side.
+pub fn mip_factor(sigma: f64, size: (u32, u32)) -> u32 {
+    let mut factor = 1u32;
+    while sigma / f64::from(factor * 2) >= MIP_TEXELS_PER_SIGMA && size.0.min(size.1) / (factor * 2) >= 4 {
+        factor *= 2;
+    }
+    factor
+}
+
+/// What the passes of one node are made from.
+struct Node<'a> {
+    node: &'a PassDesc,
+    input: String,
+    settings: BloomSettings,
+    size: (u32, u32),
+    /// σ of the three levels in pixels.
+    sigmas: [f64; 3],
+    passes: Vec<PassDesc>,
+}
+
+impl Node<'_> {
+    fn name(&self, part: &str) -> String {
+        part_name(&self.node.name, part)
+    }
+
+    /// The bright pass, `halvings` halvings below full size (averaging where it is smaller).
+    fn bright(&mut self, halvings: u32) -> String {
+        let name = self.name("bright");
+        let params = BTreeMap::from([
+            ("threshold".to_string(), number(self.settings.threshold)),
+            ("average".to_string(), flag(halvings > 0)),
+        ]);
+        let scale = level_scale(halvings, 0);
+        self.passes.push(filter(name.clone(), "brightpass.wgsl", vec![self.input.clone()], params, scale));
+        name
+    }
+
+    /// A separable pair `blur<level>_h`, `blur<level>` of `shader` over
+    /// `source`, each with `params` and its axis; returns the vertical one.
+    fn blur_pair(
+        &mut self,
+        level: usize,
+        shader: &str,
+        source: String,
+        params: &BTreeMap<String, ParamValue>,
+        scale: f32,
+    ) -> String {
+        let (horizontal, vertical) = (self.name(&format!("blur{level}_h")), self.name(&format!("blur{level}")));
+        let axis = |on: bool| {
+            let mut params = params.clone();
+            params.insert("horizontal".to_string(), flag(on));
+            params
+        };
+        self.passes.push(filter(horizontal.clone(), shader, vec![source], axis(true), scale));
+        self.passes.push(filter(vertical.clone(), shader, vec![horizontal], axis(false), scale));
+        vertical
+    }
+
+    /// The three levels of a method that has them as passes; returns them.
+    fn separate_levels(&mut self) -> Vec<String> {
+        let bright = self.bright(0);
+        let distances = seed_sample_distances(self.settings.sigma);
+        let method = self.settings.method;
+        let mut levels = Vec::new();
+        for level in 1..=3 {
+            let sigma = self.sigmas[level - 1];
+            let sigma_params = BTreeMap::from([("sigma".to_string(), number(sigma))]);
+            let made = match method {
+                BloomMethod::Seed => {
+                    // Each level blurs the one before: the seed's "small kernel applied multiple times".
+                    let source = levels.last().cloned().unwrap_or_else(|| bright.clone());
+                    let params = BTreeMap::from([("sample_distance".to_string(), number(distances[level - 1]))]);
+                    self.blur_pair(level, "blur_box.wgsl", source, &params, 1.0)
+                }
+                BloomMethod::GaussianCompute => {
+                    let (horizontal, vertical) =
+                        (self.name(&format!("blur{level}_h")), self.name(&format!("blur{level}")));
+                    let rows = compute(
+                        horizontal.clone(),
+                        "blur_gaussian_rows.wgsl",
+                        vec![bright.clone()],
+                        sigma_params.clone(),
+                        1.0,
+                    );
+                    let columns =
+                        compute(vertical.clone(), "blur_gaussian_columns.wgsl", vec![horizontal], sigma_params, 1.0);
+                    self.passes.extend([rows, columns]);
+                    vertical
+                }
+                BloomMethod::GaussianMip => self.mip_level(level, &bright),
+                BloomMethod::GaussianLinear => {
+                    self.blur_pair(level, "blur_gaussian_linear.wgsl", bright.clone(), &sigma_params, 1.0)
+                }
+                _ => self.blur_pair(level, "blur_gaussian.wgsl", bright.clone(), &sigma_params, 1.0),
+            };
+            levels.push(made);
+        }
+        levels
+    }
+
+    /// A gaussian-mip level: `bright` box-downsampled where σ spans a texel
+    /// or two there, blurred with the resampling's own blur taken off σ.
+    fn mip_level(&mut self, level: usize, bright: &str) -> String {
+        let sigma = self.sigmas[level - 1];
+        let factor = mip_factor(sigma, self.size);
+        let scale = 1.0 / factor as f32;
+        let source = if factor > 1 {
+            let name = self.name(&format!("level{level}"));
+            let down = filter(name.clone(), "downsample.wgsl", vec![bright.to_string()], BTreeMap::new(), scale);
+            self.passes.push(down);
+            name
+        } else {
+            bright.to_string()
+        };
+        let params =
+            BTreeMap::from([("sigma".to_string(), number(sigma)), ("resampled".to_string(), flag(factor > 1))]);
+        self.blur_pair(level, "blur_gaussian.wgsl", source, &params, scale)
+    }
+
+    /// A pyramid method's passes: the levels too narrow for its chain blurred
+    /// exactly, the chain fitted to the others. Returns what the final pass
+    /// adds and, where more than the chain, their weights.
+    fn pyramid(&mut self, kernel: PyramidKernel) -> (Vec<String>, Option<Vec<f64>>) {
+        let narrow = |sigma: f64| sigma < exact_below_pixels(kernel);
+        let exact: Vec<usize> = (0..3).filter(|&level| narrow(self.sigmas[level])).collect();
+        let chain_sigmas = self.sigmas.map(|sigma| if narrow(sigma) { self.sigmas[2] } else { sigma });
+        let mut chain_weights = self.settings.weights;
+        for &level in &exact {
+            chain_weights[level] = 0.0;
+        }
+        // The exact levels need the bright pass at full size.
+        let halvings = if exact.is_empty() { halvings_for(chain_sigmas) } else { 0 };
+        let bright = self.bright(halvings);
+        let mut levels = Vec::new();
+        let mut weights = Vec::new();
+        for &level in &exact {
+            let params = BTreeMap::from([("sigma".to_string(), number(self.sigmas[level]))]);
+            levels.push(self.blur_pair(level + 1, "blur_gaussian.wgsl", bright.clone(), &params, 1.0));
+            weights.push(self.settings.weights[level]);
+        }
+        if exact.len() < 3 {
+            let fit = fit_pyramid(kernel, self.size, chain_sigmas, chain_weights, halvings);
+            let node = self.node.name.clone();
+            let karis = kernel == PyramidKernel::CallOfDuty;
+            self.passes.extend(chain_passes(kernel, &fit, karis, &bright, |part| part_name(&node, part)));
+            levels.push(self.name("up1"));
+            weights.push(1.0);
+        }
+        if exact.is_empty() {
+            return (levels, None);
+        }
+        // combine.wgsl takes three levels: the last one repeated with weight 0 fills a place left.
+        while levels.len() < 3 {
+            levels.push(levels[levels.len() - 1].clone());
+            weights.push(0.0);
+        }
+        (levels, Some(weights))
+    }
+}
+
+/// The passes of bloom node `node` at output size `size`.
+pub(super) fn passes(node: &PassDesc, size: (u32, u32)) -> Result<Vec<PassDesc>, EffectError> {
+    let input = single_input(node, BLOOM)?.to_string();
+    let settings = BloomSettings::from_params(&node.params).map_err(|reason| EffectError::node(&node.name, reason))?;
+    if node.scale != 1.0 {
+        return Err(EffectError::node(
+            &node.name,
+            format!("a bloom node has its preset's size (scale 1, not {}); it blooms an input of any size", node.scale),
+        ));
+    }
+    let sigmas = settings.sigma_pixels(size.1);
+    let mut made = Node { node, input: input.clone(), settings, size, sigmas, passes: Vec::new() };
+    let (levels, weights) = match made.settings.method {
+        BloomMethod::Pyramid => made.pyramid(PyramidKernel::CallOfDuty),
+        BloomMethod::Dual => made.pyramid(PyramidKernel::Dual),
+        _ => {
+            let levels = made.separate_levels();
+            (levels, Some(made.settings.weights.to_vec()))
+        }
+    };
+    let intensity = ("intensity".to_string(), number(made.settings.intensity));
+    let inputs: Vec<String> = std::iter::once(input).chain(levels).collect();
+    let mut output = match weights {
+        Some(weights) => {
+            let params = BTreeMap::from([intensity, ("weights".to_string(), ParamValue::Vector(weights))]);
+            filter(node.name.clone(), "combine.wgsl", inputs, params, 1.0)
+        }
+        None => filter(node.name.clone(), "bloom_add.wgsl", inputs, BTreeMap::from([intensity]), 1.0),
+    };
+    output.format = node.format;
+    let mut passes = made.passes;
+    passes.push(output);
+    for pass in &mut passes {
+        pass.enabled = node.enabled;
+    }
+    Ok(passes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_seed_distances_give_the_default_sigma() {
+        // The default σ (4, 12, 36 px at 1080p) asks for about the seed's own first distance, 0.01.
+        let distances = seed_sample_distances(super::super::DEFAULT_SIGMA);
+        assert!((distances[0] - 0.0099).abs() < 1e-4, "{distances:?}");
+        assert!(distances[1] > distances[0] && distances[2] > distances[1], "{distances:?}");
+    }
+
+    #[test]
+    fn a_mip_level_spans_a_texel_or_two() {
+        let size = (1280, 720);
+        assert_eq!([8.0 / 3.0, 8.0, 24.0].map(|sigma| mip_factor(sigma, size)), [2, 4, 16]);
+        assert_eq!(mip_factor(0.5, size), 1, "too narrow to downsample");
+        assert_eq!(mip_factor(1000.0, (64, 32)), 8, "a level keeps four texels a side");
+    }
+}
