@@ -74,9 +74,9 @@ impl PassList {
     }
 
     /// A selectable pass name.
-    fn name_cell(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench, name: &str, shown: &str) {
+    fn name_cell(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench, name: &str) {
         let selected = workbench.selected.as_deref() == Some(name);
-        if ui.selectable_label(selected, shown).clicked() {
+        if ui.selectable_label(selected, name).clicked() {
             workbench.selected = Some(name.to_string());
             self.rename = None;
         }
@@ -110,8 +110,11 @@ impl PassList {
                 let open = self.open_nodes.contains(name);
                 ui.horizontal(|ui| {
                     if !parts.is_empty() {
-                        let arrow = if open { "⏷" } else { "⏵" };
-                        let toggle = ui.small_button(arrow).on_hover_text(format!("show the passes of {name}"));
+                        let arrow = if open { "-" } else { "+" };
+                        let what = format!("{} the passes of {name}", if open { "hide" } else { "show" });
+                        let toggle = ui.small_button(arrow);
+                        toggle.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, &what));
+                        let toggle = toggle.on_hover_text(what);
                         if toggle.clicked() {
                             if open {
                                 self.open_nodes.remove(name);
@@ -120,7 +123,7 @@ impl PassList {
                             }
                         }
                     }
-                    self.name_cell(ui, workbench, name, name);
+                    self.name_cell(ui, workbench, name);
                 });
                 ui.label(kind_label(pass));
                 ui.label(pass.inputs.join(", "));
@@ -137,8 +140,10 @@ impl PassList {
                 }
                 for part in parts {
                     ui.label("");
-                    let shown = format!("  {}", part.name);
-                    self.name_cell(ui, workbench, &part.name, &shown);
+                    ui.horizontal(|ui| {
+                        ui.add_space(16.0);
+                        self.name_cell(ui, workbench, &part.name);
+                    });
                     ui.label(kind_label(part));
                     ui.label(part.inputs.join(", "));
                     let (status, ms) = row_status(workbench, &part.name);
@@ -152,6 +157,11 @@ impl PassList {
         }
 
         ui.separator();
+        self.edits(ui, workbench);
+    }
+
+    /// The graph's edits, on the selected pass.
+    fn edits(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
         let selected = workbench.selected.clone().unwrap_or_else(|| workbench.preset().output.clone());
         ui.horizontal_wrapped(|ui| {
             ui.menu_button("Add pass", |ui| {

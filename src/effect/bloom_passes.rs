@@ -36,7 +36,7 @@ fn exact_below_pixels(kernel: PyramidKernel) -> f64 {
 
 /// The fewest texels a mip level's σ may span: below it the box
 /// downsample and the bilinear upsample alone blur more than the level asks.
-const MIP_TEXELS_PER_SIGMA: f64 = 1.25;
+const MIP_TEXELS_PER_SIGMA: f64 = 2.0;
 
 fn number(value: f64) -> ParamValue {
     ParamValue::Number(value)

@@ -226,3 +226,51 @@ fn the_soak_runs_in_smoke_mode() {
     assert!(stdout.contains("buffers") && stdout.contains("nothing grew"), "{stdout}");
     assert!(stdout.contains("accumulate.ron"), "the feedback preset is soaked too: {stdout}");
 }
+
+/// The bloom node looks the same at every size: at the two smallest sizes
+/// the benchmark measures (the input resampled to each), every method's
+/// bloom term is within its bound of the three Gaussians of the bright pass
+/// — 0.1 % for the exact Gaussians, 0.5 % for gaussian-mip, 2 % for the
+/// pyramids — with the default σ, and at the smallest with others set on
+/// the node (`bench --set` reruns both at every size). With those other σ
+/// (2, 8, 64 px at 1080p) the pyramids miss 2 % at some sizes (README):
+/// there the Gaussian methods are checked.
+#[test]
+fn every_method_is_within_its_bound_at_the_small_sizes() {
+    let gpu = common::gpu();
+    let bound = |method: &str| match method {
+        "gaussian" | "gaussian-linear" | "gaussian-compute" => 1e-3,
+        "gaussian-mip" => 5e-3,
+        _ => 2e-2,
+    };
+    let methods = ["gaussian", "gaussian-linear", "gaussian-compute", "gaussian-mip", "pyramid", "dual"];
+    assert_eq!(methods.len() + 1, shaderlab::bench::VARIANTS.len(), "every method but the seed's box");
+    // 2, 8 and 64 px at 1080p.
+    let other_sigma = format!("bloom.sigma={},{},{}", 2.0 / 1080.0, 8.0 / 1080.0, 64.0 / 1080.0);
+    let all = methods.to_vec();
+    let gaussians = methods[..4].to_vec();
+    for (sets, sizes, methods) in
+        [(vec![], vec![(320, 180), (640, 360)], all), (vec![other_sigma], vec![(320, 180)], gaussians)]
+    {
+        let options = shaderlab::bench::BenchOptions {
+            sizes: sizes.clone(),
+            variants: methods.iter().map(|m| m.to_string()).collect(),
+            sets: sets.clone(),
+            input: None,
+            frames: 1,
+        };
+        let rows = shaderlab::bench::run(&gpu, &options, |_| {}).expect("measures");
+        assert_eq!(rows.len(), sizes.len() * methods.len());
+        for row in rows {
+            let error = row.bloom.rel_rms;
+            println!("{:?} {} {sets:?}: {:.3} %", row.size, row.variant, 100.0 * error);
+            assert!(
+                error <= bound(&row.variant),
+                "{} at {:?} with {sets:?}: {:.3} %",
+                row.variant,
+                row.size,
+                100.0 * error
+            );
+        }
+    }
+}

@@ -162,3 +162,38 @@ fn an_exported_folder_renders_to_the_same_pixels_elsewhere() {
         assert_eq!(exported, rendered, "{pass} differs after the move");
     }
 }
+
+/// An exported bloom node carries the shaders its passes are generated
+/// from, and renders the same after the folder moves.
+#[test]
+fn an_exported_bloom_node_carries_its_passes_shaders() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let export = dir.path().join("export");
+    let output = common::binary()
+        .args(["export", "presets/bloom.ron", "--dir", export.to_str().expect("utf-8"), "--size", "128x96"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    for file in [
+        "shaders/brightpass.wgsl",
+        "shaders/dual_down.wgsl",
+        "shaders/dual_up.wgsl",
+        "passes/bloom.exr",
+        "passes/bloom-up1.exr",
+    ] {
+        assert!(export.join(file).is_file(), "{file} missing");
+    }
+    let text = std::fs::read_to_string(export.join("preset.ron")).expect("reads");
+    assert!(text.contains("effect: \"bloom\""), "the node stays a node: {text}");
+    let moved = dir.path().join("elsewhere");
+    std::fs::rename(&export, &moved).expect("move");
+    let again = dir.path().join("again.exr");
+    let output = common::binary()
+        .current_dir(dir.path())
+        .args(["render", "elsewhere/preset.ron", "-o", again.to_str().expect("utf-8")])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let exported = read_image(&moved.join("passes/bloom.exr")).expect("exported");
+    assert_eq!(exported, read_image(&again).expect("rendered"));
+}
