@@ -30,8 +30,17 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     // The original has the target's size: load its texel, so that a NaN in it
     // cannot leak into its neighbours through the filter before the guard.
     let base = sanitised(texel_under(original, uv));
-    let bloom = params.weights.x * textureSampleLevel(blur1, blur1_sampler, uv, 0.0).rgb
-        + params.weights.y * textureSampleLevel(blur2, blur2_sampler, uv, 0.0).rgb
-        + params.weights.z * textureSampleLevel(blur3, blur3_sampler, uv, 0.0).rgb;
+    // A level of weight 0 is not read (a bloom node binds a level twice to
+    // fill a place it does not use): the same sum, one fetch fewer.
+    var bloom = vec3<f32>(0.0);
+    if params.weights.x != 0.0 {
+        bloom += params.weights.x * textureSampleLevel(blur1, blur1_sampler, uv, 0.0).rgb;
+    }
+    if params.weights.y != 0.0 {
+        bloom += params.weights.y * textureSampleLevel(blur2, blur2_sampler, uv, 0.0).rgb;
+    }
+    if params.weights.z != 0.0 {
+        bloom += params.weights.z * textureSampleLevel(blur3, blur3_sampler, uv, 0.0).rgb;
+    }
     return sanitised(vec4<f32>(base.rgb + params.intensity * bloom, base.a));
 }

@@ -34,6 +34,10 @@ fn exact_below_pixels(kernel: PyramidKernel) -> f64 {
     }
 }
 
+/// The narrowest σ (pixels) a pyramid's chain makes from a half-size bright
+/// pass: its finest level is then a quarter of the size, texels 4 px wide.
+const HALF_SIZE_CHAIN_PIXELS: f64 = 4.0;
+
 /// The fewest texels a mip level's σ may span: below it the box
 /// downsample and the bilinear upsample alone blur more than the level asks.
 const MIP_TEXELS_PER_SIGMA: f64 = 2.0;
@@ -187,20 +191,32 @@ impl Node<'_> {
     /// adds and, where more than the chain, their weights.
     fn pyramid(&mut self, kernel: PyramidKernel) -> (Vec<String>, Option<Vec<f64>>) {
         let narrow = |sigma: f64| sigma < exact_below_pixels(kernel);
-        let exact: Vec<usize> = (0..3).filter(|&level| narrow(self.sigmas[level])).collect();
-        let chain_sigmas = self.sigmas.map(|sigma| if narrow(sigma) { self.sigmas[2] } else { sigma });
+        let any_narrow = self.sigmas.iter().any(|&sigma| narrow(sigma));
+        // The dual filter, with no level too narrow for half resolution, runs
+        // its bright pass there; a level its chain could not make from it (σ
+        // under 4 px) is blurred exactly at half resolution instead. Measured
+        // (`bench --size 1280x720`): 0.61 % against 1.6 % for the chain from a
+        // full-size bright pass, at the same cost; the pyramid's tent chain
+        // fits worse so (2.3 % against 1.3 %) and keeps its full-size bright pass.
+        let half_size = !any_narrow && kernel == PyramidKernel::Dual;
+        let exact_here = |sigma: f64| if half_size { sigma < HALF_SIZE_CHAIN_PIXELS } else { narrow(sigma) };
+        let exact: Vec<usize> = (0..3).filter(|&level| exact_here(self.sigmas[level])).collect();
+        let widest = self.sigmas[2];
+        let chain_sigmas = self.sigmas.map(|sigma| if exact_here(sigma) { widest } else { sigma });
         let mut chain_weights = self.settings.weights;
         for &level in &exact {
             chain_weights[level] = 0.0;
         }
-        // The exact levels need the bright pass at full size.
-        let halvings = if exact.is_empty() { halvings_for(chain_sigmas) } else { 0 };
+        let halvings = if half_size || !any_narrow { halvings_for(chain_sigmas) } else { 0 };
         let bright = self.bright(halvings);
         let mut levels = Vec::new();
         let mut weights = Vec::new();
         for &level in &exact {
-            let params = BTreeMap::from([("sigma".to_string(), number(self.sigmas[level]))]);
-            levels.push(self.blur_pair(level + 1, "blur_gaussian.wgsl", bright.clone(), &params, 1.0));
+            let mut params = BTreeMap::from([("sigma".to_string(), number(self.sigmas[level]))]);
+            // At half size the average's and the upsample's own blur come off σ, as gaussian-mip's do.
+            params.insert("resampled".to_string(), flag(halvings > 0));
+            let scale = level_scale(halvings, 0);
+            levels.push(self.blur_pair(level + 1, "blur_gaussian.wgsl", bright.clone(), &params, scale));
             weights.push(self.settings.weights[level]);
         }
         if exact.len() < 3 {

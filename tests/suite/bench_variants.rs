@@ -121,12 +121,33 @@ fn check_pyramid(method: &str, kernel: PyramidKernel) {
         };
         common::assert_close(&name, rendered.get(&name), &expected, 2e-3);
     }
-    common::assert_close(
-        "bloom",
-        rendered.get("bloom"),
-        &combine(original, &[rendered.get(&common::part("up1"))], 1.0, &[1.0]),
-        4e-3,
-    );
+    // A level the chain does not make is blurred exactly, at the bright pass's size.
+    for level in 1..=3 {
+        let vertical = part(format!("blur{level}"));
+        if !rendered.textures.contains_key(&vertical) {
+            continue;
+        }
+        let sigma = rendered.param(&vertical, "sigma");
+        let factor = f64::from(SIZE.1) / f64::from(bright.height);
+        let texels = if rendered.param(&vertical, "resampled") != 0.0 { mip_sigma(sigma, factor) } else { sigma };
+        let radius = (4.0 * texels).ceil() as i64;
+        let exact = gaussian_blur(&gaussian_blur(bright, texels, true, radius), texels, false, radius);
+        common::assert_close(&vertical, rendered.get(&vertical), &exact, 2e-3);
+    }
+    check_output(&rendered);
+}
+
+/// The node's output against combine's f64 version over the very inputs
+/// and weights it was built with.
+fn check_output(rendered: &common::Rendered) {
+    let output = rendered.built.pass("bloom").expect("the node's output");
+    let levels: Vec<&Image64> = output.inputs[1..].iter().map(|name| rendered.get(name)).collect();
+    let weights = match output.params.get("weights") {
+        Some(shaderlab::shader::ParamValue::Vector(weights)) => weights.clone(),
+        _ => vec![1.0; levels.len()],
+    };
+    let expected = combine(rendered.get(&output.inputs[0]), &levels, rendered.param("bloom", "intensity"), &weights);
+    common::assert_close("bloom", rendered.get("bloom"), &expected, 4e-3);
 }
 
 #[test]
