@@ -16,6 +16,7 @@ pub mod app;
 pub mod bench;
 pub mod commands;
 pub mod compare;
+pub mod debug;
 pub mod effect;
 pub mod gpu;
 pub mod graph;

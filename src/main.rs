@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, diff, export, render, stress, watch};
+use shaderlab::commands::{bench, check, debug, diff, export, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::JobOptions;
 
@@ -113,6 +113,29 @@ enum Command {
         #[arg(long, value_name = "X")]
         max_rel_rms: Option<f64>,
     },
+    /// Evaluate one pixel of a filter pass on the CPU, in f32 and exactly (f64):
+    /// the trace of named values, the result beside the GPU's texel, the first fault.
+    Debug {
+        preset: PathBuf,
+        /// The filter pass.
+        #[arg(long)]
+        pass: String,
+        /// The texel, X,Y in the pass's texels, y down.
+        #[arg(long, value_parser = parse_pixel, value_name = "X,Y")]
+        pixel: (u32, u32),
+        /// Print one JSON object instead of the listing.
+        #[arg(long)]
+        json: bool,
+        /// Output size, WIDTHxHEIGHT.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+        /// PASS.PARAM=VALUE, or camera.*, light.*, material.* (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// PASS=FILE: the pass's output is the image's pixels (repeatable).
+        #[arg(long = "input", value_name = "PASS=FILE")]
+        inputs: Vec<String>,
+    },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
         #[arg(required = true)]
@@ -152,6 +175,15 @@ impl From<RenderArgs> for JobOptions {
             model: args.model,
             frames: args.frames,
         }
+    }
+}
+
+fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
+    let (x, y) = text.split_once(',').ok_or("expected X,Y, for example 10,20")?;
+    let parse = |part: &str| part.trim().parse::<u32>().ok();
+    match (parse(x), parse(y)) {
+        (Some(x), Some(y)) => Ok((x, y)),
+        _ => Err(format!("{text:?}: X and Y must be whole numbers from 0")),
     }
 }
 
@@ -255,6 +287,12 @@ fn main() -> ExitCode {
             GpuContext::new_headless()
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| bench::run_bench(&gpu, &options, &outputs).map(|_| ()))
+        }
+        Some(Command::Debug { preset, pass, pixel, json, size, sets, inputs }) => {
+            let options = JobOptions { size, sets, inputs, ..Default::default() };
+            GpuContext::new_headless()
+                .map_err(anyhow::Error::from)
+                .and_then(|gpu| debug::run(&gpu, &preset, &options, &pass, pixel, json))
         }
         Some(Command::Stress { json }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| stress::run(&gpu, json))

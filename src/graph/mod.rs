@@ -28,6 +28,6 @@ pub use image_input::{load_image_input, resample_bilinear};
 pub use mesh_buffers::{MeshBuffers, upload_mesh};
 pub use plan::{PassStatus, Plan, compile_plan};
 pub use ramp::ramp_values;
-pub use renderer::{FrameReport, PassReport, RenderRequest, Renderer};
+pub use renderer::{FrameReport, PassCapture, PassReport, RenderRequest, Renderer};
 pub use schedule::{Action, Decision, PassFacts, Schedule, SkipReason, WorkKind, schedule};
 pub use shared::{DEPTH_FORMAT, begin_colour_pass, depth_test, fullscreen_pipeline};

@@ -5,6 +5,7 @@
 //! parses its arguments into `JobOptions` and prints what comes back.
 
 mod check;
+mod debug;
 mod export;
 mod outputs;
 
@@ -12,6 +13,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 pub use check::{CheckReport, check_paths};
+pub use debug::{PixelReport, debug_pixel};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
 pub use outputs::{write_outputs, write_outputs_telling};
 
@@ -66,6 +68,8 @@ pub enum JobError {
     OneFileManyPasses { path: PathBuf, count: usize },
     #[error("{}: {action}: {reason}", path.display())]
     Io { path: PathBuf, action: &'static str, reason: String },
+    #[error("pass {pass}: {error}")]
+    Debug { pass: String, error: Box<crate::debug::DebugError> },
 }
 
 impl JobError {

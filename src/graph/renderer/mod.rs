@@ -9,8 +9,11 @@
 //! what the slots, the plan and the schedule index.
 
 mod build;
+mod capture;
 mod edit;
 mod frame;
+
+pub use capture::PassCapture;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};

@@ -1,0 +1,333 @@
+//! The interpreter's expressions: literals, constants, composites and their
+//! access, swizzles, variables and loads, conversions, `select`, the
+//! relational built-ins; arithmetic is `operators.rs`, the math built-ins
+//! `math.rs`, textures `texture.rs`. Each value is checked as it is made:
+//! the first NaN or ∞ is the fault the trace reports.
+
+use super::DebugError;
+use super::machine::{CallFrame, Machine};
+use super::value::{Num, Place, Root, Scalar, Value};
+use naga::{Expression as E, Handle, ScalarKind, TypeInner};
+
+impl<'m> Machine<'m> {
+    /// The value of `handle` in `frame`, computed once per emission.
+    pub(super) fn eval(&mut self, frame: &mut CallFrame<'m>, handle: Handle<E>) -> Result<Value, DebugError> {
+        if let Some(value) = &frame.values[handle.index()] {
+            return Ok(value.clone());
+        }
+        let span = frame.function.expressions.get_span(handle);
+        let value = self.compute(frame, &frame.function.expressions[handle], span)?;
+        self.check_finite(&value, span);
+        frame.values[handle.index()] = Some(value.clone());
+        Ok(value)
+    }
+
+    /// Notes the first NaN or ∞ either evaluation makes.
+    pub(super) fn check_finite(&mut self, value: &Value, span: naga::Span) {
+        if self.fault.is_some() {
+            return;
+        }
+        for num in value.nums() {
+            let (exact, gpu) = (num.exact, f64::from(num.gpu));
+            let bad = [(exact, "exactly"), (gpu, "in f32")].into_iter().find(|(v, _)| !v.is_finite());
+            if let Some((bad, how)) = bad {
+                let kind = if bad.is_nan() { "nan" } else { "infinity" };
+                self.fault(kind, format!("the value is {bad} {how} (exactly {exact}, in f32 {gpu})"), span);
+                return;
+            }
+        }
+    }
+
+    fn compute(&mut self, frame: &mut CallFrame<'m>, expression: &'m E, span: naga::Span) -> Result<Value, DebugError> {
+        Ok(match expression {
+            E::Literal(literal) => self.literal(literal, span)?,
+            E::Constant(constant) => self.constant(self.module.constants[*constant].init, span)?,
+            E::Override(_) => return Err(self.unsupported("an override constant", span)),
+            E::ZeroValue(ty) => self.zero(*ty, span)?,
+            E::Compose { ty, components } => {
+                let parts = components.iter().map(|&c| self.eval(frame, c)).collect::<Result<Vec<_>, _>>()?;
+                self.compose(*ty, parts, span)?
+            }
+            E::Access { base, index } => {
+                let base = self.eval(frame, *base)?;
+                let index = match self.eval(frame, *index)?.components() {
+                    Some([Scalar::Sint(i)]) => i64::from(*i),
+                    Some([Scalar::Uint(i)]) => i64::from(*i),
+                    _ => return Err(self.unsupported("an index that is not an integer", span)),
+                };
+                self.access(base, index, span)?
+            }
+            E::AccessIndex { base, index } => {
+                let base = self.eval(frame, *base)?;
+                self.access(base, i64::from(*index), span)?
+            }
+            E::Splat { size, value } => {
+                let value = self.eval(frame, *value)?;
+                let component = self.single(&value, span)?;
+                Value::Vector(vec![component; *size as usize])
+            }
+            E::Swizzle { size, vector, pattern } => {
+                let vector = self.eval(frame, *vector)?;
+                let components =
+                    vector.components().ok_or_else(|| self.unsupported("a swizzle of a non-vector", span))?;
+                Value::Vector(pattern[..*size as usize].iter().map(|&c| components[c as usize]).collect())
+            }
+            E::FunctionArgument(index) => frame.arguments[*index as usize].clone(),
+            E::GlobalVariable(global) => match self.module.global_variables[*global].space {
+                naga::AddressSpace::Handle => self.globals[global.index()]
+                    .clone()
+                    .ok_or_else(|| self.unsupported("a texture or sampler the pass does not bind", span))?,
+                _ => Value::Pointer(Place { root: Root::Global(*global), path: Vec::new() }),
+            },
+            E::LocalVariable(local) => Value::Pointer(Place { root: Root::Local(*local), path: Vec::new() }),
+            E::Load { pointer } => match self.eval(frame, *pointer)? {
+                Value::Pointer(place) => self.load(frame, &place, span)?,
+                _ => return Err(self.unsupported("a load through something that is not a pointer", span)),
+            },
+            E::ImageSample { .. } | E::ImageLoad { .. } | E::ImageQuery { .. } => {
+                self.image_expression(frame, expression, span)?
+            }
+            E::Unary { op, expr } => {
+                let value = self.eval(frame, *expr)?;
+                self.unary(*op, value, span)?
+            }
+            E::Binary { op, left, right } => {
+                let (left, right) = (self.eval(frame, *left)?, self.eval(frame, *right)?);
+                self.binary(*op, left, right, span)?
+            }
+            E::Select { condition, accept, reject } => {
+                let condition = self.eval(frame, *condition)?;
+                let (accept, reject) = (self.eval(frame, *accept)?, self.eval(frame, *reject)?);
+                self.select(&condition, accept, reject, span)?
+            }
+            E::Derivative { .. } => {
+                return Err(self.unsupported("dpdx, dpdy and fwidth (they need the neighbouring pixels)", span));
+            }
+            E::Relational { fun, argument } => {
+                let value = self.eval(frame, *argument)?;
+                self.relational(*fun, &value, span)?
+            }
+            E::Math { fun, arg, arg1, arg2, arg3 } => {
+                let mut args = vec![self.eval(frame, *arg)?];
+                for extra in [arg1, arg2, arg3].into_iter().flatten() {
+                    args.push(self.eval(frame, *extra)?);
+                }
+                self.math(*fun, args, span)?
+            }
+            E::As { expr, kind, convert } => {
+                let value = self.eval(frame, *expr)?;
+                self.cast(value, *kind, *convert, span)?
+            }
+            E::CallResult(_) => return Err(self.unsupported("a call result before its call", span)),
+            E::ArrayLength(_) => return Err(self.unsupported("arrayLength", span)),
+            _ => return Err(self.unsupported("this expression (atomics, ray queries, subgroups)", span)),
+        })
+    }
+
+    /// The one component of a scalar.
+    pub(super) fn single(&self, value: &Value, span: naga::Span) -> Result<Scalar, DebugError> {
+        match value.components() {
+            Some([scalar]) => Ok(*scalar),
+            _ => Err(self.unsupported("a vector where a scalar is expected", span)),
+        }
+    }
+
+    fn literal(&self, literal: &naga::Literal, span: naga::Span) -> Result<Value, DebugError> {
+        use naga::Literal as L;
+        Ok(Value::scalar(match *literal {
+            L::F32(value) => Scalar::Float(Num::both(value)),
+            L::AbstractFloat(value) => Scalar::Float(Num::literal(value)),
+            L::I32(value) => Scalar::Sint(value),
+            L::U32(value) => Scalar::Uint(value),
+            L::AbstractInt(value) => Scalar::Sint(value as i32),
+            L::Bool(value) => Scalar::Bool(value),
+            _ => return Err(self.unsupported("f16, f64 and 64-bit or 16-bit integers", span)),
+        }))
+    }
+
+    /// A constant's value, from the module's constant expressions.
+    fn constant(&self, init: Handle<E>, span: naga::Span) -> Result<Value, DebugError> {
+        match &self.module.global_expressions[init] {
+            E::Literal(literal) => self.literal(literal, span),
+            E::Constant(constant) => self.constant(self.module.constants[*constant].init, span),
+            E::ZeroValue(ty) => self.zero(*ty, span),
+            E::Compose { ty, components } => {
+                let parts = components.iter().map(|&c| self.constant(c, span)).collect::<Result<Vec<_>, _>>()?;
+                self.compose(*ty, parts, span)
+            }
+            E::Splat { size, value } => {
+                let value = self.constant(*value, span)?;
+                Ok(Value::Vector(vec![self.single(&value, span)?; *size as usize]))
+            }
+            _ => Err(self.unsupported("a constant of this form", span)),
+        }
+    }
+
+    fn scalar_zero(&self, scalar: naga::Scalar, span: naga::Span) -> Result<Scalar, DebugError> {
+        Ok(match (scalar.kind, scalar.width) {
+            (ScalarKind::Float, 4) | (ScalarKind::AbstractFloat, _) => Scalar::Float(Num::both(0.0)),
+            (ScalarKind::Sint, 4) | (ScalarKind::AbstractInt, _) => Scalar::Sint(0),
+            (ScalarKind::Uint, 4) => Scalar::Uint(0),
+            (ScalarKind::Bool, _) => Scalar::Bool(false),
+            _ => return Err(self.unsupported("f16, f64 and 64-bit or 16-bit integers", span)),
+        })
+    }
+
+    /// The zero value of type `ty` (a `var` without an initialiser).
+    pub(super) fn zero(&self, ty: Handle<naga::Type>, span: naga::Span) -> Result<Value, DebugError> {
+        Ok(match &self.module.types[ty].inner {
+            TypeInner::Scalar(scalar) => Value::scalar(self.scalar_zero(*scalar, span)?),
+            TypeInner::Vector { size, scalar } => Value::Vector(vec![self.scalar_zero(*scalar, span)?; *size as usize]),
+            TypeInner::Matrix { columns, rows, .. } => {
+                Value::Matrix(vec![vec![Num::both(0.0); *rows as usize]; *columns as usize])
+            }
+            TypeInner::Struct { members, .. } => {
+                Value::Composite(members.iter().map(|m| self.zero(m.ty, span)).collect::<Result<_, _>>()?)
+            }
+            TypeInner::Array { base, size: naga::ArraySize::Constant(count), .. } => {
+                Value::Composite(vec![self.zero(*base, span)?; count.get() as usize])
+            }
+            _ => return Err(self.unsupported("a variable of this type", span)),
+        })
+    }
+
+    fn compose(&self, ty: Handle<naga::Type>, parts: Vec<Value>, span: naga::Span) -> Result<Value, DebugError> {
+        Ok(match &self.module.types[ty].inner {
+            TypeInner::Vector { .. } => {
+                let mut components = Vec::new();
+                for part in &parts {
+                    components.extend_from_slice(
+                        part.components().ok_or_else(|| self.unsupported("a vector built from non-vectors", span))?,
+                    );
+                }
+                Value::Vector(components)
+            }
+            TypeInner::Matrix { .. } => Value::Matrix(
+                parts
+                    .iter()
+                    .map(|column| column.components().map(|c| c.iter().map(|s| s.to_num()).collect()))
+                    .collect::<Option<Vec<Vec<Num>>>>()
+                    .ok_or_else(|| self.unsupported("a matrix built from non-vectors", span))?,
+            ),
+            TypeInner::Struct { .. } | TypeInner::Array { .. } => Value::Composite(parts),
+            _ => return Err(self.unsupported("a composite of this type", span)),
+        })
+    }
+
+    fn access(&mut self, base: Value, index: i64, span: naga::Span) -> Result<Value, DebugError> {
+        let out_of_bounds = |this: &mut Self, length: usize| {
+            let fits = usize::try_from(index).ok().filter(|&i| i < length);
+            if fits.is_none() {
+                this.fault("index out of bounds", format!("index {index} of a value with {length} elements"), span);
+            }
+            // WGSL's robust access: an index out of bounds reads some element; the last one here.
+            fits.unwrap_or(length.saturating_sub(1))
+        };
+        Ok(match base {
+            Value::Pointer(mut place) => {
+                place.path.push(usize::try_from(index).unwrap_or(usize::MAX));
+                Value::Pointer(place)
+            }
+            Value::Vector(components) => {
+                let at = out_of_bounds(self, components.len());
+                Value::scalar(components[at])
+            }
+            Value::Matrix(columns) => {
+                let at = out_of_bounds(self, columns.len());
+                Value::Vector(columns[at].iter().map(|&num| Scalar::Float(num)).collect())
+            }
+            Value::Composite(mut members) => {
+                let at = out_of_bounds(self, members.len());
+                members.swap_remove(at)
+            }
+            _ => return Err(self.unsupported("an access into this value", span)),
+        })
+    }
+
+    fn select(&self, condition: &Value, accept: Value, reject: Value, span: naga::Span) -> Result<Value, DebugError> {
+        match (condition.components(), &accept, &reject) {
+            (Some([Scalar::Bool(taken)]), _, _) => Ok(if *taken { accept } else { reject }),
+            (Some(conditions), Value::Vector(yes), Value::Vector(no)) if conditions.len() == yes.len() => {
+                Ok(Value::Vector(
+                    conditions
+                        .iter()
+                        .zip(yes.iter().zip(no))
+                        .map(|(c, (y, n))| if *c == Scalar::Bool(true) { *y } else { *n })
+                        .collect(),
+                ))
+            }
+            _ => Err(self.unsupported("this select", span)),
+        }
+    }
+
+    fn relational(&self, fun: naga::RelationalFunction, value: &Value, span: naga::Span) -> Result<Value, DebugError> {
+        use naga::RelationalFunction as R;
+        let components = value.components().ok_or_else(|| self.unsupported("this relational function", span))?;
+        let bools = || components.iter().map(|c| *c == Scalar::Bool(true));
+        Ok(match fun {
+            R::All => Value::scalar(Scalar::Bool(bools().all(|b| b))),
+            R::Any => Value::scalar(Scalar::Bool(bools().any(|b| b))),
+            R::IsNan | R::IsInf => Value::Vector(
+                components
+                    .iter()
+                    .map(|c| {
+                        let value = c.to_num().gpu;
+                        Scalar::Bool(if fun == R::IsNan { value.is_nan() } else { value.is_infinite() })
+                    })
+                    .collect(),
+            ),
+        })
+    }
+
+    /// `T(x)` (a conversion) or `bitcast<T>(x)`.
+    fn cast(&self, value: Value, kind: ScalarKind, convert: Option<u8>, span: naga::Span) -> Result<Value, DebugError> {
+        let components = value.components().ok_or_else(|| self.unsupported("a conversion of a non-vector", span))?;
+        let converted = components
+            .iter()
+            .map(|&scalar| match (convert, kind) {
+                (Some(4), ScalarKind::Float) => Ok(Scalar::Float(match scalar {
+                    Scalar::Float(num) => num.map(|x| x, |x| x),
+                    other => other.to_num(),
+                })),
+                (Some(4), ScalarKind::Sint) => Ok(Scalar::Sint(match scalar {
+                    // WGSL saturates a float converted to an integer.
+                    Scalar::Float(num) => num.gpu as i32,
+                    Scalar::Uint(v) => v as i32,
+                    Scalar::Sint(v) => v,
+                    Scalar::Bool(v) => i32::from(v),
+                })),
+                (Some(4), ScalarKind::Uint) => Ok(Scalar::Uint(match scalar {
+                    Scalar::Float(num) => num.gpu as u32,
+                    Scalar::Sint(v) => v as u32,
+                    Scalar::Uint(v) => v,
+                    Scalar::Bool(v) => u32::from(v),
+                })),
+                (Some(1), ScalarKind::Bool) => Ok(Scalar::Bool(match scalar {
+                    Scalar::Float(num) => num.gpu != 0.0,
+                    Scalar::Sint(v) => v != 0,
+                    Scalar::Uint(v) => v != 0,
+                    Scalar::Bool(v) => v,
+                })),
+                (None, kind) => Ok(bitcast(scalar, kind)),
+                _ => Err(self.unsupported("a conversion to f16, f64 or a 64-bit integer", span)),
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Value::Vector(converted))
+    }
+}
+
+/// `bitcast<T>(x)` of one 32-bit component: the GPU's bits, the exact
+/// value following them (a bitcast has no exact counterpart).
+fn bitcast(scalar: Scalar, kind: ScalarKind) -> Scalar {
+    let bits = match scalar {
+        Scalar::Float(num) => num.gpu.to_bits(),
+        Scalar::Sint(v) => v as u32,
+        Scalar::Uint(v) => v,
+        Scalar::Bool(v) => u32::from(v),
+    };
+    match kind {
+        ScalarKind::Float => Scalar::Float(Num::both(f32::from_bits(bits))),
+        ScalarKind::Sint => Scalar::Sint(bits as i32),
+        _ => Scalar::Uint(bits),
+    }
+}

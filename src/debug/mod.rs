@@ -1,0 +1,173 @@
+//! Debug this pixel: an interpreter of naga's IR that runs a filter pass's
+//! `fs_main` on the CPU at one pixel, from the inputs the GPU had (its
+//! `Frame` and `Params` bytes, its input textures read back), twice at once:
+//! in exact arithmetic (f64, the reference) and as the GPU computes it (f32).
+//! It returns the path taken as a trace of named values (arguments, `let`s,
+//! each store to a `var`, call results) with their lines, the colour both
+//! ways, and the first fault: a NaN or ∞, a division by zero, a built-in
+//! called outside its domain. Control flow follows the f32 evaluation, the
+//! path the GPU takes. What it does not interpret it refuses, naming the
+//! construct and its place: never a wrong answer.
+
+mod expressions;
+mod machine;
+mod math;
+mod operators;
+mod texture;
+mod uniforms;
+mod value;
+
+pub use machine::BoundTexture;
+pub use value::{Num, Scalar, Value};
+
+use std::borrow::Cow;
+
+use crate::shader::{ComposedShader, Diagnostic, ShaderSource, validate};
+use machine::Machine;
+use uniforms::decode;
+
+/// A place in the author's files.
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Location {
+    pub file: String,
+    pub line: u32,
+    pub column: u32,
+}
+
+/// One named value on the path taken.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TraceEntry {
+    pub at: Location,
+    pub name: String,
+    pub value: Value,
+}
+
+/// The first thing that went wrong in the evaluation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fault {
+    pub at: Location,
+    /// `nan`, `infinity`, `division by zero`, `domain`, `index out of bounds`, `texture load out of bounds`.
+    pub kind: &'static str,
+    pub message: String,
+}
+
+/// Why a pixel could not be evaluated.
+#[derive(Debug, thiserror::Error)]
+pub enum DebugError {
+    #[error("not supported by the debugger: {what} at {}:{}:{}", at.file, at.line, at.column)]
+    Unsupported { what: String, at: Location },
+    #[error("the evaluation ran two million statements without ending (an endless loop?), at {}:{}:{}", at.file, at.line, at.column)]
+    TooLong { at: Location },
+    #[error("the fragment was discarded")]
+    Discarded,
+    #[error("{}", .0.render())]
+    Shader(Diagnostic),
+    #[error("not supported by the debugger: {0}")]
+    Pass(String),
+}
+
+impl From<Diagnostic> for DebugError {
+    fn from(diagnostic: Diagnostic) -> Self {
+        DebugError::Shader(diagnostic)
+    }
+}
+
+/// What a filter pass read on the GPU.
+#[derive(Clone, Debug)]
+pub struct FragmentInputs {
+    /// The `Frame` uniform's bytes (`@group(0) @binding(0)`).
+    pub frame: Vec<u8>,
+    /// The `Params` uniform's bytes (`@group(1) @binding(0)`), empty where it has none.
+    pub params: Vec<u8>,
+    /// The inputs in binding order (`@group(2)`, a texture and its sampler each).
+    pub textures: Vec<BoundTexture>,
+    /// The pass's own size in texels.
+    pub size: (u32, u32),
+}
+
+/// One pixel evaluated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelDebug {
+    pub trace: Vec<TraceEntry>,
+    /// The colour `fs_main` returned; `None` where it discarded the fragment.
+    pub result: Option<Value>,
+    pub fault: Option<Fault>,
+}
+
+/// Runs filter shader `source`'s `fs_main` at texel `pixel` (y down) of a
+/// pass of `inputs.size`, as the full-screen triangle's fragment there.
+pub fn debug_filter_pixel(
+    source: &ShaderSource,
+    inputs: &FragmentInputs,
+    pixel: (u32, u32),
+) -> Result<PixelDebug, DebugError> {
+    let composed = ComposedShader::compose(source)?;
+    let (module, info) = validate(&composed)?;
+    let stage = (naga::ShaderStage::Fragment, "fs_main");
+    let (module, _) =
+        naga::back::pipeline_constants::process_overrides(&module, &info, Some(stage), &Default::default())
+            .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
+    let module: Cow<naga::Module> = module;
+    let globals = bind_globals(&module, inputs);
+    let entry = module
+        .entry_points
+        .iter()
+        .find(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
+        .ok_or_else(|| DebugError::Pass("the shader has no @fragment fn fs_main".into()))?;
+    let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
+    let mut machine = Machine::new(&module, &composed, globals, inputs.textures.clone());
+    let arguments = fragment_arguments(&machine, &entry.function, inputs.size, pixel, span)?;
+    let result = match machine.call(&entry.function, arguments, span) {
+        Ok(value) => Some(value),
+        Err(DebugError::Discarded) => None,
+        Err(error) => return Err(error),
+    };
+    Ok(PixelDebug { trace: machine.trace, result, fault: machine.fault })
+}
+
+/// Each bound global's value: the uniforms decoded from their bytes, the
+/// textures and samplers by their place among the inputs.
+fn bind_globals(module: &naga::Module, inputs: &FragmentInputs) -> Vec<Option<Value>> {
+    module
+        .global_variables
+        .iter()
+        .map(|(_, global)| {
+            let binding = global.binding.as_ref()?;
+            match (binding.group, binding.binding) {
+                (0, 0) => decode(module, global.ty, &inputs.frame, 0),
+                (1, 0) => decode(module, global.ty, &inputs.params, 0),
+                (2, slot) if slot % 2 == 0 => Some(Value::Texture(slot as usize / 2)),
+                (2, slot) => Some(Value::Sampler(slot as usize / 2)),
+                _ => None,
+            }
+        })
+        .collect()
+}
+
+/// The full-screen triangle's fragment inputs at `pixel`: uv at the texel's
+/// centre, (0, 0) at the top-left corner; the position in pixels.
+fn fragment_arguments(
+    machine: &Machine,
+    function: &naga::Function,
+    (width, height): (u32, u32),
+    (x, y): (u32, u32),
+    span: naga::Span,
+) -> Result<Vec<Value>, DebugError> {
+    let centre = |texel: u32, size: u32| Num {
+        exact: (f64::from(texel) + 0.5) / f64::from(size),
+        gpu: (texel as f32 + 0.5) / size as f32,
+    };
+    function
+        .arguments
+        .iter()
+        .map(|argument| match &argument.binding {
+            Some(naga::Binding::Location { location: 0, .. }) => {
+                Ok(Value::Vector(vec![Scalar::Float(centre(x, width)), Scalar::Float(centre(y, height))]))
+            }
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::Position { .. })) => Ok(Value::Vector(
+                [x as f32 + 0.5, y as f32 + 0.5, 0.0, 1.0].map(|v| Scalar::Float(Num::both(v))).to_vec(),
+            )),
+            _ => Err(machine.unsupported("a fragment input other than @location(0) uv and @builtin(position)", span)),
+        })
+        .collect()
+}

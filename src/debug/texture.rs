@@ -1,0 +1,178 @@
+//! Textures as the pass read them: `textureLoad` exact, `textureSample*`
+//! with the bound sampler's rules (linear or nearest, clamp to edge, texel
+//! centres at half-integers, level 0) computed once in f64 from the exact
+//! coordinate and once in f32 from the GPU's, and `textureDimensions`.
+
+use super::DebugError;
+use super::machine::{BoundTexture, CallFrame, Machine};
+use super::value::{Num, Scalar, Value};
+use naga::Expression as E;
+
+impl BoundTexture {
+    fn texel(&self, x: i64, y: i64) -> [f32; 4] {
+        let x = x.clamp(0, i64::from(self.width) - 1) as usize;
+        let y = y.clamp(0, i64::from(self.height) - 1) as usize;
+        self.texels[y * self.width as usize + x]
+    }
+
+    /// The filtered value at texture coordinate (u, v) in f64.
+    fn sample64(&self, u: f64, v: f64) -> [f64; 4] {
+        let (x, y) = (u * f64::from(self.width), v * f64::from(self.height));
+        if !self.linear {
+            return self.texel(x.floor() as i64, y.floor() as i64).map(f64::from);
+        }
+        let (x, y) = (x - 0.5, y - 0.5);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (x0, y0) = (x0 as i64, y0 as i64);
+        let mut out = [0.0; 4];
+        for (dx, dy, weight) in
+            [(0, 0, (1.0 - fx) * (1.0 - fy)), (1, 0, fx * (1.0 - fy)), (0, 1, (1.0 - fx) * fy), (1, 1, fx * fy)]
+        {
+            let texel = self.texel(x0 + dx, y0 + dy);
+            for (sum, value) in out.iter_mut().zip(texel) {
+                *sum += weight * f64::from(value);
+            }
+        }
+        out
+    }
+
+    /// The same in f32, as the GPU computes it.
+    fn sample32(&self, u: f32, v: f32) -> [f32; 4] {
+        let (x, y) = (u * self.width as f32, v * self.height as f32);
+        if !self.linear {
+            return self.texel(x.floor() as i64, y.floor() as i64);
+        }
+        let (x, y) = (x - 0.5, y - 0.5);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (x0, y0) = (x0 as i64, y0 as i64);
+        let mut out = [0.0f32; 4];
+        for (dx, dy, weight) in
+            [(0, 0, (1.0 - fx) * (1.0 - fy)), (1, 0, fx * (1.0 - fy)), (0, 1, (1.0 - fx) * fy), (1, 1, fx * fy)]
+        {
+            let texel = self.texel(x0 + dx, y0 + dy);
+            for (sum, value) in out.iter_mut().zip(texel) {
+                *sum += weight * value;
+            }
+        }
+        out
+    }
+}
+
+impl<'m> Machine<'m> {
+    /// `textureSample*`, `textureLoad` and `textureDimensions`.
+    pub(super) fn image_expression(
+        &mut self,
+        frame: &mut CallFrame<'m>,
+        expression: &'m E,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
+        Ok(match expression {
+            E::ImageSample { image, sampler, gather, coordinate, array_index, offset, level, depth_ref, .. } => {
+                if gather.is_some() || array_index.is_some() || offset.is_some() || depth_ref.is_some() {
+                    return Err(
+                        self.unsupported("textureGather, texture arrays, sample offsets and depth comparison", span)
+                    );
+                }
+                if let naga::SampleLevel::Exact(level) = level
+                    && self.eval(frame, *level)?.components().and_then(|c| c.first().map(|s| s.to_num().exact))
+                        != Some(0.0)
+                {
+                    return Err(self.unsupported("sampling a mip level other than 0", span));
+                }
+                if matches!(level, naga::SampleLevel::Bias(_) | naga::SampleLevel::Gradient { .. }) {
+                    return Err(self.unsupported("textureSampleBias and textureSampleGrad", span));
+                }
+                let image = self.eval(frame, *image)?;
+                let _sampler = self.eval(frame, *sampler)?;
+                let coordinate = self.eval(frame, *coordinate)?;
+                self.sample(&image, &coordinate, span)?
+            }
+            E::ImageLoad { image, coordinate, array_index, sample, level } => {
+                if array_index.is_some() || sample.is_some() {
+                    return Err(self.unsupported("texture arrays and multisampled loads", span));
+                }
+                let image = self.eval(frame, *image)?;
+                let coordinate = self.eval(frame, *coordinate)?;
+                let level = match level {
+                    Some(level) => {
+                        let level = self.eval(frame, *level)?;
+                        self.single(&level, span)?.to_num().exact
+                    }
+                    None => 0.0,
+                };
+                self.texel_load(&image, &coordinate, level, span)?
+            }
+            E::ImageQuery { image, query } => {
+                let image = self.eval(frame, *image)?;
+                self.image_query(&image, query, span)?
+            }
+            _ => return Err(self.unsupported("this texture expression", span)),
+        })
+    }
+
+    fn bound(&self, image: &Value, span: naga::Span) -> Result<&BoundTexture, DebugError> {
+        match image {
+            Value::Texture(index) => {
+                self.textures.get(*index).ok_or_else(|| self.unsupported("a texture the pass does not bind", span))
+            }
+            _ => Err(self.unsupported("a texture expression of this kind", span)),
+        }
+    }
+
+    pub(super) fn sample(&self, image: &Value, coordinate: &Value, span: naga::Span) -> Result<Value, DebugError> {
+        let texture = self.bound(image, span)?;
+        let uv = match coordinate.components() {
+            Some([Scalar::Float(u), Scalar::Float(v)]) => (*u, *v),
+            _ => return Err(self.unsupported("sampling other than a 2D texture at a vec2<f32>", span)),
+        };
+        let exact = texture.sample64(uv.0.exact, uv.1.exact);
+        let gpu = texture.sample32(uv.0.gpu, uv.1.gpu);
+        Ok(Value::Vector((0..4).map(|c| Scalar::Float(Num { exact: exact[c], gpu: gpu[c] })).collect()))
+    }
+
+    pub(super) fn texel_load(
+        &mut self,
+        image: &Value,
+        coordinate: &Value,
+        level: f64,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
+        let texture = self.bound(image, span)?.clone();
+        let (x, y) = match coordinate.components() {
+            Some([Scalar::Sint(x), Scalar::Sint(y)]) => (i64::from(*x), i64::from(*y)),
+            Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),
+            _ => return Err(self.unsupported("textureLoad other than a 2D texture at a vec2 of integers", span)),
+        };
+        let inside =
+            (0..i64::from(texture.width)).contains(&x) && (0..i64::from(texture.height)).contains(&y) && level == 0.0;
+        let texel = if inside {
+            texture.texel(x, y)
+        } else {
+            self.fault(
+                "texture load out of bounds",
+                format!("textureLoad at ({x}, {y}) level {level} of a {}×{} texture", texture.width, texture.height),
+                span,
+            );
+            [0.0; 4]
+        };
+        Ok(Value::Vector(texel.iter().map(|&v| Scalar::Float(Num::both(v))).collect()))
+    }
+
+    pub(super) fn image_query(
+        &self,
+        image: &Value,
+        query: &naga::ImageQuery,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
+        let texture = self.bound(image, span)?;
+        match query {
+            naga::ImageQuery::Size { level: None } => {
+                Ok(Value::Vector(vec![Scalar::Uint(texture.width), Scalar::Uint(texture.height)]))
+            }
+            naga::ImageQuery::NumLevels => Ok(Value::scalar(Scalar::Uint(1))),
+            _ => Err(self.unsupported("this texture query", span)),
+        }
+    }
+}

@@ -1,0 +1,68 @@
+//! What one pass read when it last ran, for a debugger or a reference to
+//! replay it on the CPU: its `Frame` and `Params` as written, its input
+//! textures read back, and which sampler each was bound with.
+
+use super::Renderer;
+use crate::gpu::{GpuContext, TextureData, read_texture};
+use crate::graph::{FrameUniform, GraphError};
+use crate::preset::{PassKind, input_pass};
+
+/// A filter pass's inputs as the GPU saw them.
+#[derive(Clone, Debug)]
+pub struct PassCapture {
+    /// Its shader, as the preset names it.
+    pub shader: String,
+    pub frame: FrameUniform,
+    /// Its `Params` as packed into its uniform buffer.
+    pub params: Vec<u8>,
+    /// Each input's texture and whether it was sampled linearly (else nearest).
+    pub inputs: Vec<(TextureData, bool)>,
+    /// The pass's own size.
+    pub size: (u32, u32),
+}
+
+impl Renderer {
+    /// The inputs of filter pass `name` as its last run read them.
+    pub fn capture(&self, gpu: &GpuContext, name: &str) -> Result<PassCapture, GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        let pass = &self.built.preset.passes[index];
+        let shader = match pass.kind()? {
+            PassKind::Filter(shader) => shader.to_string(),
+            PassKind::Scene(_) => {
+                return Err(GraphError::pass(name, "the debugger takes filter passes; this is a scene pass"));
+            }
+            PassKind::Compute(_) => {
+                return Err(GraphError::pass(name, "the debugger takes filter passes; this is a compute pass"));
+            }
+            PassKind::Image(_) | PassKind::Effect(_) => return Err(GraphError::pass(name, "it runs no shader")),
+        };
+        let target = self.slots[index]
+            .target
+            .as_ref()
+            .ok_or_else(|| GraphError::pass(name, "it has no texture in this plan (culled, disabled or bypassed)"))?;
+        let uniforms = self.slots[index]
+            .work
+            .as_ref()
+            .and_then(|work| work.uniforms())
+            .ok_or_else(|| GraphError::pass(name, "it was not built"))?;
+        let params =
+            uniforms.layout.pack(&pass.params).map_err(|error| GraphError::Param { pass: name.to_string(), error })?;
+        let mut inputs = Vec::new();
+        for (input, &source) in pass.inputs.iter().zip(&self.inputs[index]) {
+            if input_pass(input).1 {
+                return Err(GraphError::pass(name, format!("the debugger does not replay a previous frame ({input})")));
+            }
+            let bound = self.slots[source]
+                .target
+                .as_ref()
+                .ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })?;
+            inputs.push((read_texture(gpu, &bound.texture)?, self.shared.filterable(bound.format)));
+        }
+        let frame = FrameUniform {
+            frame_index: self.frame_index,
+            pointer: self.pointer,
+            ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
+        };
+        Ok(PassCapture { shader, frame, params, inputs, size: target.size })
+    }
+}

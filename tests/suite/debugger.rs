@@ -1,0 +1,209 @@
+//! Debug this pixel: the interpreter of naga's IR against what the GPU
+//! wrote — a fault found at its line with the trace that led there, every
+//! bundled filter pass's f32 evaluation equal to its texel within f16
+//! rounding, constructs it does not interpret refused with their place,
+//! and the invalid-shader corpus never panicking it.
+
+use crate::common;
+
+use shaderlab::debug::{BoundTexture, FragmentInputs, debug_filter_pixel};
+use shaderlab::job::{JobOptions, debug_pixel};
+use shaderlab::shader::ShaderSource;
+
+/// A filter whose line 9 takes the square root of red − 0.75.
+const FAULTY: &str = "\
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let colour = textureSampleLevel(source, source_sampler, uv, 0.0);
+    let offset = colour.r - 0.75;
+    var scaled = offset * 2.0;
+    let root = sqrt(offset);
+    scaled = scaled + root;
+    return vec4<f32>(scaled, colour.g, colour.b, 1.0);
+}
+";
+
+fn probe_preset(dir: &std::path::Path, shader: &str) -> std::path::PathBuf {
+    std::fs::write(dir.join("probe.wgsl"), shader).expect("write");
+    let preset = dir.join("probe.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "probe", size: (16, 8), passes: [
+            (name: "original", scene: "phong.wgsl"),
+            (name: "probe", filter: "probe.wgsl", inputs: ["original"]),
+        ], output: "probe")"#,
+    )
+    .expect("write");
+    let input = dir.join("in.exr");
+    shaderlab::image_file::write_image(&input, &shaderlab::gpu::TextureData::filled(16, 8, [0.5, 0.25, 0.125, 1.0]))
+        .expect("writes");
+    preset
+}
+
+#[test]
+fn debug_names_the_line_of_the_first_fault_and_the_values_that_led_there() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = probe_preset(dir.path(), FAULTY);
+    let input = format!("original={}", dir.path().join("in.exr").display());
+    let output = common::binary()
+        .args([
+            "debug",
+            preset.to_str().expect("utf-8"),
+            "--pass",
+            "probe",
+            "--pixel",
+            "3,2",
+            "--input",
+            &input,
+            "--json",
+        ])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    let fault = &report["first_fault"];
+    assert_eq!(fault["line"], 9, "{report:#}");
+    assert_eq!(fault["kind"], "domain");
+    assert!(fault["message"].as_str().is_some_and(|m| m.contains("sqrt of a negative number")), "{fault}");
+    let trace = report["trace"].as_array().expect("a trace");
+    let line_of = |name: &str| trace.iter().find(|entry| entry["name"] == name).map(|entry| entry["line"].clone());
+    assert_eq!(line_of("colour"), Some(6.into()), "{trace:?}");
+    assert_eq!(line_of("offset"), Some(7.into()));
+    assert_eq!(line_of("root"), Some(9.into()));
+    let offset = trace.iter().find(|entry| entry["name"] == "offset").expect("offset");
+    assert_eq!(offset["f64"], serde_json::json!(-0.25));
+    let stores: Vec<_> = trace.iter().filter(|entry| entry["name"] == "scaled").collect();
+    assert_eq!(stores.len(), 2, "the var's initialisation and its store: {trace:?}");
+    assert_eq!(stores[1]["line"], 10);
+    assert_eq!(report["gpu"][1], serde_json::json!(0.25), "the GPU's texel");
+    assert_eq!(report["result"]["f32"][1], serde_json::json!(0.25));
+    // The listing says the same for people.
+    let listing = common::binary()
+        .args(["debug", preset.to_str().expect("utf-8"), "--pass", "probe", "--pixel", "3,2", "--input", &input])
+        .output()
+        .expect("runs");
+    let text = String::from_utf8_lossy(&listing.stdout);
+    assert!(text.contains("first fault: ") && text.contains("probe.wgsl:9:"), "{text}");
+}
+
+/// The largest difference of the interpreter's colour from the texel, in
+/// units of the texel's f16 rounding step (2⁻¹⁰ relative, 2⁻¹⁴ at least).
+fn f16_steps(computed: &[f64], texel: [f32; 4]) -> f64 {
+    computed
+        .iter()
+        .zip(texel)
+        .map(|(c, t)| {
+            let step = (f64::from(t.abs()) * 2f64.powi(-10)).max(2f64.powi(-14));
+            (c - f64::from(t)).abs() / step
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn every_bundled_filter_pass_evaluates_to_its_gpu_texel() {
+    let gpu = common::gpu();
+    let mut checked = Vec::new();
+    let cases: [(&str, &[&str]); 5] = [
+        ("bloom-seed.ron", &[]),
+        ("bloom.ron", &["bloom.method=gaussian", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", &["bloom.method=gaussian-mip", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", &["bloom.method=dual", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", &["bloom.method=pyramid", "bloom.sigma=0.04,0.1,0.2"]),
+    ];
+    for (preset, sets) in cases {
+        let options = JobOptions {
+            size: Some((64, 40)),
+            sets: sets.iter().map(|s| s.to_string()).collect(),
+            ..Default::default()
+        };
+        let job =
+            shaderlab::job::Job::prepare(&common::project(&format!("presets/{preset}")), &options).expect("loads");
+        for pass in job.expanded().expect("expands").passes.iter().filter(|pass| pass.filter.is_some()) {
+            for pixel in [(0, 0), (31, 17), (63, 39)] {
+                let pixel = (pixel.0.min(63), pixel.1.min(39));
+                let report = match debug_pixel(
+                    &gpu,
+                    &common::project(&format!("presets/{preset}")),
+                    &options,
+                    &pass.name,
+                    pixel,
+                ) {
+                    Ok(report) => report,
+                    // A pixel outside a smaller pass's texels.
+                    Err(error) if error.to_string().contains("outside its") => continue,
+                    Err(error) => panic!("{preset} {sets:?} {}: {error}", pass.name),
+                };
+                let result = report.debug.result.as_ref().expect("a colour");
+                let nums = result.nums();
+                let gpu_path: Vec<f64> = nums.iter().map(|n| f64::from(n.gpu)).collect();
+                let exact: Vec<f64> = nums.iter().map(|n| n.exact).collect();
+                let (steps, exact_steps) = (f16_steps(&gpu_path, report.gpu), f16_steps(&exact, report.gpu));
+                assert!(
+                    steps <= 1.0 && exact_steps <= 1.5,
+                    "{preset} {sets:?} {} at {pixel:?}: f32 {gpu_path:?} (f64 {exact:?}) against the texel {:?}: {steps:.2} and {exact_steps:.2} f16 steps",
+                    pass.name,
+                    report.gpu
+                );
+                assert!(report.debug.fault.is_none(), "{} at {pixel:?}: {:?}", pass.name, report.debug.fault);
+            }
+            checked.push(format!("{preset}:{}", pass.name));
+        }
+    }
+    println!("checked: {}", checked.join(", "));
+    assert!(checked.len() >= 25, "{checked:?}");
+}
+
+fn one_texture() -> FragmentInputs {
+    FragmentInputs {
+        frame: vec![0; 512],
+        params: vec![0; 256],
+        textures: (0..4)
+            .map(|_| BoundTexture { width: 2, height: 2, texels: vec![[0.5, 0.5, 0.5, 1.0]; 4], linear: true })
+            .collect(),
+        size: (2, 2),
+    }
+}
+
+#[test]
+fn what_the_debugger_does_not_interpret_it_refuses_with_its_place() {
+    let text = "\
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let slope = dpdx(uv.x);
+    return vec4<f32>(slope);
+}
+";
+    let source = ShaderSource { path: None, display_name: "slope.wgsl".into(), text: text.into() };
+    let error = debug_filter_pixel(&source, &one_texture(), (0, 0)).expect_err("refused");
+    let message = error.to_string();
+    assert!(
+        message.starts_with("not supported by the debugger: dpdx") && message.contains("slope.wgsl:6:"),
+        "{message}"
+    );
+}
+
+/// Each file of the corpus is evaluated or refused; the ones that fail only
+/// the binding convention (not WGSL) may well evaluate.
+#[test]
+fn the_invalid_shader_corpus_never_panics_the_debugger() {
+    let mut refused = 0;
+    for entry in std::fs::read_dir(common::project("tests/invalid_shaders")).expect("the corpus") {
+        let path = entry.expect("entry").path();
+        let source = ShaderSource::read(&path).expect("reads");
+        match debug_filter_pixel(&source, &one_texture(), (1, 1)) {
+            Ok(_) => {}
+            Err(error) => {
+                refused += 1;
+                assert!(!error.to_string().is_empty());
+            }
+        }
+    }
+    // 25 of the 47 are not valid WGSL at all.
+    assert!(refused >= 20, "only {refused} refused");
+}
