@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, debug, diff, export, render, stress, watch};
+use shaderlab::commands::{bench, check, debug, diff, export, reference, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::JobOptions;
 
@@ -124,6 +124,29 @@ enum Command {
         #[arg(long, value_parser = parse_pixel, value_name = "X,Y")]
         pixel: (u32, u32),
         /// Print one JSON object instead of the listing.
+        #[arg(long)]
+        json: bool,
+        /// Output size, WIDTHxHEIGHT.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+        /// PASS.PARAM=VALUE, or camera.*, light.*, material.* (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// PASS=FILE: the pass's output is the image's pixels (repeatable).
+        #[arg(long = "input", value_name = "PASS=FILE")]
+        inputs: Vec<String>,
+    },
+    /// Evaluate a filter pass exactly (f64) at every texel, write it as an EXR
+    /// and print the GPU's error against it.
+    Reference {
+        preset: PathBuf,
+        /// The filter pass.
+        #[arg(long)]
+        pass: String,
+        /// The EXR to write the exact evaluation to.
+        #[arg(short, long, value_name = "OUT.exr")]
+        output: PathBuf,
+        /// Print one JSON object instead of a line.
         #[arg(long)]
         json: bool,
         /// Output size, WIDTHxHEIGHT.
@@ -293,6 +316,12 @@ fn main() -> ExitCode {
             GpuContext::new_headless()
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| debug::run(&gpu, &preset, &options, &pass, pixel, json))
+        }
+        Some(Command::Reference { preset, pass, output, json, size, sets, inputs }) => {
+            let options = JobOptions { size, sets, inputs, ..Default::default() };
+            GpuContext::new_headless()
+                .map_err(anyhow::Error::from)
+                .and_then(|gpu| reference::run(&gpu, &preset, &options, &pass, &output, json))
         }
         Some(Command::Stress { json }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| stress::run(&gpu, json))

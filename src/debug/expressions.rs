@@ -135,7 +135,7 @@ impl<'m> Machine<'m> {
     fn literal(&self, literal: &naga::Literal, span: naga::Span) -> Result<Value, DebugError> {
         use naga::Literal as L;
         Ok(Value::scalar(match *literal {
-            L::F32(value) => Scalar::Float(Num::both(value)),
+            L::F32(value) => Scalar::Float(Num { exact: self.as_written(value, span), gpu: value }),
             L::AbstractFloat(value) => Scalar::Float(Num::literal(value)),
             L::I32(value) => Scalar::Sint(value),
             L::U32(value) => Scalar::Uint(value),
@@ -143,6 +143,18 @@ impl<'m> Machine<'m> {
             L::Bool(value) => Scalar::Bool(value),
             _ => return Err(self.unsupported("f16, f64 and 64-bit or 16-bit integers", span)),
         }))
+    }
+
+    /// A float literal's exact value: the decimal the author wrote (`0.1`),
+    /// where the span holds one that rounds to the f32 the GPU uses; else
+    /// that f32.
+    fn as_written(&self, value: f32, span: naga::Span) -> f64 {
+        let text = span.to_range().and_then(|range| self.source.text.get(range)).unwrap_or_default();
+        let digits = text.trim().trim_end_matches('f');
+        match digits.parse::<f64>() {
+            Ok(written) if written as f32 == value => written,
+            _ => f64::from(value),
+        }
     }
 
     /// A constant's value, from the module's constant expressions.

@@ -46,7 +46,9 @@ pub struct Machine<'m> {
     pub(super) source: &'m ComposedShader,
     /// By global handle index: uniforms decoded, textures and samplers bound.
     pub(super) globals: Vec<Option<Value>>,
-    pub(super) textures: Vec<BoundTexture>,
+    pub(super) textures: &'m [BoundTexture],
+    /// Whether named values are recorded (a whole-pass reference needs only the colours).
+    tracing: bool,
     pub trace: Vec<TraceEntry>,
     pub fault: Option<Fault>,
     steps: usize,
@@ -57,9 +59,10 @@ impl<'m> Machine<'m> {
         module: &'m naga::Module,
         source: &'m ComposedShader,
         globals: Vec<Option<Value>>,
-        textures: Vec<BoundTexture>,
+        textures: &'m [BoundTexture],
+        tracing: bool,
     ) -> Self {
-        Self { module, source, globals, textures, trace: Vec::new(), fault: None, steps: 0 }
+        Self { module, source, globals, textures, tracing, trace: Vec::new(), fault: None, steps: 0 }
     }
 
     /// Where `span` is in the author's files.
@@ -80,6 +83,9 @@ impl<'m> Machine<'m> {
     }
 
     fn record(&mut self, name: &str, value: &Value, span: naga::Span) {
+        if !self.tracing {
+            return;
+        }
         if matches!(value, Value::Pointer(_) | Value::Texture(_) | Value::Sampler(_) | Value::Unit) {
             return;
         }

@@ -16,9 +16,11 @@ mod operators;
 mod texture;
 mod uniforms;
 mod value;
+mod whole_pass;
 
 pub use machine::BoundTexture;
 pub use value::{Num, Scalar, Value};
+pub use whole_pass::{PassReference, reference_pass};
 
 use std::borrow::Cow;
 
@@ -94,35 +96,65 @@ pub struct PixelDebug {
     pub fault: Option<Fault>,
 }
 
+/// A filter shader ready to run at any pixel: composed, validated, its
+/// override constants at their defaults, its globals bound to `inputs`.
+pub struct FilterProgram<'a> {
+    composed: ComposedShader,
+    module: naga::Module,
+    globals: Vec<Option<Value>>,
+    pub(crate) inputs: &'a FragmentInputs,
+}
+
+impl<'a> FilterProgram<'a> {
+    pub fn new(source: &ShaderSource, inputs: &'a FragmentInputs) -> Result<Self, DebugError> {
+        let composed = ComposedShader::compose(source)?;
+        let (module, info) = validate(&composed)?;
+        let stage = (naga::ShaderStage::Fragment, "fs_main");
+        let (module, _) =
+            naga::back::pipeline_constants::process_overrides(&module, &info, Some(stage), &Default::default())
+                .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
+        let module: naga::Module = Cow::into_owned(module);
+        if !module
+            .entry_points
+            .iter()
+            .any(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
+        {
+            return Err(DebugError::Pass("the shader has no @fragment fn fs_main".into()));
+        }
+        let globals = bind_globals(&module, inputs);
+        Ok(Self { composed, module, globals, inputs })
+    }
+
+    /// Runs `fs_main` at texel `pixel` (y down) of the pass, as the
+    /// full-screen triangle's fragment there; `trace` records the named values.
+    pub fn run(&self, pixel: (u32, u32), trace: bool) -> Result<PixelDebug, DebugError> {
+        let entry = self
+            .module
+            .entry_points
+            .iter()
+            .find(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
+            .ok_or_else(|| DebugError::Pass("the shader has no @fragment fn fs_main".into()))?;
+        let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
+        let mut machine =
+            Machine::new(&self.module, &self.composed, self.globals.clone(), &self.inputs.textures, trace);
+        let arguments = fragment_arguments(&machine, &entry.function, self.inputs.size, pixel, span)?;
+        let result = match machine.call(&entry.function, arguments, span) {
+            Ok(value) => Some(value),
+            Err(DebugError::Discarded) => None,
+            Err(error) => return Err(error),
+        };
+        Ok(PixelDebug { trace: machine.trace, result, fault: machine.fault })
+    }
+}
+
 /// Runs filter shader `source`'s `fs_main` at texel `pixel` (y down) of a
-/// pass of `inputs.size`, as the full-screen triangle's fragment there.
+/// pass of `inputs.size`, with its trace.
 pub fn debug_filter_pixel(
     source: &ShaderSource,
     inputs: &FragmentInputs,
     pixel: (u32, u32),
 ) -> Result<PixelDebug, DebugError> {
-    let composed = ComposedShader::compose(source)?;
-    let (module, info) = validate(&composed)?;
-    let stage = (naga::ShaderStage::Fragment, "fs_main");
-    let (module, _) =
-        naga::back::pipeline_constants::process_overrides(&module, &info, Some(stage), &Default::default())
-            .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
-    let module: Cow<naga::Module> = module;
-    let globals = bind_globals(&module, inputs);
-    let entry = module
-        .entry_points
-        .iter()
-        .find(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
-        .ok_or_else(|| DebugError::Pass("the shader has no @fragment fn fs_main".into()))?;
-    let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
-    let mut machine = Machine::new(&module, &composed, globals, inputs.textures.clone());
-    let arguments = fragment_arguments(&machine, &entry.function, inputs.size, pixel, span)?;
-    let result = match machine.call(&entry.function, arguments, span) {
-        Ok(value) => Some(value),
-        Err(DebugError::Discarded) => None,
-        Err(error) => return Err(error),
-    };
-    Ok(PixelDebug { trace: machine.trace, result, fault: machine.fault })
+    FilterProgram::new(source, inputs)?.run(pixel, true)
 }
 
 /// Each bound global's value: the uniforms decoded from their bytes, the

@@ -139,7 +139,7 @@ impl<'m> Machine<'m> {
         level: f64,
         span: naga::Span,
     ) -> Result<Value, DebugError> {
-        let texture = self.bound(image, span)?.clone();
+        let texture = self.bound(image, span)?;
         let (x, y) = match coordinate.components() {
             Some([Scalar::Sint(x), Scalar::Sint(y)]) => (i64::from(*x), i64::from(*y)),
             Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),

@@ -1,17 +1,23 @@
-//! `shaderlab debug`'s work: a preset rendered as `render` would, the chosen
-//! filter pass's inputs captured from the GPU, its fragment at one texel
-//! interpreted in f64 and f32 (`crate::debug`), and the texel the GPU wrote
-//! there beside it.
+//! `shaderlab debug` and `shaderlab reference`'s work: a preset rendered as
+//! `render` would, the chosen filter pass's inputs captured from the GPU,
+//! and its fragment interpreted (`crate::debug`) at one texel in f64 and
+//! f32 beside the texel the GPU wrote there, or at every texel in f64
+//! against the GPU's whole texture.
 
 use std::path::Path;
 
 use serde_json::{Value as Json, json};
 
+use std::time::Instant;
+
 use super::{Job, JobError, JobOptions};
-use crate::debug::{BoundTexture, DebugError, FragmentInputs, PixelDebug, debug_filter_pixel};
-use crate::gpu::GpuContext;
-use crate::graph::GraphError;
-use crate::shader::load_shader;
+use crate::debug::{
+    BoundTexture, DebugError, Fault, FilterProgram, FragmentInputs, PixelDebug, debug_filter_pixel, reference_pass,
+};
+use crate::gpu::{GpuContext, TextureData};
+use crate::graph::{GraphError, Renderer};
+use crate::reference::{ErrorStats, Image64, compare};
+use crate::shader::{ShaderSource, load_shader};
 
 /// One pixel of one pass, debugged.
 #[derive(Clone, Debug)]
@@ -65,29 +71,20 @@ impl PixelReport {
     }
 }
 
-/// Renders the preset at `preset_path` with `options`, then evaluates
-/// filter pass `pass` at texel `pixel` (y down) on the CPU from what it read.
-pub fn debug_pixel(
+/// A filter pass rendered, and what it read: the renderer, the inputs as the
+/// interpreter takes them, and its shader's source.
+fn captured(
     gpu: &GpuContext,
     preset_path: &Path,
     options: &JobOptions,
     pass: &str,
-    pixel: (u32, u32),
-) -> Result<PixelReport, JobError> {
+) -> Result<(Renderer, FragmentInputs, ShaderSource), JobError> {
     let job = Job::prepare(preset_path, options)?;
     let mut request = job.request(options)?;
     request.outputs = vec![pass.to_string()];
     let mut renderer = job.build(gpu, &request, preset_path)?;
     renderer.render(gpu)?;
     let capture = renderer.capture(gpu, pass)?;
-    let (width, height) = capture.size;
-    if pixel.0 >= width || pixel.1 >= height {
-        return Err(GraphError::pass(
-            pass,
-            format!("pixel {},{} is outside its {width}×{height} texels", pixel.0, pixel.1),
-        )
-        .into());
-    }
     let source = load_shader(&capture.shader, &job.base_dir)
         .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let inputs = FragmentInputs {
@@ -100,8 +97,79 @@ pub fn debug_pixel(
             .collect(),
         size: capture.size,
     };
-    let debug = debug_filter_pixel(&source, &inputs, pixel)
-        .map_err(|error: DebugError| JobError::Debug { pass: pass.to_string(), error: Box::new(error) })?;
+    Ok((renderer, inputs, source))
+}
+
+fn debug_error(pass: &str) -> impl Fn(DebugError) -> JobError + '_ {
+    move |error| JobError::Debug { pass: pass.to_string(), error: Box::new(error) }
+}
+
+/// Renders the preset at `preset_path` with `options`, then evaluates
+/// filter pass `pass` at texel `pixel` (y down) on the CPU from what it read.
+pub fn debug_pixel(
+    gpu: &GpuContext,
+    preset_path: &Path,
+    options: &JobOptions,
+    pass: &str,
+    pixel: (u32, u32),
+) -> Result<PixelReport, JobError> {
+    let (renderer, inputs, source) = captured(gpu, preset_path, options, pass)?;
+    let (width, height) = inputs.size;
+    if pixel.0 >= width || pixel.1 >= height {
+        return Err(GraphError::pass(
+            pass,
+            format!("pixel {},{} is outside its {width}×{height} texels", pixel.0, pixel.1),
+        )
+        .into());
+    }
+    let debug = debug_filter_pixel(&source, &inputs, pixel).map_err(debug_error(pass))?;
     let gpu_texel = renderer.read(gpu, pass)?.texel(pixel.0, pixel.1);
     Ok(PixelReport { pass: pass.to_string(), pixel, debug, gpu: gpu_texel })
+}
+
+/// A filter pass against its exact evaluation.
+#[derive(Clone, Debug)]
+pub struct ReferenceReport {
+    pub pass: String,
+    pub size: (u32, u32),
+    /// The GPU's texture against the f64 evaluation.
+    pub stats: ErrorStats,
+    /// The f64 evaluation, rounded to f32 for writing.
+    pub reference: TextureData,
+    /// Wall time of the evaluation.
+    pub ms: f64,
+    pub first_fault: Option<((u32, u32), Fault)>,
+    pub discarded: usize,
+}
+
+/// Renders the preset and evaluates filter pass `pass` exactly at every
+/// texel from what it read, against what the GPU wrote.
+pub fn reference_of_pass(
+    gpu: &GpuContext,
+    preset_path: &Path,
+    options: &JobOptions,
+    pass: &str,
+) -> Result<ReferenceReport, JobError> {
+    let (renderer, inputs, source) = captured(gpu, preset_path, options, pass)?;
+    let started = Instant::now();
+    let program = FilterProgram::new(&source, &inputs).map_err(debug_error(pass))?;
+    let evaluated = reference_pass(&program).map_err(debug_error(pass))?;
+    let ms = started.elapsed().as_secs_f64() * 1e3;
+    let measured = Image64::from(&renderer.read(gpu, pass)?);
+    let stats = compare(&measured, &evaluated.image, |_, _| true);
+    let image = &evaluated.image;
+    let reference = TextureData {
+        width: image.width,
+        height: image.height,
+        texels: image.texels.iter().map(|texel| texel.map(|value| value as f32)).collect(),
+    };
+    Ok(ReferenceReport {
+        pass: pass.to_string(),
+        size: inputs.size,
+        stats,
+        reference,
+        ms,
+        first_fault: evaluated.first_fault,
+        discarded: evaluated.discarded,
+    })
 }

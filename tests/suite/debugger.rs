@@ -207,3 +207,193 @@ fn the_invalid_shader_corpus_never_panics_the_debugger() {
     // 25 of the 47 are not valid WGSL at all.
     assert!(refused >= 20, "only {refused} refused");
 }
+
+/// A built pass's inputs as the GPU read them and the interpreter's exact
+/// evaluation of the whole pass, with its parameters.
+struct Evaluated {
+    inputs: Vec<shaderlab::reference::Image64>,
+    exact: shaderlab::reference::Image64,
+    params: std::collections::BTreeMap<String, shaderlab::shader::ParamValue>,
+}
+
+fn evaluate_all(
+    gpu: &shaderlab::gpu::GpuContext,
+    preset: &str,
+    sets: &[&str],
+) -> std::collections::BTreeMap<String, Evaluated> {
+    use shaderlab::graph::{RenderRequest, Renderer};
+    let job = common::preset(preset, (48, 32), sets, None);
+    let built = job.expanded().expect("expands");
+    let request = RenderRequest { outputs: job.enabled_passes().expect("expands"), ..Default::default() };
+    let mut renderer = Renderer::new(gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    renderer.render(gpu).expect("renders");
+    let mut evaluated = std::collections::BTreeMap::new();
+    for pass in built.passes.iter().filter(|pass| pass.filter.is_some()) {
+        let capture = renderer.capture(gpu, &pass.name).expect("captures");
+        let source = shaderlab::shader::load_shader(&capture.shader, &job.base_dir).expect("loads");
+        let inputs = FragmentInputs {
+            frame: bytemuck::bytes_of(&capture.frame).to_vec(),
+            params: capture.params.clone(),
+            textures: capture
+                .inputs
+                .iter()
+                .map(|(data, linear)| BoundTexture {
+                    width: data.width,
+                    height: data.height,
+                    texels: data.texels.clone(),
+                    linear: *linear,
+                })
+                .collect(),
+            size: capture.size,
+        };
+        let program = shaderlab::debug::FilterProgram::new(&source, &inputs).expect("interprets");
+        let exact = shaderlab::debug::reference_pass(&program).expect("evaluates").image;
+        let images = capture.inputs.iter().map(|(data, _)| shaderlab::reference::Image64::from(data)).collect();
+        evaluated.insert(pass.name.clone(), Evaluated { inputs: images, exact, params: pass.params.clone() });
+    }
+    evaluated
+}
+
+/// The hand-written f64 references of `src/reference` and the interpreter's
+/// f64 evaluation of the same shaders agree within 1e-9 of the largest value,
+/// pass by pass, on the very inputs the GPU read.
+#[test]
+fn the_hand_written_references_agree_with_the_interpreter() {
+    use shaderlab::reference::{self as r, Image64};
+    use shaderlab::shader::ParamValue;
+    let gpu = common::gpu();
+    // The values as the GPU holds them: f32 in the uniform buffer.
+    let number = |params: &std::collections::BTreeMap<String, ParamValue>, name: &str| match params.get(name) {
+        Some(value) => f64::from(value.as_number().expect("a number") as f32),
+        None => panic!("no {name} in {params:?}"),
+    };
+    // A switch the preset leaves at its default, 0.
+    let flag = |params: &std::collections::BTreeMap<String, ParamValue>, name: &str| {
+        params.get(name).and_then(ParamValue::as_number).is_some_and(|value| value != 0.0)
+    };
+    let agree = |label: &str, exact: &Image64, reference: &Image64| {
+        let peak = reference.texels.iter().flat_map(|t| t[..3].iter().map(|v| v.abs())).fold(1e-30, f64::max);
+        let worst = exact
+            .texels
+            .iter()
+            .zip(&reference.texels)
+            .flat_map(|(a, b)| (0..3).map(move |c| (a[c] - b[c]).abs()))
+            .fold(0.0, f64::max);
+        println!("{label}: {:.2e} of the peak", worst / peak);
+        assert!(worst <= 1e-9 * peak, "{label}: the interpreter and the reference differ by {worst:e} (peak {peak})");
+    };
+    let size = |image: &Image64| (image.width, image.height);
+    let mut checked = 0;
+    for (preset, sets) in [
+        ("bloom-seed.ron", vec![]),
+        ("bloom.ron", vec!["bloom.method=gaussian", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", vec!["bloom.method=gaussian-linear", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", vec!["bloom.method=gaussian-mip", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", vec!["bloom.method=dual", "bloom.sigma=0.1,0.2,0.4"]),
+        ("bloom.ron", vec!["bloom.method=pyramid", "bloom.sigma=0.1,0.2,0.4"]),
+    ] {
+        for (name, pass) in evaluate_all(&gpu, preset, &sets) {
+            let label = format!("{preset} {sets:?} {name}");
+            let p = &pass.params;
+            let input = &pass.inputs;
+            let out = size(&pass.exact);
+            let reference = if name.ends_with("bright") {
+                if flag(p, "average") {
+                    r::bright_pass_averaged(&input[0], out, number(p, "threshold"))
+                } else {
+                    r::bright_pass(&input[0], number(p, "threshold"))
+                }
+            } else if name.contains("blur") && p.contains_key("sample_distance") {
+                r::box_blur(&input[0], number(p, "sample_distance"), flag(p, "horizontal"))
+            } else if name.contains("blur") && preset == "bloom.ron" && sets[0].ends_with("linear") {
+                r::gaussian_blur_linear(&input[0], number(p, "sigma"), flag(p, "horizontal"))
+            } else if name.contains("blur") {
+                let horizontal = flag(p, "horizontal");
+                let factor = if horizontal { 48.0 / f64::from(out.0) } else { 32.0 / f64::from(out.1) };
+                let sigma = number(p, "sigma");
+                let texels = if p.get("resampled").and_then(ParamValue::as_number) == Some(1.0) {
+                    r::mip_sigma(sigma, factor)
+                } else {
+                    sigma / factor
+                };
+                r::gaussian_blur(&input[0], texels, horizontal, (4.0 * texels).ceil() as i64)
+            } else if name.contains("level") {
+                r::box_downsample(&input[0], out)
+            } else if name.contains("down") && sets[0].ends_with("dual") {
+                r::dual_downsample(&input[0], out)
+            } else if name.contains("down") {
+                r::cod_downsample(&input[0], out, flag(p, "karis"))
+            } else if name.contains("up") {
+                let (coarse, fine) = (number(p, "coarse_weight"), number(p, "fine_weight"));
+                if sets[0].ends_with("dual") {
+                    r::dual_upsample(&input[0], &input[1], coarse, fine)
+                } else {
+                    r::tent_upsample(&input[0], &input[1], coarse, fine)
+                }
+            } else {
+                let weights = match p.get("weights") {
+                    Some(ParamValue::Vector(weights)) => weights.iter().map(|w| f64::from(*w as f32)).collect(),
+                    _ => vec![1.0; input.len() - 1],
+                };
+                let levels: Vec<&Image64> = input[1..].iter().collect();
+                r::combine(&input[0], &levels, number(p, "intensity"), &weights)
+            };
+            agree(&label, &pass.exact, &reference);
+            checked += 1;
+        }
+    }
+    assert!(checked >= 40, "{checked}");
+}
+
+/// A user's own filter gets the accuracy figure the built-ins have: a
+/// vignette with a Reinhard tone map, evaluated exactly at every texel, and
+/// the GPU's texture within f16 rounding of it.
+#[test]
+fn reference_gives_a_users_filter_its_error_against_exact_arithmetic() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let shader = "\
+struct Params {
+    /// @range(0, 2) @default(0.8)
+    strength: f32,
+}
+
+@group(1) @binding(0) var<uniform> params: Params;
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let colour = textureSampleLevel(source, source_sampler, uv, 0.0).rgb;
+    let centred = uv - vec2<f32>(0.5);
+    let fall = 1.0 - params.strength * dot(centred, centred);
+    let mapped = colour * fall / (vec3<f32>(1.0) + colour * fall);
+    return vec4<f32>(mapped, 1.0);
+}
+";
+    let preset = probe_preset(dir.path(), shader);
+    let out = dir.path().join("exact.exr");
+    let output = common::binary()
+        .args([
+            "reference",
+            preset.to_str().expect("utf-8"),
+            "--pass",
+            "probe",
+            "--size",
+            "48x32",
+            "-o",
+            out.to_str().expect("utf-8"),
+            "--json",
+        ])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    println!("{report}");
+    let max_abs = report["max_abs"].as_f64().expect("max_abs");
+    // The tone map keeps values under 1, where an f16 step is 2⁻¹¹; lavapipe truncates, so a whole step.
+    assert!(max_abs <= 2f64.powi(-11), "{report}");
+    assert!(report["rel_rms"].as_f64().expect("rel_rms") < 1e-3 && report["psnr"].as_f64().is_some(), "{report}");
+    assert!(report["first_fault"].is_null());
+    let exact = shaderlab::image_file::read_image(&out).expect("the EXR");
+    assert_eq!((exact.width, exact.height), (48, 32));
+}

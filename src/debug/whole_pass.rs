@@ -1,0 +1,67 @@
+//! A reference for any filter pass: its `fs_main` evaluated exactly (f64)
+//! at every texel, rows shared out over the CPU's threads.
+
+use super::{DebugError, Fault, FilterProgram};
+use crate::reference::Image64;
+
+/// A whole pass evaluated exactly.
+#[derive(Clone, Debug)]
+pub struct PassReference {
+    pub image: Image64,
+    /// The first fault in row order, and its texel.
+    pub first_fault: Option<((u32, u32), Fault)>,
+    /// Texels the shader discarded (left zero).
+    pub discarded: usize,
+}
+
+/// The exact colour of every texel of `program`'s pass.
+pub fn reference_pass(program: &FilterProgram) -> Result<PassReference, DebugError> {
+    let (width, height) = program.inputs.size;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(height as usize).max(1);
+    let rows_per_thread = (height as usize).div_ceil(threads);
+    type Rows = Result<(Vec<[f64; 4]>, Option<((u32, u32), Fault)>, usize), DebugError>;
+    let parts: Vec<Rows> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|part| {
+                scope.spawn(move || -> Rows {
+                    let rows = (part * rows_per_thread) as u32..(((part + 1) * rows_per_thread) as u32).min(height);
+                    let mut texels = Vec::with_capacity(rows.len() * width as usize);
+                    let (mut fault, mut discarded) = (None, 0);
+                    for y in rows {
+                        for x in 0..width {
+                            let pixel = program.run((x, y), false)?;
+                            if fault.is_none() {
+                                fault = pixel.fault.map(|found| ((x, y), found));
+                            }
+                            let colour = match pixel.result {
+                                Some(value) => {
+                                    let nums = value.nums();
+                                    std::array::from_fn(|c| nums.get(c).map_or(0.0, |num| num.exact))
+                                }
+                                None => {
+                                    discarded += 1;
+                                    [0.0; 4]
+                                }
+                            };
+                            texels.push(colour);
+                        }
+                    }
+                    Ok((texels, fault, discarded))
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .map(|worker| worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))))
+            .collect()
+    });
+    let mut image = Image64 { width, height, texels: Vec::with_capacity((width * height) as usize) };
+    let (mut first_fault, mut discarded) = (None, 0);
+    for part in parts {
+        let (texels, fault, count) = part?;
+        image.texels.extend(texels);
+        first_fault = first_fault.or(fault);
+        discarded += count;
+    }
+    Ok(PassReference { image, first_fault, discarded })
+}
