@@ -9,6 +9,7 @@ use std::time::Instant;
 use egui_dock::{DockArea, DockState, Style};
 
 use super::code_panel::CodePanel;
+use super::debug_panel::DebugPanel;
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
@@ -60,6 +61,7 @@ pub struct EditorApp {
     pub viewport: Viewport,
     pub inspector: Inspector,
     pub code: CodePanel,
+    pub debug: DebugPanel,
     recent: Vec<PathBuf>,
     /// Play: the Frame's time advances every frame.
     pub playing: bool,
@@ -146,6 +148,7 @@ impl EditorApp {
             viewport: panels.viewport,
             inspector: panels.inspector,
             code: panels.code,
+            debug: DebugPanel::default(),
             recent: panels.recent,
             playing: panels.playing,
             help_open: false,
@@ -350,6 +353,10 @@ impl eframe::App for EditorApp {
             }
         });
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
+        if let Some((pass, texel)) = self.workbench.debug_request.take() {
+            self.debug.debug(&mut self.workbench, &pass, texel);
+            self.show_tab(Tab::Debug);
+        }
         egui::CentralPanel::default().show(ui, |ui| {
             let mut panels = Panels {
                 workbench: &mut self.workbench,
@@ -359,6 +366,7 @@ impl eframe::App for EditorApp {
                 viewport: &mut self.viewport,
                 inspector: &mut self.inspector,
                 code: &mut self.code,
+                debug: &mut self.debug,
             };
             DockArea::new(&mut self.dock)
                 .style(Style::from_egui(ui.style()))

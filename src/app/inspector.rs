@@ -175,6 +175,15 @@ impl Inspector {
         });
     }
 
+    /// The pinned texel of the selected pass (the output where none is), to debug.
+    fn debug_request(&self, workbench: &Workbench) -> Option<(String, (u32, u32))> {
+        let [u, v] = self.pinned?;
+        let pass = workbench.selected.clone().unwrap_or_else(|| workbench.preset().output.clone());
+        let (width, height) = workbench.renderer()?.texture(&pass).map(|t| (t.width(), t.height()))?;
+        let texel = |at: f32, size: u32| ((at * size as f32).floor().max(0.0) as u32).min(size - 1);
+        Some((pass, (texel(u, width), texel(v, height))))
+    }
+
     pub fn ui(&mut self, ui: &mut egui::Ui, canvas: TextureCanvas<'_>) {
         let TextureCanvas { workbench, views, render_state } = canvas;
         let available = workbench.shown_passes();
@@ -216,6 +225,14 @@ impl Inspector {
             }
             if self.pinned.is_some() && ui.button("Unpin probe").clicked() {
                 self.pinned = None;
+            }
+            if let Some(request) = self.debug_request(workbench)
+                && ui
+                    .button("Debug this pixel")
+                    .on_hover_text(format!("interpret {} at {},{} on the CPU", request.0, request.1.0, request.1.1))
+                    .clicked()
+            {
+                workbench.debug_request = Some(request);
             }
         });
         ui.separator();

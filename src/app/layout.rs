@@ -4,6 +4,7 @@
 use egui_dock::{DockState, NodeIndex};
 
 use super::code_panel::CodePanel;
+use super::debug_panel::DebugPanel;
 use super::inspector::Inspector;
 use super::pass_list::PassList;
 use super::viewport::Viewport;
@@ -20,12 +21,13 @@ pub enum Tab {
     Log,
     Timings,
     Code,
+    Debug,
 }
 
-/// Passes and parameters on the left, viewport, inspector and code in the
-/// middle, log and timings below.
+/// Passes and parameters on the left, viewport, inspector, code and debug in
+/// the middle, log and timings below.
 pub fn default_layout() -> DockState<Tab> {
-    let mut state = DockState::new(vec![Tab::Viewport, Tab::Inspector, Tab::Code]);
+    let mut state = DockState::new(vec![Tab::Viewport, Tab::Inspector, Tab::Code, Tab::Debug]);
     let surface = state.main_surface_mut();
     let [centre, left] = surface.split_left(NodeIndex::root(), 0.3, vec![Tab::Passes]);
     surface.split_below(left, 0.45, vec![Tab::Parameters]);
@@ -35,13 +37,15 @@ pub fn default_layout() -> DockState<Tab> {
 
 /// A layout saved before a panel existed gets it beside the viewport.
 pub fn with_every_tab(mut state: DockState<Tab>) -> DockState<Tab> {
-    if state.find_tab(&Tab::Code).is_none() {
-        match state.find_tab(&Tab::Viewport) {
-            Some(path) => {
-                state.set_focused_node_and_surface(path.node_path());
-                state.push_to_focused_leaf(Tab::Code);
+    for tab in [Tab::Code, Tab::Debug] {
+        if state.find_tab(&tab).is_none() {
+            match state.find_tab(&Tab::Viewport) {
+                Some(path) => {
+                    state.set_focused_node_and_surface(path.node_path());
+                    state.push_to_focused_leaf(tab);
+                }
+                None => state.push_to_first_leaf(tab),
             }
-            None => state.push_to_first_leaf(Tab::Code),
         }
     }
     state
@@ -56,6 +60,7 @@ pub struct Panels<'a> {
     pub viewport: &'a mut Viewport,
     pub inspector: &'a mut Inspector,
     pub code: &'a mut CodePanel,
+    pub debug: &'a mut DebugPanel,
 }
 
 impl egui_dock::TabViewer for Panels<'_> {
@@ -81,6 +86,7 @@ impl egui_dock::TabViewer for Panels<'_> {
             Tab::Log => super::log_panel::ui(ui, self.workbench),
             Tab::Timings => super::timings::ui(ui, self.workbench),
             Tab::Code => self.code.ui(ui, self.workbench),
+            Tab::Debug => self.debug.ui(ui, self.workbench),
         }
     }
 

@@ -4,6 +4,7 @@
 //! file; the state they edit lives in `workbench`.
 
 mod code_panel;
+mod debug_panel;
 mod difference;
 mod display;
 mod editor;

@@ -95,6 +95,8 @@ pub struct Workbench {
     pub history: History,
     /// A file and line the code panel is asked to show (a log line's "show").
     pub code_request: Option<(PathBuf, u32)>,
+    /// A texel of a pass the inspector asked the debug panel to interpret.
+    pub debug_request: Option<(String, (u32, u32))>,
     pub(super) reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
@@ -138,6 +140,7 @@ impl Workbench {
             pending: None,
             history: History::default(),
             code_request: None,
+            debug_request: None,
             reloader: None,
             device_lost_reported: false,
             readbacks: HashMap::new(),

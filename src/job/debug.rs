@@ -71,8 +71,31 @@ impl PixelReport {
     }
 }
 
-/// A filter pass rendered, and what it read: the renderer, the inputs as the
-/// interpreter takes them, and its shader's source.
+/// What filter pass `pass` of a rendered `renderer` read, as the
+/// interpreter takes it, and its shader's source (found from `base_dir`).
+pub fn fragment_inputs(
+    gpu: &GpuContext,
+    renderer: &Renderer,
+    pass: &str,
+    base_dir: &Path,
+) -> Result<(FragmentInputs, ShaderSource), JobError> {
+    let capture = renderer.capture(gpu, pass)?;
+    let source =
+        load_shader(&capture.shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    let inputs = FragmentInputs {
+        frame: bytemuck::bytes_of(&capture.frame).to_vec(),
+        params: capture.params,
+        textures: capture
+            .inputs
+            .into_iter()
+            .map(|(data, linear)| BoundTexture { width: data.width, height: data.height, texels: data.texels, linear })
+            .collect(),
+        size: capture.size,
+    };
+    Ok((inputs, source))
+}
+
+/// A filter pass rendered, and what it read.
 fn captured(
     gpu: &GpuContext,
     preset_path: &Path,
@@ -84,23 +107,12 @@ fn captured(
     request.outputs = vec![pass.to_string()];
     let mut renderer = job.build(gpu, &request, preset_path)?;
     renderer.render(gpu)?;
-    let capture = renderer.capture(gpu, pass)?;
-    let source = load_shader(&capture.shader, &job.base_dir)
-        .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
-    let inputs = FragmentInputs {
-        frame: bytemuck::bytes_of(&capture.frame).to_vec(),
-        params: capture.params,
-        textures: capture
-            .inputs
-            .into_iter()
-            .map(|(data, linear)| BoundTexture { width: data.width, height: data.height, texels: data.texels, linear })
-            .collect(),
-        size: capture.size,
-    };
+    let (inputs, source) = fragment_inputs(gpu, &renderer, pass, &job.base_dir)?;
     Ok((renderer, inputs, source))
 }
 
-fn debug_error(pass: &str) -> impl Fn(DebugError) -> JobError + '_ {
+/// A debugger's error as the job's, naming the pass.
+pub fn debug_error(pass: &str) -> impl Fn(DebugError) -> JobError + '_ {
     move |error| JobError::Debug { pass: pass.to_string(), error: Box::new(error) }
 }
 

@@ -13,7 +13,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 pub use check::{CheckReport, check_paths};
-pub use debug::{PixelReport, ReferenceReport, debug_pixel, reference_of_pass};
+pub use debug::{PixelReport, ReferenceReport, debug_error, debug_pixel, fragment_inputs, reference_of_pass};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
 pub use outputs::{write_outputs, write_outputs_telling};
 

@@ -538,3 +538,47 @@ fn a_bloom_node_shows_its_passes_and_its_parameters() {
     let method = harness.state().workbench.preset().pass("bloom").and_then(|p| p.params.get("method")).cloned();
     assert_eq!(method, Some(ParamValue::Name("dual".into())));
 }
+
+/// Debug this pixel in the editor: a pinned texel of the selected pass,
+/// interpreted from the inspector's button; the trace steps back and
+/// forward, and the colour shown is the texture's.
+#[test]
+fn a_pinned_texel_opens_its_trace_in_the_debug_panel() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    harness.get_by_role_and_label(egui::Role::Button, "bright").click();
+    bring_inspector_to_front(&mut harness);
+    harness.state_mut().inspector.pinned = Some([0.4, 0.45]);
+    harness.run_steps(2);
+    harness.get_by_label("Debug this pixel").click();
+    harness.run_steps(3);
+    let (count, step, texel) = {
+        let debugged = harness.state().debug.debugged.as_ref().expect("a texel debugged");
+        assert_eq!(debugged.pass, "bright");
+        assert_eq!(debugged.texel, ((0.4f32 * 64.0) as u32, (0.45f32 * 48.0) as u32));
+        (debugged.debug.trace.len(), harness.state().debug.step, debugged.texel)
+    };
+    assert!(count > 10, "{count} entries");
+    assert_eq!(step, count - 1, "the trace opens at its last step");
+    harness.get_by_label("Back").click();
+    harness.run_steps(1);
+    harness.get_by_label("Back").click();
+    harness.run_steps(1);
+    harness.get_by_label("Next").click();
+    harness.run_steps(1);
+    assert_eq!(harness.state().debug.step, count - 2);
+    harness.query_by_label_contains(&format!("step {} of {count}", count - 1)).expect("the step shown");
+
+    let expected = harness.state_mut().workbench.texture_data("bright").expect("bright").texel(texel.0, texel.1);
+    let debugged = harness.state().debug.debugged.as_ref().expect("a texel debugged");
+    assert_eq!(debugged.gpu, expected, "the GPU texel shown is the texture's");
+    let result = debugged.debug.result.as_ref().expect("a colour");
+    for (computed, texel) in result.nums().iter().zip(expected) {
+        assert!((f64::from(computed.gpu) - f64::from(texel)).abs() <= 1e-3, "{computed:?} against {texel}");
+    }
+    let shown = result.display(false);
+    assert!(harness.query_all_by_label(&shown).next().is_some(), "the result {shown} is shown");
+    harness.state_mut().workbench.log.clear();
+    harness.run_steps(1);
+    harness.snapshot("debug_panel");
+}
