@@ -27,14 +27,11 @@ impl<'m> Machine<'m> {
         if self.fault.is_some() {
             return;
         }
-        for num in value.nums() {
+        if let Some(num) = value.first_non_finite() {
             let (exact, gpu) = (num.exact, f64::from(num.gpu));
-            let bad = [(exact, "exactly"), (gpu, "in f32")].into_iter().find(|(v, _)| !v.is_finite());
-            if let Some((bad, how)) = bad {
-                let kind = if bad.is_nan() { "nan" } else { "infinity" };
-                self.fault(kind, format!("the value is {bad} {how} (exactly {exact}, in f32 {gpu})"), span);
-                return;
-            }
+            let (bad, how) = if exact.is_finite() { (gpu, "in f32") } else { (exact, "exactly") };
+            let kind = if bad.is_nan() { "nan" } else { "infinity" };
+            self.fault(kind, format!("the value is {bad} {how} (exactly {exact}, in f32 {gpu})"), span);
         }
     }
 
@@ -149,10 +146,8 @@ impl<'m> Machine<'m> {
     /// where the span holds one that rounds to the f32 the GPU uses; else
     /// that f32.
     fn as_written(&self, value: f32, span: naga::Span) -> f64 {
-        let text = span.to_range().and_then(|range| self.source.text.get(range)).unwrap_or_default();
-        let digits = text.trim().trim_end_matches('f');
-        match digits.parse::<f64>() {
-            Ok(written) if written as f32 == value => written,
+        match self.literals.get(&span.to_range().map(|range| (range.start, range.end))) {
+            Some(&written) if written as f32 == value => written,
             _ => f64::from(value),
         }
     }

@@ -8,6 +8,25 @@ use super::value::{Place, Root, Value};
 use super::{DebugError, Fault, Location, TraceEntry};
 use crate::shader::ComposedShader;
 
+/// The decimal each float literal of `module` was written as, by its span
+/// in `text`: what exact arithmetic takes for `0.1`, which the GPU rounds.
+pub fn written_literals(module: &naga::Module, text: &str) -> std::collections::HashMap<Option<(usize, usize)>, f64> {
+    let functions = module.functions.iter().map(|(_, f)| f).chain(module.entry_points.iter().map(|e| &e.function));
+    let mut written = std::collections::HashMap::new();
+    for function in functions {
+        for (handle, expression) in function.expressions.iter() {
+            if let naga::Expression::Literal(naga::Literal::F32(_)) = expression {
+                let range = function.expressions.get_span(handle).to_range();
+                let digits = range.clone().and_then(|r| text.get(r)).unwrap_or_default().trim().trim_end_matches('f');
+                if let Ok(value) = digits.parse::<f64>() {
+                    written.insert(range.map(|r| (r.start, r.end)), value);
+                }
+            }
+        }
+    }
+    written
+}
+
 /// The most statements one evaluation runs before it is taken to loop forever.
 const MAX_STEPS: usize = 2_000_000;
 
@@ -47,6 +66,8 @@ pub struct Machine<'m> {
     /// By global handle index: uniforms decoded, textures and samplers bound.
     pub(super) globals: Vec<Option<Value>>,
     pub(super) textures: &'m [BoundTexture],
+    /// The decimal each float literal was written as, by its span (`literals`).
+    pub(super) literals: &'m std::collections::HashMap<Option<(usize, usize)>, f64>,
     /// Whether named values are recorded (a whole-pass reference needs only the colours).
     tracing: bool,
     pub trace: Vec<TraceEntry>,
@@ -60,9 +81,10 @@ impl<'m> Machine<'m> {
         source: &'m ComposedShader,
         globals: Vec<Option<Value>>,
         textures: &'m [BoundTexture],
+        literals: &'m std::collections::HashMap<Option<(usize, usize)>, f64>,
         tracing: bool,
     ) -> Self {
-        Self { module, source, globals, textures, tracing, trace: Vec::new(), fault: None, steps: 0 }
+        Self { module, source, globals, textures, literals, tracing, trace: Vec::new(), fault: None, steps: 0 }
     }
 
     /// Where `span` is in the author's files.

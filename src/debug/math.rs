@@ -96,7 +96,6 @@ impl Machine<'_> {
     }
 
     pub(super) fn math(&mut self, fun: M, args: Vec<Value>, span: naga::Span) -> Result<Value, DebugError> {
-        let name = format!("{fun:?}").to_lowercase();
         let is_float = args[0].components().is_some_and(|c| c.iter().all(|s| matches!(s, Scalar::Float(_))));
         if !is_float {
             return self.integer_math(fun, &args, span);
@@ -108,7 +107,7 @@ impl Machine<'_> {
             let mut out = Vec::with_capacity(a.len());
             for &x in &a {
                 if let Some(rule) = outside_domain(fun, x.exact) {
-                    self.fault("domain", format!("{rule}: {name}({})", x.exact), span);
+                    self.fault("domain", format!("{rule}: {}({})", format!("{fun:?}").to_lowercase(), x.exact), span);
                 }
                 out.push(unary(x, fun).unwrap_or(x));
             }
@@ -232,8 +231,8 @@ impl Machine<'_> {
     }
 
     fn integer_math(&mut self, fun: M, args: &[Value], span: naga::Span) -> Result<Value, DebugError> {
-        let name = format!("{fun:?}").to_lowercase();
-        let a = args[0].components().ok_or_else(|| self.unsupported(format!("the built-in {name} here"), span))?;
+        let name = || format!("{fun:?}").to_lowercase();
+        let a = args[0].components().ok_or_else(|| self.unsupported(format!("the built-in {} here", name()), span))?;
         let b = args.get(1).and_then(Value::components);
         let c = args.get(2).and_then(Value::components);
         let pick = |side: Option<&[Scalar]>, k: usize| side.map(|s| if s.len() == 1 { s[0] } else { s[k] });
@@ -257,7 +256,7 @@ impl Machine<'_> {
                 (M::CountOneBits, Scalar::Sint(v), _, _) => Scalar::Sint(v.count_ones() as i32),
                 (M::ReverseBits, Scalar::Uint(v), _, _) => Scalar::Uint(v.reverse_bits()),
                 (M::ReverseBits, Scalar::Sint(v), _, _) => Scalar::Sint(v.reverse_bits()),
-                _ => return Err(self.unsupported(format!("the built-in {name} on integers"), span)),
+                _ => return Err(self.unsupported(format!("the built-in {} on integers", name()), span)),
             });
         }
         Ok(Value::Vector(out))

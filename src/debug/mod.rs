@@ -102,6 +102,7 @@ pub struct FilterProgram<'a> {
     composed: ComposedShader,
     module: naga::Module,
     globals: Vec<Option<Value>>,
+    literals: std::collections::HashMap<Option<(usize, usize)>, f64>,
     pub(crate) inputs: &'a FragmentInputs,
 }
 
@@ -122,7 +123,8 @@ impl<'a> FilterProgram<'a> {
             return Err(DebugError::Pass("the shader has no @fragment fn fs_main".into()));
         }
         let globals = bind_globals(&module, inputs);
-        Ok(Self { composed, module, globals, inputs })
+        let literals = machine::written_literals(&module, &composed.text);
+        Ok(Self { composed, module, globals, literals, inputs })
     }
 
     /// Runs `fs_main` at texel `pixel` (y down) of the pass, as the
@@ -135,8 +137,14 @@ impl<'a> FilterProgram<'a> {
             .find(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
             .ok_or_else(|| DebugError::Pass("the shader has no @fragment fn fs_main".into()))?;
         let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
-        let mut machine =
-            Machine::new(&self.module, &self.composed, self.globals.clone(), &self.inputs.textures, trace);
+        let mut machine = Machine::new(
+            &self.module,
+            &self.composed,
+            self.globals.clone(),
+            &self.inputs.textures,
+            &self.literals,
+            trace,
+        );
         let arguments = fragment_arguments(&machine, &entry.function, self.inputs.size, pixel, span)?;
         let result = match machine.call(&entry.function, arguments, span) {
             Ok(value) => Some(value),

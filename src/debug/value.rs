@@ -169,6 +169,21 @@ impl Value {
         }
     }
 
+    /// The first float in it that is not finite in either evaluation.
+    pub fn first_non_finite(&self) -> Option<Num> {
+        match self {
+            Value::Vector(components) => components.iter().find_map(|c| match c {
+                Scalar::Float(num) if !(num.exact.is_finite() && num.gpu.is_finite()) => Some(*num),
+                _ => None,
+            }),
+            Value::Matrix(columns) => {
+                columns.iter().flatten().find(|num| !(num.exact.is_finite() && num.gpu.is_finite())).copied()
+            }
+            Value::Composite(members) => members.iter().find_map(Value::first_non_finite),
+            _ => None,
+        }
+    }
+
     /// Every float in it, for the fault checks.
     pub fn nums(&self) -> Vec<Num> {
         match self {
