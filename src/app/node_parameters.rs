@@ -34,18 +34,32 @@ pub fn bloom_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settin
         ui.end_row();
 
         let mut sigma = settings.sigma_pixels(workbench.preset().size.1);
+        // A pyramid's weights are fitted for each new σ (a fraction of a
+        // second): its sliders apply when let go, not at every step of a drag.
+        let fitted = !settings.method.has_separate_levels();
         let mut sigma_changed = false;
         for (level, value) in sigma.iter_mut().enumerate() {
+            let dragging = egui::Id::unique(("bloom σ being dragged", level));
+            if fitted && let Some(held) = ui.data(|data| data.get_temp::<f64>(dragging)) {
+                *value = held;
+            }
             let label = ui.label(format!("σ{} (px)", level + 1));
             let slider = egui::Slider::new(value, 0.0..=MAX_SIGMA_PIXELS.min(height))
                 .logarithmic(true)
                 .smallest_positive(0.1)
                 .clamping(egui::SliderClamping::Always);
-            sigma_changed |= ui
+            let response = ui
                 .add(slider)
                 .labelled_by(label.id)
-                .on_hover_text(format!("{:.5} of the height: the same look at every size", *value / height))
-                .changed();
+                .on_hover_text(format!("{:.5} of the height: the same look at every size", *value / height));
+            if fitted && response.dragged() {
+                ui.data_mut(|data| data.insert_temp(dragging, *value));
+            } else if fitted && response.drag_stopped() {
+                ui.data_mut(|data| data.remove::<f64>(dragging));
+                sigma_changed = true;
+            } else {
+                sigma_changed |= response.changed();
+            }
             ui.end_row();
         }
         if sigma_changed {

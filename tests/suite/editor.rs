@@ -492,6 +492,14 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     assert!(harness.state().code.diagnostic.is_none() && !harness.state().code.is_modified());
 }
 
+/// The bloom node's σ as the preset holds it.
+fn harness_sigma(harness: &Harness<'_, EditorApp>) -> Vec<f64> {
+    match harness.state().workbench.preset().pass("bloom").and_then(|p| p.params.get("sigma")) {
+        Some(ParamValue::Vector(sigma)) => sigma.clone(),
+        _ => shaderlab::effect::DEFAULT_SIGMA.to_vec(),
+    }
+}
+
 /// The default bloom, one node, at a small size in a temporary folder.
 fn small_node(dir: &Path) -> PathBuf {
     let text = std::fs::read_to_string(common::project("presets/bloom.ron"))
@@ -516,6 +524,21 @@ fn a_bloom_node_shows_its_passes_and_its_parameters() {
     harness.get_by_label("method");
     harness.get_by_role_and_label(egui::Role::Slider, "σ1 (px)");
     assert!(harness.query_by_label("bloom-bright").is_none(), "the node's passes are folded");
+    // A σ of the dual filter applies when the slider is let go, not at each step of the drag.
+    let before = harness_sigma(&harness);
+    let rect = harness.get_by_role_and_label(egui::Role::Slider, "σ3 (px)").rect();
+    harness.hover_at(rect.center());
+    harness.drag_at(rect.center());
+    harness.run_steps(1);
+    for step in 1..=4 {
+        harness.hover_at(rect.center() + egui::vec2(6.0 * step as f32, 0.0));
+        harness.run_steps(1);
+    }
+    assert_eq!(harness_sigma(&harness), before, "nothing refitted while dragging");
+    harness.drop_at(rect.center() + egui::vec2(24.0, 0.0));
+    harness.run_steps(2);
+    let after = harness_sigma(&harness);
+    assert!(after[2] > before[2] && after[..2] == before[..2], "{before:?} → {after:?}");
     harness.get_by_label("show the passes of bloom").click();
     harness.run_steps(2);
     harness.get_by_role_and_label(egui::Role::Button, "bloom-bright").click();
