@@ -1,5 +1,6 @@
 //! The soak: thousands of frames of the default bloom at a small size,
-//! every pass rerun each frame and a parameter changed now and then, while
+//! every pass rerun each frame, a parameter changed now and then and the bloom
+//! node's passes rebuilt for another method and back, while
 //! counting what is alive — wgpu's own counts of buffers, texture views,
 //! bind groups, pipelines and command encoders, the bytes of buffers and
 //! textures, and the process's resident memory — so that a leak per frame
@@ -10,6 +11,7 @@
 use std::path::Path;
 
 use super::BenchError;
+use crate::effect::is_node;
 use crate::gpu::GpuContext;
 use crate::graph::{RenderRequest, Renderer};
 use crate::job::{Job, JobOptions};
@@ -106,8 +108,10 @@ impl SoakReport {
 const WARM_UP: usize = 100;
 
 /// Renders `preset` `frames` times at `size`, each a new frame (so every pass
-/// reruns, and feedback textures are refreshed) and, every 100 frames, a new bloom intensity (so the
-/// parameter path runs too), counting live objects after the warm-up and at the end.
+/// reruns, and feedback textures are refreshed) and, on a bloom node, a new
+/// intensity every 100 frames (the parameter path) and a round trip to
+/// another method every 1000 (the node's passes rebuilt and dropped),
+/// counting live objects after the warm-up and at the end.
 pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) -> Result<SoakReport, BenchError> {
     let prepared = Job::prepare(preset, &JobOptions { size: Some(size), ..Default::default() })
         .map_err(|error| BenchError::Preset { path: preset.to_path_buf(), error: Box::new(error) })?;
@@ -120,9 +124,21 @@ pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) ->
             start = Some(LiveCounts::now(gpu));
         }
         renderer.advance_frame(frame as f32 / 60.0);
-        if frame % 100 == 50 && renderer.preset().pass("combine").is_some() {
-            let intensity = 1.0 + (frame / 100 % 2) as f64 * 0.5;
-            renderer.set_param(gpu, "combine", "intensity", ParamValue::Number(intensity))?;
+        let node = renderer.preset().passes.iter().find(|pass| is_node(pass)).map(|pass| pass.name.clone());
+        if let Some(node) = node {
+            if frame % 100 == 50 {
+                let intensity = 1.0 + (frame / 100 % 2) as f64 * 0.5;
+                renderer.set_param(gpu, &node, "intensity", ParamValue::Number(intensity))?;
+            }
+            // A new method rebuilds the node's passes, and the old ones must go.
+            let method = match frame % 1000 {
+                400 => Some("gaussian"),
+                600 => Some("dual"),
+                _ => None,
+            };
+            if let Some(method) = method {
+                renderer.set_param(gpu, &node, "method", ParamValue::Name(method.to_string()))?;
+            }
         }
         let report = renderer.render(gpu)?;
         if frame >= WARM_UP {
