@@ -126,15 +126,8 @@ enum Command {
         /// Print one JSON object instead of the listing.
         #[arg(long)]
         json: bool,
-        /// Output size, WIDTHxHEIGHT.
-        #[arg(long, value_parser = parse_size)]
-        size: Option<(u32, u32)>,
-        /// PASS.PARAM=VALUE, or camera.*, light.*, material.* (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        /// PASS=FILE: the pass's output is the image's pixels (repeatable).
-        #[arg(long = "input", value_name = "PASS=FILE")]
-        inputs: Vec<String>,
+        #[command(flatten)]
+        replay: ReplayArgs,
     },
     /// Evaluate a filter pass exactly (f64) at every texel, write it as an EXR
     /// and print the GPU's error against it.
@@ -149,21 +142,34 @@ enum Command {
         /// Print one JSON object instead of a line.
         #[arg(long)]
         json: bool,
-        /// Output size, WIDTHxHEIGHT.
-        #[arg(long, value_parser = parse_size)]
-        size: Option<(u32, u32)>,
-        /// PASS.PARAM=VALUE, or camera.*, light.*, material.* (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        /// PASS=FILE: the pass's output is the image's pixels (repeatable).
-        #[arg(long = "input", value_name = "PASS=FILE")]
-        inputs: Vec<String>,
+        #[command(flatten)]
+        replay: ReplayArgs,
     },
     /// Validate a preset's shaders, or WGSL files, with naga.
     Check {
         #[arg(required = true)]
         paths: Vec<PathBuf>,
     },
+}
+
+/// How `debug` and `reference` render the preset before they replay a pass.
+#[derive(clap::Args)]
+struct ReplayArgs {
+    /// Output size, WIDTHxHEIGHT.
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(u32, u32)>,
+    /// PASS.PARAM=VALUE, or camera.*, light.*, material.* (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// PASS=FILE: the pass's output is the image's pixels (repeatable).
+    #[arg(long = "input", value_name = "PASS=FILE")]
+    inputs: Vec<String>,
+}
+
+impl From<ReplayArgs> for JobOptions {
+    fn from(args: ReplayArgs) -> Self {
+        Self { size: args.size, sets: args.sets, inputs: args.inputs, ..Default::default() }
+    }
 }
 
 #[derive(clap::Args)]
@@ -311,14 +317,14 @@ fn main() -> ExitCode {
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| bench::run_bench(&gpu, &options, &outputs).map(|_| ()))
         }
-        Some(Command::Debug { preset, pass, pixel, json, size, sets, inputs }) => {
-            let options = JobOptions { size, sets, inputs, ..Default::default() };
+        Some(Command::Debug { preset, pass, pixel, json, replay }) => {
+            let options = replay.into();
             GpuContext::new_headless()
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| debug::run(&gpu, &preset, &options, &pass, pixel, json))
         }
-        Some(Command::Reference { preset, pass, output, json, size, sets, inputs }) => {
-            let options = JobOptions { size, sets, inputs, ..Default::default() };
+        Some(Command::Reference { preset, pass, output, json, replay }) => {
+            let options = replay.into();
             GpuContext::new_headless()
                 .map_err(anyhow::Error::from)
                 .and_then(|gpu| reference::run(&gpu, &preset, &options, &pass, &output, json))
