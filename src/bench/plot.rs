@@ -12,8 +12,16 @@ use super::{BenchError, BenchRow};
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 640;
 const MARGIN: (f64, f64, f64, f64) = (90.0, 30.0, 40.0, 70.0); // left, right, top, bottom
-const PALETTE: [[u8; 3]; 6] =
-    [[230, 80, 60], [60, 130, 230], [60, 170, 90], [200, 150, 40], [150, 80, 200], [40, 170, 180]];
+const PALETTE: [[u8; 3]; 8] = [
+    [230, 80, 60],
+    [60, 130, 230],
+    [60, 170, 90],
+    [200, 150, 40],
+    [150, 80, 200],
+    [40, 170, 180],
+    [90, 90, 90],
+    [220, 90, 170],
+];
 
 fn blend(image: &mut RgbaImage, x: i64, y: i64, colour: [u8; 3], coverage: f32) {
     if x < 0 || y < 0 || x >= i64::from(image.width()) || y >= i64::from(image.height()) {

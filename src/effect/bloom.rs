@@ -27,7 +27,7 @@ pub enum BloomMethod {
     GaussianLinear,
     /// The same Gaussian as compute passes, each row in workgroup memory.
     GaussianCompute,
-    /// Each level's Gaussian on a box-downsampled copy where σ spans a texel or two.
+    /// Each level's Gaussian on a box-downsampled copy where σ spans two texels.
     GaussianMip,
     /// The Call of Duty: AW pyramid (13-tap downsamples, 3×3 tent
     /// upsamples), its level weights fitted to the three Gaussians.
@@ -76,7 +76,7 @@ impl BloomMethod {
                 "the same Gaussian as compute passes, each workgroup's row and reach in workgroup memory"
             }
             BloomMethod::GaussianMip => {
-                "each level blurred on a box-downsampled copy where σ spans a texel or two, upsampled bilinearly"
+                "each level blurred on a box-downsampled copy where σ spans two texels, upsampled bilinearly"
             }
             BloomMethod::Pyramid => {
                 "CoD: AW 13-tap downsamples (Karis average first), 3×3 tent upsamples, fitted level weights"

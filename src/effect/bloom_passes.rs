@@ -3,7 +3,7 @@
 //! (named as the node) adding input + intensity × the weighted levels.
 //! Every number here follows the size: σ in pixels is the node's fraction
 //! of the height, a pyramid's depth and weights are fitted for it, a mip
-//! level sits where its σ spans a texel or two.
+//! level sits where its σ spans two texels.
 
 use std::collections::BTreeMap;
 
@@ -290,9 +290,10 @@ mod tests {
     }
 
     #[test]
-    fn a_mip_level_spans_a_texel_or_two() {
+    fn a_mip_level_is_where_sigma_spans_two_texels() {
         let size = (1280, 720);
-        assert_eq!([8.0 / 3.0, 8.0, 24.0].map(|sigma| mip_factor(sigma, size)), [2, 4, 16]);
+        // 720p's σ: 2.7 px stays at full size, 8 px at a quarter (2 texels), 24 px at an eighth (3).
+        assert_eq!([8.0 / 3.0, 8.0, 24.0].map(|sigma| mip_factor(sigma, size)), [1, 4, 8]);
         assert_eq!(mip_factor(0.5, size), 1, "too narrow to downsample");
         assert_eq!(mip_factor(1000.0, (64, 32)), 8, "a level keeps four texels a side");
     }
