@@ -8,6 +8,7 @@ mod debug_panel;
 mod difference;
 mod display;
 mod editor;
+mod exact_error;
 mod graph_edits;
 mod histogram;
 mod history;

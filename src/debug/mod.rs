@@ -20,7 +20,7 @@ mod whole_pass;
 
 pub use machine::BoundTexture;
 pub use value::{Num, Scalar, Value};
-pub use whole_pass::{PassReference, reference_pass};
+pub use whole_pass::{PassReference, reference_pass, reference_texels};
 
 use std::borrow::Cow;
 

@@ -65,3 +65,34 @@ pub fn reference_pass(program: &FilterProgram) -> Result<PassReference, DebugErr
     }
     Ok(PassReference { image, first_fault, discarded })
 }
+
+/// The exact colours of `program` at `texels` only, shared over the
+/// threads: a reference for a pass too large to evaluate whole in a moment.
+pub fn reference_texels(program: &FilterProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).max(1);
+    let chunk = texels.len().div_ceil(threads).max(1);
+    let parts: Vec<Result<Vec<[f64; 4]>, DebugError>> = std::thread::scope(|scope| {
+        let workers: Vec<_> = texels
+            .chunks(chunk)
+            .map(|part| {
+                scope.spawn(move || {
+                    part.iter()
+                        .map(|&texel| {
+                            let nums = program.run(texel, false)?.result.map(|value| value.nums()).unwrap_or_default();
+                            Ok(std::array::from_fn(|c| nums.get(c).map_or(0.0, |num| num.exact)))
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .map(|worker| worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))))
+            .collect()
+    });
+    let mut colours = Vec::with_capacity(texels.len());
+    for part in parts {
+        colours.extend(part?);
+    }
+    Ok(colours)
+}
