@@ -8,7 +8,7 @@
 use std::thread::JoinHandle;
 
 use super::workbench::Workbench;
-use crate::debug::{FilterProgram, reference_texels};
+use crate::debug::{PassProgram, reference_texels};
 use crate::job::fragment_inputs;
 use crate::reference::{ErrorStats, Image64, compare};
 
@@ -51,7 +51,7 @@ impl ExactError {
                 let (_, texels) = grid(inputs.size);
                 let chosen = texels.clone();
                 let worker = std::thread::spawn(move || {
-                    let program = FilterProgram::new(&source, &inputs).map_err(|error| error.to_string())?;
+                    let program = PassProgram::new(&source, &inputs).map_err(|error| error.to_string())?;
                     reference_texels(&program, &chosen).map_err(|error| error.to_string())
                 });
                 State::Running { pass: pass.to_string(), texels, worker }

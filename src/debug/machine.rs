@@ -4,7 +4,7 @@
 //! `discard`), and a trace entry for each named value on that path: every
 //! argument, `let`, `var` store and call result, with its line.
 
-use super::value::{Place, Root, Value};
+use super::value::{Place, Root, Scalar, Value};
 use super::{DebugError, Fault, Location, TraceEntry};
 use crate::shader::ComposedShader;
 
@@ -72,6 +72,8 @@ pub struct Machine<'m> {
     tracing: bool,
     pub trace: Vec<TraceEntry>,
     pub fault: Option<Fault>,
+    /// What a compute pass stored, by texel.
+    pub stores: Vec<((i64, i64), Value)>,
     steps: usize,
 }
 
@@ -84,7 +86,18 @@ impl<'m> Machine<'m> {
         literals: &'m std::collections::HashMap<Option<(usize, usize)>, f64>,
         tracing: bool,
     ) -> Self {
-        Self { module, source, globals, textures, literals, tracing, trace: Vec::new(), fault: None, steps: 0 }
+        Self {
+            module,
+            source,
+            globals,
+            textures,
+            literals,
+            tracing,
+            trace: Vec::new(),
+            fault: None,
+            stores: Vec::new(),
+            steps: 0,
+        }
     }
 
     /// Where `span` is in the author's files.
@@ -108,7 +121,7 @@ impl<'m> Machine<'m> {
         if !self.tracing {
             return;
         }
-        if matches!(value, Value::Pointer(_) | Value::Texture(_) | Value::Sampler(_) | Value::Unit) {
+        if matches!(value, Value::Pointer(_) | Value::Texture(_) | Value::Sampler(_) | Value::Output | Value::Unit) {
             return;
         }
         let at = self.location(span);
@@ -246,7 +259,25 @@ impl<'m> Machine<'m> {
                 Ok(Flow::Next)
             }
             S::ControlBarrier(_) | S::MemoryBarrier(_) => Err(self.unsupported("a barrier", span)),
-            S::ImageStore { .. } => Err(self.unsupported("textureStore", span)),
+            S::ImageStore { image, coordinate, array_index: None, value } => {
+                if self.eval(frame, *image)? != Value::Output {
+                    return Err(self.unsupported("textureStore to a texture other than the pass's output", span));
+                }
+                let at = match self.eval(frame, *coordinate)?.components() {
+                    Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),
+                    Some([Scalar::Sint(x), Scalar::Sint(y)]) => (i64::from(*x), i64::from(*y)),
+                    _ => {
+                        return Err(
+                            self.unsupported("textureStore at a coordinate that is not a vec2 of integers", span)
+                        );
+                    }
+                };
+                let value = self.eval(frame, *value)?;
+                self.record("textureStore", &value, span);
+                self.stores.push((at, value));
+                Ok(Flow::Next)
+            }
+            S::ImageStore { .. } => Err(self.unsupported("textureStore to a texture array", span)),
             S::Atomic { .. } | S::ImageAtomic { .. } => Err(self.unsupported("an atomic operation", span)),
             S::WorkGroupUniformLoad { .. } => Err(self.unsupported("workgroupUniformLoad", span)),
             _ => Err(self.unsupported("this statement (ray queries, subgroups, cooperative matrices)", span)),
@@ -298,9 +329,13 @@ impl<'m> Machine<'m> {
     pub(super) fn load(&self, frame: &CallFrame<'m>, place: &Place, span: naga::Span) -> Result<Value, DebugError> {
         let mut value = match place.root {
             Root::Local(local) => frame.locals[local.index()].clone(),
-            Root::Global(global) => self.globals[global.index()]
-                .clone()
-                .ok_or_else(|| self.unsupported("a global variable the pass does not bind", span))?,
+            Root::Global(global) => match self.globals[global.index()].clone() {
+                Some(value) => value,
+                None if self.module.global_variables[global].space == naga::AddressSpace::WorkGroup => {
+                    return Err(self.unsupported("workgroup memory (var<workgroup>)", span));
+                }
+                None => return Err(self.unsupported("a global variable the pass does not bind", span)),
+            },
         };
         for &index in &place.path {
             value = match value {

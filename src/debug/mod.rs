@@ -74,9 +74,12 @@ impl From<Diagnostic> for DebugError {
     }
 }
 
-/// What a filter pass read on the GPU.
+/// What a filter or compute pass read on the GPU.
 #[derive(Clone, Debug)]
-pub struct FragmentInputs {
+pub struct PassInputs {
+    /// A compute pass (`cs_main`, writing `@group(3)`'s storage texture),
+    /// else a filter (`fs_main`).
+    pub compute: bool,
     /// The `Frame` uniform's bytes (`@group(0) @binding(0)`).
     pub frame: Vec<u8>,
     /// The `Params` uniform's bytes (`@group(1) @binding(0)`), empty where it has none.
@@ -91,51 +94,55 @@ pub struct FragmentInputs {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PixelDebug {
     pub trace: Vec<TraceEntry>,
-    /// The colour `fs_main` returned; `None` where it discarded the fragment.
+    /// The colour `fs_main` returned, or a compute pass stored at the texel;
+    /// `None` where the fragment was discarded or nothing was stored there.
     pub result: Option<Value>,
     pub fault: Option<Fault>,
 }
 
-/// A filter shader ready to run at any pixel: composed, validated, its
-/// override constants at their defaults, its globals bound to `inputs`.
-pub struct FilterProgram<'a> {
+/// A filter or compute shader ready to run at any texel: composed,
+/// validated, its override constants at their defaults, its globals bound
+/// to `inputs`.
+pub struct PassProgram<'a> {
     composed: ComposedShader,
     module: naga::Module,
     globals: Vec<Option<Value>>,
     literals: std::collections::HashMap<Option<(usize, usize)>, f64>,
-    pub(crate) inputs: &'a FragmentInputs,
+    pub(crate) inputs: &'a PassInputs,
 }
 
-impl<'a> FilterProgram<'a> {
-    pub fn new(source: &ShaderSource, inputs: &'a FragmentInputs) -> Result<Self, DebugError> {
+impl<'a> PassProgram<'a> {
+    fn stage(inputs: &PassInputs) -> (naga::ShaderStage, &'static str) {
+        if inputs.compute { (naga::ShaderStage::Compute, "cs_main") } else { (naga::ShaderStage::Fragment, "fs_main") }
+    }
+
+    pub fn new(source: &ShaderSource, inputs: &'a PassInputs) -> Result<Self, DebugError> {
         let composed = ComposedShader::compose(source)?;
         let (module, info) = validate(&composed)?;
-        let stage = (naga::ShaderStage::Fragment, "fs_main");
+        let stage = Self::stage(inputs);
         let (module, _) =
             naga::back::pipeline_constants::process_overrides(&module, &info, Some(stage), &Default::default())
                 .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
         let module: naga::Module = Cow::into_owned(module);
-        if !module
-            .entry_points
-            .iter()
-            .any(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
-        {
-            return Err(DebugError::Pass("the shader has no @fragment fn fs_main".into()));
+        if !module.entry_points.iter().any(|entry| entry.name == stage.1 && entry.stage == stage.0) {
+            return Err(DebugError::Pass(format!("the shader has no {:?} entry point {}", stage.0, stage.1)));
         }
         let globals = bind_globals(&module, inputs);
         let literals = machine::written_literals(&module, &composed.text);
         Ok(Self { composed, module, globals, literals, inputs })
     }
 
-    /// Runs `fs_main` at texel `pixel` (y down) of the pass, as the
-    /// full-screen triangle's fragment there; `trace` records the named values.
+    /// Runs the entry point at texel `pixel` (y down): a filter's fragment
+    /// there, or the compute invocation whose global id it is (its result
+    /// is what it stores at that texel); `trace` records the named values.
     pub fn run(&self, pixel: (u32, u32), trace: bool) -> Result<PixelDebug, DebugError> {
+        let stage = Self::stage(self.inputs);
         let entry = self
             .module
             .entry_points
             .iter()
-            .find(|entry| entry.name == "fs_main" && entry.stage == naga::ShaderStage::Fragment)
-            .ok_or_else(|| DebugError::Pass("the shader has no @fragment fn fs_main".into()))?;
+            .find(|entry| entry.name == stage.1 && entry.stage == stage.0)
+            .ok_or_else(|| DebugError::Pass(format!("the shader has no entry point {}", stage.1)))?;
         let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
         let mut machine = Machine::new(
             &self.module,
@@ -145,29 +152,35 @@ impl<'a> FilterProgram<'a> {
             &self.literals,
             trace,
         );
-        let arguments = fragment_arguments(&machine, &entry.function, self.inputs.size, pixel, span)?;
-        let result = match machine.call(&entry.function, arguments, span) {
+        let arguments = entry_arguments(&machine, entry, self.inputs.size, pixel, span)?;
+        let returned = match machine.call(&entry.function, arguments, span) {
             Ok(value) => Some(value),
             Err(DebugError::Discarded) => None,
             Err(error) => return Err(error),
+        };
+        let result = if self.inputs.compute {
+            let at = (i64::from(pixel.0), i64::from(pixel.1));
+            machine.stores.iter().rev().find(|(texel, _)| *texel == at).map(|(_, value)| value.clone())
+        } else {
+            returned
         };
         Ok(PixelDebug { trace: machine.trace, result, fault: machine.fault })
     }
 }
 
-/// Runs filter shader `source`'s `fs_main` at texel `pixel` (y down) of a
-/// pass of `inputs.size`, with its trace.
+/// Runs shader `source`'s entry point at texel `pixel` (y down) of a pass
+/// of `inputs.size`, with its trace.
 pub fn debug_filter_pixel(
     source: &ShaderSource,
-    inputs: &FragmentInputs,
+    inputs: &PassInputs,
     pixel: (u32, u32),
 ) -> Result<PixelDebug, DebugError> {
-    FilterProgram::new(source, inputs)?.run(pixel, true)
+    PassProgram::new(source, inputs)?.run(pixel, true)
 }
 
 /// Each bound global's value: the uniforms decoded from their bytes, the
 /// textures and samplers by their place among the inputs.
-fn bind_globals(module: &naga::Module, inputs: &FragmentInputs) -> Vec<Option<Value>> {
+fn bind_globals(module: &naga::Module, inputs: &PassInputs) -> Vec<Option<Value>> {
     module
         .global_variables
         .iter()
@@ -178,17 +191,19 @@ fn bind_globals(module: &naga::Module, inputs: &FragmentInputs) -> Vec<Option<Va
                 (1, 0) => decode(module, global.ty, &inputs.params, 0),
                 (2, slot) if slot % 2 == 0 => Some(Value::Texture(slot as usize / 2)),
                 (2, slot) => Some(Value::Sampler(slot as usize / 2)),
+                (3, 0) => Some(Value::Output),
                 _ => None,
             }
         })
         .collect()
 }
 
-/// The full-screen triangle's fragment inputs at `pixel`: uv at the texel's
-/// centre, (0, 0) at the top-left corner; the position in pixels.
-fn fragment_arguments(
+/// The entry point's inputs at `pixel`: a fragment's uv at the texel's
+/// centre ((0, 0) at the top-left corner) and position in pixels; a compute
+/// invocation's global id (x, y, 0), and its local and workgroup ids.
+fn entry_arguments(
     machine: &Machine,
-    function: &naga::Function,
+    entry: &naga::EntryPoint,
     (width, height): (u32, u32),
     (x, y): (u32, u32),
     span: naga::Span,
@@ -197,7 +212,10 @@ fn fragment_arguments(
         exact: (f64::from(texel) + 0.5) / f64::from(size),
         gpu: (texel as f32 + 0.5) / size as f32,
     };
-    function
+    let [wx, wy, _] = entry.workgroup_size;
+    let uints = |values: [u32; 3]| Value::Vector(values.map(Scalar::Uint).to_vec());
+    entry
+        .function
         .arguments
         .iter()
         .map(|argument| match &argument.binding {
@@ -207,7 +225,15 @@ fn fragment_arguments(
             Some(naga::Binding::BuiltIn(naga::BuiltIn::Position { .. })) => Ok(Value::Vector(
                 [x as f32 + 0.5, y as f32 + 0.5, 0.0, 1.0].map(|v| Scalar::Float(Num::both(v))).to_vec(),
             )),
-            _ => Err(machine.unsupported("a fragment input other than @location(0) uv and @builtin(position)", span)),
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::GlobalInvocationId)) => Ok(uints([x, y, 0])),
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::LocalInvocationId)) => {
+                Ok(uints([x % wx.max(1), y % wy.max(1), 0]))
+            }
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::WorkGroupId)) => Ok(uints([x / wx.max(1), y / wy.max(1), 0])),
+            _ => Err(machine.unsupported(
+                "an entry input other than uv, position, global_invocation_id, local_invocation_id and workgroup_id",
+                span,
+            )),
         })
         .collect()
 }

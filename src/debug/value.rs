@@ -98,6 +98,8 @@ pub enum Value {
     Texture(usize),
     /// A bound sampler, by the texture binding it belongs to.
     Sampler(usize),
+    /// A compute pass's storage texture (`@group(3) @binding(0)`), written by `textureStore`.
+    Output,
     /// What a call with no result returns.
     Unit,
 }
@@ -139,7 +141,7 @@ impl Value {
                     .collect(),
             ),
             Value::Composite(members) => Json::Array(members.iter().map(|m| m.json(exact)).collect()),
-            Value::Pointer(_) | Value::Texture(_) | Value::Sampler(_) | Value::Unit => Json::Null,
+            Value::Pointer(_) | Value::Texture(_) | Value::Sampler(_) | Value::Output | Value::Unit => Json::Null,
         }
     }
 

@@ -1,7 +1,7 @@
 //! A reference for any filter pass: its `fs_main` evaluated exactly (f64)
 //! at every texel, rows shared out over the CPU's threads.
 
-use super::{DebugError, Fault, FilterProgram};
+use super::{DebugError, Fault, PassProgram};
 use crate::reference::Image64;
 
 /// A whole pass evaluated exactly.
@@ -15,7 +15,7 @@ pub struct PassReference {
 }
 
 /// The exact colour of every texel of `program`'s pass.
-pub fn reference_pass(program: &FilterProgram) -> Result<PassReference, DebugError> {
+pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError> {
     let (width, height) = program.inputs.size;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(height as usize).max(1);
     let rows_per_thread = (height as usize).div_ceil(threads);
@@ -68,7 +68,7 @@ pub fn reference_pass(program: &FilterProgram) -> Result<PassReference, DebugErr
 
 /// The exact colours of `program` at `texels` only, shared over the
 /// threads: a reference for a pass too large to evaluate whole in a moment.
-pub fn reference_texels(program: &FilterProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
+pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).max(1);
     let chunk = texels.len().div_ceil(threads).max(1);
     let parts: Vec<Result<Vec<[f64; 4]>, DebugError>> = std::thread::scope(|scope| {

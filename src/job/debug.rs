@@ -12,7 +12,7 @@ use std::time::Instant;
 
 use super::{Job, JobError, JobOptions};
 use crate::debug::{
-    BoundTexture, DebugError, Fault, FilterProgram, FragmentInputs, PixelDebug, debug_filter_pixel, reference_pass,
+    BoundTexture, DebugError, Fault, PassInputs, PassProgram, PixelDebug, debug_filter_pixel, reference_pass,
 };
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{GraphError, Renderer};
@@ -78,11 +78,12 @@ pub fn fragment_inputs(
     renderer: &Renderer,
     pass: &str,
     base_dir: &Path,
-) -> Result<(FragmentInputs, ShaderSource), JobError> {
+) -> Result<(PassInputs, ShaderSource), JobError> {
     let capture = renderer.capture(gpu, pass)?;
     let source =
         load_shader(&capture.shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
-    let inputs = FragmentInputs {
+    let inputs = PassInputs {
+        compute: capture.compute,
         frame: bytemuck::bytes_of(&capture.frame).to_vec(),
         params: capture.params,
         textures: capture
@@ -101,7 +102,7 @@ fn captured(
     preset_path: &Path,
     options: &JobOptions,
     pass: &str,
-) -> Result<(Renderer, FragmentInputs, ShaderSource), JobError> {
+) -> Result<(Renderer, PassInputs, ShaderSource), JobError> {
     let job = Job::prepare(preset_path, options)?;
     let mut request = job.request(options)?;
     request.outputs = vec![pass.to_string()];
@@ -164,7 +165,7 @@ pub fn reference_of_pass(
 ) -> Result<ReferenceReport, JobError> {
     let (renderer, inputs, source) = captured(gpu, preset_path, options, pass)?;
     let started = Instant::now();
-    let program = FilterProgram::new(&source, &inputs).map_err(debug_error(pass))?;
+    let program = PassProgram::new(&source, &inputs).map_err(debug_error(pass))?;
     let evaluated = reference_pass(&program).map_err(debug_error(pass))?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let measured = Image64::from(&renderer.read(gpu, pass)?);

@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use shaderlab::debug::{BoundTexture, FragmentInputs, debug_filter_pixel};
+use shaderlab::debug::{BoundTexture, PassInputs, debug_filter_pixel};
 use shaderlab::job::{JobOptions, debug_pixel};
 use shaderlab::shader::ShaderSource;
 
@@ -156,8 +156,9 @@ fn every_bundled_filter_pass_evaluates_to_its_gpu_texel() {
     assert!(checked.len() >= 25, "{checked:?}");
 }
 
-fn one_texture() -> FragmentInputs {
-    FragmentInputs {
+fn one_texture() -> PassInputs {
+    PassInputs {
+        compute: false,
         frame: vec![0; 512],
         params: vec![0; 256],
         textures: (0..4)
@@ -211,12 +212,24 @@ fn the_invalid_shader_corpus_never_panics_the_debugger() {
 /// A built pass's inputs as the GPU read them and the interpreter's exact
 /// evaluation of the whole pass, with its parameters.
 struct Evaluated {
+    compute: bool,
     inputs: Vec<shaderlab::reference::Image64>,
     exact: shaderlab::reference::Image64,
     params: std::collections::BTreeMap<String, shaderlab::shader::ParamValue>,
 }
 
 fn evaluate_all(
+    gpu: &shaderlab::gpu::GpuContext,
+    preset: &str,
+    sets: &[&str],
+) -> std::collections::BTreeMap<String, Evaluated> {
+    let mut evaluated = evaluate_all_kinds(gpu, preset, sets);
+    evaluated.retain(|_, pass| !pass.compute);
+    evaluated
+}
+
+/// The same for the filter and the compute passes.
+fn evaluate_all_kinds(
     gpu: &shaderlab::gpu::GpuContext,
     preset: &str,
     sets: &[&str],
@@ -228,10 +241,11 @@ fn evaluate_all(
     let mut renderer = Renderer::new(gpu, &job.preset, &job.base_dir, &request).expect("builds");
     renderer.render(gpu).expect("renders");
     let mut evaluated = std::collections::BTreeMap::new();
-    for pass in built.passes.iter().filter(|pass| pass.filter.is_some()) {
+    for pass in built.passes.iter().filter(|pass| pass.filter.is_some() || pass.compute.is_some()) {
         let capture = renderer.capture(gpu, &pass.name).expect("captures");
         let source = shaderlab::shader::load_shader(&capture.shader, &job.base_dir).expect("loads");
-        let inputs = FragmentInputs {
+        let inputs = PassInputs {
+            compute: capture.compute,
             frame: bytemuck::bytes_of(&capture.frame).to_vec(),
             params: capture.params.clone(),
             textures: capture
@@ -246,10 +260,13 @@ fn evaluate_all(
                 .collect(),
             size: capture.size,
         };
-        let program = shaderlab::debug::FilterProgram::new(&source, &inputs).expect("interprets");
+        let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
         let exact = shaderlab::debug::reference_pass(&program).expect("evaluates").image;
         let images = capture.inputs.iter().map(|(data, _)| shaderlab::reference::Image64::from(data)).collect();
-        evaluated.insert(pass.name.clone(), Evaluated { inputs: images, exact, params: pass.params.clone() });
+        evaluated.insert(
+            pass.name.clone(),
+            Evaluated { inputs: images, exact, params: pass.params.clone(), compute: capture.compute },
+        );
     }
     evaluated
 }
@@ -396,4 +413,43 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     assert!(report["first_fault"].is_null());
     let exact = shaderlab::image_file::read_image(&out).expect("the EXR");
     assert_eq!((exact.width, exact.height), (48, 32));
+}
+
+/// A compute pass too: its invocation at the texel, the value it stores
+/// there the result — the bundled vignette against its texels and against
+/// its hand-written f64 reference; the compute Gaussian, which shares rows
+/// through workgroup memory, is refused with its place.
+#[test]
+fn a_compute_pass_is_debugged_at_its_invocation() {
+    let gpu = common::gpu();
+    let preset = common::project("presets/vignette.ron");
+    let options = JobOptions { size: Some((48, 32)), ..Default::default() };
+    for pixel in [(0, 0), (3, 4), (47, 31)] {
+        let report = debug_pixel(&gpu, &preset, &options, "vignette", pixel).expect("debugs");
+        let result = report.debug.result.as_ref().expect("a stored colour");
+        let gpu_path: Vec<f64> = result.nums().iter().map(|n| f64::from(n.gpu)).collect();
+        assert!(f16_steps(&gpu_path, report.gpu) <= 1.0, "{pixel:?}: {gpu_path:?} against {:?}", report.gpu);
+        assert!(report.debug.trace.iter().any(|entry| entry.name == "textureStore"));
+    }
+    let evaluated = evaluate_all_kinds(&gpu, "vignette.ron", &[]);
+    let vignette = &evaluated["vignette"];
+    let strength = f64::from(vignette.params["strength"].as_number().expect("a number") as f32);
+    let reference = shaderlab::reference::vignette(&vignette.inputs[0], strength);
+    let peak = reference.texels.iter().flat_map(|t| t[..3].iter().map(|v| v.abs())).fold(1e-30, f64::max);
+    let worst = vignette
+        .exact
+        .texels
+        .iter()
+        .zip(&reference.texels)
+        .flat_map(|(a, b)| (0..3).map(move |c| (a[c] - b[c]).abs()))
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-9 * peak, "the vignette's reference differs by {worst:e}");
+
+    let options = JobOptions { size: Some((48, 32)), ..Default::default() };
+    let error = debug_pixel(&gpu, &common::project("presets/bloom-compute.ron"), &options, "bloom-blur1_h", (3, 4))
+        .expect_err("refused");
+    assert!(
+        error.to_string().contains("not supported by the debugger") && error.to_string().contains(".wgsl:"),
+        "{error}"
+    );
 }

@@ -7,11 +7,13 @@ use crate::gpu::{GpuContext, TextureData, read_texture};
 use crate::graph::{FrameUniform, GraphError};
 use crate::preset::{PassKind, input_pass};
 
-/// A filter pass's inputs as the GPU saw them.
+/// A filter or compute pass's inputs as the GPU saw them.
 #[derive(Clone, Debug)]
 pub struct PassCapture {
     /// Its shader, as the preset names it.
     pub shader: String,
+    /// A compute pass (else a filter).
+    pub compute: bool,
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
@@ -22,17 +24,18 @@ pub struct PassCapture {
 }
 
 impl Renderer {
-    /// The inputs of filter pass `name` as its last run read them.
+    /// The inputs of filter or compute pass `name` as its last run read them.
     pub fn capture(&self, gpu: &GpuContext, name: &str) -> Result<PassCapture, GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let pass = &self.built.preset.passes[index];
-        let shader = match pass.kind()? {
-            PassKind::Filter(shader) => shader.to_string(),
+        let (shader, compute) = match pass.kind()? {
+            PassKind::Filter(shader) => (shader.to_string(), false),
+            PassKind::Compute(shader) => (shader.to_string(), true),
             PassKind::Scene(_) => {
-                return Err(GraphError::pass(name, "the debugger takes filter passes; this is a scene pass"));
-            }
-            PassKind::Compute(_) => {
-                return Err(GraphError::pass(name, "the debugger takes filter passes; this is a compute pass"));
+                return Err(GraphError::pass(
+                    name,
+                    "the debugger takes filter and compute passes; this is a scene pass",
+                ));
             }
             PassKind::Image(_) | PassKind::Effect(_) => return Err(GraphError::pass(name, "it runs no shader")),
         };
@@ -63,6 +66,6 @@ impl Renderer {
             pointer: self.pointer,
             ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
         };
-        Ok(PassCapture { shader, frame, params, inputs, size: target.size })
+        Ok(PassCapture { shader, compute, frame, params, inputs, size: target.size })
     }
 }
