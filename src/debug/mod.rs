@@ -13,12 +13,14 @@ mod expressions;
 mod machine;
 mod math;
 mod operators;
+mod scene;
 mod texture;
 mod uniforms;
 mod value;
 mod whole_pass;
 
 pub use machine::BoundTexture;
+pub use scene::SceneGeometry;
 pub use value::{Num, Scalar, Value};
 pub use whole_pass::{PassReference, reference_pass, reference_texels};
 
@@ -88,6 +90,8 @@ pub struct PassInputs {
     pub textures: Vec<BoundTexture>,
     /// The pass's own size in texels.
     pub size: (u32, u32),
+    /// For a scene pass, the mesh it drew and which triangle covers each texel.
+    pub scene: Option<SceneGeometry>,
 }
 
 /// One pixel evaluated.
@@ -120,9 +124,8 @@ impl<'a> PassProgram<'a> {
         let composed = ComposedShader::compose(source)?;
         let (module, info) = validate(&composed)?;
         let stage = Self::stage(inputs);
-        let (module, _) =
-            naga::back::pipeline_constants::process_overrides(&module, &info, Some(stage), &Default::default())
-                .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
+        let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &Default::default())
+            .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
         let module: naga::Module = Cow::into_owned(module);
         if !module.entry_points.iter().any(|entry| entry.name == stage.1 && entry.stage == stage.0) {
             return Err(DebugError::Pass(format!("the shader has no {:?} entry point {}", stage.0, stage.1)));
@@ -152,7 +155,10 @@ impl<'a> PassProgram<'a> {
             &self.literals,
             trace,
         );
-        let arguments = entry_arguments(&machine, entry, self.inputs.size, pixel, span)?;
+        let arguments = match &self.inputs.scene {
+            Some(geometry) => self.interpolated_arguments(entry, geometry, pixel, span)?,
+            None => entry_arguments(&machine, entry, self.inputs.size, pixel, span)?,
+        };
         let returned = match machine.call(&entry.function, arguments, span) {
             Ok(value) => Some(value),
             Err(DebugError::Discarded) => None,
@@ -165,6 +171,50 @@ impl<'a> PassProgram<'a> {
             returned
         };
         Ok(PixelDebug { trace: machine.trace, result, fault: machine.fault })
+    }
+}
+
+impl PassProgram<'_> {
+    /// A scene pass's `fs_main` arguments at `pixel`: `vs_main` run at the
+    /// covering triangle's vertices, its outputs interpolated there.
+    fn interpolated_arguments(
+        &self,
+        fragment: &naga::EntryPoint,
+        geometry: &SceneGeometry,
+        (x, y): (u32, u32),
+        span: naga::Span,
+    ) -> Result<Vec<Value>, DebugError> {
+        let (width, _) = self.inputs.size;
+        let Some(Some((triangle, barycentric))) = geometry.coverage.get((y * width + x) as usize).copied() else {
+            return Err(DebugError::Pass(format!("no triangle covers texel {x},{y}: it holds the background colour")));
+        };
+        let vertex = self
+            .module
+            .entry_points
+            .iter()
+            .find(|entry| entry.name == "vs_main" && entry.stage == naga::ShaderStage::Vertex)
+            .ok_or_else(|| DebugError::Pass("the shader has no @vertex fn vs_main".into()))?;
+        let mut machine = Machine::new(
+            &self.module,
+            &self.composed,
+            self.globals.clone(),
+            &self.inputs.textures,
+            &self.literals,
+            false,
+        );
+        let mut outputs = Vec::with_capacity(3);
+        for corner in 0..3 {
+            let index = geometry.indices.get(3 * triangle + corner).copied().unwrap_or_default() as usize;
+            let arguments = scene::vertex_arguments(&machine, vertex, geometry, index, span)?;
+            outputs.push(machine.call(&vertex.function, arguments, span)?);
+        }
+        let outputs: [Value; 3] = outputs.try_into().map_err(|_| DebugError::Pass("three vertices".into()))?;
+        let interpolated = scene::interpolate(&outputs, barycentric);
+        let same_type = vertex.function.result.as_ref().map(|result| result.ty);
+        match fragment.function.arguments.as_slice() {
+            [argument] if Some(argument.ty) == same_type => Ok(vec![interpolated]),
+            _ => Err(machine.unsupported("fs_main inputs other than vs_main's own output struct", span)),
+        }
     }
 }
 

@@ -4,6 +4,17 @@
 use super::{DebugError, Fault, PassProgram};
 use crate::reference::Image64;
 
+/// A scene pass leaves its background uncovered, which a whole-pass
+/// reference cannot compare: its pixels are debugged one at a time.
+fn refuse_scene(program: &PassProgram) -> Result<(), DebugError> {
+    match program.inputs.scene {
+        Some(_) => Err(DebugError::Pass(
+            "a whole-pass reference takes filter and compute passes; debug a scene pass's pixels one at a time".into(),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// A whole pass evaluated exactly.
 #[derive(Clone, Debug)]
 pub struct PassReference {
@@ -16,6 +27,7 @@ pub struct PassReference {
 
 /// The exact colour of every texel of `program`'s pass.
 pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError> {
+    refuse_scene(program)?;
     let (width, height) = program.inputs.size;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(height as usize).max(1);
     let rows_per_thread = (height as usize).div_ceil(threads);
@@ -69,6 +81,7 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
 /// The exact colours of `program` at `texels` only, shared over the
 /// threads: a reference for a pass too large to evaluate whole in a moment.
 pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
+    refuse_scene(program)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).max(1);
     let chunk = texels.len().div_ceil(threads).max(1);
     let parts: Vec<Result<Vec<[f64; 4]>, DebugError>> = std::thread::scope(|scope| {

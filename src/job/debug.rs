@@ -12,11 +12,13 @@ use std::time::Instant;
 
 use super::{Job, JobError, JobOptions};
 use crate::debug::{
-    BoundTexture, DebugError, Fault, PassInputs, PassProgram, PixelDebug, debug_filter_pixel, reference_pass,
+    BoundTexture, DebugError, Fault, PassInputs, PassProgram, PixelDebug, SceneGeometry, debug_filter_pixel,
+    reference_pass,
 };
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{GraphError, Renderer};
-use crate::reference::{ErrorStats, Image64, compare};
+use crate::reference::{ErrorStats, Image64, capture_gbuffer, compare};
+use crate::scene::load_model;
 use crate::shader::{ShaderSource, load_shader};
 
 /// One pixel of one pass, debugged.
@@ -82,7 +84,9 @@ pub fn fragment_inputs(
     let capture = renderer.capture(gpu, pass)?;
     let source =
         load_shader(&capture.shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    let scene = if capture.scene { Some(scene_geometry(gpu, renderer, base_dir, capture.size)?) } else { None };
     let inputs = PassInputs {
+        scene,
         compute: capture.compute,
         frame: bytemuck::bytes_of(&capture.frame).to_vec(),
         params: capture.params,
@@ -96,7 +100,29 @@ pub fn fragment_inputs(
     Ok((inputs, source))
 }
 
-/// A filter pass rendered, and what it read.
+/// The preset's model as the scene passes drew it at `size`, and the
+/// triangle covering each texel (the G-buffer the f64 references use).
+fn scene_geometry(
+    gpu: &GpuContext,
+    renderer: &Renderer,
+    base_dir: &Path,
+    size: (u32, u32),
+) -> Result<SceneGeometry, JobError> {
+    let scene = &renderer.preset().scene;
+    let mesh = load_model(&scene.model, base_dir).map_err(GraphError::from)?;
+    let gbuffer = capture_gbuffer(gpu, scene, &mesh, size)?;
+    let coverage =
+        (0..size.1).flat_map(|y| (0..size.0).map(move |x| (x, y))).map(|(x, y)| gbuffer.triangle_at(x, y)).collect();
+    Ok(SceneGeometry {
+        positions: mesh.positions.iter().map(|v| v.to_array()).collect(),
+        normals: mesh.normals.iter().map(|v| v.to_array()).collect(),
+        uvs: mesh.uvs.iter().map(|v| v.to_array()).collect(),
+        indices: mesh.indices.clone(),
+        coverage,
+    })
+}
+
+/// A pass rendered, and what it read.
 fn captured(
     gpu: &GpuContext,
     preset_path: &Path,

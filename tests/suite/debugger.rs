@@ -158,6 +158,7 @@ fn every_bundled_filter_pass_evaluates_to_its_gpu_texel() {
 
 fn one_texture() -> PassInputs {
     PassInputs {
+        scene: None,
         compute: false,
         frame: vec![0; 512],
         params: vec![0; 256],
@@ -245,6 +246,7 @@ fn evaluate_all_kinds(
         let capture = renderer.capture(gpu, &pass.name).expect("captures");
         let source = shaderlab::shader::load_shader(&capture.shader, &job.base_dir).expect("loads");
         let inputs = PassInputs {
+            scene: None,
             compute: capture.compute,
             frame: bytemuck::bytes_of(&capture.frame).to_vec(),
             params: capture.params.clone(),
@@ -451,5 +453,39 @@ fn a_compute_pass_is_debugged_at_its_invocation() {
     assert!(
         error.to_string().contains("not supported by the debugger") && error.to_string().contains(".wgsl:"),
         "{error}"
+    );
+}
+
+/// A scene pass at a pixel: `vs_main` at the covering triangle's vertices,
+/// their outputs interpolated with the G-buffer's barycentrics, `fs_main`
+/// given them — Phong and Gouraud within an f16 step of their texels; the
+/// background is said to be the background; toon's ramp is refused.
+#[test]
+fn a_scene_pass_is_debugged_through_its_triangle() {
+    let gpu = common::gpu();
+    let options = JobOptions { size: Some((64, 48)), ..Default::default() };
+    for preset in ["phong.ron", "gouraud.ron"] {
+        let path = common::project(&format!("presets/{preset}"));
+        for pixel in [(32, 24), (26, 20), (38, 28)] {
+            let report = debug_pixel(&gpu, &path, &options, "original", pixel).expect("debugs");
+            let result = report.debug.result.as_ref().expect("a colour");
+            let gpu_path: Vec<f64> = result.nums().iter().map(|n| f64::from(n.gpu)).collect();
+            let exact: Vec<f64> = result.nums().iter().map(|n| n.exact).collect();
+            assert!(
+                f16_steps(&gpu_path, report.gpu) <= 1.5,
+                "{preset} {pixel:?}: {gpu_path:?} against {:?}",
+                report.gpu
+            );
+            assert!(f16_steps(&exact, report.gpu) <= 2.0, "{preset} {pixel:?}: {exact:?} against {:?}", report.gpu);
+            assert!(report.debug.fault.is_none(), "{preset} {pixel:?}: {:?}", report.debug.fault);
+        }
+        let background = debug_pixel(&gpu, &path, &options, "original", (0, 0)).expect_err("no triangle");
+        assert!(background.to_string().contains("background"), "{background}");
+    }
+    let toon =
+        debug_pixel(&gpu, &common::project("presets/toon.ron"), &options, "original", (32, 24)).expect_err("refused");
+    assert!(
+        toon.to_string().contains("not supported by the debugger") && toon.to_string().contains("toon.wgsl:"),
+        "{toon}"
     );
 }

@@ -1,4 +1,4 @@
-//! What one pass read when it last ran, for a debugger or a reference to
+//! What one filter, compute or scene pass read when it last ran, for a debugger or a reference to
 //! replay it on the CPU: its `Frame` and `Params` as written, its input
 //! textures read back, and which sampler each was bound with.
 
@@ -12,8 +12,10 @@ use crate::preset::{PassKind, input_pass};
 pub struct PassCapture {
     /// Its shader, as the preset names it.
     pub shader: String,
-    /// A compute pass (else a filter).
+    /// A compute pass.
     pub compute: bool,
+    /// A scene pass (it draws the preset's model; neither is a filter).
+    pub scene: bool,
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
@@ -28,15 +30,10 @@ impl Renderer {
     pub fn capture(&self, gpu: &GpuContext, name: &str) -> Result<PassCapture, GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let pass = &self.built.preset.passes[index];
-        let (shader, compute) = match pass.kind()? {
-            PassKind::Filter(shader) => (shader.to_string(), false),
-            PassKind::Compute(shader) => (shader.to_string(), true),
-            PassKind::Scene(_) => {
-                return Err(GraphError::pass(
-                    name,
-                    "the debugger takes filter and compute passes; this is a scene pass",
-                ));
-            }
+        let (shader, compute, scene) = match pass.kind()? {
+            PassKind::Filter(shader) => (shader.to_string(), false, false),
+            PassKind::Compute(shader) => (shader.to_string(), true, false),
+            PassKind::Scene(shader) => (shader.to_string(), false, true),
             PassKind::Image(_) | PassKind::Effect(_) => return Err(GraphError::pass(name, "it runs no shader")),
         };
         let target = self.slots[index]
@@ -66,6 +63,6 @@ impl Renderer {
             pointer: self.pointer,
             ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
         };
-        Ok(PassCapture { shader, compute, frame, params, inputs, size: target.size })
+        Ok(PassCapture { shader, compute, scene, frame, params, inputs, size: target.size })
     }
 }
