@@ -118,6 +118,11 @@ impl ScenePass {
         Ok(())
     }
 
+    /// Whether the pass binds a generated ramp at group 2.
+    pub fn reads_ramp(&self) -> bool {
+        self.ramp_group.is_some()
+    }
+
     /// Regenerates the ramp for the levels `values` ask for, where the shader reads one.
     pub fn update_ramp(&mut self, gpu: &GpuContext, shared: &SharedLayouts, values: &BTreeMap<String, ParamValue>) {
         if let (Some(_), Some(levels)) = (&self.ramp_group, self.uniforms.layout.ramp_levels(values)) {

@@ -458,13 +458,14 @@ fn a_compute_pass_is_debugged_at_its_invocation() {
 
 /// A scene pass at a pixel: `vs_main` at the covering triangle's vertices,
 /// their outputs interpolated with the G-buffer's barycentrics, `fs_main`
-/// given them — Phong and Gouraud within an f16 step of their texels; the
-/// background is said to be the background; toon's ramp is refused.
+/// given them — Phong, Gouraud and toon (its generated ramp bound as it is
+/// on the GPU) within an f16 step of their texels at interior pixels; the
+/// background is said to be the background.
 #[test]
 fn a_scene_pass_is_debugged_through_its_triangle() {
     let gpu = common::gpu();
     let options = JobOptions { size: Some((64, 48)), ..Default::default() };
-    for preset in ["phong.ron", "gouraud.ron"] {
+    for preset in ["phong.ron", "gouraud.ron", "toon.ron"] {
         let path = common::project(&format!("presets/{preset}"));
         for pixel in [(32, 24), (26, 20), (38, 28)] {
             let report = debug_pixel(&gpu, &path, &options, "original", pixel).expect("debugs");
@@ -482,10 +483,4 @@ fn a_scene_pass_is_debugged_through_its_triangle() {
         let background = debug_pixel(&gpu, &path, &options, "original", (0, 0)).expect_err("no triangle");
         assert!(background.to_string().contains("background"), "{background}");
     }
-    let toon =
-        debug_pixel(&gpu, &common::project("presets/toon.ron"), &options, "original", (32, 24)).expect_err("refused");
-    assert!(
-        toon.to_string().contains("not supported by the debugger") && toon.to_string().contains("toon.wgsl:"),
-        "{toon}"
-    );
 }

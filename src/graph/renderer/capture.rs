@@ -4,7 +4,8 @@
 
 use super::Renderer;
 use crate::gpu::{GpuContext, TextureData, read_texture};
-use crate::graph::{FrameUniform, GraphError};
+use crate::graph::work::PassWork;
+use crate::graph::{FrameUniform, GraphError, ramp_values};
 use crate::preset::{PassKind, input_pass};
 
 /// A filter or compute pass's inputs as the GPU saw them.
@@ -57,6 +58,15 @@ impl Renderer {
                 .as_ref()
                 .ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })?;
             inputs.push((read_texture(gpu, &bound.texture)?, self.shared.filterable(bound.format)));
+        }
+        // A scene pass's own resource: the ramp it generates, sampled nearest.
+        if let Some(PassWork::Scene(work)) = &self.slots[index].work
+            && work.reads_ramp()
+            && let Some(levels) = uniforms.layout.ramp_levels(&pass.params)
+        {
+            let values = ramp_values(levels);
+            let texels = values.iter().map(|&v| [v as f32, v as f32, v as f32, 1.0]).collect();
+            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, false));
         }
         let frame = FrameUniform {
             frame_index: self.frame_index,
