@@ -45,7 +45,10 @@ impl DebugPanel {
                 self.step = debugged.debug.trace.len().saturating_sub(1);
                 self.debugged = Some(debugged);
             }
-            Err(message) => workbench.error(message, None),
+            // The convention of a refused edit: what was asked, then why not.
+            Err(message) => {
+                workbench.error(format!("debugging {pass} at {},{} refused: {message}", texel.0, texel.1), None)
+            }
         }
     }
 
