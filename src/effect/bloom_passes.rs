@@ -198,8 +198,14 @@ impl Node<'_> {
         // (`bench --size 1280x720`): 0.61 % against 1.6 % for the chain from a
         // full-size bright pass, at the same cost; the pyramid's tent chain
         // fits worse so (2.3 % against 1.3 %) and keeps its full-size bright pass.
+        // Where a level is too narrow even for that (small images, small σ),
+        // the bright pass stays at full size and every level under 4 px is
+        // blurred exactly there: with σ 2, 8, 64 px at 1080p that took 640×360
+        // from 4.6 % to 1.7 % (dual) and from 5.3 % to 0.71 % (pyramid).
         let half_size = !any_narrow && kernel == PyramidKernel::Dual;
-        let exact_here = |sigma: f64| if half_size { sigma < HALF_SIZE_CHAIN_PIXELS } else { narrow(sigma) };
+        let exact_here = |sigma: f64| {
+            if half_size || any_narrow { sigma < HALF_SIZE_CHAIN_PIXELS } else { narrow(sigma) }
+        };
         let exact: Vec<usize> = (0..3).filter(|&level| exact_here(self.sigmas[level])).collect();
         let widest = self.sigmas[2];
         let chain_sigmas = self.sigmas.map(|sigma| if exact_here(sigma) { widest } else { sigma });

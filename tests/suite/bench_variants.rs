@@ -177,33 +177,27 @@ fn the_karis_average_tames_a_firefly() {
 }
 
 /// A level too narrow for a pyramid's half-resolution texels is blurred
-/// exactly, beside the chain that makes the others, and the final pass adds both.
+/// exactly, with every level under 4 px, beside the chain that makes the
+/// others, and the final pass adds both.
 #[test]
 fn a_pyramid_blurs_a_level_too_narrow_for_it_exactly() {
-    // At 80 px high the default σ are 0.3, 0.9 and 2.7 px: the dual chain takes none below 2.5 px.
-    let rendered = common::render_injected("bloom.ron", SIZE);
+    // 1, 3 and 24 px at 80 high: the dual chain takes none below 2.5 px, and then nothing under 4.
+    let fractions: Vec<String> = [1.0, 3.0, 24.0].iter().map(|px| (px / f64::from(SIZE.1)).to_string()).collect();
+    let sigma = format!("bloom.sigma={}", fractions.join(","));
+    let rendered = common::render_injected_with("bloom.ron", SIZE, &[&sigma]);
     let bright = rendered.get(&common::part("bright"));
-    let mut levels = Vec::new();
-    for level in 1..=2 {
+    assert_eq!((bright.width, bright.height), SIZE, "the bright pass at full size");
+    for (level, expected) in [(1, 1.0), (2, 3.0)] {
         let vertical = common::part(&format!("blur{level}"));
         let sigma = rendered.param(&vertical, "sigma");
-        assert!(
-            (sigma - 4.0 / 1080.0 * [1.0, 3.0][level - 1] * f64::from(SIZE.1)).abs() < 1e-9,
-            "{vertical}: σ {sigma}"
-        );
+        assert!((sigma - expected).abs() < 1e-6, "{vertical}: σ {sigma}");
         let radius = (4.0 * sigma).ceil() as i64;
         let exact = gaussian_blur(&gaussian_blur(bright, sigma, true, radius), sigma, false, radius);
         common::assert_close(&vertical, rendered.get(&vertical), &exact, 2e-3);
-        levels.push(rendered.get(&vertical));
     }
-    levels.push(rendered.get(&common::part("up1")));
-    let weights = [1.0; 3];
-    common::assert_close(
-        "bloom",
-        rendered.get("bloom"),
-        &combine(rendered.get("original"), &levels, 1.0, &weights),
-        4e-3,
-    );
+    assert!(!rendered.textures.contains_key(&common::part("blur3")), "the widest level is the chain's");
+    assert!(rendered.textures.contains_key(&common::part("up1")));
+    check_output(&rendered);
 }
 
 #[test]
@@ -253,9 +247,8 @@ fn the_soak_runs_in_smoke_mode() {
 /// bloom term is within its bound of the three Gaussians of the bright pass
 /// — 0.1 % for the exact Gaussians, 0.5 % for gaussian-mip, 2 % for the
 /// pyramids — with the default σ, and at the smallest with others set on
-/// the node (`bench --set` reruns both at every size). With those other σ
-/// (2, 8, 64 px at 1080p) the pyramids miss 2 % at some sizes (README):
-/// there the Gaussian methods are checked.
+/// the node (`bench --set` reruns both at every size; with those other σ,
+/// 2, 8 and 64 px at 1080p, the pyramids still miss 2 % at 720p, README).
 #[test]
 fn every_method_is_within_its_bound_at_the_small_sizes() {
     let gpu = common::gpu();
@@ -268,11 +261,7 @@ fn every_method_is_within_its_bound_at_the_small_sizes() {
     assert_eq!(methods.len() + 1, shaderlab::bench::VARIANTS.len(), "every method but the seed's box");
     // 2, 8 and 64 px at 1080p.
     let other_sigma = format!("bloom.sigma={},{},{}", 2.0 / 1080.0, 8.0 / 1080.0, 64.0 / 1080.0);
-    let all = methods.to_vec();
-    let gaussians = methods[..4].to_vec();
-    for (sets, sizes, methods) in
-        [(vec![], vec![(320, 180), (640, 360)], all), (vec![other_sigma], vec![(320, 180)], gaussians)]
-    {
+    for (sets, sizes) in [(vec![], vec![(320, 180), (640, 360)]), (vec![other_sigma], vec![(320, 180)])] {
         let options = shaderlab::bench::BenchOptions {
             sizes: sizes.clone(),
             variants: methods.iter().map(|m| m.to_string()).collect(),
