@@ -170,7 +170,8 @@ fn an_exported_bloom_node_carries_its_passes_shaders() {
     let dir = tempfile::tempdir().expect("temp dir");
     let export = dir.path().join("export");
     let output = common::binary()
-        .args(["export", "presets/bloom.ron", "--dir", export.to_str().expect("utf-8"), "--size", "128x96"])
+        // 192 high: the widest level (6.4 px) is the dual chain's, the narrower two exact.
+        .args(["export", "presets/bloom.ron", "--dir", export.to_str().expect("utf-8"), "--size", "256x192"])
         .output()
         .expect("runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
