@@ -177,11 +177,10 @@ impl Inspector {
 
     /// The pinned texel of the selected pass (the output where none is), to debug.
     fn debug_request(&self, workbench: &Workbench) -> Option<(String, (u32, u32))> {
-        let [u, v] = self.pinned?;
+        let pinned = self.pinned?;
         let pass = workbench.selected.clone().unwrap_or_else(|| workbench.preset().output.clone());
-        let (width, height) = workbench.renderer()?.texture(&pass).map(|t| (t.width(), t.height()))?;
-        let texel = |at: f32, size: u32| ((at * size as f32).floor().max(0.0) as u32).min(size - 1);
-        Some((pass, (texel(u, width), texel(v, height))))
+        let size = workbench.renderer()?.texture(&pass).map(|t| (t.width(), t.height()))?;
+        Some((pass, texel_at(pinned, size)))
     }
 
     pub fn ui(&mut self, ui: &mut egui::Ui, canvas: TextureCanvas<'_>) {
