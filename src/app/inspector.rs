@@ -293,7 +293,7 @@ impl Inspector {
             .response
             .on_hover_text(format!("channel, exposure, range, histogram and overlays of the {pass} view"));
             if ui.small_button("export").on_hover_text(format!("export {pass} to PNG or EXR")).clicked() {
-                export_pass(workbench, pass);
+                super::toolbar::export_pass(workbench, pass);
             }
         });
         self.settings.insert(pass.to_string(), settings);
@@ -376,7 +376,7 @@ impl Inspector {
             if ui.button("Pin snapshot of A").clicked()
                 && let Some(texture) = workbench.renderer().and_then(|r| r.texture(&split.a))
             {
-                self.snapshot = Some((split.a.clone(), copy_texture(workbench, texture)));
+                self.snapshot = Some((split.a.clone(), super::views::copy_texture(workbench, texture)));
                 split.b = Compare::Snapshot;
             }
             ui.selectable_value(&mut split.mode, SplitMode::Wipe, "wipe");
@@ -484,42 +484,5 @@ impl Inspector {
                 }
             });
         });
-    }
-}
-
-/// A copy of `texture` that later frames do not change.
-fn copy_texture(workbench: &Workbench, texture: &wgpu::Texture) -> wgpu::Texture {
-    let device = &workbench.gpu.device;
-    let copy = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("pinned snapshot"),
-        size: texture.size(),
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: texture.format(),
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_texture(texture.as_image_copy(), copy.as_image_copy(), texture.size());
-    workbench.gpu.queue.submit([encoder.finish()]);
-    copy
-}
-
-/// Asks for a file and writes pass `pass` to it as PNG or EXR.
-fn export_pass(workbench: &mut Workbench, pass: &str) {
-    let Some(path) = rfd::FileDialog::new()
-        .set_file_name(format!("{pass}.exr"))
-        .add_filter("EXR or PNG", &["exr", "png"])
-        .save_file()
-    else {
-        return;
-    };
-    let Some(data) = workbench.texture_data(pass).cloned() else {
-        return workbench.error(format!("{pass} has no texture"), None);
-    };
-    match crate::image_file::write_image(&path, &data) {
-        Ok(()) => workbench.info(format!("wrote {pass} to {}", path.display())),
-        Err(error) => workbench.error(error.to_string(), None),
     }
 }

@@ -1,6 +1,7 @@
 //! The toolbar (files, play/pause, layout) and the status bar (passes run
-//! and cached in the last frame), and the question asked before unsaved
-//! changes are lost.
+//! and cached in the last frame), the question asked before unsaved
+//! changes are lost, and the file dialogs (a preset saved or exported, a
+//! pass's texture written to PNG or EXR).
 
 use std::path::PathBuf;
 
@@ -215,4 +216,22 @@ pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> bool {
         });
     });
     close
+}
+
+/// Asks for a file and writes pass `pass` to it as PNG or EXR.
+pub fn export_pass(workbench: &mut Workbench, pass: &str) {
+    let Some(path) = rfd::FileDialog::new()
+        .set_file_name(format!("{pass}.exr"))
+        .add_filter("EXR or PNG", &["exr", "png"])
+        .save_file()
+    else {
+        return;
+    };
+    let Some(data) = workbench.texture_data(pass).cloned() else {
+        return workbench.error(format!("{pass} has no texture"), None);
+    };
+    match crate::image_file::write_image(&path, &data) {
+        Ok(()) => workbench.info(format!("wrote {pass} to {}", path.display())),
+        Err(error) => workbench.error(error.to_string(), None),
+    }
 }

@@ -1,7 +1,8 @@
 //! The on-screen textures of the passes: one display texture per place a
 //! pass is shown (the viewport, each inspector cell), redrawn on the GPU only
 //! when its pass produced a new frame or its display settings changed. What
-//! was shown in a frame is the renderer's demand in the next.
+//! was shown in a frame is the renderer's demand in the next. And a frozen
+//! copy of a pass's texture (the inspector's pinned snapshot).
 
 use std::collections::{BTreeSet, HashMap};
 
@@ -146,4 +147,23 @@ impl Views {
         }
         Some(Shown { id: view.id, size })
     }
+}
+
+/// A copy of `texture` that later frames do not change.
+pub fn copy_texture(workbench: &Workbench, texture: &wgpu::Texture) -> wgpu::Texture {
+    let device = &workbench.gpu.device;
+    let copy = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("pinned snapshot"),
+        size: texture.size(),
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: texture.format(),
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_texture(texture.as_image_copy(), copy.as_image_copy(), texture.size());
+    workbench.gpu.queue.submit([encoder.finish()]);
+    copy
 }
