@@ -243,32 +243,21 @@ fn evaluate_all_kinds(
     renderer.render(gpu).expect("renders");
     let mut evaluated = std::collections::BTreeMap::new();
     for pass in built.passes.iter().filter(|pass| pass.filter.is_some() || pass.compute.is_some()) {
-        let capture = renderer.capture(gpu, &pass.name).expect("captures");
-        let source = shaderlab::shader::load_shader(&capture.shader, &job.base_dir).expect("loads");
-        let inputs = PassInputs {
-            scene: None,
-            compute: capture.compute,
-            frame: bytemuck::bytes_of(&capture.frame).to_vec(),
-            params: capture.params.clone(),
-            textures: capture
-                .inputs
-                .iter()
-                .map(|(data, linear)| BoundTexture {
-                    width: data.width,
-                    height: data.height,
-                    texels: data.texels.clone(),
-                    linear: *linear,
-                })
-                .collect(),
-            size: capture.size,
-        };
+        let (inputs, source) =
+            shaderlab::job::fragment_inputs(gpu, &renderer, &pass.name, &job.base_dir).expect("captures");
         let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
         let exact = shaderlab::debug::reference_pass(&program).expect("evaluates").image;
-        let images = capture.inputs.iter().map(|(data, _)| shaderlab::reference::Image64::from(data)).collect();
-        evaluated.insert(
-            pass.name.clone(),
-            Evaluated { inputs: images, exact, params: pass.params.clone(), compute: capture.compute },
-        );
+        let images = inputs
+            .textures
+            .iter()
+            .map(|texture| shaderlab::reference::Image64 {
+                width: texture.width,
+                height: texture.height,
+                texels: texture.texels.iter().map(|texel| texel.map(f64::from)).collect(),
+            })
+            .collect();
+        let compute = inputs.compute;
+        evaluated.insert(pass.name.clone(), Evaluated { inputs: images, exact, params: pass.params.clone(), compute });
     }
     evaluated
 }
