@@ -127,9 +127,7 @@ impl<'a> PassProgram<'a> {
         let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &Default::default())
             .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
         let module: naga::Module = Cow::into_owned(module);
-        if !module.entry_points.iter().any(|entry| entry.name == stage.1 && entry.stage == stage.0) {
-            return Err(DebugError::Pass(format!("the shader has no {:?} entry point {}", stage.0, stage.1)));
-        }
+        entry_point(&module, stage)?;
         let globals = bind_globals(&module, inputs);
         let literals = machine::written_literals(&module, &composed.text);
         Ok(Self { composed, module, globals, literals, inputs })
@@ -139,22 +137,9 @@ impl<'a> PassProgram<'a> {
     /// there, or the compute invocation whose global id it is (its result
     /// is what it stores at that texel); `trace` records the named values.
     pub fn run(&self, pixel: (u32, u32), trace: bool) -> Result<PixelDebug, DebugError> {
-        let stage = Self::stage(self.inputs);
-        let entry = self
-            .module
-            .entry_points
-            .iter()
-            .find(|entry| entry.name == stage.1 && entry.stage == stage.0)
-            .ok_or_else(|| DebugError::Pass(format!("the shader has no entry point {}", stage.1)))?;
+        let entry = entry_point(&self.module, Self::stage(self.inputs))?;
         let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
-        let mut machine = Machine::new(
-            &self.module,
-            &self.composed,
-            self.globals.clone(),
-            &self.inputs.textures,
-            &self.literals,
-            trace,
-        );
+        let mut machine = self.machine(trace);
         let arguments = match &self.inputs.scene {
             Some(geometry) => self.interpolated_arguments(entry, geometry, pixel, span)?,
             None => entry_arguments(&machine, entry, self.inputs.size, pixel, span)?,
@@ -175,6 +160,11 @@ impl<'a> PassProgram<'a> {
 }
 
 impl PassProgram<'_> {
+    /// A fresh interpreter over the program, `trace` recording named values.
+    fn machine(&self, trace: bool) -> Machine<'_> {
+        Machine::new(&self.module, &self.composed, self.globals.clone(), &self.inputs.textures, &self.literals, trace)
+    }
+
     /// A scene pass's `fs_main` arguments at `pixel`: `vs_main` run at the
     /// covering triangle's vertices, its outputs interpolated there.
     fn interpolated_arguments(
@@ -188,20 +178,8 @@ impl PassProgram<'_> {
         let Some(Some((triangle, barycentric))) = geometry.coverage.get((y * width + x) as usize).copied() else {
             return Err(DebugError::Pass(format!("no triangle covers texel {x},{y}: it holds the background colour")));
         };
-        let vertex = self
-            .module
-            .entry_points
-            .iter()
-            .find(|entry| entry.name == "vs_main" && entry.stage == naga::ShaderStage::Vertex)
-            .ok_or_else(|| DebugError::Pass("the shader has no @vertex fn vs_main".into()))?;
-        let mut machine = Machine::new(
-            &self.module,
-            &self.composed,
-            self.globals.clone(),
-            &self.inputs.textures,
-            &self.literals,
-            false,
-        );
+        let vertex = entry_point(&self.module, (naga::ShaderStage::Vertex, "vs_main"))?;
+        let mut machine = self.machine(false);
         let mut outputs = Vec::with_capacity(3);
         for corner in 0..3 {
             let index = geometry.indices.get(3 * triangle + corner).copied().unwrap_or_default() as usize;
@@ -226,6 +204,16 @@ pub fn debug_filter_pixel(
     pixel: (u32, u32),
 ) -> Result<PixelDebug, DebugError> {
     PassProgram::new(source, inputs)?.run(pixel, true)
+}
+
+/// The entry point `name` of `stage`, or why the shader has none.
+fn entry_point<'m>(
+    module: &'m naga::Module,
+    (stage, name): (naga::ShaderStage, &str),
+) -> Result<&'m naga::EntryPoint, DebugError> {
+    module.entry_points.iter().find(|entry| entry.name == name && entry.stage == stage).ok_or_else(|| {
+        DebugError::Pass(format!("the shader has no @{} fn {name}", format!("{stage:?}").to_lowercase()))
+    })
 }
 
 /// Each bound global's value: the uniforms decoded from their bytes, the
