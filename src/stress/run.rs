@@ -147,8 +147,8 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
     let options = JobOptions { size: Some(case.size), sets: case.settings.clone(), model, ..Default::default() };
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(case.preset);
     let outcome = Job::prepare(&path, &options).and_then(|prepared| -> Result<_, JobError> {
-        let outputs = prepared.enabled_passes()?;
         let built = prepared.expanded()?;
+        let outputs: Vec<String> = built.passes.iter().filter(|p| p.enabled).map(|p| p.name.clone()).collect();
         let mut injected = BTreeMap::new();
         if let Some(hostile) = case.input {
             let scale = prepared.preset.pass("original").map_or(1.0, |p| p.scale);
