@@ -234,7 +234,7 @@ impl Workbench {
         // Every enabled pass is built (a node's too), since the inspector may
         // show any of them; each frame's demand is what the panels showed (`set_demand`).
         let built = crate::effect::expand(preset)?.preset;
-        let outputs = built.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+        let outputs = built.enabled_passes();
         Renderer::new(
             &self.gpu,
             preset,

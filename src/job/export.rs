@@ -152,7 +152,7 @@ fn export_into(
     // Render what was written, not what is in memory: the folder must reproduce itself.
     let preset = load_preset(&exported)?;
     let built = crate::effect::expand(&preset).map_err(crate::graph::GraphError::from)?.preset;
-    let passes: Vec<String> = built.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect();
+    let passes = built.enabled_passes();
     let request = RenderRequest { outputs: passes.clone(), ..Default::default() };
     let mut renderer = Renderer::new(gpu, &preset, dir, &request)
         .map_err(|error| JobError::Build { preset: exported.clone(), error: Box::new(error) })?;

@@ -133,7 +133,7 @@ impl Job {
     /// The enabled passes as they are built, by name (`--pass all`).
     pub fn enabled_passes(&self) -> Result<Vec<String>, JobError> {
         let built = self.expanded()?;
-        Ok(built.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect())
+        Ok(built.enabled_passes())
     }
 
     /// The passes whose textures `options` ask for.

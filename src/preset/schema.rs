@@ -242,6 +242,11 @@ impl Preset {
         self.passes.iter().find(|pass| pass.name == name)
     }
 
+    /// The names of the enabled passes, in order.
+    pub fn enabled_passes(&self) -> Vec<String> {
+        self.passes.iter().filter(|pass| pass.enabled).map(|pass| pass.name.clone()).collect()
+    }
+
     /// The pass called `name`, to change it.
     pub fn pass_mut(&mut self, name: &str) -> Option<&mut PassDesc> {
         self.passes.iter_mut().find(|pass| pass.name == name)

@@ -148,7 +148,7 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(case.preset);
     let outcome = Job::prepare(&path, &options).and_then(|prepared| -> Result<_, JobError> {
         let built = prepared.expanded()?;
-        let outputs: Vec<String> = built.passes.iter().filter(|p| p.enabled).map(|p| p.name.clone()).collect();
+        let outputs = built.enabled_passes();
         let mut injected = BTreeMap::new();
         if let Some(hostile) = case.input {
             let scale = prepared.preset.pass("original").map_or(1.0, |p| p.scale);
