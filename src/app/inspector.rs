@@ -373,7 +373,10 @@ impl Inspector {
                     ui.selectable_value(&mut split.b, Compare::Snapshot, "pinned snapshot");
                 }
             });
-            if ui.button("Pin snapshot of A").clicked()
+            // A pass the frame under way has still to write would be pinned half drawn.
+            let drawn = !workbench.renderer().is_some_and(|r| r.is_pending(&split.a));
+            let pin = ui.add_enabled(drawn, egui::Button::new("Pin snapshot of A"));
+            if pin.on_disabled_hover_text("A is being rendered").clicked()
                 && let Some(texture) = workbench.renderer().and_then(|r| r.texture(&split.a))
             {
                 self.snapshot = Some((split.a.clone(), super::views::copy_texture(workbench, texture)));

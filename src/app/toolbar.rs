@@ -163,6 +163,11 @@ pub fn toolbar(
 
 pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
     ui.horizontal(|ui| {
+        if let Some((done, total)) = workbench.renderer().and_then(|renderer| renderer.frame_progress()) {
+            ui.spinner();
+            ui.label(format!("rendering a frame: {done} of {total} passes done; the views show the last one"));
+            ui.separator();
+        }
         match &workbench.last_report {
             Some(report) => {
                 let count = |status| report.passes.iter().filter(|p| p.status == status).count();

@@ -80,7 +80,9 @@ impl Views {
     }
 
     /// The texture for the place `slot` showing `pass` with `settings`,
-    /// drawn if anything changed; `None` if the pass has no texture.
+    /// drawn if anything changed; `None` if the pass has no texture. While a
+    /// frame under way has still to write the pass, the place keeps what it
+    /// last drew (nothing where it drew nothing yet): never half a picture.
     pub fn show(
         &mut self,
         slot: &str,
@@ -90,7 +92,14 @@ impl Views {
         render_state: &egui_wgpu::RenderState,
     ) -> Option<Shown> {
         self.shown.insert(pass.to_string());
-        let source = workbench.renderer()?.texture(pass)?;
+        let renderer = workbench.renderer()?;
+        if renderer.is_pending(pass) {
+            self.drawn_slots.insert(slot.to_string());
+            let view = self.views.get(slot)?;
+            let drew_pass = view.drawn.as_ref().is_some_and(|(_, key, _)| key == pass);
+            return drew_pass.then(|| Shown { id: view.id, size: (view.texture.width(), view.texture.height()) });
+        }
+        let source = renderer.texture(pass)?;
         self.show_texture(slot, pass, source, settings, workbench, render_state)
     }
 

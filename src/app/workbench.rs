@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use super::graph_edits::{self, Refusal};
 use super::history::History;
+use super::pacing::FramePacing;
 use crate::gpu::{GpuContext, TextureData, TextureStats};
 use crate::graph::{FrameReport, GraphError, PassStatus, RenderRequest, Renderer};
 use crate::job::{Job, JobError};
@@ -91,6 +92,8 @@ pub struct Workbench {
     pub generation: u64,
     /// Asked of the user before it happens.
     pub pending: Option<Pending>,
+    /// How much of a frame's GPU work one call of `frame` records.
+    pub pacing: FramePacing,
     /// Undo and redo of the changes to the preset.
     pub history: History,
     /// A file and line the code panel is asked to show (a log line's "show").
@@ -138,6 +141,7 @@ impl Workbench {
             timings: VecDeque::new(),
             generation: 0,
             pending: None,
+            pacing: FramePacing::default(),
             history: History::default(),
             code_request: None,
             debug_request: None,
@@ -376,8 +380,10 @@ impl Workbench {
         }
     }
 
-    /// Handles saved shaders and renders what changed. Returns true when a
-    /// pass ran (the views then need redrawing).
+    /// Handles saved shaders and renders what changed, as much as the
+    /// pacing allows: a frame heavier than that goes on in the next calls,
+    /// with the values it began with. Returns true when a frame ended (the views then
+    /// need redrawing).
     pub fn frame(&mut self) -> bool {
         if let Some(reason) = self.gpu.lost() {
             // Nothing runs on a lost device; say so once. The editor recovers
@@ -396,8 +402,11 @@ impl Workbench {
         if !renderer.needs_frame() {
             return false;
         }
-        match renderer.render(&self.gpu) {
-            Ok(report) => {
+        let rendered = renderer.render_within(&self.gpu, self.pacing.budget_ms());
+        self.pacing.recorded(matches!(rendered, Ok(None)));
+        match rendered {
+            Ok(None) => false,
+            Ok(Some(report)) => {
                 let ran: Vec<(String, f64)> = report
                     .passes
                     .iter()
@@ -421,11 +430,13 @@ impl Workbench {
         }
     }
 
-    /// The texels of pass `name` as of the current generation (read back once per generation).
+    /// The texels of pass `name` as of the current generation (read back
+    /// once per generation). While a frame under way has still to write the
+    /// pass, the texels last read stay (none if there are none).
     pub fn texture_data(&mut self, name: &str) -> Option<&TextureData> {
         let renderer = self.renderer()?;
         let fresh = self.readbacks.get(name).is_some_and(|(generation, _)| *generation == self.generation);
-        if !fresh {
+        if !fresh && !renderer.is_pending(name) {
             let data = renderer.read(&self.gpu, name).ok()?;
             self.readbacks.insert(name.to_string(), (self.generation, data));
         }
@@ -443,13 +454,13 @@ impl Workbench {
         self.texture_data(name).map(TextureData::stats)
     }
 
-    /// The names of the passes that have a texture now, in preset order.
     /// Whether `name` is a pass of the preset or one its effect nodes generate.
     pub fn knows_pass(&self, name: &str) -> bool {
         self.preset().pass(name).is_some()
             || self.renderer().is_some_and(|renderer| renderer.expansion().preset.pass(name).is_some())
     }
 
+    /// The names of the passes that have a texture now, in preset order.
     pub fn shown_passes(&self) -> Vec<String> {
         let Some(renderer) = self.renderer() else { return Vec::new() };
         renderer

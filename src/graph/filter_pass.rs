@@ -3,7 +3,8 @@
 //! (binding 2k) and a sampler (2k + 1).
 
 use super::GraphError;
-use super::shared::{begin_colour_pass, fullscreen_pipeline, inputs_group};
+use super::rows::TargetBand;
+use super::shared::{begin_band_pass, fullscreen_pipeline, inputs_group};
 use super::target::Target;
 use super::uniforms::PassUniforms;
 use super::work::{CompiledShader, PassBuild};
@@ -37,15 +38,15 @@ impl FilterPass {
         })?)
     }
 
-    /// Records the pass into `target`; returns the draws recorded.
+    /// Records the pass over the band's rows of its target; returns the draws recorded.
     pub fn record(
         &self,
         encoder: &mut wgpu::CommandEncoder,
-        target: &Target,
+        band: TargetBand<'_>,
         timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> u32 {
-        let mut render_pass =
-            begin_colour_pass(encoder, &self.label, &target.view, wgpu::Color::TRANSPARENT, None, timestamp_writes);
+        let clear = wgpu::Color::TRANSPARENT;
+        let mut render_pass = begin_band_pass(encoder, &self.label, band, clear, None, timestamp_writes);
         self.uniforms.bind(&mut render_pass);
         render_pass.set_bind_group(2, &self.inputs_group, &[]);
         render_pass.set_pipeline(&self.pipeline);

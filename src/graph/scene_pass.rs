@@ -8,11 +8,11 @@ use std::collections::{BTreeMap, HashMap};
 use super::GraphError;
 use super::mesh_buffers::MeshBuffers;
 use super::ramp::ramp_group;
+use super::rows::TargetBand;
 use super::schedule::Decision;
 use super::shared::{
-    DEPTH_FORMAT, SharedLayouts, begin_colour_pass, colour_target, depth_test, sampler_entry, texture_entry,
+    DEPTH_FORMAT, SharedLayouts, begin_band_pass, colour_target, depth_test, sampler_entry, texture_entry,
 };
-use super::target::Target;
 use super::uniforms::PassUniforms;
 use super::work::{CompiledShader, PassBuild};
 use crate::gpu::GpuContext;
@@ -130,11 +130,12 @@ impl ScenePass {
         }
     }
 
-    /// Records the pass as `decision` says; returns the draws recorded.
+    /// Records the pass over the band's rows of its target as `decision`
+    /// says; returns the draws recorded.
     pub fn record(
         &self,
         encoder: &mut wgpu::CommandEncoder,
-        target: &Target,
+        band: TargetBand<'_>,
         mesh: &MeshBuffers,
         background: [f32; 4],
         decision: &Decision,
@@ -142,8 +143,8 @@ impl ScenePass {
     ) -> u32 {
         let [r, g, b, a] = background.map(f64::from);
         let clear = wgpu::Color { r, g, b, a };
-        let mut render_pass =
-            begin_colour_pass(encoder, &self.label, &target.view, clear, Some(&self.depth_view), timestamp_writes);
+        let depth = Some(&self.depth_view);
+        let mut render_pass = begin_band_pass(encoder, &self.label, band, clear, depth, timestamp_writes);
         let Some(pipelines) = self.variants.get(&decision.variant) else { return 0 };
         self.uniforms.bind(&mut render_pass);
         render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));

@@ -3,6 +3,7 @@
 //! small descriptors each pass kind builds its layouts and passes from.
 
 use super::GraphError;
+use super::rows::TargetBand;
 use super::target::Target;
 use crate::gpu::GpuContext;
 
@@ -178,13 +179,44 @@ pub fn begin_colour_pass<'encoder>(
     depth: Option<&wgpu::TextureView>,
     timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) -> wgpu::RenderPass<'encoder> {
+    begin_render_pass(encoder, label, view, wgpu::LoadOp::Clear(clear), depth, timestamp_writes)
+}
+
+/// Begins a render pass drawing `rows` of `target`: the first band clears
+/// it to `clear`, a later one keeps what the earlier bands drew; the depth
+/// attachment, where one is given, is cleared for every band (a band needs
+/// only its own).
+pub(super) fn begin_band_pass<'encoder>(
+    encoder: &'encoder mut wgpu::CommandEncoder,
+    label: &str,
+    TargetBand { target, rows }: TargetBand<'_>,
+    clear: wgpu::Color,
+    depth: Option<&wgpu::TextureView>,
+    timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'encoder> {
+    let load = if rows.is_first() { wgpu::LoadOp::Clear(clear) } else { wgpu::LoadOp::Load };
+    let mut pass = begin_render_pass(encoder, label, &target.view, load, depth, timestamp_writes);
+    if let Some([x, y, width, height]) = rows.scissor(target.size) {
+        pass.set_scissor_rect(x, y, width, height);
+    }
+    pass
+}
+
+fn begin_render_pass<'encoder>(
+    encoder: &'encoder mut wgpu::CommandEncoder,
+    label: &str,
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+    depth: Option<&wgpu::TextureView>,
+    timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'encoder> {
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
             view,
             depth_slice: None,
             resolve_target: None,
-            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
+            ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
         })],
         depth_stencil_attachment: depth.map(|view| wgpu::RenderPassDepthStencilAttachment {
             view,

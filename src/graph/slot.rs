@@ -28,4 +28,7 @@ pub(super) struct PassSlot {
     pub cleared: bool,
     /// Its texture as the previous frame left it, where a pass reads it so (`NAME@prev`).
     pub history: Option<Target>,
+    /// GPU milliseconds per row of its target the last time it ran, where
+    /// timed: how a frame spread over UI frames sizes its bands.
+    pub ms_per_row: Option<f64>,
 }

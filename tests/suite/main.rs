@@ -18,6 +18,7 @@ mod imports;
 mod incremental;
 mod invalid_shaders;
 mod monkey;
+mod pacing;
 mod presets;
 mod reload;
 mod shading_reference;

@@ -41,6 +41,9 @@ impl Renderer {
         request: RenderRequest,
         mut old: Option<&mut Renderer>,
     ) -> Result<Self, GraphError> {
+        if let Some(old) = old.as_mut() {
+            old.abandon_frame(gpu);
+        }
         let built = expand(&authored)?;
         let preset = &built.preset;
         let injected: BTreeSet<String> = request.injected.keys().cloned().collect();
@@ -79,6 +82,8 @@ impl Renderer {
             frame_index: 0,
             pointer: [0.0; 4],
             probe_pipeline: None,
+            in_progress: None,
+            deferred: BTreeSet::new(),
             plan,
             authored,
             built,

@@ -62,6 +62,7 @@ impl Renderer {
     /// Back to the first frame: time 0, the counter 0, and every texture
     /// read as a previous frame (`NAME@prev`) zero again.
     pub fn reset_frames(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
+        self.abandon_frame(gpu);
         self.frame_index = 0;
         self.set_time(0.0);
         let histories: Vec<(&str, &Target)> = self
@@ -107,6 +108,8 @@ impl Renderer {
             return Ok(());
         }
         if scene.model != self.built.preset.scene.model && self.mesh.is_some() {
+            // The frame under way draws the old mesh: it cannot go on with the new one.
+            self.abandon_frame(gpu);
             self.mesh = Some(upload_mesh(gpu, &load_model(&scene.model, &self.base_dir)?)?);
         }
         self.built.preset.scene = scene.clone();
@@ -179,13 +182,39 @@ impl Renderer {
             .as_ref()
             .and_then(PassWork::uniforms)
             .ok_or_else(|| GraphError::pass(pass, "it has no parameters in this plan"))?;
-        uniforms.write_params(gpu, pass, &values)?;
-        if let Some(PassWork::Scene(scene)) = &mut slot.work {
-            scene.update_ramp(gpu, &self.shared, &values);
-        }
+        uniforms.layout.pack(&values).map_err(|error| GraphError::Param { pass: pass.clone(), error })?;
         self.built.preset.passes[index].params = values;
         slot.dirty = true;
+        if self.frame_under_way() {
+            self.deferred.insert(index);
+            Ok(())
+        } else {
+            self.write_values(gpu, index)
+        }
+    }
+
+    /// Writes built pass `index`'s values to its uniform buffer (and a toon
+    /// ramp to its texture).
+    fn write_values(&mut self, gpu: &GpuContext, index: usize) -> Result<(), GraphError> {
+        let pass = &self.built.preset.passes[index];
+        let Some(work) = &mut self.slots[index].work else { return Ok(()) };
+        if let Some(uniforms) = work.uniforms() {
+            uniforms.write_params(gpu, &pass.name, &pass.params)?;
+        }
+        if let PassWork::Scene(scene) = work {
+            scene.update_ramp(gpu, &self.shared, &pass.params);
+        }
         Ok(())
+    }
+
+    /// Writes the values that changed while a frame was under way, now that it is over.
+    pub(super) fn write_deferred(&mut self, gpu: &GpuContext) {
+        for index in std::mem::take(&mut self.deferred) {
+            if let Err(error) = self.write_values(gpu, index) {
+                // Checked when set: a failure here is the device's, and the next frame reports it.
+                log::error!("{error}");
+            }
+        }
     }
 
     /// Takes `authored`, whose effect nodes' parameters changed, with the
@@ -239,6 +268,8 @@ impl Renderer {
     /// retyped is reset to its default; each such change is returned as a warning.
     pub fn reload_pass(&mut self, gpu: &GpuContext, name: &str) -> Result<Vec<String>, GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        // The bands of the frame under way came from the old pipeline.
+        self.abandon_frame(gpu);
         let pass = &self.built.preset.passes[index];
         let Ok(Some((shader, interface))) = pass.shader() else { return Ok(Vec::new()) };
         let shader = shader.to_string();

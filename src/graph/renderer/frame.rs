@@ -1,16 +1,42 @@
-//! One frame: the schedule decides what each pass does, the variants a run
-//! needs are compiled, then each pass records itself in plan order (with a
-//! timestamp pair around it) into one submission; the timings and the zero
-//! probes are read back after it.
+//! One frame: the schedule decides what each pass does when the frame
+//! begins, then each pass records itself in plan order (a timestamp pair
+//! around it), and the timings and zero probes are read back.
+//!
+//! A frame is recorded in chunks. `render` records every pass at once, as
+//! the command line wants; `render_within` records only what fits a budget
+//! of GPU time (a pass too heavy for it a band of rows at a time, see
+//! `pace.rs`), so the editor's UI never waits on more than that while a
+//! heavy chain renders over several UI frames. The frame renders the values
+//! it began with: a parameter changed meanwhile is written to the GPU when
+//! it ends and reruns its pass in the next frame, so only the latest state
+//! is rendered, never each intermediate one.
 
 use std::time::Instant;
 
+use super::pace::{Band, next_band};
 use super::{FrameReport, PassReport, Renderer};
 use crate::gpu::GpuContext;
+use crate::graph::FrameUniform;
+use crate::graph::GraphError;
+use crate::graph::rows::TargetBand;
 use crate::graph::schedule::{Action, PassFacts, Schedule, WorkKind, schedule};
 use crate::graph::work::PassWork;
-use crate::graph::{FrameUniform, GraphError};
-use crate::preset::input_pass;
+use crate::preset::{SceneSettings, input_pass};
+
+/// A frame begun and not finished: what it decided, the values its `Frame`
+/// uniform carries, and how far its recording has got.
+pub(super) struct FrameInProgress {
+    schedule: Schedule,
+    reports: Vec<PassReport>,
+    scene: SceneSettings,
+    time: f32,
+    frame_index: u32,
+    pointer: [f32; 4],
+    /// The place in the plan's order of the next pass to record, and the first row it has left.
+    next: usize,
+    row: u32,
+    started: Instant,
+}
 
 impl Renderer {
     /// What the scheduler needs to know of each pass now.
@@ -44,10 +70,32 @@ impl Renderer {
         schedule(&self.plan.order, &self.facts(), &self.demanded)
     }
 
-    /// True when a pass that is wanted changed since the last frame, so
-    /// `render` has work to do.
+    /// True when a frame is under way, or a pass that is wanted changed
+    /// since the last one, so `render` has work to do.
     pub fn needs_frame(&self) -> bool {
-        self.schedule().has_work()
+        self.in_progress.is_some() || self.schedule().has_work()
+    }
+
+    /// How far the frame under way has got: passes recorded whole, of
+    /// those it runs or clears. `None` between frames.
+    pub fn frame_progress(&self) -> Option<(usize, usize)> {
+        let progress = self.in_progress.as_ref()?;
+        let changes = |action: &Action| matches!(action, Action::Run | Action::Clear);
+        let total =
+            self.plan.order.iter().filter(|&&index| changes(&progress.schedule.decisions[index].action)).count();
+        let done = self.plan.order[..progress.next]
+            .iter()
+            .filter(|&&index| changes(&progress.schedule.decisions[index].action))
+            .count();
+        Some((done, total))
+    }
+
+    /// True when the frame under way will still write pass `name`'s texture:
+    /// until it has, the texture may hold half of the new picture.
+    pub fn is_pending(&self, name: &str) -> bool {
+        let (Some(progress), Some(index)) = (&self.in_progress, self.index_of(name)) else { return false };
+        let changes = matches!(progress.schedule.decisions[index].action, Action::Run | Action::Clear);
+        changes && self.plan.order[progress.next..].contains(&index)
     }
 
     /// Each pass's report as the schedule decided it, before it runs.
@@ -85,99 +133,229 @@ impl Renderer {
         }
     }
 
-    /// Runs the passes that changed since the last frame, and those downstream.
+    /// Runs the passes that changed since the last frame, and those
+    /// downstream, all at once (finishing a frame `render_within` began).
     pub fn render(&mut self, gpu: &GpuContext) -> Result<FrameReport, GraphError> {
-        let start = Instant::now();
+        loop {
+            if let Some(report) = self.render_within(gpu, None)? {
+                return Ok(report);
+            }
+        }
+    }
+
+    /// Records the next chunk of the frame, beginning one where none is
+    /// under way: with `budget_ms`, only the work estimated to fit in that
+    /// many milliseconds of GPU time (at least one band), else all of it.
+    /// Waits for the chunk, and returns the frame's report once it is done.
+    pub fn render_within(
+        &mut self,
+        gpu: &GpuContext,
+        budget_ms: Option<f64>,
+    ) -> Result<Option<FrameReport>, GraphError> {
+        if self.in_progress.is_none() {
+            self.begin_frame(gpu)?;
+        }
+        match self.record_chunk(gpu, budget_ms) {
+            Ok(true) => Ok(Some(self.finish_frame(gpu))),
+            Ok(false) => Ok(None),
+            Err(error) => {
+                self.abandon_frame(gpu);
+                Err(error)
+            }
+        }
+    }
+
+    /// Decides the frame, takes the values it renders with and compiles the
+    /// specialisations its scene passes need. The passes it will run count
+    /// as clean from here: a change made while it is under way marks its
+    /// pass again, for the next frame.
+    fn begin_frame(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
         let schedule = self.schedule();
-        let mut reports = self.reports(&schedule);
-        // The specialisation each scene pass that runs needs, compiled before recording.
         for (slot, decision) in self.slots.iter_mut().zip(&schedule.decisions) {
             if let (Action::Run, Some(PassWork::Scene(scene))) = (decision.action, &mut slot.work) {
                 scene.ensure_variant(gpu, &decision.variant)?;
             }
         }
+        for (slot, still_dirty) in self.slots.iter_mut().zip(&schedule.still_dirty) {
+            slot.dirty = *still_dirty;
+        }
+        self.in_progress = Some(FrameInProgress {
+            reports: self.reports(&schedule),
+            schedule,
+            scene: self.built.preset.scene.clone(),
+            time: self.time,
+            frame_index: self.frame_index,
+            pointer: self.pointer,
+            next: 0,
+            row: 0,
+            started: Instant::now(),
+        });
+        Ok(())
+    }
 
-        let mut timed = Vec::new();
-        let mut probed = Vec::new();
-        let command_buffer = gpu.scoped("recording the frame", |device| {
+    /// Records, submits and waits for the next chunk; true when it ended the frame.
+    fn record_chunk(&mut self, gpu: &GpuContext, budget_ms: Option<f64>) -> Result<bool, GraphError> {
+        let Some(mut progress) = self.in_progress.take() else { return Ok(true) };
+        let recorded = self.record_bands(gpu, &mut progress, budget_ms);
+        self.in_progress = Some(progress);
+        let (command_buffer, bands, finished) = recorded?;
+        gpu.scoped("running the frame", |_| gpu.queue.submit([command_buffer]))?;
+        let times = match &self.timer {
+            Some(timer) => timer.read_ms(gpu, bands.iter().filter(|band| band.timed).count() as u32)?,
+            None => {
+                gpu.wait_idle()?;
+                Vec::new()
+            }
+        };
+        let progress = self.in_progress.as_mut().ok_or_else(|| GraphError::pass("frame", "it was dropped"))?;
+        let mut times = times.into_iter();
+        for band in &bands {
+            let slot = &mut self.slots[band.index];
+            if let Some(ms) = band.timed.then(|| times.next()).flatten() {
+                let report = &mut progress.reports[band.index];
+                report.ms = Some(report.ms.unwrap_or(0.0) + ms);
+                slot.ms_per_row = Some(ms / f64::from(band.rows.len().max(1)));
+            }
+            // Read a frame late: the next frame's skips follow what this one found.
+            // A probe that cannot be read counts as having found colour: never a skip.
+            if band.probed {
+                slot.probed_zero = slot.probe.as_ref().is_some_and(|probe| probe.read_all_zero(gpu).unwrap_or(false));
+            }
+        }
+        Ok(finished)
+    }
+
+    /// Records the bands of the chunk: as many as the budget allows, each
+    /// pass that finishes followed by its zero probe, and the frame's history
+    /// copies after its last pass. Returns the commands, the bands and whether the frame is recorded whole.
+    fn record_bands(
+        &mut self,
+        gpu: &GpuContext,
+        progress: &mut FrameInProgress,
+        budget_ms: Option<f64>,
+    ) -> Result<(wgpu::CommandBuffer, Vec<Band>, bool), GraphError> {
+        gpu.scoped("recording the frame", |device| {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-            for &index in &self.plan.order {
-                let decision = &schedule.decisions[index];
+            let mut bands: Vec<Band> = Vec::new();
+            let mut spent_ms = 0.0;
+            while progress.next < self.plan.order.len() {
+                let index = self.plan.order[progress.next];
+                let decision = &progress.schedule.decisions[index];
                 let slot = &mut self.slots[index];
-                let (Some(target), Some(work)) = (&slot.target, &slot.work) else { continue };
+                let (Some(target), Some(work)) = (&slot.target, &slot.work) else {
+                    progress.next += 1;
+                    continue;
+                };
                 match decision.action {
                     Action::Clear => {
                         // Zero in, zero out: a clear instead of the pass, once.
                         target.record_clear(&mut encoder, &self.built.preset.passes[index].name);
                         slot.cleared = true;
+                        progress.next += 1;
                         continue;
                     }
-                    Action::Run => {}
-                    _ => continue,
+                    Action::Run if work.uniforms().is_some() => {}
+                    _ => {
+                        progress.next += 1;
+                        continue;
+                    }
                 }
-                slot.cleared = false;
-                let Some(uniforms) = work.uniforms() else { continue };
-                uniforms.write_frame(
-                    gpu,
-                    &FrameUniform {
-                        frame_index: self.frame_index,
-                        pointer: self.pointer,
-                        ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
-                    },
-                );
-                let timer = self.timer.as_ref().filter(|timer| (timed.len() as u32) < timer.capacity());
-                let slot_index = timed.len() as u32;
-                let timestamp_writes = timer.map(|timer| timer.writes(slot_index));
-                if timer.is_some() {
-                    timed.push(index);
+                let timed_so_far = bands.iter().filter(|band| band.timed).count() as u32;
+                let timer = self.timer.as_ref().filter(|timer| timed_so_far < timer.capacity());
+                let bandable = !matches!(work, PassWork::Compute(_));
+                let Some((rows, cost_ms)) = next_band(
+                    target.size,
+                    progress.row,
+                    bandable,
+                    slot.ms_per_row,
+                    budget_ms.map(|budget| (budget - spent_ms, bands.is_empty())),
+                ) else {
+                    break;
+                };
+                if progress.row == 0 {
+                    slot.cleared = false;
+                    if let Some(uniforms) = work.uniforms() {
+                        let frame =
+                            FrameUniform::new(&progress.scene, target.size, self.built.preset.size, progress.time);
+                        let frame =
+                            FrameUniform { frame_index: progress.frame_index, pointer: progress.pointer, ..frame };
+                        uniforms.write_frame(gpu, &frame);
+                    }
                 }
-                reports[index].draws = match work {
+                let slot_index = timed_so_far;
+                let band = TargetBand { target, rows: &rows };
+                let draws = match work {
                     PassWork::Scene(scene) => match &self.mesh {
                         Some(mesh) => scene.record(
                             &mut encoder,
-                            target,
+                            band,
                             mesh,
-                            self.built.preset.scene.background,
+                            progress.scene.background,
                             decision,
-                            timestamp_writes,
+                            timer.map(|timer| timer.writes(slot_index)),
                         ),
                         None => 0,
                     },
-                    PassWork::Filter(filter) => filter.record(&mut encoder, target, timestamp_writes),
+                    PassWork::Filter(filter) => {
+                        filter.record(&mut encoder, band, timer.map(|timer| timer.writes(slot_index)))
+                    }
                     PassWork::Compute(compute) => {
                         compute.record(&mut encoder, target, timer.map(|timer| timer.compute_writes(slot_index)))
                     }
                     PassWork::Source => 0,
                 };
-                if let (Some(probe), Some(pipeline)) = (&slot.probe, &self.probe_pipeline) {
+                progress.reports[index].draws = draws;
+                spent_ms += cost_ms;
+                progress.row = rows.0.end;
+                let finished_pass = progress.row >= target.size.1;
+                let probed = finished_pass && slot.probe.is_some() && self.probe_pipeline.is_some();
+                if let (true, Some(probe), Some(pipeline)) = (probed, &slot.probe, &self.probe_pipeline) {
                     pipeline.record(&mut encoder, probe);
-                    probed.push(index);
+                }
+                bands.push(Band { index, rows, timed: timer.is_some(), probed });
+                if finished_pass {
+                    progress.next += 1;
+                    progress.row = 0;
                 }
             }
-            self.record_history(&mut encoder, &schedule);
+            let finished = progress.next >= self.plan.order.len();
+            if finished {
+                self.record_history(&mut encoder, &progress.schedule);
+            }
             if let Some(timer) = &self.timer {
-                timer.resolve(&mut encoder, timed.len() as u32);
+                timer.resolve(&mut encoder, bands.iter().filter(|band| band.timed).count() as u32);
             }
-            encoder.finish()
-        })?;
-        gpu.scoped("running the frame", |_| gpu.queue.submit([command_buffer]))?;
-        if let Some(timer) = &self.timer {
-            let times = timer.read_ms(gpu, timed.len() as u32)?;
-            for (index, ms) in timed.iter().zip(times) {
-                reports[*index].ms = Some(ms);
+            (encoder.finish(), bands, finished)
+        })
+        .map_err(GraphError::from)
+    }
+
+    /// Ends the frame: its report, and the values changed while it was under way written for the next.
+    fn finish_frame(&mut self, gpu: &GpuContext) -> FrameReport {
+        self.write_deferred(gpu);
+        match self.in_progress.take() {
+            Some(progress) => {
+                FrameReport { passes: progress.reports, wall_ms: progress.started.elapsed().as_secs_f64() * 1e3 }
             }
-        } else {
-            gpu.wait_idle()?;
+            None => FrameReport { passes: Vec::new(), wall_ms: 0.0 },
         }
-        // Read a frame late: the next frame's skips follow what this one found.
-        // A probe that cannot be read counts as having found colour: never a skip.
-        for index in probed {
-            let slot = &mut self.slots[index];
-            slot.probed_zero = slot.probe.as_ref().is_some_and(|probe| probe.read_all_zero(gpu).unwrap_or(false));
+    }
+
+    /// Drops the frame under way (before a change it cannot render through:
+    /// a rebuilt pass, a new mesh, a failed chunk): every pass it had still
+    /// to write is marked changed, so the next frame renders it.
+    pub(super) fn abandon_frame(&mut self, gpu: &GpuContext) {
+        let Some(progress) = self.in_progress.take() else { return };
+        for &index in &self.plan.order[progress.next..] {
+            if matches!(progress.schedule.decisions[index].action, Action::Run | Action::Clear) {
+                self.slots[index].dirty = true;
+            }
         }
-        for (slot, still_dirty) in self.slots.iter_mut().zip(schedule.still_dirty) {
-            slot.dirty = still_dirty;
-        }
-        Ok(FrameReport { passes: reports, wall_ms: start.elapsed().as_secs_f64() * 1e3 })
+        self.write_deferred(gpu);
+    }
+
+    /// True while a frame is under way (its values must not change on the GPU).
+    pub(super) fn frame_under_way(&self) -> bool {
+        self.in_progress.is_some()
     }
 }

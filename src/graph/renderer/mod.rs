@@ -12,6 +12,7 @@ mod build;
 mod capture;
 mod edit;
 mod frame;
+mod pace;
 
 pub use capture::PassCapture;
 
@@ -103,6 +104,11 @@ pub struct Renderer {
     /// The pointer as `Frame` carries it.
     pointer: [f32; 4],
     probe_pipeline: Option<ZeroProbePipeline>,
+    /// The frame being recorded over several calls (`render_within`), if any.
+    in_progress: Option<frame::FrameInProgress>,
+    /// Passes whose values changed while a frame was under way: written to
+    /// the GPU once it ends, so that it renders the values it began with.
+    deferred: BTreeSet<usize>,
 }
 
 impl Renderer {
