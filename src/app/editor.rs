@@ -368,8 +368,10 @@ impl eframe::App for EditorApp {
                 code: &mut self.code,
                 debug: &mut self.debug,
             };
+            let mut style = Style::from_egui(ui.style());
+            style.tab.tab_body.bg_fill = egui::Color32::TRANSPARENT;
             DockArea::new(&mut self.dock)
-                .style(Style::from_egui(ui.style()))
+                .style(style)
                 .show_leaf_close_all_buttons(false)
                 .show_close_buttons(false)
                 .show_inside(ui, &mut panels);
