@@ -5,6 +5,7 @@
 //! argument, `let`, `var` store and call result, with its line.
 
 use super::value::{Place, Root, Scalar, Value};
+use super::workgroup::Workgroup;
 use super::{DebugError, Fault, Location, TraceEntry};
 use crate::shader::ComposedShader;
 
@@ -74,6 +75,8 @@ pub struct Machine<'m> {
     pub fault: Option<Fault>,
     /// What a compute pass stored, by texel.
     pub stores: Vec<((i64, i64), Value)>,
+    /// The workgroup whose memory and barriers this invocation shares, if it shares any.
+    workgroup: Option<&'m Workgroup>,
     steps: usize,
 }
 
@@ -96,7 +99,28 @@ impl<'m> Machine<'m> {
             trace: Vec::new(),
             fault: None,
             stores: Vec::new(),
+            workgroup: None,
             steps: 0,
+        }
+    }
+
+    /// The same, one invocation of `workgroup`, sharing its memory and barriers.
+    pub fn in_workgroup(self, workgroup: &'m Workgroup) -> Self {
+        Self { workgroup: Some(workgroup), ..self }
+    }
+
+    /// True where `global` is a `var<workgroup>` this invocation shares.
+    fn shared(&self, global: naga::Handle<naga::GlobalVariable>) -> bool {
+        self.workgroup.is_some() && self.module.global_variables[global].space == naga::AddressSpace::WorkGroup
+    }
+
+    /// Waits at a barrier for the rest of the workgroup; alone, there is nothing to wait for.
+    fn barrier(&self) -> Result<(), DebugError> {
+        match self.workgroup {
+            Some(workgroup) => workgroup
+                .barrier()
+                .map_err(|_| DebugError::Pass("another invocation of the workgroup failed before a barrier".into())),
+            None => Ok(()),
         }
     }
 
@@ -238,7 +262,7 @@ impl<'m> Machine<'m> {
                     Root::Global(global) => self.module.global_variables[global].name.clone(),
                 };
                 self.store(frame, &place, value.clone(), span)?;
-                if let Some(name) = name {
+                if let (Some(name), true) = (name, self.tracing) {
                     // The whole variable after the store, as a person reads `v.x = 1.0`.
                     let whole = self.load(frame, &Place { root: place.root, path: Vec::new() }, span)?;
                     self.record(&name, &whole, span);
@@ -258,30 +282,61 @@ impl<'m> Machine<'m> {
                 }
                 Ok(Flow::Next)
             }
-            S::ControlBarrier(_) | S::MemoryBarrier(_) => Err(self.unsupported("a barrier", span)),
-            S::ImageStore { image, coordinate, array_index: None, value } => {
-                if self.eval(frame, *image)? != Value::Output {
-                    return Err(self.unsupported("textureStore to a texture other than the pass's output", span));
-                }
-                let at = match self.eval(frame, *coordinate)?.components() {
-                    Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),
-                    Some([Scalar::Sint(x), Scalar::Sint(y)]) => (i64::from(*x), i64::from(*y)),
-                    _ => {
-                        return Err(
-                            self.unsupported("textureStore at a coordinate that is not a vec2 of integers", span)
-                        );
-                    }
-                };
-                let value = self.eval(frame, *value)?;
-                self.record("textureStore", &value, span);
-                self.stores.push((at, value));
+            S::ControlBarrier(_) | S::MemoryBarrier(_) => {
+                self.barrier()?;
                 Ok(Flow::Next)
+            }
+            S::ImageStore { image, coordinate, array_index: None, value } => {
+                self.image_store(frame, *image, *coordinate, *value, span)
             }
             S::ImageStore { .. } => Err(self.unsupported("textureStore to a texture array", span)),
             S::Atomic { .. } | S::ImageAtomic { .. } => Err(self.unsupported("an atomic operation", span)),
-            S::WorkGroupUniformLoad { .. } => Err(self.unsupported("workgroupUniformLoad", span)),
+            S::WorkGroupUniformLoad { pointer, result } => {
+                let value = self.workgroup_uniform_load(frame, *pointer, span)?;
+                frame.values[result.index()] = Some(value);
+                Ok(Flow::Next)
+            }
             _ => Err(self.unsupported("this statement (ray queries, subgroups, cooperative matrices)", span)),
         }
+    }
+
+    /// `textureStore` to the pass's output: kept by texel as the compute pass's result.
+    fn image_store(
+        &mut self,
+        frame: &mut CallFrame<'m>,
+        image: naga::Handle<naga::Expression>,
+        coordinate: naga::Handle<naga::Expression>,
+        value: naga::Handle<naga::Expression>,
+        span: naga::Span,
+    ) -> Result<Flow, DebugError> {
+        if self.eval(frame, image)? != Value::Output {
+            return Err(self.unsupported("textureStore to a texture other than the pass's output", span));
+        }
+        let at = match self.eval(frame, coordinate)?.components() {
+            Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),
+            Some([Scalar::Sint(x), Scalar::Sint(y)]) => (i64::from(*x), i64::from(*y)),
+            _ => return Err(self.unsupported("textureStore at a coordinate that is not a vec2 of integers", span)),
+        };
+        let value = self.eval(frame, value)?;
+        self.record("textureStore", &value, span);
+        self.stores.push((at, value));
+        Ok(Flow::Next)
+    }
+
+    /// `workgroupUniformLoad`: a barrier, the load, and a barrier again.
+    fn workgroup_uniform_load(
+        &mut self,
+        frame: &mut CallFrame<'m>,
+        pointer: naga::Handle<naga::Expression>,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
+        self.barrier()?;
+        let Value::Pointer(place) = self.eval(frame, pointer)? else {
+            return Err(self.unsupported("workgroupUniformLoad of something that is not a pointer", span));
+        };
+        let value = self.load(frame, &place, span)?;
+        self.barrier()?;
+        Ok(value)
     }
 
     fn condition(
@@ -327,27 +382,24 @@ impl<'m> Machine<'m> {
 
     /// The value at `place`.
     pub(super) fn load(&self, frame: &CallFrame<'m>, place: &Place, span: naga::Span) -> Result<Value, DebugError> {
-        let mut value = match place.root {
-            Root::Local(local) => frame.locals[local.index()].clone(),
-            Root::Global(global) => match self.globals[global.index()].clone() {
-                Some(value) => value,
+        let read = match place.root {
+            Root::Local(local) => read_at(&frame.locals[local.index()], &place.path),
+            Root::Global(global) if self.shared(global) => match self.workgroup {
+                Some(workgroup) => workgroup.with_memory(|memory| match &memory[global.index()] {
+                    Some(value) => read_at(value, &place.path),
+                    None => Err("workgroup memory of this type"),
+                }),
+                None => Err("workgroup memory of this type"),
+            },
+            Root::Global(global) => match &self.globals[global.index()] {
+                Some(value) => read_at(value, &place.path),
                 None if self.module.global_variables[global].space == naga::AddressSpace::WorkGroup => {
-                    return Err(self.unsupported("workgroup memory (var<workgroup>)", span));
+                    Err("workgroup memory (var<workgroup>)")
                 }
-                None => return Err(self.unsupported("a global variable the pass does not bind", span)),
+                None => Err("a global variable the pass does not bind"),
             },
         };
-        for &index in &place.path {
-            value = match value {
-                Value::Composite(mut members) if index < members.len() => members.swap_remove(index),
-                Value::Vector(components) if index < components.len() => Value::scalar(components[index]),
-                Value::Matrix(columns) if index < columns.len() => {
-                    Value::Vector(columns[index].iter().map(|&num| super::value::Scalar::Float(num)).collect())
-                }
-                _ => return Err(self.unsupported("an access out of bounds", span)),
-            };
-        }
-        Ok(value)
+        read.map_err(|what| self.unsupported(what, span))
     }
 
     fn store(
@@ -357,34 +409,66 @@ impl<'m> Machine<'m> {
         new: Value,
         span: naga::Span,
     ) -> Result<(), DebugError> {
-        let Root::Local(local) = place.root else {
-            return Err(self.unsupported("a store to a global variable", span));
+        let stored = match place.root {
+            Root::Local(local) => assign(&mut frame.locals[local.index()], &place.path, new),
+            Root::Global(global) if self.shared(global) => match self.workgroup {
+                Some(workgroup) => workgroup.with_memory(|memory| match &mut memory[global.index()] {
+                    Some(value) => assign(value, &place.path, new),
+                    None => Err("a store to workgroup memory of this type"),
+                }),
+                None => Err("a store to a global variable"),
+            },
+            Root::Global(_) => Err("a store to a global variable"),
         };
-        let (last, inner) = match place.path.split_last() {
-            Some((last, inner)) => (Some(*last), inner),
-            None => (None, &[][..]),
-        };
-        let mut value = &mut frame.locals[local.index()];
-        for &index in inner {
-            value = match value {
-                Value::Composite(members) => members.get_mut(index),
-                _ => None,
-            }
-            .ok_or_else(|| DebugError::Unsupported { what: "a nested store".into(), at: Location::default() })?;
-        }
-        match (last, value, new) {
-            (None, slot, new) => *slot = new,
-            (Some(index), Value::Composite(members), new) if index < members.len() => members[index] = new,
-            (Some(index), Value::Vector(components), Value::Vector(new))
-                if index < components.len() && new.len() == 1 =>
-            {
-                components[index] = new[0];
-            }
-            (Some(index), Value::Matrix(columns), Value::Vector(new)) if index < columns.len() => {
-                columns[index] = new.iter().map(|scalar| scalar.to_num()).collect();
-            }
-            _ => return Err(self.unsupported("this store", span)),
-        }
-        Ok(())
+        stored.map_err(|what| self.unsupported(what, span))
     }
+}
+
+/// The value at `path` inside `value`, copying only what is read (an
+/// element of a large array is read without copying the array).
+fn read_at(value: &Value, path: &[usize]) -> Result<Value, &'static str> {
+    let Some((&last, inner)) = path.split_last() else { return Ok(value.clone()) };
+    let mut value = value;
+    for &index in inner {
+        value = match value {
+            Value::Composite(members) => members.get(index).ok_or("an access out of bounds")?,
+            _ => return Err("a nested access"),
+        };
+    }
+    match value {
+        Value::Composite(members) => members.get(last).cloned().ok_or("an access out of bounds"),
+        Value::Vector(components) => components.get(last).map(|&c| Value::scalar(c)).ok_or("an access out of bounds"),
+        Value::Matrix(columns) => columns
+            .get(last)
+            .map(|column| Value::Vector(column.iter().map(|&num| Scalar::Float(num)).collect()))
+            .ok_or("an access out of bounds"),
+        _ => Err("an access out of bounds"),
+    }
+}
+
+/// Writes `new` at `path` inside `value`: a member, an element or a
+/// vector's component.
+fn assign(value: &mut Value, path: &[usize], new: Value) -> Result<(), &'static str> {
+    let Some((&last, inner)) = path.split_last() else {
+        *value = new;
+        return Ok(());
+    };
+    let mut value = value;
+    for &index in inner {
+        value = match value {
+            Value::Composite(members) => members.get_mut(index).ok_or("a store out of bounds")?,
+            _ => return Err("a nested store"),
+        };
+    }
+    match (value, new) {
+        (Value::Composite(members), new) if last < members.len() => members[last] = new,
+        (Value::Vector(components), Value::Vector(new)) if last < components.len() && new.len() == 1 => {
+            components[last] = new[0];
+        }
+        (Value::Matrix(columns), Value::Vector(new)) if last < columns.len() => {
+            columns[last] = new.iter().map(|scalar| scalar.to_num()).collect();
+        }
+        _ => return Err("this store"),
+    }
+    Ok(())
 }

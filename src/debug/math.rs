@@ -236,6 +236,29 @@ impl Machine<'_> {
         let b = args.get(1).and_then(Value::components);
         let c = args.get(2).and_then(Value::components);
         let pick = |side: Option<&[Scalar]>, k: usize| side.map(|s| if s.len() == 1 { s[0] } else { s[k] });
+        if fun == M::Dot {
+            // WGSL's integer dot wraps, as its + and * do.
+            let b = b.unwrap_or_default();
+            let sints: Option<Vec<(i32, i32)>> = a
+                .iter()
+                .zip(b)
+                .map(|pair| if let (Scalar::Sint(x), Scalar::Sint(y)) = pair { Some((*x, *y)) } else { None })
+                .collect();
+            let uints: Option<Vec<(u32, u32)>> = a
+                .iter()
+                .zip(b)
+                .map(|pair| if let (Scalar::Uint(x), Scalar::Uint(y)) = pair { Some((*x, *y)) } else { None })
+                .collect();
+            return match (sints, uints) {
+                (Some(pairs), _) if !pairs.is_empty() => Ok(Value::scalar(Scalar::Sint(
+                    pairs.iter().fold(0_i32, |sum, (x, y)| sum.wrapping_add(x.wrapping_mul(*y))),
+                ))),
+                (_, Some(pairs)) if !pairs.is_empty() => Ok(Value::scalar(Scalar::Uint(
+                    pairs.iter().fold(0_u32, |sum, (x, y)| sum.wrapping_add(x.wrapping_mul(*y))),
+                ))),
+                _ => Err(self.unsupported("the built-in dot on these operands", span)),
+            };
+        }
         let mut out = Vec::with_capacity(a.len());
         for (k, &x) in a.iter().enumerate() {
             out.push(match (fun, x, pick(b, k), pick(c, k)) {

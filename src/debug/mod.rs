@@ -18,6 +18,7 @@ mod texture;
 mod uniforms;
 mod value;
 mod whole_pass;
+mod workgroup;
 
 pub use machine::BoundTexture;
 pub use scene::SceneGeometry;
@@ -56,7 +57,7 @@ pub struct Fault {
 }
 
 /// Why a pixel could not be evaluated.
-#[derive(Debug, thiserror::Error)]
+#[derive(Clone, Debug, thiserror::Error)]
 pub enum DebugError {
     #[error("not supported by the debugger: {what} at {}:{}:{}", at.file, at.line, at.column)]
     Unsupported { what: String, at: Location },
@@ -137,6 +138,9 @@ impl<'a> PassProgram<'a> {
     /// there, or the compute invocation whose global id it is (its result
     /// is what it stores at that texel); `trace` records the named values.
     pub fn run(&self, pixel: (u32, u32), trace: bool) -> Result<PixelDebug, DebugError> {
+        if self.shares_workgroup_memory() {
+            return self.run_in_workgroup(pixel, trace);
+        }
         let entry = entry_point(&self.module, Self::stage(self.inputs))?;
         let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
         let mut machine = self.machine(trace);
@@ -160,6 +164,25 @@ impl<'a> PassProgram<'a> {
 }
 
 impl PassProgram<'_> {
+    /// `run` for a compute shader whose invocations share workgroup memory:
+    /// the invocation at `pixel` run with the rest of its workgroup, its
+    /// result what any of them stored at that texel (its own store first).
+    fn run_in_workgroup(&self, pixel: (u32, u32), trace: bool) -> Result<PixelDebug, DebugError> {
+        let (width, height) = self.workgroup_size()?;
+        let invocations = self.run_workgroup((pixel.0 / width, pixel.1 / height), trace.then_some(pixel))?;
+        let at = (i64::from(pixel.0), i64::from(pixel.1));
+        let stored_at = |invocation: &workgroup::Invocation| {
+            invocation.stores.iter().rev().find(|(texel, _)| *texel == at).map(|(_, value)| value.clone())
+        };
+        let own = invocations.iter().find(|invocation| invocation.global == pixel);
+        let result = own.and_then(stored_at).or_else(|| invocations.iter().find_map(stored_at));
+        let (trace, fault) = match invocations.into_iter().find(|invocation| invocation.global == pixel) {
+            Some(invocation) => (invocation.trace, invocation.fault),
+            None => (Vec::new(), None),
+        };
+        Ok(PixelDebug { trace, result, fault })
+    }
+
     /// A fresh interpreter over the program, `trace` recording named values.
     fn machine(&self, trace: bool) -> Machine<'_> {
         Machine::new(&self.module, &self.composed, self.globals.clone(), &self.inputs.textures, &self.literals, trace)
@@ -250,7 +273,7 @@ fn entry_arguments(
         exact: (f64::from(texel) + 0.5) / f64::from(size),
         gpu: (texel as f32 + 0.5) / size as f32,
     };
-    let [wx, wy, _] = entry.workgroup_size;
+    let [wx, wy, _] = entry.workgroup_size.map(|size| size.max(1));
     let uints = |values: [u32; 3]| Value::Vector(values.map(Scalar::Uint).to_vec());
     entry
         .function
@@ -264,14 +287,18 @@ fn entry_arguments(
                 [x as f32 + 0.5, y as f32 + 0.5, 0.0, 1.0].map(|v| Scalar::Float(Num::both(v))).to_vec(),
             )),
             Some(naga::Binding::BuiltIn(naga::BuiltIn::GlobalInvocationId)) => Ok(uints([x, y, 0])),
-            Some(naga::Binding::BuiltIn(naga::BuiltIn::LocalInvocationId)) => {
-                Ok(uints([x % wx.max(1), y % wy.max(1), 0]))
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::LocalInvocationId)) => Ok(uints([x % wx, y % wy, 0])),
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::LocalInvocationIndex)) => {
+                Ok(Value::scalar(Scalar::Uint(y % wy * wx + x % wx)))
             }
-            Some(naga::Binding::BuiltIn(naga::BuiltIn::WorkGroupId)) => Ok(uints([x / wx.max(1), y / wy.max(1), 0])),
-            _ => Err(machine.unsupported(
-                "an entry input other than uv, position, global_invocation_id, local_invocation_id and workgroup_id",
-                span,
-            )),
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::WorkGroupId)) => Ok(uints([x / wx, y / wy, 0])),
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::NumWorkGroups)) => {
+                Ok(uints([width.div_ceil(wx), height.div_ceil(wy), 1]))
+            }
+            _ => {
+                Err(machine
+                    .unsupported("an entry input other than uv, position and the compute invocation's ids", span))
+            }
         })
         .collect()
 }

@@ -1,7 +1,11 @@
-//! A reference for any filter pass: its `fs_main` evaluated exactly (f64)
-//! at every texel, rows shared out over the CPU's threads.
+//! A reference for any filter or compute pass: its entry point evaluated
+//! exactly (f64) at every texel, rows shared out over the CPU's threads; a
+//! compute pass whose invocations share workgroup memory a workgroup at a
+//! time (each runs its invocations on threads of its own).
 
-use super::{DebugError, Fault, PassProgram};
+use std::collections::BTreeMap;
+
+use super::{DebugError, Fault, PassProgram, Value};
 use crate::reference::Image64;
 
 /// A scene pass leaves its background uncovered, which a whole-pass
@@ -28,6 +32,9 @@ pub struct PassReference {
 /// The exact colour of every texel of `program`'s pass.
 pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError> {
     refuse_scene(program)?;
+    if program.shares_workgroup_memory() {
+        return reference_by_workgroups(program);
+    }
     let (width, height) = program.inputs.size;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(height as usize).max(1);
     let rows_per_thread = (height as usize).div_ceil(threads);
@@ -78,10 +85,47 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
     Ok(PassReference { image, first_fault, discarded })
 }
 
+/// The exact colour of a stored value, black where nothing was stored.
+fn exact_colour(value: Option<&Value>) -> [f64; 4] {
+    let nums = value.map(Value::nums).unwrap_or_default();
+    std::array::from_fn(|c| nums.get(c).map_or(0.0, |num| num.exact))
+}
+
+/// `reference_pass` for a compute pass sharing workgroup memory: each
+/// workgroup run once, and every texel what its invocations stored there.
+fn reference_by_workgroups(program: &PassProgram) -> Result<PassReference, DebugError> {
+    let (width, height) = program.inputs.size;
+    let (group_width, group_height) = program.workgroup_size()?;
+    let mut stored: Vec<Option<Value>> = vec![None; (width * height) as usize];
+    let mut first_fault: Option<((u32, u32), Fault)> = None;
+    for group_y in 0..height.div_ceil(group_height) {
+        for group_x in 0..width.div_ceil(group_width) {
+            for invocation in program.run_workgroup((group_x, group_y), None)? {
+                let (x, y) = invocation.global;
+                let earlier = first_fault.as_ref().is_none_or(|((fx, fy), _)| (y, x) < (*fy, *fx));
+                if let (true, Some(fault)) = (earlier, invocation.fault) {
+                    first_fault = Some(((x, y), fault));
+                }
+                for ((x, y), value) in invocation.stores {
+                    if (0..i64::from(width)).contains(&x) && (0..i64::from(height)).contains(&y) {
+                        stored[(y * i64::from(width) + x) as usize] = Some(value);
+                    }
+                }
+            }
+        }
+    }
+    let discarded = stored.iter().filter(|value| value.is_none()).count();
+    let texels = stored.iter().map(|value| exact_colour(value.as_ref())).collect();
+    Ok(PassReference { image: Image64 { width, height, texels }, first_fault, discarded })
+}
+
 /// The exact colours of `program` at `texels` only, shared over the
 /// threads: a reference for a pass too large to evaluate whole in a moment.
 pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
     refuse_scene(program)?;
+    if program.shares_workgroup_memory() {
+        return texels_by_workgroups(program, texels);
+    }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).max(1);
     let chunk = texels.len().div_ceil(threads).max(1);
     let parts: Vec<Result<Vec<[f64; 4]>, DebugError>> = std::thread::scope(|scope| {
@@ -89,12 +133,7 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
             .chunks(chunk)
             .map(|part| {
                 scope.spawn(move || {
-                    part.iter()
-                        .map(|&texel| {
-                            let nums = program.run(texel, false)?.result.map(|value| value.nums()).unwrap_or_default();
-                            Ok(std::array::from_fn(|c| nums.get(c).map_or(0.0, |num| num.exact)))
-                        })
-                        .collect()
+                    part.iter().map(|&texel| Ok(exact_colour(program.run(texel, false)?.result.as_ref()))).collect()
                 })
             })
             .collect();
@@ -108,4 +147,20 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
         colours.extend(part?);
     }
     Ok(colours)
+}
+
+/// `reference_texels` for a compute pass sharing workgroup memory: each
+/// workgroup holding one of `texels` run once.
+fn texels_by_workgroups(program: &PassProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
+    let (group_width, group_height) = program.workgroup_size()?;
+    let mut stored: BTreeMap<(i64, i64), Value> = BTreeMap::new();
+    let mut groups: Vec<(u32, u32)> = texels.iter().map(|&(x, y)| (x / group_width, y / group_height)).collect();
+    groups.sort_unstable();
+    groups.dedup();
+    for group in groups {
+        for invocation in program.run_workgroup(group, None)? {
+            stored.extend(invocation.stores);
+        }
+    }
+    Ok(texels.iter().map(|&(x, y)| exact_colour(stored.get(&(i64::from(x), i64::from(y))))).collect())
 }

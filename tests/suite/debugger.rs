@@ -103,15 +103,16 @@ fn f16_steps(computed: &[f64], texel: [f32; 4]) -> f64 {
 }
 
 #[test]
-fn every_bundled_filter_pass_evaluates_to_its_gpu_texel() {
+fn every_bundled_filter_and_compute_pass_evaluates_to_its_gpu_texel() {
     let gpu = common::gpu();
     let mut checked = Vec::new();
-    let cases: [(&str, &[&str]); 5] = [
+    let cases: [(&str, &[&str]); 6] = [
         ("bloom-seed.ron", &[]),
         ("bloom.ron", &["bloom.method=gaussian", "bloom.sigma=0.04,0.1,0.2"]),
         ("bloom.ron", &["bloom.method=gaussian-mip", "bloom.sigma=0.04,0.1,0.2"]),
         ("bloom.ron", &["bloom.method=dual", "bloom.sigma=0.04,0.1,0.2"]),
         ("bloom.ron", &["bloom.method=pyramid", "bloom.sigma=0.04,0.1,0.2"]),
+        ("bloom.ron", &["bloom.method=gaussian-compute", "bloom.sigma=0.04,0.1,0.2"]),
     ];
     for (preset, sets) in cases {
         let options = JobOptions {
@@ -121,7 +122,8 @@ fn every_bundled_filter_pass_evaluates_to_its_gpu_texel() {
         };
         let job =
             shaderlab::job::Job::prepare(&common::project(&format!("presets/{preset}")), &options).expect("loads");
-        for pass in job.expanded().expect("expands").passes.iter().filter(|pass| pass.filter.is_some()) {
+        let passes = job.expanded().expect("expands").passes;
+        for pass in passes.iter().filter(|pass| pass.filter.is_some() || pass.compute.is_some()) {
             for pixel in [(0, 0), (31, 17), (63, 39)] {
                 let pixel = (pixel.0.min(63), pixel.1.min(39));
                 let report = match debug_pixel(
@@ -153,7 +155,8 @@ fn every_bundled_filter_pass_evaluates_to_its_gpu_texel() {
         }
     }
     println!("checked: {}", checked.join(", "));
-    assert!(checked.len() >= 25, "{checked:?}");
+    assert!(checked.len() >= 30, "{checked:?}");
+    assert!(checked.iter().any(|name| name.ends_with("bloom-blur1_h")), "the compute Gaussian's rows");
 }
 
 fn one_texture() -> PassInputs {
@@ -214,6 +217,8 @@ fn the_invalid_shader_corpus_never_panics_the_debugger() {
 /// evaluation of the whole pass, with its parameters.
 struct Evaluated {
     compute: bool,
+    /// The pass's texture as the GPU rendered it.
+    gpu: Vec<[f32; 4]>,
     inputs: Vec<shaderlab::reference::Image64>,
     exact: shaderlab::reference::Image64,
     params: std::collections::BTreeMap<String, shaderlab::shader::ParamValue>,
@@ -257,7 +262,9 @@ fn evaluate_all_kinds(
             })
             .collect();
         let compute = inputs.compute;
-        evaluated.insert(pass.name.clone(), Evaluated { inputs: images, exact, params: pass.params.clone(), compute });
+        let gpu = renderer.read(gpu, &pass.name).expect("reads").texels;
+        let params = pass.params.clone();
+        evaluated.insert(pass.name.clone(), Evaluated { inputs: images, exact, params, compute, gpu });
     }
     evaluated
 }
@@ -299,8 +306,11 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         ("bloom.ron", vec!["bloom.method=gaussian-mip", "bloom.sigma=0.04,0.1,0.2"]),
         ("bloom.ron", vec!["bloom.method=dual", "bloom.sigma=0.1,0.2,0.4"]),
         ("bloom.ron", vec!["bloom.method=pyramid", "bloom.sigma=0.1,0.2,0.4"]),
+        ("bloom.ron", vec!["bloom.method=gaussian-compute", "bloom.sigma=0.04,0.1,0.2"]),
     ] {
-        for (name, pass) in evaluate_all(&gpu, preset, &sets) {
+        let compute = sets.iter().any(|set| set.ends_with("compute"));
+        let passes = if compute { evaluate_all_kinds(&gpu, preset, &sets) } else { evaluate_all(&gpu, preset, &sets) };
+        for (name, pass) in passes {
             let label = format!("{preset} {sets:?} {name}");
             let p = &pass.params;
             let input = &pass.inputs;
@@ -316,7 +326,8 @@ fn the_hand_written_references_agree_with_the_interpreter() {
             } else if name.contains("blur") && preset == "bloom.ron" && sets[0].ends_with("linear") {
                 r::gaussian_blur_linear(&input[0], number(p, "sigma"), flag(p, "horizontal"))
             } else if name.contains("blur") {
-                let horizontal = flag(p, "horizontal");
+                // The compute Gaussian's axis is its file's: rows for the `_h` pass.
+                let horizontal = if pass.compute { name.ends_with("_h") } else { flag(p, "horizontal") };
                 let factor = if horizontal { 48.0 / f64::from(out.0) } else { 32.0 / f64::from(out.1) };
                 let sigma = number(p, "sigma");
                 let texels = if p.get("resampled").and_then(ParamValue::as_number) == Some(1.0) {
@@ -347,6 +358,11 @@ fn the_hand_written_references_agree_with_the_interpreter() {
                 r::combine(&input[0], &levels, number(p, "intensity"), &weights)
             };
             agree(&label, &pass.exact, &reference);
+            if pass.compute {
+                // The compute Gaussian's workgroups, run whole, against the GPU too.
+                let steps = pass.exact.texels.iter().zip(&pass.gpu).map(|(e, t)| f16_steps(e, *t)).fold(0.0, f64::max);
+                assert!(steps <= 1.5, "{label}: {steps} f16 steps from the GPU's texture");
+            }
             checked += 1;
         }
     }
@@ -408,8 +424,10 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
 
 /// A compute pass too: its invocation at the texel, the value it stores
 /// there the result — the bundled vignette against its texels and against
-/// its hand-written f64 reference; the compute Gaussian, which shares rows
-/// through workgroup memory, is refused with its place.
+/// its hand-written f64 reference; and the compute Gaussian, whose
+/// workgroups share a row through workgroup memory behind a barrier, run a
+/// workgroup at a time: a pixel's trace (its whole passes are checked
+/// against the GPU's textures in the cross-check above).
 #[test]
 fn a_compute_pass_is_debugged_at_its_invocation() {
     let gpu = common::gpu();
@@ -436,13 +454,16 @@ fn a_compute_pass_is_debugged_at_its_invocation() {
         .fold(0.0, f64::max);
     assert!(worst <= 1e-9 * peak, "the vignette's reference differs by {worst:e}");
 
-    let options = JobOptions { size: Some((48, 32)), ..Default::default() };
-    let error = debug_pixel(&gpu, &common::project("presets/bloom-compute.ron"), &options, "bloom-blur1_h", (3, 4))
-        .expect_err("refused");
-    assert!(
-        error.to_string().contains("not supported by the debugger") && error.to_string().contains(".wgsl:"),
-        "{error}"
-    );
+    let options = JobOptions { size: Some((200, 32)), ..Default::default() };
+    let compute = common::project("presets/bloom-compute.ron");
+    // Texel 150 is in the second workgroup of 128 along its row.
+    for (pass, pixel) in [("bloom-blur1_h", (150, 20)), ("bloom-blur3", (150, 20))] {
+        let report = debug_pixel(&gpu, &compute, &options, pass, pixel).expect("debugs");
+        let result = report.debug.result.as_ref().expect("a stored colour");
+        let exact: Vec<f64> = result.nums().iter().map(|n| n.exact).collect();
+        assert!(f16_steps(&exact, report.gpu) <= 1.5, "{pass} {pixel:?}: {exact:?} against {:?}", report.gpu);
+        assert!(report.debug.trace.iter().any(|entry| entry.name == "weight_sum"), "its own trace");
+    }
 }
 
 /// A scene pass at a pixel: `vs_main` at the covering triangle's vertices,
