@@ -2,13 +2,11 @@
 //! (`crate::debug`) when the inspector's "Debug this pixel" asks for it —
 //! the path taken, stepped forward and back, each named value in f32 and
 //! exactly, the source around the current line with that line marked, the
-//! colour both ways beside the GPU's texel, and the first fault; above it,
-//! the selected pass's error against exact arithmetic on request.
+//! colour both ways beside the GPU's texel, and the first fault.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use super::exact_error::ExactError;
 use super::workbench::Workbench;
 use crate::debug::{PixelDebug, TraceEntry, debug_filter_pixel};
 use crate::job::{debug_error, fragment_inputs};
@@ -33,8 +31,6 @@ pub struct DebugPanel {
     pub debugged: Option<Debugged>,
     /// The trace entry shown as current.
     pub step: usize,
-    /// The selected pass's error against exact arithmetic, on request.
-    pub exact: ExactError,
 }
 
 impl DebugPanel {
@@ -67,8 +63,6 @@ impl DebugPanel {
     }
 
     pub fn ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
-        self.exact.ui(ui, workbench);
-        ui.separator();
         let Some(debugged) = &self.debugged else {
             ui.label(
                 "Pin a texel in the inspector and press \"Debug this pixel\" to see how the selected pass computes it.",

@@ -9,6 +9,7 @@ use std::collections::BTreeMap;
 
 use super::difference::Difference;
 use super::display::{Channel, DisplaySettings};
+use super::exact_error::ExactError;
 use super::histogram::{Histogram, histogram_ui};
 use super::image_view::{ZoomPan, fit, image_view};
 use super::views::{Shown, TextureCanvas, Views};
@@ -94,6 +95,8 @@ pub struct Inspector {
     /// Each pass's histogram, with the frame and exposure it was counted at.
     histograms: BTreeMap<String, ((u64, u32), Histogram)>,
     snapshot: Option<(String, wgpu::Texture)>,
+    /// The selected pass's error against exact arithmetic, on request.
+    pub exact: ExactError,
 }
 
 impl Inspector {
@@ -138,6 +141,7 @@ impl Default for Inspector {
             log_histogram: false,
             histograms: BTreeMap::new(),
             snapshot: None,
+            exact: ExactError::default(),
         }
     }
 }
@@ -234,6 +238,7 @@ impl Inspector {
                 workbench.debug_request = Some(request);
             }
         });
+        self.exact.ui(ui, workbench);
         ui.separator();
 
         egui::Panel::bottom("probe and statistics").resizable(true).default_size(180.0).show(ui, |ui| {

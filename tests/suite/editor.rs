@@ -605,14 +605,16 @@ fn a_pinned_texel_opens_its_trace_in_the_debug_panel() {
     harness.run_steps(1);
     harness.snapshot("debug_panel");
 
-    // The selected pass against exact arithmetic, on a thread: the UI keeps drawing meanwhile.
+    // The selected pass against exact arithmetic, from the inspector, on a thread: the UI keeps drawing meanwhile.
+    harness.state_mut().show_tab(shaderlab::app::Tab::Inspector);
+    harness.run_steps(1);
     harness.get_by_label("Measure bright against exact arithmetic").click();
     let deadline = Instant::now() + Duration::from_secs(60);
-    while harness.state().debug.exact.stats().is_none() && Instant::now() < deadline {
+    while harness.state().inspector.exact.stats().is_none() && Instant::now() < deadline {
         harness.run_steps(1);
         std::thread::sleep(Duration::from_millis(20));
     }
-    let stats = harness.state().debug.exact.stats().cloned().expect("measured");
+    let stats = harness.state().inspector.exact.stats().cloned().expect("measured");
     assert!(stats.max_abs <= 1e-3 && stats.count == 64 * 48, "{stats:?}");
     harness.query_by_label_contains("bright (all 3072 texels): max abs").expect("the figures shown");
 }
