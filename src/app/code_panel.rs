@@ -91,9 +91,20 @@ impl CodePanel {
         Ok(())
     }
 
-    /// Writes the buffer to its file, atomically; the watcher reloads the passes using it.
+    /// True when the shown file is one of shaderlab's engine modules, which the panel does not write.
+    pub fn is_read_only(&self) -> bool {
+        self.file.as_deref().is_some_and(crate::shader::is_engine_module)
+    }
+
+    /// Writes the buffer to its file, atomically; the watcher reloads the
+    /// passes using it. An engine module is refused.
     pub fn save(&mut self, workbench: &mut Workbench) {
         let Some(path) = self.file.clone() else { return };
+        if self.is_read_only() {
+            let name = shown_name(&path, workbench);
+            return workbench
+                .error(format!("{name}: not saved: an engine module of shaderlab is read-only here"), None);
+        }
         let written = write_atomically(&path, |file| std::io::Write::write_all(file, self.text.as_bytes()));
         match written {
             Ok(()) => {
@@ -212,12 +223,17 @@ impl CodePanel {
                 })
                 .response
                 .labelled_by(label.id);
+            let read_only = self.is_read_only();
             if ui
-                .add_enabled(self.is_modified(), egui::Button::new("Save"))
+                .add_enabled(self.is_modified() && !read_only, egui::Button::new("Save"))
                 .on_hover_text("Ctrl+S in the text")
+                .on_disabled_hover_text(if read_only { "an engine module: read-only" } else { "nothing to save" })
                 .clicked()
             {
                 self.save(workbench);
+            }
+            if read_only {
+                ui.weak("engine module: read-only");
             }
             let find = ui.label("Find");
             let searched = ui.add(egui::TextEdit::singleline(&mut self.find).desired_width(100.0)).labelled_by(find.id);
@@ -304,6 +320,7 @@ impl CodePanel {
             ui.memory_mut(|memory| memory.request_focus(id));
             self.scroll_to_cursor = true;
         }
+        let editable = !self.is_read_only();
         let lines = self.text.lines().count().max(1);
         let numbers: String = (1..=lines).map(|n| format!("{n}\n")).collect();
         egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
@@ -311,6 +328,7 @@ impl CodePanel {
                 ui.add(egui::Label::new(egui::RichText::new(numbers).font(font.clone()).weak()).selectable(false));
                 let output = egui::TextEdit::multiline(&mut self.text)
                     .id(id)
+                    .interactive(editable)
                     .code_editor()
                     .desired_width(f32::INFINITY)
                     .desired_rows(20)

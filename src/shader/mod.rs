@@ -21,5 +21,8 @@ pub use frame_check::{FrameLayout, FrameMember, engine_frame};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
-pub use source::{BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, load_shader, resolve_shader_path, tidy};
+pub use source::{
+    BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_shader, resolve_shader_path,
+    tidy,
+};
 pub use traits::{ShaderTraits, shader_traits};

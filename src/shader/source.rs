@@ -76,6 +76,18 @@ pub(super) fn project_shader_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders")
 }
 
+/// True where `path` is one of shaderlab's own engine modules
+/// (`shaders/lib/` of the project): what every pass imports, and whose
+/// `Frame` the engine's uniform is tested against. The editor does not
+/// write them.
+pub fn is_engine_module(path: &Path) -> bool {
+    let engine = project_shader_dir().join("lib");
+    match (path.canonicalize(), engine.canonicalize()) {
+        (Ok(path), Ok(engine)) => path.starts_with(engine),
+        _ => false,
+    }
+}
+
 /// The file `name` stands for when read from a preset in `base_dir`, or
 /// `None` where only the embedded copy exists.
 pub fn resolve_shader_path(name: &str, base_dir: &Path) -> Option<PathBuf> {

@@ -424,6 +424,36 @@ fn auto_fit_on_the_histogram_sets_black_and_white_to_the_range_shown() {
     assert_eq!((settings.black, settings.white), (min, max), "{first}");
 }
 
+/// An engine module (`shaders/lib/`), opened from a trace or the file list,
+/// is shown read-only: typing changes nothing and a save is refused.
+#[test]
+fn the_code_panel_shows_an_engine_module_read_only() {
+    use shaderlab::app::Tab;
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    let module = common::project("shaders/lib/guards.wgsl");
+    let original = std::fs::read_to_string(&module).expect("reads");
+    harness.state_mut().show_tab(Tab::Code);
+    harness.run_steps(2);
+    // As the debug panel's "Show in the code panel" asks for a line of a trace.
+    harness.state_mut().workbench.code_request = Some((module.clone(), 1));
+    harness.run_steps(2);
+    assert!(harness.state().code.is_read_only(), "{:?}", harness.state().code.file);
+    harness.get_by_label("engine module: read-only");
+    harness.get_by_label("WGSL source").focus();
+    harness.run_steps(1);
+    harness.event(egui::Event::Text("@@@ ".into()));
+    harness.run_steps(2);
+    assert_eq!(harness.state().code.text, original, "typing changes nothing");
+    let app = harness.state_mut();
+    app.code.text.insert_str(0, "// edited\n");
+    app.code.save(&mut app.workbench);
+    assert_eq!(std::fs::read_to_string(&module).ok(), Some(original), "the module is not written");
+    let last = app.workbench.log.last().expect("a refusal");
+    assert!(last.text.contains("read-only"), "{}", last.text);
+}
+
 #[test]
 fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     use shaderlab::app::Tab;

@@ -36,10 +36,8 @@ const EVENTS_PER_FRAME: usize = 5;
 /// The window the harness gives the editor, in points (`editor_harness`'s).
 const WINDOW: (f32, f32) = (1280.0, 860.0);
 
-/// Labels of the widgets that open a native dialog or another program, or
-/// (the debug panel's "Show in the code panel") may open one of the
-/// project's own engine modules in the code panel, where typing could save it.
-const EXCLUDED: [&str; 7] = ["Open…", "Save as…", "Export…", "OBJ file…", "export", "open", "Show in the code panel"];
+/// Labels of the widgets that open a native dialog or another program.
+const EXCLUDED: [&str; 6] = ["Open…", "Save as…", "Export…", "OBJ file…", "export", "open"];
 
 /// SplitMix64: small, seedable, the same on every machine.
 struct Random(u64);
