@@ -17,6 +17,10 @@ pub struct SceneGeometry {
     pub indices: Vec<u32>,
     /// Per texel, row-major: the triangle covering it and its barycentric coordinates.
     pub coverage: Vec<Option<(usize, [f64; 3])>>,
+    /// The colour the pass clears to, left where no triangle covers a texel.
+    pub background: [f32; 4],
+    /// The pass draws an outline too (entry points the debugger does not run).
+    pub outline: bool,
 }
 
 fn floats<const N: usize>(values: [f32; N]) -> Value {

@@ -1,22 +1,45 @@
-//! A reference for any filter or compute pass: its entry point evaluated
-//! exactly (f64) at every texel, rows shared out over the CPU's threads; a
-//! compute pass whose invocations share workgroup memory a workgroup at a
-//! time (each runs its invocations on threads of its own).
+//! A reference for any pass: its entry point evaluated exactly (f64) at
+//! every texel, rows shared out over the CPU's threads; a scene pass's
+//! uncovered texels its background; a compute pass whose invocations share
+//! workgroup memory a workgroup at a time (each runs its invocations on
+//! threads of its own).
 
 use std::collections::BTreeMap;
 
 use super::{DebugError, Fault, PassProgram, Value};
 use crate::reference::Image64;
 
-/// A scene pass leaves its background uncovered, which a whole-pass
-/// reference cannot compare: its pixels are debugged one at a time.
-fn refuse_scene(program: &PassProgram) -> Result<(), DebugError> {
-    match program.inputs.scene {
-        Some(_) => Err(DebugError::Pass(
-            "a whole-pass reference takes filter and compute passes; debug a scene pass's pixels one at a time".into(),
+/// A scene pass's outline is drawn by entry points the debugger does not
+/// run: where it shows, a reference would be wrong, so it is refused.
+fn refuse_outline(program: &PassProgram) -> Result<(), DebugError> {
+    match &program.inputs.scene {
+        Some(geometry) if geometry.outline => Err(DebugError::Pass(
+            "the pass draws an outline (vs_outline, fs_outline), which the debugger does not run; \
+             a reference of its surface takes the outline's width at 0"
+                .into(),
         )),
-        None => Ok(()),
+        _ => Ok(()),
     }
+}
+
+/// The exact colour at texel `pixel` and what happened there: a scene
+/// pass's background where no triangle covers it (or its fragment was
+/// discarded), else what the entry point returned or stored.
+fn texel_colour(program: &PassProgram, pixel: (u32, u32)) -> Result<(Option<[f64; 4]>, Option<Fault>), DebugError> {
+    if let Some(geometry) = &program.inputs.scene {
+        let covered = geometry.coverage.get((pixel.1 * program.inputs.size.0 + pixel.0) as usize);
+        if !matches!(covered, Some(Some(_))) {
+            return Ok((Some(geometry.background.map(f64::from)), None));
+        }
+    }
+    let evaluated = program.run(pixel, false)?;
+    let colour = match (evaluated.result, &program.inputs.scene) {
+        (Some(value), _) => Some(exact_colour(Some(&value))),
+        // A discarded fragment leaves what the pass cleared to.
+        (None, Some(geometry)) => Some(geometry.background.map(f64::from)),
+        (None, None) => None,
+    };
+    Ok((colour, evaluated.fault))
 }
 
 /// A whole pass evaluated exactly.
@@ -31,7 +54,7 @@ pub struct PassReference {
 
 /// The exact colour of every texel of `program`'s pass.
 pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError> {
-    refuse_scene(program)?;
+    refuse_outline(program)?;
     if program.shares_workgroup_memory() {
         return reference_by_workgroups(program);
     }
@@ -48,21 +71,12 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
                     let (mut fault, mut discarded) = (None, 0);
                     for y in rows {
                         for x in 0..width {
-                            let pixel = program.run((x, y), false)?;
+                            let (colour, found) = texel_colour(program, (x, y))?;
                             if fault.is_none() {
-                                fault = pixel.fault.map(|found| ((x, y), found));
+                                fault = found.map(|found| ((x, y), found));
                             }
-                            let colour = match pixel.result {
-                                Some(value) => {
-                                    let nums = value.nums();
-                                    std::array::from_fn(|c| nums.get(c).map_or(0.0, |num| num.exact))
-                                }
-                                None => {
-                                    discarded += 1;
-                                    [0.0; 4]
-                                }
-                            };
-                            texels.push(colour);
+                            discarded += usize::from(colour.is_none());
+                            texels.push(colour.unwrap_or([0.0; 4]));
                         }
                     }
                     Ok((texels, fault, discarded))
@@ -122,7 +136,7 @@ fn reference_by_workgroups(program: &PassProgram) -> Result<PassReference, Debug
 /// The exact colours of `program` at `texels` only, shared over the
 /// threads: a reference for a pass too large to evaluate whole in a moment.
 pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
-    refuse_scene(program)?;
+    refuse_outline(program)?;
     if program.shares_workgroup_memory() {
         return texels_by_workgroups(program, texels);
     }
@@ -133,7 +147,7 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
             .chunks(chunk)
             .map(|part| {
                 scope.spawn(move || {
-                    part.iter().map(|&texel| Ok(exact_colour(program.run(texel, false)?.result.as_ref()))).collect()
+                    part.iter().map(|&texel| Ok(texel_colour(program, texel)?.0.unwrap_or([0.0; 4]))).collect()
                 })
             })
             .collect();

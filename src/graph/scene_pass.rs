@@ -42,6 +42,11 @@ pub(super) struct ScenePass {
 }
 
 impl ScenePass {
+    /// Whether the shader draws an inverted-hull outline before the surface.
+    pub fn has_outline(&self) -> bool {
+        self.has_outline
+    }
+
     /// Builds the pass from its compiled shader: its pipelines for `values`,
     /// its ramp (where the shader reads one) and its uniforms.
     pub fn new(build: &PassBuild, shader: CompiledShader) -> Result<Self, GraphError> {

@@ -84,7 +84,14 @@ pub fn fragment_inputs(
     let capture = renderer.capture(gpu, pass)?;
     let source =
         load_shader(&capture.shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
-    let scene = if capture.scene { Some(scene_geometry(gpu, renderer, base_dir, capture.size)?) } else { None };
+    let scene = match capture.scene {
+        true => Some(SceneGeometry {
+            background: capture.background,
+            outline: capture.outline,
+            ..scene_geometry(gpu, renderer, base_dir, capture.size)?
+        }),
+        false => None,
+    };
     let inputs = PassInputs {
         scene,
         compute: capture.compute,
@@ -119,6 +126,7 @@ fn scene_geometry(
         uvs: mesh.uvs.iter().map(|v| v.to_array()).collect(),
         indices: mesh.indices.clone(),
         coverage,
+        ..SceneGeometry::default()
     })
 }
 

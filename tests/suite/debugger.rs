@@ -494,3 +494,41 @@ fn a_scene_pass_is_debugged_through_its_triangle() {
         assert!(background.to_string().contains("background"), "{background}");
     }
 }
+
+/// A whole scene pass against exact arithmetic: every covered texel
+/// interpreted through its triangle, the rest the background it was
+/// cleared to; the GPU's texture within f16 rounding of it. Toon's outline,
+/// drawn by entry points the debugger does not run, is refused while drawn.
+#[test]
+fn a_scene_pass_gets_a_whole_reference_its_background_included() {
+    use shaderlab::graph::{RenderRequest, Renderer};
+    let gpu = common::gpu();
+    for (preset, sets) in
+        [("phong.ron", &[][..]), ("gouraud.ron", &[][..]), ("toon.ron", &["original.outline_width=0"][..])]
+    {
+        let job = common::preset(preset, (64, 48), sets, None);
+        let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
+        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        renderer.render(&gpu).expect("renders");
+        let (inputs, source) =
+            shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");
+        let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
+        let reference = shaderlab::debug::reference_pass(&program).expect("evaluates");
+        let texels = renderer.read(&gpu, "original").expect("reads").texels;
+        let steps: Vec<f64> = reference.image.texels.iter().zip(&texels).map(|(e, t)| f16_steps(e, *t)).collect();
+        let worst = steps.iter().copied().fold(0.0, f64::max);
+        let off = steps.iter().filter(|&&s| s > 1.5).count();
+        println!("{preset}: worst {worst:.2} f16 steps, {off} texels over 1.5");
+        assert!(off == 0, "{preset}: {off} texels more than 1.5 f16 steps from the GPU (worst {worst:.1})");
+        assert!(reference.first_fault.is_none(), "{preset}: {:?}", reference.first_fault);
+    }
+    let job = common::preset("toon.ron", (64, 48), &[], None);
+    let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
+    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let (inputs, source) =
+        shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");
+    let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
+    let error = shaderlab::debug::reference_pass(&program).expect_err("refused while the outline is drawn");
+    assert!(error.to_string().contains("outline"), "{error}");
+}

@@ -17,6 +17,10 @@ pub struct PassCapture {
     pub compute: bool,
     /// A scene pass (it draws the preset's model; neither is a filter).
     pub scene: bool,
+    /// A scene pass that draws its outline (`vs_outline`/`fs_outline`) too.
+    pub outline: bool,
+    /// The colour a scene pass clears its texture to.
+    pub background: [f32; 4],
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
@@ -73,6 +77,9 @@ impl Renderer {
             pointer: self.pointer,
             ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
         };
-        Ok(PassCapture { shader, compute, scene, frame, params, inputs, size: target.size })
+        let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())
+            && !uniforms.layout.outline_skipped(&pass.params);
+        let background = self.built.preset.scene.background;
+        Ok(PassCapture { shader, compute, scene, outline, background, frame, params, inputs, size: target.size })
     }
 }
