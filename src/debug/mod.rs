@@ -141,10 +141,17 @@ impl<'a> PassProgram<'a> {
         if self.shares_workgroup_memory() {
             return self.run_in_workgroup(pixel, trace);
         }
-        let entry = entry_point(&self.module, Self::stage(self.inputs))?;
+        // Where a scene pass's outline shows, its colour is `fs_outline`'s.
+        let outlined = self.inputs.scene.as_ref().is_some_and(|geometry| {
+            geometry.outlined.get((pixel.1 * self.inputs.size.0 + pixel.0) as usize) == Some(&true)
+        });
+        let stage = if outlined { (naga::ShaderStage::Fragment, "fs_outline") } else { Self::stage(self.inputs) };
+        let entry = entry_point(&self.module, stage)?;
         let span = entry.function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
         let mut machine = self.machine(trace);
         let arguments = match &self.inputs.scene {
+            Some(_) if outlined && entry.function.arguments.is_empty() => Vec::new(),
+            Some(_) if outlined => return Err(machine.unsupported("fs_outline with inputs", span)),
             Some(geometry) => self.interpolated_arguments(entry, geometry, pixel, span)?,
             None => entry_arguments(&machine, entry, self.inputs.size, pixel, span)?,
         };

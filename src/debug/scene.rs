@@ -19,8 +19,10 @@ pub struct SceneGeometry {
     pub coverage: Vec<Option<(usize, [f64; 3])>>,
     /// The colour the pass clears to, left where no triangle covers a texel.
     pub background: [f32; 4],
-    /// The pass draws an outline too (entry points the debugger does not run).
-    pub outline: bool,
+    /// Per texel, row-major, where the pass draws an outline: whether the
+    /// outline shows there (`fs_outline`'s colour) rather than the surface
+    /// or the background; empty where it draws none.
+    pub outlined: Vec<bool>,
 }
 
 fn floats<const N: usize>(values: [f32; N]) -> Value {

@@ -1,6 +1,6 @@
 //! A reference for any pass: its entry point evaluated exactly (f64) at
 //! every texel, rows shared out over the CPU's threads; a scene pass's
-//! uncovered texels its background; a compute pass whose invocations share
+//! texels its surface's, its outline's or its background; a compute pass whose invocations share
 //! workgroup memory a workgroup at a time (each runs its invocations on
 //! threads of its own).
 
@@ -9,26 +9,15 @@ use std::collections::BTreeMap;
 use super::{DebugError, Fault, PassProgram, Value};
 use crate::reference::Image64;
 
-/// A scene pass's outline is drawn by entry points the debugger does not
-/// run: where it shows, a reference would be wrong, so it is refused.
-fn refuse_outline(program: &PassProgram) -> Result<(), DebugError> {
-    match &program.inputs.scene {
-        Some(geometry) if geometry.outline => Err(DebugError::Pass(
-            "the pass draws an outline (vs_outline, fs_outline), which the debugger does not run; \
-             a reference of its surface takes the outline's width at 0"
-                .into(),
-        )),
-        _ => Ok(()),
-    }
-}
-
 /// The exact colour at texel `pixel` and what happened there: a scene
-/// pass's background where no triangle covers it (or its fragment was
-/// discarded), else what the entry point returned or stored.
+/// pass's background where neither its outline nor a triangle covers it
+/// (or its fragment was discarded), else what the entry point returned or
+/// stored.
 fn texel_colour(program: &PassProgram, pixel: (u32, u32)) -> Result<(Option<[f64; 4]>, Option<Fault>), DebugError> {
     if let Some(geometry) = &program.inputs.scene {
-        let covered = geometry.coverage.get((pixel.1 * program.inputs.size.0 + pixel.0) as usize);
-        if !matches!(covered, Some(Some(_))) {
+        let at = (pixel.1 * program.inputs.size.0 + pixel.0) as usize;
+        let outlined = geometry.outlined.get(at).copied().unwrap_or(false);
+        if !outlined && !matches!(geometry.coverage.get(at), Some(Some(_))) {
             return Ok((Some(geometry.background.map(f64::from)), None));
         }
     }
@@ -54,7 +43,6 @@ pub struct PassReference {
 
 /// The exact colour of every texel of `program`'s pass.
 pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError> {
-    refuse_outline(program)?;
     if program.shares_workgroup_memory() {
         return reference_by_workgroups(program);
     }
@@ -136,7 +124,6 @@ fn reference_by_workgroups(program: &PassProgram) -> Result<PassReference, Debug
 /// The exact colours of `program` at `texels` only, shared over the
 /// threads: a reference for a pass too large to evaluate whole in a moment.
 pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<Vec<[f64; 4]>, DebugError> {
-    refuse_outline(program)?;
     if program.shares_workgroup_memory() {
         return texels_by_workgroups(program, texels);
     }

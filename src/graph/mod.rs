@@ -32,4 +32,4 @@ pub use ramp::ramp_values;
 pub use renderer::{FrameReport, PassCapture, PassReport, RenderRequest, Renderer};
 pub use rows::Rows;
 pub use schedule::{Action, Decision, PassFacts, Schedule, SkipReason, WorkKind, schedule};
-pub use shared::{DEPTH_FORMAT, begin_colour_pass, depth_test, fullscreen_pipeline};
+pub use shared::{DEPTH_FORMAT, begin_colour_pass, capture_targets, depth_test, fullscreen_pipeline};

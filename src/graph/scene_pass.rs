@@ -11,8 +11,10 @@ use super::ramp::ramp_group;
 use super::rows::TargetBand;
 use super::schedule::Decision;
 use super::shared::{
-    DEPTH_FORMAT, SharedLayouts, begin_band_pass, colour_target, depth_test, sampler_entry, texture_entry,
+    DEPTH_FORMAT, SharedLayouts, begin_band_pass, begin_colour_pass, capture_targets, colour_target, depth_test,
+    sampler_entry, texture_entry,
 };
+use super::target::Target;
 use super::uniforms::PassUniforms;
 use super::work::{CompiledShader, PassBuild};
 use crate::gpu::GpuContext;
@@ -169,6 +171,108 @@ impl ScenePass {
     }
 }
 
+/// Position, normal and uv, as `Vertex` lays them out.
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
+
+/// The mesh's vertex buffer as every scene pipeline reads it.
+const VERTEX_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: std::mem::size_of::<Vertex>() as u64,
+    step_mode: wgpu::VertexStepMode::Vertex,
+    attributes: &VERTEX_ATTRIBUTES,
+};
+
+impl ScenePass {
+    /// Which draw shows at each texel of `target`, row-major: 1 the
+    /// outline, 2 the surface, 0 neither (the background). The pass's own
+    /// vertex stages, culling and depth test draw `mesh` with the fragments
+    /// of `visibility.wgsl`, over the uniforms as the pass last ran.
+    pub fn visibility(
+        &self,
+        gpu: &GpuContext,
+        target: &Target,
+        mesh: &MeshBuffers,
+        outline: bool,
+        off: &[String],
+    ) -> Result<Vec<u8>, GraphError> {
+        let source = crate::shader::embedded_shader("visibility.wgsl").unwrap_or_default();
+        let constants: Vec<(&str, f64)> = off.iter().map(|name| (name.as_str(), 0.0)).collect();
+        let format = wgpu::TextureFormat::Rgba16Float;
+        let texture = gpu.scoped(&format!("capturing what pass {} shows", self.label), |device| {
+            let markers = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("visibility.wgsl"),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            });
+            let pipeline = |vertex: &str, fragment: &str, cull: wgpu::Face| {
+                marker_pipeline(device, (&self.layout, &self.module, vertex), (&markers, fragment), cull, &constants)
+            };
+            let surface = pipeline("vs_main", "surface_shown", wgpu::Face::Back);
+            let hull =
+                (outline && self.has_outline).then(|| pipeline("vs_outline", "outline_shown", wgpu::Face::Front));
+            let (shown, view, depth_view) = capture_targets(device, "visibility", target.texture.size(), format);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = begin_colour_pass(
+                    &mut encoder,
+                    "visibility",
+                    &view,
+                    wgpu::Color::TRANSPARENT,
+                    Some(&depth_view),
+                    None,
+                );
+                self.uniforms.bind(&mut pass);
+                if let Some(group) = &self.ramp_group {
+                    pass.set_bind_group(2, group, &[]);
+                }
+                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                for pipeline in hull.iter().chain([&surface]) {
+                    pass.set_pipeline(pipeline);
+                    pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+                }
+            }
+            gpu.queue.submit([encoder.finish()]);
+            shown
+        })?;
+        let data = crate::gpu::read_texture(gpu, &texture)?;
+        Ok(data.texels.iter().map(|[r, g, ..]| if *r > 0.5 { 1 } else { u8::from(*g > 0.5) * 2 }).collect())
+    }
+}
+
+/// A pipeline drawing with a scene shader's vertex stage and one of the
+/// marker fragments of `visibility.wgsl`, into an rgba16float target.
+fn marker_pipeline(
+    device: &wgpu::Device,
+    (layout, module, vertex): (&wgpu::PipelineLayout, &wgpu::ShaderModule, &str),
+    (markers, fragment): (&wgpu::ShaderModule, &str),
+    cull: wgpu::Face,
+    constants: &[(&str, f64)],
+) -> wgpu::RenderPipeline {
+    let buffers = [Some(VERTEX_LAYOUT)];
+    let targets = colour_target(wgpu::TextureFormat::Rgba16Float);
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("visibility"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some(vertex),
+            compilation_options: wgpu::PipelineCompilationOptions { constants, ..Default::default() },
+            buffers: &buffers,
+        },
+        primitive: wgpu::PrimitiveState { cull_mode: Some(cull), ..Default::default() },
+        depth_stencil: Some(depth_test()),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: markers,
+            entry_point: Some(fragment),
+            compilation_options: Default::default(),
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 /// A scene shader's pipelines with the override `constants` given.
 fn scene_pipelines(
     device: &wgpu::Device,
@@ -179,12 +283,7 @@ fn scene_pipelines(
     has_outline: bool,
     constants: &[(&str, f64)],
 ) -> ScenePipelines {
-    let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
-    let buffers = [Some(wgpu::VertexBufferLayout {
-        array_stride: std::mem::size_of::<Vertex>() as u64,
-        step_mode: wgpu::VertexStepMode::Vertex,
-        attributes: &attributes,
-    })];
+    let buffers = [Some(VERTEX_LAYOUT)];
     let targets = colour_target(format);
     let compilation_options = || wgpu::PipelineCompilationOptions { constants, ..Default::default() };
     let pipeline = |vertex: &str, fragment: &str, cull: wgpu::Face| {

@@ -169,6 +169,33 @@ pub(super) fn colour_target(format: wgpu::TextureFormat) -> [Option<wgpu::ColorT
     [Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })]
 }
 
+/// A texture of `format` to draw a capture of a scene into and read back,
+/// with a depth texture of the same size, and their views: what the
+/// references' G-buffer and the debugger's visibility capture draw to.
+pub fn capture_targets(
+    device: &wgpu::Device,
+    label: &str,
+    size: wgpu::Extent3d,
+    format: wgpu::TextureFormat,
+) -> (wgpu::Texture, wgpu::TextureView, wgpu::TextureView) {
+    let texture = |format, usage| {
+        device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+    };
+    let target = texture(format, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
+    let depth = texture(DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+    let (view, depth_view) = (target.create_view(&Default::default()), depth.create_view(&Default::default()));
+    (target, view, depth_view)
+}
+
 /// Begins a render pass writing `view`, cleared to `clear`, with a depth
 /// attachment where one is given.
 pub fn begin_colour_pass<'encoder>(

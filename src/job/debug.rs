@@ -87,7 +87,7 @@ pub fn fragment_inputs(
     let scene = match capture.scene {
         true => Some(SceneGeometry {
             background: capture.background,
-            outline: capture.outline,
+            outlined: capture.shown.iter().flatten().map(|&shown| shown == 1).collect(),
             ..scene_geometry(gpu, renderer, base_dir, capture.size)?
         }),
         false => None,

@@ -130,25 +130,8 @@ pub fn capture_gbuffer(
             layout: &pipeline.get_bind_group_layout(0),
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: frame_buffer.as_entire_binding() }],
         });
-        let texture = |format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("gbuffer"),
-                size: extent,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let target = texture(
-            wgpu::TextureFormat::Rgba32Float,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        let depth = texture(crate::graph::DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
-        let (target_view, depth_view) =
-            (target.create_view(&Default::default()), depth.create_view(&Default::default()));
+        let (target, target_view, depth_view) =
+            crate::graph::capture_targets(device, "gbuffer", extent, wgpu::TextureFormat::Rgba32Float);
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let mut pass = crate::graph::begin_colour_pass(

@@ -35,7 +35,7 @@ impl ShaderSource {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 28] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 29] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -64,6 +64,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 28] = [
     ("pyramid_up.wgsl", include_str!("../../shaders/pyramid_up.wgsl")),
     ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
     ("vignette.wgsl", include_str!("../../shaders/vignette.wgsl")),
+    ("visibility.wgsl", include_str!("../../shaders/visibility.wgsl")),
 ];
 
 /// The embedded copy of a built-in shader.

@@ -496,39 +496,44 @@ fn a_scene_pass_is_debugged_through_its_triangle() {
 }
 
 /// A whole scene pass against exact arithmetic: every covered texel
-/// interpreted through its triangle, the rest the background it was
-/// cleared to; the GPU's texture within f16 rounding of it. Toon's outline,
-/// drawn by entry points the debugger does not run, is refused while drawn.
+/// interpreted through its triangle, toon's outline where the pass's own
+/// draws show it (`fs_outline`), the rest the background it was cleared
+/// to; the GPU's texture within f16 rounding of it at every texel.
 #[test]
-fn a_scene_pass_gets_a_whole_reference_its_background_included() {
+fn a_scene_pass_gets_a_whole_reference_its_outline_and_background_included() {
     use shaderlab::graph::{RenderRequest, Renderer};
     let gpu = common::gpu();
-    for (preset, sets) in
-        [("phong.ron", &[][..]), ("gouraud.ron", &[][..]), ("toon.ron", &["original.outline_width=0"][..])]
-    {
+    let cases: [(&str, &[&str]); 4] =
+        [("phong.ron", &[]), ("gouraud.ron", &[]), ("toon.ron", &[]), ("toon.ron", &["original.outline_width=0"])];
+    for (preset, sets) in cases {
         let job = common::preset(preset, (64, 48), sets, None);
         let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
         let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
         renderer.render(&gpu).expect("renders");
         let (inputs, source) =
             shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");
+        let outlined = inputs.scene.as_ref().map_or(0, |scene| scene.outlined.iter().filter(|&&o| o).count());
+        assert_eq!(
+            outlined > 0,
+            preset == "toon.ron" && sets.is_empty(),
+            "{preset} {sets:?}: {outlined} outline texels"
+        );
         let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
         let reference = shaderlab::debug::reference_pass(&program).expect("evaluates");
         let texels = renderer.read(&gpu, "original").expect("reads").texels;
         let steps: Vec<f64> = reference.image.texels.iter().zip(&texels).map(|(e, t)| f16_steps(e, *t)).collect();
         let worst = steps.iter().copied().fold(0.0, f64::max);
         let off = steps.iter().filter(|&&s| s > 1.5).count();
-        println!("{preset}: worst {worst:.2} f16 steps, {off} texels over 1.5");
+        println!("{preset} {sets:?}: {outlined} outline texels, worst {worst:.2} f16 steps, {off} texels over 1.5");
         assert!(off == 0, "{preset}: {off} texels more than 1.5 f16 steps from the GPU (worst {worst:.1})");
         assert!(reference.first_fault.is_none(), "{preset}: {:?}", reference.first_fault);
+        // An outline texel debugged on its own: fs_outline's black, as the GPU has it.
+        if let Some(at) = inputs.scene.as_ref().and_then(|scene| scene.outlined.iter().position(|&o| o)) {
+            let pixel = (at as u32 % 64, at as u32 / 64);
+            let result = program.run(pixel, true).expect("debugs").result.expect("a colour");
+            let exact: Vec<f64> = result.nums().iter().map(|n| n.exact).collect();
+            assert_eq!(exact, [0.0, 0.0, 0.0, 1.0], "{pixel:?}");
+            assert_eq!(texels[at], [0.0, 0.0, 0.0, 1.0], "{pixel:?}");
+        }
     }
-    let job = common::preset("toon.ron", (64, 48), &[], None);
-    let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
-    renderer.render(&gpu).expect("renders");
-    let (inputs, source) =
-        shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");
-    let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
-    let error = shaderlab::debug::reference_pass(&program).expect_err("refused while the outline is drawn");
-    assert!(error.to_string().contains("outline"), "{error}");
 }

@@ -19,6 +19,9 @@ pub struct PassCapture {
     pub scene: bool,
     /// A scene pass that draws its outline (`vs_outline`/`fs_outline`) too.
     pub outline: bool,
+    /// For a scene pass drawing an outline, which draw shows at each texel,
+    /// row-major: 1 the outline, 2 the surface, 0 the background.
+    pub shown: Option<Vec<u8>>,
     /// The colour a scene pass clears its texture to.
     pub background: [f32; 4],
     pub frame: FrameUniform,
@@ -79,7 +82,15 @@ impl Renderer {
         };
         let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())
             && !uniforms.layout.outline_skipped(&pass.params);
+        let shown = match (&self.slots[index].work, &self.mesh) {
+            (Some(PassWork::Scene(work)), Some(mesh)) if outline => {
+                let off = uniforms.layout.switched_off(&pass.params);
+                Some(work.visibility(gpu, target, mesh, outline, &off)?)
+            }
+            _ => None,
+        };
         let background = self.built.preset.scene.background;
-        Ok(PassCapture { shader, compute, scene, outline, background, frame, params, inputs, size: target.size })
+        let size = target.size;
+        Ok(PassCapture { shader, compute, scene, outline, shown, background, frame, params, inputs, size })
     }
 }
