@@ -537,3 +537,50 @@ fn a_scene_pass_gets_a_whole_reference_its_outline_and_background_included() {
         }
     }
 }
+
+/// The scene shaders' hand-written f64 references (`shade_gbuffer`) and the
+/// interpreter's f64 evaluation of the same shaders agree within 1e-9 of
+/// the largest value at every interior texel of the surface (toon without
+/// its outline, which the hand-written reference does not draw).
+#[test]
+fn the_hand_written_shading_references_agree_with_the_interpreter() {
+    use shaderlab::graph::{RenderRequest, Renderer, ramp_values};
+    use shaderlab::reference::{ShadingModel, capture_gbuffer, shade_gbuffer};
+    let gpu = common::gpu();
+    let size = (64, 48);
+    // The parameters as the GPU holds them, f32 in the uniform buffer.
+    let held = |value: f32| f64::from(value);
+    let (ka, kd, ks) = (held(0.2), held(0.8), held(0.6));
+    let tint = [1.0, held(0.55), held(0.2)];
+    // The ramp's 8-bit levels as its texture returns them: f32.
+    let ramp = ramp_values(7.0).iter().map(|&level| held(level as f32)).collect();
+    let cases = [
+        ("phong.ron", vec![], ShadingModel::Phong { ka, kd, ks }),
+        ("gouraud.ron", vec![], ShadingModel::Gouraud { ka, kd, ks }),
+        ("toon.ron", vec!["original.outline_width=0"], ShadingModel::Toon { ramp, tint }),
+    ];
+    for (preset, sets, shading) in cases {
+        let job = common::preset(preset, size, &sets, None);
+        let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
+        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        renderer.render(&gpu).expect("renders");
+        let (inputs, source) =
+            shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");
+        let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
+        let exact = shaderlab::debug::reference_pass(&program).expect("evaluates").image;
+        let mesh = shaderlab::scene::load_model(&job.preset.scene.model, &job.base_dir).expect("model");
+        let gbuffer = capture_gbuffer(&gpu, &job.preset.scene, &mesh, size).expect("captures");
+        let reference = shade_gbuffer(&gbuffer, &shading);
+        let peak = reference.image.texels.iter().flat_map(|t| t[..3].iter().map(|v| v.abs())).fold(1e-30, f64::max);
+        let (mut worst, mut compared) = (0.0_f64, 0);
+        for (index, (a, b)) in exact.texels.iter().zip(&reference.image.texels).enumerate() {
+            if reference.comparable[index] {
+                compared += 1;
+                worst = (0..3).map(|c| (a[c] - b[c]).abs()).fold(worst, f64::max);
+            }
+        }
+        println!("{preset}: {compared} texels, {:.2e} of the peak", worst / peak);
+        assert!(compared > 500, "{preset}: {compared} texels compared");
+        assert!(worst <= 1e-9 * peak, "{preset}: the interpreter and the reference differ by {worst:e} (peak {peak})");
+    }
+}
