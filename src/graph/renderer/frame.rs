@@ -196,9 +196,21 @@ impl Renderer {
     /// Records, submits and waits for the next chunk; true when it ended the frame.
     fn record_chunk(&mut self, gpu: &GpuContext, budget_ms: Option<f64>) -> Result<bool, GraphError> {
         let Some(mut progress) = self.in_progress.take() else { return Ok(true) };
-        let recorded = self.record_bands(gpu, &mut progress, budget_ms);
+        let ran = self.run_chunk(gpu, &mut progress, budget_ms);
         self.in_progress = Some(progress);
-        let (command_buffer, bands, finished) = recorded?;
+        ran
+    }
+
+    /// `record_chunk` on the frame taken out of the renderer: its reports
+    /// take the chunk's times, each timed pass's cost per row is kept for
+    /// the next frames' bands, and the zero probes of passes it finished are read.
+    fn run_chunk(
+        &mut self,
+        gpu: &GpuContext,
+        progress: &mut FrameInProgress,
+        budget_ms: Option<f64>,
+    ) -> Result<bool, GraphError> {
+        let (command_buffer, bands, finished) = self.record_bands(gpu, progress, budget_ms)?;
         gpu.scoped("running the frame", |_| gpu.queue.submit([command_buffer]))?;
         let times = match &self.timer {
             Some(timer) => timer.read_ms(gpu, bands.iter().filter(|band| band.timed).count() as u32)?,
@@ -207,7 +219,6 @@ impl Renderer {
                 Vec::new()
             }
         };
-        let progress = self.in_progress.as_mut().ok_or_else(|| GraphError::pass("frame", "it was dropped"))?;
         let mut times = times.into_iter();
         for band in &bands {
             let slot = &mut self.slots[band.index];
