@@ -247,8 +247,8 @@ fn the_soak_runs_in_smoke_mode() {
 /// bloom term is within its bound of the three Gaussians of the bright pass
 /// — 0.1 % for the exact Gaussians, 0.5 % for gaussian-mip, 2 % for the
 /// pyramids — with the default σ, and at the smallest with others set on
-/// the node (`bench --set` reruns both at every size; with those other σ,
-/// 2, 8 and 64 px at 1080p, the pyramids still miss 2 % at 720p, README).
+/// the node (`bench --set` reruns both at every size, up to 4K: since the
+/// pyramids are fitted on highlights every size holds, README).
 #[test]
 fn every_method_is_within_its_bound_at_the_small_sizes() {
     let gpu = common::gpu();
