@@ -36,6 +36,9 @@ struct OnDisk {
 pub struct CodePanel {
     /// The file shown.
     pub file: Option<PathBuf>,
+    /// The file is one of shaderlab's engine modules, which the panel does
+    /// not write (found once, when it is opened).
+    read_only: bool,
     /// The text as edited.
     pub text: String,
     disk: OnDisk,
@@ -82,6 +85,7 @@ impl CodePanel {
     pub fn open(&mut self, path: &Path, line: Option<u32>) -> Result<(), std::io::Error> {
         let text = std::fs::read_to_string(path)?;
         self.file = Some(path.to_path_buf());
+        self.read_only = crate::shader::is_engine_module(path);
         self.disk = OnDisk { text: text.clone(), modified: modified_time(path) };
         self.jump_to = line.map(|line| line_start(&text, line));
         self.text = text;
@@ -93,7 +97,7 @@ impl CodePanel {
 
     /// True when the shown file is one of shaderlab's engine modules, which the panel does not write.
     pub fn is_read_only(&self) -> bool {
-        self.file.as_deref().is_some_and(crate::shader::is_engine_module)
+        self.read_only
     }
 
     /// Writes the buffer to its file, atomically; the watcher reloads the

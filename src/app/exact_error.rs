@@ -1,5 +1,6 @@
-//! A pass's error against exact arithmetic, on request, in the inspector: the interpreter evaluates the pass in f64 on a thread (the UI
-//! does not wait), at every texel of a small pass and on an even grid of
+//! A pass's error against exact arithmetic, on request, in the inspector:
+//! the interpreter evaluates the pass in f64 on a thread (the UI does not
+//! wait), at every texel of a small pass and on an even grid of
 //! about `MAX_TEXELS` texels of a large one, and the GPU's texels there are
 //! compared with it (max abs, rel RMS, PSNR, as `shaderlab reference` gives
 //! them for the whole pass).
