@@ -109,9 +109,9 @@ impl<'m> Machine<'m> {
         Self { workgroup: Some(workgroup), ..self }
     }
 
-    /// True where `global` is a `var<workgroup>` this invocation shares.
-    fn shared(&self, global: naga::Handle<naga::GlobalVariable>) -> bool {
-        self.workgroup.is_some() && self.module.global_variables[global].space == naga::AddressSpace::WorkGroup
+    /// The workgroup whose memory holds `global`, where it is a `var<workgroup>` this invocation shares.
+    fn shared_memory(&self, global: naga::Handle<naga::GlobalVariable>) -> Option<&'m Workgroup> {
+        self.workgroup.filter(|_| self.module.global_variables[global].space == naga::AddressSpace::WorkGroup)
     }
 
     /// Waits at a barrier for the rest of the workgroup; alone, there is nothing to wait for.
@@ -384,13 +384,12 @@ impl<'m> Machine<'m> {
     pub(super) fn load(&self, frame: &CallFrame<'m>, place: &Place, span: naga::Span) -> Result<Value, DebugError> {
         let read = match place.root {
             Root::Local(local) => read_at(&frame.locals[local.index()], &place.path),
-            Root::Global(global) if self.shared(global) => match self.workgroup {
-                Some(workgroup) => workgroup.with_memory(|memory| match &memory[global.index()] {
+            Root::Global(global) if let Some(workgroup) = self.shared_memory(global) => {
+                workgroup.with_memory(|memory| match &memory[global.index()] {
                     Some(value) => read_at(value, &place.path),
                     None => Err("workgroup memory of this type"),
-                }),
-                None => Err("workgroup memory of this type"),
-            },
+                })
+            }
             Root::Global(global) => match &self.globals[global.index()] {
                 Some(value) => read_at(value, &place.path),
                 None if self.module.global_variables[global].space == naga::AddressSpace::WorkGroup => {
@@ -411,14 +410,13 @@ impl<'m> Machine<'m> {
     ) -> Result<(), DebugError> {
         let stored = match place.root {
             Root::Local(local) => assign(&mut frame.locals[local.index()], &place.path, new),
-            Root::Global(global) if self.shared(global) => match self.workgroup {
+            Root::Global(global) => match self.shared_memory(global) {
                 Some(workgroup) => workgroup.with_memory(|memory| match &mut memory[global.index()] {
                     Some(value) => assign(value, &place.path, new),
                     None => Err("a store to workgroup memory of this type"),
                 }),
                 None => Err("a store to a global variable"),
             },
-            Root::Global(_) => Err("a store to a global variable"),
         };
         stored.map_err(|what| self.unsupported(what, span))
     }
