@@ -6,20 +6,38 @@
 
 use super::DebugError;
 use super::machine::{CallFrame, Machine};
-use super::value::{Num, Place, Root, Scalar, Value};
+use super::value::{Lanes, MAX_ACCESS_DEPTH, Num, Place, Root, Scalar, Value};
 use naga::{Expression as E, Handle, ScalarKind, TypeInner};
 
+/// What `CallFrame::value` gives for an expression not yet computed; never
+/// read, since each caller computes the expression first.
+static NOT_COMPUTED: Value = Value::Unit;
+
+impl CallFrame<'_> {
+    /// The value of `handle`, which `Machine::ensure` has computed.
+    pub(super) fn value(&self, handle: Handle<E>) -> &Value {
+        self.values[handle.index()].as_ref().unwrap_or(&NOT_COMPUTED)
+    }
+}
+
 impl<'m> Machine<'m> {
-    /// The value of `handle` in `frame`, computed once per emission.
-    pub(super) fn eval(&mut self, frame: &mut CallFrame<'m>, handle: Handle<E>) -> Result<Value, DebugError> {
-        if let Some(value) = &frame.values[handle.index()] {
-            return Ok(value.clone());
+    /// Computes `handle` in `frame` unless it has been this emission; its
+    /// value is then `frame.value(handle)`.
+    pub(super) fn ensure(&mut self, frame: &mut CallFrame<'m>, handle: Handle<E>) -> Result<(), DebugError> {
+        if frame.values[handle.index()].is_some() {
+            return Ok(());
         }
         let span = frame.function.expressions.get_span(handle);
         let value = self.compute(frame, &frame.function.expressions[handle], span)?;
         self.check_finite(&value, span);
-        frame.values[handle.index()] = Some(value.clone());
-        Ok(value)
+        frame.values[handle.index()] = Some(value);
+        Ok(())
+    }
+
+    /// The value of `handle` in `frame`, computed once per emission.
+    pub(super) fn eval(&mut self, frame: &mut CallFrame<'m>, handle: Handle<E>) -> Result<Value, DebugError> {
+        self.ensure(frame, handle)?;
+        Ok(frame.value(handle).clone())
     }
 
     /// Notes the first NaN or ∞ either evaluation makes.
@@ -42,83 +60,120 @@ impl<'m> Machine<'m> {
             E::Override(_) => return Err(self.unsupported("an override constant", span)),
             E::ZeroValue(ty) => self.zero(*ty, span)?,
             E::Compose { ty, components } => {
-                let parts = components.iter().map(|&c| self.eval(frame, c)).collect::<Result<Vec<_>, _>>()?;
-                self.compose(*ty, parts, span)?
+                for &component in components {
+                    self.ensure(frame, component)?;
+                }
+                self.compose(*ty, components.iter().map(|&c| frame.value(c)), span)?
             }
             E::Access { base, index } => {
-                let base = self.eval(frame, *base)?;
-                let index = match self.eval(frame, *index)?.components() {
+                self.ensure(frame, *base)?;
+                self.ensure(frame, *index)?;
+                let index = match frame.value(*index).components() {
                     Some([Scalar::Sint(i)]) => i64::from(*i),
                     Some([Scalar::Uint(i)]) => i64::from(*i),
                     _ => return Err(self.unsupported("an index that is not an integer", span)),
                 };
-                self.access(base, index, span)?
+                self.access(frame.value(*base), index, span)?
             }
             E::AccessIndex { base, index } => {
-                let base = self.eval(frame, *base)?;
-                self.access(base, i64::from(*index), span)?
+                self.ensure(frame, *base)?;
+                self.access(frame.value(*base), i64::from(*index), span)?
             }
             E::Splat { size, value } => {
-                let value = self.eval(frame, *value)?;
-                let component = self.single(&value, span)?;
-                Value::Vector(vec![component; *size as usize])
+                self.ensure(frame, *value)?;
+                let component = self.single(frame.value(*value), span)?;
+                Value::Vector(Lanes::splat(component, *size as usize))
             }
             E::Swizzle { size, vector, pattern } => {
-                let vector = self.eval(frame, *vector)?;
-                let components =
-                    vector.components().ok_or_else(|| self.unsupported("a swizzle of a non-vector", span))?;
-                Value::Vector(pattern[..*size as usize].iter().map(|&c| components[c as usize]).collect())
+                self.ensure(frame, *vector)?;
+                self.swizzle(frame.value(*vector), &pattern[..*size as usize], span)?
             }
             E::FunctionArgument(index) => frame.arguments[*index as usize].clone(),
             E::GlobalVariable(global) => match self.module.global_variables[*global].space {
                 naga::AddressSpace::Handle => self.globals[global.index()]
                     .clone()
                     .ok_or_else(|| self.unsupported("a texture or sampler the pass does not bind", span))?,
-                _ => Value::Pointer(Place { root: Root::Global(*global), path: Vec::new() }),
+                _ => Value::Pointer(Place { root: Root::Global(*global), path: Lanes::default() }),
             },
-            E::LocalVariable(local) => Value::Pointer(Place { root: Root::Local(*local), path: Vec::new() }),
-            E::Load { pointer } => match self.eval(frame, *pointer)? {
-                Value::Pointer(place) => self.load(frame, &place, span)?,
-                _ => return Err(self.unsupported("a load through something that is not a pointer", span)),
-            },
+            E::LocalVariable(local) => Value::Pointer(Place { root: Root::Local(*local), path: Lanes::default() }),
+            E::Load { pointer } => {
+                self.ensure(frame, *pointer)?;
+                match frame.value(*pointer) {
+                    Value::Pointer(place) => self.load(frame, place, span)?,
+                    _ => return Err(self.unsupported("a load through something that is not a pointer", span)),
+                }
+            }
             E::ImageSample { .. } | E::ImageLoad { .. } | E::ImageQuery { .. } => {
                 self.image_expression(frame, expression, span)?
             }
             E::Unary { op, expr } => {
-                let value = self.eval(frame, *expr)?;
-                self.unary(*op, value, span)?
+                self.ensure(frame, *expr)?;
+                self.unary(*op, frame.value(*expr), span)?
             }
             E::Binary { op, left, right } => {
-                let (left, right) = (self.eval(frame, *left)?, self.eval(frame, *right)?);
-                self.binary(*op, left, right, span)?
+                self.ensure(frame, *left)?;
+                self.ensure(frame, *right)?;
+                self.binary(*op, frame.value(*left), frame.value(*right), span)?
             }
             E::Select { condition, accept, reject } => {
-                let condition = self.eval(frame, *condition)?;
-                let (accept, reject) = (self.eval(frame, *accept)?, self.eval(frame, *reject)?);
-                self.select(&condition, accept, reject, span)?
+                for operand in [condition, accept, reject] {
+                    self.ensure(frame, *operand)?;
+                }
+                self.select(frame.value(*condition), frame.value(*accept), frame.value(*reject), span)?
             }
             E::Derivative { .. } => {
                 return Err(self.unsupported("dpdx, dpdy and fwidth (they need the neighbouring pixels)", span));
             }
             E::Relational { fun, argument } => {
-                let value = self.eval(frame, *argument)?;
-                self.relational(*fun, &value, span)?
+                self.ensure(frame, *argument)?;
+                self.relational(*fun, frame.value(*argument), span)?
             }
             E::Math { fun, arg, arg1, arg2, arg3 } => {
-                let mut args = vec![self.eval(frame, *arg)?];
-                for extra in [arg1, arg2, arg3].into_iter().flatten() {
-                    args.push(self.eval(frame, *extra)?);
-                }
-                self.math(*fun, args, span)?
+                self.math_call(frame, *fun, [Some(*arg), *arg1, *arg2, *arg3], span)?
             }
             E::As { expr, kind, convert } => {
-                let value = self.eval(frame, *expr)?;
-                self.cast(value, *kind, *convert, span)?
+                self.ensure(frame, *expr)?;
+                self.cast(frame.value(*expr), *kind, *convert, span)?
             }
             E::CallResult(_) => return Err(self.unsupported("a call result before its call", span)),
             E::ArrayLength(_) => return Err(self.unsupported("arrayLength", span)),
             _ => return Err(self.unsupported("this expression (atomics, ray queries, subgroups)", span)),
         })
+    }
+
+    /// A math built-in's call on its one to four arguments.
+    fn math_call(
+        &mut self,
+        frame: &mut CallFrame<'m>,
+        fun: naga::MathFunction,
+        given: [Option<Handle<E>>; 4],
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
+        for argument in given.iter().flatten() {
+            self.ensure(frame, *argument)?;
+        }
+        let mut args = [&NOT_COMPUTED; 4];
+        let mut count = 0;
+        for argument in given.iter().flatten() {
+            args[count] = frame.value(*argument);
+            count += 1;
+        }
+        self.math(fun, &args[..count], span)
+    }
+
+    fn swizzle(
+        &self,
+        vector: &Value,
+        pattern: &[naga::SwizzleComponent],
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
+        let components = vector.components().ok_or_else(|| self.unsupported("a swizzle of a non-vector", span))?;
+        let picked = pattern.iter().map(|&c| components.get(c as usize).copied());
+        Ok(Value::Vector(
+            picked
+                .collect::<Option<Lanes<_>>>()
+                .ok_or_else(|| self.unsupported("a swizzle past the vector's end", span))?,
+        ))
     }
 
     /// The one component of a scalar.
@@ -160,11 +215,11 @@ impl<'m> Machine<'m> {
             E::ZeroValue(ty) => self.zero(*ty, span),
             E::Compose { ty, components } => {
                 let parts = components.iter().map(|&c| self.constant(c, span)).collect::<Result<Vec<_>, _>>()?;
-                self.compose(*ty, parts, span)
+                self.compose(*ty, parts.iter(), span)
             }
             E::Splat { size, value } => {
                 let value = self.constant(*value, span)?;
-                Ok(Value::Vector(vec![self.single(&value, span)?; *size as usize]))
+                Ok(Value::Vector(Lanes::splat(self.single(&value, span)?, *size as usize)))
             }
             _ => Err(self.unsupported("a constant of this form", span)),
         }
@@ -184,9 +239,11 @@ impl<'m> Machine<'m> {
     pub(super) fn zero(&self, ty: Handle<naga::Type>, span: naga::Span) -> Result<Value, DebugError> {
         Ok(match &self.module.types[ty].inner {
             TypeInner::Scalar(scalar) => Value::scalar(self.scalar_zero(*scalar, span)?),
-            TypeInner::Vector { size, scalar } => Value::Vector(vec![self.scalar_zero(*scalar, span)?; *size as usize]),
+            TypeInner::Vector { size, scalar } => {
+                Value::Vector(Lanes::splat(self.scalar_zero(*scalar, span)?, *size as usize))
+            }
             TypeInner::Matrix { columns, rows, .. } => {
-                Value::Matrix(vec![vec![Num::both(0.0); *rows as usize]; *columns as usize])
+                Value::Matrix(vec![Lanes::splat(Num::both(0.0), *rows as usize); *columns as usize])
             }
             TypeInner::Struct { members, .. } => {
                 Value::Composite(members.iter().map(|m| self.zero(m.ty, span)).collect::<Result<_, _>>()?)
@@ -198,30 +255,36 @@ impl<'m> Machine<'m> {
         })
     }
 
-    fn compose(&self, ty: Handle<naga::Type>, parts: Vec<Value>, span: naga::Span) -> Result<Value, DebugError> {
+    fn compose<'v>(
+        &self,
+        ty: Handle<naga::Type>,
+        parts: impl Iterator<Item = &'v Value>,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
         Ok(match &self.module.types[ty].inner {
             TypeInner::Vector { .. } => {
-                let mut components = Vec::new();
-                for part in &parts {
-                    components.extend_from_slice(
-                        part.components().ok_or_else(|| self.unsupported("a vector built from non-vectors", span))?,
-                    );
+                let mut components = Lanes::default();
+                for part in parts {
+                    let part =
+                        part.components().ok_or_else(|| self.unsupported("a vector built from non-vectors", span))?;
+                    if !part.iter().all(|&scalar| components.push(scalar)) {
+                        return Err(self.unsupported("a vector of more than four components", span));
+                    }
                 }
                 Value::Vector(components)
             }
             TypeInner::Matrix { .. } => Value::Matrix(
                 parts
-                    .iter()
                     .map(|column| column.components().map(|c| c.iter().map(|s| s.to_num()).collect()))
-                    .collect::<Option<Vec<Vec<Num>>>>()
+                    .collect::<Option<Vec<Lanes<Num>>>>()
                     .ok_or_else(|| self.unsupported("a matrix built from non-vectors", span))?,
             ),
-            TypeInner::Struct { .. } | TypeInner::Array { .. } => Value::Composite(parts),
+            TypeInner::Struct { .. } | TypeInner::Array { .. } => Value::Composite(parts.cloned().collect()),
             _ => return Err(self.unsupported("a composite of this type", span)),
         })
     }
 
-    fn access(&mut self, base: Value, index: i64, span: naga::Span) -> Result<Value, DebugError> {
+    fn access(&mut self, base: &Value, index: i64, span: naga::Span) -> Result<Value, DebugError> {
         let out_of_bounds = |this: &mut Self, length: usize| {
             let fits = usize::try_from(index).ok().filter(|&i| i < length);
             if fits.is_none() {
@@ -231,8 +294,14 @@ impl<'m> Machine<'m> {
             fits.unwrap_or(length.saturating_sub(1))
         };
         Ok(match base {
-            Value::Pointer(mut place) => {
-                place.path.push(usize::try_from(index).unwrap_or(usize::MAX));
+            Value::Pointer(place) => {
+                let mut place = *place;
+                if !place.path.push(usize::try_from(index).unwrap_or(usize::MAX)) {
+                    return Err(self.unsupported(
+                        format!("a pointer through more than {MAX_ACCESS_DEPTH} members and elements"),
+                        span,
+                    ));
+                }
                 Value::Pointer(place)
             }
             Value::Vector(components) => {
@@ -243,17 +312,17 @@ impl<'m> Machine<'m> {
                 let at = out_of_bounds(self, columns.len());
                 Value::Vector(columns[at].iter().map(|&num| Scalar::Float(num)).collect())
             }
-            Value::Composite(mut members) => {
+            Value::Composite(members) => {
                 let at = out_of_bounds(self, members.len());
-                members.swap_remove(at)
+                members[at].clone()
             }
             _ => return Err(self.unsupported("an access into this value", span)),
         })
     }
 
-    fn select(&self, condition: &Value, accept: Value, reject: Value, span: naga::Span) -> Result<Value, DebugError> {
-        match (condition.components(), &accept, &reject) {
-            (Some([Scalar::Bool(taken)]), _, _) => Ok(if *taken { accept } else { reject }),
+    fn select(&self, condition: &Value, accept: &Value, reject: &Value, span: naga::Span) -> Result<Value, DebugError> {
+        match (condition.components(), accept, reject) {
+            (Some([Scalar::Bool(taken)]), _, _) => Ok(if *taken { accept } else { reject }.clone()),
             (Some(conditions), Value::Vector(yes), Value::Vector(no)) if conditions.len() == yes.len() => {
                 Ok(Value::Vector(
                     conditions
@@ -287,7 +356,13 @@ impl<'m> Machine<'m> {
     }
 
     /// `T(x)` (a conversion) or `bitcast<T>(x)`.
-    fn cast(&self, value: Value, kind: ScalarKind, convert: Option<u8>, span: naga::Span) -> Result<Value, DebugError> {
+    fn cast(
+        &self,
+        value: &Value,
+        kind: ScalarKind,
+        convert: Option<u8>,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
         let components = value.components().ok_or_else(|| self.unsupported("a conversion of a non-vector", span))?;
         let converted = components
             .iter()
@@ -318,7 +393,7 @@ impl<'m> Machine<'m> {
                 (None, kind) => Ok(bitcast(scalar, kind)),
                 _ => Err(self.unsupported("a conversion to f16, f64 or a 64-bit integer", span)),
             })
-            .collect::<Result<Vec<_>, _>>()?;
+            .collect::<Result<Lanes<_>, _>>()?;
         Ok(Value::Vector(converted))
     }
 }

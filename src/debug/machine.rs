@@ -4,7 +4,7 @@
 //! `discard`), and a trace entry for each named value on that path: every
 //! argument, `let`, `var` store and call result, with its line.
 
-use super::value::{Place, Root, Scalar, Value};
+use super::value::{Lanes, Place, Root, Scalar, Value};
 use super::workgroup::Workgroup;
 use super::{DebugError, Fault, Location, TraceEntry};
 use crate::shader::ComposedShader;
@@ -65,7 +65,7 @@ pub struct Machine<'m> {
     pub(super) module: &'m naga::Module,
     pub(super) source: &'m ComposedShader,
     /// By global handle index: uniforms decoded, textures and samplers bound.
-    pub(super) globals: Vec<Option<Value>>,
+    pub(super) globals: &'m [Option<Value>],
     pub(super) textures: &'m [BoundTexture],
     /// The decimal each float literal was written as, by its span (`literals`).
     pub(super) literals: &'m std::collections::HashMap<Option<(usize, usize)>, f64>,
@@ -84,7 +84,7 @@ impl<'m> Machine<'m> {
     pub fn new(
         module: &'m naga::Module,
         source: &'m ComposedShader,
-        globals: Vec<Option<Value>>,
+        globals: &'m [Option<Value>],
         textures: &'m [BoundTexture],
         literals: &'m std::collections::HashMap<Option<(usize, usize)>, f64>,
         tracing: bool,
@@ -210,9 +210,11 @@ impl<'m> Machine<'m> {
                 for handle in range.clone() {
                     // Emitted again each time round a loop: recompute.
                     frame.values[handle.index()] = None;
-                    let value = self.eval(frame, handle)?;
-                    if let Some(name) = frame.function.named_expressions.get(&handle) {
-                        self.record(name, &value, frame.function.expressions.get_span(handle));
+                    self.ensure(frame, handle)?;
+                    if self.tracing
+                        && let Some(name) = frame.function.named_expressions.get(&handle)
+                    {
+                        self.record(name, frame.value(handle), frame.function.expressions.get_span(handle));
                     }
                 }
                 Ok(Flow::Next)
@@ -257,15 +259,15 @@ impl<'m> Machine<'m> {
                     return Err(self.unsupported("a store through something that is not a pointer", span));
                 };
                 let value = self.eval(frame, *value)?;
+                self.store(frame, &place, value, span)?;
                 let name = match place.root {
-                    Root::Local(local) => frame.function.local_variables[local].name.clone(),
-                    Root::Global(global) => self.module.global_variables[global].name.clone(),
+                    Root::Local(local) => frame.function.local_variables[local].name.as_ref(),
+                    Root::Global(global) => self.module.global_variables[global].name.as_ref(),
                 };
-                self.store(frame, &place, value.clone(), span)?;
                 if let (Some(name), true) = (name, self.tracing) {
                     // The whole variable after the store, as a person reads `v.x = 1.0`.
-                    let whole = self.load(frame, &Place { root: place.root, path: Vec::new() }, span)?;
-                    self.record(&name, &whole, span);
+                    let whole = self.load(frame, &Place { root: place.root, path: Lanes::default() }, span)?;
+                    self.record(name, &whole, span);
                 }
                 Ok(Flow::Next)
             }

@@ -6,7 +6,7 @@
 
 use super::DebugError;
 use super::machine::Machine;
-use super::value::{Num, Scalar, Value};
+use super::value::{Lanes, Num, Scalar, Value};
 use naga::MathFunction as M;
 
 /// One float function, both ways.
@@ -87,41 +87,49 @@ fn smoothstep32(low: f32, high: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
+/// A vector of floats as a value.
+fn floats(nums: Lanes<Num>) -> Value {
+    Value::Vector(nums.iter().map(|&num| Scalar::Float(num)).collect())
+}
+
 impl Machine<'_> {
-    fn floats(&self, value: &Value, span: naga::Span) -> Result<Vec<Num>, DebugError> {
+    fn floats(&self, value: &Value, span: naga::Span) -> Result<Lanes<Num>, DebugError> {
         value
             .components()
             .map(|c| c.iter().map(|s| s.to_num()).collect())
             .ok_or_else(|| self.unsupported("a math built-in on a non-vector", span))
     }
 
-    pub(super) fn math(&mut self, fun: M, args: Vec<Value>, span: naga::Span) -> Result<Value, DebugError> {
+    /// `fun` of `args` (one to four of them).
+    pub(super) fn math(&mut self, fun: M, args: &[&Value], span: naga::Span) -> Result<Value, DebugError> {
         let is_float = args[0].components().is_some_and(|c| c.iter().all(|s| matches!(s, Scalar::Float(_))));
         if !is_float {
-            return self.integer_math(fun, &args, span);
+            return self.integer_math(fun, args, span);
         }
-        let a = self.floats(&args[0], span)?;
-        let float = |nums: Vec<Num>| Value::Vector(nums.into_iter().map(Scalar::Float).collect());
-        let others: Vec<Vec<Num>> = args[1..].iter().map(|arg| self.floats(arg, span)).collect::<Result<_, _>>()?;
+        let a = self.floats(args[0], span)?;
+        let mut others = [Lanes::default(); 3];
+        for (other, arg) in others.iter_mut().zip(&args[1..]) {
+            *other = self.floats(arg, span)?;
+        }
         if args.len() == 1 && unary(Num::both(0.0), fun).is_some() {
-            let mut out = Vec::with_capacity(a.len());
-            for &x in &a {
+            let mut out = Lanes::default();
+            for &x in a.iter() {
                 if let Some(rule) = outside_domain(fun, x.exact) {
                     self.fault("domain", format!("{rule}: {}({})", format!("{fun:?}").to_lowercase(), x.exact), span);
                 }
                 out.push(unary(x, fun).unwrap_or(x));
             }
-            return Ok(float(out));
+            return Ok(floats(out));
         }
         match fun {
-            M::Min | M::Max | M::Atan2 | M::Pow | M::Step => Ok(float(self.two_argument(fun, &a, &others[0], span))),
-            M::Clamp | M::Mix | M::SmoothStep | M::Fma => Ok(float(self.three_argument(fun, &a, &others, span))),
+            M::Min | M::Max | M::Atan2 | M::Pow | M::Step => Ok(floats(self.two_argument(fun, &a, &others[0], span))),
+            M::Clamp | M::Mix | M::SmoothStep | M::Fma => Ok(floats(self.three_argument(fun, &a, &others, span))),
             _ => self.geometric(fun, &a, &others, span),
         }
     }
 
     /// min, max, atan2, pow, step, component by component.
-    fn two_argument(&mut self, fun: M, a: &[Num], b: &[Num], span: naga::Span) -> Vec<Num> {
+    fn two_argument(&mut self, fun: M, a: &[Num], b: &[Num], span: naga::Span) -> Lanes<Num> {
         let at = |side: &[Num], k: usize| if side.len() == 1 { side[0] } else { side[k] };
         (0..a.len().max(b.len()))
             .map(|k| {
@@ -145,7 +153,7 @@ impl Machine<'_> {
     }
 
     /// clamp, mix, smoothstep, fma, component by component.
-    fn three_argument(&mut self, fun: M, a: &[Num], others: &[Vec<Num>], span: naga::Span) -> Vec<Num> {
+    fn three_argument(&mut self, fun: M, a: &[Num], others: &[Lanes<Num>; 3], span: naga::Span) -> Lanes<Num> {
         let at = |side: &[Num], k: usize| if side.len() == 1 { side[0] } else { side[k] };
         let length = a.len().max(others[0].len()).max(others[1].len());
         (0..length)
@@ -180,8 +188,13 @@ impl Machine<'_> {
     }
 
     /// dot, length, distance, normalize, cross, reflect, faceForward.
-    fn geometric(&mut self, fun: M, a: &[Num], others: &[Vec<Num>], span: naga::Span) -> Result<Value, DebugError> {
-        let float = |nums: Vec<Num>| Value::Vector(nums.into_iter().map(Scalar::Float).collect());
+    fn geometric(
+        &mut self,
+        fun: M,
+        a: &[Num],
+        others: &[Lanes<Num>; 3],
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
         let dot = |x: &[Num], y: &[Num]| {
             x.iter().zip(y).fold(Num::both(0.0), |s, (p, q)| Num {
                 exact: s.exact + p.exact * q.exact,
@@ -192,7 +205,7 @@ impl Machine<'_> {
             M::Dot => Value::float(dot(a, &others[0])),
             M::Length => Value::float(dot(a, a).map(f64::sqrt, f32::sqrt)),
             M::Distance => {
-                let difference: Vec<Num> =
+                let difference: Lanes<Num> =
                     a.iter().zip(&others[0]).map(|(x, y)| x.zip(*y, |p, q| p - q, |p, q| p - q)).collect();
                 Value::float(dot(&difference, &difference).map(f64::sqrt, f32::sqrt))
             }
@@ -201,18 +214,18 @@ impl Machine<'_> {
                 if length.exact == 0.0 || length.gpu == 0.0 {
                     self.fault("domain", "normalize of a zero vector".to_string(), span);
                 }
-                float(a.iter().map(|x| x.zip(length, |p, l| p / l, |p, l| p / l)).collect())
+                floats(a.iter().map(|x| x.zip(length, |p, l| p / l, |p, l| p / l)).collect())
             }
             M::Cross if a.len() == 3 => {
                 let b = &others[0];
                 let product = |x: Num, y: Num| x.zip(y, |p, q| p * q, |p, q| p * q);
                 let term =
                     |i: usize, j: usize| product(a[i], b[j]).zip(product(a[j], b[i]), |p, q| p - q, |p, q| p - q);
-                float(vec![term(1, 2), term(2, 0), term(0, 1)])
+                floats(Lanes::new(&[term(1, 2), term(2, 0), term(0, 1)]))
             }
             M::Reflect => {
                 let d = dot(&others[0], a);
-                float(
+                floats(
                     a.iter()
                         .zip(&others[0])
                         .map(|(i, n)| Num {
@@ -224,17 +237,17 @@ impl Machine<'_> {
             }
             M::FaceForward => {
                 let d = dot(&others[1], &others[0]);
-                float(a.iter().map(|n| if d.gpu < 0.0 { *n } else { n.map(|x| -x, |x| -x) }).collect())
+                floats(a.iter().map(|n| if d.gpu < 0.0 { *n } else { n.map(|x| -x, |x| -x) }).collect())
             }
             _ => return Err(self.unsupported(format!("the built-in {}", format!("{fun:?}").to_lowercase()), span)),
         })
     }
 
-    fn integer_math(&mut self, fun: M, args: &[Value], span: naga::Span) -> Result<Value, DebugError> {
+    fn integer_math(&mut self, fun: M, args: &[&Value], span: naga::Span) -> Result<Value, DebugError> {
         let name = || format!("{fun:?}").to_lowercase();
         let a = args[0].components().ok_or_else(|| self.unsupported(format!("the built-in {} here", name()), span))?;
-        let b = args.get(1).and_then(Value::components);
-        let c = args.get(2).and_then(Value::components);
+        let b = args.get(1).and_then(|arg| arg.components());
+        let c = args.get(2).and_then(|arg| arg.components());
         let pick = |side: Option<&[Scalar]>, k: usize| side.map(|s| if s.len() == 1 { s[0] } else { s[k] });
         if fun == M::Dot {
             // WGSL's integer dot wraps, as its + and * do.
@@ -259,7 +272,7 @@ impl Machine<'_> {
                 _ => Err(self.unsupported("the built-in dot on these operands", span)),
             };
         }
-        let mut out = Vec::with_capacity(a.len());
+        let mut out = Lanes::default();
         for (k, &x) in a.iter().enumerate() {
             out.push(match (fun, x, pick(b, k), pick(c, k)) {
                 (M::Abs, Scalar::Sint(v), _, _) => Scalar::Sint(v.wrapping_abs()),

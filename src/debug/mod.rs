@@ -22,7 +22,7 @@ mod workgroup;
 
 pub use machine::BoundTexture;
 pub use scene::SceneGeometry;
-pub use value::{Num, Scalar, Value};
+pub use value::{Lanes, Num, Scalar, Value};
 pub use whole_pass::{PassReference, reference_pass, reference_texels};
 
 use std::borrow::Cow;
@@ -192,7 +192,7 @@ impl PassProgram<'_> {
 
     /// A fresh interpreter over the program, `trace` recording named values.
     fn machine(&self, trace: bool) -> Machine<'_> {
-        Machine::new(&self.module, &self.composed, self.globals.clone(), &self.inputs.textures, &self.literals, trace)
+        Machine::new(&self.module, &self.composed, &self.globals, &self.inputs.textures, &self.literals, trace)
     }
 
     /// A scene pass's `fs_main` arguments at `pixel`: `vs_main` run at the
@@ -281,18 +281,18 @@ fn entry_arguments(
         gpu: (texel as f32 + 0.5) / size as f32,
     };
     let [wx, wy, _] = entry.workgroup_size.map(|size| size.max(1));
-    let uints = |values: [u32; 3]| Value::Vector(values.map(Scalar::Uint).to_vec());
+    let uints = |values: [u32; 3]| Value::Vector(Lanes::new(&values.map(Scalar::Uint)));
     entry
         .function
         .arguments
         .iter()
         .map(|argument| match &argument.binding {
             Some(naga::Binding::Location { location: 0, .. }) => {
-                Ok(Value::Vector(vec![Scalar::Float(centre(x, width)), Scalar::Float(centre(y, height))]))
+                Ok(Value::Vector(Lanes::new(&[Scalar::Float(centre(x, width)), Scalar::Float(centre(y, height))])))
             }
-            Some(naga::Binding::BuiltIn(naga::BuiltIn::Position { .. })) => Ok(Value::Vector(
-                [x as f32 + 0.5, y as f32 + 0.5, 0.0, 1.0].map(|v| Scalar::Float(Num::both(v))).to_vec(),
-            )),
+            Some(naga::Binding::BuiltIn(naga::BuiltIn::Position { .. })) => Ok(Value::Vector(Lanes::new(
+                &[x as f32 + 0.5, y as f32 + 0.5, 0.0, 1.0].map(|v| Scalar::Float(Num::both(v))),
+            ))),
             Some(naga::Binding::BuiltIn(naga::BuiltIn::GlobalInvocationId)) => Ok(uints([x, y, 0])),
             Some(naga::Binding::BuiltIn(naga::BuiltIn::LocalInvocationId)) => Ok(uints([x % wx, y % wy, 0])),
             Some(naga::Binding::BuiltIn(naga::BuiltIn::LocalInvocationIndex)) => {

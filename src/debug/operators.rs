@@ -5,18 +5,18 @@
 
 use super::DebugError;
 use super::machine::Machine;
-use super::value::{Num, Scalar, Value};
+use super::value::{Lanes, Num, Scalar, Value};
 use naga::BinaryOperator as B;
 
 impl Machine<'_> {
     pub(super) fn unary(
         &mut self,
         op: naga::UnaryOperator,
-        value: Value,
+        value: &Value,
         span: naga::Span,
     ) -> Result<Value, DebugError> {
         use naga::UnaryOperator as U;
-        if let (U::Negate, Value::Matrix(columns)) = (op, &value) {
+        if let (U::Negate, Value::Matrix(columns)) = (op, value) {
             return Ok(Value::Matrix(
                 columns.iter().map(|c| c.iter().map(|n| n.map(|x| -x, |x| -x)).collect()).collect(),
             ));
@@ -32,13 +32,13 @@ impl Machine<'_> {
                 (U::BitwiseNot, Scalar::Uint(v)) => Ok(Scalar::Uint(!v)),
                 _ => Err(self.unsupported("this unary operator on this type", span)),
             })
-            .collect::<Result<Vec<_>, _>>()?;
+            .collect::<Result<Lanes<_>, _>>()?;
         Ok(Value::Vector(out))
     }
 
-    pub(super) fn binary(&mut self, op: B, left: Value, right: Value, span: naga::Span) -> Result<Value, DebugError> {
-        match (&left, &right) {
-            (Value::Matrix(_), _) | (_, Value::Matrix(_)) => return self.matrix_binary(op, &left, &right, span),
+    pub(super) fn binary(&mut self, op: B, left: &Value, right: &Value, span: naga::Span) -> Result<Value, DebugError> {
+        match (left, right) {
+            (Value::Matrix(_), _) | (_, Value::Matrix(_)) => return self.matrix_binary(op, left, right, span),
             _ => {}
         }
         let (Some(a), Some(b)) = (left.components(), right.components()) else {
@@ -49,7 +49,7 @@ impl Machine<'_> {
         if a.len() != b.len() && a.len() != 1 && b.len() != 1 {
             return Err(self.unsupported("an operator on vectors of different sizes", span));
         }
-        let mut out = Vec::with_capacity(length);
+        let mut out = Lanes::default();
         for i in 0..length {
             out.push(self.scalar_binary(op, pick(a, i), pick(b, i), span)?);
         }
@@ -136,15 +136,15 @@ impl Machine<'_> {
     /// The matrix products and sums: matrix × vector, vector × matrix,
     /// matrix × matrix, matrix × scalar, matrix ± matrix.
     fn matrix_binary(&mut self, op: B, left: &Value, right: &Value, span: naga::Span) -> Result<Value, DebugError> {
-        let floats = |value: &Value| value.components().map(|c| c.iter().map(|s| s.to_num()).collect::<Vec<Num>>());
+        let floats = |value: &Value| value.components().map(|c| c.iter().map(|s| s.to_num()).collect::<Lanes<Num>>());
         let dot = |a: &[Num], b: &[Num]| {
             a.iter().zip(b).fold(Num::both(0.0), |sum, (x, y)| Num {
                 exact: sum.exact + x.exact * y.exact,
                 gpu: sum.gpu + x.gpu * y.gpu,
             })
         };
-        let row = |columns: &[Vec<Num>], r: usize| columns.iter().map(|c| c[r]).collect::<Vec<Num>>();
-        let vector = |nums: Vec<Num>| Value::Vector(nums.into_iter().map(Scalar::Float).collect());
+        let row = |columns: &[Lanes<Num>], r: usize| columns.iter().map(|c| c[r]).collect::<Lanes<Num>>();
+        let vector = |nums: Lanes<Num>| Value::Vector(nums.iter().map(|&num| Scalar::Float(num)).collect());
         Ok(match (op, left, right) {
             (B::Multiply, Value::Matrix(m), other) if floats(other).is_some_and(|v| v.len() == m.len()) => {
                 let v = floats(other).unwrap_or_default();

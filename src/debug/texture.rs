@@ -5,7 +5,7 @@
 
 use super::DebugError;
 use super::machine::{BoundTexture, CallFrame, Machine};
-use super::value::{Num, Scalar, Value};
+use super::value::{Lanes, Num, Scalar, Value};
 use naga::Expression as E;
 
 impl BoundTexture {
@@ -169,7 +169,7 @@ impl<'m> Machine<'m> {
         let texture = self.bound(image, span)?;
         match query {
             naga::ImageQuery::Size { level: None } => {
-                Ok(Value::Vector(vec![Scalar::Uint(texture.width), Scalar::Uint(texture.height)]))
+                Ok(Value::Vector(Lanes::new(&[Scalar::Uint(texture.width), Scalar::Uint(texture.height)])))
             }
             naga::ImageQuery::NumLevels => Ok(Value::scalar(Scalar::Uint(1))),
             _ => Err(self.unsupported("this texture query", span)),

@@ -34,6 +34,12 @@ impl Num {
     }
 }
 
+impl Default for Num {
+    fn default() -> Self {
+        Self::both(0.0)
+    }
+}
+
 /// One component of a scalar or vector.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Scalar {
@@ -41,6 +47,13 @@ pub enum Scalar {
     Sint(i32),
     Uint(u32),
     Bool(bool),
+}
+
+impl Default for Scalar {
+    /// What fills a vector's unused lanes (never read).
+    fn default() -> Self {
+        Scalar::Float(Num::default())
+    }
 }
 
 impl Scalar {
@@ -65,17 +78,99 @@ impl Scalar {
     }
 }
 
+/// Up to `N` values held in place, with no allocation: a vector's
+/// components or a matrix's column (four at most: WGSL has no longer
+/// vector, and naga's validation sees that a module makes none), a
+/// pointer's path. `push` says whether there was room; `collect` keeps the
+/// first `N`.
+#[derive(Clone, Copy)]
+pub struct Lanes<T: Copy + Default, const N: usize = 4> {
+    len: u8,
+    items: [T; N],
+}
+
+impl<T: Copy + Default, const N: usize> Lanes<T, N> {
+    pub fn new(values: &[T]) -> Self {
+        values.iter().copied().collect()
+    }
+
+    /// `value` in each of `len` lanes (`vec3(x)`).
+    pub fn splat(value: T, len: usize) -> Self {
+        Self { len: len.min(N) as u8, items: [value; N] }
+    }
+
+    /// Appends `value`; false, and nothing appended, when the lanes are full.
+    pub fn push(&mut self, value: T) -> bool {
+        let Some(slot) = self.items.get_mut(usize::from(self.len)) else { return false };
+        *slot = value;
+        self.len += 1;
+        true
+    }
+}
+
+impl<T: Copy + Default, const N: usize> Default for Lanes<T, N> {
+    fn default() -> Self {
+        Self { len: 0, items: [T::default(); N] }
+    }
+}
+
+impl<T: Copy + Default, const N: usize> std::ops::Deref for Lanes<T, N> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        &self.items[..usize::from(self.len)]
+    }
+}
+
+impl<T: Copy + Default, const N: usize> std::ops::DerefMut for Lanes<T, N> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        &mut self.items[..usize::from(self.len)]
+    }
+}
+
+impl<T: Copy + Default, const N: usize> FromIterator<T> for Lanes<T, N> {
+    fn from_iter<I: IntoIterator<Item = T>>(values: I) -> Self {
+        let mut lanes = Self::default();
+        values.into_iter().take(N).for_each(|value| {
+            lanes.push(value);
+        });
+        lanes
+    }
+}
+
+impl<'a, T: Copy + Default, const N: usize> IntoIterator for &'a Lanes<T, N> {
+    type Item = &'a T;
+    type IntoIter = std::slice::Iter<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+impl<T: Copy + Default + PartialEq, const N: usize> PartialEq for Lanes<T, N> {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
+}
+
+impl<T: Copy + Default + std::fmt::Debug, const N: usize> std::fmt::Debug for Lanes<T, N> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
 /// A float as JSON; NaN and ±∞, which JSON has no numbers for, as strings.
 fn json_float(value: f64) -> Json {
     if value.is_finite() { Json::from(value) } else { Json::from(format!("{value}")) }
 }
 
 /// Where a pointer points: a variable, then member and element indices.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Place {
     pub root: Root,
-    pub path: Vec<usize>,
+    pub path: Lanes<usize, MAX_ACCESS_DEPTH>,
 }
+
+/// The most member and element accesses one pointer goes through (`a.b[i].c[j].x` is five).
+pub const MAX_ACCESS_DEPTH: usize = 8;
 
 /// The variable a pointer starts at.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,9 +183,9 @@ pub enum Root {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     /// A scalar (one component) or a vector.
-    Vector(Vec<Scalar>),
+    Vector(Lanes<Scalar>),
     /// A matrix: its columns, each a vector of floats.
-    Matrix(Vec<Vec<Num>>),
+    Matrix(Vec<Lanes<Num>>),
     /// A struct's members or an array's elements.
     Composite(Vec<Value>),
     Pointer(Place),
@@ -106,11 +201,11 @@ pub enum Value {
 
 impl Value {
     pub fn scalar(scalar: Scalar) -> Self {
-        Value::Vector(vec![scalar])
+        Value::Vector(Lanes::new(&[scalar]))
     }
 
     pub fn float(num: Num) -> Self {
-        Value::Vector(vec![Scalar::Float(num)])
+        Value::scalar(Scalar::Float(num))
     }
 
     /// The components of a scalar or vector.
