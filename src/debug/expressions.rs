@@ -9,6 +9,11 @@ use super::machine::{CallFrame, Machine};
 use super::value::{Lanes, MAX_ACCESS_DEPTH, Num, Place, Root, Scalar, Value};
 use naga::{Expression as E, Handle, ScalarKind, TypeInner};
 
+/// The longest array the interpreter makes: WGSL keeps a function's
+/// variables within 8 KiB, and a longer one is a mistake to refuse rather
+/// than memory to exhaust.
+const MAX_ARRAY_LENGTH: u32 = 1 << 16;
+
 /// What `CallFrame::value` gives for an expression not yet computed; never
 /// read, since each caller computes the expression first.
 static NOT_COMPUTED: Value = Value::Unit;
@@ -95,11 +100,14 @@ impl<'m> Machine<'m> {
                     .ok_or_else(|| self.unsupported("a texture or sampler the pass does not bind", span))?,
                 _ => Value::Pointer(Place { root: Root::Global(*global), path: Lanes::default() }),
             },
-            E::LocalVariable(local) => Value::Pointer(Place { root: Root::Local(*local), path: Lanes::default() }),
+            E::LocalVariable(local) => Value::Pointer(Place {
+                root: Root::Local { depth: frame.depth, local: *local },
+                path: Lanes::default(),
+            }),
             E::Load { pointer } => {
                 self.ensure(frame, *pointer)?;
                 match frame.value(*pointer) {
-                    Value::Pointer(place) => self.load(frame, place, span)?,
+                    Value::Pointer(place) => self.load(place, span)?,
                     _ => return Err(self.unsupported("a load through something that is not a pointer", span)),
                 }
             }
@@ -208,7 +216,7 @@ impl<'m> Machine<'m> {
     }
 
     /// A constant's value, from the module's constant expressions.
-    fn constant(&self, init: Handle<E>, span: naga::Span) -> Result<Value, DebugError> {
+    pub(super) fn constant(&self, init: Handle<E>, span: naga::Span) -> Result<Value, DebugError> {
         match &self.module.global_expressions[init] {
             E::Literal(literal) => self.literal(literal, span),
             E::Constant(constant) => self.constant(self.module.constants[*constant].init, span),
@@ -248,8 +256,13 @@ impl<'m> Machine<'m> {
             TypeInner::Struct { members, .. } => {
                 Value::Composite(members.iter().map(|m| self.zero(m.ty, span)).collect::<Result<_, _>>()?)
             }
-            TypeInner::Array { base, size: naga::ArraySize::Constant(count), .. } => {
+            TypeInner::Array { base, size: naga::ArraySize::Constant(count), .. }
+                if count.get() <= MAX_ARRAY_LENGTH =>
+            {
                 Value::Composite(vec![self.zero(*base, span)?; count.get() as usize])
+            }
+            TypeInner::Array { .. } => {
+                return Err(self.unsupported(format!("an array of more than {MAX_ARRAY_LENGTH} elements"), span));
             }
             _ => return Err(self.unsupported("a variable of this type", span)),
         })

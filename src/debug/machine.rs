@@ -55,7 +55,8 @@ pub(super) enum Flow {
 pub(super) struct CallFrame<'m> {
     pub function: &'m naga::Function,
     pub arguments: Vec<Value>,
-    pub locals: Vec<Value>,
+    /// Where its local variables are in `Machine::locals`.
+    pub depth: usize,
     /// By expression handle: its value where evaluated.
     pub values: Vec<Option<Value>>,
 }
@@ -76,8 +77,21 @@ pub struct Machine<'m> {
     /// What a compute pass stored, by texel.
     pub stores: Vec<((i64, i64), Value)>,
     /// The workgroup whose memory and barriers this invocation shares, if it shares any.
-    workgroup: Option<&'m Workgroup>,
+    pub(super) workgroup: Option<&'m Workgroup>,
+    /// Each active call's local variables, the outermost first: a pointer
+    /// to a local names the call by its place here, so a callee writes
+    /// through a pointer into its caller's variable.
+    pub(super) locals: Vec<Locals<'m>>,
+    /// This invocation's `var<private>` globals by global handle index,
+    /// made at their first use; empty where the module declares none.
+    pub(super) private: Vec<Option<Value>>,
     steps: usize,
+}
+
+/// One active call's local variables.
+pub(super) struct Locals<'m> {
+    pub function: &'m naga::Function,
+    pub values: Vec<Value>,
 }
 
 impl<'m> Machine<'m> {
@@ -100,6 +114,8 @@ impl<'m> Machine<'m> {
             fault: None,
             stores: Vec::new(),
             workgroup: None,
+            locals: Vec::new(),
+            private: Vec::new(),
             steps: 0,
         }
     }
@@ -107,11 +123,6 @@ impl<'m> Machine<'m> {
     /// The same, one invocation of `workgroup`, sharing its memory and barriers.
     pub fn in_workgroup(self, workgroup: &'m Workgroup) -> Self {
         Self { workgroup: Some(workgroup), ..self }
-    }
-
-    /// The workgroup whose memory holds `global`, where it is a `var<workgroup>` this invocation shares.
-    fn shared_memory(&self, global: naga::Handle<naga::GlobalVariable>) -> Option<&'m Workgroup> {
-        self.workgroup.filter(|_| self.module.global_variables[global].space == naga::AddressSpace::WorkGroup)
     }
 
     /// Waits at a barrier for the rest of the workgroup; alone, there is nothing to wait for.
@@ -164,24 +175,28 @@ impl<'m> Machine<'m> {
                 self.record(name, value, span);
             }
         }
-        let mut frame = CallFrame {
-            function,
-            arguments,
-            locals: Vec::with_capacity(function.local_variables.len()),
-            values: vec![None; function.expressions.len()],
-        };
-        for (handle, local) in function.local_variables.iter() {
-            let value = match local.init {
-                Some(init) => self.eval(&mut frame, init)?,
-                None => self.zero(local.ty, function.local_variables.get_span(handle))?,
-            };
-            frame.locals.push(value);
-        }
-        match self.block(&mut frame, &function.body)? {
+        let depth = self.locals.len();
+        self.locals.push(Locals { function, values: Vec::with_capacity(function.local_variables.len()) });
+        let mut frame = CallFrame { function, arguments, depth, values: vec![None; function.expressions.len()] };
+        let flow = self.run_body(&mut frame);
+        self.locals.truncate(depth);
+        match flow? {
             Flow::Return(value) => Ok(value),
             Flow::Kill => Err(DebugError::Discarded),
             _ => Ok(Value::Unit),
         }
+    }
+
+    /// A call's local variables initialised, then its body run.
+    fn run_body(&mut self, frame: &mut CallFrame<'m>) -> Result<Flow, DebugError> {
+        for (handle, local) in frame.function.local_variables.iter() {
+            let value = match local.init {
+                Some(init) => self.eval(frame, init)?,
+                None => self.zero(local.ty, frame.function.local_variables.get_span(handle))?,
+            };
+            self.locals[frame.depth].values.push(value);
+        }
+        self.block(frame, &frame.function.body)
     }
 
     pub(super) fn block(&mut self, frame: &mut CallFrame<'m>, block: &'m naga::Block) -> Result<Flow, DebugError> {
@@ -259,14 +274,14 @@ impl<'m> Machine<'m> {
                     return Err(self.unsupported("a store through something that is not a pointer", span));
                 };
                 let value = self.eval(frame, *value)?;
-                self.store(frame, &place, value, span)?;
+                self.store(&place, value, span)?;
                 let name = match place.root {
-                    Root::Local(local) => frame.function.local_variables[local].name.as_ref(),
+                    Root::Local { depth, local } => self.locals[depth].function.local_variables[local].name.as_ref(),
                     Root::Global(global) => self.module.global_variables[global].name.as_ref(),
                 };
                 if let (Some(name), true) = (name, self.tracing) {
                     // The whole variable after the store, as a person reads `v.x = 1.0`.
-                    let whole = self.load(frame, &Place { root: place.root, path: Lanes::default() }, span)?;
+                    let whole = self.load(&Place { root: place.root, path: Lanes::default() }, span)?;
                     self.record(name, &whole, span);
                 }
                 Ok(Flow::Next)
@@ -336,7 +351,7 @@ impl<'m> Machine<'m> {
         let Value::Pointer(place) = self.eval(frame, pointer)? else {
             return Err(self.unsupported("workgroupUniformLoad of something that is not a pointer", span));
         };
-        let value = self.load(frame, &place, span)?;
+        let value = self.load(&place, span)?;
         self.barrier()?;
         Ok(value)
     }
@@ -381,94 +396,4 @@ impl<'m> Machine<'m> {
         }
         Ok(Flow::Next)
     }
-
-    /// The value at `place`.
-    pub(super) fn load(&self, frame: &CallFrame<'m>, place: &Place, span: naga::Span) -> Result<Value, DebugError> {
-        let read = match place.root {
-            Root::Local(local) => read_at(&frame.locals[local.index()], &place.path),
-            Root::Global(global) if let Some(workgroup) = self.shared_memory(global) => {
-                workgroup.with_memory(|memory| match &memory[global.index()] {
-                    Some(value) => read_at(value, &place.path),
-                    None => Err("workgroup memory of this type"),
-                })
-            }
-            Root::Global(global) => match &self.globals[global.index()] {
-                Some(value) => read_at(value, &place.path),
-                None if self.module.global_variables[global].space == naga::AddressSpace::WorkGroup => {
-                    Err("workgroup memory (var<workgroup>)")
-                }
-                None => Err("a global variable the pass does not bind"),
-            },
-        };
-        read.map_err(|what| self.unsupported(what, span))
-    }
-
-    fn store(
-        &mut self,
-        frame: &mut CallFrame<'m>,
-        place: &Place,
-        new: Value,
-        span: naga::Span,
-    ) -> Result<(), DebugError> {
-        let stored = match place.root {
-            Root::Local(local) => assign(&mut frame.locals[local.index()], &place.path, new),
-            Root::Global(global) => match self.shared_memory(global) {
-                Some(workgroup) => workgroup.with_memory(|memory| match &mut memory[global.index()] {
-                    Some(value) => assign(value, &place.path, new),
-                    None => Err("a store to workgroup memory of this type"),
-                }),
-                None => Err("a store to a global variable"),
-            },
-        };
-        stored.map_err(|what| self.unsupported(what, span))
-    }
-}
-
-/// The value at `path` inside `value`, copying only what is read (an
-/// element of a large array is read without copying the array).
-fn read_at(value: &Value, path: &[usize]) -> Result<Value, &'static str> {
-    let Some((&last, inner)) = path.split_last() else { return Ok(value.clone()) };
-    let mut value = value;
-    for &index in inner {
-        value = match value {
-            Value::Composite(members) => members.get(index).ok_or("an access out of bounds")?,
-            _ => return Err("a nested access"),
-        };
-    }
-    match value {
-        Value::Composite(members) => members.get(last).cloned().ok_or("an access out of bounds"),
-        Value::Vector(components) => components.get(last).map(|&c| Value::scalar(c)).ok_or("an access out of bounds"),
-        Value::Matrix(columns) => columns
-            .get(last)
-            .map(|column| Value::Vector(column.iter().map(|&num| Scalar::Float(num)).collect()))
-            .ok_or("an access out of bounds"),
-        _ => Err("an access out of bounds"),
-    }
-}
-
-/// Writes `new` at `path` inside `value`: a member, an element or a
-/// vector's component.
-fn assign(value: &mut Value, path: &[usize], new: Value) -> Result<(), &'static str> {
-    let Some((&last, inner)) = path.split_last() else {
-        *value = new;
-        return Ok(());
-    };
-    let mut value = value;
-    for &index in inner {
-        value = match value {
-            Value::Composite(members) => members.get_mut(index).ok_or("a store out of bounds")?,
-            _ => return Err("a nested store"),
-        };
-    }
-    match (value, new) {
-        (Value::Composite(members), new) if last < members.len() => members[last] = new,
-        (Value::Vector(components), Value::Vector(new)) if last < components.len() && new.len() == 1 => {
-            components[last] = new[0];
-        }
-        (Value::Matrix(columns), Value::Vector(new)) if last < columns.len() => {
-            columns[last] = new.iter().map(|scalar| scalar.to_num()).collect();
-        }
-        _ => return Err("this store"),
-    }
-    Ok(())
 }

@@ -87,6 +87,28 @@ fn smoothstep32(low: f32, high: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
+/// The determinant of a square matrix (given by columns), by cofactors
+/// along the first column, both ways.
+fn determinant(columns: &[Vec<Num>]) -> Num {
+    if let [only] = columns {
+        return only[0];
+    }
+    let mut sum = Num::both(0.0);
+    for row in 0..columns.len() {
+        let minor: Vec<Vec<Num>> = columns[1..]
+            .iter()
+            .map(|column| column.iter().enumerate().filter(|(r, _)| *r != row).map(|(_, &num)| num).collect())
+            .collect();
+        let term = columns[0][row].zip(determinant(&minor), |a, b| a * b, |a, b| a * b);
+        sum = if row % 2 == 0 {
+            sum.zip(term, |a, b| a + b, |a, b| a + b)
+        } else {
+            sum.zip(term, |a, b| a - b, |a, b| a - b)
+        };
+    }
+    sum
+}
+
 /// A vector of floats as a value.
 fn floats(nums: Lanes<Num>) -> Value {
     Value::Vector(nums.iter().map(|&num| Scalar::Float(num)).collect())
@@ -102,6 +124,9 @@ impl Machine<'_> {
 
     /// `fun` of `args` (one to four of them).
     pub(super) fn math(&mut self, fun: M, args: &[&Value], span: naga::Span) -> Result<Value, DebugError> {
+        if let Value::Matrix(columns) = args[0] {
+            return self.matrix_math(fun, columns, span);
+        }
         let is_float = args[0].components().is_some_and(|c| c.iter().all(|s| matches!(s, Scalar::Float(_))));
         if !is_float {
             return self.integer_math(fun, args, span);
@@ -241,6 +266,21 @@ impl Machine<'_> {
             }
             _ => return Err(self.unsupported(format!("the built-in {}", format!("{fun:?}").to_lowercase()), span)),
         })
+    }
+
+    /// transpose and determinant.
+    fn matrix_math(&self, fun: M, columns: &[Lanes<Num>], span: naga::Span) -> Result<Value, DebugError> {
+        match fun {
+            M::Transpose => {
+                let rows = columns.first().map_or(0, |column| column.len());
+                Ok(Value::Matrix((0..rows).map(|r| columns.iter().map(|column| column[r]).collect()).collect()))
+            }
+            M::Determinant if columns.iter().all(|column| column.len() == columns.len()) => {
+                let square: Vec<Vec<Num>> = columns.iter().map(|column| column.to_vec()).collect();
+                Ok(Value::float(determinant(&square)))
+            }
+            _ => Err(self.unsupported(format!("the built-in {} on a matrix", format!("{fun:?}").to_lowercase()), span)),
+        }
     }
 
     fn integer_math(&mut self, fun: M, args: &[&Value], span: naga::Span) -> Result<Value, DebugError> {

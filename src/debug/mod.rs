@@ -12,6 +12,7 @@
 mod expressions;
 mod machine;
 mod math;
+mod memory;
 mod operators;
 mod scene;
 mod texture;

@@ -29,7 +29,7 @@ impl BoundTexture {
         for (dx, dy, weight) in
             [(0, 0, (1.0 - fx) * (1.0 - fy)), (1, 0, fx * (1.0 - fy)), (0, 1, (1.0 - fx) * fy), (1, 1, fx * fy)]
         {
-            let texel = self.texel(x0 + dx, y0 + dy);
+            let texel = self.texel(x0.saturating_add(dx), y0.saturating_add(dy));
             for (sum, value) in out.iter_mut().zip(texel) {
                 *sum += weight * f64::from(value);
             }
@@ -51,7 +51,7 @@ impl BoundTexture {
         for (dx, dy, weight) in
             [(0, 0, (1.0 - fx) * (1.0 - fy)), (1, 0, fx * (1.0 - fy)), (0, 1, (1.0 - fx) * fy), (1, 1, fx * fy)]
         {
-            let texel = self.texel(x0 + dx, y0 + dy);
+            let texel = self.texel(x0.saturating_add(dx), y0.saturating_add(dy));
             for (sum, value) in out.iter_mut().zip(texel) {
                 *sum += weight * value;
             }
@@ -105,8 +105,15 @@ impl<'m> Machine<'m> {
                 self.texel_load(&image, &coordinate, level, span)?
             }
             E::ImageQuery { image, query } => {
+                let level = match query {
+                    naga::ImageQuery::Size { level: Some(level) } => {
+                        let level = self.eval(frame, *level)?;
+                        Some(self.single(&level, span)?.to_num().exact)
+                    }
+                    _ => None,
+                };
                 let image = self.eval(frame, *image)?;
-                self.image_query(&image, query, span)?
+                self.image_query(&image, query, level, span)?
             }
             _ => return Err(self.unsupported("this texture expression", span)),
         })
@@ -164,11 +171,16 @@ impl<'m> Machine<'m> {
         &self,
         image: &Value,
         query: &naga::ImageQuery,
+        level: Option<f64>,
         span: naga::Span,
     ) -> Result<Value, DebugError> {
         let texture = self.bound(image, span)?;
         match query {
-            naga::ImageQuery::Size { level: None } => {
+            // The passes' textures have one level: the debugger reads level 0 only.
+            naga::ImageQuery::Size { .. } if level.is_some_and(|level| level != 0.0) => {
+                Err(self.unsupported("textureDimensions of a mip level other than 0", span))
+            }
+            naga::ImageQuery::Size { .. } => {
                 Ok(Value::Vector(Lanes::new(&[Scalar::Uint(texture.width), Scalar::Uint(texture.height)])))
             }
             naga::ImageQuery::NumLevels => Ok(Value::scalar(Scalar::Uint(1))),

@@ -175,7 +175,11 @@ pub const MAX_ACCESS_DEPTH: usize = 8;
 /// The variable a pointer starts at.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Root {
-    Local(naga::Handle<naga::LocalVariable>),
+    /// A local of the call at `depth` (0 the entry point) of the active calls.
+    Local {
+        depth: usize,
+        local: naga::Handle<naga::LocalVariable>,
+    },
     Global(naga::Handle<naga::GlobalVariable>),
 }
 

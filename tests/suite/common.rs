@@ -35,6 +35,19 @@ pub fn preset(name: &str, size: (u32, u32), settings: &[&str], model: Option<&st
     Job::prepare(&project(&format!("presets/{name}")), &options).expect("the bundled preset loads")
 }
 
+/// The largest difference of the interpreter's colour from the texel, in
+/// units of the texel's f16 rounding step (2⁻¹⁰ relative, 2⁻¹⁴ at least).
+pub fn f16_steps(computed: &[f64], texel: [f32; 4]) -> f64 {
+    computed
+        .iter()
+        .zip(texel)
+        .map(|(c, t)| {
+            let step = (f64::from(t.abs()) * 2f64.powi(-10)).max(2f64.powi(-14));
+            (c - f64::from(t)).abs() / step
+        })
+        .fold(0.0, f64::max)
+}
+
 /// The shaderlab binary.
 pub fn binary() -> std::process::Command {
     let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_shaderlab"));

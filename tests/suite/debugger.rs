@@ -89,19 +89,6 @@ fn debug_names_the_line_of_the_first_fault_and_the_values_that_led_there() {
     assert!(text.contains("first fault: ") && text.contains("probe.wgsl:9:"), "{text}");
 }
 
-/// The largest difference of the interpreter's colour from the texel, in
-/// units of the texel's f16 rounding step (2⁻¹⁰ relative, 2⁻¹⁴ at least).
-fn f16_steps(computed: &[f64], texel: [f32; 4]) -> f64 {
-    computed
-        .iter()
-        .zip(texel)
-        .map(|(c, t)| {
-            let step = (f64::from(t.abs()) * 2f64.powi(-10)).max(2f64.powi(-14));
-            (c - f64::from(t)).abs() / step
-        })
-        .fold(0.0, f64::max)
-}
-
 #[test]
 fn every_bundled_filter_and_compute_pass_evaluates_to_its_gpu_texel() {
     let gpu = common::gpu();
@@ -142,7 +129,8 @@ fn every_bundled_filter_and_compute_pass_evaluates_to_its_gpu_texel() {
                 let nums = result.nums();
                 let gpu_path: Vec<f64> = nums.iter().map(|n| f64::from(n.gpu)).collect();
                 let exact: Vec<f64> = nums.iter().map(|n| n.exact).collect();
-                let (steps, exact_steps) = (f16_steps(&gpu_path, report.gpu), f16_steps(&exact, report.gpu));
+                let (steps, exact_steps) =
+                    (common::f16_steps(&gpu_path, report.gpu), common::f16_steps(&exact, report.gpu));
                 assert!(
                     steps <= 1.0 && exact_steps <= 1.5,
                     "{preset} {sets:?} {} at {pixel:?}: f32 {gpu_path:?} (f64 {exact:?}) against the texel {:?}: {steps:.2} and {exact_steps:.2} f16 steps",
@@ -360,7 +348,8 @@ fn the_hand_written_references_agree_with_the_interpreter() {
             agree(&label, &pass.exact, &reference);
             if pass.compute {
                 // The compute Gaussian's workgroups, run whole, against the GPU too.
-                let steps = pass.exact.texels.iter().zip(&pass.gpu).map(|(e, t)| f16_steps(e, *t)).fold(0.0, f64::max);
+                let steps =
+                    pass.exact.texels.iter().zip(&pass.gpu).map(|(e, t)| common::f16_steps(e, *t)).fold(0.0, f64::max);
                 assert!(steps <= 1.5, "{label}: {steps} f16 steps from the GPU's texture");
             }
             checked += 1;
@@ -437,7 +426,7 @@ fn a_compute_pass_is_debugged_at_its_invocation() {
         let report = debug_pixel(&gpu, &preset, &options, "vignette", pixel).expect("debugs");
         let result = report.debug.result.as_ref().expect("a stored colour");
         let gpu_path: Vec<f64> = result.nums().iter().map(|n| f64::from(n.gpu)).collect();
-        assert!(f16_steps(&gpu_path, report.gpu) <= 1.0, "{pixel:?}: {gpu_path:?} against {:?}", report.gpu);
+        assert!(common::f16_steps(&gpu_path, report.gpu) <= 1.0, "{pixel:?}: {gpu_path:?} against {:?}", report.gpu);
         assert!(report.debug.trace.iter().any(|entry| entry.name == "textureStore"));
     }
     let evaluated = evaluate_all_kinds(&gpu, "vignette.ron", &[]);
@@ -461,7 +450,7 @@ fn a_compute_pass_is_debugged_at_its_invocation() {
         let report = debug_pixel(&gpu, &compute, &options, pass, pixel).expect("debugs");
         let result = report.debug.result.as_ref().expect("a stored colour");
         let exact: Vec<f64> = result.nums().iter().map(|n| n.exact).collect();
-        assert!(f16_steps(&exact, report.gpu) <= 1.5, "{pass} {pixel:?}: {exact:?} against {:?}", report.gpu);
+        assert!(common::f16_steps(&exact, report.gpu) <= 1.5, "{pass} {pixel:?}: {exact:?} against {:?}", report.gpu);
         assert!(report.debug.trace.iter().any(|entry| entry.name == "weight_sum"), "its own trace");
     }
 }
@@ -483,11 +472,15 @@ fn a_scene_pass_is_debugged_through_its_triangle() {
             let gpu_path: Vec<f64> = result.nums().iter().map(|n| f64::from(n.gpu)).collect();
             let exact: Vec<f64> = result.nums().iter().map(|n| n.exact).collect();
             assert!(
-                f16_steps(&gpu_path, report.gpu) <= 1.5,
+                common::f16_steps(&gpu_path, report.gpu) <= 1.5,
                 "{preset} {pixel:?}: {gpu_path:?} against {:?}",
                 report.gpu
             );
-            assert!(f16_steps(&exact, report.gpu) <= 2.0, "{preset} {pixel:?}: {exact:?} against {:?}", report.gpu);
+            assert!(
+                common::f16_steps(&exact, report.gpu) <= 2.0,
+                "{preset} {pixel:?}: {exact:?} against {:?}",
+                report.gpu
+            );
             assert!(report.debug.fault.is_none(), "{preset} {pixel:?}: {:?}", report.debug.fault);
         }
         let background = debug_pixel(&gpu, &path, &options, "original", (0, 0)).expect_err("no triangle");
@@ -521,7 +514,8 @@ fn a_scene_pass_gets_a_whole_reference_its_outline_and_background_included() {
         let program = shaderlab::debug::PassProgram::new(&source, &inputs).expect("interprets");
         let reference = shaderlab::debug::reference_pass(&program).expect("evaluates");
         let texels = renderer.read(&gpu, "original").expect("reads").texels;
-        let steps: Vec<f64> = reference.image.texels.iter().zip(&texels).map(|(e, t)| f16_steps(e, *t)).collect();
+        let steps: Vec<f64> =
+            reference.image.texels.iter().zip(&texels).map(|(e, t)| common::f16_steps(e, *t)).collect();
         let worst = steps.iter().copied().fold(0.0, f64::max);
         let off = steps.iter().filter(|&&s| s > 1.5).count();
         println!("{preset} {sets:?}: {outlined} outline texels, worst {worst:.2} f16 steps, {off} texels over 1.5");

@@ -24,4 +24,5 @@ mod reload;
 mod shading_reference;
 mod specialisation;
 mod stress;
+mod wgsl_corpus;
 mod zero_preserving;
