@@ -212,17 +212,7 @@ struct Evaluated {
     params: std::collections::BTreeMap<String, shaderlab::shader::ParamValue>,
 }
 
-fn evaluate_all(
-    gpu: &shaderlab::gpu::GpuContext,
-    preset: &str,
-    sets: &[&str],
-) -> std::collections::BTreeMap<String, Evaluated> {
-    let mut evaluated = evaluate_all_kinds(gpu, preset, sets);
-    evaluated.retain(|_, pass| !pass.compute);
-    evaluated
-}
-
-/// The same for the filter and the compute passes.
+/// A built bloom preset's filter and compute passes evaluated.
 fn evaluate_all_kinds(
     gpu: &shaderlab::gpu::GpuContext,
     preset: &str,
@@ -286,7 +276,7 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         assert!(worst <= 1e-9 * peak, "{label}: the interpreter and the reference differ by {worst:e} (peak {peak})");
     };
     let size = |image: &Image64| (image.width, image.height);
-    let mut checked = 0;
+    let (mut checked, mut resampled_compute) = (0, 0);
     for (preset, sets) in [
         ("bloom-seed.ron", vec![]),
         ("bloom.ron", vec!["bloom.method=gaussian", "bloom.sigma=0.04,0.1,0.2"]),
@@ -296,8 +286,8 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         ("bloom.ron", vec!["bloom.method=pyramid", "bloom.sigma=0.1,0.2,0.4"]),
         ("bloom.ron", vec!["bloom.method=gaussian-compute", "bloom.sigma=0.04,0.1,0.2"]),
     ] {
-        let compute = sets.iter().any(|set| set.ends_with("compute"));
-        let passes = if compute { evaluate_all_kinds(&gpu, preset, &sets) } else { evaluate_all(&gpu, preset, &sets) };
+        // Every pass, the compute ones included: dual at this size blurs its level 1 with the compute Gaussian.
+        let passes = evaluate_all_kinds(&gpu, preset, &sets);
         for (name, pass) in passes {
             let label = format!("{preset} {sets:?} {name}");
             let p = &pass.params;
@@ -319,6 +309,7 @@ fn the_hand_written_references_agree_with_the_interpreter() {
                 let factor = if horizontal { 48.0 / f64::from(out.0) } else { 32.0 / f64::from(out.1) };
                 let sigma = number(p, "sigma");
                 let texels = if p.get("resampled").and_then(ParamValue::as_number) == Some(1.0) {
+                    resampled_compute += usize::from(pass.compute);
                     r::mip_sigma(sigma, factor)
                 } else {
                     sigma / factor
@@ -356,6 +347,7 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         }
     }
     assert!(checked >= 40, "{checked}");
+    assert_eq!(resampled_compute, 2, "dual's level 1, blurred at half size by the compute Gaussian's rows and columns");
 }
 
 /// A user's own filter gets the accuracy figure the built-ins have: a
