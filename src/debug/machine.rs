@@ -276,7 +276,9 @@ impl<'m> Machine<'m> {
                 let value = self.eval(frame, *value)?;
                 self.store(&place, value, span)?;
                 let name = match place.root {
-                    Root::Local { depth, local } => self.locals[depth].function.local_variables[local].name.as_ref(),
+                    Root::Local { depth, local } => {
+                        self.locals.get(depth).and_then(|call| call.function.local_variables[local].name.as_ref())
+                    }
                     Root::Global(global) => self.module.global_variables[global].name.as_ref(),
                 };
                 if let (Some(name), true) = (name, self.tracing) {

@@ -210,9 +210,10 @@ impl PassProgram<'_> {
             return Err(DebugError::Pass(format!("no triangle covers texel {x},{y}: it holds the background colour")));
         };
         let vertex = entry_point(&self.module, (naga::ShaderStage::Vertex, "vs_main"))?;
-        let mut machine = self.machine(false);
         let mut outputs = Vec::with_capacity(3);
         for corner in 0..3 {
+            // Each vertex an invocation of its own, with its own private variables.
+            let mut machine = self.machine(false);
             let index = geometry.indices.get(3 * triangle + corner).copied().unwrap_or_default() as usize;
             let arguments = scene::vertex_arguments(&machine, vertex, geometry, index, span)?;
             outputs.push(machine.call(&vertex.function, arguments, span)?);
@@ -222,7 +223,7 @@ impl PassProgram<'_> {
         let same_type = vertex.function.result.as_ref().map(|result| result.ty);
         match fragment.function.arguments.as_slice() {
             [argument] if Some(argument.ty) == same_type => Ok(vec![interpolated]),
-            _ => Err(machine.unsupported("fs_main inputs other than vs_main's own output struct", span)),
+            _ => Err(self.machine(false).unsupported("fs_main inputs other than vs_main's own output struct", span)),
         }
     }
 }
