@@ -190,10 +190,15 @@ impl<'m> Machine<'m> {
     /// A call's local variables initialised, then its body run.
     fn run_body(&mut self, frame: &mut CallFrame<'m>) -> Result<Flow, DebugError> {
         for (handle, local) in frame.function.local_variables.iter() {
+            let span = frame.function.local_variables.get_span(handle);
             let value = match local.init {
                 Some(init) => self.eval(frame, init)?,
-                None => self.zero(local.ty, frame.function.local_variables.get_span(handle))?,
+                None => self.zero(local.ty, span)?,
             };
+            // `var x = 0.25;`: an initialiser naga keeps with the variable is a named value too.
+            if let (Some(name), Some(_)) = (&local.name, local.init) {
+                self.record(name, &value, span);
+            }
             self.locals[frame.depth].values.push(value);
         }
         self.block(frame, &frame.function.body)

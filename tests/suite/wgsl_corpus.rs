@@ -202,3 +202,17 @@ fn mutants_of_every_program_and_bundled_shader_never_panic_the_interpreter() {
     assert!(panicked.is_empty(), "the interpreter panicked on {} mutants: {panicked:#?}", panicked.len());
     assert!(evaluated >= 200, "only {evaluated} mutants evaluated ({refused} refused)");
 }
+
+/// A `var` whose initialiser naga keeps with the variable (a constant, not
+/// a store) is in the trace at its line, before what the calls do to it.
+#[test]
+fn a_var_initialised_with_a_constant_is_in_the_trace() {
+    let path = common::project("tests/wgsl_corpus/pointers.wgsl");
+    let source = ShaderSource::read(&path).expect("reads");
+    let run = shaderlab::debug::debug_filter_pixel(&source, &synthetic_inputs(), (1, 2)).expect("evaluates");
+    let line = |name: &str| run.trace.iter().position(|entry| entry.name == name).map(|at| (at, run.trace[at].at.line));
+    let (first, at_line) = line("acc").expect("acc is traced");
+    assert_eq!(at_line, 30, "{:?}", run.trace);
+    let total = line("total");
+    assert!(total.is_none_or(|(at, _)| at > first), "{:?}", run.trace);
+}
