@@ -8,6 +8,7 @@ mod bloom_reference;
 mod cli;
 mod common;
 mod compute;
+mod cross_check;
 mod debugger;
 mod device_loss;
 mod diff;
