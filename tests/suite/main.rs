@@ -13,6 +13,7 @@ mod debugger;
 mod device_loss;
 mod diff;
 mod editor;
+mod editor_panels;
 mod feedback;
 mod full_disk;
 mod imports;
