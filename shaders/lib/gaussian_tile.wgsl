@@ -19,11 +19,6 @@ struct Params {
     /// Standard deviation in full-resolution pixels; 0 copies the input.
     /// @range(0, 64) @default(4)
     sigma: f32,
-    /// 1 when the pass runs on a level made smaller by averaging that the
-    /// final pass upsamples bilinearly: their own blur is taken off σ, as
-    /// blur_gaussian.wgsl's `resampled` does.
-    /// @range(0, 1) @default(0)
-    resampled: u32,
 }
 
 @group(1) @binding(0) var<uniform> params: Params;
@@ -41,12 +36,7 @@ fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
     let length = dot(size, axis);
     // Full-resolution pixels per texel of the input, along the axis.
     let factor = dot(frame.output_resolution, vec2<f32>(axis)) / f32(length);
-    var variance = max(params.sigma, 0.0) * max(params.sigma, 0.0);
-    if params.resampled != 0u {
-        // The average adds (f² − 1)/12 and the bilinear upsample a tent's f²/6.
-        variance -= (factor * factor - 1.0) / 12.0 + factor * factor / 6.0;
-    }
-    let sigma = sqrt(max(variance, 0.0)) / factor;
+    let sigma = max(params.sigma, 0.0) / factor;
     // A vanishing σ is the identity: no taps but the centre.
     let reach = min(i32(ceil(4.0 * sigma)), max(size.x, size.y));
     let radius = select(0, min(reach, MAX_RADIUS), sigma > 1e-3);

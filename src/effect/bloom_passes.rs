@@ -125,22 +125,6 @@ impl Node<'_> {
         vertical
     }
 
-    /// The compute Gaussian's rows `blur<level>_h` and columns `blur<level>`
-    /// over `source`, each with `params`; returns the columns.
-    fn compute_pair(
-        &mut self,
-        level: usize,
-        source: String,
-        params: &BTreeMap<String, ParamValue>,
-        scale: f32,
-    ) -> String {
-        let (horizontal, vertical) = (self.name(&format!("blur{level}_h")), self.name(&format!("blur{level}")));
-        let rows = compute(horizontal.clone(), "blur_gaussian_rows.wgsl", vec![source], params.clone(), scale);
-        let columns = compute(vertical.clone(), "blur_gaussian_columns.wgsl", vec![horizontal], params.clone(), scale);
-        self.passes.extend([rows, columns]);
-        vertical
-    }
-
     /// The three levels of a method that has them as passes; returns them.
     fn separate_levels(&mut self) -> Vec<String> {
         let bright = self.bright(0);
@@ -157,7 +141,21 @@ impl Node<'_> {
                     let params = BTreeMap::from([("sample_distance".to_string(), number(distances[level - 1]))]);
                     self.blur_pair(level, "blur_box.wgsl", source, &params, 1.0)
                 }
-                BloomMethod::GaussianCompute => self.compute_pair(level, bright.clone(), &sigma_params, 1.0),
+                BloomMethod::GaussianCompute => {
+                    let (horizontal, vertical) =
+                        (self.name(&format!("blur{level}_h")), self.name(&format!("blur{level}")));
+                    let rows = compute(
+                        horizontal.clone(),
+                        "blur_gaussian_rows.wgsl",
+                        vec![bright.clone()],
+                        sigma_params.clone(),
+                        1.0,
+                    );
+                    let columns =
+                        compute(vertical.clone(), "blur_gaussian_columns.wgsl", vec![horizontal], sigma_params, 1.0);
+                    self.passes.extend([rows, columns]);
+                    vertical
+                }
                 BloomMethod::GaussianMip => self.mip_level(level, &bright),
                 BloomMethod::GaussianLinear => {
                     self.blur_pair(level, "blur_gaussian_linear.wgsl", bright.clone(), &sigma_params, 1.0)
@@ -224,10 +222,7 @@ impl Node<'_> {
             // At half size the average's and the upsample's own blur come off σ, as gaussian-mip's do.
             params.insert("resampled".to_string(), flag(halvings > 0));
             let scale = level_scale(halvings, 0);
-            // The compute Gaussian: each texel read once into workgroup memory
-            // rather than once a tap. Measured (`render presets/bloom.ron --json`,
-            // 1280×720, where level 1 is blurred here at half size): 13 against 23 ms.
-            levels.push(self.compute_pair(level + 1, bright.clone(), &params, scale));
+            levels.push(self.blur_pair(level + 1, "blur_gaussian.wgsl", bright.clone(), &params, scale));
             weights.push(self.settings.weights[level]);
         }
         if exact.len() < 3 {

@@ -81,7 +81,7 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         assert!(worst <= 1e-9 * peak, "{label}: the interpreter and the reference differ by {worst:e} (peak {peak})");
     };
     let size = |image: &Image64| (image.width, image.height);
-    let (mut checked, mut resampled_compute) = (0, 0);
+    let mut checked = 0;
     for (preset, sets) in [
         ("bloom-seed.ron", vec![]),
         ("bloom.ron", vec!["bloom.method=gaussian", "bloom.sigma=0.04,0.1,0.2"]),
@@ -91,7 +91,7 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         ("bloom.ron", vec!["bloom.method=pyramid", "bloom.sigma=0.1,0.2,0.4"]),
         ("bloom.ron", vec!["bloom.method=gaussian-compute", "bloom.sigma=0.04,0.1,0.2"]),
     ] {
-        // Every pass, the compute ones included: dual at this size blurs its level 1 with the compute Gaussian.
+        // Every pass, the compute ones included.
         let passes = evaluate_all_kinds(&gpu, preset, &sets);
         for (name, pass) in passes {
             let label = format!("{preset} {sets:?} {name}");
@@ -114,7 +114,6 @@ fn the_hand_written_references_agree_with_the_interpreter() {
                 let factor = if horizontal { 48.0 / f64::from(out.0) } else { 32.0 / f64::from(out.1) };
                 let sigma = number(p, "sigma");
                 let texels = if p.get("resampled").and_then(ParamValue::as_number) == Some(1.0) {
-                    resampled_compute += usize::from(pass.compute);
                     r::mip_sigma(sigma, factor)
                 } else {
                     sigma / factor
@@ -152,7 +151,6 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         }
     }
     assert!(checked >= 40, "{checked}");
-    assert_eq!(resampled_compute, 2, "dual's level 1, blurred at half size by the compute Gaussian's rows and columns");
 }
 
 /// The scene shaders' hand-written f64 references (`shade_gbuffer`) and the
