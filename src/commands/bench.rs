@@ -26,10 +26,11 @@ fn print_row(row: &BenchRow) {
         None => "(one chain for all three)".to_string(),
     };
     println!(
-        "{:>9}  {:<16} {:>9.2} {:>7.2} {:>9.2} {:>10.3e} {:>10.3e} {:>7.1}   {}",
+        "{:>9}  {:<16} {:>9.2} {:>9.2} {:>7.2} {:>9.2} {:>10.3e} {:>10.3e} {:>7.1}   {}",
         format!("{}x{}", row.size.0, row.size.1),
         row.variant,
         row.ms,
+        row.wall_ms,
         row.copies,
         row.ms / megapixels,
         row.bloom.rel_rms,
@@ -119,9 +120,12 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         println!("  {:<16} {}", method.name(), method.description());
     }
     println!(
-        "\n{:>9}  {:<16} {:>9} {:>7} {:>9} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
-        "size", "variant", "GPU ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"
+        "\n{:>9}  {:<16} {:>9} {:>9} {:>7} {:>9} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
+        "size", "variant", "GPU ms", "wall ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"
     );
+    // llvmpipe's timestamps around a compute dispatch miss most of its work:
+    // the wall time of the same frames is the check.
+    println!("  (GPU ms from timestamp queries; wall ms the same frames by the clock)");
     // A slow row takes tens of seconds: say which one is running, on a terminal only.
     let terminal = std::io::stderr().is_terminal();
     let rows = run(gpu, options, |progress| match progress {
