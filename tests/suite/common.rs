@@ -48,6 +48,28 @@ pub fn f16_steps(computed: &[f64], texel: [f32; 4]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Inputs a filter can be interpreted on without a GPU: four textures of
+/// `size` whose texel `i` (row-major) is `texel(i)`, linearly sampled, the
+/// Frame and Params uniforms zero.
+pub fn cpu_filter_inputs(size: (u32, u32), texel: impl Fn(usize) -> [f32; 4]) -> shaderlab::debug::PassInputs {
+    let texels: Vec<[f32; 4]> = (0..(size.0 * size.1) as usize).map(texel).collect();
+    shaderlab::debug::PassInputs {
+        scene: None,
+        compute: false,
+        frame: vec![0; 512],
+        params: vec![0; 256],
+        textures: (0..4)
+            .map(|_| shaderlab::debug::BoundTexture {
+                width: size.0,
+                height: size.1,
+                texels: texels.clone(),
+                linear: true,
+            })
+            .collect(),
+        size,
+    }
+}
+
 /// The shaderlab binary.
 pub fn binary() -> std::process::Command {
     let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_shaderlab"));

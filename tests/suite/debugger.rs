@@ -7,7 +7,7 @@
 use crate::common;
 use crate::cross_check::evaluate_all_kinds;
 
-use shaderlab::debug::{BoundTexture, PassInputs, debug_filter_pixel};
+use shaderlab::debug::{PassInputs, debug_filter_pixel};
 use shaderlab::job::{JobOptions, debug_pixel};
 use shaderlab::shader::ShaderSource;
 
@@ -148,17 +148,9 @@ fn every_bundled_filter_and_compute_pass_evaluates_to_its_gpu_texel() {
     assert!(checked.iter().any(|name| name.ends_with("bloom-blur1_h")), "the compute Gaussian's rows");
 }
 
+/// Four 2×2 grey textures to interpret a filter on.
 fn one_texture() -> PassInputs {
-    PassInputs {
-        scene: None,
-        compute: false,
-        frame: vec![0; 512],
-        params: vec![0; 256],
-        textures: (0..4)
-            .map(|_| BoundTexture { width: 2, height: 2, texels: vec![[0.5, 0.5, 0.5, 1.0]; 4], linear: true })
-            .collect(),
-        size: (2, 2),
-    }
+    common::cpu_filter_inputs((2, 2), |_| [0.5, 0.5, 0.5, 1.0])
 }
 
 #[test]

@@ -8,7 +8,7 @@
 
 use crate::common;
 
-use shaderlab::debug::{BoundTexture, PassInputs, PassProgram};
+use shaderlab::debug::{PassInputs, PassProgram};
 use shaderlab::shader::ShaderSource;
 
 /// What a corpus program's first line says it does.
@@ -71,7 +71,7 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
             [(0, 0), (7, 3), (15, 7)]
                 .map(|pixel| program.run(pixel, true).map(|run| (pixel, run)))
                 .into_iter()
-                .collect()
+                .collect::<Result<Vec<_>, _>>()
         });
         match (&expect, outcome) {
             (Expect::Refused(what), Err(error)) => {
@@ -82,7 +82,6 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
             (Expect::Refused(_), Ok(_)) => panic!("{name} evaluated where it should be refused"),
             (_, Err(error)) => panic!("{name}: {error}"),
             (_, Ok(runs)) => {
-                let runs: Vec<_> = runs;
                 for (pixel, run) in runs {
                     let nums = run.result.as_ref().expect("a colour").nums();
                     let gpu_path: Vec<f64> = nums.iter().map(|n| f64::from(n.gpu)).collect();
@@ -103,20 +102,9 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
     assert!(evaluated >= 12, "{evaluated} programs evaluated");
 }
 
-/// Inputs a filter can run on without a GPU: four small textures of
-/// varied texels, the Frame and Params uniforms zero.
+/// Four small textures of varied texels to interpret a filter on.
 fn synthetic_inputs() -> PassInputs {
-    let texels = (0..16).map(|i| [i as f32 / 15.0, 1.0 - i as f32 / 30.0, (i % 3) as f32 * 0.4, 1.0]).collect();
-    PassInputs {
-        scene: None,
-        compute: false,
-        frame: vec![0; 512],
-        params: vec![0; 256],
-        textures: (0..4)
-            .map(|_| BoundTexture { width: 4, height: 4, texels: Vec::clone(&texels), linear: true })
-            .collect(),
-        size: (4, 4),
-    }
+    common::cpu_filter_inputs((4, 4), |i| [i as f32 / 15.0, 1.0 - i as f32 / 30.0, (i % 3) as f32 * 0.4, 1.0])
 }
 
 /// Each program with one float literal, integer literal or operator
