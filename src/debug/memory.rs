@@ -7,7 +7,7 @@
 
 use super::DebugError;
 use super::machine::Machine;
-use super::value::{Place, Root, Value};
+use super::value::{Place, Root, Scalar, Value};
 use naga::AddressSpace;
 
 /// An index through a pointer past its array's or vector's end, and the length it had.
@@ -126,61 +126,74 @@ fn within(index: usize, length: usize, clamped: &mut Option<OutOfBounds>) -> Res
 }
 
 /// The value at `path` inside `value`, copying only what is read (an
-/// element of a large array is read without copying the array).
+/// element of a large array is read without copying the array): members
+/// and elements, then a vector's component, a matrix's column or one of its
+/// elements (`m[c][r]`).
 fn read_at(value: &Value, path: &[usize], clamped: &mut Option<OutOfBounds>) -> Result<Value, &'static str> {
-    let Some((&last, inner)) = path.split_last() else { return Ok(value.clone()) };
-    let mut value = value;
-    for &index in inner {
-        value = match value {
-            Value::Composite(members) => &members[within(index, members.len(), clamped)?],
-            _ => return Err("a nested access into a vector or matrix"),
-        };
+    let (mut value, mut rest) = (value, path);
+    while let (Value::Composite(members), Some((&index, tail))) = (value, rest.split_first()) {
+        value = &members[within(index, members.len(), clamped)?];
+        rest = tail;
     }
-    match value {
-        Value::Composite(members) => Ok(members[within(last, members.len(), clamped)?].clone()),
-        Value::Vector(components) => Ok(Value::scalar(components[within(last, components.len(), clamped)?])),
-        Value::Matrix(columns) => {
-            let column = &columns[within(last, columns.len(), clamped)?];
-            Ok(Value::Vector(column.iter().map(|&num| super::value::Scalar::Float(num)).collect()))
+    match (value, rest) {
+        (value, []) => Ok(value.clone()),
+        (Value::Vector(components), &[index]) => {
+            Ok(Value::scalar(components[within(index, components.len(), clamped)?]))
+        }
+        (Value::Matrix(columns), &[column, ref row @ ..]) if row.len() <= 1 => {
+            let column = &columns[within(column, columns.len(), clamped)?];
+            match row {
+                &[row] => Ok(Value::float(column[within(row, column.len(), clamped)?])),
+                _ => Ok(Value::Vector(column.iter().map(|&num| Scalar::Float(num)).collect())),
+            }
         }
         _ => Err("an access into this value"),
     }
 }
 
-/// Writes `new` at `path` inside `value`: a member, an element or a
-/// vector's component.
+/// Writes `new` at `path` inside `value`: a member, an element, a
+/// vector's component, a matrix's column or one of its elements.
 fn assign(
     value: &mut Value,
     path: &[usize],
     new: Value,
     clamped: &mut Option<OutOfBounds>,
 ) -> Result<(), &'static str> {
-    let Some((&last, inner)) = path.split_last() else {
-        *value = new;
-        return Ok(());
-    };
-    let mut value = value;
-    for &index in inner {
-        value = match value {
-            Value::Composite(members) => {
+    let (mut value, mut rest) = (value, path);
+    loop {
+        match (value, rest.split_first()) {
+            (Value::Composite(members), Some((&index, tail))) => {
                 let at = within(index, members.len(), clamped)?;
-                &mut members[at]
+                value = &mut members[at];
+                rest = tail;
             }
-            _ => return Err("a nested store into a vector or matrix"),
-        };
+            (inner, _) => {
+                value = inner;
+                break;
+            }
+        }
     }
-    match (value, new) {
-        (Value::Composite(members), new) => {
-            let at = within(last, members.len(), clamped)?;
-            members[at] = new;
+    let scalar = |new: &Value| match new {
+        Value::Vector(new) if new.len() == 1 => Ok(new[0]),
+        _ => Err("a store of a vector into one component"),
+    };
+    match (value, rest) {
+        (value, []) => *value = new,
+        (Value::Vector(components), &[index]) => {
+            let at = within(index, components.len(), clamped)?;
+            components[at] = scalar(&new)?;
         }
-        (Value::Vector(components), Value::Vector(new)) if new.len() == 1 => {
-            let at = within(last, components.len(), clamped)?;
-            components[at] = new[0];
-        }
-        (Value::Matrix(columns), Value::Vector(new)) => {
-            let at = within(last, columns.len(), clamped)?;
-            columns[at] = new.iter().map(|scalar| scalar.to_num()).collect();
+        (Value::Matrix(columns), &[column, ref row @ ..]) if row.len() <= 1 => {
+            let at = within(column, columns.len(), clamped)?;
+            let column = &mut columns[at];
+            match (row, new) {
+                (&[row], new) => {
+                    let at = within(row, column.len(), clamped)?;
+                    column[at] = scalar(&new)?.to_num();
+                }
+                (_, Value::Vector(new)) => *column = new.iter().map(|scalar| scalar.to_num()).collect(),
+                _ => return Err("a store of something other than a column into a matrix's column"),
+            }
         }
         _ => return Err("this store"),
     }

@@ -13,6 +13,8 @@ mod expressions;
 mod machine;
 mod math;
 mod memory;
+#[cfg(test)]
+mod naga_inputs;
 mod operators;
 mod scene;
 mod texture;
