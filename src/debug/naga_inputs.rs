@@ -5,9 +5,9 @@
 //! function of every program naga accepts is called with zero arguments: it
 //! is evaluated, or refused with its place, and never panics.
 //!
-//! The crates are found through `cargo metadata`, so the test reads the
-//! versions in `Cargo.lock` wherever cargo keeps them. naga's repository
-//! keeps more inputs (`naga/tests/in`), which its published crate leaves out.
+//! The crates are the versions `Cargo.lock` names, where cargo unpacked
+//! them to build this test. naga's repository keeps more inputs
+//! (`naga/tests/in`), which its published crate leaves out.
 
 use super::machine::Machine;
 use super::{DebugError, PassInputs, bind_globals};
@@ -17,28 +17,37 @@ use std::path::{Path, PathBuf};
 /// The crates whose sources are read, by name.
 const CRATES: [&str; 5] = ["naga", "wgpu", "wgpu-core", "wgpu-hal", "egui-wgpu"];
 
-/// Each crate of `CRATES` in this build: its name and source folder.
+/// Each crate of `CRATES` in this build: its name and source folder, the
+/// version `Cargo.lock` names as cargo unpacked it to build this test.
 fn crate_folders() -> Vec<(String, PathBuf)> {
-    // The packages of this platform alone: the others' sources need not be downloaded.
-    let rustc = Path::new(env!("CARGO")).with_file_name("rustc");
-    let version = std::process::Command::new(rustc).arg("-vV").output().expect("rustc runs");
-    let version = String::from_utf8_lossy(&version.stdout).into_owned();
-    let host = version.lines().find_map(|line| line.strip_prefix("host: ")).expect("rustc names its host");
-    let output = std::process::Command::new(env!("CARGO"))
-        .args(["metadata", "--format-version", "1", "--offline", "--locked", "--filter-platform", host])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("cargo metadata runs");
-    assert!(output.status.success(), "cargo metadata: {}", String::from_utf8_lossy(&output.stderr));
-    let metadata: serde_json::Value = serde_json::from_slice(&output.stdout).expect("cargo metadata's JSON");
-    let packages = metadata["packages"].as_array().expect("packages");
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let lock = std::fs::read_to_string(manifest.join("Cargo.lock")).expect("Cargo.lock");
+    let cargo_home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|home| Path::new(&home).join(".cargo")))
+        .expect("CARGO_HOME or HOME");
+    let registries: Vec<PathBuf> = std::fs::read_dir(cargo_home.join("registry/src"))
+        .expect("cargo's unpacked sources")
+        .flatten()
+        .map(|entry| entry.path())
+        .collect();
     CRATES
         .iter()
         .map(|name| {
-            let package =
-                packages.iter().find(|p| p["name"] == *name).unwrap_or_else(|| panic!("{name} is a dependency"));
-            let manifest = PathBuf::from(package["manifest_path"].as_str().expect("a manifest path"));
-            (name.to_string(), manifest.parent().expect("the crate's folder").to_path_buf())
+            let version = lock
+                .split("[[package]]")
+                .find_map(|package| {
+                    let mut lines = package.lines().map(str::trim);
+                    lines.find(|line| *line == format!("name = \"{name}\""))?;
+                    lines.find_map(|line| line.strip_prefix("version = \"")?.strip_suffix('"'))
+                })
+                .unwrap_or_else(|| panic!("{name} is in Cargo.lock"));
+            let folder = registries
+                .iter()
+                .map(|registry| registry.join(format!("{name}-{version}")))
+                .find(|folder| folder.is_dir())
+                .unwrap_or_else(|| panic!("{name} {version} is unpacked under {}", cargo_home.display()));
+            (name.to_string(), folder)
         })
         .collect()
 }
