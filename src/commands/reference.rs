@@ -36,6 +36,7 @@ pub fn run(
                 "psnr": psnr,
                 "ms": report.ms,
                 "discarded": report.discarded,
+                "compiled_texels": report.compiled_texels,
                 "first_fault": fault,
                 "outputs": [output],
             })

@@ -169,7 +169,7 @@ impl<'m> Machine<'m> {
         self.math(fun, &args[..count], span)
     }
 
-    fn swizzle(
+    pub(super) fn swizzle(
         &self,
         vector: &Value,
         pattern: &[naga::SwizzleComponent],
@@ -192,7 +192,7 @@ impl<'m> Machine<'m> {
         }
     }
 
-    fn literal(&self, literal: &naga::Literal, span: naga::Span) -> Result<Value, DebugError> {
+    pub(super) fn literal(&self, literal: &naga::Literal, span: naga::Span) -> Result<Value, DebugError> {
         use naga::Literal as L;
         Ok(Value::scalar(match *literal {
             L::F32(value) => Scalar::Float(Num { exact: self.as_written(value, span), gpu: value }),
@@ -333,7 +333,13 @@ impl<'m> Machine<'m> {
         })
     }
 
-    fn select(&self, condition: &Value, accept: &Value, reject: &Value, span: naga::Span) -> Result<Value, DebugError> {
+    pub(super) fn select(
+        &self,
+        condition: &Value,
+        accept: &Value,
+        reject: &Value,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
         match (condition.components(), accept, reject) {
             (Some([Scalar::Bool(taken)]), _, _) => Ok(if *taken { accept } else { reject }.clone()),
             (Some(conditions), Value::Vector(yes), Value::Vector(no)) if conditions.len() == yes.len() => {
@@ -349,7 +355,12 @@ impl<'m> Machine<'m> {
         }
     }
 
-    fn relational(&self, fun: naga::RelationalFunction, value: &Value, span: naga::Span) -> Result<Value, DebugError> {
+    pub(super) fn relational(
+        &self,
+        fun: naga::RelationalFunction,
+        value: &Value,
+        span: naga::Span,
+    ) -> Result<Value, DebugError> {
         use naga::RelationalFunction as R;
         let components = value.components().ok_or_else(|| self.unsupported("this relational function", span))?;
         let bools = || components.iter().map(|c| *c == Scalar::Bool(true));
@@ -369,7 +380,7 @@ impl<'m> Machine<'m> {
     }
 
     /// `T(x)` (a conversion) or `bitcast<T>(x)`.
-    fn cast(
+    pub(super) fn cast(
         &self,
         value: &Value,
         kind: ScalarKind,
@@ -379,36 +390,45 @@ impl<'m> Machine<'m> {
         let components = value.components().ok_or_else(|| self.unsupported("a conversion of a non-vector", span))?;
         let converted = components
             .iter()
-            .map(|&scalar| match (convert, kind) {
-                (Some(4), ScalarKind::Float) => Ok(Scalar::Float(match scalar {
-                    Scalar::Float(num) => num.map(|x| x, |x| x),
-                    other => other.to_num(),
-                })),
-                (Some(4), ScalarKind::Sint) => Ok(Scalar::Sint(match scalar {
-                    // WGSL saturates a float converted to an integer.
-                    Scalar::Float(num) => num.gpu as i32,
-                    Scalar::Uint(v) => v as i32,
-                    Scalar::Sint(v) => v,
-                    Scalar::Bool(v) => i32::from(v),
-                })),
-                (Some(4), ScalarKind::Uint) => Ok(Scalar::Uint(match scalar {
-                    Scalar::Float(num) => num.gpu as u32,
-                    Scalar::Sint(v) => v as u32,
-                    Scalar::Uint(v) => v,
-                    Scalar::Bool(v) => u32::from(v),
-                })),
-                (Some(1), ScalarKind::Bool) => Ok(Scalar::Bool(match scalar {
-                    Scalar::Float(num) => num.gpu != 0.0,
-                    Scalar::Sint(v) => v != 0,
-                    Scalar::Uint(v) => v != 0,
-                    Scalar::Bool(v) => v,
-                })),
-                (None, kind) => Ok(bitcast(scalar, kind)),
-                _ => Err(self.unsupported("a conversion to f16, f64 or a 64-bit integer", span)),
+            .map(|&scalar| {
+                cast_scalar(scalar, kind, convert)
+                    .ok_or_else(|| self.unsupported("a conversion to f16, f64 or a 64-bit integer", span))
             })
             .collect::<Result<Lanes<_>, _>>()?;
         Ok(Value::Vector(converted))
     }
+}
+
+/// `T(x)` (a conversion) or `bitcast<T>(x)` of one component; `None` for
+/// a type the interpreter does not hold (f16, f64, 64-bit integers).
+pub(super) fn cast_scalar(scalar: Scalar, kind: ScalarKind, convert: Option<u8>) -> Option<Scalar> {
+    Some(match (convert, kind) {
+        (Some(4), ScalarKind::Float) => Scalar::Float(match scalar {
+            Scalar::Float(num) => num,
+            other => other.to_num(),
+        }),
+        (Some(4), ScalarKind::Sint) => Scalar::Sint(match scalar {
+            // WGSL saturates a float converted to an integer.
+            Scalar::Float(num) => num.gpu as i32,
+            Scalar::Uint(v) => v as i32,
+            Scalar::Sint(v) => v,
+            Scalar::Bool(v) => i32::from(v),
+        }),
+        (Some(4), ScalarKind::Uint) => Scalar::Uint(match scalar {
+            Scalar::Float(num) => num.gpu as u32,
+            Scalar::Sint(v) => v as u32,
+            Scalar::Uint(v) => v,
+            Scalar::Bool(v) => u32::from(v),
+        }),
+        (Some(1), ScalarKind::Bool) => Scalar::Bool(match scalar {
+            Scalar::Float(num) => num.gpu != 0.0,
+            Scalar::Sint(v) => v != 0,
+            Scalar::Uint(v) => v != 0,
+            Scalar::Bool(v) => v,
+        }),
+        (None, kind) => bitcast(scalar, kind),
+        _ => return None,
+    })
 }
 
 /// `bitcast<T>(x)` of one 32-bit component: the GPU's bits, the exact

@@ -29,7 +29,7 @@ pub fn written_literals(module: &naga::Module, text: &str) -> std::collections::
 }
 
 /// The most statements one evaluation runs before it is taken to loop forever.
-const MAX_STEPS: usize = 2_000_000;
+pub(super) const MAX_STEPS: usize = 2_000_000;
 
 /// What a bound texture holds and how the pass samples it.
 #[derive(Clone, Debug)]
@@ -246,6 +246,11 @@ impl<'m> Machine<'m> {
             }
             S::Switch { selector, cases } => self.switch(frame, *selector, cases, span),
             S::Loop { body, continuing, break_if } => loop {
+                // An iteration is a step, so that an empty `loop {}` ends too.
+                self.steps += 1;
+                if self.steps > MAX_STEPS {
+                    return Err(DebugError::TooLong { at: self.location(span) });
+                }
                 match self.block(frame, body)? {
                     Flow::Break => return Ok(Flow::Next),
                     Flow::Return(value) => return Ok(Flow::Return(value)),

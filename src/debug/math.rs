@@ -115,26 +115,29 @@ fn floats(nums: Lanes<Num>) -> Value {
 }
 
 impl Machine<'_> {
-    fn floats(&self, value: &Value, span: naga::Span) -> Result<Lanes<Num>, DebugError> {
-        value
-            .components()
-            .map(|c| c.iter().map(|s| s.to_num()).collect())
-            .ok_or_else(|| self.unsupported("a math built-in on a non-vector", span))
-    }
-
     /// `fun` of `args` (one to four of them).
     pub(super) fn math(&mut self, fun: M, args: &[&Value], span: naga::Span) -> Result<Value, DebugError> {
         if let Value::Matrix(columns) = args[0] {
             return self.matrix_math(fun, columns, span);
         }
-        let is_float = args[0].components().is_some_and(|c| c.iter().all(|s| matches!(s, Scalar::Float(_))));
+        let mut components: [&[Scalar]; 4] = [&[]; 4];
+        for (slot, arg) in components.iter_mut().zip(args) {
+            *slot = arg.components().ok_or_else(|| self.unsupported("a math built-in on a non-vector", span))?;
+        }
+        self.vector_math(fun, &components[..args.len()], span)
+    }
+
+    /// `fun` of scalars and vectors, given by their components.
+    pub(super) fn vector_math(&mut self, fun: M, args: &[&[Scalar]], span: naga::Span) -> Result<Value, DebugError> {
+        let is_float = args[0].iter().all(|s| matches!(s, Scalar::Float(_)));
         if !is_float {
             return self.integer_math(fun, args, span);
         }
-        let a = self.floats(args[0], span)?;
+        let nums = |components: &[Scalar]| components.iter().map(|s| s.to_num()).collect::<Lanes<Num>>();
+        let a = nums(args[0]);
         let mut others = [Lanes::default(); 3];
         for (other, arg) in others.iter_mut().zip(&args[1..]) {
-            *other = self.floats(arg, span)?;
+            *other = nums(arg);
         }
         if args.len() == 1 && unary(Num::both(0.0), fun).is_some() {
             let mut out = Lanes::default();
@@ -283,11 +286,11 @@ impl Machine<'_> {
         }
     }
 
-    fn integer_math(&mut self, fun: M, args: &[&Value], span: naga::Span) -> Result<Value, DebugError> {
+    fn integer_math(&mut self, fun: M, args: &[&[Scalar]], span: naga::Span) -> Result<Value, DebugError> {
         let name = || format!("{fun:?}").to_lowercase();
-        let a = args[0].components().ok_or_else(|| self.unsupported(format!("the built-in {} here", name()), span))?;
-        let b = args.get(1).and_then(|arg| arg.components());
-        let c = args.get(2).and_then(|arg| arg.components());
+        let a = args[0];
+        let b = args.get(1).copied();
+        let c = args.get(2).copied();
         let pick = |side: Option<&[Scalar]>, k: usize| side.map(|s| if s.len() == 1 { s[0] } else { s[k] });
         if fun == M::Dot {
             // WGSL's integer dot wraps, as its + and * do.

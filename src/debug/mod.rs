@@ -9,6 +9,7 @@
 //! path the GPU takes. What it does not interpret it refuses, naming the
 //! construct and its place: never a wrong answer.
 
+mod compiled;
 mod expressions;
 mod machine;
 mod math;
@@ -117,6 +118,8 @@ pub struct PassProgram<'a> {
     globals: Vec<Option<Value>>,
     literals: std::collections::HashMap<Option<(usize, usize)>, f64>,
     pub(crate) inputs: &'a PassInputs,
+    /// A filter's entry point compiled for the whole-pass reference, or why not.
+    compiled: Result<compiled::Compiled, String>,
 }
 
 impl<'a> PassProgram<'a> {
@@ -128,13 +131,47 @@ impl<'a> PassProgram<'a> {
         let composed = ComposedShader::compose(source)?;
         let (module, info) = validate(&composed)?;
         let stage = Self::stage(inputs);
-        let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &Default::default())
-            .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
-        let module: naga::Module = Cow::into_owned(module);
+        let (module, info) =
+            naga::back::pipeline_constants::process_overrides(&module, &info, None, &Default::default())
+                .map_err(|error| DebugError::Pass(format!("the shader's override constants: {error}")))?;
+        let (module, info): (naga::Module, _) = (Cow::into_owned(module), Cow::into_owned(info));
         entry_point(&module, stage)?;
         let globals = bind_globals(&module, inputs);
         let literals = machine::written_literals(&module, &composed.text);
-        Ok(Self { composed, module, globals, literals, inputs })
+        let mut program =
+            Self { composed, module, globals, literals, inputs, compiled: Err("not compiled yet".into()) };
+        program.compiled = program.compile(&info);
+        Ok(program)
+    }
+
+    /// The entry point compiled (`compiled`), or why it is left to the interpreter.
+    fn compile(&self, info: &naga::valid::ModuleInfo) -> Result<compiled::Compiled, String> {
+        if self.inputs.scene.is_some() || self.shares_workgroup_memory() {
+            return Err("a scene pass, or a compute pass sharing workgroup memory".into());
+        }
+        let (stage, name) = Self::stage(self.inputs);
+        let entry = self.module.entry_points.iter().position(|entry| entry.name == name && entry.stage == stage);
+        compiled::compile_entry(&self.machine(false), info, entry.ok_or("no entry point")?)
+    }
+
+    /// Whether the whole-pass reference runs compiled code, or why it does not.
+    pub fn compiled(&self) -> Result<(), &str> {
+        self.compiled.as_ref().map(|_| ()).map_err(String::as_str)
+    }
+
+    /// A runner of the compiled code for one thread, where there is compiled code.
+    fn runner(&self) -> Option<compiled::Runner<'_>> {
+        self.compiled.as_ref().ok().map(|code| compiled::Runner::new(code, self.machine(false)))
+    }
+
+    /// The compiled code run at texel `pixel`.
+    fn run_compiled(&self, runner: &mut compiled::Runner, pixel: (u32, u32)) -> compiled::Outcome {
+        let Ok(entry) = entry_point(&self.module, Self::stage(self.inputs)) else { return compiled::Outcome::Retry };
+        let machine = self.machine(false);
+        match entry_arguments(&machine, entry, self.inputs.size, pixel, Default::default()) {
+            Ok(arguments) => runner.run(pixel, &arguments),
+            Err(_) => compiled::Outcome::Retry,
+        }
     }
 
     /// Runs the entry point at texel `pixel` (y down): a filter's fragment

@@ -56,7 +56,13 @@ impl Machine<'_> {
         Ok(Value::Vector(out))
     }
 
-    fn scalar_binary(&mut self, op: B, a: Scalar, b: Scalar, span: naga::Span) -> Result<Scalar, DebugError> {
+    pub(super) fn scalar_binary(
+        &mut self,
+        op: B,
+        a: Scalar,
+        b: Scalar,
+        span: naga::Span,
+    ) -> Result<Scalar, DebugError> {
         use Scalar::{Bool, Float, Sint, Uint};
         Ok(match (a, b) {
             (Float(x), Float(y)) => match op {

@@ -60,6 +60,22 @@ impl BoundTexture {
     }
 }
 
+impl BoundTexture {
+    /// `textureSample*` at (u, v), each evaluation from its own coordinate.
+    pub(super) fn sample(&self, u: Num, v: Num) -> [Num; 4] {
+        let (exact, gpu) = (self.sample64(u.exact, v.exact), self.sample32(u.gpu, v.gpu));
+        std::array::from_fn(|c| Num { exact: exact[c], gpu: gpu[c] })
+    }
+
+    /// `textureLoad` at texel (x, y) of `level`; `None` out of bounds (the
+    /// passes' textures have one level).
+    pub(super) fn load(&self, x: i64, y: i64, level: f64) -> Option<[f32; 4]> {
+        let inside =
+            (0..i64::from(self.width)).contains(&x) && (0..i64::from(self.height)).contains(&y) && level == 0.0;
+        inside.then(|| self.texel(x, y))
+    }
+}
+
 impl<'m> Machine<'m> {
     /// `textureSample*`, `textureLoad` and `textureDimensions`.
     pub(super) fn image_expression(
@@ -134,9 +150,7 @@ impl<'m> Machine<'m> {
             Some([Scalar::Float(u), Scalar::Float(v)]) => (*u, *v),
             _ => return Err(self.unsupported("sampling other than a 2D texture at a vec2<f32>", span)),
         };
-        let exact = texture.sample64(uv.0.exact, uv.1.exact);
-        let gpu = texture.sample32(uv.0.gpu, uv.1.gpu);
-        Ok(Value::Vector((0..4).map(|c| Scalar::Float(Num { exact: exact[c], gpu: gpu[c] })).collect()))
+        Ok(Value::Vector(texture.sample(uv.0, uv.1).iter().map(|&num| Scalar::Float(num)).collect()))
     }
 
     pub(super) fn texel_load(
@@ -152,10 +166,8 @@ impl<'m> Machine<'m> {
             Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),
             _ => return Err(self.unsupported("textureLoad other than a 2D texture at a vec2 of integers", span)),
         };
-        let inside =
-            (0..i64::from(texture.width)).contains(&x) && (0..i64::from(texture.height)).contains(&y) && level == 0.0;
-        let texel = if inside {
-            texture.texel(x, y)
+        let texel = if let Some(texel) = texture.load(x, y, level) {
+            texel
         } else {
             self.fault(
                 "texture load out of bounds",

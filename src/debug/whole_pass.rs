@@ -6,6 +6,7 @@
 
 use std::collections::BTreeMap;
 
+use super::compiled::{Outcome, Runner};
 use super::{DebugError, Fault, PassProgram, Value};
 use crate::reference::Image64;
 
@@ -13,7 +14,20 @@ use crate::reference::Image64;
 /// pass's background where neither its outline nor a triangle covers it
 /// (or its fragment was discarded), else what the entry point returned or
 /// stored.
-fn texel_colour(program: &PassProgram, pixel: (u32, u32)) -> Result<(Option<[f64; 4]>, Option<Fault>), DebugError> {
+/// Where there is compiled code (`runner`) it runs first, and the
+/// interpreter where that code stops short.
+fn texel_colour(
+    program: &PassProgram,
+    runner: &mut Option<Runner>,
+    pixel: (u32, u32),
+) -> Result<(Option<[f64; 4]>, Option<Fault>), DebugError> {
+    if let Some(runner) = runner {
+        match program.run_compiled(runner, pixel) {
+            Outcome::Returned(value) => return Ok((Some(exact_colour(Some(&value))), None)),
+            Outcome::Discarded => return Ok((None, None)),
+            Outcome::Retry => runner.retried += 1,
+        }
+    }
     if let Some(geometry) = &program.inputs.scene {
         let at = (pixel.1 * program.inputs.size.0 + pixel.0) as usize;
         let outlined = geometry.outlined.get(at).copied().unwrap_or(false);
@@ -39,6 +53,8 @@ pub struct PassReference {
     pub first_fault: Option<((u32, u32), Fault)>,
     /// Texels the shader discarded (left zero).
     pub discarded: usize,
+    /// Texels the compiled code evaluated; the interpreter did the rest.
+    pub compiled: usize,
 }
 
 /// The exact colour of every texel of `program`'s pass.
@@ -49,7 +65,7 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
     let (width, height) = program.inputs.size;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(height as usize).max(1);
     let rows_per_thread = (height as usize).div_ceil(threads);
-    type Rows = Result<(Vec<[f64; 4]>, Option<((u32, u32), Fault)>, usize), DebugError>;
+    type Rows = Result<(Vec<[f64; 4]>, Option<((u32, u32), Fault)>, usize, usize), DebugError>;
     let parts: Vec<Rows> = std::thread::scope(|scope| {
         let workers: Vec<_> = (0..threads)
             .map(|part| {
@@ -57,9 +73,10 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
                     let rows = (part * rows_per_thread) as u32..(((part + 1) * rows_per_thread) as u32).min(height);
                     let mut texels = Vec::with_capacity(rows.len() * width as usize);
                     let (mut fault, mut discarded) = (None, 0);
+                    let mut runner = program.runner();
                     for y in rows {
                         for x in 0..width {
-                            let (colour, found) = texel_colour(program, (x, y))?;
+                            let (colour, found) = texel_colour(program, &mut runner, (x, y))?;
                             if fault.is_none() {
                                 fault = found.map(|found| ((x, y), found));
                             }
@@ -67,7 +84,8 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
                             texels.push(colour.unwrap_or([0.0; 4]));
                         }
                     }
-                    Ok((texels, fault, discarded))
+                    let compiled = runner.map_or(0, |runner| texels.len() - runner.retried);
+                    Ok((texels, fault, discarded, compiled))
                 })
             })
             .collect();
@@ -77,14 +95,15 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
             .collect()
     });
     let mut image = Image64 { width, height, texels: Vec::with_capacity((width * height) as usize) };
-    let (mut first_fault, mut discarded) = (None, 0);
+    let (mut first_fault, mut discarded, mut compiled) = (None, 0, 0);
     for part in parts {
-        let (texels, fault, count) = part?;
+        let (texels, fault, count, by_compiled_code) = part?;
         image.texels.extend(texels);
         first_fault = first_fault.or(fault);
         discarded += count;
+        compiled += by_compiled_code;
     }
-    Ok(PassReference { image, first_fault, discarded })
+    Ok(PassReference { image, first_fault, discarded, compiled })
 }
 
 /// The exact colour of a stored value, black where nothing was stored.
@@ -118,7 +137,7 @@ fn reference_by_workgroups(program: &PassProgram) -> Result<PassReference, Debug
     }
     let discarded = stored.iter().filter(|value| value.is_none()).count();
     let texels = stored.iter().map(|value| exact_colour(value.as_ref())).collect();
-    Ok(PassReference { image: Image64 { width, height, texels }, first_fault, discarded })
+    Ok(PassReference { image: Image64 { width, height, texels }, first_fault, discarded, compiled: 0 })
 }
 
 /// The exact colours of `program` at `texels` only, shared over the
@@ -134,7 +153,10 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
             .chunks(chunk)
             .map(|part| {
                 scope.spawn(move || {
-                    part.iter().map(|&texel| Ok(texel_colour(program, texel)?.0.unwrap_or([0.0; 4]))).collect()
+                    let mut runner = program.runner();
+                    part.iter()
+                        .map(|&texel| Ok(texel_colour(program, &mut runner, texel)?.0.unwrap_or([0.0; 4])))
+                        .collect()
                 })
             })
             .collect();

@@ -187,6 +187,8 @@ pub struct ReferenceReport {
     pub ms: f64,
     pub first_fault: Option<((u32, u32), Fault)>,
     pub discarded: usize,
+    /// Texels evaluated by compiled code; the interpreter did the rest.
+    pub compiled_texels: usize,
 }
 
 /// Renders the preset and evaluates filter pass `pass` exactly at every
@@ -218,5 +220,6 @@ pub fn reference_of_pass(
         ms,
         first_fault: evaluated.first_fault,
         discarded: evaluated.discarded,
+        compiled_texels: evaluated.compiled,
     })
 }

@@ -7,6 +7,7 @@ mod bench_variants;
 mod bloom_reference;
 mod cli;
 mod common;
+mod compiled;
 mod compute;
 mod cross_check;
 mod debugger;

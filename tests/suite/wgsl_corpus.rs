@@ -47,7 +47,7 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
     use shaderlab::graph::{RenderRequest, Renderer};
     let gpu = common::gpu();
     let dir = tempfile::tempdir().expect("temp dir");
-    let mut evaluated = 0;
+    let (mut evaluated, mut compiled) = (0, 0);
     for path in corpus() {
         let name = path.file_name().expect("a name").to_string_lossy().to_string();
         let expect = expectation(&std::fs::read_to_string(&path).expect("reads"));
@@ -67,12 +67,22 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
         let texture = renderer.read(&gpu, "program").expect("reads");
         let (inputs, source) =
             shaderlab::job::fragment_inputs(&gpu, &renderer, "program", &job.base_dir).expect("captures");
-        let outcome = PassProgram::new(&source, &inputs).and_then(|program| {
+        let program = PassProgram::new(&source, &inputs);
+        let outcome = program.as_ref().map_err(Clone::clone).and_then(|program| {
             [(0, 0), (7, 3), (15, 7)]
                 .map(|pixel| program.run(pixel, true).map(|run| (pixel, run)))
                 .into_iter()
                 .collect::<Result<Vec<_>, _>>()
         });
+        // Where the program compiles, its whole-pass reference is the interpreter's, bit for bit.
+        if let (Ok(program), Ok(_)) = (&program, &outcome)
+            && program.compiled().is_ok()
+        {
+            let reference = shaderlab::debug::reference_pass(program).expect("evaluates");
+            let interpreted = crate::compiled::interpreted(program, inputs.size).expect("interprets");
+            crate::compiled::assert_same_bits(&name, &reference.image.texels, &interpreted);
+            compiled += 1;
+        }
         match (&expect, outcome) {
             (Expect::Refused(what), Err(error)) => {
                 let message = error.to_string();
@@ -99,7 +109,9 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
             }
         }
     }
+    println!("{evaluated} programs evaluated, {compiled} of them compiled");
     assert!(evaluated >= 12, "{evaluated} programs evaluated");
+    assert!(compiled >= 6, "{compiled} programs compiled");
 }
 
 /// Four small textures of varied texels to interpret a filter on.
@@ -174,6 +186,12 @@ fn mutants_of_every_program_and_bundled_shader_never_panic_the_interpreter() {
                 for pixel in [(0, 0), (3, 2)] {
                     program.run(pixel, true)?;
                 }
+                // Compiled, its reference is the interpreter's, bit for bit.
+                if program.compiled().is_ok() {
+                    let reference = shaderlab::debug::reference_pass(&program)?;
+                    let interpreted = crate::compiled::interpreted(&program, inputs.size)?;
+                    crate::compiled::assert_same_bits(&change, &reference.image.texels, &interpreted);
+                }
                 Ok::<(), shaderlab::debug::DebugError>(())
             });
             match outcome {
@@ -203,4 +221,19 @@ fn a_var_initialised_with_a_constant_is_in_the_trace() {
     assert_eq!(at_line, 30, "{:?}", run.trace);
     let total = line("total");
     assert!(total.is_none_or(|(at, _)| at > first), "{:?}", run.trace);
+}
+
+/// An endless `loop {}` with nothing in it ends as too long, at its line,
+/// in the interpreter and through the compiled reference alike.
+#[test]
+fn an_empty_endless_loop_is_refused_as_too_long_at_its_line() {
+    let text = "@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {\n    loop {\n    }\n    return vec4<f32>(uv, 0.0, 1.0);\n}\n";
+    let source = ShaderSource { path: None, display_name: "endless.wgsl".into(), text: text.into() };
+    let inputs = common::cpu_filter_inputs((1, 1), |_| [0.0; 4]);
+    let program = PassProgram::new(&source, &inputs).expect("validates");
+    assert!(program.compiled().is_ok());
+    for error in [program.run((0, 0), true).map(|_| ()), shaderlab::debug::reference_pass(&program).map(|_| ())] {
+        let message = error.expect_err("too long").to_string();
+        assert!(message.contains("two million") && message.contains("endless.wgsl:3:"), "{message}");
+    }
 }
