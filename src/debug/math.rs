@@ -110,8 +110,13 @@ fn determinant(columns: &[Vec<Num>]) -> Num {
 }
 
 /// A vector of floats as a value.
-fn floats(nums: Lanes<Num>) -> Value {
-    Value::Vector(nums.iter().map(|&num| Scalar::Float(num)).collect())
+/// One float as a scalar's lanes.
+fn float(num: Num) -> Lanes<Scalar> {
+    Lanes::new(&[Scalar::Float(num)])
+}
+
+fn floats(nums: Lanes<Num>) -> Lanes<Scalar> {
+    nums.iter().map(|&num| Scalar::Float(num)).collect()
 }
 
 impl Machine<'_> {
@@ -124,11 +129,16 @@ impl Machine<'_> {
         for (slot, arg) in components.iter_mut().zip(args) {
             *slot = arg.components().ok_or_else(|| self.unsupported("a math built-in on a non-vector", span))?;
         }
-        self.vector_math(fun, &components[..args.len()], span)
+        self.vector_math(fun, &components[..args.len()], span).map(Value::Vector)
     }
 
     /// `fun` of scalars and vectors, given by their components.
-    pub(super) fn vector_math(&mut self, fun: M, args: &[&[Scalar]], span: naga::Span) -> Result<Value, DebugError> {
+    pub(super) fn vector_math(
+        &mut self,
+        fun: M,
+        args: &[&[Scalar]],
+        span: naga::Span,
+    ) -> Result<Lanes<Scalar>, DebugError> {
         let is_float = args[0].iter().all(|s| matches!(s, Scalar::Float(_)));
         if !is_float {
             return self.integer_math(fun, args, span);
@@ -222,7 +232,7 @@ impl Machine<'_> {
         a: &[Num],
         others: &[Lanes<Num>; 3],
         span: naga::Span,
-    ) -> Result<Value, DebugError> {
+    ) -> Result<Lanes<Scalar>, DebugError> {
         let dot = |x: &[Num], y: &[Num]| {
             x.iter().zip(y).fold(Num::both(0.0), |s, (p, q)| Num {
                 exact: s.exact + p.exact * q.exact,
@@ -230,12 +240,12 @@ impl Machine<'_> {
             })
         };
         Ok(match fun {
-            M::Dot => Value::float(dot(a, &others[0])),
-            M::Length => Value::float(dot(a, a).map(f64::sqrt, f32::sqrt)),
+            M::Dot => float(dot(a, &others[0])),
+            M::Length => float(dot(a, a).map(f64::sqrt, f32::sqrt)),
             M::Distance => {
                 let difference: Lanes<Num> =
                     a.iter().zip(&others[0]).map(|(x, y)| x.zip(*y, |p, q| p - q, |p, q| p - q)).collect();
-                Value::float(dot(&difference, &difference).map(f64::sqrt, f32::sqrt))
+                float(dot(&difference, &difference).map(f64::sqrt, f32::sqrt))
             }
             M::Normalize => {
                 let length = dot(a, a).map(f64::sqrt, f32::sqrt);
@@ -286,7 +296,7 @@ impl Machine<'_> {
         }
     }
 
-    fn integer_math(&mut self, fun: M, args: &[&[Scalar]], span: naga::Span) -> Result<Value, DebugError> {
+    fn integer_math(&mut self, fun: M, args: &[&[Scalar]], span: naga::Span) -> Result<Lanes<Scalar>, DebugError> {
         let name = || format!("{fun:?}").to_lowercase();
         let a = args[0];
         let b = args.get(1).copied();
@@ -306,12 +316,12 @@ impl Machine<'_> {
                 .map(|pair| if let (Scalar::Uint(x), Scalar::Uint(y)) = pair { Some((*x, *y)) } else { None })
                 .collect();
             return match (sints, uints) {
-                (Some(pairs), _) if !pairs.is_empty() => Ok(Value::scalar(Scalar::Sint(
+                (Some(pairs), _) if !pairs.is_empty() => Ok(Lanes::new(&[Scalar::Sint(
                     pairs.iter().fold(0_i32, |sum, (x, y)| sum.wrapping_add(x.wrapping_mul(*y))),
-                ))),
-                (_, Some(pairs)) if !pairs.is_empty() => Ok(Value::scalar(Scalar::Uint(
+                )])),
+                (_, Some(pairs)) if !pairs.is_empty() => Ok(Lanes::new(&[Scalar::Uint(
                     pairs.iter().fold(0_u32, |sum, (x, y)| sum.wrapping_add(x.wrapping_mul(*y))),
-                ))),
+                )])),
                 _ => Err(self.unsupported("the built-in dot on these operands", span)),
             };
         }
@@ -338,6 +348,6 @@ impl Machine<'_> {
                 _ => return Err(self.unsupported(format!("the built-in {} on integers", name()), span)),
             });
         }
-        Ok(Value::Vector(out))
+        Ok(out)
     }
 }

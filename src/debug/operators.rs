@@ -56,6 +56,7 @@ impl Machine<'_> {
         Ok(Value::Vector(out))
     }
 
+    #[inline(always)]
     pub(super) fn scalar_binary(
         &mut self,
         op: B,

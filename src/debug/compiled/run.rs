@@ -255,8 +255,7 @@ impl<'p> Runner<'p> {
                 for (at, arg) in args.iter_mut().enumerate().take(operands.len()) {
                     *arg = components(at)?;
                 }
-                let result = machine.vector_math(fun, &args[..operands.len()], span).map_err(|_| Stop::Retry)?;
-                result.components().map(Lanes::new).ok_or(Stop::Retry)
+                machine.vector_math(fun, &args[..operands.len()], span).map_err(|_| Stop::Retry)
             }
             ValueOp::Cast { kind, convert } => {
                 components(0)?.iter().map(|&scalar| cast_scalar(scalar, kind, convert).ok_or(Stop::Retry)).collect()
