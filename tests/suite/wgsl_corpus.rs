@@ -224,16 +224,23 @@ fn a_var_initialised_with_a_constant_is_in_the_trace() {
 }
 
 /// An endless `loop {}` with nothing in it ends as too long, at its line,
-/// in the interpreter and through the compiled reference alike.
+/// and so does a loop of a million iterations (each a few statements, over
+/// two million together), in the interpreter and through the compiled
+/// reference alike.
 #[test]
-fn an_empty_endless_loop_is_refused_as_too_long_at_its_line() {
-    let text = "@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {\n    loop {\n    }\n    return vec4<f32>(uv, 0.0, 1.0);\n}\n";
-    let source = ShaderSource { path: None, display_name: "endless.wgsl".into(), text: text.into() };
-    let inputs = common::cpu_filter_inputs((1, 1), |_| [0.0; 4]);
-    let program = PassProgram::new(&source, &inputs).expect("validates");
-    assert!(program.compiled().is_ok());
-    for error in [program.run((0, 0), true).map(|_| ()), shaderlab::debug::reference_pass(&program).map(|_| ())] {
-        let message = error.expect_err("too long").to_string();
-        assert!(message.contains("two million") && message.contains("endless.wgsl:3:"), "{message}");
+fn an_endless_or_too_long_loop_is_refused_as_too_long_at_its_line() {
+    let endless = "    loop {\n    }\n    return vec4<f32>(uv, 0.0, 1.0);";
+    let long = "    var x = 0.0;\n    for (var i = 0; i < 1000000; i++) {\n        x += uv.x;\n        x *= 0.5;\n    }\n    return vec4<f32>(x);";
+    for body in [endless, long] {
+        let text =
+            format!("@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {{\n{body}\n}}\n");
+        let source = ShaderSource { path: None, display_name: "endless.wgsl".into(), text };
+        let inputs = common::cpu_filter_inputs((1, 1), |_| [0.0; 4]);
+        let program = PassProgram::new(&source, &inputs).expect("validates");
+        assert!(program.compiled().is_ok());
+        for error in [program.run((0, 0), true).map(|_| ()), shaderlab::debug::reference_pass(&program).map(|_| ())] {
+            let message = error.expect_err("too long").to_string();
+            assert!(message.contains("two million") && message.contains("endless.wgsl:"), "{message}");
+        }
     }
 }

@@ -60,6 +60,7 @@ pub(in crate::debug) fn compile_entry(
     Ok(Compiled { functions: compiler.functions, compute })
 }
 
+/// The program being compiled: the module's functions as they are reached.
 pub(super) struct Compiler<'c, 'm> {
     pub machine: &'c Machine<'m>,
     info: &'c naga::valid::ModuleInfo,
@@ -92,6 +93,8 @@ pub(super) struct Target {
     pub continues: Option<Vec<usize>>,
 }
 
+/// One function being compiled: where each expression's value is, its
+/// arguments and locals, the loops and switches it is inside.
 pub(super) struct FunctionCompiler<'f, 'c, 'm> {
     pub compiler: &'f mut Compiler<'c, 'm>,
     pub function: &'m naga::Function,

@@ -119,8 +119,10 @@ pub(super) enum Op {
         value: naga::SwitchValue,
         to: u32,
     },
-    /// The end of a loop's iteration, back to its start.
-    Repeat(u32),
+    /// Statements about to run, counted as the interpreter counts them (a
+    /// block's all at its start, so never fewer): past its limit the
+    /// interpreter runs the texel and says whether it ends.
+    Steps(u32),
     Call {
         function: usize,
         /// Each argument: where the callee takes it, and the caller's register.

@@ -31,7 +31,8 @@ pub(in crate::debug) struct Runner<'p> {
     machine: Machine<'p>,
     /// Each function's registers.
     files: Vec<Vec<Scalar>>,
-    iterations: usize,
+    /// Statements run so far, as the interpreter counts them.
+    steps: usize,
     /// Set when a value came out NaN or infinite.
     not_finite: bool,
     /// The texel being evaluated, and what a compute pass stored there.
@@ -54,7 +55,7 @@ impl<'p> Runner<'p> {
                 file
             })
             .collect();
-        Self { compiled, machine, files, iterations: 0, not_finite: false, pixel: (0, 0), stored: None, retried: 0 }
+        Self { compiled, machine, files, steps: 0, not_finite: false, pixel: (0, 0), stored: None, retried: 0 }
     }
 
     /// Runs the entry point at texel `pixel` with `arguments` (scalars and vectors).
@@ -71,7 +72,7 @@ impl<'p> Runner<'p> {
                 _ => return Outcome::Retry,
             }
         }
-        (self.iterations, self.not_finite, self.machine.fault) = (0, false, None);
+        (self.steps, self.not_finite, self.machine.fault) = (0, false, None);
         (self.pixel, self.stored) = ((i64::from(pixel.0), i64::from(pixel.1)), None);
         let ended = self.call(0);
         if self.not_finite || self.machine.fault.is_some() {
@@ -152,12 +153,11 @@ impl<'p> Runner<'p> {
                         pc = *to as usize;
                     }
                 }
-                Op::Repeat(to) => {
-                    self.iterations += 1;
-                    if self.iterations > MAX_STEPS {
+                Op::Steps(count) => {
+                    self.steps += *count as usize;
+                    if self.steps > MAX_STEPS {
                         return Err(Stop::Retry);
                     }
-                    pc = *to as usize;
                 }
                 Op::Call { function, arguments, result } => self.call_from(index, *function, arguments, *result)?,
                 Op::Return(value) => return Ok(*value),

@@ -8,6 +8,9 @@ use naga::{Expression as E, Handle, Statement as S};
 
 impl<'m> FunctionCompiler<'_, '_, 'm> {
     pub(super) fn block(&mut self, block: &'m naga::Block) -> Result<(), Refusal> {
+        if !block.is_empty() {
+            self.push(Op::Steps(block.len() as u32));
+        }
         for statement in block.iter() {
             self.statement(statement)?;
         }
@@ -43,6 +46,8 @@ impl<'m> FunctionCompiler<'_, '_, 'm> {
             S::Switch { selector, cases } => self.switch(*selector, cases)?,
             S::Loop { body, continuing, break_if } => {
                 let top = self.here();
+                // Each iteration is a step of its own, as it is to the interpreter.
+                self.push(Op::Steps(1));
                 self.targets.push(Target { breaks: Vec::new(), continues: Some(Vec::new()) });
                 self.block(body)?;
                 let continuing_at = self.here();
@@ -54,7 +59,7 @@ impl<'m> FunctionCompiler<'_, '_, 'm> {
                         target.breaks.push(exit);
                     }
                 }
-                self.push(Op::Repeat(top));
+                self.push(Op::Jump(top));
                 let target = self.targets.pop().ok_or("a loop")?;
                 let end = self.here();
                 target.breaks.into_iter().for_each(|at| self.patch(at, end));
