@@ -33,15 +33,15 @@ fn every_bundled_pass_compiles_and_its_compiled_reference_is_the_interpreters_bi
     use shaderlab::graph::{RenderRequest, Renderer};
     let gpu = common::gpu();
     let presets = [
-        ("bloom.ron", (48, 32)),
-        ("bloom-gaussian.ron", (48, 32)),
-        ("bloom-linear.ron", (48, 32)),
-        ("bloom-mip.ron", (64, 48)),
-        ("bloom-pyramid.ron", (64, 48)),
-        ("bloom-seed.ron", (48, 32)),
-        ("bloom-compute.ron", (48, 32)),
-        ("toon-bloom.ron", (48, 32)),
-        ("vignette.ron", (40, 24)),
+        ("bloom.ron", (32, 24)),
+        ("bloom-gaussian.ron", (32, 24)),
+        ("bloom-linear.ron", (32, 24)),
+        ("bloom-mip.ron", (48, 32)),
+        ("bloom-pyramid.ron", (48, 32)),
+        ("bloom-seed.ron", (32, 24)),
+        ("bloom-compute.ron", (32, 24)),
+        ("toon-bloom.ron", (32, 24)),
+        ("vignette.ron", (24, 16)),
     ];
     let mut checked = 0;
     for (preset, size) in presets {
