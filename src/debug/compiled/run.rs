@@ -102,9 +102,10 @@ impl<'p> Runner<'p> {
             match op {
                 Op::Copy { to, from } => file.copy_within(from.range(), *to as usize),
                 Op::Swizzle { to, from, pattern, lanes } => {
-                    let picked: [Scalar; 4] = std::array::from_fn(|i| file[(*from + u32::from(pattern[i])) as usize]);
+                    let picked: Lanes<Scalar> =
+                        pattern[..usize::from(*lanes)].iter().map(|&c| file[(*from + u32::from(c)) as usize]).collect();
                     let to = *to as usize;
-                    file[to..to + usize::from(*lanes)].copy_from_slice(&picked[..usize::from(*lanes)]);
+                    file[to..to + picked.len()].copy_from_slice(&picked);
                 }
                 Op::Splat { to, from } => {
                     let value = file[*from as usize];
