@@ -169,7 +169,7 @@ impl<'m> Machine<'m> {
         self.math(fun, &args[..count], span)
     }
 
-    pub(super) fn swizzle(
+    fn swizzle(
         &self,
         vector: &Value,
         pattern: &[naga::SwizzleComponent],
@@ -380,7 +380,7 @@ impl<'m> Machine<'m> {
     }
 
     /// `T(x)` (a conversion) or `bitcast<T>(x)`.
-    pub(super) fn cast(
+    fn cast(
         &self,
         value: &Value,
         kind: ScalarKind,

@@ -125,6 +125,12 @@ fn within(index: usize, length: usize, clamped: &mut Option<OutOfBounds>) -> Res
     length.checked_sub(1).ok_or("an access into an empty value")
 }
 
+/// Member, element, component or column `index` of `value`; `None` past its end.
+pub(super) fn element(value: &Value, index: usize) -> Option<Value> {
+    let mut clamped = None;
+    read_at(value, &[index], &mut clamped).ok().filter(|_| clamped.is_none())
+}
+
 /// The value at `path` inside `value`, copying only what is read (an
 /// element of a large array is read without copying the array): members
 /// and elements, then a vector's component, a matrix's column or one of its

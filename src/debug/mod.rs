@@ -166,9 +166,8 @@ impl<'a> PassProgram<'a> {
 
     /// The compiled code run at texel `pixel`.
     fn run_compiled(&self, runner: &mut compiled::Runner, pixel: (u32, u32)) -> compiled::Outcome {
-        let Ok(entry) = entry_point(&self.module, Self::stage(self.inputs)) else { return compiled::Outcome::Retry };
-        let machine = self.machine(false);
-        match entry_arguments(&machine, entry, self.inputs.size, pixel, Default::default()) {
+        let entry = &self.module.entry_points[runner.entry()];
+        match entry_arguments(runner.machine(), entry, self.inputs.size, pixel, Default::default()) {
             Ok(arguments) => runner.run(pixel, &arguments),
             Err(_) => compiled::Outcome::Retry,
         }

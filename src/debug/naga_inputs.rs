@@ -164,7 +164,9 @@ fn escaped_literal(chars: &[char], start: usize) -> (String, usize) {
 /// A program naga accepted, where it came from.
 struct Program {
     origin: String,
-    source: ShaderSource,
+    composed: ComposedShader,
+    module: naga::Module,
+    info: naga::valid::ModuleInfo,
 }
 
 /// The WGSL the crates ship, sorted by what this build's naga makes of it.
@@ -204,8 +206,10 @@ fn programs() -> Candidates {
     let (mut accepted, mut unplaced) = (Vec::new(), Vec::new());
     for (origin, path, text) in candidates {
         let source = ShaderSource { path: Some(path), display_name: origin.clone(), text };
-        match ComposedShader::compose(&source).and_then(|composed| validate(&composed)) {
-            Ok(_) => accepted.push(Program { origin, source }),
+        let validated = ComposedShader::compose(&source)
+            .and_then(|composed| validate(&composed).map(|(module, info)| (composed, module, info)));
+        match validated {
+            Ok((composed, module, info)) => accepted.push(Program { origin, composed, module, info }),
             Err(diagnostic) if diagnostic.line.is_none() => unplaced.push(format!("{origin}: {}", diagnostic.render())),
             Err(_) => {}
         }
@@ -216,10 +220,10 @@ fn programs() -> Candidates {
 /// What calling every function of `program` with zero arguments gave:
 /// the counts evaluated and refused, or the first refusal without a place.
 fn call_every_function(program: &Program) -> Result<(usize, usize), String> {
-    let composed = ComposedShader::compose(&program.source).map_err(|e| e.render())?;
-    let (module, info) = validate(&composed).map_err(|e| e.render())?;
-    let Ok((module, _)) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &Default::default())
-    else {
+    let composed = &program.composed;
+    let overridden =
+        naga::back::pipeline_constants::process_overrides(&program.module, &program.info, None, &Default::default());
+    let Ok((module, _)) = overridden else {
         return Ok((0, 0));
     };
     let inputs = PassInputs {
@@ -236,7 +240,7 @@ fn call_every_function(program: &Program) -> Result<(usize, usize), String> {
     let (mut evaluated, mut refused) = (0, 0);
     for function in functions {
         let span = function.body.span_iter().next().map(|(_, span)| *span).unwrap_or_default();
-        let mut machine = Machine::new(&module, &composed, &globals, &inputs.textures, &literals, true);
+        let mut machine = Machine::new(&module, composed, &globals, &inputs.textures, &literals, true);
         let arguments: Result<Vec<_>, _> = function.arguments.iter().map(|a| machine.zero(a.ty, span)).collect();
         match arguments.and_then(|arguments| machine.call(function, arguments, span)) {
             Ok(_) | Err(DebugError::Discarded) => evaluated += 1,

@@ -14,6 +14,7 @@ use crate::reference::Image64;
 /// pass's background where neither its outline nor a triangle covers it
 /// (or its fragment was discarded), else what the entry point returned or
 /// stored.
+///
 /// Where there is compiled code (`runner`) it runs first, and the
 /// interpreter where that code stops short.
 fn texel_colour(

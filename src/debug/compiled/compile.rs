@@ -57,7 +57,7 @@ pub(in crate::debug) fn compile_entry(
     let compiled = FunctionCompiler::new(&mut compiler, function, info.get_entry_point(entry)).compile()?;
     compiler.functions[0] = compiled;
     let compute = module.entry_points[entry].stage == naga::ShaderStage::Compute;
-    Ok(Compiled { functions: compiler.functions, compute })
+    Ok(Compiled { functions: compiler.functions, entry, compute })
 }
 
 /// The program being compiled: the module's functions as they are reached.

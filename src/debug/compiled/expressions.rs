@@ -6,6 +6,7 @@
 
 use super::compile::{FunctionCompiler, Refusal, Slot, lanes};
 use super::{Op, Reg, ValueOp};
+use crate::debug::memory::element;
 use crate::debug::value::{Lanes, Scalar, Value};
 use naga::{Expression as E, Handle};
 
@@ -49,7 +50,9 @@ impl FunctionCompiler<'_, '_, '_> {
             E::AccessIndex { base, index } => match self.slot(*base)? {
                 Slot::Value(reg) if *index < u32::from(reg.lanes) => Slot::Value(Reg { at: reg.at + index, lanes: 1 }),
                 Slot::Local(reg) if reg.lanes > 1 && *index < u32::from(reg.lanes) => Slot::LocalLane(reg.at + index),
-                Slot::Uniform(value) => Slot::Uniform(member(&value, *index)?),
+                Slot::Uniform(value) => {
+                    Slot::Uniform(element(&value, *index as usize).ok_or("an access past a uniform's end")?)
+                }
                 _ => return Err("an access into this value".into()),
             },
             E::Access { base, index } => match self.slot(*base)? {
@@ -182,18 +185,4 @@ impl FunctionCompiler<'_, '_, '_> {
             _ => Slot::Unsupported("this expression"),
         })
     }
-}
-
-/// Member, component or column `index` of a uniform's value.
-fn member(value: &Value, index: u32) -> Result<Value, Refusal> {
-    let index = index as usize;
-    match value {
-        Value::Composite(members) => members.get(index).cloned(),
-        Value::Vector(components) => components.get(index).map(|&scalar| Value::scalar(scalar)),
-        Value::Matrix(columns) => {
-            columns.get(index).map(|column| Value::Vector(column.iter().map(|&num| Scalar::Float(num)).collect()))
-        }
-        _ => None,
-    }
-    .ok_or_else(|| "an access past a uniform's end".into())
 }

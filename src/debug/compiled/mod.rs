@@ -155,6 +155,8 @@ pub(super) struct Function {
 #[derive(Debug)]
 pub(super) struct Compiled {
     pub functions: Vec<Function>,
+    /// The entry point's place among the module's.
+    pub entry: usize,
     /// A compute pass: its result is what it stores at its texel.
     pub compute: bool,
 }

@@ -58,6 +58,16 @@ impl<'p> Runner<'p> {
         Self { compiled, machine, files, steps: 0, not_finite: false, pixel: (0, 0), stored: None, retried: 0 }
     }
 
+    /// The entry point it runs, by its place among the module's.
+    pub fn entry(&self) -> usize {
+        self.compiled.entry
+    }
+
+    /// The interpreter whose arithmetic it uses.
+    pub fn machine(&self) -> &Machine<'p> {
+        &self.machine
+    }
+
     /// Runs the entry point at texel `pixel` with `arguments` (scalars and vectors).
     pub fn run(&mut self, pixel: (u32, u32), arguments: &[Value]) -> Outcome {
         let entry = &self.compiled.functions[0];
