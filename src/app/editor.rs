@@ -395,6 +395,9 @@ impl eframe::App for EditorApp {
         if self.playing || self.workbench.renderer().is_some_and(|r| r.needs_frame()) {
             ctx.request_repaint();
         }
+        if let Some(due) = self.workbench.reload_retry_due() {
+            ctx.request_repaint_after(due.saturating_duration_since(Instant::now()));
+        }
         self.take_screenshot_when_ready(&ctx);
     }
 

@@ -3,11 +3,11 @@
 //! location and kept in the pass's error row until the pass reloads.
 
 use std::path::PathBuf;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use super::workbench::{Document, Workbench};
 use crate::graph::GraphError;
-use crate::reload::ReloadEvent;
+use crate::reload::{ReloadEvent, Reloader};
 
 impl Workbench {
     /// Rebuilds every pass from its shader as it is on disk now (F5), as a
@@ -32,6 +32,12 @@ impl Workbench {
             Err(error) => return self.error(error.to_string(), None),
         };
         events.into_iter().for_each(|event| self.report(event));
+    }
+
+    /// When a save's failure, held in case the file was read half-written,
+    /// is to be tried again: the UI repaints then, even if nothing else moves.
+    pub fn reload_retry_due(&self) -> Option<Instant> {
+        self.reloader.as_ref().and_then(Reloader::retry_due)
     }
 
     /// Logs what a reload did to a pass, and keeps the pass's error row in step.

@@ -148,10 +148,8 @@ impl ComposedShader {
                 Diagnostic::at(&segment.name, &segment.text, Some(local), message)
             }
             // Nowhere better to point: the top of the shader's own file.
-            None => {
-                let top = (!self.root_text().is_empty()).then(|| naga::Span::new(0, 1));
-                Diagnostic::at(self.root_name(), self.root_text(), top, message)
-            }
+            None if self.root_text().is_empty() => Diagnostic::at_empty_file(self.root_name(), message),
+            None => Diagnostic::at(self.root_name(), self.root_text(), Some(naga::Span::new(0, 1)), message),
         }
     }
 
@@ -253,6 +251,15 @@ mod tests {
         assert!(first_line.trim().is_empty());
         assert!(rest.starts_with("fn f() -> f32"));
         assert!(composed.text.contains("fn is_nan"), "the module follows");
+    }
+
+    #[test]
+    fn an_empty_file_is_placed_at_its_first_line() {
+        let shader = source("empty.wgsl", "");
+        let checked = crate::shader::check_shader(&shader, crate::shader::PassInterface::Filter { inputs: 0 });
+        let Err(diagnostic) = checked else { panic!("an empty file is no filter") };
+        assert_eq!((diagnostic.line, diagnostic.column), (Some(1), Some(1)), "{diagnostic:?}");
+        assert!(diagnostic.message.contains("empty"), "{}", diagnostic.message);
     }
 
     #[test]

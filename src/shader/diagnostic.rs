@@ -35,6 +35,19 @@ impl Diagnostic {
         Self::from_location(path, source, location, message)
     }
 
+    /// A diagnostic about a file with no text at all, placed at its only
+    /// place, line 1, column 1.
+    pub fn at_empty_file(path: &str, message: String) -> Self {
+        Self {
+            path: path.to_string(),
+            line: Some(1),
+            column: Some(1),
+            message: format!("{message} (the file is empty)"),
+            source_line: Some(String::new()),
+            length: 1,
+        }
+    }
+
     fn from_location(path: &str, source: &str, location: Option<naga::SourceLocation>, message: String) -> Self {
         let Some(location) = location else {
             return Self { path: path.to_string(), line: None, column: None, message, source_line: None, length: 0 };

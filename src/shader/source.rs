@@ -26,12 +26,35 @@ pub enum SourceError {
 }
 
 impl ShaderSource {
-    /// Reads the file at `path`.
+    /// Reads the file at `path` whole (`read_settled`).
     pub fn read(path: &Path) -> Result<Self, SourceError> {
-        let text = std::fs::read_to_string(path)
+        let text = read_settled(path)
             .map_err(|error| SourceError::Unreadable { path: path.to_path_buf(), reason: error.to_string() })?;
         Ok(Self { display_name: path.display().to_string(), path: Some(path.to_path_buf()), text })
     }
+}
+
+/// How often a file that changes while it is read is read again.
+const SETTLE_READS: usize = 5;
+
+/// The text of `path`, read again when its size or modification time moved
+/// during the read: an editor saving in place (truncate, then write) can be
+/// caught half-way, and half a shader is no shader. After `SETTLE_READS`
+/// tries the last text is taken; the reloader's retry covers a writer that
+/// pauses longer than a read.
+pub fn read_settled(path: &Path) -> std::io::Result<String> {
+    let stamp = |path: &Path| std::fs::metadata(path).map(|meta| (meta.len(), meta.modified().ok()));
+    let mut before = stamp(path)?;
+    for _ in 1..SETTLE_READS {
+        let text = std::fs::read_to_string(path)?;
+        let after = stamp(path)?;
+        if after == before && after.0 == text.len() as u64 {
+            return Ok(text);
+        }
+        before = after;
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    std::fs::read_to_string(path)
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.

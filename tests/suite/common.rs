@@ -24,6 +24,12 @@ pub fn shared_models() -> PathBuf {
     project("../shared/models")
 }
 
+/// Says that a test of data outside the project found none and checked
+/// nothing: a clone of the project alone has no `../shared`.
+pub fn skipped(test: &str, missing: &str) {
+    eprintln!("skipped: {test}: {missing} is not beside this checkout");
+}
+
 /// A bundled preset at `size`, with `settings` applied (`KEY=VALUE`).
 pub fn preset(name: &str, size: (u32, u32), settings: &[&str], model: Option<&str>) -> Job {
     let options = JobOptions {
@@ -154,4 +160,39 @@ pub fn assert_close(label: &str, measured: &Image64, reference: &Image64, max_ab
     let stats = shaderlab::reference::compare(measured, reference, |_, _| true);
     println!("{label}: {stats:?}");
     assert!(stats.max_abs <= max_abs, "{label}: max abs {} above {max_abs}", stats.max_abs);
+}
+
+/// Threads that keep every core busy until dropped, as a CI build beside
+/// the tests does: timing-sensitive paths are tested under this load.
+pub struct BusyCores {
+    stop: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    threads: Vec<std::thread::JoinHandle<()>>,
+}
+
+impl BusyCores {
+    pub fn start() -> Self {
+        let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let cores = std::thread::available_parallelism().map_or(2, usize::from);
+        let threads = (0..cores)
+            .map(|_| {
+                let stop = std::sync::Arc::clone(&stop);
+                std::thread::spawn(move || {
+                    let mut x = 0u64;
+                    while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                        x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+                    }
+                })
+            })
+            .collect();
+        Self { stop, threads }
+    }
+}
+
+impl Drop for BusyCores {
+    fn drop(&mut self) {
+        self.stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        for thread in self.threads.drain(..) {
+            let _ = thread.join();
+        }
+    }
 }

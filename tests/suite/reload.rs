@@ -163,6 +163,40 @@ fn watch_reloads_keeps_the_last_good_picture_and_survives_deletion_and_bursts() 
     assert_eq!(session.centre(), [100.0 / 128.0, 0.0, 0.0, 1.0]);
 }
 
+/// Saves `text` the way editors that write in place do: the file truncated,
+/// then its text in four chunks with pauses between them, some longer than
+/// the debounce, so the watcher sees the file empty or half-written.
+fn save_in_place(path: &Path, text: &str, round: usize) {
+    use std::io::Write;
+    let mut file = std::fs::File::create(path).expect("truncates");
+    let bytes = text.as_bytes();
+    let chunk = bytes.len().div_ceil(4);
+    for (index, part) in bytes.chunks(chunk).enumerate() {
+        std::thread::sleep(Duration::from_millis(((round + index) % 4 * 12) as u64));
+        file.write_all(part).expect("writes");
+        file.flush().expect("flushes");
+    }
+}
+
+#[test]
+fn saves_caught_half_written_never_show_an_error_while_the_cores_are_busy() {
+    let session = Session::start();
+    let _load = common::BusyCores::start();
+    let rounds = 100;
+    for round in 0..rounds {
+        let colour = format!("    return vec4<f32>({}.0 / 128.0, 0.0, 0.0, 1.0);", round + 1);
+        save_in_place(&session.shader(), &phong_with(&colour), round);
+        while let Ok(event) = session.lines.try_recv() {
+            assert_ne!(event["event"], "error", "save {round} was reported half-written: {event}");
+        }
+    }
+    // Quiet for 3 s: every held read has been tried again.
+    while let Ok(event) = session.lines.recv_timeout(Duration::from_secs(3)) {
+        assert_ne!(event["event"], "error", "{event}");
+    }
+    assert_eq!(session.centre(), [rounds as f32 / 128.0, 0.0, 0.0, 1.0], "the last save's picture");
+}
+
 #[test]
 fn a_changed_params_struct_keeps_values_by_name() {
     let dir = tempfile::tempdir().expect("temp dir");
