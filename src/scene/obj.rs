@@ -122,3 +122,89 @@ fn scan(text: &str) -> Result<(), (usize, String)> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A unit cube around the origin as OBJ text: eight corners, six quads
+    /// counter-clockwise seen from outside, no normals.
+    const CUBE: &str = "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n\
+        f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n";
+
+    fn load(name: &str, text: &str) -> Mesh {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).expect("writes");
+        load_obj(&path).unwrap_or_else(|error| panic!("{name}: {error}"))
+    }
+
+    /// `text` with every face index written relative to the end (OBJ's negative indices).
+    fn with_negative_indices(text: &str) -> String {
+        let mut defined = 0i64;
+        let mut lines = Vec::new();
+        for line in text.lines() {
+            if line.starts_with("v ") {
+                defined += 1;
+                lines.push(line.to_string());
+            } else if let Some(corners) = line.strip_prefix("f ") {
+                let relative: Vec<String> = corners
+                    .split_whitespace()
+                    .map(|c| (c.parse::<i64>().expect("index") - defined - 1).to_string())
+                    .collect();
+                lines.push(format!("f {}", relative.join(" ")));
+            } else {
+                lines.push(line.to_string());
+            }
+        }
+        lines.join("\n")
+    }
+
+    #[test]
+    fn polygons_of_any_size_are_triangulated() {
+        let mesh = load(
+            "ngons.obj",
+            "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.6 0\nv -0.5 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 2 3 4 5\nf 6 7 8 9\n",
+        );
+        assert_eq!(mesh.triangle_count(), 3 + 2, "a pentagon is three triangles, a quad two");
+        assert!(mesh.indices.iter().all(|&i| (i as usize) < mesh.positions.len()));
+    }
+
+    #[test]
+    fn missing_normals_are_computed_and_point_outwards() {
+        let mesh = load("cube.obj", CUBE);
+        assert_eq!(mesh.triangle_count(), 12);
+        for (position, normal) in mesh.positions.iter().zip(&mesh.normals) {
+            assert!((normal.length() - 1.0).abs() < 1e-5, "{normal} is not unit length");
+            assert!(normal.dot(*position) > 0.5 * position.length(), "{normal} at {position} points inwards");
+        }
+        let radius = mesh.positions.iter().map(|p| p.length()).fold(0.0, f32::max);
+        assert!((radius - 1.0).abs() < 1e-5, "fitted into the unit sphere: {radius}");
+    }
+
+    #[test]
+    fn negative_indices_mean_the_same_faces() {
+        let negative = with_negative_indices(CUBE);
+        assert!(negative.contains("f -8 -5 -6 -7"), "{negative}");
+        let (positive, negative) = (load("cube.obj", CUBE), load("negative.obj", &negative));
+        assert_eq!(positive.indices, negative.indices);
+        assert_eq!(positive.positions, negative.positions);
+        assert_eq!(positive.normals, negative.normals);
+    }
+
+    #[test]
+    fn several_objects_are_one_mesh_each_with_its_own_vertices() {
+        let text = "o first\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n\
+            o second\nv 0 0 2\nv 1 0 2\nv 0 1 2\nvn 0 0 1\nf 4//1 5//1 6//1\n";
+        let mesh = load("two.obj", text);
+        assert_eq!(mesh.triangle_count(), 2);
+        let second: Vec<Vec3> = mesh.indices[3..].iter().map(|&i| mesh.positions[i as usize]).collect();
+        assert!(second.iter().all(|p| (p.z - second[0].z).abs() < 1e-6) && second[0].z > 0.0, "{second:?}");
+        let first: Vec<u32> = mesh.indices[..3].to_vec();
+        assert!(first.iter().all(|i| !mesh.indices[3..].contains(i)), "the objects share no vertex");
+        // The second object's normals are the file's; OBJ's v runs up, texture rows down.
+        assert!(mesh.indices[3..].iter().all(|&i| mesh.normals[i as usize] == Vec3::Z));
+        assert!(mesh.indices[..3].iter().any(|&i| mesh.uvs[i as usize] == Vec2::new(0.0, 0.0)));
+        assert!(mesh.indices[..3].iter().any(|&i| mesh.uvs[i as usize] == Vec2::new(0.0, 1.0)));
+    }
+}

@@ -126,38 +126,66 @@ fn settings_change_parameters_camera_and_model() {
     assert_fails_with(&output, &["zoom"]);
 }
 
+/// Renders `model` through phong.ron at 64×64 and asserts that it covers
+/// more than a few texels.
+fn assert_model_renders(model: &Path) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("model.png");
+    let output = run(&[
+        "render",
+        "presets/phong.ron",
+        "-o",
+        out.to_str().expect("utf-8"),
+        "--size",
+        "64x64",
+        "--model",
+        model.to_str().expect("utf-8"),
+    ]);
+    assert!(output.status.success(), "{}: {}", model.display(), stderr(&output));
+    let image = shaderlab::image_file::read_image(&out).expect("reads");
+    let background = image.texel(0, 0);
+    assert!(
+        image.texels.iter().filter(|t| t[..3] != background[..3]).count() > 200,
+        "{} shows little",
+        model.display()
+    );
+}
+
 #[test]
 fn every_shared_model_renders() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let models = std::fs::read_dir(common::shared_models()).expect("../shared/models");
+    let Ok(models) = std::fs::read_dir(common::shared_models()) else {
+        return common::skipped("every_shared_model_renders", "../shared/models");
+    };
     let mut count = 0;
     for entry in models {
         let path = entry.expect("entry").path();
-        if path.extension().is_none_or(|e| e != "obj") {
-            continue;
+        if path.extension().is_some_and(|e| e == "obj") {
+            assert_model_renders(&path);
+            count += 1;
         }
-        let out = dir.path().join("model.png");
-        let output = run(&[
-            "render",
-            "presets/phong.ron",
-            "-o",
-            out.to_str().expect("utf-8"),
-            "--size",
-            "64x64",
-            "--model",
-            path.to_str().expect("utf-8"),
-        ]);
-        assert!(output.status.success(), "{}: {}", path.display(), stderr(&output));
-        let image = shaderlab::image_file::read_image(&out).expect("reads");
-        let background = image.texel(0, 0);
-        assert!(
-            image.texels.iter().filter(|t| t[..3] != background[..3]).count() > 200,
-            "{} shows little",
-            path.display()
-        );
-        count += 1;
     }
     assert!(count >= 7, "found {count} models");
+}
+
+/// What the shared models exercise, in a file of the test's own: polygons
+/// (quads and a hexagon), no normals, texture coordinates on one object,
+/// negative indices on another, three objects in one file.
+const EDGE_CASE_MODEL: &str = "o box\n\
+    v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n\
+    f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n\
+    o hexagon\n\
+    v 2 0 0\nv 2.5 0.8 0\nv 3.5 0.8 0\nv 4 0 0\nv 3.5 -0.8 0\nv 2.5 -0.8 0\n\
+    f -6 -5 -4 -3 -2 -1\n\
+    o textured\n\
+    v -3 -1 0\nv -2 -1 0\nv -2 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n\
+    f 15/1 16/2 17/3\n";
+
+#[test]
+fn a_model_with_every_edge_case_the_shared_ones_have_renders() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("edge-cases.obj");
+    std::fs::write(&path, EDGE_CASE_MODEL).expect("writes");
+    assert_model_renders(&path);
 }
 
 #[test]

@@ -21,6 +21,7 @@ mod imports;
 mod incremental;
 mod invalid_shaders;
 mod monkey;
+mod naga_inputs;
 mod pacing;
 mod presets;
 mod reload;
