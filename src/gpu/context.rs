@@ -75,7 +75,9 @@ async fn choose_adapter(instance: &wgpu::Instance) -> Result<wgpu::Adapter, GpuE
         .map_err(|error| GpuError::NoAdapter(error.to_string()))
 }
 
-/// The one wgpu device that every pass (and later the editor) uses.
+/// The one wgpu device that every pass (and later the editor) uses. A
+/// clone is the same device, sharing its error log and its lost state.
+#[derive(Clone)]
 pub struct GpuContext {
     pub instance: wgpu::Instance,
     pub adapter: wgpu::Adapter,
