@@ -92,11 +92,28 @@ impl Reloader {
         Ok(())
     }
 
-    /// Waits up to `timeout` for saves, then reloads each affected pass
-    /// once; a failure held since an earlier save is tried again when its
-    /// file has settled. Empty when nothing changed in time. The wait ends
-    /// early when a held failure falls due (`retry_due`).
+    /// Waits up to `timeout` for something to report: reloads each pass
+    /// affected by a burst of saves once, and tries again a failure held
+    /// since an earlier save once its file has settled. Empty when nothing
+    /// was to report in time (a failure still held is not reported yet:
+    /// `retry_due` says when it will be tried).
     pub fn poll(
+        &mut self,
+        gpu: &GpuContext,
+        renderer: &mut Renderer,
+        timeout: Duration,
+    ) -> Result<Vec<ReloadEvent>, WatchError> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            let events = self.poll_once(gpu, renderer, deadline.saturating_duration_since(Instant::now()))?;
+            if !events.is_empty() || Instant::now() >= deadline {
+                return Ok(events);
+            }
+        }
+    }
+
+    /// One wait for saves, ending early when a held failure falls due.
+    fn poll_once(
         &mut self,
         gpu: &GpuContext,
         renderer: &mut Renderer,
