@@ -18,6 +18,19 @@ struct Cli {
     /// Save a screenshot of the editor window and exit.
     #[arg(long, value_name = "FILE.png")]
     screenshot: Option<PathBuf>,
+    /// Repaint every frame, record UI frames once the first pictures are on
+    /// screen, write their times (total and parts, ms) to FILE.json and exit.
+    #[arg(long, value_name = "FILE.json")]
+    frame_stats: Option<PathBuf>,
+    /// With --frame-stats: how many UI frames to record.
+    #[arg(long, default_value_t = 300, requires = "frame_stats")]
+    frame_stats_frames: usize,
+    /// With --frame-stats: what happens meanwhile.
+    #[arg(long, value_enum, default_value = "idle", requires = "frame_stats")]
+    frame_stats_scenario: shaderlab::app::Scenario,
+    /// With --frame-stats: the tab in front of the viewport's dock node.
+    #[arg(long, value_enum, default_value = "viewport", requires = "frame_stats")]
+    frame_stats_tab: shaderlab::app::FrontTab,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -288,7 +301,15 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     let result = match cli.command {
-        None => shaderlab::app::run(&cli.preset, cli.screenshot).map_err(anyhow::Error::from),
+        None => {
+            let frame_stats = cli.frame_stats.map(|path| shaderlab::app::FrameStatsRequest {
+                path,
+                frames: cli.frame_stats_frames.max(1),
+                scenario: cli.frame_stats_scenario,
+                tab: cli.frame_stats_tab,
+            });
+            shaderlab::app::run(&cli.preset, cli.screenshot, frame_stats).map_err(anyhow::Error::from)
+        }
         Some(Command::Check { paths }) => {
             return if check::run(&paths) { ExitCode::SUCCESS } else { ExitCode::FAILURE };
         }

@@ -10,6 +10,8 @@ use egui_dock::{DockArea, DockState, Style};
 
 use super::code_panel::CodePanel;
 use super::debug_panel::DebugPanel;
+use super::frame_probe::FrameProbe;
+use super::frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, RecordingContext};
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
@@ -23,7 +25,7 @@ use crate::gpu::GpuContext;
 
 const LAYOUT_KEY: &str = "shaderlab layout";
 
-/// How a `--screenshot` run ended, read once the window has closed.
+/// How a scripted run (`--screenshot`, `--frame-stats`) ended, read once the window has closed.
 pub type ScreenshotOutcome = Arc<Mutex<Option<Result<(), EditorError>>>>;
 
 /// Why the editor could not start or take its screenshot.
@@ -41,6 +43,10 @@ pub enum EditorError {
     Screenshot { path: PathBuf, reason: String },
     #[error("the window closed before the screenshot was taken")]
     NoScreenshot,
+    #[error("{}: cannot write the frame statistics: {reason}", path.display())]
+    FrameStats { path: PathBuf, reason: String },
+    #[error("the window closed before the frame statistics were recorded")]
+    NoFrameStats,
     #[error("the editor window failed: {0}")]
     Window(String),
 }
@@ -76,6 +82,10 @@ pub struct EditorApp {
     pub recovery: RecoverySlot,
     /// Device losses recovered from before this window.
     losses: u32,
+    /// Where each UI frame's time goes (the Timings panel shows it).
+    pub probe: FrameProbe,
+    /// A `--frame-stats` recording and where its outcome goes.
+    frame_stats: Option<(FrameStatsRun, ScreenshotOutcome)>,
 }
 
 impl EditorApp {
@@ -157,7 +167,19 @@ impl EditorApp {
             close_confirmed: false,
             recovery: RecoverySlot::default(),
             losses,
+            probe: FrameProbe::default(),
+            frame_stats: None,
         })
+    }
+
+    /// Records UI frames as `request` asks once the first pictures are on
+    /// screen, writes them and closes the window (`--frame-stats`).
+    pub fn with_frame_stats(mut self, request: FrameStatsRequest, outcome: ScreenshotOutcome) -> Self {
+        if request.tab == FrontTab::Inspector {
+            self.show_tab(Tab::Inspector);
+        }
+        self.frame_stats = Some((FrameStatsRun::new(request), outcome));
+        self
     }
 
     /// True once the state has been handed over for a new window.
@@ -205,19 +227,14 @@ impl EditorApp {
         if screenshot.requested {
             return;
         }
-        let ready = match self.workbench.renderer() {
-            Some(renderer) => !renderer.needs_frame() && self.workbench.generation >= 1,
-            None => {
-                let reason = self.workbench.log.last().map(|e| e.text.clone()).unwrap_or_default();
-                *screenshot.outcome.lock().unwrap_or_else(|p| p.into_inner()) =
-                    Some(Err(EditorError::NotBuilt(reason)));
+        match first_pictures_shown(&self.workbench, ctx) {
+            Ok(true) => {}
+            Ok(false) => return,
+            Err(error) => {
+                *screenshot.outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(Err(error));
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
                 return;
             }
-        };
-        // One more frame after the passes are done, so the views show them.
-        if !ready || ctx.cumulative_frame_nr() < 3 {
-            return;
         }
         screenshot.requested = true;
         let (path, outcome, ctx_for_close) = (screenshot.path.clone(), Arc::clone(&screenshot.outcome), ctx.clone());
@@ -234,7 +251,148 @@ impl EditorApp {
     }
 }
 
+/// Whether every pass has rendered and the views have shown it (a frame
+/// after the passes are done); an error when nothing could be built.
+fn first_pictures_shown(workbench: &Workbench, ctx: &egui::Context) -> Result<bool, EditorError> {
+    match workbench.renderer() {
+        Some(renderer) => Ok(!renderer.needs_frame() && workbench.generation >= 1 && ctx.cumulative_frame_nr() >= 3),
+        None => Err(EditorError::NotBuilt(workbench.log.last().map(|e| e.text.clone()).unwrap_or_default())),
+    }
+}
+
 impl EditorApp {
+    /// The `--frame-stats` recording's work at the end of a frame: frames
+    /// keep coming; recording starts once the first pictures are on screen;
+    /// when every frame is in, the file is written and the window closes.
+    fn record_frame_stats(&mut self, ctx: &egui::Context) {
+        let Some((run, outcome)) = &mut self.frame_stats else { return };
+        ctx.request_repaint();
+        if run.written {
+            return;
+        }
+        let finish = |outcome: &ScreenshotOutcome, result| {
+            *outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(result);
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        };
+        if !run.recording {
+            match first_pictures_shown(&self.workbench, ctx) {
+                Ok(ready) => run.recording = ready,
+                Err(error) => {
+                    run.written = true;
+                    finish(outcome, Err(error));
+                }
+            }
+            return;
+        }
+        if !run.done() {
+            return;
+        }
+        run.written = true;
+        let about = RecordingContext {
+            subject: self.workbench.preset_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+            adapter: self.workbench.gpu.adapter_name(),
+            scenario: format!("{:?}", run.request.scenario),
+            tab: format!("{:?}", run.request.tab),
+            window: ctx.content_rect().size().into(),
+        };
+        let path = run.request.path.clone();
+        let result = run.write(&about).map_err(|error| EditorError::FrameStats { path, reason: error.to_string() });
+        finish(outcome, result);
+    }
+
+    /// The editor's own work in a UI frame: rendering what changed, then
+    /// every panel, each part timed by the frame probe.
+    fn update(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        if self.recover_from_loss(&ctx) {
+            return;
+        }
+        self.shortcuts(&ctx);
+        if self.playing
+            && let Some(renderer) = self.workbench.renderer_mut()
+        {
+            renderer.advance_frame(self.started.elapsed().as_secs_f32());
+        }
+        let started = Instant::now();
+        // Render what the panels showed last frame: a pass nobody looks at waits.
+        self.workbench.set_demand(self.views.take_shown());
+        self.workbench.frame();
+        self.probe.add("passes", started);
+
+        if ctx.input(|input| input.viewport().close_requested())
+            && self.workbench.is_modified()
+            && !self.close_confirmed
+        {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.workbench.pending = Some(Pending::Quit);
+        }
+
+        let started = Instant::now();
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing);
+            if actions.reset_layout {
+                self.reset_layout();
+            }
+            if actions.step {
+                self.step_frame();
+            }
+            if actions.reset_frames {
+                self.reset_frames();
+            }
+        });
+        self.probe.add("toolbar", started);
+        let started = Instant::now();
+        egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
+        self.probe.add("status bar", started);
+        if let Some((pass, texel)) = self.workbench.debug_request.take() {
+            self.debug.debug(&mut self.workbench, &pass, texel);
+            self.show_tab(Tab::Debug);
+        }
+        egui::CentralPanel::default().show(ui, |ui| {
+            let mut panels = Panels {
+                workbench: &mut self.workbench,
+                views: &mut self.views,
+                render_state: &self.render_state,
+                pass_list: &mut self.pass_list,
+                viewport: &mut self.viewport,
+                inspector: &mut self.inspector,
+                code: &mut self.code,
+                debug: &mut self.debug,
+                probe: &mut self.probe,
+            };
+            let mut style = Style::from_egui(ui.style());
+            style.tab.tab_body.bg_fill = egui::Color32::TRANSPARENT;
+            DockArea::new(&mut self.dock)
+                .style(style)
+                .show_leaf_close_all_buttons(false)
+                .show_close_buttons(false)
+                .show_inside(ui, &mut panels);
+        });
+        self.views.release_undrawn(&self.render_state);
+        if self.workbench.code_request.is_some() {
+            self.show_tab(Tab::Code);
+        }
+        help_overlay(&ctx, &mut self.help_open);
+        if unsaved_dialog(&ctx, &mut self.workbench) {
+            self.close_confirmed = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+
+        // A drag's changes are one step until the pointer is released.
+        if !ctx.input(|input| input.pointer.any_down()) {
+            self.workbench.history.close();
+        }
+
+        // Reactive: another frame only where something is left to do.
+        if self.playing || self.workbench.renderer().is_some_and(|r| r.needs_frame()) {
+            ctx.request_repaint();
+        }
+        if let Some(due) = self.workbench.reload_retry_due() {
+            ctx.request_repaint_after(due.saturating_duration_since(Instant::now()));
+        }
+        self.take_screenshot_when_ready(&ctx);
+    }
+
     /// Does what the keyboard shortcuts pressed this frame ask for.
     fn shortcuts(&mut self, ctx: &egui::Context) {
         for command in pressed(ctx, self.help_open) {
@@ -317,93 +475,27 @@ impl EditorApp {
 }
 
 impl eframe::App for EditorApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        let ctx = ui.ctx().clone();
-        if self.recover_from_loss(&ctx) {
-            return;
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        if let Some((run, _)) = &mut self.frame_stats {
+            raw_input.events.extend(run.pointer_events(self.viewport.picture_rect));
         }
-        self.shortcuts(&ctx);
-        if self.playing
-            && let Some(renderer) = self.workbench.renderer_mut()
-        {
-            renderer.advance_frame(self.started.elapsed().as_secs_f32());
-        }
-        // Render what the panels showed last frame: a pass nobody looks at waits.
-        self.workbench.set_demand(self.views.take_shown());
-        self.workbench.frame();
+    }
 
-        if ctx.input(|input| input.viewport().close_requested())
-            && self.workbench.is_modified()
-            && !self.close_confirmed
-        {
-            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
-            self.workbench.pending = Some(Pending::Quit);
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let finished = self.probe.begin(Instant::now(), frame.info().cpu_usage);
+        if let Some((run, _)) = &mut self.frame_stats {
+            run.frame_started(finished);
+            run.change(&mut self.workbench);
         }
-
-        egui::Panel::top("toolbar").show(ui, |ui| {
-            let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing);
-            if actions.reset_layout {
-                self.reset_layout();
-            }
-            if actions.step {
-                self.step_frame();
-            }
-            if actions.reset_frames {
-                self.reset_frames();
-            }
-        });
-        egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
-        if let Some((pass, texel)) = self.workbench.debug_request.take() {
-            self.debug.debug(&mut self.workbench, &pass, texel);
-            self.show_tab(Tab::Debug);
-        }
-        egui::CentralPanel::default().show(ui, |ui| {
-            let mut panels = Panels {
-                workbench: &mut self.workbench,
-                views: &mut self.views,
-                render_state: &self.render_state,
-                pass_list: &mut self.pass_list,
-                viewport: &mut self.viewport,
-                inspector: &mut self.inspector,
-                code: &mut self.code,
-                debug: &mut self.debug,
-            };
-            let mut style = Style::from_egui(ui.style());
-            style.tab.tab_body.bg_fill = egui::Color32::TRANSPARENT;
-            DockArea::new(&mut self.dock)
-                .style(style)
-                .show_leaf_close_all_buttons(false)
-                .show_close_buttons(false)
-                .show_inside(ui, &mut panels);
-        });
-        self.views.release_undrawn(&self.render_state);
-        if self.workbench.code_request.is_some() {
-            self.show_tab(Tab::Code);
-        }
-        help_overlay(&ctx, &mut self.help_open);
-        if unsaved_dialog(&ctx, &mut self.workbench) {
-            self.close_confirmed = true;
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
-
-        // A drag's changes are one step until the pointer is released.
-        if !ctx.input(|input| input.pointer.any_down()) {
-            self.workbench.history.close();
-        }
-
-        // Reactive: another frame only where something is left to do.
-        if self.playing || self.workbench.renderer().is_some_and(|r| r.needs_frame()) {
-            ctx.request_repaint();
-        }
-        if let Some(due) = self.workbench.reload_retry_due() {
-            ctx.request_repaint_after(due.saturating_duration_since(Instant::now()));
-        }
-        self.take_screenshot_when_ready(&ctx);
+        self.update(ui);
+        self.probe.end_update(self.workbench.generation);
+        self.record_frame_stats(ui.ctx());
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if self.closing_for_recovery() {
-            // The layout travels to the next window, which saves it.
+        // The layout travels to the next window, which saves it; a scripted
+        // run keeps nothing, so that the next one opens on the default layout too.
+        if self.closing_for_recovery() || self.screenshot.is_some() || self.frame_stats.is_some() {
             return;
         }
         eframe::set_value(storage, LAYOUT_KEY, &self.dock);

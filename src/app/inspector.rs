@@ -483,7 +483,7 @@ impl Inspector {
                             }
                         }
                     }
-                    let stats = data.stats();
+                    let Some(stats) = workbench.stats(&pass) else { continue };
                     ui.monospace(stats.min.map(|v| format!("{v:.3}")).join(" "));
                     ui.monospace(stats.max.map(|v| format!("{v:.3}")).join(" "));
                     ui.monospace(stats.mean.map(|v| format!("{v:.3}")).join(" "));

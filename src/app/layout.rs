@@ -1,10 +1,13 @@
 //! The editor's docked layout (egui_dock): which panels exist and where they
 //! start; the user's arrangement is saved with eframe's persistence.
 
+use std::time::Instant;
+
 use egui_dock::{DockState, NodeIndex};
 
 use super::code_panel::CodePanel;
 use super::debug_panel::DebugPanel;
+use super::frame_probe::FrameProbe;
 use super::inspector::Inspector;
 use super::pass_list::PassList;
 use super::viewport::Viewport;
@@ -22,6 +25,22 @@ pub enum Tab {
     Timings,
     Code,
     Debug,
+}
+
+impl Tab {
+    /// The tab's name as a part of the frame probe's frame.
+    pub fn part_name(self) -> &'static str {
+        match self {
+            Tab::Passes => "passes panel",
+            Tab::Viewport => "viewport",
+            Tab::Inspector => "inspector",
+            Tab::Parameters => "parameters",
+            Tab::Log => "log",
+            Tab::Timings => "timings",
+            Tab::Code => "code",
+            Tab::Debug => "debug",
+        }
+    }
 }
 
 /// Passes and parameters on the left, viewport, inspector, code and debug in
@@ -61,6 +80,8 @@ pub struct Panels<'a> {
     pub inspector: &'a mut Inspector,
     pub code: &'a mut CodePanel,
     pub debug: &'a mut DebugPanel,
+    /// Each panel's drawing is timed as a part of the frame.
+    pub probe: &'a mut FrameProbe,
 }
 
 impl egui_dock::TabViewer for Panels<'_> {
@@ -75,6 +96,7 @@ impl egui_dock::TabViewer for Panels<'_> {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, tab: &mut Tab) {
+        let started = Instant::now();
         match tab {
             Tab::Passes => self.pass_list.ui(ui, self.workbench),
             Tab::Viewport | Tab::Inspector => {
@@ -84,10 +106,11 @@ impl egui_dock::TabViewer for Panels<'_> {
             }
             Tab::Parameters => super::parameters::ui(ui, self.workbench),
             Tab::Log => super::log_panel::ui(ui, self.workbench),
-            Tab::Timings => super::timings::ui(ui, self.workbench),
+            Tab::Timings => super::timings::ui(ui, self.workbench, self.probe),
             Tab::Code => self.code.ui(ui, self.workbench),
             Tab::Debug => self.debug.ui(ui, self.workbench),
         }
+        self.probe.add(tab.part_name(), started);
     }
 
     fn is_closeable(&self, _tab: &Tab) -> bool {

@@ -9,6 +9,8 @@ mod difference;
 mod display;
 mod editor;
 mod exact_error;
+mod frame_probe;
+mod frame_stats;
 mod graph_edits;
 mod histogram;
 mod history;
@@ -36,6 +38,8 @@ use std::sync::Arc;
 pub use code_panel::CodePanel;
 pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
+pub use frame_probe::{DRAWING_PART, EGUI_PART, FrameMedians, FrameProbe, FrameRecord, median};
+pub use frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, RecordingContext, Scenario, write_frames};
 pub use graph_edits::Refusal;
 pub use history::History;
 pub use inspector::{Compare, Inspector, Split, SplitMode, texel_at};
@@ -53,24 +57,35 @@ pub fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
     egui_wgpu::WgpuConfiguration { wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup), ..Default::default() }
 }
 
+/// The window's size in points, as the editor opens (and as `--frame-stats` measures it).
+pub const WINDOW_SIZE: [f32; 2] = [1400.0, 900.0];
+
 /// Opens the editor on `preset`; with `screenshot`, captures the window to
-/// that PNG once every pass has rendered, and closes. A window whose device
-/// is lost closes with its state kept, and a new one opens on a new device.
-pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> Result<(), EditorError> {
+/// that PNG once every pass has rendered, and closes; with `frame_stats`,
+/// records UI frames as it asks, writes them and closes. A window whose
+/// device is lost closes with its state kept, and a new one opens on a new device.
+pub fn run(
+    preset: &Path,
+    screenshot: Option<PathBuf>,
+    frame_stats: Option<FrameStatsRequest>,
+) -> Result<(), EditorError> {
     let outcome: ScreenshotOutcome = Arc::default();
+    let scripted = screenshot.is_some() || frame_stats.is_some();
     let mut resumed: Option<Box<Recovery>> = None;
     loop {
         let options = eframe::NativeOptions {
-            viewport: egui::ViewportBuilder::default().with_title("shaderlab").with_inner_size([1400.0, 900.0]),
+            viewport: egui::ViewportBuilder::default().with_title("shaderlab").with_inner_size(WINDOW_SIZE),
             renderer: eframe::Renderer::Wgpu,
             wgpu_options: wgpu_configuration(),
-            // A screenshot run must not pick up (or overwrite) a user's saved layout.
-            persist_window: screenshot.is_none(),
+            // A scripted run must not pick up (or overwrite) a user's saved layout.
+            persist_window: !scripted,
+            persistence_path: scripted.then(|| std::env::temp_dir().join("shaderlab-scripted-run")),
             ..Default::default()
         };
         let slot = RecoverySlot::default();
         let (preset, capture, handed_over) = (preset.to_path_buf(), screenshot.clone(), Arc::clone(&slot));
         let capture = capture.map(|path| (path, Arc::clone(&outcome)));
+        let recording = frame_stats.clone().map(|request| (request, Arc::clone(&outcome)));
         let kept = resumed.take();
         eframe::run_native(
             "shaderlab",
@@ -80,6 +95,9 @@ pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> Result<(), EditorError
                     Some(recovery) => EditorApp::recovered(cc, *recovery, capture)?,
                     None => EditorApp::new(cc, &preset, capture)?,
                 };
+                if let Some((request, outcome)) = recording {
+                    app = app.with_frame_stats(request, outcome);
+                }
                 app.recovery = handed_over;
                 Ok(Box::new(app) as Box<dyn eframe::App>)
             }),
@@ -90,13 +108,10 @@ pub fn run(preset: &Path, screenshot: Option<PathBuf>) -> Result<(), EditorError
             break;
         }
     }
-    if screenshot.is_some() {
-        // A poisoned lock still holds the outcome the capture wrote.
-        return outcome
-            .lock()
-            .unwrap_or_else(|poisoned| poisoned.into_inner())
-            .take()
-            .unwrap_or(Err(EditorError::NoScreenshot));
+    if scripted {
+        // A poisoned lock still holds the outcome the run wrote.
+        let missing = if screenshot.is_some() { EditorError::NoScreenshot } else { EditorError::NoFrameStats };
+        return outcome.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take().unwrap_or(Err(missing));
     }
     Ok(())
 }

@@ -20,6 +20,8 @@ pub struct Viewport {
     /// Show texels 1:1 instead of fitting the panel.
     pub one_to_one: bool,
     pub settings: DisplaySettings,
+    /// Where the picture was drawn last frame (a scripted drag aims there).
+    pub picture_rect: Option<egui::Rect>,
 }
 
 /// OBJ files in the project's `assets/` folder.
@@ -165,6 +167,7 @@ impl Viewport {
         } else {
             image_view(ui, shown, fit(ui.available_size(), shown.size), &mut zoom_pan, false, &label)
         };
+        self.picture_rect = Some(response.rect);
         track_pointer(workbench, &response, hovered_texel, shown.size);
         let mut camera = workbench.preset().scene.camera.clone();
         if orbit(ui, &response, &mut camera) {

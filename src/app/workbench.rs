@@ -3,6 +3,7 @@
 //! reload, and readbacks for the probe and the statistics. The panels only
 //! read and call this; tests can drive it without a window.
 
+use std::cell::OnceCell;
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -68,6 +69,14 @@ pub enum WorkbenchError {
     Export(#[from] Box<JobError>),
 }
 
+/// A pass's texels read back for one generation, and their statistics
+/// once asked for: the probe table shows them every UI frame.
+struct Readback {
+    generation: u64,
+    data: TextureData,
+    stats: OnceCell<TextureStats>,
+}
+
 /// The editor's state.
 pub struct Workbench {
     pub gpu: GpuContext,
@@ -103,7 +112,7 @@ pub struct Workbench {
     pub(super) reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
-    readbacks: HashMap<String, (u64, TextureData)>,
+    readbacks: HashMap<String, Readback>,
     wake: Wake,
 }
 
@@ -435,12 +444,13 @@ impl Workbench {
     /// pass, the texels last read stay (none if there are none).
     pub fn texture_data(&mut self, name: &str) -> Option<&TextureData> {
         let renderer = self.renderer()?;
-        let fresh = self.readbacks.get(name).is_some_and(|(generation, _)| *generation == self.generation);
+        let fresh = self.readbacks.get(name).is_some_and(|readback| readback.generation == self.generation);
         if !fresh && !renderer.is_pending(name) {
             let data = renderer.read(&self.gpu, name).ok()?;
-            self.readbacks.insert(name.to_string(), (self.generation, data));
+            let readback = Readback { generation: self.generation, data, stats: OnceCell::new() };
+            self.readbacks.insert(name.to_string(), readback);
         }
-        self.readbacks.get(name).map(|(_, data)| data)
+        self.readbacks.get(name).map(|readback| &readback.data)
     }
 
     /// The float value of pass `name` at texel (x, y), if it has one there.
@@ -449,9 +459,10 @@ impl Workbench {
         (x < data.width && y < data.height).then(|| data.texel(x, y))
     }
 
-    /// Min, max, mean and NaN/∞ counts of pass `name`.
-    pub fn stats(&mut self, name: &str) -> Option<TextureStats> {
-        self.texture_data(name).map(TextureData::stats)
+    /// Min, max, mean and NaN/∞ counts of pass `name`, computed once per readback.
+    pub fn stats(&mut self, name: &str) -> Option<&TextureStats> {
+        self.texture_data(name)?;
+        self.readbacks.get(name).map(|readback| readback.stats.get_or_init(|| readback.data.stats()))
     }
 
     /// Whether `name` is a pass of the preset or one its effect nodes generate.

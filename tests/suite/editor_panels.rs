@@ -222,3 +222,19 @@ fn a_pinned_texel_opens_its_trace_in_the_debug_panel() {
     assert!(stats.max_abs <= 1e-3 && stats.count == 64 * 48, "{stats:?}");
     harness.query_by_label_contains("bright (all 3072 texels): max abs").expect("the figures shown");
 }
+
+#[test]
+fn the_timings_panel_splits_the_ui_frames_into_their_parts() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    harness.get_by_label("Timings").click();
+    harness.run_steps(5);
+    let medians = harness.state().probe.medians().expect("frames measured");
+    for part in ["passes", "viewport", "toolbar", "timings", shaderlab::app::EGUI_PART, shaderlab::app::DRAWING_PART] {
+        assert!(medians.parts.iter().any(|(name, _)| name == part), "no {part} in {:?}", medians.parts);
+    }
+    let last = harness.state().probe.recent().back().cloned().expect("a frame");
+    let sum: f64 = last.parts.iter().map(|(_, ms)| ms).sum();
+    assert!((sum - last.total_ms).abs() < 1e-6, "the parts add up to the frame: {last:?}");
+    assert!(harness.query_by_label_contains("UI frame:").is_some(), "the panel shows the medians");
+}
