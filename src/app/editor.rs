@@ -270,6 +270,8 @@ impl EditorApp {
         if run.written {
             return;
         }
+        // The scripted changes are no work of the user's to ask about on closing.
+        self.close_confirmed = true;
         let finish = |outcome: &ScreenshotOutcome, result| {
             *outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(result);
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
