@@ -27,7 +27,8 @@ pub fn check_paths(paths: &[impl AsRef<Path>]) -> CheckReport {
     let mut report = CheckReport::default();
     for path in paths {
         let path = path.as_ref();
-        if path.extension().is_some_and(|extension| extension == "wgsl") {
+        let is_glsl = path.to_str().and_then(crate::shader::glsl_stage).is_some();
+        if is_glsl || path.extension().is_some_and(|extension| extension == "wgsl") {
             report.shaders += 1;
             match ShaderSource::read(path) {
                 Ok(source) => {

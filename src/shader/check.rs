@@ -5,6 +5,7 @@
 
 use std::path::PathBuf;
 
+use super::glsl::glsl_refusal;
 use super::{
     ComposedShader, Diagnostic, InterfaceInfo, ParamLayout, PassInterface, ShaderSource, ShaderTraits, check_interface,
     reflect_params, shader_traits, validate,
@@ -25,6 +26,10 @@ pub struct CheckedShader {
 
 /// Composes `source` with its imports and checks it for `interface`.
 pub fn check_shader(source: &ShaderSource, interface: PassInterface) -> Result<CheckedShader, Diagnostic> {
+    if let Some(reason) = glsl_refusal(&source.display_name, interface) {
+        let top = (!source.text.is_empty()).then(|| naga::Span::new(0, 1));
+        return Err(Diagnostic::at(&source.display_name, &source.text, top, reason));
+    }
     let composed = ComposedShader::compose(source)?;
     let (module, _) = validate(&composed)?;
     let info = check_interface(&module, &composed, interface)?;

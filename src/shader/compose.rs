@@ -155,17 +155,19 @@ impl ComposedShader {
 
     /// The span of the line of the struct at `struct_span` that declares
     /// member `name` (the struct's own span where the line is not found).
+    /// Where naga kept no span for the struct (GLSL's uniform blocks), the
+    /// whole text is searched for the member's declaration (`TYPE name;`).
     pub fn member_span(&self, struct_span: naga::Span, name: &str) -> Option<naga::Span> {
-        let range = struct_span.to_range()?;
+        let range = struct_span.to_range().filter(|_| struct_span.is_defined()).unwrap_or(0..self.text.len());
         let body = self.text.get(range.clone())?;
         let mut offset = range.start;
         for line in body.split_inclusive('\n') {
             let trimmed = line.trim_start();
-            if !trimmed.starts_with("//")
-                && trimmed.starts_with(name)
-                && trimmed[name.len()..].trim_start().starts_with(':')
-            {
-                let start = offset + (line.len() - trimmed.len());
+            let wgsl = trimmed.starts_with(name) && trimmed[name.len()..].trim_start().starts_with(':');
+            let glsl = trimmed.contains(';') && super::glsl::declared_names(trimmed).contains(&name);
+            if !trimmed.starts_with("//") && (wgsl || glsl) {
+                let at = if wgsl { 0 } else { trimmed.find(name).unwrap_or(0) };
+                let start = offset + (line.len() - trimmed.len()) + at;
                 return Some(naga::Span::new(start as u32, (start + name.len()) as u32));
             }
             offset += line.len();

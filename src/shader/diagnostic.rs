@@ -5,6 +5,8 @@
 use naga::valid::{Capabilities, ValidationError, ValidationFlags, Validator};
 
 use super::ComposedShader;
+use super::caught::catch_panic;
+use super::glsl::{glsl_stage, parse_glsl};
 
 /// One error in a shader file.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -86,25 +88,40 @@ impl Diagnostic {
     }
 }
 
-/// Parses (keeping `///` doc comments, which carry parameter hints) and
-/// validates a composed shader. The module and its layout info come back on
+/// Parses (WGSL keeping `///` doc comments, which carry parameter hints;
+/// GLSL through `glsl::parse_glsl`) and validates a composed shader. The module and its layout info come back on
 /// success; an error is placed in the file it lies in.
 pub fn validate(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
-    let options = naga::front::wgsl::Options { parse_doc_comments: true, ..naga::front::wgsl::Options::new() };
-    let module = naga::front::wgsl::Frontend::new_with_options(options).parse(&shader.text).map_err(|error| {
-        let span = error.labels().next().map(|(span, _)| span);
-        shader.diagnostic(span, error.message().to_string())
-    })?;
-    let info = Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&module).map_err(|error| {
+    // The one place a language becomes naga's IR: GLSL by its extension, else WGSL.
+    let module = match glsl_stage(shader.root_name()) {
+        Some(stage) => parse_glsl(shader, stage)?,
+        None => {
+            let options = naga::front::wgsl::Options { parse_doc_comments: true, ..naga::front::wgsl::Options::new() };
+            naga::front::wgsl::Frontend::new_with_options(options).parse(&shader.text).map_err(|error| {
+                let span = error.labels().next().map(|(span, _)| span);
+                shader.diagnostic(span, error.message().to_string())
+            })?
+        }
+    };
+    // naga's validator has panicked on modules its GLSL frontend made: caught
+    // here, a panic is an error of the shader's file, never a crash.
+    let validated = catch_panic(|| {
+        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&module).map_err(Box::new)
+    })
+    .map_err(|reason| shader.diagnostic(None, format!("naga's validator panicked on this shader: {reason}")))?;
+    let info = validated.map_err(|error| {
         let mut message = error.as_inner().to_string();
         let mut cause: Option<&dyn std::error::Error> = std::error::Error::source(error.as_inner());
         while let Some(inner) = cause {
             message.push_str(&format!(": {inner}"));
             cause = inner.source();
         }
+        // naga labels the outer item first (the function), then what in it
+        // is wrong (the expression): the last label is the most precise.
         let span = error
             .spans()
-            .next()
+            .filter(|(span, _)| span.is_defined())
+            .last()
             .map(|(span, _)| *span)
             .or_else(|| fallback_span(&module, error.as_inner(), &shader.text));
         shader.diagnostic(span, message)

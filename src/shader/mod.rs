@@ -1,13 +1,16 @@
-//! WGSL files: finding them (disk first, embedded copies as the fallback),
-//! resolving their `#import`s, validating them with naga before wgpu sees
-//! them, checking them against the binding convention of their pass, and
+//! Shader files: finding them (disk first, embedded copies as the fallback),
+//! resolving their `#import`s, turning WGSL or GLSL into naga's IR and
+//! validating it before wgpu sees it (`diagnostic::validate`, the one place
+//! a language enters), checking them against the binding convention of their pass, and
 //! reflecting their `Params` and what they declare about themselves.
 
 mod annotations;
+mod caught;
 mod check;
 mod compose;
 mod diagnostic;
 mod frame_check;
+mod glsl;
 mod interface;
 mod param_value;
 mod params;
@@ -18,6 +21,7 @@ pub use check::{CheckedShader, check_shader, composed_builtin};
 pub use compose::{ComposedShader, engine_modules};
 pub use diagnostic::{Diagnostic, validate};
 pub use frame_check::{FrameLayout, FrameMember, engine_frame};
+pub use glsl::{glsl_refusal, glsl_stage};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};

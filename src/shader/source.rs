@@ -58,7 +58,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 29] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 31] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -66,6 +66,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 29] = [
     ("blur_gaussian_columns.wgsl", include_str!("../../shaders/blur_gaussian_columns.wgsl")),
     ("blur_gaussian_linear.wgsl", include_str!("../../shaders/blur_gaussian_linear.wgsl")),
     ("blur_gaussian_rows.wgsl", include_str!("../../shaders/blur_gaussian_rows.wgsl")),
+    ("brightpass.frag", include_str!("../../shaders/brightpass.frag")),
     ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
     ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
@@ -86,6 +87,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 29] = [
     ("pyramid_down.wgsl", include_str!("../../shaders/pyramid_down.wgsl")),
     ("pyramid_up.wgsl", include_str!("../../shaders/pyramid_up.wgsl")),
     ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
+    ("vignette.comp", include_str!("../../shaders/vignette.comp")),
     ("vignette.wgsl", include_str!("../../shaders/vignette.wgsl")),
     ("visibility.wgsl", include_str!("../../shaders/visibility.wgsl")),
 ];

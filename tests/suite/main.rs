@@ -17,6 +17,7 @@ mod editor;
 mod editor_panels;
 mod feedback;
 mod full_disk;
+mod glsl;
 mod imports;
 mod incremental;
 mod invalid_shaders;

@@ -1,0 +1,299 @@
+//! GLSL 4.50 (the Vulkan style most engines and tools write) through naga's
+//! GLSL frontend into the same IR as WGSL, at the one place a shader's text
+//! becomes a module (`diagnostic::validate`): after it nothing knows which
+//! language a pass was written in. A file is GLSL by its extension: `.frag`
+//! for a filter pass, `.comp` for a compute pass.
+//!
+//! What WGSL's frontend gives and GLSL's does not is made here: the entry
+//! point (GLSL's `main`) takes the convention's name, `fs_main` or
+//! `cs_main`, and the `//` comments above each member of a uniform block
+//! become its doc comments, so that `@range`, `@default`, … annotate a GLSL
+//! parameter as `///` does a WGSL one. naga's GLSL frontend is known to
+//! panic on some inputs: a panic inside it is caught and reported as an
+//! error of the file, never a crash.
+//!
+//! Not yet: GLSL scene passes (a `.vert` and a `.frag`), `#include`, and
+//! GLSL before 4.50 (the seed's 1.10); each is refused with its name.
+
+use super::caught::catch_panic;
+use super::{ComposedShader, Diagnostic, PassInterface};
+
+/// The stage a GLSL file is, by its extension; `None` for any other file.
+pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
+    match name.rsplit_once('.').map(|(_, extension)| extension) {
+        Some("frag") => Some(naga::ShaderStage::Fragment),
+        Some("comp") => Some(naga::ShaderStage::Compute),
+        Some("vert") => Some(naga::ShaderStage::Vertex),
+        _ => None,
+    }
+}
+
+/// Why a GLSL file named `name` cannot be the shader of a pass with
+/// `interface`; `None` where it can (or where it is not GLSL).
+pub fn glsl_refusal(name: &str, interface: PassInterface) -> Option<String> {
+    let stage = glsl_stage(name)?;
+    match (interface, stage) {
+        (PassInterface::Filter { .. }, naga::ShaderStage::Fragment)
+        | (PassInterface::Compute { .. }, naga::ShaderStage::Compute) => None,
+        (PassInterface::Scene, _) => Some(
+            "a scene pass in GLSL (a vertex and a fragment file) is not supported yet: write the scene pass in WGSL"
+                .to_string(),
+        ),
+        (PassInterface::Filter { .. }, _) => {
+            Some("a filter pass's GLSL is a fragment shader (a .frag file)".to_string())
+        }
+        (PassInterface::Compute { .. }, _) => {
+            Some("a compute pass's GLSL is a compute shader (a .comp file)".to_string())
+        }
+    }
+}
+
+/// The convention's name for a stage's entry point.
+fn entry_name(stage: naga::ShaderStage) -> &'static str {
+    match stage {
+        naga::ShaderStage::Vertex => "vs_main",
+        naga::ShaderStage::Compute => "cs_main",
+        _ => "fs_main",
+    }
+}
+
+/// Parses `shader` as GLSL of `stage`: the module as the WGSL frontend
+/// would have made it, or the first error at its place.
+pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<naga::Module, Diagnostic> {
+    if let Some(span) = legacy_version(&shader.text) {
+        return Err(shader.diagnostic(
+            Some(span),
+            "GLSL before 4.50 (`#version 110` to `330`) is not supported yet: write `#version 450`".to_string(),
+        ));
+    }
+    let parsed = catch_panic(|| {
+        naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(stage), &shader.text)
+    });
+    let mut module = match parsed {
+        Ok(Ok(module)) => module,
+        Ok(Err(errors)) => {
+            let first = errors.errors.first();
+            let message = first.map_or_else(|| "naga's GLSL frontend failed".to_string(), |e| e.kind.to_string());
+            return Err(shader.diagnostic(first.map(|error| error.meta), message));
+        }
+        Err(reason) => {
+            return Err(shader.diagnostic(None, format!("naga's GLSL frontend panicked on this shader: {reason}")));
+        }
+    };
+    for entry in &mut module.entry_points {
+        if entry.name == "main" {
+            entry.name = entry_name(entry.stage).to_string();
+        }
+    }
+    module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
+    repair_spans(&mut module);
+    Ok(module)
+}
+
+/// Gives a place to what naga's GLSL frontend leaves without one, so that
+/// errors and the debugger's trace name a line of the file: an expression
+/// takes the extent of its operands (a type error in `a + b` lies there),
+/// and the entry point's copies of inputs and outputs take the declaration
+/// of the global they copy (`in vec2 uv;`).
+fn repair_spans(module: &mut naga::Module) {
+    let globals: Vec<naga::Span> =
+        module.global_variables.iter().map(|(h, _)| module.global_variables.get_span(h)).collect();
+    for function in
+        module.functions.iter_mut().map(|(_, f)| f).chain(module.entry_points.iter_mut().map(|e| &mut e.function))
+    {
+        let mut emitted = vec![naga::Span::default(); function.expressions.len()];
+        emit_spans(&function.body, &mut emitted);
+        let mut repaired = naga::Arena::new();
+        let mut spans: Vec<naga::Span> = Vec::with_capacity(function.expressions.len());
+        for (handle, expression) in function.expressions.iter() {
+            let mut span = function.expressions.get_span(handle);
+            if !span.is_defined() {
+                span = emitted[handle.index()];
+            }
+            if !span.is_defined() {
+                for operand in operands(expression) {
+                    if let Some(&at) = spans.get(operand.index()).filter(|at| at.is_defined()) {
+                        if span.is_defined() { span.subsume(at) } else { span = at }
+                    }
+                }
+            }
+            spans.push(span);
+            repaired.append(expression.clone(), span);
+        }
+        function.expressions = repaired;
+        for (statement, span) in function.body.span_iter_mut() {
+            let (naga::Statement::Store { pointer, .. }, Some(span)) = (statement, span) else { continue };
+            if let (false, naga::Expression::GlobalVariable(global)) =
+                (span.is_defined(), &function.expressions[*pointer])
+            {
+                *span = globals[global.index()];
+            }
+        }
+    }
+}
+
+/// The span of the statement that emits each expression, where it has one.
+fn emit_spans(block: &naga::Block, spans: &mut [naga::Span]) {
+    for (statement, span) in block.span_iter() {
+        match statement {
+            naga::Statement::Emit(range) if span.is_defined() => {
+                for handle in range.clone() {
+                    spans[handle.index()] = *span;
+                }
+            }
+            naga::Statement::Block(inner) => emit_spans(inner, spans),
+            naga::Statement::If { accept, reject, .. } => {
+                emit_spans(accept, spans);
+                emit_spans(reject, spans);
+            }
+            naga::Statement::Loop { body, continuing, .. } => {
+                emit_spans(body, spans);
+                emit_spans(continuing, spans);
+            }
+            naga::Statement::Switch { cases, .. } => cases.iter().for_each(|case| emit_spans(&case.body, spans)),
+            _ => {}
+        }
+    }
+}
+
+/// The expressions an expression reads, for the ones whose place is theirs.
+fn operands(expression: &naga::Expression) -> Vec<naga::Handle<naga::Expression>> {
+    use naga::Expression as E;
+    match expression {
+        E::Binary { left, right, .. } => vec![*left, *right],
+        E::Unary { expr, .. } | E::Splat { value: expr, .. } | E::As { expr, .. } | E::Load { pointer: expr } => {
+            vec![*expr]
+        }
+        E::Swizzle { vector, .. } => vec![*vector],
+        E::AccessIndex { base, .. } => vec![*base],
+        E::Access { base, index } => vec![*base, *index],
+        E::Select { condition, accept, reject } => vec![*condition, *accept, *reject],
+        E::Compose { components, .. } => components.clone(),
+        E::Math { arg, arg1, arg2, arg3, .. } => [Some(*arg), *arg1, *arg2, *arg3].into_iter().flatten().collect(),
+        E::Relational { argument, .. } => vec![*argument],
+        _ => Vec::new(),
+    }
+}
+
+/// The span of a `#version` line older than 4.50, where there is one.
+fn legacy_version(text: &str) -> Option<naga::Span> {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let trimmed = line.trim_start();
+        if let Some(rest) = trimmed.strip_prefix("#version") {
+            let number: u32 = rest.split_whitespace().next()?.parse().ok()?;
+            let start = offset + line.len() - trimmed.len();
+            let end = start + trimmed.trim_end().len();
+            return (number < 450).then(|| naga::Span::new(start as u32, end as u32));
+        }
+        offset += line.len();
+    }
+    None
+}
+
+/// The `//` comment lines right above each member of every uniform block
+/// (or struct) in `text`, as naga keeps a WGSL member's `///` lines.
+fn block_member_comments(module: &naga::Module, text: &str) -> naga::DocComments {
+    let mut docs = naga::DocComments::default();
+    for (handle, ty) in module.types.iter() {
+        let (Some(name), naga::TypeInner::Struct { members, .. }) = (&ty.name, &ty.inner) else { continue };
+        let Some(body) = block_body(text, name) else { continue };
+        let mut comments: Vec<String> = Vec::new();
+        for line in body.lines().map(str::trim) {
+            if let Some(comment) = line.strip_prefix("//") {
+                comments.push(format!("///{comment}"));
+                continue;
+            }
+            if line.is_empty() {
+                continue;
+            }
+            for declared in declared_names(line) {
+                if let Some(index) = members.iter().position(|member| member.name.as_deref() == Some(declared)) {
+                    docs.struct_members.insert((handle, index), comments.clone());
+                }
+            }
+            comments.clear();
+        }
+    }
+    docs
+}
+
+/// The text between the braces of the block or struct called `name`.
+fn block_body<'a>(text: &'a str, name: &str) -> Option<&'a str> {
+    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
+    let mut from = 0;
+    while let Some(at) = text[from..].find(name).map(|at| at + from) {
+        from = at + name.len();
+        let before = text[..at].chars().next_back();
+        let after = &text[from..];
+        if before.is_some_and(is_ident) || after.chars().next().is_some_and(is_ident) {
+            continue;
+        }
+        if let Some(open) = after.trim_start().strip_prefix('{') {
+            let close = open.find('}')?;
+            return Some(&open[..close]);
+        }
+    }
+    None
+}
+
+/// The names a declaration line declares: `float a, b[2];` → a, b.
+pub(super) fn declared_names(line: &str) -> Vec<&str> {
+    let Some(declaration) = line.split(';').next() else { return Vec::new() };
+    declaration
+        .split(',')
+        .filter_map(|part| {
+            let part = part.split('[').next()?.trim();
+            part.rsplit(|c: char| c.is_whitespace()).next().filter(|name| !name.is_empty())
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shader::ShaderSource;
+
+    fn composed(name: &str, text: &str) -> ComposedShader {
+        let source = ShaderSource { path: None, display_name: name.to_string(), text: text.to_string() };
+        ComposedShader::compose(&source).expect("composes")
+    }
+
+    #[test]
+    fn a_fragment_shader_gets_the_conventions_entry_point_and_its_block_comments() {
+        let text = "#version 450\nlayout(set = 1, binding = 0) uniform Params {\n    // How bright.\n    // @range(0, 2) @default(1)\n    float gain;\n    float bias;\n} params;\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = vec4(uv * params.gain + params.bias, 0.0, 1.0); }\n";
+        let module = parse_glsl(&composed("gain.frag", text), naga::ShaderStage::Fragment).expect("parses");
+        assert_eq!(module.entry_points[0].name, "fs_main");
+        let docs = module.doc_comments.expect("comments");
+        let lines: Vec<&Vec<String>> = docs.struct_members.values().collect();
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        assert!(lines[0].iter().any(|line| line.contains("@range(0, 2)")), "{lines:?}");
+        assert!(lines[1].is_empty(), "bias has no comment: {lines:?}");
+    }
+
+    #[test]
+    fn errors_and_old_versions_are_placed_at_their_line() {
+        let error = parse_glsl(
+            &composed("bad.frag", "#version 450\nvoid main() {\n    float x = ;\n}\n"),
+            naga::ShaderStage::Fragment,
+        )
+        .expect_err("a syntax error");
+        assert_eq!(error.line, Some(3), "{}", error.render());
+        let old = parse_glsl(
+            &composed("old.frag", "#version 110\nvoid main() { gl_FragColor = vec4(1.0); }\n"),
+            naga::ShaderStage::Fragment,
+        )
+        .expect_err("GLSL 1.10");
+        assert_eq!(old.line, Some(1), "{}", old.render());
+        assert!(old.message.contains("not supported yet"), "{}", old.message);
+    }
+
+    #[test]
+    fn a_glsl_file_fits_only_its_pass_kind() {
+        assert_eq!(glsl_refusal("a.frag", PassInterface::Filter { inputs: 1 }), None);
+        assert_eq!(glsl_refusal("a.wgsl", PassInterface::Scene), None);
+        assert!(glsl_refusal("a.frag", PassInterface::Scene).is_some_and(|reason| reason.contains("scene pass")));
+        assert!(glsl_refusal("a.comp", PassInterface::Filter { inputs: 0 }).is_some());
+        assert_eq!(declared_names("float a, b[2];"), ["a", "b"]);
+    }
+}

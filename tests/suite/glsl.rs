@@ -1,0 +1,224 @@
+//! GLSL passes: a GLSL 4.50 filter (`brightpass.frag`) and compute pass
+//! (`vignette.comp`) go through naga's GLSL frontend into the same IR as
+//! WGSL, and from there everything is shared — they render as their WGSL
+//! twins, show their parameters from the comments of their `Params` block,
+//! are checked with errors at the GLSL file's line, reload, and are
+//! debugged and referenced at GLSL lines.
+
+use crate::common;
+
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Duration;
+
+use shaderlab::graph::{GraphError, RenderRequest, Renderer};
+use shaderlab::reload::{ReloadEvent, Reloader};
+use shaderlab::shader::ParamValue;
+
+fn render(preset: &str, dir: &Path, passes: &[&str]) -> Vec<shaderlab::gpu::TextureData> {
+    let gpu = common::gpu();
+    let preset = shaderlab::preset::parse_preset(preset, &dir.join("p.ron")).expect("parses");
+    let request = RenderRequest { outputs: passes.iter().map(|p| p.to_string()).collect(), ..Default::default() };
+    let mut renderer = Renderer::new(&gpu, &preset, dir, &request).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    passes.iter().map(|pass| renderer.read(&gpu, pass).expect("reads")).collect()
+}
+
+const PASSES: &str = r#"Preset(version: 1, name: "p", size: (64, 48), scene: (model: "torus"),
+    passes: [
+        (name: "original", scene: "phong.wgsl"),
+        (name: "bright", filter: "BRIGHT", inputs: ["original"], params: {"threshold": 0.5}),
+        (name: "vignette", compute: "VIGNETTE", inputs: ["bright"], params: {"strength": 0.7}),
+    ], output: "vignette")"#;
+
+#[test]
+fn glsl_passes_render_as_their_wgsl_twins() {
+    let dir = common::project("shaders");
+    let glsl = PASSES.replace("BRIGHT", "brightpass.frag").replace("VIGNETTE", "vignette.comp");
+    let wgsl = PASSES.replace("BRIGHT", "brightpass.wgsl").replace("VIGNETTE", "vignette.wgsl");
+    let (glsl, wgsl) = (render(&glsl, &dir, &["bright", "vignette"]), render(&wgsl, &dir, &["bright", "vignette"]));
+    for (pass, (a, b)) in ["bright", "vignette"].iter().zip(glsl.iter().zip(&wgsl)) {
+        assert!(a.texels.iter().any(|t| t[0] > 0.0), "{pass} shows something");
+        assert_eq!(a.texels, b.texels, "{pass}: the GLSL pass differs from its WGSL twin");
+    }
+}
+
+#[test]
+fn a_glsl_pass_takes_its_parameters_from_its_block_and_their_comments() {
+    let gpu = common::gpu();
+    let job = common::preset("glsl.ron", (32, 32), &[], None);
+    let request = RenderRequest::default();
+    let renderer = job.build(&gpu, &request, &common::project("presets/glsl.ron")).expect("builds");
+    let (layout, values) = renderer.params("bright").expect("bright has parameters");
+    let threshold = layout.get("threshold").expect("threshold");
+    assert_eq!(threshold.range, Some((0.0, 1.0)));
+    assert_eq!(threshold.default, ParamValue::Number(0.7));
+    assert!(threshold.doc.contains("ramp to full brightness"), "{}", threshold.doc);
+    assert_eq!(values.get("threshold"), Some(&ParamValue::Number(0.5)), "the preset's value");
+    assert!(renderer.params("vignette").expect("vignette").0.get("strength").is_some());
+}
+
+/// Broken GLSL, each with the line its error must name.
+const BROKEN: [(&str, &str, u32); 5] = [
+    (
+        "syntax.frag",
+        "#version 450\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    colour = vec4(1.0,;\n}\n",
+        4,
+    ),
+    (
+        "types.frag",
+        "#version 450\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    vec2 a = vec2(1.0);\n    colour = a + vec3(1.0);\n}\n",
+        5,
+    ),
+    (
+        "unknown.frag",
+        "#version 450\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    colour = vec4(no_such_function(1.0));\n}\n",
+        4,
+    ),
+    ("old.frag", "#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n", 1),
+    (
+        "params_matrix.frag",
+        "#version 450\nlayout(set = 1, binding = 0) uniform Params {\n    mat4 not_a_parameter;\n} params;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = params.not_a_parameter[0]; }\n",
+        3,
+    ),
+];
+
+#[test]
+fn broken_glsl_is_refused_at_the_glsl_files_line() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for (name, text, line) in BROKEN {
+        std::fs::write(dir.path().join(name), text).expect("writes");
+        let preset = format!(
+            r#"Preset(version: 1, name: "p", size: (16, 16), passes: [(name: "f", filter: "{name}")], output: "f")"#
+        );
+        std::fs::write(dir.path().join("p.ron"), preset).expect("writes");
+        let output = common::binary().arg("check").arg(dir.path().join("p.ron")).output().expect("runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{name} was accepted");
+        assert!(!stderr.contains("panicked"), "{name}: {stderr}");
+        assert!(stderr.contains(&format!("{name}:{line}:")), "{name} should fail at line {line}:\n{stderr}");
+    }
+    // A GLSL file for a pass kind it cannot be is refused by name.
+    std::fs::write(dir.path().join("scene.frag"), BROKEN[0].1).expect("writes");
+    std::fs::write(
+        dir.path().join("p.ron"),
+        r#"Preset(version: 1, name: "p", size: (16, 16), passes: [(name: "original", scene: "scene.frag")], output: "original")"#,
+    )
+    .expect("writes");
+    let output = common::binary().arg("check").arg(dir.path().join("p.ron")).output().expect("runs");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("scene pass in GLSL"), "{output:?}");
+}
+
+#[test]
+fn a_saved_glsl_pass_reloads_and_a_broken_save_keeps_the_last_good_one() {
+    let gpu = common::gpu();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let shader = dir.path().join("bright.frag");
+    let original = std::fs::read_to_string(common::project("shaders/brightpass.frag")).expect("reads");
+    std::fs::write(&shader, &original).expect("writes");
+    let preset = shaderlab::preset::parse_preset(
+        &PASSES.replace("BRIGHT", "bright.frag").replace("VIGNETTE", "vignette.comp"),
+        &dir.path().join("p.ron"),
+    )
+    .expect("parses");
+    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    renderer.render(&gpu).expect("renders");
+    let mut reloader = Reloader::new(&renderer, Arc::new(|| {})).expect("watches");
+
+    let broken = original.replace("float t = params.threshold;", "float t = params.threshold");
+    std::fs::write(&shader, &broken).expect("saves");
+    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    match &events[..] {
+        [ReloadEvent::Failed { pass, error: GraphError::Shader { diagnostic, .. }, .. }] => {
+            assert_eq!(pass, "bright");
+            assert!(diagnostic.path.ends_with("bright.frag"), "{diagnostic}");
+            let line = broken.lines().position(|l| l.contains("float t = params.threshold")).expect("there") as u32;
+            // The missing semicolon is found at that line or the next token's.
+            assert!(diagnostic.line.is_some_and(|at| at == line + 1 || at == line + 2), "{diagnostic}");
+        }
+        other => panic!("expected one failed reload of bright, got {other:?}"),
+    }
+    renderer.render(&gpu).expect("the last good pipeline still renders");
+
+    std::fs::write(&shader, original.replace("float t = params.threshold;", "float t = 2.0;")).expect("saves");
+    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    assert!(matches!(&events[..], [ReloadEvent::Reloaded { pass, .. }] if pass == "bright"), "{events:?}");
+    renderer.render(&gpu).expect("renders");
+    let bright = renderer.read(&gpu, "bright").expect("reads");
+    assert!(bright.texels.iter().all(|t| t[..3] == [0.0, 0.0, 0.0]), "a threshold of 2 leaves nothing bright");
+}
+
+#[test]
+fn a_glsl_pass_is_debugged_at_glsl_lines_and_referenced() {
+    let text = std::fs::read_to_string(common::project("shaders/brightpass.frag")).expect("reads");
+    let output = common::binary()
+        .args(["debug", "presets/glsl.ron", "--pass", "bright", "--pixel", "20,20", "--size", "48x48", "--json"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let trace = report["trace"].as_array().expect("a trace");
+    assert!(!trace.is_empty(), "{report}");
+    // Every step is on a line of code of the GLSL file (an argument is bound
+    // at the line of its call), and the threshold is read at its own line.
+    for step in trace {
+        let line = step["line"].as_u64().expect("a line") as usize;
+        let source = text.lines().nth(line - 1).unwrap_or_default().trim();
+        assert!(!source.is_empty() && !source.starts_with("//") && !source.starts_with('#'), "{step} at: {source}");
+    }
+    let threshold_line = text.lines().position(|l| l.contains("float t = params.threshold;")).expect("there") + 1;
+    assert!(
+        trace.iter().any(|step| step["name"] == "t" && step["line"].as_u64() == Some(threshold_line as u64)),
+        "t is traced at line {threshold_line}: {report}"
+    );
+    let gpu = report["gpu"].as_array().expect("the texel");
+    let result = report["result"]["f32"][0].as_array().expect("the result");
+    for (g, r) in gpu.iter().zip(result) {
+        assert!((g.as_f64().expect("a number") - r.as_f64().expect("a number")).abs() < 1e-3, "{report}");
+    }
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("r.exr");
+    let output = common::binary()
+        .args(["reference", "presets/glsl.ron", "--pass", "vignette", "-o", out.to_str().expect("utf-8")])
+        .args(["--size", "48x48", "--json"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert!(figures["rel_rms"].as_f64().is_some_and(|e| e < 1e-3), "{figures}");
+}
+
+/// GLSL that panics naga's GLSL frontend (found by mutating brightpass.frag:
+/// an index where a comma belongs in a layout qualifier).
+const PANICS_NAGA: &str = "#version 450\nlayout(set = 1[0] binding = 0) uniform Params { float threshold; } params;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = vec4(params.threshold); }\n";
+
+#[test]
+fn glsl_that_panics_nagas_frontend_is_an_error_in_check_render_and_the_editor() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("panics.frag"), PANICS_NAGA).expect("writes");
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "p", size: (16, 16), passes: [(name: "f", filter: "panics.frag")], output: "f")"#,
+    )
+    .expect("writes");
+    let out = dir.path().join("out.png");
+    for args in [
+        vec!["check", preset.to_str().expect("utf-8")],
+        vec!["render", preset.to_str().expect("utf-8"), "-o", out.to_str().expect("utf-8")],
+    ] {
+        let output = common::binary().args(&args).output().expect("runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{args:?}: {stderr}");
+        assert!(stderr.contains("panics.frag:1:1: naga's GLSL frontend panicked on this shader"), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked at"), "the caught panic is not printed as a crash: {stderr}");
+    }
+    let harness = crate::editor::editor(&preset);
+    let log = &harness.state().workbench.log;
+    assert!(
+        log.iter().any(|entry| entry.text.contains("panicked on this shader")),
+        "{:?}",
+        log.iter().map(|e| &e.text).collect::<Vec<_>>()
+    );
+}
