@@ -1,5 +1,5 @@
 //! The code panel: a shader of the preset (the selected pass's by default,
-//! or any file it imports) edited in place, with line numbers, WGSL colour,
+//! or any file it imports) edited in place, with line numbers, WGSL or GLSL colour,
 //! find and go to line. The buffer is validated as you type (naga on the
 //! text, debounced, nothing written); its error is marked at its line with
 //! the message below. Ctrl+S (or Save) writes the file atomically, and the
@@ -13,7 +13,7 @@ use std::time::{Duration, Instant, SystemTime};
 use egui::text::{CCursor, CCursorRange};
 use egui::{Key, Modifiers};
 
-use super::wgsl_highlight::{ErrorMark, highlight};
+use super::highlight::{ErrorMark, highlight, language_of};
 use super::workbench::Workbench;
 use crate::preset::write_atomically;
 use crate::shader::{Diagnostic, PassInterface, ShaderSource, check_shader, tidy};
@@ -311,8 +311,9 @@ impl CodePanel {
             .as_ref()
             .filter(|d| shown.as_deref() == Some(d.path.as_str()))
             .and_then(|d| Some(ErrorMark { line: d.line?, column: d.column.unwrap_or(1), length: d.length }));
+        let language = self.file.as_deref().map_or(super::highlight::WGSL, language_of);
         let mut layouter = |ui: &egui::Ui, text: &dyn egui::TextBuffer, wrap_width: f32| {
-            let mut job = highlight(text.as_str(), font.clone(), dark, error);
+            let mut job = highlight(text.as_str(), language, font.clone(), dark, error);
             job.wrap.max_width = wrap_width;
             ui.fonts_mut(|fonts| fonts.layout_job(job))
         };
@@ -339,7 +340,8 @@ impl CodePanel {
                     .layouter(&mut layouter)
                     .show(ui);
                 let response = output.response;
-                response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::MultilineTextInput, true, "WGSL source"));
+                response
+                    .widget_info(|| egui::WidgetInfo::labeled(egui::Role::MultilineTextInput, true, "shader source"));
                 if response.changed() {
                     self.check_at = Some(Instant::now() + CHECK_DELAY);
                 }

@@ -73,8 +73,14 @@ pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<n
         Ok(Ok(module)) => module,
         Ok(Err(errors)) => {
             let first = errors.errors.first();
-            let message = first.map_or_else(|| "naga's GLSL frontend failed".to_string(), |e| e.kind.to_string());
-            return Err(shader.diagnostic(first.map(|error| error.meta), message));
+            let mut message = first.map_or_else(|| "naga's GLSL frontend failed".to_string(), |e| e.kind.to_string());
+            let mut span = first.map(|error| error.meta).filter(naga::Span::is_defined);
+            // The preprocessor names a stray character without saying where it is.
+            if message == "UnexpectedCharacter" {
+                message = "a character GLSL does not have".to_string();
+                span = span.or_else(|| stray_character(&shader.text));
+            }
+            return Err(shader.diagnostic(span, message));
         }
         Err(reason) => {
             return Err(shader.diagnostic(None, format!("naga's GLSL frontend panicked on this shader: {reason}")));
@@ -173,6 +179,22 @@ fn operands(expression: &naga::Expression) -> Vec<naga::Handle<naga::Expression>
         E::Relational { argument, .. } => vec![*argument],
         _ => Vec::new(),
     }
+}
+
+/// The first character outside comments that GLSL has no use for.
+fn stray_character(text: &str) -> Option<naga::Span> {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let code = line.split("//").next().unwrap_or(line);
+        if let Some((at, c)) =
+            code.char_indices().find(|&(_, c)| matches!(c, '@' | '$' | '`' | '\'' | '\\') || !c.is_ascii())
+        {
+            let start = offset + at;
+            return Some(naga::Span::new(start as u32, (start + c.len_utf8()) as u32));
+        }
+        offset += line.len();
+    }
+    None
 }
 
 /// The span of a `#version` line older than 4.50, where there is one.
@@ -285,6 +307,12 @@ mod tests {
         )
         .expect_err("GLSL 1.10");
         assert_eq!(old.line, Some(1), "{}", old.render());
+        let stray = parse_glsl(
+            &composed("at.frag", "#version 450\nvoid main() {\n    @ float x = 1.0;\n}\n"),
+            naga::ShaderStage::Fragment,
+        )
+        .expect_err("a stray character");
+        assert_eq!((stray.line, stray.column), (Some(3), Some(5)), "{}", stray.render());
         assert!(old.message.contains("not supported yet"), "{}", old.message);
     }
 

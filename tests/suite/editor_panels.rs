@@ -85,7 +85,7 @@ fn the_code_panel_shows_an_engine_module_read_only() {
     harness.run_steps(2);
     assert!(harness.state().code.is_read_only(), "{:?}", harness.state().code.file);
     harness.get_by_label("engine module: read-only");
-    harness.get_by_label("WGSL source").focus();
+    harness.get_by_label("shader source").focus();
     harness.run_steps(1);
     harness.event(egui::Event::Text("@@@ ".into()));
     harness.run_steps(2);
@@ -134,7 +134,7 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     harness.state_mut().workbench.log.clear();
     harness.run_steps(2);
     harness.snapshot("code_panel_error");
-    harness.get_by_label("WGSL source").focus();
+    harness.get_by_label("shader source").focus();
     harness.run_steps(1);
 
     // Fixed, with a comment of its own, and saved with Ctrl+S.
@@ -237,4 +237,40 @@ fn the_timings_panel_splits_the_ui_frames_into_their_parts() {
     let sum: f64 = last.parts.iter().map(|(_, ms)| ms).sum();
     assert!((sum - last.total_ms).abs() < 1e-6, "the parts add up to the frame: {last:?}");
     assert!(harness.query_by_label_contains("UI frame:").is_some(), "the panel shows the medians");
+}
+
+#[test]
+fn a_glsl_pass_in_the_code_panel_is_coloured_as_glsl_and_its_error_marked_at_its_line() {
+    use shaderlab::app::Tab;
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::copy(common::project("shaders/brightpass.frag"), dir.path().join("bright.frag")).expect("copies");
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "GLSL", size: (64, 48), scene: (model: "torus"), passes: [
+            (name: "original", scene: "phong.wgsl"),
+            (name: "bright", filter: "bright.frag", inputs: ["original"], params: {"threshold": 0.5})], output: "bright")"#,
+    )
+    .expect("writes");
+    let mut harness = editor(&preset);
+    harness.get_by_role_and_label(egui::Role::Button, "bright").click();
+    harness.run_steps(2);
+    harness.state_mut().show_tab(Tab::Code);
+    harness.run_steps(3);
+    let text = harness.state().code.text.clone();
+    let line = text.lines().position(|l| l.contains("float t = params.threshold;")).expect("there") + 1;
+    harness.get_by_label("Line").focus();
+    harness.run_steps(1);
+    harness.get_by_label("Line").type_text(&line.to_string());
+    harness.key_press(Key::Enter);
+    harness.run_steps(2);
+    harness.event(egui::Event::Text("@ ".into()));
+    harness.run_steps(1);
+    std::thread::sleep(Duration::from_millis(400));
+    harness.run_steps(2);
+    let diagnostic = harness.state().code.diagnostic.clone().expect("the typed error is found");
+    assert_eq!(diagnostic.line, Some(line as u32), "{diagnostic:?}");
+    assert!(diagnostic.path.ends_with("bright.frag"), "{diagnostic:?}");
+    assert_eq!(harness.state().code.file.as_deref().map(shaderlab::app::language_of), Some(shaderlab::app::GLSL));
 }

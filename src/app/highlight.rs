@@ -1,65 +1,120 @@
-//! WGSL syntax colouring for the code panel: comments, `#import` lines,
-//! attributes, keywords, types, numbers — a scan of the text, no parser, so
-//! that broken code (the code being fixed) still colours — and the line of an
-//! error shown with a red background, its columns underlined.
+//! Syntax colouring for the code panel, WGSL or GLSL by a table of each
+//! language's words (one scanner for both): comments, directives (`#import`,
+//! GLSL's `#version`), attributes, keywords, types, numbers — a scan of the
+//! text, no parser, so that broken code (the code being fixed) still colours
+//! — and the line of an error shown with a red background, its columns underlined.
 
 use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, FontId};
 
-const KEYWORDS: [&str; 27] = [
-    "alias",
-    "break",
-    "case",
-    "const",
-    "const_assert",
-    "continue",
-    "continuing",
-    "default",
-    "diagnostic",
-    "discard",
-    "else",
-    "enable",
-    "false",
-    "fn",
-    "for",
-    "if",
-    "let",
-    "loop",
-    "override",
-    "requires",
-    "return",
-    "struct",
-    "switch",
-    "true",
-    "var",
-    "while",
-    "import",
-];
+/// What a language's scan needs: its words, and whether `@` starts an attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Language {
+    keywords: &'static [&'static str],
+    types: &'static [&'static str],
+    /// Prefixes that make a word a type (`vec3f`, `texture_2d`, `ivec2`).
+    type_prefixes: &'static [&'static str],
+    attributes: bool,
+}
 
-const TYPES: [&str; 22] = [
-    "bool",
-    "f16",
-    "f32",
-    "i32",
-    "u32",
-    "vec2",
-    "vec3",
-    "vec4",
-    "mat2x2",
-    "mat3x3",
-    "mat4x4",
-    "array",
-    "atomic",
-    "ptr",
-    "sampler",
-    "sampler_comparison",
-    "texture_2d",
-    "texture_storage_2d",
-    "texture_depth_2d",
-    "uniform",
-    "storage",
-    "function",
-];
+/// WGSL: `@` attributes, `#import` lines as directives.
+pub const WGSL: Language = Language {
+    keywords: &[
+        "alias",
+        "break",
+        "case",
+        "const",
+        "const_assert",
+        "continue",
+        "continuing",
+        "default",
+        "diagnostic",
+        "discard",
+        "else",
+        "enable",
+        "false",
+        "fn",
+        "for",
+        "if",
+        "let",
+        "loop",
+        "override",
+        "requires",
+        "return",
+        "struct",
+        "switch",
+        "true",
+        "var",
+        "while",
+        "import",
+    ],
+    types: &[
+        "bool",
+        "f16",
+        "f32",
+        "i32",
+        "u32",
+        "array",
+        "atomic",
+        "ptr",
+        "sampler",
+        "sampler_comparison",
+        "uniform",
+        "storage",
+        "function",
+    ],
+    type_prefixes: &["vec2", "vec3", "vec4", "mat", "texture_"],
+    attributes: true,
+};
+
+/// GLSL: every `#` line (`#version`, `#define`) a directive.
+pub const GLSL: Language = Language {
+    keywords: &[
+        "break",
+        "buffer",
+        "case",
+        "const",
+        "continue",
+        "default",
+        "discard",
+        "do",
+        "else",
+        "false",
+        "flat",
+        "for",
+        "highp",
+        "if",
+        "in",
+        "inout",
+        "layout",
+        "lowp",
+        "mediump",
+        "noperspective",
+        "out",
+        "precision",
+        "readonly",
+        "return",
+        "shared",
+        "smooth",
+        "struct",
+        "switch",
+        "true",
+        "uniform",
+        "while",
+        "writeonly",
+    ],
+    types: &["bool", "double", "float", "int", "uint", "void", "sampler", "samplerShadow"],
+    type_prefixes: &[
+        "vec", "ivec", "uvec", "bvec", "dvec", "mat", "dmat", "sampler", "texture", "image", "isampler", "usampler",
+    ],
+    attributes: false,
+};
+
+/// The language of the file at `path`, by its extension.
+pub fn language_of(path: &std::path::Path) -> Language {
+    let name = path.to_string_lossy();
+    if crate::shader::glsl_stage(&name).is_some() { GLSL } else { WGSL }
+}
 
 /// What a run of text is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,11 +142,10 @@ fn colour(kind: Kind, dark: bool) -> Color32 {
 }
 
 /// A word's kind: vector and matrix shorthands (`vec3f`, `mat4x4<f32>`) count as types.
-fn word_kind(word: &str) -> Kind {
-    let shorthand = ["vec2", "vec3", "vec4", "mat"].iter().any(|prefix| word.starts_with(prefix));
-    if KEYWORDS.contains(&word) {
+fn word_kind(word: &str, language: Language) -> Kind {
+    if language.keywords.contains(&word) {
         Kind::Keyword
-    } else if TYPES.contains(&word) || shorthand || word.starts_with("texture_") {
+    } else if language.types.contains(&word) || language.type_prefixes.iter().any(|prefix| word.starts_with(prefix)) {
         Kind::Type
     } else {
         Kind::Plain
@@ -99,8 +153,9 @@ fn word_kind(word: &str) -> Kind {
 }
 
 /// The runs of one line, by byte range.
-fn line_runs(line: &str) -> Vec<(usize, usize, Kind)> {
-    if line.trim_start().starts_with("#import") {
+fn line_runs(line: &str, language: Language) -> Vec<(usize, usize, Kind)> {
+    let trimmed = line.trim_start();
+    if trimmed.starts_with("#import") || (!language.attributes && trimmed.starts_with('#')) {
         return vec![(0, line.len(), Kind::Directive)];
     }
     let bytes = line.as_bytes();
@@ -112,12 +167,12 @@ fn line_runs(line: &str) -> Vec<(usize, usize, Kind)> {
         let kind = if line[at..].starts_with("//") {
             at = bytes.len();
             Kind::Comment
-        } else if byte == b'@' || byte.is_ascii_alphabetic() || byte == b'_' {
+        } else if (byte == b'@' && language.attributes) || byte.is_ascii_alphabetic() || byte == b'_' {
             at += 1;
             while at < bytes.len() && (bytes[at].is_ascii_alphanumeric() || bytes[at] == b'_') {
                 at += 1;
             }
-            if byte == b'@' { Kind::Attribute } else { word_kind(&line[start..at]) }
+            if byte == b'@' { Kind::Attribute } else { word_kind(&line[start..at], language) }
         } else if byte.is_ascii_digit() {
             while at < bytes.len() && (bytes[at].is_ascii_alphanumeric() || bytes[at] == b'.') {
                 at += 1;
@@ -147,9 +202,9 @@ pub struct ErrorMark {
     pub length: u32,
 }
 
-/// `text` coloured as WGSL, the line of `error` on a red background and its
-/// columns underlined.
-pub fn highlight(text: &str, font: FontId, dark: bool, error: Option<ErrorMark>) -> LayoutJob {
+/// `text` coloured as `language`, the line of `error` on a red background
+/// and its columns underlined.
+pub fn highlight(text: &str, language: Language, font: FontId, dark: bool, error: Option<ErrorMark>) -> LayoutJob {
     let mut job = LayoutJob::default();
     let error_background = if dark { Color32::from_rgb(90, 30, 30) } else { Color32::from_rgb(255, 215, 215) };
     let underline = egui::Stroke::new(1.5, Color32::from_rgb(240, 60, 60));
@@ -167,7 +222,7 @@ pub fn highlight(text: &str, font: FontId, dark: bool, error: Option<ErrorMark>)
                 .map_or(content.len(), |(at, _)| start + at);
             (start, end)
         });
-        for (start, end, kind) in line_runs(content) {
+        for (start, end, kind) in line_runs(content, language) {
             let mut cuts = vec![start, end];
             if let Some((from, to)) = underlined {
                 cuts.extend([from, to].into_iter().filter(|&cut| cut > start && cut < end));
@@ -199,7 +254,7 @@ mod tests {
     #[test]
     fn runs_cover_every_byte_and_tell_the_kinds_apart() {
         let line = "@fragment fn fs_main(uv: vec2<f32>) -> vec4f { let x = 1.5e-3; } // é done";
-        let runs = line_runs(line);
+        let runs = line_runs(line, WGSL);
         assert_eq!(runs.first().map(|run| run.0), Some(0));
         assert!(runs.windows(2).all(|pair| pair[0].1 == pair[1].0), "contiguous");
         assert_eq!(runs.last().map(|run| run.1), Some(line.len()));
@@ -209,6 +264,21 @@ mod tests {
         assert!(kind_of("vec4f") == Some(Kind::Type));
         assert!(kind_of("1.5e") == Some(Kind::Number) || kind_of("1.5e-3") == Some(Kind::Number));
         assert!(runs.last().is_some_and(|run| run.2 == Kind::Comment));
-        assert_eq!(line_runs("#import shaderlab::frame")[0].2, Kind::Directive);
+        assert_eq!(line_runs("#import shaderlab::frame", WGSL)[0].2, Kind::Directive);
+    }
+
+    #[test]
+    fn glsl_has_its_own_words_and_directives() {
+        let line = "layout(set = 1) uniform sampler2D source; ivec2 at = ivec2(0); // @range(0, 1)";
+        let runs = line_runs(line, GLSL);
+        let kind_of = |word: &str| runs.iter().find(|run| &line[run.0..run.1] == word).map(|run| run.2);
+        assert_eq!(kind_of("layout"), Some(Kind::Keyword));
+        assert_eq!(kind_of("uniform"), Some(Kind::Keyword));
+        assert_eq!(kind_of("sampler2D"), Some(Kind::Type));
+        assert_eq!(kind_of("ivec2"), Some(Kind::Type));
+        assert!(runs.last().is_some_and(|run| run.2 == Kind::Comment), "an annotation in a comment is a comment");
+        assert_eq!(line_runs("#version 450", GLSL)[0].2, Kind::Directive);
+        assert_eq!(language_of(std::path::Path::new("a/b.frag")), GLSL);
+        assert_eq!(language_of(std::path::Path::new("a/b.wgsl")), WGSL);
     }
 }
