@@ -4,7 +4,8 @@
 #   - the bloom bench at 1920x1080 and 3840x2160 (every method: time, copies,
 #     × the seed, error against the f64 reference; the goals it checks);
 #   - the editor benchmark (a camera change on bloom.ron, the bloom-gaussian
-#     drag while its chain renders over several UI frames);
+#     drag while its chain renders over several UI frames), through kittest
+#     and in a real window beside egui's demo (tools/editor-frames.sh);
 #   - the stress suite;
 #   - the out-of-memory probe (textures allocated until wgpu refuses one,
 #     then the editor's and `render`'s refusal of a larger size).
@@ -106,6 +107,12 @@ if [ -n "$editor_bench" ]; then
     section "Editor (egui_kittest harness)" "$editor_bench"
 else
     echo -e "\n## Editor\n\nskipped: no editor bench binary (build it with cargo, or set EDITOR_BENCH_BIN)" >>"$report"
+fi
+if command -v xvfb-run >/dev/null || [ -n "${DISPLAY:-}" ]; then
+    if ((quick)); then window=(--frames 30 --presets bloom.ron); else window=(--frames 300); fi
+    section "Editor in a real window, beside egui's demo" tools/editor-frames.sh "${window[@]}" -o "$scratch/editor-frames.md"
+else
+    echo -e "\n## Editor in a real window\n\nskipped: no X server (install xvfb)" >>"$report"
 fi
 section "Stress suite" "$shaderlab" stress
 if [ -n "$oom_bench" ]; then

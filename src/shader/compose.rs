@@ -1,4 +1,5 @@
-//! `#import` for WGSL, so that what many shaders share (the engine's `Frame`,
+//! `#import` for WGSL and `#include` for GLSL, so that what many shaders
+//! share (the engine's `Frame`,
 //! the NaN and range guards, the clamped texel load) is written once. A line
 //! of its own takes one of two forms:
 //!
@@ -15,6 +16,10 @@
 //! imported, whatever imports it again (a cycle is harmless). A span in the
 //! composed text maps back to its own file through the segments, so an error
 //! inside an imported module names that module's file and line.
+//!
+//! GLSL wants declarations before their use, so `#include <shaderlab/NAME.glsl>`
+//! (the engine's `shaders/lib/NAME.glsl`) and `#include "PATH"` put the file
+//! in place instead (`splice`), each once, and the same map places a span.
 
 use std::path::{Path, PathBuf};
 
@@ -44,9 +49,13 @@ struct Segment {
     text: String,
     /// It is one of the engine's modules (`#import shaderlab::NAME`).
     engine: bool,
+    /// Byte offset in `text` of the segment's first byte: a GLSL file that
+    /// includes another is split around it into segments of its own.
+    origin: usize,
 }
 
-/// What one `#import` line asks for.
+/// What one `#import` (or GLSL `#include`) line asks for: an engine
+/// module's file in `shaders/lib/`, or a file relative to the importer.
 enum Import {
     Engine(String),
     File(String),
@@ -57,6 +66,10 @@ impl ComposedShader {
     /// be resolved is an error at its line.
     pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
         let mut composed = Self { text: String::new(), segments: Vec::new() };
+        if super::glsl::glsl_stage(&root.display_name).is_some() {
+            composed.splice(root, false, &mut Vec::new())?;
+            return Ok(composed);
+        }
         let mut pending = vec![(root.clone(), false)];
         while let Some((source, engine)) = pending.pop() {
             let key = identity(source.path.as_deref(), &source.display_name);
@@ -68,6 +81,57 @@ impl ComposedShader {
             pending.extend(imports.into_iter().rev());
         }
         Ok(composed)
+    }
+
+    /// GLSL's `#include`: declarations come before their use, so an
+    /// included file's text goes in place, after its `#include` line (blanked,
+    /// so the including file's lines keep their numbers up to it), and the
+    /// rest of the including file follows as a segment of its own. A file
+    /// already included is not included again (as a guard would).
+    fn splice(&mut self, source: &ShaderSource, engine: bool, seen: &mut Vec<PathBuf>) -> Result<(), Diagnostic> {
+        seen.push(identity(source.path.as_deref(), &source.display_name));
+        self.open_segment(source, engine, 0);
+        let mut offset = 0;
+        for line in source.text.split_inclusive('\n') {
+            let content = line.trim_end_matches(['\n', '\r']);
+            let trimmed = content.trim_start();
+            let at = offset + (content.len() - trimmed.len());
+            offset += line.len();
+            let Some(argument) = trimmed.strip_prefix("#include") else {
+                self.text.push_str(line);
+                continue;
+            };
+            let span = naga::Span::new(at as u32, (at + trimmed.len()) as u32);
+            let fail = |message: String| Diagnostic::at(&source.display_name, &source.text, Some(span), message);
+            let include = parse_include(argument).map_err(fail)?;
+            let included = resolve(&include, source).map_err(fail)?;
+            self.text.push_str(&" ".repeat(content.len()));
+            self.text.push_str(&line[content.len()..]);
+            if !self.text.ends_with('\n') {
+                self.text.push('\n');
+            }
+            if seen.contains(&identity(included.path.as_deref(), &included.display_name)) {
+                continue;
+            }
+            self.splice(&included, matches!(include, Import::Engine(_)), seen)?;
+            if !self.text.ends_with('\n') {
+                self.text.push('\n');
+            }
+            self.open_segment(source, engine, offset);
+        }
+        Ok(())
+    }
+
+    /// Starts a segment of `source` from its byte `origin` at the end of the text.
+    fn open_segment(&mut self, source: &ShaderSource, engine: bool, origin: usize) {
+        self.segments.push(Segment {
+            start: self.text.len(),
+            name: source.display_name.clone(),
+            path: source.path.clone(),
+            text: source.text.clone(),
+            engine,
+            origin,
+        });
     }
 
     /// Adds `source` after what is there, its import lines blanked, and
@@ -102,6 +166,7 @@ impl ComposedShader {
             path: source.path.clone(),
             text: source.text.clone(),
             engine,
+            origin: 0,
         });
         Ok(imports)
     }
@@ -119,18 +184,26 @@ impl ComposedShader {
     /// The files on disk the shader was composed from, the root first: a
     /// change to any of them changes the shader.
     pub fn files(&self) -> Vec<PathBuf> {
-        self.segments.iter().filter_map(|segment| segment.path.clone()).collect()
+        let mut files: Vec<PathBuf> = Vec::new();
+        for path in self.segments.iter().filter_map(|segment| segment.path.clone()) {
+            if !files.contains(&path) {
+                files.push(path);
+            }
+        }
+        files
     }
 
     /// The author's own files the shader imports, directly or not (the
     /// engine's modules left out), as they were read.
     pub fn imported_files(&self) -> Vec<PathBuf> {
-        self.segments
-            .iter()
-            .skip(1)
-            .filter(|segment| !segment.engine)
-            .filter_map(|segment| segment.path.clone())
-            .collect()
+        let root = self.segments.first().and_then(|segment| segment.path.clone());
+        let mut files: Vec<PathBuf> = Vec::new();
+        for path in self.segments.iter().filter(|segment| !segment.engine).filter_map(|segment| segment.path.clone()) {
+            if Some(&path) != root.as_ref() && !files.contains(&path) {
+                files.push(path);
+            }
+        }
+        files
     }
 
     /// The segment holding composed byte `offset`.
@@ -144,7 +217,8 @@ impl ComposedShader {
         let defined = span.filter(|span| span.is_defined()).and_then(|span| span.to_range());
         match defined.and_then(|range| Some((self.segment_at(range.start)?, range))) {
             Some((segment, range)) => {
-                let local = naga::Span::new((range.start - segment.start) as u32, (range.end - segment.start) as u32);
+                let local = |at: usize| (segment.origin + at - segment.start) as u32;
+                let local = naga::Span::new(local(range.start), local(range.end.max(range.start)));
                 Diagnostic::at(&segment.name, &segment.text, Some(local), message)
             }
             // Nowhere better to point: the top of the shader's own file.
@@ -188,7 +262,7 @@ fn parse_import(argument: &str) -> Result<Import, String> {
     if let Some(name) =
         engine.filter(|name| !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
     {
-        return Ok(Import::Engine(name.to_string()));
+        return Ok(Import::Engine(format!("{name}.wgsl")));
     }
     if let Some(path) = file.filter(|path| !path.is_empty()) {
         return Ok(Import::File(path.to_string()));
@@ -196,6 +270,28 @@ fn parse_import(argument: &str) -> Result<Import, String> {
     Err(format!(
         "`#import {argument}`: an import is `#import shaderlab::NAME` (the engine's modules: {}) or `#import \"PATH.wgsl\"`",
         engine_modules().join(", ")
+    ))
+}
+
+fn parse_include(argument: &str) -> Result<Import, String> {
+    let argument = argument.trim();
+    let engine = argument.strip_prefix("<shaderlab/").and_then(|rest| rest.strip_suffix('>'));
+    let file = argument.strip_prefix('"').and_then(|rest| rest.strip_suffix('"'));
+    if let Some(name) = engine.filter(|name| {
+        name.ends_with(".glsl") && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.')
+    }) {
+        return Ok(Import::Engine(name.to_string()));
+    }
+    if let Some(path) = file.filter(|path| !path.is_empty()) {
+        return Ok(Import::File(path.to_string()));
+    }
+    let engine: Vec<&str> = super::BUILTIN_SHADERS
+        .iter()
+        .filter_map(|(name, _)| name.strip_prefix("lib/").filter(|name| name.ends_with(".glsl")))
+        .collect();
+    Err(format!(
+        "`#include {argument}`: an include is `#include <shaderlab/NAME.glsl>` (the engine's: {}) or `#include \"PATH\"`",
+        engine.join(", ")
     ))
 }
 
@@ -208,7 +304,7 @@ pub fn engine_modules() -> Vec<&'static str> {
 fn resolve(import: &Import, importer: &ShaderSource) -> Result<ShaderSource, String> {
     match import {
         Import::Engine(name) => {
-            let file = format!("lib/{name}.wgsl");
+            let file = format!("lib/{name}");
             let on_disk = project_shader_dir().join(&file);
             if on_disk.is_file() {
                 return ShaderSource::read(&on_disk).map_err(|error| error.to_string());
@@ -220,7 +316,10 @@ fn resolve(import: &Import, importer: &ShaderSource) -> Result<ShaderSource, Str
                     text: text.to_string(),
                 })
                 .ok_or_else(|| {
-                    format!("there is no engine module shaderlab::{name} (there are: {})", engine_modules().join(", "))
+                    let module = name
+                        .strip_suffix(".wgsl")
+                        .map_or_else(|| format!("<shaderlab/{name}>"), |m| format!("shaderlab::{m}"));
+                    format!("there is no engine module {module} (there are: {})", engine_modules().join(", "))
                 })
         }
         Import::File(relative) => {

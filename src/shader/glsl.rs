@@ -12,8 +12,9 @@
 //! panic on some inputs: a panic inside it is caught and reported as an
 //! error of the file, never a crash.
 //!
-//! Not yet: GLSL scene passes (a `.vert` and a `.frag`), `#include`, and
-//! GLSL before 4.50 (the seed's 1.10); each is refused with its name.
+//! `#include` is the composer's (`compose.rs`). Not yet: GLSL scene passes
+//! (a `.vert` and a `.frag`) and GLSL before 4.50 (the seed's 1.10); each is
+//! refused with its name.
 
 use super::caught::catch_panic;
 use super::{ComposedShader, Diagnostic, PassInterface};

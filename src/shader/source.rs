@@ -58,7 +58,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 31] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 32] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -77,6 +77,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 31] = [
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
+    ("lib/frame.glsl", include_str!("../../shaders/lib/frame.glsl")),
     ("lib/frame.wgsl", include_str!("../../shaders/lib/frame.wgsl")),
     ("lib/gaussian_tile.wgsl", include_str!("../../shaders/lib/gaussian_tile.wgsl")),
     ("lib/guards.wgsl", include_str!("../../shaders/lib/guards.wgsl")),

@@ -222,3 +222,61 @@ fn glsl_that_panics_nagas_frontend_is_an_error_in_check_render_and_the_editor() 
         log.iter().map(|e| &e.text).collect::<Vec<_>>()
     );
 }
+
+const HELPER: &str = "// A helper of the author's, included.\nfloat halve(float x) {\n    return 0.5 * x;\n}\n";
+
+const INCLUDER: &str = "#version 450\n#include \"lib/helper.glsl\"\nlayout(set = 2, binding = 0) uniform texture2D source;\nlayout(set = 2, binding = 1) uniform sampler source_sampler;\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    vec4 texel = texture(sampler2D(source, source_sampler), uv);\n    colour = vec4(halve(texel.r), texel.gb, 1.0);\n}\n";
+
+#[test]
+fn a_glsl_include_is_part_of_the_shader_with_every_line_in_its_own_file() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::create_dir(dir.path().join("lib")).expect("folder");
+    std::fs::write(dir.path().join("lib/helper.glsl"), HELPER).expect("writes");
+    std::fs::write(dir.path().join("halve.frag"), INCLUDER).expect("writes");
+    let preset = r#"Preset(version: 1, name: "p", size: (32, 32), scene: (model: "torus"),
+        passes: [(name: "original", scene: "phong.wgsl"), (name: "halved", filter: "halve.frag", inputs: ["original"])],
+        output: "halved")"#;
+    std::fs::write(dir.path().join("p.ron"), preset).expect("writes");
+    let [original, halved] = render(preset, dir.path(), &["original", "halved"]).try_into().expect("two");
+    let (o, h) = (original.texel(16, 16), halved.texel(16, 16));
+    assert!(o[0] > 0.0 && (h[0] - 0.5 * o[0]).abs() <= 1e-3, "{o:?} → {h:?}");
+
+    let check = |file: &str, text: &str| {
+        std::fs::write(dir.path().join(file), text).expect("writes");
+        let output = common::binary().arg("check").arg(dir.path().join("p.ron")).output().expect("runs");
+        String::from_utf8_lossy(&output.stderr).into_owned()
+    };
+    // An error after the include is at the including file's own line …
+    let stderr = check("halve.frag", &INCLUDER.replace("texel.gb, 1.0", "texel.gb, 1.0,"));
+    assert!(stderr.contains("halve.frag:9:"), "{stderr}");
+    std::fs::write(dir.path().join("halve.frag"), INCLUDER).expect("writes");
+    // … and one inside the included file at that file's line.
+    let stderr = check("lib/helper.glsl", &HELPER.replace("0.5 * x", "0.5 * x +"));
+    assert!(stderr.contains("helper.glsl:3:") || stderr.contains("helper.glsl:4:"), "{stderr}");
+    let stderr = check("halve.frag", &INCLUDER.replace("lib/helper.glsl", "lib/missing.glsl"));
+    assert!(stderr.contains("halve.frag:2:"), "{stderr}");
+
+    // An export carries the include beside the shader and renders the same.
+    std::fs::write(dir.path().join("halve.frag"), INCLUDER).expect("writes");
+    std::fs::write(dir.path().join("lib/helper.glsl"), HELPER).expect("writes");
+    let export = dir.path().join("export");
+    let output = common::binary()
+        .args(["export", dir.path().join("p.ron").to_str().expect("utf-8"), "--dir", export.to_str().expect("utf-8")])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let carried = std::fs::read_dir(&export)
+        .expect("lists")
+        .flatten()
+        .any(|entry| walk(&entry.path()).iter().any(|path| path.ends_with("lib/helper.glsl")));
+    assert!(carried, "the export carries lib/helper.glsl");
+}
+
+/// Every file under `path`.
+fn walk(path: &Path) -> Vec<std::path::PathBuf> {
+    if path.is_dir() {
+        std::fs::read_dir(path).expect("lists").flatten().flat_map(|entry| walk(&entry.path())).collect()
+    } else {
+        vec![path.to_path_buf()]
+    }
+}
