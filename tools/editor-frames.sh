@@ -42,7 +42,8 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
     mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
 fi
 if command -v cargo >/dev/null; then
-    cargo build --release --locked -p shaderlab --bin shaderlab >&2 && cargo build --release --locked -p egui-demo-window >&2 || exit 1
+    # One build of both, so that their features unify and shaderlab is built once.
+    cargo build --release --locked -p shaderlab -p egui-demo-window --bins >&2 || exit 1
 fi
 shaderlab="${SHADERLAB_BIN:-target/release/shaderlab}"
 demo="${EGUI_DEMO_BIN:-target/release/egui-demo-window}"
