@@ -11,7 +11,7 @@ use egui_dock::{DockArea, DockState, Style};
 use super::code_panel::CodePanel;
 use super::debug_panel::DebugPanel;
 use super::frame_probe::FrameProbe;
-use super::frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, RecordingContext};
+use super::frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, first_pictures_shown};
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
@@ -251,57 +251,7 @@ impl EditorApp {
     }
 }
 
-/// Whether every pass has rendered and the views have shown it (a frame
-/// after the passes are done); an error when nothing could be built.
-fn first_pictures_shown(workbench: &Workbench, ctx: &egui::Context) -> Result<bool, EditorError> {
-    match workbench.renderer() {
-        Some(renderer) => Ok(!renderer.needs_frame() && workbench.generation >= 1 && ctx.cumulative_frame_nr() >= 3),
-        None => Err(EditorError::NotBuilt(workbench.log.last().map(|e| e.text.clone()).unwrap_or_default())),
-    }
-}
-
 impl EditorApp {
-    /// The `--frame-stats` recording's work at the end of a frame: frames
-    /// keep coming; recording starts once the first pictures are on screen;
-    /// when every frame is in, the file is written and the window closes.
-    fn record_frame_stats(&mut self, ctx: &egui::Context) {
-        let Some((run, outcome)) = &mut self.frame_stats else { return };
-        ctx.request_repaint();
-        if run.written {
-            return;
-        }
-        // The scripted changes are no work of the user's to ask about on closing.
-        self.close_confirmed = true;
-        let finish = |outcome: &ScreenshotOutcome, result| {
-            *outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(result);
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        };
-        if !run.recording {
-            match first_pictures_shown(&self.workbench, ctx) {
-                Ok(ready) => run.recording = ready,
-                Err(error) => {
-                    run.written = true;
-                    finish(outcome, Err(error));
-                }
-            }
-            return;
-        }
-        if !run.done() {
-            return;
-        }
-        run.written = true;
-        let about = RecordingContext {
-            subject: self.workbench.preset_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
-            adapter: self.workbench.gpu.adapter_name(),
-            scenario: format!("{:?}", run.request.scenario),
-            tab: format!("{:?}", run.request.tab),
-            window: ctx.content_rect().size().into(),
-        };
-        let path = run.request.path.clone();
-        let result = run.write(&about).map_err(|error| EditorError::FrameStats { path, reason: error.to_string() });
-        finish(outcome, result);
-    }
-
     /// The editor's own work in a UI frame: rendering what changed, then
     /// every panel, each part timed by the frame probe.
     fn update(&mut self, ui: &mut egui::Ui) {
@@ -491,7 +441,15 @@ impl eframe::App for EditorApp {
         }
         self.update(ui);
         self.probe.end_update(self.workbench.generation);
-        self.record_frame_stats(ui.ctx());
+        if let Some((run, outcome)) = &mut self.frame_stats {
+            // The scripted changes are no work of the user's to ask about on closing.
+            self.close_confirmed = true;
+            ui.ctx().request_repaint();
+            if let Some(result) = run.end_of_frame(&self.workbench, ui.ctx()) {
+                *outcome.lock().unwrap_or_else(|p| p.into_inner()) = Some(result);
+                ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 
 use serde_json::json;
 
+use super::editor::EditorError;
 use super::frame_probe::{FrameRecord, median};
 use super::workbench::Workbench;
 use crate::shader::ParamValue;
@@ -175,9 +176,51 @@ impl FrameStatsRun {
         latencies
     }
 
+    /// The recording's work at the end of each frame: it starts once the
+    /// first pictures are on screen; when every frame is in, the file is
+    /// written. Returns how the run ended, once it has (the window closes then).
+    pub fn end_of_frame(&mut self, workbench: &Workbench, ctx: &egui::Context) -> Option<Result<(), EditorError>> {
+        if self.written {
+            return None;
+        }
+        if !self.recording {
+            match first_pictures_shown(workbench, ctx) {
+                Ok(ready) => self.recording = ready,
+                Err(error) => {
+                    self.written = true;
+                    return Some(Err(error));
+                }
+            }
+            return None;
+        }
+        if !self.done() {
+            return None;
+        }
+        self.written = true;
+        let about = RecordingContext {
+            subject: workbench.preset_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+            adapter: workbench.gpu.adapter_name(),
+            scenario: format!("{:?}", self.request.scenario),
+            tab: format!("{:?}", self.request.tab),
+            window: ctx.content_rect().size().into(),
+        };
+        let path = self.request.path.clone();
+        Some(self.write(&about).map_err(|error| EditorError::FrameStats { path, reason: error.to_string() }))
+    }
+
     /// Writes the recording to the requested file.
     pub fn write(&self, about: &RecordingContext) -> std::io::Result<()> {
         write_frames(&self.request.path, about, &self.frames, &self.changes_on_screen_ms())
+    }
+}
+
+/// Whether every pass has rendered and the views have shown it (a frame
+/// after the passes are done): when a scripted run (a screenshot, frame
+/// statistics) starts. An error when nothing could be built.
+pub(super) fn first_pictures_shown(workbench: &Workbench, ctx: &egui::Context) -> Result<bool, EditorError> {
+    match workbench.renderer() {
+        Some(renderer) => Ok(!renderer.needs_frame() && workbench.generation >= 1 && ctx.cumulative_frame_nr() >= 3),
+        None => Err(EditorError::NotBuilt(workbench.log.last().map(|e| e.text.clone()).unwrap_or_default())),
     }
 }
 
