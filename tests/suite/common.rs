@@ -25,9 +25,12 @@ pub fn shared_models() -> PathBuf {
 }
 
 /// Says that a test of data outside the project found none and checked
-/// nothing: a clone of the project alone has no `../shared`.
+/// nothing: a clone of the project alone has no `../shared`. Written to the
+/// process's stderr itself, past the test harness's capture, so that the
+/// run's output shows it.
 pub fn skipped(test: &str, missing: &str) {
-    eprintln!("skipped: {test}: {missing} is not beside this checkout");
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "skipped: {test}: {missing} is not beside this checkout");
 }
 
 /// A bundled preset at `size`, with `settings` applied (`KEY=VALUE`).
