@@ -196,14 +196,10 @@ impl ComposedShader {
     /// The author's own files the shader imports, directly or not (the
     /// engine's modules left out), as they were read.
     pub fn imported_files(&self) -> Vec<PathBuf> {
-        let root = self.segments.first().and_then(|segment| segment.path.clone());
-        let mut files: Vec<PathBuf> = Vec::new();
-        for path in self.segments.iter().filter(|segment| !segment.engine).filter_map(|segment| segment.path.clone()) {
-            if Some(&path) != root.as_ref() && !files.contains(&path) {
-                files.push(path);
-            }
-        }
-        files
+        let root = self.segments.first().and_then(|segment| segment.path.as_ref());
+        let engine: Vec<&PathBuf> =
+            self.segments.iter().filter(|segment| segment.engine).filter_map(|segment| segment.path.as_ref()).collect();
+        self.files().into_iter().filter(|path| Some(path) != root && !engine.contains(&path)).collect()
     }
 
     /// The segment holding composed byte `offset`.
