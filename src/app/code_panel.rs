@@ -16,7 +16,7 @@ use egui::{Key, Modifiers};
 use super::highlight::{ErrorMark, highlight, language_of};
 use super::workbench::Workbench;
 use crate::preset::write_atomically;
-use crate::shader::{Diagnostic, PassInterface, ShaderSource, check_shader, tidy};
+use crate::shader::{Diagnostic, ShaderSource, check_shader, resolve_shader_path, tidy};
 
 /// How long typing must pause before the buffer is validated.
 const CHECK_DELAY: Duration = Duration::from_millis(300);
@@ -126,15 +126,6 @@ impl CodePanel {
         workbench.renderer()?.shader_root(selected).map(Path::to_path_buf)
     }
 
-    /// The pass whose root shader is the shown file, and its interface: what the buffer is checked as.
-    fn interface(&self, workbench: &Workbench) -> Option<PassInterface> {
-        let file = self.file.as_deref()?;
-        let renderer = workbench.renderer()?;
-        let built = &renderer.expansion().preset;
-        let pass = built.passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(file))?;
-        pass.shader().ok().flatten().map(|(_, interface)| interface)
-    }
-
     /// Follows the selection, takes changes on disk, validates the buffer.
     fn keep_up(&mut self, workbench: &mut Workbench) {
         if let Some((path, line)) = workbench.code_request.take() {
@@ -168,16 +159,33 @@ impl CodePanel {
         }
     }
 
-    /// naga on the buffer as the pass using the file would compile it.
+    /// naga on the buffer as the pass using the file would compile it: the
+    /// pass whose shader the file is, or whose GLSL vertex file it is (then
+    /// with the pass's fragment file as it is on disk).
     fn check(&self, workbench: &Workbench) -> Option<Diagnostic> {
         let path = self.file.as_ref()?;
-        let interface = self.interface(workbench)?;
-        let source = ShaderSource {
+        let renderer = workbench.renderer()?;
+        let buffer = ShaderSource {
+            vertex: None,
             path: Some(path.clone()),
             display_name: shown_name(path, workbench),
             text: self.text.clone(),
         };
-        check_shader(&source, interface).err()
+        for pass in &renderer.expansion().preset.passes {
+            let Ok(Some((_, interface))) = pass.shader() else { continue };
+            let root = renderer.shader_root(&pass.name);
+            let vertex = pass.vertex.as_deref().and_then(|vertex| resolve_shader_path(vertex, renderer.base_dir()));
+            if root == Some(path.as_path()) {
+                let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok()).map(Box::new);
+                return check_shader(&ShaderSource { vertex, ..buffer }, interface).err();
+            }
+            if vertex.as_ref() == Some(path)
+                && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())
+            {
+                return check_shader(&ShaderSource { vertex: Some(Box::new(buffer)), ..fragment }, interface).err();
+            }
+        }
+        None
     }
 
     pub fn ui(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {

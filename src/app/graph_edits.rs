@@ -96,6 +96,7 @@ pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) ->
         PassDesc {
             name: name.to_string(),
             scene: None,
+            vertex: None,
             filter: Some(shader.to_string()),
             image: None,
             compute: None,

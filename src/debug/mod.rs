@@ -258,11 +258,9 @@ impl PassProgram<'_> {
         }
         let outputs: [Value; 3] = outputs.try_into().map_err(|_| DebugError::Pass("three vertices".into()))?;
         let interpolated = scene::interpolate(&outputs, barycentric);
-        let same_type = vertex.function.result.as_ref().map(|result| result.ty);
-        match fragment.function.arguments.as_slice() {
-            [argument] if Some(argument.ty) == same_type => Ok(vec![interpolated]),
-            _ => Err(self.machine(false).unsupported("fs_main inputs other than vs_main's own output struct", span)),
-        }
+        scene::fragment_arguments(&self.module, vertex, interpolated, fragment).ok_or_else(|| {
+            self.machine(false).unsupported("fs_main inputs that are not all outputs of vs_main (by location)", span)
+        })
     }
 }
 

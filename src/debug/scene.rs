@@ -101,3 +101,48 @@ pub(super) fn interpolate(outputs: &[Value; 3], barycentric: [f64; 3]) -> Value 
         other => other.clone(),
     }
 }
+
+/// `fs_main`'s arguments made from `vs_main`'s interpolated output, matched
+/// by location (and the position by its built-in), whether each stage keeps
+/// them in a struct (as WGSL's scene passes do) or one argument to each (as
+/// naga's GLSL frontend makes them); `None` where an argument has no match.
+pub(super) fn fragment_arguments(
+    module: &naga::Module,
+    vertex: &naga::EntryPoint,
+    interpolated: Value,
+    fragment: &naga::EntryPoint,
+) -> Option<Vec<Value>> {
+    let result = vertex.function.result.as_ref()?;
+    let outputs: Vec<(naga::Binding, Value)> = match (&result.binding, &module.types[result.ty].inner, interpolated) {
+        (Some(binding), _, value) => vec![(binding.clone(), value)],
+        (None, naga::TypeInner::Struct { members, .. }, Value::Composite(values)) => {
+            members.iter().zip(values).filter_map(|(member, value)| Some((member.binding.clone()?, value))).collect()
+        }
+        _ => return None,
+    };
+    let same_place = |a: &naga::Binding, b: &naga::Binding| match (a, b) {
+        (naga::Binding::Location { location: a, .. }, naga::Binding::Location { location: b, .. }) => a == b,
+        (
+            naga::Binding::BuiltIn(naga::BuiltIn::Position { .. }),
+            naga::Binding::BuiltIn(naga::BuiltIn::Position { .. }),
+        ) => true,
+        _ => false,
+    };
+    let output_at = |binding: &naga::Binding| {
+        outputs.iter().find(|(output, _)| same_place(output, binding)).map(|(_, value)| value.clone())
+    };
+    fragment
+        .function
+        .arguments
+        .iter()
+        .map(|argument| match (&argument.binding, &module.types[argument.ty].inner) {
+            (Some(binding), _) => output_at(binding),
+            (None, naga::TypeInner::Struct { members, .. }) => members
+                .iter()
+                .map(|member| output_at(member.binding.as_ref()?))
+                .collect::<Option<Vec<_>>>()
+                .map(Value::Composite),
+            _ => None,
+        })
+        .collect()
+}

@@ -112,6 +112,7 @@ fn filter(
     PassDesc {
         name,
         scene: None,
+        vertex: None,
         filter: Some(shader.to_string()),
         image: None,
         compute: None,

@@ -17,7 +17,7 @@ use super::target::Target;
 use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
 use crate::preset::PassDesc;
-use crate::shader::{CheckedShader, ParamLayout, ParamValue, PassInterface, check_shader, load_shader};
+use crate::shader::{CheckedShader, ParamLayout, ParamValue, PassInterface, check_shader, load_pass_shader};
 
 /// What a pass does each frame.
 pub(super) enum PassWork {
@@ -72,7 +72,7 @@ impl PassWork {
         let Some((shader, interface)) = pass.shader()? else {
             return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() });
         };
-        let compiled = compile(gpu, name, shader, base_dir, interface)?;
+        let compiled = compile(gpu, name, shader, pass.vertex.as_deref(), base_dir, interface)?;
         let files = compiled.checked.files.clone();
         let build = PassBuild { gpu, shared, name, values: &pass.params, target };
         let work = match interface {
@@ -127,10 +127,12 @@ fn compile(
     gpu: &GpuContext,
     pass: &str,
     shader: &str,
+    vertex: Option<&str>,
     base_dir: &Path,
     interface: PassInterface,
 ) -> Result<CompiledShader, GraphError> {
-    let source = load_shader(shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    let source = load_pass_shader(shader, vertex, base_dir)
+        .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let mut checked = check_shader(&source, interface)
         .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
     let mut module = std::mem::take(&mut checked.module);

@@ -8,7 +8,7 @@ use std::path::Path;
 use crate::effect::expand;
 use crate::graph::compile_plan;
 use crate::preset::{PassKind, load_preset};
-use crate::shader::{ComposedShader, ShaderSource, check_shader, load_shader, validate};
+use crate::shader::{ComposedShader, ShaderSource, check_shader, load_pass_shader, validate};
 
 /// What a check looked at and what it found.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -86,7 +86,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
             }
         };
         report.shaders += 1;
-        let source = match load_shader(shader, base_dir) {
+        let source = match load_pass_shader(shader, pass.vertex.as_deref(), base_dir) {
             Ok(source) => source,
             Err(error) => {
                 problems.push(format!("pass {}: {error}", pass.name));

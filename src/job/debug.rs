@@ -19,7 +19,7 @@ use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{GraphError, Renderer};
 use crate::reference::{ErrorStats, Image64, capture_gbuffer, compare};
 use crate::scene::load_model;
-use crate::shader::{ShaderSource, load_shader};
+use crate::shader::{ShaderSource, load_pass_shader};
 
 /// One pixel of one pass, debugged.
 #[derive(Clone, Debug)]
@@ -82,8 +82,8 @@ pub fn fragment_inputs(
     base_dir: &Path,
 ) -> Result<(PassInputs, ShaderSource), JobError> {
     let capture = renderer.capture(gpu, pass)?;
-    let source =
-        load_shader(&capture.shader, base_dir).map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    let source = load_pass_shader(&capture.shader, capture.vertex.as_deref(), base_dir)
+        .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let scene = match capture.scene {
         true => Some(SceneGeometry {
             background: capture.background,

@@ -285,6 +285,9 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
     let mut portable = preset.clone();
     let mut placer = Placer { dir, copied: BTreeMap::new() };
     for pass in &mut portable.passes {
+        if let Some(vertex) = pass.vertex.clone() {
+            pass.vertex = Some(placer.place_shader(&vertex, base_dir)?);
+        }
         match pass.kind().map_err(crate::graph::GraphError::from)? {
             PassKind::Scene(shader) => pass.scene = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),

@@ -68,6 +68,10 @@ pub struct PassDesc {
     /// A scene pass: draws the model with this WGSL file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scene: Option<String>,
+    /// A GLSL scene pass's vertex shader (`scene: "x.frag", vertex: "x.vert"`):
+    /// GLSL keeps one stage to a file, WGSL both in the scene's file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertex: Option<String>,
     /// A filter pass: a full-screen pass of this WGSL file over `inputs`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub filter: Option<String>,
@@ -148,6 +152,9 @@ impl PassDesc {
         ];
         let mut given = kinds.into_iter().flatten();
         match (given.next(), given.next()) {
+            (Some(kind), None) if self.vertex.is_some() && !matches!(kind, PassKind::Scene(_)) => {
+                Err(PassKindError::VertexWithoutScene(self.name.clone()))
+            }
             (Some(kind), None) => Ok(kind),
             (None, _) => Err(PassKindError::None(self.name.clone())),
             (Some(_), Some(_)) => Err(PassKindError::Several(self.name.clone())),
@@ -178,6 +185,8 @@ pub enum PassKindError {
     None(String),
     #[error("pass {0} has more than one kind (scene, filter, compute, image, effect): give exactly one")]
     Several(String),
+    #[error("pass {0} names a vertex shader, which only a scene pass has (scene: \"x.frag\", vertex: \"x.vert\")")]
+    VertexWithoutScene(String),
 }
 
 /// The formats a pass may write.

@@ -26,7 +26,7 @@ pub struct CheckedShader {
 
 /// Composes `source` with its imports and checks it for `interface`.
 pub fn check_shader(source: &ShaderSource, interface: PassInterface) -> Result<CheckedShader, Diagnostic> {
-    if let Some(reason) = glsl_refusal(&source.display_name, interface) {
+    if let Some(reason) = glsl_refusal(source, interface) {
         let top = (!source.text.is_empty()).then(|| naga::Span::new(0, 1));
         return Err(Diagnostic::at(&source.display_name, &source.text, top, reason));
     }
@@ -57,6 +57,7 @@ pub fn check_shader(source: &ShaderSource, interface: PassInterface) -> Result<C
 /// its imports resolved, for wgpu to compile as it is.
 pub fn composed_builtin(name: &str) -> Result<String, Diagnostic> {
     let text = super::embedded_shader(name).unwrap_or_default();
-    let source = ShaderSource { path: None, display_name: format!("embedded:{name}"), text: text.to_string() };
+    let source =
+        ShaderSource { vertex: None, path: None, display_name: format!("embedded:{name}"), text: text.to_string() };
     Ok(ComposedShader::compose(&source)?.text)
 }

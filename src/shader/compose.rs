@@ -34,6 +34,9 @@ pub struct ComposedShader {
     pub text: String,
     /// The root first, then the imported modules in the order they follow it.
     segments: Vec<Segment>,
+    /// Where a GLSL scene pass's vertex file (and what it includes) starts
+    /// in `text`, after the fragment file and its includes.
+    vertex_start: Option<usize>,
 }
 
 /// One file's part of the composed text.
@@ -65,9 +68,17 @@ impl ComposedShader {
     /// Resolves the imports of `root`, transitively. An import that cannot
     /// be resolved is an error at its line.
     pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
-        let mut composed = Self { text: String::new(), segments: Vec::new() };
+        let mut composed = Self { text: String::new(), segments: Vec::new(), vertex_start: None };
         if super::glsl::glsl_stage(&root.display_name).is_some() {
             composed.splice(root, false, &mut Vec::new())?;
+            if let Some(vertex) = &root.vertex {
+                if !composed.text.ends_with('\n') {
+                    composed.text.push('\n');
+                }
+                composed.vertex_start = Some(composed.text.len());
+                // Each stage is parsed on its own, so each includes what it needs.
+                composed.splice(vertex, false, &mut Vec::new())?;
+            }
             return Ok(composed);
         }
         let mut pending = vec![(root.clone(), false)];
@@ -169,6 +180,16 @@ impl ComposedShader {
             origin: 0,
         });
         Ok(imports)
+    }
+
+    /// The text of each stage a GLSL scene pass keeps in a file of its own:
+    /// the fragment shader's, and the vertex shader's with its offset in
+    /// `text`; for any other shader, the whole text and `None`.
+    pub fn stage_texts(&self) -> (&str, Option<(&str, usize)>) {
+        match self.vertex_start {
+            Some(start) => (&self.text[..start], Some((&self.text[start..], start))),
+            None => (&self.text, None),
+        }
     }
 
     /// The root file's own text (its annotations are the shader's).
@@ -307,6 +328,7 @@ fn resolve(import: &Import, importer: &ShaderSource) -> Result<ShaderSource, Str
             }
             embedded_shader(&file)
                 .map(|text| ShaderSource {
+                    vertex: None,
                     path: None,
                     display_name: format!("embedded:{file}"),
                     text: text.to_string(),
@@ -336,7 +358,7 @@ mod tests {
     use super::*;
 
     fn source(name: &str, text: &str) -> ShaderSource {
-        ShaderSource { path: None, display_name: name.to_string(), text: text.to_string() }
+        ShaderSource { vertex: None, path: None, display_name: name.to_string(), text: text.to_string() }
     }
 
     #[test]

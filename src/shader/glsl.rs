@@ -2,7 +2,8 @@
 //! GLSL frontend into the same IR as WGSL, at the one place a shader's text
 //! becomes a module (`diagnostic::validate`): after it nothing knows which
 //! language a pass was written in. A file is GLSL by its extension: `.frag`
-//! for a filter pass, `.comp` for a compute pass.
+//! for a filter pass, `.comp` for a compute pass, a `.frag` with its `.vert`
+//! for a scene pass (each stage parsed alone, then merged: `merge.rs`).
 //!
 //! What WGSL's frontend gives and GLSL's does not is made here: the entry
 //! point (GLSL's `main`) takes the convention's name, `fs_main` or
@@ -12,12 +13,12 @@
 //! panic on some inputs: a panic inside it is caught and reported as an
 //! error of the file, never a crash.
 //!
-//! `#include` is the composer's (`compose.rs`). Not yet: GLSL scene passes
-//! (a `.vert` and a `.frag`) and GLSL before 4.50 (the seed's 1.10); each is
-//! refused with its name.
+//! `#include` is the composer's (`compose.rs`). Not yet: GLSL before 4.50
+//! (the seed's 1.10), refused with its name.
 
 use super::caught::catch_panic;
-use super::{ComposedShader, Diagnostic, PassInterface};
+use super::merge::{merge_vertex_into, shifted};
+use super::{ComposedShader, Diagnostic, PassInterface, ShaderSource};
 
 /// The stage a GLSL file is, by its extension; `None` for any other file.
 pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
@@ -29,16 +30,28 @@ pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
     }
 }
 
-/// Why a GLSL file named `name` cannot be the shader of a pass with
-/// `interface`; `None` where it can (or where it is not GLSL).
-pub fn glsl_refusal(name: &str, interface: PassInterface) -> Option<String> {
-    let stage = glsl_stage(name)?;
+/// Why `source` (with the vertex file it names, if any) cannot be the
+/// shader of a pass with `interface`; `None` where it can.
+pub fn glsl_refusal(source: &ShaderSource, interface: PassInterface) -> Option<String> {
+    let vertex_stage = source.vertex.as_ref().map(|vertex| glsl_stage(&vertex.display_name));
+    let Some(stage) = glsl_stage(&source.display_name) else {
+        return vertex_stage.map(|_| {
+            "a WGSL scene pass has its vertex stage (vs_main) in its own file: only a GLSL scene pass names a vertex shader"
+                .to_string()
+        });
+    };
     match (interface, stage) {
         (PassInterface::Filter { .. }, naga::ShaderStage::Fragment)
         | (PassInterface::Compute { .. }, naga::ShaderStage::Compute) => None,
+        (PassInterface::Scene, naga::ShaderStage::Fragment) => match vertex_stage {
+            Some(Some(naga::ShaderStage::Vertex)) => None,
+            Some(_) => Some("a GLSL scene pass's vertex shader is a .vert file".to_string()),
+            None => Some(
+                "a GLSL scene pass names its vertex shader as well: scene: \"x.frag\", vertex: \"x.vert\"".to_string(),
+            ),
+        },
         (PassInterface::Scene, _) => Some(
-            "a scene pass in GLSL (a vertex and a fragment file) is not supported yet: write the scene pass in WGSL"
-                .to_string(),
+            "a GLSL scene pass names its fragment shader (a .frag file) as scene, and its .vert as vertex".to_string(),
         ),
         (PassInterface::Filter { .. }, _) => {
             Some("a filter pass's GLSL is a fragment shader (a .frag file)".to_string())
@@ -59,17 +72,37 @@ fn entry_name(stage: naga::ShaderStage) -> &'static str {
 }
 
 /// Parses `shader` as GLSL of `stage`: the module as the WGSL frontend
-/// would have made it, or the first error at its place.
+/// would have made it, or the first error at its place. A scene pass's
+/// vertex file is parsed on its own and merged in (`merge.rs`).
 pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<naga::Module, Diagnostic> {
-    if let Some(span) = legacy_version(&shader.text) {
+    let (text, vertex) = shader.stage_texts();
+    let mut module = parse_stage(shader, text, 0, stage)?;
+    if let Some((text, offset)) = vertex {
+        let vertex = parse_stage(shader, text, offset, naga::ShaderStage::Vertex)?;
+        merge_vertex_into(&mut module, vertex, offset as u32)
+            .map_err(|error| shader.diagnostic(error.span, error.message))?;
+    }
+    module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
+    Ok(module)
+}
+
+/// Parses `text`, which lies `offset` bytes into `shader`'s text, as one
+/// stage; its spans are the text's own, errors are placed in `shader`.
+fn parse_stage(
+    shader: &ComposedShader,
+    text: &str,
+    offset: usize,
+    stage: naga::ShaderStage,
+) -> Result<naga::Module, Diagnostic> {
+    let place = |span: Option<naga::Span>| span.map(|span| shifted(span, offset as u32));
+    if let Some(span) = legacy_version(text) {
         return Err(shader.diagnostic(
-            Some(span),
+            place(Some(span)),
             "GLSL before 4.50 (`#version 110` to `330`) is not supported yet: write `#version 450`".to_string(),
         ));
     }
-    let parsed = catch_panic(|| {
-        naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(stage), &shader.text)
-    });
+    let parsed =
+        catch_panic(|| naga::front::glsl::Frontend::default().parse(&naga::front::glsl::Options::from(stage), text));
     let mut module = match parsed {
         Ok(Ok(module)) => module,
         Ok(Err(errors)) => {
@@ -79,12 +112,13 @@ pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<n
             // The preprocessor names a stray character without saying where it is.
             if message == "UnexpectedCharacter" {
                 message = "a character GLSL does not have".to_string();
-                span = span.or_else(|| stray_character(&shader.text));
+                span = span.or_else(|| stray_character(text));
             }
-            return Err(shader.diagnostic(span, message));
+            return Err(shader.diagnostic(place(span), message));
         }
         Err(reason) => {
-            return Err(shader.diagnostic(None, format!("naga's GLSL frontend panicked on this shader: {reason}")));
+            let span = (offset > 0).then(|| shifted(naga::Span::new(0, 1), offset as u32));
+            return Err(shader.diagnostic(span, format!("naga's GLSL frontend panicked on this shader: {reason}")));
         }
     };
     for entry in &mut module.entry_points {
@@ -92,7 +126,6 @@ pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<n
             entry.name = entry_name(entry.stage).to_string();
         }
     }
-    module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
     repair_spans(&mut module);
     Ok(module)
 }
@@ -278,7 +311,7 @@ mod tests {
     use crate::shader::ShaderSource;
 
     fn composed(name: &str, text: &str) -> ComposedShader {
-        let source = ShaderSource { path: None, display_name: name.to_string(), text: text.to_string() };
+        let source = ShaderSource { vertex: None, path: None, display_name: name.to_string(), text: text.to_string() };
         ComposedShader::compose(&source).expect("composes")
     }
 
@@ -319,10 +352,17 @@ mod tests {
 
     #[test]
     fn a_glsl_file_fits_only_its_pass_kind() {
-        assert_eq!(glsl_refusal("a.frag", PassInterface::Filter { inputs: 1 }), None);
-        assert_eq!(glsl_refusal("a.wgsl", PassInterface::Scene), None);
-        assert!(glsl_refusal("a.frag", PassInterface::Scene).is_some_and(|reason| reason.contains("scene pass")));
-        assert!(glsl_refusal("a.comp", PassInterface::Filter { inputs: 0 }).is_some());
+        let file =
+            |name: &str| ShaderSource { vertex: None, path: None, display_name: name.to_string(), text: String::new() };
+        let pair =
+            |fragment: &str, vertex: &str| ShaderSource { vertex: Some(Box::new(file(vertex))), ..file(fragment) };
+        assert_eq!(glsl_refusal(&file("a.frag"), PassInterface::Filter { inputs: 1 }), None);
+        assert_eq!(glsl_refusal(&file("a.wgsl"), PassInterface::Scene), None);
+        assert_eq!(glsl_refusal(&pair("a.frag", "a.vert"), PassInterface::Scene), None);
+        assert!(glsl_refusal(&file("a.frag"), PassInterface::Scene).is_some_and(|reason| reason.contains("vertex:")));
+        assert!(glsl_refusal(&pair("a.frag", "a.frag"), PassInterface::Scene).is_some());
+        assert!(glsl_refusal(&pair("a.wgsl", "a.vert"), PassInterface::Scene).is_some());
+        assert!(glsl_refusal(&file("a.comp"), PassInterface::Filter { inputs: 0 }).is_some());
         assert_eq!(declared_names("float a, b[2];"), ["a", "b"]);
     }
 }

@@ -12,6 +12,7 @@ mod diagnostic;
 mod frame_check;
 mod glsl;
 mod interface;
+mod merge;
 mod param_value;
 mod params;
 mod source;
@@ -26,7 +27,7 @@ pub use interface::{InterfaceInfo, PassInterface, check_interface};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
 pub use source::{
-    BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_shader, resolve_shader_path,
-    tidy,
+    BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_pass_shader, load_shader,
+    resolve_shader_path, tidy,
 };
 pub use traits::{ShaderTraits, shader_traits};

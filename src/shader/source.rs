@@ -14,6 +14,9 @@ pub struct ShaderSource {
     /// The name shown in messages: the path, or `embedded:NAME`.
     pub display_name: String,
     pub text: String,
+    /// A GLSL scene pass's vertex shader, which GLSL keeps in a file of its
+    /// own (`vertex: "x.vert"`); `None` for every other shader.
+    pub vertex: Option<Box<ShaderSource>>,
 }
 
 /// Why a shader's text could not be had.
@@ -30,7 +33,7 @@ impl ShaderSource {
     pub fn read(path: &Path) -> Result<Self, SourceError> {
         let text = read_settled(path)
             .map_err(|error| SourceError::Unreadable { path: path.to_path_buf(), reason: error.to_string() })?;
-        Ok(Self { display_name: path.display().to_string(), path: Some(path.to_path_buf()), text })
+        Ok(Self { display_name: path.display().to_string(), path: Some(path.to_path_buf()), text, vertex: None })
     }
 }
 
@@ -58,7 +61,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 32] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 34] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -84,6 +87,8 @@ pub const BUILTIN_SHADERS: [(&str, &str); 32] = [
     ("lib/mesh.wgsl", include_str!("../../shaders/lib/mesh.wgsl")),
     ("lib/phong_lighting.wgsl", include_str!("../../shaders/lib/phong_lighting.wgsl")),
     ("lib/weighted_upsample.wgsl", include_str!("../../shaders/lib/weighted_upsample.wgsl")),
+    ("phong.frag", include_str!("../../shaders/phong.frag")),
+    ("phong.vert", include_str!("../../shaders/phong.vert")),
     ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
     ("pyramid_down.wgsl", include_str!("../../shaders/pyramid_down.wgsl")),
     ("pyramid_up.wgsl", include_str!("../../shaders/pyramid_up.wgsl")),
@@ -167,9 +172,24 @@ pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceEr
         return ShaderSource::read(&path);
     }
     if let Some(text) = embedded_shader(name) {
-        return Ok(ShaderSource { path: None, display_name: format!("embedded:{name}"), text: text.to_string() });
+        return Ok(ShaderSource {
+            vertex: None,
+            path: None,
+            display_name: format!("embedded:{name}"),
+            text: text.to_string(),
+        });
     }
     Err(SourceError::Missing { path: tidy(&base_dir.join(name)) })
+}
+
+/// Reads a pass's shader `name` and, where the pass names one, its GLSL
+/// vertex shader `vertex`, both as seen from `base_dir`.
+pub fn load_pass_shader(name: &str, vertex: Option<&str>, base_dir: &Path) -> Result<ShaderSource, SourceError> {
+    let mut source = load_shader(name, base_dir)?;
+    if let Some(vertex) = vertex {
+        source.vertex = Some(Box::new(load_shader(vertex, base_dir)?));
+    }
+    Ok(source)
 }
 
 #[cfg(test)]

@@ -106,7 +106,7 @@ fn broken_glsl_is_refused_at_the_glsl_files_line() {
     )
     .expect("writes");
     let output = common::binary().arg("check").arg(dir.path().join("p.ron")).output().expect("runs");
-    assert!(String::from_utf8_lossy(&output.stderr).contains("scene pass in GLSL"), "{output:?}");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("vertex: \"x.vert\""), "{output:?}");
 }
 
 #[test]

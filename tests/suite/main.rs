@@ -18,6 +18,7 @@ mod editor_panels;
 mod feedback;
 mod full_disk;
 mod glsl;
+mod glsl_scene;
 mod imports;
 mod incremental;
 mod invalid_shaders;

@@ -13,6 +13,8 @@ use crate::preset::{PassKind, input_pass};
 pub struct PassCapture {
     /// Its shader, as the preset names it.
     pub shader: String,
+    /// Its GLSL vertex shader, where the preset names one.
+    pub vertex: Option<String>,
     /// A compute pass.
     pub compute: bool,
     /// A scene pass (it draws the preset's model; neither is a filter).
@@ -91,6 +93,18 @@ impl Renderer {
         };
         let background = self.built.preset.scene.background;
         let size = target.size;
-        Ok(PassCapture { shader, compute, scene, outline, shown, background, frame, params, inputs, size })
+        Ok(PassCapture {
+            shader,
+            vertex: pass.vertex.clone(),
+            compute,
+            scene,
+            outline,
+            shown,
+            background,
+            frame,
+            params,
+            inputs,
+            size,
+        })
     }
 }

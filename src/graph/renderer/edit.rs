@@ -14,7 +14,7 @@ use crate::graph::target::Target;
 use crate::graph::work::PassWork;
 use crate::preset::{PassDesc, PassKind, Preset, SceneSettings};
 use crate::scene::load_model;
-use crate::shader::{ParamLayout, ParamValue, check_shader, load_shader};
+use crate::shader::{ParamLayout, ParamValue, check_shader, load_pass_shader};
 
 impl Renderer {
     /// Demands `passes` (those built; others are ignored) instead of the
@@ -274,7 +274,7 @@ impl Renderer {
         let Ok(Some((shader, interface))) = pass.shader() else { return Ok(Vec::new()) };
         let shader = shader.to_string();
         // Build against the values that still fit the new shader, so a removed member is no error.
-        let layout = load_shader(&shader, &self.base_dir)
+        let layout = load_pass_shader(&shader, pass.vertex.as_deref(), &self.base_dir)
             .ok()
             .and_then(|source| check_shader(&source, interface).ok())
             .map(|checked| checked.layout)
