@@ -36,7 +36,7 @@ pub struct ComposedShader {
     segments: Vec<Segment>,
     /// Where a GLSL scene pass's vertex file (and what it includes) starts
     /// in `text`, after the fragment file and its includes.
-    vertex_start: Option<usize>,
+    pub(super) vertex_start: Option<usize>,
 }
 
 /// One file's part of the composed text.
@@ -69,6 +69,13 @@ impl ComposedShader {
     /// be resolved is an error at its line.
     pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
         let mut composed = Self { text: String::new(), segments: Vec::new(), vertex_start: None };
+        let legacy = |source: &ShaderSource| super::legacy::is_legacy(&source.text);
+        if super::glsl::glsl_stage(&root.display_name).is_some()
+            && (legacy(root) || root.vertex.as_deref().is_some_and(legacy))
+        {
+            composed.compose_legacy(root)?;
+            return Ok(composed);
+        }
         if super::glsl::glsl_stage(&root.display_name).is_some() {
             composed.splice(root, false, &mut Vec::new())?;
             if let Some(vertex) = &root.vertex {
@@ -99,7 +106,12 @@ impl ComposedShader {
     /// so the including file's lines keep their numbers up to it), and the
     /// rest of the including file follows as a segment of its own. A file
     /// already included is not included again (as a guard would).
-    fn splice(&mut self, source: &ShaderSource, engine: bool, seen: &mut Vec<PathBuf>) -> Result<(), Diagnostic> {
+    pub(super) fn splice(
+        &mut self,
+        source: &ShaderSource,
+        engine: bool,
+        seen: &mut Vec<PathBuf>,
+    ) -> Result<(), Diagnostic> {
         seen.push(identity(source.path.as_deref(), &source.display_name));
         self.open_segment(source, engine, 0);
         let mut offset = 0;
@@ -134,7 +146,7 @@ impl ComposedShader {
     }
 
     /// Starts a segment of `source` from its byte `origin` at the end of the text.
-    fn open_segment(&mut self, source: &ShaderSource, engine: bool, origin: usize) {
+    pub(super) fn open_segment(&mut self, source: &ShaderSource, engine: bool, origin: usize) {
         self.segments.push(Segment {
             start: self.text.len(),
             name: source.display_name.clone(),
@@ -192,21 +204,28 @@ impl ComposedShader {
         }
     }
 
+    /// The root file's segment: the first of the author's (a legacy GLSL
+    /// file's is preceded by the engine's prelude).
+    fn root(&self) -> Option<&Segment> {
+        self.segments.iter().find(|segment| !segment.engine).or(self.segments.first())
+    }
+
     /// The root file's own text (its annotations are the shader's).
     pub fn root_text(&self) -> &str {
-        self.segments.first().map_or("", |segment| segment.text.as_str())
+        self.root().map_or("", |segment| segment.text.as_str())
     }
 
     /// The root file's name as shown in messages.
     pub fn root_name(&self) -> &str {
-        self.segments.first().map_or("", |segment| segment.name.as_str())
+        self.root().map_or("", |segment| segment.name.as_str())
     }
 
     /// The files on disk the shader was composed from, the root first: a
     /// change to any of them changes the shader.
     pub fn files(&self) -> Vec<PathBuf> {
         let mut files: Vec<PathBuf> = Vec::new();
-        for path in self.segments.iter().filter_map(|segment| segment.path.clone()) {
+        let root = self.root().and_then(|segment| segment.path.clone());
+        for path in root.into_iter().chain(self.segments.iter().filter_map(|segment| segment.path.clone())) {
             if !files.contains(&path) {
                 files.push(path);
             }
@@ -217,10 +236,26 @@ impl ComposedShader {
     /// The author's own files the shader imports, directly or not (the
     /// engine's modules left out), as they were read.
     pub fn imported_files(&self) -> Vec<PathBuf> {
-        let root = self.segments.first().and_then(|segment| segment.path.as_ref());
+        let root = self.root().and_then(|segment| segment.path.as_ref());
         let engine: Vec<&PathBuf> =
             self.segments.iter().filter(|segment| segment.engine).filter_map(|segment| segment.path.as_ref()).collect();
         self.files().into_iter().filter(|path| Some(path) != root && !engine.contains(&path)).collect()
+    }
+
+    /// `span` kept to the author's text where it starts in the engine's and
+    /// ends in the author's: a call whose first tokens came from a macro of
+    /// the legacy prelude (`texture2D`, a sampler's name) is placed at its
+    /// last byte, the author's closing parenthesis, not in the prelude.
+    pub fn author_part(&self, span: naga::Span) -> naga::Span {
+        let Some(range) = span.to_range().filter(|range| span.is_defined() && range.end > range.start) else {
+            return span;
+        };
+        match (self.segment_at(range.start), self.segment_at(range.end - 1)) {
+            (Some(first), Some(last)) if first.engine && !last.engine => {
+                naga::Span::new(range.end as u32 - 1, range.end as u32)
+            }
+            _ => span,
+        }
     }
 
     /// The segment holding composed byte `offset`.

@@ -13,11 +13,14 @@
 //! panic on some inputs: a panic inside it is caught and reported as an
 //! error of the file, never a crash.
 //!
-//! `#include` is the composer's (`compose.rs`). Not yet: GLSL before 4.50
-//! (the seed's 1.10), refused with its name.
+//! `#include` is the composer's (`compose.rs`), and so is the translation of
+//! GLSL 1.10/1.20 (`legacy.rs`), which reaches this file as 4.50; 1.30 to
+//! 3.30 are refused with their version.
 
 use super::caught::catch_panic;
+use super::legacy::{Dialect, dialect};
 use super::merge::{merge_vertex_into, shifted};
+use super::statements::each_statement;
 use super::{ComposedShader, Diagnostic, PassInterface, ShaderSource};
 
 /// The stage a GLSL file is, by its extension; `None` for any other file.
@@ -83,7 +86,28 @@ pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<n
             .map_err(|error| shader.diagnostic(error.span, error.message))?;
     }
     module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
+    super::legacy::restore_names(&mut module);
+    keep_to_the_author(&mut module, shader);
     Ok(module)
+}
+
+/// Every span of the module's functions that starts in the engine's text
+/// and ends in the author's placed in the author's (`author_part`).
+fn keep_to_the_author(module: &mut naga::Module, shader: &ComposedShader) {
+    for function in
+        module.functions.iter_mut().map(|(_, f)| f).chain(module.entry_points.iter_mut().map(|e| &mut e.function))
+    {
+        let mut placed = naga::Arena::new();
+        for (handle, expression) in function.expressions.iter() {
+            placed.append(expression.clone(), shader.author_part(function.expressions.get_span(handle)));
+        }
+        function.expressions = placed;
+        each_statement(&mut function.body, &mut |_, span| {
+            if let Some(span) = span {
+                *span = shader.author_part(*span);
+            }
+        });
+    }
 }
 
 /// Parses `text`, which lies `offset` bytes into `shader`'s text, as one
@@ -95,10 +119,12 @@ fn parse_stage(
     stage: naga::ShaderStage,
 ) -> Result<naga::Module, Diagnostic> {
     let place = |span: Option<naga::Span>| span.map(|span| shifted(span, offset as u32));
-    if let Some(span) = legacy_version(text) {
+    if let Dialect::Unsupported(span, version) = dialect(text) {
         return Err(shader.diagnostic(
             place(Some(span)),
-            "GLSL before 4.50 (`#version 110` to `330`) is not supported yet: write `#version 450`".to_string(),
+            format!(
+                "GLSL {version} is not supported: write `#version 450`, or GLSL 1.10/1.20, which shaderlab translates"
+            ),
         ));
     }
     let parsed =
@@ -142,7 +168,7 @@ fn repair_spans(module: &mut naga::Module) {
         module.functions.iter_mut().map(|(_, f)| f).chain(module.entry_points.iter_mut().map(|e| &mut e.function))
     {
         let mut emitted = vec![naga::Span::default(); function.expressions.len()];
-        emit_spans(&function.body, &mut emitted);
+        emit_spans(&mut function.body, &mut emitted);
         let mut repaired = naga::Arena::new();
         let mut spans: Vec<naga::Span> = Vec::with_capacity(function.expressions.len());
         for (handle, expression) in function.expressions.iter() {
@@ -173,27 +199,16 @@ fn repair_spans(module: &mut naga::Module) {
 }
 
 /// The span of the statement that emits each expression, where it has one.
-fn emit_spans(block: &naga::Block, spans: &mut [naga::Span]) {
-    for (statement, span) in block.span_iter() {
-        match statement {
-            naga::Statement::Emit(range) if span.is_defined() => {
-                for handle in range.clone() {
-                    spans[handle.index()] = *span;
-                }
+fn emit_spans(block: &mut naga::Block, spans: &mut [naga::Span]) {
+    each_statement(block, &mut |statement, span| {
+        if let (naga::Statement::Emit(range), Some(span)) = (statement, span)
+            && span.is_defined()
+        {
+            for handle in range.clone() {
+                spans[handle.index()] = *span;
             }
-            naga::Statement::Block(inner) => emit_spans(inner, spans),
-            naga::Statement::If { accept, reject, .. } => {
-                emit_spans(accept, spans);
-                emit_spans(reject, spans);
-            }
-            naga::Statement::Loop { body, continuing, .. } => {
-                emit_spans(body, spans);
-                emit_spans(continuing, spans);
-            }
-            naga::Statement::Switch { cases, .. } => cases.iter().for_each(|case| emit_spans(&case.body, spans)),
-            _ => {}
         }
-    }
+    });
 }
 
 /// The expressions an expression reads, for the ones whose place is theirs.
@@ -225,22 +240,6 @@ fn stray_character(text: &str) -> Option<naga::Span> {
         {
             let start = offset + at;
             return Some(naga::Span::new(start as u32, (start + c.len_utf8()) as u32));
-        }
-        offset += line.len();
-    }
-    None
-}
-
-/// The span of a `#version` line older than 4.50, where there is one.
-fn legacy_version(text: &str) -> Option<naga::Span> {
-    let mut offset = 0;
-    for line in text.split_inclusive('\n') {
-        let trimmed = line.trim_start();
-        if let Some(rest) = trimmed.strip_prefix("#version") {
-            let number: u32 = rest.split_whitespace().next()?.parse().ok()?;
-            let start = offset + line.len() - trimmed.len();
-            let end = start + trimmed.trim_end().len();
-            return (number < 450).then(|| naga::Span::new(start as u32, end as u32));
         }
         offset += line.len();
     }
@@ -336,10 +335,10 @@ mod tests {
         .expect_err("a syntax error");
         assert_eq!(error.line, Some(3), "{}", error.render());
         let old = parse_glsl(
-            &composed("old.frag", "#version 110\nvoid main() { gl_FragColor = vec4(1.0); }\n"),
+            &composed("old.frag", "#version 330\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"),
             naga::ShaderStage::Fragment,
         )
-        .expect_err("GLSL 1.10");
+        .expect_err("GLSL 3.30");
         assert_eq!(old.line, Some(1), "{}", old.render());
         let stray = parse_glsl(
             &composed("at.frag", "#version 450\nvoid main() {\n    @ float x = 1.0;\n}\n"),
@@ -347,7 +346,7 @@ mod tests {
         )
         .expect_err("a stray character");
         assert_eq!((stray.line, stray.column), (Some(3), Some(5)), "{}", stray.render());
-        assert!(old.message.contains("not supported yet"), "{}", old.message);
+        assert!(old.message.contains("not supported"), "{}", old.message);
     }
 
     #[test]

@@ -11,6 +11,8 @@
 
 use naga::{Arena, Expression, Handle, Span, Statement, Type, TypeInner};
 
+use super::statements::each_statement;
+
 /// Where each of the vertex module's handles went in the merged module.
 #[derive(Default)]
 struct Renumbered {
@@ -214,25 +216,12 @@ fn renumber_function(function: &naga::Function, map: &Renumbered, offset: u32) -
 
 /// Calls renumbered and spans moved, through every nested block.
 fn renumber_block(block: &mut naga::Block, map: &Renumbered, moved: &dyn Fn(Span) -> Span) {
-    for (statement, span) in block.span_iter_mut() {
+    each_statement(block, &mut |statement, span| {
         if let Some(span) = span {
             *span = moved(*span);
         }
-        match statement {
-            Statement::Call { function, .. } => *function = map.functions[function.index()],
-            Statement::Block(inner) => renumber_block(inner, map, moved),
-            Statement::If { accept, reject, .. } => {
-                renumber_block(accept, map, moved);
-                renumber_block(reject, map, moved);
-            }
-            Statement::Loop { body, continuing, .. } => {
-                renumber_block(body, map, moved);
-                renumber_block(continuing, map, moved);
-            }
-            Statement::Switch { cases, .. } => {
-                cases.iter_mut().for_each(|case| renumber_block(&mut case.body, map, moved))
-            }
-            _ => {}
+        if let Statement::Call { function, .. } = statement {
+            *function = map.functions[function.index()];
         }
-    }
+    });
 }

@@ -12,10 +12,14 @@ mod diagnostic;
 mod frame_check;
 mod glsl;
 mod interface;
+mod legacy;
+mod legacy_compose;
+mod legacy_prelude;
 mod merge;
 mod param_value;
 mod params;
 mod source;
+mod statements;
 mod traits;
 
 pub use check::{CheckedShader, check_shader, composed_builtin};

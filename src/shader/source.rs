@@ -61,7 +61,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 34] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 41] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -80,6 +80,13 @@ pub const BUILTIN_SHADERS: [(&str, &str); 34] = [
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
     ("gbuffer.wgsl", include_str!("../../shaders/gbuffer.wgsl")),
     ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
+    ("legacy/blur.frag", include_str!("../../shaders/legacy/blur.frag")),
+    ("legacy/brightpass.frag", include_str!("../../shaders/legacy/brightpass.frag")),
+    ("legacy/combine.frag", include_str!("../../shaders/legacy/combine.frag")),
+    ("legacy/phong.frag", include_str!("../../shaders/legacy/phong.frag")),
+    ("legacy/phong.vert", include_str!("../../shaders/legacy/phong.vert")),
+    ("legacy/toon.frag", include_str!("../../shaders/legacy/toon.frag")),
+    ("legacy/toon.vert", include_str!("../../shaders/legacy/toon.vert")),
     ("lib/frame.glsl", include_str!("../../shaders/lib/frame.glsl")),
     ("lib/frame.wgsl", include_str!("../../shaders/lib/frame.wgsl")),
     ("lib/gaussian_tile.wgsl", include_str!("../../shaders/lib/gaussian_tile.wgsl")),
@@ -127,8 +134,9 @@ pub fn resolve_shader_path(name: &str, base_dir: &Path) -> Option<PathBuf> {
     if beside.is_file() {
         return Some(tidy_file(&beside));
     }
-    let bare = Path::new(name).components().count() == 1;
-    if bare {
+    // A name inside the shader folder (`phong.wgsl`, `legacy/phong.frag`) is also a built-in's.
+    let inside = Path::new(name).components().all(|part| matches!(part, std::path::Component::Normal(_)));
+    if inside {
         for folder in [base_dir.join("../shaders"), base_dir.join("shaders"), project_shader_dir()] {
             let candidate = folder.join(name);
             if candidate.is_file() {

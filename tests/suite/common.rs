@@ -199,3 +199,24 @@ impl Drop for BusyCores {
         }
     }
 }
+
+/// `shaderlab debug ARGS --json`'s report, the run required to succeed, with
+/// the texel the GPU wrote checked against the interpreter's f32 result to
+/// within `tolerance`.
+pub fn debug_report(args: &[&str], tolerance: f64) -> serde_json::Value {
+    let output = binary().arg("debug").args(args).arg("--json").output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let gpu = report["gpu"].as_array().expect("the texel");
+    let result = report["result"]["f32"][0].as_array().expect("the result");
+    for (g, r) in gpu.iter().zip(result) {
+        assert!((g.as_f64().expect("a number") - r.as_f64().expect("a number")).abs() < tolerance, "{report}");
+    }
+    report
+}
+
+/// `shaderlab export PRESET --dir DIR`, required to succeed.
+pub fn export(preset: &Path, dir: &Path) {
+    let output = binary().arg("export").arg(preset).arg("--dir").arg(dir).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+}

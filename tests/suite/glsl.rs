@@ -75,7 +75,7 @@ const BROKEN: [(&str, &str, u32); 5] = [
         "#version 450\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    colour = vec4(no_such_function(1.0));\n}\n",
         4,
     ),
-    ("old.frag", "#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n", 1),
+    ("old.frag", "#version 330\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n", 1),
     (
         "params_matrix.frag",
         "#version 450\nlayout(set = 1, binding = 0) uniform Params {\n    mat4 not_a_parameter;\n} params;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = params.not_a_parameter[0]; }\n",
@@ -151,12 +151,8 @@ fn a_saved_glsl_pass_reloads_and_a_broken_save_keeps_the_last_good_one() {
 #[test]
 fn a_glsl_pass_is_debugged_at_glsl_lines_and_referenced() {
     let text = std::fs::read_to_string(common::project("shaders/brightpass.frag")).expect("reads");
-    let output = common::binary()
-        .args(["debug", "presets/glsl.ron", "--pass", "bright", "--pixel", "20,20", "--size", "48x48", "--json"])
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let report =
+        common::debug_report(&["presets/glsl.ron", "--pass", "bright", "--pixel", "20,20", "--size", "48x48"], 1e-3);
     let trace = report["trace"].as_array().expect("a trace");
     assert!(!trace.is_empty(), "{report}");
     // Every step is on a line of code of the GLSL file (an argument is bound
@@ -171,11 +167,6 @@ fn a_glsl_pass_is_debugged_at_glsl_lines_and_referenced() {
         trace.iter().any(|step| step["name"] == "t" && step["line"].as_u64() == Some(threshold_line as u64)),
         "t is traced at line {threshold_line}: {report}"
     );
-    let gpu = report["gpu"].as_array().expect("the texel");
-    let result = report["result"]["f32"][0].as_array().expect("the result");
-    for (g, r) in gpu.iter().zip(result) {
-        assert!((g.as_f64().expect("a number") - r.as_f64().expect("a number")).abs() < 1e-3, "{report}");
-    }
 
     let dir = tempfile::tempdir().expect("temp dir");
     let out = dir.path().join("r.exr");
@@ -260,11 +251,7 @@ fn a_glsl_include_is_part_of_the_shader_with_every_line_in_its_own_file() {
     std::fs::write(dir.path().join("halve.frag"), INCLUDER).expect("writes");
     std::fs::write(dir.path().join("lib/helper.glsl"), HELPER).expect("writes");
     let export = dir.path().join("export");
-    let output = common::binary()
-        .args(["export", dir.path().join("p.ron").to_str().expect("utf-8"), "--dir", export.to_str().expect("utf-8")])
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    common::export(&dir.path().join("p.ron"), &export);
     let carried = std::fs::read_dir(&export)
         .expect("lists")
         .flatten()

@@ -34,23 +34,14 @@ fn a_glsl_scene_pass_renders_as_its_wgsl_twin_and_is_debugged_at_its_own_lines()
     assert_eq!(glsl.texels, wgsl.texels, "phong.frag + phong.vert differ from phong.wgsl");
 
     let text = std::fs::read_to_string(common::project("shaders/phong.frag")).expect("reads");
-    let output = common::binary()
-        .args(["debug", "presets/glsl.ron", "--pass", "original", "--pixel", "32,32", "--size", "64x64", "--json"])
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let report =
+        common::debug_report(&["presets/glsl.ron", "--pass", "original", "--pixel", "32,32", "--size", "64x64"], 2e-3);
     let trace = report["trace"].as_array().expect("a trace");
     let lobe_line = text.lines().position(|l| l.contains("float lobe =")).expect("there") + 1;
     assert!(
         trace.iter().any(|step| step["name"] == "lobe" && step["line"].as_u64() == Some(lobe_line as u64)),
         "lobe is traced at phong.frag:{lobe_line}: {report}"
     );
-    let gpu = report["gpu"].as_array().expect("the texel");
-    let result = report["result"]["f32"][0].as_array().expect("the result");
-    for (g, r) in gpu.iter().zip(result) {
-        assert!((g.as_f64().expect("a number") - r.as_f64().expect("a number")).abs() < 2e-3, "{report}");
-    }
     let out = tempfile::tempdir().expect("temp dir");
     let output = common::binary()
         .args(["reference", "presets/glsl.ron", "--pass", "original", "--size", "48x48", "--json", "-o"])
@@ -113,11 +104,7 @@ fn each_file_of_a_glsl_scene_pass_has_its_errors_at_its_own_lines_and_both_go_wi
     std::fs::write(dir.path().join("p.ron"), SCENE.replace("SCENE", r#"scene: "lit.frag", vertex: "lit.vert""#))
         .expect("writes");
     let export = dir.path().join("export");
-    let output = common::binary()
-        .args(["export", dir.path().join("p.ron").to_str().expect("utf-8"), "--dir", export.to_str().expect("utf-8")])
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    common::export(&dir.path().join("p.ron"), &export);
     assert!(export.join("shaders/lit.vert").is_file() && export.join("shaders/lit.frag").is_file());
     let exported = std::fs::read_to_string(export.join("preset.ron")).expect("the preset");
     assert!(exported.contains(r#"vertex: "shaders/lit.vert""#), "{exported}");

@@ -1,6 +1,8 @@
-//! A corpus of invalid shaders (tests/invalid_shaders/): syntax errors, type
-//! errors, bindings that do not fit the pass, missing or misnamed entry
-//! points, wrong output types, unsupported `Params` members. Each file says in
+//! A corpus of invalid shaders (tests/invalid_shaders/), in WGSL, GLSL 4.50
+//! and GLSL 1.10: syntax errors, type errors, unknown functions, bindings
+//! that do not fit the pass, missing or misnamed entry points, wrong output
+//! types, unsupported `Params` members, what the legacy dialect has and
+//! shaderlab does not. Each file says in
 //! its first lines which pass it is written for, the line the error must be
 //! reported at, and a part of the message. Every error names a line and a
 //! column; nothing may panic.
@@ -27,6 +29,10 @@ fn expectation(text: &str, path: &Path) -> Expectation {
     let interface = match pass.split_whitespace().collect::<Vec<_>>()[..] {
         ["scene"] => PassInterface::Scene,
         ["filter", inputs] => PassInterface::Filter { inputs: inputs.parse().expect("input count") },
+        ["compute", inputs] => PassInterface::Compute {
+            inputs: inputs.parse().expect("input count"),
+            output: naga::StorageFormat::Rgba16Float,
+        },
         _ => panic!("{}: unknown pass {pass:?}", path.display()),
     };
     let line = field("expect-line");
