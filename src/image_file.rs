@@ -28,6 +28,8 @@ impl ImageError {
 pub enum ImageKind {
     Png,
     Exr,
+    /// Read only (Shadertoy's stock textures are JPEGs).
+    Jpeg,
 }
 
 impl ImageKind {
@@ -36,6 +38,7 @@ impl ImageKind {
         match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
             "png" => Some(ImageKind::Png),
             "exr" => Some(ImageKind::Exr),
+            "jpg" | "jpeg" => Some(ImageKind::Jpeg),
             _ => None,
         }
     }
@@ -64,7 +67,8 @@ pub fn to_byte(value: f32) -> u8 {
 
 /// Writes `data` to `path` as PNG or EXR, chosen by the extension.
 pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
-    let kind = ImageKind::of(path).ok_or_else(|| ImageError::new(path, "the file name must end in .png or .exr"))?;
+    let refused = || ImageError::new(path, "the file name must end in .png or .exr");
+    let kind = ImageKind::of(path).ok_or_else(refused)?;
     let mut bytes = Vec::new();
     let result = match kind {
         ImageKind::Exr => {
@@ -91,6 +95,7 @@ pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
                 .ok_or_else(|| ImageError::new(path, "texel count does not match the size"))?
                 .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)
         }
+        ImageKind::Jpeg => return Err(refused()),
     };
     result.map_err(|e| ImageError::new(path, format!("cannot encode it: {e}")))?;
     if let Some(parent) = path.parent().filter(|parent| !parent.as_os_str().is_empty()) {
@@ -101,10 +106,10 @@ pub fn write_image(path: &Path, data: &TextureData) -> Result<(), ImageError> {
         .map_err(|e| ImageError::new(path, format!("cannot write it: {e}")))
 }
 
-/// Reads a PNG (decoded from sRGB to linear) or EXR (as stored) file.
+/// Reads a PNG or JPEG (decoded from sRGB to linear) or EXR (as stored) file.
 pub fn read_image(path: &Path) -> Result<TextureData, ImageError> {
     let (mut data, kind) = read_stored(path)?;
-    if kind == ImageKind::Png {
+    if kind != ImageKind::Exr {
         for texel in &mut data.texels {
             for channel in &mut texel[..3] {
                 *channel = srgb_to_linear(*channel);
@@ -114,17 +119,22 @@ pub fn read_image(path: &Path) -> Result<TextureData, ImageError> {
     Ok(data)
 }
 
-/// Reads a PNG or EXR file's values as stored: a PNG's 8-bit codes over
-/// 255 (still sRGB-encoded), an EXR's floats.
+/// Reads a PNG, JPEG or EXR file's values as stored: 8-bit codes over 255
+/// (still sRGB-encoded), an EXR's floats.
 pub fn read_stored(path: &Path) -> Result<(TextureData, ImageKind), ImageError> {
-    let kind = ImageKind::of(path).ok_or_else(|| ImageError::new(path, "only .png and .exr images can be read"))?;
+    let kind =
+        ImageKind::of(path).ok_or_else(|| ImageError::new(path, "only .png, .jpg and .exr images can be read"))?;
     let image = image::ImageReader::open(path)
         .map_err(|e| ImageError::new(path, format!("cannot open it: {e}")))?
         .with_guessed_format()
         .map_err(|e| ImageError::new(path, format!("cannot read it: {e}")))?
         .decode()
         .map_err(|e| {
-            let format = if kind == ImageKind::Png { "PNG" } else { "EXR" };
+            let format = match kind {
+                ImageKind::Png => "PNG",
+                ImageKind::Exr => "EXR",
+                ImageKind::Jpeg => "JPEG",
+            };
             ImageError::new(path, format!("not a readable {format} image: {e}"))
         })?;
     let (width, height) = (image.width(), image.height());

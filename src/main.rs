@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, debug, diff, export, reference, render, stress, watch};
+use shaderlab::commands::{bench, check, debug, diff, export, import, reference, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::JobOptions;
 
@@ -163,6 +163,14 @@ enum Command {
         #[arg(required = true)]
         paths: Vec<PathBuf>,
     },
+    /// A Shadertoy shader (FILE.glsl, one Image pass) or the site's JSON (all
+    /// its passes) as a preset folder: DIR/preset.ron.
+    Import {
+        file: PathBuf,
+        /// The folder to write (replaced only once the import is complete).
+        #[arg(short, long, value_name = "DIR")]
+        output: PathBuf,
+    },
 }
 
 /// How `debug` and `reference` render the preset before they replay a pass.
@@ -177,11 +185,50 @@ struct ReplayArgs {
     /// PASS=FILE: the pass's output is the image's pixels (repeatable).
     #[arg(long = "input", value_name = "PASS=FILE")]
     inputs: Vec<String>,
+    #[command(flatten)]
+    clock: ClockArgs,
 }
 
 impl From<ReplayArgs> for JobOptions {
     fn from(args: ReplayArgs) -> Self {
-        Self { size: args.size, sets: args.sets, inputs: args.inputs, ..Default::default() }
+        Self {
+            size: args.size,
+            sets: args.sets,
+            inputs: args.inputs,
+            frames: args.clock.frames,
+            time: args.clock.time,
+            date: args.clock.date,
+            ..Default::default()
+        }
+    }
+}
+
+/// When a render happens: how many frames, the last one's time, the date.
+#[derive(clap::Args)]
+struct ClockArgs {
+    /// Render N frames (time += 1/60 s, the frame counter += 1 each); the last is the one used.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    frames: u32,
+    /// The time of the (last) frame in seconds; its iFrame is N − 1 (default: frame i at i/60 s).
+    #[arg(long, value_name = "SECONDS")]
+    time: Option<f32>,
+    /// The date the Frame carries (iDate), UTC: YYYY-MM-DDTHH:MM:SS (default: now).
+    #[arg(long, value_name = "YYYY-MM-DDTHH:MM:SS", value_parser = parse_date)]
+    date: Option<[f32; 4]>,
+}
+
+fn parse_date(text: &str) -> Result<[f32; 4], String> {
+    let fail = || format!("{text:?}: expected YYYY-MM-DDTHH:MM:SS, for example 2025-01-01T12:00:00");
+    let (day, time) = text.split_once(['T', ' ']).unwrap_or((text, "00:00:00"));
+    let numbers = |part: &str, separator: char| -> Result<Vec<u32>, String> {
+        part.split(separator).map(|n| n.parse::<u32>().map_err(|_| fail())).collect()
+    };
+    let (day, time) = (numbers(day, '-')?, numbers(time.trim_end_matches('Z'), ':')?);
+    match (day.as_slice(), time.as_slice()) {
+        (&[year, month @ 1..=12, day @ 1..=31], &[hour @ 0..=23, minute @ 0..=59, second @ 0..=60]) => {
+            Ok([year as f32, (month - 1) as f32, day as f32, (hour * 3600 + minute * 60 + second) as f32])
+        }
+        _ => Err(fail()),
     }
 }
 
@@ -202,9 +249,8 @@ struct RenderArgs {
     /// A built-in model or an OBJ file.
     #[arg(long, value_name = "NAME|PATH")]
     model: Option<String>,
-    /// Render N frames (time += 1/60 s, the frame counter += 1 each) and write the last.
-    #[arg(long, value_name = "N", default_value_t = 1)]
-    frames: u32,
+    #[command(flatten)]
+    clock: ClockArgs,
 }
 
 impl From<RenderArgs> for JobOptions {
@@ -215,7 +261,9 @@ impl From<RenderArgs> for JobOptions {
             sets: args.sets,
             inputs: args.inputs,
             model: args.model,
-            frames: args.frames,
+            frames: args.clock.frames,
+            time: args.clock.time,
+            date: args.clock.date,
         }
     }
 }
@@ -310,6 +358,7 @@ fn main() -> ExitCode {
             });
             shaderlab::app::run(&cli.preset, cli.screenshot, frame_stats).map_err(anyhow::Error::from)
         }
+        Some(Command::Import { file, output }) => import::run(&file, &output),
         Some(Command::Check { paths }) => {
             return if check::run(&paths) { ExitCode::SUCCESS } else { ExitCode::FAILURE };
         }

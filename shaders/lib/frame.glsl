@@ -26,4 +26,13 @@ layout(set = 0, binding = 0) uniform Frame {
     // The pointer over the viewport while its button is down, in output
     // pixels (y down), z = 1 while down; zero before (Shadertoy's iMouse).
     vec4 pointer;
+    // Seconds from the frame before to this one (Shadertoy's iTimeDelta).
+    float time_delta;
+    // Frames a second the animation runs at (iFrameRate).
+    float frame_rate;
+    // Year, month − 1, day, seconds of the day, UTC (iDate).
+    vec4 date;
+    // Where the pointer's button last went down, in output pixels (y down);
+    // z = 1 on the frame it went down, w = 1 once it has (iMouse.zw).
+    vec4 click;
 } frame;

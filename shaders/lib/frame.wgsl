@@ -26,6 +26,15 @@ struct Frame {
     /// The pointer over the viewport while its button is down, in output
     /// pixels (y down), z = 1 while down; zero before (Shadertoy's iMouse).
     pointer: vec4<f32>,
+    /// Seconds from the frame before to this one (Shadertoy's iTimeDelta).
+    time_delta: f32,
+    /// Frames a second the animation runs at (iFrameRate).
+    frame_rate: f32,
+    /// Year, month − 1, day, seconds of the day, UTC (iDate).
+    date: vec4<f32>,
+    /// Where the pointer's button last went down, in output pixels (y down);
+    /// z = 1 on the frame it went down, w = 1 once it has (iMouse.zw).
+    click: vec4<f32>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

@@ -167,17 +167,24 @@ impl CodePanel {
         let renderer = workbench.renderer()?;
         let buffer = ShaderSource {
             vertex: None,
+            common: None,
             path: Some(path.clone()),
             display_name: shown_name(path, workbench),
             text: self.text.clone(),
         };
-        for pass in &renderer.expansion().preset.passes {
+        let preset = &renderer.expansion().preset;
+        for pass in &preset.passes {
             let Ok(Some((_, interface))) = pass.shader() else { continue };
+            let common = preset
+                .common_of(pass)
+                .and_then(|common| resolve_shader_path(common, renderer.base_dir()))
+                .and_then(|common| ShaderSource::read(&common).ok())
+                .map(Box::new);
             let root = renderer.shader_root(&pass.name);
             let vertex = pass.vertex.as_deref().and_then(|vertex| resolve_shader_path(vertex, renderer.base_dir()));
             if root == Some(path.as_path()) {
                 let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok()).map(Box::new);
-                return check_shader(&ShaderSource { vertex, ..buffer }, interface).err();
+                return check_shader(&ShaderSource { vertex, common, ..buffer }, interface).err();
             }
             if vertex.as_ref() == Some(path)
                 && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())

@@ -97,6 +97,7 @@ pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) ->
             name: name.to_string(),
             scene: None,
             vertex: None,
+            shadertoy: None,
             filter: Some(shader.to_string()),
             image: None,
             compute: None,

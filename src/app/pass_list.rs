@@ -51,6 +51,7 @@ fn kind_label(pass: &PassDesc) -> String {
     match pass.kind() {
         Ok(PassKind::Scene(_)) => "scene".to_string(),
         Ok(PassKind::Filter(_)) => "filter".to_string(),
+        Ok(PassKind::Shadertoy(_)) => "shadertoy".to_string(),
         Ok(PassKind::Compute(_)) => "compute".to_string(),
         Ok(PassKind::Image(_)) => "image".to_string(),
         Ok(PassKind::Effect(effect)) => match BloomSettings::from_params(&pass.params) {

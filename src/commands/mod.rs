@@ -6,6 +6,7 @@ pub mod check;
 pub mod debug;
 pub mod diff;
 pub mod export;
+pub mod import;
 pub mod reference;
 pub mod render;
 pub mod stress;

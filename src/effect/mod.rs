@@ -16,7 +16,7 @@ use std::collections::BTreeMap;
 pub use bloom::{BLOOM, BloomMethod, BloomSettings, DEFAULT_SIGMA};
 pub use pyramid::{MIN_LEVEL_TEXELS, PyramidFit, fit_pyramid, halvings_for, level_sizes};
 
-use crate::preset::{PassDesc, PassFormat, PassKind, Preset};
+use crate::preset::{PassDesc, PassKind, Preset};
 use crate::shader::ParamValue;
 
 /// The effects a preset may name.
@@ -109,20 +109,7 @@ fn filter(
     params: BTreeMap<String, ParamValue>,
     scale: f32,
 ) -> PassDesc {
-    PassDesc {
-        name,
-        scene: None,
-        vertex: None,
-        filter: Some(shader.to_string()),
-        image: None,
-        compute: None,
-        effect: None,
-        inputs,
-        params,
-        enabled: true,
-        format: PassFormat::default(),
-        scale,
-    }
+    PassDesc { image: None, filter: Some(shader.to_string()), inputs, params, scale, ..PassDesc::image_of(&name, "") }
 }
 
 /// The same as a compute pass.

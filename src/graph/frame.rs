@@ -39,6 +39,72 @@ pub struct FrameUniform {
     /// The pointer over the viewport while its button is down, in output
     /// pixels (y down), z = 1 while down.
     pub pointer: [f32; 4],
+    /// Seconds from the frame before to this one (Shadertoy's iTimeDelta).
+    pub time_delta: f32,
+    /// Frames a second the animation runs at (iFrameRate).
+    pub frame_rate: f32,
+    pub padding_2: [u32; 2],
+    /// Year, month − 1, day, seconds of the day (UTC; iDate).
+    pub date: [f32; 4],
+    /// Where the pointer's button last went down, in output pixels (y
+    /// down); z = 1 on the frame it went down, w = 1 once it has (iMouse.zw).
+    pub click: [f32; 4],
+}
+
+/// What changes from frame to frame in the `Frame` uniform: the clock, the
+/// frame counter, the pointer, the date.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Moment {
+    /// Seconds since the start.
+    pub time: f32,
+    /// Seconds since the frame before.
+    pub time_delta: f32,
+    /// Frames since the start or the last reset (0 on the first).
+    pub frame_index: u32,
+    /// As `FrameUniform::pointer`.
+    pub pointer: [f32; 4],
+    /// As `FrameUniform::click`.
+    pub click: [f32; 4],
+    /// As `FrameUniform::date`.
+    pub date: [f32; 4],
+}
+
+impl Moment {
+    /// The pointer moved to `pointer`: a press (z from 0 to 1) is a click
+    /// there, flagged for the frame it happens in; any other move clears the flag.
+    pub fn point(&mut self, pointer: [f32; 4]) {
+        let pressed = pointer[2] > 0.5 && self.pointer[2] <= 0.5;
+        self.click = if pressed {
+            [pointer[0], pointer[1], 1.0, 1.0]
+        } else {
+            [self.click[0], self.click[1], 0.0, self.click[3]]
+        };
+        self.pointer = pointer;
+    }
+}
+
+/// Year, month − 1, day and seconds of the day (UTC) of `seconds` since the
+/// Unix epoch, as Shadertoy's iDate gives them (the civil-from-days
+/// algorithm of Howard Hinnant's date library).
+pub fn shadertoy_date(seconds: f64) -> [f32; 4] {
+    let days = (seconds / 86_400.0).floor() as i64;
+    let of_day = seconds - days as f64 * 86_400.0;
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let day_of_era = z - era * 146_097;
+    let year_of_era = (day_of_era - day_of_era / 1460 + day_of_era / 36_524 - day_of_era / 146_096) / 365;
+    let day_of_year = day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
+    let shifted_month = (5 * day_of_year + 2) / 153;
+    let day = day_of_year - (153 * shifted_month + 2) / 5 + 1;
+    let month = if shifted_month < 10 { shifted_month + 3 } else { shifted_month - 9 };
+    let year = year_of_era + era * 400 + i64::from(month <= 2);
+    [year as f32, (month - 1) as f32, day as f32, of_day as f32]
+}
+
+/// The date now, as `shadertoy_date` gives it.
+pub fn date_now() -> [f32; 4] {
+    let since = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default();
+    shadertoy_date(since.as_secs_f64())
 }
 
 /// Bytes of the `Frame` uniform.
@@ -76,6 +142,26 @@ impl FrameUniform {
             frame_index: 0,
             padding: 0,
             pointer: [0.0; 4],
+            time_delta: 0.0,
+            frame_rate: 60.0,
+            padding_2: [0; 2],
+            date: [0.0; 4],
+            click: [0.0; 4],
+        }
+    }
+
+    /// This uniform at `moment`.
+    pub fn at(self, moment: &Moment) -> Self {
+        let frame_rate = if moment.time_delta > 0.0 { 1.0 / moment.time_delta } else { 60.0 };
+        Self {
+            time: moment.time,
+            time_delta: moment.time_delta,
+            frame_rate,
+            frame_index: moment.frame_index,
+            pointer: moment.pointer,
+            click: moment.click,
+            date: moment.date,
+            ..self
         }
     }
 }
@@ -108,6 +194,10 @@ mod tests {
             ("shininess", offset_of!(FrameUniform, shininess)),
             ("frame_index", offset_of!(FrameUniform, frame_index)),
             ("pointer", offset_of!(FrameUniform, pointer)),
+            ("time_delta", offset_of!(FrameUniform, time_delta)),
+            ("frame_rate", offset_of!(FrameUniform, frame_rate)),
+            ("date", offset_of!(FrameUniform, date)),
+            ("click", offset_of!(FrameUniform, click)),
         ];
         let wgsl = crate::shader::engine_frame();
         let members: Vec<(&str, usize)> =
@@ -115,5 +205,24 @@ mod tests {
         assert_eq!(members, offsets);
         // WGSL rounds the struct up to its 16-byte alignment; the Rust side pads explicitly.
         assert_eq!(wgsl.size.next_multiple_of(16), FRAME_UNIFORM_SIZE);
+    }
+
+    #[test]
+    fn dates_are_shadertoys_year_month_day_and_seconds() {
+        assert_eq!(shadertoy_date(0.0), [1970.0, 0.0, 1.0, 0.0]);
+        // 2025-01-01T12:00:00Z and 2024-02-29T23:59:59Z.
+        assert_eq!(shadertoy_date(1_735_732_800.0), [2025.0, 0.0, 1.0, 43_200.0]);
+        assert_eq!(shadertoy_date(1_709_251_199.0), [2024.0, 1.0, 29.0, 86_399.0]);
+    }
+
+    #[test]
+    fn a_press_is_a_click_flagged_for_one_move() {
+        let mut moment = Moment::default();
+        moment.point([10.0, 20.0, 1.0, 0.0]);
+        assert_eq!(moment.click, [10.0, 20.0, 1.0, 1.0]);
+        moment.point([12.0, 22.0, 1.0, 0.0]);
+        assert_eq!(moment.click, [10.0, 20.0, 0.0, 1.0]);
+        moment.point([12.0, 22.0, 0.0, 0.0]);
+        assert_eq!(moment.click, [10.0, 20.0, 0.0, 1.0]);
     }
 }

@@ -58,12 +58,13 @@ pub(super) struct BuiltWork {
 }
 
 impl PassWork {
-    /// Builds `pass`'s work from its shader as it is now, writing `target`
-    /// and reading `inputs` (in binding order). Paths resolve against `base_dir`.
+    /// Builds `pass`'s work from its shader as it is now (with the preset's
+    /// Common code `common`, for a Shadertoy pass), writing `target` and
+    /// reading `inputs` (in binding order). Paths resolve against `base_dir`.
     pub fn build(
         gpu: &GpuContext,
         shared: &SharedLayouts,
-        pass: &PassDesc,
+        (pass, common): (&PassDesc, Option<&str>),
         base_dir: &Path,
         target: &Target,
         inputs: &[&Target],
@@ -72,7 +73,7 @@ impl PassWork {
         let Some((shader, interface)) = pass.shader()? else {
             return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() });
         };
-        let compiled = compile(gpu, name, shader, pass.vertex.as_deref(), base_dir, interface)?;
+        let compiled = compile(gpu, name, (shader, pass.vertex.as_deref(), common), base_dir, interface)?;
         let files = compiled.checked.files.clone();
         let build = PassBuild { gpu, shared, name, values: &pass.params, target };
         let work = match interface {
@@ -126,12 +127,11 @@ impl PassWork {
 fn compile(
     gpu: &GpuContext,
     pass: &str,
-    shader: &str,
-    vertex: Option<&str>,
+    (shader, vertex, common): (&str, Option<&str>, Option<&str>),
     base_dir: &Path,
     interface: PassInterface,
 ) -> Result<CompiledShader, GraphError> {
-    let source = load_pass_shader(shader, vertex, base_dir)
+    let source = load_pass_shader(shader, vertex, common, base_dir)
         .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let mut checked = check_shader(&source, interface)
         .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;

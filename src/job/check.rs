@@ -63,12 +63,16 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
     let base_dir = path.parent().unwrap_or(Path::new("."));
     for pass in &preset.passes {
         let (shader, interface) = match pass.kind() {
-            Ok(PassKind::Scene(_) | PassKind::Filter(_) | PassKind::Compute(_) | PassKind::Effect(_)) => {
-                match pass.shader() {
-                    Ok(Some(shader)) => shader,
-                    _ => continue,
-                }
-            }
+            Ok(
+                PassKind::Scene(_)
+                | PassKind::Filter(_)
+                | PassKind::Compute(_)
+                | PassKind::Shadertoy(_)
+                | PassKind::Effect(_),
+            ) => match pass.shader() {
+                Ok(Some(shader)) => shader,
+                _ => continue,
+            },
             Ok(PassKind::Image(image)) => {
                 if !base_dir.join(image).is_file() {
                     problems.push(format!(
@@ -86,7 +90,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
             }
         };
         report.shaders += 1;
-        let source = match load_pass_shader(shader, pass.vertex.as_deref(), base_dir) {
+        let source = match load_pass_shader(shader, pass.vertex.as_deref(), preset.common_of(pass), base_dir) {
             Ok(source) => source,
             Err(error) => {
                 problems.push(format!("pass {}: {error}", pass.name));

@@ -82,7 +82,7 @@ pub fn fragment_inputs(
     base_dir: &Path,
 ) -> Result<(PassInputs, ShaderSource), JobError> {
     let capture = renderer.capture(gpu, pass)?;
-    let source = load_pass_shader(&capture.shader, capture.vertex.as_deref(), base_dir)
+    let source = load_pass_shader(&capture.shader, capture.vertex.as_deref(), capture.common.as_deref(), base_dir)
         .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let scene = match capture.scene {
         true => Some(SceneGeometry {
@@ -141,7 +141,7 @@ fn captured(
     let mut request = job.request(options)?;
     request.outputs = vec![pass.to_string()];
     let mut renderer = job.build(gpu, &request, preset_path)?;
-    renderer.render(gpu)?;
+    super::render_frames(gpu, &mut renderer, options)?;
     let (inputs, source) = fragment_inputs(gpu, &renderer, pass, &job.base_dir)?;
     Ok((renderer, inputs, source))
 }

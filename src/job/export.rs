@@ -9,10 +9,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::outputs::write_outputs_telling;
+use super::staging::staged;
 use super::{Job, JobError};
 use crate::gpu::{GpuContext, TextureStats};
 use crate::graph::{PassStatus, RenderRequest, Renderer};
-use crate::image_file::ImageError;
 use crate::preset::{PassKind, Preset, load_preset, save_preset, write_atomically};
 use crate::scene::builtin_mesh;
 use crate::shader::{ComposedShader, load_shader};
@@ -70,70 +70,8 @@ pub fn export_telling(
     dir: &Path,
     mut progress: impl FnMut(ExportProgress),
 ) -> Result<Manifest, JobError> {
-    check_replaceable(dir)?;
-    let name = dir.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_else(|| "export".into());
-    let parent = match dir.parent() {
-        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&parent).map_err(io_error(&parent, "cannot create the folder"))?;
-    let staging = parent.join(format!(".{name}.export-{}", std::process::id()));
-    // A staging folder left by a process of the same id that died is stale.
-    let _ = std::fs::remove_dir_all(&staging);
-    let exported = export_into(gpu, job, &staging, &mut progress).and_then(|manifest| {
-        replace(&staging, dir, &parent.join(format!(".{name}.replaced-{}", std::process::id())))?;
-        Ok(manifest)
-    });
-    exported.map_err(|error| {
-        let _ = std::fs::remove_dir_all(&staging);
-        named_for(error, &staging, dir)
-    })
-}
-
-/// `error` with paths inside `staging` given as the paths they would have had in `dir`.
-fn named_for(error: JobError, staging: &Path, dir: &Path) -> JobError {
-    let moved = |path: PathBuf| path.strip_prefix(staging).map_or(path.clone(), |rest| dir.join(rest));
-    match error {
-        JobError::Io { path, action, reason } => JobError::Io { path: moved(path), action, reason },
-        JobError::Image(ImageError { path, reason }) => JobError::Image(ImageError { path: moved(path), reason }),
-        JobError::Build { preset, error } => JobError::Build { preset: moved(preset), error },
-        other => other,
-    }
-}
-
-/// Refuses a `dir` that exists and holds anything but an earlier export.
-fn check_replaceable(dir: &Path) -> Result<(), JobError> {
-    let Ok(mut entries) = std::fs::read_dir(dir) else { return Ok(()) };
-    let empty = entries.next().is_none();
-    let an_export = dir.join("manifest.json").is_file() && dir.join("preset.ron").is_file();
-    if empty || an_export {
-        return Ok(());
-    }
-    Err(JobError::Io {
-        path: dir.to_path_buf(),
-        action: "cannot export into it",
-        reason: "it holds files that are not an export; give a new or empty folder".to_string(),
-    })
-}
-
-/// Moves the complete `staging` folder to `dir`, putting an earlier export
-/// aside at `aside` until the move has succeeded.
-fn replace(staging: &Path, dir: &Path, aside: &Path) -> Result<(), JobError> {
-    let earlier = dir.exists();
-    if earlier {
-        let _ = std::fs::remove_dir_all(aside);
-        std::fs::rename(dir, aside).map_err(io_error(dir, "cannot replace the earlier export"))?;
-    }
-    if let Err(error) = std::fs::rename(staging, dir) {
-        if earlier {
-            let _ = std::fs::rename(aside, dir);
-        }
-        return Err(io_error(dir, "cannot move the export into place")(error));
-    }
-    if earlier {
-        let _ = std::fs::remove_dir_all(aside);
-    }
-    Ok(())
+    let an_export = |dir: &Path| dir.join("manifest.json").is_file() && dir.join("preset.ron").is_file();
+    staged(dir, ("export", an_export), |staging| export_into(gpu, job, staging, &mut progress))
 }
 
 /// Writes the whole export into `dir`.
@@ -172,7 +110,7 @@ fn export_into(
         let stats = renderer.read(gpu, &pass.name)?.stats();
         manifest_passes.push(ManifestPass {
             name: pass.name.clone(),
-            format: pass.format.name().to_string(),
+            format: pass.texture_format().name().to_string(),
             status: entry.status,
             ms: entry.ms,
             stats,
@@ -284,6 +222,9 @@ fn file_name(name: &str) -> String {
 fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset, JobError> {
     let mut portable = preset.clone();
     let mut placer = Placer { dir, copied: BTreeMap::new() };
+    if let Some(common) = preset.common.as_deref() {
+        portable.common = Some(placer.place_shader(common, base_dir)?);
+    }
     for pass in &mut portable.passes {
         if let Some(vertex) = pass.vertex.clone() {
             pass.vertex = Some(placer.place_shader(&vertex, base_dir)?);
@@ -291,6 +232,7 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
         match pass.kind().map_err(crate::graph::GraphError::from)? {
             PassKind::Scene(shader) => pass.scene = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),
+            PassKind::Shadertoy(shader) => pass.shadertoy = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
             PassKind::Effect(_) => {}

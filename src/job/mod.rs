@@ -7,7 +7,9 @@
 mod check;
 mod debug;
 mod export;
+mod import;
 mod outputs;
+mod staging;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -15,6 +17,7 @@ use std::path::{Path, PathBuf};
 pub use check::{CheckReport, check_paths};
 pub use debug::{PixelReport, ReferenceReport, debug_error, debug_pixel, fragment_inputs, reference_of_pass};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
+pub use import::{Imported, import};
 pub use outputs::{write_outputs, write_outputs_telling};
 
 use crate::effect::expand;
@@ -40,6 +43,37 @@ pub struct JobOptions {
     /// Frames to render (time advancing 1/60 s and the frame counter 1 each),
     /// the last written; 0 and 1 both render one.
     pub frames: u32,
+    /// The time of the last frame, in seconds (`--time`); `None`: frame i at i/60 s.
+    pub time: Option<f32>,
+    /// The date the `Frame` carries (`--date`, as `graph::shadertoy_date`); `None`: now.
+    pub date: Option<[f32; 4]>,
+}
+
+impl JobOptions {
+    /// The time of frame `index` of the frames rendered: 1/60 s apart, the
+    /// last at `time` where it is given.
+    pub fn frame_time(&self, index: u32) -> f32 {
+        let last = self.frames.max(1) - 1;
+        match self.time {
+            Some(time) => time - last.saturating_sub(index) as f32 / 60.0,
+            None => index as f32 / 60.0,
+        }
+    }
+}
+
+/// Renders `options.frames` frames (the first is the renderer's own time),
+/// returning the last's report.
+pub fn render_frames(
+    gpu: &GpuContext,
+    renderer: &mut Renderer,
+    options: &JobOptions,
+) -> Result<crate::graph::FrameReport, JobError> {
+    let mut report = renderer.render(gpu)?;
+    for index in 1..options.frames.max(1) {
+        renderer.advance_frame(options.frame_time(index));
+        report = renderer.render(gpu)?;
+    }
+    Ok(report)
 }
 
 /// Why a job could not be prepared, run or written.
@@ -158,7 +192,13 @@ impl Job {
             let data = load_image_input(Path::new(file), scaled_size(self.preset.size, desc.scale))?;
             injected.insert(pass.to_string(), data);
         }
-        Ok(RenderRequest { outputs: self.selected_passes(options)?, injected, ..Default::default() })
+        Ok(RenderRequest {
+            outputs: self.selected_passes(options)?,
+            injected,
+            time: options.frame_time(0),
+            date: options.date,
+            ..Default::default()
+        })
     }
 
     /// Builds the renderer for `request`; an error names the preset file `origin`.
@@ -189,11 +229,7 @@ pub fn render_to_files(
     let job = Job::prepare(preset_path, options)?;
     let request = job.request(options)?;
     let mut renderer = job.build(gpu, &request, preset_path)?;
-    let mut report = renderer.render(gpu)?;
-    for _ in 1..options.frames.max(1) {
-        renderer.next_frame();
-        report = renderer.render(gpu)?;
-    }
+    let report = render_frames(gpu, &mut renderer, options)?;
     let outputs = write_outputs(gpu, &renderer, &request.outputs, output)?;
     Ok(RenderSummary {
         adapter: gpu.adapter_name(),

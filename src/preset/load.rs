@@ -55,7 +55,10 @@ pub fn load_preset(path: &Path) -> Result<Preset, PresetError> {
 fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
     for pass in &preset.passes {
         match pass.kind().map_err(|error| error.to_string())? {
-            PassKind::Scene(shader) | PassKind::Filter(shader) | PassKind::Compute(shader) => {
+            PassKind::Scene(shader)
+            | PassKind::Filter(shader)
+            | PassKind::Compute(shader)
+            | PassKind::Shadertoy(shader) => {
                 if resolve_shader_path(shader, base_dir).is_none() && embedded_shader(shader).is_none() {
                     return Err(format!(
                         "pass {}: shader {} does not exist",

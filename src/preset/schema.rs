@@ -23,6 +23,9 @@ pub struct Preset {
     /// What the scene passes draw.
     #[serde(default)]
     pub scene: SceneSettings,
+    /// Code put before every Shadertoy pass's own (the site's Common tab).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub common: Option<String>,
     /// The passes, in any order that respects their inputs.
     pub passes: Vec<PassDesc>,
     /// The pass whose texture is the result.
@@ -72,6 +75,10 @@ pub struct PassDesc {
     /// GLSL keeps one stage to a file, WGSL both in the scene's file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertex: Option<String>,
+    /// A Shadertoy pass: a GLSL file defining `mainImage` as the site does,
+    /// its `inputs` the channels `iChannel0..3` in order (`src/shader/shadertoy.rs`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shadertoy: Option<String>,
     /// A filter pass: a full-screen pass of this WGSL file over `inputs`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub filter: Option<String>,
@@ -135,6 +142,7 @@ pub fn input_pass(input: &str) -> (&str, bool) {
 pub enum PassKind<'a> {
     Scene(&'a str),
     Filter(&'a str),
+    Shadertoy(&'a str),
     Image(&'a str),
     Compute(&'a str),
     Effect(&'a str),
@@ -146,6 +154,7 @@ impl PassDesc {
         let kinds = [
             self.scene.as_deref().map(PassKind::Scene),
             self.filter.as_deref().map(PassKind::Filter),
+            self.shadertoy.as_deref().map(PassKind::Shadertoy),
             self.image.as_deref().map(PassKind::Image),
             self.compute.as_deref().map(PassKind::Compute),
             self.effect.as_deref().map(PassKind::Effect),
@@ -161,12 +170,40 @@ impl PassDesc {
         }
     }
 
+    /// An image pass `name` of the file at `path` (relative to the preset),
+    /// the rest as a preset that leaves it out has it.
+    pub fn image_of(name: &str, path: &str) -> Self {
+        PassDesc {
+            name: name.to_string(),
+            scene: None,
+            vertex: None,
+            shadertoy: None,
+            filter: None,
+            image: Some(path.to_string()),
+            compute: None,
+            effect: None,
+            inputs: Vec::new(),
+            params: BTreeMap::new(),
+            enabled: true,
+            format: PassFormat::default(),
+            scale: 1.0,
+        }
+    }
+
+    /// The format the pass's texture has: its `format`, except that a
+    /// Shadertoy pass's buffer is rgba32float, as on the site.
+    pub fn texture_format(&self) -> PassFormat {
+        if self.shadertoy.is_some() { PassFormat::Rgba32Float } else { self.format }
+    }
+
     /// The pass's shader and what the pass offers it; `None` for an image
     /// pass and an effect (whose passes have theirs).
     pub fn shader(&self) -> Result<Option<(&str, PassInterface)>, PassKindError> {
         Ok(match self.kind()? {
             PassKind::Scene(shader) => Some((shader, PassInterface::Scene)),
-            PassKind::Filter(shader) => Some((shader, PassInterface::Filter { inputs: self.inputs.len() })),
+            PassKind::Filter(shader) | PassKind::Shadertoy(shader) => {
+                Some((shader, PassInterface::Filter { inputs: self.inputs.len() }))
+            }
             PassKind::Compute(shader) => Some((
                 shader,
                 PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
@@ -180,10 +217,10 @@ impl PassDesc {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
     #[error(
-        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", image: \"….png\", effect: \"bloom\""
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", image: \"….png\", effect: \"bloom\""
     )]
     None(String),
-    #[error("pass {0} has more than one kind (scene, filter, compute, image, effect): give exactly one")]
+    #[error("pass {0} has more than one kind (scene, filter, compute, shadertoy, image, effect): give exactly one")]
     Several(String),
     #[error("pass {0} names a vertex shader, which only a scene pass has (scene: \"x.frag\", vertex: \"x.vert\")")]
     VertexWithoutScene(String),
@@ -246,6 +283,12 @@ pub fn scaled_size((width, height): (u32, u32), scale: f32) -> (u32, u32) {
 }
 
 impl Preset {
+    /// The Common code pass `pass` is composed with: the preset's `common`
+    /// for a Shadertoy pass, nothing for any other.
+    pub fn common_of(&self, pass: &PassDesc) -> Option<&str> {
+        matches!(pass.kind(), Ok(PassKind::Shadertoy(_))).then_some(self.common.as_deref()).flatten()
+    }
+
     /// The pass called `name`.
     pub fn pass(&self, name: &str) -> Option<&PassDesc> {
         self.passes.iter().find(|pass| pass.name == name)

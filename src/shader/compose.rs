@@ -37,6 +37,9 @@ pub struct ComposedShader {
     /// Where a GLSL scene pass's vertex file (and what it includes) starts
     /// in `text`, after the fragment file and its includes.
     pub(super) vertex_start: Option<usize>,
+    /// The root file's first segment where the author's files come in
+    /// another order (a Shadertoy pass's Common code before its own).
+    pub(super) root_segment: Option<usize>,
 }
 
 /// One file's part of the composed text.
@@ -68,7 +71,11 @@ impl ComposedShader {
     /// Resolves the imports of `root`, transitively. An import that cannot
     /// be resolved is an error at its line.
     pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
-        let mut composed = Self { text: String::new(), segments: Vec::new(), vertex_start: None };
+        let mut composed = Self { text: String::new(), segments: Vec::new(), vertex_start: None, root_segment: None };
+        if super::shadertoy::is_shadertoy(root) {
+            composed.compose_shadertoy(root)?;
+            return Ok(composed);
+        }
         let legacy = |source: &ShaderSource| super::legacy::is_legacy(&source.text);
         if super::glsl::glsl_stage(&root.display_name).is_some()
             && (legacy(root) || root.vertex.as_deref().is_some_and(legacy))
@@ -145,6 +152,32 @@ impl ComposedShader {
         Ok(())
     }
 
+    /// `translated`, a rewrite of `source`'s text with the same lines, as
+    /// `source`'s segment: where a line's length changed, a new segment
+    /// starts at the next line, so that every line keeps its number.
+    pub(super) fn push_translated(&mut self, source: &ShaderSource, translated: &str) {
+        if !self.text.is_empty() && !self.text.ends_with('\n') {
+            self.text.push('\n');
+        }
+        self.open_segment(source, false, 0);
+        let mut origin = 0;
+        for (line, original) in translated.split_inclusive('\n').zip(source.text.split_inclusive('\n')) {
+            self.text.push_str(line);
+            origin += original.len();
+            if line.len() != original.len() {
+                self.open_segment(source, false, origin);
+            }
+        }
+        if !self.text.ends_with('\n') {
+            self.text.push('\n');
+        }
+    }
+
+    /// How many segments there are so far.
+    pub(super) fn segments_len(&self) -> usize {
+        self.segments.len()
+    }
+
     /// Starts a segment of `source` from its byte `origin` at the end of the text.
     pub(super) fn open_segment(&mut self, source: &ShaderSource, engine: bool, origin: usize) {
         self.segments.push(Segment {
@@ -207,7 +240,8 @@ impl ComposedShader {
     /// The root file's segment: the first of the author's (a legacy GLSL
     /// file's is preceded by the engine's prelude).
     fn root(&self) -> Option<&Segment> {
-        self.segments.iter().find(|segment| !segment.engine).or(self.segments.first())
+        let named = self.root_segment.and_then(|index| self.segments.get(index));
+        named.or_else(|| self.segments.iter().find(|segment| !segment.engine)).or(self.segments.first())
     }
 
     /// The root file's own text (its annotations are the shader's).
@@ -364,6 +398,7 @@ fn resolve(import: &Import, importer: &ShaderSource) -> Result<ShaderSource, Str
             embedded_shader(&file)
                 .map(|text| ShaderSource {
                     vertex: None,
+                    common: None,
                     path: None,
                     display_name: format!("embedded:{file}"),
                     text: text.to_string(),
@@ -393,7 +428,7 @@ mod tests {
     use super::*;
 
     fn source(name: &str, text: &str) -> ShaderSource {
-        ShaderSource { vertex: None, path: None, display_name: name.to_string(), text: text.to_string() }
+        ShaderSource { vertex: None, common: None, path: None, display_name: name.to_string(), text: text.to_string() }
     }
 
     #[test]

@@ -212,6 +212,7 @@ mod tests {
     fn validate_text(path: &str, text: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
         let source = super::super::ShaderSource {
             vertex: None,
+            common: None,
             path: None,
             display_name: path.to_string(),
             text: text.to_string(),

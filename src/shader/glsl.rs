@@ -29,6 +29,8 @@ pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
         Some("frag") => Some(naga::ShaderStage::Fragment),
         Some("comp") => Some(naga::ShaderStage::Compute),
         Some("vert") => Some(naga::ShaderStage::Vertex),
+        // A Shadertoy pass's file (`shadertoy.rs`); an included `.glsl` is never parsed alone.
+        Some("glsl") => Some(naga::ShaderStage::Fragment),
         _ => None,
     }
 }
@@ -310,7 +312,13 @@ mod tests {
     use crate::shader::ShaderSource;
 
     fn composed(name: &str, text: &str) -> ComposedShader {
-        let source = ShaderSource { vertex: None, path: None, display_name: name.to_string(), text: text.to_string() };
+        let source = ShaderSource {
+            vertex: None,
+            common: None,
+            path: None,
+            display_name: name.to_string(),
+            text: text.to_string(),
+        };
         ComposedShader::compose(&source).expect("composes")
     }
 
@@ -351,8 +359,13 @@ mod tests {
 
     #[test]
     fn a_glsl_file_fits_only_its_pass_kind() {
-        let file =
-            |name: &str| ShaderSource { vertex: None, path: None, display_name: name.to_string(), text: String::new() };
+        let file = |name: &str| ShaderSource {
+            vertex: None,
+            common: None,
+            path: None,
+            display_name: name.to_string(),
+            text: String::new(),
+        };
         let pair =
             |fragment: &str, vertex: &str| ShaderSource { vertex: Some(Box::new(file(vertex))), ..file(fragment) };
         assert_eq!(glsl_refusal(&file("a.frag"), PassInterface::Filter { inputs: 1 }), None);

@@ -59,6 +59,7 @@ impl ComposedShader {
     ) -> Result<(), Diagnostic> {
         let generated = |text: String| ShaderSource {
             vertex: None,
+            common: None,
             path: None,
             display_name: format!("{} (what shaderlab adds to run it as GLSL 4.50)", source.display_name),
             text,

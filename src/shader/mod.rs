@@ -18,6 +18,7 @@ mod legacy_prelude;
 mod merge;
 mod param_value;
 mod params;
+mod shadertoy;
 mod source;
 mod statements;
 mod traits;
@@ -30,6 +31,7 @@ pub use glsl::{glsl_refusal, glsl_stage};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
+pub use shadertoy::channel_count as shadertoy_channel_count;
 pub use source::{
     BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_pass_shader, load_shader,
     resolve_shader_path, tidy,

@@ -312,6 +312,7 @@ mod tests {
     fn layout_of(source: &str) -> Result<ParamLayout, Diagnostic> {
         let root = super::super::ShaderSource {
             vertex: None,
+            common: None,
             path: None,
             display_name: "test.wgsl".into(),
             text: source.into(),

@@ -17,6 +17,9 @@ pub struct ShaderSource {
     /// A GLSL scene pass's vertex shader, which GLSL keeps in a file of its
     /// own (`vertex: "x.vert"`); `None` for every other shader.
     pub vertex: Option<Box<ShaderSource>>,
+    /// A Shadertoy pass's Common code (the preset's `common: "x.glsl"`),
+    /// put before its own; `None` for every other shader.
+    pub common: Option<Box<ShaderSource>>,
 }
 
 /// Why a shader's text could not be had.
@@ -33,7 +36,13 @@ impl ShaderSource {
     pub fn read(path: &Path) -> Result<Self, SourceError> {
         let text = read_settled(path)
             .map_err(|error| SourceError::Unreadable { path: path.to_path_buf(), reason: error.to_string() })?;
-        Ok(Self { display_name: path.display().to_string(), path: Some(path.to_path_buf()), text, vertex: None })
+        Ok(Self {
+            display_name: path.display().to_string(),
+            path: Some(path.to_path_buf()),
+            text,
+            vertex: None,
+            common: None,
+        })
     }
 }
 
@@ -61,7 +70,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 41] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 44] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -99,6 +108,9 @@ pub const BUILTIN_SHADERS: [(&str, &str); 41] = [
     ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
     ("pyramid_down.wgsl", include_str!("../../shaders/pyramid_down.wgsl")),
     ("pyramid_up.wgsl", include_str!("../../shaders/pyramid_up.wgsl")),
+    ("shadertoy/common.glsl", include_str!("../../shaders/shadertoy/common.glsl")),
+    ("shadertoy/ripples_buffer.glsl", include_str!("../../shaders/shadertoy/ripples_buffer.glsl")),
+    ("shadertoy/ripples_image.glsl", include_str!("../../shaders/shadertoy/ripples_image.glsl")),
     ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
     ("vignette.comp", include_str!("../../shaders/vignette.comp")),
     ("vignette.wgsl", include_str!("../../shaders/vignette.wgsl")),
@@ -182,6 +194,7 @@ pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceEr
     if let Some(text) = embedded_shader(name) {
         return Ok(ShaderSource {
             vertex: None,
+            common: None,
             path: None,
             display_name: format!("embedded:{name}"),
             text: text.to_string(),
@@ -190,12 +203,21 @@ pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceEr
     Err(SourceError::Missing { path: tidy(&base_dir.join(name)) })
 }
 
-/// Reads a pass's shader `name` and, where the pass names one, its GLSL
-/// vertex shader `vertex`, both as seen from `base_dir`.
-pub fn load_pass_shader(name: &str, vertex: Option<&str>, base_dir: &Path) -> Result<ShaderSource, SourceError> {
+/// Reads a pass's shader `name` and, where the pass has them, its GLSL
+/// vertex shader `vertex` and the Shadertoy Common code `common`, all as
+/// seen from `base_dir`.
+pub fn load_pass_shader(
+    name: &str,
+    vertex: Option<&str>,
+    common: Option<&str>,
+    base_dir: &Path,
+) -> Result<ShaderSource, SourceError> {
     let mut source = load_shader(name, base_dir)?;
     if let Some(vertex) = vertex {
         source.vertex = Some(Box::new(load_shader(vertex, base_dir)?));
+    }
+    if let Some(common) = common {
+        source.common = Some(Box::new(load_shader(common, base_dir)?));
     }
     Ok(source)
 }

@@ -29,6 +29,8 @@ mod naga_inputs;
 mod pacing;
 mod presets;
 mod reload;
+mod shadertoy;
+mod shadertoy_corpus;
 mod shading_reference;
 mod specialisation;
 mod stress;

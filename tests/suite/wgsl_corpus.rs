@@ -182,6 +182,7 @@ fn mutants_of_every_program_and_bundled_shader_never_panic_the_interpreter() {
         for (change, mutant) in mutants(&text, 40) {
             let source = ShaderSource {
                 vertex: None,
+                common: None,
                 path: Some(path.clone()),
                 display_name: "mutant.wgsl".into(),
                 text: mutant,
@@ -239,7 +240,7 @@ fn an_endless_or_too_long_loop_is_refused_as_too_long_at_its_line() {
     for body in [endless, long] {
         let text =
             format!("@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {{\n{body}\n}}\n");
-        let source = ShaderSource { vertex: None, path: None, display_name: "endless.wgsl".into(), text };
+        let source = ShaderSource { vertex: None, common: None, path: None, display_name: "endless.wgsl".into(), text };
         let inputs = common::cpu_filter_inputs((1, 1), |_| [0.0; 4]);
         let program = PassProgram::new(&source, &inputs).expect("validates");
         assert!(program.compiled().is_ok());

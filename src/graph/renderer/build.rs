@@ -14,7 +14,9 @@ use crate::graph::slot::PassSlot;
 use crate::graph::target::Target;
 use crate::graph::work::{BuiltWork, PassWork};
 use crate::graph::zero_probe::ZeroProbePipeline;
-use crate::graph::{GraphError, PassStatus, RenderRequest, compile_plan, load_image_input, resample_bilinear};
+use crate::graph::{
+    GraphError, Moment, PassStatus, RenderRequest, compile_plan, date_now, load_image_input, resample_bilinear,
+};
 use crate::preset::{PassKind, Preset, input_pass};
 use crate::scene::load_model;
 
@@ -78,9 +80,7 @@ impl Renderer {
             requested: demanded.clone(),
             demanded,
             timer: None,
-            time: request.time,
-            frame_index: 0,
-            pointer: [0.0; 4],
+            moment: Moment { time: request.time, date: request.date.unwrap_or_else(date_now), ..Moment::default() },
             probe_pipeline: None,
             in_progress: None,
             deferred: BTreeSet::new(),
@@ -181,7 +181,13 @@ impl Renderer {
                     .map_err(|error| GraphError::Image { pass: name.to_string(), error })?;
                 Target::from_data(gpu, name, &data)?
             } else {
-                Target::new(gpu, name, pass.format.texture_format(), size, matches!(kind, PassKind::Compute(_)))?
+                Target::new(
+                    gpu,
+                    name,
+                    pass.texture_format().texture_format(),
+                    size,
+                    matches!(kind, PassKind::Compute(_)),
+                )?
             };
             if self.plan.history[index] {
                 // What the pass left last frame: zero (wgpu clears new textures) until it has run once.
@@ -212,7 +218,8 @@ impl Renderer {
                 bound.ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        PassWork::build(gpu, &self.shared, pass, &self.base_dir, target, &inputs)
+        let common = self.built.preset.common_of(pass);
+        PassWork::build(gpu, &self.shared, (pass, common), &self.base_dir, target, &inputs)
     }
 
     /// A probe for each pass that runs a shader and is read by a

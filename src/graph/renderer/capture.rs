@@ -15,6 +15,8 @@ pub struct PassCapture {
     pub shader: String,
     /// Its GLSL vertex shader, where the preset names one.
     pub vertex: Option<String>,
+    /// The Common code it is composed with (a Shadertoy pass's).
+    pub common: Option<String>,
     /// A compute pass.
     pub compute: bool,
     /// A scene pass (it draws the preset's model; neither is a filter).
@@ -41,7 +43,7 @@ impl Renderer {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let pass = &self.built.preset.passes[index];
         let (shader, compute, scene) = match pass.kind()? {
-            PassKind::Filter(shader) => (shader.to_string(), false, false),
+            PassKind::Filter(shader) | PassKind::Shadertoy(shader) => (shader.to_string(), false, false),
             PassKind::Compute(shader) => (shader.to_string(), true, false),
             PassKind::Scene(shader) => (shader.to_string(), false, true),
             PassKind::Image(_) | PassKind::Effect(_) => return Err(GraphError::pass(name, "it runs no shader")),
@@ -77,11 +79,8 @@ impl Renderer {
             let texels = values.iter().map(|&v| [v as f32, v as f32, v as f32, 1.0]).collect();
             inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, false));
         }
-        let frame = FrameUniform {
-            frame_index: self.frame_index,
-            pointer: self.pointer,
-            ..FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, self.time)
-        };
+        let frame =
+            FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, 0.0).at(&self.moment);
         let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())
             && !uniforms.layout.outline_skipped(&pass.params);
         let shown = match (&self.slots[index].work, &self.mesh) {
@@ -96,6 +95,7 @@ impl Renderer {
         Ok(PassCapture {
             shader,
             vertex: pass.vertex.clone(),
+            common: self.built.preset.common_of(pass).map(str::to_string),
             compute,
             scene,
             outline,

@@ -34,7 +34,7 @@ impl Renderer {
 
     /// Sets the time the `Frame` uniform carries; every pass reruns.
     pub fn set_time(&mut self, time: f32) {
-        self.time = time;
+        self.moment.time = time;
         self.mark_every_pass_dirty();
     }
 
@@ -48,14 +48,17 @@ impl Renderer {
     /// The next frame of an animation: time `time`, the frame counter one
     /// more (feedback passes read what this one leaves); every pass reruns.
     pub fn advance_frame(&mut self, time: f32) {
-        self.frame_index = self.frame_index.wrapping_add(1);
+        self.moment.frame_index = self.moment.frame_index.wrapping_add(1);
+        self.moment.time_delta = time - self.moment.time;
+        // A click is flagged for the one frame it happened in.
+        self.moment.click[2] = 0.0;
         self.set_time(time);
     }
 
     /// The next frame at the command line's pace: frame counter n + 1 at n + 1
     /// sixtieths of a second (`render --frames`, `watch`).
     pub fn next_frame(&mut self) {
-        let next = self.frame_index.wrapping_add(1);
+        let next = self.moment.frame_index.wrapping_add(1);
         self.advance_frame(next as f32 / 60.0);
     }
 
@@ -63,7 +66,8 @@ impl Renderer {
     /// read as a previous frame (`NAME@prev`) zero again.
     pub fn reset_frames(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
         self.abandon_frame(gpu);
-        self.frame_index = 0;
+        self.moment.frame_index = 0;
+        self.moment.time_delta = 0.0;
         self.set_time(0.0);
         let histories: Vec<(&str, &Target)> = self
             .slots
@@ -88,8 +92,8 @@ impl Renderer {
     /// The pointer over the viewport (output pixels, y down; z = 1 while
     /// its button is down); every pass reruns when it moved.
     pub fn set_pointer(&mut self, pointer: [f32; 4]) {
-        if pointer != self.pointer {
-            self.pointer = pointer;
+        if pointer != self.moment.pointer {
+            self.moment.point(pointer);
             self.mark_every_pass_dirty();
         }
     }
@@ -249,12 +253,11 @@ impl Renderer {
         }
         let mut request = self.request.clone();
         request.outputs.retain(|name| expanded.preset.pass(name).is_some());
-        request.time = self.time;
+        request.time = self.moment.time;
         let demanded: Vec<String> =
             self.demanded.iter().map(|&index| self.built.preset.passes[index].name.clone()).collect();
         let mut rebuilt = Renderer::assemble(gpu, authored, &self.base_dir.clone(), request, Some(self))?;
-        rebuilt.frame_index = self.frame_index;
-        rebuilt.pointer = self.pointer;
+        rebuilt.moment = self.moment;
         if self.demanded != self.requested {
             rebuilt.set_demand(demanded.iter().map(String::as_str));
         }
@@ -274,7 +277,8 @@ impl Renderer {
         let Ok(Some((shader, interface))) = pass.shader() else { return Ok(Vec::new()) };
         let shader = shader.to_string();
         // Build against the values that still fit the new shader, so a removed member is no error.
-        let layout = load_pass_shader(&shader, pass.vertex.as_deref(), &self.base_dir)
+        let common = self.built.preset.common_of(pass);
+        let layout = load_pass_shader(&shader, pass.vertex.as_deref(), common, &self.base_dir)
             .ok()
             .and_then(|source| check_shader(&source, interface).ok())
             .map(|checked| checked.layout)

@@ -16,11 +16,11 @@ use std::time::Instant;
 use super::pace::{Band, next_band};
 use super::{FrameReport, PassReport, Renderer};
 use crate::gpu::GpuContext;
-use crate::graph::FrameUniform;
 use crate::graph::GraphError;
 use crate::graph::rows::TargetBand;
 use crate::graph::schedule::{Action, PassFacts, Schedule, WorkKind, schedule};
 use crate::graph::work::PassWork;
+use crate::graph::{FrameUniform, Moment};
 use crate::preset::{SceneSettings, input_pass};
 
 /// A frame begun and not finished: what it decided, the values its `Frame`
@@ -29,9 +29,7 @@ pub(super) struct FrameInProgress {
     schedule: Schedule,
     reports: Vec<PassReport>,
     scene: SceneSettings,
-    time: f32,
-    frame_index: u32,
-    pointer: [f32; 4],
+    moment: Moment,
     /// The place in the plan's order of the next pass to record, and the first row it has left.
     next: usize,
     row: u32,
@@ -183,9 +181,7 @@ impl Renderer {
             reports: self.reports(&schedule),
             schedule,
             scene: self.built.preset.scene.clone(),
-            time: self.time,
-            frame_index: self.frame_index,
-            pointer: self.pointer,
+            moment: self.moment,
             next: 0,
             row: 0,
             started: Instant::now(),
@@ -286,10 +282,8 @@ impl Renderer {
                 if progress.row == 0 {
                     slot.cleared = false;
                     if let Some(uniforms) = work.uniforms() {
-                        let frame =
-                            FrameUniform::new(&progress.scene, target.size, self.built.preset.size, progress.time);
-                        let frame =
-                            FrameUniform { frame_index: progress.frame_index, pointer: progress.pointer, ..frame };
+                        let frame = FrameUniform::new(&progress.scene, target.size, self.built.preset.size, 0.0)
+                            .at(&progress.moment);
                         uniforms.write_frame(gpu, &frame);
                     }
                 }

@@ -27,6 +27,7 @@ use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
 use crate::effect::Expansion;
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
+use crate::graph::Moment;
 use crate::preset::Preset;
 use crate::shader::{ParamLayout, ParamValue};
 
@@ -39,6 +40,8 @@ pub struct RenderRequest {
     pub injected: BTreeMap<String, TextureData>,
     /// The time the `Frame` uniform carries, in seconds.
     pub time: f32,
+    /// The date it carries (`FrameUniform::date`); `None` for the clock's.
+    pub date: Option<[f32; 4]>,
     /// Probe the passes that feed zero-preserving ones (the bright pass) and,
     /// from the frame after one found nothing, skip those passes while it
     /// stays so: worth it where frames repeat (the editor), not for one frame.
@@ -98,11 +101,8 @@ pub struct Renderer {
     /// unless a demand was set.
     demanded: Vec<usize>,
     timer: Option<PassTimer>,
-    time: f32,
-    /// Frames rendered since the start or the last reset of the frame counter.
-    frame_index: u32,
-    /// The pointer as `Frame` carries it.
-    pointer: [f32; 4],
+    /// The time, frame counter, pointer and date the `Frame` uniform carries.
+    moment: Moment,
     probe_pipeline: Option<ZeroProbePipeline>,
     /// The frame being recorded over several calls (`render_within`), if any.
     in_progress: Option<frame::FrameInProgress>,
@@ -140,12 +140,12 @@ impl Renderer {
 
     /// The time the `Frame` uniform carries, in seconds.
     pub fn time(&self) -> f32 {
-        self.time
+        self.moment.time
     }
 
     /// The pointer the `Frame` uniform carries.
     pub fn pointer(&self) -> [f32; 4] {
-        self.pointer
+        self.moment.pointer
     }
 
     /// Whether a pass reads a previous frame (`NAME@prev`): the preset animates.
@@ -155,7 +155,7 @@ impl Renderer {
 
     /// The frame counter the `Frame` uniform carries.
     pub fn frame_index(&self) -> u32 {
-        self.frame_index
+        self.moment.frame_index
     }
 
     /// The folder the preset's paths resolve against.

@@ -1,0 +1,292 @@
+//! Shadertoy's convention (a pass `shadertoy: "x.glsl"`): the author's file
+//! defines `mainImage(out vec4 fragColor, in vec2 fragCoord)` and no `main`,
+//! and reads the site's uniforms. It is composed as GLSL 4.50 by wrapping it:
+//! a prelude declares the uniforms as variables filled from the engine's
+//! `Frame` (`iResolution` the pass's size with z = 1, `iTime`, `iTimeDelta`,
+//! `iFrameRate`, `iFrame`, `iDate`, `iMouse` with the site's signs,
+//! `iSampleRate`, `iChannelResolution`, `iChannelTime`, `HW_PERFORMANCE`)
+//! and the channels the code reads as the pass's inputs; the preset's Common
+//! code follows; a postlude's `main` calls `mainImage` with `fragCoord`
+//! bottom-left at pixel centres, as on the site.
+//!
+//! shaderlab's textures stay y-down, so every read of a channel is turned
+//! upside down: the coordinate of a `texture`, `textureLod`, `textureGrad`
+//! or `texelFetch` whose first argument is `iChannelN` is wrapped in a flip
+//! (`sl_up`). That rewrite inserts text, so the author's lines keep their
+//! numbers while a changed line's later columns move (the composer opens a
+//! segment at the next line).
+
+use std::fmt::Write as _;
+
+use super::{ComposedShader, Diagnostic, ShaderSource};
+
+/// Whether `source` is a Shadertoy pass's file: a `.glsl` that defines `mainImage`.
+pub fn is_shadertoy(source: &ShaderSource) -> bool {
+    source.display_name.ends_with(".glsl") && source.text.contains("mainImage")
+}
+
+/// The channels `0..4` that `texts` name, as a bit set.
+fn channels_read(texts: &[&str]) -> [bool; 4] {
+    let mut read = [false; 4];
+    for text in texts {
+        for (at, _) in text.match_indices("iChannel") {
+            let digit = text[at + "iChannel".len()..].chars().next();
+            let after = text[at + "iChannel".len()..].chars().nth(1);
+            if let Some(k) = digit.and_then(|d| d.to_digit(10)).filter(|&k| k < 4)
+                && !after.is_some_and(|c| c.is_alphanumeric() || c == '_')
+            {
+                read[k as usize] = true;
+            }
+        }
+    }
+    read
+}
+
+/// The number of channels a Shadertoy pass with this code binds: up to the
+/// highest it reads (input k is `iChannelk`).
+pub fn channel_count(texts: &[&str]) -> usize {
+    channels_read(texts).iter().rposition(|&read| read).map_or(0, |last| last + 1)
+}
+
+const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOffset", "texelFetch"];
+
+/// `text` with the coordinate of every channel read flipped (`sl_up`,
+/// `sl_up_texel`); the lines stay as they are.
+pub fn flip_channel_reads(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = String::with_capacity(text.len() + 64);
+    let mut copied = 0;
+    let mut at = 0;
+    while let Some(found) = text[at..].find("iChannel") {
+        let start = at + found;
+        at = start + "iChannel".len();
+        let Some(channel) = text[at..].chars().next().filter(char::is_ascii_digit) else { continue };
+        // The call this channel is the first argument of: `NAME ( iChannelK ,`.
+        let before = text[..start].trim_end();
+        let Some(call) = before.strip_suffix('(') else { continue };
+        let name_start = call.trim_end().rfind(|c: char| !(c.is_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
+        let name = call.trim_end()[name_start..].to_string();
+        if !SAMPLING.contains(&name.as_str()) {
+            continue;
+        }
+        let after = at + 1;
+        let Some(comma) = text[after..].find(|c: char| !c.is_whitespace()).filter(|&i| bytes[after + i] == b',') else {
+            continue;
+        };
+        let argument = after + comma + 1;
+        let argument = argument + (text[argument..].len() - text[argument..].trim_start().len());
+        let Some(end) = argument_end(text, argument) else { continue };
+        out.push_str(&text[copied..argument]);
+        let wrapped = &text[argument..end];
+        if name == "texelFetch" {
+            let _ = write!(out, "sl_up_texel{channel}({wrapped})");
+        } else {
+            let _ = write!(out, "sl_up({wrapped})");
+        }
+        copied = end;
+        at = end;
+    }
+    out.push_str(&text[copied..]);
+    out
+}
+
+/// Valid GLSL ES that naga's GLSL frontend refuses, rewritten into what it
+/// takes (each rewrite keeps the lines, and is tested below):
+/// - `const in` on a parameter (naga: "Expected Void, Struct or a type,
+///   found In") becomes `in`, padded to the same width;
+/// - a compound assignment to a swizzle, `p.xz *= m;` (naga: "Can't lookup
+///   field on this type"), becomes `p.xz = p.xz * (m);`.
+pub fn rewrite_for_naga(text: &str) -> String {
+    let text = text.replace("const in ", "      in ");
+    let mut out = String::with_capacity(text.len() + 32);
+    let mut rest = text.as_str();
+    while let Some((before, target, operator, after)) = swizzle_assignment(rest) {
+        out.push_str(before);
+        let Some(end) = after.find(';') else { break };
+        let _ = write!(out, "{target} = {target} {operator} ({})", after[..end].trim());
+        rest = &after[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The first `NAME.SWIZZLE OP= ` in `text`: what comes before it, the
+/// target, the operator and what follows the `=`.
+fn swizzle_assignment(text: &str) -> Option<(&str, &str, char, &str)> {
+    let mut from = 0;
+    while let Some(found) = text[from..].find("= ").map(|at| from + at) {
+        from = found + 2;
+        let head = text[..found].trim_end_matches(' ');
+        let Some(operator) = head.chars().next_back().filter(|c| matches!(c, '*' | '+' | '-' | '/')) else { continue };
+        let target_text = head[..head.len() - 1].trim_end();
+        let start = target_text.rfind(|c: char| !(c.is_alphanumeric() || c == '_' || c == '.')).map_or(0, |at| at + 1);
+        let target = &target_text[start..];
+        let Some((name, swizzle)) = target.split_once('.') else { continue };
+        let is_swizzle = (2..=4).contains(&swizzle.len())
+            && (swizzle.chars().all(|c| "xyzw".contains(c)) || swizzle.chars().all(|c| "rgba".contains(c)));
+        if !is_swizzle || name.is_empty() || name.contains('.') || name.starts_with(|c: char| c.is_ascii_digit()) {
+            continue;
+        }
+        return Some((&text[..start], target, operator, &text[found + 1..]));
+    }
+    None
+}
+
+/// Where the argument starting at `start` ends: the `,` or `)` at its own depth.
+fn argument_end(text: &str, start: usize) -> Option<usize> {
+    let mut depth = 0i32;
+    for (offset, c) in text[start..].char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' if depth == 0 => return Some(start + offset),
+            ')' | ']' => depth -= 1,
+            ',' if depth == 0 => return Some(start + offset),
+            ';' | '{' | '}' => return None,
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The GLSL before a Shadertoy pass's code, for `channels` bound channels.
+/// The site's uniforms are variables the postlude fills through
+/// `sl_uniforms` (defined here, before the author's macros — `#define time
+/// iTime` is common — can reach it); the channels are macros over a texture
+/// and a sampler each.
+fn prelude(channels: usize) -> String {
+    let mut prelude = String::from(
+        "#version 450\n\
+         #include <shaderlab/frame.glsl>\n\
+         #define HW_PERFORMANCE 1\n\
+         vec3 iResolution;\n\
+         float iTime;\n\
+         float iTimeDelta;\n\
+         float iFrameRate;\n\
+         int iFrame;\n\
+         vec4 iMouse;\n\
+         vec4 iDate;\n\
+         float iSampleRate;\n\
+         vec3 iChannelResolution[4];\n\
+         float iChannelTime[4];\n\
+         // shaderlab's textures are y-down, the site's y-up: reads are turned over.\n\
+         vec2 sl_up(vec2 uv) { return vec2(uv.x, 1.0 - uv.y); }\n",
+    );
+    for k in 0..channels {
+        let _ = write!(
+            prelude,
+            "layout(set = 2, binding = {}) uniform texture2D sl_channel{k};\n\
+             layout(set = 2, binding = {}) uniform sampler sl_channel{k}_sampler;\n\
+             #define iChannel{k} sampler2D(sl_channel{k}, sl_channel{k}_sampler)\n\
+             ivec2 sl_up_texel{k}(ivec2 texel) {{ return ivec2(texel.x, textureSize(iChannel{k}, 0).y - 1 - texel.y); }}\n",
+            2 * k,
+            2 * k + 1
+        );
+    }
+    let mut channels_filled = String::new();
+    for k in 0..4 {
+        let resolution = if k < channels {
+            format!("vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)")
+        } else {
+            "vec3(0.0)".to_string()
+        };
+        let _ = writeln!(
+            channels_filled,
+            "    iChannelResolution[{k}] = {resolution};\n    iChannelTime[{k}] = frame.time;"
+        );
+    }
+    let _ = write!(
+        prelude,
+        "// The site's values from the engine's Frame; fragCoord, bottom-left at pixel centres.\n\
+         vec2 sl_uniforms() {{\n\
+         \x20   iResolution = vec3(frame.resolution, 1.0);\n\
+         \x20   iTime = frame.time;\n\
+         \x20   iTimeDelta = frame.time_delta;\n\
+         \x20   iFrameRate = frame.frame_rate;\n\
+         \x20   iFrame = int(frame.frame_index);\n\
+         \x20   iDate = frame.date;\n\
+         \x20   iSampleRate = 44100.0;\n\
+         {channels_filled}\
+         \x20   // xy where the pointer is (or last was) down, zw where it went down:\n\
+         \x20   // z positive while down, w positive on the frame it went down; y up.\n\
+         \x20   vec2 scale = frame.resolution / frame.output_resolution;\n\
+         \x20   vec2 at = frame.pointer.xy * scale;\n\
+         \x20   vec2 click = frame.click.xy * scale;\n\
+         \x20   at.y = frame.resolution.y - at.y;\n\
+         \x20   click.y = frame.resolution.y - click.y;\n\
+         \x20   iMouse = frame.click.w < 0.5 ? vec4(0.0)\n\
+         \x20       : vec4(at, frame.pointer.z > 0.5 ? click.x : -click.x, frame.click.z > 0.5 ? click.y : -click.y);\n\
+         \x20   return vec2(gl_FragCoord.x, frame.resolution.y - gl_FragCoord.y);\n\
+         }}\n"
+    );
+    prelude
+}
+
+/// The GLSL after it: `main`, which fills the uniforms and calls `mainImage`
+/// as the site does, its colour starting at zero (WebGL's, not every
+/// driver's, value of an unwritten `out`).
+fn postlude() -> String {
+    "layout(location = 0) out vec4 sl_colour;\n\
+     void main() {\n\
+     \x20   vec2 sl_coord = sl_uniforms();\n\
+     \x20   vec4 sl_out = vec4(0.0);\n\
+     \x20   mainImage(sl_out, sl_coord);\n\
+     \x20   sl_colour = sl_out;\n\
+     }\n"
+    .to_string()
+}
+
+impl ComposedShader {
+    /// A Shadertoy pass (`is_shadertoy`): the prelude, the Common code, the
+    /// author's code, the postlude.
+    pub(super) fn compose_shadertoy(&mut self, root: &ShaderSource) -> Result<(), Diagnostic> {
+        let common = root.common.as_deref();
+        let mut texts = vec![root.text.as_str()];
+        texts.extend(common.map(|common| common.text.as_str()));
+        let channels = channel_count(&texts);
+        let generated = |text: String| ShaderSource {
+            vertex: None,
+            common: None,
+            path: None,
+            display_name: format!("{} (what shaderlab adds for Shadertoy's convention)", root.display_name),
+            text,
+        };
+        self.splice(&generated(prelude(channels)), true, &mut Vec::new())?;
+        let translated = |source: &ShaderSource| rewrite_for_naga(&flip_channel_reads(&source.text));
+        if let Some(common) = common {
+            self.push_translated(common, &translated(common));
+        }
+        self.root_segment = Some(self.segments_len());
+        self.push_translated(root, &translated(root));
+        self.splice(&generated(postlude()), true, &mut Vec::new())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn channel_reads_are_turned_over_and_lines_kept() {
+        let text = "vec4 a = texture(iChannel0, uv * 2.0);\nvec4 b = texelFetch( iChannel1 , ivec2(p), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n";
+        let flipped = flip_channel_reads(text);
+        assert_eq!(
+            flipped,
+            "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel1(ivec2(p)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
+        );
+        assert_eq!(flipped.lines().count(), text.lines().count());
+        assert_eq!(channel_count(&[text]), 2);
+        assert_eq!(channel_count(&["iChannel2x iChannel3"]), 4);
+        assert_eq!(channel_count(&["void mainImage() {}"]), 0);
+    }
+
+    #[test]
+    fn what_naga_refuses_is_rewritten_line_for_line() {
+        let text = "float f(const in float x) { return x; }\nvoid g() {\n    p.xz *= rot(a + b);\n    c.rgb += 0.5;\n    v.x *= 2.0;\n    q.xy /= 3.0; k -= 1.0;\n}\n";
+        let rewritten = rewrite_for_naga(text);
+        assert_eq!(
+            rewritten,
+            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n}\n"
+        );
+        assert_eq!(rewritten.lines().count(), text.lines().count());
+    }
+}

@@ -1,0 +1,268 @@
+//! Shadertoy's convention: a pass `shadertoy: "x.glsl"` defining
+//! `mainImage` reads the site's uniforms with the site's values, its buffers
+//! feed each other in the site's order, `import` turns the site's JSON into a
+//! preset folder and refuses a hostile one case by case, the debugger's trace
+//! is on the author's lines (Common code's in its own file), and a broken
+//! shader is an error at its line.
+
+use crate::common;
+
+use std::path::Path;
+
+use shaderlab::gpu::TextureData;
+
+/// Every uniform of the site, each in a band of the picture (red), with a
+/// channel read in green: band k of 8 across.
+const UNIFORMS: &str = "// Every uniform, a band each.
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    int band = int(fragCoord.x / (iResolution.x / 8.0));
+    float value = 0.0;
+    if (band == 0) value = iTime;
+    if (band == 1) value = iTimeDelta * 60.0;
+    if (band == 2) value = iFrameRate / 60.0;
+    if (band == 3) value = float(iFrame);
+    if (band == 4) value = iDate.x - 2000.0 + iDate.y + iDate.z / 100.0 + iDate.w / 86400.0;
+    if (band == 5) value = iSampleRate / 44100.0 + float(HW_PERFORMANCE);
+    if (band == 6) value = iChannelResolution[0].x / iResolution.x + iChannelResolution[0].z;
+    if (band == 7) value = iChannelTime[0] + iMouse.x + iMouse.w + iResolution.z;
+    vec2 uv = fragCoord / iResolution.xy;
+    fragColor = vec4(value, texture(iChannel0, uv).g, uv.y, 1.0);
+}
+";
+
+/// A gradient channel: green rises towards the top of the picture (y up).
+const GRADIENT: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);\n}\n";
+
+fn write(dir: &Path, name: &str, text: &str) {
+    std::fs::write(dir.join(name), text).expect("writes");
+}
+
+fn render(preset: &Path, args: &[&str]) -> TextureData {
+    let out = preset.with_extension("exr");
+    let output = common::binary().arg("render").arg(preset).arg("-o").arg(&out).args(args).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    shaderlab::image_file::read_image(&out).expect("reads")
+}
+
+#[test]
+fn every_uniform_has_the_sites_value_and_the_pass_equals_its_exact_evaluation() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "uniforms.glsl", UNIFORMS);
+    write(dir.path(), "gradient.glsl", GRADIENT);
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "u", size: (64, 32), passes: [
+            (name: "gradient", shadertoy: "gradient.glsl"),
+            (name: "image", shadertoy: "uniforms.glsl", inputs: ["gradient"])], output: "image")"#,
+    )
+    .expect("writes");
+    let clock = ["--frames", "3", "--time", "1.0", "--date", "2025-03-04T06:00:00"];
+    let image = render(&preset, &clock);
+    let band = |k: u32| image.texel(8 * k + 4, 16)[0];
+    let expected = [1.0, 1.0, 1.0, 2.0, 25.0 + 2.0 + 0.04 + 0.25, 2.0, 2.0, 1.0 + 1.0];
+    for (k, want) in expected.iter().enumerate() {
+        assert!((band(k as u32) - want).abs() < 1e-3, "band {k}: {} against {want}", band(k as u32));
+    }
+    // fragCoord is bottom-left, and a channel read comes back upright.
+    let (top, bottom) = (image.texel(4, 0), image.texel(4, 31));
+    assert!(top[2] > 0.95 && bottom[2] < 0.05, "uv.y rises upwards: top {top:?}, bottom {bottom:?}");
+    assert!((top[1] - top[2]).abs() < 1e-3 && (bottom[1] - bottom[2]).abs() < 1e-3, "the channel is upright");
+
+    let exact = dir.path().join("exact.exr");
+    let output = common::binary()
+        .args(["reference"])
+        .arg(&preset)
+        .args(["--pass", "image", "--json", "-o"])
+        .arg(&exact)
+        .args(clock)
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the rgba32float buffer against f64: {figures}");
+}
+
+const BUFFER_A: &str = "// Itself from the last frame, plus the texel's height (y up).
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(texelFetch(iChannel0, ivec2(fragCoord), 0).r + fragCoord.y, 0.0, 0.0, 1.0);
+}
+";
+const BUFFER_B: &str = "// This frame's A, sampled, plus itself from the last frame.
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec2 uv = fragCoord / iResolution.xy;
+    fragColor = vec4(texture(iChannel0, uv).r + texture(iChannel1, uv).r, 0.0, 0.0, 1.0);
+}
+";
+const IMAGE: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(texelFetch(iChannel0, ivec2(fragCoord), 0).r, texelFetch(iChannel1, ivec2(fragCoord), 0).r, 0.0, 1.0);
+}
+";
+
+#[test]
+fn buffers_feed_each_other_in_the_sites_order() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for (name, text) in [("a.glsl", BUFFER_A), ("b.glsl", BUFFER_B), ("image.glsl", IMAGE)] {
+        write(dir.path(), name, text);
+    }
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "f", size: (8, 6), passes: [
+            (name: "buffer_a", shadertoy: "a.glsl", inputs: ["buffer_a@prev"]),
+            (name: "buffer_b", shadertoy: "b.glsl", inputs: ["buffer_a", "buffer_b@prev"]),
+            (name: "image", shadertoy: "image.glsl", inputs: ["buffer_a", "buffer_b"])], output: "image")"#,
+    )
+    .expect("writes");
+    let frames = 5;
+    let image = render(&preset, &["--frames", &frames.to_string()]);
+    for row in 0..6 {
+        // After n frames A = n·y, and B, which reads this frame's A, is Σ k·y for k = 1 … n.
+        let y = 6.0 - row as f32 - 0.5;
+        let (a, b) = (frames as f32 * y, (1..=frames).map(|k| k as f32 * y).sum::<f32>());
+        let texel = image.texel(3, row);
+        // B samples A filtered at texel centres: exact but for rounding.
+        assert!(texel[0] == a && (texel[1] - b).abs() <= 1e-5 * b, "row {row} (y = {y}): {texel:?} against {a}, {b}");
+    }
+}
+
+/// The site's JSON for a shader with Common code, two buffers and an Image
+/// pass, the buffers listed after the image as the site's export lists them.
+const SITE_JSON: &str = r#"{"Shader": {"ver": "0.1", "info": {"name": "Two buffers", "username": "shaderlab"},
+  "renderpass": [
+    {"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(p), 0).r, texelFetch(iChannel1, ivec2(p), 0).r, 0.0, 1.0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": "257", "sampler": {"filter": "linear", "wrap": "clamp", "vflip": "true"}},
+                {"channel": 1, "ctype": "buffer", "id": "258", "sampler": {"filter": "nearest", "wrap": "clamp", "vflip": "true"}}],
+     "outputs": [{"id": "37", "channel": 0}]},
+    {"type": "buffer", "name": "Buffer B", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(p), 0).r + texelFetch(iChannel1, ivec2(p), 0).r, 0.0, 0.0, 1.0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": "257"}, {"channel": 1, "ctype": "buffer", "id": "258"}],
+     "outputs": [{"id": "258", "channel": 0}]},
+    {"type": "common", "name": "Common", "code": "float step_of(float x) {\n    return x + 1.0;\n}\n", "inputs": [], "outputs": []},
+    {"type": "buffer", "name": "Buffer A", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(step_of(texelFetch(iChannel0, ivec2(p), 0).r), 0.0, 0.0, 1.0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": "257"}],
+     "outputs": [{"id": "257", "channel": 0}]}
+  ]}}"#;
+
+#[test]
+fn an_import_of_the_sites_json_renders_in_the_sites_order() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "shader.json", SITE_JSON);
+    let folder = dir.path().join("imported");
+    let output = common::binary()
+        .arg("import")
+        .arg(dir.path().join("shader.json"))
+        .arg("-o")
+        .arg(&folder)
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("filter nearest"), "the sampler it cannot keep is named");
+    let preset = std::fs::read_to_string(folder.join("preset.ron")).expect("a preset");
+    assert!(preset.contains(r#"common: "common.glsl""#), "{preset}");
+    // Buffer A reads itself from the last frame; B reads A from this frame and itself from the last.
+    assert!(preset.contains(r#""buffer_a@prev""#) && preset.contains(r#""buffer_b@prev""#), "{preset}");
+    let image = render(&folder.join("preset.ron"), &["--frames", "3", "--size", "4x4"]);
+    // A counts frames: 1, 2, 3; B sums this frame's A onto itself: 1, 3, 6.
+    assert_eq!((image.texel(1, 1)[0], image.texel(1, 1)[1]), (3.0, 6.0));
+}
+
+#[test]
+fn a_hostile_json_is_refused_case_by_case_with_nothing_written() {
+    let corpus = common::project("tests/shadertoy_hostile");
+    let mut files: Vec<_> = std::fs::read_dir(&corpus).expect("the corpus").map(|e| e.expect("entry").path()).collect();
+    files.sort();
+    let dir = tempfile::tempdir().expect("temp dir");
+    // Two made here: code of megabytes, and bytes that are not UTF-8.
+    let long =
+        SITE_JSON.replace("float step_of(float x)", &format!("// {}\\nfloat step_of(float x)", "x".repeat(600 * 1024)));
+    write(dir.path(), "code_too_long.json", &long.replace(r#"{"Shader""#, r#"{"expect": "more than the", "Shader""#));
+    std::fs::write(dir.path().join("not_utf8.json"), b"{\"expect\": \"not UTF-8\", \"x\": \"\xff\xfe\"}")
+        .expect("writes");
+    files.extend([dir.path().join("code_too_long.json"), dir.path().join("not_utf8.json")]);
+    assert!(files.len() >= 15, "{} hostile files", files.len());
+    let out = tempfile::tempdir().expect("temp dir");
+    for file in files {
+        let bytes = std::fs::read(&file).expect("reads");
+        let text = String::from_utf8_lossy(&bytes);
+        let expect =
+            text.split("\"expect\": \"").nth(1).and_then(|rest| rest.split('"').next()).expect("an expect field");
+        let target = out.path().join("imported");
+        let output = common::binary().arg("import").arg(&file).arg("-o").arg(&target).output().expect("runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{} was imported", file.display());
+        assert!(stderr.starts_with("error: ") && stderr.contains(expect), "{}: {stderr}", file.display());
+        assert!(
+            std::fs::read_dir(out.path()).expect("lists").next().is_none(),
+            "{}: something was written",
+            file.display()
+        );
+    }
+}
+
+#[test]
+fn a_shadertoy_pass_is_debugged_at_the_authors_lines_with_its_first_fault() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "common.glsl", "// Shared.\nfloat shade(float x)\n{\n    return sqrt(x - 0.5);\n}\n");
+    write(
+        dir.path(),
+        "image.glsl",
+        "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    float x = fragCoord.x / iResolution.x;\n    fragColor = vec4(shade(x), x, 0.0, 1.0);\n}\n",
+    );
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "d", size: (16, 8), common: "common.glsl", passes: [(name: "image", shadertoy: "image.glsl")], output: "image")"#,
+    )
+    .expect("writes");
+    let output = common::binary()
+        .arg("debug")
+        .arg(&preset)
+        .args(["--pass", "image", "--pixel", "2,3", "--json"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let trace = report["trace"].as_array().expect("a trace");
+    let at = |name: &str| {
+        trace.iter().find(|step| step["name"] == name).map(|step| (step["file"].clone(), step["line"].clone()))
+    };
+    let (file, line) = at("x").expect("x is traced");
+    assert!(file.as_str().is_some_and(|f| f.ends_with("image.glsl")) && line == 3, "{report}");
+    let fault = &report["first_fault"];
+    assert_eq!(fault["line"], 4, "sqrt of a negative in common.glsl's line 4: {report}");
+    assert!(trace.iter().any(|step| step["file"].as_str().is_some_and(|f| f.ends_with("common.glsl"))), "{report}");
+}
+
+/// No Shadertoy input panicking naga 30's GLSL frontend is known (see the
+/// issue's notes): a broken one is an error at the author's line, in
+/// `check` and `render` alike, and the pass's file is named.
+#[test]
+fn a_broken_shadertoy_shader_is_an_error_at_the_authors_line() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(
+        dir.path(),
+        "broken.glsl",
+        "// The mix has a void argument.\nvoid nothing() {}\nvoid mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    vec2 uv = fragCoord / iResolution.xy;\n    fragColor = vec4(mix(vec3(uv, 0.0), nothing(), 0.5), 1.0);\n}\n",
+    );
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "p", passes: [(name: "image", shadertoy: "broken.glsl")], output: "image")"#,
+    )
+    .expect("writes");
+    for command in ["check", "render"] {
+        let mut run = common::binary();
+        run.arg(command).arg(&preset);
+        if command == "render" {
+            run.arg("-o").arg(dir.path().join("out.png"));
+        }
+        let output = run.output().expect("runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success() && stderr.contains("broken.glsl:6:"), "{command}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{command}: {stderr}");
+    }
+}
