@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, debug, diff, export, import, reference, render, stress, watch};
+use shaderlab::commands::{bench, check, debug, diff, export, import, record, reference, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::JobOptions;
 
@@ -162,6 +162,25 @@ enum Command {
     Check {
         #[arg(required = true)]
         paths: Vec<PathBuf>,
+    },
+    /// A clip of the preset's output: OUT.gif, OUT.mp4 (through ffmpeg) or a
+    /// folder of numbered PNGs; frame i at i / fps seconds.
+    Record {
+        preset: PathBuf,
+        #[arg(short, long, value_name = "OUT.gif|OUT.mp4|DIR")]
+        output: PathBuf,
+        /// How many frames.
+        #[arg(long, value_name = "N", default_value_t = 60)]
+        frames: u32,
+        /// Frames a second.
+        #[arg(long, value_name = "F", default_value_t = 30.0)]
+        fps: f32,
+        /// Output size, WIDTHxHEIGHT.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+        /// The date the Frame carries (iDate), UTC: YYYY-MM-DDTHH:MM:SS (default: now).
+        #[arg(long, value_name = "YYYY-MM-DDTHH:MM:SS", value_parser = parse_date)]
+        date: Option<[f32; 4]>,
     },
     /// A Shadertoy shader (FILE.glsl, one Image pass) or the site's JSON (all
     /// its passes) as a preset folder: DIR/preset.ron.
@@ -401,6 +420,12 @@ fn main() -> ExitCode {
         }
         Some(Command::Stress { json }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| stress::run(&gpu, json))
+        }
+        Some(Command::Record { preset, output, frames, fps, size, date }) => {
+            GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
+                let options = JobOptions { size, date, ..Default::default() };
+                record::run(&gpu, &preset, (&output, frames, fps), &options)
+            })
         }
         Some(Command::Export { preset, dir, size }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {

@@ -49,6 +49,29 @@ pub fn open_dialog(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
     }
 }
 
+/// Asks for a Shadertoy shader (a `.glsl`, or the site's JSON) and for the
+/// folder to import it into (a new folder named after it there), imports it
+/// and opens the preset (once unsaved changes are settled); what the import
+/// could not keep goes to the log.
+pub fn shadertoy_dialog(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
+    let Some(file) = rfd::FileDialog::new().add_filter("Shadertoy shader or JSON", &["glsl", "json"]).pick_file()
+    else {
+        return;
+    };
+    let Some(parent) = rfd::FileDialog::new().set_title("Import into a new folder in…").pick_folder() else { return };
+    let stem = file.file_stem().map_or("shadertoy".into(), |stem| stem.to_string_lossy().into_owned());
+    match crate::job::import(&file, &parent.join(stem)) {
+        Ok(imported) => {
+            for warning in &imported.warnings {
+                workbench.error(format!("import: {warning}"), None);
+            }
+            remember(recent, imported.preset.clone());
+            request_open(workbench, imported.preset);
+        }
+        Err(error) => workbench.error(error.to_string(), None),
+    }
+}
+
 /// Asks for a folder and exports to it.
 pub fn export_dialog(workbench: &mut Workbench) {
     if let Some(dir) = rfd::FileDialog::new().pick_folder()
@@ -113,6 +136,10 @@ pub fn toolbar(
         }
         if ui.button("Export…").clicked() {
             export_dialog(workbench);
+        }
+        if ui.button("From Shadertoy…").on_hover_text("Import a Shadertoy shader (.glsl) or the site's JSON").clicked()
+        {
+            shadertoy_dialog(workbench, recent);
         }
         ui.separator();
         if ui.add_enabled(workbench.history.can_undo(), egui::Button::new("Undo")).on_hover_text("Ctrl+Z").clicked() {

@@ -7,6 +7,7 @@ pub mod debug;
 pub mod diff;
 pub mod export;
 pub mod import;
+pub mod record;
 pub mod reference;
 pub mod render;
 pub mod stress;

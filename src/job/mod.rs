@@ -9,6 +9,7 @@ mod debug;
 mod export;
 mod import;
 mod outputs;
+mod record;
 mod staging;
 
 use std::collections::BTreeMap;
@@ -19,6 +20,7 @@ pub use debug::{PixelReport, ReferenceReport, debug_error, debug_pixel, fragment
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
 pub use import::{Imported, import};
 pub use outputs::{write_outputs, write_outputs_telling};
+pub use record::{ClipKind, record};
 
 use crate::effect::expand;
 use crate::gpu::GpuContext;
@@ -62,14 +64,24 @@ impl JobOptions {
 }
 
 /// Renders `options.frames` frames (the first is the renderer's own time),
-/// returning the last's report.
+/// returning the last's report. Where no pass reads a previous frame, the
+/// frames before the last leave nothing behind, so only the last is
+/// rendered, at its time and frame counter.
 pub fn render_frames(
     gpu: &GpuContext,
     renderer: &mut Renderer,
     options: &JobOptions,
 ) -> Result<crate::graph::FrameReport, JobError> {
+    let last = options.frames.max(1) - 1;
+    let remembers = renderer.plan().history.iter().any(|&kept| kept);
+    if !remembers {
+        for index in 1..=last {
+            renderer.advance_frame(options.frame_time(index));
+        }
+        return Ok(renderer.render(gpu)?);
+    }
     let mut report = renderer.render(gpu)?;
-    for index in 1..options.frames.max(1) {
+    for index in 1..=last {
         renderer.advance_frame(options.frame_time(index));
         report = renderer.render(gpu)?;
     }

@@ -1,0 +1,47 @@
+//! Shadertoy's `iMouse` in the editor: a drag over the viewport (through
+//! kittest's pointer events, as a user's) gives the site's values — xy where
+//! the button is, zw where it went down, z positive while down, w positive
+//! only on the frame it went down, y up — and after the release z turns
+//! negative while xy stay where the drag ended.
+
+use crate::editor::editor;
+
+/// iMouse over the pass's size, written to every texel.
+const MOUSE: &str =
+    "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = iMouse / iResolution.xyxy;\n}\n";
+
+#[test]
+fn a_drag_over_the_viewport_is_imouse_with_the_sites_signs() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("mouse.glsl"), MOUSE).expect("writes");
+    let preset = dir.path().join("mouse.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "m", size: (64, 64), passes: [(name: "image", shadertoy: "mouse.glsl")], output: "image")"#,
+    )
+    .expect("writes");
+    let mut harness = editor(&preset);
+    let rect = harness.state().viewport.picture_rect.expect("the picture is shown");
+    let at = |u: f32, v: f32| rect.min + egui::vec2(u * rect.width(), v * rect.height());
+    let mouse = |harness: &mut egui_kittest::Harness<'_, shaderlab::app::EditorApp>| {
+        harness.run_steps(3);
+        harness.state_mut().workbench.texel("image", 5, 5).expect("the image's texel")
+    };
+
+    harness.drag_at(at(0.25, 0.25));
+    let pressed = mouse(&mut harness);
+    // Pressed a quarter in from the top-left: y up is three quarters.
+    let near = |value: f32, want: f32| (value - want).abs() < 0.03;
+    assert!(near(pressed[0], 0.25) && near(pressed[1], 0.75), "xy where the button went down: {pressed:?}");
+    assert!(near(pressed[2], 0.25) && near(pressed[3], 0.75), "zw the click, w positive on its frame: {pressed:?}");
+
+    harness.hover_at(at(0.75, 0.5));
+    let dragged = mouse(&mut harness);
+    assert!(near(dragged[0], 0.75) && near(dragged[1], 0.5), "xy follows the drag: {dragged:?}");
+    assert!(near(dragged[2], 0.25) && near(dragged[3], -0.75), "zw the click, w negative after its frame: {dragged:?}");
+
+    harness.drop_at(at(0.75, 0.5));
+    let released = mouse(&mut harness);
+    assert!(near(released[0], 0.75) && near(released[1], 0.5), "xy stay where the drag ended: {released:?}");
+    assert!(near(released[2], -0.25), "z negative once released: {released:?}");
+}
