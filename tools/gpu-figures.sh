@@ -8,7 +8,10 @@
 #     and in a real window beside egui's demo (tools/editor-frames.sh);
 #   - the stress suite;
 #   - the out-of-memory probe (textures allocated until wgpu refuses one,
-#     then the editor's and `render`'s refusal of a larger size).
+#     then the editor's and `render`'s refusal of a larger size);
+#   - the GPU time of each shared Shadertoy shader and of presets/shadertoy.ron
+#     at 1280x720 (no Python: the comparison with OpenGL and wgpu-shadertoy is
+#     tools/shadertoy-corpus.sh's, which installs what it needs).
 #
 # Usage: tools/gpu-figures.sh [--quick] [-o REPORT.md]
 #   --quick  small sizes (320x180, 640x360), 3 frames, the probe capped at
@@ -120,12 +123,35 @@ if [ -n "$oom_bench" ]; then
 else
     echo -e "\n## Out-of-memory probe\n\nskipped: no probe binary (build it with cargo, or set OOM_BENCH_BIN)" >>"$report"
 fi
-{
-    echo
-    echo "## Shadertoy corpus"
-    echo
-    echo "Not measured: shaderlab has no Shadertoy passes yet (issue #28)."
-} >>"$report"
+# shadertoy_times SIZE: GPU time of each shared Shadertoy JSON (imported) and
+# of the bundled example at SIZE, t = 1 s, from the passes' timestamps.
+shadertoy_times() {
+    local size=$1 dir="$scratch/shadertoy" name out ms
+    mkdir -p "$dir"
+    cp -r "$shared_shadertoy/textures" "$dir/" 2>/dev/null
+    for json in "$shared_shadertoy"/json/*.json presets/shadertoy.ron; do
+        name=$(basename "$json" | sed 's/\.[a-z]*$//')
+        local preset="$json"
+        if [[ $json == *.json ]]; then
+            cp "$json" "$dir/"
+            "$shaderlab" import "$dir/$name.json" -o "$dir/$name" >/dev/null 2>&1 || { echo "$name: not imported"; continue; }
+            preset="$dir/$name/preset.ron"
+        fi
+        if out=$("$shaderlab" render "$preset" -o "$dir/$name.png" --size "$size" --time 1 --json 2>/dev/null); then
+            ms=$(echo "$out" | grep -o '"ms":[0-9.]*' | cut -d: -f2 | awk '{s += $1} END {printf "%.2f", s}')
+            echo "$name: $ms ms ($(awk -v ms="$ms" 'BEGIN {if (ms > 0) printf "%.1f", 1000 / ms; else print "?"}') frames/s)"
+        else
+            echo "$name: does not render"
+        fi
+    done
+}
+shared_shadertoy="../shared/shadertoy"
+if [ -d "$shared_shadertoy/json" ]; then
+    if ((quick)); then shadertoy_size=320x180; else shadertoy_size=1280x720; fi
+    section "Shadertoy sample, GPU time at $shadertoy_size" shadertoy_times "$shadertoy_size"
+else
+    echo -e "\n## Shadertoy sample\n\nskipped: $shared_shadertoy/json is not beside this checkout" >>"$report"
+fi
 
 echo "report: $report ($failures section(s) failed)" >&2
 ((failures == 0))
