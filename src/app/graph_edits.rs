@@ -3,8 +3,6 @@
 //! leave the graph inconsistent with the reason. The workbench applies one to
 //! a copy, rebuilds, and keeps the result only if it builds.
 
-use std::collections::BTreeMap;
-
 use crate::preset::{PassDesc, Preset};
 
 /// Why an edit was refused.
@@ -94,19 +92,10 @@ pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) ->
     preset.passes.insert(
         at,
         PassDesc {
-            name: name.to_string(),
-            scene: None,
-            vertex: None,
-            shadertoy: None,
-            filter: Some(shader.to_string()),
             image: None,
-            compute: None,
-            effect: None,
+            filter: Some(shader.to_string()),
             inputs: vec![input.to_string()],
-            params: BTreeMap::new(),
-            enabled: true,
-            format: Default::default(),
-            scale: 1.0,
+            ..PassDesc::image_of(name, "")
         },
     );
     Ok(())

@@ -40,6 +40,8 @@ pub struct BoundTexture {
     pub texels: Vec<[f32; 4]>,
     /// Sampled with the engine's linear sampler (else nearest).
     pub linear: bool,
+    /// Sampled repeating outside 0…1 (else clamped to the edge).
+    pub repeat: bool,
 }
 
 /// How a block ended.

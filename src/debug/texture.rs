@@ -1,5 +1,5 @@
 //! Textures as the pass read them: `textureLoad` exact, `textureSample*`
-//! with the bound sampler's rules (linear or nearest, clamp to edge, texel
+//! with the bound sampler's rules (linear or nearest, clamp to edge or repeat, texel
 //! centres at half-integers, level 0) computed once in f64 from the exact
 //! coordinate and once in f32 from the GPU's, and `textureDimensions`.
 
@@ -9,10 +9,16 @@ use super::value::{Lanes, Num, Scalar, Value};
 use naga::Expression as E;
 
 impl BoundTexture {
+    /// The texel a sample reads at (x, y): the edge's where it clamps, the
+    /// texture's again where it repeats.
     fn texel(&self, x: i64, y: i64) -> [f32; 4] {
-        let x = x.clamp(0, i64::from(self.width) - 1) as usize;
-        let y = y.clamp(0, i64::from(self.height) - 1) as usize;
-        self.texels[y * self.width as usize + x]
+        let (width, height) = (i64::from(self.width), i64::from(self.height));
+        let (x, y) = if self.repeat {
+            (x.rem_euclid(width), y.rem_euclid(height))
+        } else {
+            (x.clamp(0, width - 1), y.clamp(0, height - 1))
+        };
+        self.texels[y as usize * self.width as usize + x as usize]
     }
 
     /// The filtered value at texture coordinate (u, v) in f64.

@@ -50,7 +50,7 @@ impl ComputePass {
         let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
-            let (inputs_layout, inputs_group) = inputs_group(device, shared, inputs);
+            let (inputs_layout, inputs_group) = inputs_group(device, shared, inputs, build.samplers);
             let output_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("output"),
                 entries: &[wgpu::BindGroupLayoutEntry {

@@ -27,7 +27,7 @@ impl FilterPass {
         let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
-            let (inputs_layout, inputs_group) = inputs_group(device, shared, inputs);
+            let (inputs_layout, inputs_group) = inputs_group(device, shared, inputs, build.samplers);
             let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(pass),
                 bind_group_layouts: &[Some(&shared.uniform), Some(&shared.uniform), Some(&inputs_layout)],

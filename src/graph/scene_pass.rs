@@ -52,7 +52,7 @@ impl ScenePass {
     /// Builds the pass from its compiled shader: its pipelines for `values`,
     /// its ramp (where the shader reads one) and its uniforms.
     pub fn new(build: &PassBuild, shader: CompiledShader) -> Result<Self, GraphError> {
-        let PassBuild { gpu, shared, name: pass, values, target } = *build;
+        let PassBuild { gpu, shared, name: pass, values, target, .. } = *build;
         let CompiledShader { module, checked } = shader;
         let uniforms = build.uniforms(checked.layout)?;
         let ramp_levels = uniforms.layout.ramp_levels(values);

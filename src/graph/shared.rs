@@ -6,6 +6,7 @@ use super::GraphError;
 use super::rows::TargetBand;
 use super::target::Target;
 use crate::gpu::GpuContext;
+use crate::preset::{InputSampler, SamplerFilter, SamplerWrap};
 
 /// The depth format of scene passes.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -59,6 +60,8 @@ pub(super) struct SharedLayouts {
     pub uniform: wgpu::BindGroupLayout,
     pub linear: wgpu::Sampler,
     pub nearest: wgpu::Sampler,
+    pub linear_repeat: wgpu::Sampler,
+    pub nearest_repeat: wgpu::Sampler,
     pub fullscreen: wgpu::ShaderModule,
     /// Whether rgba32float textures may be sampled linearly on this device.
     pub float32_filterable: bool,
@@ -89,6 +92,20 @@ impl SharedLayouts {
             }),
             nearest: device
                 .create_sampler(&wgpu::SamplerDescriptor { label: Some("nearest clamp"), ..Default::default() }),
+            linear_repeat: device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some("linear repeat"),
+                address_mode_u: wgpu::AddressMode::Repeat,
+                address_mode_v: wgpu::AddressMode::Repeat,
+                mag_filter: wgpu::FilterMode::Linear,
+                min_filter: wgpu::FilterMode::Linear,
+                ..Default::default()
+            }),
+            nearest_repeat: device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some("nearest repeat"),
+                address_mode_u: wgpu::AddressMode::Repeat,
+                address_mode_v: wgpu::AddressMode::Repeat,
+                ..Default::default()
+            }),
             fullscreen: device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("fullscreen.wgsl"),
                 source: wgpu::ShaderSource::Wgsl(fullscreen_source.into()),
@@ -101,14 +118,28 @@ impl SharedLayouts {
     pub fn filterable(&self, format: wgpu::TextureFormat) -> bool {
         format != wgpu::TextureFormat::Rgba32Float || self.float32_filterable
     }
+
+    /// The sampler an input of `format` is read with as `sampler` asks:
+    /// nearest where asked or where the format does not filter.
+    pub fn sampler(&self, format: wgpu::TextureFormat, sampler: InputSampler) -> &wgpu::Sampler {
+        let linear = self.filterable(format) && sampler.filter == SamplerFilter::Linear;
+        match (linear, sampler.wrap) {
+            (true, SamplerWrap::Clamp) => &self.linear,
+            (false, SamplerWrap::Clamp) => &self.nearest,
+            (true, SamplerWrap::Repeat) => &self.linear_repeat,
+            (false, SamplerWrap::Repeat) => &self.nearest_repeat,
+        }
+    }
 }
 
 /// The group-2 layout and bind group of a pass reading `inputs`: input k's
-/// texture at binding 2k, its sampler (linear where the format filters) at 2k + 1.
+/// texture at binding 2k, its sampler (`samplers[k]`, linear only where the
+/// format filters) at 2k + 1.
 pub(super) fn inputs_group(
     device: &wgpu::Device,
     shared: &SharedLayouts,
     inputs: &[&Target],
+    samplers: &[InputSampler],
 ) -> (wgpu::BindGroupLayout, wgpu::BindGroup) {
     let entries: Vec<wgpu::BindGroupLayoutEntry> = inputs
         .iter()
@@ -124,7 +155,7 @@ pub(super) fn inputs_group(
         .iter()
         .enumerate()
         .flat_map(|(k, input)| {
-            let sampler = if shared.filterable(input.format) { &shared.linear } else { &shared.nearest };
+            let sampler = shared.sampler(input.format, samplers.get(k).copied().unwrap_or_default());
             [
                 wgpu::BindGroupEntry {
                     binding: 2 * k as u32,

@@ -42,6 +42,8 @@ pub(super) struct PassBuild<'a> {
     pub name: &'a str,
     pub values: &'a BTreeMap<String, ParamValue>,
     pub target: &'a Target,
+    /// How each input is sampled.
+    pub samplers: &'a [crate::preset::InputSampler],
 }
 
 impl PassBuild<'_> {
@@ -75,7 +77,7 @@ impl PassWork {
         };
         let compiled = compile(gpu, name, (shader, pass.vertex.as_deref(), common), base_dir, interface)?;
         let files = compiled.checked.files.clone();
-        let build = PassBuild { gpu, shared, name, values: &pass.params, target };
+        let build = PassBuild { gpu, shared, name, values: &pass.params, target, samplers: &pass.samplers };
         let work = match interface {
             PassInterface::Scene => PassWork::Scene(Box::new(ScenePass::new(&build, compiled)?)),
             PassInterface::Filter { .. } => PassWork::Filter(Box::new(FilterPass::new(&build, compiled, inputs)?)),

@@ -17,6 +17,7 @@ use crate::debug::{
 };
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{GraphError, Renderer};
+use crate::preset::{SamplerFilter, SamplerWrap};
 use crate::reference::{ErrorStats, Image64, capture_gbuffer, compare};
 use crate::scene::load_model;
 use crate::shader::{ShaderSource, load_pass_shader};
@@ -100,7 +101,13 @@ pub fn fragment_inputs(
         textures: capture
             .inputs
             .into_iter()
-            .map(|(data, linear)| BoundTexture { width: data.width, height: data.height, texels: data.texels, linear })
+            .map(|(data, sampler)| BoundTexture {
+                width: data.width,
+                height: data.height,
+                texels: data.texels,
+                linear: sampler.filter == SamplerFilter::Linear,
+                repeat: sampler.wrap == SamplerWrap::Repeat,
+            })
             .collect(),
         size: capture.size,
     };

@@ -20,7 +20,9 @@ use serde_json::Value;
 
 use super::JobError;
 use super::staging::staged;
-use crate::preset::{PassDesc, PassFormat, Preset, SceneSettings, save_preset};
+use crate::preset::{
+    InputSampler, PassDesc, PassFormat, Preset, SamplerFilter, SamplerWrap, SceneSettings, save_preset,
+};
 
 /// The most code one pass may have.
 const MAX_CODE_BYTES: usize = 512 * 1024;
@@ -177,6 +179,7 @@ fn write_preset(
         std::fs::write(staging.join(&shader), &pass.code).map_err(io(&staging.join(&shader)))?;
         let channels = crate::shader::shadertoy_channel_count(&[&pass.code]);
         let mut inputs: Vec<Option<String>> = vec![None; channels];
+        let mut samplers = vec![InputSampler::default(); channels];
         for input in pass.inputs.iter().filter(|input| input.channel < channels) {
             let place = format!("{}'s iChannel{}", pass.name, input.channel);
             let bound = match input.kind.as_str() {
@@ -200,7 +203,7 @@ fn write_preset(
                     ));
                 }
             };
-            note_sampler(&place, input, &mut imported.warnings);
+            samplers[input.channel] = site_sampler(&place, input, &mut imported.warnings);
             inputs[input.channel] = Some(bound);
         }
         let inputs = inputs
@@ -216,10 +219,14 @@ fn write_preset(
             })
             .collect::<Result<Vec<_>, _>>()?;
         imported.passes.push(name.clone());
+        if samplers.iter().all(|sampler| *sampler == InputSampler::default()) {
+            samplers.clear();
+        }
         preset_passes.push(PassDesc {
             shadertoy: Some(shader),
             format: PassFormat::Rgba32Float,
             inputs,
+            samplers,
             image: None,
             ..PassDesc::image_of(&name, "")
         });
@@ -291,21 +298,27 @@ fn texture_input(
     Ok(pass)
 }
 
-/// A warning for what of the site's sampler shaderlab does not keep: every
-/// channel is read filtered (linear), clamped to its edge, upright.
-fn note_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) {
+/// The channel's sampler as the site sets it (filter nearest or linear,
+/// wrap clamp or repeat), and a warning for what shaderlab does not keep:
+/// a mipmap filter is read linear from the one level, and a texture is read
+/// upright as the site's `vflip` (its default) gives it.
+fn site_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) -> InputSampler {
     let setting = |key: &str| input.sampler[key].as_str().map(str::to_string);
     let mut lost = Vec::new();
-    if let Some(filter) = setting("filter").filter(|filter| filter != "linear") {
-        lost.push(format!("filter {filter}"));
-    }
-    if let Some(wrap) = setting("wrap").filter(|wrap| wrap != "clamp") {
-        lost.push(format!("wrap {wrap}"));
-    }
+    let filter = match setting("filter").as_deref() {
+        Some("nearest") => SamplerFilter::Nearest,
+        Some("mipmap") => {
+            lost.push("filter mipmap (read linear from the one level)".to_string());
+            SamplerFilter::Linear
+        }
+        _ => SamplerFilter::Linear,
+    };
+    let wrap = if setting("wrap").as_deref() == Some("repeat") { SamplerWrap::Repeat } else { SamplerWrap::Clamp };
     if input.kind == "texture" && setting("vflip").is_some_and(|vflip| vflip == "false") {
-        lost.push("vflip false".to_string());
+        lost.push("vflip false (read upright)".to_string());
     }
     if !lost.is_empty() {
-        warnings.push(format!("{place}: read linear, clamped and upright; the JSON's {} is not kept", lost.join(", ")));
+        warnings.push(format!("{place}: the JSON's {} is not kept", lost.join(", ")));
     }
+    InputSampler { filter, wrap }
 }

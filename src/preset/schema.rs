@@ -95,6 +95,10 @@ pub struct PassDesc {
     /// The passes whose textures this one reads, in binding order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub inputs: Vec<String>,
+    /// How each input is sampled, in the same order (Shadertoy's per-channel
+    /// sampler); an input past the list's end is sampled linear and clamped.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub samplers: Vec<InputSampler>,
     /// Parameter values by name; a missing one takes the shader's default.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub params: BTreeMap<String, ParamValue>,
@@ -107,6 +111,30 @@ pub struct PassDesc {
     /// Size relative to the preset's size (0.5 = half resolution).
     #[serde(default = "full_scale", skip_serializing_if = "is_full_scale")]
     pub scale: f32,
+}
+
+/// How a pass samples one of its inputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InputSampler {
+    pub filter: SamplerFilter,
+    pub wrap: SamplerWrap,
+}
+
+/// Between texels: the bilinear mix (where the format filters), or the nearest texel.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum SamplerFilter {
+    #[default]
+    Linear,
+    Nearest,
+}
+
+/// Outside 0…1: the edge texel, or the texture again.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum SamplerWrap {
+    #[default]
+    Clamp,
+    Repeat,
 }
 
 fn enabled_by_default() -> bool {
@@ -183,11 +211,17 @@ impl PassDesc {
             compute: None,
             effect: None,
             inputs: Vec::new(),
+            samplers: Vec::new(),
             params: BTreeMap::new(),
             enabled: true,
             format: PassFormat::default(),
             scale: 1.0,
         }
+    }
+
+    /// How input `index` is sampled.
+    pub fn sampler_of(&self, index: usize) -> InputSampler {
+        self.samplers.get(index).copied().unwrap_or_default()
     }
 
     /// The format the pass's texture has: its `format`, except that a

@@ -73,6 +73,7 @@ pub fn cpu_filter_inputs(size: (u32, u32), texel: impl Fn(usize) -> [f32; 4]) ->
                 height: size.1,
                 texels: texels.clone(),
                 linear: true,
+                repeat: false,
             })
             .collect(),
         size,

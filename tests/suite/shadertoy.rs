@@ -135,7 +135,7 @@ fn buffers_feed_each_other_in_the_sites_order() {
 const SITE_JSON: &str = r#"{"Shader": {"ver": "0.1", "info": {"name": "Two buffers", "username": "shaderlab"},
   "renderpass": [
     {"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(p), 0).r, texelFetch(iChannel1, ivec2(p), 0).r, 0.0, 1.0); }",
-     "inputs": [{"channel": 0, "ctype": "buffer", "id": "257", "sampler": {"filter": "linear", "wrap": "clamp", "vflip": "true"}},
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": "257", "sampler": {"filter": "mipmap", "wrap": "clamp", "vflip": "true"}},
                 {"channel": 1, "ctype": "buffer", "id": "258", "sampler": {"filter": "nearest", "wrap": "clamp", "vflip": "true"}}],
      "outputs": [{"id": "37", "channel": 0}]},
     {"type": "buffer", "name": "Buffer B", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(p), 0).r + texelFetch(iChannel1, ivec2(p), 0).r, 0.0, 0.0, 1.0); }",
@@ -160,8 +160,9 @@ fn an_import_of_the_sites_json_renders_in_the_sites_order() {
         .output()
         .expect("runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    assert!(String::from_utf8_lossy(&output.stderr).contains("filter nearest"), "the sampler it cannot keep is named");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("filter mipmap"), "the sampler it cannot keep is named");
     let preset = std::fs::read_to_string(folder.join("preset.ron")).expect("a preset");
+    assert!(preset.contains("filter: Nearest"), "the sampler it keeps is written: {preset}");
     assert!(preset.contains(r#"common: "common.glsl""#), "{preset}");
     // Buffer A reads itself from the last frame; B reads A from this frame and itself from the last.
     assert!(preset.contains(r#""buffer_a@prev""#) && preset.contains(r#""buffer_b@prev""#), "{preset}");
@@ -265,4 +266,45 @@ fn a_broken_shadertoy_shader_is_an_error_at_the_authors_line() {
         assert!(!output.status.success() && stderr.contains("broken.glsl:6:"), "{command}: {stderr}");
         assert!(!stderr.contains("panicked"), "{command}: {stderr}");
     }
+}
+
+/// A channel read past its edge: repeated where its sampler says so.
+const REPEATED: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec2 uv = fragCoord / iResolution.xy;
+    fragColor = vec4(texture(iChannel0, uv + vec2(1.0, 0.0)).g, texture(iChannel0, uv).g, texture(iChannel1, uv + vec2(0.0, 0.5)).g, 1.0);
+}
+";
+
+#[test]
+fn a_channels_sampler_repeats_where_it_says_so_on_the_gpu_and_in_the_reference() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "gradient.glsl", GRADIENT);
+    write(dir.path(), "repeated.glsl", REPEATED);
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "r", size: (16, 16), passes: [
+            (name: "gradient", shadertoy: "gradient.glsl"),
+            (name: "image", shadertoy: "repeated.glsl", inputs: ["gradient", "gradient"],
+             samplers: [(wrap: Repeat), (filter: Nearest, wrap: Clamp)])], output: "image")"#,
+    )
+    .expect("writes");
+    let image = render(&preset, &[]);
+    for y in 0..16 {
+        let texel = image.texel(8, y);
+        assert!((texel[0] - texel[1]).abs() < 1e-5, "u + 1 repeats to u at row {y}: {texel:?}");
+    }
+    // Clamped, half a picture up reads the top row for the upper half.
+    assert!((image.texel(8, 2)[2] - 31.0 / 32.0).abs() < 1e-5, "{:?}", image.texel(8, 2));
+    let output = common::binary()
+        .arg("reference")
+        .arg(&preset)
+        .args(["--pass", "image", "--json", "-o"])
+        .arg(dir.path().join("exact.exr"))
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the reference repeats and clamps too: {figures}");
 }

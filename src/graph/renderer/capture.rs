@@ -6,7 +6,7 @@ use super::Renderer;
 use crate::gpu::{GpuContext, TextureData, read_texture};
 use crate::graph::work::PassWork;
 use crate::graph::{FrameUniform, GraphError, ramp_values};
-use crate::preset::{PassKind, input_pass};
+use crate::preset::{InputSampler, PassKind, SamplerFilter, input_pass};
 
 /// A filter or compute pass's inputs as the GPU saw them.
 #[derive(Clone, Debug)]
@@ -31,8 +31,9 @@ pub struct PassCapture {
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
-    /// Each input's texture and whether it was sampled linearly (else nearest).
-    pub inputs: Vec<(TextureData, bool)>,
+    /// Each input's texture and how it was sampled (linear only where its
+    /// format filters here).
+    pub inputs: Vec<(TextureData, InputSampler)>,
     /// The pass's own size.
     pub size: (u32, u32),
 }
@@ -60,7 +61,7 @@ impl Renderer {
         let params =
             uniforms.layout.pack(&pass.params).map_err(|error| GraphError::Param { pass: name.to_string(), error })?;
         let mut inputs = Vec::new();
-        for (input, &source) in pass.inputs.iter().zip(&self.inputs[index]) {
+        for (k, (input, &source)) in pass.inputs.iter().zip(&self.inputs[index]).enumerate() {
             if input_pass(input).1 {
                 return Err(GraphError::pass(name, format!("the debugger does not replay a previous frame ({input})")));
             }
@@ -68,7 +69,11 @@ impl Renderer {
                 .target
                 .as_ref()
                 .ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })?;
-            inputs.push((read_texture(gpu, &bound.texture)?, self.shared.filterable(bound.format)));
+            let mut sampler = pass.sampler_of(k);
+            if !self.shared.filterable(bound.format) {
+                sampler.filter = SamplerFilter::Nearest;
+            }
+            inputs.push((read_texture(gpu, &bound.texture)?, sampler));
         }
         // A scene pass's own resource: the ramp it generates, sampled nearest.
         if let Some(PassWork::Scene(work)) = &self.slots[index].work
@@ -77,7 +82,8 @@ impl Renderer {
         {
             let values = ramp_values(levels);
             let texels = values.iter().map(|&v| [v as f32, v as f32, v as f32, 1.0]).collect();
-            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, false));
+            let nearest = InputSampler { filter: SamplerFilter::Nearest, ..InputSampler::default() };
+            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest));
         }
         let frame =
             FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, 0.0).at(&self.moment);
