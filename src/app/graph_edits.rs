@@ -91,12 +91,7 @@ pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) ->
     let at = preset.passes.iter().position(|pass| pass.name == input).map_or(preset.passes.len(), |i| i + 1);
     preset.passes.insert(
         at,
-        PassDesc {
-            image: None,
-            filter: Some(shader.to_string()),
-            inputs: vec![input.to_string()],
-            ..PassDesc::image_of(name, "")
-        },
+        PassDesc { filter: Some(shader.to_string()), inputs: vec![input.to_string()], ..PassDesc::named(name) },
     );
     Ok(())
 }

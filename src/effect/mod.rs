@@ -109,7 +109,7 @@ fn filter(
     params: BTreeMap<String, ParamValue>,
     scale: f32,
 ) -> PassDesc {
-    PassDesc { image: None, filter: Some(shader.to_string()), inputs, params, scale, ..PassDesc::image_of(&name, "") }
+    PassDesc { filter: Some(shader.to_string()), inputs, params, scale, ..PassDesc::named(&name) }
 }
 
 /// The same as a compute pass.

@@ -227,8 +227,7 @@ fn write_preset(
             format: PassFormat::Rgba32Float,
             inputs,
             samplers,
-            image: None,
-            ..PassDesc::image_of(&name, "")
+            ..PassDesc::named(&name)
         });
     }
     for (texture, pass) in textures {

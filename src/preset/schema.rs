@@ -198,16 +198,16 @@ impl PassDesc {
         }
     }
 
-    /// An image pass `name` of the file at `path` (relative to the preset),
-    /// the rest as a preset that leaves it out has it.
-    pub fn image_of(name: &str, path: &str) -> Self {
+    /// A pass `name` with no kind yet (give it one), everything else as a
+    /// preset that leaves it out has it.
+    pub fn named(name: &str) -> Self {
         PassDesc {
             name: name.to_string(),
             scene: None,
             vertex: None,
             shadertoy: None,
             filter: None,
-            image: Some(path.to_string()),
+            image: None,
             compute: None,
             effect: None,
             inputs: Vec::new(),
@@ -217,6 +217,11 @@ impl PassDesc {
             format: PassFormat::default(),
             scale: 1.0,
         }
+    }
+
+    /// An image pass `name` of the file at `path` (relative to the preset).
+    pub fn image_of(name: &str, path: &str) -> Self {
+        PassDesc { image: Some(path.to_string()), ..PassDesc::named(name) }
     }
 
     /// How input `index` is sampled.
