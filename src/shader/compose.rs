@@ -173,6 +173,23 @@ impl ComposedShader {
         }
     }
 
+    /// Text the engine writes around the file `beside` (`what` it is for), as an engine segment.
+    pub(super) fn splice_generated(
+        &mut self,
+        text: String,
+        beside: &ShaderSource,
+        what: &str,
+    ) -> Result<(), Diagnostic> {
+        let generated = ShaderSource {
+            vertex: None,
+            common: None,
+            path: None,
+            display_name: format!("{} ({what})", beside.display_name),
+            text,
+        };
+        self.splice(&generated, true, &mut Vec::new())
+    }
+
     /// How many segments there are so far.
     pub(super) fn segments_len(&self) -> usize {
         self.segments.len()

@@ -57,14 +57,8 @@ impl ComposedShader {
         text: &str,
         wrapping: super::legacy_prelude::Wrapping,
     ) -> Result<(), Diagnostic> {
-        let generated = |text: String| ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: format!("{} (what shaderlab adds to run it as GLSL 4.50)", source.display_name),
-            text,
-        };
-        self.splice(&generated(wrapping.prelude), true, &mut Vec::new())?;
+        let what = "what shaderlab adds to run it as GLSL 4.50";
+        self.splice_generated(wrapping.prelude, source, what)?;
         if !self.text.ends_with('\n') {
             self.text.push('\n');
         }
@@ -73,6 +67,6 @@ impl ComposedShader {
         if !self.text.ends_with('\n') {
             self.text.push('\n');
         }
-        self.splice(&generated(wrapping.postlude), true, &mut Vec::new())
+        self.splice_generated(wrapping.postlude, source, what)
     }
 }

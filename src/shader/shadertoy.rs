@@ -243,21 +243,15 @@ impl ComposedShader {
         let mut texts = vec![root.text.as_str()];
         texts.extend(common.map(|common| common.text.as_str()));
         let channels = channel_count(&texts);
-        let generated = |text: String| ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: format!("{} (what shaderlab adds for Shadertoy's convention)", root.display_name),
-            text,
-        };
-        self.splice(&generated(prelude(channels)), true, &mut Vec::new())?;
+        let what = "what shaderlab adds for Shadertoy's convention";
+        self.splice_generated(prelude(channels), root, what)?;
         let translated = |source: &ShaderSource| rewrite_for_naga(&flip_channel_reads(&source.text));
         if let Some(common) = common {
             self.push_translated(common, &translated(common));
         }
         self.root_segment = Some(self.segments_len());
         self.push_translated(root, &translated(root));
-        self.splice(&generated(postlude()), true, &mut Vec::new())
+        self.splice_generated(postlude(), root, what)
     }
 }
 
