@@ -216,6 +216,23 @@ pub fn debug_report(args: &[&str], tolerance: f64) -> serde_json::Value {
     report
 }
 
+/// `shaderlab reference PRESET --pass PASS --json` with `extra` arguments,
+/// required to succeed: its figures (the exact evaluation goes to a
+/// temporary EXR).
+pub fn reference_report(preset: &Path, pass: &str, extra: &[&str]) -> serde_json::Value {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let output = binary()
+        .arg("reference")
+        .arg(preset)
+        .args(["--pass", pass, "--json", "-o"])
+        .arg(dir.path().join("exact.exr"))
+        .args(extra)
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    serde_json::from_slice(&output.stdout).expect("one JSON object")
+}
+
 /// `shaderlab export PRESET --dir DIR`, required to succeed.
 pub fn export(preset: &Path, dir: &Path) {
     let output = binary().arg("export").arg(preset).arg("--dir").arg(dir).output().expect("runs");

@@ -168,15 +168,7 @@ fn a_glsl_pass_is_debugged_at_glsl_lines_and_referenced() {
         "t is traced at line {threshold_line}: {report}"
     );
 
-    let dir = tempfile::tempdir().expect("temp dir");
-    let out = dir.path().join("r.exr");
-    let output = common::binary()
-        .args(["reference", "presets/glsl.ron", "--pass", "vignette", "-o", out.to_str().expect("utf-8")])
-        .args(["--size", "48x48", "--json"])
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let figures = common::reference_report(Path::new("presets/glsl.ron"), "vignette", &["--size", "48x48"]);
     assert!(figures["rel_rms"].as_f64().is_some_and(|e| e < 1e-3), "{figures}");
 }
 

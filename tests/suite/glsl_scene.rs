@@ -42,14 +42,7 @@ fn a_glsl_scene_pass_renders_as_its_wgsl_twin_and_is_debugged_at_its_own_lines()
         trace.iter().any(|step| step["name"] == "lobe" && step["line"].as_u64() == Some(lobe_line as u64)),
         "lobe is traced at phong.frag:{lobe_line}: {report}"
     );
-    let out = tempfile::tempdir().expect("temp dir");
-    let output = common::binary()
-        .args(["reference", "presets/glsl.ron", "--pass", "original", "--size", "48x48", "--json", "-o"])
-        .arg(out.path().join("r.exr"))
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let figures = common::reference_report(Path::new("presets/glsl.ron"), "original", &["--size", "48x48"]);
     assert!(figures["rel_rms"].as_f64().is_some_and(|e| e < 1e-3), "{figures}");
 }
 

@@ -70,17 +70,7 @@ fn every_uniform_has_the_sites_value_and_the_pass_equals_its_exact_evaluation() 
     assert!(top[2] > 0.95 && bottom[2] < 0.05, "uv.y rises upwards: top {top:?}, bottom {bottom:?}");
     assert!((top[1] - top[2]).abs() < 1e-3 && (bottom[1] - bottom[2]).abs() < 1e-3, "the channel is upright");
 
-    let exact = dir.path().join("exact.exr");
-    let output = common::binary()
-        .args(["reference"])
-        .arg(&preset)
-        .args(["--pass", "image", "--json", "-o"])
-        .arg(&exact)
-        .args(clock)
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let figures = common::reference_report(&preset, "image", &clock);
     assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the rgba32float buffer against f64: {figures}");
 }
 
@@ -297,14 +287,6 @@ fn a_channels_sampler_repeats_where_it_says_so_on_the_gpu_and_in_the_reference()
     }
     // Clamped, half a picture up reads the top row for the upper half.
     assert!((image.texel(8, 2)[2] - 31.0 / 32.0).abs() < 1e-5, "{:?}", image.texel(8, 2));
-    let output = common::binary()
-        .arg("reference")
-        .arg(&preset)
-        .args(["--pass", "image", "--json", "-o"])
-        .arg(dir.path().join("exact.exr"))
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let figures: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let figures = common::reference_report(&preset, "image", &[]);
     assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the reference repeats and clamps too: {figures}");
 }
