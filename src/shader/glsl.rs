@@ -17,6 +17,7 @@
 //! GLSL 1.10/1.20 (`legacy.rs`), which reaches this file as 4.50; 1.30 to
 //! 3.30 are refused with their version.
 
+use super::call_order::order_callees_first;
 use super::caught::catch_panic;
 use super::legacy::{Dialect, dialect};
 use super::merge::{merge_vertex_into, shifted};
@@ -155,6 +156,7 @@ fn parse_stage(
         }
     }
     repair_spans(&mut module);
+    order_callees_first(&mut module);
     Ok(module)
 }
 

@@ -31,6 +31,8 @@
 
 use std::fmt::Write as _;
 
+use super::glsl_text::{identifiers, without_comments};
+
 /// The dialect a GLSL file is written in, from its `#version` line.
 pub enum Dialect {
     /// `#version 450` (or later): naga takes it as it is.
@@ -125,62 +127,6 @@ enum Stages {
     Vertex,
     Fragment,
     Both,
-}
-
-/// `text` with its comments turned to spaces (newlines kept), so that every
-/// byte offset is the original's.
-fn without_comments(text: &str) -> String {
-    let bytes = text.as_bytes();
-    let mut out = String::with_capacity(text.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        let rest = &text[i..];
-        let end = if rest.starts_with("//") {
-            rest.find('\n').map_or(text.len(), |at| i + at)
-        } else if let Some(inside) = rest.strip_prefix("/*") {
-            inside.find("*/").map_or(text.len(), |at| i + 2 + at + 2)
-        } else {
-            let c = rest.chars().next().unwrap_or(' ');
-            out.push(c);
-            i += c.len_utf8();
-            continue;
-        };
-        // A space per byte, so that a character of several bytes keeps its width.
-        out.extend(text[i..end].bytes().map(|b| if b == b'\n' { '\n' } else { ' ' }));
-        i = end;
-    }
-    out
-}
-
-fn is_ident(c: char) -> bool {
-    c.is_ascii_alphanumeric() || c == '_'
-}
-
-/// Every identifier of `code` outside preprocessor lines, with its offset.
-fn identifiers(code: &str) -> Vec<(usize, &str)> {
-    let mut found = Vec::new();
-    let mut offset = 0;
-    for line in code.split_inclusive('\n') {
-        if !line.trim_start().starts_with('#') {
-            let mut chars = line.char_indices().peekable();
-            while let Some((at, c)) = chars.next() {
-                if c.is_ascii_alphabetic() || c == '_' {
-                    let mut end = at + 1;
-                    while let Some(&(next, c)) = chars.peek().filter(|(_, c)| is_ident(*c)) {
-                        end = next + c.len_utf8();
-                        chars.next();
-                    }
-                    found.push((offset + at, &line[at..end]));
-                } else if c.is_ascii_digit() {
-                    while chars.peek().is_some_and(|&(_, c)| is_ident(c) || c == '.') {
-                        chars.next();
-                    }
-                }
-            }
-        }
-        offset += line.len();
-    }
-    found
 }
 
 /// Reads what a legacy file of `stage` declares and uses, and makes its
@@ -462,7 +408,9 @@ pub fn copy_params(uniforms: &[LooseUniform]) -> String {
 pub fn restore_names(module: &mut naga::Module) {
     for (_, global) in module.global_variables.iter_mut() {
         let Some(name) = global.name.as_deref() else { continue };
-        if let Some(fixed) = name.strip_prefix("sl_").filter(|fixed| FIXED.iter().any(|(known, _)| known == fixed)) {
+        let known =
+            |fixed: &&str| FIXED.iter().any(|(known, _)| known == fixed) || *fixed == super::shadertoy::FRAG_COORD;
+        if let Some(fixed) = name.strip_prefix("sl_").filter(known) {
             global.name = Some(format!("gl_{fixed}"));
         }
     }

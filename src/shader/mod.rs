@@ -5,19 +5,23 @@
 //! reflecting their `Params` and what they declare about themselves.
 
 mod annotations;
+mod call_order;
 mod caught;
 mod check;
 mod compose;
 mod diagnostic;
 mod frame_check;
 mod glsl;
+mod glsl_text;
 mod interface;
 mod legacy;
 mod legacy_compose;
 mod legacy_prelude;
 mod merge;
+mod naga_rewrites;
 mod param_value;
 mod params;
+mod sampler_params;
 mod shadertoy;
 mod source;
 mod statements;

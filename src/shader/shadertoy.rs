@@ -18,6 +18,9 @@
 
 use std::fmt::Write as _;
 
+use super::glsl_text::{apply_edits, call_arguments, identifiers, without_comments};
+use super::naga_rewrites::rewrite_for_naga;
+use super::sampler_params::SamplerFunctions;
 use super::{ComposedShader, Diagnostic, ShaderSource};
 
 /// Whether `source` is a Shadertoy pass's file: a `.glsl` that defines `mainImage`.
@@ -50,102 +53,44 @@ pub fn channel_count(texts: &[&str]) -> usize {
 
 const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOffset", "texelFetch"];
 
-/// `text` with the coordinate of every channel read flipped (`sl_up`,
-/// `sl_up_texel`); the lines stay as they are.
+/// `text` with the coordinate of every texture read flipped (`sl_up`,
+/// `sl_up_texel`): every sampler a Shadertoy pass has is a channel, read
+/// through `iChannelN` or a function's `sampler2D` parameter. The lines
+/// stay as they are.
 pub fn flip_channel_reads(text: &str) -> String {
-    let bytes = text.as_bytes();
-    let mut out = String::with_capacity(text.len() + 64);
-    let mut copied = 0;
-    let mut at = 0;
-    while let Some(found) = text[at..].find("iChannel") {
-        let start = at + found;
-        at = start + "iChannel".len();
-        let Some(channel) = text[at..].chars().next().filter(char::is_ascii_digit) else { continue };
-        // The call this channel is the first argument of: `NAME ( iChannelK ,`.
-        let before = text[..start].trim_end();
-        let Some(call) = before.strip_suffix('(') else { continue };
-        let name_start = call.trim_end().rfind(|c: char| !(c.is_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
-        let name = call.trim_end()[name_start..].to_string();
-        if !SAMPLING.contains(&name.as_str()) {
+    let code = without_comments(text);
+    let mut edits = Vec::new();
+    for (at, name) in identifiers(&code) {
+        let open = at + name.len();
+        if !SAMPLING.contains(&name) || !code[open..].starts_with('(') {
             continue;
         }
-        let after = at + 1;
-        let Some(comma) = text[after..].find(|c: char| !c.is_whitespace()).filter(|&i| bytes[after + i] == b',') else {
-            continue;
-        };
-        let argument = after + comma + 1;
-        let argument = argument + (text[argument..].len() - text[argument..].trim_start().len());
-        let Some(end) = argument_end(text, argument) else { continue };
-        out.push_str(&text[copied..argument]);
-        let wrapped = &text[argument..end];
-        if name == "texelFetch" {
-            let _ = write!(out, "sl_up_texel{channel}({wrapped})");
+        let Some((arguments, _)) = call_arguments(&code, open) else { continue };
+        let [channel, coordinate, ..] = arguments.as_slice() else { continue };
+        let wrapped = &text[coordinate.clone()];
+        let flipped = if name == "texelFetch" {
+            format!("sl_up_texel({wrapped}, textureSize({}, 0))", &text[channel.clone()])
         } else {
-            let _ = write!(out, "sl_up({wrapped})");
-        }
-        copied = end;
-        at = end;
+            format!("sl_up({wrapped})")
+        };
+        edits.push((coordinate.clone(), flipped));
     }
-    out.push_str(&text[copied..]);
-    out
+    apply_edits(text, edits)
 }
 
-/// Valid GLSL ES that naga's GLSL frontend refuses, rewritten into what it
-/// takes (each rewrite keeps the lines, and is tested below):
-/// - `const in` on a parameter (naga: "Expected Void, Struct or a type,
-///   found In") becomes `in`, padded to the same width;
-/// - a compound assignment to a swizzle, `p.xz *= m;` (naga: "Can't lookup
-///   field on this type"), becomes `p.xz = p.xz * (m);`.
-pub fn rewrite_for_naga(text: &str) -> String {
-    let text = text.replace("const in ", "      in ");
-    let mut out = String::with_capacity(text.len() + 32);
-    let mut rest = text.as_str();
-    while let Some((before, target, operator, after)) = swizzle_assignment(rest) {
-        out.push_str(before);
-        let Some(end) = after.find(';') else { break };
-        let _ = write!(out, "{target} = {target} {operator} ({})", after[..end].trim());
-        rest = &after[end..];
-    }
-    out.push_str(rest);
-    out
-}
+/// The author's `gl_FragCoord`, y-down in wgpu, read as the site's y-up
+/// one: renamed to a variable of the same length that the prelude fills
+/// (its name restored in the IR, `legacy::restore_names`).
+pub const FRAG_COORD: &str = "FragCoord";
 
-/// The first `NAME.SWIZZLE OP= ` in `text`: what comes before it, the
-/// target, the operator and what follows the `=`.
-fn swizzle_assignment(text: &str) -> Option<(&str, &str, char, &str)> {
-    let mut from = 0;
-    while let Some(found) = text[from..].find("= ").map(|at| from + at) {
-        from = found + 2;
-        let head = text[..found].trim_end_matches(' ');
-        let Some(operator) = head.chars().next_back().filter(|c| matches!(c, '*' | '+' | '-' | '/')) else { continue };
-        let target_text = head[..head.len() - 1].trim_end();
-        let start = target_text.rfind(|c: char| !(c.is_alphanumeric() || c == '_' || c == '.')).map_or(0, |at| at + 1);
-        let target = &target_text[start..];
-        let Some((name, swizzle)) = target.split_once('.') else { continue };
-        let is_swizzle = (2..=4).contains(&swizzle.len())
-            && (swizzle.chars().all(|c| "xyzw".contains(c)) || swizzle.chars().all(|c| "rgba".contains(c)));
-        if !is_swizzle || name.is_empty() || name.contains('.') || name.starts_with(|c: char| c.is_ascii_digit()) {
-            continue;
-        }
-        return Some((&text[..start], target, operator, &text[found + 1..]));
-    }
-    None
-}
-
-/// Where the argument starting at `start` ends: the `,` or `)` at its own depth.
-fn argument_end(text: &str, start: usize) -> Option<usize> {
-    let mut depth = 0i32;
-    for (offset, c) in text[start..].char_indices() {
-        match c {
-            '(' | '[' => depth += 1,
-            ')' | ']' if depth == 0 => return Some(start + offset),
-            ')' | ']' => depth -= 1,
-            ',' if depth == 0 => return Some(start + offset),
-            ';' | '{' | '}' => return None,
-            _ => {}
-        }
-    }
-    None
+fn frag_coord_y_up(text: &str) -> String {
+    let code = without_comments(text);
+    let edits = identifiers(&code)
+        .into_iter()
+        .filter(|&(_, name)| name == "gl_FragCoord")
+        .map(|(at, _)| (at..at + 2, "sl".to_string()))
+        .collect();
+    apply_edits(text, edits)
 }
 
 /// The GLSL before a Shadertoy pass's code, for `channels` bound channels.
@@ -169,15 +114,17 @@ fn prelude(channels: usize) -> String {
          vec3 iChannelResolution[4];\n\
          float iChannelTime[4];\n\
          // shaderlab's textures are y-down, the site's y-up: reads are turned over.\n\
-         vec2 sl_up(vec2 uv) { return vec2(uv.x, 1.0 - uv.y); }\n",
+         vec2 sl_up(vec2 uv) { return vec2(uv.x, 1.0 - uv.y); }\n\
+         ivec2 sl_up_texel(ivec2 texel, ivec2 size) { return ivec2(texel.x, size.y - 1 - texel.y); }\n\
+         vec4 sl_FragCoord;\n",
     );
+    prelude.push_str(super::naga_rewrites::PRELUDE);
     for k in 0..channels {
         let _ = write!(
             prelude,
             "layout(set = 2, binding = {}) uniform texture2D sl_channel{k};\n\
              layout(set = 2, binding = {}) uniform sampler sl_channel{k}_sampler;\n\
-             #define iChannel{k} sampler2D(sl_channel{k}, sl_channel{k}_sampler)\n\
-             ivec2 sl_up_texel{k}(ivec2 texel) {{ return ivec2(texel.x, textureSize(iChannel{k}, 0).y - 1 - texel.y); }}\n",
+             #define iChannel{k} sampler2D(sl_channel{k}, sl_channel{k}_sampler)\n",
             2 * k,
             2 * k + 1
         );
@@ -215,7 +162,8 @@ fn prelude(channels: usize) -> String {
          \x20   click.y = frame.resolution.y - click.y;\n\
          \x20   iMouse = frame.click.w < 0.5 ? vec4(0.0)\n\
          \x20       : vec4(at, frame.pointer.z > 0.5 ? click.x : -click.x, frame.click.z > 0.5 ? click.y : -click.y);\n\
-         \x20   return vec2(gl_FragCoord.x, frame.resolution.y - gl_FragCoord.y);\n\
+         \x20   sl_FragCoord = vec4(gl_FragCoord.x, frame.resolution.y - gl_FragCoord.y, gl_FragCoord.zw);\n\
+         \x20   return sl_FragCoord.xy;\n\
          }}\n"
     );
     prelude
@@ -245,7 +193,10 @@ impl ComposedShader {
         let channels = channel_count(&texts);
         let what = "what shaderlab adds for Shadertoy's convention";
         self.splice_generated(prelude(channels), root, what)?;
-        let translated = |source: &ShaderSource| rewrite_for_naga(&flip_channel_reads(&source.text));
+        let functions = SamplerFunctions::of(&texts);
+        let translated = |source: &ShaderSource| {
+            rewrite_for_naga(&functions.rewrite(&flip_channel_reads(&frag_coord_y_up(&source.text))))
+        };
         if let Some(common) = common {
             self.push_translated(common, &translated(common));
         }
@@ -265,22 +216,11 @@ mod tests {
         let flipped = flip_channel_reads(text);
         assert_eq!(
             flipped,
-            "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel1(ivec2(p)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
+            "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel(ivec2(p), textureSize(iChannel1, 0)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
         );
         assert_eq!(flipped.lines().count(), text.lines().count());
         assert_eq!(channel_count(&[text]), 2);
         assert_eq!(channel_count(&["iChannel2x iChannel3"]), 4);
         assert_eq!(channel_count(&["void mainImage() {}"]), 0);
-    }
-
-    #[test]
-    fn what_naga_refuses_is_rewritten_line_for_line() {
-        let text = "float f(const in float x) { return x; }\nvoid g() {\n    p.xz *= rot(a + b);\n    c.rgb += 0.5;\n    v.x *= 2.0;\n    q.xy /= 3.0; k -= 1.0;\n}\n";
-        let rewritten = rewrite_for_naga(text);
-        assert_eq!(
-            rewritten,
-            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n}\n"
-        );
-        assert_eq!(rewritten.lines().count(), text.lines().count());
     }
 }

@@ -33,6 +33,7 @@ mod reload;
 mod shadertoy;
 mod shadertoy_corpus;
 mod shadertoy_editor;
+mod shadertoy_rewrites;
 mod shading_reference;
 mod specialisation;
 mod stress;

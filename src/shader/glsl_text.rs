@@ -1,0 +1,154 @@
+//! Reading GLSL source as text, for the rewrites that run before naga's
+//! parser (the legacy dialect's translation, the Shadertoy workarounds):
+//! comments blanked with every offset kept, the identifiers outside
+//! preprocessor lines, and the arguments of a call.
+
+use std::ops::Range;
+
+/// `text` with its comments turned to spaces (newlines kept), so that every
+/// byte offset is the original's.
+pub(super) fn without_comments(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let rest = &text[i..];
+        let end = if rest.starts_with("//") {
+            rest.find('\n').map_or(text.len(), |at| i + at)
+        } else if let Some(inside) = rest.strip_prefix("/*") {
+            inside.find("*/").map_or(text.len(), |at| i + 2 + at + 2)
+        } else {
+            let c = rest.chars().next().unwrap_or(' ');
+            out.push(c);
+            i += c.len_utf8();
+            continue;
+        };
+        // A space per byte, so that a character of several bytes keeps its width.
+        out.extend(text[i..end].bytes().map(|b| if b == b'\n' { '\n' } else { ' ' }));
+        i = end;
+    }
+    out
+}
+
+pub(super) fn is_ident(c: char) -> bool {
+    c.is_ascii_alphanumeric() || c == '_'
+}
+
+/// Every identifier of `code` outside preprocessor lines, with its offset.
+pub(super) fn identifiers(code: &str) -> Vec<(usize, &str)> {
+    let mut found = Vec::new();
+    let mut offset = 0;
+    for line in code.split_inclusive('\n') {
+        if !line.trim_start().starts_with('#') {
+            let mut chars = line.char_indices().peekable();
+            while let Some((at, c)) = chars.next() {
+                if c.is_ascii_alphabetic() || c == '_' {
+                    let mut end = at + 1;
+                    while let Some(&(next, c)) = chars.peek().filter(|(_, c)| is_ident(*c)) {
+                        end = next + c.len_utf8();
+                        chars.next();
+                    }
+                    found.push((offset + at, &line[at..end]));
+                } else if c.is_ascii_digit() {
+                    while chars.peek().is_some_and(|&(_, c)| is_ident(c) || c == '.') {
+                        chars.next();
+                    }
+                }
+            }
+        }
+        offset += line.len();
+    }
+    found
+}
+
+/// The byte ranges of the arguments of the call whose `(` is at `open` in
+/// `code` (comments already blanked), each trimmed, and the offset of its
+/// `)`; `None` where the call does not close.
+pub(super) fn call_arguments(code: &str, open: usize) -> Option<(Vec<Range<usize>>, usize)> {
+    let mut arguments = Vec::new();
+    let mut depth = 0i32;
+    let mut start = open + 1;
+    for (offset, c) in code[open + 1..].char_indices() {
+        let at = open + 1 + offset;
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' if depth == 0 => {
+                if !code[start..at].trim().is_empty() || !arguments.is_empty() {
+                    arguments.push(trimmed(code, start..at));
+                }
+                return Some((arguments, at));
+            }
+            ')' | ']' | '}' => depth -= 1,
+            ',' if depth == 0 => {
+                arguments.push(trimmed(code, start..at));
+                start = at + 1;
+            }
+            ';' if depth == 0 => return None,
+            _ => {}
+        }
+    }
+    None
+}
+
+/// `range` of `code` without the white space at its ends.
+fn trimmed(code: &str, range: Range<usize>) -> Range<usize> {
+    let text = &code[range.clone()];
+    let start = range.start + (text.len() - text.trim_start().len());
+    start..(range.end - (text.len() - text.trim_end().len())).max(start)
+}
+
+/// The offset of the bracket that closes the one at `open`.
+pub(super) fn matching_close(code: &str, open: usize) -> Option<usize> {
+    let mut depth = 0i32;
+    for (offset, c) in code[open..].char_indices() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(open + offset);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Applies `edits` (ranges of `text` and their replacements, none
+/// overlapping) to `text`.
+pub(super) fn apply_edits(text: &str, mut edits: Vec<(Range<usize>, String)>) -> String {
+    edits.sort_by_key(|(range, _)| range.start);
+    let mut out = String::with_capacity(text.len() + 64 * edits.len());
+    let mut copied = 0;
+    for (range, replacement) in edits {
+        if range.start < copied {
+            continue;
+        }
+        out.push_str(&text[copied..range.start]);
+        out.push_str(&replacement);
+        copied = range.end;
+    }
+    out.push_str(&text[copied..]);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comments_are_blanked_in_place_and_calls_split_at_their_own_depth() {
+        let text = "f(a, g(b, c) /* x, y */, d[1, 2]) // e\n";
+        let code = without_comments(text);
+        assert_eq!(code.len(), text.len());
+        assert!(!code.contains('x') && !code.contains('e'));
+        let (arguments, close) = call_arguments(&code, 1).expect("closes");
+        let texts: Vec<&str> = arguments.iter().map(|range| &code[range.clone()]).collect();
+        assert_eq!(texts, ["a", "g(b, c)", "d[1, 2]"]);
+        assert_eq!(close, text.find(") //").unwrap());
+        assert_eq!(matching_close(&code, 1), Some(close));
+        assert_eq!(call_arguments("f()", 1), Some((vec![], 2)));
+        assert_eq!(apply_edits("abcdef", vec![(4..5, "E".into()), (0..1, "AA".into())]), "AAbcdEf");
+    }
+}

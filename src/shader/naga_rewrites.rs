@@ -1,0 +1,288 @@
+//! Valid GLSL ES that naga's GLSL frontend refuses or reads wrongly,
+//! rewritten into what it takes before it parses a Shadertoy pass. Each
+//! rewrite keeps the author's lines (a changed line's later columns may
+//! move) and is tested below; the list is the one the README documents:
+//! - `const in` on a parameter (naga: "Expected Void, Struct or a type,
+//!   found In") becomes `in`, padded to the same width;
+//! - a compound assignment to a swizzle, `p.xz *= m;` (naga: "Can't lookup
+//!   field on this type"), becomes `p.xz = p.xz * (m);`;
+//! - a declaration whose declarator is an array followed by others,
+//!   `vec3 a[2], b;` (naga gives `b`, and every later one, `a`'s array
+//!   type), is split after the array: `vec3 a[2]; vec3 b;`;
+//! - an array declared without a size and sized by its initializer,
+//!   `float[] w = float[4](…)` or `float w[] = float[](1., 2.)` (naga: a
+//!   runtime-sized array, "Type flags … do not meet the required"), gets
+//!   the size: the constructor's, or its number of arguments;
+//! - `mat2` made of one vector, `mat2(v)` (naga: "Composing 0's component
+//!   type is not expected"), becomes `sl_mat2(v)`, overloaded in
+//!   `PRELUDE` for what `mat2` of one argument takes;
+//! - `dot` of two floats (naga: "BuiltinArgumentsInvalid(Dot)") is the
+//!   product, through an overload of `dot` in `PRELUDE`;
+//! - a function taking a `sampler2D` (naga has no combined sampler value)
+//!   takes a texture and a sampler (`sampler_params.rs`).
+
+use std::fmt::Write as _;
+use std::ops::Range;
+
+use super::glsl_text::{apply_edits, call_arguments, identifiers, without_comments};
+
+/// What the rewritten text calls, for the prelude before it.
+pub const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
+     mat2 sl_mat2(float s) { return mat2(s); }\n\
+     mat2 sl_mat2(vec4 v) { return mat2(v.xy, v.zw); }\n\
+     mat2 sl_mat2(mat2 m) { return m; }\n\
+     mat2 sl_mat2(mat3 m) { return mat2(m[0].xy, m[1].xy); }\n\
+     mat2 sl_mat2(mat4 m) { return mat2(m[0].xy, m[1].xy); }\n";
+
+/// `text` with every rewrite of this module's list but the sampler
+/// parameters', which need every file of the pass at once.
+pub fn rewrite_for_naga(text: &str) -> String {
+    let text = split_array_declarations(&size_unsized_arrays(&one_argument_mat2(text)));
+    let text = text.replace("const in ", "      in ");
+    let mut out = String::with_capacity(text.len() + 32);
+    let mut rest = text.as_str();
+    while let Some((before, target, operator, after)) = swizzle_assignment(rest) {
+        out.push_str(before);
+        let Some(end) = after.find(';') else { break };
+        let _ = write!(out, "{target} = {target} {operator} ({})", after[..end].trim());
+        rest = &after[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The first `NAME.SWIZZLE OP= ` in `text`: what comes before it, the
+/// target, the operator and what follows the `=`.
+fn swizzle_assignment(text: &str) -> Option<(&str, &str, char, &str)> {
+    let mut from = 0;
+    while let Some(found) = text[from..].find("= ").map(|at| from + at) {
+        from = found + 2;
+        let head = text[..found].trim_end_matches(' ');
+        let Some(operator) = head.chars().next_back().filter(|c| matches!(c, '*' | '+' | '-' | '/')) else { continue };
+        let target_text = head[..head.len() - 1].trim_end();
+        let start = target_text.rfind(|c: char| !(c.is_alphanumeric() || c == '_' || c == '.')).map_or(0, |at| at + 1);
+        let target = &target_text[start..];
+        let Some((name, swizzle)) = target.split_once('.') else { continue };
+        let is_swizzle = (2..=4).contains(&swizzle.len())
+            && (swizzle.chars().all(|c| "xyzw".contains(c)) || swizzle.chars().all(|c| "rgba".contains(c)));
+        if !is_swizzle || name.is_empty() || name.contains('.') || name.starts_with(|c: char| c.is_ascii_digit()) {
+            continue;
+        }
+        return Some((&text[..start], target, operator, &text[found + 1..]));
+    }
+    None
+}
+
+/// GLSL's scalar, vector and matrix type names: the declarations the
+/// array rewrites look at.
+fn is_builtin_type(name: &str) -> bool {
+    let vector = |prefix: &str| name.strip_prefix(prefix).is_some_and(|n| matches!(n, "2" | "3" | "4"));
+    let matrix = name.strip_prefix("mat").is_some_and(|rest| {
+        let (columns, rows) = rest.split_once('x').unwrap_or((rest, "2"));
+        matches!(columns, "2" | "3" | "4") && matches!(rows, "2" | "3" | "4")
+    });
+    matches!(name, "float" | "int" | "uint" | "bool")
+        || ["vec", "ivec", "uvec", "bvec"].into_iter().any(vector)
+        || matrix
+}
+
+/// One declaration statement: the text of its qualifiers and type
+/// (`const vec3`), whether the type carries an array size, where the
+/// declarators start and where the `;` is.
+struct Declaration {
+    head: Range<usize>,
+    type_is_array: bool,
+    declarators: Range<usize>,
+}
+
+/// Every declaration of a built-in type in `code` (comments blanked),
+/// outside preprocessor lines and parentheses.
+fn declarations(code: &str) -> Vec<Declaration> {
+    let words = identifiers(code);
+    let mut found = Vec::new();
+    for (index, &(at, word)) in words.iter().enumerate() {
+        if !is_builtin_type(word) {
+            continue;
+        }
+        // The statement starts at this type, or at the qualifiers right before it.
+        let mut head_start = at;
+        let mut previous = index;
+        while previous > 0 && matches!(words[previous - 1].1, "const" | "highp" | "mediump" | "lowp") {
+            previous -= 1;
+            head_start = words[previous].0;
+        }
+        let before = code[..head_start].trim_end();
+        if !(before.is_empty() || before.ends_with([';', '{', '}'])) {
+            continue;
+        }
+        let mut type_end = at + word.len();
+        let after_type = code[type_end..].trim_start();
+        let type_is_array = after_type.starts_with('[');
+        if type_is_array {
+            let Some(close) = code[type_end..].find(']') else { continue };
+            type_end += close + 1;
+        }
+        let Some(end) = code[type_end..].find([';', '{', '(']).map(|at| type_end + at) else { continue };
+        // `float f(` is a function; `float x = f(…);` a declaration with a call in it.
+        let first = code[type_end..end].trim();
+        let is_declaration = code.as_bytes()[end] == b';' || (code.as_bytes()[end] == b'(' && first.contains('='));
+        if !is_declaration || first.is_empty() {
+            continue;
+        }
+        let Some(semicolon) = statement_end(code, type_end) else { continue };
+        found.push(Declaration { head: head_start..type_end, type_is_array, declarators: type_end..semicolon });
+    }
+    found
+}
+
+/// The `;` that ends the statement going on at `from`, at its own depth.
+fn statement_end(code: &str, from: usize) -> Option<usize> {
+    let mut depth = 0i32;
+    for (offset, c) in code[from..].char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ';' if depth == 0 => return Some(from + offset),
+            '{' | '}' => return None,
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The declarators of `declaration`, split at the commas of their own depth.
+fn declarators(code: &str, declaration: &Declaration) -> Vec<Range<usize>> {
+    let start = declaration.declarators.start;
+    // `call_arguments` splits from a bracket; the `;` stands for the closing one.
+    let mut inner = String::with_capacity(declaration.declarators.len() + 2);
+    inner.push('(');
+    inner.push_str(&code[declaration.declarators.clone()]);
+    inner.push(')');
+    call_arguments(&inner, 0)
+        .map(|(ranges, _)| ranges.into_iter().map(|range| start + range.start - 1..start + range.end - 1).collect())
+        .unwrap_or_default()
+}
+
+/// `vec3 a[2], b;` → `vec3 a[2]; vec3 b;` (the module's third rewrite).
+fn split_array_declarations(text: &str) -> String {
+    let code = code_of(text);
+    let mut edits = Vec::new();
+    for declaration in declarations(&code) {
+        if declaration.type_is_array {
+            continue;
+        }
+        let parts = declarators(&code, &declaration);
+        for pair in parts.windows(2) {
+            let name = code[pair[0].clone()].split('=').next().unwrap_or_default();
+            if name.contains('[') {
+                let comma = pair[0].end + code[pair[0].end..pair[1].start].find(',').unwrap_or(0);
+                edits.push((comma..comma + 1, format!("; {}", &text[declaration.head.clone()])));
+            }
+        }
+    }
+    apply_edits(text, edits)
+}
+
+/// `float[] w = float[4](…)`, `float w[] = float[](a, b)` → the size filled
+/// in (the module's fourth rewrite).
+fn size_unsized_arrays(text: &str) -> String {
+    let code = code_of(text);
+    let mut edits = Vec::new();
+    for declaration in declarations(&code) {
+        for part in declarators(&code, &declaration) {
+            let Some((name, value)) = code[part.clone()].split_once('=') else { continue };
+            let type_brackets = declaration.type_is_array.then(|| &code[declaration.head.clone()]);
+            let empty = match type_brackets {
+                Some(head) if head.replace(' ', "").ends_with("[]") => {
+                    declaration.head.start + head.rfind('[').unwrap_or(0)
+                }
+                Some(_) => continue,
+                None if name.replace(' ', "").ends_with("[]") => part.start + name.rfind('[').unwrap_or(0),
+                None => continue,
+            };
+            let value_start = part.start + name.len() + 1;
+            let value = value.trim_start();
+            let value_start = value_start + (code[value_start..part.end].len() - value.len());
+            let Some(open) = value.find('[').filter(|&at| is_builtin_type(value[..at].trim())) else { continue };
+            let Some(close) = value[open..].find(']').map(|at| open + at) else { continue };
+            let size = value[open + 1..close].trim();
+            let size = if size.is_empty() {
+                let Some(paren) = value[close..].find('(').map(|at| value_start + close + at) else { continue };
+                let Some((arguments, _)) = call_arguments(&code, paren) else { continue };
+                arguments.len().to_string()
+            } else {
+                size.to_string()
+            };
+            let close_of_empty = empty + code[empty..].find(']').unwrap_or(0);
+            edits.push((empty..close_of_empty + 1, format!("[{size}]")));
+        }
+    }
+    apply_edits(text, edits)
+}
+
+/// `mat2(v)` → `sl_mat2(v)` (the module's fifth rewrite).
+fn one_argument_mat2(text: &str) -> String {
+    let code = code_of(text);
+    let edits = identifiers(&code)
+        .into_iter()
+        .filter(|&(at, name)| {
+            let open = at + name.len();
+            name == "mat2"
+                && code[open..].starts_with('(')
+                && call_arguments(&code, open).is_some_and(|(arguments, _)| arguments.len() == 1)
+        })
+        .map(|(at, _)| (at..at, "sl_".to_string()))
+        .collect();
+    apply_edits(text, edits)
+}
+
+/// `text` with comments and preprocessor lines blanked, offsets kept.
+fn code_of(text: &str) -> String {
+    without_comments(text)
+        .split_inclusive('\n')
+        .map(
+            |line| {
+                if line.trim_start().starts_with('#') { " ".repeat(line.len() - 1) + "\n" } else { line.to_string() }
+            },
+        )
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn what_naga_refuses_is_rewritten_line_for_line() {
+        let text = "float f(const in float x) { return x; }\nvoid g() {\n    p.xz *= rot(a + b);\n    c.rgb += 0.5;\n    v.x *= 2.0;\n    q.xy /= 3.0; k -= 1.0;\n}\n";
+        let rewritten = rewrite_for_naga(text);
+        assert_eq!(
+            rewritten,
+            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n}\n"
+        );
+        assert_eq!(rewritten.lines().count(), text.lines().count());
+    }
+
+    #[test]
+    fn array_declarations_are_split_and_sized_as_glsl_means_them() {
+        let text = "vec3 a[2], b, c;\nconst float[] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[] = float[](1., 2.), m = 1.;\n    mat2 r = mat2(1.), s[2]; // t[2], u\n}\n";
+        let rewritten = rewrite_for_naga(text);
+        assert_eq!(
+            rewritten,
+            "vec3 a[2]; vec3 b, c;\nconst float[3] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[2] = float[](1., 2.); float m = 1.;\n    mat2 r = sl_mat2(1.), s[2]; // t[2], u\n}\n"
+        );
+        assert_eq!(rewritten.lines().count(), text.lines().count());
+        let untouched =
+            "float f(vec3 p[2], float q);\nvec2 g(float x) { return vec2(x); }\nfloat[2] h = float[2](1., 2.), i;\n";
+        assert_eq!(rewrite_for_naga(untouched), untouched);
+    }
+
+    #[test]
+    fn a_mat2_of_one_argument_calls_the_preludes_overloads() {
+        let text = "mat2 r = mat2(cos(a + vec4(0, 11, 33, 0)));\nmat2 s = mat2(c, -s, s, c) * mat2(1.0);\n";
+        assert_eq!(
+            rewrite_for_naga(text),
+            "mat2 r = sl_mat2(cos(a + vec4(0, 11, 33, 0)));\nmat2 s = mat2(c, -s, s, c) * sl_mat2(1.0);\n"
+        );
+    }
+}

@@ -1,0 +1,65 @@
+//! The GLSL ES that naga's GLSL frontend refuses or reads wrongly, and that
+//! shaderlab rewrites before it parses a Shadertoy pass
+//! (`src/shader/naga_rewrites.rs`, `sampler_params.rs`, `call_order.rs`),
+//! all in one shader of ours: it compiles, means what GLSL says (each
+//! construct's value is checked on the GPU's picture) and equals the
+//! debugger's exact evaluation, which runs the rewritten IR.
+
+use crate::common;
+
+/// Each construct of the list once; every term of the colour is 1 or
+/// the height from the bottom where the rewrites keep GLSL's meaning.
+const REWRITTEN: &str = "// A prototype whose body, below, calls a function defined after it.
+float weight(float x);
+float ramp(float x) { return x; }
+float weight(float x) { return ramp(x) * 0.5; }
+vec3 picked[2], other;
+const float[] scales = float[3](0.25, 0.5, 1.0);
+float offsets[] = float[](0.0, 0.125);
+vec4 sampled(sampler2D tex, const in vec2 uv) { return texture(tex, uv); }
+vec4 twice(in sampler2D tex, vec2 uv) { return sampled(tex, uv) * 2.0; }
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    other = vec3(1.0);
+    picked[1] = vec3(0.5);
+    mat2 turn = mat2(vec4(1.0, 0.0, 0.0, 1.0));
+    vec2 uv = fragCoord / iResolution.xy;
+    uv.xy *= turn;
+    float up = gl_FragCoord.y / iResolution.y;
+    float one = other.y * scales[2] + offsets[1] * 8.0 - picked[1].x * 2.0 + dot(0.5, 0.0);
+    fragColor = vec4(twice(iChannel0, uv).g * weight(1.0), up, one, 1.0);
+}
+";
+
+const GRADIENT: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);\n}\n";
+
+#[test]
+fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("rewritten.glsl"), REWRITTEN).expect("writes");
+    std::fs::write(dir.path().join("gradient.glsl"), GRADIENT).expect("writes");
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "r", size: (16, 32), passes: [
+            (name: "gradient", shadertoy: "gradient.glsl"),
+            (name: "image", shadertoy: "rewritten.glsl", inputs: ["gradient"])], output: "image")"#,
+    )
+    .expect("writes");
+    let out = dir.path().join("out.exr");
+    let output = common::binary().arg("render").arg(&preset).arg("-o").arg(&out).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let image = shaderlab::image_file::read_image(&out).expect("reads");
+    for row in 0..32 {
+        let height = (31 - row) as f32 / 32.0 + 0.5 / 32.0;
+        let [read, up, one, _] = image.texel(8, row);
+        assert!((read - height).abs() < 1e-5, "the channel through two sampler2D parameters, row {row}: {read}");
+        assert!((up - height).abs() < 1e-5, "gl_FragCoord is y-up as on the site, row {row}: {up}");
+        assert!(
+            (one - 1.0).abs() < 1e-6,
+            "the arrays, the mat2 of a vec4 and dot of floats mean what GLSL says, row {row}: {one}"
+        );
+    }
+    let figures = common::reference_report(&preset, "image", &[]);
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the rewritten IR against f64: {figures}");
+}
