@@ -231,7 +231,8 @@ fn write_preset(
         });
     }
     for (texture, pass) in textures {
-        preset_passes.insert(0, PassDesc::image_of(&pass, &format!("textures/{texture}")));
+        preset_passes
+            .insert(0, PassDesc { as_stored: true, ..PassDesc::image_of(&pass, &format!("textures/{texture}")) });
     }
     let common = passes.iter().find(|pass| pass.kind == "common");
     if let Some(common) = common {

@@ -166,6 +166,12 @@ fn check(preset: &Preset) -> Result<(), String> {
         if let Some((name, value)) = pass.params.iter().find(|(_, value)| !value.is_finite()) {
             return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
         }
+        if pass.as_stored && !matches!(kind, PassKind::Image(_)) {
+            return Err(format!("pass {}: as_stored is for an image pass (image: \"….png\")", pass.name));
+        }
+        if pass.as_stored && pass.scale != 1.0 {
+            return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
+        }
         if matches!(kind, PassKind::Scene(_) | PassKind::Image(_)) && !pass.inputs.is_empty() {
             return Err(format!(
                 "pass {}: a scene or image pass reads no inputs, but it lists {:?}",
@@ -214,6 +220,8 @@ mod tests {
             (&MINIMAL.replace("name: \"t\"", "name: \"t\", size: (0, 10)"), "size"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"phong.wgsl\", params: {\"ka\": inf}"), "finite"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", filter: \"b.wgsl\""), "more than one kind"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"), "for an image pass"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),
         ];
         for (text, expected) in cases {
             let message = parse(text).expect_err(text).to_string();

@@ -85,6 +85,11 @@ pub struct PassDesc {
     /// An image pass: the pixels of this PNG or EXR file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub image: Option<String>,
+    /// An image pass's file as stored: at its own size, not the preset's,
+    /// and its PNG or JPEG 8-bit codes over 255, not decoded from sRGB — a
+    /// texture used as data, and what Shadertoy gives a shader's channel.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub as_stored: bool,
     /// A compute shader (`cs_main`) writing the pass's texture as storage.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub compute: Option<String>,
@@ -142,6 +147,9 @@ fn enabled_by_default() -> bool {
 }
 fn is_true(value: &bool) -> bool {
     *value
+}
+fn is_false(value: &bool) -> bool {
+    !*value
 }
 fn full_scale() -> f32 {
     1.0
@@ -208,6 +216,7 @@ impl PassDesc {
             shadertoy: None,
             filter: None,
             image: None,
+            as_stored: false,
             compute: None,
             effect: None,
             inputs: Vec::new(),

@@ -290,3 +290,36 @@ fn a_channels_sampler_repeats_where_it_says_so_on_the_gpu_and_in_the_reference()
     let figures = common::reference_report(&preset, "image", &[]);
     assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the reference repeats and clamps too: {figures}");
 }
+
+/// A texture channel's size and a texel's stored value (its red, 8-bit).
+const STORED: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(texelFetch(iChannel0, ivec2(0, 1), 0).r, iChannelResolution[0].xy, 1.0);
+}
+";
+
+#[test]
+fn a_texture_channel_reads_the_files_own_size_and_stored_values_as_on_the_site() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "stored.glsl", STORED);
+    // 3×2: the top-left texel's red 255, the bottom-left's 128.
+    let mut png = image::RgbaImage::from_pixel(3, 2, image::Rgba([0, 0, 0, 255]));
+    png.put_pixel(0, 1, image::Rgba([128, 0, 0, 255]));
+    png.put_pixel(0, 0, image::Rgba([255, 0, 0, 255]));
+    png.save(dir.path().join("t.png")).expect("writes");
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "s", size: (8, 8), passes: [
+            (name: "t", image: "t.png", as_stored: true),
+            (name: "image", shadertoy: "stored.glsl", inputs: ["t"])], output: "image")"#,
+    )
+    .expect("writes");
+    let texel = render(&preset, &[]).texel(4, 4);
+    assert!((texel[0] - 255.0 / 255.0).abs() < 1e-6, "texelFetch (0, 1) is the top row, y up: {texel:?}");
+    assert_eq!((texel[1], texel[2]), (3.0, 2.0), "iChannelResolution is the file's size");
+    let fetch_bottom = STORED.replace("ivec2(0, 1)", "ivec2(0, 0)");
+    write(dir.path(), "stored.glsl", &fetch_bottom);
+    let texel = render(&preset, &[]).texel(4, 4);
+    assert!((texel[0] - 128.0 / 255.0).abs() < 1e-6, "the stored code over 255, not decoded from sRGB: {texel:?}");
+}

@@ -17,6 +17,7 @@ use crate::graph::zero_probe::ZeroProbePipeline;
 use crate::graph::{
     GraphError, Moment, PassStatus, RenderRequest, compile_plan, date_now, load_image_input, resample_bilinear,
 };
+use crate::image_file::read_stored;
 use crate::preset::{PassKind, Preset, input_pass};
 use crate::scene::load_model;
 
@@ -155,7 +156,20 @@ impl Renderer {
             }
             let pass = &self.built.preset.passes[index];
             let name = pass.name.as_str();
-            let size = crate::graph::scaled_size(self.built.preset.size, pass.scale);
+            let kind = pass.kind()?;
+            // An image as stored keeps its own size; anything else has the preset's, scaled.
+            let stored = match kind {
+                PassKind::Image(path) if pass.as_stored && !self.request.injected.contains_key(name) => Some(
+                    read_stored(&self.base_dir.join(path))
+                        .map_err(|error| GraphError::Image { pass: name.to_string(), error })?
+                        .0,
+                ),
+                _ => None,
+            };
+            let size = stored.as_ref().map_or_else(
+                || crate::graph::scaled_size(self.built.preset.size, pass.scale),
+                |data| (data.width, data.height),
+            );
             if size.0 > limit || size.1 > limit {
                 return Err(GraphError::pass(
                     name,
@@ -165,7 +179,6 @@ impl Renderer {
                     ),
                 ));
             }
-            let kind = pass.kind()?;
             if let Some(input) = self.plan.bypassed[index] {
                 // A bypassed pass shows its input's texture; its readers bind that.
                 self.slots[index].target = self.slots[input].target.clone();
@@ -174,6 +187,9 @@ impl Renderer {
             let target = if let Some(data) = self.request.injected.get(name) {
                 given[index] = true;
                 let data = if (data.width, data.height) == size { data.clone() } else { resample_bilinear(data, size) };
+                Target::from_data(gpu, name, &data)?
+            } else if let Some(data) = stored {
+                given[index] = true;
                 Target::from_data(gpu, name, &data)?
             } else if let PassKind::Image(path) = kind {
                 given[index] = true;
