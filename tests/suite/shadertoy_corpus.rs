@@ -75,5 +75,6 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
         println!("  {count} × {message}");
     }
     assert!(crashed.is_empty(), "crashed: {crashed:#?}");
-    assert!(rendered >= 25, "only {rendered} of {} rendered", files.len());
+    // 38 render today (2026-12-17): a music input and naga's std140 `mat2` in a struct stop the rest.
+    assert!(rendered >= 38, "only {rendered} of {} rendered", files.len());
 }
