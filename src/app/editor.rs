@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use egui_dock::{DockArea, DockState, Style};
 
+use super::clip_recording::{ClipProgress, ClipRecording, Clips};
 use super::code_panel::CodePanel;
 use super::debug_panel::DebugPanel;
 use super::frame_probe::FrameProbe;
@@ -22,6 +23,7 @@ use super::viewport::Viewport;
 use super::views::Views;
 use super::workbench::{Document, Pending, Wake, Workbench};
 use crate::gpu::GpuContext;
+use crate::job::Job;
 
 const LAYOUT_KEY: &str = "shaderlab layout";
 
@@ -84,6 +86,8 @@ pub struct EditorApp {
     losses: u32,
     /// Where each UI frame's time goes (the Timings panel shows it).
     pub probe: FrameProbe,
+    /// The Record menu and the clip being written.
+    pub clips: Clips,
     /// A `--frame-stats` recording and where its outcome goes.
     frame_stats: Option<(FrameStatsRun, ScreenshotOutcome)>,
 }
@@ -168,6 +172,7 @@ impl EditorApp {
             recovery: RecoverySlot::default(),
             losses,
             probe: FrameProbe::default(),
+            clips: Clips::default(),
             frame_stats: None,
         })
     }
@@ -281,7 +286,7 @@ impl EditorApp {
 
         let started = Instant::now();
         egui::Panel::top("toolbar").show(ui, |ui| {
-            let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing);
+            let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing, &mut self.clips);
             if actions.reset_layout {
                 self.reset_layout();
             }
@@ -291,7 +296,13 @@ impl EditorApp {
             if actions.reset_frames {
                 self.reset_frames();
             }
+            if let Some(output) = actions.record {
+                let job = Job { preset: self.workbench.preset().clone(), base_dir: self.workbench.base_dir.clone() };
+                let (frames, fps) = (self.clips.frames, self.clips.fps);
+                self.clips.recording = Some(ClipRecording::start(&self.workbench.gpu, job, output, frames, fps));
+            }
         });
+        self.poll_recording(ui.ctx());
         self.probe.add("toolbar", started);
         let started = Instant::now();
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
@@ -387,6 +398,23 @@ impl EditorApp {
             // Play resumes from here.
             let elapsed = std::time::Duration::try_from_secs_f32(time).unwrap_or_default();
             self.started = Instant::now().checked_sub(elapsed).unwrap_or_else(Instant::now);
+        }
+    }
+
+    /// Reports a recording that ended, and keeps the UI awake while one runs.
+    fn poll_recording(&mut self, ctx: &egui::Context) {
+        let Some(recording) = &self.clips.recording else { return };
+        match recording.progress() {
+            ClipProgress::Rendering { .. } => ctx.request_repaint_after(std::time::Duration::from_millis(100)),
+            ClipProgress::Written => {
+                let text = format!("recorded {} frames to {}", recording.frames, recording.output.display());
+                self.workbench.info(text);
+                self.clips.recording = None;
+            }
+            ClipProgress::Failed(error) => {
+                self.workbench.error(error, None);
+                self.clips.recording = None;
+            }
         }
     }
 

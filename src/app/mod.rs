@@ -3,6 +3,7 @@
 //! widgets built from the shaders, and live shader errors. One panel per
 //! file; the state they edit lives in `workbench`.
 
+mod clip_recording;
 mod code_panel;
 mod debug_panel;
 mod difference;
@@ -35,6 +36,7 @@ mod workbench;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+pub use clip_recording::{ClipProgress, ClipRecording, Clips};
 pub use code_panel::CodePanel;
 pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};

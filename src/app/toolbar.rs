@@ -1,10 +1,11 @@
-//! The toolbar (files, play/pause, layout) and the status bar (passes run
+//! The toolbar (files, play/pause, the Record menu, layout) and the status bar (passes run
 //! and cached in the last frame), the question asked before unsaved
 //! changes are lost, and the file dialogs (a preset saved or exported, a
 //! pass's texture written to PNG or EXR).
 
 use std::path::PathBuf;
 
+use super::clip_recording::Clips;
 use super::workbench::{Pending, Workbench};
 
 /// The toolbar's requests to the editor.
@@ -15,6 +16,8 @@ pub struct ToolbarActions {
     pub step: bool,
     /// Time and the frame counter back to 0, feedback textures to zero.
     pub reset_frames: bool,
+    /// Record a clip to this file or folder (the Record menu).
+    pub record: Option<PathBuf>,
 }
 
 /// Recent presets, newest first, as eframe's storage keeps them.
@@ -111,6 +114,7 @@ pub fn toolbar(
     workbench: &mut Workbench,
     recent: &mut Vec<PathBuf>,
     playing: &mut bool,
+    clips: &mut Clips,
 ) -> ToolbarActions {
     let mut actions = ToolbarActions::default();
     ui.horizontal_wrapped(|ui| {
@@ -172,6 +176,7 @@ pub fn toolbar(
         {
             actions.reset_frames = true;
         }
+        actions.record = clips.menu(ui);
         if ui.button("Reset layout").clicked() {
             actions.reset_layout = true;
         }

@@ -37,7 +37,8 @@ const EVENTS_PER_FRAME: usize = 5;
 const WINDOW: (f32, f32) = (1280.0, 860.0);
 
 /// Labels of the widgets that open a native dialog or another program.
-const EXCLUDED: [&str; 7] = ["Open…", "Save as…", "Export…", "From Shadertoy…", "OBJ file…", "export", "open"];
+const EXCLUDED: [&str; 8] =
+    ["Open…", "Save as…", "Export…", "From Shadertoy…", "Record…", "OBJ file…", "export", "open"];
 
 /// SplitMix64: small, seedable, the same on every machine.
 struct Random(u64);

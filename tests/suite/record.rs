@@ -50,3 +50,31 @@ fn a_clip_is_recorded_as_a_gif_and_as_numbered_pngs() {
     }
     assert!(output.status.success() && mp4.is_file(), "{}", String::from_utf8_lossy(&output.stderr));
 }
+
+/// The editor's Record button writes the preset as edited (here a size the
+/// file does not have) on a thread of its own, while the editor's device
+/// keeps rendering beside it.
+#[test]
+fn the_editors_recording_writes_the_preset_as_edited_beside_the_ui() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut preset = shaderlab::preset::load_preset(std::path::Path::new("presets/shadertoy.ron")).expect("loads");
+    preset.size = (24, 16);
+    let job = shaderlab::job::Job { preset, base_dir: "presets".into() };
+    let gpu = common::gpu();
+    let folder = dir.path().join("clip");
+    let recording = shaderlab::app::ClipRecording::start(&gpu, job.clone(), folder.clone(), 12, 30.0);
+    let request = job.request(&shaderlab::job::JobOptions::default()).expect("a request");
+    let mut beside = job.build(&gpu, &request, std::path::Path::new("presets/shadertoy.ron")).expect("builds");
+    let outcome = loop {
+        beside.render(&gpu).expect("the UI's own frames keep rendering");
+        match recording.progress() {
+            shaderlab::app::ClipProgress::Rendering { done, of } => assert!(done <= of),
+            outcome => break outcome,
+        }
+    };
+    assert_eq!(outcome, shaderlab::app::ClipProgress::Written);
+    let names = std::fs::read_dir(&folder).expect("lists").count();
+    assert_eq!(names, 12);
+    let first = image::open(folder.join("frame_0000.png")).expect("a PNG");
+    assert_eq!((first.width(), first.height()), (24, 16), "the size as edited, not the file's");
+}
