@@ -13,6 +13,7 @@ use super::code_panel::CodePanel;
 use super::debug_panel::DebugPanel;
 use super::frame_probe::FrameProbe;
 use super::frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, first_pictures_shown};
+use super::from_shadertoy::FromShadertoy;
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
@@ -88,6 +89,8 @@ pub struct EditorApp {
     pub probe: FrameProbe,
     /// The Record menu and the clip being written.
     pub clips: Clips,
+    /// The From Shadertoy window.
+    pub from_shadertoy: FromShadertoy,
     /// A `--frame-stats` recording and where its outcome goes.
     frame_stats: Option<(FrameStatsRun, ScreenshotOutcome)>,
 }
@@ -173,6 +176,7 @@ impl EditorApp {
             losses,
             probe: FrameProbe::default(),
             clips: Clips::default(),
+            from_shadertoy: FromShadertoy::default(),
             frame_stats: None,
         })
     }
@@ -296,6 +300,9 @@ impl EditorApp {
             if actions.reset_frames {
                 self.reset_frames();
             }
+            if actions.from_shadertoy {
+                self.from_shadertoy.open = true;
+            }
             if let Some(output) = actions.record {
                 let job = Job { preset: self.workbench.preset().clone(), base_dir: self.workbench.base_dir.clone() };
                 let (frames, fps) = (self.clips.frames, self.clips.fps);
@@ -303,6 +310,7 @@ impl EditorApp {
             }
         });
         self.poll_recording(ui.ctx());
+        self.from_shadertoy.show(ui.ctx(), &mut self.workbench, &mut self.recent);
         self.probe.add("toolbar", started);
         let started = Instant::now();
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));

@@ -16,6 +16,8 @@ pub struct ToolbarActions {
     pub step: bool,
     /// Time and the frame counter back to 0, feedback textures to zero.
     pub reset_frames: bool,
+    /// Open the From Shadertoy window (paste code, or open a file).
+    pub from_shadertoy: bool,
     /// Record a clip to this file or folder (the Record menu).
     pub record: Option<PathBuf>,
 }
@@ -49,29 +51,6 @@ pub fn open_dialog(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
     if let Some(path) = preset_dialog().pick_file() {
         remember(recent, path.clone());
         request_open(workbench, path);
-    }
-}
-
-/// Asks for a Shadertoy shader (a `.glsl`, or the site's JSON) and for the
-/// folder to import it into (a new folder named after it there), imports it
-/// and opens the preset (once unsaved changes are settled); what the import
-/// could not keep goes to the log.
-pub fn shadertoy_dialog(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
-    let Some(file) = rfd::FileDialog::new().add_filter("Shadertoy shader or JSON", &["glsl", "json"]).pick_file()
-    else {
-        return;
-    };
-    let Some(parent) = rfd::FileDialog::new().set_title("Import into a new folder in…").pick_folder() else { return };
-    let stem = file.file_stem().map_or("shadertoy".into(), |stem| stem.to_string_lossy().into_owned());
-    match crate::job::import(&file, &parent.join(stem)) {
-        Ok(imported) => {
-            for warning in &imported.warnings {
-                workbench.error(format!("import: {warning}"), None);
-            }
-            remember(recent, imported.preset.clone());
-            request_open(workbench, imported.preset);
-        }
-        Err(error) => workbench.error(error.to_string(), None),
     }
 }
 
@@ -141,9 +120,12 @@ pub fn toolbar(
         if ui.button("Export…").clicked() {
             export_dialog(workbench);
         }
-        if ui.button("From Shadertoy…").on_hover_text("Import a Shadertoy shader (.glsl) or the site's JSON").clicked()
+        if ui
+            .button("From Shadertoy…")
+            .on_hover_text("A new preset from a Shadertoy shader: its code pasted, a .glsl or the site's JSON")
+            .clicked()
         {
-            shadertoy_dialog(workbench, recent);
+            actions.from_shadertoy = true;
         }
         ui.separator();
         if ui.add_enabled(workbench.history.can_undo(), egui::Button::new("Undo")).on_hover_text("Ctrl+Z").clicked() {

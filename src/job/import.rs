@@ -64,17 +64,39 @@ fn refused(file: &Path, reason: String) -> JobError {
 pub fn import(file: &Path, dir: &Path) -> Result<Imported, JobError> {
     let bytes = std::fs::read(file).map_err(|error| refused(file, error.to_string()))?;
     let text = String::from_utf8(bytes).map_err(|_| refused(file, "it is not UTF-8 text".to_string()))?;
-    let is_json = file.extension().is_some_and(|extension| extension == "json");
-    let (title, passes) = if is_json {
-        read_site_json(file, &text)?
+    if file.extension().is_some_and(|extension| extension == "json") {
+        let (title, passes) = read_site_json(file, &text)?;
+        write_staged(file, &title, &passes, dir)
     } else {
         let name = file.file_stem().map_or("shader".into(), |stem| stem.to_string_lossy().into_owned());
-        let pass =
-            SitePass { kind: "image".into(), name: "Image".into(), code: text, inputs: Vec::new(), output: None };
-        (name, vec![pass])
+        import_code(file, &text, &name, dir)
+    }
+}
+
+/// Imports `code`, a shader as the site's editor shows it (one Image pass),
+/// into the folder `dir` under `title`; `origin` is where it came from (a
+/// file, or what a paste is called) for messages and `import.json`.
+pub fn import_code(origin: &Path, code: &str, title: &str, dir: &Path) -> Result<Imported, JobError> {
+    if code.len() > MAX_CODE_BYTES {
+        return Err(refused(
+            origin,
+            format!("it is {} bytes, more than the {MAX_CODE_BYTES} a pass may have", code.len()),
+        ));
+    }
+    let pass = SitePass {
+        kind: "image".into(),
+        name: "Image".into(),
+        code: code.to_string(),
+        inputs: Vec::new(),
+        output: None,
     };
+    write_staged(origin, title, &[pass], dir)
+}
+
+/// Writes the preset of `passes` into `dir`, whole or not at all.
+fn write_staged(origin: &Path, title: &str, passes: &[SitePass], dir: &Path) -> Result<Imported, JobError> {
     let earlier = |dir: &Path| dir.join("preset.ron").is_file() && dir.join("import.json").is_file();
-    staged(dir, ("import", earlier), |staging| write_preset(file, &title, &passes, staging, dir))
+    staged(dir, ("import", earlier), |staging| write_preset(origin, title, passes, staging, dir))
 }
 
 /// The title and checked passes of the site's JSON.

@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 pub use check::{CheckReport, check_paths};
 pub use debug::{PixelReport, ReferenceReport, debug_error, debug_pixel, fragment_inputs, reference_of_pass};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
-pub use import::{Imported, import};
+pub use import::{Imported, import, import_code};
 pub use outputs::{write_outputs, write_outputs_telling};
 pub use record::{ClipKind, record};
 

@@ -6,6 +6,8 @@
 
 use crate::editor::editor;
 
+use egui_kittest::kittest::{NodeT, Queryable};
+
 /// iMouse over the pass's size, written to every texel.
 const MOUSE: &str =
     "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = iMouse / iResolution.xyxy;\n}\n";
@@ -44,4 +46,34 @@ fn a_drag_over_the_viewport_is_imouse_with_the_sites_signs() {
     let released = mouse(&mut harness);
     assert!(near(released[0], 0.75) && near(released[1], 0.5), "xy stay where the drag ended: {released:?}");
     assert!(near(released[2], -0.25), "z negative once released: {released:?}");
+}
+
+/// A shader pasted into *From Shadertoy…* becomes a preset folder of its own,
+/// opened in the editor and rendered; a paste without `mainImage` cannot be
+/// created.
+#[test]
+fn code_pasted_into_from_shadertoy_becomes_a_preset_that_renders() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(std::path::Path::new("presets/phong.ron"));
+    harness.get_by_label("From Shadertoy…").click();
+    harness.run_steps(2);
+    assert!(harness.state().from_shadertoy.open, "the window opens");
+    harness.get_by_label_contains("Paste a shader's code");
+    assert!(harness.get_by_label("Create in…").accesskit_node().is_disabled(), "nothing to create from yet");
+
+    let code = harness.get_by_role(egui::accesskit::Role::MultilineTextInput);
+    code.focus();
+    code.type_text("void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.25, 1.0); }");
+    harness.run_steps(2);
+    assert!(!harness.get_by_label("Create in…").accesskit_node().is_disabled(), "the code can be created from");
+    // The button asks for a folder in a system dialog; the test gives it one.
+    let app = harness.state_mut();
+    app.from_shadertoy.name = "pasted".into();
+    let created = app.from_shadertoy.create_in(dir.path(), &mut app.workbench, &mut Vec::new());
+    assert!(created, "{:?}", app.workbench.log);
+    harness.run_steps(3);
+    let workbench = &mut harness.state_mut().workbench;
+    assert_eq!(workbench.preset_path.as_deref(), Some(dir.path().join("pasted/preset.ron").as_path()));
+    let texel = workbench.texel("image", 0, 0).expect("the pasted pass rendered");
+    assert!((texel[2] - 0.25).abs() < 1e-6, "{texel:?}");
 }
