@@ -8,9 +8,11 @@ struct Params {
     /// Channel value where the ramp to full brightness starts.
     /// @range(0, 1) @default(0.7)
     threshold: f32,
-    /// 1 reads the input under this texel with one bilinear tap before the
-    /// ramp: at half the input's size, the mean of a 2×2 block (bevy's first
-    /// downsample thresholds the same way). A NaN texel then blanks its block.
+    /// 1 ramps each input texel under this one's bilinear tap and weighs
+    /// them as the tap would: at half the input's size, the mean of a 2×2
+    /// block's ramps. (The ramp of the mean, as bevy's first downsample
+    /// thresholds, lets a lone HDR texel light its whole block: four times
+    /// the bloom a highlight of one texel should have.) A NaN texel counts 0.
     /// @range(0, 1) @default(0)
     average: u32,
 }
@@ -29,21 +31,11 @@ fn bright_ramp(low: f32, high: f32, x: f32) -> f32 {
     return t * t * (3.0 - 2.0 * t);
 }
 
-@fragment
-fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
-    // A texel load, not a filtered sample: a filter would mix a NaN neighbour in
-    // (NaN × 0 is NaN) before the guard below could see it — unless averaging
-    // was asked for, where a NaN stays inside the block it blanks.
-    var texel: vec4<f32>;
-    if params.average != 0u {
-        texel = textureSampleLevel(source, source_sampler, uv, 0.0);
-    } else {
-        texel = texel_under(source, uv);
-    }
-    // The chain starts here, so hostile input stops here: a NaN texel becomes 0
-    // instead of spreading through every blur level (bevy clamps its first
-    // downsample for the same reason); ±∞ and huge values saturate the ramp as
-    // any value above 1 does.
+/// The ramp of each channel, and alpha held in 0…1; a NaN is 0 first, so
+/// hostile input stops here instead of spreading through every blur level
+/// (bevy clamps its first downsample for the same reason); ±∞ and huge values
+/// saturate the ramp as any value above 1 does.
+fn bright(texel: vec4<f32>) -> vec4<f32> {
     let t = params.threshold;
     return vec4<f32>(
         bright_ramp(t, 1.0, without_nan(texel.r)),
@@ -51,4 +43,26 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
         bright_ramp(t, 1.0, without_nan(texel.b)),
         clamp(without_nan(texel.a), 0.0, 1.0),
     );
+}
+
+/// The bright texel of the input at `texel`, clamped to its edge.
+fn bright_at(texel: vec2<i32>) -> vec4<f32> {
+    let size = vec2<i32>(textureDimensions(source));
+    return bright(textureLoad(source, clamp(texel, vec2<i32>(0), size - 1), 0));
+}
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    // Texel loads, not a filtered sample: a filter would mix a NaN neighbour in
+    // (NaN × 0 is NaN) before the ramp's guard could see it.
+    if params.average == 0u {
+        return bright(texel_under(source, uv));
+    }
+    // The four texels a bilinear tap at uv reads, each ramped, weighed as the tap weighs them.
+    let at = uv * vec2<f32>(textureDimensions(source)) - 0.5;
+    let corner = vec2<i32>(floor(at));
+    let f = at - floor(at);
+    let top = mix(bright_at(corner), bright_at(corner + vec2<i32>(1, 0)), f.x);
+    let bottom = mix(bright_at(corner + vec2<i32>(0, 1)), bright_at(corner + vec2<i32>(1, 1)), f.x);
+    return mix(top, bottom, f.y);
 }

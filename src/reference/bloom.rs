@@ -35,11 +35,11 @@ pub fn bilinear_resample(source: &Image64, (width, height): (u32, u32)) -> Image
     })
 }
 
-/// brightpass.wgsl at `size`: the ramp of the bilinearly resampled input
-/// (with `average` at half size, NaN where a block holds one, which the ramp
-/// turns to 0); at the input's own size, `bright_pass` itself.
+/// brightpass.wgsl at `size`: each input texel's ramp (a NaN as 0), sampled
+/// bilinearly (with `average` at half size, the mean of a 2×2 block's
+/// ramps); at the input's own size, `bright_pass` itself.
 pub fn bright_pass_averaged(source: &Image64, size: (u32, u32), threshold: f64) -> Image64 {
-    bright_pass(&bilinear_resample(source, size), threshold)
+    bilinear_resample(&bright_pass(source, threshold), size)
 }
 
 /// The seed's blur: 13 bilinear taps at (i − 6) × 0.1 × sample_distance in
