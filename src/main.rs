@@ -82,16 +82,22 @@ enum Command {
         /// `bloom.weights=…`, `bloom.threshold=…`); the target follows it.
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
-        /// An image to bloom instead of the rendered scene (PNG or EXR).
+        /// An image to bloom instead of the pictures (PNG, JPEG or EXR).
         #[arg(long)]
         input: Option<PathBuf>,
+        /// Pictures of the set to measure each variant's error on (repeatable):
+        /// scene, texels, disks, soft, lines, wide, noise; default all, the
+        /// worst reported; the first is also the one timed.
+        #[arg(long = "picture")]
+        pictures: Vec<String>,
         /// Write one CSV row per size and variant.
         #[arg(long)]
         csv: Option<PathBuf>,
         /// Write a log-log plot of time against error.
         #[arg(long, value_name = "FILE.png")]
         plot: Option<PathBuf>,
-        /// Timed frames per variant and size, after two warm-up frames.
+        /// Timed frames per variant and size, after two warm-up frames; 0
+        /// measures the errors only.
         #[arg(long, default_value_t = 10)]
         frames: usize,
         /// Also sweep σ from 2 to 64 pixels at the first size.
@@ -398,13 +404,14 @@ fn main() -> ExitCode {
         Some(Command::Bench { sizes, soak: Some(frames), .. }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)
             .and_then(|gpu| bench::run_soak(&gpu, sizes.first().copied().unwrap_or((64, 64)), frames)),
-        Some(Command::Bench { sizes, variants, sets, input, csv, plot, frames, sigma_sweep, soak: None }) => {
+        Some(Command::Bench { sizes, variants, sets, input, pictures, csv, plot, frames, sigma_sweep, soak: None }) => {
             let sizes = if sizes.is_empty() { shaderlab::bench::DEFAULT_SIZES.to_vec() } else { sizes };
-            let options = shaderlab::bench::BenchOptions { sizes, variants, sets, input, frames: frames.max(1) };
             let outputs = bench::BenchOutputs { csv, plot, sigma_sweep };
-            GpuContext::new_headless()
-                .map_err(anyhow::Error::from)
-                .and_then(|gpu| bench::run_bench(&gpu, &options, &outputs).map(|_| ()))
+            shaderlab::bench::pictures_named(&pictures).map_err(anyhow::Error::from).and_then(|pictures| {
+                let options = shaderlab::bench::BenchOptions { sizes, variants, sets, input, pictures, frames };
+                let gpu = GpuContext::new_headless()?;
+                bench::run_bench(&gpu, &options, &outputs).map(|_| ())
+            })
         }
         Some(Command::Debug { preset, pass, pixel, json, replay }) => {
             let options = replay.into();

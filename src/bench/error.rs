@@ -31,6 +31,10 @@ pub enum BenchError {
     UnknownVariant { name: String, known: String },
     #[error("no frames after the warm-up")]
     NoFrames,
+    #[error("no picture to measure on: give --picture NAME or --input IMAGE")]
+    NoPictures,
+    #[error("--picture {name}: no such picture (the set is {known})")]
+    UnknownPicture { name: String, known: String },
     #[error("{}: {reason}", path.display())]
     Write { path: PathBuf, reason: String },
     #[error("the plot: {0}")]

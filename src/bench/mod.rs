@@ -5,6 +5,7 @@
 //! and the soak, which counts what stays alive over thousands of frames.
 
 mod error;
+mod pictures;
 mod plot;
 mod run;
 mod scipy;
@@ -12,6 +13,7 @@ mod soak;
 mod target;
 
 pub use error::BenchError;
+pub use pictures::{Picture, pictures_named};
 pub use plot::write_plot;
 pub use run::{BenchOptions, BenchProgress, BenchRow, SigmaRow, run, sigma_sweep, write_csv};
 pub use run::{DEFAULT_SIZES, DEFAULT_VARIANT, VARIANTS};

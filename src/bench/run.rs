@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::BenchError;
+use super::pictures::Picture;
 use super::target::BloomTarget;
 use crate::effect::{BLOOM, BloomMethod, BloomSettings, part_name};
 use crate::gpu::{GpuContext, TextureData};
@@ -34,9 +35,13 @@ pub struct BenchOptions {
     pub variants: Vec<String>,
     /// Settings (`KEY=VALUE`) of the node preset every variant runs.
     pub sets: Vec<String>,
-    /// An image to bloom instead of the rendered scene.
+    /// An image to bloom instead of the pictures.
     pub input: Option<PathBuf>,
-    /// Timed frames per variant and size (after two warm-up frames).
+    /// The pictures each variant's error is measured on, the worst reported
+    /// (`Picture::ALL` is the set; the first is also the one timed).
+    pub pictures: Vec<Picture>,
+    /// Timed frames per variant and size (after two warm-up frames); 0
+    /// measures the errors only (the times are then NaN).
     pub frames: usize,
 }
 
@@ -54,10 +59,17 @@ pub struct BenchRow {
     pub copy_ms: f64,
     /// `ms` in copies.
     pub copies: f64,
-    /// Error of the bloom term (combine − original) against the target.
+    /// Error of the bloom term (combine − original) against the target, on
+    /// the picture where it is largest (`worst_picture`).
     pub bloom: ErrorStats,
-    /// Relative RMS error of each blur level against the target's, for the
-    /// variants that have the levels as passes (a pyramid's are folded into its one chain).
+    pub worst_picture: String,
+    /// The median over the pictures of the bloom term's relative RMS.
+    pub median_rel_rms: f64,
+    /// Each picture's relative RMS of the bloom term.
+    pub pictures: Vec<(String, f64)>,
+    /// Relative RMS error of each blur level against the target's on the
+    /// first picture, for the variants that have the levels as passes (a
+    /// pyramid's are folded into its one chain).
     pub level_rel_rms: Option<[f64; 3]>,
     /// Median GPU ms of each pass that ran.
     pub passes: Vec<(String, f64)>,
@@ -89,17 +101,32 @@ fn prepared(name: &str, size: (u32, u32), sets: &[String]) -> Result<Job, BenchE
         .map_err(|error| BenchError::Preset { path: path.clone(), error: Box::new(error) })
 }
 
-/// The default input: the Phong scene of the bloom presets, with its small
-/// bright highlights, rendered at `size`.
-fn input_image(gpu: &GpuContext, options: &BenchOptions, size: (u32, u32)) -> Result<TextureData, BenchError> {
+/// What is bloomed at `size`: the options' image, or each picture of the
+/// set (the Phong scene of the bloom presets rendered, the others generated).
+fn inputs(
+    gpu: &GpuContext,
+    options: &BenchOptions,
+    size: (u32, u32),
+) -> Result<Vec<(String, TextureData)>, BenchError> {
     if let Some(path) = &options.input {
-        return Ok(load_image_input(path, size)?);
+        let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
+        return Ok(vec![(name, load_image_input(path, size)?)]);
     }
-    let scene = prepared(NODE_PRESET, size, &[])?;
-    let request = RenderRequest { outputs: vec!["original".into()], ..Default::default() };
-    let mut renderer = Renderer::new(gpu, &scene.preset, &scene.base_dir, &request)?;
-    renderer.render(gpu)?;
-    Ok(renderer.read(gpu, "original")?)
+    let mut inputs = Vec::new();
+    for &picture in &options.pictures {
+        let data = match picture.generate(size) {
+            Some(data) => data,
+            None => {
+                let scene = prepared(NODE_PRESET, size, &[])?;
+                let request = RenderRequest { outputs: vec!["original".into()], ..Default::default() };
+                let mut renderer = Renderer::new(gpu, &scene.preset, &scene.base_dir, &request)?;
+                renderer.render(gpu)?;
+                renderer.read(gpu, "original")?
+            }
+        };
+        inputs.push((picture.name().to_string(), data));
+    }
+    Ok(inputs)
 }
 
 /// Median GPU ms per pass and median wall ms over `frames` frames after two warm-up ones.
@@ -227,8 +254,8 @@ fn chosen(options: &BenchOptions) -> Result<Vec<BloomMethod>, BenchError> {
 /// How far a benchmark has come, as it goes.
 #[derive(Clone, Copy, Debug)]
 pub enum BenchProgress<'a> {
-    /// `variant` at `size` is being measured (a slow one takes tens of seconds).
-    Measuring { size: (u32, u32), variant: &'a str },
+    /// `variant` at `size` is being measured on `picture` (a slow one takes tens of seconds).
+    Measuring { size: (u32, u32), variant: &'a str, picture: &'a str },
     /// A row is done.
     Measured(&'a BenchRow),
 }
@@ -242,37 +269,69 @@ pub fn run(
     let variants = chosen(options)?;
     let mut rows = Vec::new();
     for &size in &options.sizes {
-        let original = input_image(gpu, options, size)?;
-        let original64 = Image64::from(&original);
-        let target = BloomTarget::new(&original64, &variant_preset(options, BloomMethod::Dual, size, None)?.1);
-        for &method in &variants {
-            progress(BenchProgress::Measuring { size, variant: method.name() });
-            // The unit, measured next to each variant: a software adapter's
-            // speed drifts over a run, and the ratio should not.
-            let copy = copy_ms(gpu, &original, options.frames)?;
+        let inputs = inputs(gpu, options, size)?;
+        let Some((_, timed_input)) = inputs.first() else { return Err(BenchError::NoPictures) };
+        let settings = variant_preset(options, BloomMethod::Dual, size, None)?.1;
+        // Each picture's target, once for every variant; the first keeps its levels.
+        let mut first_levels = None;
+        let mut targets = Vec::with_capacity(inputs.len());
+        for (index, (_, original)) in inputs.iter().enumerate() {
+            let target = BloomTarget::new(&Image64::from(original), &settings);
+            if index == 0 {
+                first_levels = Some(target.levels);
+            }
+            targets.push(target.bloom);
+        }
+        // Per variant, each picture's error of the bloom term; the levels' on the first.
+        let mut errors: Vec<Vec<(String, ErrorStats)>> = vec![Vec::new(); variants.len()];
+        let mut levels: Vec<Option<[f64; 3]>> = vec![None; variants.len()];
+        for (slot, &method) in variants.iter().enumerate() {
             let (prepared, _) = variant_preset(options, method, size, None)?;
-            let mut timed = variant_renderer(gpu, method, &prepared, &original)?;
-            let (passes, wall_ms) = time_frames(gpu, &mut timed, options.frames)?;
-            let ms: f64 = passes.values().sum();
-            let mut renderer = accuracy_renderer(gpu, method, &prepared, &original)?;
-            renderer.render(gpu)?;
-            let combine = Image64::from(&renderer.read(gpu, BLOOM)?);
-            let bloom = combine.map(|x, y, texel| {
-                let base = original64.texels[(y * size.0 + x) as usize];
-                [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
-            });
-            let level_rel_rms = match level_passes(method) {
-                Some(levels) => {
-                    let mut errors = [0.0; 3];
-                    for (error, (pass, target)) in errors.iter_mut().zip(levels.iter().zip(&target.levels)) {
+            // One build per variant: each picture after the first replaces the input's texels.
+            let mut renderer = accuracy_renderer(gpu, method, &prepared, timed_input)?;
+            for (index, ((name, original), target)) in inputs.iter().zip(&targets).enumerate() {
+                progress(BenchProgress::Measuring { size, variant: method.name(), picture: name });
+                if index > 0 {
+                    renderer.replace_given(gpu, "original", original)?;
+                }
+                renderer.render(gpu)?;
+                let original64 = Image64::from(original);
+                let combine = Image64::from(&renderer.read(gpu, BLOOM)?);
+                let bloom = combine.map(|x, y, texel| {
+                    let base = original64.texels[(y * size.0 + x) as usize];
+                    [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
+                });
+                errors[slot].push((name.clone(), compare(&bloom, target, |_, _| true)));
+                if let (0, Some(passes), Some(targets)) = (index, level_passes(method), &first_levels) {
+                    let mut level_errors = [0.0; 3];
+                    for (error, (pass, target)) in level_errors.iter_mut().zip(passes.iter().zip(targets)) {
                         // Sampled bilinearly at the full size, as the final pass samples a smaller level.
                         let measured = bilinear_resample(&Image64::from(&renderer.read(gpu, pass)?), size);
                         *error = compare(&measured, target, |_, _| true).rel_rms;
                     }
-                    Some(errors)
+                    levels[slot] = Some(level_errors);
                 }
-                None => None,
+            }
+        }
+        for (slot, &method) in variants.iter().enumerate() {
+            // The unit, measured next to each variant: a software adapter's
+            // speed drifts over a run, and the ratio should not.
+            let (copy, passes, wall_ms) = if options.frames == 0 {
+                (f64::NAN, BTreeMap::new(), f64::NAN)
+            } else {
+                let copy = copy_ms(gpu, timed_input, options.frames)?;
+                let (prepared, _) = variant_preset(options, method, size, None)?;
+                let mut timed = variant_renderer(gpu, method, &prepared, timed_input)?;
+                let (passes, wall_ms) = time_frames(gpu, &mut timed, options.frames)?;
+                (copy, passes, wall_ms)
             };
+            let ms: f64 = if passes.is_empty() { f64::NAN } else { passes.values().sum() };
+            let pictures = std::mem::take(&mut errors[slot]);
+            let worst = pictures
+                .iter()
+                .max_by(|a, b| a.1.rel_rms.total_cmp(&b.1.rel_rms))
+                .cloned()
+                .ok_or(BenchError::NoPictures)?;
             let row = BenchRow {
                 size,
                 variant: method.name().to_string(),
@@ -280,8 +339,11 @@ pub fn run(
                 wall_ms,
                 copy_ms: copy,
                 copies: ms / copy,
-                bloom: compare(&bloom, &target.bloom, |_, _| true),
-                level_rel_rms,
+                bloom: worst.1,
+                worst_picture: worst.0,
+                median_rel_rms: median(pictures.iter().map(|(_, stats)| stats.rel_rms).collect()),
+                pictures: pictures.into_iter().map(|(name, stats)| (name, stats.rel_rms)).collect(),
+                level_rel_rms: levels[slot],
                 passes: passes.into_iter().collect(),
             };
             progress(BenchProgress::Measured(&row));
@@ -300,23 +362,24 @@ pub fn sigma_sweep(
     size: (u32, u32),
     sigmas: &[f64],
 ) -> Result<Vec<SigmaRow>, BenchError> {
-    let original = input_image(gpu, options, size)?;
+    let (_, original) = inputs(gpu, options, size)?.into_iter().next().ok_or(BenchError::NoPictures)?;
     let mut rows = Vec::new();
     for method in chosen(options)? {
         for &sigma in sigmas {
             let (prepared, _) = variant_preset(options, method, size, Some([sigma; 3]))?;
             let mut renderer = variant_renderer(gpu, method, &prepared, &original)?;
-            let (passes, _) = time_frames(gpu, &mut renderer, options.frames)?;
+            let (passes, _) = time_frames(gpu, &mut renderer, options.frames.max(1))?;
             rows.push(SigmaRow { variant: method.name().to_string(), sigma, ms: passes.values().sum() });
         }
     }
     Ok(rows)
 }
 
-/// One CSV row per size and variant.
+/// One CSV row per size and variant; the error columns are the worst
+/// picture's, `median_rel_rms` the median over the pictures.
 pub fn write_csv(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
     let mut text = String::from(
-        "size,variant,ms,copies,rel_rms,max_abs,psnr,wall_ms,copy_ms,ms_per_megapixel,level1_rel_rms,level2_rel_rms,level3_rel_rms,passes\n",
+        "size,variant,ms,copies,rel_rms,max_abs,psnr,worst_picture,median_rel_rms,wall_ms,copy_ms,ms_per_megapixel,level1_rel_rms,level2_rel_rms,level3_rel_rms,passes\n",
     );
     for row in rows {
         let megapixels = f64::from(row.size.0) * f64::from(row.size.1) / 1e6;
@@ -327,7 +390,7 @@ pub fn write_csv(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
             None => ",,".to_string(),
         };
         text.push_str(&format!(
-            "{}x{},{},{:.4},{:.3},{:.6e},{:.6e},{:.2},{:.4},{:.4},{:.4},{},{}\n",
+            "{}x{},{},{:.4},{:.3},{:.6e},{:.6e},{:.2},{},{:.6e},{:.4},{:.4},{:.4},{},{}\n",
             row.size.0,
             row.size.1,
             row.variant,
@@ -336,6 +399,8 @@ pub fn write_csv(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
             row.bloom.rel_rms,
             row.bloom.max_abs,
             row.bloom.psnr,
+            row.worst_picture,
+            row.median_rel_rms,
             row.wall_ms,
             row.copy_ms,
             row.ms / megapixels,

@@ -26,7 +26,7 @@ fn print_row(row: &BenchRow) {
         None => "(one chain for all three)".to_string(),
     };
     println!(
-        "{:>9}  {:<16} {:>9.2} {:>9.2} {:>7.2} {:>9.2} {:>10.3e} {:>10.3e} {:>7.1}   {}",
+        "{:>9}  {:<16} {:>9.2} {:>9.2} {:>7.2} {:>9.2} {:>10.3e} {:<7} {:>10.3e} {:>10.3e} {:>7.1}   {}",
         format!("{}x{}", row.size.0, row.size.1),
         row.variant,
         row.ms,
@@ -34,6 +34,8 @@ fn print_row(row: &BenchRow) {
         row.copies,
         row.ms / megapixels,
         row.bloom.rel_rms,
+        row.worst_picture,
+        row.median_rel_rms,
         row.bloom.max_abs,
         row.bloom.psnr,
         levels,
@@ -77,10 +79,11 @@ fn print_accuracy_goals(rows: &[BenchRow]) {
             let bound = bound(&row.variant)?;
             (row.bloom.rel_rms.is_nan() || row.bloom.rel_rms > bound).then(|| {
                 format!(
-                    "{} at {}x{}: {:.3} % (bound {} %)",
+                    "{} at {}x{} on {}: {:.3} % (bound {} %)",
                     row.variant,
                     row.size.0,
                     row.size.1,
+                    row.worst_picture,
                     100.0 * row.bloom.rel_rms,
                     100.0 * bound
                 )
@@ -89,7 +92,7 @@ fn print_accuracy_goals(rows: &[BenchRow]) {
         .collect();
     if missed.is_empty() {
         println!(
-            "\naccuracy: every variant within its bound at every size (gaussian 0.1 %, gaussian-mip 0.5 %, pyramid and dual 2 %)"
+            "\naccuracy: every variant within its bound at every size on every picture (gaussian 0.1 %, gaussian-mip 0.5 %, pyramid and dual 2 %)"
         );
     } else {
         println!("\naccuracy: NOT met by {}", missed.join("; "));
@@ -120,17 +123,18 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
         println!("  {:<16} {}", method.name(), method.description());
     }
     println!(
-        "\n{:>9}  {:<16} {:>9} {:>9} {:>7} {:>9} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
-        "size", "variant", "GPU ms", "wall ms", "copies", "ms/Mpx", "rel RMS", "max abs", "PSNR"
+        "\n{:>9}  {:<16} {:>9} {:>9} {:>7} {:>9} {:>10} {:<7} {:>10} {:>10} {:>7}   level rel RMS (1, 2, 3)",
+        "size", "variant", "GPU ms", "wall ms", "copies", "ms/Mpx", "worst RMS", "on", "median", "max abs", "PSNR"
     );
+    println!("  (the bloom term's relative RMS: the worst picture's, on it, and the median over the pictures)");
     // llvmpipe's timestamps around a compute dispatch miss most of its work:
     // the wall time of the same frames is the check.
     println!("  (GPU ms from timestamp queries; wall ms the same frames by the clock)");
     // A slow row takes tens of seconds: say which one is running, on a terminal only.
     let terminal = std::io::stderr().is_terminal();
     let rows = run(gpu, options, |progress| match progress {
-        BenchProgress::Measuring { size, variant } if terminal => {
-            eprint!("\r\x1b[2K  measuring {variant} at {}x{}…", size.0, size.1);
+        BenchProgress::Measuring { size, variant, picture } if terminal => {
+            eprint!("\r\x1b[2K  measuring {variant} at {}x{} on {picture}…", size.0, size.1);
         }
         BenchProgress::Measuring { .. } => {}
         BenchProgress::Measured(row) => {

@@ -54,17 +54,22 @@ impl Target {
     /// A target holding `data` exactly, as rgba32float.
     pub fn from_data(gpu: &GpuContext, name: &str, data: &TextureData) -> Result<Self, GraphError> {
         let target = Self::new(gpu, name, wgpu::TextureFormat::Rgba32Float, (data.width, data.height), false)?;
+        target.write(gpu, data);
+        Ok(target)
+    }
+
+    /// Writes `data` (rgba32float, the target's size) over the texels.
+    pub fn write(&self, gpu: &GpuContext, data: &TextureData) {
         gpu.queue.write_texture(
-            target.texture.as_image_copy(),
+            self.texture.as_image_copy(),
             bytemuck::cast_slice(&data.texels),
             wgpu::TexelCopyBufferLayout {
                 offset: 0,
                 bytes_per_row: Some(data.width * 16),
                 rows_per_image: Some(data.height),
             },
-            target.texture.size(),
+            self.texture.size(),
         );
-        Ok(target)
     }
 
     /// Records a render pass that only clears the texture to transparent black.

@@ -242,15 +242,43 @@ fn the_soak_runs_in_smoke_mode() {
     assert!(stdout.contains("accumulate.ron"), "the feedback preset is soaked too: {stdout}");
 }
 
-/// The bloom node looks the same at every size: at the two smallest sizes
-/// the benchmark measures (the input resampled to each), every method's
-/// bloom term is within its bound of the three Gaussians of the bright pass
-/// — 0.1 % for the exact Gaussians, 0.5 % for gaussian-mip, 2 % for the
-/// pyramids — with the default σ, and at the smallest with others set on
-/// the node (`bench --set` reruns both at every size, up to 4K: since the
-/// pyramids are fitted on highlights every size holds, README).
+/// Where a method misses its bound on a picture of the set, measured
+/// (2026-12-17, llvmpipe; `shaderlab bench --size 320x180 --size 640x360
+/// --frames 0`, and with `--set bloom.sigma=…` for 2, 8 and 64 px): the
+/// mip-based methods see a lone texel, a hard edge or noise differently by
+/// where it falls on their grids, which the exact Gaussians do not. Each
+/// entry is (method, size, other σ, picture, ceiling): the measured error
+/// with a quarter of headroom, so a change that makes one worse fails.
+/// (method, size, with the other σ, picture, ceiling).
+type KnownMiss = (&'static str, (u32, u32), bool, &'static str, f64);
+
+const KNOWN_MISSES: [KnownMiss; 14] = [
+    ("gaussian-mip", (320, 180), false, "texels", 0.0087),
+    ("gaussian-mip", (320, 180), false, "noise", 0.0067),
+    ("gaussian-mip", (640, 360), false, "texels", 0.052),
+    ("gaussian-mip", (640, 360), false, "soft", 0.0080),
+    ("gaussian-mip", (640, 360), false, "noise", 0.0095),
+    ("pyramid", (640, 360), false, "texels", 0.232),
+    ("pyramid", (640, 360), false, "disks", 0.027),
+    ("dual", (640, 360), false, "texels", 0.039),
+    ("gaussian-mip", (320, 180), true, "texels", 0.0078),
+    ("gaussian-mip", (320, 180), true, "disks", 0.013),
+    ("gaussian-mip", (320, 180), true, "soft", 0.0074),
+    ("gaussian-mip", (320, 180), true, "noise", 0.0082),
+    ("dual", (320, 180), true, "disks", 0.031),
+    ("dual", (320, 180), true, "soft", 0.026),
+];
+
+/// The bloom node looks the same at every size and on every kind of
+/// picture: at the two smallest sizes the benchmark measures, on each
+/// picture of the set (`bench::Picture`: the rendered scene and six
+/// generated ones, none of them what the pyramids are fitted on), every
+/// method's bloom term is within its bound of the three Gaussians of the
+/// bright pass — 0.1 % for the exact Gaussians, 0.5 % for gaussian-mip, 2 %
+/// for the pyramids — with the default σ, and at the smallest with others
+/// set on the node; `KNOWN_MISSES` are the exceptions, measured.
 #[test]
-fn every_method_is_within_its_bound_at_the_small_sizes() {
+fn every_method_is_within_its_bound_on_every_picture_at_the_small_sizes() {
     let gpu = common::gpu();
     let bound = |method: &str| match method {
         "gaussian" | "gaussian-linear" | "gaussian-compute" => 1e-3,
@@ -261,26 +289,36 @@ fn every_method_is_within_its_bound_at_the_small_sizes() {
     assert_eq!(methods.len() + 1, shaderlab::bench::VARIANTS.len(), "every method but the seed's box");
     // 2, 8 and 64 px at 1080p.
     let other_sigma = format!("bloom.sigma={},{},{}", 2.0 / 1080.0, 8.0 / 1080.0, 64.0 / 1080.0);
+    let mut missed = Vec::new();
     for (sets, sizes) in [(vec![], vec![(320, 180), (640, 360)]), (vec![other_sigma], vec![(320, 180)])] {
         let options = shaderlab::bench::BenchOptions {
             sizes: sizes.clone(),
             variants: methods.iter().map(|m| m.to_string()).collect(),
             sets: sets.clone(),
             input: None,
-            frames: 1,
+            pictures: shaderlab::bench::Picture::ALL.to_vec(),
+            frames: 0,
         };
         let rows = shaderlab::bench::run(&gpu, &options, |_| {}).expect("measures");
         assert_eq!(rows.len(), sizes.len() * methods.len());
         for row in rows {
-            let error = row.bloom.rel_rms;
-            println!("{:?} {} {sets:?}: {:.3} %", row.size, row.variant, 100.0 * error);
-            assert!(
-                error <= bound(&row.variant),
-                "{} at {:?} with {sets:?}: {:.3} %",
-                row.variant,
-                row.size,
-                100.0 * error
-            );
+            assert_eq!(row.pictures.len(), shaderlab::bench::Picture::ALL.len());
+            for (picture, error) in &row.pictures {
+                let known = KNOWN_MISSES.iter().find(|(method, size, other, name, _)| {
+                    *method == row.variant && *size == row.size && *other != sets.is_empty() && name == picture
+                });
+                let allowed = known.map_or(bound(&row.variant), |known| known.4);
+                println!("{:?} {} on {picture} {sets:?}: {:.3} %", row.size, row.variant, 100.0 * error);
+                if error.is_nan() || *error > allowed {
+                    missed.push(format!(
+                        "{} at {:?} on {picture} with {sets:?}: {:.3} %",
+                        row.variant,
+                        row.size,
+                        100.0 * error
+                    ));
+                }
+            }
         }
     }
+    assert!(missed.is_empty(), "outside the bound: {missed:#?}");
 }

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use super::Renderer;
 use crate::effect::{expand, is_node};
-use crate::gpu::GpuContext;
+use crate::gpu::{GpuContext, TextureData};
 use crate::graph::GraphError;
 use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::target::Target;
@@ -96,6 +96,24 @@ impl Renderer {
             self.moment.point(pointer);
             self.mark_every_pass_dirty();
         }
+    }
+
+    /// Gives pass `name` — one whose texture was given (`--input`) at build
+    /// — new texels of the same size: what lies downstream reruns next frame,
+    /// with nothing rebuilt (the bench blooms each of its pictures so).
+    pub fn replace_given(&mut self, gpu: &GpuContext, name: &str, data: &TextureData) -> Result<(), GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        let target = self.slots[index].target.as_ref().filter(|target| {
+            self.request.injected.contains_key(name)
+                && target.format == wgpu::TextureFormat::Rgba32Float
+                && target.size == (data.width, data.height)
+        });
+        let Some(target) = target else {
+            return Err(GraphError::pass(name, "only a pass given at build can be given new texels, of its size"));
+        };
+        target.write(gpu, data);
+        self.mark_every_pass_dirty();
+        Ok(())
     }
 
     /// Marks pass `name` changed: it and everything downstream rerun next frame.
