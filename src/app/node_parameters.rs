@@ -23,7 +23,8 @@ pub fn bloom_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settin
             .selected_text(method.name())
             .show_ui(ui, |ui| {
                 for choice in BloomMethod::ALL {
-                    ui.selectable_value(&mut method, choice, choice.name()).on_hover_text(choice.description());
+                    let hint = format!("{}; {}", choice.description(), choice.accuracy());
+                    ui.selectable_value(&mut method, choice, choice.name()).on_hover_text(hint);
                 }
             })
             .response
@@ -93,7 +94,8 @@ pub fn bloom_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settin
         settings.method.description(),
         workbench.preset().size.0,
         workbench.preset().size.1
-    ));
+    ))
+    .on_hover_text(format!("{} (`shaderlab bench` measures it on pictures of every kind)", settings.method.accuracy()));
     for (name, value) in changes {
         workbench.set_param(node, name, value);
     }

@@ -85,6 +85,24 @@ impl BloomMethod {
         }
     }
 
+    /// How close it comes to the exact Gaussians, in a line: the worst over
+    /// the benchmark's pictures (`bench::Picture`), as measured and listed in
+    /// the README.
+    pub fn accuracy(self) -> &'static str {
+        match self {
+            BloomMethod::Seed => "a box, not the Gaussians: 11 % off on the scene, more on lone texels",
+            BloomMethod::Gaussian | BloomMethod::GaussianLinear | BloomMethod::GaussianCompute => {
+                "within 0.1 % of the exact Gaussians on every picture at every size"
+            }
+            BloomMethod::GaussianMip => {
+                "within 0.5 % on the scene; not on single-texel highlights (0.7 % at 320×180 to 11 % at 1080p) or noise"
+            }
+            BloomMethod::Pyramid | BloomMethod::Dual => {
+                "within 2 % on the scene and the median picture; not on single-texel highlights (3–25 % from 640×360 up) or, at some sizes, hard disks"
+            }
+        }
+    }
+
     /// Whether its levels are Gaussians of their own (passes `blur1`…`blur3`)
     /// rather than folded into one pyramid chain.
     pub fn has_separate_levels(self) -> bool {
