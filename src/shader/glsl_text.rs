@@ -61,33 +61,60 @@ pub(super) fn identifiers(code: &str) -> Vec<(usize, &str)> {
     found
 }
 
+/// Every call `NAME(…)` in `code` (comments blanked) whose name `named`
+/// accepts, outside preprocessor lines: where the name starts, the name,
+/// and its arguments' ranges.
+pub(super) fn calls(code: &str, named: impl Fn(&str) -> bool) -> Vec<(usize, &str, Vec<Range<usize>>)> {
+    identifiers(code)
+        .into_iter()
+        .filter(|&(at, name)| named(name) && code[at + name.len()..].starts_with('('))
+        .filter_map(|(at, name)| call_arguments(code, at + name.len()).map(|(arguments, _)| (at, name, arguments)))
+        .collect()
+}
+
 /// The byte ranges of the arguments of the call whose `(` is at `open` in
 /// `code` (comments already blanked), each trimmed, and the offset of its
 /// `)`; `None` where the call does not close.
 pub(super) fn call_arguments(code: &str, open: usize) -> Option<(Vec<Range<usize>>, usize)> {
-    let mut arguments = Vec::new();
     let mut depth = 0i32;
-    let mut start = open + 1;
     for (offset, c) in code[open + 1..].char_indices() {
-        let at = open + 1 + offset;
         match c {
             '(' | '[' | '{' => depth += 1,
             ')' if depth == 0 => {
-                if !code[start..at].trim().is_empty() || !arguments.is_empty() {
-                    arguments.push(trimmed(code, start..at));
-                }
-                return Some((arguments, at));
+                let close = open + 1 + offset;
+                return Some((parts(code, open + 1..close), close));
             }
             ')' | ']' | '}' => depth -= 1,
-            ',' if depth == 0 => {
-                arguments.push(trimmed(code, start..at));
-                start = at + 1;
-            }
             ';' if depth == 0 => return None,
             _ => {}
         }
     }
     None
+}
+
+/// `range` of `code` cut at the commas of its own depth, each part trimmed;
+/// no part where it is blank.
+pub(super) fn parts(code: &str, range: Range<usize>) -> Vec<Range<usize>> {
+    if code[range.clone()].trim().is_empty() {
+        return Vec::new();
+    }
+    let mut parts = Vec::new();
+    let mut depth = 0i32;
+    let mut start = range.start;
+    for (offset, c) in code[range.clone()].char_indices() {
+        let at = range.start + offset;
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(trimmed(code, start..at));
+                start = at + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(trimmed(code, start..range.end));
+    parts
 }
 
 /// `range` of `code` without the white space at its ends.

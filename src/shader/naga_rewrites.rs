@@ -24,7 +24,7 @@
 use std::fmt::Write as _;
 use std::ops::Range;
 
-use super::glsl_text::{apply_edits, call_arguments, identifiers, without_comments};
+use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, parts, without_comments};
 
 /// What the rewritten text calls, for the prelude before it.
 pub const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
@@ -152,15 +152,7 @@ fn statement_end(code: &str, from: usize) -> Option<usize> {
 
 /// The declarators of `declaration`, split at the commas of their own depth.
 fn declarators(code: &str, declaration: &Declaration) -> Vec<Range<usize>> {
-    let start = declaration.declarators.start;
-    // `call_arguments` splits from a bracket; the `;` stands for the closing one.
-    let mut inner = String::with_capacity(declaration.declarators.len() + 2);
-    inner.push('(');
-    inner.push_str(&code[declaration.declarators.clone()]);
-    inner.push(')');
-    call_arguments(&inner, 0)
-        .map(|(ranges, _)| ranges.into_iter().map(|range| start + range.start - 1..start + range.end - 1).collect())
-        .unwrap_or_default()
+    parts(code, declaration.declarators.clone())
 }
 
 /// `vec3 a[2], b;` → `vec3 a[2]; vec3 b;` (the module's third rewrite).
@@ -223,15 +215,10 @@ fn size_unsized_arrays(text: &str) -> String {
 /// `mat2(v)` → `sl_mat2(v)` (the module's fifth rewrite).
 fn one_argument_mat2(text: &str) -> String {
     let code = code_of(text);
-    let edits = identifiers(&code)
+    let edits = calls(&code, |name| name == "mat2")
         .into_iter()
-        .filter(|&(at, name)| {
-            let open = at + name.len();
-            name == "mat2"
-                && code[open..].starts_with('(')
-                && call_arguments(&code, open).is_some_and(|(arguments, _)| arguments.len() == 1)
-        })
-        .map(|(at, _)| (at..at, "sl_".to_string()))
+        .filter(|(_, _, arguments)| arguments.len() == 1)
+        .map(|(at, _, _)| (at..at, "sl_".to_string()))
         .collect();
     apply_edits(text, edits)
 }

@@ -11,7 +11,7 @@
 use std::collections::BTreeMap;
 use std::ops::Range;
 
-use super::glsl_text::{apply_edits, call_arguments, identifiers, matching_close, without_comments};
+use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, matching_close, without_comments};
 
 /// The functions of a pass's files that take a `sampler2D`: for each name,
 /// the indices of those parameters.
@@ -54,13 +54,8 @@ impl SamplerFunctions {
             .iter()
             .map(|p| (p.declaration.clone(), format!("texture2D {0}_sl_t, sampler {0}_sl_s", p.name)))
             .collect();
-        for (at, word) in identifiers(&code) {
-            let Some(indices) = self.0.get(word) else { continue };
-            let open = at + word.len();
-            if !code[open..].starts_with('(') {
-                continue;
-            }
-            let Some((arguments, _)) = call_arguments(&code, open) else { continue };
+        for (_, function, arguments) in calls(&code, |name| self.0.contains_key(name)) {
+            let Some(indices) = self.0.get(function) else { continue };
             for &index in indices {
                 let Some(argument) = arguments.get(index) else { continue };
                 let passed = &code[argument.clone()];

@@ -18,7 +18,7 @@
 
 use std::fmt::Write as _;
 
-use super::glsl_text::{apply_edits, call_arguments, identifiers, without_comments};
+use super::glsl_text::{apply_edits, calls, identifiers, without_comments};
 use super::naga_rewrites::rewrite_for_naga;
 use super::sampler_params::SamplerFunctions;
 use super::{ComposedShader, Diagnostic, ShaderSource};
@@ -60,12 +60,7 @@ const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOff
 pub fn flip_channel_reads(text: &str) -> String {
     let code = without_comments(text);
     let mut edits = Vec::new();
-    for (at, name) in identifiers(&code) {
-        let open = at + name.len();
-        if !SAMPLING.contains(&name) || !code[open..].starts_with('(') {
-            continue;
-        }
-        let Some((arguments, _)) = call_arguments(&code, open) else { continue };
+    for (_, name, arguments) in calls(&code, |name| SAMPLING.contains(&name)) {
         let [channel, coordinate, ..] = arguments.as_slice() else { continue };
         let wrapped = &text[coordinate.clone()];
         let flipped = if name == "texelFetch" {
