@@ -282,26 +282,24 @@ pub fn run(
             }
             targets.push(target.bloom);
         }
-        // Per variant, each picture's error of the bloom term; the levels' on the first.
-        let mut errors: Vec<Vec<(String, ErrorStats)>> = vec![Vec::new(); variants.len()];
-        let mut levels: Vec<Option<[f64; 3]>> = vec![None; variants.len()];
-        for (slot, &method) in variants.iter().enumerate() {
+        for &method in &variants {
             let (prepared, _) = variant_preset(options, method, size, None)?;
-            // One build per variant: each picture after the first replaces the input's texels.
+            // One build for every picture: each after the first replaces the input's texels.
             let mut renderer = accuracy_renderer(gpu, method, &prepared, timed_input)?;
+            let mut pictures: Vec<(String, ErrorStats)> = Vec::with_capacity(inputs.len());
+            let mut level_rel_rms = None;
             for (index, ((name, original), target)) in inputs.iter().zip(&targets).enumerate() {
                 progress(BenchProgress::Measuring { size, variant: method.name(), picture: name });
                 if index > 0 {
                     renderer.replace_given(gpu, "original", original)?;
                 }
                 renderer.render(gpu)?;
-                let original64 = Image64::from(original);
                 let combine = Image64::from(&renderer.read(gpu, BLOOM)?);
                 let bloom = combine.map(|x, y, texel| {
-                    let base = original64.texels[(y * size.0 + x) as usize];
+                    let base = original.texel(x, y).map(f64::from);
                     [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
                 });
-                errors[slot].push((name.clone(), compare(&bloom, target, |_, _| true)));
+                pictures.push((name.clone(), compare(&bloom, target, |_, _| true)));
                 if let (0, Some(passes), Some(targets)) = (index, level_passes(method), &first_levels) {
                     let mut level_errors = [0.0; 3];
                     for (error, (pass, target)) in level_errors.iter_mut().zip(passes.iter().zip(targets)) {
@@ -309,24 +307,20 @@ pub fn run(
                         let measured = bilinear_resample(&Image64::from(&renderer.read(gpu, pass)?), size);
                         *error = compare(&measured, target, |_, _| true).rel_rms;
                     }
-                    levels[slot] = Some(level_errors);
+                    level_rel_rms = Some(level_errors);
                 }
             }
-        }
-        for (slot, &method) in variants.iter().enumerate() {
             // The unit, measured next to each variant: a software adapter's
             // speed drifts over a run, and the ratio should not.
             let (copy, passes, wall_ms) = if options.frames == 0 {
                 (f64::NAN, BTreeMap::new(), f64::NAN)
             } else {
                 let copy = copy_ms(gpu, timed_input, options.frames)?;
-                let (prepared, _) = variant_preset(options, method, size, None)?;
                 let mut timed = variant_renderer(gpu, method, &prepared, timed_input)?;
                 let (passes, wall_ms) = time_frames(gpu, &mut timed, options.frames)?;
                 (copy, passes, wall_ms)
             };
             let ms: f64 = if passes.is_empty() { f64::NAN } else { passes.values().sum() };
-            let pictures = std::mem::take(&mut errors[slot]);
             let worst = pictures
                 .iter()
                 .max_by(|a, b| a.1.rel_rms.total_cmp(&b.1.rel_rms))
@@ -343,7 +337,7 @@ pub fn run(
                 worst_picture: worst.0,
                 median_rel_rms: median(pictures.iter().map(|(_, stats)| stats.rel_rms).collect()),
                 pictures: pictures.into_iter().map(|(name, stats)| (name, stats.rel_rms)).collect(),
-                level_rel_rms: levels[slot],
+                level_rel_rms,
                 passes: passes.into_iter().collect(),
             };
             progress(BenchProgress::Measured(&row));
