@@ -42,6 +42,11 @@ pub struct BoundTexture {
     pub linear: bool,
     /// Sampled repeating outside 0…1 (else clamped to the edge).
     pub repeat: bool,
+    /// The texture's mip levels on the GPU (`texels` are level 0's).
+    pub levels: u32,
+    /// Sampled with the mipmap filter: where the GPU picks the level from
+    /// the neighbouring pixels' coordinates, which one pixel's run lacks.
+    pub mipmap: bool,
 }
 
 /// How a block ended.

@@ -74,7 +74,7 @@ impl BoundTexture {
     }
 
     /// `textureLoad` at texel (x, y) of `level`; `None` out of bounds (the
-    /// passes' textures have one level).
+    /// debugger holds level 0 only).
     pub(super) fn load(&self, x: i64, y: i64, level: f64) -> Option<[f32; 4]> {
         let inside =
             (0..i64::from(self.width)).contains(&x) && (0..i64::from(self.height)).contains(&y) && level == 0.0;
@@ -107,6 +107,12 @@ impl<'m> Machine<'m> {
                     return Err(self.unsupported("textureSampleBias and textureSampleGrad", span));
                 }
                 let image = self.eval(frame, *image)?;
+                if matches!(level, naga::SampleLevel::Auto) && self.bound(&image, span)?.mipmap {
+                    return Err(self.unsupported(
+                        "sampling a mipmapped texture at the level the GPU picks from the neighbouring pixels (textureLod at level 0 is debugged)",
+                        span,
+                    ));
+                }
                 let _sampler = self.eval(frame, *sampler)?;
                 let coordinate = self.eval(frame, *coordinate)?;
                 self.sample(&image, &coordinate, span)?
@@ -194,14 +200,14 @@ impl<'m> Machine<'m> {
     ) -> Result<Value, DebugError> {
         let texture = self.bound(image, span)?;
         match query {
-            // The passes' textures have one level: the debugger reads level 0 only.
+            // The debugger holds level 0 only.
             naga::ImageQuery::Size { .. } if level.is_some_and(|level| level != 0.0) => {
                 Err(self.unsupported("textureDimensions of a mip level other than 0", span))
             }
             naga::ImageQuery::Size { .. } => {
                 Ok(Value::Vector(Lanes::new(&[Scalar::Uint(texture.width), Scalar::Uint(texture.height)])))
             }
-            naga::ImageQuery::NumLevels => Ok(Value::scalar(Scalar::Uint(1))),
+            naga::ImageQuery::NumLevels => Ok(Value::scalar(Scalar::Uint(texture.levels))),
             _ => Err(self.unsupported("this texture query", span)),
         }
     }

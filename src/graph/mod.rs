@@ -25,7 +25,7 @@ mod zero_probe;
 pub use crate::preset::scaled_size;
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform, Moment, date_now, shadertoy_date};
-pub use image_input::{load_image_input, resample_bilinear};
+pub use image_input::{load_image_input, resample_bilinear, rows_reversed};
 pub use mesh_buffers::{MeshBuffers, upload_mesh};
 pub use plan::{PassStatus, Plan, compile_plan};
 pub use ramp::ramp_values;

@@ -1,4 +1,4 @@
-//! What every pass's GPU side shares: the uniform bind group layout, the two
+//! What every pass's GPU side shares: the uniform bind group layout, the
 //! samplers, the engine's full-screen vertex stage, the depth test, and the
 //! small descriptors each pass kind builds its layouts and passes from.
 
@@ -58,10 +58,7 @@ pub fn fullscreen_pipeline(
 /// Layouts and samplers every pass shares.
 pub(super) struct SharedLayouts {
     pub uniform: wgpu::BindGroupLayout,
-    pub linear: wgpu::Sampler,
-    pub nearest: wgpu::Sampler,
-    pub linear_repeat: wgpu::Sampler,
-    pub nearest_repeat: wgpu::Sampler,
+    samplers: Samplers,
     pub fullscreen: wgpu::ShaderModule,
     /// Whether rgba32float textures may be sampled linearly on this device.
     pub float32_filterable: bool,
@@ -84,28 +81,7 @@ impl SharedLayouts {
                     count: None,
                 }],
             }),
-            linear: device.create_sampler(&wgpu::SamplerDescriptor {
-                label: Some("linear clamp"),
-                mag_filter: wgpu::FilterMode::Linear,
-                min_filter: wgpu::FilterMode::Linear,
-                ..Default::default()
-            }),
-            nearest: device
-                .create_sampler(&wgpu::SamplerDescriptor { label: Some("nearest clamp"), ..Default::default() }),
-            linear_repeat: device.create_sampler(&wgpu::SamplerDescriptor {
-                label: Some("linear repeat"),
-                address_mode_u: wgpu::AddressMode::Repeat,
-                address_mode_v: wgpu::AddressMode::Repeat,
-                mag_filter: wgpu::FilterMode::Linear,
-                min_filter: wgpu::FilterMode::Linear,
-                ..Default::default()
-            }),
-            nearest_repeat: device.create_sampler(&wgpu::SamplerDescriptor {
-                label: Some("nearest repeat"),
-                address_mode_u: wgpu::AddressMode::Repeat,
-                address_mode_v: wgpu::AddressMode::Repeat,
-                ..Default::default()
-            }),
+            samplers: Samplers::new(device),
             fullscreen: device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("fullscreen.wgsl"),
                 source: wgpu::ShaderSource::Wgsl(fullscreen_source.into()),
@@ -122,13 +98,48 @@ impl SharedLayouts {
     /// The sampler an input of `format` is read with as `sampler` asks:
     /// nearest where asked or where the format does not filter.
     pub fn sampler(&self, format: wgpu::TextureFormat, sampler: InputSampler) -> &wgpu::Sampler {
-        let linear = self.filterable(format) && sampler.filter == SamplerFilter::Linear;
-        match (linear, sampler.wrap) {
-            (true, SamplerWrap::Clamp) => &self.linear,
-            (false, SamplerWrap::Clamp) => &self.nearest,
-            (true, SamplerWrap::Repeat) => &self.linear_repeat,
-            (false, SamplerWrap::Repeat) => &self.nearest_repeat,
-        }
+        let filter = if self.filterable(format) { sampler.filter } else { SamplerFilter::Nearest };
+        let wrap = usize::from(sampler.wrap == SamplerWrap::Repeat);
+        &self.samplers.by_filter[filter as usize][wrap]
+    }
+
+    /// The nearest-texel sampler that clamps at the edges.
+    pub fn nearest(&self) -> &wgpu::Sampler {
+        &self.samplers.by_filter[SamplerFilter::Nearest as usize][0]
+    }
+}
+
+/// One sampler for each filter (in `SamplerFilter`'s order) and wrap (clamp, repeat).
+struct Samplers {
+    by_filter: [[wgpu::Sampler; 2]; 3],
+}
+
+impl Samplers {
+    fn new(device: &wgpu::Device) -> Self {
+        let sampler = |filter: SamplerFilter, wrap: SamplerWrap| {
+            let address = match wrap {
+                SamplerWrap::Clamp => wgpu::AddressMode::ClampToEdge,
+                SamplerWrap::Repeat => wgpu::AddressMode::Repeat,
+            };
+            // Linear and nearest read level 0 alone, whatever levels an image has for another reader.
+            let (texels, levels, lod_max_clamp) = match filter {
+                SamplerFilter::Linear => (wgpu::FilterMode::Linear, wgpu::MipmapFilterMode::Nearest, 0.0),
+                SamplerFilter::Nearest => (wgpu::FilterMode::Nearest, wgpu::MipmapFilterMode::Nearest, 0.0),
+                SamplerFilter::Mipmap => (wgpu::FilterMode::Linear, wgpu::MipmapFilterMode::Linear, 32.0),
+            };
+            device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some(&format!("{filter:?} {wrap:?}")),
+                address_mode_u: address,
+                address_mode_v: address,
+                mag_filter: texels,
+                min_filter: texels,
+                mipmap_filter: levels,
+                lod_max_clamp,
+                ..Default::default()
+            })
+        };
+        let wraps = |filter| [sampler(filter, SamplerWrap::Clamp), sampler(filter, SamplerWrap::Repeat)];
+        Self { by_filter: [SamplerFilter::Linear, SamplerFilter::Nearest, SamplerFilter::Mipmap].map(wraps) }
     }
 }
 

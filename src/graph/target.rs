@@ -2,6 +2,7 @@
 //! its readers, the inspector and the readbacks read.
 
 use super::GraphError;
+use super::image_input::smaller_levels;
 use crate::gpu::{GpuContext, TextureData};
 
 /// A pass's target texture and the view passes read it through.
@@ -21,9 +22,22 @@ impl Target {
         size: (u32, u32),
         storage: bool,
     ) -> Result<Self, GraphError> {
+        Self::with_levels(gpu, name, format, size, storage, 1)
+    }
+
+    /// A target with `levels` mip levels (1: level 0 alone); its view sees them all.
+    fn with_levels(
+        gpu: &GpuContext,
+        name: &str,
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+        storage: bool,
+        levels: u32,
+    ) -> Result<Self, GraphError> {
         // Only a compute pass's texture is written as storage (which can cost a render target its compression).
         let storage = if storage { wgpu::TextureUsages::STORAGE_BINDING } else { wgpu::TextureUsages::empty() };
-        let bytes = u64::from(size.0) * u64::from(size.1) * u64::from(format.block_copy_size(None).unwrap_or(16));
+        let level_bytes = u64::from(size.0) * u64::from(size.1) * u64::from(format.block_copy_size(None).unwrap_or(16));
+        let bytes = if levels > 1 { level_bytes * 4 / 3 } else { level_bytes };
         // An out-of-memory error then says how much was asked for.
         let action = format!(
             "creating the {}×{} {format:?} texture of pass {name} ({:.1} MiB)",
@@ -35,7 +49,7 @@ impl Target {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(name),
                 size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
-                mip_level_count: 1,
+                mip_level_count: levels,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format,
@@ -51,25 +65,32 @@ impl Target {
         Ok(Self { texture, view, format, size })
     }
 
-    /// A target holding `data` exactly, as rgba32float.
-    pub fn from_data(gpu: &GpuContext, name: &str, data: &TextureData) -> Result<Self, GraphError> {
-        let target = Self::new(gpu, name, wgpu::TextureFormat::Rgba32Float, (data.width, data.height), false)?;
+    /// A target holding `data` exactly, as rgba32float; with `levels`, its
+    /// smaller mip levels too, for a reader that samples it with the mipmap filter.
+    pub fn from_data(gpu: &GpuContext, name: &str, data: &TextureData, levels: bool) -> Result<Self, GraphError> {
+        let format = wgpu::TextureFormat::Rgba32Float;
+        let count = if levels { data.width.max(data.height).max(1).ilog2() + 1 } else { 1 };
+        let target = Self::with_levels(gpu, name, format, (data.width, data.height), false, count)?;
         target.write(gpu, data);
         Ok(target)
     }
 
-    /// Writes `data` (rgba32float, the target's size) over the texels.
+    /// Writes `data` (rgba32float, the target's size) over the texels, and
+    /// the levels made from it where the texture has smaller levels.
     pub fn write(&self, gpu: &GpuContext, data: &TextureData) {
-        gpu.queue.write_texture(
-            self.texture.as_image_copy(),
-            bytemuck::cast_slice(&data.texels),
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(data.width * 16),
-                rows_per_image: Some(data.height),
-            },
-            self.texture.size(),
-        );
+        let smaller = if self.texture.mip_level_count() > 1 { smaller_levels(data) } else { Vec::new() };
+        for (level, data) in std::iter::once(data).chain(&smaller).enumerate() {
+            gpu.queue.write_texture(
+                wgpu::TexelCopyTextureInfo { mip_level: level as u32, ..self.texture.as_image_copy() },
+                bytemuck::cast_slice(&data.texels),
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(data.width * 16),
+                    rows_per_image: Some(data.height),
+                },
+                wgpu::Extent3d { width: data.width, height: data.height, depth_or_array_layers: 1 },
+            );
+        }
     }
 
     /// Records a render pass that only clears the texture to transparent black.

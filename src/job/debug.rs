@@ -101,12 +101,14 @@ pub fn fragment_inputs(
         textures: capture
             .inputs
             .into_iter()
-            .map(|(data, sampler)| BoundTexture {
+            .map(|(data, sampler, levels)| BoundTexture {
                 width: data.width,
                 height: data.height,
                 texels: data.texels,
-                linear: sampler.filter == SamplerFilter::Linear,
+                linear: sampler.filter != SamplerFilter::Nearest,
                 repeat: sampler.wrap == SamplerWrap::Repeat,
+                levels,
+                mipmap: sampler.filter == SamplerFilter::Mipmap && levels > 1,
             })
             .collect(),
         size: capture.size,

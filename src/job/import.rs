@@ -194,7 +194,7 @@ fn write_preset(
         .collect();
     let mut imported = Imported { preset: dir.join("preset.ron"), ..Imported::default() };
     let mut preset_passes: Vec<PassDesc> = Vec::new();
-    let mut textures: BTreeMap<String, String> = BTreeMap::new();
+    let mut textures: BTreeMap<(String, bool), String> = BTreeMap::new();
     for (at, pass) in order.iter().enumerate() {
         let name = pass_name(pass);
         let shader = format!("{name}.glsl");
@@ -252,9 +252,9 @@ fn write_preset(
             ..PassDesc::named(&name)
         });
     }
-    for (texture, pass) in textures {
-        preset_passes
-            .insert(0, PassDesc { as_stored: true, ..PassDesc::image_of(&pass, &format!("textures/{texture}")) });
+    for ((texture, upside_down), pass) in textures {
+        let image = PassDesc::image_of(&pass, &format!("textures/{texture}"));
+        preset_passes.insert(0, PassDesc { as_stored: true, upside_down, ..image });
     }
     let common = passes.iter().find(|pass| pass.kind == "common");
     if let Some(common) = common {
@@ -281,13 +281,14 @@ fn write_preset(
 }
 
 /// The image pass a texture channel reads, its file copied into
-/// `staging/textures/`; a texture found nowhere is named in `warnings`.
+/// `staging/textures/`; a texture found nowhere is named in `warnings`. A
+/// channel with `vflip: false` reads an image pass of its own, upside down.
 fn texture_input(
     file: &Path,
     input: &SiteInput,
     place: &str,
     staging: &Path,
-    textures: &mut BTreeMap<String, String>,
+    textures: &mut BTreeMap<(String, bool), String>,
     warnings: &mut Vec<String>,
 ) -> Result<String, JobError> {
     let name = input.source.rsplit('/').next().unwrap_or_default().to_string();
@@ -299,9 +300,11 @@ fn texture_input(
             format!("{place} names the texture {:?}: only /media/a/FILE is taken", input.source),
         ));
     }
-    let pass = format!("texture_{}", name.split('.').next().unwrap_or("image").chars().take(12).collect::<String>());
-    if textures.contains_key(&name) {
-        return Ok(pass);
+    let upside_down = input.sampler["vflip"].as_str() == Some("false");
+    let stem: String = name.split('.').next().unwrap_or("image").chars().take(12).collect();
+    let pass = if upside_down { format!("texture_{stem}_upside_down") } else { format!("texture_{stem}") };
+    if let Some(pass) = textures.get(&(name.clone(), upside_down)) {
+        return Ok(pass.clone());
     }
     let folder = file.parent().unwrap_or(Path::new("."));
     let found = [folder.join(&name), folder.join("textures").join(&name), folder.join("media/a").join(&name)]
@@ -316,31 +319,28 @@ fn texture_input(
             "{place}: the texture {name} is neither beside the JSON nor in textures/ or media/a/ there: put it at textures/{name} in the imported folder"
         )),
     }
-    textures.insert(name, pass.clone());
+    textures.insert((name, upside_down), pass.clone());
     Ok(pass)
 }
 
-/// The channel's sampler as the site sets it (filter nearest or linear,
-/// wrap clamp or repeat), and a warning for what shaderlab does not keep:
-/// a mipmap filter is read linear from the one level, and a texture is read
-/// upright as the site's `vflip` (its default) gives it.
+/// The channel's sampler as the site sets it (filter nearest, linear or
+/// mipmap, wrap clamp or repeat; `vflip` is the image pass's, in
+/// `texture_input`), and a warning where shaderlab reads it otherwise: the
+/// site makes a buffer's mip levels every frame, shaderlab's buffers have
+/// level 0 alone, read linear.
 fn site_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) -> InputSampler {
     let setting = |key: &str| input.sampler[key].as_str().map(str::to_string);
-    let mut lost = Vec::new();
     let filter = match setting("filter").as_deref() {
         Some("nearest") => SamplerFilter::Nearest,
+        Some("mipmap") if input.kind == "texture" => SamplerFilter::Mipmap,
         Some("mipmap") => {
-            lost.push("filter mipmap (read linear from the one level)".to_string());
+            warnings.push(format!(
+                "{place}: the JSON's filter mipmap on a buffer is not kept (read linear from its one level)"
+            ));
             SamplerFilter::Linear
         }
         _ => SamplerFilter::Linear,
     };
     let wrap = if setting("wrap").as_deref() == Some("repeat") { SamplerWrap::Repeat } else { SamplerWrap::Clamp };
-    if input.kind == "texture" && setting("vflip").is_some_and(|vflip| vflip == "false") {
-        lost.push("vflip false (read upright)".to_string());
-    }
-    if !lost.is_empty() {
-        warnings.push(format!("{place}: the JSON's {} is not kept", lost.join(", ")));
-    }
     InputSampler { filter, wrap }
 }

@@ -166,8 +166,10 @@ fn check(preset: &Preset) -> Result<(), String> {
         if let Some((name, value)) = pass.params.iter().find(|(_, value)| !value.is_finite()) {
             return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
         }
-        if pass.as_stored && !matches!(kind, PassKind::Image(_)) {
-            return Err(format!("pass {}: as_stored is for an image pass (image: \"….png\")", pass.name));
+        for (set, option) in [(pass.as_stored, "as_stored"), (pass.upside_down, "upside_down")] {
+            if set && !matches!(kind, PassKind::Image(_)) {
+                return Err(format!("pass {}: {option} is for an image pass (image: \"….png\")", pass.name));
+            }
         }
         if pass.as_stored && pass.scale != 1.0 {
             return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
@@ -221,6 +223,7 @@ mod tests {
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"phong.wgsl\", params: {\"ka\": inf}"), "finite"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", filter: \"b.wgsl\""), "more than one kind"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"), "for an image pass"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", upside_down: true"), "upside_down is for"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),
         ];
         for (text, expected) in cases {

@@ -90,6 +90,11 @@ pub struct PassDesc {
     /// texture used as data, and what Shadertoy gives a shader's channel.
     #[serde(default, skip_serializing_if = "is_false")]
     pub as_stored: bool,
+    /// An image pass's rows in the other order, the file's first row last:
+    /// what a Shadertoy channel with `vflip: false` reads (its y-up
+    /// coordinates meet the file's first row at the bottom).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub upside_down: bool,
     /// A compute shader (`cs_main`) writing the pass's texture as storage.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub compute: Option<String>,
@@ -126,12 +131,17 @@ pub struct InputSampler {
     pub wrap: SamplerWrap,
 }
 
-/// Between texels: the bilinear mix (where the format filters), or the nearest texel.
+/// Between texels: the bilinear mix (where the format filters), or the
+/// nearest texel; `Mipmap` mixes bilinearly within and linearly between the
+/// mip levels the GPU picks for the footprint (trilinear: Shadertoy's
+/// `mipmap`). Only an image pass's texture has smaller levels (made when a
+/// reader asks for `Mipmap`); another pass's has one, read as `Linear`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum SamplerFilter {
     #[default]
     Linear,
     Nearest,
+    Mipmap,
 }
 
 /// Outside 0…1: the edge texel, or the texture again.
@@ -217,6 +227,7 @@ impl PassDesc {
             filter: None,
             image: None,
             as_stored: false,
+            upside_down: false,
             compute: None,
             effect: None,
             inputs: Vec::new(),

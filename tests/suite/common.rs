@@ -74,6 +74,8 @@ pub fn cpu_filter_inputs(size: (u32, u32), texel: impl Fn(usize) -> [f32; 4]) ->
                 texels: texels.clone(),
                 linear: true,
                 repeat: false,
+                levels: 1,
+                mipmap: false,
             })
             .collect(),
         size,

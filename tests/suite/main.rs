@@ -31,6 +31,7 @@ mod presets;
 mod record;
 mod reload;
 mod shadertoy;
+mod shadertoy_channels;
 mod shadertoy_corpus;
 mod shadertoy_editor;
 mod shadertoy_rewrites;

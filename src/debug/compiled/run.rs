@@ -282,10 +282,13 @@ impl<'p> Runner<'p> {
                 Ok(texel.iter().map(|&value| Scalar::Float(Num::both(value))).collect())
             }
             ValueOp::Sample => {
-                // Another level than 0 is refused by the interpreter.
+                // Another level than 0, or a level the GPU picks, is refused by the interpreter.
                 let ([Scalar::Float(u), Scalar::Float(v)], 0.0) = (components(1)?, level(2)?) else {
                     return Err(Stop::Retry);
                 };
+                if texture(machine)?.mipmap && operands.get(2).is_none_or(|level| matches!(level, Operand::None)) {
+                    return Err(Stop::Retry);
+                }
                 Ok(texture(machine)?.sample(*u, *v).iter().map(|&num| Scalar::Float(num)).collect())
             }
             _ => {

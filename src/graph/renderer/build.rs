@@ -16,9 +16,10 @@ use crate::graph::work::{BuiltWork, PassWork};
 use crate::graph::zero_probe::ZeroProbePipeline;
 use crate::graph::{
     GraphError, Moment, PassStatus, RenderRequest, compile_plan, date_now, load_image_input, resample_bilinear,
+    rows_reversed,
 };
 use crate::image_file::read_stored;
-use crate::preset::{PassKind, Preset, input_pass};
+use crate::preset::{PassKind, Preset, SamplerFilter, input_pass};
 use crate::scene::load_model;
 
 impl Renderer {
@@ -134,7 +135,8 @@ impl Renderer {
                 && self.plan.bypassed[index].is_none()
                 && old.plan.history[was] == self.plan.history[index]
                 && !self.request.injected.contains_key(&pass.name)
-                && self.inputs[index].iter().all(|&input| taken[input]);
+                && self.inputs[index].iter().all(|&input| taken[input])
+                && old.sampled_with_levels(was) == self.sampled_with_levels(index);
             let slot = &mut old.slots[was];
             if same && slot.target.is_some() && slot.work.is_some() {
                 self.slots[index] = PassSlot { probe: None, ..std::mem::take(slot) };
@@ -142,6 +144,20 @@ impl Renderer {
             }
         }
         taken
+    }
+
+    /// Whether pass `index` is an image pass that some pass samples with the
+    /// mipmap filter: its texture then has its smaller levels.
+    fn sampled_with_levels(&self, index: usize) -> bool {
+        let passes = &self.built.preset.passes;
+        let (name, image) = (&passes[index].name, passes[index].image.is_some());
+        image
+            && passes.iter().any(|pass| {
+                pass.inputs
+                    .iter()
+                    .enumerate()
+                    .any(|(k, input)| input_pass(input).0 == name && pass.sampler_of(k).filter == SamplerFilter::Mipmap)
+            })
     }
 
     /// A texture for every pass the plan needs and `reused` does not give,
@@ -184,18 +200,23 @@ impl Renderer {
                 self.slots[index].target = self.slots[input].target.clone();
                 continue;
             }
-            let target = if let Some(data) = self.request.injected.get(name) {
-                given[index] = true;
-                let data = if (data.width, data.height) == size { data.clone() } else { resample_bilinear(data, size) };
-                Target::from_data(gpu, name, &data)?
+            let levels = self.sampled_with_levels(index);
+            let given_data = if let Some(data) = self.request.injected.get(name) {
+                Some(if (data.width, data.height) == size { data.clone() } else { resample_bilinear(data, size) })
             } else if let Some(data) = stored {
-                given[index] = true;
-                Target::from_data(gpu, name, &data)?
+                Some(data)
             } else if let PassKind::Image(path) = kind {
+                Some(
+                    load_image_input(&self.base_dir.join(path), size)
+                        .map_err(|error| GraphError::Image { pass: name.to_string(), error })?,
+                )
+            } else {
+                None
+            };
+            let target = if let Some(data) = given_data {
                 given[index] = true;
-                let data = load_image_input(&self.base_dir.join(path), size)
-                    .map_err(|error| GraphError::Image { pass: name.to_string(), error })?;
-                Target::from_data(gpu, name, &data)?
+                let data = if pass.upside_down { rows_reversed(&data) } else { data };
+                Target::from_data(gpu, name, &data, levels)?
             } else {
                 Target::new(
                     gpu,

@@ -31,9 +31,9 @@ pub struct PassCapture {
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
-    /// Each input's texture and how it was sampled (linear only where its
-    /// format filters here).
-    pub inputs: Vec<(TextureData, InputSampler)>,
+    /// Each input's texture (level 0), how it was sampled (linear only where
+    /// its format filters here) and how many mip levels it has.
+    pub inputs: Vec<(TextureData, InputSampler, u32)>,
     /// The pass's own size.
     pub size: (u32, u32),
 }
@@ -73,7 +73,7 @@ impl Renderer {
             if !self.shared.filterable(bound.format) {
                 sampler.filter = SamplerFilter::Nearest;
             }
-            inputs.push((read_texture(gpu, &bound.texture)?, sampler));
+            inputs.push((read_texture(gpu, &bound.texture)?, sampler, bound.texture.mip_level_count()));
         }
         // A scene pass's own resource: the ramp it generates, sampled nearest.
         if let Some(PassWork::Scene(work)) = &self.slots[index].work
@@ -83,7 +83,7 @@ impl Renderer {
             let values = ramp_values(levels);
             let texels = values.iter().map(|&v| [v as f32, v as f32, v as f32, 1.0]).collect();
             let nearest = InputSampler { filter: SamplerFilter::Nearest, ..InputSampler::default() };
-            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest));
+            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest, 1));
         }
         let frame =
             FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, 0.0).at(&self.moment);

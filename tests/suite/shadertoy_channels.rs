@@ -1,0 +1,135 @@
+//! A Shadertoy channel's sampler as the site offers it: the mipmap filter
+//! reads an image's smaller levels where the picture shrinks it (and linear
+//! beside it still reads level 0), `vflip: false` reads the file's first row
+//! at the bottom, `import` keeps both, and the debugger refuses the level
+//! the GPU picks rather than guess it.
+
+use crate::common;
+
+use std::path::Path;
+
+use shaderlab::gpu::TextureData;
+
+fn render(preset: &Path, args: &[&str]) -> TextureData {
+    let out = preset.with_extension("exr");
+    let output = common::binary().arg("render").arg(preset).arg("-o").arg(&out).args(args).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    shaderlab::image_file::read_image(&out).expect("reads")
+}
+
+/// The same image through two channels, red through iChannel0, green through iChannel1.
+const TWO_READS: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec2 uv = fragCoord / iResolution.xy;
+    fragColor = vec4(texture(iChannel0, uv).r, texture(iChannel1, uv).r, 0.0, 1.0);
+}
+";
+
+/// 64×64, one lit texel (code 255) at every (8i, 8j), black elsewhere.
+fn sparse_dots(path: &Path) {
+    let png = image::RgbaImage::from_fn(64, 64, |x, y| {
+        let lit = x % 8 == 0 && y % 8 == 0;
+        image::Rgba([if lit { 255 } else { 0 }, 0, 0, 255])
+    });
+    png.save(path).expect("writes");
+}
+
+#[test]
+fn the_mipmap_filter_reads_the_mean_where_the_picture_shrinks_the_image_and_linear_reads_level_0() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("two.glsl"), TWO_READS).expect("writes");
+    sparse_dots(&dir.path().join("dots.png"));
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "m", size: (8, 8), passes: [
+            (name: "dots", image: "dots.png", as_stored: true),
+            (name: "image", shadertoy: "two.glsl", inputs: ["dots", "dots"],
+             samplers: [(filter: Mipmap), (filter: Linear)])], output: "image")"#,
+    )
+    .expect("writes");
+    let picture = render(&preset, &[]);
+    // Each pixel spans 8×8 texels: level 3, each texel the mean of a block
+    // holding one lit texel, 1/64 (level 2 sampled there gives the same).
+    for y in 0..8 {
+        for x in 0..8 {
+            let [mipmap, linear, ..] = picture.texel(x, y);
+            assert!((mipmap - 1.0 / 64.0).abs() < 1e-3, "({x}, {y}): mipmap read {mipmap}, the mean is {}", 1.0 / 64.0);
+            // Pixel centres fall between texels 8i + 3 and 8i + 4, both dark.
+            assert!(linear.abs() < 1e-6, "({x}, {y}): linear reads level 0 alone, got {linear}");
+        }
+    }
+}
+
+const FETCH_ORIGIN: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(texelFetch(iChannel0, ivec2(0, 0), 0).r, 0.0, 0.0, 1.0);
+}
+";
+
+#[test]
+fn an_upside_down_image_puts_the_files_first_row_at_the_bottom_as_vflip_false_does() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("fetch.glsl"), FETCH_ORIGIN).expect("writes");
+    // 1×2: the file's first (top) row lit.
+    let mut png = image::RgbaImage::from_pixel(1, 2, image::Rgba([0, 0, 0, 255]));
+    png.put_pixel(0, 0, image::Rgba([255, 0, 0, 255]));
+    png.save(dir.path().join("t.png")).expect("writes");
+    let preset = |upside_down: bool| {
+        let path = dir.path().join(format!("p{upside_down}.ron"));
+        std::fs::write(
+            &path,
+            format!(
+                r#"Preset(version: 1, name: "v", size: (4, 4), passes: [
+                (name: "t", image: "t.png", as_stored: true, upside_down: {upside_down}),
+                (name: "image", shadertoy: "fetch.glsl", inputs: ["t"])], output: "image")"#
+            ),
+        )
+        .expect("writes");
+        render(&path, &[]).texel(1, 1)[0]
+    };
+    assert_eq!(preset(false), 0.0, "upright (the site's vflip: true), texel (0, 0) y-up is the file's last row");
+    assert_eq!(preset(true), 1.0, "upside down, texel (0, 0) is the file's first row");
+}
+
+#[test]
+fn import_keeps_a_texture_channels_mipmap_filter_and_vflip_and_the_debugger_names_what_it_cannot_replay() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    sparse_dots(&dir.path().join("dots.png"));
+    let code = TWO_READS.replace('\n', "\\n");
+    let json = format!(
+        r#"{{"Shader": {{"info": {{"name": "Samplers"}}, "renderpass": [{{"type": "image", "name": "Image",
+        "code": "{code}",
+        "inputs": [{{"channel": 0, "ctype": "texture", "src": "/media/a/dots.png", "sampler": {{"filter": "mipmap", "wrap": "repeat", "vflip": "false"}}}},
+                   {{"channel": 1, "ctype": "texture", "src": "/media/a/dots.png", "sampler": {{"filter": "linear", "wrap": "clamp", "vflip": "true"}}}}],
+        "outputs": [{{"id": "37", "channel": 0}}]}}]}}}}"#
+    );
+    std::fs::write(dir.path().join("shader.json"), json).expect("writes");
+    let folder = dir.path().join("imported");
+    let output = common::binary()
+        .arg("import")
+        .arg(dir.path().join("shader.json"))
+        .arg("-o")
+        .arg(&folder)
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert!(!stderr.contains("not kept"), "nothing of a texture's sampler is lost: {stderr}");
+    let preset = std::fs::read_to_string(folder.join("preset.ron")).expect("a preset");
+    for wanted in
+        ["filter: Mipmap", "wrap: Repeat", "upside_down: true", "texture_dots_upside_down", "\"texture_dots\""]
+    {
+        assert!(preset.contains(wanted), "{wanted} in {preset}");
+    }
+    let picture = render(&folder.join("preset.ron"), &["--size", "8x8"]);
+    assert!(picture.texels.iter().all(|texel| texel[0] > 0.0 && texel[0] < 0.05), "the mipmap channel reads means");
+    let debug = common::binary()
+        .arg("debug")
+        .arg(folder.join("preset.ron"))
+        .args(["--pass", "image", "--pixel", "3,3"])
+        .output()
+        .expect("runs");
+    let text = format!("{}{}", String::from_utf8_lossy(&debug.stdout), String::from_utf8_lossy(&debug.stderr));
+    assert!(text.contains("mipmapped texture") && text.contains("image.glsl:4:"), "{text}");
+}
