@@ -3,6 +3,7 @@
 //! widgets built from the shaders, and live shader errors. One panel per
 //! file; the state they edit lives in `workbench`.
 
+mod bloom_error;
 mod clip_recording;
 mod code_panel;
 mod debug_panel;

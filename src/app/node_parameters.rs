@@ -96,6 +96,7 @@ pub fn bloom_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settin
         workbench.preset().size.1
     ))
     .on_hover_text(format!("{} (`shaderlab bench` measures it on pictures of every kind)", settings.method.accuracy()));
+    super::bloom_error::bloom_error_ui(ui, workbench, node, settings);
     for (name, value) in changes {
         workbench.set_param(node, name, value);
     }

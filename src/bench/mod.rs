@@ -19,4 +19,4 @@ pub use run::{BenchOptions, BenchProgress, BenchRow, SigmaRow, run, sigma_sweep,
 pub use run::{DEFAULT_SIZES, DEFAULT_VARIANT, VARIANTS};
 pub use scipy::{ScipyTiming, time_scipy};
 pub use soak::{LiveCounts, RESIDENT_SLACK_BYTES, SoakReport, soak};
-pub use target::{BloomTarget, level_sigmas};
+pub use target::{BloomTarget, bloom_term_error, level_sigmas};

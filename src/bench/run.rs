@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use super::BenchError;
 use super::pictures::Picture;
-use super::target::BloomTarget;
+use super::target::{BloomTarget, bloom_term_error};
 use crate::effect::{BLOOM, BloomMethod, BloomSettings, part_name};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
@@ -294,12 +294,7 @@ pub fn run(
                     renderer.replace_given(gpu, "original", original)?;
                 }
                 renderer.render(gpu)?;
-                let combine = Image64::from(&renderer.read(gpu, BLOOM)?);
-                let bloom = combine.map(|x, y, texel| {
-                    let base = original.texel(x, y).map(f64::from);
-                    [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
-                });
-                pictures.push((name.clone(), compare(&bloom, target, |_, _| true)));
+                pictures.push((name.clone(), bloom_term_error(original, &renderer.read(gpu, BLOOM)?, target)));
                 if let (0, Some(passes), Some(targets)) = (index, level_passes(method), &first_levels) {
                     let mut level_errors = [0.0; 3];
                     for (error, (pass, target)) in level_errors.iter_mut().zip(passes.iter().zip(targets)) {

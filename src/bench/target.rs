@@ -1,10 +1,13 @@
 //! The exact target every variant approximates: the bloom node's look —
 //! three Gaussian levels of the bright pass, by default σ = 4, 12 and 36
-//! pixels at 1080p (scaled with the height), each with its weight — with
-//! clamp-to-edge, computed in f64 with the kernel cut at 6σ.
+//! pixels at 1080p (scaled with the height), each with its weight, the sum
+//! times the intensity — with clamp-to-edge, computed in f64 with the
+//! kernel cut at 6σ; and a node's error against it on one picture (the
+//! benchmark's, or the editor's on request).
 
 use crate::effect::{BloomSettings, DEFAULT_SIGMA};
-use crate::reference::{Image64, bright_pass, gaussian_blur_2d};
+use crate::gpu::TextureData;
+use crate::reference::{ErrorStats, Image64, bright_pass, compare, gaussian_blur_2d};
 
 /// σ of the three default levels in pixels of an image `height` pixels tall.
 pub fn level_sigmas(height: u32) -> [f64; 3] {
@@ -28,11 +31,21 @@ impl BloomTarget {
             let mut sum = [0.0, 0.0, 0.0, 1.0];
             for (level, weight) in levels.iter().zip(settings.weights) {
                 for (total, value) in sum.iter_mut().zip(level.texels[index]).take(3) {
-                    *total += weight * value;
+                    *total += settings.intensity * weight * value;
                 }
             }
             sum
         });
         Self { levels, bloom }
     }
+}
+
+/// The error of a node's `output` over `original` — what it added, the
+/// bloom term — against a target's `bloom`; the three sizes agree.
+pub fn bloom_term_error(original: &TextureData, output: &TextureData, bloom: &Image64) -> ErrorStats {
+    let added = Image64::from(output).map(|x, y, texel| {
+        let base = original.texel(x, y).map(f64::from);
+        [texel[0] - base[0], texel[1] - base[1], texel[2] - base[2], 1.0]
+    });
+    compare(&added, bloom, |_, _| true)
 }

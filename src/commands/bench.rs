@@ -67,12 +67,8 @@ fn print_speed_goals(size: (u32, u32), rows: &[BenchRow]) {
 /// The accuracy bounds (README, "Measured") checked on every row: the bloom
 /// term's relative RMS against the target.
 fn print_accuracy_goals(rows: &[BenchRow]) {
-    let bound = |variant: &str| match variant {
-        "gaussian" | "gaussian-linear" | "gaussian-compute" => Some(1e-3),
-        "gaussian-mip" => Some(5e-3),
-        "pyramid" | "dual" => Some(2e-2),
-        _ => None,
-    };
+    let bound =
+        |variant: &str| crate::effect::BloomMethod::from_name(variant).and_then(crate::effect::BloomMethod::bound);
     let missed: Vec<String> = rows
         .iter()
         .filter_map(|row| {

@@ -85,6 +85,18 @@ impl BloomMethod {
         }
     }
 
+    /// The relative RMS of the bloom term against the exact Gaussians it is
+    /// built to stay within (README, "Measured"; `accuracy` says where it
+    /// does not): none for the seed's box, which is not a Gaussian.
+    pub fn bound(self) -> Option<f64> {
+        match self {
+            BloomMethod::Seed => None,
+            BloomMethod::Gaussian | BloomMethod::GaussianLinear | BloomMethod::GaussianCompute => Some(1e-3),
+            BloomMethod::GaussianMip => Some(5e-3),
+            BloomMethod::Pyramid | BloomMethod::Dual => Some(2e-2),
+        }
+    }
+
     /// How close it comes to the exact Gaussians, in a line: the worst over
     /// the benchmark's pictures (`bench::Picture`), as measured and listed in
     /// the README.

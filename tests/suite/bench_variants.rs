@@ -280,10 +280,8 @@ const KNOWN_MISSES: [KnownMiss; 14] = [
 #[test]
 fn every_method_is_within_its_bound_on_every_picture_at_the_small_sizes() {
     let gpu = common::gpu();
-    let bound = |method: &str| match method {
-        "gaussian" | "gaussian-linear" | "gaussian-compute" => 1e-3,
-        "gaussian-mip" => 5e-3,
-        _ => 2e-2,
+    let bound = |method: &str| {
+        shaderlab::effect::BloomMethod::from_name(method).and_then(|method| method.bound()).expect("a bound")
     };
     let methods = ["gaussian", "gaussian-linear", "gaussian-compute", "gaussian-mip", "pyramid", "dual"];
     assert_eq!(methods.len() + 1, shaderlab::bench::VARIANTS.len(), "every method but the seed's box");

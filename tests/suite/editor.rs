@@ -439,3 +439,46 @@ fn a_bloom_node_shows_its_passes_and_its_parameters() {
     let method = harness.state().workbench.preset().pass("bloom").and_then(|p| p.params.get("method")).cloned();
     assert_eq!(method, Some(ParamValue::Name("dual".into())));
 }
+
+/// The node's error on the picture on screen, on request: the measure runs
+/// beside the UI and says how far the bloom term is from the exact
+/// Gaussians of the node's input, beside the method's bound — for the exact
+/// Gaussian method in full floats, within its 0.1 %.
+#[test]
+fn a_bloom_node_measures_its_error_on_the_picture_on_screen() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // The smallest size and the format the bounds are measured at (README, "Measured").
+    let path = small_node(dir.path());
+    let text = std::fs::read_to_string(&path)
+        .expect("reads")
+        .replace("size: (96, 64)", "size: (320, 180)")
+        .replace(r#"effect: "bloom","#, r#"effect: "bloom", format: Rgba32Float,"#);
+    std::fs::write(&path, text).expect("writes");
+    let mut harness = editor(&path);
+    harness.state_mut().workbench.set_param("bloom", "method", ParamValue::Name("gaussian".into()));
+    harness.run_steps(4);
+    harness.get_by_role_and_label(egui::Role::Button, "bloom").click();
+    harness.run_steps(2);
+    harness.get_by_role_and_label(egui::Role::Button, "Measure on this picture").click();
+    let mut said = None;
+    for _ in 0..600 {
+        harness.run_steps(1);
+        if let Some(node) = harness.query_by_label_contains("off on this picture") {
+            let node = egui_kittest::kittest::NodeT::accesskit_node(&node);
+            said = node.label().or_else(|| node.value());
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let said = said.expect("the measure finishes");
+    assert!(said.contains("within its bound of 0.1 %") && !said.contains("earlier"), "{said}");
+    let percent: f64 = said.split(" %").next().and_then(|number| number.parse().ok()).expect("a figure");
+    let workbench = &mut harness.state_mut().workbench;
+    let original = workbench.texture_data("original").cloned().expect("the input");
+    let output = workbench.texture_data("bloom").cloned().expect("the output");
+    let node = workbench.preset().pass("bloom").expect("the node");
+    let settings = shaderlab::effect::BloomSettings::from_params(&node.params).expect("its settings");
+    let target = shaderlab::bench::BloomTarget::new(&shaderlab::reference::Image64::from(&original), &settings);
+    let expected = 100.0 * shaderlab::bench::bloom_term_error(&original, &output, &target.bloom).rel_rms;
+    assert!((percent - expected).abs() < 0.005 + 1e-9, "{said} against {expected:.4} %");
+}
