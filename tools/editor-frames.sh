@@ -7,7 +7,10 @@
 # update (by panel), egui's work after it, and the drawing.
 #
 # Measured, one Markdown table:
-#   - egui's demo, idle;
+#   - egui's demo, idle, before each preset and before the scenarios: this
+#     machine's frame drifts by ±15 ms over a run, so each row is compared
+#     with the demo recorded just before it, and the floor the summary
+#     names is the median of them all;
 #   - every bundled preset, nothing changing, viewport and inspector in front;
 #   - bloom.ron: camera steps (how long a change takes to reach the screen,
 #     against the demo's frame + the chain's own GPU time + 15 ms), a camera
@@ -51,10 +54,12 @@ demo="${EGUI_DEMO_BIN:-target/release/egui-demo-window}"
 runs=$(mktemp -d)
 trap 'rm -rf "$runs"' EXIT
 failures=0
-# record NAME ARGS...: one recording into $runs/NAME.json.
+demos=0
+# record NAME ARGS...: one recording into $runs/NAME.json, noted beside the demo recorded last.
 record() {
     local name="$1"
     shift
+    echo "$name demo.$demos" >>"$runs/floors.txt"
     echo "recording: $name" >&2
     if ! "$@" >"$runs/$name.log" 2>&1; then
         echo "  failed: $(grep -m1 '^error' "$runs/$name.log")" >&2
@@ -62,13 +67,19 @@ record() {
     fi
 }
 
-record demo "$demo" "$runs/demo.json" "$frames"
+# demo: the floor once more, for the recordings after it.
+demo() {
+    demos=$((demos + 1))
+    record "demo.$demos" "$demo" "$runs/demo.$demos.json" "$frames"
+}
 for preset in $presets; do
+    demo
     for tab in viewport inspector; do
         record "${preset%.ron}.idle.$tab" "$shaderlab" --preset "presets/$preset" --frame-stats "$runs/${preset%.ron}.idle.$tab.json" \
             --frame-stats-frames "$frames" --frame-stats-tab "$tab"
     done
 done
+demo
 for scenario in camera-steps camera-drag slider-drag; do
     record "bloom.$scenario" "$shaderlab" --preset presets/bloom.ron --frame-stats "$runs/bloom.$scenario.json" \
         --frame-stats-frames "$frames" --frame-stats-scenario "$scenario"
@@ -87,10 +98,16 @@ runs, report, frames, commit = sys.argv[1:5]
 def load(name):
     path = os.path.join(runs, name + ".json")
     return json.load(open(path)) if os.path.exists(path) else None
-demo = load("demo")
+demos = [d for d in (load(os.path.basename(p)[:-5]) for p in sorted(glob.glob(os.path.join(runs, "demo.*.json")))) if d]
+demo = demos[0] if demos else None
+# Each recording's own floor: the demo recorded just before it.
+floor_of = dict(line.split() for line in open(os.path.join(runs, "floors.txt")) if line.strip())
+def own_floor(name):
+    data = load(floor_of.get(name, ""))
+    return data["median_ms"] if data else None
 chain = [sum(p.get("ms") or 0 for p in json.loads(line)["passes"]) for line in open(os.path.join(runs, "chain.jsonl")) if line.strip()]
 chain_ms = statistics.median(chain) if chain else None
-floor = demo["median_ms"] if demo else None
+floor = statistics.median(d["median_ms"] for d in demos) if demos else None
 lines = [
     f"# The editor's UI frames in a real window",
     "",
@@ -98,35 +115,41 @@ lines = [
     f"- {frames} UI frames a run, repainting every frame; release build; `tools/editor-frames.sh --frames {frames}`",
     "- frame: start of one update to the next; update: the editor's `ui`; egui: eframe's CPU time after the update (tessellation, encoding); drawing: the rest (acquire, submit, present)",
     "",
+    f"- egui's demo recorded {len(demos)} times, once before each preset and before the scenarios: median frames " + ", ".join(f"{d['median_ms']:.1f}" for d in demos) + " ms; each row's \"− demo\" is against the one recorded just before it",
+    "",
     "| run | median frame ms | − demo | update | egui | drawing | largest update parts |",
     "|---|---|---|---|---|---|---|",
 ]
-def row(label, data):
+def row(label, data, base):
     if data is None:
         return f"| {label} | failed | | | | | |"
     parts = data["median_parts"]
     update_parts = sorted(((ms, name) for name, ms in parts.items() if name not in ("egui", "drawing")), reverse=True)[:3]
-    delta = f"{data['median_ms'] - floor:+.1f}" if floor is not None else ""
+    delta = f"{data['median_ms'] - base:+.1f}" if base is not None else ""
     return "| {} | {:.1f} | {} | {:.1f} | {:.1f} | {:.1f} | {} |".format(
         label, data["median_ms"], delta, data["median_update_ms"], parts.get("egui", 0), parts.get("drawing", 0),
         ", ".join(f"{name} {ms:.1f}" for ms, name in update_parts))
-lines.append(row("egui's demo (the floor)", demo))
+if demo:
+    lines.append(row("egui's demo (the floor: the median of its recordings)", {**demo, "median_ms": floor}, floor))
 for path in sorted(glob.glob(os.path.join(runs, "*.idle.*.json"))):
     name = os.path.basename(path)[:-5]
     preset, _, tab = name.split(".")
-    lines.append(row(f"`{preset}.ron` idle, {tab}", load(name)))
+    lines.append(row(f"`{preset}.ron` idle, {tab}", load(name), own_floor(name)))
 for scenario in ("camera-steps", "camera-drag", "slider-drag"):
-    lines.append(row(f"`bloom.ron` {scenario}", load("bloom." + scenario)))
-lines.append(row("`bloom-gaussian.ron` camera-drag", load("bloom-gaussian.camera-drag")))
+    lines.append(row(f"`bloom.ron` {scenario}", load("bloom." + scenario), own_floor("bloom." + scenario)))
+lines.append(row("`bloom-gaussian.ron` camera-drag", load("bloom-gaussian.camera-drag"), own_floor("bloom-gaussian.camera-drag")))
 lines.append("")
 idle = [load(os.path.basename(p)[:-5]) for p in glob.glob(os.path.join(runs, "*.idle.*.json"))]
 idle = [d for d in idle if d]
 if idle:
     worst = max(idle, key=lambda d: d["median_update_ms"])
     lines.append(f"- idle, every preset and tab: median update at most {worst['median_update_ms']:.1f} ms ({worst['subject']}, {worst['tab']}); goal ≤ 5 ms")
-    worst = max(idle, key=lambda d: d["median_ms"])
-    if floor is not None:
-        lines.append(f"- idle frame at most {worst['median_ms']:.1f} ms ({worst['subject']}, {worst['tab']}) against the demo's {floor:.1f} + 15 = {floor + 15:.1f} ms")
+    names = [os.path.basename(p)[:-5] for p in glob.glob(os.path.join(runs, "*.idle.*.json"))]
+    over = [(load(n)["median_ms"] - own_floor(n), n) for n in names if load(n) and own_floor(n) is not None]
+    if over:
+        excess, name = max(over)
+        within = sum(1 for e, _ in over if e <= 15)
+        lines.append(f"- idle frame: {within} of {len(over)} runs within the demo recorded before them + 15 ms; the most above it {name} ({excess:+.1f} ms)")
 steps = load("bloom.camera-steps")
 if steps and steps.get("median_change_on_screen_ms") is not None and floor is not None and chain_ms is not None:
     bound = floor + chain_ms + 15
