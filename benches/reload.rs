@@ -65,13 +65,7 @@ fn measure(gpu: &GpuContext, label: &str, preset_text: &str, shader: &str, pass:
         let changes = watcher.wait(Duration::from_secs(10)).expect("watches");
         assert!(!changes.is_empty(), "the save was not seen");
         let seen = Instant::now();
-        let saved_source = ShaderSource {
-            vertex: None,
-            common: None,
-            path: Some(path.clone()),
-            display_name: shader.to_string(),
-            text,
-        };
+        let saved_source = ShaderSource { path: Some(path.clone()), ..ShaderSource::new(shader, text) };
         validate(&ComposedShader::compose(&saved_source).expect("composes")).expect("valid");
         let validated = Instant::now();
         renderer.reload_pass(gpu, pass).expect("reloads");

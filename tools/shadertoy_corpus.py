@@ -63,12 +63,12 @@ void main() {
 """
 
 
-def srgb_png(raw, path):
-    """Raw shader output (rows bottom-up, floats) written as shaderlab writes
-    a pass: clamped, sRGB-encoded, top row first."""
+def canvas_png(raw, path):
+    """Raw shader output (rows bottom-up, floats) as the site's 8-bit canvas
+    holds it: clamped, rounded, top row first — what an imported Image pass
+    (`srgb_colour`) writes to a PNG."""
     clamped = np.clip(raw[::-1, :, :3], 0.0, 1.0)
-    encoded = np.where(clamped <= 0.0031308, clamped * 12.92, 1.055 * np.power(clamped, 1 / 2.4) - 0.055)
-    Image.fromarray((encoded * 255.0 + 0.5).astype(np.uint8), "RGB").save(path)
+    Image.fromarray((clamped * 255.0 + 0.5).astype(np.uint8), "RGB").save(path)
 
 
 def gl_texture(ctx, path, sampler):
@@ -116,7 +116,7 @@ def render_gl(ctx, code, channels, size, out=None, frames=1):
     raw = np.frombuffer(framebuffer.read(components=4, dtype="f4"), dtype=np.float32).reshape(size[1], size[0], 4)
     seconds = (time.perf_counter() - start) / frames
     if out:
-        srgb_png(raw, out)
+        canvas_png(raw, out)
     for tex in bound:
         tex.release()
     framebuffer.release()
@@ -154,9 +154,7 @@ def peer_render(code, out, size):
         lines = [line for line in done.stderr.splitlines() if line.strip()]
         panicked = any("panicked" in line for line in lines)
         return ("panicked: " if panicked else "") + (lines[-1] if lines else "failed")[:120]
-    # Its snapshot holds the values as written; encode them as shaderlab's PNGs are.
-    raw = np.asarray(Image.open(out)).astype(np.float32) / 255.0
-    srgb_png(np.concatenate([raw, np.ones(raw.shape[:2] + (1,), np.float32)], axis=2)[::-1], out)
+    # Its snapshot holds the canvas bytes as written, as the other two PNGs do.
     return None
 
 

@@ -166,11 +166,8 @@ impl CodePanel {
         let path = self.file.as_ref()?;
         let renderer = workbench.renderer()?;
         let buffer = ShaderSource {
-            vertex: None,
-            common: None,
             path: Some(path.clone()),
-            display_name: shown_name(path, workbench),
-            text: self.text.clone(),
+            ..ShaderSource::new(shown_name(path, workbench), self.text.clone())
         };
         let preset = &renderer.expansion().preset;
         for pass in &preset.passes {

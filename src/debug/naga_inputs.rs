@@ -205,7 +205,7 @@ fn programs() -> Candidates {
     let tried = candidates.len();
     let (mut accepted, mut unplaced) = (Vec::new(), Vec::new());
     for (origin, path, text) in candidates {
-        let source = ShaderSource { vertex: None, common: None, path: Some(path), display_name: origin.clone(), text };
+        let source = ShaderSource { path: Some(path), ..ShaderSource::new(origin.clone(), text) };
         let validated = ComposedShader::compose(&source)
             .and_then(|composed| validate(&composed).map(|(module, info)| (composed, module, info)));
         match validated {

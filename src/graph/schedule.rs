@@ -215,7 +215,7 @@ mod tests {
     /// The reflected parameters of a built-in shader.
     fn layout(name: &str, interface: PassInterface) -> ParamLayout {
         let text = embedded_shader(name).expect("built in").to_string();
-        let source = ShaderSource { vertex: None, common: None, path: None, display_name: name.to_string(), text };
+        let source = ShaderSource::new(name, text);
         check_shader(&source, interface).expect("valid").layout
     }
 

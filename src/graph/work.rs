@@ -75,7 +75,7 @@ impl PassWork {
         let Some((shader, interface)) = pass.shader()? else {
             return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() });
         };
-        let compiled = compile(gpu, name, (shader, pass.vertex.as_deref(), common), base_dir, interface)?;
+        let compiled = compile(gpu, pass, (shader, common), base_dir, interface)?;
         let files = compiled.checked.files.clone();
         let build = PassBuild { gpu, shared, name, values: &pass.params, target, samplers: &pass.samplers };
         let work = match interface {
@@ -125,16 +125,19 @@ impl PassWork {
     }
 }
 
-/// Loads, checks and compiles `shader` for pass `pass`.
+/// Loads, checks and compiles `shader` for pass `pass` (with its GLSL
+/// vertex shader, the preset's Common code `common` and its colour encoding).
 fn compile(
     gpu: &GpuContext,
-    pass: &str,
-    (shader, vertex, common): (&str, Option<&str>, Option<&str>),
+    pass: &PassDesc,
+    (shader, common): (&str, Option<&str>),
     base_dir: &Path,
     interface: PassInterface,
 ) -> Result<CompiledShader, GraphError> {
-    let source = load_pass_shader(shader, vertex, common, base_dir)
-        .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    let mut source = load_pass_shader(shader, pass.vertex.as_deref(), common, base_dir)
+        .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
+    source.srgb_colour = pass.srgb_colour;
+    let pass = pass.name.as_str();
     let mut checked = check_shader(&source, interface)
         .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
     let mut module = std::mem::take(&mut checked.module);

@@ -83,8 +83,9 @@ pub fn fragment_inputs(
     base_dir: &Path,
 ) -> Result<(PassInputs, ShaderSource), JobError> {
     let capture = renderer.capture(gpu, pass)?;
-    let source = load_pass_shader(&capture.shader, capture.vertex.as_deref(), capture.common.as_deref(), base_dir)
+    let mut source = load_pass_shader(&capture.shader, capture.vertex.as_deref(), capture.common.as_deref(), base_dir)
         .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
+    source.srgb_colour = capture.srgb_colour;
     let scene = match capture.scene {
         true => Some(SceneGeometry {
             background: capture.background,

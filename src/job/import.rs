@@ -249,6 +249,8 @@ fn write_preset(
             format: PassFormat::Rgba32Float,
             inputs,
             samplers,
+            // What the Image pass writes is the site's canvas colour; a buffer's is data.
+            srgb_colour: pass.kind == "image",
             ..PassDesc::named(&name)
         });
     }

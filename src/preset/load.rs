@@ -171,6 +171,9 @@ fn check(preset: &Preset) -> Result<(), String> {
                 return Err(format!("pass {}: {option} is for an image pass (image: \"….png\")", pass.name));
             }
         }
+        if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
+            return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
+        }
         if pass.as_stored && pass.scale != 1.0 {
             return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
         }
@@ -224,6 +227,7 @@ mod tests {
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", filter: \"b.wgsl\""), "more than one kind"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"), "for an image pass"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", upside_down: true"), "upside_down is for"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", srgb_colour: true"), "for a Shadertoy pass"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),
         ];
         for (text, expected) in cases {

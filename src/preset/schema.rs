@@ -95,6 +95,13 @@ pub struct PassDesc {
     /// coordinates meet the file's first row at the bottom).
     #[serde(default, skip_serializing_if = "is_false")]
     pub upside_down: bool,
+    /// A Shadertoy pass whose `fragColor` is what the site puts on its
+    /// canvas — sRGB-encoded, as a browser shows it — rather than a linear
+    /// value: stored decoded to linear, so that the viewport, a PNG and a
+    /// clip show what the site shows (`import` sets it on the Image pass;
+    /// a pass reading it reads the decoded values).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub srgb_colour: bool,
     /// A compute shader (`cs_main`) writing the pass's texture as storage.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub compute: Option<String>,
@@ -228,6 +235,7 @@ impl PassDesc {
             image: None,
             as_stored: false,
             upside_down: false,
+            srgb_colour: false,
             compute: None,
             effect: None,
             inputs: Vec::new(),

@@ -57,12 +57,6 @@ pub fn check_shader(source: &ShaderSource, interface: PassInterface) -> Result<C
 /// its imports resolved, for wgpu to compile as it is.
 pub fn composed_builtin(name: &str) -> Result<String, Diagnostic> {
     let text = super::embedded_shader(name).unwrap_or_default();
-    let source = ShaderSource {
-        vertex: None,
-        common: None,
-        path: None,
-        display_name: format!("embedded:{name}"),
-        text: text.to_string(),
-    };
+    let source = ShaderSource::new(format!("embedded:{name}"), text);
     Ok(ComposedShader::compose(&source)?.text)
 }

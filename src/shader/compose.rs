@@ -180,13 +180,7 @@ impl ComposedShader {
         beside: &ShaderSource,
         what: &str,
     ) -> Result<(), Diagnostic> {
-        let generated = ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: format!("{} ({what})", beside.display_name),
-            text,
-        };
+        let generated = ShaderSource::new(format!("{} ({what})", beside.display_name), text);
         self.splice(&generated, true, &mut Vec::new())
     }
 
@@ -412,20 +406,12 @@ fn resolve(import: &Import, importer: &ShaderSource) -> Result<ShaderSource, Str
             if on_disk.is_file() {
                 return ShaderSource::read(&on_disk).map_err(|error| error.to_string());
             }
-            embedded_shader(&file)
-                .map(|text| ShaderSource {
-                    vertex: None,
-                    common: None,
-                    path: None,
-                    display_name: format!("embedded:{file}"),
-                    text: text.to_string(),
-                })
-                .ok_or_else(|| {
-                    let module = name
-                        .strip_suffix(".wgsl")
-                        .map_or_else(|| format!("<shaderlab/{name}>"), |m| format!("shaderlab::{m}"));
-                    format!("there is no engine module {module} (there are: {})", engine_modules().join(", "))
-                })
+            embedded_shader(&file).map(|text| ShaderSource::new(format!("embedded:{file}"), text)).ok_or_else(|| {
+                let module = name
+                    .strip_suffix(".wgsl")
+                    .map_or_else(|| format!("<shaderlab/{name}>"), |m| format!("shaderlab::{m}"));
+                format!("there is no engine module {module} (there are: {})", engine_modules().join(", "))
+            })
         }
         Import::File(relative) => {
             let Some(importer_path) = &importer.path else {
@@ -445,7 +431,7 @@ mod tests {
     use super::*;
 
     fn source(name: &str, text: &str) -> ShaderSource {
-        ShaderSource { vertex: None, common: None, path: None, display_name: name.to_string(), text: text.to_string() }
+        ShaderSource::new(name, text)
     }
 
     #[test]

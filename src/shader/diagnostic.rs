@@ -210,13 +210,7 @@ mod tests {
     use super::*;
 
     fn validate_text(path: &str, text: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
-        let source = super::super::ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: path.to_string(),
-            text: text.to_string(),
-        };
+        let source = super::super::ShaderSource::new(path, text);
         validate(&ComposedShader::compose(&source)?)
     }
 

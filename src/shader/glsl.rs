@@ -314,13 +314,7 @@ mod tests {
     use crate::shader::ShaderSource;
 
     fn composed(name: &str, text: &str) -> ComposedShader {
-        let source = ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: name.to_string(),
-            text: text.to_string(),
-        };
+        let source = ShaderSource::new(name, text);
         ComposedShader::compose(&source).expect("composes")
     }
 
@@ -361,13 +355,7 @@ mod tests {
 
     #[test]
     fn a_glsl_file_fits_only_its_pass_kind() {
-        let file = |name: &str| ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: name.to_string(),
-            text: String::new(),
-        };
+        let file = |name: &str| ShaderSource::new(name, String::new());
         let pair =
             |fragment: &str, vertex: &str| ShaderSource { vertex: Some(Box::new(file(vertex))), ..file(fragment) };
         assert_eq!(glsl_refusal(&file("a.frag"), PassInterface::Filter { inputs: 1 }), None);

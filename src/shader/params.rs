@@ -310,13 +310,7 @@ mod tests {
     use super::*;
 
     fn layout_of(source: &str) -> Result<ParamLayout, Diagnostic> {
-        let root = super::super::ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: "test.wgsl".into(),
-            text: source.into(),
-        };
+        let root = super::super::ShaderSource::new("test.wgsl", source);
         let composed = ComposedShader::compose(&root).expect("composes");
         let (module, _) = super::super::validate(&composed).expect("valid");
         reflect_params(&module, &composed)

@@ -20,6 +20,9 @@ pub struct ShaderSource {
     /// A Shadertoy pass's Common code (the preset's `common: "x.glsl"`),
     /// put before its own; `None` for every other shader.
     pub common: Option<Box<ShaderSource>>,
+    /// A Shadertoy pass whose colour is the site's canvas colour, sRGB-encoded
+    /// (its `srgb_colour`): composed to store it decoded to linear.
+    pub srgb_colour: bool,
 }
 
 /// Why a shader's text could not be had.
@@ -32,17 +35,24 @@ pub enum SourceError {
 }
 
 impl ShaderSource {
+    /// A shader of `text` called `display_name`, read from no file, alone
+    /// (no vertex shader or Common code beside it).
+    pub fn new(display_name: impl Into<String>, text: impl Into<String>) -> Self {
+        Self {
+            path: None,
+            display_name: display_name.into(),
+            text: text.into(),
+            vertex: None,
+            common: None,
+            srgb_colour: false,
+        }
+    }
+
     /// Reads the file at `path` whole (`read_settled`).
     pub fn read(path: &Path) -> Result<Self, SourceError> {
         let text = read_settled(path)
             .map_err(|error| SourceError::Unreadable { path: path.to_path_buf(), reason: error.to_string() })?;
-        Ok(Self {
-            display_name: path.display().to_string(),
-            path: Some(path.to_path_buf()),
-            text,
-            vertex: None,
-            common: None,
-        })
+        Ok(Self { path: Some(path.to_path_buf()), ..Self::new(path.display().to_string(), text) })
     }
 }
 
@@ -192,13 +202,7 @@ pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceEr
         return ShaderSource::read(&path);
     }
     if let Some(text) = embedded_shader(name) {
-        return Ok(ShaderSource {
-            vertex: None,
-            common: None,
-            path: None,
-            display_name: format!("embedded:{name}"),
-            text: text.to_string(),
-        });
+        return Ok(ShaderSource::new(format!("embedded:{name}"), text));
     }
     Err(SourceError::Missing { path: tidy(&base_dir.join(name)) })
 }

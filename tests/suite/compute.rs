@@ -100,13 +100,7 @@ fn a_compute_pass_reruns_only_when_something_changed() {
 
 /// The check of `text` as the compute pass of the invert preset would run it.
 fn check(text: &str) -> Result<(), (Option<u32>, String)> {
-    let source = ShaderSource {
-        vertex: None,
-        common: None,
-        path: None,
-        display_name: "user.wgsl".into(),
-        text: text.to_string(),
-    };
+    let source = ShaderSource::new("user.wgsl", text);
     let interface = PassInterface::Compute { inputs: 1, output: naga::StorageFormat::Rgba16Float };
     check_shader(&source, interface).map(drop).map_err(|diagnostic| (diagnostic.line, diagnostic.message))
 }

@@ -165,8 +165,7 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     return vec4<f32>(slope);
 }
 ";
-    let source =
-        ShaderSource { vertex: None, common: None, path: None, display_name: "slope.wgsl".into(), text: text.into() };
+    let source = ShaderSource::new("slope.wgsl", text);
     let error = debug_filter_pixel(&source, &one_texture(), (0, 0)).expect_err("refused");
     let message = error.to_string();
     assert!(

@@ -42,8 +42,7 @@ fn expectation(text: &str, path: &Path) -> Expectation {
 
 /// The first problem the engine finds in a shader, in the order it checks.
 fn first_problem(path: &str, text: &str, interface: PassInterface) -> Option<Diagnostic> {
-    let source =
-        ShaderSource { vertex: None, common: None, path: None, display_name: path.to_string(), text: text.to_string() };
+    let source = ShaderSource::new(path, text);
     check_shader(&source, interface).err()
 }
 

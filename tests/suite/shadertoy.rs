@@ -157,8 +157,10 @@ fn an_import_of_the_sites_json_renders_in_the_sites_order() {
     // Buffer A reads itself from the last frame; B reads A from this frame and itself from the last.
     assert!(preset.contains(r#""buffer_a@prev""#) && preset.contains(r#""buffer_b@prev""#), "{preset}");
     let image = render(&folder.join("preset.ron"), &["--frames", "3", "--size", "4x4"]);
-    // A counts frames: 1, 2, 3; B sums this frame's A onto itself: 1, 3, 6.
-    assert_eq!((image.texel(1, 1)[0], image.texel(1, 1)[1]), (3.0, 6.0));
+    // A counts frames: 1, 2, 3; B sums this frame's A onto itself: 1, 3, 6 —
+    // the Image pass's canvas colour, stored decoded from sRGB.
+    let [red, green, ..] = image.texel(1, 1).map(shaderlab::image_file::linear_to_srgb);
+    assert!((red - 3.0).abs() < 1e-4 && (green - 6.0).abs() < 1e-4, "{red}, {green}");
 }
 
 #[test]

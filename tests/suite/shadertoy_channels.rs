@@ -1,8 +1,9 @@
-//! A Shadertoy channel's sampler as the site offers it: the mipmap filter
-//! reads an image's smaller levels where the picture shrinks it (and linear
-//! beside it still reads level 0), `vflip: false` reads the file's first row
-//! at the bottom, `import` keeps both, and the debugger refuses the level
-//! the GPU picks rather than guess it.
+//! A Shadertoy pass's channels and colour as the site has them: the mipmap
+//! filter reads an image's smaller levels where the picture shrinks it (and
+//! linear beside it still reads level 0), `vflip: false` reads the file's
+//! first row at the bottom, `import` keeps both, the debugger refuses the
+//! level the GPU picks rather than guess it, and an Image pass's colour is
+//! the site's sRGB-encoded canvas colour.
 
 use crate::common;
 
@@ -117,9 +118,14 @@ fn import_keeps_a_texture_channels_mipmap_filter_and_vflip_and_the_debugger_name
     assert!(output.status.success(), "{stderr}");
     assert!(!stderr.contains("not kept"), "nothing of a texture's sampler is lost: {stderr}");
     let preset = std::fs::read_to_string(folder.join("preset.ron")).expect("a preset");
-    for wanted in
-        ["filter: Mipmap", "wrap: Repeat", "upside_down: true", "texture_dots_upside_down", "\"texture_dots\""]
-    {
+    for wanted in [
+        "filter: Mipmap",
+        "wrap: Repeat",
+        "upside_down: true",
+        "texture_dots_upside_down",
+        "\"texture_dots\"",
+        "srgb_colour: true",
+    ] {
         assert!(preset.contains(wanted), "{wanted} in {preset}");
     }
     let picture = render(&folder.join("preset.ron"), &["--size", "8x8"]);
@@ -132,4 +138,45 @@ fn import_keeps_a_texture_channels_mipmap_filter_and_vflip_and_the_debugger_name
         .expect("runs");
     let text = format!("{}{}", String::from_utf8_lossy(&debug.stdout), String::from_utf8_lossy(&debug.stderr));
     assert!(text.contains("mipmapped texture") && text.contains("image.glsl:4:"), "{text}");
+}
+
+const CANVAS_COLOUR: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(0.5, 0.2, 1.5, 1.0);
+}
+";
+
+#[test]
+fn an_image_pass_with_the_sites_canvas_colour_writes_the_same_bytes_to_a_png_as_the_site_shows() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("canvas.glsl"), CANVAS_COLOUR).expect("writes");
+    let render_png = |srgb_colour: bool| {
+        let preset = dir.path().join(format!("p{srgb_colour}.ron"));
+        std::fs::write(
+            &preset,
+            format!(
+                r#"Preset(version: 1, name: "c", size: (4, 4), passes: [
+                (name: "image", shadertoy: "canvas.glsl", srgb_colour: {srgb_colour})], output: "image")"#
+            ),
+        )
+        .expect("writes");
+        let png = preset.with_extension("png");
+        let output = common::binary().arg("render").arg(&preset).arg("-o").arg(&png).output().expect("runs");
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let image = image::open(&png).expect("a PNG").to_rgba8();
+        (preset, image.get_pixel(1, 1).0)
+    };
+    let (preset, bytes) = render_png(true);
+    // 0.5 and 0.2 of 255, rounded; 1.5 clamped, as the site's 8-bit canvas holds them.
+    assert_eq!(bytes, [128, 51, 255, 255], "the canvas colour's own bytes");
+    let linear = render(&preset, &[]).texel(1, 1);
+    let decoded = |c: f32| ((c + 0.055) / 1.055).powf(2.4);
+    for (stored, written) in linear.iter().zip([0.5f32, 0.2, 1.5]) {
+        assert!((stored - decoded(written)).abs() < 1e-5, "stored decoded: {linear:?}");
+    }
+    // The f64 reference includes the decoding.
+    let figures = common::reference_report(&preset, "image", &[]);
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "{figures}");
+    let (_, linear_bytes) = render_png(false);
+    assert_eq!(linear_bytes[0], 188, "without it 0.5 is a linear value, encoded for the PNG: {linear_bytes:?}");
 }

@@ -75,5 +75,7 @@ fn code_pasted_into_from_shadertoy_becomes_a_preset_that_renders() {
     let workbench = &mut harness.state_mut().workbench;
     assert_eq!(workbench.preset_path.as_deref(), Some(dir.path().join("pasted/preset.ron").as_path()));
     let texel = workbench.texel("image", 0, 0).expect("the pasted pass rendered");
-    assert!((texel[2] - 0.25).abs() < 1e-6, "{texel:?}");
+    // The site's canvas colour, stored decoded from sRGB.
+    let blue = shaderlab::image_file::linear_to_srgb(texel[2]);
+    assert!((blue - 0.25).abs() < 1e-5, "{texel:?}");
 }

@@ -180,13 +180,7 @@ fn mutants_of_every_program_and_bundled_shader_never_panic_the_interpreter() {
     for path in &programs {
         let text = std::fs::read_to_string(path).expect("reads");
         for (change, mutant) in mutants(&text, 40) {
-            let source = ShaderSource {
-                vertex: None,
-                common: None,
-                path: Some(path.clone()),
-                display_name: "mutant.wgsl".into(),
-                text: mutant,
-            };
+            let source = ShaderSource { path: Some(path.clone()), ..ShaderSource::new("mutant.wgsl", mutant) };
             let outcome = std::panic::catch_unwind(|| {
                 let program = PassProgram::new(&source, &inputs)?;
                 for pixel in [(0, 0), (3, 2)] {
@@ -240,7 +234,7 @@ fn an_endless_or_too_long_loop_is_refused_as_too_long_at_its_line() {
     for body in [endless, long] {
         let text =
             format!("@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {{\n{body}\n}}\n");
-        let source = ShaderSource { vertex: None, common: None, path: None, display_name: "endless.wgsl".into(), text };
+        let source = ShaderSource::new("endless.wgsl", text);
         let inputs = common::cpu_filter_inputs((1, 1), |_| [0.0; 4]);
         let program = PassProgram::new(&source, &inputs).expect("validates");
         assert!(program.compiled().is_ok());

@@ -17,6 +17,8 @@ pub struct PassCapture {
     pub vertex: Option<String>,
     /// The Common code it is composed with (a Shadertoy pass's).
     pub common: Option<String>,
+    /// A Shadertoy pass's colour stored decoded from sRGB (`srgb_colour`).
+    pub srgb_colour: bool,
     /// A compute pass.
     pub compute: bool,
     /// A scene pass (it draws the preset's model; neither is a filter).
@@ -102,6 +104,7 @@ impl Renderer {
             shader,
             vertex: pass.vertex.clone(),
             common: self.built.preset.common_of(pass).map(str::to_string),
+            srgb_colour: pass.srgb_colour,
             compute,
             scene,
             outline,
