@@ -241,10 +241,18 @@ impl Inspector {
         self.exact.ui(ui, workbench);
         ui.separator();
 
-        egui::Panel::bottom("probe and statistics").resizable(true).default_size(180.0).show(ui, |ui| {
-            self.tables(ui, workbench, views, self.pinned.or(last_hovered));
-        });
-        egui::CentralPanel::default().show(ui, |ui| {
+        // The tab's background is painted already: a second fill under each
+        // panel cost 20–28 ms a frame on a software rasterizer (llvmpipe,
+        // legacy-bloom.ron, the inspector in front), for nothing to see.
+        let unfilled = |frame: egui::Frame| frame.fill(egui::Color32::TRANSPARENT);
+        egui::Panel::bottom("probe and statistics")
+            .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
+            .resizable(true)
+            .default_size(180.0)
+            .show(ui, |ui| {
+                self.tables(ui, workbench, views, self.pinned.or(last_hovered));
+            });
+        egui::CentralPanel::default().frame(unfilled(egui::Frame::central_panel(ui.style()))).show(ui, |ui| {
             if self.split.is_some() {
                 self.split_ui(ui, workbench, views, render_state, &available);
             } else if let Some(pass) = self.enlarged.clone() {
