@@ -241,17 +241,13 @@ impl Inspector {
         self.exact.ui(ui, workbench);
         ui.separator();
 
-        // The tab's background is painted already: a second fill under each
-        // panel cost 20–28 ms a frame on a software rasterizer (llvmpipe,
-        // legacy-bloom.ron, the inspector in front), for nothing to see.
+        // The tab's background is painted already: a fill per panel cost 10–28 ms a frame on llvmpipe.
         let unfilled = |frame: egui::Frame| frame.fill(egui::Color32::TRANSPARENT);
-        egui::Panel::bottom("probe and statistics")
-            .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
-            .resizable(true)
-            .default_size(180.0)
-            .show(ui, |ui| {
-                self.tables(ui, workbench, views, self.pinned.or(last_hovered));
-            });
+        let bottom =
+            egui::Panel::bottom("probe and statistics").frame(unfilled(egui::Frame::side_top_panel(ui.style())));
+        bottom.resizable(true).default_size(180.0).show(ui, |ui| {
+            self.tables(ui, workbench, views, self.pinned.or(last_hovered));
+        });
         egui::CentralPanel::default().frame(unfilled(egui::Frame::central_panel(ui.style()))).show(ui, |ui| {
             if self.split.is_some() {
                 self.split_ui(ui, workbench, views, render_state, &available);
