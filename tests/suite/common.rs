@@ -89,6 +89,19 @@ pub fn binary() -> std::process::Command {
     command
 }
 
+/// `shaderlab render PRESET -o PRESET.exr ARGS`, required to succeed, and its picture.
+pub fn render_exr(preset: &Path, args: &[&str]) -> TextureData {
+    let out = preset.with_extension("exr");
+    let output = binary().arg("render").arg(preset).arg("-o").arg(&out).args(args).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    shaderlab::image_file::read_image(&out).expect("reads")
+}
+
+/// `shaderlab import FILE -o DIR`, as it ended.
+pub fn import(file: &Path, dir: &Path) -> std::process::Output {
+    binary().arg("import").arg(file).arg("-o").arg(dir).output().expect("runs")
+}
+
 /// A test image: a smooth gradient, a hard-edged rectangle just below the
 /// bloom threshold and one above it, and a few HDR highlights.
 pub fn test_image((width, height): (u32, u32)) -> TextureData {

@@ -9,8 +9,6 @@ use crate::common;
 
 use std::path::Path;
 
-use shaderlab::gpu::TextureData;
-
 /// Every uniform of the site, each in a band of the picture (red), with a
 /// channel read in green: band k of 8 across.
 const UNIFORMS: &str = "// Every uniform, a band each.
@@ -38,13 +36,6 @@ fn write(dir: &Path, name: &str, text: &str) {
     std::fs::write(dir.join(name), text).expect("writes");
 }
 
-fn render(preset: &Path, args: &[&str]) -> TextureData {
-    let out = preset.with_extension("exr");
-    let output = common::binary().arg("render").arg(preset).arg("-o").arg(&out).args(args).output().expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    shaderlab::image_file::read_image(&out).expect("reads")
-}
-
 #[test]
 fn every_uniform_has_the_sites_value_and_the_pass_equals_its_exact_evaluation() {
     let dir = tempfile::tempdir().expect("temp dir");
@@ -59,7 +50,7 @@ fn every_uniform_has_the_sites_value_and_the_pass_equals_its_exact_evaluation() 
     )
     .expect("writes");
     let clock = ["--frames", "3", "--time", "1.0", "--date", "2025-03-04T06:00:00"];
-    let image = render(&preset, &clock);
+    let image = common::render_exr(&preset, &clock);
     let band = |k: u32| image.texel(8 * k + 4, 16)[0];
     let expected = [1.0, 1.0, 1.0, 2.0, 25.0 + 2.0 + 0.04 + 0.25, 2.0, 2.0, 1.0 + 1.0];
     for (k, want) in expected.iter().enumerate() {
@@ -109,7 +100,7 @@ fn buffers_feed_each_other_in_the_sites_order() {
     )
     .expect("writes");
     let frames = 5;
-    let image = render(&preset, &["--frames", &frames.to_string()]);
+    let image = common::render_exr(&preset, &["--frames", &frames.to_string()]);
     for row in 0..6 {
         // After n frames A = n·y, and B, which reads this frame's A, is Σ k·y for k = 1 … n.
         let y = 6.0 - row as f32 - 0.5;
@@ -142,13 +133,7 @@ fn an_import_of_the_sites_json_renders_in_the_sites_order() {
     let dir = tempfile::tempdir().expect("temp dir");
     write(dir.path(), "shader.json", SITE_JSON);
     let folder = dir.path().join("imported");
-    let output = common::binary()
-        .arg("import")
-        .arg(dir.path().join("shader.json"))
-        .arg("-o")
-        .arg(&folder)
-        .output()
-        .expect("runs");
+    let output = common::import(&dir.path().join("shader.json"), &folder);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     assert!(String::from_utf8_lossy(&output.stderr).contains("filter mipmap"), "the sampler it cannot keep is named");
     let preset = std::fs::read_to_string(folder.join("preset.ron")).expect("a preset");
@@ -156,7 +141,7 @@ fn an_import_of_the_sites_json_renders_in_the_sites_order() {
     assert!(preset.contains(r#"common: "common.glsl""#), "{preset}");
     // Buffer A reads itself from the last frame; B reads A from this frame and itself from the last.
     assert!(preset.contains(r#""buffer_a@prev""#) && preset.contains(r#""buffer_b@prev""#), "{preset}");
-    let image = render(&folder.join("preset.ron"), &["--frames", "3", "--size", "4x4"]);
+    let image = common::render_exr(&folder.join("preset.ron"), &["--frames", "3", "--size", "4x4"]);
     // A counts frames: 1, 2, 3; B sums this frame's A onto itself: 1, 3, 6 —
     // the Image pass's canvas colour, stored decoded from sRGB.
     let [red, green, ..] = image.texel(1, 1).map(shaderlab::image_file::linear_to_srgb);
@@ -184,7 +169,7 @@ fn a_hostile_json_is_refused_case_by_case_with_nothing_written() {
         let expect =
             text.split("\"expect\": \"").nth(1).and_then(|rest| rest.split('"').next()).expect("an expect field");
         let target = out.path().join("imported");
-        let output = common::binary().arg("import").arg(&file).arg("-o").arg(&target).output().expect("runs");
+        let output = common::import(&file, &target);
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success(), "{} was imported", file.display());
         assert!(stderr.starts_with("error: ") && stderr.contains(expect), "{}: {stderr}", file.display());
@@ -282,7 +267,7 @@ fn a_channels_sampler_repeats_where_it_says_so_on_the_gpu_and_in_the_reference()
              samplers: [(wrap: Repeat), (filter: Nearest, wrap: Clamp)])], output: "image")"#,
     )
     .expect("writes");
-    let image = render(&preset, &[]);
+    let image = common::render_exr(&preset, &[]);
     for y in 0..16 {
         let texel = image.texel(8, y);
         assert!((texel[0] - texel[1]).abs() < 1e-5, "u + 1 repeats to u at row {y}: {texel:?}");
@@ -317,11 +302,11 @@ fn a_texture_channel_reads_the_files_own_size_and_stored_values_as_on_the_site()
             (name: "image", shadertoy: "stored.glsl", inputs: ["t"])], output: "image")"#,
     )
     .expect("writes");
-    let texel = render(&preset, &[]).texel(4, 4);
+    let texel = common::render_exr(&preset, &[]).texel(4, 4);
     assert!((texel[0] - 255.0 / 255.0).abs() < 1e-6, "texelFetch (0, 1) is the top row, y up: {texel:?}");
     assert_eq!((texel[1], texel[2]), (3.0, 2.0), "iChannelResolution is the file's size");
     let fetch_bottom = STORED.replace("ivec2(0, 1)", "ivec2(0, 0)");
     write(dir.path(), "stored.glsl", &fetch_bottom);
-    let texel = render(&preset, &[]).texel(4, 4);
+    let texel = common::render_exr(&preset, &[]).texel(4, 4);
     assert!((texel[0] - 128.0 / 255.0).abs() < 1e-6, "the stored code over 255, not decoded from sRGB: {texel:?}");
 }

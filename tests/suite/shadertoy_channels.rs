@@ -9,15 +9,6 @@ use crate::common;
 
 use std::path::Path;
 
-use shaderlab::gpu::TextureData;
-
-fn render(preset: &Path, args: &[&str]) -> TextureData {
-    let out = preset.with_extension("exr");
-    let output = common::binary().arg("render").arg(preset).arg("-o").arg(&out).args(args).output().expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    shaderlab::image_file::read_image(&out).expect("reads")
-}
-
 /// The same image through two channels, red through iChannel0, green through iChannel1.
 const TWO_READS: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
 {
@@ -49,7 +40,7 @@ fn the_mipmap_filter_reads_the_mean_where_the_picture_shrinks_the_image_and_line
              samplers: [(filter: Mipmap), (filter: Linear)])], output: "image")"#,
     )
     .expect("writes");
-    let picture = render(&preset, &[]);
+    let picture = common::render_exr(&preset, &[]);
     // Each pixel spans 8×8 texels: level 3, each texel the mean of a block
     // holding one lit texel, 1/64 (level 2 sampled there gives the same).
     for y in 0..8 {
@@ -87,7 +78,7 @@ fn an_upside_down_image_puts_the_files_first_row_at_the_bottom_as_vflip_false_do
             ),
         )
         .expect("writes");
-        render(&path, &[]).texel(1, 1)[0]
+        common::render_exr(&path, &[]).texel(1, 1)[0]
     };
     assert_eq!(preset(false), 0.0, "upright (the site's vflip: true), texel (0, 0) y-up is the file's last row");
     assert_eq!(preset(true), 1.0, "upside down, texel (0, 0) is the file's first row");
@@ -107,13 +98,7 @@ fn import_keeps_a_texture_channels_mipmap_filter_and_vflip_and_the_debugger_name
     );
     std::fs::write(dir.path().join("shader.json"), json).expect("writes");
     let folder = dir.path().join("imported");
-    let output = common::binary()
-        .arg("import")
-        .arg(dir.path().join("shader.json"))
-        .arg("-o")
-        .arg(&folder)
-        .output()
-        .expect("runs");
+    let output = common::import(&dir.path().join("shader.json"), &folder);
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{stderr}");
     assert!(!stderr.contains("not kept"), "nothing of a texture's sampler is lost: {stderr}");
@@ -128,7 +113,7 @@ fn import_keeps_a_texture_channels_mipmap_filter_and_vflip_and_the_debugger_name
     ] {
         assert!(preset.contains(wanted), "{wanted} in {preset}");
     }
-    let picture = render(&folder.join("preset.ron"), &["--size", "8x8"]);
+    let picture = common::render_exr(&folder.join("preset.ron"), &["--size", "8x8"]);
     assert!(picture.texels.iter().all(|texel| texel[0] > 0.0 && texel[0] < 0.05), "the mipmap channel reads means");
     let debug = common::binary()
         .arg("debug")
@@ -169,7 +154,7 @@ fn an_image_pass_with_the_sites_canvas_colour_writes_the_same_bytes_to_a_png_as_
     let (preset, bytes) = render_png(true);
     // 0.5 and 0.2 of 255, rounded; 1.5 clamped, as the site's 8-bit canvas holds them.
     assert_eq!(bytes, [128, 51, 255, 255], "the canvas colour's own bytes");
-    let linear = render(&preset, &[]).texel(1, 1);
+    let linear = common::render_exr(&preset, &[]).texel(1, 1);
     let decoded = |c: f32| ((c + 0.055) / 1.055).powf(2.4);
     for (stored, written) in linear.iter().zip([0.5f32, 0.2, 1.5]) {
         assert!((stored - decoded(written)).abs() < 1e-5, "stored decoded: {linear:?}");
