@@ -286,10 +286,11 @@ impl<'p> Runner<'p> {
                 let ([Scalar::Float(u), Scalar::Float(v)], 0.0) = (components(1)?, level(2)?) else {
                     return Err(Stop::Retry);
                 };
-                if texture(machine)?.mipmap && operands.get(2).is_none_or(|level| matches!(level, Operand::None)) {
+                let texture = texture(machine)?;
+                if texture.mipmap && operands.get(2).is_none_or(|level| matches!(level, Operand::None)) {
                     return Err(Stop::Retry);
                 }
-                Ok(texture(machine)?.sample(*u, *v).iter().map(|&num| Scalar::Float(num)).collect())
+                Ok(texture.sample(*u, *v).iter().map(|&num| Scalar::Float(num)).collect())
             }
             _ => {
                 let value = |at: usize| -> Result<Value, Stop> {
