@@ -1,5 +1,5 @@
 // A true separable Gaussian blur along one axis: one textureLoad per texel,
-// clamp-to-edge, weights exp(-k²/2σ²) normalised to sum to 1, the kernel cut
+// the picture mirrored past its edge (lib/edges.wgsl), weights exp(-k²/2σ²) normalised to sum to 1, the kernel cut
 // at 4σ (the tail beyond holds 6e-5 of the weight). σ is given in pixels of
 // the full-resolution output, so a half-resolution pass blurs the same amount;
 // on a downsampled level (`resampled`) the resampling's own blur comes off σ,
@@ -8,7 +8,9 @@
 // @zero_preserving: zero colour in gives zero colour out, so the engine may skip
 // this pass (its texture cleared) while everything it reads is known to be zero.
 
+#import shaderlab::edges
 #import shaderlab::frame
+#import shaderlab::tent
 
 struct Params {
     /// Standard deviation in full-resolution pixels; 0 copies the input.
@@ -17,8 +19,9 @@ struct Params {
     /// 1 blurs along x, 0 along y.
     /// @range(0, 1) @default(1)
     horizontal: u32,
-    /// 1 when the pass runs on a box-downsampled level (downsample.wgsl) that
-    /// combine upsamples: their own blur is taken off σ (see below).
+    /// 1 when the pass runs on a level made by tent halvings (tent_down.wgsl,
+    /// the bright pass's `average`) that the final pass upsamples: their own
+    /// blur is taken off σ (see below).
     /// @range(0, 1) @default(0)
     resampled: u32,
 }
@@ -37,22 +40,21 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let factor = select(frame.output_resolution.y / f32(size.y), frame.output_resolution.x / f32(size.x), horizontal);
     var variance = max(params.sigma, 0.0) * max(params.sigma, 0.0);
     if params.resampled != 0u {
-        // The box downsample adds (f² − 1)/12 and the bilinear upsample a tent's f²/6.
-        variance -= (factor * factor - 1.0) / 12.0 + factor * factor / 6.0;
+        variance -= resampling_variance(factor);
     }
     let sigma = sqrt(max(variance, 0.0)) / factor;
     // A vanishing σ is the identity, not a division by zero.
     if !(sigma > 1e-3) {
         return textureLoad(source, centre, 0);
     }
-    // Taps beyond the texture's length all clamp to the edge texel: no need to go further.
+    // Taps beyond the edge read the picture mirrored (lib/edges.wgsl).
     let radius = min(i32(ceil(4.0 * sigma)), max(size.x, size.y));
     let falloff = -0.5 / (sigma * sigma);
     var sum = vec4<f32>(0.0);
     var weight_sum = 0.0;
     for (var k = -radius; k <= radius; k++) {
         let weight = exp(falloff * f32(k * k));
-        let tap = clamp(centre + k * axis, vec2<i32>(0), size - 1);
+        let tap = mirrored_texel(centre + k * axis, size);
         sum += weight * textureLoad(source, tap, 0);
         weight_sum += weight;
     }

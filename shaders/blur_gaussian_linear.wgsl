@@ -1,13 +1,16 @@
 // The Gaussian of blur_gaussian.wgsl with half the taps: neighbouring taps k
 // and k + 1 merge into one bilinear tap at their weighted mean offset, since
 // linear filtering then returns exactly their weighted sum (D. Rákos,
-// "Efficient Gaussian blur with linear sampling", 2010). Clamp-to-edge
-// sampling keeps the edge exact: a pair past the edge reads the edge texel twice.
+// "Efficient Gaussian blur with linear sampling", 2010). A tap past the
+// edge reads at its coordinate mirrored (lib/edges.wgsl), which keeps the
+// pair exact there too: the mirror and the filter commute.
 //
 // @zero_preserving: zero colour in gives zero colour out, so the engine may skip
 // this pass (its texture cleared) while everything it reads is known to be zero.
 
+#import shaderlab::edges
 #import shaderlab::frame
+#import shaderlab::tent
 
 struct Params {
     /// Standard deviation in full-resolution pixels; 0 copies the input.
@@ -16,6 +19,10 @@ struct Params {
     /// 1 blurs along x, 0 along y.
     /// @range(0, 1) @default(1)
     horizontal: u32,
+    /// 1 when the pass runs on a level made by tent halvings that the final
+    /// pass upsamples: their blur comes off σ, as in blur_gaussian.wgsl.
+    /// @range(0, 1) @default(0)
+    resampled: u32,
 }
 
 @group(1) @binding(0) var<uniform> params: Params;
@@ -27,8 +34,13 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let size = vec2<f32>(textureDimensions(source));
     let horizontal = params.horizontal != 0u;
     let axis = select(vec2<f32>(0.0, 1.0), vec2<f32>(1.0, 0.0), horizontal);
-    let texels_per_pixel = select(size.y / frame.output_resolution.y, size.x / frame.output_resolution.x, horizontal);
-    let sigma = params.sigma * texels_per_pixel;
+    // Full-resolution pixels per texel of this pass's input.
+    let factor = select(frame.output_resolution.y / size.y, frame.output_resolution.x / size.x, horizontal);
+    var variance = max(params.sigma, 0.0) * max(params.sigma, 0.0);
+    if params.resampled != 0u {
+        variance -= resampling_variance(factor);
+    }
+    let sigma = sqrt(max(variance, 0.0)) / factor;
     let centre = (floor(uv * size) + 0.5) / size;
     if !(sigma > 1e-3) {
         return textureSampleLevel(source, source_sampler, centre, 0.0);
@@ -43,8 +55,8 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
         let weight = near + far;
         let offset = (f32(k) * near + f32(k + 1) * far) / weight;
         let step = offset * axis / size;
-        sum += weight * (textureSampleLevel(source, source_sampler, centre + step, 0.0)
-            + textureSampleLevel(source, source_sampler, centre - step, 0.0));
+        sum += weight * (textureSampleLevel(source, source_sampler, mirrored_uv(centre + step), 0.0)
+            + textureSampleLevel(source, source_sampler, mirrored_uv(centre - step), 0.0));
         weight_sum += 2.0 * weight;
     }
     // weight_sum >= 1: the centre tap alone weighs exp(0).

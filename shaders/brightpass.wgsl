@@ -2,17 +2,22 @@
 // colour channel, alpha passed through. It runs at its input's size, or with
 // `average` at half of it, as the first level of a pyramid bloom.
 
+#import shaderlab::edges
+#import shaderlab::frame
 #import shaderlab::guards
+#import shaderlab::tent
 
 struct Params {
     /// Channel value where the ramp to full brightness starts.
     /// @range(0, 1) @default(0.7)
     threshold: f32,
-    /// 1 ramps each input texel under this one's bilinear tap and weighs
-    /// them as the tap would: at half the input's size, the mean of a 2×2
-    /// block's ramps. (The ramp of the mean, as bevy's first downsample
-    /// thresholds, lets a lone HDR texel light its whole block: four times
-    /// the bloom a highlight of one texel should have.) A NaN texel counts 0.
+    /// 1 ramps each of the 4 × 4 input texels under this one's tent
+    /// (lib/tent.wgsl) and weighs them by it: at half the input's size, each
+    /// texel's ramp spread as a bilinear splat. (The ramp of the mean, as
+    /// bevy's first downsample thresholds, lets a lone HDR texel light its
+    /// whole block: four times the bloom a highlight of one texel should
+    /// have; a 2×2 mean of the ramps moves it to the block's centre, up to
+    /// 0.7 px from where it is.) A NaN texel counts 0.
     /// @range(0, 1) @default(0)
     average: u32,
 }
@@ -45,10 +50,9 @@ fn bright(texel: vec4<f32>) -> vec4<f32> {
     );
 }
 
-/// The bright texel of the input at `texel`, clamped to its edge.
+/// The bright texel of the input at `texel`, mirrored at its edge (lib/edges.wgsl).
 fn bright_at(texel: vec2<i32>) -> vec4<f32> {
-    let size = vec2<i32>(textureDimensions(source));
-    return bright(textureLoad(source, clamp(texel, vec2<i32>(0), size - 1), 0));
+    return bright(textureLoad(source, mirrored_texel(texel, vec2<i32>(textureDimensions(source))), 0));
 }
 
 @fragment
@@ -58,11 +62,19 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     if params.average == 0u {
         return bright(texel_under(source, uv));
     }
-    // The four texels a bilinear tap at uv reads, each ramped, weighed as the tap weighs them.
-    let at = uv * vec2<f32>(textureDimensions(source)) - 0.5;
-    let corner = vec2<i32>(floor(at));
-    let f = at - floor(at);
-    let top = mix(bright_at(corner), bright_at(corner + vec2<i32>(1, 0)), f.x);
-    let bottom = mix(bright_at(corner + vec2<i32>(0, 1)), bright_at(corner + vec2<i32>(1, 1)), f.x);
-    return mix(top, bottom, f.y);
+    let input = vec2<f32>(textureDimensions(source));
+    let at = uv * input - 0.5;
+    let ratio = input / frame.resolution;
+    let weights_x = tent_axis(at.x, ratio.x);
+    let weights_y = tent_axis(at.y, ratio.y);
+    let corner = vec2<i32>(tent_first(at.x), tent_first(at.y));
+    var sum = vec4<f32>(0.0);
+    for (var row = 0; row < 4; row++) {
+        var across = vec4<f32>(0.0);
+        for (var column = 0; column < 4; column++) {
+            across += weights_x[column] * bright_at(corner + vec2<i32>(column, row));
+        }
+        sum += weights_y[row] * across;
+    }
+    return sum;
 }

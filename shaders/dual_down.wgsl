@@ -5,11 +5,13 @@
 // @zero_preserving: zero colour in gives zero colour out, so the engine may skip
 // this pass (its texture cleared) while everything it reads is known to be zero.
 
+#import shaderlab::edges
+
 @group(2) @binding(0) var source: texture_2d<f32>;
 @group(2) @binding(1) var source_sampler: sampler;
 
 fn tap(uv: vec2<f32>, texel: vec2<f32>, dx: f32, dy: f32) -> vec4<f32> {
-    return textureSampleLevel(source, source_sampler, uv + vec2<f32>(dx, dy) * texel, 0.0);
+    return textureSampleLevel(source, source_sampler, mirrored_uv(uv + vec2<f32>(dx, dy) * texel), 0.0);
 }
 
 @fragment

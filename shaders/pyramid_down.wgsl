@@ -6,6 +6,8 @@
 // @zero_preserving: zero colour in gives zero colour out, so the engine may skip
 // this pass (its texture cleared) while everything it reads is known to be zero.
 
+#import shaderlab::edges
+
 struct Params {
     /// 1 weights each box by 1 / (1 + luma) and renormalises (the Karis
     /// average): a lone very bright texel cannot flicker through every level.
@@ -19,7 +21,7 @@ struct Params {
 @group(2) @binding(1) var source_sampler: sampler;
 
 fn tap(uv: vec2<f32>, texel: vec2<f32>, dx: f32, dy: f32) -> vec4<f32> {
-    return textureSampleLevel(source, source_sampler, uv + vec2<f32>(dx, dy) * texel, 0.0);
+    return textureSampleLevel(source, source_sampler, mirrored_uv(uv + vec2<f32>(dx, dy) * texel), 0.0);
 }
 
 // The weight of a box in the Karis average; max() keeps a negative colour

@@ -1,12 +1,13 @@
 // What the compute Gaussian blurs share (blur_gaussian_rows.wgsl,
 // blur_gaussian_columns.wgsl): the same blur as blur_gaussian.wgsl — one
-// texel per tap, clamp-to-edge, weights exp(-k²/2σ²) normalised, the kernel
+// texel per tap, the picture mirrored past its edge, weights exp(-k²/2σ²) normalised, the kernel
 // cut at 4σ, σ in full-resolution pixels — but each workgroup of TILE
 // invocations first loads its line of texels and the kernel's reach on both
 // sides into workgroup memory once, and every tap then reads from there
 // instead of the texture. The importing file gives only the entry point: its
 // workgroup's shape and the axis it blurs along.
 
+#import shaderlab::edges
 #import shaderlab::frame
 
 /// Texels one workgroup blurs: its invocations, along the axis.
@@ -43,7 +44,7 @@ fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
     let start = dot(origin, axis) - radius;
     let line_of = clamp(dot(origin, across), 0, dot(size, across) - 1);
     for (var i = local; i < TILE + 2 * radius; i += TILE) {
-        let along = clamp(start + i, 0, length - 1);
+        let along = mirrored_index(start + i, length);
         line[i] = textureLoad(source, line_of * across + along * axis, 0);
     }
     workgroupBarrier();

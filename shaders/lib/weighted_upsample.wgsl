@@ -9,6 +9,7 @@
 // (dx, dy) of its texels away. The kernel is compiled into each shader, so
 // sharing this costs no branch.
 
+#import shaderlab::edges
 #import shaderlab::guards
 
 struct Params {
@@ -28,7 +29,7 @@ struct Params {
 @group(2) @binding(3) var fine_sampler: sampler;
 
 fn tap(uv: vec2<f32>, texel: vec2<f32>, dx: f32, dy: f32) -> vec4<f32> {
-    return textureSampleLevel(coarse, coarse_sampler, uv + vec2<f32>(dx, dy) * texel, 0.0);
+    return textureSampleLevel(coarse, coarse_sampler, mirrored_uv(uv + vec2<f32>(dx, dy) * texel), 0.0);
 }
 
 @fragment

@@ -18,8 +18,8 @@ use crate::shader::ParamValue;
 /// Every variant: each method of the bloom node.
 pub const VARIANTS: [BloomMethod; 7] = BloomMethod::ALL;
 
-/// The variant bloom.ron runs: the fastest within 2 % of the target at 1080p.
-pub const DEFAULT_VARIANT: &str = "dual";
+/// The variant bloom.ron runs: the fastest within its bound on every picture at every size.
+pub const DEFAULT_VARIANT: &str = "gaussian-mip";
 
 /// The preset whose bloom node every variant runs, its method set.
 const NODE_PRESET: &str = "bloom.ron";

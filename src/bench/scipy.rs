@@ -4,8 +4,9 @@
 
 use std::process::Command;
 
-/// The timing script: three Gaussian levels of an RGB float32 image, clamp-to-edge
-/// (`mode="nearest"`) and cut at 4σ like the `gaussian` variant, median of five runs.
+/// The timing script: three Gaussian levels of an RGB float32 image, the
+/// picture mirrored past its edge (`mode="reflect"`) and cut at 4σ like the
+/// `gaussian` variant, median of five runs.
 const SCRIPT: &str = r#"
 import sys, time
 import numpy as np
@@ -16,7 +17,7 @@ image = np.random.default_rng(0).random((height, width, 3), dtype=np.float32)
 times = []
 for _ in range(5):
     start = time.perf_counter()
-    bloom = sum(gaussian_filter(image, sigma=(s, s, 0), mode="nearest", truncate=4.0) for s in sigmas)
+    bloom = sum(gaussian_filter(image, sigma=(s, s, 0), mode="reflect", truncate=4.0) for s in sigmas)
     times.append(time.perf_counter() - start)
 print(sorted(times)[2] * 1000.0)
 "#;

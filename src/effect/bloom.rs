@@ -27,17 +27,18 @@ pub enum BloomMethod {
     GaussianLinear,
     /// The same Gaussian as compute passes, each row in workgroup memory.
     GaussianCompute,
-    /// Each level's Gaussian on a box-downsampled copy where σ spans two texels.
+    /// Each level's Gaussian on a copy halved by tents to where σ spans two
+    /// texels: the default, the fastest within its bound on every picture.
     GaussianMip,
     /// The Call of Duty: AW pyramid (13-tap downsamples, 3×3 tent
     /// upsamples), its level weights fitted to the three Gaussians.
     Pyramid,
-    /// Bjørge's dual filter in the same fitted chain: the default.
+    /// Bjørge's dual filter in the same fitted chain.
     Dual,
 }
 
 impl BloomMethod {
-    /// Every method, the default last.
+    /// Every method, in the order the method picker and `bench` list them.
     pub const ALL: [BloomMethod; 7] = [
         BloomMethod::Seed,
         BloomMethod::Gaussian,
@@ -76,7 +77,7 @@ impl BloomMethod {
                 "the same Gaussian as compute passes, each workgroup's row and reach in workgroup memory"
             }
             BloomMethod::GaussianMip => {
-                "each level blurred on a box-downsampled copy where σ spans two texels, upsampled bilinearly"
+                "each level blurred on a copy halved by tents to where σ spans two texels, upsampled bilinearly"
             }
             BloomMethod::Pyramid => {
                 "CoD: AW 13-tap downsamples (Karis average first), 3×3 tent upsamples, fitted level weights"
@@ -107,10 +108,13 @@ impl BloomMethod {
                 "within 0.1 % of the exact Gaussians on every picture at every size"
             }
             BloomMethod::GaussianMip => {
-                "within 0.5 % on the scene; not on single-texel highlights (0.7 % at 320×180 to 11 % at 1080p) or noise"
+                "within 0.5 % of the exact Gaussians on every picture at every size measured (lone texels at 1080p: 0.48 %)"
             }
-            BloomMethod::Pyramid | BloomMethod::Dual => {
-                "within 2 % on the scene and the median picture; not on single-texel highlights (3–25 % from 640×360 up) or, at some sizes, hard disks"
+            BloomMethod::Pyramid => {
+                "within 2 % on smooth pictures; not on lone bright texels, which its Karis average holds back by design (10–30 % from 640×360 up)"
+            }
+            BloomMethod::Dual => {
+                "within 2 % on smooth pictures and at 320×180; not on lone bright texels (2.2 % at 640×360, 19 % at 1080p)"
             }
         }
     }
@@ -138,7 +142,13 @@ pub struct BloomSettings {
 
 impl Default for BloomSettings {
     fn default() -> Self {
-        Self { method: BloomMethod::Dual, sigma: DEFAULT_SIGMA, weights: [1.0; 3], threshold: 0.8, intensity: 1.0 }
+        Self {
+            method: BloomMethod::GaussianMip,
+            sigma: DEFAULT_SIGMA,
+            weights: [1.0; 3],
+            threshold: 0.8,
+            intensity: 1.0,
+        }
     }
 }
 

@@ -38,8 +38,8 @@ fn exact_below_pixels(kernel: PyramidKernel) -> f64 {
 /// pass: its finest level is then a quarter of the size, texels 4 px wide.
 const HALF_SIZE_CHAIN_PIXELS: f64 = 4.0;
 
-/// The fewest texels a mip level's σ may span: below it the box
-/// downsample and the bilinear upsample alone blur more than the level asks.
+/// The fewest texels a mip level's σ may span: below it the tent halvings
+/// and the bilinear upsample alone blur more than the level asks.
 const MIP_TEXELS_PER_SIGMA: f64 = 2.0;
 
 fn number(value: f64) -> ParamValue {
@@ -127,9 +127,11 @@ impl Node<'_> {
 
     /// The three levels of a method that has them as passes; returns them.
     fn separate_levels(&mut self) -> Vec<String> {
-        let bright = self.bright(0);
-        let distances = seed_sample_distances(self.settings.sigma);
         let method = self.settings.method;
+        // gaussian-mip's bright pass is its first tent halving where every level is blurred smaller.
+        let halvings = if method == BloomMethod::GaussianMip { self.mip_halvings().min(1) } else { 0 };
+        let bright = self.bright(halvings);
+        let distances = seed_sample_distances(self.settings.sigma);
         let mut levels = Vec::new();
         for level in 1..=3 {
             let sigma = self.sigmas[level - 1];
@@ -156,7 +158,7 @@ impl Node<'_> {
                     self.passes.extend([rows, columns]);
                     vertical
                 }
-                BloomMethod::GaussianMip => self.mip_level(level, &bright),
+                BloomMethod::GaussianMip => self.mip_level(level, &bright, halvings),
                 BloomMethod::GaussianLinear => {
                     self.blur_pair(level, "blur_gaussian_linear.wgsl", bright.clone(), &sigma_params, 1.0)
                 }
@@ -167,23 +169,31 @@ impl Node<'_> {
         levels
     }
 
-    /// A gaussian-mip level: `bright` box-downsampled where σ spans a texel
-    /// or two there, blurred with the resampling's own blur taken off σ.
-    fn mip_level(&mut self, level: usize, bright: &str) -> String {
+    /// The fewest halvings among gaussian-mip's levels.
+    fn mip_halvings(&self) -> u32 {
+        self.sigmas.iter().map(|&sigma| mip_factor(sigma, self.size).trailing_zeros()).min().unwrap_or(0)
+    }
+
+    /// A gaussian-mip level: `bright` (`bright_halvings` below full size)
+    /// halved further by tents (`down2`, `down3`, …, named by their halvings
+    /// and shared by the levels) to where σ spans two texels, blurred there
+    /// with bilinear pairs of taps, the halvings' and the upsample's own blur
+    /// taken off σ.
+    fn mip_level(&mut self, level: usize, bright: &str, bright_halvings: u32) -> String {
         let sigma = self.sigmas[level - 1];
         let factor = mip_factor(sigma, self.size);
-        let scale = 1.0 / factor as f32;
-        let source = if factor > 1 {
-            let name = self.name(&format!("level{level}"));
-            let down = filter(name.clone(), "downsample.wgsl", vec![bright.to_string()], BTreeMap::new(), scale);
-            self.passes.push(down);
-            name
-        } else {
-            bright.to_string()
-        };
+        let mut source = bright.to_string();
+        for step in bright_halvings + 1..=factor.trailing_zeros() {
+            let name = self.name(&format!("down{step}"));
+            if !self.passes.iter().any(|pass| pass.name == name) {
+                let scale = level_scale(0, step as usize);
+                self.passes.push(filter(name.clone(), "tent_down.wgsl", vec![source], BTreeMap::new(), scale));
+            }
+            source = name;
+        }
         let params =
             BTreeMap::from([("sigma".to_string(), number(sigma)), ("resampled".to_string(), flag(factor > 1))]);
-        self.blur_pair(level, "blur_gaussian.wgsl", source, &params, scale)
+        self.blur_pair(level, "blur_gaussian_linear.wgsl", source, &params, 1.0 / factor as f32)
     }
 
     /// A pyramid method's passes: the levels too narrow for its chain blurred
@@ -219,7 +229,7 @@ impl Node<'_> {
         let mut weights = Vec::new();
         for &level in &exact {
             let mut params = BTreeMap::from([("sigma".to_string(), number(self.sigmas[level]))]);
-            // At half size the average's and the upsample's own blur come off σ, as gaussian-mip's do.
+            // At half size the tent's and the upsample's own blur come off σ, as gaussian-mip's do.
             params.insert("resampled".to_string(), flag(halvings > 0));
             let scale = level_scale(halvings, 0);
             levels.push(self.blur_pair(level + 1, "blur_gaussian.wgsl", bright.clone(), &params, scale));

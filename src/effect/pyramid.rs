@@ -10,7 +10,7 @@ use std::sync::{Arc, LazyLock, Mutex, PoisonError};
 
 use super::filter;
 use crate::preset::{PassDesc, scaled_size};
-use crate::reference::{Image64, PyramidKernel, bilinear_resample, pyramid_bloom, pyramid_downs};
+use crate::reference::{Image64, PyramidKernel, bilinear_resample, pyramid_bloom, pyramid_downs, tent_downsample};
 use crate::shader::ParamValue;
 
 /// The smallest level side worth a pass: below it a level is a few texels
@@ -203,7 +203,7 @@ fn basis(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3], bright_halvi
         *texel = [value, 0.0, 0.0, 1.0];
     }
     let targets = sigmas.map(|sigma| target_response(canvas.size, &points, sigma.hypot(highlight)));
-    let bright = bilinear_resample(&image, canvas.level(size, bright_halvings, 0));
+    let bright = tent_downsample(&image, canvas.level(size, bright_halvings, 0));
     let chain_sizes: Vec<(u32, u32)> =
         (1..=sizes.len()).map(|level| canvas.level(size, bright_halvings, level)).collect();
     let downs = pyramid_downs(&bright, kernel, &chain_sizes, false);
@@ -252,7 +252,7 @@ fn cached_basis(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3], brigh
 /// (non-negative least squares) to the three Gaussians of `sigmas`
 /// (full-resolution pixels) weighted by `weights`, its chain starting from
 /// a bright pass `bright_halvings` halvings below full resolution
-/// (averaging, as brightpass.wgsl's `average` does).
+/// (its tent, as brightpass.wgsl's `average` weighs).
 pub fn fit_pyramid(
     kernel: PyramidKernel,
     size: (u32, u32),
@@ -330,7 +330,7 @@ pub(super) fn chain_passes(
 /// Where the chain's bright pass sits for `sigmas` (full-resolution pixels):
 /// as many halvings as keep the chain's finest level (one below the bright
 /// pass, where the upsamples end) at texels no wider than the narrowest σ.
-/// At most one: the bright pass averages with one bilinear tap, a 2×2 block.
+/// At most one: the bright pass's tent reaches four texels, a halving.
 /// At 1080p (σ = 4 px) that is one — the bright pass at half size, the chain
 /// ending at a quarter; at 720p (σ = 2.7 px) none.
 pub fn halvings_for(sigmas: [f64; 3]) -> u32 {
@@ -345,7 +345,7 @@ mod tests {
     fn the_bright_pass_moves_to_half_size_where_the_narrowest_sigma_allows() {
         assert_eq!(halvings_for([4.0, 12.0, 36.0]), 1, "1080p");
         assert_eq!(halvings_for([8.0 / 3.0, 8.0, 24.0]), 0, "720p");
-        assert_eq!(halvings_for([64.0; 3]), 1, "one bilinear tap averages 2×2, no more");
+        assert_eq!(halvings_for([64.0; 3]), 1, "the bright pass's tent halves once, no more");
         assert_eq!(halvings_for([f64::NAN; 3]), 0);
     }
 

@@ -35,11 +35,46 @@ pub fn bilinear_resample(source: &Image64, (width, height): (u32, u32)) -> Image
     })
 }
 
-/// brightpass.wgsl at `size`: each input texel's ramp (a NaN as 0), sampled
-/// bilinearly (with `average` at half size, the mean of a 2×2 block's
-/// ramps); at the input's own size, `bright_pass` itself.
+/// brightpass.wgsl at `size`: each input texel's ramp (a NaN as 0), and
+/// with `average` at half size the ramps' `tent_downsample`; at the input's
+/// own size, `bright_pass` itself.
 pub fn bright_pass_averaged(source: &Image64, size: (u32, u32), threshold: f64) -> Image64 {
-    bilinear_resample(&bright_pass(source, threshold), size)
+    tent_downsample(&bright_pass(source, threshold), size)
+}
+
+/// lib/tent.wgsl's weights along one axis for the output texel whose centre
+/// is at `at` input texels: the first of four texels, and their weights.
+fn tent_axis(at: f64, ratio: f64) -> (i64, [f64; 4]) {
+    let first = at.floor() - 1.0;
+    let weights: [f64; 4] = std::array::from_fn(|k| (1.0 - (first + k as f64 - at).abs() / ratio).max(0.0));
+    let total: f64 = weights.iter().sum();
+    (first as i64, weights.map(|weight| weight / total))
+}
+
+/// tent_down.wgsl (and the bright pass's `average`): `source` at `size`, at
+/// most half as large, each output texel the 4 × 4 input texels around it
+/// under a tent one output texel wide each side, mirrored past the edge. At
+/// the same size it is `source` itself.
+pub fn tent_downsample(source: &Image64, (width, height): (u32, u32)) -> Image64 {
+    if (source.width, source.height) == (width, height) {
+        return source.clone();
+    }
+    let ratio = |input: u32, output: u32| (f64::from(input) / f64::from(output)).clamp(1.0, 2.0);
+    let (ratio_x, ratio_y) = (ratio(source.width, width), ratio(source.height, height));
+    let (scale_x, scale_y) = (f64::from(source.width) / f64::from(width), f64::from(source.height) / f64::from(height));
+    Image64::new(width, height).map(|x, y, _| {
+        let (first_x, weights_x) = tent_axis((f64::from(x) + 0.5) * scale_x - 0.5, ratio_x);
+        let (first_y, weights_y) = tent_axis((f64::from(y) + 0.5) * scale_y - 0.5, ratio_y);
+        let mut sum = [0.0; 4];
+        for (row, weight_y) in (first_y..).zip(weights_y) {
+            for (column, weight_x) in (first_x..).zip(weights_x) {
+                for (total, value) in sum.iter_mut().zip(source.load_mirrored(column, row)) {
+                    *total += weight_x * weight_y * value;
+                }
+            }
+        }
+        sum
+    })
 }
 
 /// The seed's blur: 13 bilinear taps at (i − 6) × 0.1 × sample_distance in
@@ -61,7 +96,7 @@ pub fn box_blur(source: &Image64, sample_distance: f64, horizontal: bool) -> Ima
     })
 }
 
-/// A one-axis Gaussian of `sigma` texels with clamp-to-edge, weights
+/// A one-axis Gaussian of `sigma` texels, the image mirrored past its edges, weights
 /// normalised, the kernel cut at `radius` texels either side. σ ≤ 1e-3 is
 /// the identity, as in blur_gaussian.wgsl.
 pub fn gaussian_blur(source: &Image64, sigma: f64, horizontal: bool, radius: i64) -> Image64 {
@@ -74,9 +109,9 @@ pub fn gaussian_blur(source: &Image64, sigma: f64, horizontal: bool, radius: i64
         let mut sum = [0.0; 4];
         for (k, weight) in (-radius..=radius).zip(&weights) {
             let tap = if horizontal {
-                source.load(i64::from(x) + k, i64::from(y))
+                source.load_mirrored(i64::from(x) + k, i64::from(y))
             } else {
-                source.load(i64::from(x), i64::from(y) + k)
+                source.load_mirrored(i64::from(x), i64::from(y) + k)
             };
             for (total, value) in sum.iter_mut().zip(tap) {
                 *total += weight * value;
@@ -113,7 +148,7 @@ pub fn combine(original: &Image64, blurs: &[&Image64], intensity: f64, weights: 
 
 /// blur_gaussian_linear.wgsl: the Gaussian of `sigma` texels cut at ⌈4σ⌉,
 /// with taps k and k + 1 merged into one bilinear tap at their weighted
-/// mean offset, sampled with clamp-to-edge.
+/// mean offset, each tap's coordinate mirrored into the image.
 pub fn gaussian_blur_linear(source: &Image64, sigma: f64, horizontal: bool) -> Image64 {
     if sigma <= 1e-3 {
         return source.clone();
@@ -134,9 +169,9 @@ pub fn gaussian_blur_linear(source: &Image64, sigma: f64, horizontal: bool) -> I
         let mut sum = [0.0; 4];
         for (offset, weight) in &taps {
             let tap = if horizontal {
-                source.sample_bilinear(u + offset / width, v)
+                source.sample_bilinear_mirrored(u + offset / width, v)
             } else {
-                source.sample_bilinear(u, v + offset / height)
+                source.sample_bilinear_mirrored(u, v + offset / height)
             };
             for (total, value) in sum.iter_mut().zip(tap) {
                 *total += weight * value;
@@ -146,38 +181,12 @@ pub fn gaussian_blur_linear(source: &Image64, sigma: f64, horizontal: bool) -> I
     })
 }
 
-/// downsample.wgsl: each output texel the mean of the input texels whose
-/// centres fall inside it.
-pub fn box_downsample(source: &Image64, (width, height): (u32, u32)) -> Image64 {
-    let ratio = (f64::from(source.width) / f64::from(width), f64::from(source.height) / f64::from(height));
-    let span = |texel: u32, ratio: f64, limit: u32| {
-        let first = ((f64::from(texel) * ratio - 0.5).ceil().max(0.0) as i64).min(i64::from(limit));
-        let last = ((f64::from(texel + 1) * ratio - 0.5).ceil().max(0.0) as i64).min(i64::from(limit));
-        first..last
-    };
-    Image64::new(width, height).map(|x, y, _| {
-        let (columns, rows) = (span(x, ratio.0, source.width), span(y, ratio.1, source.height));
-        let count = (columns.end - columns.start) * (rows.end - rows.start);
-        if count == 0 {
-            return source.load((f64::from(x) * ratio.0) as i64, (f64::from(y) * ratio.1) as i64);
-        }
-        let mut sum = [0.0; 4];
-        for row in rows {
-            for column in columns.clone() {
-                for (total, value) in sum.iter_mut().zip(source.load(column, row)) {
-                    *total += value;
-                }
-            }
-        }
-        sum.map(|s| s / count as f64)
-    })
-}
-
-/// blur_gaussian.wgsl's σ in texels with `resampled`, on a level `factor` times smaller:
-/// what the box downsample ((f² − 1)/12) and the bilinear upsample (f²/6)
-/// contribute comes off the variance of `sigma` (full-resolution pixels).
+/// blur_gaussian.wgsl's σ in texels with `resampled`, on a level `factor`
+/// times smaller: what the tent halvings ((f² − 1)/4: ¾ input texel² each)
+/// and the bilinear upsample ((2f² + 1)/12 over its phases) contribute
+/// comes off the variance of `sigma` (full-resolution pixels).
 pub fn mip_sigma(sigma: f64, factor: f64) -> f64 {
-    let variance = sigma * sigma - (factor * factor - 1.0) / 12.0 - factor * factor / 6.0;
+    let variance = sigma * sigma - (factor * factor - 1.0) / 4.0 - (2.0 * factor * factor + 1.0) / 12.0;
     variance.max(0.0).sqrt() / factor
 }
 

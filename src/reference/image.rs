@@ -30,6 +30,27 @@ impl Image64 {
         self.texels[y * self.width as usize + x]
     }
 
+    /// The texel at (x, y), the image mirrored past its edges (half-sample
+    /// symmetric, any distance out): lib/edges.wgsl's `mirrored_texel`.
+    pub fn load_mirrored(&self, x: i64, y: i64) -> [f64; 4] {
+        let mirrored = |i: i64, length: u32| {
+            let period = 2 * i64::from(length);
+            let folded = i.rem_euclid(period);
+            if folded >= i64::from(length) { period - 1 - folded } else { folded }
+        };
+        self.load(mirrored(x, self.width), mirrored(y, self.height))
+    }
+
+    /// `sample_bilinear` at (u, v) mirrored into 0…1, as lib/edges.wgsl's
+    /// `mirrored_uv` taps: what a mirrored-repeat sampler reads.
+    pub fn sample_bilinear_mirrored(&self, u: f64, v: f64) -> [f64; 4] {
+        let mirrored = |t: f64| {
+            let folded = t - 2.0 * (t * 0.5).floor();
+            if folded > 1.0 { 2.0 - folded } else { folded }
+        };
+        self.sample_bilinear(mirrored(u), mirrored(v))
+    }
+
     /// Bilinear filtering at texture coordinates (u, v), clamp-to-edge,
     /// with texel centres at (i + 0.5) / size — what a linear sampler does.
     pub fn sample_bilinear(&self, u: f64, v: f64) -> [f64; 4] {

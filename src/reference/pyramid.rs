@@ -23,7 +23,7 @@ const LUMA: [f64; 3] = [0.2126, 0.7152, 0.0722];
 fn tap(source: &Image64, (width, height): (u32, u32), x: u32, y: u32, dx: f64, dy: f64) -> [f64; 4] {
     let u = (f64::from(x) + 0.5) / f64::from(width) + dx / f64::from(source.width);
     let v = (f64::from(y) + 0.5) / f64::from(height) + dy / f64::from(source.height);
-    source.sample_bilinear(u, v)
+    source.sample_bilinear_mirrored(u, v)
 }
 
 fn weighted_sum(samples: impl IntoIterator<Item = (f64, [f64; 4])>) -> [f64; 4] {

@@ -80,7 +80,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 44] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 45] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -93,7 +93,6 @@ pub const BUILTIN_SHADERS: [(&str, &str); 44] = [
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
     ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
     ("display.wgsl", include_str!("../../shaders/display.wgsl")),
-    ("downsample.wgsl", include_str!("../../shaders/downsample.wgsl")),
     ("dual_down.wgsl", include_str!("../../shaders/dual_down.wgsl")),
     ("dual_up.wgsl", include_str!("../../shaders/dual_up.wgsl")),
     ("fullscreen.wgsl", include_str!("../../shaders/fullscreen.wgsl")),
@@ -112,6 +111,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 44] = [
     ("lib/guards.wgsl", include_str!("../../shaders/lib/guards.wgsl")),
     ("lib/mesh.wgsl", include_str!("../../shaders/lib/mesh.wgsl")),
     ("lib/phong_lighting.wgsl", include_str!("../../shaders/lib/phong_lighting.wgsl")),
+    ("lib/tent.wgsl", include_str!("../../shaders/lib/tent.wgsl")),
     ("lib/weighted_upsample.wgsl", include_str!("../../shaders/lib/weighted_upsample.wgsl")),
     ("phong.frag", include_str!("../../shaders/phong.frag")),
     ("phong.vert", include_str!("../../shaders/phong.vert")),
@@ -121,6 +121,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 44] = [
     ("shadertoy/common.glsl", include_str!("../../shaders/shadertoy/common.glsl")),
     ("shadertoy/ripples_buffer.glsl", include_str!("../../shaders/shadertoy/ripples_buffer.glsl")),
     ("shadertoy/ripples_image.glsl", include_str!("../../shaders/shadertoy/ripples_image.glsl")),
+    ("tent_down.wgsl", include_str!("../../shaders/tent_down.wgsl")),
     ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
     ("vignette.comp", include_str!("../../shaders/vignette.comp")),
     ("vignette.wgsl", include_str!("../../shaders/vignette.wgsl")),

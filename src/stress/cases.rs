@@ -203,7 +203,7 @@ pub fn cases(max_texture: u32) -> Vec<StressCase> {
     million.heavy = true;
     cases.push(million);
     for (preset, size) in
-        [("bloom.ron", (1, 1)), ("bloom-mip.ron", (1, 1)), ("bloom-seed.ron", (3, 2)), ("toon-bloom.ron", (3, 2))]
+        [("bloom.ron", (1, 1)), ("bloom-dual.ron", (1, 1)), ("bloom-seed.ron", (3, 2)), ("toon-bloom.ron", (3, 2))]
     {
         let mut case = StressCase::new(format!("{preset} at {}x{}", size.0, size.1), preset);
         case.size = size;

@@ -6,8 +6,8 @@
 use crate::common;
 
 use shaderlab::reference::{
-    Image64, PyramidKernel, box_downsample, bright_pass_averaged, cod_downsample, combine, dual_downsample,
-    dual_upsample, gaussian_blur, gaussian_blur_linear, mip_sigma, tent_upsample,
+    Image64, PyramidKernel, bright_pass_averaged, cod_downsample, combine, dual_downsample, dual_upsample,
+    gaussian_blur, gaussian_blur_linear, mip_sigma, tent_downsample, tent_upsample,
 };
 
 const SIZE: (u32, u32) = (128, 80);
@@ -49,16 +49,18 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
 
 #[test]
 fn gaussian_mip_matches_its_downsampled_emulation() {
-    let rendered = node("bloom-mip.ron", "gaussian-mip");
+    let rendered = node("bloom.ron", "gaussian-mip");
     let bright = rendered.get(&common::part("bright"));
+    let expected = bright_pass_averaged(rendered.get("original"), (bright.width, bright.height), 0.8);
+    common::assert_close("bright", bright, &expected, 1e-3);
     let mut levels = Vec::new();
     for level in 1..=3 {
         let vertical = common::part(&format!("blur{level}"));
         let horizontal = format!("{vertical}_h");
         let sigma = rendered.param(&vertical, "sigma");
-        // Where σ is too narrow to downsample, the level blurs the bright pass itself.
-        let down = rendered.textures.get(&common::part(&format!("level{level}"))).unwrap_or(bright);
-        common::assert_close(&format!("level{level}"), down, &box_downsample(bright, (down.width, down.height)), 1e-3);
+        // The level blurs the tent halving its blur pass reads, or, where σ is
+        // too narrow to downsample, the bright pass itself.
+        let down = rendered.get(&rendered.built.pass(&horizontal).expect("built").inputs[0]);
         let factor = f64::from(SIZE.1) / f64::from(down.height);
         let texels = if down.height == SIZE.1 { sigma } else { mip_sigma(sigma, factor) };
         let radius = (4.0 * texels).ceil() as i64;
@@ -71,7 +73,14 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
         );
         levels.push(rendered.get(&vertical));
     }
-    assert!(rendered.textures.contains_key(&common::part("level3")), "the widest level is blurred downsampled");
+    // Each halving is the tent of the pass it reads (the bright pass is the first where it is smaller).
+    let halvings: Vec<&str> =
+        rendered.textures.keys().filter(|name| name.contains("-down")).map(String::as_str).collect();
+    assert!(halvings.len() >= 2, "the widest level is blurred downsampled: {halvings:?}");
+    for name in halvings {
+        let (down, source) = (rendered.get(name), rendered.get(&rendered.built.pass(name).expect("built").inputs[0]));
+        common::assert_close(name, down, &tent_downsample(source, (down.width, down.height)), 1e-3);
+    }
     // The final pass upsamples the levels bilinearly.
     common::assert_close(
         "bloom",
@@ -93,7 +102,7 @@ fn check_pyramid(method: &str, kernel: PyramidKernel) {
     let levels = pyramid_depth(&rendered);
     assert!(levels >= 2, "{method} has {levels} levels");
     let part = |name: String| common::part(&name);
-    // The bright pass at full size, or averaging 2×2 blocks at half of it.
+    // The bright pass at full size, or its tent at half of it.
     let bright = rendered.get(&common::part("bright"));
     let original = rendered.get("original");
     let expected = bright_pass_averaged(original, (bright.width, bright.height), 0.8);
@@ -184,7 +193,7 @@ fn a_pyramid_blurs_a_level_too_narrow_for_it_exactly() {
     // 1, 3 and 24 px at 80 high: the dual chain takes none below 2.5 px, and then nothing under 4.
     let fractions: Vec<String> = [1.0, 3.0, 24.0].iter().map(|px| (px / f64::from(SIZE.1)).to_string()).collect();
     let sigma = format!("bloom.sigma={}", fractions.join(","));
-    let rendered = common::render_injected_with("bloom.ron", SIZE, &[&sigma]);
+    let rendered = common::render_injected_with("bloom-dual.ron", SIZE, &[&sigma]);
     let bright = rendered.get(&common::part("bright"));
     assert_eq!((bright.width, bright.height), SIZE, "the bright pass at full size");
     for (level, expected) in [(1, 1.0), (2, 3.0)] {
@@ -245,29 +254,14 @@ fn the_soak_runs_in_smoke_mode() {
 /// Where a method misses its bound on a picture of the set, measured
 /// (2026-12-17, llvmpipe; `shaderlab bench --size 320x180 --size 640x360
 /// --frames 0`, and with `--set bloom.sigma=…` for 2, 8 and 64 px): the
-/// mip-based methods see a lone texel, a hard edge or noise differently by
-/// where it falls on their grids, which the exact Gaussians do not. Each
+/// two fitted chains on lone bright texels, which their level shapes fit
+/// worst (and the pyramid's Karis average holds back by design). Each
 /// entry is (method, size, other σ, picture, ceiling): the measured error
 /// with a quarter of headroom, so a change that makes one worse fails.
-/// (method, size, with the other σ, picture, ceiling).
 type KnownMiss = (&'static str, (u32, u32), bool, &'static str, f64);
 
-const KNOWN_MISSES: [KnownMiss; 14] = [
-    ("gaussian-mip", (320, 180), false, "texels", 0.0087),
-    ("gaussian-mip", (320, 180), false, "noise", 0.0067),
-    ("gaussian-mip", (640, 360), false, "texels", 0.052),
-    ("gaussian-mip", (640, 360), false, "soft", 0.0080),
-    ("gaussian-mip", (640, 360), false, "noise", 0.0095),
-    ("pyramid", (640, 360), false, "texels", 0.232),
-    ("pyramid", (640, 360), false, "disks", 0.027),
-    ("dual", (640, 360), false, "texels", 0.039),
-    ("gaussian-mip", (320, 180), true, "texels", 0.0078),
-    ("gaussian-mip", (320, 180), true, "disks", 0.013),
-    ("gaussian-mip", (320, 180), true, "soft", 0.0074),
-    ("gaussian-mip", (320, 180), true, "noise", 0.0082),
-    ("dual", (320, 180), true, "disks", 0.031),
-    ("dual", (320, 180), true, "soft", 0.026),
-];
+const KNOWN_MISSES: [KnownMiss; 2] =
+    [("pyramid", (640, 360), false, "texels", 0.23), ("dual", (640, 360), false, "texels", 0.028)];
 
 /// The bloom node looks the same at every size and on every kind of
 /// picture: at the two smallest sizes the benchmark measures, on each

@@ -385,7 +385,7 @@ fn the_bloom_node_takes_its_settings_and_writes_its_passes() {
     let out = dir.path().join("level.exr");
     let output = run(&[
         "render",
-        "presets/bloom.ron",
+        "presets/bloom-dual.ron",
         "-o",
         out.to_str().expect("utf-8"),
         "--pass",

@@ -36,7 +36,7 @@ fn every_bundled_pass_compiles_and_its_compiled_reference_is_the_interpreters_bi
         ("bloom.ron", (32, 24)),
         ("bloom-gaussian.ron", (32, 24)),
         ("bloom-linear.ron", (32, 24)),
-        ("bloom-mip.ron", (48, 32)),
+        ("bloom-dual.ron", (48, 32)),
         ("bloom-pyramid.ron", (48, 32)),
         ("bloom-seed.ron", (32, 24)),
         ("bloom-compute.ron", (32, 24)),

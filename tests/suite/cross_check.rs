@@ -119,8 +119,8 @@ fn the_hand_written_references_agree_with_the_interpreter() {
                     sigma / factor
                 };
                 r::gaussian_blur(&input[0], texels, horizontal, (4.0 * texels).ceil() as i64)
-            } else if name.contains("level") {
-                r::box_downsample(&input[0], out)
+            } else if name.contains("down") && sets[0].ends_with("mip") {
+                r::tent_downsample(&input[0], out)
             } else if name.contains("down") && sets[0].ends_with("dual") {
                 r::dual_downsample(&input[0], out)
             } else if name.contains("down") {

@@ -378,9 +378,9 @@ fn harness_sigma(harness: &Harness<'_, EditorApp>) -> Vec<f64> {
     }
 }
 
-/// The default bloom, one node, at a small size in a temporary folder.
-fn small_node(dir: &Path) -> PathBuf {
-    let text = std::fs::read_to_string(common::project("presets/bloom.ron"))
+/// A bloom preset of one node, at a small size in a temporary folder.
+fn small_node(dir: &Path, preset: &str) -> PathBuf {
+    let text = std::fs::read_to_string(common::project(&format!("presets/{preset}")))
         .expect("reads")
         .replace("size: (1280, 720)", "size: (96, 64)");
     let path = dir.join("bloom.ron");
@@ -396,7 +396,7 @@ fn small_node(dir: &Path) -> PathBuf {
 #[test]
 fn a_bloom_node_shows_its_passes_and_its_parameters() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let mut harness = editor(&small_node(dir.path()));
+    let mut harness = editor(&small_node(dir.path(), "bloom-dual.ron"));
     harness.get_by_role_and_label(egui::Role::Button, "bloom").click();
     harness.run_steps(2);
     harness.get_by_label("method");
@@ -448,7 +448,7 @@ fn a_bloom_node_shows_its_passes_and_its_parameters() {
 fn a_bloom_node_measures_its_error_on_the_picture_on_screen() {
     let dir = tempfile::tempdir().expect("temp dir");
     // The smallest size and the format the bounds are measured at (README, "Measured").
-    let path = small_node(dir.path());
+    let path = small_node(dir.path(), "bloom.ron");
     let text = std::fs::read_to_string(&path)
         .expect("reads")
         .replace("size: (96, 64)", "size: (320, 180)")

@@ -88,7 +88,7 @@ const CHAIN_SIGMA: &str = "bloom.sigma=0.05,0.15,0.45";
 #[test]
 fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
     let gpu = common::gpu();
-    let dim = common::preset("bloom.ron", (64, 48), &["original.ks=0", "original.kd=0.5", CHAIN_SIGMA], None);
+    let dim = common::preset("bloom-dual.ron", (64, 48), &["original.ks=0", "original.kd=0.5", CHAIN_SIGMA], None);
     let request = RenderRequest { skip_zero_chains: true, ..Default::default() };
     let mut renderer = Renderer::new(&gpu, &dim.preset, &dim.base_dir, &request).expect("builds");
     let parts = renderer.expansion().passes_of("bloom").count();
@@ -110,7 +110,7 @@ fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["original", "bloom-bright", "bloom"], "a frame late");
     assert!(renderer.needs_frame(), "the probe saw the highlight: the levels have to catch up");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), levels + 1, "the levels and the output");
-    let lit = common::preset("bloom.ron", (64, 48), &["original.kd=0.5", CHAIN_SIGMA], None);
+    let lit = common::preset("bloom-dual.ron", (64, 48), &["original.kd=0.5", CHAIN_SIGMA], None);
     let mut fresh = Renderer::new(&gpu, &lit.preset, &lit.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), fresh.read(&gpu, "bloom").expect("reads"));
@@ -168,7 +168,7 @@ fn only_what_is_demanded_runs() {
 #[test]
 fn a_node_follows_its_parameters_without_rerunning_the_scene() {
     let gpu = common::gpu();
-    let prepared = common::preset("bloom.ron", (64, 48), &[CHAIN_SIGMA], None);
+    let prepared = common::preset("bloom-dual.ron", (64, 48), &[CHAIN_SIGMA], None);
     let mut renderer =
         Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
@@ -178,7 +178,7 @@ fn a_node_follows_its_parameters_without_rerunning_the_scene() {
     assert!(!ran(&report).contains(&"original"), "{:?}", ran(&report));
     assert!(ran(&report).contains(&"bloom"), "{:?}", ran(&report));
     let fresh_of = |settings: &[&str]| {
-        let job = common::preset("bloom.ron", (64, 48), settings, None);
+        let job = common::preset("bloom-dual.ron", (64, 48), settings, None);
         let mut fresh = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).expect("builds");
         fresh.render(&gpu).expect("renders");
         fresh.read(&gpu, "bloom").expect("reads")

@@ -171,7 +171,7 @@ fn an_exported_bloom_node_carries_its_passes_shaders() {
     let export = dir.path().join("export");
     let output = common::binary()
         // 192 high: the widest level (6.4 px) is the dual chain's, the narrower two exact.
-        .args(["export", "presets/bloom.ron", "--dir", export.to_str().expect("utf-8"), "--size", "256x192"])
+        .args(["export", "presets/bloom-dual.ron", "--dir", export.to_str().expect("utf-8"), "--size", "256x192"])
         .output()
         .expect("runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));

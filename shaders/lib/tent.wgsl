@@ -1,0 +1,33 @@
+// The tent a downsample to half size (or a little less) weighs its input
+// with: per axis a tent one output texel wide each side, so each input texel
+// is spread over the output texels around it as a bilinear splat — at
+// exactly half, weights 1, 3, 3, 1 (÷ 8) over four texels. Unlike a 2×2
+// mean, it keeps where a lone bright texel lies inside its block: the
+// weighted centre of every input texel stays where it was, so a Gaussian
+// blurred from the smaller copy is centred where the exact one is (the
+// bright pass's `average` and tent_down.wgsl). `#import shaderlab::tent`.
+
+// The first of the four input texels along an axis whose output texel
+// centre is at `at` (in input texels, centres at integers).
+fn tent_first(at: f32) -> i32 {
+    return i32(floor(at)) - 1;
+}
+
+// Their weights, summing to 1, under a tent `ratio` input texels wide each
+// side: the input's size over the output's, held to 1…2 (four taps reach no
+// further; under 1 it is bilinear).
+fn tent_axis(at: f32, ratio: f32) -> vec4<f32> {
+    let first = floor(at) - 1.0;
+    let distance = vec4<f32>(first, first + 1.0, first + 2.0, first + 3.0) - at;
+    let weights = max(vec4<f32>(0.0), 1.0 - abs(distance) / clamp(ratio, 1.0, 2.0));
+    return weights / (weights.x + weights.y + weights.z + weights.w);
+}
+
+// The blur (pixels², at full resolution) of a level `factor` times smaller
+// than full size made by tent halvings and upsampled bilinearly to full size:
+// each halving adds ¾ of its input texel², (f² − 1)/4 in all, and the
+// upsample (2f² + 1)/12 over its phases (reference::mip_sigma). A Gaussian
+// blurred on the level takes it off its own variance.
+fn resampling_variance(factor: f32) -> f32 {
+    return (factor * factor - 1.0) / 4.0 + (2.0 * factor * factor + 1.0) / 12.0;
+}
