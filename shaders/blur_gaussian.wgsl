@@ -19,9 +19,8 @@ struct Params {
     /// 1 blurs along x, 0 along y.
     /// @range(0, 1) @default(1)
     horizontal: u32,
-    /// 1 when the pass runs on a level made by tent halvings (tent_down.wgsl,
-    /// the bright pass's `average`) that the final pass upsamples: their own
-    /// blur is taken off σ (see below).
+    /// 1 when the pass runs on a level made by tent halvings (tent_down.wgsl)
+    /// that the final pass upsamples: their own blur is taken off σ (see below).
     /// @range(0, 1) @default(0)
     resampled: u32,
 }

@@ -1,6 +1,6 @@
 #version 450
-// The seed's bright pass in GLSL 4.50, the twin of brightpass.wgsl (without
-// its `average` mode): smoothstep(threshold, 1, c) per colour channel, alpha
+// The seed's bright pass in GLSL 4.50, the twin of brightpass.wgsl:
+// smoothstep(threshold, 1, c) per colour channel, alpha
 // passed through, a NaN texel turned to 0 so that it cannot spread down the
 // chain. A GLSL filter pass: the inputs at set 2 as a texture and a sampler
 // each, the parameters in the uniform block at set 1.

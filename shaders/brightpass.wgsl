@@ -1,25 +1,15 @@
 // The seed's bright pass (section 4.2.2): smoothstep(threshold, 1, c) per
-// colour channel, alpha passed through. It runs at its input's size, or with
-// `average` at half of it, as the first level of a pyramid bloom.
+// colour channel, alpha passed through, at its input's size. (A bloom that
+// runs smaller halves it after by tent_down.wgsl: ramping first keeps a lone
+// HDR texel's bloom its own, where the ramp of a mean, as bevy's first
+// downsample thresholds, lets it light its whole block.)
 
-#import shaderlab::edges
-#import shaderlab::frame
 #import shaderlab::guards
-#import shaderlab::tent
 
 struct Params {
     /// Channel value where the ramp to full brightness starts.
     /// @range(0, 1) @default(0.7)
     threshold: f32,
-    /// 1 ramps each of the 4 × 4 input texels under this one's tent
-    /// (lib/tent.wgsl) and weighs them by it: at half the input's size, each
-    /// texel's ramp spread as a bilinear splat. (The ramp of the mean, as
-    /// bevy's first downsample thresholds, lets a lone HDR texel light its
-    /// whole block: four times the bloom a highlight of one texel should
-    /// have; a 2×2 mean of the ramps moves it to the block's centre, up to
-    /// 0.7 px from where it is.) A NaN texel counts 0.
-    /// @range(0, 1) @default(0)
-    average: u32,
 }
 
 @group(1) @binding(0) var<uniform> params: Params;
@@ -50,31 +40,9 @@ fn bright(texel: vec4<f32>) -> vec4<f32> {
     );
 }
 
-/// The bright texel of the input at `texel`, mirrored at its edge (lib/edges.wgsl).
-fn bright_at(texel: vec2<i32>) -> vec4<f32> {
-    return bright(textureLoad(source, mirrored_texel(texel, vec2<i32>(textureDimensions(source))), 0));
-}
-
 @fragment
 fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
-    // Texel loads, not a filtered sample: a filter would mix a NaN neighbour in
-    // (NaN × 0 is NaN) before the ramp's guard could see it.
-    if params.average == 0u {
-        return bright(texel_under(source, uv));
-    }
-    let input = vec2<f32>(textureDimensions(source));
-    let at = uv * input - 0.5;
-    let ratio = input / frame.resolution;
-    let weights_x = tent_axis(at.x, ratio.x);
-    let weights_y = tent_axis(at.y, ratio.y);
-    let corner = vec2<i32>(tent_first(at.x), tent_first(at.y));
-    var sum = vec4<f32>(0.0);
-    for (var row = 0; row < 4; row++) {
-        var across = vec4<f32>(0.0);
-        for (var column = 0; column < 4; column++) {
-            across += weights_x[column] * bright_at(corner + vec2<i32>(column, row));
-        }
-        sum += weights_y[row] * across;
-    }
-    return sum;
+    // A texel load, not a filtered sample: a filter would mix a NaN neighbour
+    // in (NaN × 0 is NaN) before the ramp's guard could see it.
+    return bright(texel_under(source, uv));
 }

@@ -4,8 +4,9 @@
 // exactly half, weights 1, 3, 3, 1 (÷ 8) over four texels. Unlike a 2×2
 // mean, it keeps where a lone bright texel lies inside its block: the
 // weighted centre of every input texel stays where it was, so a Gaussian
-// blurred from the smaller copy is centred where the exact one is (the
-// bright pass's `average` and tent_down.wgsl). `#import shaderlab::tent`.
+// blurred from the smaller copy is centred where the exact one is
+// (tent_down.wgsl; the blurs' `resampled` takes its blur off σ).
+// `#import shaderlab::tent`.
 
 // The first of the four input texels along an axis whose output texel
 // centre is at `at` (in input texels, centres at integers).

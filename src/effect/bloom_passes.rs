@@ -92,16 +92,20 @@ impl Node<'_> {
         part_name(&self.node.name, part)
     }
 
-    /// The bright pass, `halvings` halvings below full size (averaging where it is smaller).
+    /// The bright pass at full size and, with `halvings` 1, its tent halving
+    /// `half` (the ramp first, then the mean: the ramp of a mean would let a
+    /// lone HDR texel light its whole block); returns the last of them.
     fn bright(&mut self, halvings: u32) -> String {
         let name = self.name("bright");
-        let params = BTreeMap::from([
-            ("threshold".to_string(), number(self.settings.threshold)),
-            ("average".to_string(), flag(halvings > 0)),
-        ]);
+        let params = BTreeMap::from([("threshold".to_string(), number(self.settings.threshold))]);
+        self.passes.push(filter(name.clone(), "brightpass.wgsl", vec![self.input.clone()], params, 1.0));
+        if halvings == 0 {
+            return name;
+        }
+        let half = self.name("half");
         let scale = level_scale(halvings, 0);
-        self.passes.push(filter(name.clone(), "brightpass.wgsl", vec![self.input.clone()], params, scale));
-        name
+        self.passes.push(filter(half.clone(), "tent_down.wgsl", vec![name], BTreeMap::new(), scale));
+        half
     }
 
     /// A separable pair `blur<level>_h`, `blur<level>` of `shader` over
@@ -128,9 +132,7 @@ impl Node<'_> {
     /// The three levels of a method that has them as passes; returns them.
     fn separate_levels(&mut self) -> Vec<String> {
         let method = self.settings.method;
-        // gaussian-mip's bright pass is its first tent halving where every level is blurred smaller.
-        let halvings = if method == BloomMethod::GaussianMip { self.mip_halvings().min(1) } else { 0 };
-        let bright = self.bright(halvings);
+        let bright = self.bright(0);
         let distances = seed_sample_distances(self.settings.sigma);
         let mut levels = Vec::new();
         for level in 1..=3 {
@@ -158,7 +160,7 @@ impl Node<'_> {
                     self.passes.extend([rows, columns]);
                     vertical
                 }
-                BloomMethod::GaussianMip => self.mip_level(level, &bright, halvings),
+                BloomMethod::GaussianMip => self.mip_level(level, &bright),
                 BloomMethod::GaussianLinear => {
                     self.blur_pair(level, "blur_gaussian_linear.wgsl", bright.clone(), &sigma_params, 1.0)
                 }
@@ -169,21 +171,15 @@ impl Node<'_> {
         levels
     }
 
-    /// The fewest halvings among gaussian-mip's levels.
-    fn mip_halvings(&self) -> u32 {
-        self.sigmas.iter().map(|&sigma| mip_factor(sigma, self.size).trailing_zeros()).min().unwrap_or(0)
-    }
-
-    /// A gaussian-mip level: `bright` (`bright_halvings` below full size)
-    /// halved further by tents (`down2`, `down3`, …, named by their halvings
-    /// and shared by the levels) to where σ spans two texels, blurred there
-    /// with bilinear pairs of taps, the halvings' and the upsample's own blur
+    /// A gaussian-mip level: `bright` halved by tents (`down1`, `down2`, …,
+    /// shared by the levels) to where σ spans two texels, blurred there with
+    /// bilinear pairs of taps, the halvings' and the upsample's own blur
     /// taken off σ.
-    fn mip_level(&mut self, level: usize, bright: &str, bright_halvings: u32) -> String {
+    fn mip_level(&mut self, level: usize, bright: &str) -> String {
         let sigma = self.sigmas[level - 1];
         let factor = mip_factor(sigma, self.size);
         let mut source = bright.to_string();
-        for step in bright_halvings + 1..=factor.trailing_zeros() {
+        for step in 1..=factor.trailing_zeros() {
             let name = self.name(&format!("down{step}"));
             if !self.passes.iter().any(|pass| pass.name == name) {
                 let scale = level_scale(0, step as usize);

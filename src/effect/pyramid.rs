@@ -51,7 +51,7 @@ pub fn level_sizes((width, height): (u32, u32), sigma_max: f64, bright_halvings:
 #[derive(Clone, Debug, PartialEq)]
 pub struct PyramidFit {
     /// Halvings from full resolution to the bright pass the chain starts from
-    /// (0, or 1 for a bright pass that averages at half resolution).
+    /// (0, or 1 for a chain starting from the bright pass's tent halving, `half`).
     pub bright_halvings: u32,
     pub sizes: Vec<(u32, u32)>,
     pub weights: Vec<f64>,
@@ -252,7 +252,7 @@ fn cached_basis(kernel: PyramidKernel, size: (u32, u32), sigmas: [f64; 3], brigh
 /// (non-negative least squares) to the three Gaussians of `sigmas`
 /// (full-resolution pixels) weighted by `weights`, its chain starting from
 /// a bright pass `bright_halvings` halvings below full resolution
-/// (its tent, as brightpass.wgsl's `average` weighs).
+/// (its tent halving, tent_down.wgsl).
 pub fn fit_pyramid(
     kernel: PyramidKernel,
     size: (u32, u32),

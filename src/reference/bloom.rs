@@ -35,13 +35,6 @@ pub fn bilinear_resample(source: &Image64, (width, height): (u32, u32)) -> Image
     })
 }
 
-/// brightpass.wgsl at `size`: each input texel's ramp (a NaN as 0), and
-/// with `average` at half size the ramps' `tent_downsample`; at the input's
-/// own size, `bright_pass` itself.
-pub fn bright_pass_averaged(source: &Image64, size: (u32, u32), threshold: f64) -> Image64 {
-    tent_downsample(&bright_pass(source, threshold), size)
-}
-
 /// lib/tent.wgsl's weights along one axis for the output texel whose centre
 /// is at `at` input texels: the first of four texels, and their weights.
 fn tent_axis(at: f64, ratio: f64) -> (i64, [f64; 4]) {
@@ -51,7 +44,7 @@ fn tent_axis(at: f64, ratio: f64) -> (i64, [f64; 4]) {
     (first as i64, weights.map(|weight| weight / total))
 }
 
-/// tent_down.wgsl (and the bright pass's `average`): `source` at `size`, at
+/// tent_down.wgsl: `source` at `size`, at
 /// most half as large, each output texel the 4 × 4 input texels around it
 /// under a tent one output texel wide each side, mirrored past the edge. At
 /// the same size it is `source` itself.

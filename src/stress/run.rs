@@ -10,7 +10,7 @@ use crate::effect::{BLOOM, part_name};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, scaled_size};
 use crate::job::{Job, JobError, JobOptions};
-use crate::reference::{Image64, bright_pass_averaged, compare};
+use crate::reference::{Image64, bright_pass, compare};
 
 /// How a case ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -251,8 +251,7 @@ fn reference_error(
     match check {
         Check::BrightPass { threshold } => match (image("original"), part("bright")) {
             (Some(original), Some(bright)) => {
-                // At the input's size this is bright_pass; smaller, it averages (`average`).
-                let reference = bright_pass_averaged(&original, (bright.width, bright.height), threshold);
+                let reference = bright_pass(&original, threshold);
                 let stats = compare(&bright, &reference, |_, _| true);
                 Some(stats.max_abs)
             }

@@ -6,8 +6,8 @@
 use crate::common;
 
 use shaderlab::reference::{
-    Image64, PyramidKernel, bright_pass_averaged, cod_downsample, combine, dual_downsample, dual_upsample,
-    gaussian_blur, gaussian_blur_linear, mip_sigma, tent_downsample, tent_upsample,
+    Image64, PyramidKernel, bright_pass, cod_downsample, combine, dual_downsample, dual_upsample, gaussian_blur,
+    gaussian_blur_linear, mip_sigma, tent_downsample, tent_upsample,
 };
 
 const SIZE: (u32, u32) = (128, 80);
@@ -51,8 +51,7 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
 fn gaussian_mip_matches_its_downsampled_emulation() {
     let rendered = node("bloom.ron", "gaussian-mip");
     let bright = rendered.get(&common::part("bright"));
-    let expected = bright_pass_averaged(rendered.get("original"), (bright.width, bright.height), 0.8);
-    common::assert_close("bright", bright, &expected, 1e-3);
+    common::assert_close("bright", bright, &bright_pass(rendered.get("original"), 0.8), 1e-3);
     let mut levels = Vec::new();
     for level in 1..=3 {
         let vertical = common::part(&format!("blur{level}"));
@@ -102,11 +101,14 @@ fn check_pyramid(method: &str, kernel: PyramidKernel) {
     let levels = pyramid_depth(&rendered);
     assert!(levels >= 2, "{method} has {levels} levels");
     let part = |name: String| common::part(&name);
-    // The bright pass at full size, or its tent at half of it.
-    let bright = rendered.get(&common::part("bright"));
+    // The bright pass at full size, and where the chain starts at half of it, its tent.
     let original = rendered.get("original");
-    let expected = bright_pass_averaged(original, (bright.width, bright.height), 0.8);
-    common::assert_close("bright", bright, &expected, 1e-3);
+    let mut bright = rendered.get(&common::part("bright"));
+    common::assert_close("bright", bright, &bright_pass(original, 0.8), 1e-3);
+    if let Some(half) = rendered.textures.get(&common::part("half")) {
+        common::assert_close("half", half, &tent_downsample(bright, (half.width, half.height)), 1e-3);
+        bright = half;
+    }
     for level in 1..=levels {
         let name = part(format!("down{level}"));
         let source = if level == 1 { bright } else { rendered.get(&part(format!("down{}", level - 1))) };

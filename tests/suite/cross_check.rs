@@ -99,11 +99,9 @@ fn the_hand_written_references_agree_with_the_interpreter() {
             let input = &pass.inputs;
             let out = size(&pass.exact);
             let reference = if name.ends_with("bright") {
-                if flag(p, "average") {
-                    r::bright_pass_averaged(&input[0], out, number(p, "threshold"))
-                } else {
-                    r::bright_pass(&input[0], number(p, "threshold"))
-                }
+                r::bright_pass(&input[0], number(p, "threshold"))
+            } else if name.ends_with("half") {
+                r::tent_downsample(&input[0], out)
             } else if name.contains("blur") && p.contains_key("sample_distance") {
                 r::box_blur(&input[0], number(p, "sample_distance"), flag(p, "horizontal"))
             } else if name.contains("blur") && preset == "bloom.ron" && sets[0].ends_with("linear") {
