@@ -28,7 +28,7 @@ pub enum BloomMethod {
     /// The same Gaussian as compute passes, each row in workgroup memory.
     GaussianCompute,
     /// Each level's Gaussian on a copy halved by tents to where σ spans two
-    /// texels: the default, the fastest within its bound on every picture.
+    /// texels (three from a quarter size down): the default, the fastest within its bound on every picture.
     GaussianMip,
     /// The Call of Duty: AW pyramid (13-tap downsamples, 3×3 tent
     /// upsamples), its level weights fitted to the three Gaussians.
@@ -77,7 +77,7 @@ impl BloomMethod {
                 "the same Gaussian as compute passes, each workgroup's row and reach in workgroup memory"
             }
             BloomMethod::GaussianMip => {
-                "each level blurred on a copy halved by tents to where σ spans two texels, upsampled bilinearly"
+                "each level blurred on a copy halved by tents to where σ spans two texels (three from a quarter down), upsampled bilinearly"
             }
             BloomMethod::Pyramid => {
                 "CoD: AW 13-tap downsamples (Karis average first), 3×3 tent upsamples, fitted level weights"

@@ -3,7 +3,7 @@
 //! (named as the node) adding input + intensity × the weighted levels.
 //! Every number here follows the size: σ in pixels is the node's fraction
 //! of the height, a pyramid's depth and weights are fitted for it, a mip
-//! level sits where its σ spans two texels.
+//! level sits where its σ spans two texels (three from a quarter down).
 
 use std::collections::BTreeMap;
 
@@ -38,9 +38,13 @@ fn exact_below_pixels(kernel: PyramidKernel) -> f64 {
 /// pass: its finest level is then a quarter of the size, texels 4 px wide.
 const HALF_SIZE_CHAIN_PIXELS: f64 = 4.0;
 
-/// The fewest texels a mip level's σ may span: below it the tent halvings
-/// and the bilinear upsample alone blur more than the level asks.
-const MIP_TEXELS_PER_SIGMA: f64 = 2.0;
+/// The fewest texels a mip level's σ may span at half size, and a quarter
+/// size or smaller: below it the level's grid shows. A lone texel's level,
+/// every phase and distance from the edge in f64 (tent halvings, the exact
+/// Gaussian, the bilinear upsample; the issue #27 note), is 0.57 % off at
+/// half size with 2 texels, and 1.1 % at a quarter or an eighth with 2,
+/// 0.45–0.51 % with 3; the bloom term's bound is 0.5 %.
+const MIP_TEXELS_PER_SIGMA: [f64; 2] = [2.0, 3.0];
 
 fn number(value: f64) -> ParamValue {
     ParamValue::Number(value)
@@ -70,10 +74,14 @@ pub fn seed_sample_distances(sigma: [f64; 3]) -> [f64; 3] {
 /// `MIP_TEXELS_PER_SIGMA` texels, keeping the level at least four texels a side.
 pub fn mip_factor(sigma: f64, size: (u32, u32)) -> u32 {
     let mut factor = 1u32;
-    while sigma / f64::from(factor * 2) >= MIP_TEXELS_PER_SIGMA && size.0.min(size.1) / (factor * 2) >= 4 {
-        factor *= 2;
+    loop {
+        let next = factor * 2;
+        let texels = MIP_TEXELS_PER_SIGMA[usize::from(next > 2)];
+        if sigma / f64::from(next) < texels || size.0.min(size.1) / next < 4 {
+            return factor;
+        }
+        factor = next;
     }
-    factor
 }
 
 /// What the passes of one node are made from.
@@ -172,9 +180,9 @@ impl Node<'_> {
     }
 
     /// A gaussian-mip level: `bright` halved by tents (`down1`, `down2`, …,
-    /// shared by the levels) to where σ spans two texels, blurred there with
-    /// bilinear pairs of taps, the halvings' and the upsample's own blur
-    /// taken off σ.
+    /// shared by the levels) to where σ spans `MIP_TEXELS_PER_SIGMA` texels,
+    /// blurred there with bilinear pairs of taps, the halvings' and the
+    /// upsample's own blur taken off σ.
     fn mip_level(&mut self, level: usize, bright: &str) -> String {
         let sigma = self.sigmas[level - 1];
         let factor = mip_factor(sigma, self.size);
@@ -302,10 +310,12 @@ mod tests {
     }
 
     #[test]
-    fn a_mip_level_is_where_sigma_spans_two_texels() {
+    fn a_mip_level_is_where_sigma_spans_two_texels_at_half_size_and_three_below() {
         let size = (1280, 720);
-        // 720p's σ: 2.7 px stays at full size, 8 px at a quarter (2 texels), 24 px at an eighth (3).
-        assert_eq!([8.0 / 3.0, 8.0, 24.0].map(|sigma| mip_factor(sigma, size)), [1, 4, 8]);
+        // 720p's σ: 2.7 px stays at full size, 8 px at half (4 texels; 2 at a quarter), 24 px at an eighth (3).
+        assert_eq!([8.0 / 3.0, 8.0, 24.0].map(|sigma| mip_factor(sigma, size)), [1, 2, 8]);
+        // 1080p's 4 px at half size (2 texels).
+        assert_eq!(mip_factor(4.0, (1920, 1080)), 2);
         assert_eq!(mip_factor(0.5, size), 1, "too narrow to downsample");
         assert_eq!(mip_factor(1000.0, (64, 32)), 8, "a level keeps four texels a side");
     }
