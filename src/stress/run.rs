@@ -64,10 +64,11 @@ fn hostile_image(hostile: Hostile, (width, height): (u32, u32)) -> TextureData {
 }
 
 /// Whether the pass `name` is a blur level of some variant: a `blur<k>` pass,
-/// a mip `level<k>`, or a pyramid's `down<N>`/`up<N>`.
+/// a tent halving (`half`, gaussian-mip's `down<N>`), or a pyramid's `down<N>`/`up<N>`.
 fn is_level(name: &str) -> bool {
     let part = bloom_part(name);
-    ["blur", "level", "down", "up"].iter().any(|prefix| part.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty()))
+    part == "half"
+        || ["blur", "down", "up"].iter().any(|prefix| part.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty()))
 }
 
 /// The part of the bloom a pass is, whether a bloom node generated it
