@@ -39,11 +39,11 @@ fn exact_below_pixels(kernel: PyramidKernel) -> f64 {
 const HALF_SIZE_CHAIN_PIXELS: f64 = 4.0;
 
 /// The fewest texels a mip level's σ may span at half size, and a quarter
-/// size or smaller: below it the level's grid shows. A lone texel's level,
-/// every phase and distance from the edge in f64 (tent halvings, the exact
-/// Gaussian, the bilinear upsample; the issue #27 note), is 0.57 % off at
-/// half size with 2 texels, and 1.1 % at a quarter or an eighth with 2,
-/// 0.45–0.51 % with 3; the bloom term's bound is 0.5 %.
+/// size or smaller: below it the level's grid shows. A lone texel's level
+/// at its worst phase, in f64 (`tools/lone_texel_model.py`: tent halvings,
+/// the exact Gaussian, the bilinear upsample), is 0.57 % off at half size
+/// with 2 texels, and 1.1 % at a quarter or an eighth with 2, 0.45–0.51 %
+/// with 3; the bloom term's bound is 0.5 %.
 const MIP_TEXELS_PER_SIGMA: [f64; 2] = [2.0, 3.0];
 
 fn number(value: f64) -> ParamValue {
