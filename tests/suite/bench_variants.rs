@@ -316,3 +316,31 @@ fn every_method_is_within_its_bound_on_every_picture_at_the_small_sizes() {
     }
     assert!(missed.is_empty(), "outside the bound: {missed:#?}");
 }
+
+/// Highlights at the frame's edge and corner bloom from gaussian-mip's small
+/// levels as the exact Gaussians of the picture mirrored past its edge do:
+/// a coarse level repeating its edge texel outward (clamp-to-edge) would
+/// stand for a whole strip of the picture and bloom them up to twice as much.
+#[test]
+fn highlights_at_the_edge_bloom_from_small_levels_as_the_exact_gaussians() {
+    let gpu = common::gpu();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let input = dir.path().join("edge.png");
+    let mut picture = image::RgbImage::new(320, 180);
+    for (x, y) in [(0, 90), (1, 40), (3, 140), (160, 0), (318, 178), (319, 2), (200, 177)] {
+        picture.put_pixel(x, y, image::Rgb([255, 255, 255]));
+    }
+    picture.save(&input).expect("writes");
+    // 3.6, 10.8 and 36 px: the two wider levels at a half and an eighth of the size.
+    let options = shaderlab::bench::BenchOptions {
+        sizes: vec![(320, 180)],
+        variants: vec!["gaussian-mip".to_string()],
+        sets: vec!["bloom.sigma=0.02,0.06,0.2".to_string()],
+        input: Some(input),
+        pictures: Vec::new(),
+        frames: 0,
+    };
+    let rows = shaderlab::bench::run(&gpu, &options, |_| {}).expect("measures");
+    let (picture, error) = &rows[0].pictures[0];
+    assert!(*error < 5e-3, "{picture}: {:.3} % off the exact Gaussians", 100.0 * error);
+}
