@@ -108,13 +108,13 @@ impl BloomMethod {
                 "within 0.1 % of the exact Gaussians on every picture at every size"
             }
             BloomMethod::GaussianMip => {
-                "within 0.5 % of the exact Gaussians on every picture at every size measured (lone texels at 1080p: 0.48 %)"
+                "within 0.5 % of the exact Gaussians on every picture at every size measured, 320×180 to 4K (lone texels at 1080p: 0.47 %)"
             }
             BloomMethod::Pyramid => {
                 "within 2 % on smooth pictures; not on lone bright texels, which its Karis average holds back by design (10–30 % from 640×360 up)"
             }
             BloomMethod::Dual => {
-                "within 2 % on smooth pictures and at 320×180; not on lone bright texels (2.2 % at 640×360, 19 % at 1080p)"
+                "within 2 % on smooth pictures and at 320×180; not on lone bright texels (2.2 % at 640×360, 19 % at 1080p, 34 % at 4K)"
             }
         }
     }
