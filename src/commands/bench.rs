@@ -9,6 +9,7 @@ use crate::bench::{
     BenchOptions, BenchProgress, BenchRow, ScipyTiming, VARIANTS, level_sigmas, run, sigma_sweep, soak, time_scipy,
     write_csv, write_plot,
 };
+use crate::effect::{BLOOM, part_name};
 use crate::gpu::GpuContext;
 
 /// The command's options besides those of the measurement.
@@ -60,6 +61,15 @@ fn print_speed_goals(size: (u32, u32), rows: &[BenchRow]) {
         if let Some(seed) = row("seed") {
             let speedup = seed.ms / default.ms;
             println!("  default: {speedup:.1}× the seed's chain (≥ 20×: {})", mark(speedup >= 20.0));
+        }
+        // The floor every bloom pays: its bright pass and its final pass, each reading and writing the full size.
+        let pass = |name: &str| default.passes.iter().find(|(pass, _)| pass == name).map(|(_, ms)| *ms);
+        if let (Some(bright), Some(last)) = (pass(&part_name(BLOOM, "bright")), pass(BLOOM)) {
+            let ratio = default.ms / (bright + last);
+            println!(
+                "  default: {ratio:.2}× its own bright and final passes ({bright:.1} + {last:.1} ms; ≤ 1.15×: {})",
+                mark(ratio <= 1.15)
+            );
         }
     }
 }
