@@ -20,7 +20,7 @@ struct Params {
     /// @range(0, 1) @default(1)
     horizontal: u32,
     /// 1 when the pass runs on a level made by tent halvings (tent_down.wgsl)
-    /// that the final pass upsamples: their own blur is taken off σ (see below).
+    /// that the final pass upsamples: their own blur is taken off σ (lib/tent.wgsl).
     /// @range(0, 1) @default(0)
     resampled: u32,
 }
@@ -37,11 +37,7 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let axis = select(vec2<i32>(0, 1), vec2<i32>(1, 0), horizontal);
     // Full-resolution pixels per texel of this pass's input.
     let factor = select(frame.output_resolution.y / f32(size.y), frame.output_resolution.x / f32(size.x), horizontal);
-    var variance = max(params.sigma, 0.0) * max(params.sigma, 0.0);
-    if params.resampled != 0u {
-        variance -= resampling_variance(factor);
-    }
-    let sigma = sqrt(max(variance, 0.0)) / factor;
+    let sigma = level_sigma(params.sigma, factor, params.resampled);
     // A vanishing σ is the identity, not a division by zero.
     if !(sigma > 1e-3) {
         return textureLoad(source, centre, 0);

@@ -36,11 +36,7 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let axis = select(vec2<f32>(0.0, 1.0), vec2<f32>(1.0, 0.0), horizontal);
     // Full-resolution pixels per texel of this pass's input.
     let factor = select(frame.output_resolution.y / size.y, frame.output_resolution.x / size.x, horizontal);
-    var variance = max(params.sigma, 0.0) * max(params.sigma, 0.0);
-    if params.resampled != 0u {
-        variance -= resampling_variance(factor);
-    }
-    let sigma = sqrt(max(variance, 0.0)) / factor;
+    let sigma = level_sigma(params.sigma, factor, params.resampled);
     let centre = (floor(uv * size) + 0.5) / size;
     if !(sigma > 1e-3) {
         return textureSampleLevel(source, source_sampler, centre, 0.0);

@@ -29,7 +29,7 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
     let ratio = size / frame.resolution;
     let weights_x = tent_axis(at.x, ratio.x);
     let weights_y = tent_axis(at.y, ratio.y);
-    let first = vec2<f32>(f32(tent_first(at.x)), f32(tent_first(at.y)));
+    let first = floor(at) - 1.0;
     // Each axis's first pair and its second, a tap apiece (a pair weighing 0 reads its first texel).
     let near = max(vec2<f32>(weights_x.x + weights_x.y, weights_y.x + weights_y.y), vec2<f32>(1e-20));
     let far = max(vec2<f32>(weights_x.z + weights_x.w, weights_y.z + weights_y.w), vec2<f32>(1e-20));

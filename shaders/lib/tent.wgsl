@@ -8,13 +8,9 @@
 // (tent_down.wgsl; the blurs' `resampled` takes its blur off σ).
 // `#import shaderlab::tent`.
 
-// The first of the four input texels along an axis whose output texel
-// centre is at `at` (in input texels, centres at integers).
-fn tent_first(at: f32) -> i32 {
-    return i32(floor(at)) - 1;
-}
-
-// Their weights, summing to 1, under a tent `ratio` input texels wide each
+// The weights of the four input texels from floor(at) − 1 on, along an
+// axis whose output texel centre is at `at` (in input texels, centres at
+// integers), summing to 1, under a tent `ratio` input texels wide each
 // side: the input's size over the output's, held to 1…2 (four taps reach no
 // further; under 1 it is bilinear).
 fn tent_axis(at: f32, ratio: f32) -> vec4<f32> {
@@ -31,4 +27,15 @@ fn tent_axis(at: f32, ratio: f32) -> vec4<f32> {
 // blurred on the level takes it off its own variance.
 fn resampling_variance(factor: f32) -> f32 {
     return (factor * factor - 1.0) / 4.0 + (2.0 * factor * factor + 1.0) / 12.0;
+}
+
+// A Gaussian blur's σ in texels of a level `factor` times smaller than full
+// size, for `sigma` full-resolution pixels; with `resampled` (a level of
+// tent halvings the final pass upsamples) their blur comes off first.
+fn level_sigma(sigma: f32, factor: f32, resampled: u32) -> f32 {
+    var variance = max(sigma, 0.0) * max(sigma, 0.0);
+    if resampled != 0u {
+        variance -= resampling_variance(factor);
+    }
+    return sqrt(max(variance, 0.0)) / factor;
 }

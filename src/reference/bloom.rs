@@ -52,9 +52,8 @@ pub fn tent_downsample(source: &Image64, (width, height): (u32, u32)) -> Image64
     if (source.width, source.height) == (width, height) {
         return source.clone();
     }
-    let ratio = |input: u32, output: u32| (f64::from(input) / f64::from(output)).clamp(1.0, 2.0);
-    let (ratio_x, ratio_y) = (ratio(source.width, width), ratio(source.height, height));
     let (scale_x, scale_y) = (f64::from(source.width) / f64::from(width), f64::from(source.height) / f64::from(height));
+    let (ratio_x, ratio_y) = (scale_x.clamp(1.0, 2.0), scale_y.clamp(1.0, 2.0));
     Image64::new(width, height).map(|x, y, _| {
         let (first_x, weights_x) = tent_axis((f64::from(x) + 0.5) * scale_x - 0.5, ratio_x);
         let (first_y, weights_y) = tent_axis((f64::from(y) + 0.5) * scale_y - 0.5, ratio_y);
