@@ -20,8 +20,9 @@ struct Params {
     /// @range(0, 1) @default(1)
     horizontal: u32,
     /// 1 when the pass runs on a level made by tent halvings that the final
-    /// pass upsamples: their blur comes off σ, as in blur_gaussian.wgsl.
-    /// @range(0, 1) @default(0)
+    /// pass upsamples bilinearly, 2 by a cubic B-spline (combine_cubic.wgsl):
+    /// their blur comes off σ (lib/tent.wgsl).
+    /// @range(0, 2) @default(0)
     resampled: u32,
 }
 

@@ -1,9 +1,9 @@
 // The seed's combine (section 4.2.4): the original plus the three blur levels.
 // intensity = 1 and weights (1, 1, 1) is the seed's plain sum; the inputs may
 // have other sizes than the target and are sampled bilinearly; the original
-// has the target's size and is read texel for texel.
+// has the target's size and is read texel for texel (lib/combine_levels.wgsl).
 
-#import shaderlab::guards
+#import shaderlab::combine_levels
 
 struct Params {
     /// Scale of the whole bloom term (1 = the seed); at 0 the blur levels are
@@ -25,22 +25,11 @@ struct Params {
 @group(2) @binding(6) var blur3: texture_2d<f32>;
 @group(2) @binding(7) var blur3_sampler: sampler;
 
+fn first_level(uv: vec2<f32>) -> vec3<f32> {
+    return textureSampleLevel(blur1, blur1_sampler, uv, 0.0).rgb;
+}
+
 @fragment
 fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
-    // The original has the target's size: load its texel, so that a NaN in it
-    // cannot leak into its neighbours through the filter before the guard.
-    let base = sanitised(texel_under(original, uv));
-    // A level of weight 0 is not read (a bloom node binds a level twice to
-    // fill a place it does not use): the same sum, one fetch fewer.
-    var bloom = vec3<f32>(0.0);
-    if params.weights.x != 0.0 {
-        bloom += params.weights.x * textureSampleLevel(blur1, blur1_sampler, uv, 0.0).rgb;
-    }
-    if params.weights.y != 0.0 {
-        bloom += params.weights.y * textureSampleLevel(blur2, blur2_sampler, uv, 0.0).rgb;
-    }
-    if params.weights.z != 0.0 {
-        bloom += params.weights.z * textureSampleLevel(blur3, blur3_sampler, uv, 0.0).rgb;
-    }
-    return sanitised(vec4<f32>(base.rgb + params.intensity * bloom, base.a));
+    return combine_levels(uv);
 }

@@ -21,21 +21,24 @@ fn tent_axis(at: f32, ratio: f32) -> vec4<f32> {
 }
 
 // The blur (pixels², at full resolution) of a level `factor` times smaller
-// than full size made by tent halvings and upsampled bilinearly to full size:
-// each halving adds ¾ of its input texel², (f² − 1)/4 in all, and the
-// upsample (2f² + 1)/12 over its phases (reference::mip_sigma). A Gaussian
-// blurred on the level takes it off its own variance.
-fn resampling_variance(factor: f32) -> f32 {
-    return (factor * factor - 1.0) / 4.0 + (2.0 * factor * factor + 1.0) / 12.0;
+// than full size made by tent halvings and upsampled to full size: each
+// halving adds ¾ of its input texel², (f² − 1)/4 in all, and the upsample
+// (2f² + 1)/12 over its phases if bilinear, f²/3 at every phase if a cubic
+// B-spline (lib/bspline.wgsl; reference::mip_sigma). A Gaussian blurred on
+// the level takes it off its own variance.
+fn resampling_variance(factor: f32, cubic: bool) -> f32 {
+    let upsample = select((2.0 * factor * factor + 1.0) / 12.0, factor * factor / 3.0, cubic);
+    return (factor * factor - 1.0) / 4.0 + upsample;
 }
 
 // A Gaussian blur's σ in texels of a level `factor` times smaller than full
-// size, for `sigma` full-resolution pixels; with `resampled` (a level of
-// tent halvings the final pass upsamples) their blur comes off first.
+// size, for `sigma` full-resolution pixels; with `resampled` 1 (a level of
+// tent halvings the final pass upsamples bilinearly) or 2 (by the B-spline)
+// that blur comes off first.
 fn level_sigma(sigma: f32, factor: f32, resampled: u32) -> f32 {
     var variance = max(sigma, 0.0) * max(sigma, 0.0);
     if resampled != 0u {
-        variance -= resampling_variance(factor);
+        variance -= resampling_variance(factor, resampled == 2u);
     }
     return sqrt(max(variance, 0.0)) / factor;
 }

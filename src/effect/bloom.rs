@@ -28,7 +28,9 @@ pub enum BloomMethod {
     /// The same Gaussian as compute passes, each row in workgroup memory.
     GaussianCompute,
     /// Each level's Gaussian on a copy halved by tents to where σ spans two
-    /// texels (three from a quarter size down): the default, the fastest within its bound on every picture.
+    /// texels (three from a quarter size down), a narrow half-size level
+    /// upsampled by the cubic B-spline: the default, the fastest within its
+    /// bound on every picture.
     GaussianMip,
     /// The Call of Duty: AW pyramid (13-tap downsamples, 3×3 tent
     /// upsamples), its level weights fitted to the three Gaussians.

@@ -46,6 +46,14 @@ const HALF_SIZE_CHAIN_PIXELS: f64 = 4.0;
 /// with 3; the bloom term's bound is 0.5 %.
 const MIP_TEXELS_PER_SIGMA: [f64; 2] = [2.0, 3.0];
 
+/// The texels per σ under which a gaussian-mip level at half size is
+/// upsampled by a cubic B-spline (combine_cubic.wgsl: four bilinear taps at
+/// full size) instead of bilinearly. A lone texel's level is 0.57 % off at 2
+/// texels with bilinear and 0.40 % with the B-spline, and 0.28 % at 2.5
+/// with bilinear (`tools/lone_texel_model.py`). The four taps cost the
+/// final pass about half its time again, so only one level takes them.
+const CUBIC_BELOW_TEXELS: f64 = 2.5;
+
 fn number(value: f64) -> ParamValue {
     ParamValue::Number(value)
 }
@@ -92,6 +100,9 @@ struct Node<'a> {
     size: (u32, u32),
     /// σ of the three levels in pixels.
     sigmas: [f64; 3],
+    /// The level (0-based) the final pass upsamples by the cubic B-spline:
+    /// the first gaussian-mip level under `CUBIC_BELOW_TEXELS` at half size.
+    cubic: Option<usize>,
     passes: Vec<PassDesc>,
 }
 
@@ -182,7 +193,8 @@ impl Node<'_> {
     /// A gaussian-mip level: `bright` halved by tents (`down1`, `down2`, …,
     /// shared by the levels) to where σ spans `MIP_TEXELS_PER_SIGMA` texels,
     /// blurred there with bilinear pairs of taps, the halvings' and the
-    /// upsample's own blur taken off σ.
+    /// upsample's own blur taken off σ (the B-spline's, for one level under
+    /// `CUBIC_BELOW_TEXELS` at half size).
     fn mip_level(&mut self, level: usize, bright: &str) -> String {
         let sigma = self.sigmas[level - 1];
         let factor = mip_factor(sigma, self.size);
@@ -195,8 +207,13 @@ impl Node<'_> {
             }
             source = name;
         }
+        let cubic = factor == 2 && sigma / 2.0 < CUBIC_BELOW_TEXELS && self.cubic.is_none();
+        if cubic {
+            self.cubic = Some(level - 1);
+        }
+        let resampled = if cubic { 2.0 } else { f64::from(u8::from(factor > 1)) };
         let params =
-            BTreeMap::from([("sigma".to_string(), number(sigma)), ("resampled".to_string(), flag(factor > 1))]);
+            BTreeMap::from([("sigma".to_string(), number(sigma)), ("resampled".to_string(), number(resampled))]);
         self.blur_pair(level, "blur_gaussian_linear.wgsl", source, &params, 1.0 / factor as f32)
     }
 
@@ -270,8 +287,8 @@ pub(super) fn passes(node: &PassDesc, size: (u32, u32)) -> Result<Vec<PassDesc>,
         ));
     }
     let sigmas = settings.sigma_pixels(size.1);
-    let mut made = Node { node, input: input.clone(), settings, size, sigmas, passes: Vec::new() };
-    let (levels, weights) = match made.settings.method {
+    let mut made = Node { node, input: input.clone(), settings, size, sigmas, cubic: None, passes: Vec::new() };
+    let (mut levels, mut weights) = match made.settings.method {
         BloomMethod::Pyramid => made.pyramid(PyramidKernel::CallOfDuty),
         BloomMethod::Dual => made.pyramid(PyramidKernel::Dual),
         _ => {
@@ -279,12 +296,21 @@ pub(super) fn passes(node: &PassDesc, size: (u32, u32)) -> Result<Vec<PassDesc>,
             (levels, Some(made.settings.weights.to_vec()))
         }
     };
+    // The cubic level is the final pass's first input: the sum's order is free.
+    let combine = match (made.cubic, weights.as_mut()) {
+        (Some(level), Some(weights)) => {
+            levels.swap(0, level);
+            weights.swap(0, level);
+            "combine_cubic.wgsl"
+        }
+        _ => "combine.wgsl",
+    };
     let intensity = ("intensity".to_string(), number(made.settings.intensity));
     let inputs: Vec<String> = std::iter::once(input).chain(levels).collect();
     let mut output = match weights {
         Some(weights) => {
             let params = BTreeMap::from([intensity, ("weights".to_string(), ParamValue::Vector(weights))]);
-            filter(node.name.clone(), "combine.wgsl", inputs, params, 1.0)
+            filter(node.name.clone(), combine, inputs, params, 1.0)
         }
         None => filter(node.name.clone(), "bloom_add.wgsl", inputs, BTreeMap::from([intensity]), 1.0),
     };
@@ -318,5 +344,35 @@ mod tests {
         assert_eq!(mip_factor(4.0, (1920, 1080)), 2);
         assert_eq!(mip_factor(0.5, size), 1, "too narrow to downsample");
         assert_eq!(mip_factor(1000.0, (64, 32)), 8, "a level keeps four texels a side");
+    }
+
+    /// The gaussian-mip node's passes at `size` with σ of `sigma` fractions of the height.
+    fn mip_node(size: (u32, u32), sigma: [f64; 3]) -> Vec<PassDesc> {
+        let params = BTreeMap::from([
+            ("method".to_string(), ParamValue::Name("gaussian-mip".to_string())),
+            ("sigma".to_string(), ParamValue::Vector(sigma.to_vec())),
+        ]);
+        let node = PassDesc {
+            effect: Some(BLOOM.to_string()),
+            inputs: vec!["original".to_string()],
+            params,
+            ..PassDesc::named(BLOOM)
+        };
+        passes(&node, size).expect("builds")
+    }
+
+    #[test]
+    fn a_narrow_half_size_level_is_the_cubic_final_pass_first_input() {
+        let final_pass = |passes: &[PassDesc]| passes.last().cloned().expect("a final pass");
+        // 1080p's 4 px level: 2 texels at half size.
+        let default = final_pass(&mip_node((1920, 1080), super::super::DEFAULT_SIGMA));
+        assert_eq!(default.filter.as_deref(), Some("combine_cubic.wgsl"));
+        assert_eq!(default.inputs[1], "bloom-blur1");
+        // The same level second: it moves to the front, its weight with it.
+        let fractions = super::super::DEFAULT_SIGMA;
+        let swapped = final_pass(&mip_node((1920, 1080), [fractions[1], fractions[0], fractions[2]]));
+        assert_eq!(swapped.inputs[1..], ["bloom-blur2", "bloom-blur1", "bloom-blur3"]);
+        // 720p: the narrowest level is at full size, the next spans 4 texels at half: bilinear.
+        assert_eq!(final_pass(&mip_node((1280, 720), fractions)).filter.as_deref(), Some("combine.wgsl"));
     }
 }

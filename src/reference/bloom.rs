@@ -124,12 +124,23 @@ pub fn gaussian_blur_2d(source: &Image64, sigma: f64, cut_sigmas: f64) -> Image6
 /// texel centres, as combine.wgsl's sampler does (for equal sizes that is
 /// the texel itself).
 pub fn combine(original: &Image64, blurs: &[&Image64], intensity: f64, weights: &[f64]) -> Image64 {
+    combine_levels(original, blurs, intensity, weights, false)
+}
+
+/// combine_cubic.wgsl: `combine` with the first level upsampled by the cubic
+/// B-spline (`Image64::sample_bspline_mirrored`).
+pub fn combine_cubic(original: &Image64, blurs: &[&Image64], intensity: f64, weights: &[f64]) -> Image64 {
+    combine_levels(original, blurs, intensity, weights, true)
+}
+
+fn combine_levels(original: &Image64, blurs: &[&Image64], intensity: f64, weights: &[f64], cubic: bool) -> Image64 {
     let (width, height) = (f64::from(original.width), f64::from(original.height));
     original.map(|x, y, texel| {
         let (u, v) = ((f64::from(x) + 0.5) / width, (f64::from(y) + 0.5) / height);
         let mut out = texel;
-        for (blur, weight) in blurs.iter().zip(weights) {
-            let blurred = blur.sample_bilinear(u, v);
+        for (level, (blur, weight)) in blurs.iter().zip(weights).enumerate() {
+            let blurred =
+                if cubic && level == 0 { blur.sample_bspline_mirrored(u, v) } else { blur.sample_bilinear(u, v) };
             for (value, level) in out[..3].iter_mut().zip(&blurred[..3]) {
                 *value += intensity * weight * level;
             }
@@ -175,10 +186,12 @@ pub fn gaussian_blur_linear(source: &Image64, sigma: f64, horizontal: bool) -> I
 
 /// blur_gaussian.wgsl's σ in texels with `resampled`, on a level `factor`
 /// times smaller: what the tent halvings ((f² − 1)/4: ¾ input texel² each)
-/// and the bilinear upsample ((2f² + 1)/12 over its phases) contribute
-/// comes off the variance of `sigma` (full-resolution pixels).
-pub fn mip_sigma(sigma: f64, factor: f64) -> f64 {
-    let variance = sigma * sigma - (factor * factor - 1.0) / 4.0 - (2.0 * factor * factor + 1.0) / 12.0;
+/// and the upsample contribute comes off the variance of `sigma`
+/// (full-resolution pixels) — bilinear (2f² + 1)/12 over its phases, or
+/// with `cubic` the B-spline's f²/3 (lib/tent.wgsl's `level_sigma`).
+pub fn mip_sigma(sigma: f64, factor: f64, cubic: bool) -> f64 {
+    let upsample = if cubic { factor * factor / 3.0 } else { (2.0 * factor * factor + 1.0) / 12.0 };
+    let variance = sigma * sigma - (factor * factor - 1.0) / 4.0 - upsample;
     variance.max(0.0).sqrt() / factor
 }
 

@@ -1,5 +1,6 @@
-//! An f64 RGBA image with the two ways a shader reads a texture: an exact
-//! texel load and bilinear filtering with clamp-to-edge, as samplers do.
+//! An f64 RGBA image with the ways a shader reads a texture: an exact
+//! texel load and bilinear filtering with clamp-to-edge, as samplers do,
+//! both also mirrored past the edge, and the B-spline lib/bspline.wgsl takes.
 
 use crate::gpu::TextureData;
 
@@ -49,6 +50,29 @@ impl Image64 {
             if folded > 1.0 { 2.0 - folded } else { folded }
         };
         self.sample_bilinear(mirrored(u), mirrored(v))
+    }
+
+    /// The cubic B-spline of the 4 × 4 texels around (u, v), the image
+    /// mirrored past its edges: lib/bspline.wgsl's `sample_bspline`.
+    pub fn sample_bspline_mirrored(&self, u: f64, v: f64) -> [f64; 4] {
+        let weights = |t: f64| {
+            let s = 1.0 - t;
+            [s * s * s, 4.0 - 6.0 * t * t + 3.0 * t * t * t, 4.0 - 6.0 * s * s + 3.0 * s * s * s, t * t * t]
+                .map(|w| w / 6.0)
+        };
+        let (x, y) = (u * f64::from(self.width) - 0.5, v * f64::from(self.height) - 0.5);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (weights_x, weights_y) = (weights(x - x0), weights(y - y0));
+        let mut sum = [0.0; 4];
+        for (row, weight_y) in (y0 as i64 - 1..).zip(weights_y) {
+            for (column, weight_x) in (x0 as i64 - 1..).zip(weights_x) {
+                let texel = self.load_mirrored(column, row);
+                for (total, value) in sum.iter_mut().zip(texel) {
+                    *total += weight_x * weight_y * value;
+                }
+            }
+        }
+        sum
     }
 
     /// Bilinear filtering at texture coordinates (u, v), clamp-to-edge,

@@ -14,8 +14,8 @@ mod temporal;
 mod vignette;
 
 pub use bloom::{
-    bilinear_resample, box_blur, bright_pass, combine, gaussian_blur, gaussian_blur_2d, gaussian_blur_linear,
-    mip_sigma, smoothstep_or_step, tent_downsample,
+    bilinear_resample, box_blur, bright_pass, combine, combine_cubic, gaussian_blur, gaussian_blur_2d,
+    gaussian_blur_linear, mip_sigma, smoothstep_or_step, tent_downsample,
 };
 pub use compare::{ErrorStats, compare};
 pub use gbuffer::{GBuffer, capture_gbuffer};

@@ -80,7 +80,7 @@ pub fn read_settled(path: &Path) -> std::io::Result<String> {
 }
 
 /// The shaders shipped in `shaders/`, embedded as the fallback.
-pub const BUILTIN_SHADERS: [(&str, &str); 45] = [
+pub const BUILTIN_SHADERS: [(&str, &str); 48] = [
     ("accumulate.wgsl", include_str!("../../shaders/accumulate.wgsl")),
     ("bloom_add.wgsl", include_str!("../../shaders/bloom_add.wgsl")),
     ("blur_box.wgsl", include_str!("../../shaders/blur_box.wgsl")),
@@ -91,6 +91,7 @@ pub const BUILTIN_SHADERS: [(&str, &str); 45] = [
     ("brightpass.frag", include_str!("../../shaders/brightpass.frag")),
     ("brightpass.wgsl", include_str!("../../shaders/brightpass.wgsl")),
     ("combine.wgsl", include_str!("../../shaders/combine.wgsl")),
+    ("combine_cubic.wgsl", include_str!("../../shaders/combine_cubic.wgsl")),
     ("copy.wgsl", include_str!("../../shaders/copy.wgsl")),
     ("display.wgsl", include_str!("../../shaders/display.wgsl")),
     ("dual_down.wgsl", include_str!("../../shaders/dual_down.wgsl")),
@@ -105,6 +106,8 @@ pub const BUILTIN_SHADERS: [(&str, &str); 45] = [
     ("legacy/phong.vert", include_str!("../../shaders/legacy/phong.vert")),
     ("legacy/toon.frag", include_str!("../../shaders/legacy/toon.frag")),
     ("legacy/toon.vert", include_str!("../../shaders/legacy/toon.vert")),
+    ("lib/bspline.wgsl", include_str!("../../shaders/lib/bspline.wgsl")),
+    ("lib/combine_levels.wgsl", include_str!("../../shaders/lib/combine_levels.wgsl")),
     ("lib/frame.glsl", include_str!("../../shaders/lib/frame.glsl")),
     ("lib/frame.wgsl", include_str!("../../shaders/lib/frame.wgsl")),
     ("lib/gaussian_tile.wgsl", include_str!("../../shaders/lib/gaussian_tile.wgsl")),

@@ -6,8 +6,8 @@
 use crate::common;
 
 use shaderlab::reference::{
-    Image64, PyramidKernel, bright_pass, cod_downsample, combine, dual_downsample, dual_upsample, gaussian_blur,
-    gaussian_blur_linear, mip_sigma, tent_downsample, tent_upsample,
+    Image64, PyramidKernel, bright_pass, cod_downsample, combine, combine_cubic, dual_downsample, dual_upsample,
+    gaussian_blur, gaussian_blur_linear, mip_sigma, tent_downsample, tent_upsample,
 };
 
 const SIZE: (u32, u32) = (128, 80);
@@ -49,10 +49,26 @@ fn gaussian_linear_matches_its_bilinear_emulation_and_the_exact_gaussian() {
 
 #[test]
 fn gaussian_mip_matches_its_downsampled_emulation() {
-    let rendered = node("bloom.ron", "gaussian-mip");
+    check_mip(node("bloom.ron", "gaussian-mip"));
+}
+
+#[test]
+fn gaussian_mip_upsamples_a_narrow_half_size_level_by_the_cubic_b_spline() {
+    // 4.5 px at half size spans 2.25 texels: under CUBIC_BELOW_TEXELS.
+    let fractions: Vec<String> = [4.5, 12.0, 24.0].iter().map(|px| (px / f64::from(SIZE.1)).to_string()).collect();
+    let sigma = format!("bloom.sigma={}", fractions.join(","));
+    let rendered = common::render_injected_with("bloom.ron", SIZE, &[&sigma, "bloom.method=gaussian-mip"]);
+    let output = rendered.built.pass("bloom").expect("the node's output");
+    assert_eq!(output.filter.as_deref(), Some("combine_cubic.wgsl"));
+    assert_eq!(rendered.param(&common::part("blur1"), "resampled"), 2.0, "blurred for the B-spline");
+    check_mip(rendered);
+}
+
+/// Checks every pass of a gaussian-mip node against its f64 emulation,
+/// each fed the very textures the GPU read, then the final pass.
+fn check_mip(rendered: common::Rendered) {
     let bright = rendered.get(&common::part("bright"));
     common::assert_close("bright", bright, &bright_pass(rendered.get("original"), 0.8), 1e-3);
-    let mut levels = Vec::new();
     for level in 1..=3 {
         let vertical = common::part(&format!("blur{level}"));
         let horizontal = format!("{vertical}_h");
@@ -61,7 +77,8 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
         // too narrow to downsample, the bright pass itself.
         let down = rendered.get(&rendered.built.pass(&horizontal).expect("built").inputs[0]);
         let factor = f64::from(SIZE.1) / f64::from(down.height);
-        let texels = if down.height == SIZE.1 { sigma } else { mip_sigma(sigma, factor) };
+        let cubic = rendered.param(&vertical, "resampled") == 2.0;
+        let texels = if down.height == SIZE.1 { sigma } else { mip_sigma(sigma, factor, cubic) };
         let radius = (4.0 * texels).ceil() as i64;
         common::assert_close(&horizontal, rendered.get(&horizontal), &gaussian_blur(down, texels, true, radius), 1e-3);
         common::assert_close(
@@ -70,7 +87,6 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
             &gaussian_blur(rendered.get(&horizontal), texels, false, radius),
             1e-3,
         );
-        levels.push(rendered.get(&vertical));
     }
     // Each halving is the tent of the pass it reads (the bright pass is the first where it is smaller).
     let halvings: Vec<&str> =
@@ -80,13 +96,8 @@ fn gaussian_mip_matches_its_downsampled_emulation() {
         let (down, source) = (rendered.get(name), rendered.get(&rendered.built.pass(name).expect("built").inputs[0]));
         common::assert_close(name, down, &tent_downsample(source, (down.width, down.height)), 1e-3);
     }
-    // The final pass upsamples the levels bilinearly.
-    common::assert_close(
-        "bloom",
-        rendered.get("bloom"),
-        &combine(rendered.get("original"), &levels, 1.0, &[1.0; 3]),
-        4e-3,
-    );
+    // The final pass upsamples the levels bilinearly, or its first by the B-spline.
+    check_output(&rendered);
 }
 
 /// The number of levels of a pyramid node (its `down<N>` passes).
@@ -140,7 +151,8 @@ fn check_pyramid(method: &str, kernel: PyramidKernel) {
         }
         let sigma = rendered.param(&vertical, "sigma");
         let factor = f64::from(SIZE.1) / f64::from(bright.height);
-        let texels = if rendered.param(&vertical, "resampled") != 0.0 { mip_sigma(sigma, factor) } else { sigma };
+        let texels =
+            if rendered.param(&vertical, "resampled") != 0.0 { mip_sigma(sigma, factor, false) } else { sigma };
         let radius = (4.0 * texels).ceil() as i64;
         let exact = gaussian_blur(&gaussian_blur(bright, texels, true, radius), texels, false, radius);
         common::assert_close(&vertical, rendered.get(&vertical), &exact, 2e-3);
@@ -157,7 +169,8 @@ fn check_output(rendered: &common::Rendered) {
         Some(shaderlab::shader::ParamValue::Vector(weights)) => weights.clone(),
         _ => vec![1.0; levels.len()],
     };
-    let expected = combine(rendered.get(&output.inputs[0]), &levels, rendered.param("bloom", "intensity"), &weights);
+    let final_pass = if output.filter.as_deref() == Some("combine_cubic.wgsl") { combine_cubic } else { combine };
+    let expected = final_pass(rendered.get(&output.inputs[0]), &levels, rendered.param("bloom", "intensity"), &weights);
     common::assert_close("bloom", rendered.get("bloom"), &expected, 4e-3);
 }
 

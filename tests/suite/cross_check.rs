@@ -9,6 +9,8 @@ use crate::common;
 /// A built pass's inputs as the GPU read them and the interpreter's exact
 /// evaluation of the whole pass, with its parameters.
 pub(crate) struct Evaluated {
+    /// The pass's shader file.
+    pub shader: String,
     pub compute: bool,
     /// The pass's texture as the GPU rendered it.
     pub gpu: Vec<[f32; 4]>,
@@ -47,7 +49,8 @@ pub(crate) fn evaluate_all_kinds(
         let compute = inputs.compute;
         let gpu = renderer.read(gpu, &pass.name).expect("reads").texels;
         let params = pass.params.clone();
-        evaluated.insert(pass.name.clone(), Evaluated { inputs: images, exact, params, compute, gpu });
+        let shader = pass.filter.clone().or_else(|| pass.compute.clone()).unwrap_or_default();
+        evaluated.insert(pass.name.clone(), Evaluated { shader, inputs: images, exact, params, compute, gpu });
     }
     evaluated
 }
@@ -87,6 +90,8 @@ fn the_hand_written_references_agree_with_the_interpreter() {
         ("bloom.ron", vec!["bloom.method=gaussian", "bloom.sigma=0.04,0.1,0.2"]),
         ("bloom.ron", vec!["bloom.method=gaussian-linear", "bloom.sigma=0.04,0.1,0.2"]),
         ("bloom.ron", vec!["bloom.method=gaussian-mip", "bloom.sigma=0.04,0.1,0.2"]),
+        // The second level, 4.5 px at half size, upsampled by the B-spline as the final pass's first input.
+        ("bloom.ron", vec!["bloom.method=gaussian-mip", "bloom.sigma=0.2,0.140625,0.3"]),
         ("bloom.ron", vec!["bloom.method=dual", "bloom.sigma=0.1,0.2,0.4"]),
         ("bloom.ron", vec!["bloom.method=pyramid", "bloom.sigma=0.1,0.2,0.4"]),
         ("bloom.ron", vec!["bloom.method=gaussian-compute", "bloom.sigma=0.04,0.1,0.2"]),
@@ -111,10 +116,9 @@ fn the_hand_written_references_agree_with_the_interpreter() {
                 let horizontal = if pass.compute { name.ends_with("_h") } else { flag(p, "horizontal") };
                 let factor = if horizontal { 48.0 / f64::from(out.0) } else { 32.0 / f64::from(out.1) };
                 let sigma = number(p, "sigma");
-                let texels = if p.get("resampled").and_then(ParamValue::as_number) == Some(1.0) {
-                    r::mip_sigma(sigma, factor)
-                } else {
-                    sigma / factor
+                let texels = match p.get("resampled").and_then(ParamValue::as_number) {
+                    Some(resampled) if resampled != 0.0 => r::mip_sigma(sigma, factor, resampled == 2.0),
+                    _ => sigma / factor,
                 };
                 r::gaussian_blur(&input[0], texels, horizontal, (4.0 * texels).ceil() as i64)
             } else if name.contains("down") && sets[0].ends_with("mip") {
@@ -136,7 +140,8 @@ fn the_hand_written_references_agree_with_the_interpreter() {
                     _ => vec![1.0; input.len() - 1],
                 };
                 let levels: Vec<&Image64> = input[1..].iter().collect();
-                r::combine(&input[0], &levels, number(p, "intensity"), &weights)
+                let combine = if pass.shader == "combine_cubic.wgsl" { r::combine_cubic } else { r::combine };
+                combine(&input[0], &levels, number(p, "intensity"), &weights)
             };
             agree(&label, &pass.exact, &reference);
             if pass.compute {
