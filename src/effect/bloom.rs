@@ -110,7 +110,7 @@ impl BloomMethod {
                 "within 0.1 % of the exact Gaussians on every picture at every size"
             }
             BloomMethod::GaussianMip => {
-                "within 0.5 % of the exact Gaussians on every picture, 320×180 to 4K (lone texels at 1080p: 0.47 %); 0.51 % on lone texels at 4K with σ = 2, 8, 64 px"
+                "within 0.5 % of the exact Gaussians on every picture, 320×180 to 4K, with the default σ and with 2, 8, 64 px (the worst: lone texels at 1080p, 0.36 %)"
             }
             BloomMethod::Pyramid => {
                 "within 2 % on smooth pictures; not on lone bright texels, which its Karis average holds back by design (10–30 % from 640×360 up)"
