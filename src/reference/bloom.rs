@@ -57,15 +57,7 @@ pub fn tent_downsample(source: &Image64, (width, height): (u32, u32)) -> Image64
     Image64::new(width, height).map(|x, y, _| {
         let (first_x, weights_x) = tent_axis((f64::from(x) + 0.5) * scale_x - 0.5, ratio_x);
         let (first_y, weights_y) = tent_axis((f64::from(y) + 0.5) * scale_y - 0.5, ratio_y);
-        let mut sum = [0.0; 4];
-        for (row, weight_y) in (first_y..).zip(weights_y) {
-            for (column, weight_x) in (first_x..).zip(weights_x) {
-                for (total, value) in sum.iter_mut().zip(source.load_mirrored(column, row)) {
-                    *total += weight_x * weight_y * value;
-                }
-            }
-        }
-        sum
+        source.weighted_4x4_mirrored((first_x, first_y), weights_x, weights_y)
     })
 }
 

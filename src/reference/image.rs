@@ -62,12 +62,17 @@ impl Image64 {
         };
         let (x, y) = (u * f64::from(self.width) - 0.5, v * f64::from(self.height) - 0.5);
         let (x0, y0) = (x.floor(), y.floor());
-        let (weights_x, weights_y) = (weights(x - x0), weights(y - y0));
+        self.weighted_4x4_mirrored((x0 as i64 - 1, y0 as i64 - 1), weights(x - x0), weights(y - y0))
+    }
+
+    /// The 4 × 4 texels from `first` (column, row), mirrored past the edges,
+    /// each weighted by its column's and its row's weight: the separable
+    /// filters of four taps an axis (the tent halving, the B-spline).
+    pub fn weighted_4x4_mirrored(&self, first: (i64, i64), weights_x: [f64; 4], weights_y: [f64; 4]) -> [f64; 4] {
         let mut sum = [0.0; 4];
-        for (row, weight_y) in (y0 as i64 - 1..).zip(weights_y) {
-            for (column, weight_x) in (x0 as i64 - 1..).zip(weights_x) {
-                let texel = self.load_mirrored(column, row);
-                for (total, value) in sum.iter_mut().zip(texel) {
+        for (row, weight_y) in (first.1..).zip(weights_y) {
+            for (column, weight_x) in (first.0..).zip(weights_x) {
+                for (total, value) in sum.iter_mut().zip(self.load_mirrored(column, row)) {
                     *total += weight_x * weight_y * value;
                 }
             }
