@@ -1,8 +1,8 @@
 //! The code panel: a shader of the preset (the selected pass's by default,
 //! or any file it imports) edited in place, with line numbers, WGSL or GLSL colour,
 //! find and go to line. The buffer is validated as you type (naga on the
-//! text, debounced, nothing written); its error is marked at its line with
-//! the message below. Ctrl+S (or Save) writes the file atomically, and the
+//! text, debounced, off the UI thread within a budget (`live_check.rs`),
+//! nothing written); its error is marked at its line with the message below. Ctrl+S (or Save) writes the file atomically, and the
 //! watcher reloads it through the one reload path a save from any editor
 //! takes. A change on disk replaces an unmodified buffer, and is asked about
 //! when the buffer has changes of its own.
@@ -14,9 +14,10 @@ use egui::text::{CCursor, CCursorRange};
 use egui::{Key, Modifiers};
 
 use super::highlight::{ErrorMark, highlight, language_of};
+use super::live_check::{BUDGET, CheckOutcome, CheckRequest, LiveCheck};
 use super::workbench::Workbench;
 use crate::preset::write_atomically;
-use crate::shader::{Diagnostic, ShaderSource, check_shader, resolve_shader_path, tidy};
+use crate::shader::{Diagnostic, ShaderSource, resolve_shader_path, tidy};
 
 /// How long typing must pause before the buffer is validated.
 const CHECK_DELAY: Duration = Duration::from_millis(300);
@@ -46,6 +47,10 @@ pub struct CodePanel {
     pub diagnostic: Option<Diagnostic>,
     /// When the buffer is due to be validated (it changed, or was opened).
     check_at: Option<Instant>,
+    /// The validation in flight.
+    live: LiveCheck,
+    /// The last validation ran past its budget: the diagnostic shown is the one before.
+    abandoned: bool,
     /// Scroll to the cursor next frame (after a jump).
     scroll_to_cursor: bool,
     /// The file changed on disk while the buffer had changes of its own.
@@ -155,14 +160,30 @@ impl CodePanel {
         }
         if self.check_at.is_some_and(|at| Instant::now() >= at) {
             self.check_at = None;
-            self.diagnostic = self.check(workbench);
+            match self.check_request(workbench) {
+                Some(request) => self.live.request(request),
+                None => self.diagnostic = None,
+            }
+        }
+        match self.live.poll() {
+            Some(CheckOutcome::Checked(diagnostic)) => {
+                self.diagnostic = diagnostic;
+                self.abandoned = false;
+            }
+            Some(CheckOutcome::Abandoned) => self.abandoned = true,
+            None => {}
         }
     }
 
-    /// naga on the buffer as the pass using the file would compile it: the
-    /// pass whose shader the file is, or whose GLSL vertex file it is (then
-    /// with the pass's fragment file as it is on disk).
-    fn check(&self, workbench: &Workbench) -> Option<Diagnostic> {
+    /// True while the buffer is being validated.
+    pub fn is_validating(&self) -> bool {
+        self.live.is_busy()
+    }
+
+    /// The buffer as the pass using the file would compile it: the pass
+    /// whose shader the file is, or whose GLSL vertex file it is (then with
+    /// the pass's fragment file as it is on disk); `None` where no pass uses it.
+    fn check_request(&self, workbench: &Workbench) -> Option<CheckRequest> {
         let path = self.file.as_ref()?;
         let renderer = workbench.renderer()?;
         let buffer = ShaderSource {
@@ -171,7 +192,7 @@ impl CodePanel {
         };
         let preset = &renderer.expansion().preset;
         for pass in &preset.passes {
-            let Ok(Some((_, interface))) = pass.shader() else { continue };
+            let (Ok(Some((_, interface))), Some(language)) = (pass.shader(), pass.shader_language()) else { continue };
             let common = preset
                 .common_of(pass)
                 .and_then(|common| resolve_shader_path(common, renderer.base_dir()))
@@ -181,12 +202,13 @@ impl CodePanel {
             let vertex = pass.vertex.as_deref().and_then(|vertex| resolve_shader_path(vertex, renderer.base_dir()));
             if root == Some(path.as_path()) {
                 let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok()).map(Box::new);
-                return check_shader(&ShaderSource { vertex, common, ..buffer }, interface).err();
+                return Some(CheckRequest { source: ShaderSource { vertex, common, language, ..buffer }, interface });
             }
             if vertex.as_ref() == Some(path)
                 && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())
             {
-                return check_shader(&ShaderSource { vertex: Some(Box::new(buffer)), ..fragment }, interface).err();
+                let source = ShaderSource { vertex: Some(Box::new(buffer)), language, ..fragment };
+                return Some(CheckRequest { source, interface });
             }
         }
         None
@@ -196,6 +218,9 @@ impl CodePanel {
         self.keep_up(workbench);
         if let Some(at) = self.check_at {
             ui.ctx().request_repaint_after(at.saturating_duration_since(Instant::now()));
+        }
+        if self.live.is_busy() {
+            ui.ctx().request_repaint_after(Duration::from_millis(50));
         }
         self.toolbar(ui, workbench);
         if let Some(disk) = self.conflict.clone() {
@@ -287,6 +312,15 @@ impl CodePanel {
     }
 
     fn diagnostic_line(&self, ui: &mut egui::Ui) {
+        if self.abandoned {
+            ui.colored_label(
+                egui::Color32::from_rgb(230, 190, 80),
+                format!(
+                    "validating this text took longer than {} s and was abandoned: the result below is the last one",
+                    BUDGET.as_secs()
+                ),
+            );
+        }
         let Some(diagnostic) = &self.diagnostic else {
             if self.interface_known() {
                 ui.label("no errors");
@@ -309,7 +343,7 @@ impl CodePanel {
     }
 
     fn interface_known(&self) -> bool {
-        self.file.is_some() && self.check_at.is_none()
+        self.file.is_some() && self.check_at.is_none() && !self.live.is_busy()
     }
 
     fn editor(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {

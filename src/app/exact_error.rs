@@ -11,6 +11,7 @@ use super::workbench::Workbench;
 use crate::debug::{PassProgram, reference_texels};
 use crate::job::fragment_inputs;
 use crate::reference::{ErrorStats, Image64, compare};
+use crate::shader::on_deep_stack;
 
 /// The most texels evaluated for one measure: a few seconds on this machine.
 const MAX_TEXELS: u32 = 4096;
@@ -51,8 +52,12 @@ impl ExactError {
                 let (_, texels) = grid(inputs.size);
                 let chosen = texels.clone();
                 let worker = std::thread::spawn(move || {
-                    let program = PassProgram::new(&source, &inputs).map_err(|error| error.to_string())?;
-                    reference_texels(&program, &chosen).map_err(|error| error.to_string())
+                    // On a deep stack: the interpreter walks the shader's nesting as naga does.
+                    on_deep_stack(|| {
+                        let program = PassProgram::new(&source, &inputs).map_err(|error| error.to_string())?;
+                        reference_texels(&program, &chosen).map_err(|error| error.to_string())
+                    })
+                    .unwrap_or_else(Err)
                 });
                 State::Running { pass: pass.to_string(), texels, worker }
             }

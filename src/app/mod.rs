@@ -21,6 +21,7 @@ mod history;
 mod image_view;
 mod inspector;
 mod layout;
+mod live_check;
 mod log_panel;
 mod node_parameters;
 mod pacing;

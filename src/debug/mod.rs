@@ -31,7 +31,7 @@ pub use whole_pass::{PassReference, reference_pass, reference_texels};
 
 use std::borrow::Cow;
 
-use crate::shader::{ComposedShader, Diagnostic, ShaderSource, validate};
+use crate::shader::{ComposedShader, Diagnostic, ShaderSource, on_deep_stack, validate};
 use machine::Machine;
 use uniforms::decode;
 
@@ -271,7 +271,9 @@ pub fn debug_filter_pixel(
     inputs: &PassInputs,
     pixel: (u32, u32),
 ) -> Result<PixelDebug, DebugError> {
-    PassProgram::new(source, inputs)?.run(pixel, true)
+    // On a deep stack: the interpreter walks the shader's nesting as naga does.
+    on_deep_stack(|| PassProgram::new(source, inputs)?.run(pixel, true))
+        .unwrap_or_else(|reason| Err(DebugError::Pass(format!("evaluating the pixel failed: {reason}"))))
 }
 
 /// The entry point `name` of `stage`, or why the shader has none.

@@ -9,6 +9,7 @@ use std::collections::BTreeMap;
 use super::compiled::{Outcome, Runner};
 use super::{DebugError, Fault, PassProgram, Value};
 use crate::reference::Image64;
+use crate::shader::deep_stack_thread;
 
 /// The exact colour at texel `pixel` and what happened there: a scene
 /// pass's background where neither its outline nor a triangle covers it
@@ -70,7 +71,7 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
     let parts: Vec<Rows> = std::thread::scope(|scope| {
         let workers: Vec<_> = (0..threads)
             .map(|part| {
-                scope.spawn(move || -> Rows {
+                deep_stack_thread("reference rows").spawn_scoped(scope, move || -> Rows {
                     let rows = (part * rows_per_thread) as u32..(((part + 1) * rows_per_thread) as u32).min(height);
                     let mut texels = Vec::with_capacity(rows.len() * width as usize);
                     let (mut fault, mut discarded) = (None, 0);
@@ -92,7 +93,10 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
             .collect();
         workers
             .into_iter()
-            .map(|worker| worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))))
+            .map(|worker| match worker {
+                Ok(worker) => worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))),
+                Err(error) => Err(DebugError::Pass(format!("a worker could not start: {error}"))),
+            })
             .collect()
     });
     let mut image = Image64 { width, height, texels: Vec::with_capacity((width * height) as usize) };
@@ -153,7 +157,7 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
         let workers: Vec<_> = texels
             .chunks(chunk)
             .map(|part| {
-                scope.spawn(move || {
+                deep_stack_thread("reference texels").spawn_scoped(scope, move || {
                     let mut runner = program.runner();
                     part.iter()
                         .map(|&texel| Ok(texel_colour(program, &mut runner, texel)?.0.unwrap_or([0.0; 4])))
@@ -163,7 +167,10 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
             .collect();
         workers
             .into_iter()
-            .map(|worker| worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))))
+            .map(|worker| match worker {
+                Ok(worker) => worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))),
+                Err(error) => Err(DebugError::Pass(format!("a worker could not start: {error}"))),
+            })
             .collect()
     });
     let mut colours = Vec::with_capacity(texels.len());

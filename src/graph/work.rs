@@ -17,7 +17,10 @@ use super::target::Target;
 use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
 use crate::preset::PassDesc;
-use crate::shader::{CheckedShader, ParamLayout, ParamValue, PassInterface, check_shader, load_pass_shader};
+use crate::shader::{
+    CheckedShader, Diagnostic, DriverLanguage, Language, ParamLayout, ParamValue, PassInterface, check_driver_writer,
+    check_shader, load_pass_shader,
+};
 
 /// What a pass does each frame.
 pub(super) enum PassWork {
@@ -125,6 +128,15 @@ impl PassWork {
     }
 }
 
+/// The language the adapter's backend hands its driver.
+fn driver_language(gpu: &GpuContext) -> DriverLanguage {
+    match gpu.adapter.get_info().backend {
+        wgpu::Backend::Vulkan => DriverLanguage::SpirV,
+        wgpu::Backend::Gl => DriverLanguage::Glsl,
+        _ => DriverLanguage::NotChecked,
+    }
+}
+
 /// Loads, checks and compiles `shader` for pass `pass` (with its GLSL
 /// vertex shader, the preset's Common code `common` and its colour encoding).
 fn compile(
@@ -134,12 +146,20 @@ fn compile(
     base_dir: &Path,
     interface: PassInterface,
 ) -> Result<CompiledShader, GraphError> {
-    let mut source = load_pass_shader(shader, pass.vertex.as_deref(), common, base_dir)
-        .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
-    source.srgb_colour = pass.srgb_colour;
+    let source = load_pass_shader(
+        (shader, pass.shader_language().unwrap_or(Language::Wgsl)),
+        pass.vertex.as_deref(),
+        common,
+        base_dir,
+    )
+    .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
     let pass = pass.name.as_str();
     let mut checked = check_shader(&source, interface)
         .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
+    // The writer wgpu's backend will run, first here where its panic is an error.
+    check_driver_writer(&checked.module, &checked.module_info, driver_language(gpu)).map_err(|message| {
+        GraphError::Shader { pass: pass.to_string(), diagnostic: Diagnostic::at(&checked.name, "", None, message) }
+    })?;
     let mut module = std::mem::take(&mut checked.module);
     // What the imports brought and the pass does not use is not compiled:
     // llvmpipe's cold compile grows with the module, and reloads pay it.

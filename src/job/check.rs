@@ -8,7 +8,7 @@ use std::path::Path;
 use crate::effect::expand;
 use crate::graph::compile_plan;
 use crate::preset::{PassKind, load_preset};
-use crate::shader::{ComposedShader, ShaderSource, check_shader, load_pass_shader, validate};
+use crate::shader::{ComposedShader, Language, ShaderSource, check_shader, load_pass_shader, validate};
 
 /// What a check looked at and what it found.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -31,7 +31,8 @@ pub fn check_paths(paths: &[impl AsRef<Path>]) -> CheckReport {
         if is_glsl || path.extension().is_some_and(|extension| extension == "wgsl") {
             report.shaders += 1;
             match ShaderSource::read(path) {
-                Ok(source) => {
+                Ok(mut source) => {
+                    source.language = Language::of_lone_file(&source.display_name, &source.text);
                     if let Err(diagnostic) = ComposedShader::compose(&source).and_then(|composed| validate(&composed)) {
                         report.problems.push(diagnostic.render());
                     }
@@ -90,7 +91,12 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
             }
         };
         report.shaders += 1;
-        let source = match load_pass_shader(shader, pass.vertex.as_deref(), preset.common_of(pass), base_dir) {
+        let source = match load_pass_shader(
+            (shader, pass.shader_language().unwrap_or(Language::Wgsl)),
+            pass.vertex.as_deref(),
+            preset.common_of(pass),
+            base_dir,
+        ) {
             Ok(source) => source,
             Err(error) => {
                 problems.push(format!("pass {}: {error}", pass.name));

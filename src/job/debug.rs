@@ -20,7 +20,7 @@ use crate::graph::{GraphError, Renderer};
 use crate::preset::{SamplerFilter, SamplerWrap};
 use crate::reference::{ErrorStats, Image64, capture_gbuffer, compare};
 use crate::scene::load_model;
-use crate::shader::{ShaderSource, load_pass_shader};
+use crate::shader::{ShaderSource, load_pass_shader, on_deep_stack};
 
 /// One pixel of one pass, debugged.
 #[derive(Clone, Debug)]
@@ -83,9 +83,13 @@ pub fn fragment_inputs(
     base_dir: &Path,
 ) -> Result<(PassInputs, ShaderSource), JobError> {
     let capture = renderer.capture(gpu, pass)?;
-    let mut source = load_pass_shader(&capture.shader, capture.vertex.as_deref(), capture.common.as_deref(), base_dir)
-        .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
-    source.srgb_colour = capture.srgb_colour;
+    let source = load_pass_shader(
+        (&capture.shader, capture.language),
+        capture.vertex.as_deref(),
+        capture.common.as_deref(),
+        base_dir,
+    )
+    .map_err(|error| GraphError::Source { pass: pass.to_string(), error })?;
     let scene = match capture.scene {
         true => Some(SceneGeometry {
             background: capture.background,
@@ -211,8 +215,10 @@ pub fn reference_of_pass(
 ) -> Result<ReferenceReport, JobError> {
     let (renderer, inputs, source) = captured(gpu, preset_path, options, pass)?;
     let started = Instant::now();
-    let program = PassProgram::new(&source, &inputs).map_err(debug_error(pass))?;
-    let evaluated = reference_pass(&program).map_err(debug_error(pass))?;
+    // On a deep stack: the interpreter walks the shader's nesting as naga does.
+    let evaluated = on_deep_stack(|| reference_pass(&PassProgram::new(&source, &inputs)?))
+        .unwrap_or_else(|reason| Err(DebugError::Pass(format!("evaluating the pass failed: {reason}"))))
+        .map_err(debug_error(pass))?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     let measured = Image64::from(&renderer.read(gpu, pass)?);
     let stats = compare(&measured, &evaluated.image, |_, _| true);

@@ -7,11 +7,16 @@
 //! (`NAME@prev`). Textures it names `/media/a/FILE` are taken from `FILE`
 //! beside the JSON, or `textures/FILE` or `media/a/FILE` there.
 //!
+//! Where the site shows black, so does the import, with a warning naming
+//! the pass, the channel and why, kept in `import.json` and shown in the
+//! editor's log (`import_channels.rs`). A Sound or Cubemap pass is left out
+//! of the picture, with a warning.
+//!
 //! The JSON is input from strangers: a texture name with a separator or
 //! `..`, code that is megabytes long, an unknown pass type, a channel outside
-//! 0–3, two passes writing one output, or a read of an output no pass writes
-//! is refused with what and where; nothing is read outside the JSON's
-//! folder, and the folder is written whole or not at all (`staging.rs`).
+//! 0–3 or two passes writing one output is refused with what and where;
+//! nothing is read outside the JSON's folder, and the folder is written
+//! whole or not at all (`staging.rs`).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -19,10 +24,9 @@ use std::path::{Path, PathBuf};
 use serde_json::Value;
 
 use super::JobError;
+use super::import_channels::{ChannelBinder, ChannelBinding};
 use super::staging::staged;
-use crate::preset::{
-    InputSampler, PassDesc, PassFormat, Preset, SamplerFilter, SamplerWrap, SceneSettings, save_preset,
-};
+use crate::preset::{PassDesc, PassFormat, Preset, SceneSettings, save_preset};
 
 /// The most code one pass may have.
 const MAX_CODE_BYTES: usize = 512 * 1024;
@@ -39,24 +43,24 @@ pub struct Imported {
 }
 
 /// One pass of the site's JSON, checked.
-struct SitePass {
-    kind: String,
-    name: String,
-    code: String,
-    inputs: Vec<SiteInput>,
-    output: Option<String>,
+pub(super) struct SitePass {
+    pub kind: String,
+    pub name: String,
+    pub code: String,
+    pub inputs: Vec<SiteInput>,
+    pub output: Option<String>,
 }
 
 /// One channel of a pass.
-struct SiteInput {
-    channel: usize,
-    kind: String,
-    id: String,
-    source: String,
-    sampler: Value,
+pub(super) struct SiteInput {
+    pub channel: usize,
+    pub kind: String,
+    pub id: String,
+    pub source: String,
+    pub sampler: Value,
 }
 
-fn refused(file: &Path, reason: String) -> JobError {
+pub(super) fn refused(file: &Path, reason: String) -> JobError {
     JobError::Io { path: file.to_path_buf(), action: "cannot import it", reason }
 }
 
@@ -116,8 +120,7 @@ fn read_site_json(file: &Path, text: &str) -> Result<(String, Vec<SitePass>), Jo
         let name = pass["name"].as_str().unwrap_or(&kind).to_string();
         let at = |reason: String| refused(file, format!("renderpass {index} ({name}): {reason}"));
         match kind.as_str() {
-            "image" | "buffer" | "common" => {}
-            "sound" | "cubemap" => return Err(at(format!("a {kind} pass is not something shaderlab renders"))),
+            "image" | "buffer" | "common" | "sound" | "cubemap" => {}
             other => {
                 return Err(at(format!(
                     "unknown pass type {other:?} (the site's are image, buffer, common, sound, cubemap)"
@@ -194,56 +197,30 @@ fn write_preset(
         .collect();
     let mut imported = Imported { preset: dir.join("preset.ron"), ..Imported::default() };
     let mut preset_passes: Vec<PassDesc> = Vec::new();
-    let mut textures: BTreeMap<(String, bool), String> = BTreeMap::new();
+    let common = passes.iter().find(|pass| pass.kind == "common");
+    for pass in passes.iter().filter(|pass| pass.kind == "sound") {
+        imported.warnings.push(format!(
+            "the {} pass is left out: shaderlab does not play a shader's sound yet, and the picture does not read it",
+            pass.name
+        ));
+    }
+    for pass in passes.iter().filter(|pass| pass.kind == "cubemap") {
+        imported.warnings.push(format!(
+            "the {} pass is left out: shaderlab does not render cubemaps yet; a channel reading it reads black",
+            pass.name
+        ));
+    }
+    let mut binder = ChannelBinder::new(file, staging, &writers);
     for (at, pass) in order.iter().enumerate() {
         let name = pass_name(pass);
         let shader = format!("{name}.glsl");
         std::fs::write(staging.join(&shader), &pass.code).map_err(io(&staging.join(&shader)))?;
-        let channels = crate::shader::shadertoy_channel_count(&[&pass.code]);
-        let mut inputs: Vec<Option<String>> = vec![None; channels];
-        let mut samplers = vec![InputSampler::default(); channels];
-        for input in pass.inputs.iter().filter(|input| input.channel < channels) {
-            let place = format!("{}'s iChannel{}", pass.name, input.channel);
-            let bound = match input.kind.as_str() {
-                "buffer" => {
-                    let Some((writer_at, writer)) = writers.get(input.id.as_str()) else {
-                        return Err(refused(
-                            file,
-                            format!("{place} reads the output {} that no pass writes", input.id),
-                        ));
-                    };
-                    // Earlier in the frame: this frame's; itself or later: the last frame's.
-                    if *writer_at < at { writer.clone() } else { format!("{writer}@prev") }
-                }
-                "texture" => texture_input(file, input, &place, staging, &mut textures, &mut imported.warnings)?,
-                other => {
-                    return Err(refused(
-                        file,
-                        format!(
-                            "{place} is a {other} input, which shaderlab does not have (it reads buffers and textures)"
-                        ),
-                    ));
-                }
-            };
-            samplers[input.channel] = site_sampler(&place, input, &mut imported.warnings);
-            inputs[input.channel] = Some(bound);
-        }
-        let inputs = inputs
-            .into_iter()
-            .enumerate()
-            .map(|(channel, bound)| {
-                bound.ok_or_else(|| {
-                    refused(
-                        file,
-                        format!("{}'s code reads iChannel{channel}, which the JSON gives no input", pass.name),
-                    )
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        // The channels its code reads with the Common code's macros expanded in it, as it is composed.
+        let texts: Vec<&str> =
+            common.map(|common| common.code.as_str()).into_iter().chain([pass.code.as_str()]).collect();
+        let channels = crate::shader::shadertoy_channel_count(&texts);
+        let ChannelBinding { inputs, samplers, dimensions } = binder.bind(pass, at, channels)?;
         imported.passes.push(name.clone());
-        if samplers.iter().all(|sampler| *sampler == InputSampler::default()) {
-            samplers.clear();
-        }
         preset_passes.push(PassDesc {
             shadertoy: Some(shader),
             format: PassFormat::Rgba32Float,
@@ -251,14 +228,15 @@ fn write_preset(
             samplers,
             // What the Image pass writes is the site's canvas colour; a buffer's is data.
             srgb_colour: pass.kind == "image",
+            channel_dimensions: dimensions,
             ..PassDesc::named(&name)
         });
     }
-    for ((texture, upside_down), pass) in textures {
-        let image = PassDesc::image_of(&pass, &format!("textures/{texture}"));
-        preset_passes.insert(0, PassDesc { as_stored: true, upside_down, ..image });
+    let (image_passes, warnings) = binder.finish()?;
+    imported.warnings.extend(warnings);
+    for image in image_passes {
+        preset_passes.insert(0, image);
     }
-    let common = passes.iter().find(|pass| pass.kind == "common");
     if let Some(common) = common {
         std::fs::write(staging.join("common.glsl"), &common.code).map_err(io(&staging.join("common.glsl")))?;
     }
@@ -280,69 +258,4 @@ fn write_preset(
     let record = serde_json::json!({ "imported_from": file.display().to_string(), "title": title, "warnings": imported.warnings });
     std::fs::write(staging.join("import.json"), format!("{record:#}\n")).map_err(io(&staging.join("import.json")))?;
     Ok(imported)
-}
-
-/// The image pass a texture channel reads, its file copied into
-/// `staging/textures/`; a texture found nowhere is named in `warnings`. A
-/// channel with `vflip: false` reads an image pass of its own, upside down.
-fn texture_input(
-    file: &Path,
-    input: &SiteInput,
-    place: &str,
-    staging: &Path,
-    textures: &mut BTreeMap<(String, bool), String>,
-    warnings: &mut Vec<String>,
-) -> Result<String, JobError> {
-    let name = input.source.rsplit('/').next().unwrap_or_default().to_string();
-    let prefix_ok =
-        input.source.strip_suffix(name.as_str()).is_some_and(|prefix| prefix.is_empty() || prefix == "/media/a/");
-    if name.is_empty() || name.contains(['\\', '\0']) || name == ".." || name.starts_with('.') || !prefix_ok {
-        return Err(refused(
-            file,
-            format!("{place} names the texture {:?}: only /media/a/FILE is taken", input.source),
-        ));
-    }
-    let upside_down = input.sampler["vflip"].as_str() == Some("false");
-    let stem: String = name.split('.').next().unwrap_or("image").chars().take(12).collect();
-    let pass = if upside_down { format!("texture_{stem}_upside_down") } else { format!("texture_{stem}") };
-    if let Some(pass) = textures.get(&(name.clone(), upside_down)) {
-        return Ok(pass.clone());
-    }
-    let folder = file.parent().unwrap_or(Path::new("."));
-    let found = [folder.join(&name), folder.join("textures").join(&name), folder.join("media/a").join(&name)]
-        .into_iter()
-        .find(|candidate| candidate.is_file());
-    std::fs::create_dir_all(staging.join("textures")).map_err(|error| refused(file, error.to_string()))?;
-    match found {
-        Some(found) => {
-            std::fs::copy(&found, staging.join("textures").join(&name)).map_err(|error| refused(&found, error.to_string()))?;
-        }
-        None => warnings.push(format!(
-            "{place}: the texture {name} is neither beside the JSON nor in textures/ or media/a/ there: put it at textures/{name} in the imported folder"
-        )),
-    }
-    textures.insert((name, upside_down), pass.clone());
-    Ok(pass)
-}
-
-/// The channel's sampler as the site sets it (filter nearest, linear or
-/// mipmap, wrap clamp or repeat; `vflip` is the image pass's, in
-/// `texture_input`), and a warning where shaderlab reads it otherwise: the
-/// site makes a buffer's mip levels every frame, shaderlab's buffers have
-/// level 0 alone, read linear.
-fn site_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) -> InputSampler {
-    let setting = |key: &str| input.sampler[key].as_str().map(str::to_string);
-    let filter = match setting("filter").as_deref() {
-        Some("nearest") => SamplerFilter::Nearest,
-        Some("mipmap") if input.kind == "texture" => SamplerFilter::Mipmap,
-        Some("mipmap") => {
-            warnings.push(format!(
-                "{place}: the JSON's filter mipmap on a buffer is not kept (read linear from its one level)"
-            ));
-            SamplerFilter::Linear
-        }
-        _ => SamplerFilter::Linear,
-    };
-    let wrap = if setting("wrap").as_deref() == Some("repeat") { SamplerWrap::Repeat } else { SamplerWrap::Clamp };
-    InputSampler { filter, wrap }
 }

@@ -8,6 +8,7 @@ mod check;
 mod debug;
 mod export;
 mod import;
+mod import_channels;
 mod outputs;
 mod record;
 mod staging;

@@ -174,6 +174,20 @@ fn check(preset: &Preset) -> Result<(), String> {
         if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
             return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
         }
+        if !pass.channel_dimensions.is_empty() && !matches!(kind, PassKind::Shadertoy(_)) {
+            return Err(format!(
+                "pass {}: channel_dimensions is for a Shadertoy pass (shadertoy: \"….glsl\")",
+                pass.name
+            ));
+        }
+        if pass.channel_dimensions.len() > pass.inputs.len() {
+            return Err(format!(
+                "pass {}: channel_dimensions gives {} channels, and the pass has {} inputs",
+                pass.name,
+                pass.channel_dimensions.len(),
+                pass.inputs.len()
+            ));
+        }
         if pass.as_stored && pass.scale != 1.0 {
             return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
         }

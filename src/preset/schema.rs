@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::scene::{Light, Material, OrbitCamera};
-use crate::shader::{ParamValue, PassInterface};
+use crate::shader::{ChannelDimension, Language, ParamValue, PassInterface, Shadertoy};
 
 /// A whole preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -102,6 +102,12 @@ pub struct PassDesc {
     /// a pass reading it reads the decoded values).
     #[serde(default, skip_serializing_if = "is_false")]
     pub srgb_colour: bool,
+    /// How a Shadertoy pass's code samples its channels, in the order of
+    /// its inputs: `D2` (the default), `Cube` or `D3`, as the site's
+    /// texture, cubemap and volume inputs. A cubemap or volume channel
+    /// reads black for now (`shader::ChannelDimension`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub channel_dimensions: Vec<ChannelDimension>,
     /// A compute shader (`cs_main`) writing the pass's texture as storage.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub compute: Option<String>,
@@ -223,6 +229,25 @@ impl PassDesc {
         }
     }
 
+    /// The language of its shader, as its kind says: `shadertoy:` is the
+    /// site's convention, every other kind's file is WGSL or GLSL by its
+    /// extension (the one place a pass's file gets its language).
+    pub fn shader_language(&self) -> Option<Language> {
+        match self.kind().ok()? {
+            PassKind::Shadertoy(_) => {
+                let mut channels = [ChannelDimension::D2; 4];
+                for (channel, dimension) in channels.iter_mut().zip(&self.channel_dimensions) {
+                    *channel = *dimension;
+                }
+                Some(Language::Shadertoy(Shadertoy { srgb_colour: self.srgb_colour, channels }))
+            }
+            PassKind::Scene(shader) | PassKind::Filter(shader) | PassKind::Compute(shader) => {
+                Some(Language::of_file(shader))
+            }
+            PassKind::Image(_) | PassKind::Effect(_) => None,
+        }
+    }
+
     /// A pass `name` with no kind yet (give it one), everything else as a
     /// preset that leaves it out has it.
     pub fn named(name: &str) -> Self {
@@ -236,6 +261,7 @@ impl PassDesc {
             as_stored: false,
             upside_down: false,
             srgb_colour: false,
+            channel_dimensions: Vec::new(),
             compute: None,
             effect: None,
             inputs: Vec::new(),

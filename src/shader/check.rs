@@ -15,6 +15,8 @@ use super::{
 #[derive(Clone, Debug)]
 pub struct CheckedShader {
     pub module: naga::Module,
+    /// What naga's validator found of `module`, as its writers take it.
+    pub module_info: naga::valid::ModuleInfo,
     pub info: InterfaceInfo,
     pub layout: ParamLayout,
     pub traits: ShaderTraits,
@@ -31,7 +33,7 @@ pub fn check_shader(source: &ShaderSource, interface: PassInterface) -> Result<C
         return Err(Diagnostic::at(&source.display_name, &source.text, top, reason));
     }
     let composed = ComposedShader::compose(source)?;
-    let (module, _) = validate(&composed)?;
+    let (module, module_info) = validate(&composed)?;
     let info = check_interface(&module, &composed, interface)?;
     let layout = reflect_params(&module, &composed)?;
     if info.has_ramp && !layout.params.iter().any(|param| param.ramp_levels) {
@@ -48,6 +50,7 @@ pub fn check_shader(source: &ShaderSource, interface: PassInterface) -> Result<C
         files: composed.files(),
         name: composed.root_name().to_string(),
         module,
+        module_info,
         info,
         layout,
     })

@@ -23,8 +23,8 @@
 
 use std::path::{Path, PathBuf};
 
-use super::Diagnostic;
 use super::source::{ShaderSource, embedded_shader, project_shader_dir};
+use super::{Diagnostic, Language};
 
 /// A shader with its imports resolved: the text naga parses, and where each
 /// part of it came from.
@@ -32,6 +32,8 @@ use super::source::{ShaderSource, embedded_shader, project_shader_dir};
 pub struct ComposedShader {
     /// The root file's text, then each imported module's.
     pub text: String,
+    /// Its root file's language, which `validate` parses it as.
+    pub language: Language,
     /// The root first, then the imported modules in the order they follow it.
     segments: Vec<Segment>,
     /// Where a GLSL scene pass's vertex file (and what it includes) starts
@@ -71,19 +73,31 @@ impl ComposedShader {
     /// Resolves the imports of `root`, transitively. An import that cannot
     /// be resolved is an error at its line.
     pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
-        let mut composed = Self { text: String::new(), segments: Vec::new(), vertex_start: None, root_segment: None };
-        if super::shadertoy::is_shadertoy(root) {
-            composed.compose_shadertoy(root)?;
+        // A file too large, or with a line too long, is refused before any rewrite reads it.
+        for source in [Some(root), root.vertex.as_deref(), root.common.as_deref()].into_iter().flatten() {
+            super::limits::check_file(&source.text).map_err(|crossed| {
+                let span = naga::Span::new(crossed.at as u32, (crossed.at + crossed.length) as u32);
+                Diagnostic::at(&source.display_name, &source.text, Some(span), crossed.message)
+            })?;
+        }
+        let mut composed = Self {
+            text: String::new(),
+            language: Language::Wgsl,
+            segments: Vec::new(),
+            vertex_start: None,
+            root_segment: None,
+        };
+        composed.language = root.language;
+        if let Language::Shadertoy(shadertoy) = root.language {
+            composed.compose_shadertoy(root, shadertoy)?;
             return Ok(composed);
         }
         let legacy = |source: &ShaderSource| super::legacy::is_legacy(&source.text);
-        if super::glsl::glsl_stage(&root.display_name).is_some()
-            && (legacy(root) || root.vertex.as_deref().is_some_and(legacy))
-        {
+        if root.language == Language::Glsl && (legacy(root) || root.vertex.as_deref().is_some_and(legacy)) {
             composed.compose_legacy(root)?;
             return Ok(composed);
         }
-        if super::glsl::glsl_stage(&root.display_name).is_some() {
+        if root.language == Language::Glsl {
             composed.splice(root, false, &mut Vec::new())?;
             if let Some(vertex) = &root.vertex {
                 if !composed.text.ends_with('\n') {

@@ -4,9 +4,12 @@
 
 use naga::valid::{Capabilities, ValidationError, ValidationFlags, Validator};
 
-use super::ComposedShader;
 use super::caught::catch_panic;
 use super::glsl::{glsl_stage, parse_glsl};
+use super::limits::{Crossed, check_block_depth, check_file, check_tokens};
+use super::text_figures::parser_tokens;
+use super::worker::on_deep_stack;
+use super::{ComposedShader, Language};
 
 /// One error in a shader file.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -92,8 +95,29 @@ impl Diagnostic {
 /// GLSL through `glsl::parse_glsl`) and validates a composed shader. The module and its layout info come back on
 /// success; an error is placed in the file it lies in.
 pub fn validate(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
-    // The one place a language becomes naga's IR: GLSL by its extension, else WGSL.
-    let module = match glsl_stage(shader.root_name()) {
+    // On a deep stack (`worker.rs`): what the limits let through has room there.
+    on_deep_stack(|| validate_here(shader))
+        .unwrap_or_else(|reason| Err(shader.diagnostic(None, format!("reading this shader failed: {reason}"))))
+}
+
+fn validate_here(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
+    let crossed = |crossed: Crossed| {
+        let span = naga::Span::new(crossed.at as u32, (crossed.at + crossed.length) as u32);
+        shader.diagnostic(Some(span), crossed.message)
+    };
+    check_file(&shader.text).map_err(crossed)?;
+    // The one place a language becomes naga's IR: GLSL (a Shadertoy pass is
+    // composed to a GLSL fragment shader) of the stage its extension says, or WGSL.
+    let stage = match shader.language {
+        Language::Wgsl => None,
+        Language::Shadertoy(_) => Some(naga::ShaderStage::Fragment),
+        Language::Glsl => Some(glsl_stage(shader.root_name()).unwrap_or(naga::ShaderStage::Fragment)),
+    };
+    // What the parser will meet: GLSL's tokens after its (bounded) preprocessor.
+    let tokens =
+        parser_tokens(shader).map_err(|limit| crossed(Crossed { at: limit.at, length: 1, message: limit.message }))?;
+    check_tokens(&tokens).map_err(crossed)?;
+    let module = match stage {
         Some(stage) => parse_glsl(shader, stage)?,
         None => {
             let options = naga::front::wgsl::Options { parse_doc_comments: true, ..naga::front::wgsl::Options::new() };
@@ -103,6 +127,7 @@ pub fn validate(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::M
             })?
         }
     };
+    check_block_depth(&module).map_err(|(span, message)| shader.diagnostic(span, message))?;
     // naga's validator has panicked on modules its GLSL frontend made: caught
     // here, a panic is an error of the shader's file, never a crash.
     let validated = catch_panic(|| {

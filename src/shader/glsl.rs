@@ -22,7 +22,7 @@ use super::caught::catch_panic;
 use super::legacy::{Dialect, dialect};
 use super::merge::{merge_vertex_into, shifted};
 use super::statements::each_statement;
-use super::{ComposedShader, Diagnostic, PassInterface, ShaderSource};
+use super::{ComposedShader, Diagnostic, Language, PassInterface, ShaderSource};
 
 /// The stage a GLSL file is, by its extension; `None` for any other file.
 pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
@@ -40,7 +40,11 @@ pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
 /// shader of a pass with `interface`; `None` where it can.
 pub fn glsl_refusal(source: &ShaderSource, interface: PassInterface) -> Option<String> {
     let vertex_stage = source.vertex.as_ref().map(|vertex| glsl_stage(&vertex.display_name));
-    let Some(stage) = glsl_stage(&source.display_name) else {
+    if matches!(source.language, Language::Shadertoy(_)) {
+        // The site's convention makes a fragment shader of it, whatever its name.
+        return None;
+    }
+    let Some(stage) = glsl_stage(&source.display_name).filter(|_| source.language == Language::Glsl) else {
         return vertex_stage.map(|_| {
             "a WGSL scene pass has its vertex stage (vs_main) in its own file: only a GLSL scene pass names a vertex shader"
                 .to_string()
@@ -91,6 +95,10 @@ pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<n
     module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
     super::legacy::restore_names(&mut module);
     keep_to_the_author(&mut module, shader);
+    // GLSL's copy-in/copy-out of a variable's part, which naga's SPIR-V writer cannot take as a pointer.
+    super::inout_copies::copy_inout_parts(&mut module);
+    // A value-returning function's path that falls off its end returns zero, as drivers do.
+    super::implicit_returns::return_zero_where_glsl_falls_off(&mut module);
     Ok(module)
 }
 

@@ -5,6 +5,22 @@
 
 use std::ops::Range;
 
+/// `text` with each carriage return that no line feed follows made one: a
+/// file of old Mac line ends (`\r` alone) is lines to naga's preprocessor,
+/// and so to every reader of shaderlab's, which split at `\n`. One byte for
+/// one, so every offset stays the file's.
+pub(super) fn lone_cr_as_lf(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.contains('\r') {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let bytes = text.as_bytes();
+    let unified: String = text
+        .char_indices()
+        .map(|(at, c)| if c == '\r' && bytes.get(at + 1) != Some(&b'\n') { '\n' } else { c })
+        .collect();
+    std::borrow::Cow::Owned(unified)
+}
+
 /// `text` with its comments turned to spaces (newlines kept), so that every
 /// byte offset is the original's.
 pub(super) fn without_comments(text: &str) -> String {

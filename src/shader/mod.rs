@@ -5,6 +5,7 @@
 //! reflecting their `Params` and what they declare about themselves.
 
 mod annotations;
+mod backend_check;
 mod call_order;
 mod caught;
 mod check;
@@ -13,31 +14,52 @@ mod diagnostic;
 mod frame_check;
 mod glsl;
 mod glsl_text;
+mod implicit_returns;
+mod inout_copies;
 mod interface;
+mod language;
 mod legacy;
 mod legacy_compose;
 mod legacy_prelude;
+mod limits;
 mod merge;
 mod naga_rewrites;
 mod param_value;
 mod params;
+mod pp_condition;
+mod preprocess;
 mod sampler_params;
 mod shadertoy;
+mod shadertoy_stand_ins;
 mod source;
 mod statements;
+mod text_figures;
+mod tokens;
 mod traits;
+mod worker;
 
+pub use backend_check::{DriverLanguage, check_driver_writer};
 pub use check::{CheckedShader, check_shader, composed_builtin};
 pub use compose::{ComposedShader, engine_modules};
 pub use diagnostic::{Diagnostic, validate};
 pub use frame_check::{FrameLayout, FrameMember, engine_frame};
 pub use glsl::{glsl_refusal, glsl_stage};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
+pub use language::{ChannelDimension, Language, Shadertoy};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
-pub use shadertoy::channel_count as shadertoy_channel_count;
+pub use shadertoy::channels_of as shadertoy_channel_count;
 pub use source::{
     BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_pass_shader, load_shader,
     resolve_shader_path, tidy,
 };
+pub use text_figures::{TextFigures, text_figures};
 pub use traits::{ShaderTraits, shader_traits};
+pub use worker::{deep_stack_thread, on_deep_stack};
+
+/// shaderlab's limits on shader text, for the docs and the test that
+/// measures real shaders against them.
+pub mod text_limits {
+    pub use super::limits::{MAX_BLOCK_DEPTH, MAX_FILE_BYTES, MAX_LINE_BYTES, MAX_NESTING, MAX_STATEMENT_TOKENS};
+    pub use super::preprocess::{MAX_CONDITIONAL_DEPTH, MAX_EXPANDED_TOKENS, MAX_MACRO_DEPTH};
+}

@@ -17,60 +17,102 @@
 //!   type is not expected"), becomes `sl_mat2(v)`, overloaded in
 //!   `PRELUDE` for what `mat2` of one argument takes;
 //! - `dot` of two floats (naga: "BuiltinArgumentsInvalid(Dot)") is the
-//!   product, through an overload of `dot` in `PRELUDE`;
+//!   product, and `normalize` of a float (`BuiltinArgumentsInvalid(Normalize)`)
+//!   its sign, through overloads in `PRELUDE`;
+//! - a struct declared without a name, `struct { … } state;` (naga:
+//!   "Expected identifier, found LeftBrace"), gets one: `struct sl_struct1 {`;
+//! - code after a `return` in its block, which never runs (naga drops it,
+//!   but not what an `inout` swizzle in it made: "Expression not visited
+//!   by the appropriate statement"), is blanked, its `#define`s kept; a
+//!   block with a `case` after the `return` is left alone;
+//! - `buffer` and `shared`, names in GLSL ES but qualifiers to naga
+//!   ("Expected identifier or Semicolon, found Buffer"), are macros for
+//!   `sl_buffer` and `sl_shared` (`PRELUDE_NAMES`, after the prelude);
 //! - a function taking a `sampler2D` (naga has no combined sampler value)
 //!   takes a texture and a sampler (`sampler_params.rs`).
 
-use std::fmt::Write as _;
 use std::ops::Range;
 
 use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, parts, without_comments};
+use super::tokens::tokens;
 
 /// What the rewritten text calls, for the prelude before it.
 pub const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
+     float normalize(float x) { return sign(x); }\n\
      mat2 sl_mat2(float s) { return mat2(s); }\n\
      mat2 sl_mat2(vec4 v) { return mat2(v.xy, v.zw); }\n\
      mat2 sl_mat2(mat2 m) { return m; }\n\
      mat2 sl_mat2(mat3 m) { return mat2(m[0].xy, m[1].xy); }\n\
      mat2 sl_mat2(mat4 m) { return mat2(m[0].xy, m[1].xy); }\n";
 
+/// The last of the prelude, right before the author's code: GLSL ES names
+/// that naga reads as GLSL 4.50's qualifiers.
+pub const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared sl_shared\n";
+
 /// `text` with every rewrite of this module's list but the sampler
 /// parameters', which need every file of the pass at once.
 pub fn rewrite_for_naga(text: &str) -> String {
-    let text = split_array_declarations(&size_unsized_arrays(&one_argument_mat2(text)));
-    let text = text.replace("const in ", "      in ");
-    let mut out = String::with_capacity(text.len() + 32);
-    let mut rest = text.as_str();
-    while let Some((before, target, operator, after)) = swizzle_assignment(rest) {
-        out.push_str(before);
-        let Some(end) = after.find(';') else { break };
-        let _ = write!(out, "{target} = {target} {operator} ({})", after[..end].trim());
-        rest = &after[end..];
-    }
-    out.push_str(rest);
-    out
+    let text = name_anonymous_structs(&split_array_declarations(&size_unsized_arrays(&one_argument_mat2(text))));
+    let text = unreachable_after_return(&text);
+    swizzle_compound_assignments(&text.replace("const in ", "      in "))
 }
 
-/// The first `NAME.SWIZZLE OP= ` in `text`: what comes before it, the
-/// target, the operator and what follows the `=`.
-fn swizzle_assignment(text: &str) -> Option<(&str, &str, char, &str)> {
+/// `p.xz *= m;` → `p.xz = p.xz * (m);`, the target a name with indices
+/// (`m[0].xyz`) and a swizzle of two to four components (the module's
+/// second rewrite). Comments are left as they are.
+fn swizzle_compound_assignments(text: &str) -> String {
+    let code = code_of(text);
+    let mut edits = Vec::new();
     let mut from = 0;
-    while let Some(found) = text[from..].find("= ").map(|at| from + at) {
+    while let Some((target, operator, value)) = swizzle_assignment(&code, from) {
+        let Some(end) = code[value..].find(';').map(|at| value + at) else { break };
+        let (target_text, value_text) = (&text[target.clone()], text[value..end].trim());
+        edits.push((target.start..end, format!("{target_text} = {target_text} {operator} ({value_text})")));
+        from = end;
+    }
+    apply_edits(text, edits)
+}
+
+/// The first `TARGET.SWIZZLE OP= ` in `code` after byte `from`: the
+/// target's range, the operator and where what follows the `=` starts.
+fn swizzle_assignment(code: &str, mut from: usize) -> Option<(Range<usize>, char, usize)> {
+    while let Some(found) = code[from..].find("= ").map(|at| from + at) {
         from = found + 2;
-        let head = text[..found].trim_end_matches(' ');
+        let head = code[..found].trim_end_matches(' ');
         let Some(operator) = head.chars().next_back().filter(|c| matches!(c, '*' | '+' | '-' | '/')) else { continue };
         let target_text = head[..head.len() - 1].trim_end();
-        let start = target_text.rfind(|c: char| !(c.is_alphanumeric() || c == '_' || c == '.')).map_or(0, |at| at + 1);
+        let start = target_start(target_text);
         let target = &target_text[start..];
-        let Some((name, swizzle)) = target.split_once('.') else { continue };
+        let Some((name, swizzle)) = target.rsplit_once('.') else { continue };
         let is_swizzle = (2..=4).contains(&swizzle.len())
             && (swizzle.chars().all(|c| "xyzw".contains(c)) || swizzle.chars().all(|c| "rgba".contains(c)));
-        if !is_swizzle || name.is_empty() || name.contains('.') || name.starts_with(|c: char| c.is_ascii_digit()) {
+        let plain_name = name.split('[').next().unwrap_or_default();
+        if !is_swizzle
+            || plain_name.is_empty()
+            || name.contains('.')
+            || plain_name.starts_with(|c: char| c.is_ascii_digit())
+        {
             continue;
         }
-        return Some((&text[..start], target, operator, &text[found + 1..]));
+        return Some((start..target_text.len(), operator, found + 1));
     }
     None
+}
+
+/// Where the assignment target that `text` ends with starts: names, dots
+/// and whole `[…]` indices, read backwards.
+fn target_start(text: &str) -> usize {
+    let mut depth = 0usize;
+    for (at, c) in text.char_indices().rev() {
+        match c {
+            ']' => depth += 1,
+            '[' if depth > 0 => depth -= 1,
+            _ if depth > 0 => {}
+            c if c.is_alphanumeric() || c == '_' || c == '.' => {}
+            _ => return at + c.len_utf8(),
+        }
+    }
+    0
 }
 
 /// GLSL's scalar, vector and matrix type names: the declarations the
@@ -86,6 +128,16 @@ fn is_builtin_type(name: &str) -> bool {
         || matrix
 }
 
+/// The names of the structs `code` declares (`struct NAME {`).
+fn struct_names(code: &str) -> Vec<&str> {
+    let words = identifiers(code);
+    words
+        .windows(2)
+        .filter(|pair| pair[0].1 == "struct" && code[pair[1].0 + pair[1].1.len()..].trim_start().starts_with('{'))
+        .map(|pair| pair[1].1)
+        .collect()
+}
+
 /// One declaration statement: the text of its qualifiers and type
 /// (`const vec3`), whether the type carries an array size, where the
 /// declarators start and where the `;` is.
@@ -99,9 +151,10 @@ struct Declaration {
 /// outside preprocessor lines and parentheses.
 fn declarations(code: &str) -> Vec<Declaration> {
     let words = identifiers(code);
+    let structs = struct_names(code);
     let mut found = Vec::new();
     for (index, &(at, word)) in words.iter().enumerate() {
-        if !is_builtin_type(word) {
+        if !is_builtin_type(word) && !structs.contains(&word) {
             continue;
         }
         // The statement starts at this type, or at the qualifiers right before it.
@@ -195,7 +248,9 @@ fn size_unsized_arrays(text: &str) -> String {
             let value_start = part.start + name.len() + 1;
             let value = value.trim_start();
             let value_start = value_start + (code[value_start..part.end].len() - value.len());
-            let Some(open) = value.find('[').filter(|&at| is_builtin_type(value[..at].trim())) else { continue };
+            let structs = struct_names(&code);
+            let is_type = |name: &str| is_builtin_type(name) || structs.contains(&name);
+            let Some(open) = value.find('[').filter(|&at| is_type(value[..at].trim())) else { continue };
             let Some(close) = value[open..].find(']').map(|at| open + at) else { continue };
             let size = value[open + 1..close].trim();
             let size = if size.is_empty() {
@@ -223,6 +278,70 @@ fn one_argument_mat2(text: &str) -> String {
     apply_edits(text, edits)
 }
 
+/// `struct {` → `struct sl_struct1 {`, numbered in the file (the module's
+/// sixth rewrite).
+fn name_anonymous_structs(text: &str) -> String {
+    let code = code_of(text);
+    let edits = identifiers(&code)
+        .into_iter()
+        .filter(|&(at, word)| word == "struct" && code[at + word.len()..].trim_start().starts_with('{'))
+        .enumerate()
+        .map(|(k, (at, word))| (at + word.len()..at + word.len(), format!(" sl_struct{}", k + 1)))
+        .collect();
+    apply_edits(text, edits)
+}
+
+/// What follows a `return` statement to the end of its block, blanked
+/// (the module's seventh rewrite). A `return` that is the body of a
+/// braceless `if`, `else` or loop is not the block's last word, so only one
+/// that follows `;`, `{` or `}` counts.
+fn unreachable_after_return(text: &str) -> String {
+    let code = code_of(text);
+    let words = tokens(&code, 0);
+    let mut edits = Vec::new();
+    let mut dead_until = 0;
+    for (index, token) in words.iter().enumerate() {
+        if token.at < dead_until || !token.is("return") {
+            continue;
+        }
+        let after_statement = index.checked_sub(1).is_some_and(|before| {
+            let before = &words[before];
+            before.is(";") || before.is("{") || before.is("}")
+        });
+        let Some(end) = after_statement.then(|| statement_end(&code, token.at)).flatten() else { continue };
+        let Some(close) = block_close(&code, end + 1) else { continue };
+        let dead = end + 1..close;
+        let labelled = identifiers(&code[dead.clone()]).iter().any(|&(_, word)| word == "case" || word == "default");
+        if code[dead.clone()].trim().is_empty() || labelled {
+            continue;
+        }
+        let blanked: String = text[dead.clone()]
+            .split_inclusive('\n')
+            .map(|line| match line.trim_start().starts_with('#') {
+                true => line.to_string(),
+                false => line.chars().map(|c| if c == '\n' { '\n' } else { ' ' }).collect(),
+            })
+            .collect();
+        edits.push((dead, blanked));
+        dead_until = close;
+    }
+    apply_edits(text, edits)
+}
+
+/// The `}` that closes the block `from` is in.
+fn block_close(code: &str, from: usize) -> Option<usize> {
+    let mut depth = 0usize;
+    for (offset, c) in code[from..].char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' if depth == 0 => return Some(from + offset),
+            '}' => depth -= 1,
+            _ => {}
+        }
+    }
+    None
+}
+
 /// `text` with comments and preprocessor lines blanked, offsets kept.
 fn code_of(text: &str) -> String {
     without_comments(text)
@@ -241,11 +360,11 @@ mod tests {
 
     #[test]
     fn what_naga_refuses_is_rewritten_line_for_line() {
-        let text = "float f(const in float x) { return x; }\nvoid g() {\n    p.xz *= rot(a + b);\n    c.rgb += 0.5;\n    v.x *= 2.0;\n    q.xy /= 3.0; k -= 1.0;\n}\n";
+        let text = "float f(const in float x) { return x; }\nvoid g() {\n    p.xz *= rot(a + b);\n    c.rgb += 0.5;\n    v.x *= 2.0;\n    q.xy /= 3.0; k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1].xyz *= s; // n.xy *= 2.0;\n}\n";
         let rewritten = rewrite_for_naga(text);
         assert_eq!(
             rewritten,
-            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n}\n"
+            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1].xyz = m[i + 1].xyz * (s); // n.xy *= 2.0;\n}\n"
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
     }
@@ -259,9 +378,33 @@ mod tests {
             "vec3 a[2]; vec3 b, c;\nconst float[3] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[2] = float[](1., 2.); float m = 1.;\n    mat2 r = sl_mat2(1.), s[2]; // t[2], u\n}\n"
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
+        let structs = "struct P { vec3 at; };\nconst P points[] = P[](P(vec3(0)), P(vec3(1)));\nP a[2], b;\n";
+        assert_eq!(
+            rewrite_for_naga(structs),
+            "struct P { vec3 at; };\nconst P points[2] = P[](P(vec3(0)), P(vec3(1)));\nP a[2]; P b;\n"
+        );
         let untouched =
             "float f(vec3 p[2], float q);\nvec2 g(float x) { return vec2(x); }\nfloat[2] h = float[2](1., 2.), i;\n";
         assert_eq!(rewrite_for_naga(untouched), untouched);
+    }
+
+    #[test]
+    fn code_after_a_return_is_blanked_to_the_end_of_its_block() {
+        let text = "vec3 f(vec3 p) {\n    if (p.x > 0.0) return p;\n    return p * 2.0;\n    g(p.xy);\n#define K 1.0\n    { p += K; }\n}\nint h(int k) { switch (k) { case 0: return 1; default: return 2; } }\n";
+        assert_eq!(
+            rewrite_for_naga(text),
+            "vec3 f(vec3 p) {\n    if (p.x > 0.0) return p;\n    return p * 2.0;\n            \n#define K 1.0\n               \n}\nint h(int k) { switch (k) { case 0: return 1; default: return 2; } }\n"
+        );
+    }
+
+    #[test]
+    fn a_struct_without_a_name_is_given_one() {
+        let text =
+            "struct {\n    bool down;\n} mouse;\nstruct Named { int a; };\nstruct{ float x; } a, b; // struct { }\n";
+        assert_eq!(
+            rewrite_for_naga(text),
+            "struct sl_struct1 {\n    bool down;\n} mouse;\nstruct Named { int a; };\nstruct sl_struct2{ float x; } a, b; // struct { }\n"
+        );
     }
 
     #[test]

@@ -5,18 +5,32 @@
 //! becomes a texture and a sampler, `texture2D t_sl_t, sampler t_sl_s`; the
 //! function's uses of `t` become `sampler2D(t_sl_t, t_sl_s)`; and every call
 //! passes the two: `iChannelK` as the channel's texture and sampler, a
-//! sampler parameter of the calling function as its own two. The lines stay
-//! where they are. One of the rewrites of `naga_rewrites.rs`'s list.
+//! sampler parameter of the calling function as its own two — also where
+//! the argument is a macro naming one (`#define ROCKS iChannel1`). A
+//! parameter's uses are rewritten in the `#define`s of its body too. The
+//! lines stay where they are. One of the rewrites of `naga_rewrites.rs`'s
+//! list.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
 
+use super::ChannelDimension;
 use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, matching_close, without_comments};
+use super::tokens::tokens;
 
 /// The functions of a pass's files that take a `sampler2D`: for each name,
-/// the indices of those parameters.
+/// the indices of those parameters; and the object-like macros that name
+/// one identifier (`#define ROCKS iChannel1`), which a call may pass.
 #[derive(Default)]
-pub struct SamplerFunctions(BTreeMap<String, Vec<usize>>);
+pub struct SamplerFunctions {
+    functions: BTreeMap<String, Vec<usize>>,
+    aliases: BTreeMap<String, String>,
+    /// The channels that are 2D textures (not a cubemap's or volume's stand-in).
+    flat_channels: [bool; 4],
+}
+
+/// The most aliases of aliases followed to what a macro names.
+const MAX_ALIAS_CHAIN: usize = 16;
 
 /// A `sampler2D` parameter in one file: the range of its declaration
 /// (qualifiers included), its name and the body it is visible in.
@@ -28,15 +42,30 @@ struct Parameter {
 
 impl SamplerFunctions {
     /// The functions taking a `sampler2D` in any of `texts` (a pass's Common
-    /// code and its own: one may define what the other calls).
-    pub fn of(texts: &[&str]) -> Self {
-        let mut functions = SamplerFunctions::default();
+    /// code and its own: one may define what the other calls), for a pass
+    /// whose channels are sampled as `channels` say.
+    pub fn of(texts: &[&str], channels: [ChannelDimension; 4]) -> Self {
+        let mut functions = SamplerFunctions {
+            flat_channels: channels.map(|dimension| dimension == ChannelDimension::D2),
+            ..SamplerFunctions::default()
+        };
         for text in texts {
-            for (function, index, _) in parameters(&without_comments(text)) {
-                functions.0.entry(function).or_default().push(index);
+            let code = without_comments(text);
+            for (function, index, _) in parameters(&code) {
+                functions.functions.entry(function).or_default().push(index);
+            }
+            for line in code.lines().filter(|line| line.trim_start().starts_with('#')) {
+                if let [hash, define, name, named] = tokens(line, 0).as_slice()
+                    && hash.is("#")
+                    && define.is("define")
+                    && name.is_identifier()
+                    && named.is_identifier()
+                {
+                    functions.aliases.insert(name.text.clone(), named.text.clone());
+                }
             }
         }
-        for indices in functions.0.values_mut() {
+        for indices in functions.functions.values_mut() {
             indices.sort_unstable();
             indices.dedup();
         }
@@ -45,7 +74,7 @@ impl SamplerFunctions {
 
     /// `text` with those functions' parameters, uses and calls rewritten.
     pub fn rewrite(&self, text: &str) -> String {
-        if self.0.is_empty() {
+        if self.functions.is_empty() {
             return text.to_string();
         }
         let code = without_comments(text);
@@ -54,19 +83,23 @@ impl SamplerFunctions {
             .iter()
             .map(|p| (p.declaration.clone(), format!("texture2D {0}_sl_t, sampler {0}_sl_s", p.name)))
             .collect();
-        for (_, function, arguments) in calls(&code, |name| self.0.contains_key(name)) {
-            let Some(indices) = self.0.get(function) else { continue };
+        for (call, function, arguments) in calls(&code, |name| self.functions.contains_key(name)) {
+            // A name passed is rewritten where it is a `sampler2D` parameter of the function the call is in:
+            // an overload may take a `sampler3D` where this one takes a `sampler2D`.
+            let in_scope = |name: &str| {
+                parameters.iter().any(|p| p.name == name && p.body.as_ref().is_some_and(|body| body.contains(&call)))
+            };
+            let Some(indices) = self.functions.get(function) else { continue };
             for &index in indices {
                 let Some(argument) = arguments.get(index) else { continue };
-                let passed = &code[argument.clone()];
+                let passed = self.named(code[argument.clone()].trim());
                 let channel =
                     passed.strip_prefix("iChannel").filter(|k| k.len() == 1 && k.as_bytes()[0].is_ascii_digit());
+                let flat = |k: &str| k.parse::<usize>().ok().and_then(|k| self.flat_channels.get(k).copied());
                 let pair = match channel {
-                    Some(k) => format!("sl_channel{k}, sl_channel{k}_sampler"),
-                    None if passed.chars().all(|c| c.is_alphanumeric() || c == '_') => {
-                        format!("{passed}_sl_t, {passed}_sl_s")
-                    }
-                    None => continue,
+                    Some(k) if flat(k) == Some(true) => format!("sl_channel{k}, sl_channel{k}_sampler"),
+                    None if in_scope(passed) => format!("{passed}_sl_t, {passed}_sl_s"),
+                    _ => continue,
                 };
                 if !edits.iter().any(|(range, _)| range.start < argument.end && argument.start < range.end) {
                     edits.push((argument.clone(), pair));
@@ -75,15 +108,27 @@ impl SamplerFunctions {
         }
         for parameter in &parameters {
             let Some(body) = &parameter.body else { continue };
-            for (at, word) in identifiers(&code[body.clone()]) {
-                let at = body.start + at;
+            // Every token, so a `#define` in the body that names the parameter is rewritten too.
+            for token in tokens(&code[body.clone()], body.start).iter().filter(|token| token.is_identifier()) {
+                let at = token.at;
                 let taken = edits.iter().any(|(range, _)| range.start <= at && at < range.end);
-                if word == parameter.name && !taken {
-                    edits.push((at..at + word.len(), format!("sampler2D({0}_sl_t, {0}_sl_s)", parameter.name)));
+                if token.text == parameter.name && !taken {
+                    edits.push((at..at + token.text.len(), format!("sampler2D({0}_sl_t, {0}_sl_s)", parameter.name)));
                 }
             }
         }
         apply_edits(text, edits)
+    }
+
+    /// What `passed` names once its aliases are followed: `ROCKS` → `iChannel1`.
+    fn named<'a>(&'a self, mut passed: &'a str) -> &'a str {
+        for _ in 0..MAX_ALIAS_CHAIN {
+            match self.aliases.get(passed) {
+                Some(named) => passed = named,
+                None => break,
+            }
+        }
+        passed
     }
 }
 
@@ -149,8 +194,8 @@ mod tests {
     fn a_sampler_parameter_becomes_a_texture_and_a_sampler_at_every_use() {
         let common = "vec3 tex3D( sampler2D tex, in vec3 p ){\n    return texture(tex, p.yz).xyz; // tex\n}\n";
         let image = "/* vec3 doBump( sampler2D tx, vec3 p); */\nvec3 bump(in sampler2D tx, vec3 p) { return tex3D(tx, p) + tex3D(tx, p * 2.); }\nvoid mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(iChannel0, vec3(f, 1.)) + bump(iChannel2, vec3(1.)), 1.); }\n";
-        let functions = SamplerFunctions::of(&[common, image]);
-        assert_eq!(functions.0.keys().collect::<Vec<_>>(), ["bump", "tex3D"]);
+        let functions = SamplerFunctions::of(&[common, image], Default::default());
+        assert_eq!(functions.functions.keys().collect::<Vec<_>>(), ["bump", "tex3D"]);
         assert_eq!(
             functions.rewrite(common),
             "vec3 tex3D( texture2D tex_sl_t, sampler tex_sl_s, in vec3 p ){\n    return texture(sampler2D(tex_sl_t, tex_sl_s), p.yz).xyz; // tex\n}\n"
@@ -161,6 +206,20 @@ mod tests {
             "/* vec3 doBump( sampler2D tx, vec3 p); */\nvec3 bump(texture2D tx_sl_t, sampler tx_sl_s, vec3 p) { return tex3D(tx_sl_t, tx_sl_s, p) + tex3D(tx_sl_t, tx_sl_s, p * 2.); }\nvoid mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(sl_channel0, sl_channel0_sampler, vec3(f, 1.)) + bump(sl_channel2, sl_channel2_sampler, vec3(1.)), 1.); }\n"
         );
         assert_eq!(rewritten.lines().count(), image.lines().count());
-        assert_eq!(SamplerFunctions::of(&["vec4 f(vec2 uv) { return texture(iChannel0, uv); }"]).rewrite("x"), "x");
+        assert_eq!(
+            SamplerFunctions::of(&["vec4 f(vec2 uv) { return texture(iChannel0, uv); }"], Default::default())
+                .rewrite("x"),
+            "x"
+        );
+    }
+
+    #[test]
+    fn a_channel_passed_by_an_alias_and_a_parameter_named_in_a_macro_are_rewritten() {
+        let text = "#define ROCKS  iChannel1\n#define STONE ROCKS\nfloat h(sampler2D t, vec2 p) {\n    #define AT(q) texture(t, q).x\n    return AT(p);\n}\nfloat g() { return h(STONE, vec2(0.)) + h( ROCKS , vec2(1.)); }\n";
+        let rewritten = SamplerFunctions::of(&[text], Default::default()).rewrite(text);
+        assert_eq!(
+            rewritten,
+            "#define ROCKS  iChannel1\n#define STONE ROCKS\nfloat h(texture2D t_sl_t, sampler t_sl_s, vec2 p) {\n    #define AT(q) texture(sampler2D(t_sl_t, t_sl_s), q).x\n    return AT(p);\n}\nfloat g() { return h(sl_channel1, sl_channel1_sampler, vec2(0.)) + h( sl_channel1, sl_channel1_sampler , vec2(1.)); }\n"
+        );
     }
 }

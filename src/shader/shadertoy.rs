@@ -20,35 +20,43 @@ use std::fmt::Write as _;
 
 use super::glsl_text::{apply_edits, calls, identifiers, without_comments};
 use super::naga_rewrites::rewrite_for_naga;
+use super::preprocess::preprocess;
 use super::sampler_params::SamplerFunctions;
-use super::{ComposedShader, Diagnostic, ShaderSource};
+use super::shadertoy_stand_ins::{channel_stand_in, stand_in_declarations};
+use super::tokens::Token;
+use super::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy};
 
-/// Whether `source` is a Shadertoy pass's file: a `.glsl` that defines `mainImage`.
-pub fn is_shadertoy(source: &ShaderSource) -> bool {
-    source.display_name.ends_with(".glsl") && source.text.contains("mainImage")
+/// The tokens of a Shadertoy pass's `texts` (the Common code, then the
+/// pass's, as they are composed) once their macros expand; none for text
+/// the preprocessor refuses (validating it refuses it, with the reason).
+pub fn preprocessed_code(texts: &[&str]) -> Vec<Token> {
+    preprocess(&texts.join("\n")).unwrap_or_default()
 }
 
-/// The channels `0..4` that `texts` name, as a bit set.
-fn channels_read(texts: &[&str]) -> [bool; 4] {
+/// The number of channels a Shadertoy pass of `texts` (its Common code,
+/// then its own) binds.
+pub fn channels_of(texts: &[&str]) -> usize {
+    channel_count(&preprocessed_code(texts))
+}
+
+/// The channels `0..4` that `code` reads, as a bit set: a channel named
+/// only in a comment, an unused macro or a branch the preprocessor drops
+/// is not read.
+fn channels_read(code: &[Token]) -> [bool; 4] {
     let mut read = [false; 4];
-    for text in texts {
-        for (at, _) in text.match_indices("iChannel") {
-            let digit = text[at + "iChannel".len()..].chars().next();
-            let after = text[at + "iChannel".len()..].chars().nth(1);
-            if let Some(k) = digit.and_then(|d| d.to_digit(10)).filter(|&k| k < 4)
-                && !after.is_some_and(|c| c.is_alphanumeric() || c == '_')
-            {
-                read[k as usize] = true;
-            }
+    for token in code.iter().filter(|token| token.is_identifier()) {
+        if let Some(k) = token.text.strip_prefix("iChannel").and_then(|k| k.parse::<usize>().ok()).filter(|&k| k < 4) {
+            read[k] = true;
         }
     }
     read
 }
 
 /// The number of channels a Shadertoy pass with this code binds: up to the
-/// highest it reads (input k is `iChannelk`).
-pub fn channel_count(texts: &[&str]) -> usize {
-    channels_read(texts).iter().rposition(|&read| read).map_or(0, |last| last + 1)
+/// highest it reads (input k is `iChannelk`), its Common code's macros
+/// expanded in it (`code`: its tokens preprocessed, `preprocessed_code`).
+pub fn channel_count(code: &[Token]) -> usize {
+    channels_read(code).iter().rposition(|&read| read).map_or(0, |last| last + 1)
 }
 
 const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOffset", "texelFetch"];
@@ -92,8 +100,9 @@ fn frag_coord_y_up(text: &str) -> String {
 /// The site's uniforms are variables the postlude fills through
 /// `sl_uniforms` (defined here, before the author's macros — `#define time
 /// iTime` is common — can reach it); the channels are macros over a texture
-/// and a sampler each.
-fn prelude(channels: usize) -> String {
+/// and a sampler each, or a black stand-in where the code samples a channel
+/// as a cubemap or volume (`shadertoy_stand_ins.rs`).
+fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -> String {
     let mut prelude = String::from(
         "#version 450\n\
          #include <shaderlab/frame.glsl>\n\
@@ -114,22 +123,26 @@ fn prelude(channels: usize) -> String {
          vec4 sl_FragCoord;\n",
     );
     prelude.push_str(super::naga_rewrites::PRELUDE);
-    for k in 0..channels {
+    prelude.push_str(&stand_in_declarations(&dimensions[..channels.min(4)], code));
+    for (k, dimension) in dimensions.iter().enumerate().take(channels) {
+        let read =
+            channel_stand_in(*dimension).unwrap_or_else(|| format!("sampler2D(sl_channel{k}, sl_channel{k}_sampler)"));
         let _ = write!(
             prelude,
             "layout(set = 2, binding = {}) uniform texture2D sl_channel{k};\n\
              layout(set = 2, binding = {}) uniform sampler sl_channel{k}_sampler;\n\
-             #define iChannel{k} sampler2D(sl_channel{k}, sl_channel{k}_sampler)\n",
+             #define iChannel{k} {read}\n",
             2 * k,
             2 * k + 1
         );
     }
     let mut channels_filled = String::new();
-    for k in 0..4 {
-        let resolution = if k < channels {
-            format!("vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)")
-        } else {
-            "vec3(0.0)".to_string()
+    for (k, dimension) in dimensions.iter().enumerate() {
+        let resolution = match k < channels && *dimension == ChannelDimension::D2 {
+            true => format!("vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)"),
+            // A stand-in is one texel (no channel at all reads as none).
+            false if k < channels => "vec3(1.0)".to_string(),
+            false => "vec3(0.0)".to_string(),
         };
         let _ = writeln!(
             channels_filled,
@@ -161,6 +174,7 @@ fn prelude(channels: usize) -> String {
          \x20   return sl_FragCoord.xy;\n\
          }}\n"
     );
+    prelude.push_str(super::naga_rewrites::PRELUDE_NAMES);
     prelude
 }
 
@@ -197,16 +211,17 @@ fn postlude(srgb_colour: bool) -> String {
 }
 
 impl ComposedShader {
-    /// A Shadertoy pass (`is_shadertoy`): the prelude, the Common code, the
+    /// A Shadertoy pass (`Language::Shadertoy`): the prelude, the Common code, the
     /// author's code, the postlude.
-    pub(super) fn compose_shadertoy(&mut self, root: &ShaderSource) -> Result<(), Diagnostic> {
+    pub(super) fn compose_shadertoy(&mut self, root: &ShaderSource, shadertoy: Shadertoy) -> Result<(), Diagnostic> {
         let common = root.common.as_deref();
-        let mut texts = vec![root.text.as_str()];
-        texts.extend(common.map(|common| common.text.as_str()));
-        let channels = channel_count(&texts);
+        let mut texts: Vec<&str> = common.map(|common| common.text.as_str()).into_iter().collect();
+        texts.push(root.text.as_str());
+        let code = preprocessed_code(&texts);
+        let channels = channel_count(&code);
         let what = "what shaderlab adds for Shadertoy's convention";
-        self.splice_generated(prelude(channels), root, what)?;
-        let functions = SamplerFunctions::of(&texts);
+        self.splice_generated(prelude(channels, shadertoy.channels, &code), root, what)?;
+        let functions = SamplerFunctions::of(&texts, shadertoy.channels);
         let translated = |source: &ShaderSource| {
             rewrite_for_naga(&functions.rewrite(&flip_channel_reads(&frag_coord_y_up(&source.text))))
         };
@@ -215,7 +230,7 @@ impl ComposedShader {
         }
         self.root_segment = Some(self.segments_len());
         self.push_translated(root, &translated(root));
-        self.splice_generated(postlude(root.srgb_colour), root, what)
+        self.splice_generated(postlude(shadertoy.srgb_colour), root, what)
     }
 }
 
@@ -232,8 +247,8 @@ mod tests {
             "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel(ivec2(p), textureSize(iChannel1, 0)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
         );
         assert_eq!(flipped.lines().count(), text.lines().count());
-        assert_eq!(channel_count(&[text]), 2);
-        assert_eq!(channel_count(&["iChannel2x iChannel3"]), 4);
-        assert_eq!(channel_count(&["void mainImage() {}"]), 0);
+        assert_eq!(channel_count(&preprocessed_code(&[text])), 2);
+        assert_eq!(channel_count(&preprocessed_code(&["iChannel2x iChannel3"])), 4);
+        assert_eq!(channel_count(&preprocessed_code(&["void mainImage() {}"])), 0);
     }
 }

@@ -6,6 +6,9 @@
 
 use std::path::{Path, PathBuf};
 
+use super::Language;
+use super::glsl_text::lone_cr_as_lf;
+
 /// A shader's text and where it was read from.
 #[derive(Clone, Debug)]
 pub struct ShaderSource {
@@ -20,9 +23,8 @@ pub struct ShaderSource {
     /// A Shadertoy pass's Common code (the preset's `common: "x.glsl"`),
     /// put before its own; `None` for every other shader.
     pub common: Option<Box<ShaderSource>>,
-    /// A Shadertoy pass whose colour is the site's canvas colour, sRGB-encoded
-    /// (its `srgb_colour`): composed to store it decoded to linear.
-    pub srgb_colour: bool,
+    /// What it is written in, decided where it entered (`language.rs`).
+    pub language: Language,
 }
 
 /// Why a shader's text could not be had.
@@ -38,13 +40,14 @@ impl ShaderSource {
     /// A shader of `text` called `display_name`, read from no file, alone
     /// (no vertex shader or Common code beside it).
     pub fn new(display_name: impl Into<String>, text: impl Into<String>) -> Self {
+        let display_name = display_name.into();
         Self {
             path: None,
-            display_name: display_name.into(),
-            text: text.into(),
+            language: Language::of_file(&display_name),
+            display_name,
+            text: lone_cr_as_lf(&text.into()).into_owned(),
             vertex: None,
             common: None,
-            srgb_colour: false,
         }
     }
 
@@ -211,16 +214,17 @@ pub fn load_shader(name: &str, base_dir: &Path) -> Result<ShaderSource, SourceEr
     Err(SourceError::Missing { path: tidy(&base_dir.join(name)) })
 }
 
-/// Reads a pass's shader `name` and, where the pass has them, its GLSL
-/// vertex shader `vertex` and the Shadertoy Common code `common`, all as
-/// seen from `base_dir`.
+/// Reads a pass's shader `name`, in the `language` its pass kind says,
+/// and, where the pass has them, its GLSL vertex shader `vertex` and the
+/// Shadertoy Common code `common`, all as seen from `base_dir`.
 pub fn load_pass_shader(
-    name: &str,
+    (name, language): (&str, Language),
     vertex: Option<&str>,
     common: Option<&str>,
     base_dir: &Path,
 ) -> Result<ShaderSource, SourceError> {
     let mut source = load_shader(name, base_dir)?;
+    source.language = language;
     if let Some(vertex) = vertex {
         source.vertex = Some(Box::new(load_shader(vertex, base_dir)?));
     }
@@ -233,6 +237,12 @@ pub fn load_pass_shader(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_lone_carriage_return_ends_a_line_and_keeps_its_place() {
+        let source = ShaderSource::new("a.frag", "#define A 1\rfloat a = A;\r\nfloat b;\r");
+        assert_eq!(source.text, "#define A 1\nfloat a = A;\r\nfloat b;\n");
+    }
 
     #[test]
     fn paths_are_shown_without_dot_dot() {

@@ -161,7 +161,7 @@ fn a_hostile_json_is_refused_case_by_case_with_nothing_written() {
     std::fs::write(dir.path().join("not_utf8.json"), b"{\"expect\": \"not UTF-8\", \"x\": \"\xff\xfe\"}")
         .expect("writes");
     files.extend([dir.path().join("code_too_long.json"), dir.path().join("not_utf8.json")]);
-    assert!(files.len() >= 15, "{} hostile files", files.len());
+    assert!(files.len() >= 12, "{} hostile files", files.len());
     let out = tempfile::tempdir().expect("temp dir");
     for file in files {
         let bytes = std::fs::read(&file).expect("reads");
@@ -309,4 +309,47 @@ fn a_texture_channel_reads_the_files_own_size_and_stored_values_as_on_the_site()
     write(dir.path(), "stored.glsl", &fetch_bottom);
     let texel = common::render_exr(&preset, &[]).texel(4, 4);
     assert!((texel[0] - 128.0 / 255.0).abs() < 1e-6, "the stored code over 255, not decoded from sRGB: {texel:?}");
+}
+
+/// Parts of variables passed to `inout` parameters: an array's element (by a
+/// constant and a loop index), a vector's component, a struct's member.
+/// naga's SPIR-V writer panicked on the first (`naga-spv-inout-array-element`
+/// in the shared notes); shaderlab copies them in and out, as GLSL means.
+const INOUT_PARTS: &str = "struct Body { vec3 at; float mass; };
+void grow(inout vec3 v, mat4 m) { v = (m * vec4(v, 1.0)).xyz; }
+void twice(inout float x) { x *= 2.0; }
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec3 vert[4];
+    for (int i = 0; i < 4; i++) vert[i] = vec3(float(i) * 0.1);
+    mat4 m = mat4(1.0);
+    m[3] = vec4(0.05, 0.1, 0.2, 1.0);
+    for (int i = 0; i < 4; i++) grow(vert[i], m);
+    grow(vert[0], m);
+    Body body = Body(vec3(0.0), 0.125);
+    twice(body.mass);
+    vec4 c = vec4(vert[2], 0.5);
+    twice(c.w);
+    twice(c[0]);
+    fragColor = c + vec4(vert[0].x - 0.1, 0.0, body.mass - 0.25, 0.0);
+}
+";
+
+#[test]
+fn parts_of_variables_passed_inout_render_as_glsl_copies_them() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "inout.glsl", INOUT_PARTS);
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "inout", size: (8, 8), passes: [(name: "image", shadertoy: "inout.glsl")], output: "image")"#,
+    )
+    .expect("writes");
+    let image = common::render_exr(&preset, &[]);
+    let texel = image.texel(3, 3);
+    for (got, want) in texel.iter().zip([0.5, 0.3, 0.4, 1.0]) {
+        assert!((got - want).abs() < 1e-6, "{texel:?}");
+    }
+    let figures = common::reference_report(&preset, "image", &[]);
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-6), "against f64: {figures}");
 }

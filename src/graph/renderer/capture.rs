@@ -7,18 +7,18 @@ use crate::gpu::{GpuContext, TextureData, read_texture};
 use crate::graph::work::PassWork;
 use crate::graph::{FrameUniform, GraphError, ramp_values};
 use crate::preset::{InputSampler, PassKind, SamplerFilter, input_pass};
+use crate::shader::Language;
 
 /// A filter or compute pass's inputs as the GPU saw them.
 #[derive(Clone, Debug)]
 pub struct PassCapture {
-    /// Its shader, as the preset names it.
+    /// Its shader, as the preset names it, and the language its kind says.
     pub shader: String,
+    pub language: Language,
     /// Its GLSL vertex shader, where the preset names one.
     pub vertex: Option<String>,
     /// The Common code it is composed with (a Shadertoy pass's).
     pub common: Option<String>,
-    /// A Shadertoy pass's colour stored decoded from sRGB (`srgb_colour`).
-    pub srgb_colour: bool,
     /// A compute pass.
     pub compute: bool,
     /// A scene pass (it draws the preset's model; neither is a filter).
@@ -102,9 +102,9 @@ impl Renderer {
         let size = target.size;
         Ok(PassCapture {
             shader,
+            language: pass.shader_language().unwrap_or(Language::Wgsl),
             vertex: pass.vertex.clone(),
             common: self.built.preset.common_of(pass).map(str::to_string),
-            srgb_colour: pass.srgb_colour,
             compute,
             scene,
             outline,

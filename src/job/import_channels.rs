@@ -1,0 +1,225 @@
+//! How `import` binds each channel of a site's pass: a buffer as this
+//! frame or the last left it, a texture from the files beside the JSON,
+//! and — where the site shows black — the image pass `black`, one texel of
+//! (0, 0, 0, 0), with a warning naming the pass, the channel and why: a
+//! channel the code reads and the JSON binds nothing to, a texture that is
+//! not there, a read of an output no pass writes, an input kind shaderlab
+//! does not have yet (keyboard, sound, video, cubemap, volume). A cubemap or
+//! volume channel is marked in the pass's `channel_dimensions`, so its
+//! code, which samples it in 3D, reads a black stand-in.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use super::JobError;
+use super::import::{SiteInput, SitePass, refused};
+use crate::preset::{InputSampler, PassDesc, SamplerFilter, SamplerWrap};
+use crate::shader::ChannelDimension;
+
+/// What one pass's channels read, in channel order.
+pub(super) struct ChannelBinding {
+    pub inputs: Vec<String>,
+    /// Empty where every channel is sampled as the default is.
+    pub samplers: Vec<InputSampler>,
+    /// Up to the last channel sampled in 3D; empty where all are 2D.
+    pub dimensions: Vec<ChannelDimension>,
+}
+
+/// Binds the channels of a JSON's passes, one pass after another, and
+/// gathers the image passes they read.
+pub(super) struct ChannelBinder<'a> {
+    file: &'a Path,
+    staging: &'a Path,
+    /// The pass writing each output id: its place in the frame and its name.
+    writers: &'a BTreeMap<&'a str, (usize, String)>,
+    /// The image pass of each texture file (and whether it is read upside down).
+    textures: BTreeMap<(String, bool), String>,
+    warnings: Vec<String>,
+    /// Some channel reads `black`.
+    reads_black: bool,
+}
+
+impl<'a> ChannelBinder<'a> {
+    pub fn new(file: &'a Path, staging: &'a Path, writers: &'a BTreeMap<&'a str, (usize, String)>) -> Self {
+        Self { file, staging, writers, textures: BTreeMap::new(), warnings: Vec::new(), reads_black: false }
+    }
+
+    /// The `channels` channels of `pass`, which runs `at` in the frame.
+    pub fn bind(&mut self, pass: &SitePass, at: usize, channels: usize) -> Result<ChannelBinding, JobError> {
+        let mut inputs: Vec<Option<String>> = vec![None; channels];
+        let mut samplers = vec![InputSampler::default(); channels];
+        let mut dimensions = vec![ChannelDimension::D2; channels];
+        for input in pass.inputs.iter().filter(|input| input.channel < channels) {
+            let place = format!("{}'s iChannel{}", pass.name, input.channel);
+            inputs[input.channel] = self.input(input, at, &place, &mut dimensions[input.channel])?;
+            samplers[input.channel] = site_sampler(&place, input, &mut self.warnings);
+        }
+        let inputs = inputs
+            .into_iter()
+            .enumerate()
+            .map(|(channel, bound)| {
+                bound.unwrap_or_else(|| {
+                    if !pass.inputs.iter().any(|input| input.channel == channel) {
+                        self.warnings.push(format!(
+                            "{}'s code reads iChannel{channel}, which the JSON gives no input: it reads black (0, 0, 0, 0), as on the site",
+                            pass.name
+                        ));
+                    }
+                    self.reads_black = true;
+                    BLACK.to_string()
+                })
+            })
+            .collect();
+        if samplers.iter().all(|sampler| *sampler == InputSampler::default()) {
+            samplers.clear();
+        }
+        let sampled_in_3d = dimensions.iter().rposition(|d| *d != ChannelDimension::D2).map_or(0, |last| last + 1);
+        dimensions.truncate(sampled_in_3d);
+        Ok(ChannelBinding { inputs, samplers, dimensions })
+    }
+
+    /// The pass `input` reads, or `None` where it reads black (said in the warnings).
+    fn input(
+        &mut self,
+        input: &SiteInput,
+        at: usize,
+        place: &str,
+        dimension: &mut ChannelDimension,
+    ) -> Result<Option<String>, JobError> {
+        Ok(match input.kind.as_str() {
+            "buffer" => match self.writers.get(input.id.as_str()) {
+                // Earlier in the frame: this frame's; itself or later: the last frame's.
+                Some((writer_at, writer)) if *writer_at < at => Some(writer.clone()),
+                Some((_, writer)) => Some(format!("{writer}@prev")),
+                None => {
+                    self.warnings.push(format!(
+                        "{place} reads the output {} that no pass writes: it reads black (0, 0, 0, 0)",
+                        input.id
+                    ));
+                    None
+                }
+            },
+            "texture" => texture_input(self.file, input, place, self.staging, &mut self.textures, &mut self.warnings)?,
+            "cubemap" | "volume" => {
+                *dimension = if input.kind == "cubemap" { ChannelDimension::Cube } else { ChannelDimension::D3 };
+                self.warnings.push(format!(
+                    "{place} is a {} input, which shaderlab does not have yet: it reads black (0, 0, 0, 0)",
+                    input.kind
+                ));
+                None
+            }
+            "" => {
+                self.warnings.push(format!("{place} is an input the JSON gives no type: it reads black (0, 0, 0, 0)"));
+                None
+            }
+            other => {
+                self.warnings.push(format!(
+                    "{place} is a {other} input, which shaderlab does not have yet: it reads black (0, 0, 0, 0)"
+                ));
+                None
+            }
+        })
+    }
+
+    /// The image passes the channels read (`black` written where one reads
+    /// it), and the warnings of the binding.
+    pub fn finish(self) -> Result<(Vec<PassDesc>, Vec<String>), JobError> {
+        let mut images: Vec<PassDesc> = self
+            .textures
+            .into_iter()
+            .map(|((texture, upside_down), pass)| {
+                let image = PassDesc::image_of(&pass, &format!("textures/{texture}"));
+                PassDesc { as_stored: true, upside_down, ..image }
+            })
+            .collect();
+        if self.reads_black {
+            let folder = self.staging.join("textures");
+            write_black(&folder).map_err(|error| JobError::Io {
+                path: folder.join(BLACK_FILE),
+                action: "cannot write it",
+                reason: error.to_string(),
+            })?;
+            let image = PassDesc::image_of(BLACK, &format!("textures/{BLACK_FILE}"));
+            images.push(PassDesc { as_stored: true, ..image });
+        }
+        Ok((images, self.warnings))
+    }
+}
+
+/// The image pass a channel reads where the site reads black: a texture of
+/// one texel, (0, 0, 0, 0).
+const BLACK: &str = "black";
+const BLACK_FILE: &str = "black.png";
+
+/// Writes `folder/black.png`, one texel of (0, 0, 0, 0).
+fn write_black(folder: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(folder)?;
+    image::RgbaImage::new(1, 1)
+        .save_with_format(folder.join(BLACK_FILE), image::ImageFormat::Png)
+        .map_err(std::io::Error::other)
+}
+
+/// The image pass a texture channel reads, its file copied into
+/// `staging/textures/`; a texture found nowhere reads black (`None`), named
+/// in `warnings`, as the site shows one that has not loaded. A channel with
+/// `vflip: false` reads an image pass of its own, upside down.
+fn texture_input(
+    file: &Path,
+    input: &SiteInput,
+    place: &str,
+    staging: &Path,
+    textures: &mut BTreeMap<(String, bool), String>,
+    warnings: &mut Vec<String>,
+) -> Result<Option<String>, JobError> {
+    let name = input.source.rsplit('/').next().unwrap_or_default().to_string();
+    let prefix_ok =
+        input.source.strip_suffix(name.as_str()).is_some_and(|prefix| prefix.is_empty() || prefix == "/media/a/");
+    if name.is_empty() || name.contains(['\\', '\0']) || name == ".." || name.starts_with('.') || !prefix_ok {
+        return Err(refused(
+            file,
+            format!("{place} names the texture {:?}: only /media/a/FILE is taken", input.source),
+        ));
+    }
+    let upside_down = input.sampler["vflip"].as_str() == Some("false");
+    let stem: String = name.split('.').next().unwrap_or("image").chars().take(12).collect();
+    let pass = if upside_down { format!("texture_{stem}_upside_down") } else { format!("texture_{stem}") };
+    if let Some(pass) = textures.get(&(name.clone(), upside_down)) {
+        return Ok(Some(pass.clone()));
+    }
+    let folder = file.parent().unwrap_or(Path::new("."));
+    let found = [folder.join(&name), folder.join("textures").join(&name), folder.join("media/a").join(&name)]
+        .into_iter()
+        .find(|candidate| candidate.is_file());
+    let Some(found) = found else {
+        warnings.push(format!(
+            "{place}: the texture {name} is neither beside the JSON nor in textures/ or media/a/ there: it reads black (0, 0, 0, 0); put the file at textures/{name} in the imported folder and bind it as an image pass"
+        ));
+        return Ok(None);
+    };
+    std::fs::create_dir_all(staging.join("textures")).map_err(|error| refused(file, error.to_string()))?;
+    std::fs::copy(&found, staging.join("textures").join(&name)).map_err(|error| refused(&found, error.to_string()))?;
+    textures.insert((name, upside_down), pass.clone());
+    Ok(Some(pass))
+}
+
+/// The channel's sampler as the site sets it (filter nearest, linear or
+/// mipmap, wrap clamp or repeat; `vflip` is the image pass's, in
+/// `texture_input`), and a warning where shaderlab reads it otherwise: the
+/// site makes a buffer's mip levels every frame, shaderlab's buffers have
+/// level 0 alone, read linear.
+fn site_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) -> InputSampler {
+    let setting = |key: &str| input.sampler[key].as_str().map(str::to_string);
+    let filter = match setting("filter").as_deref() {
+        Some("nearest") => SamplerFilter::Nearest,
+        Some("mipmap") if input.kind == "texture" => SamplerFilter::Mipmap,
+        Some("mipmap") => {
+            warnings.push(format!(
+                "{place}: the JSON's filter mipmap on a buffer is not kept (read linear from its one level)"
+            ));
+            SamplerFilter::Linear
+        }
+        _ => SamplerFilter::Linear,
+    };
+    let wrap = if setting("wrap").as_deref() == Some("repeat") { SamplerWrap::Repeat } else { SamplerWrap::Clamp };
+    InputSampler { filter, wrap }
+}

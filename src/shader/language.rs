@@ -1,0 +1,82 @@
+//! What a shader file is written in, decided once where the file enters:
+//! the pass kind that names it in a preset (`shadertoy:` is Shadertoy's
+//! convention whatever the text says), else its extension. Composing,
+//! parsing and validating read `ShaderSource::language` and never look at
+//! the extension or the text again to ask. (Within GLSL, `#version` picks
+//! 1.10/1.20 or 4.50 — GLSL's own rule — and the extension its stage.)
+
+use super::glsl::glsl_stage;
+use super::preprocess::preprocess;
+
+/// A shader file's language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Language {
+    /// WGSL, shaderlab's own (`.wgsl`).
+    Wgsl,
+    /// GLSL 4.50, or 1.10/1.20 by its `#version` (`.frag`, `.vert`, `.comp`, `.glsl`).
+    Glsl,
+    /// A Shadertoy pass: GLSL ES defining `mainImage`, wrapped in the site's
+    /// uniforms as its pass says.
+    Shadertoy(Shadertoy),
+}
+
+/// How a Shadertoy pass is wrapped: what its preset says beyond its file.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Shadertoy {
+    /// Its colour is the site's canvas colour, sRGB-encoded (the Image
+    /// pass's `srgb_colour`): composed to store it decoded to linear.
+    pub srgb_colour: bool,
+    /// How its code samples each channel `iChannel0..3`.
+    pub channels: [ChannelDimension; 4],
+}
+
+/// How a Shadertoy pass's code samples a channel: the site's texture,
+/// cubemap and volume inputs (`sampler2D`, `samplerCube`, `sampler3D`).
+/// shaderlab's passes are 2D, so a cubemap or volume channel reads black
+/// (0, 0, 0, 0), as the site's does before it has loaded
+/// (`shadertoy_stand_ins.rs`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum ChannelDimension {
+    #[default]
+    D2,
+    Cube,
+    D3,
+}
+
+impl Language {
+    /// A file's language by its name, where nothing else says: GLSL for
+    /// GLSL's extensions, WGSL otherwise.
+    pub fn of_file(name: &str) -> Self {
+        if glsl_stage(name).is_some() { Language::Glsl } else { Language::Wgsl }
+    }
+
+    /// The language of a file named on the command line, with no preset to
+    /// say: a `.glsl` file that defines `mainImage` (after its macros
+    /// expand) is a Shadertoy pass, as `import` and the site take it.
+    pub fn of_lone_file(name: &str, text: &str) -> Self {
+        let defines_main_image =
+            || preprocess(text).is_ok_and(|tokens| tokens.iter().any(|token| token.text == "mainImage"));
+        match Self::of_file(name) {
+            Language::Glsl if name.ends_with(".glsl") && defines_main_image() => {
+                Language::Shadertoy(Shadertoy::default())
+            }
+            language => language,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_lone_file_is_shadertoy_when_its_macros_define_main_image() {
+        assert_eq!(Language::of_file("a/b.wgsl"), Language::Wgsl);
+        assert_eq!(Language::of_file("b.frag"), Language::Glsl);
+        let by_macro = "#define Main void mainImage(out vec4 Q, in vec2 U)\nMain { Q = vec4(U, 0.0, 1.0); }\n";
+        assert_eq!(Language::of_lone_file("x.glsl", by_macro), Language::Shadertoy(Shadertoy::default()));
+        assert_eq!(Language::of_lone_file("x.frag", by_macro), Language::Glsl, "only a .glsl can be the site's");
+        let in_a_comment = "// mainImage is not here\nvoid main() {}\n";
+        assert_eq!(Language::of_lone_file("x.glsl", in_a_comment), Language::Glsl);
+    }
+}
