@@ -4,11 +4,13 @@
 //! move) and is tested below; the list is the one the README documents:
 //! - `const in` on a parameter (naga: "Expected Void, Struct or a type,
 //!   found In") becomes `in`, padded to the same width;
-//! - a compound assignment to a swizzle, `p.xz *= m;` (naga: "Can't lookup
-//!   field on this type"), becomes `p.xz = p.xz * (m);`;
+//! - a compound assignment to a swizzle, `p.xz *= m;` or `a[i].xy += d;`
+//!   (naga: "Can't lookup field on this type"), becomes `p.xz = p.xz * (m);`;
 //! - a declaration whose declarator is an array followed by others,
 //!   `vec3 a[2], b;` (naga gives `b`, and every later one, `a`'s array
-//!   type), is split after the array: `vec3 a[2]; vec3 b;`;
+//!   type), is split after the array: `vec3 a[2]; vec3 b;`; so is one of
+//!   an unsized array type, `float[] a = …, b = …;`, each sized from its
+//!   own initialiser (naga: "Initializer doesn't match the variable type");
 //! - an array declared without a size and sized by its initializer,
 //!   `float[] w = float[4](…)` or `float w[] = float[](1., 2.)` (naga: a
 //!   runtime-sized array, "Type flags … do not meet the required"), gets
@@ -52,7 +54,9 @@ pub const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared sl_sha
 /// `text` with every rewrite of this module's list but the sampler
 /// parameters', which need every file of the pass at once.
 pub fn rewrite_for_naga(text: &str) -> String {
-    let text = name_anonymous_structs(&split_array_declarations(&size_unsized_arrays(&one_argument_mat2(text))));
+    // Split first, so that each declarator of an unsized array type is sized from its own initialiser.
+    let text = size_unsized_arrays(&split_array_declarations(&one_argument_mat2(text)));
+    let text = name_anonymous_structs(&text);
     let text = unreachable_after_return(&text);
     swizzle_compound_assignments(&text.replace("const in ", "      in "))
 }
@@ -213,13 +217,15 @@ fn split_array_declarations(text: &str) -> String {
     let code = code_of(text);
     let mut edits = Vec::new();
     for declaration in declarations(&code) {
-        if declaration.type_is_array {
+        // `float[] a = …, b = …;` sizes each from its own initialiser: one declaration each.
+        let unsized_type = declaration.type_is_array && code[declaration.head.clone()].replace(' ', "").ends_with("[]");
+        if declaration.type_is_array && !unsized_type {
             continue;
         }
         let parts = declarators(&code, &declaration);
         for pair in parts.windows(2) {
             let name = code[pair[0].clone()].split('=').next().unwrap_or_default();
-            if name.contains('[') {
+            if name.contains('[') || unsized_type {
                 let comma = pair[0].end + code[pair[0].end..pair[1].start].find(',').unwrap_or(0);
                 edits.push((comma..comma + 1, format!("; {}", &text[declaration.head.clone()])));
             }
@@ -378,6 +384,11 @@ mod tests {
             "vec3 a[2]; vec3 b, c;\nconst float[3] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[2] = float[](1., 2.); float m = 1.;\n    mat2 r = sl_mat2(1.), s[2]; // t[2], u\n}\n"
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
+        let several = "float[]\n    a = float[](1., 2.),\n    b = float[](3., 4., 5.);\n";
+        assert_eq!(
+            rewrite_for_naga(several),
+            "float[2]\n    a = float[](1., 2.); float[3]\n    b = float[](3., 4., 5.);\n"
+        );
         let structs = "struct P { vec3 at; };\nconst P points[] = P[](P(vec3(0)), P(vec3(1)));\nP a[2], b;\n";
         assert_eq!(
             rewrite_for_naga(structs),

@@ -1,11 +1,12 @@
-//! The sample of shaders people published on shadertoy.com in
-//! `../shared/shadertoy/json/` (the site's own JSON; read where present,
-//! skipped with a line where not): each imported (the stock textures found
-//! in `textures/` beside a copy of the JSON, as the import looks for them)
-//! and rendered, small (64×36 at t = 1 s, multipass sets over three frames:
-//! what this test wants is that nothing crashes, not the pictures). No
-//! process may crash; a panic inside naga is counted as a refusal. The
-//! counts and the most common first errors are printed.
+//! The shaders people published on shadertoy.com in `../shared/shadertoy/`:
+//! the sample in `json/` and the wider set in `more/json/` (the site's own
+//! JSON; read where present, skipped with a line where not): each imported
+//! (the stock textures found in `textures/` beside a copy of the JSON, as
+//! the import looks for them) and rendered, small (64×36 at t = 1 s,
+//! multipass sets over three frames: what this test wants is that nothing
+//! crashes, not the pictures). No process may crash; a panic inside naga is
+//! counted as a refusal. The counts and the most common first errors are
+//! printed.
 
 use crate::common;
 
@@ -13,9 +14,23 @@ use std::collections::BTreeMap;
 
 #[test]
 fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
-    let sample = common::project("../shared/shadertoy");
+    // 38 of 40 rendered on 2026-12-17, 39 on 2026-12-23 (the music input reads black); naga's std140 `mat2` in a
+    // struct stops the last.
+    corpus("the shared Shadertoy sample", "../shared/shadertoy", 39);
+}
+
+#[test]
+fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
+    // 72 of 76 on 2026-12-23 (13 at 320×180 before this wave's degrading and rewrites).
+    corpus("the wider Shadertoy set", "../shared/shadertoy/more", 71);
+}
+
+/// Imports and renders every JSON of `folder/json`, requiring no crash and
+/// at least `at_least` rendered.
+fn corpus(label: &str, folder: &str, at_least: usize) {
+    let sample = common::project(folder);
     let Ok(entries) = std::fs::read_dir(sample.join("json")) else {
-        return common::skipped("the_shared_shadertoy_sample", "../shared/shadertoy/json");
+        return common::skipped(label, &format!("{folder}/json"));
     };
     let mut files: Vec<_> = entries.map(|e| e.expect("entry").path()).collect();
     files.sort();
@@ -66,7 +81,7 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
         if ok { rendered += 1 } else { failed(&stderr) }
     }
     println!(
-        "shadertoy sample: {} shaders, {imported} imported, {compiled} compiled, {rendered} rendered, {naga_panics} naga panics caught",
+        "{label}: {} shaders, {imported} imported, {compiled} compiled, {rendered} rendered, {naga_panics} naga panics caught",
         files.len()
     );
     let mut common_errors: Vec<(&String, &usize)> = first_errors.iter().collect();
@@ -75,6 +90,5 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
         println!("  {count} × {message}");
     }
     assert!(crashed.is_empty(), "crashed: {crashed:#?}");
-    // 38 render today (2026-12-17): a music input and naga's std140 `mat2` in a struct stop the rest.
-    assert!(rendered >= 38, "only {rendered} of {} rendered", files.len());
+    assert!(rendered >= at_least, "only {rendered} of {} rendered", files.len());
 }
