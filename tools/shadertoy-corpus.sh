@@ -7,15 +7,19 @@
 # numpy, pillow; wgpu-shadertoy with wgpu 0.23.0 and glfw, its pinned peer — left
 # out, and said so in the report, where it cannot be installed).
 #
-# Usage: tools/shadertoy-corpus.sh [-o REPORT.md]   (default figures/shadertoy-corpus.md)
+# Usage: tools/shadertoy-corpus.sh [-o REPORT.md] [sample] [more]
+#   (default figures/shadertoy-corpus.md, both sets; the report is rewritten after
+#   each shader, so a run cut short leaves what it measured)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 report="figures/shadertoy-corpus.md"
+sets=()
 while (($#)); do
     case "$1" in
         -o) report="$2"; shift ;;
-        *) echo "usage: $0 [-o REPORT.md]" >&2; exit 2 ;;
+        sample|more) sets+=("$1") ;;
+        *) echo "usage: $0 [-o REPORT.md] [sample] [more]" >&2; exit 2 ;;
     esac
     shift
 done
@@ -39,4 +43,4 @@ fi
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 cargo build --release --quiet --bin shaderlab
 mkdir -p "$(dirname "$report")"
-"$venv/bin/python" tools/shadertoy_corpus.py target/release/shaderlab "$sample" target/shadertoy-corpus "$report"
+"$venv/bin/python" tools/shadertoy_corpus.py target/release/shaderlab "$sample" target/shadertoy-corpus "$report" "${sets[@]}"

@@ -1,13 +1,16 @@
-"""The Shadertoy corpus measured: each single-pass shader of the sample in
-../shared/shadertoy/json/ rendered by shaderlab (imported from the site's
-JSON), by OpenGL (Mesa's llvmpipe through moderngl on EGL: a reference that
-shares none of shaderlab's code path) and by pygfx's wgpu-shadertoy where it
-is installed, at 320x180, iTime = 1 s, iFrame = 60, iMouse = 0 and a fixed
-date; each render compared with OpenGL's by FLIP (`shaderlab diff`), and
-frames per second at 1280x720. Run by tools/shadertoy-corpus.sh, which
+"""The Shadertoy corpus measured: every shader of the sample in
+../shared/shadertoy/json/ and of more/json/, single-pass and multipass,
+rendered by shaderlab (imported from the site's JSON), by OpenGL (Mesa's
+llvmpipe through moderngl on EGL: a reference that shares none of
+shaderlab's code path; multipass sets frame by frame as the site runs them)
+and, for single passes, by pygfx's wgpu-shadertoy where it is installed, at
+320x180, frames 0..60 ending at iTime = 1 s, iMouse = 0 and a fixed date;
+each render compared with OpenGL's by FLIP (`shaderlab diff`), and frames
+per second of single passes at 1280x720. Run by tools/shadertoy-corpus.sh, which
 installs what it needs; writes a Markdown report.
 
-Usage: python3 shadertoy_corpus.py SHADERLAB SAMPLE_DIR WORK_DIR REPORT.md
+Usage: python3 shadertoy_corpus.py SHADERLAB SAMPLE_DIR WORK_DIR REPORT.md [sample] [more]
+(both sets unless named).
 """
 
 import json
@@ -123,6 +126,105 @@ def render_gl(ctx, code, channels, size, out=None, frames=1):
     return None, seconds
 
 
+def gl_prelude(kinds):
+    """The site's uniforms, each channel declared as the type its input is."""
+    declared = {"cubemap": "samplerCube", "volume": "sampler3D"}
+    prelude = GL_PRELUDE
+    for k in range(4):
+        prelude = prelude.replace(f"uniform sampler2D iChannel{k};", f"uniform {declared.get(kinds.get(k), 'sampler2D')} iChannel{k};")
+    return prelude
+
+
+def black(ctx, kind):
+    """What the site's channel reads before its data loads: (0, 0, 0, 0)."""
+    if kind == "cubemap":
+        return ctx.texture_cube((1, 1), 4, bytes(4 * 6))
+    if kind == "volume":
+        return ctx.texture3d((1, 1, 1), 4, bytes(4))
+    return ctx.texture((1, 1), 4, bytes(4))
+
+
+def render_gl_passes(ctx, passes, common, work, size, out):
+    """OpenGL's render of a set of the site's passes, Buffers A-D then the
+    Image pass, frames 0..FRAME at iTime = frame / 60 as the site runs
+    them, each buffer an RGBA32F texture read as this frame left it when its
+    writer ran earlier, else as the last frame did; a channel with nothing
+    to read (unbound, a missing file, a stream) reads black. The first error
+    line, or None."""
+    buffers = sorted((p for p in passes if p["type"] == "buffer"), key=lambda p: p["name"])
+    image = [p for p in passes if p["type"] == "image"][:1]
+    order = buffers + image
+    writers = {}
+    for at, p in enumerate(order):
+        for output in p.get("outputs", [])[:1]:
+            writers[str(output["id"])] = at
+    programs, channels = [], []
+    for p in order:
+        kinds = {int(i["channel"]): (i.get("ctype") or i.get("type")) for i in p.get("inputs", [])}
+        code = (common + "\n" if common else "") + p["code"]
+        try:
+            programs.append(ctx.program(vertex_shader=VERTEX, fragment_shader=gl_prelude(kinds) + code + GL_MAIN))
+        except Exception as error:
+            lines = [line for line in str(error).splitlines() if "error" in line.lower()]
+            return (lines[0] if lines else str(error).splitlines()[-1])[:120]
+        channels.append(p.get("inputs", []))
+    targets = [[ctx.texture(size, 4, dtype="f4") for _ in range(2)] for _ in order]
+    for pair in targets:
+        for tex in pair:
+            tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            tex.repeat_x = tex.repeat_y = False
+            ctx.framebuffer(color_attachments=[tex]).clear(0.0, 0.0, 0.0, 0.0)
+    files = {}
+    blacks = {}
+    raw = None
+    # A single pass reads no frame before its own: only the last is drawn.
+    for frame in range(FRAME + 1) if buffers else [FRAME]:
+        now = frame % 2
+        for at, (program, inputs) in enumerate(zip(programs, channels)):
+            values = {
+                "iResolution": (float(size[0]), float(size[1]), 1.0), "iTime": frame / 60.0, "iTimeDelta": 1 / 60,
+                "iFrameRate": 60.0, "iFrame": frame, "iMouse": (0.0, 0.0, 0.0, 0.0), "iDate": DATE,
+                "iSampleRate": 44100.0,
+            }
+            for name, value in values.items():
+                if name in program:
+                    program[name].value = value
+            resolutions = [(0.0, 0.0, 0.0)] * 4
+            for unit, channel in enumerate(inputs):
+                k, kind = int(channel["channel"]), channel.get("ctype") or channel.get("type")
+                sampler = channel.get("sampler", {})
+                tex = None
+                if kind == "buffer" and str(channel.get("id")) in writers:
+                    writer = writers[str(channel["id"])]
+                    tex = targets[writer][now if writer < at else 1 - now]
+                    nearest = sampler.get("filter") == "nearest"
+                    tex.filter = (moderngl.NEAREST, moderngl.NEAREST) if nearest else (moderngl.LINEAR, moderngl.LINEAR)
+                    tex.repeat_x = tex.repeat_y = sampler.get("wrap") == "repeat"
+                elif kind == "texture":
+                    path = work / "textures" / Path(channel.get("src") or channel.get("filepath", "")).name
+                    if path.is_file():
+                        key = (path, json.dumps(sampler, sort_keys=True))
+                        if key not in files:
+                            files[key] = gl_texture(ctx, path, sampler)
+                        tex = files[key]
+                if tex is None:
+                    tex = blacks.setdefault(kind, black(ctx, kind))
+                tex.use(location=unit)
+                if f"iChannel{k}" in program:
+                    program[f"iChannel{k}"].value = unit
+                resolutions[k] = (float(tex.width), float(tex.height), 1.0) if hasattr(tex, "width") else (1.0, 1.0, 1.0)
+            if "iChannelResolution" in program:
+                uniform = program["iChannelResolution"]
+                uniform.value = resolutions[: uniform.array_length] if uniform.array_length > 1 else resolutions[0]
+            framebuffer = ctx.framebuffer(color_attachments=[targets[at][now]])
+            framebuffer.use()
+            ctx.vertex_array(program, []).render(moderngl.TRIANGLES, vertices=3)
+            if at == len(order) - 1 and frame == FRAME:
+                raw = np.frombuffer(targets[at][now].read(), dtype=np.float32).reshape(size[1], size[0], 4)
+    canvas_png(raw, out)
+    return None
+
+
 def run(command, timeout=300):
     try:
         return subprocess.run(command, capture_output=True, text=True, timeout=timeout)
@@ -163,33 +265,25 @@ def peer_available():
     return done is not None and done.returncode == 0
 
 
-def main():
-    shaderlab, sample, work, report = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3]), Path(sys.argv[4])
-    work.mkdir(parents=True, exist_ok=True)
-    ctx = moderngl.create_standalone_context(backend="egl", require=330)
-    gl_renderer = ctx.info["GL_RENDERER"]
-    peer = peer_available()
-    if (sample / "textures").is_dir():
-        shutil.copytree(sample / "textures", work / "textures", dirs_exist_ok=True)
-    rows, totals = [], {"shaders": 0, "gl": 0, "ours": 0, "ours_match": 0, "peer": 0, "peer_match": 0, "panics": 0}
-    for source in sorted((sample / "json").glob("*.json")):
+def measure_set(shaderlab, ctx, peer, json_dir, work, totals, rows, progress):
+    """Every shader of `json_dir` through OpenGL, shaderlab and (single-pass)
+    wgpu-shadertoy; `progress()` after each, so a run cut short leaves its report."""
+    if (json_dir.parent / "textures").is_dir():
+        shutil.copytree(json_dir.parent / "textures", work / "textures", dirs_exist_ok=True)
+    for source in sorted(json_dir.glob("*.json")):
         shader = json.loads(source.read_text())
         shader = shader.get("Shader", shader)
         passes = shader["renderpass"]
-        if [p["type"] for p in passes] != ["image"]:
-            continue  # the single-pass shaders: OpenGL's harness runs one pass
+        single = [p["type"] for p in passes] == ["image"]
         name = source.stem
         totals["shaders"] += 1
-        code = passes[0]["code"]
-        channels, unusable = {}, None
-        for channel in passes[0]["inputs"]:
-            kind = channel.get("ctype") or channel.get("type")
-            texture = work / "textures" / Path(channel.get("src") or channel.get("filepath", "")).name
-            if kind != "texture" or not texture.is_file():
-                unusable = f"a {kind} input the harness does not give"
-            channels[f"iChannel{channel['channel']}"] = (texture, channel.get("sampler", {}))
+        totals["multipass"] += not single
+        common = next((p["code"] for p in passes if p["type"] == "common"), None)
         gl_png = work / f"{name}.opengl.png"
-        gl_error, _ = (unusable, None) if unusable else render_gl(ctx, code, channels, SIZE, gl_png)
+        try:
+            gl_error = render_gl_passes(ctx, passes, common, work, SIZE, gl_png)
+        except Exception as error:  # the harness's own limits (a uniform it cannot set) are the reference's failure
+            gl_error = f"harness: {error}"[:120]
         totals["gl"] += gl_error is None
         shutil.copy(source, work / f"{name}.json")
         folder = work / name
@@ -201,35 +295,67 @@ def main():
         if imported is None or imported.returncode != 0:
             ours_error = "import: " + (imported.stderr.strip().splitlines()[-1] if imported else "timed out")
         else:
+            totals["imported"] += 1
+            totals["warned"] += "warning:" in imported.stderr
             size = f"{SIZE[0]}x{SIZE[1]}"
-            done = run([shaderlab, "render", str(folder / "preset.ron"), "-o", str(ours_png), "--size", size] + clock)
+            done = run([shaderlab, "render", str(folder / "preset.ron"), "-o", str(ours_png), "--size", size] + clock,
+                       timeout=900)
             if done is None or done.returncode != 0:
                 lines = done.stderr.strip().splitlines() if done else ["timed out"]
                 ours_error = lines[0] if lines else "failed"
-                totals["panics"] += "panicked" in (done.stderr if done else "")
+                totals["panics"] += "panicked" in (done.stderr if done else "") or (done is not None and done.returncode < 0)
         ours_flip = flip(shaderlab, ours_png, gl_png) if ours_error is None and gl_error is None else None
         totals["ours"] += ours_error is None
+        totals["ours_both"] += ours_error is None and gl_error is None
         totals["ours_match"] += ours_flip is not None and ours_flip <= MATCH
-        ours_fps = None
-        if ours_error is None:
+        ours_fps, gl_seconds = None, None
+        if single and ours_error is None:
             done = run([shaderlab, "render", str(folder / "preset.ron"), "-o", str(work / f"{name}.720p.png"),
                         "--size", f"{FPS_SIZE[0]}x{FPS_SIZE[1]}", "--json"] + clock)
             if done is not None and done.returncode == 0:
                 ms = sum(p.get("ms") or 0.0 for p in json.loads(done.stdout)["passes"])
                 ours_fps = 1000.0 / ms if ms > 0 else None
-        _, gl_seconds = render_gl(ctx, code, channels, FPS_SIZE, frames=3) if gl_error is None else (None, None)
-        peer_error, peer_flip = "not installed", None
-        if peer:
+        if single and gl_error is None:
+            inputs = {f"iChannel{c['channel']}": (work / "textures" / Path(c.get("src") or c.get("filepath", "")).name,
+                                                  c.get("sampler", {})) for c in passes[0]["inputs"]
+                      if (c.get("ctype") or c.get("type")) == "texture"}
+            if all(texture.is_file() for texture, _ in inputs.values()):
+                _, gl_seconds = render_gl(ctx, passes[0]["code"], inputs, FPS_SIZE, frames=3)
+        peer_error, peer_flip = ("not installed" if not peer else "multipass: not run"), None
+        if peer and single:
             peer_png = work / f"{name}.wgpu-shadertoy.png"
-            peer_error = peer_render(code, peer_png, SIZE)
+            peer_error = peer_render(passes[0]["code"], peer_png, SIZE)
             if peer_error is None and gl_error is None:
                 peer_flip = flip(shaderlab, peer_png, gl_png)
             totals["peer"] += peer_error is None
             totals["peer_match"] += peer_flip is not None and peer_flip <= MATCH
-        rows.append((name, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip))
+        rows.append((name, "multipass" if not single else "single", gl_error, gl_seconds, ours_error, ours_flip,
+                     ours_fps, peer_error, peer_flip))
         print(name, "gl:", gl_error or "ok", "| shaderlab:", ours_error or f"FLIP {ours_flip}", "| peer:",
               peer_error or f"FLIP {peer_flip}", flush=True)
-    write_report(report, gl_renderer, peer, totals, rows)
+        progress()
+
+
+def main():
+    shaderlab, sample, work, report = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3]), Path(sys.argv[4])
+    work.mkdir(parents=True, exist_ok=True)
+    ctx = moderngl.create_standalone_context(backend="egl", require=330)
+    gl_renderer = ctx.info["GL_RENDERER"]
+    peer = peer_available()
+    sets = []
+    chosen = sys.argv[5:] or ["sample", "more"]
+    for label, json_dir in [("the sample", sample / "json"), ("more/", sample / "more" / "json")]:
+        if not json_dir.is_dir() or label.strip("/").split()[-1] not in chosen:
+            continue
+        totals = {key: 0 for key in ["shaders", "multipass", "gl", "imported", "warned", "ours", "ours_both",
+                                      "ours_match", "peer", "peer_match", "panics"]}
+        rows = []
+        set_work = work / label.strip("/").replace(" ", "_")
+        set_work.mkdir(parents=True, exist_ok=True)
+        sets.append((label, totals, rows))
+        measure_set(shaderlab, ctx, peer, json_dir, set_work, totals, rows,
+                    lambda: write_report(report, gl_renderer, peer, sets))
+    write_report(report, gl_renderer, peer, sets)
 
 
 def short(error):
@@ -246,32 +372,42 @@ def cell(error, value, fmt):
     return fmt.format(value) if value is not None else "–"
 
 
-def write_report(report, gl_renderer, peer, totals, rows):
+def write_report(report, gl_renderer, peer, sets):
     lines = [
         "# The Shadertoy corpus against OpenGL",
         "",
-        f"`tools/shadertoy-corpus.sh`: the single-pass shaders of `../shared/shadertoy/json/` at {SIZE[0]}x{SIZE[1]},"
-        f" iTime = {TIME} s, iFrame = {FRAME}, iMouse = 0; reference: OpenGL on `{gl_renderer}` (moderngl, EGL);"
-        f" matched: FLIP <= {MATCH} against it; frames per second at {FPS_SIZE[0]}x{FPS_SIZE[1]} (shaderlab: GPU"
-        " time of its passes; OpenGL: wall time of a draw and read-back).",
+        f"`tools/shadertoy-corpus.sh`: every shader of `../shared/shadertoy/json/` and `more/json/` at {SIZE[0]}x{SIZE[1]},"
+        f" frames 0 to {FRAME} at iTime = frame / 60 (the last at {TIME} s), iMouse = 0, as the site runs them;"
+        f" reference: OpenGL on `{gl_renderer}` (moderngl, EGL), multipass sets frame by frame with RGBA32F buffers,"
+        " a channel with nothing to read black as on the site; matched: FLIP <= "
+        f"{MATCH} against it; frames per second of single-pass shaders at {FPS_SIZE[0]}x{FPS_SIZE[1]} (shaderlab: GPU"
+        " time of its passes; OpenGL: wall time of a draw and read-back). wgpu-shadertoy runs single passes only.",
         "",
-        "| | shaders | rendered | matched OpenGL | panics |",
-        "|---|---|---|---|---|",
-        f"| OpenGL | {totals['shaders']} | {totals['gl']} | (the reference) | – |",
-        f"| shaderlab | {totals['shaders']} | {totals['ours']} | {totals['ours_match']} | {totals['panics']} |",
-        f"| wgpu-shadertoy | {totals['shaders']} | {totals['peer'] if peer else 'not installed'} |"
-        f" {totals['peer_match'] if peer else '–'} | – |",
-        "",
-        "| shader | OpenGL | OpenGL fps | shaderlab FLIP | shaderlab fps | wgpu-shadertoy FLIP |",
-        "|---|---|---|---|---|---|",
+        "| set | shaders (multipass) | OpenGL renders | imported (with a warning) | shaderlab renders |"
+        " of OpenGL's, matched | panics | wgpu-shadertoy renders / matched |",
+        "|---|---|---|---|---|---|---|---|",
     ]
-    for name, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip in rows:
-        gl_fps = 1.0 / gl_seconds if gl_seconds else None
+    for label, t, _ in sets:
+        peer_cell = f"{t['peer']} / {t['peer_match']}" if peer else "not installed"
         lines.append(
-            f"| {name} | {cell(gl_error, 'ok', '{}')} | {cell(None, gl_fps, '{:.1f}')} |"
-            f" {cell(ours_error, ours_flip, '{:.3f}')} | {cell(None, ours_fps, '{:.1f}')} |"
-            f" {cell(peer_error, peer_flip, '{:.3f}')} |"
+            f"| {label} | {t['shaders']} ({t['multipass']}) | {t['gl']} | {t['imported']} ({t['warned']}) |"
+            f" {t['ours']} | {t['ours_match']} of {t['ours_both']} | {t['panics']} | {peer_cell} |"
         )
+    for label, _, rows in sets:
+        lines += [
+            "",
+            f"## {label}",
+            "",
+            "| shader | passes | OpenGL | OpenGL fps | shaderlab FLIP | shaderlab fps | wgpu-shadertoy FLIP |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for name, kind, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip in rows:
+            gl_fps = 1.0 / gl_seconds if gl_seconds else None
+            lines.append(
+                f"| {name} | {kind} | {cell(gl_error, 'ok', '{}')} | {cell(None, gl_fps, '{:.1f}')} |"
+                f" {cell(ours_error, ours_flip, '{:.3f}')} | {cell(None, ours_fps, '{:.1f}')} |"
+                f" {cell(peer_error, peer_flip, '{:.3f}')} |"
+            )
     Path(report).write_text("\n".join(lines) + "\n")
     print(f"wrote {report}")
 

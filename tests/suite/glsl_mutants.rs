@@ -38,7 +38,7 @@ fn bundled() -> Vec<(PathBuf, PassInterface, Option<PathBuf>)> {
 /// About `count` mutants of `text`, spread over it, and each comma of a
 /// `layout(…)` qualifier turned into an index (the mutation that first
 /// found naga's frontend panicking).
-fn mutants(text: &str, count: usize) -> Vec<(usize, String)> {
+pub fn mutants(text: &str, count: usize) -> Vec<(usize, String)> {
     let layout_commas = text.match_indices("layout(").flat_map(|(start, _)| {
         let end = text[start..].find(')').map_or(start, |close| start + close);
         text[start..end].match_indices(',').map(move |(at, _)| start + at)

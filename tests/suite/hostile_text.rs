@@ -2,7 +2,9 @@
 //! nested `if` blocks, a macro that doubles itself 39 times. Each, in a
 //! Shadertoy pass, a GLSL filter and (where the language has it) a WGSL
 //! filter, is one `error:` naming the file, the line and the limit, from
-//! `check` and from `render` — never an abort (a stack overflow) or a hang.
+//! `check` and from `render` (and, for the Shadertoy passes, from a render
+//! of what `import` made of the file) — never an abort (a stack overflow)
+//! or a hang.
 //! A watchdog kills a command that runs past `WATCHDOG`; the time each took
 //! is printed (the goal is under 5 s on an idle machine, `docs/limits.md`).
 
@@ -115,7 +117,22 @@ fn deep_nesting_and_a_macro_bomb_are_one_error_at_their_line_in_check_and_render
         check.arg("check").arg(&preset);
         let mut render = common::binary();
         render.arg("render").arg(&preset).arg("-o").arg(dir.path().join(format!("{file}.png")));
-        for (command_name, command) in [("check", check), ("render", render)] {
+        // Each command, and the file its error must name.
+        let mut commands = vec![("check", check, file), ("render", render, file)];
+        if file.ends_with(".glsl") {
+            // Import takes the text as it is (its channels counted by the bounded preprocessor); the render refuses it.
+            let folder = dir.path().join(format!("{file}.imported"));
+            let imported = bounded({
+                let mut import = common::binary();
+                import.arg("import").arg(dir.path().join(file)).arg("-o").arg(&folder);
+                import
+            });
+            assert!(imported.is_some_and(|(output, _)| output.status.success()), "{file}: import");
+            let mut render = common::binary();
+            render.arg("render").arg(folder.join("preset.ron")).arg("-o").arg(dir.path().join(format!("{file}.i.png")));
+            commands.push(("render of the import", render, "image.glsl"));
+        }
+        for (command_name, command, file) in commands {
             let Some((output, elapsed)) = bounded(command) else {
                 failures.push(format!("{command_name} {file}: still running after {WATCHDOG:?}"));
                 continue;

@@ -15,7 +15,7 @@ use shaderlab::shader::{Language, ShaderSource, Shadertoy, TextFigures, text_fig
 const HEADROOM: usize = 4;
 
 /// Each Shadertoy pass of the site's JSONs in `folder`, with its Common code, as (name, source).
-fn site_passes(folder: &Path) -> Vec<(String, ShaderSource)> {
+pub fn site_passes(folder: &Path) -> Vec<(String, ShaderSource)> {
     let mut passes = Vec::new();
     let mut files: Vec<_> = std::fs::read_dir(folder).into_iter().flatten().flatten().map(|e| e.path()).collect();
     files.sort();

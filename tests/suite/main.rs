@@ -39,6 +39,7 @@ mod shadertoy_channels;
 mod shadertoy_corpus;
 mod shadertoy_degraded;
 mod shadertoy_editor;
+mod shadertoy_mutants;
 mod shadertoy_rewrites;
 mod shading_reference;
 mod specialisation;
