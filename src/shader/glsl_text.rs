@@ -46,6 +46,19 @@ pub(super) fn without_comments(text: &str) -> String {
     out
 }
 
+/// `code` (comments blanked) with the `#` of each directive line blanked,
+/// so the scanners below read what a `#define` expands to as code: a
+/// rewrite of texture reads or of `gl_FragCoord` reaches the reads a macro
+/// makes (`#define tex(a, b) textureLod(a, b, 0.)`).
+pub(super) fn with_macro_bodies(code: &str) -> String {
+    code.split_inclusive('\n')
+        .map(|line| match line.trim_start().strip_prefix('#') {
+            Some(_) => line.replacen('#', " ", 1),
+            None => line.to_string(),
+        })
+        .collect()
+}
+
 pub(super) fn is_ident(c: char) -> bool {
     c.is_ascii_alphanumeric() || c == '_'
 }

@@ -15,7 +15,9 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 
 use super::ChannelDimension;
-use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, matching_close, without_comments};
+use super::glsl_text::{
+    apply_edits, call_arguments, calls, identifiers, matching_close, with_macro_bodies, without_comments,
+};
 use super::tokens::tokens;
 
 /// The functions of a pass's files that take a `sampler2D`: for each name,
@@ -83,7 +85,9 @@ impl SamplerFunctions {
             .iter()
             .map(|p| (p.declaration.clone(), format!("texture2D {0}_sl_t, sampler {0}_sl_s", p.name)))
             .collect();
-        for (call, function, arguments) in calls(&code, |name| self.functions.contains_key(name)) {
+        // Calls in what a `#define` expands to pass channels too.
+        let with_macros = with_macro_bodies(&code);
+        for (call, function, arguments) in calls(&with_macros, |name| self.functions.contains_key(name)) {
             // A name passed is rewritten where it is a `sampler2D` parameter of the function the call is in:
             // an overload may take a `sampler3D` where this one takes a `sampler2D`.
             let in_scope = |name: &str| {

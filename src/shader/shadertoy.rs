@@ -18,7 +18,7 @@
 
 use std::fmt::Write as _;
 
-use super::glsl_text::{apply_edits, calls, identifiers, without_comments};
+use super::glsl_text::{apply_edits, calls, identifiers, with_macro_bodies, without_comments};
 use super::naga_rewrites::rewrite_for_naga;
 use super::preprocess::preprocess;
 use super::sampler_params::SamplerFunctions;
@@ -63,10 +63,10 @@ const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOff
 
 /// `text` with the coordinate of every texture read flipped (`sl_up`,
 /// `sl_up_texel`): every sampler a Shadertoy pass has is a channel, read
-/// through `iChannelN` or a function's `sampler2D` parameter. The lines
-/// stay as they are.
+/// through `iChannelN` or a function's `sampler2D` parameter, in code or in
+/// what a `#define` expands to. The lines stay as they are.
 pub fn flip_channel_reads(text: &str) -> String {
-    let code = without_comments(text);
+    let code = with_macro_bodies(&without_comments(text));
     let mut edits = Vec::new();
     for (_, name, arguments) in calls(&code, |name| SAMPLING.contains(&name)) {
         let [channel, coordinate, ..] = arguments.as_slice() else { continue };
@@ -87,7 +87,7 @@ pub fn flip_channel_reads(text: &str) -> String {
 pub const FRAG_COORD: &str = "FragCoord";
 
 fn frag_coord_y_up(text: &str) -> String {
-    let code = without_comments(text);
+    let code = with_macro_bodies(&without_comments(text));
     let edits = identifiers(&code)
         .into_iter()
         .filter(|&(_, name)| name == "gl_FragCoord")
@@ -237,6 +237,15 @@ impl ComposedShader {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn reads_and_frag_coord_in_a_macro_are_turned_over_too() {
+        let text = "#define tex(a, b) textureLod(a, b, 0.)\n#define FC gl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n";
+        assert_eq!(
+            frag_coord_y_up(&flip_channel_reads(text)),
+            "#define tex(a, b) textureLod(a, sl_up(b), 0.)\n#define FC sl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n"
+        );
+    }
 
     #[test]
     fn channel_reads_are_turned_over_and_lines_kept() {
