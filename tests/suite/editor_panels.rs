@@ -98,6 +98,19 @@ fn the_code_panel_shows_an_engine_module_read_only() {
     assert!(last.text.contains("read-only"), "{}", last.text);
 }
 
+/// Steps the editor past the code panel's debounce until its validation of
+/// the buffer, which runs on a thread of its own, has come back.
+fn validated(harness: &mut Harness<'_, EditorApp>) {
+    std::thread::sleep(Duration::from_millis(400));
+    harness.run_steps(1);
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while harness.state().code.is_validating() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+    harness.run_steps(1);
+}
+
 #[test]
 fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     use shaderlab::app::Tab;
@@ -122,8 +135,7 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     harness.run_steps(2);
     harness.event(egui::Event::Text("@@@ ".into()));
     harness.run_steps(1);
-    std::thread::sleep(Duration::from_millis(400));
-    harness.run_steps(2);
+    validated(&mut harness);
     let code = &harness.state().code;
     assert!(code.text.starts_with("@@@ "), "typed at the start: {:?}", &code.text[..20.min(code.text.len())]);
     assert_eq!(code.diagnostic.as_ref().and_then(|d| d.line), Some(1), "{:?}", code.diagnostic);
@@ -267,8 +279,7 @@ fn a_glsl_pass_in_the_code_panel_is_coloured_as_glsl_and_its_error_marked_at_its
     harness.run_steps(2);
     harness.event(egui::Event::Text("@ ".into()));
     harness.run_steps(1);
-    std::thread::sleep(Duration::from_millis(400));
-    harness.run_steps(2);
+    validated(&mut harness);
     let diagnostic = harness.state().code.diagnostic.clone().expect("the typed error is found");
     assert_eq!(diagnostic.line, Some(line as u32), "{diagnostic:?}");
     assert!(diagnostic.path.ends_with("bright.frag"), "{diagnostic:?}");
