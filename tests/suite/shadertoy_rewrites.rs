@@ -63,3 +63,77 @@ fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
     let figures = common::reference_report(&preset, "image", &[]);
     assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the rewritten IR against f64: {figures}");
 }
+
+/// The constructs real shaders of `more/` brought, each a term that is 1
+/// (or the channel's height, red and green; `gl_FragCoord`'s, alpha) where
+/// the rewrite keeps GLSL's meaning: a channel passed by an alias macro to
+/// a function that reads it in a `#define` of its body; a read and
+/// `gl_FragCoord` in a macro's body; an anonymous struct; a struct array
+/// and two arrays of one unsized type, sized from their initialisers; a
+/// variable named `buffer`; `normalize` of a float; a path that falls off a
+/// function's end (zero); a swizzle compounded into an array's element; code
+/// after a `return` (an `inout` swizzle among it).
+const REWRITTEN_TOO: &str = "#define ROCKS iChannel0
+#define tex(a, b) textureLod(a, b, 0.)
+#define FC gl_FragCoord
+struct { float k; } anonymous;
+struct Pair { float a; float b; };
+const Pair pairs[] = Pair[](Pair(0.25, 0.75), Pair(0.5, 0.5));
+float[] firsts = float[](1.0, 2.0), seconds = float[](3.0, 4.0, 5.0);
+float buffer = 0.5;
+float height(sampler2D t, vec2 uv) {
+    #define AT(q) texture(t, q).g
+    return AT(uv);
+}
+float sign_of(float x) {
+    if (x > 0.0) { return 1.0; } else if (x < 0.0) { return -1.0; }
+}
+void grow(inout vec2 v) { v *= 2.0; }
+vec3 after_return(vec3 p) {
+    return p;
+    grow(p.xy);
+    p.x += 1.0;
+}
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    anonymous.k = 0.25;
+    vec2 uv = fragCoord / iResolution.xy;
+    vec3 columns[2];
+    columns[0] = vec3(0.5);
+    columns[1] = vec3(0.25);
+    columns[1].xy *= 4.0;
+    float one = anonymous.k * 4.0 * (pairs[1].a + pairs[0].b - 0.25) * (seconds[2] - 4.0) * (firsts[1] - 1.0)
+        * buffer * 2.0 * normalize(0.3) * sign_of(0.5) * (1.0 - sign_of(0.0)) * columns[1].x
+        * after_return(vec3(1.0)).x;
+    fragColor = vec4(height(ROCKS, uv), tex(iChannel0, uv).g, one, FC.y / iResolution.y);
+}
+";
+
+#[test]
+fn what_more_of_the_sites_shaders_need_runs_as_glsl_means_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("rewritten.glsl"), REWRITTEN_TOO).expect("writes");
+    std::fs::write(dir.path().join("gradient.glsl"), GRADIENT).expect("writes");
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "r", size: (16, 32), passes: [
+            (name: "gradient", shadertoy: "gradient.glsl"),
+            (name: "image", shadertoy: "rewritten.glsl", inputs: ["gradient"])], output: "image")"#,
+    )
+    .expect("writes");
+    let out = dir.path().join("out.exr");
+    let output = common::binary().arg("render").arg(&preset).arg("-o").arg(&out).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let image = shaderlab::image_file::read_image(&out).expect("reads");
+    for row in 0..32 {
+        let height = (31 - row) as f32 / 32.0 + 0.5 / 32.0;
+        let [through_alias, through_macro, one, up] = image.texel(8, row);
+        assert!((through_alias - height).abs() < 1e-5, "the channel by an alias, row {row}: {through_alias}");
+        assert!((through_macro - height).abs() < 1e-5, "a read in a macro turned over, row {row}: {through_macro}");
+        assert!((up - height).abs() < 1e-5, "gl_FragCoord in a macro is y-up, row {row}: {up}");
+        assert!((one - 1.0).abs() < 1e-6, "every construct means what GLSL says, row {row}: {one}");
+    }
+    let figures = common::reference_report(&preset, "image", &[]);
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the rewritten IR against f64: {figures}");
+}
