@@ -5,7 +5,11 @@
 //! - `const in` on a parameter (naga: "Expected Void, Struct or a type,
 //!   found In") becomes `in`, padded to the same width;
 //! - a compound assignment to a swizzle, `p.xz *= m;` or `a[i].xy += d;`
-//!   (naga: "Can't lookup field on this type"), becomes `p.xz = p.xz * (m);`;
+//!   (naga: "Can't lookup field on this type"), becomes `p.xz = p.xz * (m);`,
+//!   and a swizzle stored into an indexed target, which may be a matrix's
+//!   column naga cannot store into (`m[0].xyz *= s`, `m[1].xy = v`), stores
+//!   it whole: `m[0] = sl_with_xyz(m[0], m[0].xyz * (s));`, the helper
+//!   written into the prelude (`swizzle_helpers`);
 //! - a declaration whose declarator is an array followed by others,
 //!   `vec3 a[2], b;` (naga gives `b`, and every later one, `a`'s array
 //!   type), is split after the array: `vec3 a[2]; vec3 b;`; so is one of
@@ -35,6 +39,8 @@
 
 use std::ops::Range;
 
+use std::fmt::Write as _;
+
 use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, parts, without_comments};
 use super::tokens::tokens;
 
@@ -61,9 +67,12 @@ pub fn rewrite_for_naga(text: &str) -> String {
     swizzle_compound_assignments(&text.replace("const in ", "      in "))
 }
 
-/// `p.xz *= m;` → `p.xz = p.xz * (m);`, the target a name with indices
-/// (`m[0].xyz`) and a swizzle of two to four components (the module's
-/// second rewrite). Comments are left as they are.
+/// `p.xz *= m;` → `p.xz = p.xz * (m);` (the module's second rewrite); a
+/// target with an index, which may be a matrix's column that naga cannot
+/// store a swizzle into (`m[0].xyz *= s`, `m[1].xy = v`), is stored whole
+/// through a helper instead: `m[0] = sl_with_xyz(m[0], m[0].xyz * (s));`
+/// (`swizzle_helpers` writes the helpers the text calls). Comments are left
+/// as they are.
 fn swizzle_compound_assignments(text: &str) -> String {
     let code = code_of(text);
     let mut edits = Vec::new();
@@ -71,20 +80,79 @@ fn swizzle_compound_assignments(text: &str) -> String {
     while let Some((target, operator, value)) = swizzle_assignment(&code, from) {
         let Some(end) = code[value..].find(';').map(|at| value + at) else { break };
         let (target_text, value_text) = (&text[target.clone()], text[value..end].trim());
-        edits.push((target.start..end, format!("{target_text} = {target_text} {operator} ({value_text})")));
+        let new_value = match operator {
+            Some(operator) => format!("{target_text} {operator} ({value_text})"),
+            None => value_text.to_string(),
+        };
+        let rewritten = match target_text.rsplit_once('.').filter(|(base, _)| base.contains('[')) {
+            Some((base, swizzle)) => format!("{base} = sl_with_{}({base}, {new_value})", as_xyzw(swizzle)),
+            None => format!("{target_text} = {new_value}"),
+        };
+        edits.push((target.start..end, rewritten));
         from = end;
     }
     apply_edits(text, edits)
 }
 
-/// The first `TARGET.SWIZZLE OP= ` in `code` after byte `from`: the
-/// target's range, the operator and where what follows the `=` starts.
-fn swizzle_assignment(code: &str, mut from: usize) -> Option<(Range<usize>, char, usize)> {
-    while let Some(found) = code[from..].find("= ").map(|at| from + at) {
-        from = found + 2;
+/// A swizzle in `xyzw` letters (`rgba` mapped).
+fn as_xyzw(swizzle: &str) -> String {
+    swizzle
+        .chars()
+        .map(|c| match c {
+            'r' => 'x',
+            'g' => 'y',
+            'b' => 'z',
+            'a' => 'w',
+            c => c,
+        })
+        .collect()
+}
+
+/// The helpers `sl_with_SWIZZLE(vector, value)` that the rewritten `texts`
+/// call: the vector with those components replaced, for every vector type
+/// the swizzle fits.
+pub fn swizzle_helpers(texts: &[&str]) -> String {
+    let mut swizzles: Vec<&str> = texts
+        .iter()
+        .flat_map(|text| text.match_indices("sl_with_").map(move |(at, found)| &text[at + found.len()..]))
+        .map(|rest| &rest[..rest.find(|c: char| !"xyzw".contains(c)).unwrap_or(rest.len())])
+        .filter(|swizzle| (2..=4).contains(&swizzle.len()))
+        .collect();
+    swizzles.sort_unstable();
+    swizzles.dedup();
+    let mut helpers = String::new();
+    for swizzle in swizzles {
+        let needs = swizzle.chars().filter_map(|c| "xyzw".find(c)).max().unwrap_or(0) + 1;
+        for prefix in ["vec", "ivec", "uvec", "bvec"] {
+            for size in needs.max(2)..=4 {
+                let _ = writeln!(
+                    helpers,
+                    "{prefix}{size} sl_with_{swizzle}({prefix}{size} v, {prefix}{n} part) {{ v.{swizzle} = part; return v; }}",
+                    n = swizzle.len()
+                );
+            }
+        }
+    }
+    helpers
+}
+
+/// The first `TARGET.SWIZZLE OP= ` in `code` after byte `from`, or a plain
+/// `TARGET[…].SWIZZLE = ` (naga stores a swizzle into a variable, but not
+/// into a matrix's column): the target's range, the operator, and where
+/// what follows the `=` starts.
+fn swizzle_assignment(code: &str, mut from: usize) -> Option<(Range<usize>, Option<char>, usize)> {
+    while let Some(found) = code[from..].find('=').map(|at| from + at) {
+        from = found + 1;
+        if code[found + 1..].starts_with('=') {
+            from = found + 2;
+            continue;
+        }
         let head = code[..found].trim_end_matches(' ');
-        let Some(operator) = head.chars().next_back().filter(|c| matches!(c, '*' | '+' | '-' | '/')) else { continue };
-        let target_text = head[..head.len() - 1].trim_end();
+        let (operator, target_text) = match head.chars().next_back() {
+            Some(c @ ('*' | '+' | '-' | '/')) => (Some(c), head[..head.len() - 1].trim_end()),
+            Some('=' | '!' | '<' | '>' | '%' | '&' | '|' | '^') | None => continue,
+            Some(_) => (None, head),
+        };
         let start = target_start(target_text);
         let target = &target_text[start..];
         let Some((name, swizzle)) = target.rsplit_once('.') else { continue };
@@ -95,6 +163,7 @@ fn swizzle_assignment(code: &str, mut from: usize) -> Option<(Range<usize>, char
             || plain_name.is_empty()
             || name.contains('.')
             || plain_name.starts_with(|c: char| c.is_ascii_digit())
+            || (operator.is_none() && !name.contains('['))
         {
             continue;
         }
@@ -370,7 +439,7 @@ mod tests {
         let rewritten = rewrite_for_naga(text);
         assert_eq!(
             rewritten,
-            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1].xyz = m[i + 1].xyz * (s); // n.xy *= 2.0;\n}\n"
+            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1] = sl_with_xyz(m[i + 1], m[i + 1].xyz * (s)); // n.xy *= 2.0;\n}\n"
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
     }
@@ -397,6 +466,19 @@ mod tests {
         let untouched =
             "float f(vec3 p[2], float q);\nvec2 g(float x) { return vec2(x); }\nfloat[2] h = float[2](1., 2.), i;\n";
         assert_eq!(rewrite_for_naga(untouched), untouched);
+    }
+
+    #[test]
+    fn a_swizzle_stored_into_an_indexed_target_goes_through_a_helper() {
+        let text = "m[1].xy = v; m[0].rgb += c; a.xy = b; if (m[0].xy == v || q.x <= 1.0) {}\n";
+        let rewritten = rewrite_for_naga(text);
+        assert_eq!(
+            rewritten,
+            "m[1] = sl_with_xy(m[1], v); m[0] = sl_with_xyz(m[0], m[0].rgb + (c)); a.xy = b; if (m[0].xy == v || q.x <= 1.0) {}\n"
+        );
+        let helpers = swizzle_helpers(&[&rewritten]);
+        assert!(helpers.contains("vec4 sl_with_xyz(vec4 v, vec3 part) { v.xyz = part; return v; }"), "{helpers}");
+        assert!(helpers.contains("vec2 sl_with_xy(vec2 v, vec2 part)") && !helpers.contains("vec2 sl_with_xyz"));
     }
 
     #[test]

@@ -19,7 +19,7 @@
 use std::fmt::Write as _;
 
 use super::glsl_text::{apply_edits, calls, identifiers, with_macro_bodies, without_comments};
-use super::naga_rewrites::rewrite_for_naga;
+use super::naga_rewrites::{rewrite_for_naga, swizzle_helpers};
 use super::preprocess::preprocess;
 use super::sampler_params::SamplerFunctions;
 use super::shadertoy_stand_ins::{channel_stand_in, stand_in_declarations};
@@ -220,16 +220,23 @@ impl ComposedShader {
         let code = preprocessed_code(&texts);
         let channels = channel_count(&code);
         let what = "what shaderlab adds for Shadertoy's convention";
-        self.splice_generated(prelude(channels, shadertoy.channels, &code), root, what)?;
         let functions = SamplerFunctions::of(&texts, shadertoy.channels);
         let translated = |source: &ShaderSource| {
             rewrite_for_naga(&functions.rewrite(&flip_channel_reads(&frag_coord_y_up(&source.text))))
         };
-        if let Some(common) = common {
-            self.push_translated(common, &translated(common));
+        let common = common.map(|common| (common, translated(common)));
+        let own = translated(root);
+        // The helpers the rewritten text calls go in the prelude, before anything calls them.
+        let mut calling: Vec<&str> = common.iter().map(|(_, text)| text.as_str()).collect();
+        calling.push(&own);
+        let mut prelude = prelude(channels, shadertoy.channels, &code);
+        prelude.push_str(&swizzle_helpers(&calling));
+        self.splice_generated(prelude, root, what)?;
+        if let Some((common, text)) = &common {
+            self.push_translated(common, text);
         }
         self.root_segment = Some(self.segments_len());
-        self.push_translated(root, &translated(root));
+        self.push_translated(root, &own);
         self.splice_generated(postlude(shadertoy.srgb_colour), root, what)
     }
 }

@@ -71,8 +71,9 @@ fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
 /// `gl_FragCoord` in a macro's body; an anonymous struct; a struct array
 /// and two arrays of one unsized type, sized from their initialisers; a
 /// variable named `buffer`; `normalize` of a float; a path that falls off a
-/// function's end (zero); a swizzle compounded into an array's element; code
-/// after a `return` (an `inout` swizzle among it).
+/// function's end (zero); a swizzle compounded into an array's element and
+/// into a matrix's column, and stored into one; code after a `return` (an
+/// `inout` swizzle among it).
 const REWRITTEN_TOO: &str = "#define ROCKS iChannel0
 #define tex(a, b) textureLod(a, b, 0.)
 #define FC gl_FragCoord
@@ -102,9 +103,12 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
     columns[0] = vec3(0.5);
     columns[1] = vec3(0.25);
     columns[1].xy *= 4.0;
+    mat3 turn = mat3(1.0);
+    turn[0].xy *= 2.0;
+    turn[1].yz = vec2(0.5);
     float one = anonymous.k * 4.0 * (pairs[1].a + pairs[0].b - 0.25) * (seconds[2] - 4.0) * (firsts[1] - 1.0)
         * buffer * 2.0 * normalize(0.3) * sign_of(0.5) * (1.0 - sign_of(0.0)) * columns[1].x
-        * after_return(vec3(1.0)).x;
+        * after_return(vec3(1.0)).x * turn[0].x * 0.5 * turn[1].y * 2.0;
     fragColor = vec4(height(ROCKS, uv), tex(iChannel0, uv).g, one, FC.y / iResolution.y);
 }
 ";
