@@ -213,6 +213,14 @@ def render_gl_passes(ctx, passes, common, work, size, out):
                 if f"iChannel{k}" in program:
                     program[f"iChannel{k}"].value = unit
                 resolutions[k] = (float(tex.width), float(tex.height), 1.0) if hasattr(tex, "width") else (1.0, 1.0, 1.0)
+            # A channel the code reads and the JSON binds nothing to reads black, as on the site (not
+            # whatever texture is left on unit 0).
+            bound_channels = {int(channel["channel"]) for channel in inputs}
+            for k in range(4):
+                if k not in bound_channels and f"iChannel{k}" in program:
+                    unit = len(inputs) + k
+                    blacks.setdefault("texture", black(ctx, "texture")).use(location=unit)
+                    program[f"iChannel{k}"].value = unit
             if "iChannelResolution" in program:
                 uniform = program["iChannelResolution"]
                 uniform.value = resolutions[: uniform.array_length] if uniform.array_length > 1 else resolutions[0]
