@@ -30,7 +30,8 @@
 //! - code after a `return` in its block, which never runs (naga drops it,
 //!   but not what an `inout` swizzle in it made: "Expression not visited
 //!   by the appropriate statement"), is blanked, its `#define`s kept; a
-//!   block with a `case` after the `return` is left alone;
+//!   block with a `case`, or a conditional directive (`#else`, `#endif`),
+//!   after the `return` is left alone;
 //! - `buffer` and `shared`, names in GLSL ES but qualifiers to naga
 //!   ("Expected identifier or Semicolon, found Buffer"), are macros for
 //!   `sl_buffer` and `sl_shared` (`PRELUDE_NAMES`, after the prelude);
@@ -387,7 +388,13 @@ fn unreachable_after_return(text: &str) -> String {
         let Some(close) = block_close(&code, end + 1) else { continue };
         let dead = end + 1..close;
         let labelled = identifiers(&code[dead.clone()]).iter().any(|&(_, word)| word == "case" || word == "default");
-        if code[dead.clone()].trim().is_empty() || labelled {
+        // A conditional between the `return` and the block's end (`#if 0 … return …; #else … #endif`) may
+        // hold the code that runs: only the preprocessor knows, so such a block is left alone.
+        let conditional = text[dead.clone()].lines().any(|line| {
+            let line = line.trim_start();
+            line.starts_with('#') && !line.trim_start_matches(['#', ' ', '\t']).starts_with("define")
+        });
+        if code[dead.clone()].trim().is_empty() || labelled || conditional {
             continue;
         }
         let blanked: String = text[dead.clone()]
@@ -488,6 +495,9 @@ mod tests {
             rewrite_for_naga(text),
             "vec3 f(vec3 p) {\n    if (p.x > 0.0) return p;\n    return p * 2.0;\n            \n#define K 1.0\n               \n}\nint h(int k) { switch (k) { case 0: return 1; default: return 2; } }\n"
         );
+        // The `return` the preprocessor drops, before the code it keeps (a style of the site's).
+        let chosen = "vec3 n(vec3 p) {\n#if 0\n    return p;\n#else\n    vec3 q = p * 2.0;\n    return q;\n#endif\n}\n";
+        assert_eq!(rewrite_for_naga(chosen), chosen);
     }
 
     #[test]

@@ -73,7 +73,7 @@ fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
 /// variable named `buffer`; `normalize` of a float; a path that falls off a
 /// function's end (zero); a swizzle compounded into an array's element and
 /// into a matrix's column, and stored into one; code after a `return` (an
-/// `inout` swizzle among it).
+/// `inout` swizzle among it), but not a `return` the preprocessor drops.
 const REWRITTEN_TOO: &str = "#define ROCKS iChannel0
 #define tex(a, b) textureLod(a, b, 0.)
 #define FC gl_FragCoord
@@ -95,6 +95,14 @@ vec3 after_return(vec3 p) {
     grow(p.xy);
     p.x += 1.0;
 }
+float chosen_by_the_preprocessor(float x) {
+#if 0
+    return 0.0;
+#else
+    float y = x * 2.0;
+    return y;
+#endif
+}
 void mainImage(out vec4 fragColor, in vec2 fragCoord)
 {
     anonymous.k = 0.25;
@@ -108,7 +116,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
     turn[1].yz = vec2(0.5);
     float one = anonymous.k * 4.0 * (pairs[1].a + pairs[0].b - 0.25) * (seconds[2] - 4.0) * (firsts[1] - 1.0)
         * buffer * 2.0 * normalize(0.3) * sign_of(0.5) * (1.0 - sign_of(0.0)) * columns[1].x
-        * after_return(vec3(1.0)).x * turn[0].x * 0.5 * turn[1].y * 2.0;
+        * after_return(vec3(1.0)).x * turn[0].x * 0.5 * turn[1].y * 2.0 * chosen_by_the_preprocessor(0.5);
     fragColor = vec4(height(ROCKS, uv), tex(iChannel0, uv).g, one, FC.y / iResolution.y);
 }
 ";
