@@ -46,15 +46,27 @@ pub(super) fn without_comments(text: &str) -> String {
     out
 }
 
-/// `code` (comments blanked) with the `#` of each directive line blanked,
-/// so the scanners below read what a `#define` expands to as code: a
-/// rewrite of texture reads or of `gl_FragCoord` reaches the reads a macro
-/// makes (`#define tex(a, b) textureLod(a, b, 0.)`).
+/// `code` (comments blanked) with each `#define`'s body left as code and
+/// the rest of every directive line blanked (the `#define`, the macro's
+/// name and parameters), so the scanners below read what a macro expands
+/// to as code: a rewrite of texture reads or of `gl_FragCoord` reaches the
+/// reads a macro makes (`#define tex(a, b) textureLod(a, b, 0.)`), and
+/// never a macro's own name and parameters (`#define texture(s, u) …`).
 pub(super) fn with_macro_bodies(code: &str) -> String {
     code.split_inclusive('\n')
-        .map(|line| match line.trim_start().strip_prefix('#') {
-            Some(_) => line.replacen('#', " ", 1),
-            None => line.to_string(),
+        .map(|line| {
+            let Some(directive) = line.trim_start().strip_prefix('#') else { return line.to_string() };
+            let blank = |text: &str| text.chars().map(|c| if c == '\n' { '\n' } else { ' ' }).collect::<String>();
+            let Some(after_define) = directive.trim_start().strip_prefix("define") else { return blank(line) };
+            let name_start = line.len() - after_define.trim_start().len();
+            let name_end =
+                name_start + line[name_start..].find(|c: char| !is_ident(c)).unwrap_or(line.len() - name_start);
+            // A function-like macro's parameters touch its name.
+            let body_start = match line[name_end..].starts_with('(') {
+                true => line[name_end..].find(')').map_or(line.len(), |close| name_end + close + 1),
+                false => name_end,
+            };
+            format!("{}{}", blank(&line[..body_start]), &line[body_start..])
         })
         .collect()
 }

@@ -80,7 +80,10 @@ fn swizzle_compound_assignments(text: &str) -> String {
     let mut from = 0;
     while let Some((target, operator, value)) = swizzle_assignment(&code, from) {
         let Some(end) = code[value..].find(';').map(|at| value + at) else { break };
-        let (target_text, value_text) = (&text[target.clone()], text[value..end].trim());
+        // The value as code, and what follows it to the `;` (a comment, a line end) left in place:
+        // a comment inside the brackets put around it would swallow the `)`.
+        let value_end = value + code[value..end].trim_end().len();
+        let (target_text, value_text) = (&text[target.clone()], code[value..value_end].trim());
         let new_value = match operator {
             Some(operator) => format!("{target_text} {operator} ({value_text})"),
             None => value_text.to_string(),
@@ -89,7 +92,7 @@ fn swizzle_compound_assignments(text: &str) -> String {
             Some((base, swizzle)) => format!("{base} = sl_with_{}({base}, {new_value})", as_xyzw(swizzle)),
             None => format!("{target_text} = {new_value}"),
         };
-        edits.push((target.start..end, rewritten));
+        edits.push((target.start..value_end, rewritten));
         from = end;
     }
     apply_edits(text, edits)
@@ -477,6 +480,8 @@ mod tests {
 
     #[test]
     fn a_swizzle_stored_into_an_indexed_target_goes_through_a_helper() {
+        let commented = "u.xy += p.xy * 2.0 // a note (with a bracket\n;u.z = 1.0;\n";
+        assert_eq!(rewrite_for_naga(commented), "u.xy = u.xy + (p.xy * 2.0) // a note (with a bracket\n;u.z = 1.0;\n");
         let text = "m[1].xy = v; m[0].rgb += c; a.xy = b; if (m[0].xy == v || q.x <= 1.0) {}\n";
         let rewritten = rewrite_for_naga(text);
         assert_eq!(

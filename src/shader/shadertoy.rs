@@ -252,6 +252,12 @@ mod tests {
             frag_coord_y_up(&flip_channel_reads(text)),
             "#define tex(a, b) textureLod(a, sl_up(b), 0.)\n#define FC sl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n"
         );
+        // A macro named as a sampling function keeps its parameters; its body is turned over.
+        let renamed = "#define texture(s,u) textureLod(s,u,0.)\n#if defined(texture)\n#endif\n";
+        assert_eq!(
+            flip_channel_reads(renamed),
+            "#define texture(s,u) textureLod(s,sl_up(u),0.)\n#if defined(texture)\n#endif\n"
+        );
     }
 
     #[test]
