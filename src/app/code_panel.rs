@@ -2,9 +2,9 @@
 //! or any file it imports) edited in place, with line numbers, WGSL or GLSL colour,
 //! find and go to line. The buffer is validated as you type (naga on the
 //! text, debounced, off the UI thread within a budget (`live_check.rs`),
-//! nothing written); its error is marked at its line with the message below. Ctrl+S (or Save) writes the file atomically, and the
-//! watcher reloads it through the one reload path a save from any editor
-//! takes. A change on disk replaces an unmodified buffer, and is asked about
+//! nothing written); its error is marked at its line with the message
+//! below. Ctrl+S (or Save) writes the file atomically, and the watcher
+//! reloads it through the one reload path a save from any editor takes. A change on disk replaces an unmodified buffer, and is asked about
 //! when the buffer has changes of its own.
 
 use std::path::{Path, PathBuf};

@@ -59,6 +59,16 @@ pub struct PassReference {
     pub compiled: usize,
 }
 
+/// What a worker thread came back with: its result, or why it has none.
+fn joined<T>(
+    worker: std::io::Result<std::thread::ScopedJoinHandle<'_, Result<T, DebugError>>>,
+) -> Result<T, DebugError> {
+    match worker {
+        Ok(worker) => worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))),
+        Err(error) => Err(DebugError::Pass(format!("a worker could not start: {error}"))),
+    }
+}
+
 /// The exact colour of every texel of `program`'s pass.
 pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError> {
     if program.shares_workgroup_memory() {
@@ -91,13 +101,7 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
                 })
             })
             .collect();
-        workers
-            .into_iter()
-            .map(|worker| match worker {
-                Ok(worker) => worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))),
-                Err(error) => Err(DebugError::Pass(format!("a worker could not start: {error}"))),
-            })
-            .collect()
+        workers.into_iter().map(joined).collect()
     });
     let mut image = Image64 { width, height, texels: Vec::with_capacity((width * height) as usize) };
     let (mut first_fault, mut discarded, mut compiled) = (None, 0, 0);
@@ -165,13 +169,7 @@ pub fn reference_texels(program: &PassProgram, texels: &[(u32, u32)]) -> Result<
                 })
             })
             .collect();
-        workers
-            .into_iter()
-            .map(|worker| match worker {
-                Ok(worker) => worker.join().unwrap_or_else(|_| Err(DebugError::Pass("a worker panicked".into()))),
-                Err(error) => Err(DebugError::Pass(format!("a worker could not start: {error}"))),
-            })
-            .collect()
+        workers.into_iter().map(joined).collect()
     });
     let mut colours = Vec::with_capacity(texels.len());
     for part in parts {

@@ -76,18 +76,16 @@ impl ComposedShader {
         // A file too large, or with a line too long, is refused before any rewrite reads it.
         for source in [Some(root), root.vertex.as_deref(), root.common.as_deref()].into_iter().flatten() {
             super::limits::check_file(&source.text).map_err(|crossed| {
-                let span = naga::Span::new(crossed.at as u32, (crossed.at + crossed.length) as u32);
-                Diagnostic::at(&source.display_name, &source.text, Some(span), crossed.message)
+                Diagnostic::at(&source.display_name, &source.text, Some(crossed.span()), crossed.message)
             })?;
         }
         let mut composed = Self {
             text: String::new(),
-            language: Language::Wgsl,
+            language: root.language,
             segments: Vec::new(),
             vertex_start: None,
             root_segment: None,
         };
-        composed.language = root.language;
         if let Language::Shadertoy(shadertoy) = root.language {
             composed.compose_shadertoy(root, shadertoy)?;
             return Ok(composed);

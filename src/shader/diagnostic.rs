@@ -101,10 +101,7 @@ pub fn validate(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::M
 }
 
 fn validate_here(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
-    let crossed = |crossed: Crossed| {
-        let span = naga::Span::new(crossed.at as u32, (crossed.at + crossed.length) as u32);
-        shader.diagnostic(Some(span), crossed.message)
-    };
+    let crossed = |crossed: Crossed| shader.diagnostic(Some(crossed.span()), crossed.message);
     check_file(&shader.text).map_err(crossed)?;
     // The one place a language becomes naga's IR: GLSL (a Shadertoy pass is
     // composed to a GLSL fragment shader) of the stage its extension says, or WGSL.
@@ -114,8 +111,7 @@ fn validate_here(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::
         Language::Glsl => Some(glsl_stage(shader.root_name()).unwrap_or(naga::ShaderStage::Fragment)),
     };
     // What the parser will meet: GLSL's tokens after its (bounded) preprocessor.
-    let tokens =
-        parser_tokens(shader).map_err(|limit| crossed(Crossed { at: limit.at, length: 1, message: limit.message }))?;
+    let tokens = parser_tokens(shader).map_err(crossed)?;
     check_tokens(&tokens).map_err(crossed)?;
     let module = match stage {
         Some(stage) => parse_glsl(shader, stage)?,

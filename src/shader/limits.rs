@@ -38,6 +38,13 @@ pub struct Crossed {
     pub message: String,
 }
 
+impl Crossed {
+    /// The bytes the caret marks, as naga places a diagnostic.
+    pub fn span(&self) -> naga::Span {
+        naga::Span::new(self.at as u32, (self.at + self.length) as u32)
+    }
+}
+
 /// The size of `text` and its longest line.
 pub fn check_file(text: &str) -> Result<(), Crossed> {
     if text.len() > MAX_FILE_BYTES {

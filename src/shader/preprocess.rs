@@ -25,6 +25,7 @@ use std::collections::HashMap;
 use std::rc::Rc;
 
 use super::glsl_text::{lone_cr_as_lf, without_comments};
+use super::limits::Crossed;
 use super::pp_condition::evaluate_condition;
 use super::tokens::{Token, TokenKind, tokens};
 
@@ -37,13 +38,6 @@ pub const MAX_EXPANDED_TOKENS: usize = 1 << 19;
 pub const MAX_MACRO_DEPTH: usize = 128;
 /// The deepest `#if` blocks may nest.
 pub const MAX_CONDITIONAL_DEPTH: usize = 256;
-
-/// A limit crossed: where (a byte offset of the text) and which.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct LimitCrossed {
-    pub at: usize,
-    pub message: String,
-}
 
 struct Macro {
     /// `None` for an object-like macro.
@@ -78,12 +72,12 @@ struct Preprocessor {
 
 /// The tokens of `text` after its conditionals and macros, or the limit it
 /// crossed; each token's offset is in `text`.
-pub fn preprocess(text: &str) -> Result<Vec<Token>, LimitCrossed> {
+pub fn preprocess(text: &str) -> Result<Vec<Token>, Crossed> {
     let (spliced, origins) = spliced(&lone_cr_as_lf(text));
     let placed = |at: usize| origins.get(at).copied().unwrap_or(text.len());
     match preprocess_spliced(&spliced) {
         Ok(tokens) => Ok(tokens.into_iter().map(|token| Token { at: placed(token.at), ..token }).collect()),
-        Err(crossed) => Err(LimitCrossed { at: placed(crossed.at), ..crossed }),
+        Err(crossed) => Err(Crossed { at: placed(crossed.at), ..crossed }),
     }
 }
 
@@ -117,7 +111,7 @@ fn spliced(text: &str) -> (String, Vec<usize>) {
 }
 
 /// `preprocess` on text whose lines are spliced already.
-fn preprocess_spliced(text: &str) -> Result<Vec<Token>, LimitCrossed> {
+fn preprocess_spliced(text: &str) -> Result<Vec<Token>, Crossed> {
     let code = without_comments(text);
     let mut preprocessor = Preprocessor {
         macros: HashMap::new(),
@@ -153,7 +147,7 @@ impl Preprocessor {
         self.conditionals.last().is_none_or(|conditional| conditional.active)
     }
 
-    fn expand_into_output(&mut self, chunk: &[Token]) -> Result<(), LimitCrossed> {
+    fn expand_into_output(&mut self, chunk: &[Token]) -> Result<(), Crossed> {
         let mut output = std::mem::take(&mut self.output);
         let expanded = self.expand(chunk, &mut output, None);
         self.output = output;
@@ -161,14 +155,15 @@ impl Preprocessor {
     }
 
     /// Reads one directive line (its `#` first).
-    fn directive(&mut self, line: &[Token]) -> Result<(), LimitCrossed> {
+    fn directive(&mut self, line: &[Token]) -> Result<(), Crossed> {
         let Some(name) = line.get(1).filter(|token| token.is_identifier()) else { return Ok(()) };
         let rest = &line[2..];
         match name.text.as_str() {
             "ifdef" | "ifndef" | "if" => {
                 if self.conditionals.len() >= MAX_CONDITIONAL_DEPTH {
-                    return Err(LimitCrossed {
+                    return Err(Crossed {
                         at: line[0].at,
+                        length: 1,
                         message: format!(
                             "#if blocks nest deeper than {MAX_CONDITIONAL_DEPTH} (shaderlab's limit on conditional nesting)"
                         ),
@@ -223,7 +218,7 @@ impl Preprocessor {
     }
 
     /// Whether `#ifdef`, `#ifndef` or `#if` with `rest` holds.
-    fn holds(&mut self, directive: &str, rest: &[Token]) -> Result<bool, LimitCrossed> {
+    fn holds(&mut self, directive: &str, rest: &[Token]) -> Result<bool, Crossed> {
         let defined = |name: Option<&Token>| name.is_some_and(|name| self.macros.contains_key(&name.text));
         match directive {
             "ifdef" => return Ok(defined(rest.first())),
@@ -252,7 +247,7 @@ impl Preprocessor {
 
     /// Appends `input` to `out` with its macros expanded. `origin` is the
     /// offset of the outermost invocation the tokens come from.
-    fn expand(&mut self, input: &[Token], out: &mut Vec<Token>, origin: Option<usize>) -> Result<(), LimitCrossed> {
+    fn expand(&mut self, input: &[Token], out: &mut Vec<Token>, origin: Option<usize>) -> Result<(), Crossed> {
         let mut i = 0;
         while i < input.len() {
             let token = &input[i];
@@ -318,11 +313,12 @@ impl Preprocessor {
 
     /// One level deeper: into the body of the macro `name` (`disable`: it
     /// does not expand inside itself), or into an argument of it.
-    fn enter(&mut self, name: &str, disable: bool, at: usize) -> Result<(), LimitCrossed> {
+    fn enter(&mut self, name: &str, disable: bool, at: usize) -> Result<(), Crossed> {
         if self.depth >= MAX_MACRO_DEPTH {
             let outermost = self.outermost.as_ref().map_or("", |(name, _)| name.as_str());
-            return Err(LimitCrossed {
+            return Err(Crossed {
                 at,
+                length: 1,
                 message: format!(
                     "the macro `{outermost}` nests macro invocations deeper than {MAX_MACRO_DEPTH} (shaderlab's limit on macro nesting)"
                 ),
@@ -342,7 +338,7 @@ impl Preprocessor {
     }
 
     /// Counts one token made against the budget.
-    fn count(&mut self, token: &Token, origin: Option<usize>) -> Result<(), LimitCrossed> {
+    fn count(&mut self, token: &Token, origin: Option<usize>) -> Result<(), Crossed> {
         self.made += 1;
         if self.made <= MAX_EXPANDED_TOKENS {
             return Ok(());
@@ -351,8 +347,9 @@ impl Preprocessor {
             Some((name, at)) if origin.is_some() => (format!("the macro `{name}` expands"), *at),
             _ => ("the text expands".to_string(), token.at),
         };
-        Err(LimitCrossed {
+        Err(Crossed {
             at,
+            length: 1,
             message: format!(
                 "{what} past {MAX_EXPANDED_TOKENS} tokens (shaderlab's limit on macro expansion): a macro that doubles itself, or one used too often"
             ),
@@ -393,6 +390,15 @@ fn arguments_at(input: &[Token], open: usize) -> Option<(Vec<&[Token]>, usize)> 
 mod tests {
     use super::*;
 
+    /// A macro doubling itself 39 times (`B1` … `B39`), its lines ended by `line_end`.
+    fn bomb(line_end: &str) -> String {
+        let mut text = format!("#define A(x) x x{line_end}#define B1 A(1.0){line_end}");
+        for k in 2..40 {
+            text.push_str(&format!("#define B{k} A(B{}){line_end}", k - 1));
+        }
+        text
+    }
+
     fn texts(text: &str) -> Vec<String> {
         preprocess(text).expect("within the limits").into_iter().map(|token| token.text).collect()
     }
@@ -416,11 +422,7 @@ mod tests {
 
     #[test]
     fn a_macro_that_doubles_itself_is_refused_at_its_use_with_its_name() {
-        let mut text = String::from("#define A(x) x x\n#define B1 A(1.0)\n");
-        for k in 2..40 {
-            text.push_str(&format!("#define B{k} A(B{})\n", k - 1));
-        }
-        text.push_str("float f = B39;\n");
+        let text = bomb("\n") + "float f = B39;\n";
         let started = std::time::Instant::now();
         let crossed = preprocess(&text).expect_err("a bomb");
         assert!(started.elapsed().as_secs() < 5, "{:?}", started.elapsed());
@@ -437,11 +439,7 @@ mod tests {
         // A backslash before a line end joins the lines, inside a name too;
         // a carriage return alone ends a line. Naga's preprocessor reads the
         // bomb in each of these spellings, so this one must too.
-        let mut bomb = String::from("#define A(x) x x\r#define B1 A(1.0)\r");
-        for k in 2..40 {
-            bomb.push_str(&format!("#define B{k} A(B{})\r", k - 1));
-        }
-        bomb.push_str("float f = B3\\\n9;\r");
+        let bomb = bomb("\r") + "float f = B3\\\n9;\r";
         let crossed = preprocess(&bomb).expect_err("a bomb");
         assert_eq!(crossed.at, bomb.find("B3\\").expect("there"), "placed in the text as written");
         assert_eq!(texts("#def\\\r\nine X 1\nX"), ["1"]);

@@ -6,8 +6,9 @@
 //! `cargo test --test suite real_shader_maxima -- --nocapture`).
 
 use super::glsl_text::without_comments;
+use super::limits::Crossed;
 use super::limits::{deepest_block, deepest_tokens};
-use super::preprocess::{LimitCrossed, preprocess};
+use super::preprocess::preprocess;
 use super::tokens::{Token, tokens};
 use super::{ComposedShader, Diagnostic, Language, ShaderSource, validate};
 
@@ -26,7 +27,7 @@ pub struct TextFigures {
 }
 
 /// The tokens naga's parser will meet in `shader`, or the preprocessor's limit it crossed.
-pub(super) fn parser_tokens(shader: &ComposedShader) -> Result<Vec<Token>, LimitCrossed> {
+pub(super) fn parser_tokens(shader: &ComposedShader) -> Result<Vec<Token>, Crossed> {
     match shader.language {
         Language::Wgsl => Ok(tokens(&without_comments(&shader.text), 0)),
         Language::Glsl | Language::Shadertoy(_) => preprocess(&shader.text),

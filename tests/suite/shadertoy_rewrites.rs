@@ -33,10 +33,12 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
 
 const GRADIENT: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);\n}\n";
 
-#[test]
-fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
+/// `code` as the Image pass of a 16×32 preset whose channel 0 is `GRADIENT`,
+/// rendered: the folder (kept while the preset is read), the preset and the
+/// Image pass's picture.
+fn rendered_on_a_gradient(code: &str) -> (tempfile::TempDir, std::path::PathBuf, shaderlab::gpu::TextureData) {
     let dir = tempfile::tempdir().expect("temp dir");
-    std::fs::write(dir.path().join("rewritten.glsl"), REWRITTEN).expect("writes");
+    std::fs::write(dir.path().join("rewritten.glsl"), code).expect("writes");
     std::fs::write(dir.path().join("gradient.glsl"), GRADIENT).expect("writes");
     let preset = dir.path().join("p.ron");
     std::fs::write(
@@ -50,6 +52,12 @@ fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
     let output = common::binary().arg("render").arg(&preset).arg("-o").arg(&out).output().expect("runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let image = shaderlab::image_file::read_image(&out).expect("reads");
+    (dir, preset, image)
+}
+
+#[test]
+fn what_naga_refuses_in_glsl_es_runs_as_glsl_means_it() {
+    let (_folder, preset, image) = rendered_on_a_gradient(REWRITTEN);
     for row in 0..32 {
         let height = (31 - row) as f32 / 32.0 + 0.5 / 32.0;
         let [read, up, one, _] = image.texel(8, row);
@@ -123,21 +131,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
 
 #[test]
 fn what_more_of_the_sites_shaders_need_runs_as_glsl_means_it() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    std::fs::write(dir.path().join("rewritten.glsl"), REWRITTEN_TOO).expect("writes");
-    std::fs::write(dir.path().join("gradient.glsl"), GRADIENT).expect("writes");
-    let preset = dir.path().join("p.ron");
-    std::fs::write(
-        &preset,
-        r#"Preset(version: 1, name: "r", size: (16, 32), passes: [
-            (name: "gradient", shadertoy: "gradient.glsl"),
-            (name: "image", shadertoy: "rewritten.glsl", inputs: ["gradient"])], output: "image")"#,
-    )
-    .expect("writes");
-    let out = dir.path().join("out.exr");
-    let output = common::binary().arg("render").arg(&preset).arg("-o").arg(&out).output().expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let image = shaderlab::image_file::read_image(&out).expect("reads");
+    let (_folder, preset, image) = rendered_on_a_gradient(REWRITTEN_TOO);
     for row in 0..32 {
         let height = (31 - row) as f32 / 32.0 + 0.5 / 32.0;
         let [through_alias, through_macro, one, up] = image.texel(8, row);
