@@ -71,6 +71,26 @@ pub(super) fn with_macro_bodies(code: &str) -> String {
         .collect()
 }
 
+/// The names the `texts` (a pass and its Common code) define as
+/// function-like macros, `#define NAME(…) …`: a call of one is the macro's
+/// use, not a call of the function it may be named after
+/// (`#define texture(s, u) textureLod(s, u, 0.)` in Common).
+pub(super) fn function_like_macros(texts: &[&str]) -> Vec<String> {
+    let mut names = Vec::new();
+    for text in texts {
+        for line in without_comments(text).lines() {
+            let Some(directive) = line.trim_start().strip_prefix('#') else { continue };
+            let Some(after_define) = directive.trim_start().strip_prefix("define") else { continue };
+            let named = after_define.trim_start();
+            let name_length = named.find(|c: char| !is_ident(c)).unwrap_or(named.len());
+            if name_length > 0 && after_define.len() > named.len() && named[name_length..].starts_with('(') {
+                names.push(named[..name_length].to_string());
+            }
+        }
+    }
+    names
+}
+
 pub(super) fn is_ident(c: char) -> bool {
     c.is_ascii_alphanumeric() || c == '_'
 }

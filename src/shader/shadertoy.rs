@@ -18,7 +18,7 @@
 
 use std::fmt::Write as _;
 
-use super::glsl_text::{apply_edits, calls, identifiers, with_macro_bodies, without_comments};
+use super::glsl_text::{apply_edits, calls, function_like_macros, identifiers, with_macro_bodies, without_comments};
 use super::naga_rewrites::{rewrite_for_naga, swizzle_helpers};
 use super::preprocess::preprocess;
 use super::sampler_params::SamplerFunctions;
@@ -64,11 +64,15 @@ const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOff
 /// `text` with the coordinate of every texture read flipped (`sl_up`,
 /// `sl_up_texel`): every sampler a Shadertoy pass has is a channel, read
 /// through `iChannelN` or a function's `sampler2D` parameter, in code or in
-/// what a `#define` expands to. The lines stay as they are.
-pub fn flip_channel_reads(text: &str) -> String {
+/// what a `#define` expands to. A call of a function-like macro named
+/// after a sampling function (`macros`, of the pass and its Common code) is
+/// left as it is: the macro's body is turned over, and turning both would
+/// read the texture upside down. The lines stay as they are.
+pub fn flip_channel_reads(text: &str, macros: &[String]) -> String {
     let code = with_macro_bodies(&without_comments(text));
     let mut edits = Vec::new();
-    for (_, name, arguments) in calls(&code, |name| SAMPLING.contains(&name)) {
+    let sampling = |name: &str| SAMPLING.contains(&name) && !macros.iter().any(|macro_name| macro_name == name);
+    for (_, name, arguments) in calls(&code, sampling) {
         let [channel, coordinate, ..] = arguments.as_slice() else { continue };
         let wrapped = &text[coordinate.clone()];
         let flipped = if name == "texelFetch" {
@@ -221,8 +225,9 @@ impl ComposedShader {
         let channels = channel_count(&code);
         let what = "what shaderlab adds for Shadertoy's convention";
         let functions = SamplerFunctions::of(&texts, shadertoy.channels);
+        let macros = function_like_macros(&texts);
         let translated = |source: &ShaderSource| {
-            rewrite_for_naga(&functions.rewrite(&flip_channel_reads(&frag_coord_y_up(&source.text))))
+            rewrite_for_naga(&functions.rewrite(&flip_channel_reads(&frag_coord_y_up(&source.text), &macros)))
         };
         let common = common.map(|common| (common, translated(common)));
         let own = translated(root);
@@ -249,21 +254,31 @@ mod tests {
     fn reads_and_frag_coord_in_a_macro_are_turned_over_too() {
         let text = "#define tex(a, b) textureLod(a, b, 0.)\n#define FC gl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n";
         assert_eq!(
-            frag_coord_y_up(&flip_channel_reads(text)),
+            frag_coord_y_up(&flip_channel_reads(text, &[])),
             "#define tex(a, b) textureLod(a, sl_up(b), 0.)\n#define FC sl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n"
         );
         // A macro named as a sampling function keeps its parameters; its body is turned over.
         let renamed = "#define texture(s,u) textureLod(s,u,0.)\n#if defined(texture)\n#endif\n";
         assert_eq!(
-            flip_channel_reads(renamed),
+            flip_channel_reads(renamed, &[]),
             "#define texture(s,u) textureLod(s,sl_up(u),0.)\n#if defined(texture)\n#endif\n"
         );
+        // Its uses, in the pass below the Common code that defines it, are the
+        // macro's: turned over once, in its body.
+        let macros = function_like_macros(&[renamed]);
+        assert_eq!(macros, ["texture"]);
+        let using = "float a = texture(iChannel3, p / 16.).w;\nvec4 b = textureLod(iChannel0, uv, 0.);\n";
+        assert_eq!(
+            flip_channel_reads(using, &macros),
+            "float a = texture(iChannel3, p / 16.).w;\nvec4 b = textureLod(iChannel0, sl_up(uv), 0.);\n"
+        );
+        assert!(function_like_macros(&["#define texture textureLod\n#define T (1)\n// #define x(a) a\n"]).is_empty());
     }
 
     #[test]
     fn channel_reads_are_turned_over_and_lines_kept() {
         let text = "vec4 a = texture(iChannel0, uv * 2.0);\nvec4 b = texelFetch( iChannel1 , ivec2(p), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n";
-        let flipped = flip_channel_reads(text);
+        let flipped = flip_channel_reads(text, &[]);
         assert_eq!(
             flipped,
             "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel(ivec2(p), textureSize(iChannel1, 0)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
