@@ -402,7 +402,7 @@ impl EditorApp {
     pub fn step_frame(&mut self) {
         if let Some(renderer) = self.workbench.renderer_mut() {
             let time = renderer.time() + 1.0 / 60.0;
-            renderer.advance_frame(time);
+            renderer.advance_frame_by(time, 1.0 / 60.0);
             // Play resumes from here.
             let elapsed = std::time::Duration::try_from_secs_f32(time).unwrap_or_default();
             self.started = Instant::now().checked_sub(elapsed).unwrap_or_else(Instant::now);

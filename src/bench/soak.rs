@@ -123,7 +123,7 @@ pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) ->
             gpu.wait_idle()?;
             start = Some(LiveCounts::now(gpu));
         }
-        renderer.advance_frame(frame as f32 / 60.0);
+        renderer.advance_frame_by(frame as f32 / 60.0, 1.0 / 60.0);
         let node = renderer.preset().passes.iter().find(|pass| is_node(pass)).map(|pass| pass.name.clone());
         if let Some(node) = node {
             if frame % 100 == 50 {

@@ -77,13 +77,13 @@ pub fn render_frames(
     let remembers = renderer.plan().history.iter().any(|&kept| kept);
     if !remembers {
         for index in 1..=last {
-            renderer.advance_frame(options.frame_time(index));
+            renderer.advance_frame_by(options.frame_time(index), 1.0 / 60.0);
         }
         return Ok(renderer.render(gpu)?);
     }
     let mut report = renderer.render(gpu)?;
     for index in 1..=last {
-        renderer.advance_frame(options.frame_time(index));
+        renderer.advance_frame_by(options.frame_time(index), 1.0 / 60.0);
         report = renderer.render(gpu)?;
     }
     Ok(report)

@@ -58,7 +58,7 @@ pub fn record(
     let mut clip = Vec::with_capacity(frames as usize);
     for index in 0..frames.max(1) {
         if index > 0 {
-            renderer.advance_frame(index as f32 / fps);
+            renderer.advance_frame_by(index as f32 / fps, 1.0 / fps);
         }
         renderer.render(gpu)?;
         clip.push(renderer.read(gpu, &pass)?);

@@ -111,6 +111,73 @@ fn buffers_feed_each_other_in_the_sites_order() {
     }
 }
 
+/// Common code that renames `texture` as a macro (a style of the site:
+/// `#define texture(s, u) textureLod(s, u, 0.)`), and a macro that reads
+/// through it.
+const RENAMING_COMMON: &str =
+    "#define texture(s, u) textureLod(s, u, 0.)\n#define A(U) texture(iChannel0, (U) / iResolution.xy)\n";
+const READ_THROUGH_MACROS: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(A(fragCoord).g, texture(iChannel0, fragCoord / iResolution.xy).g, fragCoord.y / iResolution.y, 1.0);
+}
+";
+
+/// A read through a macro named `texture` (defined in Common) comes back
+/// upright: the macro's body is turned over, its uses not again (Sunset
+/// Drive's font came out upside down and from the wrong row of glyphs).
+#[test]
+fn a_read_through_a_texture_macro_of_the_common_code_is_upright() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "common.glsl", RENAMING_COMMON);
+    write(dir.path(), "image.glsl", READ_THROUGH_MACROS);
+    write(dir.path(), "gradient.glsl", GRADIENT);
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "m", size: (8, 16), common: "common.glsl", passes: [
+            (name: "gradient", shadertoy: "gradient.glsl"),
+            (name: "image", shadertoy: "image.glsl", inputs: ["gradient"])], output: "image")"#,
+    )
+    .expect("writes");
+    let image = common::render_exr(&preset, &[]);
+    for row in [0, 7, 15] {
+        let [through_both, through_one, height, _] = image.texel(3, row);
+        assert!(height > 0.0 && (through_both - height).abs() < 1e-5, "row {row}: {through_both} against {height}");
+        assert!((through_one - height).abs() < 1e-5, "row {row}: {through_one} against {height}");
+    }
+}
+
+/// A game's clock: the time summed from iTimeDelta frame by frame, and the
+/// frames whose step was exactly a sixtieth counted.
+const CLOCK: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec4 last = iFrame == 0 ? vec4(0.0) : texelFetch(iChannel0, ivec2(fragCoord), 0);
+    fragColor = vec4(last.r + iTimeDelta, last.g + (iTimeDelta == 1.0 / 60.0 ? 1.0 : 0.0), 0.0, 1.0);
+}
+";
+
+/// Frames at the command line's pace carry iTimeDelta = 1/60 exactly, as the
+/// site's frames at 60 Hz do — not the difference of two rounded times, which
+/// wanders by an ulp: a game summing it (Sunset Drive's cars) ran a cell
+/// ahead of OpenGL's after a second.
+#[test]
+fn a_game_clock_summing_i_time_delta_keeps_the_pace_of_sixtieths() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "clock.glsl", CLOCK);
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "c", size: (4, 4), passes: [
+            (name: "clock", shadertoy: "clock.glsl", inputs: ["clock@prev"], format: Rgba32Float)], output: "clock")"#,
+    )
+    .expect("writes");
+    let image = common::render_exr(&preset, &["--frames", "61", "--time", "1.0"]);
+    let sixtieths = (0..60).fold(0.0f32, |sum, _| sum + 1.0 / 60.0);
+    let texel = image.texel(1, 1);
+    assert_eq!(texel[1], 60.0, "frames 1 to 60 each a sixtieth exactly: {texel:?}");
+    assert_eq!(texel[0], sixtieths, "the clock is sixty sixtieths summed in f32: {texel:?}");
+}
+
 /// The site's JSON for a shader with Common code, two buffers and an Image
 /// pass, the buffers listed after the image as the site's export lists them.
 const SITE_JSON: &str = r#"{"Shader": {"ver": "0.1", "info": {"name": "Two buffers", "username": "shaderlab"},

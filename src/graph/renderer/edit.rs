@@ -48,8 +48,18 @@ impl Renderer {
     /// The next frame of an animation: time `time`, the frame counter one
     /// more (feedback passes read what this one leaves); every pass reruns.
     pub fn advance_frame(&mut self, time: f32) {
+        let since = time - self.moment.time;
+        self.advance_frame_by(time, since);
+    }
+
+    /// The next frame of a clip at a fixed pace, `step` seconds after the
+    /// last: iTimeDelta is the step itself, not the difference of two rounded
+    /// times, which wanders by an ulp from frame to frame — a shader that sums
+    /// iTimeDelta (a game's clock) would drift from one summing 1/60, as the
+    /// site's frames at 60 Hz do.
+    pub fn advance_frame_by(&mut self, time: f32, step: f32) {
         self.moment.frame_index = self.moment.frame_index.wrapping_add(1);
-        self.moment.time_delta = time - self.moment.time;
+        self.moment.time_delta = step;
         // A click is flagged for the one frame it happened in.
         self.moment.click[2] = 0.0;
         self.set_time(time);
@@ -59,7 +69,7 @@ impl Renderer {
     /// sixtieths of a second (`render --frames`, `watch`).
     pub fn next_frame(&mut self) {
         let next = self.moment.frame_index.wrapping_add(1);
-        self.advance_frame(next as f32 / 60.0);
+        self.advance_frame_by(next as f32 / 60.0, 1.0 / 60.0);
     }
 
     /// Back to the first frame: time 0, the counter 0, and every texture
