@@ -183,7 +183,10 @@ impl Machine<'_> {
                                 format!("pow of a negative base (or 0 to a power ≤ 0): pow({}, {})", x.exact, y.exact);
                             self.fault("domain", message, span);
                         }
-                        x.zip(y, f64::powf, f32::powf)
+                        // The GPU lane as GPUs compute pow, exp2(y · log2 x): a negative
+                        // base is NaN there (Mesa, in OpenGL and Vulkan alike; Shadertoy's
+                        // ANGLE through HLSL), where f32::powf would give (−0.5)³ = −0.125.
+                        x.zip(y, f64::powf, |base, power| (power * base.log2()).exp2())
                     }
                 }
             })

@@ -90,6 +90,30 @@ fn debug_names_the_line_of_the_first_fault_and_the_values_that_led_there() {
     assert!(text.contains("first fault: ") && text.contains("probe.wgsl:9:"), "{text}");
 }
 
+/// pow of a negative base is undefined in WGSL and GLSL; GPUs compute it as
+/// exp2(y · log2 x), NaN, and so must the debugger's f32 lane (f32::powf
+/// would say (−0.5)³ = −0.125, a value no GPU wrote), with the fault named.
+#[test]
+fn pow_of_a_negative_base_is_nan_in_the_f32_lane_as_on_the_gpu() {
+    let shader = FAULTY.replace("let root = sqrt(offset);", "let root = pow(offset * 2.0, 3.0);");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = probe_preset(dir.path(), &shader);
+    let input = format!("original={}", dir.path().join("in.exr").display());
+    let output = common::binary()
+        .args(["debug", preset.to_str().expect("utf-8"), "--pass", "probe", "--pixel", "3,2", "--input", &input])
+        .arg("--json")
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    assert_eq!(report["first_fault"]["line"], 9, "{report:#}");
+    assert!(report["first_fault"]["message"].as_str().is_some_and(|m| m.contains("pow of a negative base")));
+    // The GPU's red and the f32 lane's agree on NaN; f64 keeps the exact value, (−0.5)³ − 0.5.
+    assert_eq!(report["gpu"][0], "NaN", "the GPU's texel: {report:#}");
+    assert_eq!(report["result"]["f32"][0], "NaN", "{report:#}");
+    assert_eq!(report["result"]["f64"][0], -0.625, "{report:#}");
+}
+
 #[test]
 fn every_bundled_filter_and_compute_pass_evaluates_to_its_gpu_texel() {
     let gpu = common::gpu();
