@@ -10,10 +10,11 @@ per second of single passes at 1280x720. Run by tools/shadertoy-corpus.sh, which
 installs what it needs; writes a Markdown report.
 
 Usage: python3 shadertoy_corpus.py SHADERLAB SAMPLE_DIR WORK_DIR REPORT.md [sample] [more]
-(both sets unless named).
+(both sets unless named; SHADERTOY_ONLY=name,name measures only those shaders).
 """
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -126,6 +127,15 @@ def render_gl(ctx, code, channels, size, out=None, frames=1):
     return None, seconds
 
 
+def as_the_site_calls(code):
+    """`code` with mainImage's colour taken `inout`: the site's WebGL (ANGLE)
+    zero-initialises every variable, so a shader that reads its `out vec4`
+    before writing it (`fragColor = mix(fragColor, …)`) reads the caller's
+    vec4(0); Mesa leaves an `out` parameter undefined, which is not the site's
+    picture."""
+    return re.sub(r"(void\s+mainImage\s*\(\s*)out(\s+vec4)", r"\1inout\2", code)
+
+
 def gl_prelude(kinds):
     """The site's uniforms, each channel declared as the type its input is."""
     declared = {"cubemap": "samplerCube", "volume": "sampler3D"}
@@ -144,13 +154,15 @@ def black(ctx, kind):
     return ctx.texture((1, 1), 4, bytes(4))
 
 
-def render_gl_passes(ctx, passes, common, work, size, out):
+def render_gl_passes(ctx, passes, common, work, size, out, buffers_out=None):
     """OpenGL's render of a set of the site's passes, Buffers A-D then the
     Image pass, frames 0..FRAME at iTime = frame / 60 as the site runs
     them, each buffer an RGBA32F texture read as this frame left it when its
     writer ran earlier, else as the last frame did; a channel with nothing
-    to read (unbound, a missing file, a stream) reads black. The first error
-    line, or None."""
+    to read (unbound, a missing file, a stream) reads black. With
+    `buffers_out` (a dict), each pass's last frame as raw floats, rows top
+    first, by pass name (to compare one buffer with shaderlab's). The first
+    error line, or None."""
     buffers = sorted((p for p in passes if p["type"] == "buffer"), key=lambda p: p["name"])
     image = [p for p in passes if p["type"] == "image"][:1]
     order = buffers + image
@@ -161,7 +173,7 @@ def render_gl_passes(ctx, passes, common, work, size, out):
     programs, channels = [], []
     for p in order:
         kinds = {int(i["channel"]): (i.get("ctype") or i.get("type")) for i in p.get("inputs", [])}
-        code = (common + "\n" if common else "") + p["code"]
+        code = as_the_site_calls((common + "\n" if common else "") + p["code"])
         try:
             programs.append(ctx.program(vertex_shader=VERTEX, fragment_shader=gl_prelude(kinds) + code + GL_MAIN))
         except Exception as error:
@@ -227,8 +239,10 @@ def render_gl_passes(ctx, passes, common, work, size, out):
             framebuffer = ctx.framebuffer(color_attachments=[targets[at][now]])
             framebuffer.use()
             ctx.vertex_array(program, []).render(moderngl.TRIANGLES, vertices=3)
-            if at == len(order) - 1 and frame == FRAME:
+            if frame == FRAME and (at == len(order) - 1 or buffers_out is not None):
                 raw = np.frombuffer(targets[at][now].read(), dtype=np.float32).reshape(size[1], size[0], 4)
+                if buffers_out is not None:
+                    buffers_out[order[at]["name"]] = raw[::-1].copy()
     canvas_png(raw, out)
     return None
 
@@ -278,7 +292,10 @@ def measure_set(shaderlab, ctx, peer, json_dir, work, totals, rows, progress):
     wgpu-shadertoy; `progress()` after each, so a run cut short leaves its report."""
     if (json_dir.parent / "textures").is_dir():
         shutil.copytree(json_dir.parent / "textures", work / "textures", dirs_exist_ok=True)
+    only = set(filter(None, os.environ.get("SHADERTOY_ONLY", "").split(",")))
     for source in sorted(json_dir.glob("*.json")):
+        if only and source.stem not in only:
+            continue
         shader = json.loads(source.read_text())
         shader = shader.get("Shader", shader)
         passes = shader["renderpass"]
