@@ -127,13 +127,43 @@ def render_gl(ctx, code, channels, size, out=None, frames=1):
     return None, seconds
 
 
+GLSL_VALUE_TYPES = re.compile(r"(?:[biud]?vec[234]|mat[234](?:x[234])?|float|int|uint|bool)")
+DEFINITION = re.compile(r"\b(\w+)\s+(\w+)\s*\(([^(){};]*)\)\s*\{")
+
+
+UNINITIALISED = re.compile(r"(?:^|(?<=[;{}]))([ \t]*)((?:highp |mediump |lowp )?)(" + GLSL_VALUE_TYPES.pattern
+                           + r")\s+(\w+(?:\s*,\s*\w+)*)\s*;", re.M)
+
+
 def as_the_site_calls(code):
-    """`code` with mainImage's colour taken `inout`: the site's WebGL (ANGLE)
-    zero-initialises every variable, so a shader that reads its `out vec4`
-    before writing it (`fragColor = mix(fragColor, …)`) reads the caller's
-    vec4(0); Mesa leaves an `out` parameter undefined, which is not the site's
-    picture."""
-    return re.sub(r"(void\s+mainImage\s*\(\s*)out(\s+vec4)", r"\1inout\2", code)
+    """`code` with every variable and `out` parameter of a built-in type
+    that is declared without a value given zero: the site's WebGL (ANGLE)
+    zero-initialises every variable, so a shader that reads one before
+    writing it (`fragColor = mix(fragColor, …)`, a function filling only some
+    of its `out vec4`, a `vec4 pick;` written on some paths) reads 0 there;
+    Mesa leaves them undefined, which is not the site's picture. Variables and
+    parameters of a struct or array type are left as they are; lines stay."""
+    structs = [m.span() for m in re.finditer(r"\bstruct\s*\w*\s*\{[^}]*\}", code)]
+
+    def declared(match):
+        if any(start < match.start() < end for start, end in structs):
+            return match.group(0)  # a member, not a variable
+        kind = match.group(3)
+        names = [name.strip() for name in match.group(4).split(",")]
+        if kind in ("return", "else") or any(name in ("return", "else") for name in names):
+            return match.group(0)
+        given = ", ".join(f"{name} = {kind}(0)" for name in names)
+        return f"{match.group(1)}{match.group(2)}{kind} {given};"
+    code = UNINITIALISED.sub(declared, code)
+
+    def zeroed(match):
+        zeros = []
+        for parameter in match.group(3).split(","):
+            words = parameter.replace("highp", "").replace("mediump", "").replace("lowp", "").split()
+            if len(words) == 3 and words[0] == "out" and GLSL_VALUE_TYPES.fullmatch(words[1]) and "[" not in words[2]:
+                zeros.append(f" {words[2]} = {words[1]}(0);")
+        return match.group(0) + "".join(zeros)
+    return DEFINITION.sub(zeroed, code)
 
 
 def gl_prelude(kinds):

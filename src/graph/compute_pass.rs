@@ -44,7 +44,7 @@ impl ComputePass {
     /// Builds the pass over `inputs` (in binding order), writing `build.target`.
     pub fn new(build: &PassBuild, shader: CompiledShader, inputs: &[&Target]) -> Result<Self, GraphError> {
         let PassBuild { gpu, shared, name: pass, target, .. } = *build;
-        let CompiledShader { module, checked } = shader;
+        let CompiledShader { module, checked, .. } = shader;
         let workgroup_size = checked.info.workgroup_size.unwrap_or([1, 1, 1]);
         check_workgroup(&gpu.device.limits(), pass, workgroup_size)?;
         let uniforms = build.uniforms(checked.layout)?;

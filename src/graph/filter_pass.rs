@@ -16,14 +16,19 @@ pub(super) struct FilterPass {
     pub uniforms: PassUniforms,
     /// What the shader declares about itself (`// @zero_preserving`).
     pub traits: ShaderTraits,
+    /// Whether a texel whose fragment is discarded keeps what the last frame
+    /// left there (a Shadertoy pass: the site never clears a buffer, and
+    /// shaders that `discard` all but their state texels count on it) rather
+    /// than transparent black.
+    pub keeps_discarded_texels: bool,
     label: String,
 }
 
 impl FilterPass {
     /// Builds the pass over `inputs` (in binding order).
     pub fn new(build: &PassBuild, shader: CompiledShader, inputs: &[&Target]) -> Result<Self, GraphError> {
-        let PassBuild { gpu, shared, name: pass, target, .. } = *build;
-        let CompiledShader { module, checked } = shader;
+        let PassBuild { gpu, shared, name: pass, target, keeps_discarded_texels, .. } = *build;
+        let CompiledShader { module, checked, .. } = shader;
         let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
@@ -34,7 +39,7 @@ impl FilterPass {
                 immediate_size: 0,
             });
             let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &module, target.format);
-            FilterPass { pipeline, inputs_group, uniforms, traits, label: pass.to_string() }
+            FilterPass { pipeline, inputs_group, uniforms, traits, keeps_discarded_texels, label: pass.to_string() }
         })?)
     }
 
@@ -45,8 +50,11 @@ impl FilterPass {
         band: TargetBand<'_>,
         timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> u32 {
-        let clear = wgpu::Color::TRANSPARENT;
-        let mut render_pass = begin_band_pass(encoder, &self.label, band, clear, None, timestamp_writes);
+        let load = match self.keeps_discarded_texels {
+            true => wgpu::LoadOp::Load,
+            false => wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+        };
+        let mut render_pass = begin_band_pass(encoder, &self.label, band, load, None, timestamp_writes);
         self.uniforms.bind(&mut render_pass);
         render_pass.set_bind_group(2, &self.inputs_group, &[]);
         render_pass.set_pipeline(&self.pipeline);

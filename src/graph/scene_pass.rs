@@ -53,7 +53,7 @@ impl ScenePass {
     /// its ramp (where the shader reads one) and its uniforms.
     pub fn new(build: &PassBuild, shader: CompiledShader) -> Result<Self, GraphError> {
         let PassBuild { gpu, shared, name: pass, values, target, .. } = *build;
-        let CompiledShader { module, checked } = shader;
+        let CompiledShader { module, checked, .. } = shader;
         let uniforms = build.uniforms(checked.layout)?;
         let ramp_levels = uniforms.layout.ramp_levels(values);
         let has_outline = checked.info.has_outline;
@@ -151,7 +151,8 @@ impl ScenePass {
         let [r, g, b, a] = background.map(f64::from);
         let clear = wgpu::Color { r, g, b, a };
         let depth = Some(&self.depth_view);
-        let mut render_pass = begin_band_pass(encoder, &self.label, band, clear, depth, timestamp_writes);
+        let load = wgpu::LoadOp::Clear(clear);
+        let mut render_pass = begin_band_pass(encoder, &self.label, band, load, depth, timestamp_writes);
         let Some(pipelines) = self.variants.get(&decision.variant) else { return 0 };
         self.uniforms.bind(&mut render_pass);
         render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));

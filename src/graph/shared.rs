@@ -251,19 +251,19 @@ pub fn begin_colour_pass<'encoder>(
     begin_render_pass(encoder, label, view, wgpu::LoadOp::Clear(clear), depth, timestamp_writes)
 }
 
-/// Begins a render pass drawing `rows` of `target`: the first band clears
-/// it to `clear`, a later one keeps what the earlier bands drew; the depth
-/// attachment, where one is given, is cleared for every band (a band needs
-/// only its own).
+/// Begins a render pass drawing `rows` of `target`: the first band loads
+/// it as `first` says (cleared, or kept as the last frame left it), a later
+/// one keeps what the earlier bands drew; the depth attachment, where one
+/// is given, is cleared for every band (a band needs only its own).
 pub(super) fn begin_band_pass<'encoder>(
     encoder: &'encoder mut wgpu::CommandEncoder,
     label: &str,
     TargetBand { target, rows }: TargetBand<'_>,
-    clear: wgpu::Color,
+    first: wgpu::LoadOp<wgpu::Color>,
     depth: Option<&wgpu::TextureView>,
     timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) -> wgpu::RenderPass<'encoder> {
-    let load = if rows.is_first() { wgpu::LoadOp::Clear(clear) } else { wgpu::LoadOp::Load };
+    let load = if rows.is_first() { first } else { wgpu::LoadOp::Load };
     let mut pass = begin_render_pass(encoder, label, &target.view, load, depth, timestamp_writes);
     if let Some([x, y, width, height]) = rows.scissor(target.size) {
         pass.set_scissor_rect(x, y, width, height);

@@ -18,8 +18,8 @@ use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
 use crate::preset::PassDesc;
 use crate::shader::{
-    CheckedShader, Diagnostic, DriverLanguage, Language, ParamLayout, ParamValue, PassInterface, check_driver_writer,
-    check_shader, load_pass_shader,
+    CheckedShader, Diagnostic, DriverLanguage, Language, ParamLayout, ParamValue, PassInterface, can_discard,
+    check_driver_writer, check_shader, load_pass_shader,
 };
 
 /// What a pass does each frame.
@@ -36,6 +36,8 @@ pub(super) struct CompiledShader {
     pub module: wgpu::ShaderModule,
     /// What the checks found; its naga module has gone to wgpu.
     pub checked: CheckedShader,
+    /// Whether it can discard a fragment.
+    pub discards: bool,
 }
 
 /// What building one pass's work takes besides its shader.
@@ -47,6 +49,9 @@ pub(super) struct PassBuild<'a> {
     pub target: &'a Target,
     /// How each input is sampled.
     pub samplers: &'a [crate::preset::InputSampler],
+    /// Whether a discarded fragment leaves the texel as the last frame did
+    /// (a Shadertoy pass, as on the site).
+    pub keeps_discarded_texels: bool,
 }
 
 impl PassBuild<'_> {
@@ -80,7 +85,17 @@ impl PassWork {
         };
         let compiled = compile(gpu, pass, (shader, common), base_dir, interface)?;
         let files = compiled.checked.files.clone();
-        let build = PassBuild { gpu, shared, name, values: &pass.params, target, samplers: &pass.samplers };
+        let shadertoy = matches!(pass.shader_language(), Some(Language::Shadertoy(_)));
+        let keeps_discarded_texels = shadertoy && compiled.discards;
+        let build = PassBuild {
+            gpu,
+            shared,
+            name,
+            values: &pass.params,
+            target,
+            samplers: &pass.samplers,
+            keeps_discarded_texels,
+        };
         let work = match interface {
             PassInterface::Scene => PassWork::Scene(Box::new(ScenePass::new(&build, compiled)?)),
             PassInterface::Filter { .. } => PassWork::Filter(Box::new(FilterPass::new(&build, compiled, inputs)?)),
@@ -97,6 +112,12 @@ impl PassWork {
             PassWork::Filter(filter) => Some(&filter.uniforms),
             PassWork::Compute(compute) => Some(&compute.uniforms),
         }
+    }
+
+    /// Whether what it leaves in a texel it discards is the last frame's
+    /// (its target then starts each frame as the last one left it).
+    pub fn keeps_discarded_texels(&self) -> bool {
+        matches!(self, PassWork::Filter(filter) if filter.keeps_discarded_texels)
     }
 
     /// A compute pass's workgroup size.
@@ -160,6 +181,7 @@ fn compile(
     check_driver_writer(&checked.module, &checked.module_info, driver_language(gpu)).map_err(|message| {
         GraphError::Shader { pass: pass.to_string(), diagnostic: Diagnostic::at(&checked.name, "", None, message) }
     })?;
+    let discards = can_discard(&checked.module);
     let mut module = std::mem::take(&mut checked.module);
     // What the imports brought and the pass does not use is not compiled:
     // llvmpipe's cold compile grows with the module, and reloads pay it.
@@ -171,5 +193,5 @@ fn compile(
             source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
         })
     })?;
-    Ok(CompiledShader { module, checked })
+    Ok(CompiledShader { module, checked, discards })
 }

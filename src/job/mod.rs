@@ -74,8 +74,7 @@ pub fn render_frames(
     options: &JobOptions,
 ) -> Result<crate::graph::FrameReport, JobError> {
     let last = options.frames.max(1) - 1;
-    let remembers = renderer.plan().history.iter().any(|&kept| kept);
-    if !remembers {
+    if !renderer.frames_carry_over() {
         for index in 1..=last {
             renderer.advance_frame_by(options.frame_time(index), 1.0 / 60.0);
         }

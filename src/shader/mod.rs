@@ -33,6 +33,7 @@ mod shadertoy;
 mod shadertoy_stand_ins;
 mod source;
 mod statements;
+pub use statements::can_discard;
 mod text_figures;
 mod tokens;
 mod traits;

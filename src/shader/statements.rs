@@ -1,5 +1,6 @@
 //! Every statement of a block, the nested blocks' included: what the GLSL
-//! path walks more than once (to place a span, to renumber a call).
+//! path walks more than once (to place a span, to renumber a call), and
+//! what the engine asks of a whole module (whether it can discard).
 
 /// Calls `visit` on each statement of `block` and of every block inside it,
 /// with the statement's span where it has one.
@@ -22,4 +23,15 @@ pub fn each_statement(block: &mut naga::Block, visit: &mut dyn FnMut(&mut naga::
             _ => {}
         }
     }
+}
+
+/// Whether a function of `module` (an entry point's included) can discard
+/// its fragment (`discard`, naga's `Kill`).
+pub fn can_discard(module: &naga::Module) -> bool {
+    let bodies = module.functions.iter().map(|(_, function)| &function.body);
+    let mut discards = false;
+    for body in bodies.chain(module.entry_points.iter().map(|entry| &entry.function.body)) {
+        each_statement(&mut body.clone(), &mut |statement, _| discards |= matches!(statement, naga::Statement::Kill));
+    }
+    discards
 }

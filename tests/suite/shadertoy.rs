@@ -147,6 +147,46 @@ fn a_read_through_a_texture_macro_of_the_common_code_is_upright() {
     }
 }
 
+/// A buffer that draws its bottom row on the first frame only and discards
+/// every other fragment, and an Image pass showing it.
+const DRAWN_ONCE: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    if (iFrame > 0 || fragCoord.y > 1.0) discard;
+    fragColor = vec4(fragCoord.x, 1.0, 0.0, 1.0);
+}
+";
+const SHOWN: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = texelFetch(iChannel0, ivec2(fragCoord), 0);
+}
+";
+
+/// A discarded fragment leaves its texel as the last frame did, as on the
+/// site, whose buffers are never cleared: shaders keep their state texels
+/// and textures drawn once that way (Voxel Game's block textures went black
+/// after frame 10), where a filter of our own starts from transparent black.
+#[test]
+fn a_shadertoy_buffer_keeps_what_a_discarded_fragment_leaves() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(dir.path(), "once.glsl", DRAWN_ONCE);
+    write(dir.path(), "shown.glsl", SHOWN);
+    let preset = dir.path().join("p.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "d", size: (8, 4), passes: [
+            (name: "buffer_a", shadertoy: "once.glsl", format: Rgba32Float),
+            (name: "image", shadertoy: "shown.glsl", inputs: ["buffer_a"], format: Rgba32Float)], output: "image")"#,
+    )
+    .expect("writes");
+    for frames in ["1", "4"] {
+        let image = common::render_exr(&preset, &["--frames", frames]);
+        for x in 0..8 {
+            assert_eq!(image.texel(x, 3), [x as f32 + 0.5, 1.0, 0.0, 1.0], "after {frames} frames, the bottom row");
+            assert_eq!(image.texel(x, 0), [0.0; 4], "after {frames} frames, a row never drawn");
+        }
+    }
+}
+
 /// A game's clock: the time summed from iTimeDelta frame by frame, and the
 /// frames whose step was exactly a sixtieth counted.
 const CLOCK: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)

@@ -73,25 +73,31 @@ impl Renderer {
     }
 
     /// Back to the first frame: time 0, the counter 0, and every texture
-    /// read as a previous frame (`NAME@prev`) zero again.
+    /// read as a previous frame (`NAME@prev`) zero again, as is the target
+    /// of a pass that keeps what it discards (which starts a frame as the
+    /// last one left it).
     pub fn reset_frames(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
         self.abandon_frame(gpu);
         self.moment.frame_index = 0;
         self.moment.time_delta = 0.0;
         self.set_time(0.0);
-        let histories: Vec<(&str, &Target)> = self
+        let remembered: Vec<(&str, &Target)> = self
             .slots
             .iter()
             .zip(&self.built.preset.passes)
-            .filter_map(|(slot, pass)| Some((pass.name.as_str(), slot.history.as_ref()?)))
+            .flat_map(|(slot, pass)| {
+                let keeps = slot.work.as_ref().is_some_and(PassWork::keeps_discarded_texels);
+                let target = slot.target.as_ref().filter(|_| keeps);
+                [slot.history.as_ref(), target].into_iter().flatten().map(|texture| (pass.name.as_str(), texture))
+            })
             .collect();
-        if histories.is_empty() {
+        if remembered.is_empty() {
             return Ok(());
         }
         let commands = gpu.scoped("clearing the previous frames", |device| {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("reset") });
-            for (name, history) in &histories {
-                history.record_clear(&mut encoder, name);
+            for (name, texture) in &remembered {
+                texture.record_clear(&mut encoder, name);
             }
             encoder.finish()
         })?;

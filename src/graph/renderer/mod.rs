@@ -153,6 +153,18 @@ impl Renderer {
         self.plan.history.iter().any(|&kept| kept)
     }
 
+    /// Whether a frame leaves anything the next one shows: a pass reads a
+    /// previous frame, or keeps the texels its discarded fragments leave (a
+    /// Shadertoy pass that can `discard`). Where none does, the frames
+    /// before the last of a clip need not be rendered.
+    pub fn frames_carry_over(&self) -> bool {
+        self.reads_previous_frames()
+            || self
+                .slots
+                .iter()
+                .any(|slot| slot.work.as_ref().is_some_and(super::work::PassWork::keeps_discarded_texels))
+    }
+
     /// The frame counter the `Frame` uniform carries.
     pub fn frame_index(&self) -> u32 {
         self.moment.frame_index
