@@ -74,26 +74,24 @@ impl Default for Clips {
 }
 
 impl Clips {
-    /// The toolbar's Record menu; returns the file or folder chosen to record to.
-    pub fn menu(&mut self, ui: &mut egui::Ui) -> Option<PathBuf> {
+    /// The toolbar's Record menu; whether the user asked to record (the
+    /// file or folder is asked for next).
+    pub fn menu(&mut self, ui: &mut egui::Ui) -> bool {
         if let Some(recording) = &self.recording {
             ui.spinner();
             ui.label(format!("recording {} of {} frames", recording.done_frames(), recording.frames));
-            return None;
+            return false;
         }
-        let mut chosen = None;
+        let mut asked = false;
         ui.menu_button("Record", |ui| {
             ui.add(egui::DragValue::new(&mut self.frames).range(1..=100_000).suffix(" frames"));
             ui.add(egui::DragValue::new(&mut self.fps).range(1.0..=240.0).suffix(" fps"));
             let hint = "a clip of the output as on screen: a .gif, an .mp4 (through ffmpeg), or a name without an extension for a folder of PNGs";
             if ui.button("Record…").on_hover_text(hint).clicked() {
-                chosen = rfd::FileDialog::new()
-                    .set_file_name("clip.gif")
-                    .add_filter("GIF, MP4, or a folder of PNGs", &["gif", "mp4"])
-                    .save_file();
+                asked = true;
                 ui.close();
             }
         });
-        chosen
+        asked
     }
 }

@@ -17,9 +17,13 @@ use super::from_shadertoy::FromShadertoy;
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
+use super::path_chooser::{PathChooser, PathPurpose};
 use super::recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot};
 use super::shortcuts::{Command, help_overlay, pressed};
-use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
+use super::toolbar::{
+    RECENT_KEY, export_to, proceed_with, remember, request_open, save, save_to, status_bar, toolbar, unsaved_dialog,
+    write_pass,
+};
 use super::viewport::Viewport;
 use super::views::Views;
 use super::workbench::{Document, Pending, Wake, Workbench};
@@ -91,6 +95,9 @@ pub struct EditorApp {
     pub clips: Clips,
     /// The From Shadertoy window.
     pub from_shadertoy: FromShadertoy,
+    /// Where the files and folders the editor asks for come from: the
+    /// desktop's dialog, or a path field where none can open.
+    pub paths: PathChooser,
     /// A `--frame-stats` recording and where its outcome goes.
     frame_stats: Option<(FrameStatsRun, ScreenshotOutcome)>,
 }
@@ -177,6 +184,7 @@ impl EditorApp {
             probe: FrameProbe::default(),
             clips: Clips::default(),
             from_shadertoy: FromShadertoy::default(),
+            paths: PathChooser::for_this_desktop(),
             frame_stats: None,
         })
     }
@@ -290,7 +298,7 @@ impl EditorApp {
 
         let started = Instant::now();
         egui::Panel::top("toolbar").show(ui, |ui| {
-            let actions = toolbar(ui, &mut self.workbench, &mut self.recent, &mut self.playing, &mut self.clips);
+            let actions = toolbar(ui, &mut self.workbench, &self.recent, &mut self.playing, &mut self.clips);
             if actions.reset_layout {
                 self.reset_layout();
             }
@@ -303,14 +311,14 @@ impl EditorApp {
             if actions.from_shadertoy {
                 self.from_shadertoy.open = true;
             }
-            if let Some(output) = actions.record {
-                let job = Job { preset: self.workbench.preset().clone(), base_dir: self.workbench.base_dir.clone() };
-                let (frames, fps) = (self.clips.frames, self.clips.fps);
-                self.clips.recording = Some(ClipRecording::start(&self.workbench.gpu, job, output, frames, fps));
+            if let Some(purpose) = actions.ask {
+                self.paths.ask(purpose, &mut self.workbench);
             }
         });
         self.poll_recording(ui.ctx());
-        self.from_shadertoy.show(ui.ctx(), &mut self.workbench, &mut self.recent);
+        if let Some(purpose) = self.from_shadertoy.show(ui.ctx()) {
+            self.paths.ask(purpose, &mut self.workbench);
+        }
         self.probe.add("toolbar", started);
         let started = Instant::now();
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
@@ -344,10 +352,7 @@ impl EditorApp {
             self.show_tab(Tab::Code);
         }
         help_overlay(&ctx, &mut self.help_open);
-        if unsaved_dialog(&ctx, &mut self.workbench) {
-            self.close_confirmed = true;
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
+        self.questions(&ctx);
 
         // A drag's changes are one step until the pointer is released.
         if !ctx.input(|input| input.pointer.any_down()) {
@@ -368,14 +373,14 @@ impl EditorApp {
     fn shortcuts(&mut self, ctx: &egui::Context) {
         for command in pressed(ctx, self.help_open) {
             match command {
-                Command::Open => super::toolbar::open_dialog(&mut self.workbench, &mut self.recent),
+                Command::Open => self.paths.ask(PathPurpose::OpenPreset, &mut self.workbench),
                 Command::Save => {
-                    super::toolbar::save(&mut self.workbench);
+                    if save(&mut self.workbench).is_none() {
+                        self.paths.ask(PathPurpose::SavePresetAs { then: None }, &mut self.workbench);
+                    }
                 }
-                Command::SaveAs => {
-                    super::toolbar::save_as(&mut self.workbench);
-                }
-                Command::Export => super::toolbar::export_dialog(&mut self.workbench),
+                Command::SaveAs => self.paths.ask(PathPurpose::SavePresetAs { then: None }, &mut self.workbench),
+                Command::Export => self.paths.ask(PathPurpose::ExportPreset, &mut self.workbench),
                 Command::Undo => self.workbench.undo(),
                 Command::Redo => self.workbench.redo(),
                 Command::ReloadAll => self.workbench.reload_all(),
@@ -396,6 +401,73 @@ impl EditorApp {
                 Command::Help => self.help_open = !self.help_open,
             }
         }
+    }
+
+    /// The questions the panels raised this frame (a path to ask for, the
+    /// unsaved changes' question) asked, and what was answered done.
+    fn questions(&mut self, ctx: &egui::Context) {
+        if let Some(pass) = self.inspector.export_asked.take() {
+            self.paths.ask(PathPurpose::ExportPass(pass), &mut self.workbench);
+        }
+        if std::mem::take(&mut self.viewport.model_file_asked) {
+            self.paths.ask(PathPurpose::ModelFile, &mut self.workbench);
+        }
+        let answer = unsaved_dialog(ctx, &mut self.workbench);
+        if answer.close {
+            self.close(ctx);
+        }
+        if let Some(purpose) = answer.ask {
+            self.paths.ask(purpose, &mut self.workbench);
+        }
+        self.paths.show(ctx);
+        for (purpose, path) in self.paths.take_chosen() {
+            self.on_path_chosen(ctx, purpose, path);
+        }
+    }
+
+    /// Does what `path` was asked for.
+    pub fn on_path_chosen(&mut self, ctx: &egui::Context, purpose: PathPurpose, path: PathBuf) {
+        match purpose {
+            PathPurpose::OpenPreset => {
+                remember(&mut self.recent, path.clone());
+                request_open(&mut self.workbench, path);
+            }
+            PathPurpose::SavePresetAs { then } => {
+                if save_to(&mut self.workbench, &path)
+                    && let Some(pending) = then
+                    && proceed_with(&mut self.workbench, &pending)
+                {
+                    self.close(ctx);
+                }
+            }
+            PathPurpose::ExportPreset => export_to(&mut self.workbench, &path),
+            PathPurpose::ExportPass(pass) => write_pass(&mut self.workbench, &pass, &path),
+            PathPurpose::ImportShadertoyFile => {
+                self.paths.ask(PathPurpose::ImportInto { file: path }, &mut self.workbench);
+            }
+            PathPurpose::ImportInto { file } => {
+                self.from_shadertoy.import_into(&file, &path, &mut self.workbench, &mut self.recent);
+            }
+            PathPurpose::CreatePastedIn => {
+                self.from_shadertoy.create_in(&path, &mut self.workbench, &mut self.recent);
+            }
+            PathPurpose::RecordClip => {
+                let job = Job { preset: self.workbench.preset().clone(), base_dir: self.workbench.base_dir.clone() };
+                let (frames, fps) = (self.clips.frames, self.clips.fps);
+                self.clips.recording = Some(ClipRecording::start(&self.workbench.gpu, job, path, frames, fps));
+            }
+            PathPurpose::ModelFile => {
+                let mut scene = self.workbench.preset().scene.clone();
+                scene.model = path.display().to_string();
+                self.workbench.set_scene(scene);
+            }
+        }
+    }
+
+    /// Closes the window, the unsaved changes settled.
+    fn close(&mut self, ctx: &egui::Context) {
+        self.close_confirmed = true;
+        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
     }
 
     /// One more frame while paused: time + 1/60 s, the frame counter + 1.

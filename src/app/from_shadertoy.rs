@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::path_chooser::PathPurpose;
 use super::toolbar::{remember, request_open};
 use super::workbench::Workbench;
 
@@ -23,10 +24,13 @@ impl Default for FromShadertoy {
 }
 
 impl FromShadertoy {
-    pub fn show(&mut self, ctx: &egui::Context, workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
+    /// The window, while open; a path it needs (where to create the
+    /// preset, which file to import) is returned to be asked for.
+    pub fn show(&mut self, ctx: &egui::Context) -> Option<PathPurpose> {
         if !self.open {
-            return;
+            return None;
         }
+        let mut ask = None;
         let mut open = self.open;
         egui::Window::new("From Shadertoy").open(&mut open).default_width(520.0).show(ctx, |ui| {
             ui.label("Paste a shader's code as the site shows it (mainImage), or open a .glsl or the site's JSON.");
@@ -46,21 +50,20 @@ impl FromShadertoy {
                 let create = ui.add_enabled(can_create, egui::Button::new("Create in…")).on_hover_text(
                     "a new preset folder NAME in the folder you choose, with the code as its Image pass",
                 );
-                if create.clicked()
-                    && let Some(parent) = rfd::FileDialog::new().set_title("Create the preset folder in…").pick_folder()
-                    && self.create_in(&parent, workbench, recent)
-                {
-                    self.open = false;
+                if create.clicked() {
+                    ask = Some(PathPurpose::CreatePastedIn);
                 }
-                if ui.button("Open a file…").clicked() && open_file(workbench, recent) {
-                    self.open = false;
+                if ui.button("Open a file…").clicked() {
+                    ask = Some(PathPurpose::ImportShadertoyFile);
                 }
             });
         });
         self.open &= open;
+        ask
     }
 
-    /// Imports the pasted code as `parent/NAME` and opens it; whether it did.
+    /// Imports the pasted code as `parent/NAME` and opens it, closing the
+    /// window; whether it did.
     pub fn create_in(&mut self, parent: &Path, workbench: &mut Workbench, recent: &mut Vec<PathBuf>) -> bool {
         let name = self.name.trim();
         if name.contains(['/', '\\']) || name == "." || name == ".." {
@@ -68,22 +71,25 @@ impl FromShadertoy {
             return false;
         }
         let imported = crate::job::import_code(Path::new("the pasted code"), &self.code, name, &parent.join(name));
-        opened(workbench, recent, imported)
+        let done = opened(workbench, recent, imported);
+        self.open &= !done;
+        done
     }
-}
 
-/// Asks for a `.glsl` or the site's JSON and for the folder to import it
-/// into (a new folder named after it there), imports it and opens it.
-fn open_file(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) -> bool {
-    let Some(file) = rfd::FileDialog::new().add_filter("Shadertoy shader or JSON", &["glsl", "json"]).pick_file()
-    else {
-        return false;
-    };
-    let Some(parent) = rfd::FileDialog::new().set_title("Import into a new folder in…").pick_folder() else {
-        return false;
-    };
-    let stem = file.file_stem().map_or("shadertoy".into(), |stem| stem.to_string_lossy().into_owned());
-    opened(workbench, recent, crate::job::import(&file, &parent.join(stem)))
+    /// Imports `file` (a `.glsl` or the site's JSON) into a new folder
+    /// named after it in `parent` and opens it, closing the window; whether it did.
+    pub fn import_into(
+        &mut self,
+        file: &Path,
+        parent: &Path,
+        workbench: &mut Workbench,
+        recent: &mut Vec<PathBuf>,
+    ) -> bool {
+        let stem = file.file_stem().map_or("shadertoy".into(), |stem| stem.to_string_lossy().into_owned());
+        let done = opened(workbench, recent, crate::job::import(file, &parent.join(stem)));
+        self.open &= !done;
+        done
+    }
 }
 
 /// Opens what an import wrote; its warnings and errors go to the log.

@@ -97,6 +97,8 @@ pub struct Inspector {
     snapshot: Option<(String, wgpu::Texture)>,
     /// The selected pass's error against exact arithmetic, on request.
     pub exact: ExactError,
+    /// A pass whose texture the user asked to write to a file (its export button).
+    pub export_asked: Option<String>,
 }
 
 impl Inspector {
@@ -142,6 +144,7 @@ impl Default for Inspector {
             histograms: BTreeMap::new(),
             snapshot: None,
             exact: ExactError::default(),
+            export_asked: None,
         }
     }
 }
@@ -302,7 +305,7 @@ impl Inspector {
             .response
             .on_hover_text(format!("channel, exposure, range, histogram and overlays of the {pass} view"));
             if ui.small_button("export").on_hover_text(format!("export {pass} to PNG or EXR")).clicked() {
-                super::toolbar::export_pass(workbench, pass);
+                self.export_asked = Some(pass.to_string());
             }
         });
         self.settings.insert(pass.to_string(), settings);

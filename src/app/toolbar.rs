@@ -1,11 +1,13 @@
 //! The toolbar (files, play/pause, the Record menu, layout) and the status bar (passes run
 //! and cached in the last frame), the question asked before unsaved
-//! changes are lost, and the file dialogs (a preset saved or exported, a
-//! pass's texture written to PNG or EXR).
+//! changes are lost, and what the file buttons do with the path chosen (a
+//! preset opened, saved or exported, a pass's texture written to PNG or
+//! EXR); the path itself comes from `path_chooser`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use super::clip_recording::Clips;
+use super::path_chooser::PathPurpose;
 use super::workbench::{Pending, Workbench};
 
 /// The toolbar's requests to the editor.
@@ -18,8 +20,8 @@ pub struct ToolbarActions {
     pub reset_frames: bool,
     /// Open the From Shadertoy window (paste code, or open a file).
     pub from_shadertoy: bool,
-    /// Record a clip to this file or folder (the Record menu).
-    pub record: Option<PathBuf>,
+    /// A path to ask for, and what for (Open…, Save as…, Export…, Record…).
+    pub ask: Option<PathPurpose>,
 }
 
 /// Recent presets, newest first, as eframe's storage keeps them.
@@ -33,10 +35,6 @@ pub fn remember(recent: &mut Vec<PathBuf>, path: PathBuf) {
     recent.truncate(RECENT_COUNT);
 }
 
-fn preset_dialog() -> rfd::FileDialog {
-    rfd::FileDialog::new().add_filter("shaderlab preset", &["ron"])
-}
-
 /// Opens `path`, asking first when there are unsaved changes.
 pub fn request_open(workbench: &mut Workbench, path: PathBuf) {
     if workbench.is_modified() {
@@ -46,26 +44,16 @@ pub fn request_open(workbench: &mut Workbench, path: PathBuf) {
     }
 }
 
-/// Asks for a preset to open, and opens it (once unsaved changes are settled).
-pub fn open_dialog(workbench: &mut Workbench, recent: &mut Vec<PathBuf>) {
-    if let Some(path) = preset_dialog().pick_file() {
-        remember(recent, path.clone());
-        request_open(workbench, path);
-    }
-}
-
-/// Asks for a folder and exports to it.
-pub fn export_dialog(workbench: &mut Workbench) {
-    if let Some(dir) = rfd::FileDialog::new().pick_folder()
-        && let Err(error) = workbench.export(&dir)
-    {
+/// Exports the preset to folder `dir`; an error goes to the log.
+pub fn export_to(workbench: &mut Workbench, dir: &Path) {
+    if let Err(error) = workbench.export(dir) {
         workbench.error(error.to_string(), None);
     }
 }
 
-pub fn save_as(workbench: &mut Workbench) -> bool {
-    let Some(path) = preset_dialog().set_file_name("preset.ron").save_file() else { return false };
-    match workbench.save(&path) {
+/// Saves the preset to `path`; whether it did (an error goes to the log).
+pub fn save_to(workbench: &mut Workbench, path: &Path) -> bool {
+    match workbench.save(path) {
         Ok(()) => true,
         Err(error) => {
             workbench.error(error.to_string(), None);
@@ -74,51 +62,44 @@ pub fn save_as(workbench: &mut Workbench) -> bool {
     }
 }
 
-/// Saves to the preset's file, or asks for one.
-pub fn save(workbench: &mut Workbench) -> bool {
-    match workbench.preset_path.clone() {
-        Some(path) => match workbench.save(&path) {
-            Ok(()) => true,
-            Err(error) => {
-                workbench.error(error.to_string(), None);
-                false
-            }
-        },
-        None => save_as(workbench),
-    }
+/// Saves to the preset's own file: whether it did, or `None` where the
+/// preset has no file yet (a path is to be asked for, *Save as…*).
+pub fn save(workbench: &mut Workbench) -> Option<bool> {
+    let path = workbench.preset_path.clone()?;
+    Some(save_to(workbench, &path))
 }
 
 pub fn toolbar(
     ui: &mut egui::Ui,
     workbench: &mut Workbench,
-    recent: &mut Vec<PathBuf>,
+    recent: &[PathBuf],
     playing: &mut bool,
     clips: &mut Clips,
 ) -> ToolbarActions {
     let mut actions = ToolbarActions::default();
     ui.horizontal_wrapped(|ui| {
         if ui.button("Open…").clicked() {
-            open_dialog(workbench, recent);
+            actions.ask = Some(PathPurpose::OpenPreset);
         }
         ui.menu_button("Recent", |ui| {
             if recent.is_empty() {
                 ui.label("no recent presets");
             }
-            for path in recent.clone() {
+            for path in recent.iter().cloned() {
                 if ui.button(path.display().to_string()).clicked() {
                     request_open(workbench, path);
                     ui.close();
                 }
             }
         });
-        if ui.button("Save").clicked() {
-            save(workbench);
+        if ui.button("Save").clicked() && save(workbench).is_none() {
+            actions.ask = Some(PathPurpose::SavePresetAs { then: None });
         }
         if ui.button("Save as…").clicked() {
-            save_as(workbench);
+            actions.ask = Some(PathPurpose::SavePresetAs { then: None });
         }
         if ui.button("Export…").clicked() {
-            export_dialog(workbench);
+            actions.ask = Some(PathPurpose::ExportPreset);
         }
         if ui
             .button("From Shadertoy…")
@@ -158,7 +139,9 @@ pub fn toolbar(
         {
             actions.reset_frames = true;
         }
-        actions.record = clips.menu(ui);
+        if clips.menu(ui) {
+            actions.ask = Some(PathPurpose::RecordClip);
+        }
         if ui.button("Reset layout").clicked() {
             actions.reset_layout = true;
         }
@@ -206,18 +189,33 @@ pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
     });
 }
 
-/// The question asked before unsaved changes are lost; returns true when
-/// the window should close now.
-pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> bool {
-    let Some(pending) = workbench.pending.clone() else { return false };
-    let mut close = false;
+/// What the unsaved changes' question was answered with.
+#[derive(Default)]
+pub struct UnsavedAnswer {
+    /// The window is to close now.
+    pub close: bool,
+    /// The preset has no file yet: where to save it is to be asked, and
+    /// what waited on the answer done once it is saved.
+    pub ask: Option<PathPurpose>,
+}
+
+/// The question asked before unsaved changes are lost.
+pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> UnsavedAnswer {
+    let mut answer = UnsavedAnswer::default();
+    let Some(pending) = workbench.pending.clone() else { return answer };
     egui::Modal::new(egui::Id::unique("unsaved changes")).show(ctx, |ui| {
         ui.heading("Unsaved changes");
         ui.label("The preset has changes that are not saved.");
         ui.horizontal(|ui| {
             let mut proceed = false;
             if ui.button("Save").clicked() {
-                proceed = save(workbench);
+                match save(workbench) {
+                    Some(saved) => proceed = saved,
+                    None => {
+                        workbench.pending = None;
+                        answer.ask = Some(PathPurpose::SavePresetAs { then: Some(pending.clone()) });
+                    }
+                }
             }
             if ui.button("Discard").clicked() {
                 proceed = true;
@@ -227,29 +225,30 @@ pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> bool {
             }
             if proceed {
                 workbench.pending = None;
-                match pending {
-                    Pending::Open(path) => workbench.load(&path),
-                    Pending::Quit => close = true,
-                }
+                answer.close = proceed_with(workbench, &pending);
             }
         });
     });
-    close
+    answer
 }
 
-/// Asks for a file and writes pass `pass` to it as PNG or EXR.
-pub fn export_pass(workbench: &mut Workbench, pass: &str) {
-    let Some(path) = rfd::FileDialog::new()
-        .set_file_name(format!("{pass}.exr"))
-        .add_filter("EXR or PNG", &["exr", "png"])
-        .save_file()
-    else {
-        return;
-    };
+/// Does what waited on the unsaved changes' question; whether the window is to close.
+pub fn proceed_with(workbench: &mut Workbench, pending: &Pending) -> bool {
+    match pending {
+        Pending::Open(path) => {
+            workbench.load(path);
+            false
+        }
+        Pending::Quit => true,
+    }
+}
+
+/// Writes pass `pass`'s texture to `path` as PNG or EXR.
+pub fn write_pass(workbench: &mut Workbench, pass: &str, path: &Path) {
     let Some(data) = workbench.texture_data(pass).cloned() else {
         return workbench.error(format!("{pass} has no texture"), None);
     };
-    match crate::image_file::write_image(&path, &data) {
+    match crate::image_file::write_image(path, &data) {
         Ok(()) => workbench.info(format!("wrote {pass} to {}", path.display())),
         Err(error) => workbench.error(error.to_string(), None),
     }

@@ -22,6 +22,8 @@ pub struct Viewport {
     pub settings: DisplaySettings,
     /// Where the picture was drawn last frame (a scripted drag aims there).
     pub picture_rect: Option<egui::Rect>,
+    /// The user asked for an OBJ file to show (the model menu's *OBJ file…*).
+    pub model_file_asked: bool,
 }
 
 /// OBJ files in the project's `assets/` folder.
@@ -119,10 +121,7 @@ impl Viewport {
                         }
                     }
                     if ui.button("OBJ file…").clicked() {
-                        chosen = rfd::FileDialog::new()
-                            .add_filter("Wavefront OBJ", &["obj"])
-                            .pick_file()
-                            .map(|p| p.display().to_string());
+                        self.model_file_asked = true;
                     }
                 })
                 .response
