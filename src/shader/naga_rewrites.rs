@@ -35,6 +35,12 @@
 //! - `buffer` and `shared`, names in GLSL ES but qualifiers to naga
 //!   ("Expected identifier or Semicolon, found Buffer"), are macros for
 //!   `sl_buffer` and `sl_shared` (`PRELUDE_NAMES`, after the prelude);
+//! - `step(edge, x)` of an `x` that is NaN is 0 on the site's GPUs (ANGLE's
+//!   HLSL `x >= edge ? 1 : 0`, Mesa's OpenGL) and in the debugger, but 1
+//!   through naga's SPIR-V `Step` on lavapipe — a ray that misses a sphere
+//!   (its `t` the square root of a negative) counted as a hit: `step`
+//!   becomes `sl_step`, `x >= edge` component by component in `PRELUDE`,
+//!   in code and in what a `#define` expands to;
 //! - a function taking a `sampler2D` (naga has no combined sampler value)
 //!   takes a texture and a sampler (`sampler_params.rs`).
 
@@ -42,7 +48,7 @@ use std::ops::Range;
 
 use std::fmt::Write as _;
 
-use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, parts, without_comments};
+use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, parts, with_macro_bodies, without_comments};
 use super::tokens::tokens;
 
 /// What the rewritten text calls, for the prelude before it.
@@ -52,7 +58,14 @@ pub const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
      mat2 sl_mat2(vec4 v) { return mat2(v.xy, v.zw); }\n\
      mat2 sl_mat2(mat2 m) { return m; }\n\
      mat2 sl_mat2(mat3 m) { return mat2(m[0].xy, m[1].xy); }\n\
-     mat2 sl_mat2(mat4 m) { return mat2(m[0].xy, m[1].xy); }\n";
+     mat2 sl_mat2(mat4 m) { return mat2(m[0].xy, m[1].xy); }\n\
+     float sl_step(float e, float x) { return x >= e ? 1.0 : 0.0; }\n\
+     vec2 sl_step(vec2 e, vec2 x) { return vec2(greaterThanEqual(x, e)); }\n\
+     vec3 sl_step(vec3 e, vec3 x) { return vec3(greaterThanEqual(x, e)); }\n\
+     vec4 sl_step(vec4 e, vec4 x) { return vec4(greaterThanEqual(x, e)); }\n\
+     vec2 sl_step(float e, vec2 x) { return vec2(greaterThanEqual(x, vec2(e))); }\n\
+     vec3 sl_step(float e, vec3 x) { return vec3(greaterThanEqual(x, vec3(e))); }\n\
+     vec4 sl_step(float e, vec4 x) { return vec4(greaterThanEqual(x, vec4(e))); }\n";
 
 /// The last of the prelude, right before the author's code: GLSL ES names
 /// that naga reads as GLSL 4.50's qualifiers.
@@ -62,7 +75,7 @@ pub const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared sl_sha
 /// parameters', which need every file of the pass at once.
 pub fn rewrite_for_naga(text: &str) -> String {
     // Split first, so that each declarator of an unsized array type is sized from its own initialiser.
-    let text = size_unsized_arrays(&split_array_declarations(&one_argument_mat2(text)));
+    let text = size_unsized_arrays(&split_array_declarations(&one_argument_mat2(&steps_as_the_site(text))));
     let text = name_anonymous_structs(&text);
     let text = unreachable_after_return(&text);
     swizzle_compound_assignments(&text.replace("const in ", "      in "))
@@ -346,6 +359,13 @@ fn size_unsized_arrays(text: &str) -> String {
     apply_edits(text, edits)
 }
 
+/// `step(e, x)` → `sl_step(e, x)`, in code and in `#define` bodies.
+fn steps_as_the_site(text: &str) -> String {
+    let code = with_macro_bodies(&without_comments(text));
+    let edits = calls(&code, |name| name == "step").into_iter().map(|(at, _, _)| (at..at, "sl_".to_string())).collect();
+    apply_edits(text, edits)
+}
+
 /// `mat2(v)` → `sl_mat2(v)` (the module's fifth rewrite).
 fn one_argument_mat2(text: &str) -> String {
     let code = code_of(text);
@@ -521,6 +541,15 @@ mod tests {
         assert_eq!(
             rewrite_for_naga(text),
             "mat2 r = sl_mat2(cos(a + vec4(0, 11, 33, 0)));\nmat2 s = mat2(c, -s, s, c) * sl_mat2(1.0);\n"
+        );
+    }
+
+    #[test]
+    fn a_step_is_the_sites_in_code_and_in_macros_and_a_variable_named_step_is_not() {
+        let text = "#define S(x) step(0.5, x)\nconst vec3 step = vec3(1);\nfloat h = step(0., t) + S(u) + step.x;\n";
+        assert_eq!(
+            rewrite_for_naga(text),
+            "#define S(x) sl_step(0.5, x)\nconst vec3 step = vec3(1);\nfloat h = sl_step(0., t) + S(u) + step.x;\n"
         );
     }
 }

@@ -143,3 +143,31 @@ fn what_more_of_the_sites_shaders_need_runs_as_glsl_means_it() {
     let figures = common::reference_report(&preset, "image", &[]);
     assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "the rewritten IR against f64: {figures}");
 }
+
+/// `step` of NaN as the site's GPUs give it, 0 (ANGLE's HLSL `x >= edge`),
+/// where naga's SPIR-V `Step` on lavapipe gave 1 and the debugger 0: a ray
+/// that misses a sphere (its `t` the square root of a negative) was a hit,
+/// and Veach's MIS planks lit white. The vector forms keep their meaning.
+const STEPS: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    float missed = sqrt(-1.0 - iMouse.x);
+    vec2 uv = fragCoord / iResolution.xy;
+    // The channel is read (the helper binds one); its green is the height, as uv.y.
+    float up = texture(iChannel0, uv).g;
+    fragColor = vec4(step(0.0, missed), step(vec2(0.5), uv).y, step(0.5, vec3(up)).z, 1.0);
+}
+";
+
+#[test]
+fn step_of_nan_is_zero_as_on_the_site_and_in_the_debugger() {
+    let (_folder, preset, image) = rendered_on_a_gradient(STEPS);
+    for row in 0..32 {
+        let up = (31 - row) as f32 / 32.0 + 0.5 / 32.0;
+        let [nan_step, vector, mixed, _] = image.texel(8, row);
+        assert_eq!(nan_step, 0.0, "step(0, NaN), row {row}");
+        let want = if up >= 0.5 { 1.0 } else { 0.0 };
+        assert!(vector == want && mixed == want, "row {row}: {vector}, {mixed} against {want}");
+    }
+    let figures = common::reference_report(&preset, "image", &[]);
+    assert!(figures["max_abs"].as_f64().is_some_and(|e| e == 0.0), "the GPU against f64: {figures}");
+}
