@@ -1,4 +1,4 @@
-//! The command line (its contract is in the README); nothing else lives here.
+//! The command line (its contract is in the book's `docs/cli/`); nothing else lives here.
 
 use std::path::PathBuf;
 use std::process::ExitCode;

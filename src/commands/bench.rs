@@ -46,7 +46,7 @@ fn print_row(row: &BenchRow) {
 /// The size the speed goals are stated at.
 const GOAL_SIZE: (u32, u32) = (1920, 1080);
 
-/// The speed goals (README, "Measured") checked on the rows measured at `size`.
+/// The speed goals (`docs/bloom.md`, "The bounds") checked on the rows measured at `size`.
 fn print_speed_goals(size: (u32, u32), rows: &[BenchRow]) {
     let row = |name: &str| rows.iter().find(|row| row.size == size && row.variant == name);
     let mark = |met: bool| if met { "met" } else { "NOT met" };
@@ -74,7 +74,7 @@ fn print_speed_goals(size: (u32, u32), rows: &[BenchRow]) {
     }
 }
 
-/// The accuracy bounds (README, "Measured") checked on every row: the bloom
+/// The accuracy bounds (`docs/bloom.md`, "The bounds") checked on every row: the bloom
 /// term's relative RMS against the target.
 fn print_accuracy_goals(rows: &[BenchRow]) {
     let bound =

@@ -89,7 +89,7 @@ impl BloomMethod {
     }
 
     /// The relative RMS of the bloom term against the exact Gaussians it is
-    /// built to stay within (README, "Measured"; `accuracy` says where it
+    /// built to stay within (`docs/bloom.md`, "The bounds"; `accuracy` says where it
     /// does not): none for the seed's box, which is not a Gaussian.
     pub fn bound(self) -> Option<f64> {
         match self {
@@ -102,7 +102,7 @@ impl BloomMethod {
 
     /// How close it comes to the exact Gaussians, in a line: the worst over
     /// the benchmark's pictures (`bench::Picture`), as measured and listed in
-    /// the README.
+    /// the book (`docs/bloom.md`).
     pub fn accuracy(self) -> &'static str {
         match self {
             BloomMethod::Seed => "a box, not the Gaussians: 11 % off on the scene, more on lone texels",

@@ -1,6 +1,6 @@
 //! Checking a shader against what its pass provides, before it replaces the
 //! running one: the entry points and their stages, the vertex inputs, the
-//! bind groups of the binding convention (shaders/README.md), and the
+//! bind groups of the binding convention (`docs/languages/wgsl.md`), and the
 //! fragment output. A mismatch names what was expected and what was found.
 
 use naga::{AddressSpace, Binding, ImageClass, ImageDimension, ScalarKind, ShaderStage, TypeInner};

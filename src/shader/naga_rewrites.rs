@@ -1,7 +1,7 @@
 //! Valid GLSL ES that naga's GLSL frontend refuses or reads wrongly,
 //! rewritten into what it takes before it parses a Shadertoy pass. Each
 //! rewrite keeps the author's lines (a changed line's later columns may
-//! move) and is tested below; the list is the one the README documents:
+//! move) and is tested below; the list is the one the book documents (`docs/languages/shadertoy.md`):
 //! - `const in` on a parameter (naga: "Expected Void, Struct or a type,
 //!   found In") becomes `in`, padded to the same width;
 //! - a compound assignment to a swizzle, `p.xz *= m;` or `a[i].xy += d;`

@@ -1,4 +1,4 @@
-// A compute pass written from shaders/README.md's convention alone: one minus
+// A compute pass written from the book's binding convention (docs/languages/wgsl.md) alone: one minus
 // its input's colour, alpha kept, in 8×8 workgroups.
 
 #import shaderlab::frame

@@ -1,4 +1,4 @@
-//! The command line as tests outside the project use it (the README's contract): real
+//! The command line as tests outside the project use it (the contract `docs/cli/` documents): real
 //! binary, real files, real adapter. Errors must be one readable line naming
 //! the file or the passes, a non-zero exit, and never a panic.
 

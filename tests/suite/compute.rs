@@ -1,4 +1,4 @@
-//! Compute passes, from the convention in shaders/README.md alone: a user's
+//! Compute passes, from the binding convention in docs/languages/wgsl.md alone: a user's
 //! shader (`tests/compute/invert.wgsl`, one minus its input) runs through a
 //! preset and the command line with no engine change and is right within f16
 //! rounding; one that does not fit its pass is refused at its line; a

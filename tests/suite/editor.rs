@@ -447,7 +447,7 @@ fn a_bloom_node_shows_its_passes_and_its_parameters() {
 #[test]
 fn a_bloom_node_measures_its_error_on_the_picture_on_screen() {
     let dir = tempfile::tempdir().expect("temp dir");
-    // The smallest size and the format the bounds are measured at (README, "Measured").
+    // The smallest size and the format the bounds are measured at (`docs/bloom.md`, "The bounds").
     let path = small_node(dir.path(), "bloom.ron");
     let text = std::fs::read_to_string(&path)
         .expect("reads")

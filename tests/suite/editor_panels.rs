@@ -141,7 +141,7 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     assert_eq!(code.diagnostic.as_ref().and_then(|d| d.line), Some(1), "{:?}", code.diagnostic);
     assert_eq!(std::fs::read_to_string(&shader).ok(), Some(original.clone()), "nothing written while typing");
     assert_eq!(harness.state_mut().workbench.texture_data("bright").cloned(), picture, "the last good picture stays");
-    // The README's picture of it, without the (blinking) cursor.
+    // The book's picture of it, without the (blinking) cursor.
     harness.key_press(Key::Escape);
     harness.state_mut().workbench.log.clear();
     harness.run_steps(2);
