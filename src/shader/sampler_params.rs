@@ -7,9 +7,13 @@
 //! passes the two: `iChannelK` as the channel's texture and sampler, a
 //! sampler parameter of the calling function as its own two — also where
 //! the argument is a macro naming one (`#define ROCKS iChannel1`). A
-//! parameter's uses are rewritten in the `#define`s of its body too. The
-//! lines stay where they are. One of the rewrites of `naga_rewrites.rs`'s
-//! list.
+//! parameter's uses are rewritten in the `#define`s of its body too. A
+//! function-like macro whose body passes one of its parameters on to such
+//! a function (`#define writeWord(w, p, font, c) … writeChar(w[i], p, font,
+//! c)`, common in the site's text-printing code) is rewritten as one: the
+//! parameter becomes two, passed on as two, and its uses in the body
+//! `sampler2D(…)`. The lines stay where they are. One of the rewrites of
+//! `naga_rewrites.rs`'s list.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -31,8 +35,18 @@ pub struct SamplerFunctions {
     flat_channels: [bool; 4],
 }
 
-/// The most aliases of aliases followed to what a macro names.
+/// The most aliases of aliases followed to what a macro names, and the most
+/// macros of macros followed to a function taking a sampler.
 const MAX_ALIAS_CHAIN: usize = 16;
+
+/// A function-like macro's definition in one file: its name, its
+/// parameters (each name with its place in the parameter list) and its
+/// body, to the end of its line and of the lines a `\` continues it on.
+struct MacroDefinition {
+    name: String,
+    parameters: Vec<(String, Range<usize>)>,
+    body: Range<usize>,
+}
 
 /// A `sampler2D` parameter in one file: the range of its declaration
 /// (qualifiers included), its name and the body it is visible in.
@@ -71,7 +85,54 @@ impl SamplerFunctions {
             indices.sort_unstable();
             indices.dedup();
         }
+        // Macros passing a parameter on to a function taking a sampler take one there,
+        // and a macro passing it on to such a macro too.
+        let macros: Vec<(MacroDefinition, String)> = texts
+            .iter()
+            .flat_map(|text| {
+                let code = with_macro_bodies(&without_comments(text));
+                macro_definitions(&without_comments(text)).into_iter().map(move |definition| (definition, code.clone()))
+            })
+            .collect();
+        for _ in 0..MAX_ALIAS_CHAIN {
+            let mut found = false;
+            for (definition, code) in &macros {
+                for index in functions.macro_sampler_parameters(definition, code) {
+                    let indices = functions.functions.entry(definition.name.clone()).or_default();
+                    if !indices.contains(&index) {
+                        indices.push(index);
+                        found = true;
+                    }
+                }
+            }
+            if !found {
+                break;
+            }
+        }
         functions
+    }
+
+    /// The indices of `definition`'s parameters that its body (in `code`,
+    /// macro bodies visible) passes on to a function taking a sampler there.
+    fn macro_sampler_parameters(&self, definition: &MacroDefinition, code: &str) -> Vec<usize> {
+        let body = &code[..definition.body.end];
+        let passed_on = |name: &str| {
+            calls(body, |function| self.functions.contains_key(function)).into_iter().any(
+                |(call, function, arguments)| {
+                    call >= definition.body.start
+                        && self.functions[function].iter().any(|&index| {
+                            arguments.get(index).is_some_and(|argument| code[argument.clone()].trim() == name)
+                        })
+                },
+            )
+        };
+        definition
+            .parameters
+            .iter()
+            .enumerate()
+            .filter(|(_, (name, _))| passed_on(name))
+            .map(|(index, _)| index)
+            .collect()
     }
 
     /// `text` with those functions' parameters, uses and calls rewritten.
@@ -80,11 +141,24 @@ impl SamplerFunctions {
             return text.to_string();
         }
         let code = without_comments(text);
-        let parameters: Vec<Parameter> = parameters(&code).into_iter().map(|(_, _, parameter)| parameter).collect();
+        let mut parameters: Vec<Parameter> = parameters(&code).into_iter().map(|(_, _, parameter)| parameter).collect();
         let mut edits: Vec<(Range<usize>, String)> = parameters
             .iter()
             .map(|p| (p.declaration.clone(), format!("texture2D {0}_sl_t, sampler {0}_sl_s", p.name)))
             .collect();
+        // A macro's sampler parameter is declared as two, and is in scope in its body as a function's is.
+        for definition in macro_definitions(&code) {
+            let Some(indices) = self.functions.get(&definition.name) else { continue };
+            for &index in indices {
+                let Some((name, place)) = definition.parameters.get(index) else { continue };
+                edits.push((place.clone(), format!("{name}_sl_t, {name}_sl_s")));
+                parameters.push(Parameter {
+                    declaration: place.clone(),
+                    name: name.clone(),
+                    body: Some(definition.body.clone()),
+                });
+            }
+        }
         // Calls in what a `#define` expands to pass channels too.
         let with_macros = with_macro_bodies(&code);
         for (call, function, arguments) in calls(&with_macros, |name| self.functions.contains_key(name)) {
@@ -175,6 +249,49 @@ fn parameters(code: &str) -> Vec<(String, usize, Parameter)> {
     found
 }
 
+/// Every function-like macro `code` (comments blanked) defines.
+fn macro_definitions(code: &str) -> Vec<MacroDefinition> {
+    let mut found = Vec::new();
+    let mut offset = 0;
+    let lines: Vec<&str> = code.split_inclusive('\n').collect();
+    let mut index = 0;
+    while index < lines.len() {
+        let (start, line) = (offset, lines[index]);
+        // The logical line: this one and those a trailing `\` continues it on.
+        let mut end = start + line.len();
+        let mut last = line;
+        while last.trim_end().ends_with('\\') && index + 1 < lines.len() {
+            index += 1;
+            last = lines[index];
+            end += last.len();
+        }
+        offset = end;
+        index += 1;
+        let trimmed = line.trim_start();
+        let Some(after_hash) = trimmed.strip_prefix('#') else { continue };
+        let Some(after_define) = after_hash.trim_start().strip_prefix("define") else { continue };
+        let named = after_define.trim_start();
+        let name_length = named.find(|c: char| !super::glsl_text::is_ident(c)).unwrap_or(named.len());
+        if name_length == 0 || named.len() == after_define.len() || !named[name_length..].starts_with('(') {
+            continue;
+        }
+        let open = start + (line.len() - named.len()) + name_length;
+        let Some(close) = code[open..end].find(')').map(|at| open + at) else { continue };
+        let mut parameters = Vec::new();
+        let mut at = open + 1;
+        for parameter in code[open + 1..close].split(',') {
+            let name = parameter.trim();
+            let place = at + (parameter.len() - parameter.trim_start().len());
+            if !name.is_empty() {
+                parameters.push((name.to_string(), place..place + name.len()));
+            }
+            at += parameter.len() + 1;
+        }
+        found.push(MacroDefinition { name: named[..name_length].to_string(), parameters, body: close + 1..end });
+    }
+    found
+}
+
 /// The `(` of the parameter list that `at` is inside.
 fn list_open(code: &str, at: usize) -> Option<usize> {
     let mut depth = 0i32;
@@ -224,6 +341,28 @@ mod tests {
         assert_eq!(
             rewritten,
             "#define ROCKS  iChannel1\n#define STONE ROCKS\nfloat h(texture2D t_sl_t, sampler t_sl_s, vec2 p) {\n    #define AT(q) texture(sampler2D(t_sl_t, t_sl_s), q).x\n    return AT(p);\n}\nfloat g() { return h(sl_channel1, sl_channel1_sampler, vec2(0.)) + h( sl_channel1, sl_channel1_sampler , vec2(1.)); }\n"
+        );
+    }
+
+    #[test]
+    fn a_macro_passing_its_parameter_on_to_a_sampler_function_takes_two() {
+        let common = "void put(int c, inout vec3 col, sampler2D font) { col += texture(font, vec2(c)).rgb; }\n\
+                      #define putWord(w, col, font) \\\n    for (int i = 0; i < 2; i++) put(w[i], col, font);\n\
+                      #define putTwice(w, col, font) putWord(w, col, font); put(w[0], col, font)\n\
+                      void number(float x, inout vec3 col, sampler2D font) { putTwice(int[](1, 2), col, font); }\n";
+        let image = "void mainImage(out vec4 c, in vec2 f) { vec3 col; putWord(int[](3, 4), col, iChannel0); c = vec4(col, 1.); }\n";
+        let functions = SamplerFunctions::of(&[common, image], Default::default());
+        assert_eq!(functions.functions.keys().collect::<Vec<_>>(), ["number", "put", "putTwice", "putWord"]);
+        assert_eq!(
+            functions.rewrite(common),
+            "void put(int c, inout vec3 col, texture2D font_sl_t, sampler font_sl_s) { col += texture(sampler2D(font_sl_t, font_sl_s), vec2(c)).rgb; }\n\
+             #define putWord(w, col, font_sl_t, font_sl_s) \\\n    for (int i = 0; i < 2; i++) put(w[i], col, font_sl_t, font_sl_s);\n\
+             #define putTwice(w, col, font_sl_t, font_sl_s) putWord(w, col, font_sl_t, font_sl_s); put(w[0], col, font_sl_t, font_sl_s)\n\
+             void number(float x, inout vec3 col, texture2D font_sl_t, sampler font_sl_s) { putTwice(int[](1, 2), col, font_sl_t, font_sl_s); }\n"
+        );
+        assert_eq!(
+            functions.rewrite(image),
+            "void mainImage(out vec4 c, in vec2 f) { vec3 col; putWord(int[](3, 4), col, sl_channel0, sl_channel0_sampler); c = vec4(col, 1.); }\n"
         );
     }
 }
