@@ -298,6 +298,44 @@ fn declarators(code: &str, declaration: &Declaration) -> Vec<Range<usize>> {
     parts(code, declaration.declarators.clone())
 }
 
+/// The size of the array `value` constructs, `T[N](…)` or `T[](…)` (its
+/// number of arguments), where it is an array's constructor.
+fn constructor_size(value: &str, is_type: &dyn Fn(&str) -> bool) -> Option<String> {
+    let open = value.find('[').filter(|&at| is_type(value[..at].trim()))?;
+    let close = value[open..].find(']').map(|at| open + at)?;
+    let size = value[open + 1..close].trim();
+    if !size.is_empty() {
+        return Some(size.to_string());
+    }
+    let paren = value[close..].find('(').map(|at| close + at)?;
+    call_arguments(value, paren).map(|(arguments, _)| arguments.len().to_string())
+}
+
+/// The object-like macros of `code` (comments blanked), each name with its
+/// body, a body continued over lines by `\` joined.
+fn object_like_macros(code: &str) -> std::collections::BTreeMap<String, String> {
+    let mut macros = std::collections::BTreeMap::new();
+    let mut lines = code.lines();
+    while let Some(line) = lines.next() {
+        let mut logical = line.to_string();
+        while logical.trim_end().ends_with('\\') {
+            logical = logical.trim_end().trim_end_matches('\\').to_string();
+            match lines.next() {
+                Some(next) => logical.push_str(next),
+                None => break,
+            }
+        }
+        let Some(after_hash) = logical.trim_start().strip_prefix('#') else { continue };
+        let Some(after_define) = after_hash.trim_start().strip_prefix("define") else { continue };
+        let named = after_define.trim_start();
+        let length = named.find(|c: char| !c.is_ascii_alphanumeric() && c != '_').unwrap_or(named.len());
+        if length > 0 && named.len() < after_define.len() && !named[length..].starts_with('(') {
+            macros.insert(named[..length].to_string(), named[length..].trim().to_string());
+        }
+    }
+    macros
+}
+
 /// `vec3 a[2], b;` → `vec3 a[2]; vec3 b;` (the module's third rewrite).
 fn split_array_declarations(text: &str) -> String {
     let code = code_of(text);
@@ -321,9 +359,13 @@ fn split_array_declarations(text: &str) -> String {
 }
 
 /// `float[] w = float[4](…)`, `float w[] = float[](a, b)` → the size filled
-/// in (the module's fourth rewrite).
+/// in (the module's fourth rewrite); also where the initialiser is a macro
+/// naming the constructor (`const vec2[] taps = MS_STANDARD_4;`).
 fn size_unsized_arrays(text: &str) -> String {
     let code = code_of(text);
+    let macros = object_like_macros(&without_comments(text));
+    let structs = struct_names(&code);
+    let is_type = |name: &str| is_builtin_type(name) || structs.contains(&name);
     let mut edits = Vec::new();
     for declaration in declarations(&code) {
         for part in declarators(&code, &declaration) {
@@ -337,21 +379,15 @@ fn size_unsized_arrays(text: &str) -> String {
                 None if name.replace(' ', "").ends_with("[]") => part.start + name.rfind('[').unwrap_or(0),
                 None => continue,
             };
-            let value_start = part.start + name.len() + 1;
-            let value = value.trim_start();
-            let value_start = value_start + (code[value_start..part.end].len() - value.len());
-            let structs = struct_names(&code);
-            let is_type = |name: &str| is_builtin_type(name) || structs.contains(&name);
-            let Some(open) = value.find('[').filter(|&at| is_type(value[..at].trim())) else { continue };
-            let Some(close) = value[open..].find(']').map(|at| open + at) else { continue };
-            let size = value[open + 1..close].trim();
-            let size = if size.is_empty() {
-                let Some(paren) = value[close..].find('(').map(|at| value_start + close + at) else { continue };
-                let Some((arguments, _)) = call_arguments(&code, paren) else { continue };
-                arguments.len().to_string()
-            } else {
-                size.to_string()
-            };
+            let value = value.trim();
+            let mut named = value;
+            for _ in 0..16 {
+                match macros.get(named) {
+                    Some(body) => named = body.trim(),
+                    None => break,
+                }
+            }
+            let Some(size) = constructor_size(named, &is_type) else { continue };
             let close_of_empty = empty + code[empty..].find(']').unwrap_or(0);
             edits.push((empty..close_of_empty + 1, format!("[{size}]")));
         }
@@ -447,15 +483,25 @@ fn block_close(code: &str, from: usize) -> Option<usize> {
     None
 }
 
-/// `text` with comments and preprocessor lines blanked, offsets kept.
+/// `text` with comments and preprocessor lines blanked, offsets kept. A
+/// `#define` ends the statement before it (its `#` read as `;`): the lines
+/// a `\` continues a macro's body on stay code, and one macro's body (an
+/// array's constructor) must not run into the next one's (a declaration).
+/// The continuing `\` is blanked too.
 fn code_of(text: &str) -> String {
     without_comments(text)
         .split_inclusive('\n')
-        .map(
-            |line| {
-                if line.trim_start().starts_with('#') { " ".repeat(line.len() - 1) + "\n" } else { line.to_string() }
-            },
-        )
+        .map(|line| {
+            let directive = line.trim_start();
+            if !directive.starts_with('#') {
+                return line.replace('\\', " ");
+            }
+            let indent = line.len() - directive.len();
+            let boundary = if directive[1..].trim_start().starts_with("define") { ";" } else { " " };
+            let end = if line.ends_with('\n') { "\n" } else { "" };
+            let rest = directive.len() - 1 - end.len();
+            format!("{}{boundary}{}{end}", " ".repeat(indent), " ".repeat(rest))
+        })
         .collect()
 }
 
@@ -550,6 +596,15 @@ mod tests {
         assert_eq!(
             rewrite_for_naga(text),
             "#define S(x) sl_step(0.5, x)\nconst vec3 step = vec3(1);\nfloat h = sl_step(0., t) + S(u) + step.x;\n"
+        );
+    }
+
+    #[test]
+    fn an_array_sized_by_a_macro_naming_its_constructor_gets_the_size() {
+        let text = "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[] taps = TAPS;\nconst float[] w = WEIGHTS;\n";
+        assert_eq!(
+            rewrite_for_naga(text),
+            "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[3] taps = TAPS;\nconst float[] w = WEIGHTS;\n"
         );
     }
 }
