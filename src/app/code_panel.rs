@@ -13,10 +13,10 @@ use std::time::{Duration, Instant, SystemTime};
 use egui::text::{CCursor, CCursorRange};
 use egui::{Key, Modifiers};
 
-use super::highlight::{ErrorMark, highlight, language_of};
+use super::highlight::{ErrorMark, highlight, words_of};
 use super::live_check::{BUDGET, CheckOutcome, CheckRequest, LiveCheck};
 use super::workbench::Workbench;
-use crate::preset::write_atomically;
+use crate::preset::{PassShader, write_atomically};
 use crate::shader::{Diagnostic, ShaderSource, resolve_shader_path, tidy};
 
 /// How long typing must pause before the buffer is validated.
@@ -180,6 +180,18 @@ impl CodePanel {
         self.live.is_busy()
     }
 
+    /// The language the file shown is read in: its pass's (`PassDesc::shader`),
+    /// or, for a file no pass names (an imported module), its extension's.
+    pub fn language(&self, workbench: &Workbench) -> crate::shader::Language {
+        let Some(path) = &self.file else { return crate::shader::Language::Wgsl };
+        let of_pass = workbench.renderer().and_then(|renderer| {
+            let preset = &renderer.expansion().preset;
+            let pass = preset.passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(path.as_path()))?;
+            Some(pass.shader().ok()??.language)
+        });
+        of_pass.unwrap_or_else(|| crate::shader::Language::of_file(&path.to_string_lossy()))
+    }
+
     /// The buffer as the pass using the file would compile it: the pass
     /// whose shader the file is, or whose GLSL vertex file it is (then with
     /// the pass's fragment file as it is on disk); `None` where no pass uses it.
@@ -192,7 +204,7 @@ impl CodePanel {
         };
         let preset = &renderer.expansion().preset;
         for pass in &preset.passes {
-            let (Ok(Some((_, interface))), Some(language)) = (pass.shader(), pass.shader_language()) else { continue };
+            let Ok(Some(PassShader { interface, language, .. })) = pass.shader() else { continue };
             let common = preset
                 .common_of(pass)
                 .and_then(|common| resolve_shader_path(common, renderer.base_dir()))
@@ -357,7 +369,7 @@ impl CodePanel {
             .as_ref()
             .filter(|d| shown.as_deref() == Some(d.path.as_str()))
             .and_then(|d| Some(ErrorMark { line: d.line?, column: d.column.unwrap_or(1), length: d.length }));
-        let language = self.file.as_deref().map_or(super::highlight::WGSL, language_of);
+        let language = words_of(&self.language(workbench));
         let mut layouter = |ui: &egui::Ui, text: &dyn egui::TextBuffer, wrap_width: f32| {
             let mut job = highlight(text.as_str(), language, font.clone(), dark, error);
             job.wrap.max_width = wrap_width;

@@ -110,10 +110,13 @@ pub const GLSL: Language = Language {
     attributes: false,
 };
 
-/// The language of the file at `path`, by its extension.
-pub fn language_of(path: &std::path::Path) -> Language {
-    let name = path.to_string_lossy();
-    if crate::shader::glsl_stage(&name).is_some() { GLSL } else { WGSL }
+/// The words to colour a file in, for the language it is read in (decided
+/// by its pass, `PassDesc::shader`): Shadertoy's is GLSL.
+pub fn words_of(language: &crate::shader::Language) -> Language {
+    match language {
+        crate::shader::Language::Wgsl => WGSL,
+        crate::shader::Language::Glsl | crate::shader::Language::Shadertoy(_) => GLSL,
+    }
 }
 
 /// What a run of text is.
@@ -278,7 +281,8 @@ mod tests {
         assert_eq!(kind_of("ivec2"), Some(Kind::Type));
         assert!(runs.last().is_some_and(|run| run.2 == Kind::Comment), "an annotation in a comment is a comment");
         assert_eq!(line_runs("#version 450", GLSL)[0].2, Kind::Directive);
-        assert_eq!(language_of(std::path::Path::new("a/b.frag")), GLSL);
-        assert_eq!(language_of(std::path::Path::new("a/b.wgsl")), WGSL);
+        assert_eq!(words_of(&crate::shader::Language::Glsl), GLSL);
+        assert_eq!(words_of(&crate::shader::Language::Shadertoy(Default::default())), GLSL);
+        assert_eq!(words_of(&crate::shader::Language::Wgsl), WGSL);
     }
 }

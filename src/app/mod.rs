@@ -48,7 +48,7 @@ pub use frame_probe::{DRAWING_PART, EGUI_PART, FrameMedians, FrameProbe, FrameRe
 pub use frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, RecordingContext, Scenario, write_frames};
 pub use from_shadertoy::FromShadertoy;
 pub use graph_edits::Refusal;
-pub use highlight::{GLSL, Language, WGSL, language_of};
+pub use highlight::{GLSL, Language, WGSL, words_of};
 pub use history::History;
 pub use inspector::{Compare, Inspector, Split, SplitMode, texel_at};
 pub use layout::Tab;

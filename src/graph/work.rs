@@ -16,7 +16,7 @@ use super::shared::SharedLayouts;
 use super::target::Target;
 use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
-use crate::preset::PassDesc;
+use crate::preset::{PassDesc, PassShader};
 use crate::shader::{
     CheckedShader, Diagnostic, DriverLanguage, Language, ParamLayout, ParamValue, PassInterface, can_discard,
     check_driver_writer, check_shader, load_pass_shader,
@@ -80,12 +80,13 @@ impl PassWork {
         inputs: &[&Target],
     ) -> Result<BuiltWork, GraphError> {
         let name = pass.name.as_str();
-        let Some((shader, interface)) = pass.shader()? else {
+        let Some(shader) = pass.shader()? else {
             return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() });
         };
-        let compiled = compile(gpu, pass, (shader, common), base_dir, interface)?;
+        let interface = shader.interface;
+        let compiled = compile(gpu, pass, (shader, common), base_dir)?;
         let files = compiled.checked.files.clone();
-        let shadertoy = matches!(pass.shader_language(), Some(Language::Shadertoy(_)));
+        let shadertoy = matches!(shader.language, Language::Shadertoy(_));
         let keeps_discarded_texels = shadertoy && compiled.discards;
         let build = PassBuild {
             gpu,
@@ -163,19 +164,13 @@ fn driver_language(gpu: &GpuContext) -> DriverLanguage {
 fn compile(
     gpu: &GpuContext,
     pass: &PassDesc,
-    (shader, common): (&str, Option<&str>),
+    (shader, common): (PassShader<'_>, Option<&str>),
     base_dir: &Path,
-    interface: PassInterface,
 ) -> Result<CompiledShader, GraphError> {
-    let source = load_pass_shader(
-        (shader, pass.shader_language().unwrap_or(Language::Wgsl)),
-        pass.vertex.as_deref(),
-        common,
-        base_dir,
-    )
-    .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
+    let source = load_pass_shader((shader.file, shader.language), pass.vertex.as_deref(), common, base_dir)
+        .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
     let pass = pass.name.as_str();
-    let mut checked = check_shader(&source, interface)
+    let mut checked = check_shader(&source, shader.interface)
         .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
     // The writer wgpu's backend will run, first here where its panic is an error.
     check_driver_writer(&checked.module, &checked.module_info, driver_language(gpu)).map_err(|message| {

@@ -63,7 +63,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
     }
     let base_dir = path.parent().unwrap_or(Path::new("."));
     for pass in &preset.passes {
-        let (shader, interface) = match pass.kind() {
+        let shader = match pass.kind() {
             Ok(
                 PassKind::Scene(_)
                 | PassKind::Filter(_)
@@ -92,7 +92,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
         };
         report.shaders += 1;
         let source = match load_pass_shader(
-            (shader, pass.shader_language().unwrap_or(Language::Wgsl)),
+            (shader.file, shader.language),
             pass.vertex.as_deref(),
             preset.common_of(pass),
             base_dir,
@@ -103,7 +103,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
                 continue;
             }
         };
-        match check_shader(&source, interface) {
+        match check_shader(&source, shader.interface) {
             Ok(checked) => {
                 if let Err(error) = checked.layout.pack(&pass.params) {
                     problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));

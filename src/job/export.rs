@@ -242,7 +242,7 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
     // names in `shaders/`: carried there, the export renders as this project does.
     let expanded = crate::effect::expand(preset).map_err(crate::graph::GraphError::from)?;
     for pass in expanded.passes_of_every_node() {
-        if let Ok(Some((shader, _))) = pass.shader() {
+        if let Ok(Some(crate::preset::PassShader { file: shader, .. })) = pass.shader() {
             let placed = placer.place_shader(shader, base_dir)?;
             if placed != format!("shaders/{shader}") {
                 return Err(JobError::Io {

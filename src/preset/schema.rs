@@ -229,23 +229,14 @@ impl PassDesc {
         }
     }
 
-    /// The language of its shader, as its kind says: `shadertoy:` is the
-    /// site's convention, every other kind's file is WGSL or GLSL by its
-    /// extension (the one place a pass's file gets its language).
-    pub fn shader_language(&self) -> Option<Language> {
-        match self.kind().ok()? {
-            PassKind::Shadertoy(_) => {
-                let mut channels = [ChannelDimension::D2; 4];
-                for (channel, dimension) in channels.iter_mut().zip(&self.channel_dimensions) {
-                    *channel = *dimension;
-                }
-                Some(Language::Shadertoy(Shadertoy { srgb_colour: self.srgb_colour, channels }))
-            }
-            PassKind::Scene(shader) | PassKind::Filter(shader) | PassKind::Compute(shader) => {
-                Some(Language::of_file(shader))
-            }
-            PassKind::Image(_) | PassKind::Effect(_) => None,
+    /// The Shadertoy convention this pass's file is read in: its colour
+    /// rule and how each channel is sampled.
+    fn shadertoy_convention(&self) -> Shadertoy {
+        let mut channels = [ChannelDimension::D2; 4];
+        for (channel, dimension) in channels.iter_mut().zip(&self.channel_dimensions) {
+            *channel = *dimension;
         }
+        Shadertoy { srgb_colour: self.srgb_colour, channels }
     }
 
     /// A pass `name` with no kind yet (give it one), everything else as a
@@ -289,21 +280,39 @@ impl PassDesc {
         if self.shadertoy.is_some() { PassFormat::Rgba32Float } else { self.format }
     }
 
-    /// The pass's shader and what the pass offers it; `None` for an image
-    /// pass and an effect (whose passes have theirs).
-    pub fn shader(&self) -> Result<Option<(&str, PassInterface)>, PassKindError> {
+    /// The pass's shader, what the pass offers it, and the language it is
+    /// read in — decided here, once, for every reader of a pass's file:
+    /// `shadertoy:` is the site's convention, every other kind's file WGSL or
+    /// GLSL by its extension (`Language::of_file`; GLSL's dialect by its
+    /// `#version`, where it is parsed). `None` for an image pass and an
+    /// effect (whose passes have theirs).
+    pub fn shader(&self) -> Result<Option<PassShader<'_>>, PassKindError> {
+        let filter = PassInterface::Filter { inputs: self.inputs.len() };
         Ok(match self.kind()? {
-            PassKind::Scene(shader) => Some((shader, PassInterface::Scene)),
-            PassKind::Filter(shader) | PassKind::Shadertoy(shader) => {
-                Some((shader, PassInterface::Filter { inputs: self.inputs.len() }))
+            PassKind::Scene(file) => {
+                Some(PassShader { file, interface: PassInterface::Scene, language: Language::of_file(file) })
             }
-            PassKind::Compute(shader) => Some((
-                shader,
-                PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
-            )),
+            PassKind::Filter(file) => Some(PassShader { file, interface: filter, language: Language::of_file(file) }),
+            PassKind::Shadertoy(file) => {
+                Some(PassShader { file, interface: filter, language: Language::Shadertoy(self.shadertoy_convention()) })
+            }
+            PassKind::Compute(file) => Some(PassShader {
+                file,
+                interface: PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
+                language: Language::of_file(file),
+            }),
             PassKind::Image(_) | PassKind::Effect(_) => None,
         })
     }
+}
+
+/// What a pass runs: its shader file, the interface it is checked against
+/// and the language the file is read in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PassShader<'a> {
+    pub file: &'a str,
+    pub interface: PassInterface,
+    pub language: Language,
 }
 
 /// Why a pass has no single kind.
@@ -395,5 +404,44 @@ impl Preset {
     /// The pass called `name`, to change it.
     pub fn pass_mut(&mut self, name: &str) -> Option<&mut PassDesc> {
         self.passes.iter_mut().find(|pass| pass.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The one decision of a pass file's language, for every pass kind.
+    #[test]
+    fn each_pass_kind_and_file_gets_its_language_here() {
+        let pass = |set: &dyn Fn(&mut PassDesc)| {
+            let mut pass = PassDesc::named("p");
+            set(&mut pass);
+            pass.shader().expect("one kind").map(|shader| (shader.file.to_string(), shader.language))
+        };
+        let wgsl = Some(Language::Wgsl);
+        let glsl = Some(Language::Glsl);
+        let language = |found: Option<(String, Language)>| found.map(|(_, language)| language);
+        assert_eq!(language(pass(&|p| p.filter = Some("blur.wgsl".into()))), wgsl);
+        assert_eq!(language(pass(&|p| p.filter = Some("blur.frag".into()))), glsl);
+        assert_eq!(language(pass(&|p| p.compute = Some("grade.comp".into()))), glsl);
+        assert_eq!(language(pass(&|p| p.compute = Some("grade.wgsl".into()))), wgsl);
+        assert_eq!(language(pass(&|p| p.scene = Some("phong.frag".into()))), glsl);
+        assert_eq!(language(pass(&|p| p.scene = Some("phong.wgsl".into()))), wgsl);
+        // A `shadertoy:` pass is the site's convention whatever its file holds: a
+        // `mainImage` made by a Common macro is found when the pass is composed.
+        let shadertoy = pass(&|p| {
+            p.shadertoy = Some("image.glsl".into());
+            p.srgb_colour = true;
+            p.channel_dimensions = vec![ChannelDimension::D2, ChannelDimension::Cube];
+        });
+        let mut channels = [ChannelDimension::D2; 4];
+        channels[1] = ChannelDimension::Cube;
+        assert_eq!(
+            shadertoy,
+            Some(("image.glsl".to_string(), Language::Shadertoy(Shadertoy { srgb_colour: true, channels })))
+        );
+        assert_eq!(pass(&|p| p.image = Some("a.png".into())), None);
+        assert_eq!(pass(&|p| p.effect = Some("bloom".into())), None);
     }
 }

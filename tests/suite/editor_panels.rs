@@ -283,5 +283,6 @@ fn a_glsl_pass_in_the_code_panel_is_coloured_as_glsl_and_its_error_marked_at_its
     let diagnostic = harness.state().code.diagnostic.clone().expect("the typed error is found");
     assert_eq!(diagnostic.line, Some(line as u32), "{diagnostic:?}");
     assert!(diagnostic.path.ends_with("bright.frag"), "{diagnostic:?}");
-    assert_eq!(harness.state().code.file.as_deref().map(shaderlab::app::language_of), Some(shaderlab::app::GLSL));
+    let app = harness.state();
+    assert_eq!(shaderlab::app::words_of(&app.code.language(&app.workbench)), shaderlab::app::GLSL);
 }

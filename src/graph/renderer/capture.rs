@@ -6,8 +6,8 @@ use super::Renderer;
 use crate::gpu::{GpuContext, TextureData, read_texture};
 use crate::graph::work::PassWork;
 use crate::graph::{FrameUniform, GraphError, ramp_values};
-use crate::preset::{InputSampler, PassKind, SamplerFilter, input_pass};
-use crate::shader::Language;
+use crate::preset::{InputSampler, SamplerFilter, input_pass};
+use crate::shader::{Language, PassInterface};
 
 /// A filter or compute pass's inputs as the GPU saw them.
 #[derive(Clone, Debug)]
@@ -45,12 +45,9 @@ impl Renderer {
     pub fn capture(&self, gpu: &GpuContext, name: &str) -> Result<PassCapture, GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let pass = &self.built.preset.passes[index];
-        let (shader, compute, scene) = match pass.kind()? {
-            PassKind::Filter(shader) | PassKind::Shadertoy(shader) => (shader.to_string(), false, false),
-            PassKind::Compute(shader) => (shader.to_string(), true, false),
-            PassKind::Scene(shader) => (shader.to_string(), false, true),
-            PassKind::Image(_) | PassKind::Effect(_) => return Err(GraphError::pass(name, "it runs no shader")),
-        };
+        let Some(shader) = pass.shader()? else { return Err(GraphError::pass(name, "it runs no shader")) };
+        let compute = matches!(shader.interface, PassInterface::Compute { .. });
+        let scene = shader.interface == PassInterface::Scene;
         let target = self.slots[index]
             .target
             .as_ref()
@@ -101,8 +98,8 @@ impl Renderer {
         let background = self.built.preset.scene.background;
         let size = target.size;
         Ok(PassCapture {
-            shader,
-            language: pass.shader_language().unwrap_or(Language::Wgsl),
+            shader: shader.file.to_string(),
+            language: shader.language,
             vertex: pass.vertex.clone(),
             common: self.built.preset.common_of(pass).map(str::to_string),
             compute,

@@ -14,7 +14,7 @@ use crate::graph::target::Target;
 use crate::graph::work::PassWork;
 use crate::preset::{PassDesc, PassKind, Preset, SceneSettings};
 use crate::scene::load_model;
-use crate::shader::{Language, ParamLayout, ParamValue, check_shader, load_pass_shader};
+use crate::shader::{ParamLayout, ParamValue, check_shader, load_pass_shader};
 
 impl Renderer {
     /// Demands `passes` (those built; others are ignored) instead of the
@@ -308,14 +308,12 @@ impl Renderer {
         // The bands of the frame under way came from the old pipeline.
         self.abandon_frame(gpu);
         let pass = &self.built.preset.passes[index];
-        let Ok(Some((shader, interface))) = pass.shader() else { return Ok(Vec::new()) };
-        let shader = shader.to_string();
-        let language = pass.shader_language().unwrap_or(Language::Wgsl);
+        let Ok(Some(shader)) = pass.shader() else { return Ok(Vec::new()) };
         // Build against the values that still fit the new shader, so a removed member is no error.
         let common = self.built.preset.common_of(pass);
-        let layout = load_pass_shader((&shader, language), pass.vertex.as_deref(), common, &self.base_dir)
+        let layout = load_pass_shader((shader.file, shader.language), pass.vertex.as_deref(), common, &self.base_dir)
             .ok()
-            .and_then(|source| check_shader(&source, interface).ok())
+            .and_then(|source| check_shader(&source, shader.interface).ok())
             .map(|checked| checked.layout)
             .unwrap_or_default();
         let kept = pass.params.clone();
