@@ -21,8 +21,8 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
 
 #[test]
 fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
-    // 72 of 76 on 2026-12-23 (13 at 320×180 before this wave's degrading and rewrites).
-    corpus("the wider Shadertoy set", "../shared/shadertoy/more", 71);
+    // 75 of 76 on 2026-12-24; prince_necklace samples an untyped channel as a cube, which OpenGL refuses too.
+    corpus("the wider Shadertoy set", "../shared/shadertoy/more", 75);
 }
 
 /// Imports and renders every JSON of `folder/json`, requiring no crash and
