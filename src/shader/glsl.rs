@@ -144,7 +144,8 @@ fn parse_stage(
         Ok(Ok(module)) => module,
         Ok(Err(errors)) => {
             let first = errors.errors.first();
-            let mut message = first.map_or_else(|| "naga's GLSL frontend failed".to_string(), |e| e.kind.to_string());
+            let mut message =
+                first.map_or_else(|| "naga's GLSL frontend failed".to_string(), |e| frontend_message(&e.kind));
             let mut span = first.map(|error| error.meta).filter(naga::Span::is_defined);
             // The preprocessor names a stray character without saying where it is.
             if message == "UnexpectedCharacter" {
@@ -207,6 +208,20 @@ fn repair_spans(module: &mut naga::Module) {
                 *span = globals[global.index()];
             }
         }
+    }
+}
+
+/// What naga's GLSL frontend's error says, in a shader author's words where
+/// naga's would mislead.
+fn frontend_message(kind: &naga::front::glsl::ErrorKind) -> String {
+    match kind {
+        // Said of a plain struct too: naga lays out every struct as a std140 block.
+        naga::front::glsl::ErrorKind::UnsupportedMatrixWithTwoRowsInStd140 { columns } => format!(
+            "a struct member of type mat{columns}x2{}: naga's GLSL frontend lays out every struct as a std140 \
+             block, which cannot hold one (gfx-rs/wgpu#4375); keep its columns as vec2 members instead",
+            if *columns == 2 { " (mat2)" } else { "" }
+        ),
+        other => other.to_string(),
     }
 }
 
@@ -359,6 +374,13 @@ mod tests {
         .expect_err("a stray character");
         assert_eq!((stray.line, stray.column), (Some(3), Some(5)), "{}", stray.render());
         assert!(old.message.contains("not supported"), "{}", old.message);
+        let held = parse_glsl(
+            &composed("held.frag", "#version 450\nstruct Space {\n    mat2 turn;\n};\nvoid main() {}\n"),
+            naga::ShaderStage::Fragment,
+        )
+        .expect_err("a mat2 in a struct");
+        assert_eq!(held.line, Some(3), "{}", held.render());
+        assert!(held.message.starts_with("a struct member of type mat2x2 (mat2)"), "{}", held.message);
     }
 
     #[test]
