@@ -224,7 +224,9 @@ def render_gl_passes(ctx, passes, common, work, size, out, buffers_out=None):
         now = frame % 2
         for at, (program, inputs) in enumerate(zip(programs, channels)):
             values = {
-                "iResolution": (float(size[0]), float(size[1]), 1.0), "iTime": frame / 60.0, "iTimeDelta": 1 / 60,
+                # The site's first frame follows its reset at once: its iTimeDelta is (nearly) 0.
+                "iResolution": (float(size[0]), float(size[1]), 1.0), "iTime": frame / 60.0,
+                "iTimeDelta": 1 / 60 if frame else 0.0,
                 "iFrameRate": 60.0, "iFrame": frame, "iMouse": (0.0, 0.0, 0.0, 0.0), "iDate": DATE,
                 "iSampleRate": 44100.0,
             }
