@@ -123,13 +123,19 @@ pub(super) fn identifiers(code: &str) -> Vec<(usize, &str)> {
 }
 
 /// Every call `NAME(…)` in `code` (comments blanked) whose name `named`
-/// accepts, outside preprocessor lines: where the name starts, the name,
-/// and its arguments' ranges.
+/// accepts, outside preprocessor lines — white space may stand between the
+/// name and its `(`, as GLSL allows (`texture (txBuf, uv)`): where the
+/// name starts, the name, and its arguments' ranges.
 pub(super) fn calls(code: &str, named: impl Fn(&str) -> bool) -> Vec<(usize, &str, Vec<Range<usize>>)> {
     identifiers(code)
         .into_iter()
-        .filter(|&(at, name)| named(name) && code[at + name.len()..].starts_with('('))
-        .filter_map(|(at, name)| call_arguments(code, at + name.len()).map(|(arguments, _)| (at, name, arguments)))
+        .filter(|&(_, name)| named(name))
+        .filter_map(|(at, name)| {
+            let after = &code[at + name.len()..];
+            let open = at + name.len() + (after.len() - after.trim_start().len());
+            code[open..].starts_with('(').then_some(())?;
+            call_arguments(code, open).map(|(arguments, _)| (at, name, arguments))
+        })
         .collect()
 }
 

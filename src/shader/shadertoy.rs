@@ -284,6 +284,11 @@ mod tests {
             "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel(ivec2(p), textureSize(iChannel1, 0)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
         );
         assert_eq!(flipped.lines().count(), text.lines().count());
+        // GLSL lets space stand between a function's name and its `(` (dr2's style on the site).
+        assert_eq!(
+            flip_channel_reads("vec4 s = texture (txBuf, (p + 0.5) / txSize);\n", &[]),
+            "vec4 s = texture (txBuf, sl_up((p + 0.5) / txSize));\n"
+        );
         assert_eq!(channel_count(&preprocessed_code(&[text])), 2);
         assert_eq!(channel_count(&preprocessed_code(&["iChannel2x iChannel3"])), 4);
         assert_eq!(channel_count(&preprocessed_code(&["void mainImage() {}"])), 0);
