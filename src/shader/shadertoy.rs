@@ -150,7 +150,9 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
         };
         let _ = writeln!(
             channels_filled,
-            "    iChannelResolution[{k}] = {resolution};\n    iChannelTime[{k}] = frame.time;"
+            // A channel's time is its media's playback time on the site, 0 for a buffer or an image:
+            // shaderlab plays no media yet (a music channel reads black), so every one is 0.
+            "    iChannelResolution[{k}] = {resolution};\n    iChannelTime[{k}] = 0.0;"
         );
     }
     let _ = write!(

@@ -52,7 +52,8 @@ fn every_uniform_has_the_sites_value_and_the_pass_equals_its_exact_evaluation() 
     let clock = ["--frames", "3", "--time", "1.0", "--date", "2025-03-04T06:00:00"];
     let image = common::render_exr(&preset, &clock);
     let band = |k: u32| image.texel(8 * k + 4, 16)[0];
-    let expected = [1.0, 1.0, 1.0, 2.0, 25.0 + 2.0 + 0.04 + 0.25, 2.0, 2.0, 1.0 + 1.0];
+    // iChannelTime is a media channel's playback time on the site, 0 for a buffer (band 7).
+    let expected = [1.0, 1.0, 1.0, 2.0, 25.0 + 2.0 + 0.04 + 0.25, 2.0, 2.0, 0.0 + 1.0];
     for (k, want) in expected.iter().enumerate() {
         assert!((band(k as u32) - want).abs() < 1e-3, "band {k}: {} against {want}", band(k as u32));
     }
