@@ -41,6 +41,11 @@
 //!   (its `t` the square root of a negative) counted as a hit: `step`
 //!   becomes `sl_step`, `x >= edge` component by component in `PRELUDE`,
 //!   in code and in what a `#define` expands to;
+//! - a `mat2` member of a struct (naga lays out every struct as std140,
+//!   which cannot hold a matCx2: "unsupported matrix of the form matCx2 …
+//!   in std140 block layout", gfx-rs/wgpu#4375) is stored as `mat2x3`,
+//!   whose columns std140 holds: a store to it is `s.m = mat2x3(…);` and
+//!   every read `mat2(s.m)`, the 2×2 stored;
 //! - a function taking a `sampler2D` (naga has no combined sampler value)
 //!   takes a texture and a sampler (`sampler_params.rs`).
 
@@ -48,7 +53,9 @@ use std::ops::Range;
 
 use std::fmt::Write as _;
 
-use super::glsl_text::{apply_edits, call_arguments, calls, identifiers, parts, with_macro_bodies, without_comments};
+use super::glsl_text::{
+    apply_edits, call_arguments, calls, identifiers, matching_close, parts, with_macro_bodies, without_comments,
+};
 use super::tokens::tokens;
 
 /// What the rewritten text calls, for the prelude before it.
@@ -76,7 +83,7 @@ pub const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared sl_sha
 pub fn rewrite_for_naga(text: &str) -> String {
     // Split first, so that each declarator of an unsized array type is sized from its own initialiser.
     let text = size_unsized_arrays(&split_array_declarations(&one_argument_mat2(&steps_as_the_site(text))));
-    let text = name_anonymous_structs(&text);
+    let text = mat2_members(&name_anonymous_structs(&text));
     let text = unreachable_after_return(&text);
     swizzle_compound_assignments(&text.replace("const in ", "      in "))
 }
@@ -395,6 +402,69 @@ fn size_unsized_arrays(text: &str) -> String {
     apply_edits(text, edits)
 }
 
+/// `struct S { mat2 m; }` → `struct S { mat2x3 m; }`, `s.m = e;` →
+/// `s.m = mat2x3(e);`, and any other `s.m` → `mat2(s.m)`. A member name
+/// that another struct gives another type is left alone.
+fn mat2_members(text: &str) -> String {
+    let code = code_of(text);
+    let words = identifiers(&code);
+    let mut edits = Vec::new();
+    let mut bodies = Vec::new();
+    let (mut stored, mut other) = (Vec::new(), Vec::new());
+    for (index, &(at, word)) in words.iter().enumerate() {
+        if word != "struct" {
+            continue;
+        }
+        let Some(open) = code[at..].find('{').map(|offset| at + offset) else { continue };
+        // `struct Name {` or `struct {`: nothing else stands before the brace.
+        let between = code[at + word.len()..open].trim();
+        if !between.chars().all(super::glsl_text::is_ident) || words.get(index + 1).is_none() {
+            continue;
+        }
+        let Some(close) = matching_close(&code, open) else { continue };
+        bodies.push(open..close);
+        for member in code[open + 1..close].split(';') {
+            let start = open + 1 + (member.as_ptr() as usize - code[open + 1..close].as_ptr() as usize);
+            let declared = member.trim_start();
+            let type_at = start + (member.len() - declared.len());
+            let names = declared.split_once(char::is_whitespace).map_or("", |(_, names)| names);
+            let names = names.split(',').map(|name| name.trim().to_string()).filter(|name| !name.is_empty());
+            if declared.split_whitespace().next() == Some("mat2") && !declared.contains('[') {
+                edits.push((type_at..type_at + 4, "mat2x3".to_string()));
+                stored.extend(names);
+            } else {
+                other.extend(names.map(|name| name.split('[').next().unwrap_or_default().to_string()));
+            }
+        }
+    }
+    stored.retain(|name| !other.contains(name));
+    if stored.is_empty() {
+        return text.to_string();
+    }
+    for &(at, word) in &words {
+        if !stored.iter().any(|name| name == word) || bodies.iter().any(|body| body.contains(&at)) {
+            continue;
+        }
+        if !code[..at].trim_end().ends_with('.') {
+            continue;
+        }
+        let end = at + word.len();
+        let start = target_start(&code[..end]);
+        let after = code[end..].trim_start();
+        let is_store = after.starts_with('=') && !after.starts_with("==");
+        if is_store {
+            let value = end + (code[end..].len() - after.len()) + 1;
+            let Some(semicolon) = statement_end(&code, value) else { continue };
+            edits.push((value..value, " mat2x3(".to_string()));
+            edits.push((semicolon..semicolon, ")".to_string()));
+        } else if !["+=", "-=", "*=", "/="].iter().any(|compound| after.starts_with(compound)) {
+            edits.push((start..start, "mat2(".to_string()));
+            edits.push((end..end, ")".to_string()));
+        }
+    }
+    apply_edits(text, edits)
+}
+
 /// `step(e, x)` → `sl_step(e, x)`, in code and in `#define` bodies.
 fn steps_as_the_site(text: &str) -> String {
     let code = with_macro_bodies(&without_comments(text));
@@ -606,5 +676,17 @@ mod tests {
             rewrite_for_naga(text),
             "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[3] taps = TAPS;\nconst float[] w = WEIGHTS;\n"
         );
+    }
+
+    #[test]
+    fn a_mat2_member_is_stored_as_mat2x3_and_read_back_as_mat2() {
+        let text = "struct Space {\n    mat2 turn;\n    float angle;\n};\nvoid build(out Space s) { s.turn = mat2(1., 2.,\n    3., 4.); }\nvec2 f(Space s, vec2 p) { return s.turn * p + s.turn[0] * s.angle; }\n";
+        assert_eq!(
+            rewrite_for_naga(text),
+            "struct Space {\n    mat2x3 turn;\n    float angle;\n};\nvoid build(out Space s) { s.turn = mat2x3( mat2(1., 2.,\n    3., 4.)); }\nvec2 f(Space s, vec2 p) { return mat2(s.turn) * p + mat2(s.turn)[0] * s.angle; }\n"
+        );
+        // A member name another struct gives another type is left alone.
+        let shared = "struct A { mat2 m; };\nstruct B { vec2 m; };\nvec2 g(A a) { return a.m[0]; }\n";
+        assert_eq!(rewrite_for_naga(shared), shared);
     }
 }

@@ -14,9 +14,8 @@ use std::collections::BTreeMap;
 
 #[test]
 fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
-    // 38 of 40 rendered on 2026-12-17, 39 on 2026-12-23 (the music input reads black); naga's std140 `mat2` in a
-    // struct stops the last.
-    corpus("the shared Shadertoy sample", "../shared/shadertoy", 39);
+    // 40 of 40 on 2026-12-24: a mat2 in a struct, which naga lays out as std140, is stored as mat2x3.
+    corpus("the shared Shadertoy sample", "../shared/shadertoy", 40);
 }
 
 #[test]
