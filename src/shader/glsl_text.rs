@@ -71,24 +71,86 @@ pub(super) fn with_macro_bodies(code: &str) -> String {
         .collect()
 }
 
+/// A `#define` in one file: its name, its parameters where it is
+/// function-like (each name with its place in the parameter list), and its
+/// body, to the end of its line and of the lines a `\` continues it on.
+pub(super) struct MacroDefinition {
+    pub name: String,
+    pub parameters: Option<Vec<(String, Range<usize>)>>,
+    pub body: Range<usize>,
+}
+
+impl MacroDefinition {
+    /// Its body in `code` as one line, the continuing `\`s taken out.
+    pub fn body_text(&self, code: &str) -> String {
+        code[self.body.clone()]
+            .lines()
+            .map(|line| line.trim_end().trim_end_matches('\\'))
+            .collect::<String>()
+            .trim()
+            .to_string()
+    }
+}
+
+/// Every `#define` of `code` (comments blanked), object-like and function-like.
+pub(super) fn macro_definitions(code: &str) -> Vec<MacroDefinition> {
+    let mut found = Vec::new();
+    let mut offset = 0;
+    let lines: Vec<&str> = code.split_inclusive('\n').collect();
+    let mut index = 0;
+    while index < lines.len() {
+        let (start, line) = (offset, lines[index]);
+        // The logical line: this one and those a trailing `\` continues it on.
+        let mut end = start + line.len();
+        let mut last = line;
+        while last.trim_end().ends_with('\\') && index + 1 < lines.len() {
+            index += 1;
+            last = lines[index];
+            end += last.len();
+        }
+        offset = end;
+        index += 1;
+        let Some(after_hash) = line.trim_start().strip_prefix('#') else { continue };
+        let Some(after_define) = after_hash.trim_start().strip_prefix("define") else { continue };
+        let named = after_define.trim_start();
+        let name_length = named.find(|c: char| !is_ident(c)).unwrap_or(named.len());
+        if name_length == 0 || named.len() == after_define.len() {
+            continue;
+        }
+        let name = named[..name_length].to_string();
+        let name_end = start + (line.len() - named.len()) + name_length;
+        if !named[name_length..].starts_with('(') {
+            found.push(MacroDefinition { name, parameters: None, body: name_end..end });
+            continue;
+        }
+        let open = name_end;
+        let Some(close) = code[open..end].find(')').map(|at| open + at) else { continue };
+        let mut parameters = Vec::new();
+        let mut at = open + 1;
+        for parameter in code[open + 1..close].split(',') {
+            let parameter_name = parameter.trim();
+            let place = at + (parameter.len() - parameter.trim_start().len());
+            if !parameter_name.is_empty() {
+                parameters.push((parameter_name.to_string(), place..place + parameter_name.len()));
+            }
+            at += parameter.len() + 1;
+        }
+        found.push(MacroDefinition { name, parameters: Some(parameters), body: close + 1..end });
+    }
+    found
+}
+
 /// The names the `texts` (a pass and its Common code) define as
 /// function-like macros, `#define NAME(…) …`: a call of one is the macro's
 /// use, not a call of the function it may be named after
 /// (`#define texture(s, u) textureLod(s, u, 0.)` in Common).
 pub(super) fn function_like_macros(texts: &[&str]) -> Vec<String> {
-    let mut names = Vec::new();
-    for text in texts {
-        for line in without_comments(text).lines() {
-            let Some(directive) = line.trim_start().strip_prefix('#') else { continue };
-            let Some(after_define) = directive.trim_start().strip_prefix("define") else { continue };
-            let named = after_define.trim_start();
-            let name_length = named.find(|c: char| !is_ident(c)).unwrap_or(named.len());
-            if name_length > 0 && after_define.len() > named.len() && named[name_length..].starts_with('(') {
-                names.push(named[..name_length].to_string());
-            }
-        }
-    }
-    names
+    texts
+        .iter()
+        .flat_map(|text| macro_definitions(&without_comments(text)))
+        .filter(|definition| definition.parameters.is_some())
+        .map(|definition| definition.name)
+        .collect()
 }
 
 pub(super) fn is_ident(c: char) -> bool {

@@ -54,7 +54,8 @@ use std::ops::Range;
 use std::fmt::Write as _;
 
 use super::glsl_text::{
-    apply_edits, call_arguments, calls, identifiers, matching_close, parts, with_macro_bodies, without_comments,
+    apply_edits, call_arguments, calls, identifiers, macro_definitions, matching_close, parts, with_macro_bodies,
+    without_comments,
 };
 use super::tokens::tokens;
 
@@ -318,31 +319,6 @@ fn constructor_size(value: &str, is_type: &dyn Fn(&str) -> bool) -> Option<Strin
     call_arguments(value, paren).map(|(arguments, _)| arguments.len().to_string())
 }
 
-/// The object-like macros of `code` (comments blanked), each name with its
-/// body, a body continued over lines by `\` joined.
-fn object_like_macros(code: &str) -> std::collections::BTreeMap<String, String> {
-    let mut macros = std::collections::BTreeMap::new();
-    let mut lines = code.lines();
-    while let Some(line) = lines.next() {
-        let mut logical = line.to_string();
-        while logical.trim_end().ends_with('\\') {
-            logical = logical.trim_end().trim_end_matches('\\').to_string();
-            match lines.next() {
-                Some(next) => logical.push_str(next),
-                None => break,
-            }
-        }
-        let Some(after_hash) = logical.trim_start().strip_prefix('#') else { continue };
-        let Some(after_define) = after_hash.trim_start().strip_prefix("define") else { continue };
-        let named = after_define.trim_start();
-        let length = named.find(|c: char| !c.is_ascii_alphanumeric() && c != '_').unwrap_or(named.len());
-        if length > 0 && named.len() < after_define.len() && !named[length..].starts_with('(') {
-            macros.insert(named[..length].to_string(), named[length..].trim().to_string());
-        }
-    }
-    macros
-}
-
 /// `vec3 a[2], b;` → `vec3 a[2]; vec3 b;` (the module's third rewrite).
 fn split_array_declarations(text: &str) -> String {
     let code = code_of(text);
@@ -370,7 +346,16 @@ fn split_array_declarations(text: &str) -> String {
 /// naming the constructor (`const vec2[] taps = MS_STANDARD_4;`).
 fn size_unsized_arrays(text: &str) -> String {
     let code = code_of(text);
-    let macros = object_like_macros(&without_comments(text));
+    // The object-like macros, each name with its body: an initialiser may be one.
+    let uncommented = without_comments(text);
+    let macros: std::collections::BTreeMap<String, String> = macro_definitions(&uncommented)
+        .into_iter()
+        .filter(|definition| definition.parameters.is_none())
+        .map(|definition| {
+            let body = definition.body_text(&uncommented);
+            (definition.name, body)
+        })
+        .collect();
     let structs = struct_names(&code);
     let is_type = |name: &str| is_builtin_type(name) || structs.contains(&name);
     let mut edits = Vec::new();

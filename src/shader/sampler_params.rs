@@ -20,7 +20,8 @@ use std::ops::Range;
 
 use super::ChannelDimension;
 use super::glsl_text::{
-    apply_edits, call_arguments, calls, identifiers, matching_close, with_macro_bodies, without_comments,
+    MacroDefinition, apply_edits, call_arguments, calls, identifiers, macro_definitions, matching_close,
+    with_macro_bodies, without_comments,
 };
 use super::tokens::tokens;
 
@@ -38,15 +39,6 @@ pub struct SamplerFunctions {
 /// The most aliases of aliases followed to what a macro names, and the most
 /// macros of macros followed to a function taking a sampler.
 const MAX_ALIAS_CHAIN: usize = 16;
-
-/// A function-like macro's definition in one file: its name, its
-/// parameters (each name with its place in the parameter list) and its
-/// body, to the end of its line and of the lines a `\` continues it on.
-struct MacroDefinition {
-    name: String,
-    parameters: Vec<(String, Range<usize>)>,
-    body: Range<usize>,
-}
 
 /// A `sampler2D` parameter in one file: the range of its declaration
 /// (qualifiers included), its name and the body it is visible in.
@@ -87,16 +79,20 @@ impl SamplerFunctions {
         }
         // Macros passing a parameter on to a function taking a sampler take one there,
         // and a macro passing it on to such a macro too.
-        let macros: Vec<(MacroDefinition, String)> = texts
+        // Each file's function-like macros, with its text as the scanners read it (macro bodies as code).
+        let macros: Vec<(Vec<MacroDefinition>, String)> = texts
             .iter()
-            .flat_map(|text| {
-                let code = with_macro_bodies(&without_comments(text));
-                macro_definitions(&without_comments(text)).into_iter().map(move |definition| (definition, code.clone()))
+            .map(|text| {
+                let code = without_comments(text);
+                let definitions = macro_definitions(&code).into_iter().filter(|d| d.parameters.is_some()).collect();
+                (definitions, with_macro_bodies(&code))
             })
             .collect();
         for _ in 0..MAX_ALIAS_CHAIN {
             let mut found = false;
-            for (definition, code) in &macros {
+            for (definition, code) in
+                macros.iter().flat_map(|(definitions, code)| definitions.iter().map(move |d| (d, code)))
+            {
                 for index in functions.macro_sampler_parameters(definition, code) {
                     let indices = functions.functions.entry(definition.name.clone()).or_default();
                     if !indices.contains(&index) {
@@ -129,6 +125,7 @@ impl SamplerFunctions {
         definition
             .parameters
             .iter()
+            .flatten()
             .enumerate()
             .filter(|(_, (name, _))| passed_on(name))
             .map(|(index, _)| index)
@@ -150,7 +147,10 @@ impl SamplerFunctions {
         for definition in macro_definitions(&code) {
             let Some(indices) = self.functions.get(&definition.name) else { continue };
             for &index in indices {
-                let Some((name, place)) = definition.parameters.get(index) else { continue };
+                let Some((name, place)) = definition.parameters.as_ref().and_then(|parameters| parameters.get(index))
+                else {
+                    continue;
+                };
                 edits.push((place.clone(), format!("{name}_sl_t, {name}_sl_s")));
                 parameters.push(Parameter {
                     declaration: place.clone(),
@@ -245,49 +245,6 @@ fn parameters(code: &str) -> Vec<(String, usize, Parameter)> {
             .and_then(|brace| matching_close(code, brace).map(|end| brace..end));
         let declaration = start..name_at + name.len();
         found.push((function.to_string(), position, Parameter { declaration, name: name.to_string(), body }));
-    }
-    found
-}
-
-/// Every function-like macro `code` (comments blanked) defines.
-fn macro_definitions(code: &str) -> Vec<MacroDefinition> {
-    let mut found = Vec::new();
-    let mut offset = 0;
-    let lines: Vec<&str> = code.split_inclusive('\n').collect();
-    let mut index = 0;
-    while index < lines.len() {
-        let (start, line) = (offset, lines[index]);
-        // The logical line: this one and those a trailing `\` continues it on.
-        let mut end = start + line.len();
-        let mut last = line;
-        while last.trim_end().ends_with('\\') && index + 1 < lines.len() {
-            index += 1;
-            last = lines[index];
-            end += last.len();
-        }
-        offset = end;
-        index += 1;
-        let trimmed = line.trim_start();
-        let Some(after_hash) = trimmed.strip_prefix('#') else { continue };
-        let Some(after_define) = after_hash.trim_start().strip_prefix("define") else { continue };
-        let named = after_define.trim_start();
-        let name_length = named.find(|c: char| !super::glsl_text::is_ident(c)).unwrap_or(named.len());
-        if name_length == 0 || named.len() == after_define.len() || !named[name_length..].starts_with('(') {
-            continue;
-        }
-        let open = start + (line.len() - named.len()) + name_length;
-        let Some(close) = code[open..end].find(')').map(|at| open + at) else { continue };
-        let mut parameters = Vec::new();
-        let mut at = open + 1;
-        for parameter in code[open + 1..close].split(',') {
-            let name = parameter.trim();
-            let place = at + (parameter.len() - parameter.trim_start().len());
-            if !name.is_empty() {
-                parameters.push((name.to_string(), place..place + name.len()));
-            }
-            at += parameter.len() + 1;
-        }
-        found.push(MacroDefinition { name: named[..name_length].to_string(), parameters, body: close + 1..end });
     }
     found
 }
