@@ -271,6 +271,43 @@ pub(super) fn matching_close(code: &str, open: usize) -> Option<usize> {
     None
 }
 
+/// `text` with comments and preprocessor lines blanked, offsets kept. A
+/// `#define` ends the statement before it (its `#` read as `;`): the lines
+/// a `\` continues a macro's body on stay code, and one macro's body (an
+/// array's constructor) must not run into the next one's (a declaration).
+/// The continuing `\` is blanked too.
+pub(super) fn code_of(text: &str) -> String {
+    without_comments(text)
+        .split_inclusive('\n')
+        .map(|line| {
+            let directive = line.trim_start();
+            if !directive.starts_with('#') {
+                return line.replace('\\', " ");
+            }
+            let indent = line.len() - directive.len();
+            let boundary = if directive[1..].trim_start().starts_with("define") { ";" } else { " " };
+            let end = if line.ends_with('\n') { "\n" } else { "" };
+            let rest = directive.len() - 1 - end.len();
+            format!("{}{boundary}{}{end}", " ".repeat(indent), " ".repeat(rest))
+        })
+        .collect()
+}
+
+/// The `;` that ends the statement going on at `from`, at its own depth.
+pub(super) fn statement_end(code: &str, from: usize) -> Option<usize> {
+    let mut depth = 0i32;
+    for (offset, c) in code[from..].char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ';' if depth == 0 => return Some(from + offset),
+            '{' | '}' => return None,
+            _ => {}
+        }
+    }
+    None
+}
+
 /// Applies `edits` (ranges of `text` and their replacements, none
 /// overlapping) to `text`.
 pub(super) fn apply_edits(text: &str, mut edits: Vec<(Range<usize>, String)>) -> String {

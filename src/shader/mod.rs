@@ -5,6 +5,7 @@
 //! reflecting their `Params` and what they declare about themselves.
 
 mod annotations;
+mod array_declarations;
 mod backend_check;
 mod call_order;
 mod caught;

@@ -18,7 +18,8 @@
 //! - an array declared without a size and sized by its initializer,
 //!   `float[] w = float[4](…)` or `float w[] = float[](1., 2.)` (naga: a
 //!   runtime-sized array, "Type flags … do not meet the required"), gets
-//!   the size: the constructor's, or its number of arguments;
+//!   the size: the constructor's, or its number of arguments (these two
+//!   in `array_declarations.rs`);
 //! - `mat2` made of one vector, `mat2(v)` (naga: "Composing 0's component
 //!   type is not expected"), becomes `sl_mat2(v)`, overloaded in
 //!   `PRELUDE` for what `mat2` of one argument takes;
@@ -53,9 +54,9 @@ use std::ops::Range;
 
 use std::fmt::Write as _;
 
+use super::array_declarations::{size_unsized_arrays, split_array_declarations};
 use super::glsl_text::{
-    apply_edits, call_arguments, calls, identifiers, macro_definitions, matching_close, parts, with_macro_bodies,
-    without_comments,
+    apply_edits, calls, code_of, identifiers, matching_close, statement_end, with_macro_bodies, without_comments,
 };
 use super::tokens::tokens;
 
@@ -213,180 +214,6 @@ fn target_start(text: &str) -> usize {
     0
 }
 
-/// GLSL's scalar, vector and matrix type names: the declarations the
-/// array rewrites look at.
-fn is_builtin_type(name: &str) -> bool {
-    let vector = |prefix: &str| name.strip_prefix(prefix).is_some_and(|n| matches!(n, "2" | "3" | "4"));
-    let matrix = name.strip_prefix("mat").is_some_and(|rest| {
-        let (columns, rows) = rest.split_once('x').unwrap_or((rest, "2"));
-        matches!(columns, "2" | "3" | "4") && matches!(rows, "2" | "3" | "4")
-    });
-    matches!(name, "float" | "int" | "uint" | "bool")
-        || ["vec", "ivec", "uvec", "bvec"].into_iter().any(vector)
-        || matrix
-}
-
-/// The names of the structs `code` declares (`struct NAME {`).
-fn struct_names(code: &str) -> Vec<&str> {
-    let words = identifiers(code);
-    words
-        .windows(2)
-        .filter(|pair| pair[0].1 == "struct" && code[pair[1].0 + pair[1].1.len()..].trim_start().starts_with('{'))
-        .map(|pair| pair[1].1)
-        .collect()
-}
-
-/// One declaration statement: the text of its qualifiers and type
-/// (`const vec3`), whether the type carries an array size, where the
-/// declarators start and where the `;` is.
-struct Declaration {
-    head: Range<usize>,
-    type_is_array: bool,
-    declarators: Range<usize>,
-}
-
-/// Every declaration of a built-in type in `code` (comments blanked),
-/// outside preprocessor lines and parentheses.
-fn declarations(code: &str) -> Vec<Declaration> {
-    let words = identifiers(code);
-    let structs = struct_names(code);
-    let mut found = Vec::new();
-    for (index, &(at, word)) in words.iter().enumerate() {
-        if !is_builtin_type(word) && !structs.contains(&word) {
-            continue;
-        }
-        // The statement starts at this type, or at the qualifiers right before it.
-        let mut head_start = at;
-        let mut previous = index;
-        while previous > 0 && matches!(words[previous - 1].1, "const" | "highp" | "mediump" | "lowp") {
-            previous -= 1;
-            head_start = words[previous].0;
-        }
-        let before = code[..head_start].trim_end();
-        if !(before.is_empty() || before.ends_with([';', '{', '}'])) {
-            continue;
-        }
-        let mut type_end = at + word.len();
-        let after_type = code[type_end..].trim_start();
-        let type_is_array = after_type.starts_with('[');
-        if type_is_array {
-            let Some(close) = code[type_end..].find(']') else { continue };
-            type_end += close + 1;
-        }
-        let Some(end) = code[type_end..].find([';', '{', '(']).map(|at| type_end + at) else { continue };
-        // `float f(` is a function; `float x = f(…);` a declaration with a call in it.
-        let first = code[type_end..end].trim();
-        let is_declaration = code.as_bytes()[end] == b';' || (code.as_bytes()[end] == b'(' && first.contains('='));
-        if !is_declaration || first.is_empty() {
-            continue;
-        }
-        let Some(semicolon) = statement_end(code, type_end) else { continue };
-        found.push(Declaration { head: head_start..type_end, type_is_array, declarators: type_end..semicolon });
-    }
-    found
-}
-
-/// The `;` that ends the statement going on at `from`, at its own depth.
-fn statement_end(code: &str, from: usize) -> Option<usize> {
-    let mut depth = 0i32;
-    for (offset, c) in code[from..].char_indices() {
-        match c {
-            '(' | '[' => depth += 1,
-            ')' | ']' => depth -= 1,
-            ';' if depth == 0 => return Some(from + offset),
-            '{' | '}' => return None,
-            _ => {}
-        }
-    }
-    None
-}
-
-/// The declarators of `declaration`, split at the commas of their own depth.
-fn declarators(code: &str, declaration: &Declaration) -> Vec<Range<usize>> {
-    parts(code, declaration.declarators.clone())
-}
-
-/// The size of the array `value` constructs, `T[N](…)` or `T[](…)` (its
-/// number of arguments), where it is an array's constructor.
-fn constructor_size(value: &str, is_type: &dyn Fn(&str) -> bool) -> Option<String> {
-    let open = value.find('[').filter(|&at| is_type(value[..at].trim()))?;
-    let close = value[open..].find(']').map(|at| open + at)?;
-    let size = value[open + 1..close].trim();
-    if !size.is_empty() {
-        return Some(size.to_string());
-    }
-    let paren = value[close..].find('(').map(|at| close + at)?;
-    call_arguments(value, paren).map(|(arguments, _)| arguments.len().to_string())
-}
-
-/// `vec3 a[2], b;` → `vec3 a[2]; vec3 b;` (the module's third rewrite).
-fn split_array_declarations(text: &str) -> String {
-    let code = code_of(text);
-    let mut edits = Vec::new();
-    for declaration in declarations(&code) {
-        // `float[] a = …, b = …;` sizes each from its own initialiser: one declaration each.
-        let unsized_type = declaration.type_is_array && code[declaration.head.clone()].replace(' ', "").ends_with("[]");
-        if declaration.type_is_array && !unsized_type {
-            continue;
-        }
-        let parts = declarators(&code, &declaration);
-        for pair in parts.windows(2) {
-            let name = code[pair[0].clone()].split('=').next().unwrap_or_default();
-            if name.contains('[') || unsized_type {
-                let comma = pair[0].end + code[pair[0].end..pair[1].start].find(',').unwrap_or(0);
-                edits.push((comma..comma + 1, format!("; {}", &text[declaration.head.clone()])));
-            }
-        }
-    }
-    apply_edits(text, edits)
-}
-
-/// `float[] w = float[4](…)`, `float w[] = float[](a, b)` → the size filled
-/// in (the module's fourth rewrite); also where the initialiser is a macro
-/// naming the constructor (`const vec2[] taps = MS_STANDARD_4;`).
-fn size_unsized_arrays(text: &str) -> String {
-    let code = code_of(text);
-    // The object-like macros, each name with its body: an initialiser may be one.
-    let uncommented = without_comments(text);
-    let macros: std::collections::BTreeMap<String, String> = macro_definitions(&uncommented)
-        .into_iter()
-        .filter(|definition| definition.parameters.is_none())
-        .map(|definition| {
-            let body = definition.body_text(&uncommented);
-            (definition.name, body)
-        })
-        .collect();
-    let structs = struct_names(&code);
-    let is_type = |name: &str| is_builtin_type(name) || structs.contains(&name);
-    let mut edits = Vec::new();
-    for declaration in declarations(&code) {
-        for part in declarators(&code, &declaration) {
-            let Some((name, value)) = code[part.clone()].split_once('=') else { continue };
-            let type_brackets = declaration.type_is_array.then(|| &code[declaration.head.clone()]);
-            let empty = match type_brackets {
-                Some(head) if head.replace(' ', "").ends_with("[]") => {
-                    declaration.head.start + head.rfind('[').unwrap_or(0)
-                }
-                Some(_) => continue,
-                None if name.replace(' ', "").ends_with("[]") => part.start + name.rfind('[').unwrap_or(0),
-                None => continue,
-            };
-            let value = value.trim();
-            let mut named = value;
-            for _ in 0..16 {
-                match macros.get(named) {
-                    Some(body) => named = body.trim(),
-                    None => break,
-                }
-            }
-            let Some(size) = constructor_size(named, &is_type) else { continue };
-            let close_of_empty = empty + code[empty..].find(']').unwrap_or(0);
-            edits.push((empty..close_of_empty + 1, format!("[{size}]")));
-        }
-    }
-    apply_edits(text, edits)
-}
-
 /// `struct S { mat2 m; }` → `struct S { mat2x3 m; }`, `s.m = e;` →
 /// `s.m = mat2x3(e);`, and any other `s.m` → `mat2(s.m)`. A member name
 /// that another struct gives another type is left alone.
@@ -538,28 +365,6 @@ fn block_close(code: &str, from: usize) -> Option<usize> {
     None
 }
 
-/// `text` with comments and preprocessor lines blanked, offsets kept. A
-/// `#define` ends the statement before it (its `#` read as `;`): the lines
-/// a `\` continues a macro's body on stay code, and one macro's body (an
-/// array's constructor) must not run into the next one's (a declaration).
-/// The continuing `\` is blanked too.
-fn code_of(text: &str) -> String {
-    without_comments(text)
-        .split_inclusive('\n')
-        .map(|line| {
-            let directive = line.trim_start();
-            if !directive.starts_with('#') {
-                return line.replace('\\', " ");
-            }
-            let indent = line.len() - directive.len();
-            let boundary = if directive[1..].trim_start().starts_with("define") { ";" } else { " " };
-            let end = if line.ends_with('\n') { "\n" } else { "" };
-            let rest = directive.len() - 1 - end.len();
-            format!("{}{boundary}{}{end}", " ".repeat(indent), " ".repeat(rest))
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -573,30 +378,6 @@ mod tests {
             "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1] = sl_with_xyz(m[i + 1], m[i + 1].xyz * (s)); // n.xy *= 2.0;\n}\n"
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
-    }
-
-    #[test]
-    fn array_declarations_are_split_and_sized_as_glsl_means_them() {
-        let text = "vec3 a[2], b, c;\nconst float[] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[] = float[](1., 2.), m = 1.;\n    mat2 r = mat2(1.), s[2]; // t[2], u\n}\n";
-        let rewritten = rewrite_for_naga(text);
-        assert_eq!(
-            rewritten,
-            "vec3 a[2]; vec3 b, c;\nconst float[3] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[2] = float[](1., 2.); float m = 1.;\n    mat2 r = sl_mat2(1.), s[2]; // t[2], u\n}\n"
-        );
-        assert_eq!(rewritten.lines().count(), text.lines().count());
-        let several = "float[]\n    a = float[](1., 2.),\n    b = float[](3., 4., 5.);\n";
-        assert_eq!(
-            rewrite_for_naga(several),
-            "float[2]\n    a = float[](1., 2.); float[3]\n    b = float[](3., 4., 5.);\n"
-        );
-        let structs = "struct P { vec3 at; };\nconst P points[] = P[](P(vec3(0)), P(vec3(1)));\nP a[2], b;\n";
-        assert_eq!(
-            rewrite_for_naga(structs),
-            "struct P { vec3 at; };\nconst P points[2] = P[](P(vec3(0)), P(vec3(1)));\nP a[2]; P b;\n"
-        );
-        let untouched =
-            "float f(vec3 p[2], float q);\nvec2 g(float x) { return vec2(x); }\nfloat[2] h = float[2](1., 2.), i;\n";
-        assert_eq!(rewrite_for_naga(untouched), untouched);
     }
 
     #[test]
@@ -651,15 +432,6 @@ mod tests {
         assert_eq!(
             rewrite_for_naga(text),
             "#define S(x) sl_step(0.5, x)\nconst vec3 step = vec3(1);\nfloat h = sl_step(0., t) + S(u) + step.x;\n"
-        );
-    }
-
-    #[test]
-    fn an_array_sized_by_a_macro_naming_its_constructor_gets_the_size() {
-        let text = "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[] taps = TAPS;\nconst float[] w = WEIGHTS;\n";
-        assert_eq!(
-            rewrite_for_naga(text),
-            "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[3] taps = TAPS;\nconst float[] w = WEIGHTS;\n"
         );
     }
 
