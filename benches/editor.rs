@@ -21,7 +21,7 @@ use std::time::Instant;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shaderlab::app::{EditorApp, wgpu_configuration};
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::graph::RenderRequest;
 
 fn editor(preset: &str) -> Harness<'static, EditorApp> {
     let preset = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets").join(preset);
@@ -157,7 +157,7 @@ fn drag_on_a_heavy_chain(budget: Option<f64>) {
     let workbench = &mut harness.state_mut().workbench;
     let shown = workbench.texture_data("bloom").cloned().expect("the output");
     let request = RenderRequest { outputs: vec!["bloom".to_string()], ..Default::default() };
-    let mut fresh = Renderer::new(&workbench.gpu, workbench.preset(), &workbench.base_dir, &request).expect("builds");
+    let mut fresh = workbench.document().build(&workbench.gpu, &workbench.base_dir, &request).expect("builds");
     fresh.render(&workbench.gpu).expect("renders");
     let expected = fresh.read(&workbench.gpu, "bloom").expect("reads");
     let differing =

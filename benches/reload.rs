@@ -10,8 +10,9 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
+use shaderlab::document::Document;
 use shaderlab::gpu::GpuContext;
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::graph::RenderRequest;
 use shaderlab::preset::parse_preset;
 use shaderlab::reload::{DEBOUNCE, ShaderWatcher};
 use shaderlab::shader::{ComposedShader, ShaderSource, validate};
@@ -52,7 +53,8 @@ fn measure(gpu: &GpuContext, label: &str, preset_text: &str, shader: &str, pass:
     let path = dir.path().join(shader);
     std::fs::write(&path, &source).expect("write");
     let preset = parse_preset(preset_text, Path::new("bench.ron")).expect("the preset");
-    let mut renderer = Renderer::new(gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(preset.clone());
+    let mut renderer = document.build(gpu, dir.path(), &RenderRequest::default()).expect("builds");
     renderer.render(gpu).expect("renders");
     let watcher = ShaderWatcher::new([path.clone()], DEBOUNCE).expect("watches");
 
@@ -68,7 +70,7 @@ fn measure(gpu: &GpuContext, label: &str, preset_text: &str, shader: &str, pass:
         let saved_source = ShaderSource { path: Some(path.clone()), ..ShaderSource::new(shader, text) };
         validate(&ComposedShader::compose(&saved_source).expect("composes")).expect("valid");
         let validated = Instant::now();
-        renderer.reload_pass(gpu, pass).expect("reloads");
+        document.reload_pass(&mut renderer, gpu, pass).expect("reloads");
         let reloaded = Instant::now();
         renderer.render(gpu).expect("renders");
         let rendered = Instant::now();

@@ -6,8 +6,8 @@
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
+use crate::atomic_file::write_atomically;
 use crate::gpu::TextureData;
-use crate::preset::write_atomically;
 
 /// Why an image could not be read or written: the file and the reason.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]

@@ -9,8 +9,8 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Duration;
 
 use super::workbench::Workbench;
-use crate::bench::{BloomTarget, bloom_term_error};
 use crate::effect::BloomSettings;
+use crate::effect::{BloomTarget, bloom_term_error};
 use crate::preset::PassFormat;
 use crate::reference::Image64;
 

@@ -16,7 +16,8 @@ use egui::{Key, Modifiers};
 use super::highlight::{ErrorMark, highlight, words_of};
 use super::live_check::{BUDGET, CheckOutcome, CheckRequest, LiveCheck};
 use super::workbench::Workbench;
-use crate::preset::{PassShader, write_atomically};
+use crate::atomic_file::write_atomically;
+use crate::preset::PassShader;
 use crate::shader::{Diagnostic, ShaderSource, resolve_shader_path, tidy};
 
 /// How long typing must pause before the buffer is validated.
@@ -131,13 +132,17 @@ impl CodePanel {
         workbench.renderer()?.shader_root(selected).map(Path::to_path_buf)
     }
 
+    /// Shows `path` at `line` (a log line's or the debugger's "show"); a
+    /// file that cannot be read is logged.
+    pub fn show_source(&mut self, workbench: &mut Workbench, path: &Path, line: u32) {
+        if let Err(error) = self.open(path, Some(line)) {
+            workbench.error(format!("{}: cannot open it: {error}", tidy(path).display()), None);
+        }
+    }
+
     /// Follows the selection, takes changes on disk, validates the buffer.
     fn keep_up(&mut self, workbench: &mut Workbench) {
-        if let Some((path, line)) = workbench.code_request.take() {
-            if let Err(error) = self.open(&path, Some(line)) {
-                workbench.error(format!("{}: cannot open it: {error}", tidy(&path).display()), None);
-            }
-        } else if !self.is_modified() && workbench.selected != self.followed {
+        if !self.is_modified() && workbench.selected != self.followed {
             // An unmodified buffer follows the selected pass when the selection changes.
             self.followed = workbench.selected.clone();
             if let Some(file) = Self::selected_file(workbench).filter(|file| self.file.as_ref() != Some(file))
@@ -185,7 +190,7 @@ impl CodePanel {
     pub fn language(&self, workbench: &Workbench) -> crate::shader::Language {
         let Some(path) = &self.file else { return crate::shader::Language::Wgsl };
         let of_pass = workbench.renderer().and_then(|renderer| {
-            let preset = &renderer.expansion().preset;
+            let preset = renderer.built();
             let pass = preset.passes.iter().find(|pass| renderer.shader_root(&pass.name) == Some(path.as_path()))?;
             Some(pass.shader().ok()??.language)
         });
@@ -202,7 +207,7 @@ impl CodePanel {
             path: Some(path.clone()),
             ..ShaderSource::new(shown_name(path, workbench), self.text.clone())
         };
-        let preset = &renderer.expansion().preset;
+        let preset = renderer.built();
         for pass in &preset.passes {
             let Ok(Some(PassShader { interface, language, .. })) = pass.shader() else { continue };
             let common = preset

@@ -7,6 +7,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+use super::command::EditorCommand;
 use super::workbench::Workbench;
 use crate::debug::{PixelDebug, TraceEntry, debug_filter_pixel};
 use crate::job::{debug_error, fragment_inputs};
@@ -132,8 +133,8 @@ impl DebugPanel {
             }
         });
         self.step = step;
-        if let Some(request) = open_in_code {
-            workbench.code_request = Some(request);
+        if let Some((file, line)) = open_in_code {
+            workbench.commands.send(EditorCommand::ShowSource { file, line });
         }
     }
 }

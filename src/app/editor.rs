@@ -8,8 +8,9 @@ use std::time::Instant;
 
 use egui_dock::{DockArea, DockState, Style};
 
-use super::clip_recording::{ClipProgress, ClipRecording, Clips};
+use super::clip_recording::{ClipProgress, Clips};
 use super::code_panel::CodePanel;
+use super::command::EditorCommand;
 use super::debug_panel::DebugPanel;
 use super::frame_probe::FrameProbe;
 use super::frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, first_pictures_shown};
@@ -17,18 +18,14 @@ use super::from_shadertoy::FromShadertoy;
 use super::inspector::Inspector;
 use super::layout::{Panels, Tab, default_layout, with_every_tab};
 use super::pass_list::PassList;
-use super::path_chooser::{PathChooser, PathPurpose};
+use super::path_chooser::PathChooser;
 use super::recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot};
-use super::shortcuts::{Command, help_overlay, pressed};
-use super::toolbar::{
-    RECENT_KEY, export_to, proceed_with, remember, request_open, save, save_to, status_bar, toolbar, unsaved_dialog,
-    write_pass,
-};
+use super::shortcuts::{help_overlay, pressed};
+use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
 use super::viewport::Viewport;
 use super::views::Views;
-use super::workbench::{Document, Pending, Wake, Workbench};
+use super::workbench::{Pending, Wake, Workbench};
 use crate::gpu::GpuContext;
-use crate::job::Job;
 
 const LAYOUT_KEY: &str = "shaderlab layout";
 
@@ -69,18 +66,18 @@ pub struct EditorApp {
     pub workbench: Workbench,
     views: Views,
     render_state: egui_wgpu::RenderState,
-    dock: DockState<Tab>,
+    pub(super) dock: DockState<Tab>,
     pub pass_list: PassList,
     pub viewport: Viewport,
     pub inspector: Inspector,
     pub code: CodePanel,
     pub debug: DebugPanel,
-    recent: Vec<PathBuf>,
+    pub(super) recent: Vec<PathBuf>,
     /// Play: the Frame's time advances every frame.
     pub playing: bool,
     /// The keyboard shortcuts' overlay is open (F1).
     pub help_open: bool,
-    started: Instant,
+    pub(super) started: Instant,
     screenshot: Option<Screenshot>,
     /// The user chose to close despite unsaved changes.
     close_confirmed: bool,
@@ -276,7 +273,9 @@ impl EditorApp {
         if self.recover_from_loss(&ctx) {
             return;
         }
-        self.shortcuts(&ctx);
+        for command in pressed(&ctx, self.help_open) {
+            self.send(command);
+        }
         if self.playing
             && let Some(renderer) = self.workbench.renderer_mut()
         {
@@ -298,35 +297,19 @@ impl EditorApp {
 
         let started = Instant::now();
         egui::Panel::top("toolbar").show(ui, |ui| {
-            let actions = toolbar(ui, &mut self.workbench, &self.recent, &mut self.playing, &mut self.clips);
-            if actions.reset_layout {
-                self.reset_layout();
-            }
-            if actions.step {
-                self.step_frame();
-            }
-            if actions.reset_frames {
-                self.reset_frames();
-            }
-            if actions.from_shadertoy {
-                self.from_shadertoy.open = true;
-            }
-            if let Some(purpose) = actions.ask {
-                self.paths.ask(purpose, &mut self.workbench);
-            }
+            toolbar(ui, &mut self.workbench, &self.recent, self.playing, &mut self.clips);
         });
+        // What the keys and the toolbar asked for is done before anything
+        // else draws, so that it shows this frame.
+        self.run_commands(&ctx);
         self.poll_recording(ui.ctx());
         if let Some(purpose) = self.from_shadertoy.show(ui.ctx()) {
-            self.paths.ask(purpose, &mut self.workbench);
+            self.send(EditorCommand::Ask(purpose));
         }
         self.probe.add("toolbar", started);
         let started = Instant::now();
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
         self.probe.add("status bar", started);
-        if let Some((pass, texel)) = self.workbench.debug_request.take() {
-            self.debug.debug(&mut self.workbench, &pass, texel);
-            self.show_tab(Tab::Debug);
-        }
         egui::CentralPanel::default().show(ui, |ui| {
             let mut panels = Panels {
                 workbench: &mut self.workbench,
@@ -348,11 +331,17 @@ impl EditorApp {
                 .show_inside(ui, &mut panels);
         });
         self.views.release_undrawn(&self.render_state);
-        if self.workbench.code_request.is_some() {
-            self.show_tab(Tab::Code);
-        }
         help_overlay(&ctx, &mut self.help_open);
+        // What the windows and the panels asked for, before the questions
+        // (a path field opened now shows this frame).
+        if self.run_commands(&ctx) {
+            ctx.request_repaint();
+        }
         self.questions(&ctx);
+        if !self.workbench.commands.is_empty() {
+            // The questions' answers are done at the top of the next frame.
+            ctx.request_repaint();
+        }
 
         // A drag's changes are one step until the pointer is released.
         if !ctx.input(|input| input.pointer.any_down()) {
@@ -369,103 +358,23 @@ impl EditorApp {
         self.take_screenshot_when_ready(&ctx);
     }
 
-    /// Does what the keyboard shortcuts pressed this frame ask for.
-    fn shortcuts(&mut self, ctx: &egui::Context) {
-        for command in pressed(ctx, self.help_open) {
-            match command {
-                Command::Open => self.paths.ask(PathPurpose::OpenPreset, &mut self.workbench),
-                Command::Save => {
-                    if save(&mut self.workbench).is_none() {
-                        self.paths.ask(PathPurpose::SavePresetAs { then: None }, &mut self.workbench);
-                    }
-                }
-                Command::SaveAs => self.paths.ask(PathPurpose::SavePresetAs { then: None }, &mut self.workbench),
-                Command::Export => self.paths.ask(PathPurpose::ExportPreset, &mut self.workbench),
-                Command::Undo => self.workbench.undo(),
-                Command::Redo => self.workbench.redo(),
-                Command::ReloadAll => self.workbench.reload_all(),
-                Command::PlayPause => self.playing = !self.playing,
-                Command::SelectPass(place) => {
-                    if let Some(pass) = self.workbench.preset().passes.get(place) {
-                        self.workbench.selected = Some(pass.name.clone());
-                    }
-                }
-                Command::ToggleInspector => self.toggle_inspector(),
-                Command::ToggleSplit => self.inspector.toggle_split(),
-                Command::ResetView => {
-                    let mut scene = self.workbench.preset().scene.clone();
-                    scene.camera = crate::scene::OrbitCamera::default();
-                    self.workbench.set_scene(scene);
-                    self.inspector.zoom_pan = Default::default();
-                }
-                Command::Help => self.help_open = !self.help_open,
-            }
-        }
-    }
-
-    /// The questions the panels raised this frame (a path to ask for, the
-    /// unsaved changes' question) asked, and what was answered done.
+    /// The questions open this frame (the unsaved changes', a path field)
+    /// shown; their answers are sent as commands.
     fn questions(&mut self, ctx: &egui::Context) {
-        if let Some(pass) = self.inspector.export_asked.take() {
-            self.paths.ask(PathPurpose::ExportPass(pass), &mut self.workbench);
-        }
-        if std::mem::take(&mut self.viewport.model_file_asked) {
-            self.paths.ask(PathPurpose::ModelFile, &mut self.workbench);
-        }
-        let answer = unsaved_dialog(ctx, &mut self.workbench);
-        if answer.close {
-            self.close(ctx);
-        }
-        if let Some(purpose) = answer.ask {
-            self.paths.ask(purpose, &mut self.workbench);
-        }
+        unsaved_dialog(ctx, &mut self.workbench);
         self.paths.show(ctx);
         for (purpose, path) in self.paths.take_chosen() {
-            self.on_path_chosen(ctx, purpose, path);
+            self.send(EditorCommand::Chosen { purpose, path });
         }
     }
 
-    /// Does what `path` was asked for.
-    pub fn on_path_chosen(&mut self, ctx: &egui::Context, purpose: PathPurpose, path: PathBuf) {
-        match purpose {
-            PathPurpose::OpenPreset => {
-                remember(&mut self.recent, path.clone());
-                request_open(&mut self.workbench, path);
-            }
-            PathPurpose::SavePresetAs { then } => {
-                if save_to(&mut self.workbench, &path)
-                    && let Some(pending) = then
-                    && proceed_with(&mut self.workbench, &pending)
-                {
-                    self.close(ctx);
-                }
-            }
-            PathPurpose::ExportPreset => export_to(&mut self.workbench, &path),
-            PathPurpose::ExportPass(pass) => write_pass(&mut self.workbench, &pass, &path),
-            PathPurpose::ImportShadertoyFile => {
-                self.paths.ask(PathPurpose::ImportInto { file: path }, &mut self.workbench);
-            }
-            PathPurpose::ImportInto { file } => {
-                self.from_shadertoy.import_into(&file, &path, &mut self.workbench, &mut self.recent);
-            }
-            PathPurpose::CreatePastedIn => {
-                self.from_shadertoy.create_in(&path, &mut self.workbench, &mut self.recent);
-            }
-            PathPurpose::RecordClip => {
-                let job = Job { preset: self.workbench.preset().clone(), base_dir: self.workbench.base_dir.clone() };
-                let (frames, fps) = (self.clips.frames, self.clips.fps);
-                self.clips.recording = Some(ClipRecording::start(&self.workbench.gpu, job, path, frames, fps));
-            }
-            PathPurpose::ModelFile => {
-                let mut scene = self.workbench.preset().scene.clone();
-                scene.model = path.display().to_string();
-                self.workbench.set_scene(scene);
-            }
-        }
+    /// Whether the window is closing, its unsaved changes settled.
+    pub fn is_closing(&self) -> bool {
+        self.close_confirmed
     }
 
     /// Closes the window, the unsaved changes settled.
-    fn close(&mut self, ctx: &egui::Context) {
+    pub(super) fn close(&mut self, ctx: &egui::Context) {
         self.close_confirmed = true;
         ctx.send_viewport_cmd(egui::ViewportCommand::Close);
     }
@@ -501,7 +410,7 @@ impl EditorApp {
     /// Time and the frame counter to 0, feedback textures to zero.
     pub fn reset_frames(&mut self) {
         self.started = Instant::now();
-        let Document::Built(renderer) = &mut self.workbench.document else { return };
+        let Some(renderer) = self.workbench.renderer.as_deref_mut() else { return };
         if let Err(error) = renderer.reset_frames(&self.workbench.gpu) {
             self.workbench.error(error.to_string(), None);
         }
@@ -522,7 +431,7 @@ impl EditorApp {
 
     /// Brings the inspector to the front of its dock node, or the viewport
     /// back where the inspector is in front.
-    fn toggle_inspector(&mut self) {
+    pub(super) fn toggle_inspector(&mut self) {
         self.show_tab(if self.inspector_in_front() { Tab::Viewport } else { Tab::Inspector });
     }
 

@@ -5,7 +5,7 @@
 //! one thing in a row — the frames of a slider drag or a camera orbit — are
 //! one step, until the editor closes it (the pointer is released).
 
-use super::workbench::{Document, Workbench};
+use super::workbench::Workbench;
 use crate::preset::Preset;
 
 /// How many steps are kept.
@@ -98,23 +98,24 @@ impl Workbench {
             bare.passes.iter_mut().for_each(|pass| pass.params.clear());
             bare
         };
-        let result = match &mut self.document {
-            Document::Built(renderer) if structure(renderer.preset()) == structure(&preset) => {
+        let result = match self.renderer.as_deref_mut() {
+            Some(renderer) if structure(self.document.authored()) == structure(&preset) => {
+                let document = &mut self.document;
                 let changed: Vec<_> = preset
                     .passes
                     .iter()
-                    .zip(&renderer.preset().passes)
+                    .zip(&document.authored().passes)
                     .filter(|(wanted, now)| wanted.params != now.params)
                     .map(|(wanted, _)| (wanted.name.clone(), wanted.params.clone()))
                     .collect();
                 changed
                     .into_iter()
-                    .try_for_each(|(pass, values)| renderer.set_params(&self.gpu, &pass, values))
-                    .and_then(|()| renderer.set_scene(&self.gpu, preset.scene.clone()))
+                    .try_for_each(|(pass, values)| document.set_params(renderer, &self.gpu, &pass, values))
+                    .and_then(|()| document.set_scene(renderer, &self.gpu, preset.scene.clone()))
             }
-            _ => self.build(&preset).map(|renderer| {
+            _ => self.build(&preset).map(|(document, renderer)| {
                 self.pass_errors.clear();
-                self.install(renderer);
+                self.install(document, renderer);
             }),
         };
         if let Err(error) = result {

@@ -7,11 +7,13 @@
 
 use std::collections::BTreeMap;
 
+use super::command::EditorCommand;
 use super::difference::Difference;
 use super::display::{Channel, DisplaySettings};
 use super::exact_error::ExactError;
 use super::histogram::{Histogram, histogram_ui};
 use super::image_view::{ZoomPan, fit, image_view};
+use super::path_chooser::PathPurpose;
 use super::views::{Shown, TextureCanvas, Views};
 use super::workbench::Workbench;
 
@@ -97,8 +99,6 @@ pub struct Inspector {
     snapshot: Option<(String, wgpu::Texture)>,
     /// The selected pass's error against exact arithmetic, on request.
     pub exact: ExactError,
-    /// A pass whose texture the user asked to write to a file (its export button).
-    pub export_asked: Option<String>,
 }
 
 impl Inspector {
@@ -144,7 +144,6 @@ impl Default for Inspector {
             histograms: BTreeMap::new(),
             snapshot: None,
             exact: ExactError::default(),
-            export_asked: None,
         }
     }
 }
@@ -238,7 +237,8 @@ impl Inspector {
                     .on_hover_text(format!("interpret {} at {},{} on the CPU", request.0, request.1.0, request.1.1))
                     .clicked()
             {
-                workbench.debug_request = Some(request);
+                let (pass, texel) = request;
+                workbench.commands.send(EditorCommand::DebugTexel { pass, texel });
             }
         });
         self.exact.ui(ui, workbench);
@@ -305,7 +305,7 @@ impl Inspector {
             .response
             .on_hover_text(format!("channel, exposure, range, histogram and overlays of the {pass} view"));
             if ui.small_button("export").on_hover_text(format!("export {pass} to PNG or EXR")).clicked() {
-                self.export_asked = Some(pass.to_string());
+                workbench.commands.send(EditorCommand::Ask(PathPurpose::ExportPass(pass.to_string())));
             }
         });
         self.settings.insert(pass.to_string(), settings);

@@ -1,6 +1,7 @@
 //! The log: what was loaded, reloaded, refused and why, shader errors with
 //! their file:line:column and source line, shown in the code panel or opened in an external editor.
 
+use super::command::EditorCommand;
 use super::workbench::{Level, Workbench};
 
 /// Opens `path` at `line` in `$VISUAL`, `$EDITOR`, or the system's opener.
@@ -57,8 +58,8 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
             });
         }
     });
-    if request.is_some() {
-        workbench.code_request = request;
+    if let Some((file, line)) = request {
+        workbench.commands.send(EditorCommand::ShowSource { file, line });
     }
     if let Some(message) = failed {
         workbench.error(message, None);

@@ -6,11 +6,13 @@
 mod bloom_error;
 mod clip_recording;
 mod code_panel;
+mod command;
 mod debug_panel;
 mod difference;
 mod display;
 mod editor;
 mod exact_error;
+mod execute;
 mod frame_probe;
 mod frame_stats;
 mod from_shadertoy;
@@ -42,6 +44,7 @@ use std::sync::Arc;
 
 pub use clip_recording::{ClipProgress, ClipRecording, Clips};
 pub use code_panel::CodePanel;
+pub use command::{CommandQueue, EditorCommand};
 pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
 pub use frame_probe::{DRAWING_PART, EGUI_PART, FrameMedians, FrameProbe, FrameRecord, median};
@@ -55,8 +58,8 @@ pub use layout::Tab;
 pub use pacing::{FRAME_BUDGET_MS, FramePacing};
 pub use path_chooser::{PathChooser, PathPurpose};
 pub use recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot, WorkbenchRecovery};
-pub use shortcuts::{Command, SHORTCUTS, Shortcut};
-pub use workbench::{Document, Level, LogEntry, Pending, Workbench, WorkbenchError};
+pub use shortcuts::{SHORTCUTS, Shortcut};
+pub use workbench::{Level, LogEntry, Pending, Workbench, WorkbenchError};
 
 /// eframe's wgpu setup: the same device features and limits the headless
 /// renderer asks for, so every pass runs in the editor as on the command line.

@@ -102,9 +102,9 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
             let desc = workbench.preset().pass(pass).filter(|desc| is_node(desc))?;
             Some(BloomSettings::from_params(&desc.params))
         });
-        let made_by = selected.as_ref().and_then(|pass| {
-            workbench.renderer()?.expansion().generated.get(pass).filter(|node| *node != pass).cloned()
-        });
+        let made_by = selected
+            .as_ref()
+            .and_then(|pass| workbench.document().node_of(pass).filter(|node| node != pass).map(str::to_string));
         if let (Some(pass), Some(settings)) = (&selected, node) {
             ui.heading(format!("{pass} (bloom node)"));
             match settings {

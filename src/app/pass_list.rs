@@ -41,7 +41,7 @@ fn badge(status: Option<PassStatus>, error: bool) -> (&'static str, egui::Color3
 fn row_status(workbench: &Workbench, name: &str) -> (Option<PassStatus>, Option<f64>) {
     let report = workbench.last_report.as_ref().and_then(|r| r.passes.iter().find(|p| p.name == name));
     let plan_status = workbench.renderer().and_then(|renderer| {
-        let index = renderer.expansion().preset.passes.iter().position(|p| p.name == name)?;
+        let index = renderer.built().passes.iter().position(|p| p.name == name)?;
         Some(renderer.plan().statuses[index])
     });
     (report.map(|r| r.status).or(plan_status), report.and_then(|r| r.ms))
@@ -87,8 +87,7 @@ impl PassList {
         let passes = workbench.preset().passes.clone();
         // Each node's parts but the last, which is the node's own output, shown on its row.
         let parts_of = |node: &str| -> Vec<PassDesc> {
-            let Some(renderer) = workbench.renderer() else { return Vec::new() };
-            renderer.expansion().passes_of(node).filter(|part| part.name != node).cloned().collect()
+            workbench.document().expansion().passes_of(node).filter(|part| part.name != node).cloned().collect()
         };
         let parts: Vec<Vec<PassDesc>> =
             passes.iter().map(|pass| if is_node(pass) { parts_of(&pass.name) } else { Vec::new() }).collect();

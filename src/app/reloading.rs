@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use super::workbench::{Document, Workbench};
+use super::workbench::Workbench;
 use crate::graph::GraphError;
 use crate::reload::{ReloadEvent, Reloader};
 
@@ -13,8 +13,8 @@ impl Workbench {
     /// Rebuilds every pass from its shader as it is on disk now (F5), as a
     /// save of each would; the passes that fail keep their last good pipeline.
     pub fn reload_all(&mut self) {
-        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
-        match reloader.reload_all(&self.gpu, renderer) {
+        let (Some(reloader), Some(renderer)) = (&mut self.reloader, self.renderer.as_deref_mut()) else { return };
+        match reloader.reload_all(&self.gpu, (&mut self.document, renderer)) {
             Ok(events) => {
                 let count = events.len();
                 let failed = events.iter().filter(|event| matches!(event, ReloadEvent::Failed { .. })).count();
@@ -26,8 +26,8 @@ impl Workbench {
     }
 
     pub(super) fn poll_reload(&mut self) {
-        let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &mut self.document) else { return };
-        let events = match reloader.poll(&self.gpu, renderer, Duration::ZERO) {
+        let (Some(reloader), Some(renderer)) = (&mut self.reloader, self.renderer.as_deref_mut()) else { return };
+        let events = match reloader.poll(&self.gpu, (&mut self.document, renderer), Duration::ZERO) {
             Ok(events) => events,
             Err(error) => return self.error(error.to_string(), None),
         };

@@ -5,35 +5,19 @@
 
 use egui::{Key, KeyboardShortcut, Modifiers};
 
-/// What a shortcut asks for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Command {
-    Open,
-    Save,
-    SaveAs,
-    Export,
-    Undo,
-    Redo,
-    ReloadAll,
-    PlayPause,
-    /// Select the pass at this place in the list (0 = the first).
-    SelectPass(usize),
-    ToggleInspector,
-    ToggleSplit,
-    ResetView,
-    Help,
-}
+use super::command::EditorCommand;
+use super::path_chooser::PathPurpose;
 
 /// One line of the table.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Shortcut {
     pub shortcut: KeyboardShortcut,
-    pub command: Command,
+    pub command: EditorCommand,
     /// What the overlay says it does.
     pub does: &'static str,
 }
 
-const fn key(modifiers: Modifiers, key: Key, command: Command, does: &'static str) -> Shortcut {
+const fn key(modifiers: Modifiers, key: Key, command: EditorCommand, does: &'static str) -> Shortcut {
     Shortcut { shortcut: KeyboardShortcut::new(modifiers, key), command, does }
 }
 
@@ -44,20 +28,20 @@ const NONE: Modifiers = Modifiers::NONE;
 /// Every shortcut but the pass numbers, the most specific first (Ctrl+Shift+Z
 /// before Ctrl+Z), as the overlay lists them.
 pub const SHORTCUTS: [Shortcut; 14] = [
-    key(COMMAND, Key::O, Command::Open, "open a preset"),
-    key(COMMAND_SHIFT, Key::S, Command::SaveAs, "save as"),
-    key(COMMAND, Key::S, Command::Save, "save"),
-    key(COMMAND, Key::E, Command::Export, "export to a folder"),
-    key(COMMAND_SHIFT, Key::Z, Command::Redo, "redo"),
-    key(COMMAND, Key::Y, Command::Redo, "redo"),
-    key(COMMAND, Key::Z, Command::Undo, "undo"),
-    key(NONE, Key::F5, Command::ReloadAll, "reload every shader from disk"),
-    key(NONE, Key::Space, Command::PlayPause, "play or pause time"),
-    key(NONE, Key::I, Command::ToggleInspector, "switch between viewport and inspector"),
-    key(NONE, Key::B, Command::ToggleSplit, "A/B split on or off"),
-    key(NONE, Key::Home, Command::ResetView, "reset the camera and the inspector's zoom"),
-    key(NONE, Key::F1, Command::Help, "this list"),
-    key(NONE, Key::Escape, Command::Help, "close this list (while it is open)"),
+    key(COMMAND, Key::O, EditorCommand::Ask(PathPurpose::OpenPreset), "open a preset"),
+    key(COMMAND_SHIFT, Key::S, EditorCommand::Ask(PathPurpose::SavePresetAs { then: None }), "save as"),
+    key(COMMAND, Key::S, EditorCommand::Save, "save"),
+    key(COMMAND, Key::E, EditorCommand::Ask(PathPurpose::ExportPreset), "export to a folder"),
+    key(COMMAND_SHIFT, Key::Z, EditorCommand::Redo, "redo"),
+    key(COMMAND, Key::Y, EditorCommand::Redo, "redo"),
+    key(COMMAND, Key::Z, EditorCommand::Undo, "undo"),
+    key(NONE, Key::F5, EditorCommand::ReloadAll, "reload every shader from disk"),
+    key(NONE, Key::Space, EditorCommand::PlayPause, "play or pause time"),
+    key(NONE, Key::I, EditorCommand::ToggleInspector, "switch between viewport and inspector"),
+    key(NONE, Key::B, EditorCommand::ToggleSplit, "A/B split on or off"),
+    key(NONE, Key::Home, EditorCommand::ResetView, "reset the camera and the inspector's zoom"),
+    key(NONE, Key::F1, EditorCommand::ToggleHelp, "this list"),
+    key(NONE, Key::Escape, EditorCommand::ToggleHelp, "close this list (while it is open)"),
 ];
 
 /// The number keys, 1 to 9, that select a pass by its place.
@@ -67,20 +51,20 @@ const NUMBERS: [Key; 9] =
 /// The commands pressed this frame, taken out of the input so nothing else
 /// sees them; none while a text field has the keyboard. Escape counts only
 /// while the overlay is open.
-pub fn pressed(ctx: &egui::Context, help_open: bool) -> Vec<Command> {
+pub fn pressed(ctx: &egui::Context, help_open: bool) -> Vec<EditorCommand> {
     if ctx.egui_wants_keyboard_input() {
         return Vec::new();
     }
     ctx.input_mut(|input| {
-        let mut commands: Vec<Command> = SHORTCUTS
+        let mut commands: Vec<EditorCommand> = SHORTCUTS
             .iter()
             .filter(|entry| help_open || entry.shortcut.logical_key != Key::Escape)
             .filter(|entry| input.consume_shortcut(&entry.shortcut))
-            .map(|entry| entry.command)
+            .map(|entry| entry.command.clone())
             .collect();
         for (place, number) in NUMBERS.iter().enumerate() {
             if input.consume_shortcut(&KeyboardShortcut::new(NONE, *number)) {
-                commands.push(Command::SelectPass(place));
+                commands.push(EditorCommand::SelectPlace(place));
             }
         }
         commands

@@ -7,22 +7,9 @@
 use std::path::{Path, PathBuf};
 
 use super::clip_recording::Clips;
+use super::command::EditorCommand;
 use super::path_chooser::PathPurpose;
 use super::workbench::{Pending, Workbench};
-
-/// The toolbar's requests to the editor.
-#[derive(Default)]
-pub struct ToolbarActions {
-    pub reset_layout: bool,
-    /// Render one more frame (Step, while paused).
-    pub step: bool,
-    /// Time and the frame counter back to 0, feedback textures to zero.
-    pub reset_frames: bool,
-    /// Open the From Shadertoy window (paste code, or open a file).
-    pub from_shadertoy: bool,
-    /// A path to ask for, and what for (Open…, Save as…, Export…, Record…).
-    pub ask: Option<PathPurpose>,
-}
 
 /// Recent presets, newest first, as eframe's storage keeps them.
 pub const RECENT_KEY: &str = "shaderlab recent presets";
@@ -69,17 +56,12 @@ pub fn save(workbench: &mut Workbench) -> Option<bool> {
     Some(save_to(workbench, &path))
 }
 
-pub fn toolbar(
-    ui: &mut egui::Ui,
-    workbench: &mut Workbench,
-    recent: &[PathBuf],
-    playing: &mut bool,
-    clips: &mut Clips,
-) -> ToolbarActions {
-    let mut actions = ToolbarActions::default();
+/// The toolbar: each button sends its command (`command.rs`).
+pub fn toolbar(ui: &mut egui::Ui, workbench: &mut Workbench, recent: &[PathBuf], playing: bool, clips: &mut Clips) {
+    let mut sent = Vec::new();
     ui.horizontal_wrapped(|ui| {
         if ui.button("Open…").clicked() {
-            actions.ask = Some(PathPurpose::OpenPreset);
+            sent.push(EditorCommand::Ask(PathPurpose::OpenPreset));
         }
         ui.menu_button("Recent", |ui| {
             if recent.is_empty() {
@@ -87,63 +69,63 @@ pub fn toolbar(
             }
             for path in recent.iter().cloned() {
                 if ui.button(path.display().to_string()).clicked() {
-                    request_open(workbench, path);
+                    sent.push(EditorCommand::Open(path));
                     ui.close();
                 }
             }
         });
-        if ui.button("Save").clicked() && save(workbench).is_none() {
-            actions.ask = Some(PathPurpose::SavePresetAs { then: None });
+        if ui.button("Save").clicked() {
+            sent.push(EditorCommand::Save);
         }
         if ui.button("Save as…").clicked() {
-            actions.ask = Some(PathPurpose::SavePresetAs { then: None });
+            sent.push(EditorCommand::Ask(PathPurpose::SavePresetAs { then: None }));
         }
         if ui.button("Export…").clicked() {
-            actions.ask = Some(PathPurpose::ExportPreset);
+            sent.push(EditorCommand::Ask(PathPurpose::ExportPreset));
         }
         if ui
             .button("From Shadertoy…")
             .on_hover_text("A new preset from a Shadertoy shader: its code pasted, a .glsl or the site's JSON")
             .clicked()
         {
-            actions.from_shadertoy = true;
+            sent.push(EditorCommand::OpenFromShadertoy);
         }
         ui.separator();
         if ui.add_enabled(workbench.history.can_undo(), egui::Button::new("Undo")).on_hover_text("Ctrl+Z").clicked() {
-            workbench.undo();
+            sent.push(EditorCommand::Undo);
         }
         if ui
             .add_enabled(workbench.history.can_redo(), egui::Button::new("Redo"))
             .on_hover_text("Ctrl+Shift+Z or Ctrl+Y")
             .clicked()
         {
-            workbench.redo();
+            sent.push(EditorCommand::Redo);
         }
         ui.separator();
-        let label = if *playing { "Pause" } else { "Play" };
+        let label = if playing { "Pause" } else { "Play" };
         if ui
             .button(label)
             .on_hover_text("a new frame every frame: the Frame's time and frame counter advance, feedback passes run")
             .clicked()
         {
-            *playing = !*playing;
+            sent.push(EditorCommand::PlayPause);
         }
         if ui
-            .add_enabled(!*playing, egui::Button::new("Step"))
+            .add_enabled(!playing, egui::Button::new("Step"))
             .on_hover_text("one more frame: time + 1/60 s, the frame counter + 1")
             .clicked()
         {
-            actions.step = true;
+            sent.push(EditorCommand::Step);
         }
         if ui.button("Reset time").on_hover_text("time and the frame counter to 0, feedback textures to zero").clicked()
         {
-            actions.reset_frames = true;
+            sent.push(EditorCommand::ResetFrames);
         }
         if clips.menu(ui) {
-            actions.ask = Some(PathPurpose::RecordClip);
+            sent.push(EditorCommand::Ask(PathPurpose::RecordClip));
         }
         if ui.button("Reset layout").clicked() {
-            actions.reset_layout = true;
+            sent.push(EditorCommand::ResetLayout);
         }
         ui.separator();
         let name = workbench
@@ -155,7 +137,7 @@ pub fn toolbar(
         let full = workbench.preset_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
         ui.label(format!("{name}{}", if workbench.is_modified() { " (modified)" } else { "" })).on_hover_text(full);
     });
-    actions
+    sent.into_iter().for_each(|command| workbench.commands.send(command));
 }
 
 pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
@@ -189,20 +171,11 @@ pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
     });
 }
 
-/// What the unsaved changes' question was answered with.
-#[derive(Default)]
-pub struct UnsavedAnswer {
-    /// The window is to close now.
-    pub close: bool,
-    /// The preset has no file yet: where to save it is to be asked, and
-    /// what waited on the answer done once it is saved.
-    pub ask: Option<PathPurpose>,
-}
-
-/// The question asked before unsaved changes are lost.
-pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> UnsavedAnswer {
-    let mut answer = UnsavedAnswer::default();
-    let Some(pending) = workbench.pending.clone() else { return answer };
+/// The question asked before unsaved changes are lost. Its answer is done
+/// here or sent: the window's closing, and, where the preset has no file
+/// yet, where to save it (what waited on the answer done once it is saved).
+pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) {
+    let Some(pending) = workbench.pending.clone() else { return };
     egui::Modal::new(egui::Id::unique("unsaved changes")).show(ctx, |ui| {
         ui.heading("Unsaved changes");
         ui.label("The preset has changes that are not saved.");
@@ -213,7 +186,8 @@ pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> Unsaved
                     Some(saved) => proceed = saved,
                     None => {
                         workbench.pending = None;
-                        answer.ask = Some(PathPurpose::SavePresetAs { then: Some(pending.clone()) });
+                        let purpose = PathPurpose::SavePresetAs { then: Some(pending.clone()) };
+                        workbench.commands.send(EditorCommand::Ask(purpose));
                     }
                 }
             }
@@ -225,11 +199,12 @@ pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) -> Unsaved
             }
             if proceed {
                 workbench.pending = None;
-                answer.close = proceed_with(workbench, &pending);
+                if proceed_with(workbench, &pending) {
+                    workbench.commands.send(EditorCommand::Close);
+                }
             }
         });
     });
-    answer
 }
 
 /// Does what waited on the unsaved changes' question; whether the window is to close.

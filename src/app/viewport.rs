@@ -4,8 +4,10 @@
 
 use std::path::PathBuf;
 
+use super::command::EditorCommand;
 use super::display::DisplaySettings;
 use super::image_view::{ImageResponse, ZoomPan, fit, image_view};
+use super::path_chooser::PathPurpose;
 use super::views::TextureCanvas;
 use crate::scene::{BUILTIN_MODELS, OrbitCamera};
 
@@ -22,8 +24,6 @@ pub struct Viewport {
     pub settings: DisplaySettings,
     /// Where the picture was drawn last frame (a scripted drag aims there).
     pub picture_rect: Option<egui::Rect>,
-    /// The user asked for an OBJ file to show (the model menu's *OBJ file…*).
-    pub model_file_asked: bool,
 }
 
 /// OBJ files in the project's `assets/` folder.
@@ -121,7 +121,7 @@ impl Viewport {
                         }
                     }
                     if ui.button("OBJ file…").clicked() {
-                        self.model_file_asked = true;
+                        workbench.commands.send(EditorCommand::Ask(PathPurpose::ModelFile));
                     }
                 })
                 .response

@@ -1,5 +1,6 @@
-//! What the editor edits, apart from any widget: the preset (held by the
-//! renderer built from it, its one owner), the selection, the log, hot
+//! What the editor edits, apart from any widget: the document (the preset
+//! as authored and expanded, the one owner of its values) and the renderer
+//! built from it once it builds, the selection, the log, hot
 //! reload, and readbacks for the probe and the statistics. The panels only
 //! read and call this; tests can drive it without a window.
 
@@ -8,9 +9,11 @@ use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use super::command::CommandQueue;
 use super::graph_edits::{self, Refusal};
 use super::history::History;
 use super::pacing::FramePacing;
+use crate::document::Document;
 use crate::gpu::{GpuContext, TextureData, TextureStats};
 use crate::graph::{FrameReport, GraphError, PassStatus, RenderRequest, Renderer};
 use crate::job::{Job, JobError};
@@ -53,13 +56,6 @@ pub enum Pending {
     Quit,
 }
 
-/// The preset being edited, and who holds it: the renderer built from it,
-/// or, while no build has succeeded, the preset itself.
-pub enum Document {
-    Built(Box<Renderer>),
-    Unbuilt(Box<Preset>),
-}
-
 /// Why the editor could not save or export.
 #[derive(Debug, thiserror::Error)]
 pub enum WorkbenchError {
@@ -84,8 +80,10 @@ pub struct Workbench {
     pub preset_path: Option<PathBuf>,
     /// The folder the preset's paths resolve against.
     pub base_dir: PathBuf,
-    /// The preset as edited, held by its renderer once it builds.
+    /// The preset as edited: every value and scene change goes through it.
     pub(super) document: Document,
+    /// The renderer built from the document, once it builds.
+    pub(super) renderer: Option<Box<Renderer>>,
     /// The text last saved or loaded, to tell whether there are unsaved changes.
     pub(super) saved_text: String,
     /// The selected pass.
@@ -105,10 +103,8 @@ pub struct Workbench {
     pub pacing: FramePacing,
     /// Undo and redo of the changes to the preset.
     pub history: History,
-    /// A file and line the code panel is asked to show (a log line's "show").
-    pub code_request: Option<(PathBuf, u32)>,
-    /// A texel of a pass the inspector asked the debug panel to interpret.
-    pub debug_request: Option<(String, (u32, u32))>,
+    /// What the editor is asked to do, by any key, button or panel.
+    pub commands: CommandQueue,
     pub(super) reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
@@ -152,16 +148,16 @@ impl Workbench {
             pending: None,
             pacing: FramePacing::default(),
             history: History::default(),
-            code_request: None,
-            debug_request: None,
+            commands: CommandQueue::default(),
             reloader: None,
             device_lost_reported: false,
             readbacks: HashMap::new(),
             wake,
-            document: Document::Unbuilt(Box::new(preset)),
+            document: Document::new(preset),
+            renderer: None,
         };
         match workbench.build(workbench.preset()) {
-            Ok(renderer) => workbench.install(renderer),
+            Ok((document, renderer)) => workbench.install(document, renderer),
             Err(error) => workbench.error(error.to_string(), None),
         }
         workbench
@@ -177,13 +173,13 @@ impl Workbench {
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let previous = std::mem::replace(&mut self.base_dir, base_dir);
         match self.build(&preset) {
-            Ok(renderer) => {
+            Ok((document, renderer)) => {
                 self.saved_text = to_text(&preset).unwrap_or_default();
                 self.preset_path = Some(path.to_path_buf());
                 self.selected = Some(preset.output.clone());
                 self.history.clear();
                 self.pass_errors.clear();
-                self.install(renderer);
+                self.install(document, renderer);
                 self.info(format!("opened {}", path.display()));
             }
             Err(error) => {
@@ -195,26 +191,23 @@ impl Workbench {
 
     /// The preset as edited, parameter values and scene included.
     pub fn preset(&self) -> &Preset {
-        match &self.document {
-            Document::Built(renderer) => renderer.preset(),
-            Document::Unbuilt(preset) => preset,
-        }
+        self.document.authored()
+    }
+
+    /// The preset as authored and as expanded for its size.
+    pub fn document(&self) -> &Document {
+        &self.document
     }
 
     /// The renderer of the preset, once it has built.
     pub fn renderer(&self) -> Option<&Renderer> {
-        match &self.document {
-            Document::Built(renderer) => Some(renderer),
-            Document::Unbuilt(_) => None,
-        }
+        self.renderer.as_deref()
     }
 
-    /// The renderer, to change.
+    /// The renderer, to change what is not the document's (the time, the
+    /// demand, the pointer).
     pub fn renderer_mut(&mut self) -> Option<&mut Renderer> {
-        match &mut self.document {
-            Document::Built(renderer) => Some(renderer),
-            Document::Unbuilt(_) => None,
-        }
+        self.renderer.as_deref_mut()
     }
 
     /// True when the preset differs from what was last saved or loaded.
@@ -243,20 +236,19 @@ impl Workbench {
         Ok(())
     }
 
-    pub(super) fn build(&self, preset: &Preset) -> Result<Renderer, GraphError> {
+    /// The document of `preset` and its renderer.
+    pub(super) fn build(&self, preset: &Preset) -> Result<(Document, Renderer), GraphError> {
         // Every enabled pass is built (a node's too), since the inspector may
         // show any of them; each frame's demand is what the panels showed (`set_demand`).
-        let built = crate::effect::expand(preset)?.preset;
-        let outputs = built.enabled_passes();
-        Renderer::new(
-            &self.gpu,
-            preset,
-            &self.base_dir,
-            &RenderRequest { outputs, skip_zero_chains: true, ..Default::default() },
-        )
+        let document = Document::new(preset.clone());
+        let outputs = document.built()?.enabled_passes();
+        let request = RenderRequest { outputs, skip_zero_chains: true, ..Default::default() };
+        let renderer = document.build(&self.gpu, &self.base_dir, &request)?;
+        Ok((document, renderer))
     }
 
-    pub(super) fn install(&mut self, renderer: Renderer) {
+    /// Makes `document` the one edited, shown by `renderer`, built from it.
+    pub(super) fn install(&mut self, document: Document, renderer: Renderer) {
         self.reloader = match Reloader::new(&renderer, Arc::clone(&self.wake)) {
             Ok(reloader) => Some(reloader),
             Err(error) => {
@@ -264,7 +256,8 @@ impl Workbench {
                 None
             }
         };
-        self.document = Document::Built(Box::new(renderer));
+        self.document = document;
+        self.renderer = Some(Box::new(renderer));
         self.readbacks.clear();
     }
 
@@ -277,10 +270,10 @@ impl Workbench {
         if candidate == before {
             return Ok(());
         }
-        let renderer = self.build(&candidate)?;
+        let (document, renderer) = self.build(&candidate)?;
         self.history.record(&before, None);
         self.pass_errors.clear();
-        self.install(renderer);
+        self.install(document, renderer);
         if self.selected.as_ref().is_some_and(|selected| !self.knows_pass(selected)) {
             self.selected = Some(self.preset().output.clone());
         }
@@ -336,7 +329,7 @@ impl Workbench {
             return;
         };
         let written = std::fs::create_dir_all(&folder).and_then(|()| {
-            crate::preset::write_atomically(&file, |f| std::io::Write::write_all(f, FILTER_TEMPLATE.as_bytes()))
+            crate::atomic_file::write_atomically(&file, |f| std::io::Write::write_all(f, FILTER_TEMPLATE.as_bytes()))
         });
         match written {
             Ok(()) => {
@@ -353,14 +346,14 @@ impl Workbench {
 
     /// Sets a parameter of a pass; it applies at once.
     pub fn set_param(&mut self, pass: &str, name: &str, value: ParamValue) {
-        let Document::Built(renderer) = &mut self.document else { return };
-        let before = renderer.preset().clone();
-        match renderer.set_param(&self.gpu, pass, name, value) {
+        let Some(renderer) = self.renderer.as_deref_mut() else { return };
+        let before = self.document.authored().clone();
+        match self.document.set_param(renderer, &self.gpu, pass, name, value) {
             Ok(()) => self.history.record(&before, Some(&format!("parameter {pass}.{name}"))),
             Err(error) => return self.error(error.to_string(), None),
         }
         // An effect node's parameter may have rebuilt its passes from other shaders.
-        if let (Some(reloader), Document::Built(renderer)) = (&mut self.reloader, &self.document)
+        if let (Some(reloader), Some(renderer)) = (&mut self.reloader, &self.renderer)
             && let Err(error) = reloader.follow(renderer)
         {
             self.warning(format!("hot reload is off: {error}"));
@@ -370,12 +363,12 @@ impl Workbench {
 
     /// Changes the camera, light, material or model; it applies at once.
     pub fn set_scene(&mut self, scene: SceneSettings) {
-        let Document::Built(renderer) = &mut self.document else { return };
-        if scene == renderer.preset().scene {
+        let Some(renderer) = self.renderer.as_deref_mut() else { return };
+        if scene == self.document.authored().scene {
             return;
         }
-        let before = renderer.preset().clone();
-        match renderer.set_scene(&self.gpu, scene) {
+        let before = self.document.authored().clone();
+        match self.document.set_scene(renderer, &self.gpu, scene) {
             Ok(()) => self.history.record(&before, Some("scene")),
             Err(error) => self.error(error.to_string(), None),
         }
@@ -407,7 +400,7 @@ impl Workbench {
             return false;
         }
         self.poll_reload();
-        let Document::Built(renderer) = &mut self.document else { return false };
+        let Some(renderer) = self.renderer.as_deref_mut() else { return false };
         if !renderer.needs_frame() {
             return false;
         }
@@ -467,14 +460,13 @@ impl Workbench {
 
     /// Whether `name` is a pass of the preset or one its effect nodes generate.
     pub fn knows_pass(&self, name: &str) -> bool {
-        self.preset().pass(name).is_some()
-            || self.renderer().is_some_and(|renderer| renderer.expansion().preset.pass(name).is_some())
+        self.document.pass(name).is_some()
     }
 
     /// The names of the passes that have a texture now, in preset order.
     pub fn shown_passes(&self) -> Vec<String> {
         let Some(renderer) = self.renderer() else { return Vec::new() };
-        renderer
+        self.document
             .expansion()
             .preset
             .passes

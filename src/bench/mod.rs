@@ -10,7 +10,6 @@ mod plot;
 mod run;
 mod scipy;
 mod soak;
-mod target;
 
 pub use error::BenchError;
 pub use pictures::{Picture, pictures_named};
@@ -19,4 +18,3 @@ pub use run::{BenchOptions, BenchProgress, BenchRow, SigmaRow, run, sigma_sweep,
 pub use run::{DEFAULT_SIZES, DEFAULT_VARIANT, VARIANTS};
 pub use scipy::{ScipyTiming, time_scipy};
 pub use soak::{LiveCounts, RESIDENT_SLACK_BYTES, SoakReport, soak};
-pub use target::{BloomTarget, bloom_term_error, level_sigmas};

@@ -153,6 +153,6 @@ pub fn write_plot(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
     image
         .write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
         .map_err(|e| write_error(format!("cannot encode the plot: {e}")))?;
-    crate::preset::write_atomically(path, |file| std::io::Write::write_all(file, &bytes))
+    crate::atomic_file::write_atomically(path, |file| std::io::Write::write_all(file, &bytes))
         .map_err(|e| write_error(format!("cannot write the plot: {e}")))
 }

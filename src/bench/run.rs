@@ -7,8 +7,8 @@ use std::path::{Path, PathBuf};
 
 use super::BenchError;
 use super::pictures::Picture;
-use super::target::{BloomTarget, bloom_term_error};
-use crate::effect::{BLOOM, BloomMethod, BloomSettings, part_name};
+use crate::document::Document;
+use crate::effect::{BLOOM, BloomMethod, BloomSettings, BloomTarget, bloom_term_error, part_name};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
 use crate::job::{Job, JobOptions};
@@ -119,7 +119,7 @@ fn inputs(
             None => {
                 let scene = prepared(NODE_PRESET, size, &[])?;
                 let request = RenderRequest { outputs: vec!["original".into()], ..Default::default() };
-                let mut renderer = Renderer::new(gpu, &scene.preset, &scene.base_dir, &request)?;
+                let mut renderer = scene.document().build(gpu, &scene.base_dir, &request)?;
                 renderer.render(gpu)?;
                 renderer.read(gpu, "original")?
             }
@@ -169,7 +169,7 @@ fn copy_ms(gpu: &GpuContext, original: &TextureData, frames: usize) -> Result<f6
     );
     let preset = crate::preset::parse_preset(&text, Path::new("copy.ron")).map_err(Box::new)?;
     let request = RenderRequest { outputs: vec!["copy".into()], injected: injected(original), ..Default::default() };
-    let mut renderer = Renderer::new(gpu, &preset, Path::new(env!("CARGO_MANIFEST_DIR")), &request)?;
+    let mut renderer = Document::new(preset).build(gpu, Path::new(env!("CARGO_MANIFEST_DIR")), &request)?;
     // The unit every variant is counted in: worth more frames than one variant gets.
     let (passes, _) = time_frames(gpu, &mut renderer, frames.max(30))?;
     passes.get("copy").copied().ok_or(BenchError::NoTimestamps)
@@ -214,7 +214,7 @@ fn variant_renderer(
     let mut outputs = vec![BLOOM.to_string()];
     outputs.extend(level_passes(method).into_iter().flatten());
     let request = RenderRequest { outputs, injected: injected(original), ..Default::default() };
-    Ok(Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?)
+    Ok(prepared.document().build(gpu, &prepared.base_dir, &request)?)
 }
 
 /// The same with the node's output in full floats, for the errors: its f16
@@ -397,6 +397,6 @@ pub fn write_csv(path: &Path, rows: &[BenchRow]) -> Result<(), BenchError> {
             passes.join(";"),
         ));
     }
-    crate::preset::write_atomically(path, |file| std::io::Write::write_all(file, text.as_bytes()))
+    crate::atomic_file::write_atomically(path, |file| std::io::Write::write_all(file, text.as_bytes()))
         .map_err(|error| BenchError::Write { path: path.to_path_buf(), reason: format!("cannot write it: {error}") })
 }

@@ -13,7 +13,7 @@ use std::path::Path;
 use super::BenchError;
 use crate::effect::is_node;
 use crate::gpu::GpuContext;
-use crate::graph::{RenderRequest, Renderer};
+use crate::graph::RenderRequest;
 use crate::job::{Job, JobOptions};
 use crate::shader::ParamValue;
 
@@ -115,7 +115,8 @@ const WARM_UP: usize = 100;
 pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) -> Result<SoakReport, BenchError> {
     let prepared = Job::prepare(preset, &JobOptions { size: Some(size), ..Default::default() })
         .map_err(|error| BenchError::Preset { path: preset.to_path_buf(), error: Box::new(error) })?;
-    let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default())?;
+    let mut document = prepared.document();
+    let mut renderer = document.build(gpu, &prepared.base_dir, &RenderRequest::default())?;
     let mut start = None;
     let mut elapsed = 0.0;
     for frame in 0..WARM_UP + frames {
@@ -124,11 +125,11 @@ pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) ->
             start = Some(LiveCounts::now(gpu));
         }
         renderer.advance_frame_by(frame as f32 / 60.0, 1.0 / 60.0);
-        let node = renderer.preset().passes.iter().find(|pass| is_node(pass)).map(|pass| pass.name.clone());
+        let node = document.authored().passes.iter().find(|pass| is_node(pass)).map(|pass| pass.name.clone());
         if let Some(node) = node {
             if frame % 100 == 50 {
                 let intensity = 1.0 + (frame / 100 % 2) as f64 * 0.5;
-                renderer.set_param(gpu, &node, "intensity", ParamValue::Number(intensity))?;
+                document.set_param(&mut renderer, gpu, &node, "intensity", ParamValue::Number(intensity))?;
             }
             // A new method rebuilds the node's passes, and the old ones must go.
             let method = match frame % 1000 {
@@ -137,7 +138,7 @@ pub fn soak(gpu: &GpuContext, preset: &Path, size: (u32, u32), frames: usize) ->
                 _ => None,
             };
             if let Some(method) = method {
-                renderer.set_param(gpu, &node, "method", ParamValue::Name(method.to_string()))?;
+                document.set_param(&mut renderer, gpu, &node, "method", ParamValue::Name(method.to_string()))?;
             }
         }
         let report = renderer.render(gpu)?;

@@ -6,10 +6,10 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use crate::bench::{
-    BenchOptions, BenchProgress, BenchRow, ScipyTiming, VARIANTS, level_sigmas, run, sigma_sweep, soak, time_scipy,
-    write_csv, write_plot,
+    BenchOptions, BenchProgress, BenchRow, ScipyTiming, VARIANTS, run, sigma_sweep, soak, time_scipy, write_csv,
+    write_plot,
 };
-use crate::effect::{BLOOM, part_name};
+use crate::effect::{BLOOM, level_sigmas, part_name};
 use crate::gpu::GpuContext;
 
 /// The command's options besides those of the measurement.

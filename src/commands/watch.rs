@@ -66,6 +66,7 @@ pub fn run(
 ) -> anyhow::Result<()> {
     let job = Job::prepare(preset, options)?;
     let request = job.request(options)?;
+    let mut document = job.document();
     let mut renderer = job.build(gpu, &request, preset)?;
     let mut emit = |value: serde_json::Value| -> anyhow::Result<()> {
         writeln!(out, "{value}")?;
@@ -78,7 +79,7 @@ pub fn run(
     emit(rendered_line(&report, renderer.frame_index()))?;
     let animating = renderer.reads_previous_frames();
     loop {
-        let events = reloader.poll(gpu, &mut renderer, frame_wait(animating))?;
+        let events = reloader.poll(gpu, (&mut document, &mut renderer), frame_wait(animating))?;
         for event in &events {
             for line in event_line(event) {
                 emit(line)?;

@@ -6,9 +6,9 @@
 
 use std::path::Path;
 
+use crate::atomic_file::write_atomically;
 use crate::gpu::TextureData;
 use crate::image_file::{ImageError, to_byte};
-use crate::preset::write_atomically;
 
 /// FLIP's per-pixel error, 0 … 1, row by row.
 #[derive(Clone, Debug, PartialEq)]

@@ -9,11 +9,13 @@
 
 mod bloom;
 mod bloom_passes;
+mod bloom_target;
 mod pyramid;
 
 use std::collections::BTreeMap;
 
 pub use bloom::{BLOOM, BloomMethod, BloomSettings, DEFAULT_SIGMA};
+pub use bloom_target::{BloomTarget, bloom_term_error, level_sigmas};
 pub use pyramid::{MIN_LEVEL_TEXELS, PyramidFit, fit_pyramid, halvings_for, level_sizes};
 
 use crate::preset::{PassDesc, PassKind, Preset};

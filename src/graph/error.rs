@@ -1,7 +1,6 @@
 //! Everything that can go wrong between a preset and its textures, each
 //! message naming the passes (and files) involved.
 
-use crate::effect::EffectError;
 use crate::gpu::GpuError;
 use crate::image_file::ImageError;
 use crate::preset::PassKindError;
@@ -31,8 +30,6 @@ pub enum GraphError {
     Param { pass: String, error: ParamError },
     #[error(transparent)]
     Kind(#[from] PassKindError),
-    #[error(transparent)]
-    Effect(#[from] EffectError),
     #[error("pass {pass}: {error}")]
     Image { pass: String, error: ImageError },
     #[error(transparent)]

@@ -43,13 +43,6 @@ pub struct Plan {
     pub history: Vec<bool>,
 }
 
-impl Plan {
-    /// True when pass `index` has a texture this frame (it runs, is an input, or is bypassed).
-    pub fn is_needed(&self, index: usize) -> bool {
-        matches!(self.statuses[index], PassStatus::Ran | PassStatus::Input) || self.bypassed[index].is_some()
-    }
-}
-
 /// Compiles `preset` for the `outputs` asked for (empty: the preset's
 /// output). `injected` names passes whose texture comes from a file.
 pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<String>) -> Result<Plan, GraphError> {

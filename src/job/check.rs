@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use crate::effect::expand;
+use crate::document::Document;
 use crate::graph::compile_plan;
 use crate::preset::{PassKind, load_preset};
 use crate::shader::{ComposedShader, Language, ShaderSource, check_shader, load_pass_shader, validate};
@@ -54,11 +54,12 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
     report.presets += 1;
     let problems = &mut report.problems;
     // Effect nodes are checked as the passes they make at the preset's size.
-    let preset = match expand(&preset) {
-        Ok(expansion) => expansion.preset,
+    let document = Document::new(preset);
+    let preset = match document.built() {
+        Ok(built) => built,
         Err(error) => return problems.push(format!("{}: {error}", path.display())),
     };
-    if let Err(error) = compile_plan(&preset, &[], &Default::default()) {
+    if let Err(error) = compile_plan(preset, &[], &Default::default()) {
         problems.push(format!("{}: {error}", path.display()));
     }
     let base_dir = path.parent().unwrap_or(Path::new("."));

@@ -16,9 +16,9 @@ use crate::debug::{
     reference_pass,
 };
 use crate::gpu::{GpuContext, TextureData};
-use crate::graph::{GraphError, Renderer};
+use crate::graph::{GraphError, Renderer, capture_gbuffer};
 use crate::preset::{SamplerFilter, SamplerWrap};
-use crate::reference::{ErrorStats, Image64, capture_gbuffer, compare};
+use crate::reference::{ErrorStats, Image64, compare};
 use crate::scene::load_model;
 use crate::shader::{ShaderSource, load_pass_shader, on_deep_stack};
 
@@ -129,7 +129,7 @@ fn scene_geometry(
     base_dir: &Path,
     size: (u32, u32),
 ) -> Result<SceneGeometry, JobError> {
-    let scene = &renderer.preset().scene;
+    let scene = &renderer.built().scene;
     let mesh = load_model(&scene.model, base_dir).map_err(GraphError::from)?;
     let gbuffer = capture_gbuffer(gpu, scene, &mesh, size)?;
     let coverage =

@@ -11,9 +11,11 @@ use std::path::{Path, PathBuf};
 use super::outputs::write_outputs_telling;
 use super::staging::staged;
 use super::{Job, JobError};
+use crate::atomic_file::write_atomically;
+use crate::document::Document;
 use crate::gpu::{GpuContext, TextureStats};
-use crate::graph::{PassStatus, RenderRequest, Renderer};
-use crate::preset::{PassKind, Preset, load_preset, save_preset, write_atomically};
+use crate::graph::{PassStatus, RenderRequest};
+use crate::preset::{PassKind, Preset, load_preset, save_preset};
 use crate::scene::builtin_mesh;
 use crate::shader::{ComposedShader, load_shader};
 
@@ -89,10 +91,11 @@ fn export_into(
 
     // Render what was written, not what is in memory: the folder must reproduce itself.
     let preset = load_preset(&exported)?;
-    let built = crate::effect::expand(&preset).map_err(crate::graph::GraphError::from)?.preset;
-    let passes = built.enabled_passes();
+    let document = Document::new(preset);
+    let passes = document.built()?.enabled_passes();
     let request = RenderRequest { outputs: passes.clone(), ..Default::default() };
-    let mut renderer = Renderer::new(gpu, &preset, dir, &request)
+    let mut renderer = document
+        .build(gpu, dir, &request)
         .map_err(|error| JobError::Build { preset: exported.clone(), error: Box::new(error) })?;
     let report = renderer.render(gpu)?;
     let mut done = 0;
@@ -103,7 +106,7 @@ fn export_into(
     progress(ExportProgress::Finishing);
 
     let mut manifest_passes = Vec::new();
-    for (pass, entry) in built.passes.iter().zip(&report.passes) {
+    for (pass, entry) in renderer.built().passes.iter().zip(&report.passes) {
         if !passes.contains(&pass.name) {
             continue;
         }
@@ -117,8 +120,8 @@ fn export_into(
         });
     }
     let manifest = Manifest {
-        name: preset.name.clone(),
-        size: preset.size,
+        name: document.authored().name.clone(),
+        size: document.authored().size,
         adapter: gpu.adapter_name(),
         backend: gpu.backend_name(),
         passes: manifest_passes,
@@ -240,8 +243,9 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
     }
     // A node names no files, but its passes' shaders are found by their bare
     // names in `shaders/`: carried there, the export renders as this project does.
-    let expanded = crate::effect::expand(preset).map_err(crate::graph::GraphError::from)?;
-    for pass in expanded.passes_of_every_node() {
+    let document = Document::new(preset.clone());
+    document.built()?;
+    for pass in document.expansion().passes_of_every_node() {
         if let Ok(Some(crate::preset::PassShader { file: shader, .. })) = pass.shader() {
             let placed = placer.place_shader(shader, base_dir)?;
             if placed != format!("shaders/{shader}") {

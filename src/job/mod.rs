@@ -23,7 +23,7 @@ pub use import::{Imported, import, import_code};
 pub use outputs::{write_outputs, write_outputs_telling};
 pub use record::{ClipKind, record};
 
-use crate::effect::expand;
+use crate::document::Document;
 use crate::gpu::GpuContext;
 use crate::graph::{GraphError, PassReport, RenderRequest, Renderer, load_image_input, scaled_size};
 use crate::image_file::ImageError;
@@ -171,9 +171,14 @@ impl Job {
         Ok(Self { preset, base_dir })
     }
 
+    /// The document of the job's preset: as authored and expanded.
+    pub fn document(&self) -> Document {
+        Document::new(self.preset.clone())
+    }
+
     /// The preset's passes as they are built: its effect nodes expanded for its size.
     pub fn expanded(&self) -> Result<Preset, JobError> {
-        Ok(expand(&self.preset).map_err(GraphError::from)?.preset)
+        Ok(self.document().built()?.clone())
     }
 
     /// The enabled passes as they are built, by name (`--pass all`).
@@ -215,7 +220,8 @@ impl Job {
 
     /// Builds the renderer for `request`; an error names the preset file `origin`.
     pub fn build(&self, gpu: &GpuContext, request: &RenderRequest, origin: &Path) -> Result<Renderer, JobError> {
-        Renderer::new(gpu, &self.preset, &self.base_dir, request)
+        self.document()
+            .build(gpu, &self.base_dir, request)
             .map_err(|error| JobError::Build { preset: origin.to_path_buf(), error: Box::new(error) })
     }
 }

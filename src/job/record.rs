@@ -11,9 +11,9 @@ use std::process::{Command, Stdio};
 
 use super::staging::staged;
 use super::{Job, JobError, JobOptions};
+use crate::atomic_file::write_atomically;
 use crate::gpu::{GpuContext, TextureData};
 use crate::image_file::{linear_to_srgb_clamped, to_byte, write_image};
-use crate::preset::write_atomically;
 
 /// What a recording writes, by the name of its output.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,7 +54,7 @@ pub fn record(
     }
     let request = job.request(options)?;
     let mut renderer = job.build(gpu, &request, output)?;
-    let pass = renderer.preset().output.clone();
+    let pass = renderer.built().output.clone();
     let mut clip = Vec::with_capacity(frames as usize);
     for index in 0..frames.max(1) {
         if index > 0 {

@@ -9,7 +9,7 @@ mod schema;
 
 pub use load::{PresetError, SUPPORTED_VERSION, load_preset, parse_preset};
 pub use overrides::{SettingError, apply_setting};
-pub use save::{save_preset, to_text, write_atomically};
+pub use save::{save_preset, to_text};
 pub use schema::{
     InputSampler, PREVIOUS_FRAME, PassDesc, PassFormat, PassKind, PassKindError, PassShader, Preset, SamplerFilter,
     SamplerWrap, SceneSettings, input_pass, scaled_size,

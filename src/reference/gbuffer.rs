@@ -1,13 +1,13 @@
-//! Capturing what a scene pass's fragments receive, so the shading models can
-//! be evaluated in f64 from the very same interpolated inputs: every pixel
-//! gets the perspective-correct barycentric coordinates of the triangle it
-//! sees and the triangle's index (shaders/gbuffer.wgsl).
+//! What a scene pass's fragments receive, captured on the GPU
+//! (`crate::graph::capture_gbuffer`), so the shading models can be evaluated
+//! in f64 from the very same interpolated inputs: every pixel holds the
+//! perspective-correct barycentric coordinates of the triangle it sees and
+//! the triangle's index; with the mesh and the scene's numbers as the
+//! `Frame` uniform carried them, each pixel's surface follows.
 
 use glam::{DVec3, Vec3};
 
-use crate::gpu::{GpuContext, TextureData, read_texture};
-use crate::graph::{FrameUniform, GraphError};
-use crate::preset::SceneSettings;
+use crate::gpu::TextureData;
 use crate::scene::Mesh;
 
 /// The captured G-buffer and what it was captured from.
@@ -15,7 +15,24 @@ pub struct GBuffer {
     /// Per pixel: barycentric (b0, b1, b2) and triangle index + 1 (0: background).
     pub data: TextureData,
     pub mesh: Mesh,
-    pub frame: FrameUniform,
+    pub frame: SceneFrame,
+}
+
+/// The scene's numbers as the scene passes read them from their `Frame`
+/// uniform (f32, as the GPU had them; vectors padded to four).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneFrame {
+    pub model: [[f32; 4]; 4],
+    pub normal_matrix: [[f32; 4]; 4],
+    pub camera_position: [f32; 4],
+    pub light_direction: [f32; 4],
+    pub light_ambient: [f32; 4],
+    pub light_diffuse: [f32; 4],
+    pub light_specular: [f32; 4],
+    pub material_ambient: [f32; 4],
+    pub material_diffuse: [f32; 4],
+    pub material_specular: [f32; 4],
+    pub shininess: f32,
 }
 
 impl GBuffer {
@@ -63,114 +80,4 @@ impl GBuffer {
             normal_matrix.transform_vector3(normal.as_dvec3()),
         )
     }
-}
-
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct CornerVertex {
-    position: [f32; 3],
-    barycentric: [f32; 3],
-    triangle: u32,
-}
-
-/// Draws `mesh` as the scene passes would at `size` and reads back the G-buffer.
-pub fn capture_gbuffer(
-    gpu: &GpuContext,
-    scene: &SceneSettings,
-    mesh: &Mesh,
-    size: (u32, u32),
-) -> Result<GBuffer, GraphError> {
-    let frame = FrameUniform::new(scene, size, size, 0.0);
-    let corners = corner_vertices(mesh);
-    let source = crate::shader::composed_builtin("gbuffer.wgsl").unwrap_or_default();
-    let extent = wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 };
-    let target = gpu.scoped("capturing the G-buffer", |device| {
-        use wgpu::util::DeviceExt;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("gbuffer.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
-        let frame_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("frame"),
-            contents: bytemuck::bytes_of(&frame),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("corners"),
-            contents: bytemuck::cast_slice(&corners),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("gbuffer"),
-            layout: None,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<CornerVertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32],
-                })],
-            },
-            primitive: wgpu::PrimitiveState { cull_mode: Some(wgpu::Face::Back), ..Default::default() },
-            depth_stencil: Some(crate::graph::depth_test()),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::TextureFormat::Rgba32Float.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: None,
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: frame_buffer.as_entire_binding() }],
-        });
-        let (target, target_view, depth_view) =
-            crate::graph::capture_targets(device, "gbuffer", extent, wgpu::TextureFormat::Rgba32Float);
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = crate::graph::begin_colour_pass(
-                &mut encoder,
-                "gbuffer",
-                &target_view,
-                wgpu::Color::TRANSPARENT,
-                Some(&depth_view),
-                None,
-            );
-            pass.set_pipeline(&pipeline);
-            pass.set_bind_group(0, &group, &[]);
-            pass.set_vertex_buffer(0, vertices.slice(..));
-            pass.draw(0..corners.len() as u32, 0..1);
-        }
-        gpu.queue.submit([encoder.finish()]);
-        target
-    })?;
-    let data = read_texture(gpu, &target)?;
-    Ok(GBuffer { data, mesh: mesh.clone(), frame })
-}
-
-/// Every triangle's three corners on their own, each carrying its
-/// barycentric unit vector and the triangle's index.
-fn corner_vertices(mesh: &Mesh) -> Vec<CornerVertex> {
-    mesh.indices
-        .chunks_exact(3)
-        .enumerate()
-        .flat_map(|(triangle, indices)| {
-            (0..3).map(move |k| {
-                let mut barycentric = [0.0; 3];
-                barycentric[k] = 1.0;
-                (triangle, indices[k], barycentric)
-            })
-        })
-        .map(|(triangle, index, barycentric)| CornerVertex {
-            position: mesh.positions[index as usize].to_array(),
-            barycentric,
-            triangle: triangle as u32,
-        })
-        .collect()
 }

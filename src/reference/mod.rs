@@ -18,7 +18,7 @@ pub use bloom::{
     gaussian_blur_linear, mip_sigma, smoothstep_or_step, tent_downsample,
 };
 pub use compare::{ErrorStats, compare};
-pub use gbuffer::{GBuffer, capture_gbuffer};
+pub use gbuffer::{GBuffer, SceneFrame};
 pub use image::Image64;
 pub use pyramid::{
     PyramidKernel, cod_downsample, dual_downsample, dual_upsample, pyramid_bloom, pyramid_downs, tent_upsample,

@@ -13,6 +13,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime};
 
 use super::{FileChange, ShaderWatcher, WatchError, canonical};
+use crate::document::Document;
 use crate::gpu::GpuContext;
 use crate::graph::{GraphError, Renderer};
 
@@ -100,12 +101,13 @@ impl Reloader {
     pub fn poll(
         &mut self,
         gpu: &GpuContext,
-        renderer: &mut Renderer,
+        (document, renderer): (&mut Document, &mut Renderer),
         timeout: Duration,
     ) -> Result<Vec<ReloadEvent>, WatchError> {
         let deadline = Instant::now() + timeout;
         loop {
-            let events = self.poll_once(gpu, renderer, deadline.saturating_duration_since(Instant::now()))?;
+            let events =
+                self.poll_once(gpu, (document, renderer), deadline.saturating_duration_since(Instant::now()))?;
             if !events.is_empty() || Instant::now() >= deadline {
                 return Ok(events);
             }
@@ -116,7 +118,7 @@ impl Reloader {
     fn poll_once(
         &mut self,
         gpu: &GpuContext,
-        renderer: &mut Renderer,
+        (document, renderer): (&mut Document, &mut Renderer),
         timeout: Duration,
     ) -> Result<Vec<ReloadEvent>, WatchError> {
         let timeout =
@@ -142,9 +144,9 @@ impl Reloader {
             }
         }
         let modified = modified.into_iter().filter(|(pass, _)| !deleted.contains(pass));
-        events.extend(self.reload(gpu, renderer, modified.collect(), OnFailure::Hold)?);
+        events.extend(self.reload(gpu, (&mut *document, &mut *renderer), modified.collect(), OnFailure::Hold)?);
         let settled = self.settled();
-        events.extend(self.reload(gpu, renderer, settled, OnFailure::Report)?);
+        events.extend(self.reload(gpu, (document, renderer), settled, OnFailure::Report)?);
         Ok(events)
     }
 
@@ -173,7 +175,11 @@ impl Reloader {
     }
 
     /// Reloads every pass built from a file on disk, as a save of each would (F5).
-    pub fn reload_all(&mut self, gpu: &GpuContext, renderer: &mut Renderer) -> Result<Vec<ReloadEvent>, WatchError> {
+    pub fn reload_all(
+        &mut self,
+        gpu: &GpuContext,
+        built: (&mut Document, &mut Renderer),
+    ) -> Result<Vec<ReloadEvent>, WatchError> {
         let mut passes: BTreeMap<String, PathBuf> = BTreeMap::new();
         for (path, names) in &self.passes_of {
             for pass in names {
@@ -181,7 +187,7 @@ impl Reloader {
             }
         }
         self.unsettled.clear();
-        self.reload(gpu, renderer, passes, OnFailure::Report)
+        self.reload(gpu, built, passes, OnFailure::Report)
     }
 
     /// Rebuilds each pass from its shader (`path` the file that changed),
@@ -190,14 +196,14 @@ impl Reloader {
     fn reload(
         &mut self,
         gpu: &GpuContext,
-        renderer: &mut Renderer,
+        (document, renderer): (&mut Document, &mut Renderer),
         passes: BTreeMap<String, PathBuf>,
         on_failure: OnFailure,
     ) -> Result<Vec<ReloadEvent>, WatchError> {
         let mut events = Vec::new();
         for (pass, path) in passes {
             let started = Instant::now();
-            match renderer.reload_pass(gpu, &pass) {
+            match document.reload_pass(renderer, gpu, &pass) {
                 Ok(warnings) => events.push(ReloadEvent::Reloaded {
                     pass,
                     path,

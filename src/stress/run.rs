@@ -8,7 +8,7 @@ use std::path::Path;
 use super::cases::{Check, Expect, Hostile, StressCase};
 use crate::effect::{BLOOM, part_name};
 use crate::gpu::{GpuContext, TextureData};
-use crate::graph::{RenderRequest, Renderer, scaled_size};
+use crate::graph::{RenderRequest, scaled_size};
 use crate::job::{Job, JobError, JobOptions};
 use crate::reference::{Image64, bright_pass, compare};
 
@@ -156,7 +156,7 @@ fn judge(gpu: &GpuContext, case: &StressCase, scratch: &Path) -> CaseResult {
             injected.insert("original".to_string(), hostile_image(hostile, scaled_size(prepared.preset.size, scale)));
         }
         let request = RenderRequest { outputs: outputs.clone(), injected, ..Default::default() };
-        let mut renderer = Renderer::new(gpu, &prepared.preset, &prepared.base_dir, &request)?;
+        let mut renderer = prepared.document().build(gpu, &prepared.base_dir, &request)?;
         renderer.render(gpu)?;
         let mut textures = BTreeMap::new();
         for name in &outputs {

@@ -4,8 +4,9 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use shaderlab::document::Document;
 use shaderlab::gpu::{GpuContext, TextureData};
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::graph::RenderRequest;
 use shaderlab::job::{Job, JobOptions};
 use shaderlab::reference::Image64;
 
@@ -167,7 +168,8 @@ pub fn render_injected_with(preset: &str, size: (u32, u32), settings: &[&str]) -
         injected: BTreeMap::from([("original".to_string(), test_image(size))]),
         ..Default::default()
     };
-    let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
+    let mut renderer =
+        Document::new(prepared.preset.clone()).build(&gpu, &prepared.base_dir, &request).expect("builds");
     renderer.render(&gpu).expect("renders");
     let textures =
         names.iter().map(|name| (name.clone(), Image64::from(&renderer.read(&gpu, name).expect("reads")))).collect();

@@ -30,7 +30,8 @@ pub(crate) fn assert_same_bits(label: &str, compiled: &[[f64; 4]], interpreted: 
 
 #[test]
 fn every_bundled_pass_compiles_and_its_compiled_reference_is_the_interpreters_bit_for_bit() {
-    use shaderlab::graph::{RenderRequest, Renderer};
+    use shaderlab::document::Document;
+    use shaderlab::graph::RenderRequest;
     let gpu = common::gpu();
     let presets = [
         ("bloom.ron", (32, 24)),
@@ -48,7 +49,7 @@ fn every_bundled_pass_compiles_and_its_compiled_reference_is_the_interpreters_bi
         let job = common::preset(preset, size, &[], None);
         let built = job.expanded().expect("expands");
         let request = RenderRequest { outputs: job.enabled_passes().expect("expands"), ..Default::default() };
-        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        let mut renderer = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect("builds");
         renderer.render(&gpu).expect("renders");
         for pass in built.passes.iter().filter(|pass| pass.filter.is_some() || pass.compute.is_some()) {
             let label = format!("{preset} {}", pass.name);

@@ -8,7 +8,8 @@
 
 use std::path::{Path, PathBuf};
 
-use shaderlab::graph::{PassStatus, RenderRequest, Renderer};
+use shaderlab::document::Document;
+use shaderlab::graph::{PassStatus, RenderRequest};
 use shaderlab::image_file::{read_image, write_image};
 use shaderlab::preset::parse_preset;
 use shaderlab::shader::{PassInterface, ShaderSource, check_shader};
@@ -75,7 +76,8 @@ fn a_compute_pass_reruns_only_when_something_changed() {
     let text = std::fs::read_to_string(&preset_path).expect("reads");
     let preset = parse_preset(&text, &preset_path).expect("parses");
     let gpu = common::gpu();
-    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir.path(), &RenderRequest::default()).expect("builds");
     let status =
         |report: &shaderlab::graph::FrameReport| report.passes.iter().find(|p| p.name == "invert").map(|p| p.status);
     assert_eq!(status(&renderer.render(&gpu).expect("renders")), Some(PassStatus::Ran));
@@ -87,7 +89,7 @@ fn a_compute_pass_reruns_only_when_something_changed() {
     let shader = dir.path().join("invert.wgsl");
     let text = std::fs::read_to_string(&shader).expect("reads");
     std::fs::write(&shader, text.replace("1.0 - texel.rgb", "texel.rgb")).expect("writes");
-    renderer.reload_pass(&gpu, "invert").expect("reloads");
+    document.reload_pass(&mut renderer, &gpu, "invert").expect("reloads");
     assert_eq!(status(&renderer.render(&gpu).expect("renders")), Some(PassStatus::Ran), "the reloaded pass reruns");
     let (copied, original) =
         (renderer.read(&gpu, "invert").expect("reads"), renderer.read(&gpu, "original").expect("reads"));
@@ -144,7 +146,8 @@ fn a_workgroup_beyond_the_device_is_refused_with_the_limit_named() {
         .expect("writes");
     let preset = parse_preset(&std::fs::read_to_string(&preset_path).expect("reads"), &preset_path).expect("parses");
     let gpu = common::gpu();
-    let error = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).err().expect("refused");
+    let error =
+        Document::new(preset.clone()).build(&gpu, dir.path(), &RenderRequest::default()).err().expect("refused");
     let message = error.to_string();
     let limit = gpu.device.limits().max_compute_invocations_per_workgroup;
     assert!(message.contains("1024, 1024, 1") && message.contains("this device"), "{message}");
@@ -168,7 +171,8 @@ fn a_compute_shader_writing_outside_its_texture_is_harmless() {
     std::fs::write(&shader, careless).expect("writes");
     let preset = parse_preset(&std::fs::read_to_string(&preset_path).expect("reads"), &preset_path).expect("parses");
     let gpu = common::gpu();
-    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir.path(), &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let inverted = renderer.read(&gpu, "invert").expect("reads");
     assert!(
@@ -185,7 +189,8 @@ fn the_bundled_compute_vignette_matches_its_f64_reference() {
     let job = common::preset("vignette.ron", (48, 36), &[], None);
     let gpu = common::gpu();
     let request = RenderRequest { outputs: vec!["original".into(), "vignette".into()], ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    let document = Document::new(job.preset.clone());
+    let mut renderer = document.build(&gpu, &job.base_dir, &request).expect("builds");
     renderer.render(&gpu).expect("renders");
     let original = Image64::from(&renderer.read(&gpu, "original").expect("reads"));
     let expected = vignette(&original, 0.5);
@@ -211,7 +216,8 @@ fn the_compute_gaussian_gives_the_fragment_gaussians_picture_bit_for_bit() {
         let mut outputs: Vec<String> = (1..=3).map(|level| common::part(&format!("blur{level}"))).collect();
         outputs.push("bloom".to_string());
         let request = RenderRequest { outputs: outputs.clone(), ..Default::default() };
-        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        let document = Document::new(job.preset.clone());
+        let mut renderer = document.build(&gpu, &job.base_dir, &request).expect("builds");
         renderer.render(&gpu).expect("renders");
         outputs.iter().map(|pass| renderer.read(&gpu, pass).expect("reads")).collect::<Vec<_>>()
     };

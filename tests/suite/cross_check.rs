@@ -25,11 +25,12 @@ pub(crate) fn evaluate_all_kinds(
     preset: &str,
     sets: &[&str],
 ) -> std::collections::BTreeMap<String, Evaluated> {
-    use shaderlab::graph::{RenderRequest, Renderer};
+    use shaderlab::document::Document;
+    use shaderlab::graph::RenderRequest;
     let job = common::preset(preset, (48, 32), sets, None);
     let built = job.expanded().expect("expands");
     let request = RenderRequest { outputs: job.enabled_passes().expect("expands"), ..Default::default() };
-    let mut renderer = Renderer::new(gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    let mut renderer = Document::new(job.preset.clone()).build(gpu, &job.base_dir, &request).expect("builds");
     renderer.render(gpu).expect("renders");
     let mut evaluated = std::collections::BTreeMap::new();
     for pass in built.passes.iter().filter(|pass| pass.filter.is_some() || pass.compute.is_some()) {
@@ -162,8 +163,10 @@ fn the_hand_written_references_agree_with_the_interpreter() {
 /// its outline, which the hand-written reference does not draw).
 #[test]
 fn the_hand_written_shading_references_agree_with_the_interpreter() {
-    use shaderlab::graph::{RenderRequest, Renderer, ramp_values};
-    use shaderlab::reference::{ShadingModel, capture_gbuffer, shade_gbuffer};
+    use shaderlab::document::Document;
+    use shaderlab::graph::capture_gbuffer;
+    use shaderlab::graph::{RenderRequest, ramp_values};
+    use shaderlab::reference::{ShadingModel, shade_gbuffer};
     let gpu = common::gpu();
     let size = (64, 48);
     // The parameters as the GPU holds them, f32 in the uniform buffer.
@@ -180,7 +183,7 @@ fn the_hand_written_shading_references_agree_with_the_interpreter() {
     for (preset, sets, shading) in cases {
         let job = common::preset(preset, size, &sets, None);
         let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
-        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        let mut renderer = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect("builds");
         renderer.render(&gpu).expect("renders");
         let (inputs, source) =
             shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");

@@ -8,6 +8,7 @@ use crate::common;
 use crate::cross_check::evaluate_all_kinds;
 
 use shaderlab::debug::{PassInputs, debug_filter_pixel};
+use shaderlab::document::Document;
 use shaderlab::job::{JobOptions, debug_pixel};
 use shaderlab::shader::ShaderSource;
 
@@ -354,14 +355,14 @@ fn a_scene_pass_is_debugged_through_its_triangle() {
 /// to; the GPU's texture within f16 rounding of it at every texel.
 #[test]
 fn a_scene_pass_gets_a_whole_reference_its_outline_and_background_included() {
-    use shaderlab::graph::{RenderRequest, Renderer};
+    use shaderlab::graph::RenderRequest;
     let gpu = common::gpu();
     let cases: [(&str, &[&str]); 4] =
         [("phong.ron", &[]), ("gouraud.ron", &[]), ("toon.ron", &[]), ("toon.ron", &["original.outline_width=0"])];
     for (preset, sets) in cases {
         let job = common::preset(preset, (64, 48), sets, None);
         let request = RenderRequest { outputs: vec!["original".to_string()], ..Default::default() };
-        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        let mut renderer = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect("builds");
         renderer.render(&gpu).expect("renders");
         let (inputs, source) =
             shaderlab::job::fragment_inputs(&gpu, &renderer, "original", &job.base_dir).expect("captures");

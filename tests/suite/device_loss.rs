@@ -8,15 +8,17 @@ use crate::common;
 use crate::editor::{editor, editor_harness, small_bloom};
 
 use shaderlab::app::EditorApp;
+use shaderlab::document::Document;
 use shaderlab::gpu::GpuError;
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::graph::RenderRequest;
 use shaderlab::shader::ParamValue;
 
 #[test]
 fn a_lost_device_is_reported_as_lost_by_every_later_call() {
     let gpu = common::gpu();
     let job = common::preset("bloom.ron", (32, 32), &[], None);
-    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).expect("builds");
+    let mut renderer =
+        Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     assert!(gpu.lost().is_none());
 
@@ -27,7 +29,10 @@ fn a_lost_device_is_reported_as_lost_by_every_later_call() {
     assert!(gpu.lost().is_some_and(|reason| reason.contains("Destroyed")), "{:?}", gpu.lost());
     let read = renderer.read(&gpu, "bloom").expect_err("nothing to read back");
     assert!(matches!(read.gpu(), Some(GpuError::DeviceLost(_))), "{read}");
-    let build = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).err().expect("no build");
+    let build = Document::new(job.preset.clone())
+        .build(&gpu, &job.base_dir, &RenderRequest::default())
+        .err()
+        .expect("no build");
     assert!(matches!(build.gpu(), Some(GpuError::DeviceLost(_))), "{build}");
     assert!(build.to_string().contains("the GPU was lost"), "{build}");
 }

@@ -263,7 +263,7 @@ fn undo_after_a_slider_drag_restores_the_exact_value_in_one_step() {
 
 #[test]
 fn every_shortcut_in_the_help_overlay_does_what_it_says() {
-    use shaderlab::app::{Command, SHORTCUTS};
+    use shaderlab::app::{EditorCommand, SHORTCUTS};
     let dir = tempfile::tempdir().expect("temp dir");
     let preset = small_bloom(dir.path());
     let mut harness = editor(&preset);
@@ -284,41 +284,41 @@ fn every_shortcut_in_the_help_overlay_does_what_it_says() {
 
     // Each shortcut, found in the table, does what its line says. (Open, save
     // as and export open the system's file dialogs, which a test cannot drive.)
-    let shortcut = |command: Command| {
+    let shortcut = |command: EditorCommand| {
         SHORTCUTS.iter().find(|entry| entry.command == command).map(|entry| entry.shortcut).expect("in the table")
     };
-    let run = |harness: &mut Harness<'_, EditorApp>, command: Command| {
+    let run = |harness: &mut Harness<'_, EditorApp>, command: EditorCommand| {
         let keys = shortcut(command);
         press(harness, keys.modifiers, keys.logical_key);
     };
-    run(&mut harness, Command::PlayPause);
+    run(&mut harness, EditorCommand::PlayPause);
     assert!(harness.state().playing, "space plays");
-    run(&mut harness, Command::PlayPause);
+    run(&mut harness, EditorCommand::PlayPause);
     assert!(!harness.state().playing, "and pauses");
     press(&mut harness, none, Key::Num2);
     assert_eq!(harness.state().workbench.selected.as_deref(), Some("bright"), "2 selects the second pass");
-    run(&mut harness, Command::ToggleSplit);
+    run(&mut harness, EditorCommand::ToggleSplit);
     assert!(harness.state().inspector.split.is_some(), "B splits");
-    run(&mut harness, Command::ToggleSplit);
+    run(&mut harness, EditorCommand::ToggleSplit);
     assert!(harness.state().inspector.split.is_none());
     let in_front = harness.state().inspector_in_front();
-    run(&mut harness, Command::ToggleInspector);
+    run(&mut harness, EditorCommand::ToggleInspector);
     assert_ne!(harness.state().inspector_in_front(), in_front, "I switches viewport and inspector");
-    run(&mut harness, Command::ToggleInspector);
+    run(&mut harness, EditorCommand::ToggleInspector);
     assert_eq!(harness.state().inspector_in_front(), in_front);
 
     let mut scene = harness.state().workbench.preset().scene.clone();
     scene.camera.yaw += 40.0;
     harness.state_mut().workbench.set_scene(scene);
     harness.run_steps(2);
-    run(&mut harness, Command::ResetView);
+    run(&mut harness, EditorCommand::ResetView);
     assert_eq!(harness.state().workbench.preset().scene.camera, shaderlab::scene::OrbitCamera::default());
-    run(&mut harness, Command::Undo);
+    run(&mut harness, EditorCommand::Undo);
     assert_ne!(harness.state().workbench.preset().scene.camera, shaderlab::scene::OrbitCamera::default(), "undo");
-    run(&mut harness, Command::Redo);
+    run(&mut harness, EditorCommand::Redo);
     assert_eq!(harness.state().workbench.preset().scene.camera, shaderlab::scene::OrbitCamera::default(), "redo");
 
-    run(&mut harness, Command::ReloadAll);
+    run(&mut harness, EditorCommand::ReloadAll);
     assert!(
         harness
             .state()
@@ -333,7 +333,7 @@ fn every_shortcut_in_the_help_overlay_does_what_it_says() {
     harness.state_mut().workbench.set_param("bright", "threshold", shaderlab::shader::ParamValue::Number(0.25));
     harness.run_steps(2);
     assert!(harness.state().workbench.is_modified());
-    run(&mut harness, Command::Save);
+    run(&mut harness, EditorCommand::Save);
     assert!(!harness.state().workbench.is_modified(), "Ctrl+S saves");
     let saved = shaderlab::preset::load_preset(&preset).expect("loads");
     assert_eq!(
@@ -478,7 +478,7 @@ fn a_bloom_node_measures_its_error_on_the_picture_on_screen() {
     let output = workbench.texture_data("bloom").cloned().expect("the output");
     let node = workbench.preset().pass("bloom").expect("the node");
     let settings = shaderlab::effect::BloomSettings::from_params(&node.params).expect("its settings");
-    let target = shaderlab::bench::BloomTarget::new(&shaderlab::reference::Image64::from(&original), &settings);
-    let expected = 100.0 * shaderlab::bench::bloom_term_error(&original, &output, &target.bloom).rel_rms;
+    let target = shaderlab::effect::BloomTarget::new(&shaderlab::reference::Image64::from(&original), &settings);
+    let expected = 100.0 * shaderlab::effect::bloom_term_error(&original, &output, &target.bloom).rel_rms;
     assert!((percent - expected).abs() < 0.005 + 1e-9, "{said} against {expected:.4} %");
 }

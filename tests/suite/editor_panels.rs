@@ -81,7 +81,7 @@ fn the_code_panel_shows_an_engine_module_read_only() {
     harness.state_mut().show_tab(Tab::Code);
     harness.run_steps(2);
     // As the debug panel's "Show in the code panel" asks for a line of a trace.
-    harness.state_mut().workbench.code_request = Some((module.clone(), 1));
+    harness.state_mut().send(shaderlab::app::EditorCommand::ShowSource { file: module.clone(), line: 1 });
     harness.run_steps(2);
     assert!(harness.state().code.is_read_only(), "{:?}", harness.state().code.file);
     harness.get_by_label("engine module: read-only");

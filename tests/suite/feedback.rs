@@ -4,6 +4,7 @@
 //! `render --frames N`; with nothing changed and no new frame nothing reruns;
 //! a new frame reruns it; a reset starts from zero again.
 
+use shaderlab::document::Document;
 use shaderlab::graph::{PassStatus, RenderRequest, Renderer};
 use shaderlab::image_file::read_image;
 
@@ -47,7 +48,8 @@ fn accumulation_over_n_frames_gives_one_minus_a_half_to_the_n() {
 fn a_feedback_pass_reruns_with_each_new_frame_and_only_then() {
     let job = common::preset("accumulate.ron", (32, 24), &[], None);
     let gpu = common::gpu();
-    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).expect("builds");
+    let mut renderer =
+        Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &RenderRequest::default()).expect("builds");
     let accum = |renderer: &mut Renderer| {
         let report = renderer.render(&gpu).expect("renders");
         report.passes.iter().find(|pass| pass.name == "accum").map(|pass| pass.status)
@@ -121,7 +123,7 @@ fn the_accumulation_matches_its_f64_reference_frame_by_frame() {
     let job = common::preset("accumulate.ron", (32, 24), &[], None);
     let gpu = common::gpu();
     let request = RenderRequest { outputs: vec!["original".into(), "accum".into()], ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+    let mut renderer = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect("builds");
     renderer.render(&gpu).expect("renders");
     let original = Image64::from(&renderer.read(&gpu, "original").expect("reads"));
     let mut previous = Image64::new(original.width, original.height);
@@ -158,7 +160,8 @@ fn a_nan_that_enters_the_loop_is_gone_once_its_source_is() {
     ], output: "accum")"#;
     let preset = shaderlab::preset::parse_preset(text, &dir.path().join("nan.ron")).expect("parses");
     let gpu = common::gpu();
-    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let mut renderer =
+        Document::new(preset.clone()).build(&gpu, dir.path(), &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let first = renderer.read(&gpu, "accum").expect("reads");
     assert!(first.texels.iter().all(|texel| texel[0].is_nan()), "the NaN entered the loop");

@@ -11,7 +11,8 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Duration;
 
-use shaderlab::graph::{GraphError, RenderRequest, Renderer};
+use shaderlab::document::Document;
+use shaderlab::graph::{GraphError, RenderRequest};
 use shaderlab::reload::{ReloadEvent, Reloader};
 use shaderlab::shader::ParamValue;
 
@@ -19,7 +20,8 @@ fn render(preset: &str, dir: &Path, passes: &[&str]) -> Vec<shaderlab::gpu::Text
     let gpu = common::gpu();
     let preset = shaderlab::preset::parse_preset(preset, &dir.join("p.ron")).expect("parses");
     let request = RenderRequest { outputs: passes.iter().map(|p| p.to_string()).collect(), ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &preset, dir, &request).expect("builds");
+    let document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir, &request).expect("builds");
     renderer.render(&gpu).expect("renders");
     passes.iter().map(|pass| renderer.read(&gpu, pass).expect("reads")).collect()
 }
@@ -121,13 +123,14 @@ fn a_saved_glsl_pass_reloads_and_a_broken_save_keeps_the_last_good_one() {
         &dir.path().join("p.ron"),
     )
     .expect("parses");
-    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir.path(), &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let mut reloader = Reloader::new(&renderer, Arc::new(|| {})).expect("watches");
 
     let broken = original.replace("float t = params.threshold;", "float t = params.threshold");
     std::fs::write(&shader, &broken).expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     match &events[..] {
         [ReloadEvent::Failed { pass, error: GraphError::Shader { diagnostic, .. }, .. }] => {
             assert_eq!(pass, "bright");
@@ -141,7 +144,7 @@ fn a_saved_glsl_pass_reloads_and_a_broken_save_keeps_the_last_good_one() {
     renderer.render(&gpu).expect("the last good pipeline still renders");
 
     std::fs::write(&shader, original.replace("float t = params.threshold;", "float t = 2.0;")).expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     assert!(matches!(&events[..], [ReloadEvent::Reloaded { pass, .. }] if pass == "bright"), "{events:?}");
     renderer.render(&gpu).expect("renders");
     let bright = renderer.read(&gpu, "bright").expect("reads");

@@ -11,7 +11,8 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Duration;
 
-use shaderlab::graph::{GraphError, RenderRequest, Renderer};
+use shaderlab::document::Document;
+use shaderlab::graph::{GraphError, RenderRequest};
 use shaderlab::reload::{ReloadEvent, Reloader};
 
 const SCENE: &str = r#"Preset(version: 1, name: "p", size: (64, 48), scene: (model: "torus"),
@@ -20,7 +21,8 @@ const SCENE: &str = r#"Preset(version: 1, name: "p", size: (64, 48), scene: (mod
 fn render(preset: &str, dir: &Path) -> shaderlab::gpu::TextureData {
     let gpu = common::gpu();
     let preset = shaderlab::preset::parse_preset(preset, &dir.join("p.ron")).expect("parses");
-    let mut renderer = Renderer::new(&gpu, &preset, dir, &RenderRequest::default()).expect("builds");
+    let document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     renderer.read(&gpu, "original").expect("reads")
 }
@@ -109,7 +111,8 @@ fn a_save_of_either_file_reloads_a_glsl_scene_pass_and_a_broken_one_keeps_the_la
     let gpu = common::gpu();
     let (dir, fragment, vertex) = project_with_the_pair();
     let preset = shaderlab::preset::load_preset(&dir.path().join("p.ron")).expect("loads");
-    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir.path(), &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let before = renderer.read(&gpu, "original").expect("reads");
     let mut reloader = Reloader::new(&renderer, Arc::new(|| {})).expect("watches");
@@ -119,7 +122,7 @@ fn a_save_of_either_file_reloads_a_glsl_scene_pass_and_a_broken_one_keeps_the_la
         vertex.replace("world_position = world.xyz;", "world_position = world;"),
     )
     .expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     match &events[..] {
         [ReloadEvent::Failed { error: GraphError::Shader { diagnostic, .. }, .. }] => {
             assert!(diagnostic.path.ends_with("lit.vert"), "{diagnostic}");
@@ -132,7 +135,7 @@ fn a_save_of_either_file_reloads_a_glsl_scene_pass_and_a_broken_one_keeps_the_la
     // Moving the model's vertices in the vertex file moves the picture.
     let shifted = vertex.replace("vec4(position, 1.0)", "vec4(position + vec3(0.5, 0.0, 0.0), 1.0)");
     std::fs::write(dir.path().join("lit.vert"), shifted).expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     assert!(matches!(&events[..], [ReloadEvent::Reloaded { pass, .. }] if pass == "original"), "{events:?}");
     renderer.render(&gpu).expect("renders");
     assert_ne!(renderer.read(&gpu, "original").expect("reads").texels, before.texels, "the vertex save shows");
@@ -142,6 +145,6 @@ fn a_save_of_either_file_reloads_a_glsl_scene_pass_and_a_broken_one_keeps_the_la
         fragment.replace("colour = vec4(ambient", "colour = vec4(0.0 * ambient"),
     )
     .expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     assert!(matches!(&events[..], [ReloadEvent::Reloaded { .. }]), "{events:?}");
 }

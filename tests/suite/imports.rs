@@ -10,6 +10,7 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Duration;
 
+use shaderlab::document::Document;
 use shaderlab::graph::{GraphError, RenderRequest, Renderer};
 use shaderlab::preset::parse_preset;
 use shaderlab::reload::{ReloadEvent, Reloader};
@@ -38,17 +39,19 @@ fn project(helpers: &str) -> tempfile::TempDir {
     dir
 }
 
-fn renderer(gpu: &shaderlab::gpu::GpuContext, dir: &Path) -> Result<Renderer, GraphError> {
+fn renderer(gpu: &shaderlab::gpu::GpuContext, dir: &Path) -> Result<(Document, Renderer), GraphError> {
     let preset = parse_preset(PRESET, &dir.join("preset.ron")).expect("parses");
     let request = RenderRequest { outputs: vec!["original".into(), "halved".into()], ..Default::default() };
-    Renderer::new(gpu, &preset, dir, &request)
+    let document = Document::new(preset);
+    let renderer = document.build(gpu, dir, &request)?;
+    Ok((document, renderer))
 }
 
 #[test]
 fn an_imported_file_of_the_authors_is_part_of_the_shader() {
     let gpu = common::gpu();
     let dir = project(HELPERS);
-    let mut renderer = renderer(&gpu, dir.path()).expect("builds");
+    let (_, mut renderer) = renderer(&gpu, dir.path()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let (original, halved) =
         (renderer.read(&gpu, "original").expect("reads"), renderer.read(&gpu, "halved").expect("reads"));
@@ -80,11 +83,11 @@ fn an_error_inside_an_imported_file_is_reported_at_that_files_line() {
 fn saving_an_imported_file_reloads_the_passes_that_import_it() {
     let gpu = common::gpu();
     let dir = project(HELPERS);
-    let mut renderer = renderer(&gpu, dir.path()).expect("builds");
+    let (mut document, mut renderer) = renderer(&gpu, dir.path()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let mut reloader = Reloader::new(&renderer, Arc::new(|| {})).expect("watches");
     std::fs::write(dir.path().join("lib/helpers.wgsl"), BROKEN_HELPERS).expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     match &events[..] {
         [ReloadEvent::Failed { pass, error: GraphError::Shader { diagnostic, .. }, .. }] => {
             assert_eq!(pass, "halved");
@@ -93,7 +96,7 @@ fn saving_an_imported_file_reloads_the_passes_that_import_it() {
         other => panic!("expected one failed reload of halved, got {other:?}"),
     }
     std::fs::write(dir.path().join("lib/helpers.wgsl"), HELPERS.replace("0.5", "0.25")).expect("saves");
-    let events = reloader.poll(&gpu, &mut renderer, Duration::from_secs(10)).expect("polls");
+    let events = reloader.poll(&gpu, (&mut document, &mut renderer), Duration::from_secs(10)).expect("polls");
     assert!(matches!(&events[..], [ReloadEvent::Reloaded { pass, .. }] if pass == "halved"), "{events:?}");
     renderer.render(&gpu).expect("renders");
     let original = renderer.read(&gpu, "original").expect("reads").texel(16, 16)[0];
@@ -120,7 +123,8 @@ fn an_export_carries_the_imported_files_and_renders_the_same() {
     std::fs::rename(export.path(), &copy).expect("moves");
     let preset = shaderlab::preset::load_preset(&copy.join("preset.ron")).expect("loads");
     let request = RenderRequest { outputs: vec!["halved".into()], injected: BTreeMap::new(), ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &preset, &copy, &request).expect("builds where it was moved");
+    let document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, &copy, &request).expect("builds where it was moved");
     renderer.render(&gpu).expect("renders");
     let exported = shaderlab::image_file::read_image(&copy.join("passes/halved.exr")).expect("reads");
     assert_eq!(renderer.read(&gpu, "halved").expect("reads"), exported);

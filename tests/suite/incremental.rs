@@ -5,7 +5,8 @@
 
 use crate::common;
 
-use shaderlab::graph::{FrameReport, PassStatus, RenderRequest, Renderer};
+use shaderlab::document::Document;
+use shaderlab::graph::{FrameReport, PassStatus, RenderRequest};
 use shaderlab::shader::ParamValue;
 
 fn ran(report: &FrameReport) -> Vec<&str> {
@@ -16,31 +17,33 @@ fn ran(report: &FrameReport) -> Vec<&str> {
 fn frames_rerun_only_what_changed() {
     let gpu = common::gpu();
     let prepared = common::preset("bloom-seed.ron", (48, 32), &[], None);
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), 9);
 
     let idle = renderer.render(&gpu).expect("renders");
     assert!(ran(&idle).is_empty(), "nothing changed, nothing runs: {:?}", ran(&idle));
     assert!(idle.passes.iter().all(|p| p.status == PassStatus::Cached && p.draws == 0));
 
-    renderer.set_param(&gpu, "combine", "intensity", ParamValue::Number(0.5)).expect("sets");
+    document.set_param(&mut renderer, &gpu, "combine", "intensity", ParamValue::Number(0.5)).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["combine"]);
     let incremental = renderer.read(&gpu, "combine").expect("reads");
     let full = common::preset("bloom-seed.ron", (48, 32), &["combine.intensity=0.5"], None);
-    let mut fresh = Renderer::new(&gpu, &full.preset, &full.base_dir, &RenderRequest::default()).expect("builds");
+    let mut fresh =
+        Document::new(full.preset.clone()).build(&gpu, &full.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     assert_eq!(incremental, fresh.read(&gpu, "combine").expect("reads"), "the cached passes are still right");
 
-    renderer.set_param(&gpu, "blur2", "sample_distance", ParamValue::Number(0.03)).expect("sets");
+    document.set_param(&mut renderer, &gpu, "blur2", "sample_distance", ParamValue::Number(0.03)).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["blur2", "blur3_h", "blur3", "combine"]);
 
-    let mut scene = renderer.preset().scene.clone();
+    let mut scene = document.authored().scene.clone();
     scene.camera.yaw += 10.0;
-    renderer.set_scene(&gpu, scene).expect("sets");
+    document.set_scene(&mut renderer, &gpu, scene).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), 9, "everything depends on original");
 
-    let error = renderer.set_param(&gpu, "combine", "intensty", ParamValue::Number(1.0)).expect_err("unknown");
+    let error =
+        document.set_param(&mut renderer, &gpu, "combine", "intensty", ParamValue::Number(1.0)).expect_err("unknown");
     assert!(error.to_string().contains("intensty"));
 }
 
@@ -51,26 +54,27 @@ fn frames_rerun_only_what_changed() {
 fn intensity_zero_skips_the_bright_and_blur_passes() {
     let gpu = common::gpu();
     let prepared = common::preset("bloom-gaussian.ron", (48, 32), &[], None);
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
-    renderer.set_param(&gpu, "bloom", "intensity", ParamValue::Number(0.0)).expect("sets");
+    document.set_param(&mut renderer, &gpu, "bloom", "intensity", ParamValue::Number(0.0)).expect("sets");
     let report = renderer.render(&gpu).expect("renders");
     assert_eq!(ran(&report), ["bloom"]);
     let skipped = report.passes.iter().filter(|p| p.status == PassStatus::Skipped).count();
     assert_eq!(skipped, 7, "bright and the six blur passes");
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), renderer.read(&gpu, "original").expect("reads"), "a copy");
 
-    let mut scene = renderer.preset().scene.clone();
+    let mut scene = document.authored().scene.clone();
     scene.camera.yaw += 20.0;
-    renderer.set_scene(&gpu, scene).expect("sets");
+    document.set_scene(&mut renderer, &gpu, scene).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["original", "bloom"], "the skipped passes stay skipped");
     assert!(!renderer.needs_frame(), "a skipped pass asks for no frame");
 
-    renderer.set_param(&gpu, "bloom", "intensity", ParamValue::Number(1.0)).expect("sets");
+    document.set_param(&mut renderer, &gpu, "bloom", "intensity", ParamValue::Number(1.0)).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), 8, "everything but the unchanged original");
     let full = common::preset("bloom-gaussian.ron", (48, 32), &["camera.yaw=50"], None);
-    let mut fresh = Renderer::new(&gpu, &full.preset, &full.base_dir, &RenderRequest::default()).expect("builds");
+    let mut fresh =
+        Document::new(full.preset.clone()).build(&gpu, &full.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), fresh.read(&gpu, "bloom").expect("reads"));
 }
@@ -90,9 +94,10 @@ fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
     let gpu = common::gpu();
     let dim = common::preset("bloom-dual.ron", (64, 48), &["original.ks=0", "original.kd=0.5", CHAIN_SIGMA], None);
     let request = RenderRequest { skip_zero_chains: true, ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &dim.preset, &dim.base_dir, &request).expect("builds");
-    let parts = renderer.expansion().passes_of("bloom").count();
-    let chain = renderer.expansion().passes_of("bloom").filter(|p| p.name.contains("-down")).count();
+    let mut document = Document::new(dim.preset.clone());
+    let mut renderer = document.build(&gpu, &dim.base_dir, &request).expect("builds");
+    let parts = document.expansion().passes_of("bloom").count();
+    let chain = document.expansion().passes_of("bloom").filter(|p| p.name.contains("-down")).count();
     assert!(chain >= 2, "{chain}");
     let levels = parts - 2;
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), parts + 1, "the first frame runs everything");
@@ -106,12 +111,13 @@ fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), full_chain, "the output is unchanged");
     assert!(!renderer.needs_frame());
 
-    renderer.set_param(&gpu, "original", "ks", ParamValue::Number(0.6)).expect("sets");
+    document.set_param(&mut renderer, &gpu, "original", "ks", ParamValue::Number(0.6)).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["original", "bloom-bright", "bloom"], "a frame late");
     assert!(renderer.needs_frame(), "the probe saw the highlight: the levels have to catch up");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")).len(), levels + 1, "the levels and the output");
     let lit = common::preset("bloom-dual.ron", (64, 48), &["original.kd=0.5", CHAIN_SIGMA], None);
-    let mut fresh = Renderer::new(&gpu, &lit.preset, &lit.base_dir, &RenderRequest::default()).expect("builds");
+    let mut fresh =
+        Document::new(lit.preset.clone()).build(&gpu, &lit.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), fresh.read(&gpu, "bloom").expect("reads"));
 }
@@ -122,13 +128,14 @@ fn a_bloom_with_nothing_to_bloom_skips_its_chain() {
 fn changing_the_toon_levels_regenerates_the_ramp() {
     let gpu = common::gpu();
     let prepared = common::preset("toon.ron", (64, 48), &[], None);
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
-    renderer.set_param(&gpu, "original", "levels", ParamValue::Number(3.0)).expect("sets");
+    document.set_param(&mut renderer, &gpu, "original", "levels", ParamValue::Number(3.0)).expect("sets");
     renderer.render(&gpu).expect("renders");
     let three = common::preset("toon.ron", (64, 48), &["original.levels=3"], None);
-    let mut fresh = Renderer::new(&gpu, &three.preset, &three.base_dir, &RenderRequest::default()).expect("builds");
+    let mut fresh =
+        Document::new(three.preset.clone()).build(&gpu, &three.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     let output = &prepared.preset.output;
     assert_eq!(renderer.read(&gpu, output).expect("reads"), fresh.read(&gpu, output).expect("reads"));
@@ -143,12 +150,13 @@ fn only_what_is_demanded_runs() {
     let prepared = common::preset("bloom.ron", (48, 32), &[CHAIN_SIGMA], None);
     let all = prepared.enabled_passes().expect("expands");
     let request = RenderRequest { outputs: all.clone(), ..Default::default() };
-    let mut renderer = Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &request).expect("builds");
+    let mut document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &request).expect("builds");
     renderer.render(&gpu).expect("renders");
     renderer.set_demand(["bloom-bright"]);
-    let mut scene = renderer.preset().scene.clone();
+    let mut scene = document.authored().scene.clone();
     scene.camera.yaw += 20.0;
-    renderer.set_scene(&gpu, scene).expect("sets");
+    document.set_scene(&mut renderer, &gpu, scene).expect("sets");
     assert_eq!(ran(&renderer.render(&gpu).expect("renders")), ["original", "bloom-bright"]);
     assert!(!renderer.needs_frame(), "nothing demanded is out of date");
     renderer.set_demand(["bloom"]);
@@ -156,7 +164,8 @@ fn only_what_is_demanded_runs() {
     let report = renderer.render(&gpu).expect("renders");
     assert_eq!(ran(&report).len(), all.len() - 2, "all but original and bright");
     let moved = common::preset("bloom.ron", (48, 32), &["camera.yaw=50", CHAIN_SIGMA], None);
-    let mut fresh = Renderer::new(&gpu, &moved.preset, &moved.base_dir, &RenderRequest::default()).expect("builds");
+    let mut fresh =
+        Document::new(moved.preset.clone()).build(&gpu, &moved.base_dir, &RenderRequest::default()).expect("builds");
     fresh.render(&gpu).expect("renders");
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), fresh.read(&gpu, "bloom").expect("reads"));
 }
@@ -169,25 +178,26 @@ fn only_what_is_demanded_runs() {
 fn a_node_follows_its_parameters_without_rerunning_the_scene() {
     let gpu = common::gpu();
     let prepared = common::preset("bloom-dual.ron", (64, 48), &[CHAIN_SIGMA], None);
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
     let same_shape = ParamValue::Vector(vec![0.05, 0.16, 0.46]);
-    renderer.set_param(&gpu, "bloom", "sigma", same_shape).expect("sets");
+    document.set_param(&mut renderer, &gpu, "bloom", "sigma", same_shape).expect("sets");
     let report = renderer.render(&gpu).expect("renders");
     assert!(!ran(&report).contains(&"original"), "{:?}", ran(&report));
     assert!(ran(&report).contains(&"bloom"), "{:?}", ran(&report));
     let fresh_of = |settings: &[&str]| {
         let job = common::preset("bloom-dual.ron", (64, 48), settings, None);
-        let mut fresh = Renderer::new(&gpu, &job.preset, &job.base_dir, &RenderRequest::default()).expect("builds");
+        let mut fresh =
+            Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &RenderRequest::default()).expect("builds");
         fresh.render(&gpu).expect("renders");
         fresh.read(&gpu, "bloom").expect("reads")
     };
     assert_eq!(renderer.read(&gpu, "bloom").expect("reads"), fresh_of(&["bloom.sigma=0.05,0.16,0.46"]));
 
-    renderer.set_param(&gpu, "bloom", "method", ParamValue::Name("gaussian".into())).expect("sets");
-    assert!(renderer.expansion().preset.pass("bloom-blur3").is_some(), "the Gaussian's levels");
-    assert!(renderer.expansion().preset.pass("bloom-down1").is_none(), "no chain");
+    document.set_param(&mut renderer, &gpu, "bloom", "method", ParamValue::Name("gaussian".into())).expect("sets");
+    assert!(document.expansion().preset.pass("bloom-blur3").is_some(), "the Gaussian's levels");
+    assert!(document.expansion().preset.pass("bloom-down1").is_none(), "no chain");
     let report = renderer.render(&gpu).expect("renders");
     assert!(!ran(&report).contains(&"original"), "the scene is kept: {:?}", ran(&report));
     assert_eq!(
@@ -195,14 +205,17 @@ fn a_node_follows_its_parameters_without_rerunning_the_scene() {
         fresh_of(&["bloom.sigma=0.05,0.16,0.46", "bloom.method=gaussian"])
     );
     assert_eq!(
-        renderer.preset().pass("bloom").and_then(|p| p.params.get("method")),
+        document.authored().pass("bloom").and_then(|p| p.params.get("method")),
         Some(&ParamValue::Name("gaussian".into()))
     );
 
-    let error = renderer.set_param(&gpu, "bloom-bright", "threshold", ParamValue::Number(0.5)).expect_err("generated");
+    let error = document
+        .set_param(&mut renderer, &gpu, "bloom-bright", "threshold", ParamValue::Number(0.5))
+        .expect_err("generated");
     assert!(error.to_string().contains("generated by the effect node bloom"), "{error}");
-    let error =
-        renderer.set_param(&gpu, "bloom", "method", ParamValue::Name("box".into())).expect_err("no such method");
+    let error = document
+        .set_param(&mut renderer, &gpu, "bloom", "method", ParamValue::Name("box".into()))
+        .expect_err("no such method");
     assert!(error.to_string().contains("dual"), "{error}");
-    assert!(renderer.expansion().preset.pass("bloom-blur3").is_some(), "a refused change changes nothing");
+    assert!(document.expansion().preset.pass("bloom-blur3").is_some(), "a refused change changes nothing");
 }

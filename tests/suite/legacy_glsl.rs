@@ -25,7 +25,7 @@ fn render(path: &Path, settings: &[&str]) -> TextureData {
     let job = shaderlab::job::Job::prepare(path, &options).expect("the preset loads");
     let mut renderer = job.build(&gpu, &RenderRequest::default(), path).expect("builds");
     renderer.render(&gpu).expect("renders");
-    let output = renderer.preset().output.clone();
+    let output = renderer.built().output.clone();
     renderer.read(&gpu, &output).expect("reads")
 }
 

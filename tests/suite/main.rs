@@ -15,6 +15,7 @@ mod device_loss;
 mod diff;
 mod docs;
 mod editor;
+mod editor_commands;
 mod editor_dialogs;
 mod editor_panels;
 mod feedback;

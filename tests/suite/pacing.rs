@@ -8,8 +8,9 @@ use crate::common;
 use crate::editor::editor;
 
 use egui_kittest::kittest::Queryable;
+use shaderlab::document::Document;
 use shaderlab::gpu::TextureData;
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::graph::RenderRequest;
 
 fn bits(data: &TextureData) -> Vec<[u32; 4]> {
     data.texels.iter().map(|texel| texel.map(f32::to_bits)).collect()
@@ -23,9 +24,9 @@ fn a_frame_recorded_in_bands_over_many_calls_equals_one_recorded_whole() {
         let job = common::preset(preset, (160, 96), settings, None);
         let outputs = job.enabled_passes().expect("expands");
         let request = RenderRequest { outputs: outputs.clone(), ..Default::default() };
-        let mut whole = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        let mut whole = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect("builds");
         let report = whole.render(&gpu).expect("renders");
-        let mut banded = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect("builds");
+        let mut banded = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect("builds");
         let mut calls = 0;
         let banded_report = loop {
             calls += 1;
@@ -96,7 +97,7 @@ fn changes_while_a_frame_is_under_way_keep_its_picture_and_are_rendered_once_at_
     let workbench = &mut harness.state_mut().workbench;
     let shown = workbench.texture_data("bloom").cloned().expect("the output");
     let request = RenderRequest { outputs: vec!["bloom".to_string()], ..Default::default() };
-    let mut fresh = Renderer::new(&workbench.gpu, workbench.preset(), &workbench.base_dir, &request).expect("builds");
+    let mut fresh = workbench.document().build(&workbench.gpu, &workbench.base_dir, &request).expect("builds");
     fresh.render(&workbench.gpu).expect("renders");
     let expected = fresh.read(&workbench.gpu, "bloom").expect("reads");
     assert!(bits(&shown) == bits(&expected), "the final picture is a fresh render of the latest camera");

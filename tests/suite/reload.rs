@@ -9,7 +9,8 @@ use std::process::{Child, Stdio};
 use std::sync::mpsc::{Receiver, channel};
 use std::time::Duration;
 
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::document::Document;
+use shaderlab::graph::RenderRequest;
 use shaderlab::image_file::read_image;
 use shaderlab::shader::ParamValue;
 
@@ -213,7 +214,8 @@ fn a_changed_params_struct_keeps_values_by_name() {
     )
     .expect("parses");
     let gpu = common::gpu();
-    let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(preset.clone());
+    let mut renderer = document.build(&gpu, dir.path(), &RenderRequest::default()).expect("builds");
     renderer.render(&gpu).expect("renders");
 
     // ks becomes a vec2 (retyped), kd disappears (its use replaced), and a new member arrives.
@@ -230,7 +232,7 @@ fn a_changed_params_struct_keeps_values_by_name() {
             "",
         );
     std::fs::write(&shader, text).expect("write");
-    let warnings = renderer.reload_pass(&gpu, "original").expect("reloads");
+    let warnings = document.reload_pass(&mut renderer, &gpu, "original").expect("reloads");
     assert_eq!(warnings.len(), 2, "{warnings:?}");
     assert!(warnings.iter().any(|w| w.contains("kd") && w.contains("gone")), "{warnings:?}");
     assert!(warnings.iter().any(|w| w.contains("ks") && w.contains("reset")), "{warnings:?}");
@@ -243,7 +245,7 @@ fn a_changed_params_struct_keeps_values_by_name() {
 
     // A broken save is refused and the last good pipeline stays.
     std::fs::write(&shader, "this is not WGSL").expect("write");
-    assert!(renderer.reload_pass(&gpu, "original").is_err());
+    assert!(document.reload_pass(&mut renderer, &gpu, "original").is_err());
     assert_eq!(renderer.params("original").expect("params").1.get("ka"), Some(&ParamValue::Number(0.5)));
     renderer.render(&gpu).expect("still renders");
 }

@@ -8,8 +8,10 @@
 
 use crate::common;
 
-use shaderlab::graph::{RenderRequest, Renderer, ramp_values};
-use shaderlab::reference::{Image64, ShadingModel, capture_gbuffer, compare, shade_gbuffer};
+use shaderlab::document::Document;
+use shaderlab::graph::capture_gbuffer;
+use shaderlab::graph::{RenderRequest, ramp_values};
+use shaderlab::reference::{Image64, ShadingModel, compare, shade_gbuffer};
 use shaderlab::scene::load_model;
 
 const SIZE: (u32, u32) = (160, 160);
@@ -18,8 +20,9 @@ const SIZE: (u32, u32) = (160, 160);
 fn max_error(preset: &str, model: &str, settings: &[&str], shading: ShadingModel) -> f64 {
     let gpu = common::gpu();
     let prepared = common::preset(preset, SIZE, settings, Some(model));
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut renderer = Document::new(prepared.preset.clone())
+        .build(&gpu, &prepared.base_dir, &RenderRequest::default())
+        .expect("builds");
     renderer.render(&gpu).expect("renders");
     let measured = Image64::from(&renderer.read(&gpu, "original").expect("reads"));
     let mesh = load_model(&prepared.preset.scene.model, &prepared.base_dir).expect("model");
@@ -57,8 +60,9 @@ fn toon_matches_its_f64_reference() {
 fn toon_sphere_shows_exactly_the_ramp_levels_and_an_outline() {
     let gpu = common::gpu();
     let prepared = common::preset("toon.ron", SIZE, &[], Some("sphere"));
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut renderer = Document::new(prepared.preset.clone())
+        .build(&gpu, &prepared.base_dir, &RenderRequest::default())
+        .expect("builds");
     let report = renderer.render(&gpu).expect("renders");
     assert_eq!(report.passes[0].draws, 2, "the outline and the surface");
     let image = renderer.read(&gpu, "original").expect("reads");
@@ -77,8 +81,9 @@ fn toon_sphere_shows_exactly_the_ramp_levels_and_an_outline() {
     assert!(outline > 300, "the outline covers {outline} pixels");
 
     let prepared = common::preset("toon.ron", SIZE, &["original.outline_width=0"], Some("sphere"));
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut renderer = Document::new(prepared.preset.clone())
+        .build(&gpu, &prepared.base_dir, &RenderRequest::default())
+        .expect("builds");
     let report = renderer.render(&gpu).expect("renders");
     assert_eq!(report.passes[0].draws, 1, "width 0 skips the outline draw");
     let image = renderer.read(&gpu, "original").expect("reads");

@@ -7,7 +7,8 @@ use crate::common;
 
 use std::path::Path;
 
-use shaderlab::graph::{PassStatus, RenderRequest, Renderer};
+use shaderlab::document::Document;
+use shaderlab::graph::{PassStatus, RenderRequest};
 use shaderlab::shader::ParamValue;
 
 const SIZE: (u32, u32) = (64, 48);
@@ -18,8 +19,8 @@ fn render(dir: &Path, preset: &str, settings: &[&str]) -> (shaderlab::gpu::Textu
     let gpu = common::gpu();
     let mut prepared = common::preset(preset, SIZE, settings, None);
     prepared.base_dir = dir.to_path_buf();
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     let report = renderer.render(&gpu).expect("renders");
     let scene = report.passes.iter().find(|pass| pass.name == "original").expect("a scene pass");
     assert_eq!(scene.status, PassStatus::Ran);
@@ -82,10 +83,10 @@ fn a_one_level_ramp_compiles_toon_without_the_lookup() {
 fn each_combination_is_compiled_once() {
     let gpu = common::gpu();
     let prepared = common::preset("phong.ron", SIZE, &[], None);
-    let mut renderer =
-        Renderer::new(&gpu, &prepared.preset, &prepared.base_dir, &RenderRequest::default()).expect("builds");
+    let mut document = Document::new(prepared.preset.clone());
+    let mut renderer = document.build(&gpu, &prepared.base_dir, &RenderRequest::default()).expect("builds");
     for ks in [0.6, 0.0, 0.3, 0.0, 0.6] {
-        renderer.set_param(&gpu, "original", "ks", ParamValue::Number(ks)).expect("sets");
+        document.set_param(&mut renderer, &gpu, "original", "ks", ParamValue::Number(ks)).expect("sets");
         let report = renderer.render(&gpu).expect("renders");
         assert_eq!(report.passes[0].specialised.is_empty(), ks != 0.0, "ks {ks}");
     }

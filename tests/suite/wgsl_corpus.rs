@@ -9,6 +9,7 @@
 use crate::common;
 
 use shaderlab::debug::{PassInputs, PassProgram};
+use shaderlab::document::Document;
 use shaderlab::shader::ShaderSource;
 
 /// What a corpus program's first line says it does.
@@ -44,7 +45,7 @@ fn corpus() -> Vec<std::path::PathBuf> {
 
 #[test]
 fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_its_place() {
-    use shaderlab::graph::{RenderRequest, Renderer};
+    use shaderlab::graph::RenderRequest;
     let gpu = common::gpu();
     let dir = tempfile::tempdir().expect("temp dir");
     let (mut evaluated, mut compiled) = (0, 0);
@@ -62,7 +63,7 @@ fn every_program_of_the_corpus_evaluates_as_the_gpu_ran_it_or_is_refused_with_it
         std::fs::write(&preset, preset_text).expect("writes");
         let job = shaderlab::job::Job::prepare(&preset, &Default::default()).expect("loads");
         let request = RenderRequest { outputs: job.enabled_passes().expect("expands"), ..Default::default() };
-        let mut renderer = Renderer::new(&gpu, &job.preset, &job.base_dir, &request).expect(&name);
+        let mut renderer = Document::new(job.preset.clone()).build(&gpu, &job.base_dir, &request).expect(&name);
         renderer.render(&gpu).expect("renders");
         let texture = renderer.read(&gpu, "program").expect("reads");
         let (inputs, source) =

@@ -7,8 +7,9 @@
 
 use crate::common;
 
+use shaderlab::document::Document;
 use shaderlab::gpu::TextureData;
-use shaderlab::graph::{RenderRequest, Renderer};
+use shaderlab::graph::RenderRequest;
 use shaderlab::preset::parse_preset;
 use shaderlab::shader::{ComposedShader, ParamLayout, ParamValue, ShaderSource, shader_traits, validate};
 
@@ -76,7 +77,8 @@ fn every_zero_preserving_shader_keeps_zero_at_zero() {
                 params.join(", ")
             );
             let preset = parse_preset(&text, &dir.path().join("zero.ron")).expect("parses");
-            let mut renderer = Renderer::new(&gpu, &preset, dir.path(), &RenderRequest::default())
+            let mut renderer = Document::new(preset.clone())
+                .build(&gpu, dir.path(), &RenderRequest::default())
                 .unwrap_or_else(|error| panic!("{name}: {error}"));
             renderer.render(&gpu).expect("renders");
             let output = renderer.read(&gpu, "pass").expect("reads");

@@ -6,7 +6,6 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 use super::Renderer;
-use crate::effect::expand;
 use crate::gpu::{GpuContext, PassTimer};
 use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::shared::SharedLayouts;
@@ -23,33 +22,39 @@ use crate::preset::{PassKind, Preset, SamplerFilter, input_pass};
 use crate::scene::load_model;
 
 impl Renderer {
-    /// Compiles `preset` for `request` and builds every needed pass, its
-    /// effect nodes expanded for its size. Relative paths in the preset
-    /// resolve against `base_dir`.
-    pub fn new(
+    /// Compiles `built` — a preset whose passes are all ordinary, its effect
+    /// nodes expanded (`crate::document::Document::build`) — for `request`
+    /// and builds every needed pass. Relative paths in the preset resolve
+    /// against `base_dir`.
+    pub(crate) fn new(
         gpu: &GpuContext,
-        preset: &Preset,
+        built: &Preset,
         base_dir: &Path,
         request: &RenderRequest,
     ) -> Result<Self, GraphError> {
-        Self::assemble(gpu, preset.clone(), base_dir, request.clone(), None)
+        Self::assemble(gpu, built.clone(), base_dir, request.clone(), None)
     }
 
-    /// Builds `authored` as `new` does, taking from `old` each pass whose
+    /// Builds `built` as `new` does, taking from `old` each pass whose
     /// description and inputs are unchanged (its texture, its pipelines, what
     /// it last rendered): only what a change reaches is built and rerun.
     pub(super) fn assemble(
         gpu: &GpuContext,
-        authored: Preset,
+        built: Preset,
         base_dir: &Path,
         request: RenderRequest,
         mut old: Option<&mut Renderer>,
     ) -> Result<Self, GraphError> {
+        if let Some(node) = built.passes.iter().find(|pass| matches!(pass.kind(), Ok(PassKind::Effect(_)))) {
+            return Err(GraphError::pass(
+                &node.name,
+                "it is an effect node, which the engine cannot build: its document expands it into passes first",
+            ));
+        }
         if let Some(old) = old.as_mut() {
             old.abandon_frame(gpu);
         }
-        let built = expand(&authored)?;
-        let preset = &built.preset;
+        let preset = &built;
         let injected: BTreeSet<String> = request.injected.keys().cloned().collect();
         let plan = compile_plan(preset, &request.outputs, &injected)?;
         let index_of = |name: &str| preset.passes.iter().position(|pass| pass.name == name);
@@ -62,7 +67,7 @@ impl Renderer {
             .order
             .iter()
             .any(|&i| plan.statuses[i] == PassStatus::Ran && matches!(preset.passes[i].kind(), Ok(PassKind::Scene(_))));
-        let kept_mesh = old.as_mut().filter(|old| old.built.preset.scene.model == preset.scene.model);
+        let kept_mesh = old.as_mut().filter(|old| old.built.scene.model == preset.scene.model);
         let mesh = match kept_mesh.and_then(|old| old.mesh.take()) {
             Some(mesh) if runs_scene => Some(mesh),
             _ if runs_scene => Some(upload_mesh(gpu, &load_model(&preset.scene.model, base_dir)?)?),
@@ -87,7 +92,6 @@ impl Renderer {
             in_progress: None,
             deferred: BTreeSet::new(),
             plan,
-            authored,
             built,
             request,
             base_dir: base_dir.to_path_buf(),
@@ -127,10 +131,10 @@ impl Renderer {
     fn take_unchanged(&mut self, old: &mut Renderer) -> Vec<bool> {
         let mut taken = vec![false; self.slots.len()];
         for index in self.plan.order.clone() {
-            let pass = &self.built.preset.passes[index];
+            let pass = &self.built.passes[index];
             let Some(was) = old.index_of(&pass.name) else { continue };
-            let same = old.built.preset.passes[was] == *pass
-                && old.built.preset.size == self.built.preset.size
+            let same = old.built.passes[was] == *pass
+                && old.built.size == self.built.size
                 && old.plan.bypassed[was].is_none()
                 && self.plan.bypassed[index].is_none()
                 && old.plan.history[was] == self.plan.history[index]
@@ -149,7 +153,7 @@ impl Renderer {
     /// Whether pass `index` is an image pass that some pass samples with the
     /// mipmap filter: its texture then has its smaller levels.
     fn sampled_with_levels(&self, index: usize) -> bool {
-        let passes = &self.built.preset.passes;
+        let passes = &self.built.passes;
         let (name, image) = (&passes[index].name, passes[index].image.is_some());
         image
             && passes.iter().any(|pass| {
@@ -165,12 +169,12 @@ impl Renderer {
     /// passes' textures are given.
     fn build_targets(&mut self, gpu: &GpuContext, reused: &[bool]) -> Result<Vec<bool>, GraphError> {
         let limit = gpu.device.limits().max_texture_dimension_2d;
-        let mut given = vec![false; self.built.preset.passes.len()];
+        let mut given = vec![false; self.built.passes.len()];
         for index in self.plan.order.clone() {
             if reused[index] {
                 continue;
             }
-            let pass = &self.built.preset.passes[index];
+            let pass = &self.built.passes[index];
             let name = pass.name.as_str();
             let kind = pass.kind()?;
             // An image as stored keeps its own size; anything else has the preset's, scaled.
@@ -183,7 +187,7 @@ impl Renderer {
                 _ => None,
             };
             let size = stored.as_ref().map_or_else(
-                || crate::graph::scaled_size(self.built.preset.size, pass.scale),
+                || crate::graph::scaled_size(self.built.size, pass.scale),
                 |data| (data.width, data.height),
             );
             if size.0 > limit || size.1 > limit {
@@ -238,7 +242,7 @@ impl Renderer {
 
     /// Builds pass `index`'s work from its shader as it is now on disk.
     pub(super) fn build_work(&self, gpu: &GpuContext, index: usize) -> Result<BuiltWork, GraphError> {
-        let pass = &self.built.preset.passes[index];
+        let pass = &self.built.passes[index];
         let name = pass.name.as_str();
         let target = self.slots[index]
             .target
@@ -255,7 +259,7 @@ impl Renderer {
                 bound.ok_or_else(|| GraphError::UnknownInput { pass: name.to_string(), input: input.clone() })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let common = self.built.preset.common_of(pass);
+        let common = self.built.common_of(pass);
         PassWork::build(gpu, &self.shared, (pass, common), &self.base_dir, target, &inputs)
     }
 
@@ -283,7 +287,7 @@ impl Renderer {
         }
         let pipeline = ZeroProbePipeline::new(gpu)?;
         for index in probed {
-            let name = &self.built.preset.passes[index].name;
+            let name = &self.built.passes[index].name;
             if let Some(target) = &self.slots[index].target {
                 self.slots[index].probe = Some(pipeline.probe(gpu, name, target)?);
             }

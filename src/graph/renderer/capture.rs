@@ -44,7 +44,7 @@ impl Renderer {
     /// The inputs of filter or compute pass `name` as its last run read them.
     pub fn capture(&self, gpu: &GpuContext, name: &str) -> Result<PassCapture, GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
-        let pass = &self.built.preset.passes[index];
+        let pass = &self.built.passes[index];
         let Some(shader) = pass.shader()? else { return Err(GraphError::pass(name, "it runs no shader")) };
         let compute = matches!(shader.interface, PassInterface::Compute { .. });
         let scene = shader.interface == PassInterface::Scene;
@@ -84,8 +84,7 @@ impl Renderer {
             let nearest = InputSampler { filter: SamplerFilter::Nearest, ..InputSampler::default() };
             inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest, 1));
         }
-        let frame =
-            FrameUniform::new(&self.built.preset.scene, target.size, self.built.preset.size, 0.0).at(&self.moment);
+        let frame = FrameUniform::new(&self.built.scene, target.size, self.built.size, 0.0).at(&self.moment);
         let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())
             && !uniforms.layout.outline_skipped(&pass.params);
         let shown = match (&self.slots[index].work, &self.mesh) {
@@ -95,13 +94,13 @@ impl Renderer {
             }
             _ => None,
         };
-        let background = self.built.preset.scene.background;
+        let background = self.built.scene.background;
         let size = target.size;
         Ok(PassCapture {
             shader: shader.file.to_string(),
             language: shader.language,
             vertex: pass.vertex.clone(),
-            common: self.built.preset.common_of(pass).map(str::to_string),
+            common: self.built.common_of(pass).map(str::to_string),
             compute,
             scene,
             outline,

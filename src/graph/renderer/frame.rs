@@ -41,7 +41,7 @@ impl Renderer {
     fn facts(&self) -> Vec<PassFacts<'_>> {
         self.slots
             .iter()
-            .zip(&self.built.preset.passes)
+            .zip(&self.built.passes)
             .enumerate()
             .map(|(index, (slot, pass))| {
                 let work = slot.work.as_ref();
@@ -99,7 +99,6 @@ impl Renderer {
     /// Each pass's report as the schedule decided it, before it runs.
     fn reports(&self, schedule: &Schedule) -> Vec<PassReport> {
         self.built
-            .preset
             .passes
             .iter()
             .zip(&schedule.decisions)
@@ -180,7 +179,7 @@ impl Renderer {
         self.in_progress = Some(FrameInProgress {
             reports: self.reports(&schedule),
             schedule,
-            scene: self.built.preset.scene.clone(),
+            scene: self.built.scene.clone(),
             moment: self.moment,
             next: 0,
             row: 0,
@@ -256,7 +255,7 @@ impl Renderer {
                 match decision.action {
                     Action::Clear => {
                         // Zero in, zero out: a clear instead of the pass, once.
-                        target.record_clear(&mut encoder, &self.built.preset.passes[index].name);
+                        target.record_clear(&mut encoder, &self.built.passes[index].name);
                         slot.cleared = true;
                         progress.next += 1;
                         continue;
@@ -282,8 +281,8 @@ impl Renderer {
                 if progress.row == 0 {
                     slot.cleared = false;
                     if let Some(uniforms) = work.uniforms() {
-                        let frame = FrameUniform::new(&progress.scene, target.size, self.built.preset.size, 0.0)
-                            .at(&progress.moment);
+                        let frame =
+                            FrameUniform::new(&progress.scene, target.size, self.built.size, 0.0).at(&progress.moment);
                         uniforms.write_frame(gpu, &frame);
                     }
                 }

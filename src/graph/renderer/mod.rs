@@ -3,10 +3,11 @@
 //! preset's parameters, scene and shaders change. Building is `build.rs`,
 //! changing it `edit.rs`, a frame `frame.rs`: there the schedule
 //! (`../schedule.rs`) decides what each pass does, and each pass kind
-//! records itself. The renderer owns the preset it renders: parameter values
-//! live here and nowhere else. It keeps the preset as authored (effect nodes
-//! and all) and its expansion (`crate::effect`), whose ordinary passes are
-//! what the slots, the plan and the schedule index.
+//! records itself. The renderer is handed a preset whose passes are all
+//! ordinary (the document, `crate::document`, expands the effect nodes and
+//! owns the values as authored); it keeps a copy of that preset, whose
+//! passes the slots, the plan and the schedule index, and is updated by the
+//! document as values change.
 
 mod build;
 mod capture;
@@ -25,7 +26,6 @@ use super::slot::PassSlot;
 use super::work::PassWork;
 use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
-use crate::effect::Expansion;
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
 use crate::graph::Moment;
 use crate::preset::Preset;
@@ -79,11 +79,9 @@ pub struct FrameReport {
 /// A preset built for the GPU. Each pass is rerun only when it, or something
 /// upstream of it, changed since the last frame.
 pub struct Renderer {
-    /// The preset as authored: what `preset()` shows and the editor saves.
-    authored: Preset,
-    /// Its effects expanded for its size: the passes that are built. A
-    /// pass that is no node's holds the same values as in `authored`.
-    built: Expansion,
+    /// The preset it was built from, every pass ordinary, with the values
+    /// the document has set since: what the slots and the plan index.
+    built: Preset,
     /// What the renderer was asked for, kept to rebuild when a node's
     /// passes change shape.
     request: RenderRequest,
@@ -113,11 +111,11 @@ pub struct Renderer {
 
 impl Renderer {
     fn index_of(&self, name: &str) -> Option<usize> {
-        self.built.preset.passes.iter().position(|pass| pass.name == name)
+        self.built.passes.iter().position(|pass| pass.name == name)
     }
 
     fn unknown_pass(&self, name: &str) -> GraphError {
-        let names: Vec<&str> = self.built.preset.passes.iter().map(|pass| pass.name.as_str()).collect();
+        let names: Vec<&str> = self.built.passes.iter().map(|pass| pass.name.as_str()).collect();
         GraphError::UnknownPass(name.to_string(), names.join(", "))
     }
 
@@ -126,15 +124,9 @@ impl Renderer {
         &self.plan
     }
 
-    /// The preset as authored, with the parameter values and scene set
-    /// since: the one copy of them.
-    pub fn preset(&self) -> &Preset {
-        &self.authored
-    }
-
-    /// The preset with its effect nodes expanded for its size: every pass
-    /// that is built, each node's generated ones where the node stands.
-    pub fn expansion(&self) -> &Expansion {
+    /// The preset it renders, every pass ordinary (an effect node's
+    /// generated passes where the node stood), with the values set since.
+    pub fn built(&self) -> &Preset {
         &self.built
     }
 
@@ -179,7 +171,7 @@ impl Renderer {
     pub fn params(&self, name: &str) -> Option<(&ParamLayout, &BTreeMap<String, ParamValue>)> {
         let index = self.index_of(name)?;
         let uniforms = self.slots[index].work.as_ref()?.uniforms()?;
-        Some((&uniforms.layout, &self.built.preset.passes[index].params))
+        Some((&uniforms.layout, &self.built.passes[index].params))
     }
 
     /// How many specialisations of pass `name`'s pipelines are compiled (0 for
@@ -195,7 +187,7 @@ impl Renderer {
     /// each with its passes.
     pub fn shader_files(&self) -> BTreeMap<PathBuf, BTreeSet<String>> {
         let mut files: BTreeMap<PathBuf, BTreeSet<String>> = BTreeMap::new();
-        for (slot, pass) in self.slots.iter().zip(&self.built.preset.passes) {
+        for (slot, pass) in self.slots.iter().zip(&self.built.passes) {
             for file in &slot.files {
                 files.entry(file.clone()).or_default().insert(pass.name.clone());
             }

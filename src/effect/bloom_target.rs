@@ -5,7 +5,7 @@
 //! kernel cut at 6σ; and a node's error against it on one picture (the
 //! benchmark's, or the editor's on request).
 
-use crate::effect::{BloomSettings, DEFAULT_SIGMA};
+use super::{BloomSettings, DEFAULT_SIGMA};
 use crate::gpu::TextureData;
 use crate::reference::{ErrorStats, Image64, bright_pass, compare, gaussian_blur_2d};
 
