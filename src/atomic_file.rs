@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// Runs `write` on a temporary file beside `path`, then renames it over
 /// `path`. If `write` fails, the temporary file is removed and `path` is untouched.
-pub fn write_atomically(
+pub(crate) fn write_atomically(
     path: &Path,
     write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>,
 ) -> std::io::Result<()> {

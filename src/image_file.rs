@@ -25,7 +25,7 @@ impl ImageError {
 
 /// The file formats images are read from and written to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ImageKind {
+pub(crate) enum ImageKind {
     Png,
     Exr,
     /// Read only (Shadertoy's stock textures are JPEGs).
@@ -50,18 +50,18 @@ pub fn linear_to_srgb(linear: f32) -> f32 {
 }
 
 /// The sRGB transfer function, encoded → linear.
-pub fn srgb_to_linear(encoded: f32) -> f32 {
+pub(crate) fn srgb_to_linear(encoded: f32) -> f32 {
     if encoded <= 0.040_45 { encoded / 12.92 } else { ((encoded + 0.055) / 1.055).powf(2.4) }
 }
 
 /// A linear value as a display shows it: clamped to 0…1 (NaN as 0, ±∞ at
 /// the ends) and sRGB-encoded.
-pub fn linear_to_srgb_clamped(linear: f32) -> f32 {
+pub(crate) fn linear_to_srgb_clamped(linear: f32) -> f32 {
     linear_to_srgb(if linear.is_nan() { 0.0 } else { linear.clamp(0.0, 1.0) })
 }
 
 /// A value in 0…1 as an 8-bit code (NaN as 0, out-of-range values clamped).
-pub fn to_byte(value: f32) -> u8 {
+pub(crate) fn to_byte(value: f32) -> u8 {
     ((if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) }) * 255.0).round() as u8
 }
 
@@ -121,7 +121,7 @@ pub fn read_image(path: &Path) -> Result<TextureData, ImageError> {
 
 /// Reads a PNG, JPEG or EXR file's values as stored: 8-bit codes over 255
 /// (still sRGB-encoded), an EXR's floats.
-pub fn read_stored(path: &Path) -> Result<(TextureData, ImageKind), ImageError> {
+pub(crate) fn read_stored(path: &Path) -> Result<(TextureData, ImageKind), ImageError> {
     let kind =
         ImageKind::of(path).ok_or_else(|| ImageError::new(path, "only .png, .jpg and .exr images can be read"))?;
     let image = image::ImageReader::open(path)

@@ -39,7 +39,7 @@ fn shared(ui: &egui::Ui, node: &str) -> Shared {
 }
 
 /// The row under a bloom node's parameters: a button that measures, and what was measured.
-pub fn bloom_error_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settings: &BloomSettings) {
+pub(crate) fn bloom_error_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settings: &BloomSettings) {
     let measure = shared(ui, node);
     let current = measure.lock().unwrap_or_else(PoisonError::into_inner).clone();
     ui.horizontal(|ui| {

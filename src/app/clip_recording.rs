@@ -45,7 +45,7 @@ impl ClipRecording {
     }
 
     /// The frames rendered so far.
-    pub fn done_frames(&self) -> u32 {
+    pub(crate) fn done_frames(&self) -> u32 {
         self.done_frames.load(Ordering::Relaxed)
     }
 

@@ -134,7 +134,7 @@ impl CodePanel {
 
     /// Shows `path` at `line` (a log line's or the debugger's "show"); a
     /// file that cannot be read is logged.
-    pub fn show_source(&mut self, workbench: &mut Workbench, path: &Path, line: u32) {
+    pub(crate) fn show_source(&mut self, workbench: &mut Workbench, path: &Path, line: u32) {
         if let Err(error) = self.open(path, Some(line)) {
             workbench.error(format!("{}: cannot open it: {error}", tidy(path).display()), None);
         }

@@ -95,13 +95,13 @@ impl From<&DisplaySettings> for DisplayUniform {
 }
 
 /// The display pass's pipeline, shared by every view.
-pub struct DisplayPipeline {
+pub(crate) struct DisplayPipeline {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
 }
 
 /// The format views are drawn in: 8-bit values that already hold sRGB.
-pub const DISPLAY_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+pub(crate) const DISPLAY_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 impl DisplayPipeline {
     pub fn new(gpu: &GpuContext) -> Result<Self, crate::gpu::GpuError> {

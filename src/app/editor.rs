@@ -188,7 +188,7 @@ impl EditorApp {
 
     /// Records UI frames as `request` asks once the first pictures are on
     /// screen, writes them and closes the window (`--frame-stats`).
-    pub fn with_frame_stats(mut self, request: FrameStatsRequest, outcome: ScreenshotOutcome) -> Self {
+    pub(crate) fn with_frame_stats(mut self, request: FrameStatsRequest, outcome: ScreenshotOutcome) -> Self {
         if request.tab == FrontTab::Inspector {
             self.show_tab(Tab::Inspector);
         }
@@ -380,7 +380,7 @@ impl EditorApp {
     }
 
     /// One more frame while paused: time + 1/60 s, the frame counter + 1.
-    pub fn step_frame(&mut self) {
+    pub(crate) fn step_frame(&mut self) {
         if let Some(renderer) = self.workbench.renderer_mut() {
             let time = renderer.time() + 1.0 / 60.0;
             renderer.advance_frame_by(time, 1.0 / 60.0);

@@ -48,7 +48,7 @@ impl EditorApp {
     }
 
     /// Does `command` now.
-    pub fn execute(&mut self, ctx: &egui::Context, command: EditorCommand) {
+    pub(crate) fn execute(&mut self, ctx: &egui::Context, command: EditorCommand) {
         match command {
             EditorCommand::Ask(purpose) => self.paths.ask(purpose, &mut self.workbench),
             EditorCommand::Chosen { purpose, path } => self.on_path_chosen(ctx, purpose, path),

@@ -48,7 +48,7 @@ pub struct FrameStatsRequest {
 }
 
 /// Frames between camera steps.
-pub const STEP_EVERY: usize = 10;
+pub(crate) const STEP_EVERY: usize = 10;
 
 /// A recording under way.
 pub struct FrameStatsRun {
@@ -86,7 +86,7 @@ impl FrameStatsRun {
 
     /// At the start of a frame: keeps the frame the probe just finished if
     /// it was one to record, and says whether the one starting now is.
-    pub fn frame_started(&mut self, finished: Option<FrameRecord>) {
+    pub(crate) fn frame_started(&mut self, finished: Option<FrameRecord>) {
         if self.open_recorded
             && let Some(record) = finished
         {
@@ -123,7 +123,7 @@ impl FrameStatsRun {
     /// The pointer events of this frame's scripted drag over `viewport` (the
     /// rect the viewport's picture had last frame): pressed on its centre,
     /// then moved back and forth; released once every frame is recorded.
-    pub fn pointer_events(&mut self, viewport: Option<egui::Rect>) -> Vec<egui::Event> {
+    pub(crate) fn pointer_events(&mut self, viewport: Option<egui::Rect>) -> Vec<egui::Event> {
         let (Scenario::CameraDrag, Some(rect)) = (self.request.scenario, viewport) else { return Vec::new() };
         let button = |pos, pressed| egui::Event::PointerButton {
             pos,
@@ -164,7 +164,7 @@ impl FrameStatsRun {
     /// Each change's time to the screen: from the start of the frame that made
     /// it to the end of the first frame whose passes finished after it (the
     /// views draw the new textures in that frame's update).
-    pub fn changes_on_screen_ms(&self) -> Vec<f64> {
+    pub(crate) fn changes_on_screen_ms(&self) -> Vec<f64> {
         let mut latencies = Vec::new();
         for &change in &self.changes {
             let before = change.checked_sub(1).map_or(0, |previous| self.frames[previous].generation);
@@ -179,7 +179,11 @@ impl FrameStatsRun {
     /// The recording's work at the end of each frame: it starts once the
     /// first pictures are on screen; when every frame is in, the file is
     /// written. Returns how the run ended, once it has (the window closes then).
-    pub fn end_of_frame(&mut self, workbench: &Workbench, ctx: &egui::Context) -> Option<Result<(), EditorError>> {
+    pub(crate) fn end_of_frame(
+        &mut self,
+        workbench: &Workbench,
+        ctx: &egui::Context,
+    ) -> Option<Result<(), EditorError>> {
         if self.written {
             return None;
         }

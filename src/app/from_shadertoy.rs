@@ -78,7 +78,7 @@ impl FromShadertoy {
 
     /// Imports `file` (a `.glsl` or the site's JSON) into a new folder
     /// named after it in `parent` and opens it, closing the window; whether it did.
-    pub fn import_into(
+    pub(crate) fn import_into(
         &mut self,
         file: &Path,
         parent: &Path,

@@ -17,7 +17,7 @@ impl From<crate::graph::GraphError> for Refusal {
 }
 
 /// Enables or disables pass `name`.
-pub fn set_enabled(preset: &mut Preset, name: &str, enabled: bool) -> Result<(), Refusal> {
+pub(crate) fn set_enabled(preset: &mut Preset, name: &str, enabled: bool) -> Result<(), Refusal> {
     preset.pass_mut(name).ok_or_else(|| Refusal("no such pass".into()))?.enabled = enabled;
     Ok(())
 }
@@ -64,7 +64,7 @@ pub fn remove(preset: &mut Preset, name: &str) -> Result<(), Refusal> {
 
 /// Moves pass `name` one place up or down in the list; a pass stays after
 /// the passes it reads.
-pub fn move_pass(preset: &mut Preset, name: &str, up: bool) -> Result<(), Refusal> {
+pub(crate) fn move_pass(preset: &mut Preset, name: &str, up: bool) -> Result<(), Refusal> {
     let index =
         preset.passes.iter().position(|pass| pass.name == name).ok_or_else(|| Refusal("no such pass".into()))?;
     let other = if up { index.checked_sub(1) } else { Some(index + 1).filter(|&i| i < preset.passes.len()) };
@@ -78,7 +78,7 @@ pub fn move_pass(preset: &mut Preset, name: &str, up: bool) -> Result<(), Refusa
 }
 
 /// A name for a new pass running `shader`: its file stem and the first free number.
-pub fn free_name(preset: &Preset, shader: &str) -> String {
+pub(crate) fn free_name(preset: &Preset, shader: &str) -> String {
     let stem = std::path::Path::new(shader)
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -87,7 +87,7 @@ pub fn free_name(preset: &Preset, shader: &str) -> String {
 }
 
 /// Adds filter pass `name` running `shader` over `input`, right after it.
-pub fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) -> Result<(), Refusal> {
+pub(crate) fn add_filter(preset: &mut Preset, name: &str, shader: &str, input: &str) -> Result<(), Refusal> {
     let at = preset.passes.iter().position(|pass| pass.name == input).map_or(preset.passes.len(), |i| i + 1);
     preset.passes.insert(
         at,

@@ -199,7 +199,7 @@ fn line_runs(line: &str, language: Language) -> Vec<(usize, usize, Kind)> {
 
 /// Where an error is: 1-based line and column, and how many characters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ErrorMark {
+pub(crate) struct ErrorMark {
     pub line: u32,
     pub column: u32,
     pub length: u32,

@@ -12,7 +12,7 @@ const BINS: usize = 128;
 
 /// The counts of one texture's channels.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Histogram {
+pub(crate) struct Histogram {
     /// The smallest and largest finite RGB value, after exposure.
     pub min: f32,
     pub max: f32,
@@ -51,7 +51,12 @@ impl Histogram {
 
 /// Draws `histogram` with the black and white handles of `settings`, which
 /// a drag moves. Returns true when they moved.
-pub fn histogram_ui(ui: &mut egui::Ui, histogram: &Histogram, settings: &mut DisplaySettings, log: bool) -> bool {
+pub(crate) fn histogram_ui(
+    ui: &mut egui::Ui,
+    histogram: &Histogram,
+    settings: &mut DisplaySettings,
+    log: bool,
+) -> bool {
     let (rect, response) = ui.allocate_exact_size(egui::vec2(260.0, 90.0), egui::Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "histogram"));
     let painter = ui.painter_at(rect);

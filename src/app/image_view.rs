@@ -20,7 +20,7 @@ impl Default for ZoomPan {
 
 impl ZoomPan {
     /// The visible rectangle of the texture in texture coordinates.
-    pub fn uv_rect(&self) -> egui::Rect {
+    pub(crate) fn uv_rect(&self) -> egui::Rect {
         let half = 0.5 / self.zoom.max(1.0);
         egui::Rect::from_min_max(
             egui::pos2(self.centre[0] - half, self.centre[1] - half),
@@ -30,7 +30,7 @@ impl ZoomPan {
 }
 
 /// What happened in an image view this frame.
-pub struct ImageResponse {
+pub(crate) struct ImageResponse {
     pub response: egui::Response,
     /// The texel under the pointer, if it hovers the image.
     pub hovered_texel: Option<(u32, u32)>,
@@ -45,7 +45,7 @@ pub fn fit(available: egui::Vec2, size: (u32, u32)) -> egui::Vec2 {
 
 /// Shows `shown` at `display_size`, with `zoom_pan` (changed by the wheel
 /// and by dragging when `navigable`). `label` names it for screen readers.
-pub fn image_view(
+pub(crate) fn image_view(
     ui: &mut egui::Ui,
     shown: Shown,
     display_size: egui::Vec2,

@@ -104,7 +104,7 @@ pub struct Inspector {
 impl Inspector {
     /// The inspector without what lives on the device (the pinned snapshot),
     /// for a new device: a split against the snapshot compares with its pass.
-    pub fn without_gpu_objects(mut self) -> Self {
+    pub(crate) fn without_gpu_objects(mut self) -> Self {
         if let Some((pass, _)) = self.snapshot.take()
             && let Some(split) = &mut self.split
             && split.b == Compare::Snapshot
@@ -115,7 +115,7 @@ impl Inspector {
     }
 
     /// Turns the A/B split on (the first shown pass against the last) or off.
-    pub fn toggle_split(&mut self) {
+    pub(crate) fn toggle_split(&mut self) {
         self.split = match self.split {
             Some(_) => None,
             None => Some(Split {

@@ -45,7 +45,7 @@ impl Tab {
 
 /// Passes and parameters on the left, viewport, inspector, code and debug in
 /// the middle, log and timings below.
-pub fn default_layout() -> DockState<Tab> {
+pub(crate) fn default_layout() -> DockState<Tab> {
     let mut state = DockState::new(vec![Tab::Viewport, Tab::Inspector, Tab::Code, Tab::Debug]);
     let surface = state.main_surface_mut();
     let [centre, left] = surface.split_left(NodeIndex::root(), 0.3, vec![Tab::Passes]);
@@ -55,7 +55,7 @@ pub fn default_layout() -> DockState<Tab> {
 }
 
 /// A layout saved before a panel existed gets it beside the viewport.
-pub fn with_every_tab(mut state: DockState<Tab>) -> DockState<Tab> {
+pub(crate) fn with_every_tab(mut state: DockState<Tab>) -> DockState<Tab> {
     for tab in [Tab::Code, Tab::Debug] {
         if state.find_tab(&tab).is_none() {
             match state.find_tab(&Tab::Viewport) {
@@ -71,7 +71,7 @@ pub fn with_every_tab(mut state: DockState<Tab>) -> DockState<Tab> {
 }
 
 /// Everything a panel may touch while it draws.
-pub struct Panels<'a> {
+pub(crate) struct Panels<'a> {
     pub workbench: &'a mut Workbench,
     pub views: &'a mut Views,
     pub render_state: &'a egui_wgpu::RenderState,

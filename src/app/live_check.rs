@@ -13,21 +13,21 @@ use std::time::{Duration, Instant};
 use crate::shader::{Diagnostic, PassInterface, ShaderSource, check_shader};
 
 /// The longest a validation may take before the panel stops waiting.
-pub const BUDGET: Duration = Duration::from_secs(2);
+pub(crate) const BUDGET: Duration = Duration::from_secs(2);
 
 /// At most this many abandoned validations may still be running before a
 /// new one waits for them: each holds a core.
 const MAX_ABANDONED: usize = 1;
 
 /// A buffer to validate, as the pass using it compiles it.
-pub struct CheckRequest {
+pub(crate) struct CheckRequest {
     pub source: ShaderSource,
     pub interface: PassInterface,
 }
 
 /// What came of a validation.
 #[derive(Debug)]
-pub enum CheckOutcome {
+pub(crate) enum CheckOutcome {
     /// It finished: the buffer's first error, or none.
     Checked(Option<Diagnostic>),
     /// It ran past `BUDGET` and was abandoned.
@@ -41,7 +41,7 @@ struct Running {
 
 /// The validation in flight, the one waiting, and those abandoned.
 #[derive(Default)]
-pub struct LiveCheck {
+pub(crate) struct LiveCheck {
     running: Option<Running>,
     waiting: Option<CheckRequest>,
     abandoned: Vec<Receiver<Option<Diagnostic>>>,
@@ -55,7 +55,7 @@ impl LiveCheck {
     }
 
     /// Whether a validation is running or waiting.
-    pub fn is_busy(&self) -> bool {
+    pub(crate) fn is_busy(&self) -> bool {
         self.running.is_some() || self.waiting.is_some()
     }
 

@@ -5,7 +5,7 @@ use super::command::EditorCommand;
 use super::workbench::{Level, Workbench};
 
 /// Opens `path` at `line` in `$VISUAL`, `$EDITOR`, or the system's opener.
-pub fn open_in_editor(path: &std::path::Path, line: u32) -> std::io::Result<()> {
+pub(crate) fn open_in_editor(path: &std::path::Path, line: u32) -> std::io::Result<()> {
     let editor = std::env::var("VISUAL").or_else(|_| std::env::var("EDITOR")).ok().filter(|e| !e.trim().is_empty());
     let mut command = match editor {
         Some(editor) => {

@@ -13,7 +13,7 @@ use crate::shader::ParamValue;
 const MAX_SIGMA_PIXELS: f64 = 128.0;
 
 /// The parameters of bloom node `node`, whose values are `settings`.
-pub fn bloom_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settings: &BloomSettings) {
+pub(crate) fn bloom_ui(ui: &mut egui::Ui, workbench: &mut Workbench, node: &str, settings: &BloomSettings) {
     let height = f64::from(workbench.preset().size.1);
     let mut changes: Vec<(&str, ParamValue)> = Vec::new();
     egui::Grid::new("bloom node").num_columns(2).show(ui, |ui| {

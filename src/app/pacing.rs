@@ -35,7 +35,7 @@ impl Default for FramePacing {
 
 impl FramePacing {
     /// The budget for this UI frame's recording, which starts now.
-    pub fn budget_ms(&mut self) -> Option<f64> {
+    pub(crate) fn budget_ms(&mut self) -> Option<f64> {
         let floor = self.floor_ms?;
         if let Some(end) = self.last_end.take() {
             let gap = (end.elapsed().as_secs_f64() * 1e3).min(LONGEST_UI_PART_MS);

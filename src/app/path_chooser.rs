@@ -115,7 +115,7 @@ pub struct PathChooser {
 
 impl PathChooser {
     /// The desktop's dialog where one can open here, else the path field.
-    pub fn for_this_desktop() -> Self {
+    pub(crate) fn for_this_desktop() -> Self {
         Self::new(native_dialog_available())
     }
 
@@ -126,7 +126,7 @@ impl PathChooser {
 
     /// Asks for a path for `purpose`: the desktop's dialog, now, or the
     /// field, from the next frame on (a question already open is replaced).
-    pub fn ask(&mut self, purpose: PathPurpose, workbench: &mut Workbench) {
+    pub(crate) fn ask(&mut self, purpose: PathPurpose, workbench: &mut Workbench) {
         if self.native {
             if let Some(path) = native_dialog(&purpose) {
                 self.chosen.push((purpose, path));
@@ -152,7 +152,7 @@ impl PathChooser {
     }
 
     /// The paths chosen since the last call, with what each is for.
-    pub fn take_chosen(&mut self) -> Vec<(PathPurpose, PathBuf)> {
+    pub(crate) fn take_chosen(&mut self) -> Vec<(PathPurpose, PathBuf)> {
         std::mem::take(&mut self.chosen)
     }
 

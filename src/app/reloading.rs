@@ -12,7 +12,7 @@ use crate::reload::{ReloadEvent, Reloader};
 impl Workbench {
     /// Rebuilds every pass from its shader as it is on disk now (F5), as a
     /// save of each would; the passes that fail keep their last good pipeline.
-    pub fn reload_all(&mut self) {
+    pub(crate) fn reload_all(&mut self) {
         let (Some(reloader), Some(renderer)) = (&mut self.reloader, self.renderer.as_deref_mut()) else { return };
         match reloader.reload_all(&self.gpu, (&mut self.document, renderer)) {
             Ok(events) => {
@@ -36,7 +36,7 @@ impl Workbench {
 
     /// When a save's failure, held in case the file was read half-written,
     /// is to be tried again: the UI repaints then, even if nothing else moves.
-    pub fn reload_retry_due(&self) -> Option<Instant> {
+    pub(crate) fn reload_retry_due(&self) -> Option<Instant> {
         self.reloader.as_ref().and_then(Reloader::retry_due)
     }
 

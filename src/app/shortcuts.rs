@@ -72,7 +72,7 @@ pub fn pressed(ctx: &egui::Context, help_open: bool) -> Vec<EditorCommand> {
 }
 
 /// The help overlay: every shortcut and what it does.
-pub fn help_overlay(ctx: &egui::Context, open: &mut bool) {
+pub(crate) fn help_overlay(ctx: &egui::Context, open: &mut bool) {
     egui::Window::new("Keyboard shortcuts").open(open).collapsible(false).resizable(false).show(ctx, |ui| {
         egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
             for entry in &SHORTCUTS {

@@ -12,18 +12,18 @@ use super::path_chooser::PathPurpose;
 use super::workbench::{Pending, Workbench};
 
 /// Recent presets, newest first, as eframe's storage keeps them.
-pub const RECENT_KEY: &str = "shaderlab recent presets";
+pub(crate) const RECENT_KEY: &str = "shaderlab recent presets";
 const RECENT_COUNT: usize = 8;
 
 /// Puts `path` first in `recent`.
-pub fn remember(recent: &mut Vec<PathBuf>, path: PathBuf) {
+pub(crate) fn remember(recent: &mut Vec<PathBuf>, path: PathBuf) {
     recent.retain(|p| *p != path);
     recent.insert(0, path);
     recent.truncate(RECENT_COUNT);
 }
 
 /// Opens `path`, asking first when there are unsaved changes.
-pub fn request_open(workbench: &mut Workbench, path: PathBuf) {
+pub(crate) fn request_open(workbench: &mut Workbench, path: PathBuf) {
     if workbench.is_modified() {
         workbench.pending = Some(Pending::Open(path));
     } else {
@@ -32,14 +32,14 @@ pub fn request_open(workbench: &mut Workbench, path: PathBuf) {
 }
 
 /// Exports the preset to folder `dir`; an error goes to the log.
-pub fn export_to(workbench: &mut Workbench, dir: &Path) {
+pub(crate) fn export_to(workbench: &mut Workbench, dir: &Path) {
     if let Err(error) = workbench.export(dir) {
         workbench.error(error.to_string(), None);
     }
 }
 
 /// Saves the preset to `path`; whether it did (an error goes to the log).
-pub fn save_to(workbench: &mut Workbench, path: &Path) -> bool {
+pub(crate) fn save_to(workbench: &mut Workbench, path: &Path) -> bool {
     match workbench.save(path) {
         Ok(()) => true,
         Err(error) => {
@@ -140,7 +140,7 @@ pub fn toolbar(ui: &mut egui::Ui, workbench: &mut Workbench, recent: &[PathBuf],
     sent.into_iter().for_each(|command| workbench.commands.send(command));
 }
 
-pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
+pub(crate) fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
     ui.horizontal(|ui| {
         if let Some((done, total)) = workbench.renderer().and_then(|renderer| renderer.frame_progress()) {
             ui.spinner();
@@ -174,7 +174,7 @@ pub fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
 /// The question asked before unsaved changes are lost. Its answer is done
 /// here or sent: the window's closing, and, where the preset has no file
 /// yet, where to save it (what waited on the answer done once it is saved).
-pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) {
+pub(crate) fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) {
     let Some(pending) = workbench.pending.clone() else { return };
     egui::Modal::new(egui::Id::unique("unsaved changes")).show(ctx, |ui| {
         ui.heading("Unsaved changes");
@@ -208,7 +208,7 @@ pub fn unsaved_dialog(ctx: &egui::Context, workbench: &mut Workbench) {
 }
 
 /// Does what waited on the unsaved changes' question; whether the window is to close.
-pub fn proceed_with(workbench: &mut Workbench, pending: &Pending) -> bool {
+pub(crate) fn proceed_with(workbench: &mut Workbench, pending: &Pending) -> bool {
     match pending {
         Pending::Open(path) => {
             workbench.load(path);
@@ -219,7 +219,7 @@ pub fn proceed_with(workbench: &mut Workbench, pending: &Pending) -> bool {
 }
 
 /// Writes pass `pass`'s texture to `path` as PNG or EXR.
-pub fn write_pass(workbench: &mut Workbench, pass: &str, path: &Path) {
+pub(crate) fn write_pass(workbench: &mut Workbench, pass: &str, path: &Path) {
     let Some(data) = workbench.texture_data(pass).cloned() else {
         return workbench.error(format!("{pass} has no texture"), None);
     };

@@ -53,14 +53,14 @@ impl Views {
     }
 
     /// Counts `pass` as shown without drawing it (a table of its values).
-    pub fn mark_shown(&mut self, pass: &str) {
+    pub(crate) fn mark_shown(&mut self, pass: &str) {
         self.shown.insert(pass.to_string());
     }
 
     /// Frees the views of places not drawn since the last call (a pass
     /// removed, a cell no longer in the grid, a tab behind another), so that
     /// what the editor holds on the GPU follows what it shows.
-    pub fn release_undrawn(&mut self, render_state: &egui_wgpu::RenderState) {
+    pub(crate) fn release_undrawn(&mut self, render_state: &egui_wgpu::RenderState) {
         let drawn = std::mem::take(&mut self.drawn_slots);
         let undrawn: Vec<String> = self.views.keys().filter(|slot| !drawn.contains(*slot)).cloned().collect();
         if undrawn.is_empty() {
@@ -75,7 +75,7 @@ impl Views {
     }
 
     /// The passes shown since the last call: what the panels need rendered.
-    pub fn take_shown(&mut self) -> BTreeSet<String> {
+    pub(crate) fn take_shown(&mut self) -> BTreeSet<String> {
         std::mem::take(&mut self.shown)
     }
 
@@ -105,7 +105,7 @@ impl Views {
 
     /// As `show`, for a texture that is not a pass's (a pinned snapshot);
     /// `key` tells its contents apart.
-    pub fn show_texture(
+    pub(crate) fn show_texture(
         &mut self,
         slot: &str,
         key: &str,
@@ -159,7 +159,7 @@ impl Views {
 }
 
 /// A copy of `texture` that later frames do not change.
-pub fn copy_texture(workbench: &Workbench, texture: &wgpu::Texture) -> wgpu::Texture {
+pub(crate) fn copy_texture(workbench: &Workbench, texture: &wgpu::Texture) -> wgpu::Texture {
     let device = &workbench.gpu.device;
     let copy = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("pinned snapshot"),

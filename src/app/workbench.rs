@@ -28,7 +28,7 @@ const TIMING_HISTORY: usize = 240;
 const FILTER_TEMPLATE: &str = include_str!("../../shaders/filter_template.wgsl");
 
 /// Asks the editor for a frame from another thread (a saved shader).
-pub type Wake = Arc<dyn Fn() + Send + Sync>;
+pub(crate) type Wake = Arc<dyn Fn() + Send + Sync>;
 
 /// How serious a log line is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -206,7 +206,7 @@ impl Workbench {
 
     /// The renderer, to change what is not the document's (the time, the
     /// demand, the pointer).
-    pub fn renderer_mut(&mut self) -> Option<&mut Renderer> {
+    pub(crate) fn renderer_mut(&mut self) -> Option<&mut Renderer> {
         self.renderer.as_deref_mut()
     }
 
@@ -288,13 +288,13 @@ impl Workbench {
     }
 
     /// Enables or disables a pass.
-    pub fn set_enabled(&mut self, pass: &str, enabled: bool) {
+    pub(crate) fn set_enabled(&mut self, pass: &str, enabled: bool) {
         let what = format!("{} {pass}", if enabled { "enabling" } else { "disabling" });
         self.edit_or_log(&what, |preset| graph_edits::set_enabled(preset, pass, enabled));
     }
 
     /// Renames a pass and every reference to it.
-    pub fn rename_pass(&mut self, old: &str, new: &str) {
+    pub(crate) fn rename_pass(&mut self, old: &str, new: &str) {
         let new = new.trim();
         self.edit_or_log(&format!("renaming {old} to {new}"), |preset| graph_edits::rename(preset, old, new));
         if self.selected.as_deref() == Some(old) && self.preset().pass(new).is_some() {
@@ -303,17 +303,17 @@ impl Workbench {
     }
 
     /// Removes a pass; refused while another pass reads it.
-    pub fn remove_pass(&mut self, name: &str) {
+    pub(crate) fn remove_pass(&mut self, name: &str) {
         self.edit_or_log(&format!("removing {name}"), |preset| graph_edits::remove(preset, name));
     }
 
     /// Moves a pass one place up or down in the list; the graph's order follows its inputs.
-    pub fn move_pass(&mut self, name: &str, up: bool) {
+    pub(crate) fn move_pass(&mut self, name: &str, up: bool) {
         self.edit_or_log(&format!("moving {name}"), |preset| graph_edits::move_pass(preset, name, up));
     }
 
     /// Adds a filter pass running `shader` over `input`.
-    pub fn add_filter_pass(&mut self, shader: &str, input: &str) {
+    pub(crate) fn add_filter_pass(&mut self, shader: &str, input: &str) {
         let name = graph_edits::free_name(self.preset(), shader);
         self.edit_or_log(&format!("adding {name}"), |preset| graph_edits::add_filter(preset, &name, shader, input));
         if self.preset().pass(&name).is_some() {
@@ -323,7 +323,7 @@ impl Workbench {
 
     /// Writes a new filter shader from the template into the preset's
     /// `shaders/` folder and adds a pass running it over `input`.
-    pub fn add_pass_from_template(&mut self, input: &str) {
+    pub(crate) fn add_pass_from_template(&mut self, input: &str) {
         let folder = self.base_dir.join("shaders");
         let Some(file) = (1..).map(|n| folder.join(format!("filter{n}.wgsl"))).find(|path| !path.exists()) else {
             return;
@@ -459,12 +459,12 @@ impl Workbench {
     }
 
     /// Whether `name` is a pass of the preset or one its effect nodes generate.
-    pub fn knows_pass(&self, name: &str) -> bool {
+    pub(crate) fn knows_pass(&self, name: &str) -> bool {
         self.document.pass(name).is_some()
     }
 
     /// The names of the passes that have a texture now, in preset order.
-    pub fn shown_passes(&self) -> Vec<String> {
+    pub(crate) fn shown_passes(&self) -> Vec<String> {
         let Some(renderer) = self.renderer() else { return Vec::new() };
         self.document
             .expansion()

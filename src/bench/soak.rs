@@ -84,7 +84,7 @@ pub const RESIDENT_SLACK_BYTES: u64 = 16 << 20;
 
 impl SoakReport {
     /// What grew, one line each; empty when nothing did.
-    pub fn growth(&self) -> Vec<String> {
+    pub(crate) fn growth(&self) -> Vec<String> {
         let mut grew: Vec<String> = self
             .start
             .objects()

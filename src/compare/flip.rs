@@ -31,7 +31,7 @@ impl FlipMap {
     }
 
     /// Writes the heat map to `path` as a PNG, atomically.
-    pub fn write_heatmap(&self, path: &Path) -> Result<(), ImageError> {
+    pub(crate) fn write_heatmap(&self, path: &Path) -> Result<(), ImageError> {
         let failed = |reason: String| ImageError { path: path.to_path_buf(), reason };
         let image = image::RgbImage::from_raw(self.width, self.height, self.heatmap())
             .ok_or_else(|| failed("the error map has the wrong size".to_string()))?;

@@ -17,7 +17,7 @@ use crate::image_file::{ImageError, ImageKind, linear_to_srgb_clamped, read_stor
 
 /// Why two images could not be compared.
 #[derive(Debug, thiserror::Error)]
-pub enum CompareError {
+pub(crate) enum CompareError {
     #[error(transparent)]
     Image(#[from] ImageError),
     #[error("{} is {}×{} and {} is {}×{}: only images of one size can be compared", a.display(), a_size.0, a_size.1, b.display(), b_size.0, b_size.1)]
@@ -26,7 +26,7 @@ pub enum CompareError {
 
 /// What a comparison of A (the reference) and B found.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct Comparison {
+pub(crate) struct Comparison {
     pub width: u32,
     pub height: u32,
     /// What the figures were computed on: `"float"` (two EXR files) or
@@ -52,7 +52,7 @@ pub fn displayed(linear: &TextureData) -> TextureData {
 /// are compared on their float values; otherwise both are compared as
 /// displayed (an EXR clamped and sRGB-encoded, a PNG as stored). FLIP is
 /// always on the displayed images. Returns FLIP's error map too.
-pub fn compare_files(a: &Path, b: &Path) -> Result<(Comparison, FlipMap), CompareError> {
+pub(crate) fn compare_files(a: &Path, b: &Path) -> Result<(Comparison, FlipMap), CompareError> {
     let ((a_data, a_kind), (b_data, b_kind)) = (read_stored(a)?, read_stored(b)?);
     let (a_size, b_size) = ((a_data.width, a_data.height), (b_data.width, b_data.height));
     if a_size != b_size {

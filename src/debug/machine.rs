@@ -11,7 +11,10 @@ use crate::shader::ComposedShader;
 
 /// The decimal each float literal of `module` was written as, by its span
 /// in `text`: what exact arithmetic takes for `0.1`, which the GPU rounds.
-pub fn written_literals(module: &naga::Module, text: &str) -> std::collections::HashMap<Option<(usize, usize)>, f64> {
+pub(crate) fn written_literals(
+    module: &naga::Module,
+    text: &str,
+) -> std::collections::HashMap<Option<(usize, usize)>, f64> {
     let functions = module.functions.iter().map(|(_, f)| f).chain(module.entry_points.iter().map(|e| &e.function));
     let mut written = std::collections::HashMap::new();
     for function in functions {
@@ -69,7 +72,7 @@ pub(super) struct CallFrame<'m> {
 }
 
 /// The interpreter over one module.
-pub struct Machine<'m> {
+pub(crate) struct Machine<'m> {
     pub(super) module: &'m naga::Module,
     pub(super) source: &'m ComposedShader,
     /// By global handle index: uniforms decoded, textures and samplers bound.
@@ -128,7 +131,7 @@ impl<'m> Machine<'m> {
     }
 
     /// The same, one invocation of `workgroup`, sharing its memory and barriers.
-    pub fn in_workgroup(self, workgroup: &'m Workgroup) -> Self {
+    pub(crate) fn in_workgroup(self, workgroup: &'m Workgroup) -> Self {
         Self { workgroup: Some(workgroup), ..self }
     }
 

@@ -25,7 +25,7 @@ fn scalar(bytes: &[u8], at: usize, scalar: naga::Scalar) -> Option<Scalar> {
 
 /// The value of type `ty` at byte `at` of `bytes`; `None` for a type a
 /// uniform cannot hold here (f16, runtime-sized arrays).
-pub fn decode(module: &naga::Module, ty: naga::Handle<naga::Type>, bytes: &[u8], at: usize) -> Option<Value> {
+pub(crate) fn decode(module: &naga::Module, ty: naga::Handle<naga::Type>, bytes: &[u8], at: usize) -> Option<Value> {
     Some(match &module.types[ty].inner {
         TypeInner::Scalar(kind) => Value::scalar(scalar(bytes, at, *kind)?),
         TypeInner::Vector { size, scalar: kind } => {

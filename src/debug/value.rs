@@ -58,7 +58,7 @@ impl Default for Scalar {
 
 impl Scalar {
     /// The component as a float of both evaluations (a conversion, as `f32(x)` does).
-    pub fn to_num(self) -> Num {
+    pub(crate) fn to_num(self) -> Num {
         match self {
             Scalar::Float(num) => num,
             Scalar::Sint(value) => Num { exact: f64::from(value), gpu: value as f32 },
@@ -95,7 +95,7 @@ impl<T: Copy + Default, const N: usize> Lanes<T, N> {
     }
 
     /// `value` in each of `len` lanes (`vec3(x)`).
-    pub fn splat(value: T, len: usize) -> Self {
+    pub(crate) fn splat(value: T, len: usize) -> Self {
         Self { len: len.min(N) as u8, items: [value; N] }
     }
 
@@ -170,7 +170,7 @@ pub struct Place {
 }
 
 /// The most member and element accesses one pointer goes through (`a.b[i].c[j].x` is five).
-pub const MAX_ACCESS_DEPTH: usize = 8;
+pub(crate) const MAX_ACCESS_DEPTH: usize = 8;
 
 /// The variable a pointer starts at.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -204,7 +204,7 @@ pub enum Value {
 }
 
 impl Value {
-    pub fn scalar(scalar: Scalar) -> Self {
+    pub(crate) fn scalar(scalar: Scalar) -> Self {
         Value::Vector(Lanes::new(&[scalar]))
     }
 
@@ -271,7 +271,7 @@ impl Value {
     }
 
     /// The first float in it that is not finite in either evaluation.
-    pub fn first_non_finite(&self) -> Option<Num> {
+    pub(crate) fn first_non_finite(&self) -> Option<Num> {
         match self {
             Value::Vector(components) => components.iter().find_map(|c| match c {
                 Scalar::Float(num) if !(num.exact.is_finite() && num.gpu.is_finite()) => Some(*num),

@@ -10,7 +10,7 @@ use super::value::Value;
 use super::{DebugError, Fault, PassProgram, TraceEntry, entry_arguments, entry_point};
 
 /// What one invocation of a workgroup did.
-pub struct Invocation {
+pub(crate) struct Invocation {
     /// Its global invocation id (x, y).
     pub global: (u32, u32),
     pub trace: Vec<TraceEntry>,
@@ -91,7 +91,7 @@ impl PassProgram<'_> {
 }
 
 /// The workgroup's shared state.
-pub struct Workgroup {
+pub(crate) struct Workgroup {
     /// By global handle index: the value of each `var<workgroup>` variable.
     memory: Mutex<Vec<Option<Value>>>,
     rendezvous: Mutex<Rendezvous>,
@@ -111,7 +111,7 @@ struct Rendezvous {
 
 /// Why an invocation could not pass a barrier.
 #[derive(Debug)]
-pub struct BrokenWorkgroup;
+pub(crate) struct BrokenWorkgroup;
 
 impl Workgroup {
     /// A workgroup of `invocations`, its memory `memory` (zeroed, as WGSL has it).
@@ -124,7 +124,7 @@ impl Workgroup {
     }
 
     /// Runs `change` on the shared memory.
-    pub fn with_memory<T>(&self, change: impl FnOnce(&mut Vec<Option<Value>>) -> T) -> T {
+    pub(crate) fn with_memory<T>(&self, change: impl FnOnce(&mut Vec<Option<Value>>) -> T) -> T {
         change(&mut self.memory.lock().unwrap_or_else(PoisonError::into_inner))
     }
 

@@ -33,7 +33,7 @@ impl Document {
     /// defaults). On an effect node the node's passes follow: where only
     /// their values change they are set; where their shape changes the
     /// renderer rebuilds them, keeping everything upstream as it is.
-    pub fn set_params(
+    pub(crate) fn set_params(
         &mut self,
         renderer: &mut Renderer,
         gpu: &GpuContext,

@@ -44,11 +44,6 @@ impl Document {
         &self.authored
     }
 
-    /// Gives the authored preset back.
-    pub fn into_authored(self) -> Preset {
-        self.authored
-    }
-
     /// The preset with its effect nodes expanded: every pass a renderer
     /// builds, each node's generated passes where the node stands.
     pub fn expansion(&self) -> &Expansion {
@@ -64,7 +59,7 @@ impl Document {
     }
 
     /// The node that generated pass `name`, where one did.
-    pub fn node_of(&self, name: &str) -> Option<&str> {
+    pub(crate) fn node_of(&self, name: &str) -> Option<&str> {
         self.expansion.generated.get(name).map(String::as_str)
     }
 

@@ -70,7 +70,7 @@ impl BloomMethod {
     }
 
     /// What it does, in a line.
-    pub fn description(self) -> &'static str {
+    pub(crate) fn description(self) -> &'static str {
         match self {
             BloomMethod::Seed => "the seed's 13-tap box cascade at full resolution (a box, not a Gaussian)",
             BloomMethod::Gaussian => "separable Gaussian, one tap per texel to 4σ",
@@ -123,7 +123,7 @@ impl BloomMethod {
 
     /// Whether its levels are Gaussians of their own (passes `blur1`…`blur3`)
     /// rather than folded into one pyramid chain.
-    pub fn has_separate_levels(self) -> bool {
+    pub(crate) fn has_separate_levels(self) -> bool {
         !matches!(self, BloomMethod::Pyramid | BloomMethod::Dual)
     }
 }
@@ -160,7 +160,7 @@ const MAX_SIGMA: f64 = 1.0;
 
 impl BloomSettings {
     /// The parameter names a bloom node takes.
-    pub const PARAMS: [&'static str; 5] = ["method", "sigma", "weights", "threshold", "intensity"];
+    pub(crate) const PARAMS: [&'static str; 5] = ["method", "sigma", "weights", "threshold", "intensity"];
 
     /// The settings `params` give, or why they give none.
     pub fn from_params(params: &BTreeMap<String, ParamValue>) -> Result<Self, String> {
@@ -193,8 +193,9 @@ impl BloomSettings {
         Ok(settings)
     }
 
-    /// The parameters as a preset stores them.
-    pub fn to_params(&self) -> BTreeMap<String, ParamValue> {
+    /// The parameters as a preset stores them (the round trip's test).
+    #[cfg(test)]
+    fn to_params(&self) -> BTreeMap<String, ParamValue> {
         BTreeMap::from([
             ("method".to_string(), ParamValue::Name(self.method.name().to_string())),
             ("sigma".to_string(), ParamValue::Vector(self.sigma.to_vec())),
@@ -205,7 +206,7 @@ impl BloomSettings {
     }
 
     /// The three σ in pixels of an output `height` pixels tall.
-    pub fn sigma_pixels(&self, height: u32) -> [f64; 3] {
+    pub(crate) fn sigma_pixels(&self, height: u32) -> [f64; 3] {
         self.sigma.map(|fraction| fraction * f64::from(height))
     }
 }

@@ -68,7 +68,7 @@ fn flag(on: bool) -> ParamValue {
 /// variances add. Independent of the size: the seed's offsets are in
 /// texture coordinates, so its look is the same at every size (horizontally
 /// its pixels are width/height wider, as the seed's are).
-pub fn seed_sample_distances(sigma: [f64; 3]) -> [f64; 3] {
+pub(crate) fn seed_sample_distances(sigma: [f64; 3]) -> [f64; 3] {
     let mut before = 0.0;
     sigma.map(|fraction| {
         let added = (fraction * fraction - before * before).max(0.0).sqrt();
@@ -80,7 +80,7 @@ pub fn seed_sample_distances(sigma: [f64; 3]) -> [f64; 3] {
 /// How many times smaller than the full size gaussian-mip blurs a level of
 /// `sigma` pixels: the largest power of two at which σ still spans
 /// `MIP_TEXELS_PER_SIGMA` texels, keeping the level at least four texels a side.
-pub fn mip_factor(sigma: f64, size: (u32, u32)) -> u32 {
+pub(crate) fn mip_factor(sigma: f64, size: (u32, u32)) -> u32 {
     let mut factor = 1u32;
     loop {
         let next = factor * 2;

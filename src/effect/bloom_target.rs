@@ -1,7 +1,7 @@
 //! The exact target every variant approximates: the bloom node's look —
 //! three Gaussian levels of the bright pass, by default σ = 4, 12 and 36
 //! pixels at 1080p (scaled with the height), each with its weight, the sum
-//! times the intensity — with clamp-to-edge, computed in f64 with the
+//! times the intensity — the picture mirrored past its edges, computed in f64 with the
 //! kernel cut at 6σ; and a node's error against it on one picture (the
 //! benchmark's, or the editor's on request).
 

@@ -22,7 +22,7 @@ use crate::preset::{PassDesc, PassKind, Preset};
 use crate::shader::ParamValue;
 
 /// The effects a preset may name.
-pub const EFFECTS: [&str; 1] = [BLOOM];
+pub(crate) const EFFECTS: [&str; 1] = [BLOOM];
 
 /// Why an effect node could not be expanded.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -50,7 +50,7 @@ pub struct Expansion {
 
 impl Expansion {
     /// Every generated pass, in order.
-    pub fn passes_of_every_node(&self) -> impl Iterator<Item = &PassDesc> + '_ {
+    pub(crate) fn passes_of_every_node(&self) -> impl Iterator<Item = &PassDesc> + '_ {
         self.preset.passes.iter().filter(|pass| self.generated.contains_key(&pass.name))
     }
 
@@ -66,7 +66,7 @@ pub fn part_name(node: &str, part: &str) -> String {
 }
 
 /// Whether `pass` is an effect node.
-pub fn is_node(pass: &PassDesc) -> bool {
+pub(crate) fn is_node(pass: &PassDesc) -> bool {
     matches!(pass.kind(), Ok(PassKind::Effect(_)))
 }
 

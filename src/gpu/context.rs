@@ -120,7 +120,7 @@ impl GpuContext {
 
     /// Wraps a device made elsewhere (eframe's render state) and installs the
     /// handler that keeps uncaptured errors from panicking.
-    pub fn from_parts(
+    pub(crate) fn from_parts(
         instance: wgpu::Instance,
         adapter: wgpu::Adapter,
         device: wgpu::Device,
@@ -153,7 +153,7 @@ impl GpuContext {
 
     /// Asks wgpu, without waiting, to notice a loss (its callback runs when
     /// the device is polled or work is submitted), then says why it was lost.
-    pub fn poll_lost(&self) -> Option<String> {
+    pub(crate) fn poll_lost(&self) -> Option<String> {
         if self.lost().is_none() {
             // An error here is the loss itself or nothing to poll; either way `lost` tells.
             let _ = self.device.poll(wgpu::PollType::Poll);
@@ -201,7 +201,7 @@ impl GpuContext {
     }
 
     /// Reports (once) the errors that escaped every scope.
-    pub fn take_uncaptured(&self, action: &str) -> Result<(), GpuError> {
+    pub(crate) fn take_uncaptured(&self, action: &str) -> Result<(), GpuError> {
         let mut errors = self.uncaptured.lock().map_err(|_| GpuError::Validation {
             action: action.to_string(),
             message: "the GPU error log was poisoned by a panic".to_string(),

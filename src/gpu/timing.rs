@@ -41,7 +41,7 @@ impl PassTimer {
     }
 
     /// How many passes this timer can time.
-    pub fn capacity(&self) -> u32 {
+    pub(crate) fn capacity(&self) -> u32 {
         self.capacity
     }
 
@@ -55,7 +55,7 @@ impl PassTimer {
     }
 
     /// The same for a compute pass.
-    pub fn compute_writes(&self, slot: u32) -> wgpu::ComputePassTimestampWrites<'_> {
+    pub(crate) fn compute_writes(&self, slot: u32) -> wgpu::ComputePassTimestampWrites<'_> {
         wgpu::ComputePassTimestampWrites {
             query_set: &self.query_set,
             beginning_of_pass_write_index: Some(slot * 2),
@@ -73,7 +73,7 @@ impl PassTimer {
     }
 
     /// Milliseconds of each of the first `used` slots, after the work was submitted.
-    pub fn read_ms(&self, gpu: &GpuContext, used: u32) -> Result<Vec<f64>, GpuError> {
+    pub(crate) fn read_ms(&self, gpu: &GpuContext, used: u32) -> Result<Vec<f64>, GpuError> {
         if used == 0 {
             return Ok(Vec::new());
         }

@@ -40,7 +40,7 @@ pub fn resample_bilinear(data: &TextureData, (width, height): (u32, u32)) -> Tex
 /// sizes halve exactly, the bilinear value at its centre where a side is odd —
 /// a blit with linear filtering, as OpenGL drivers make `glGenerateMipmap`'s
 /// levels (Mesa among them).
-pub fn smaller_levels(data: &TextureData) -> Vec<TextureData> {
+pub(crate) fn smaller_levels(data: &TextureData) -> Vec<TextureData> {
     let mut levels: Vec<TextureData> = Vec::new();
     loop {
         let above = levels.last().unwrap_or(data);

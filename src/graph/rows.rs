@@ -19,7 +19,7 @@ impl Rows {
     }
 
     /// The band begins the pass: it clears the target.
-    pub fn is_first(&self) -> bool {
+    pub(crate) fn is_first(&self) -> bool {
         self.0.start == 0
     }
 
@@ -35,7 +35,7 @@ impl Rows {
 
     /// The scissor `[x, y, width, height]` of the band over a target
     /// `size`, or `None` where it covers the whole target.
-    pub fn scissor(&self, size: (u32, u32)) -> Option<[u32; 4]> {
+    pub(crate) fn scissor(&self, size: (u32, u32)) -> Option<[u32; 4]> {
         let end = self.0.end.min(size.1);
         (self.0.start > 0 || end < size.1).then(|| [0, self.0.start, size.0, end.saturating_sub(self.0.start)])
     }

@@ -45,7 +45,7 @@ pub(super) struct ScenePass {
 
 impl ScenePass {
     /// Whether the shader draws an inverted-hull outline before the surface.
-    pub fn has_outline(&self) -> bool {
+    pub(crate) fn has_outline(&self) -> bool {
         self.has_outline
     }
 
@@ -103,12 +103,12 @@ impl ScenePass {
     }
 
     /// How many specialisations are compiled.
-    pub fn variant_count(&self) -> usize {
+    pub(crate) fn variant_count(&self) -> usize {
         self.variants.len()
     }
 
     /// Compiles the variant with `off` switched off, unless it exists.
-    pub fn ensure_variant(&mut self, gpu: &GpuContext, off: &[String]) -> Result<(), GraphError> {
+    pub(crate) fn ensure_variant(&mut self, gpu: &GpuContext, off: &[String]) -> Result<(), GraphError> {
         if self.variants.contains_key(off) {
             return Ok(());
         }
@@ -126,12 +126,17 @@ impl ScenePass {
     }
 
     /// Whether the pass binds a generated ramp at group 2.
-    pub fn reads_ramp(&self) -> bool {
+    pub(crate) fn reads_ramp(&self) -> bool {
         self.ramp_group.is_some()
     }
 
     /// Regenerates the ramp for the levels `values` ask for, where the shader reads one.
-    pub fn update_ramp(&mut self, gpu: &GpuContext, shared: &SharedLayouts, values: &BTreeMap<String, ParamValue>) {
+    pub(crate) fn update_ramp(
+        &mut self,
+        gpu: &GpuContext,
+        shared: &SharedLayouts,
+        values: &BTreeMap<String, ParamValue>,
+    ) {
         if let (Some(_), Some(levels)) = (&self.ramp_group, self.uniforms.layout.ramp_levels(values)) {
             self.ramp_group = Some(ramp_group(gpu, shared, &self.ramp_layout, levels));
         }
@@ -188,7 +193,7 @@ impl ScenePass {
     /// outline, 2 the surface, 0 neither (the background). The pass's own
     /// vertex stages, culling and depth test draw `mesh` with the fragments
     /// of `visibility.wgsl`, over the uniforms as the pass last ran.
-    pub fn visibility(
+    pub(crate) fn visibility(
         &self,
         gpu: &GpuContext,
         target: &Target,

@@ -107,7 +107,7 @@ pub struct Schedule {
 
 impl Schedule {
     /// True when some pass runs.
-    pub fn has_work(&self) -> bool {
+    pub(crate) fn has_work(&self) -> bool {
         self.decisions.iter().any(|decision| decision.action == Action::Run)
     }
 }

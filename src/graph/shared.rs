@@ -91,7 +91,7 @@ impl SharedLayouts {
     }
 
     /// Whether a texture of `format` is sampled with filtering here.
-    pub fn filterable(&self, format: wgpu::TextureFormat) -> bool {
+    pub(crate) fn filterable(&self, format: wgpu::TextureFormat) -> bool {
         format != wgpu::TextureFormat::Rgba32Float || self.float32_filterable
     }
 

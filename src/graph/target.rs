@@ -67,7 +67,12 @@ impl Target {
 
     /// A target holding `data` exactly, as rgba32float; with `levels`, its
     /// smaller mip levels too, for a reader that samples it with the mipmap filter.
-    pub fn from_data(gpu: &GpuContext, name: &str, data: &TextureData, levels: bool) -> Result<Self, GraphError> {
+    pub(crate) fn from_data(
+        gpu: &GpuContext,
+        name: &str,
+        data: &TextureData,
+        levels: bool,
+    ) -> Result<Self, GraphError> {
         let format = wgpu::TextureFormat::Rgba32Float;
         let count = if levels { data.width.max(data.height).max(1).ilog2() + 1 } else { 1 };
         let target = Self::with_levels(gpu, name, format, (data.width, data.height), false, count)?;
@@ -94,7 +99,7 @@ impl Target {
     }
 
     /// Records a render pass that only clears the texture to transparent black.
-    pub fn record_clear(&self, encoder: &mut wgpu::CommandEncoder, label: &str) {
+    pub(crate) fn record_clear(&self, encoder: &mut wgpu::CommandEncoder, label: &str) {
         super::shared::begin_colour_pass(encoder, label, &self.view, wgpu::Color::TRANSPARENT, None, None);
     }
 }

@@ -54,7 +54,7 @@ impl PassUniforms {
     }
 
     /// Packs `values` into the parameter buffer.
-    pub fn write_params(
+    pub(crate) fn write_params(
         &self,
         gpu: &GpuContext,
         pass: &str,
@@ -66,18 +66,18 @@ impl PassUniforms {
     }
 
     /// Writes this frame's `Frame`.
-    pub fn write_frame(&self, gpu: &GpuContext, frame: &FrameUniform) {
+    pub(crate) fn write_frame(&self, gpu: &GpuContext, frame: &FrameUniform) {
         gpu.queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
     }
 
     /// Binds both groups on `render_pass`.
-    pub fn bind(&self, render_pass: &mut wgpu::RenderPass<'_>) {
+    pub(crate) fn bind(&self, render_pass: &mut wgpu::RenderPass<'_>) {
         render_pass.set_bind_group(0, &self.frame_group, &[]);
         render_pass.set_bind_group(1, &self.params_group, &[]);
     }
 
     /// Binds both groups on a compute pass.
-    pub fn bind_compute(&self, compute_pass: &mut wgpu::ComputePass<'_>) {
+    pub(crate) fn bind_compute(&self, compute_pass: &mut wgpu::ComputePass<'_>) {
         compute_pass.set_bind_group(0, &self.frame_group, &[]);
         compute_pass.set_bind_group(1, &self.params_group, &[]);
     }

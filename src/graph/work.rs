@@ -117,7 +117,7 @@ impl PassWork {
 
     /// Whether what it leaves in a texel it discards is the last frame's
     /// (its target then starts each frame as the last one left it).
-    pub fn keeps_discarded_texels(&self) -> bool {
+    pub(crate) fn keeps_discarded_texels(&self) -> bool {
         matches!(self, PassWork::Filter(filter) if filter.keeps_discarded_texels)
     }
 

@@ -108,7 +108,7 @@ impl ZeroProbePipeline {
 impl ZeroProbe {
     /// Whether the probed texture was all zero, once the frame that recorded
     /// the probe has finished on the GPU.
-    pub fn read_all_zero(&self, gpu: &GpuContext) -> Result<bool, GraphError> {
+    pub(crate) fn read_all_zero(&self, gpu: &GpuContext) -> Result<bool, GraphError> {
         let found = crate::gpu::read_mapped(gpu, &self.readback, 4, |bytes| {
             u32::from_le_bytes(bytes[..4].try_into().unwrap_or_default())
         })?;

@@ -45,7 +45,7 @@ impl<'a> ChannelBinder<'a> {
     }
 
     /// The `channels` channels of `pass`, which runs `at` in the frame.
-    pub fn bind(&mut self, pass: &SitePass, at: usize, channels: usize) -> Result<ChannelBinding, JobError> {
+    pub(crate) fn bind(&mut self, pass: &SitePass, at: usize, channels: usize) -> Result<ChannelBinding, JobError> {
         let mut inputs: Vec<Option<String>> = vec![None; channels];
         let mut samplers = vec![InputSampler::default(); channels];
         let mut dimensions = vec![ChannelDimension::D2; channels];

@@ -55,7 +55,7 @@ pub struct JobOptions {
 impl JobOptions {
     /// The time of frame `index` of the frames rendered: 1/60 s apart, the
     /// last at `time` where it is given.
-    pub fn frame_time(&self, index: u32) -> f32 {
+    pub(crate) fn frame_time(&self, index: u32) -> f32 {
         let last = self.frames.max(1) - 1;
         match self.time {
             Some(time) => time - last.saturating_sub(index) as f32 / 60.0,
@@ -68,7 +68,7 @@ impl JobOptions {
 /// returning the last's report. Where no pass reads a previous frame, the
 /// frames before the last leave nothing behind, so only the last is
 /// rendered, at its time and frame counter.
-pub fn render_frames(
+pub(crate) fn render_frames(
     gpu: &GpuContext,
     renderer: &mut Renderer,
     options: &JobOptions,
@@ -188,7 +188,7 @@ impl Job {
     }
 
     /// The passes whose textures `options` ask for.
-    pub fn selected_passes(&self, options: &JobOptions) -> Result<Vec<String>, JobError> {
+    pub(crate) fn selected_passes(&self, options: &JobOptions) -> Result<Vec<String>, JobError> {
         if options.passes.iter().any(|pass| pass == "all") {
             return self.enabled_passes();
         }
@@ -228,7 +228,7 @@ impl Job {
 
 /// What a render did, for `--json`.
 #[derive(Debug, serde::Serialize)]
-pub struct RenderSummary {
+pub(crate) struct RenderSummary {
     pub adapter: String,
     pub backend: String,
     pub size: (u32, u32),
@@ -238,7 +238,7 @@ pub struct RenderSummary {
 
 /// Renders the preset at `preset_path` with `options` once and writes the
 /// selected passes to `output` (a `.png`/`.exr` file for one pass, else a folder).
-pub fn render_to_files(
+pub(crate) fn render_to_files(
     gpu: &GpuContext,
     preset_path: &Path,
     output: &Path,

@@ -18,7 +18,7 @@ fn io_error(path: &Path, action: &'static str) -> impl FnOnce(std::io::Error) ->
 /// Writes `dir` through `write`, which fills the staging folder it is
 /// given; `(kind, earlier)`: what the folder is, in words, and whether a
 /// folder holds an earlier one (which may be replaced).
-pub fn staged<T>(
+pub(crate) fn staged<T>(
     dir: &Path,
     (kind, earlier): (&str, impl Fn(&Path) -> bool),
     write: impl FnOnce(&Path) -> Result<T, JobError>,

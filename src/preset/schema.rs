@@ -265,18 +265,18 @@ impl PassDesc {
     }
 
     /// An image pass `name` of the file at `path` (relative to the preset).
-    pub fn image_of(name: &str, path: &str) -> Self {
+    pub(crate) fn image_of(name: &str, path: &str) -> Self {
         PassDesc { image: Some(path.to_string()), ..PassDesc::named(name) }
     }
 
     /// How input `index` is sampled.
-    pub fn sampler_of(&self, index: usize) -> InputSampler {
+    pub(crate) fn sampler_of(&self, index: usize) -> InputSampler {
         self.samplers.get(index).copied().unwrap_or_default()
     }
 
     /// The format the pass's texture has: its `format`, except that a
     /// Shadertoy pass's buffer is rgba32float, as on the site.
-    pub fn texture_format(&self) -> PassFormat {
+    pub(crate) fn texture_format(&self) -> PassFormat {
         if self.shadertoy.is_some() { PassFormat::Rgba32Float } else { self.format }
     }
 
@@ -342,7 +342,7 @@ pub enum PassFormat {
 
 impl PassFormat {
     /// The wgpu format.
-    pub fn texture_format(self) -> wgpu::TextureFormat {
+    pub(crate) fn texture_format(self) -> wgpu::TextureFormat {
         match self {
             PassFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
             PassFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
@@ -351,7 +351,7 @@ impl PassFormat {
     }
 
     /// The format a compute pass declares its output storage texture with.
-    pub fn storage_format(self) -> naga::StorageFormat {
+    pub(crate) fn storage_format(self) -> naga::StorageFormat {
         match self {
             PassFormat::Rgba16Float => naga::StorageFormat::Rgba16Float,
             PassFormat::Rgba32Float => naga::StorageFormat::Rgba32Float,
@@ -369,7 +369,7 @@ impl PassFormat {
     }
 
     /// The largest finite value the format holds.
-    pub fn max_value(self) -> f32 {
+    pub(crate) fn max_value(self) -> f32 {
         match self {
             PassFormat::Rgba16Float => 65504.0,
             PassFormat::Rgba32Float => f32::MAX,
@@ -387,7 +387,7 @@ pub fn scaled_size((width, height): (u32, u32), scale: f32) -> (u32, u32) {
 impl Preset {
     /// The Common code pass `pass` is composed with: the preset's `common`
     /// for a Shadertoy pass, nothing for any other.
-    pub fn common_of(&self, pass: &PassDesc) -> Option<&str> {
+    pub(crate) fn common_of(&self, pass: &PassDesc) -> Option<&str> {
         matches!(pass.kind(), Ok(PassKind::Shadertoy(_))).then_some(self.common.as_deref()).flatten()
     }
 
@@ -402,7 +402,7 @@ impl Preset {
     }
 
     /// The pass called `name`, to change it.
-    pub fn pass_mut(&mut self, name: &str) -> Option<&mut PassDesc> {
+    pub(crate) fn pass_mut(&mut self, name: &str) -> Option<&mut PassDesc> {
         self.passes.iter_mut().find(|pass| pass.name == name)
     }
 }

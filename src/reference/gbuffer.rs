@@ -37,7 +37,7 @@ pub struct SceneFrame {
 
 impl GBuffer {
     /// The triangle index and barycentrics at (x, y), where a triangle covers it.
-    pub fn triangle_at(&self, x: u32, y: u32) -> Option<(usize, [f64; 3])> {
+    pub(crate) fn triangle_at(&self, x: u32, y: u32) -> Option<(usize, [f64; 3])> {
         let [b0, b1, b2, id] = self.data.texel(x, y);
         (id >= 1.0).then(|| ((id - 1.0).round() as usize, [f64::from(b0), f64::from(b1), f64::from(b2)]))
     }
@@ -57,7 +57,7 @@ impl GBuffer {
     }
 
     /// The world-space position and (unnormalised) normal interpolated at (x, y).
-    pub fn surface_at(&self, triangle: usize, barycentric: [f64; 3]) -> (DVec3, DVec3) {
+    pub(crate) fn surface_at(&self, triangle: usize, barycentric: [f64; 3]) -> (DVec3, DVec3) {
         let corners = [0, 1, 2].map(|k| self.mesh.indices[3 * triangle + k] as usize);
         let model = glam::Mat4::from_cols_array_2d(&self.frame.model).as_dmat4();
         let normal_matrix = glam::Mat4::from_cols_array_2d(&self.frame.normal_matrix).as_dmat4();

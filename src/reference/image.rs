@@ -33,7 +33,7 @@ impl Image64 {
 
     /// The texel at (x, y), the image mirrored past its edges (half-sample
     /// symmetric, any distance out): lib/edges.wgsl's `mirrored_texel`.
-    pub fn load_mirrored(&self, x: i64, y: i64) -> [f64; 4] {
+    pub(crate) fn load_mirrored(&self, x: i64, y: i64) -> [f64; 4] {
         let mirrored = |i: i64, length: u32| {
             let period = 2 * i64::from(length);
             let folded = i.rem_euclid(period);
@@ -44,7 +44,7 @@ impl Image64 {
 
     /// `sample_bilinear` at (u, v) mirrored into 0…1, as lib/edges.wgsl's
     /// `mirrored_uv` taps: what a mirrored-repeat sampler reads.
-    pub fn sample_bilinear_mirrored(&self, u: f64, v: f64) -> [f64; 4] {
+    pub(crate) fn sample_bilinear_mirrored(&self, u: f64, v: f64) -> [f64; 4] {
         let mirrored = |t: f64| {
             let folded = t - 2.0 * (t * 0.5).floor();
             if folded > 1.0 { 2.0 - folded } else { folded }
@@ -54,7 +54,7 @@ impl Image64 {
 
     /// The cubic B-spline of the 4 × 4 texels around (u, v), the image
     /// mirrored past its edges: lib/bspline.wgsl's `sample_bspline`.
-    pub fn sample_bspline_mirrored(&self, u: f64, v: f64) -> [f64; 4] {
+    pub(crate) fn sample_bspline_mirrored(&self, u: f64, v: f64) -> [f64; 4] {
         let weights = |t: f64| {
             let s = 1.0 - t;
             [s * s * s, 4.0 - 6.0 * t * t + 3.0 * t * t * t, 4.0 - 6.0 * s * s + 3.0 * s * s * s, t * t * t]
@@ -68,7 +68,12 @@ impl Image64 {
     /// The 4 × 4 texels from `first` (column, row), mirrored past the edges,
     /// each weighted by its column's and its row's weight: the separable
     /// filters of four taps an axis (the tent halving, the B-spline).
-    pub fn weighted_4x4_mirrored(&self, first: (i64, i64), weights_x: [f64; 4], weights_y: [f64; 4]) -> [f64; 4] {
+    pub(crate) fn weighted_4x4_mirrored(
+        &self,
+        first: (i64, i64),
+        weights_x: [f64; 4],
+        weights_y: [f64; 4],
+    ) -> [f64; 4] {
         let mut sum = [0.0; 4];
         for (row, weight_y) in (first.1..).zip(weights_y) {
             for (column, weight_x) in (first.0..).zip(weights_x) {
@@ -82,7 +87,7 @@ impl Image64 {
 
     /// Bilinear filtering at texture coordinates (u, v), clamp-to-edge,
     /// with texel centres at (i + 0.5) / size — what a linear sampler does.
-    pub fn sample_bilinear(&self, u: f64, v: f64) -> [f64; 4] {
+    pub(crate) fn sample_bilinear(&self, u: f64, v: f64) -> [f64; 4] {
         let x = u * f64::from(self.width) - 0.5;
         let y = v * f64::from(self.height) - 0.5;
         let (x0, y0) = (x.floor(), y.floor());

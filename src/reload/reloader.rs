@@ -23,7 +23,7 @@ pub const DEBOUNCE: Duration = Duration::from_millis(20);
 /// How long a file must have been left alone before a failed build of it is
 /// believed. Editors write a save in well under this; a failure that
 /// follows a save is held this long (and the file read again) first.
-pub const SETTLE: Duration = Duration::from_millis(250);
+pub(crate) const SETTLE: Duration = Duration::from_millis(250);
 
 /// What a burst of saves did to one pass.
 #[derive(Debug)]
@@ -82,7 +82,7 @@ impl Reloader {
 
     /// Follows `renderer` after its passes changed (an effect node rebuilt):
     /// the files it reads now are the ones watched.
-    pub fn follow(&mut self, renderer: &Renderer) -> Result<(), WatchError> {
+    pub(crate) fn follow(&mut self, renderer: &Renderer) -> Result<(), WatchError> {
         let passes_of = files_of(renderer);
         if passes_of.keys().ne(self.passes_of.keys()) {
             self.watcher = watch(&passes_of, &self.wake)?;
@@ -152,7 +152,7 @@ impl Reloader {
 
     /// When the next held failure is to be tried again: a caller that polls
     /// without waiting (the editor) wakes then.
-    pub fn retry_due(&self) -> Option<Instant> {
+    pub(crate) fn retry_due(&self) -> Option<Instant> {
         self.unsettled.values().map(|held| held.quiet_since + SETTLE).min()
     }
 
@@ -175,7 +175,7 @@ impl Reloader {
     }
 
     /// Reloads every pass built from a file on disk, as a save of each would (F5).
-    pub fn reload_all(
+    pub(crate) fn reload_all(
         &mut self,
         gpu: &GpuContext,
         built: (&mut Document, &mut Renderer),

@@ -59,7 +59,7 @@ impl ShaderWatcher {
 
     /// As `new`, calling `wake` from the watcher's thread on every event, so
     /// that a reactive UI can repaint and call `wait` only then.
-    pub fn with_wakeup(
+    pub(crate) fn with_wakeup(
         files: impl IntoIterator<Item = PathBuf>,
         debounce: Duration,
         wake: impl Fn() + Send + 'static,

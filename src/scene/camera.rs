@@ -35,7 +35,7 @@ impl OrbitCamera {
     const MIN_DISTANCE: f32 = 1e-4;
 
     /// The eye position in world space.
-    pub fn eye(&self) -> Vec3 {
+    pub(crate) fn eye(&self) -> Vec3 {
         let (yaw, pitch) =
             (finite_or(self.yaw, 0.0).to_radians(), finite_or(self.pitch, 0.0).clamp(-89.9, 89.9).to_radians());
         let distance = finite_or(self.distance, 3.0).max(Self::MIN_DISTANCE);
@@ -49,7 +49,7 @@ impl OrbitCamera {
     }
 
     /// The view-to-clip matrix for an `aspect` of width over height (depth 0…1).
-    pub fn projection(&self, aspect: f32) -> Mat4 {
+    pub(crate) fn projection(&self, aspect: f32) -> Mat4 {
         let fov = finite_or(self.fov_y, 45.0).clamp(0.01, 179.9).to_radians();
         let near = finite_or(self.near, 0.05).max(1e-5);
         // near = far would divide by zero: keep the far plane a little beyond.

@@ -25,7 +25,7 @@ impl Default for Light {
 
 impl Light {
     /// The unit direction towards the light, or zero where none is given.
-    pub fn unit_direction(&self) -> Vec3 {
+    pub(crate) fn unit_direction(&self) -> Vec3 {
         let direction = Vec3::from(self.direction);
         if direction.is_finite() { direction.normalize_or_zero() } else { Vec3::ZERO }
     }

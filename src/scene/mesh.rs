@@ -25,8 +25,9 @@ pub struct Mesh {
 }
 
 impl Mesh {
-    /// Number of triangles.
-    pub fn triangle_count(&self) -> usize {
+    /// Number of triangles (what the loaders' tests count).
+    #[cfg(test)]
+    pub(crate) fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
 
@@ -45,7 +46,7 @@ impl Mesh {
     /// every vertex that shares the corner's position. Welding by position
     /// (not by index) keeps texture seams from showing as shading seams.
     /// Zero-area triangles add nothing; a vertex no triangle lights gets +y.
-    pub fn compute_smooth_normals(&mut self) {
+    pub(crate) fn compute_smooth_normals(&mut self) {
         let mut by_position: std::collections::HashMap<[u32; 3], DVec3> = std::collections::HashMap::new();
         let key = |p: Vec3| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
         for triangle in self.indices.chunks_exact(3) {
@@ -73,7 +74,7 @@ impl Mesh {
     /// Moves the bounding box's centre to the origin and scales the mesh so
     /// its farthest vertex lies on the unit sphere. Done in f64 so that
     /// coordinates near f32's range (1e20 and more) do not overflow.
-    pub fn fit_unit_sphere(&mut self) {
+    pub(crate) fn fit_unit_sphere(&mut self) {
         if self.positions.is_empty() {
             return;
         }

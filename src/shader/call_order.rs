@@ -36,7 +36,7 @@ fn calls_in(block: &naga::Block) -> Vec<Handle<Function>> {
 
 /// Puts `module`'s functions callees first where they are not; a call
 /// cycle (recursion, which GLSL forbids) is left for the validator to name.
-pub fn order_callees_first(module: &mut Module) {
+pub(crate) fn order_callees_first(module: &mut Module) {
     let count = module.functions.len();
     let calls: Vec<Vec<Handle<Function>>> = module.functions.iter().map(|(_, f)| callees(f)).collect();
     let mut order = Vec::with_capacity(count);

@@ -15,7 +15,7 @@ thread_local! {
 static QUIET_HOOK: Once = Once::new();
 
 /// Runs `work`; a panic inside it comes back as its message.
-pub fn catch_panic<T>(work: impl FnOnce() -> T) -> Result<T, String> {
+pub(crate) fn catch_panic<T>(work: impl FnOnce() -> T) -> Result<T, String> {
     QUIET_HOOK.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {

@@ -253,7 +253,7 @@ impl ComposedShader {
     /// The text of each stage a GLSL scene pass keeps in a file of its own:
     /// the fragment shader's, and the vertex shader's with its offset in
     /// `text`; for any other shader, the whole text and `None`.
-    pub fn stage_texts(&self) -> (&str, Option<(&str, usize)>) {
+    pub(crate) fn stage_texts(&self) -> (&str, Option<(&str, usize)>) {
         match self.vertex_start {
             Some(start) => (&self.text[..start], Some((&self.text[start..], start))),
             None => (&self.text, None),
@@ -268,12 +268,12 @@ impl ComposedShader {
     }
 
     /// The root file's own text (its annotations are the shader's).
-    pub fn root_text(&self) -> &str {
+    pub(crate) fn root_text(&self) -> &str {
         self.root().map_or("", |segment| segment.text.as_str())
     }
 
     /// The root file's name as shown in messages.
-    pub fn root_name(&self) -> &str {
+    pub(crate) fn root_name(&self) -> &str {
         self.root().map_or("", |segment| segment.name.as_str())
     }
 
@@ -292,7 +292,7 @@ impl ComposedShader {
 
     /// The author's own files the shader imports, directly or not (the
     /// engine's modules left out), as they were read.
-    pub fn imported_files(&self) -> Vec<PathBuf> {
+    pub(crate) fn imported_files(&self) -> Vec<PathBuf> {
         let root = self.root().and_then(|segment| segment.path.as_ref());
         let engine: Vec<&PathBuf> =
             self.segments.iter().filter(|segment| segment.engine).filter_map(|segment| segment.path.as_ref()).collect();
@@ -303,7 +303,7 @@ impl ComposedShader {
     /// ends in the author's: a call whose first tokens came from a macro of
     /// the legacy prelude (`texture2D`, a sampler's name) is placed at its
     /// last byte, the author's closing parenthesis, not in the prelude.
-    pub fn author_part(&self, span: naga::Span) -> naga::Span {
+    pub(crate) fn author_part(&self, span: naga::Span) -> naga::Span {
         let Some(range) = span.to_range().filter(|range| span.is_defined() && range.end > range.start) else {
             return span;
         };
@@ -340,7 +340,7 @@ impl ComposedShader {
     /// member `name` (the struct's own span where the line is not found).
     /// Where naga kept no span for the struct (GLSL's uniform blocks), the
     /// whole text is searched for the member's declaration (`TYPE name;`).
-    pub fn member_span(&self, struct_span: naga::Span, name: &str) -> Option<naga::Span> {
+    pub(crate) fn member_span(&self, struct_span: naga::Span, name: &str) -> Option<naga::Span> {
         let range = struct_span.to_range().filter(|_| struct_span.is_defined()).unwrap_or(0..self.text.len());
         let body = self.text.get(range.clone())?;
         let mut offset = range.start;

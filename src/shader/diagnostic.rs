@@ -42,7 +42,7 @@ impl Diagnostic {
 
     /// A diagnostic about a file with no text at all, placed at its only
     /// place, line 1, column 1.
-    pub fn at_empty_file(path: &str, message: String) -> Self {
+    pub(crate) fn at_empty_file(path: &str, message: String) -> Self {
         Self {
             path: path.to_string(),
             line: Some(1),

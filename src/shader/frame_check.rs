@@ -61,7 +61,7 @@ fn struct_layout(module: &naga::Module, handle: naga::Handle<naga::Type>) -> Opt
 /// Checks the struct type `handle`, bound where the engine binds `Frame`,
 /// against the engine's: it may stop early, but every member it declares
 /// must be the engine's member at that place.
-pub fn check_frame(
+pub(crate) fn check_frame(
     module: &naga::Module,
     shader: &ComposedShader,
     handle: naga::Handle<naga::Type>,

@@ -84,7 +84,7 @@ fn entry_name(stage: naga::ShaderStage) -> &'static str {
 /// Parses `shader` as GLSL of `stage`: the module as the WGSL frontend
 /// would have made it, or the first error at its place. A scene pass's
 /// vertex file is parsed on its own and merged in (`merge.rs`).
-pub fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<naga::Module, Diagnostic> {
+pub(crate) fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> Result<naga::Module, Diagnostic> {
     let (text, vertex) = shader.stage_texts();
     let mut module = parse_stage(shader, text, 0, stage)?;
     if let Some((text, offset)) = vertex {

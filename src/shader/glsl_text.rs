@@ -82,7 +82,7 @@ pub(super) struct MacroDefinition {
 
 impl MacroDefinition {
     /// Its body in `code` as one line, the continuing `\`s taken out.
-    pub fn body_text(&self, code: &str) -> String {
+    pub(crate) fn body_text(&self, code: &str) -> String {
         code[self.body.clone()]
             .lines()
             .map(|line| line.trim_end().trim_end_matches('\\'))

@@ -11,7 +11,7 @@
 use naga::{Block, Expression, Function, Handle, Module, Span, Statement};
 
 /// Mends every function of `module` that returns a value.
-pub fn return_zero_where_glsl_falls_off(module: &mut Module) {
+pub(crate) fn return_zero_where_glsl_falls_off(module: &mut Module) {
     for (_, function) in module.functions.iter_mut() {
         mend(function);
     }

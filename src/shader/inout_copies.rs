@@ -16,7 +16,7 @@ use naga::{Block, Expression, Function, Handle, LocalVariable, Module, Span, Sta
 
 /// Mends every call in `module` that passes a part of a variable to a
 /// pointer parameter.
-pub fn copy_inout_parts(module: &mut Module) {
+pub(crate) fn copy_inout_parts(module: &mut Module) {
     let parameters: Vec<Vec<Option<Handle<naga::Type>>>> = module
         .functions
         .iter()

@@ -46,14 +46,14 @@ pub enum ChannelDimension {
 impl Language {
     /// A file's language by its name, where nothing else says: GLSL for
     /// GLSL's extensions, WGSL otherwise.
-    pub fn of_file(name: &str) -> Self {
+    pub(crate) fn of_file(name: &str) -> Self {
         if glsl_stage(name).is_some() { Language::Glsl } else { Language::Wgsl }
     }
 
     /// The language of a file named on the command line, with no preset to
     /// say: a `.glsl` file that defines `mainImage` (after its macros
     /// expand) is a Shadertoy pass, as `import` and the site take it.
-    pub fn of_lone_file(name: &str, text: &str) -> Self {
+    pub(crate) fn of_lone_file(name: &str, text: &str) -> Self {
         let defines_main_image =
             || preprocess(text).is_ok_and(|tokens| tokens.iter().any(|token| token.text == "mainImage"));
         match Self::of_file(name) {

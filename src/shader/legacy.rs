@@ -34,7 +34,7 @@ use std::fmt::Write as _;
 use super::glsl_text::{identifiers, without_comments};
 
 /// The dialect a GLSL file is written in, from its `#version` line.
-pub enum Dialect {
+pub(crate) enum Dialect {
     /// `#version 450` (or later): naga takes it as it is.
     Modern,
     /// No `#version`, or 100 to 120; the span of the line where there is one.
@@ -64,7 +64,7 @@ pub fn dialect(text: &str) -> Dialect {
 }
 
 /// Whether `text` is GLSL that `translate` takes.
-pub fn is_legacy(text: &str) -> bool {
+pub(crate) fn is_legacy(text: &str) -> bool {
     matches!(dialect(text), Dialect::Legacy(_))
 }
 
@@ -81,7 +81,7 @@ fn refuse<T>(start: usize, end: usize, message: String) -> Result<T, Refusal> {
 
 /// A loose uniform: a parameter of the pass.
 #[derive(Clone, Debug, PartialEq)]
-pub struct LooseUniform {
+pub(crate) struct LooseUniform {
     pub name: String,
     /// Its GLSL type as declared (`bool` is carried as `uint`).
     pub ty: String,
@@ -91,7 +91,7 @@ pub struct LooseUniform {
 
 /// What one legacy file declares and reads.
 #[derive(Debug, Default)]
-pub struct Declarations {
+pub(crate) struct Declarations {
     pub uniforms: Vec<LooseUniform>,
     /// `uniform sampler2D` names, in order, with their spans.
     pub samplers: Vec<(String, naga::Span)>,
@@ -361,7 +361,7 @@ fn written_range(line: &str) -> Option<(String, String)> {
 
 /// The `Params` block both stages declare alike, from their loose uniforms
 /// (a bool as a uint), and a ramp's level count where a scene pass samples one.
-pub fn params_block(uniforms: &[LooseUniform], ramp: Option<&str>) -> String {
+pub(crate) fn params_block(uniforms: &[LooseUniform], ramp: Option<&str>) -> String {
     let mut block = String::new();
     if uniforms.is_empty() && ramp.is_none() {
         return block;
@@ -392,7 +392,7 @@ pub fn params_block(uniforms: &[LooseUniform], ramp: Option<&str>) -> String {
 
 /// The statements of the postlude's `main` that copy the parameters into
 /// the loose uniforms' names.
-pub fn copy_params(uniforms: &[LooseUniform]) -> String {
+pub(crate) fn copy_params(uniforms: &[LooseUniform]) -> String {
     uniforms
         .iter()
         .map(|uniform| match uniform.ty.as_str() {
@@ -405,7 +405,7 @@ pub fn copy_params(uniforms: &[LooseUniform]) -> String {
 /// The fixed-function names the translated text reads under `sl_` given
 /// back their `gl_` names in `module`, so that the debugger's trace and
 /// errors name what the author wrote.
-pub fn restore_names(module: &mut naga::Module) {
+pub(crate) fn restore_names(module: &mut naga::Module) {
     for (_, global) in module.global_variables.iter_mut() {
         let Some(name) = global.name.as_deref() else { continue };
         let known =

@@ -16,13 +16,13 @@ const AUTHOR_MAIN: &str = "sl_author_main";
 const TEXCOORD_VARYING: &str = "sl_TexCoord0";
 
 /// What surrounds one legacy file.
-pub struct Wrapping {
+pub(crate) struct Wrapping {
     pub prelude: String,
     pub postlude: String,
 }
 
 /// Which of the two files a refusal is about.
-pub enum Culprit {
+pub(crate) enum Culprit {
     Fragment(Refusal),
     Vertex(Refusal),
 }

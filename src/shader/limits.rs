@@ -31,7 +31,7 @@ pub const MAX_BLOCK_DEPTH: usize = 512;
 
 /// A limit crossed at byte `at` of the text checked.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Crossed {
+pub(crate) struct Crossed {
     pub at: usize,
     /// How many bytes the caret marks.
     pub length: usize,
@@ -40,13 +40,13 @@ pub struct Crossed {
 
 impl Crossed {
     /// The bytes the caret marks, as naga places a diagnostic.
-    pub fn span(&self) -> naga::Span {
+    pub(crate) fn span(&self) -> naga::Span {
         naga::Span::new(self.at as u32, (self.at + self.length) as u32)
     }
 }
 
 /// The size of `text` and its longest line.
-pub fn check_file(text: &str) -> Result<(), Crossed> {
+pub(crate) fn check_file(text: &str) -> Result<(), Crossed> {
     if text.len() > MAX_FILE_BYTES {
         return Err(Crossed {
             at: 0,
@@ -90,14 +90,14 @@ fn token_depths(tokens: &[Token]) -> impl Iterator<Item = (usize, usize, &Token)
 }
 
 /// The deepest nesting of brackets in `tokens` and their longest statement.
-pub fn deepest_tokens(tokens: &[Token]) -> (usize, usize) {
+pub(crate) fn deepest_tokens(tokens: &[Token]) -> (usize, usize) {
     token_depths(tokens)
         .fold((0, 0), |(deepest, longest), (depth, statement, _)| (deepest.max(depth), longest.max(statement)))
 }
 
 /// What the parser will meet in `tokens`: how deep brackets nest and how
 /// long a statement is.
-pub fn check_tokens(tokens: &[Token]) -> Result<(), Crossed> {
+pub(crate) fn check_tokens(tokens: &[Token]) -> Result<(), Crossed> {
     for (depth, statement, token) in token_depths(tokens) {
         if depth > MAX_NESTING {
             return Err(Crossed {
@@ -152,7 +152,7 @@ fn each_block_opener(
 }
 
 /// How deep the blocks of `module` nest (a function's body is 1).
-pub fn deepest_block(module: &naga::Module) -> usize {
+pub(crate) fn deepest_block(module: &naga::Module) -> usize {
     let mut deepest = 1;
     let _ = each_block_opener(module, |depth, _| {
         deepest = deepest.max(depth);
@@ -163,7 +163,7 @@ pub fn deepest_block(module: &naga::Module) -> usize {
 
 /// The span of the first statement of `module` whose blocks nest deeper
 /// than `MAX_BLOCK_DEPTH`, with the refusal.
-pub fn check_block_depth(module: &naga::Module) -> Result<(), (Option<naga::Span>, String)> {
+pub(crate) fn check_block_depth(module: &naga::Module) -> Result<(), (Option<naga::Span>, String)> {
     use std::ops::ControlFlow;
     let mut crossed = None;
     let _ = each_block_opener(module, |depth, span| {

@@ -26,14 +26,18 @@ struct Renumbered {
 
 /// Why two modules could not be merged, and the span (in the vertex
 /// module's own numbering, already moved by the offset) it concerns.
-pub struct MergeError {
+pub(crate) struct MergeError {
     pub message: String,
     pub span: Option<Span>,
 }
 
 /// Carries `vertex` (whose spans lie `offset` bytes into the composed text)
 /// into `fragment`.
-pub fn merge_vertex_into(fragment: &mut naga::Module, vertex: naga::Module, offset: u32) -> Result<(), MergeError> {
+pub(crate) fn merge_vertex_into(
+    fragment: &mut naga::Module,
+    vertex: naga::Module,
+    offset: u32,
+) -> Result<(), MergeError> {
     let moved = |span: Span| shifted(span, offset);
     let mut map = Renumbered::default();
     for (handle, ty) in vertex.types.iter() {

@@ -61,7 +61,7 @@ use super::glsl_text::{
 use super::tokens::tokens;
 
 /// What the rewritten text calls, for the prelude before it.
-pub const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
+pub(crate) const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
      float normalize(float x) { return sign(x); }\n\
      mat2 sl_mat2(float s) { return mat2(s); }\n\
      mat2 sl_mat2(vec4 v) { return mat2(v.xy, v.zw); }\n\
@@ -78,11 +78,11 @@ pub const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
 
 /// The last of the prelude, right before the author's code: GLSL ES names
 /// that naga reads as GLSL 4.50's qualifiers.
-pub const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared sl_shared\n";
+pub(crate) const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared sl_shared\n";
 
 /// `text` with every rewrite of this module's list but the sampler
 /// parameters', which need every file of the pass at once.
-pub fn rewrite_for_naga(text: &str) -> String {
+pub(crate) fn rewrite_for_naga(text: &str) -> String {
     // Split first, so that each declarator of an unsized array type is sized from its own initialiser.
     let text = size_unsized_arrays(&split_array_declarations(&one_argument_mat2(&steps_as_the_site(text))));
     let text = mat2_members(&name_anonymous_structs(&text));
@@ -137,7 +137,7 @@ fn as_xyzw(swizzle: &str) -> String {
 /// The helpers `sl_with_SWIZZLE(vector, value)` that the rewritten `texts`
 /// call: the vector with those components replaced, for every vector type
 /// the swizzle fits.
-pub fn swizzle_helpers(texts: &[&str]) -> String {
+pub(crate) fn swizzle_helpers(texts: &[&str]) -> String {
     let mut swizzles: Vec<&str> = texts
         .iter()
         .flat_map(|text| text.match_indices("sl_with_").map(move |(at, found)| &text[at + found.len()..]))

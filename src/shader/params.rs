@@ -126,13 +126,17 @@ impl ParamLayout {
     }
 
     /// The value of `name`: the one in `values`, else the shader's default.
-    pub fn value_of<'a>(&'a self, name: &str, values: &'a BTreeMap<String, ParamValue>) -> Option<&'a ParamValue> {
+    pub(crate) fn value_of<'a>(
+        &'a self,
+        name: &str,
+        values: &'a BTreeMap<String, ParamValue>,
+    ) -> Option<&'a ParamValue> {
         values.get(name).or_else(|| self.get(name).map(|param| &param.default))
     }
 
     /// The override constants `values` switch off (sorted): the key of the
     /// pipeline variant they need, empty for the general one.
-    pub fn switched_off(&self, values: &BTreeMap<String, ParamValue>) -> Vec<String> {
+    pub(crate) fn switched_off(&self, values: &BTreeMap<String, ParamValue>) -> Vec<String> {
         let mut constants: Vec<String> = self
             .params
             .iter()
@@ -156,7 +160,7 @@ impl ParamLayout {
 
     /// Whether `values` switch the outline draw off (a `@zero_skips_outline`
     /// parameter at zero).
-    pub fn outline_skipped(&self, values: &BTreeMap<String, ParamValue>) -> bool {
+    pub(crate) fn outline_skipped(&self, values: &BTreeMap<String, ParamValue>) -> bool {
         self.params.iter().filter(|param| param.zero_skips_outline).any(|param| {
             self.value_of(&param.name, values).and_then(ParamValue::as_number).is_some_and(|value| value <= 0.0)
         })
@@ -164,7 +168,7 @@ impl ParamLayout {
 
     /// The inputs (by binding order) that `values` switch off: those of the
     /// `@zero_skips_inputs` parameters that are zero.
-    pub fn unread_inputs(&self, values: &BTreeMap<String, ParamValue>) -> Vec<usize> {
+    pub(crate) fn unread_inputs(&self, values: &BTreeMap<String, ParamValue>) -> Vec<usize> {
         self.params
             .iter()
             .filter(|param| self.value_of(&param.name, values).and_then(ParamValue::as_number) == Some(0.0))
@@ -174,7 +178,7 @@ impl ParamLayout {
 
     /// Packs `values` (by name; missing ones take their defaults) into the
     /// uniform buffer's bytes.
-    pub fn pack(&self, values: &BTreeMap<String, ParamValue>) -> Result<Vec<u8>, ParamError> {
+    pub(crate) fn pack(&self, values: &BTreeMap<String, ParamValue>) -> Result<Vec<u8>, ParamError> {
         if let Some(unknown) = values.keys().find(|name| self.get(name).is_none()) {
             let known: Vec<&str> = self.params.iter().map(|param| param.name.as_str()).collect();
             return Err(ParamError::Unknown {

@@ -11,7 +11,7 @@ use super::tokens::{Token, TokenKind};
 const MAX_DEPTH: usize = 64;
 
 /// The value of `tokens`, or `None` where they are no expression.
-pub fn evaluate_condition(tokens: &[Token]) -> Option<i64> {
+pub(crate) fn evaluate_condition(tokens: &[Token]) -> Option<i64> {
     let mut reader = Reader { tokens, next: 0, depth: 0 };
     let value = reader.conditional()?;
     (reader.next == tokens.len()).then_some(value)

@@ -29,7 +29,7 @@ use super::tokens::tokens;
 /// the indices of those parameters; and the object-like macros that name
 /// one identifier (`#define ROCKS iChannel1`), which a call may pass.
 #[derive(Default)]
-pub struct SamplerFunctions {
+pub(crate) struct SamplerFunctions {
     functions: BTreeMap<String, Vec<usize>>,
     aliases: BTreeMap<String, String>,
     /// The channels that are 2D textures (not a cubemap's or volume's stand-in).

@@ -29,7 +29,7 @@ use super::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shaderto
 /// The tokens of a Shadertoy pass's `texts` (the Common code, then the
 /// pass's, as they are composed) once their macros expand; none for text
 /// the preprocessor refuses (validating it refuses it, with the reason).
-pub fn preprocessed_code(texts: &[&str]) -> Vec<Token> {
+pub(crate) fn preprocessed_code(texts: &[&str]) -> Vec<Token> {
     preprocess(&texts.join("\n")).unwrap_or_default()
 }
 
@@ -55,7 +55,7 @@ fn channels_read(code: &[Token]) -> [bool; 4] {
 /// The number of channels a Shadertoy pass with this code binds: up to the
 /// highest it reads (input k is `iChannelk`), its Common code's macros
 /// expanded in it (`code`: its tokens preprocessed, `preprocessed_code`).
-pub fn channel_count(code: &[Token]) -> usize {
+pub(crate) fn channel_count(code: &[Token]) -> usize {
     channels_read(code).iter().rposition(|&read| read).map_or(0, |last| last + 1)
 }
 
@@ -68,7 +68,7 @@ const SAMPLING: [&str; 5] = ["texture", "textureLod", "textureGrad", "textureOff
 /// after a sampling function (`macros`, of the pass and its Common code) is
 /// left as it is: the macro's body is turned over, and turning both would
 /// read the texture upside down. The lines stay as they are.
-pub fn flip_channel_reads(text: &str, macros: &[String]) -> String {
+pub(crate) fn flip_channel_reads(text: &str, macros: &[String]) -> String {
     let code = with_macro_bodies(&without_comments(text));
     let mut edits = Vec::new();
     let sampling = |name: &str| SAMPLING.contains(&name) && !macros.iter().any(|macro_name| macro_name == name);
@@ -88,7 +88,7 @@ pub fn flip_channel_reads(text: &str, macros: &[String]) -> String {
 /// The author's `gl_FragCoord`, y-down in wgpu, read as the site's y-up
 /// one: renamed to a variable of the same length that the prelude fills
 /// (its name restored in the IR, `legacy::restore_names`).
-pub const FRAG_COORD: &str = "FragCoord";
+pub(crate) const FRAG_COORD: &str = "FragCoord";
 
 fn frag_coord_y_up(text: &str) -> String {
     let code = with_macro_bodies(&without_comments(text));

@@ -29,7 +29,7 @@ fn stand_in(dimension: ChannelDimension) -> Option<&'static str> {
 
 /// What `iChannelK` stands for where channel K is sampled as `dimension`:
 /// `None` for a 2D channel, which reads its texture.
-pub fn channel_stand_in(dimension: ChannelDimension) -> Option<String> {
+pub(crate) fn channel_stand_in(dimension: ChannelDimension) -> Option<String> {
     stand_in(dimension).map(|kind| format!("{kind}(0)"))
 }
 
@@ -37,7 +37,7 @@ pub fn channel_stand_in(dimension: ChannelDimension) -> Option<String> {
 /// channels sampled as `dimensions`, and its code `texts` (with macros
 /// expanded, `tokens`) naming `samplerCube` or `sampler3D`; none where
 /// neither is.
-pub fn stand_in_declarations(dimensions: &[ChannelDimension], tokens: &[Token]) -> String {
+pub(crate) fn stand_in_declarations(dimensions: &[ChannelDimension], tokens: &[Token]) -> String {
     let mut text = String::new();
     let named = |type_name: &str| tokens.iter().any(|token| token.is(type_name));
     let cube = dimensions.contains(&ChannelDimension::Cube) || named("samplerCube");

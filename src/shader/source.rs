@@ -67,7 +67,7 @@ const SETTLE_READS: usize = 5;
 /// caught half-way, and half a shader is no shader. After `SETTLE_READS`
 /// tries the last text is taken; the reloader's retry covers a writer that
 /// pauses longer than a read.
-pub fn read_settled(path: &Path) -> std::io::Result<String> {
+pub(crate) fn read_settled(path: &Path) -> std::io::Result<String> {
     let stamp = |path: &Path| std::fs::metadata(path).map(|meta| (meta.len(), meta.modified().ok()));
     let mut before = stamp(path)?;
     for _ in 1..SETTLE_READS {

@@ -4,7 +4,10 @@
 
 /// Calls `visit` on each statement of `block` and of every block inside it,
 /// with the statement's span where it has one.
-pub fn each_statement(block: &mut naga::Block, visit: &mut dyn FnMut(&mut naga::Statement, Option<&mut naga::Span>)) {
+pub(crate) fn each_statement(
+    block: &mut naga::Block,
+    visit: &mut dyn FnMut(&mut naga::Statement, Option<&mut naga::Span>),
+) {
     for (statement, span) in block.span_iter_mut() {
         visit(statement, span);
         match statement {

@@ -11,7 +11,7 @@ use super::glsl_text::is_ident;
 
 /// What kind of token it is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TokenKind {
+pub(crate) enum TokenKind {
     Identifier,
     Number,
     Punct,
@@ -19,7 +19,7 @@ pub enum TokenKind {
 
 /// One token: its text and where it stands.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Token {
+pub(crate) struct Token {
     pub kind: TokenKind,
     pub text: String,
     /// Byte offset in the text it was read from.
@@ -31,7 +31,7 @@ impl Token {
         self.text == text
     }
 
-    pub fn is_identifier(&self) -> bool {
+    pub(crate) fn is_identifier(&self) -> bool {
         self.kind == TokenKind::Identifier
     }
 }

@@ -10,7 +10,7 @@
 use super::caught::catch_panic;
 
 /// The stack of the thread that reads shaders.
-pub const STACK_BYTES: usize = 256 << 20;
+pub(crate) const STACK_BYTES: usize = 256 << 20;
 
 /// A builder of threads with a `STACK_BYTES` stack, for work that walks a
 /// shader's nesting on threads of its own (the whole-pass reference's rows).

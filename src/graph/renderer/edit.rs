@@ -56,7 +56,7 @@ impl Renderer {
     /// times, which wanders by an ulp from frame to frame — a shader that sums
     /// iTimeDelta (a game's clock) would drift from one summing 1/60, as the
     /// site's frames at 60 Hz do.
-    pub fn advance_frame_by(&mut self, time: f32, step: f32) {
+    pub(crate) fn advance_frame_by(&mut self, time: f32, step: f32) {
         self.moment.frame_index = self.moment.frame_index.wrapping_add(1);
         self.moment.time_delta = step;
         // A click is flagged for the one frame it happened in.
@@ -66,7 +66,7 @@ impl Renderer {
 
     /// The next frame at the command line's pace: frame counter n + 1 at n + 1
     /// sixtieths of a second (`render --frames`, `watch`).
-    pub fn next_frame(&mut self) {
+    pub(crate) fn next_frame(&mut self) {
         let next = self.moment.frame_index.wrapping_add(1);
         self.advance_frame_by(next as f32 / 60.0, 1.0 / 60.0);
     }
@@ -106,7 +106,7 @@ impl Renderer {
 
     /// The pointer over the viewport (output pixels, y down; z = 1 while
     /// its button is down); every pass reruns when it moved.
-    pub fn set_pointer(&mut self, pointer: [f32; 4]) {
+    pub(crate) fn set_pointer(&mut self, pointer: [f32; 4]) {
         if pointer != self.moment.pointer {
             self.moment.point(pointer);
             self.mark_every_pass_dirty();
@@ -116,7 +116,7 @@ impl Renderer {
     /// Gives pass `name` — one whose texture was given (`--input`) at build
     /// — new texels of the same size: what lies downstream reruns next frame,
     /// with nothing rebuilt (the bench blooms each of its pictures so).
-    pub fn replace_given(&mut self, gpu: &GpuContext, name: &str, data: &TextureData) -> Result<(), GraphError> {
+    pub(crate) fn replace_given(&mut self, gpu: &GpuContext, name: &str, data: &TextureData) -> Result<(), GraphError> {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let target = self.slots[index].target.as_ref().filter(|target| {
             self.request.injected.contains_key(name)

@@ -90,7 +90,7 @@ impl Renderer {
 
     /// True when the frame under way will still write pass `name`'s texture:
     /// until it has, the texture may hold half of the new picture.
-    pub fn is_pending(&self, name: &str) -> bool {
+    pub(crate) fn is_pending(&self, name: &str) -> bool {
         let (Some(progress), Some(index)) = (&self.in_progress, self.index_of(name)) else { return false };
         let changes = matches!(progress.schedule.decisions[index].action, Action::Run | Action::Clear);
         changes && self.plan.order[progress.next..].contains(&index)

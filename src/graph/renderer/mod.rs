@@ -141,7 +141,7 @@ impl Renderer {
     }
 
     /// Whether a pass reads a previous frame (`NAME@prev`): the preset animates.
-    pub fn reads_previous_frames(&self) -> bool {
+    pub(crate) fn reads_previous_frames(&self) -> bool {
         self.plan.history.iter().any(|&kept| kept)
     }
 
@@ -149,7 +149,7 @@ impl Renderer {
     /// previous frame, or keeps the texels its discarded fragments leave (a
     /// Shadertoy pass that can `discard`). Where none does, the frames
     /// before the last of a clip need not be rendered.
-    pub fn frames_carry_over(&self) -> bool {
+    pub(crate) fn frames_carry_over(&self) -> bool {
         self.reads_previous_frames()
             || self
                 .slots
@@ -197,7 +197,7 @@ impl Renderer {
 
     /// The file pass `name`'s shader was composed from (not its imports),
     /// where it is a file on disk.
-    pub fn shader_root(&self, name: &str) -> Option<&Path> {
+    pub(crate) fn shader_root(&self, name: &str) -> Option<&Path> {
         self.slots[self.index_of(name)?].files.first().map(PathBuf::as_path)
     }
 
