@@ -76,7 +76,7 @@ pub struct PassDesc {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertex: Option<String>,
     /// A Shadertoy pass: a GLSL file defining `mainImage` as the site does,
-    /// its `inputs` the channels `iChannel0..3` in order (`src/shader/shadertoy.rs`).
+    /// its `inputs` the channels `iChannel0..3` in order (`src/shader/glsl/shadertoy/`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shadertoy: Option<String>,
     /// A filter pass: a full-screen pass of this WGSL file over `inputs`.

@@ -114,7 +114,7 @@ mod tests {
     use super::*;
 
     /// An array's element passed to an `inout` parameter, parsed by naga's
-    /// GLSL frontend alone (without `inout_copies.rs`): naga 30.0.2's SPIR-V
+    /// GLSL frontend alone (without `glsl/inout_copies.rs`): naga 30.0.2's SPIR-V
     /// writer panics on it.
     const INOUT_ELEMENT: &str = "#version 450
 layout(location = 0) out vec4 colour;
@@ -130,7 +130,7 @@ void main() {
         let options = naga::front::glsl::Options::from(naga::ShaderStage::Fragment);
         let mut module = naga::front::glsl::Frontend::default().parse(&options, INOUT_ELEMENT).expect("parses");
         if mend {
-            super::super::inout_copies::copy_inout_parts(&mut module);
+            crate::shader::glsl::inout_copies::copy_inout_parts(&mut module);
         }
         let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
             .validate(&module)

@@ -5,11 +5,11 @@
 
 use std::path::PathBuf;
 
-use super::glsl::glsl_refusal;
 use super::{
     ComposedShader, Diagnostic, InterfaceInfo, ParamLayout, PassInterface, ShaderSource, ShaderTraits, check_interface,
     reflect_params, shader_traits, validate,
 };
+use crate::shader::glsl::glsl_refusal;
 
 /// A shader that passed every check, with what the engine needs of it.
 #[derive(Clone, Debug)]

@@ -90,7 +90,7 @@ impl ComposedShader {
             composed.compose_shadertoy(root, shadertoy)?;
             return Ok(composed);
         }
-        let legacy = |source: &ShaderSource| super::legacy::is_legacy(&source.text);
+        let legacy = |source: &ShaderSource| crate::shader::glsl::legacy::is_legacy(&source.text);
         if root.language == Language::Glsl && (legacy(root) || root.vertex.as_deref().is_some_and(legacy)) {
             composed.compose_legacy(root)?;
             return Ok(composed);
@@ -347,7 +347,7 @@ impl ComposedShader {
         for line in body.split_inclusive('\n') {
             let trimmed = line.trim_start();
             let wgsl = trimmed.starts_with(name) && trimmed[name.len()..].trim_start().starts_with(':');
-            let glsl = trimmed.contains(';') && super::glsl::declared_names(trimmed).contains(&name);
+            let glsl = trimmed.contains(';') && crate::shader::glsl::declared_names(trimmed).contains(&name);
             if !trimmed.starts_with("//") && (wgsl || glsl) {
                 let at = if wgsl { 0 } else { trimmed.find(name).unwrap_or(0) };
                 let start = offset + (line.len() - trimmed.len()) + at;

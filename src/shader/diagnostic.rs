@@ -5,11 +5,11 @@
 use naga::valid::{Capabilities, ValidationError, ValidationFlags, Validator};
 
 use super::caught::catch_panic;
-use super::glsl::{glsl_stage, parse_glsl};
 use super::limits::{Crossed, check_block_depth, check_file, check_tokens};
 use super::text_figures::parser_tokens;
 use super::worker::on_deep_stack;
 use super::{ComposedShader, Language};
+use crate::shader::glsl::{glsl_stage, parse_glsl};
 
 /// One error in a shader file.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]

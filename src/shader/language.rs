@@ -5,8 +5,8 @@
 //! the extension or the text again to ask. (Within GLSL, `#version` picks
 //! 1.10/1.20 or 4.50 — GLSL's own rule — and the extension its stage.)
 
-use super::glsl::glsl_stage;
 use super::preprocess::preprocess;
+use crate::shader::glsl::glsl_stage;
 
 /// A shader file's language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,7 +34,7 @@ pub struct Shadertoy {
 /// cubemap and volume inputs (`sampler2D`, `samplerCube`, `sampler3D`).
 /// shaderlab's passes are 2D, so a cubemap or volume channel reads black
 /// (0, 0, 0, 0), as the site's does before it has loaded
-/// (`shadertoy_stand_ins.rs`).
+/// (`glsl/shadertoy/stand_ins.rs`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ChannelDimension {
     #[default]

@@ -2,12 +2,14 @@
 //! resolving their `#import`s, turning WGSL or GLSL into naga's IR and
 //! validating it before wgpu sees it (`diagnostic::validate`, the one place
 //! a language enters), checking them against the binding convention of their pass, and
-//! reflecting their `Params` and what they declare about themselves.
+//! reflecting their `Params` and what they declare about themselves. The GLSL
+//! frontend — GLSL 4.50, the 1.10/1.20 translation (`glsl/legacy/`) and the
+//! Shadertoy wrapper (`glsl/shadertoy/`) — is the folder `glsl/`; WGSL and
+//! what every language shares (sources, `#import`, the preprocessor and the
+//! text scanner, the limits, the checks) stay here.
 
 mod annotations;
-mod array_declarations;
 mod backend_check;
-mod call_order;
 mod caught;
 mod check;
 mod compose;
@@ -15,23 +17,13 @@ mod diagnostic;
 mod frame_check;
 mod glsl;
 mod glsl_text;
-mod implicit_returns;
-mod inout_copies;
 mod interface;
 mod language;
-mod legacy;
-mod legacy_compose;
-mod legacy_prelude;
 mod limits;
-mod merge;
-mod naga_rewrites;
 mod param_value;
 mod params;
 mod pp_condition;
 mod preprocess;
-mod sampler_params;
-mod shadertoy;
-mod shadertoy_stand_ins;
 mod source;
 mod statements;
 pub use statements::can_discard;
@@ -45,12 +37,12 @@ pub use check::{CheckedShader, check_shader, composed_builtin};
 pub use compose::{ComposedShader, engine_modules};
 pub use diagnostic::{Diagnostic, validate};
 pub use frame_check::{FrameLayout, FrameMember, engine_frame};
+pub use glsl::shadertoy::channels_of as shadertoy_channel_count;
 pub use glsl::{glsl_refusal, glsl_stage};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
 pub use language::{ChannelDimension, Language, Shadertoy};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
-pub use shadertoy::channels_of as shadertoy_channel_count;
 pub use source::{
     BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_pass_shader, load_shader,
     resolve_shader_path, tidy,

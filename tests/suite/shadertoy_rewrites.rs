@@ -1,6 +1,6 @@
 //! The GLSL ES that naga's GLSL frontend refuses or reads wrongly, and that
 //! shaderlab rewrites before it parses a Shadertoy pass
-//! (`src/shader/naga_rewrites.rs`, `sampler_params.rs`, `call_order.rs`),
+//! (`src/shader/glsl/naga_rewrites.rs`, `sampler_params.rs`, `call_order.rs`),
 //! all in one shader of ours: it compiles, means what GLSL says (each
 //! construct's value is checked on the GPU's picture) and equals the
 //! debugger's exact evaluation, which runs the rewritten IR.

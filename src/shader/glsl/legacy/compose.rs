@@ -1,24 +1,24 @@
-//! How a GLSL 1.10/1.20 file (`legacy.rs`) becomes a composed shader: its
+//! How a GLSL 1.10/1.20 file (`mod.rs`) becomes a composed shader: its
 //! translated text, which keeps every byte of the author's in place, as a
 //! segment of the author's file between the prelude and postlude it needs
-//! (`legacy_prelude.rs`), which are the engine's; a scene pass's vertex file
+//! (`prelude.rs`), which are the engine's; a scene pass's vertex file
 //! after the fragment file, as for GLSL 4.50.
 
-use super::{ComposedShader, Diagnostic, ShaderSource};
+use crate::shader::{ComposedShader, Diagnostic, ShaderSource};
 
 impl ComposedShader {
-    /// GLSL 1.10/1.20 (`legacy.rs`): each file's translated text, which
+    /// GLSL 1.10/1.20 (`mod.rs`): each file's translated text, which
     /// keeps every byte of the author's in place, between the prelude and
-    /// postlude it needs (`legacy_prelude.rs`), the vertex file after the
+    /// postlude it needs (`prelude.rs`), the vertex file after the
     /// fragment file as for GLSL 4.50.
-    pub(super) fn compose_legacy(&mut self, root: &ShaderSource) -> Result<(), Diagnostic> {
-        use super::legacy::{Refusal, is_legacy, scan};
-        use super::legacy_prelude::{Culprit, wrap};
+    pub(in crate::shader) fn compose_legacy(&mut self, root: &ShaderSource) -> Result<(), Diagnostic> {
+        use crate::shader::glsl::legacy::prelude::{Culprit, wrap};
+        use crate::shader::glsl::legacy::{Refusal, is_legacy, scan};
         let refused = |source: &ShaderSource, refusal: Refusal| {
             Diagnostic::at(&source.display_name, &source.text, Some(refusal.span), refusal.message)
         };
         let vertex = root.vertex.as_deref();
-        if super::glsl::glsl_stage(&root.display_name) != Some(naga::ShaderStage::Fragment) {
+        if crate::shader::glsl::glsl_stage(&root.display_name) != Some(naga::ShaderStage::Fragment) {
             let message =
                 "GLSL 1.10/1.20 is taken in a .frag file (a filter, or a scene pass with its .vert)".to_string();
             return Err(refused(root, Refusal { span: naga::Span::new(0, 1), message }));
@@ -55,7 +55,7 @@ impl ComposedShader {
         &mut self,
         source: &ShaderSource,
         text: &str,
-        wrapping: super::legacy_prelude::Wrapping,
+        wrapping: crate::shader::glsl::legacy::prelude::Wrapping,
     ) -> Result<(), Diagnostic> {
         let what = "what shaderlab adds to run it as GLSL 4.50";
         self.splice_generated(wrapping.prelude, source, what)?;

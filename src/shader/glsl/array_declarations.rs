@@ -7,7 +7,7 @@
 
 use std::ops::Range;
 
-use super::glsl_text::{
+use crate::shader::glsl_text::{
     apply_edits, call_arguments, code_of, identifiers, macro_definitions, parts, statement_end, without_comments,
 };
 
@@ -172,7 +172,7 @@ pub(super) fn size_unsized_arrays(text: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::super::naga_rewrites::rewrite_for_naga;
+    use crate::shader::glsl::naga_rewrites::rewrite_for_naga;
 
     #[test]
     fn array_declarations_are_split_and_sized_as_glsl_means_them() {

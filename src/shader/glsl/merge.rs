@@ -11,7 +11,7 @@
 
 use naga::{Arena, Expression, Handle, Span, Statement, Type, TypeInner};
 
-use super::statements::each_statement;
+use crate::shader::statements::each_statement;
 
 /// Where each of the vertex module's handles went in the merged module.
 #[derive(Default)]

@@ -15,8 +15,8 @@
 
 use std::fmt::Write as _;
 
-use super::ChannelDimension;
-use super::tokens::Token;
+use crate::shader::ChannelDimension;
+use crate::shader::tokens::Token;
 
 /// The stand-in type of a channel sampled as `dimension`, where it needs one.
 fn stand_in(dimension: ChannelDimension) -> Option<&'static str> {

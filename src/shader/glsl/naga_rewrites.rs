@@ -54,11 +54,11 @@ use std::ops::Range;
 
 use std::fmt::Write as _;
 
-use super::array_declarations::{size_unsized_arrays, split_array_declarations};
-use super::glsl_text::{
+use crate::shader::glsl::array_declarations::{size_unsized_arrays, split_array_declarations};
+use crate::shader::glsl_text::{
     apply_edits, calls, code_of, identifiers, matching_close, statement_end, with_macro_bodies, without_comments,
 };
-use super::tokens::tokens;
+use crate::shader::tokens::tokens;
 
 /// What the rewritten text calls, for the prelude before it.
 pub(crate) const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\n\
@@ -230,7 +230,7 @@ fn mat2_members(text: &str) -> String {
         let Some(open) = code[at..].find('{').map(|offset| at + offset) else { continue };
         // `struct Name {` or `struct {`: nothing else stands before the brace.
         let between = code[at + word.len()..open].trim();
-        if !between.chars().all(super::glsl_text::is_ident) || words.get(index + 1).is_none() {
+        if !between.chars().all(crate::shader::glsl_text::is_ident) || words.get(index + 1).is_none() {
             continue;
         }
         let Some(close) = matching_close(&code, open) else { continue };

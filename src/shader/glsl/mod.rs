@@ -14,15 +14,25 @@
 //! error of the file, never a crash.
 //!
 //! `#include` is the composer's (`compose.rs`), and so is the translation of
-//! GLSL 1.10/1.20 (`legacy.rs`), which reaches this file as 4.50; 1.30 to
+//! GLSL 1.10/1.20 (`legacy/`), which reaches this file as 4.50; 1.30 to
 //! 3.30 are refused with their version.
 
-use super::call_order::order_callees_first;
-use super::caught::catch_panic;
-use super::legacy::{Dialect, dialect};
-use super::merge::{merge_vertex_into, shifted};
-use super::statements::each_statement;
-use super::{ComposedShader, Diagnostic, Language, PassInterface, ShaderSource};
+pub(super) mod array_declarations;
+pub(super) mod call_order;
+pub(super) mod implicit_returns;
+pub(super) mod inout_copies;
+pub(super) mod legacy;
+pub(super) mod merge;
+pub(super) mod naga_rewrites;
+pub(super) mod sampler_params;
+pub(super) mod shadertoy;
+
+use crate::shader::caught::catch_panic;
+use crate::shader::glsl::call_order::order_callees_first;
+use crate::shader::glsl::legacy::{Dialect, dialect};
+use crate::shader::glsl::merge::{merge_vertex_into, shifted};
+use crate::shader::statements::each_statement;
+use crate::shader::{ComposedShader, Diagnostic, Language, PassInterface, ShaderSource};
 
 /// The stage a GLSL file is, by its extension; `None` for any other file.
 pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
@@ -30,7 +40,7 @@ pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
         Some("frag") => Some(naga::ShaderStage::Fragment),
         Some("comp") => Some(naga::ShaderStage::Compute),
         Some("vert") => Some(naga::ShaderStage::Vertex),
-        // A Shadertoy pass's file (`shadertoy.rs`); an included `.glsl` is never parsed alone.
+        // A Shadertoy pass's file (`shadertoy/`); an included `.glsl` is never parsed alone.
         Some("glsl") => Some(naga::ShaderStage::Fragment),
         _ => None,
     }
@@ -93,12 +103,12 @@ pub(crate) fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> R
             .map_err(|error| shader.diagnostic(error.span, error.message))?;
     }
     module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
-    super::legacy::restore_names(&mut module);
+    crate::shader::glsl::legacy::restore_names(&mut module);
     keep_to_the_author(&mut module, shader);
     // GLSL's copy-in/copy-out of a variable's part, which naga's SPIR-V writer cannot take as a pointer.
-    super::inout_copies::copy_inout_parts(&mut module);
+    crate::shader::glsl::inout_copies::copy_inout_parts(&mut module);
     // A value-returning function's path that falls off its end returns zero, as drivers do.
-    super::implicit_returns::return_zero_where_glsl_falls_off(&mut module);
+    crate::shader::glsl::implicit_returns::return_zero_where_glsl_falls_off(&mut module);
     Ok(module)
 }
 

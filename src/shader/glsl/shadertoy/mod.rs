@@ -16,15 +16,19 @@
 //! numbers while a changed line's later columns move (the composer opens a
 //! segment at the next line).
 
+pub(in crate::shader) mod stand_ins;
+
 use std::fmt::Write as _;
 
-use super::glsl_text::{apply_edits, calls, function_like_macros, identifiers, with_macro_bodies, without_comments};
-use super::naga_rewrites::{rewrite_for_naga, swizzle_helpers};
-use super::preprocess::preprocess;
-use super::sampler_params::SamplerFunctions;
-use super::shadertoy_stand_ins::{channel_stand_in, stand_in_declarations};
-use super::tokens::Token;
-use super::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy};
+use crate::shader::glsl::naga_rewrites::{rewrite_for_naga, swizzle_helpers};
+use crate::shader::glsl::sampler_params::SamplerFunctions;
+use crate::shader::glsl::shadertoy::stand_ins::{channel_stand_in, stand_in_declarations};
+use crate::shader::glsl_text::{
+    apply_edits, calls, function_like_macros, identifiers, with_macro_bodies, without_comments,
+};
+use crate::shader::preprocess::preprocess;
+use crate::shader::tokens::Token;
+use crate::shader::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy};
 
 /// The tokens of a Shadertoy pass's `texts` (the Common code, then the
 /// pass's, as they are composed) once their macros expand; none for text
@@ -105,7 +109,7 @@ fn frag_coord_y_up(text: &str) -> String {
 /// `sl_uniforms` (defined here, before the author's macros — `#define time
 /// iTime` is common — can reach it); the channels are macros over a texture
 /// and a sampler each, or a black stand-in where the code samples a channel
-/// as a cubemap or volume (`shadertoy_stand_ins.rs`).
+/// as a cubemap or volume (`stand_ins.rs`).
 fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -> String {
     let mut prelude = String::from(
         "#version 450\n\
@@ -126,7 +130,7 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
          ivec2 sl_up_texel(ivec2 texel, ivec2 size) { return ivec2(texel.x, size.y - 1 - texel.y); }\n\
          vec4 sl_FragCoord;\n",
     );
-    prelude.push_str(super::naga_rewrites::PRELUDE);
+    prelude.push_str(crate::shader::glsl::naga_rewrites::PRELUDE);
     prelude.push_str(&stand_in_declarations(&dimensions[..channels.min(4)], code));
     for (k, dimension) in dimensions.iter().enumerate().take(channels) {
         let read =
@@ -180,7 +184,7 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
          \x20   return sl_FragCoord.xy;\n\
          }}\n"
     );
-    prelude.push_str(super::naga_rewrites::PRELUDE_NAMES);
+    prelude.push_str(crate::shader::glsl::naga_rewrites::PRELUDE_NAMES);
     prelude
 }
 
@@ -219,7 +223,11 @@ fn postlude(srgb_colour: bool) -> String {
 impl ComposedShader {
     /// A Shadertoy pass (`Language::Shadertoy`): the prelude, the Common code, the
     /// author's code, the postlude.
-    pub(super) fn compose_shadertoy(&mut self, root: &ShaderSource, shadertoy: Shadertoy) -> Result<(), Diagnostic> {
+    pub(in crate::shader) fn compose_shadertoy(
+        &mut self,
+        root: &ShaderSource,
+        shadertoy: Shadertoy,
+    ) -> Result<(), Diagnostic> {
         let common = root.common.as_deref();
         let mut texts: Vec<&str> = common.map(|common| common.text.as_str()).into_iter().collect();
         texts.push(root.text.as_str());

@@ -8,7 +8,7 @@
 
 use naga::{Arena, Expression, Function, Handle, Module, Statement};
 
-use super::statements::each_statement;
+use crate::shader::statements::each_statement;
 
 /// The functions each function calls.
 fn callees(function: &Function) -> Vec<Handle<Function>> {

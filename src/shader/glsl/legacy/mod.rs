@@ -29,9 +29,12 @@
 //!   the author's or a sampler other than `sampler2D` is refused by name at
 //!   its place.
 
+pub(in crate::shader) mod compose;
+pub(in crate::shader) mod prelude;
+
 use std::fmt::Write as _;
 
-use super::glsl_text::{identifiers, without_comments};
+use crate::shader::glsl_text::{identifiers, without_comments};
 
 /// The dialect a GLSL file is written in, from its `#version` line.
 pub(crate) enum Dialect {
@@ -408,8 +411,9 @@ pub(crate) fn copy_params(uniforms: &[LooseUniform]) -> String {
 pub(crate) fn restore_names(module: &mut naga::Module) {
     for (_, global) in module.global_variables.iter_mut() {
         let Some(name) = global.name.as_deref() else { continue };
-        let known =
-            |fixed: &&str| FIXED.iter().any(|(known, _)| known == fixed) || *fixed == super::shadertoy::FRAG_COORD;
+        let known = |fixed: &&str| {
+            FIXED.iter().any(|(known, _)| known == fixed) || *fixed == crate::shader::glsl::shadertoy::FRAG_COORD
+        };
         if let Some(fixed) = name.strip_prefix("sl_").filter(known) {
             global.name = Some(format!("gl_{fixed}"));
         }

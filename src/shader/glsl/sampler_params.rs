@@ -18,12 +18,12 @@
 use std::collections::BTreeMap;
 use std::ops::Range;
 
-use super::ChannelDimension;
-use super::glsl_text::{
+use crate::shader::ChannelDimension;
+use crate::shader::glsl_text::{
     MacroDefinition, apply_edits, call_arguments, calls, identifiers, macro_definitions, matching_close,
     with_macro_bodies, without_comments,
 };
-use super::tokens::tokens;
+use crate::shader::tokens::tokens;
 
 /// The functions of a pass's files that take a `sampler2D`: for each name,
 /// the indices of those parameters; and the object-like macros that name
