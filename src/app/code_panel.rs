@@ -344,18 +344,21 @@ impl CodePanel {
             }
             return;
         };
-        let place = match (diagnostic.line, diagnostic.column) {
-            (Some(line), Some(column)) => format!("{}:{line}:{column}: ", diagnostic.path),
-            _ => format!("{}: ", diagnostic.path),
-        };
-        ui.colored_label(egui::Color32::from_rgb(240, 90, 80), format!("{place}{}", diagnostic.message));
-        if let (Some(source), Some(column)) = (&diagnostic.source_line, diagnostic.column) {
-            let caret = format!(
-                "{}{}",
-                " ".repeat(column.saturating_sub(1) as usize),
-                "^".repeat(diagnostic.length.max(1) as usize)
-            );
-            ui.monospace(format!("{source}\n{caret}"));
+        // Every error the parser reported, each at its place.
+        for diagnostic in diagnostic.all() {
+            let place = match (diagnostic.line, diagnostic.column) {
+                (Some(line), Some(column)) => format!("{}:{line}:{column}: ", diagnostic.path),
+                _ => format!("{}: ", diagnostic.path),
+            };
+            ui.colored_label(egui::Color32::from_rgb(240, 90, 80), format!("{place}{}", diagnostic.message));
+            if let (Some(source), Some(column)) = (&diagnostic.source_line, diagnostic.column) {
+                let caret = format!(
+                    "{}{}",
+                    " ".repeat(column.saturating_sub(1) as usize),
+                    "^".repeat(diagnostic.length.max(1) as usize)
+                );
+                ui.monospace(format!("{source}\n{caret}"));
+            }
         }
     }
 
@@ -367,16 +370,18 @@ impl CodePanel {
         let id = egui::Id::unique(EDITOR_ID);
         let font = egui::TextStyle::Monospace.resolve(ui.style());
         let dark = ui.visuals().dark_mode;
-        // The error's line, in the shown file only (an error may be in an import).
+        // The errors' lines, in the shown file only (an error may be in an import).
         let shown = self.file.as_deref().map(|file| shown_name(file, workbench));
-        let error = self
+        let errors: Vec<ErrorMark> = self
             .diagnostic
-            .as_ref()
+            .iter()
+            .flat_map(Diagnostic::all)
             .filter(|d| shown.as_deref() == Some(d.path.as_str()))
-            .and_then(|d| Some(ErrorMark { line: d.line?, column: d.column.unwrap_or(1), length: d.length }));
+            .filter_map(|d| Some(ErrorMark { line: d.line?, column: d.column.unwrap_or(1), length: d.length }))
+            .collect();
         let language = words_of(&self.language(workbench));
         let mut layouter = |ui: &egui::Ui, text: &dyn egui::TextBuffer, wrap_width: f32| {
-            let mut job = highlight(text.as_str(), language, font.clone(), dark, error);
+            let mut job = highlight(text.as_str(), language, font.clone(), dark, &errors);
             job.wrap.max_width = wrap_width;
             ui.fonts_mut(|fonts| fonts.layout_job(job))
         };

@@ -205,14 +205,15 @@ pub(crate) struct ErrorMark {
     pub length: u32,
 }
 
-/// `text` coloured as `language`, the line of `error` on a red background
-/// and its columns underlined.
-pub fn highlight(text: &str, language: Language, font: FontId, dark: bool, error: Option<ErrorMark>) -> LayoutJob {
+/// `text` coloured as `language`, the line of each of `errors` on a red
+/// background and its columns underlined (the first error of a line, where
+/// one line has several).
+pub fn highlight(text: &str, language: Language, font: FontId, dark: bool, errors: &[ErrorMark]) -> LayoutJob {
     let mut job = LayoutJob::default();
     let error_background = if dark { Color32::from_rgb(90, 30, 30) } else { Color32::from_rgb(255, 215, 215) };
     let underline = egui::Stroke::new(1.5, Color32::from_rgb(240, 60, 60));
     for (index, line) in text.split_inclusive('\n').enumerate() {
-        let marked = error.filter(|error| error.line == index as u32 + 1);
+        let marked = errors.iter().find(|error| error.line == index as u32 + 1);
         let background = if marked.is_some() { error_background } else { Color32::TRANSPARENT };
         let content = line.strip_suffix('\n').unwrap_or(line);
         // The underlined bytes, on a character boundary.

@@ -24,6 +24,9 @@ pub struct Diagnostic {
     pub source_line: Option<String>,
     /// How many characters the caret underlines.
     pub length: u32,
+    /// The errors the parser reported after this one, each at its place
+    /// (naga's GLSL frontend reports every error it meets; WGSL's, one).
+    pub further: Vec<Diagnostic>,
 }
 
 impl Diagnostic {
@@ -50,12 +53,21 @@ impl Diagnostic {
             message: format!("{message} (the file is empty)"),
             source_line: Some(String::new()),
             length: 1,
+            further: Vec::new(),
         }
     }
 
     fn from_location(path: &str, source: &str, location: Option<naga::SourceLocation>, message: String) -> Self {
         let Some(location) = location else {
-            return Self { path: path.to_string(), line: None, column: None, message, source_line: None, length: 0 };
+            return Self {
+                path: path.to_string(),
+                line: None,
+                column: None,
+                message,
+                source_line: None,
+                length: 0,
+                further: Vec::new(),
+            };
         };
         let source_line = source.lines().nth(location.line_number.saturating_sub(1) as usize).map(str::to_string);
         let length = source
@@ -68,11 +80,28 @@ impl Diagnostic {
             message,
             source_line,
             length,
+            further: Vec::new(),
         }
     }
 
-    /// `path:line:column: message`, then the line and a caret.
+    /// This error and those reported after it, in the order reported.
+    pub fn all(&self) -> impl Iterator<Item = &Diagnostic> + '_ {
+        std::iter::once(self).chain(&self.further)
+    }
+
+    /// `path:line:column: message`, then the line and a caret; then each
+    /// further error the same way.
     pub fn render(&self) -> String {
+        let mut text = self.render_one();
+        for further in &self.further {
+            text.push('\n');
+            text.push_str(&further.render_one());
+        }
+        text
+    }
+
+    /// This error alone, rendered.
+    fn render_one(&self) -> String {
         let mut text = self.path.clone();
         if let (Some(line), Some(column)) = (self.line, self.column) {
             text.push_str(&format!(":{line}:{column}"));

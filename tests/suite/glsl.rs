@@ -111,6 +111,31 @@ fn broken_glsl_is_refused_at_the_glsl_files_line() {
     assert!(String::from_utf8_lossy(&output.stderr).contains("vertex: \"x.vert\""), "{output:?}");
 }
 
+/// naga's GLSL frontend notes some errors and goes on (an operation on
+/// matrices of different shapes is one): `check` names each at its line,
+/// not only the first.
+#[test]
+fn check_names_every_error_the_glsl_frontend_reports() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let shader = r#"#version 450
+layout(location = 0) out vec4 colour;
+void main() {
+    mat2 a = mat2(1.0) + mat3(1.0);
+    float b = 1.0;
+    mat3 c = mat3(1.0) - mat4(1.0);
+    colour = vec4(a[0], c[0].xy * b);
+}
+"#;
+    std::fs::write(dir.path().join("shapes.frag"), shader).expect("writes");
+    let preset =
+        r#"Preset(version: 1, name: "p", size: (16, 16), passes: [(name: "f", filter: "shapes.frag")], output: "f")"#;
+    std::fs::write(dir.path().join("p.ron"), preset).expect("writes");
+    let output = common::binary().arg("check").arg(dir.path().join("p.ron")).output().expect("runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success());
+    assert!(stderr.contains("shapes.frag:4:") && stderr.contains("shapes.frag:6:"), "both errors:\n{stderr}");
+}
+
 #[test]
 fn a_saved_glsl_pass_reloads_and_a_broken_save_keeps_the_last_good_one() {
     let gpu = common::gpu();

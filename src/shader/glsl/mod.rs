@@ -28,11 +28,16 @@ pub(super) mod sampler_params;
 pub(super) mod shadertoy;
 
 use crate::shader::caught::catch_panic;
-use crate::shader::glsl::call_order::order_callees_first;
-use crate::shader::glsl::legacy::{Dialect, dialect};
-use crate::shader::glsl::merge::{merge_vertex_into, shifted};
 use crate::shader::statements::each_statement;
 use crate::shader::{ComposedShader, Diagnostic, Language, PassInterface, ShaderSource};
+use call_order::order_callees_first;
+use legacy::{Dialect, dialect};
+use merge::{merge_vertex_into, shifted};
+
+/// How many of the errors naga's GLSL frontend reports for one file are
+/// kept: every one a file of errors is likely to have, without a wall of
+/// repeats for a file that is not GLSL at all.
+const MAX_REPORTED_ERRORS: usize = 16;
 
 /// The stage a GLSL file is, by its extension; `None` for any other file.
 pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
@@ -103,12 +108,12 @@ pub(crate) fn parse_glsl(shader: &ComposedShader, stage: naga::ShaderStage) -> R
             .map_err(|error| shader.diagnostic(error.span, error.message))?;
     }
     module.doc_comments = Some(Box::new(block_member_comments(&module, &shader.text)));
-    crate::shader::glsl::legacy::restore_names(&mut module);
+    legacy::restore_names(&mut module);
     keep_to_the_author(&mut module, shader);
     // GLSL's copy-in/copy-out of a variable's part, which naga's SPIR-V writer cannot take as a pointer.
-    crate::shader::glsl::inout_copies::copy_inout_parts(&mut module);
+    inout_copies::copy_inout_parts(&mut module);
     // A value-returning function's path that falls off its end returns zero, as drivers do.
-    crate::shader::glsl::implicit_returns::return_zero_where_glsl_falls_off(&mut module);
+    implicit_returns::return_zero_where_glsl_falls_off(&mut module);
     Ok(module)
 }
 
@@ -153,16 +158,26 @@ fn parse_stage(
     let mut module = match parsed {
         Ok(Ok(module)) => module,
         Ok(Err(errors)) => {
-            let first = errors.errors.first();
-            let mut message =
-                first.map_or_else(|| "naga's GLSL frontend failed".to_string(), |e| frontend_message(&e.kind));
-            let mut span = first.map(|error| error.meta).filter(naga::Span::is_defined);
-            // The preprocessor names a stray character without saying where it is.
-            if message == "UnexpectedCharacter" {
-                message = "a character GLSL does not have".to_string();
-                span = span.or_else(|| stray_character(text));
+            let mut reported = errors.errors.iter().take(MAX_REPORTED_ERRORS).map(|error| {
+                let mut message = frontend_message(&error.kind);
+                let mut span = Some(error.meta).filter(naga::Span::is_defined);
+                // The preprocessor names a stray character without saying where it is.
+                if message == "UnexpectedCharacter" {
+                    message = "a character GLSL does not have".to_string();
+                    span = span.or_else(|| stray_character(text));
+                }
+                shader.diagnostic(place(span), message)
+            });
+            let Some(mut first) = reported.next() else {
+                return Err(shader.diagnostic(None, "naga's GLSL frontend failed".to_string()));
+            };
+            for further in reported {
+                let repeated = first.all().any(|seen| (&seen.message, seen.line) == (&further.message, further.line));
+                if !repeated {
+                    first.further.push(further);
+                }
             }
-            return Err(shader.diagnostic(place(span), message));
+            return Err(first);
         }
         Err(reason) => {
             let span = (offset > 0).then(|| shifted(naga::Span::new(0, 1), offset as u32));
@@ -361,6 +376,26 @@ mod tests {
         assert_eq!(lines.len(), 2, "{lines:?}");
         assert!(lines[0].iter().any(|line| line.contains("@range(0, 2)")), "{lines:?}");
         assert!(lines[1].is_empty(), "bias has no comment: {lines:?}");
+    }
+
+    #[test]
+    fn every_error_naga_reports_is_kept_each_at_its_line() {
+        // Two operations on matrices of different shapes: naga's frontend
+        // notes each and goes on, so both come back.
+        let text = r#"#version 450
+layout(location = 0) out vec4 colour;
+void main() {
+    mat2 a = mat2(1.0) + mat3(1.0);
+    float b = 1.0;
+    mat3 c = mat3(1.0) - mat4(1.0);
+    colour = vec4(a[0], c[0].xy * b);
+}
+"#;
+        let error = parse_glsl(&composed("two.frag", text), naga::ShaderStage::Fragment).expect_err("two errors");
+        let lines: Vec<Option<u32>> = error.all().map(|each| each.line).collect();
+        assert_eq!(lines, [Some(4), Some(6)], "{}", error.render());
+        let rendered = error.render();
+        assert!(rendered.contains("two.frag:4:") && rendered.contains("two.frag:6:"), "{rendered}");
     }
 
     #[test]

@@ -54,7 +54,7 @@ use std::ops::Range;
 
 use std::fmt::Write as _;
 
-use crate::shader::glsl::array_declarations::{size_unsized_arrays, split_array_declarations};
+use super::array_declarations::{size_unsized_arrays, split_array_declarations};
 use crate::shader::glsl_text::{
     apply_edits, calls, code_of, identifiers, matching_close, statement_end, with_macro_bodies, without_comments,
 };

@@ -12,8 +12,8 @@ impl ComposedShader {
     /// postlude it needs (`prelude.rs`), the vertex file after the
     /// fragment file as for GLSL 4.50.
     pub(in crate::shader) fn compose_legacy(&mut self, root: &ShaderSource) -> Result<(), Diagnostic> {
-        use crate::shader::glsl::legacy::prelude::{Culprit, wrap};
-        use crate::shader::glsl::legacy::{Refusal, is_legacy, scan};
+        use super::prelude::{Culprit, wrap};
+        use super::{Refusal, is_legacy, scan};
         let refused = |source: &ShaderSource, refusal: Refusal| {
             Diagnostic::at(&source.display_name, &source.text, Some(refusal.span), refusal.message)
         };
@@ -55,7 +55,7 @@ impl ComposedShader {
         &mut self,
         source: &ShaderSource,
         text: &str,
-        wrapping: crate::shader::glsl::legacy::prelude::Wrapping,
+        wrapping: super::prelude::Wrapping,
     ) -> Result<(), Diagnostic> {
         let what = "what shaderlab adds to run it as GLSL 4.50";
         self.splice_generated(wrapping.prelude, source, what)?;

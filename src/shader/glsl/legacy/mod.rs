@@ -411,9 +411,8 @@ pub(crate) fn copy_params(uniforms: &[LooseUniform]) -> String {
 pub(crate) fn restore_names(module: &mut naga::Module) {
     for (_, global) in module.global_variables.iter_mut() {
         let Some(name) = global.name.as_deref() else { continue };
-        let known = |fixed: &&str| {
-            FIXED.iter().any(|(known, _)| known == fixed) || *fixed == crate::shader::glsl::shadertoy::FRAG_COORD
-        };
+        let known =
+            |fixed: &&str| FIXED.iter().any(|(known, _)| known == fixed) || *fixed == super::shadertoy::FRAG_COORD;
         if let Some(fixed) = name.strip_prefix("sl_").filter(known) {
             global.name = Some(format!("gl_{fixed}"));
         }

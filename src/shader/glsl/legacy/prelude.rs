@@ -7,7 +7,7 @@
 
 use std::fmt::Write as _;
 
-use crate::shader::glsl::legacy::{Declarations, Refusal, copy_params, params_block};
+use super::{Declarations, Refusal, copy_params, params_block};
 
 /// The author's `main`, as the prelude renames it.
 const AUTHOR_MAIN: &str = "sl_author_main";
@@ -135,7 +135,7 @@ fn common_prelude(declarations: &Declarations, block: &str) -> String {
 }
 
 /// The statements of `main` that fill the fixed-function state `declarations` reads.
-fn fill_state(declarations: &Declarations, uniforms: &[crate::shader::glsl::legacy::LooseUniform]) -> String {
+fn fill_state(declarations: &Declarations, uniforms: &[super::LooseUniform]) -> String {
     let mut fill = String::new();
     if declarations.fixed.contains(&"LightSource") {
         fill.push_str("    sl_LightSource[0] = sl_LightSourceParameters(frame.light_ambient, frame.light_diffuse, frame.light_specular, frame.view * vec4(frame.light_direction.xyz, 0.0));\n");
@@ -147,7 +147,7 @@ fn fill_state(declarations: &Declarations, uniforms: &[crate::shader::glsl::lega
     fill
 }
 
-fn filter(fragment: &Declarations, block: &str, uniforms: &[crate::shader::glsl::legacy::LooseUniform]) -> Wrapping {
+fn filter(fragment: &Declarations, block: &str, uniforms: &[super::LooseUniform]) -> Wrapping {
     let mut prelude = common_prelude(fragment, block);
     if fragment.fixed.contains(&"TexCoord") {
         prelude.push_str("layout(location = 0) in vec2 sl_uv;\n");
@@ -165,7 +165,7 @@ fn filter(fragment: &Declarations, block: &str, uniforms: &[crate::shader::glsl:
 fn scene_fragment(
     fragment: &Declarations,
     block: &str,
-    uniforms: &[crate::shader::glsl::legacy::LooseUniform],
+    uniforms: &[super::LooseUniform],
     locations: &[(String, String)],
 ) -> Wrapping {
     let mut prelude = common_prelude(fragment, block);
@@ -190,7 +190,7 @@ fn scene_fragment(
 fn scene_vertex(
     vertex: &Declarations,
     block: &str,
-    uniforms: &[crate::shader::glsl::legacy::LooseUniform],
+    uniforms: &[super::LooseUniform],
     locations: &[(String, String)],
 ) -> Wrapping {
     let mut prelude = common_prelude(vertex, block);

@@ -20,15 +20,15 @@ pub(in crate::shader) mod stand_ins;
 
 use std::fmt::Write as _;
 
-use crate::shader::glsl::naga_rewrites::{rewrite_for_naga, swizzle_helpers};
-use crate::shader::glsl::sampler_params::SamplerFunctions;
-use crate::shader::glsl::shadertoy::stand_ins::{channel_stand_in, stand_in_declarations};
+use super::naga_rewrites::{rewrite_for_naga, swizzle_helpers};
+use super::sampler_params::SamplerFunctions;
 use crate::shader::glsl_text::{
     apply_edits, calls, function_like_macros, identifiers, with_macro_bodies, without_comments,
 };
 use crate::shader::preprocess::preprocess;
 use crate::shader::tokens::Token;
 use crate::shader::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy};
+use stand_ins::{channel_stand_in, stand_in_declarations};
 
 /// The tokens of a Shadertoy pass's `texts` (the Common code, then the
 /// pass's, as they are composed) once their macros expand; none for text
@@ -130,7 +130,7 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
          ivec2 sl_up_texel(ivec2 texel, ivec2 size) { return ivec2(texel.x, size.y - 1 - texel.y); }\n\
          vec4 sl_FragCoord;\n",
     );
-    prelude.push_str(crate::shader::glsl::naga_rewrites::PRELUDE);
+    prelude.push_str(super::naga_rewrites::PRELUDE);
     prelude.push_str(&stand_in_declarations(&dimensions[..channels.min(4)], code));
     for (k, dimension) in dimensions.iter().enumerate().take(channels) {
         let read =
@@ -184,7 +184,7 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
          \x20   return sl_FragCoord.xy;\n\
          }}\n"
     );
-    prelude.push_str(crate::shader::glsl::naga_rewrites::PRELUDE_NAMES);
+    prelude.push_str(super::naga_rewrites::PRELUDE_NAMES);
     prelude
 }
 
