@@ -23,7 +23,7 @@ pub enum GraphError {
     #[error("pass {pass}: {reason}")]
     Pass { pass: String, reason: String },
     #[error("pass {pass}: {diagnostic}")]
-    Shader { pass: String, diagnostic: Diagnostic },
+    Shader { pass: String, diagnostic: Box<Diagnostic> },
     #[error("pass {pass}: {error}")]
     Source { pass: String, error: SourceError },
     #[error("pass {pass}: {error}")]

@@ -171,10 +171,11 @@ fn compile(
         .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
     let pass = pass.name.as_str();
     let mut checked = check_shader(&source, shader.interface)
-        .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic })?;
+        .map_err(|diagnostic| GraphError::Shader { pass: pass.to_string(), diagnostic: Box::new(diagnostic) })?;
     // The writer wgpu's backend will run, first here where its panic is an error.
     check_driver_writer(&checked.module, &checked.module_info, driver_language(gpu)).map_err(|message| {
-        GraphError::Shader { pass: pass.to_string(), diagnostic: Diagnostic::at(&checked.name, "", None, message) }
+        let diagnostic = Box::new(Diagnostic::at(&checked.name, "", None, message));
+        GraphError::Shader { pass: pass.to_string(), diagnostic }
     })?;
     let discards = can_discard(&checked.module);
     let mut module = std::mem::take(&mut checked.module);
