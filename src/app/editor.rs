@@ -9,20 +9,16 @@ use std::time::Instant;
 use egui_dock::{DockArea, DockState, Style};
 
 use super::clip_recording::{ClipProgress, Clips};
-use super::code_panel::CodePanel;
 use super::command::EditorCommand;
-use super::debug_panel::DebugPanel;
 use super::frame_probe::FrameProbe;
 use super::frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, first_pictures_shown};
 use super::from_shadertoy::FromShadertoy;
-use super::inspector::Inspector;
-use super::layout::{Panels, Tab, default_layout, with_every_tab};
-use super::pass_list::PassList;
+use super::layout::{DockedPanels, Tab, default_layout, with_every_tab};
+use super::panels::Panels;
 use super::path_chooser::PathChooser;
 use super::recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot};
 use super::shortcuts::{help_overlay, pressed};
 use super::toolbar::{RECENT_KEY, remember, status_bar, toolbar, unsaved_dialog};
-use super::viewport::Viewport;
 use super::views::Views;
 use super::workbench::{Pending, Wake, Workbench};
 use crate::gpu::GpuContext;
@@ -67,11 +63,8 @@ pub struct EditorApp {
     views: Views,
     render_state: egui_wgpu::RenderState,
     pub(super) dock: DockState<Tab>,
-    pub pass_list: PassList,
-    pub viewport: Viewport,
-    pub inspector: Inspector,
-    pub code: CodePanel,
-    pub debug: DebugPanel,
+    /// The panels' own state, one struct that a device loss carries whole.
+    pub panels: Panels,
     pub(super) recent: Vec<PathBuf>,
     /// Play: the Frame's time advances every frame.
     pub playing: bool,
@@ -116,10 +109,7 @@ impl EditorApp {
         }
         let panels = PanelState {
             dock: storage.and_then(|s| eframe::get_value(s, LAYOUT_KEY)).map_or_else(default_layout, with_every_tab),
-            pass_list: PassList::default(),
-            viewport: Viewport::default(),
-            inspector: Inspector::default(),
-            code: CodePanel::default(),
+            panels: Panels::default(),
             recent,
             playing: false,
             started: Instant::now(),
@@ -165,11 +155,7 @@ impl EditorApp {
             workbench,
             render_state,
             dock: panels.dock,
-            pass_list: panels.pass_list,
-            viewport: panels.viewport,
-            inspector: panels.inspector,
-            code: panels.code,
-            debug: DebugPanel::default(),
+            panels: panels.panels,
             recent: panels.recent,
             playing: panels.playing,
             help_open: false,
@@ -219,10 +205,7 @@ impl EditorApp {
         self.workbench.error(format!("the GPU was lost ({reason}); recreating it: the window reopens as it was"), None);
         let panels = PanelState {
             dock: std::mem::replace(&mut self.dock, default_layout()),
-            pass_list: std::mem::take(&mut self.pass_list),
-            viewport: std::mem::take(&mut self.viewport),
-            inspector: std::mem::take(&mut self.inspector).without_gpu_objects(),
-            code: std::mem::take(&mut self.code),
+            panels: std::mem::take(&mut self.panels).without_gpu_objects(),
             recent: std::mem::take(&mut self.recent),
             playing: self.playing,
             started: self.started,
@@ -311,15 +294,11 @@ impl EditorApp {
         egui::Panel::bottom("status").show(ui, |ui| status_bar(ui, &self.workbench));
         self.probe.add("status bar", started);
         egui::CentralPanel::default().show(ui, |ui| {
-            let mut panels = Panels {
+            let mut panels = DockedPanels {
                 workbench: &mut self.workbench,
                 views: &mut self.views,
                 render_state: &self.render_state,
-                pass_list: &mut self.pass_list,
-                viewport: &mut self.viewport,
-                inspector: &mut self.inspector,
-                code: &mut self.code,
-                debug: &mut self.debug,
+                panels: &mut self.panels,
                 probe: &mut self.probe,
             };
             let mut style = Style::from_egui(ui.style());
@@ -446,7 +425,7 @@ impl EditorApp {
 impl eframe::App for EditorApp {
     fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
         if let Some((run, _)) = &mut self.frame_stats {
-            raw_input.events.extend(run.pointer_events(self.viewport.picture_rect));
+            raw_input.events.extend(run.pointer_events(self.panels.viewport.picture_rect));
         }
     }
 

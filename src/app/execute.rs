@@ -70,22 +70,22 @@ impl EditorApp {
                 }
             }
             EditorCommand::ToggleInspector => self.toggle_inspector(),
-            EditorCommand::ToggleSplit => self.inspector.toggle_split(),
+            EditorCommand::ToggleSplit => self.panels.inspector.toggle_split(),
             EditorCommand::ResetView => {
                 let mut scene = self.workbench.preset().scene.clone();
                 scene.camera = crate::scene::OrbitCamera::default();
                 self.workbench.set_scene(scene);
-                self.inspector.zoom_pan = Default::default();
+                self.panels.inspector.zoom_pan = Default::default();
             }
             EditorCommand::ToggleHelp => self.help_open = !self.help_open,
             EditorCommand::ResetLayout => self.dock = default_layout(),
             EditorCommand::OpenFromShadertoy => self.from_shadertoy.open = true,
             EditorCommand::ShowSource { file, line } => {
-                self.code.show_source(&mut self.workbench, &file, line);
+                self.panels.code.show_source(&mut self.workbench, &file, line);
                 self.show_tab(Tab::Code);
             }
             EditorCommand::DebugTexel { pass, texel } => {
-                self.debug.debug(&mut self.workbench, &pass, texel);
+                self.panels.debug.debug(&mut self.workbench, &pass, texel);
                 self.show_tab(Tab::Debug);
             }
             EditorCommand::Close => self.close(ctx),

@@ -5,12 +5,8 @@ use std::time::Instant;
 
 use egui_dock::{DockState, NodeIndex};
 
-use super::code_panel::CodePanel;
-use super::debug_panel::DebugPanel;
 use super::frame_probe::FrameProbe;
-use super::inspector::Inspector;
-use super::pass_list::PassList;
-use super::viewport::Viewport;
+use super::panels::Panels;
 use super::views::{TextureCanvas, Views};
 use super::workbench::Workbench;
 
@@ -71,20 +67,16 @@ pub(crate) fn with_every_tab(mut state: DockState<Tab>) -> DockState<Tab> {
 }
 
 /// Everything a panel may touch while it draws.
-pub(crate) struct Panels<'a> {
+pub(crate) struct DockedPanels<'a> {
     pub workbench: &'a mut Workbench,
     pub views: &'a mut Views,
     pub render_state: &'a egui_wgpu::RenderState,
-    pub pass_list: &'a mut PassList,
-    pub viewport: &'a mut Viewport,
-    pub inspector: &'a mut Inspector,
-    pub code: &'a mut CodePanel,
-    pub debug: &'a mut DebugPanel,
+    pub panels: &'a mut Panels,
     /// Each panel's drawing is timed as a part of the frame.
     pub probe: &'a mut FrameProbe,
 }
 
-impl egui_dock::TabViewer for Panels<'_> {
+impl egui_dock::TabViewer for DockedPanels<'_> {
     type Tab = Tab;
 
     fn id(&mut self, tab: &mut Tab) -> egui::Id {
@@ -98,17 +90,21 @@ impl egui_dock::TabViewer for Panels<'_> {
     fn ui(&mut self, ui: &mut egui::Ui, tab: &mut Tab) {
         let started = Instant::now();
         match tab {
-            Tab::Passes => self.pass_list.ui(ui, self.workbench),
+            Tab::Passes => self.panels.pass_list.ui(ui, self.workbench),
             Tab::Viewport | Tab::Inspector => {
                 let canvas =
                     TextureCanvas { workbench: self.workbench, views: self.views, render_state: self.render_state };
-                if *tab == Tab::Viewport { self.viewport.ui(ui, canvas) } else { self.inspector.ui(ui, canvas) }
+                if *tab == Tab::Viewport {
+                    self.panels.viewport.ui(ui, canvas)
+                } else {
+                    self.panels.inspector.ui(ui, canvas)
+                }
             }
-            Tab::Parameters => super::parameters::ui(ui, self.workbench),
-            Tab::Log => super::log_panel::ui(ui, self.workbench),
-            Tab::Timings => super::timings::ui(ui, self.workbench, self.probe),
-            Tab::Code => self.code.ui(ui, self.workbench),
-            Tab::Debug => self.debug.ui(ui, self.workbench),
+            Tab::Parameters => super::panels::parameters::ui(ui, self.workbench),
+            Tab::Log => super::panels::log_panel::ui(ui, self.workbench),
+            Tab::Timings => super::panels::timings::ui(ui, self.workbench, self.probe),
+            Tab::Code => self.panels.code.ui(ui, self.workbench),
+            Tab::Debug => self.panels.debug.ui(ui, self.workbench),
         }
         self.probe.add(tab.part_name(), started);
     }

@@ -1,41 +1,28 @@
 //! The editor: an eframe workbench with the viewport, the node list of the
 //! passes, a side-by-side texture inspector with a pixel probe, parameter
 //! widgets built from the shaders, and live shader errors. One panel per
-//! file; the state they edit lives in `workbench`.
+//! file in `panels/`; the state they edit lives in `workbench`, what they
+//! ask of the editor travels as a command (`command.rs`, `execute.rs`).
 
-mod bloom_error;
 mod clip_recording;
-mod code_panel;
 mod command;
-mod debug_panel;
-mod difference;
 mod display;
 mod editor;
-mod exact_error;
 mod execute;
 mod frame_probe;
 mod frame_stats;
 mod from_shadertoy;
 mod graph_edits;
-mod highlight;
-mod histogram;
 mod history;
 mod image_view;
-mod inspector;
 mod layout;
-mod live_check;
-mod log_panel;
-mod node_parameters;
 mod pacing;
-mod parameters;
-mod pass_list;
+mod panels;
 mod path_chooser;
 mod recovery;
 mod reloading;
 mod shortcuts;
-mod timings;
 mod toolbar;
-mod viewport;
 mod views;
 mod workbench;
 
@@ -43,7 +30,6 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 pub use clip_recording::{ClipProgress, ClipRecording, Clips};
-pub use code_panel::CodePanel;
 pub use command::{CommandQueue, EditorCommand};
 pub use display::{Channel, DisplaySettings};
 pub use editor::{EditorApp, EditorError, ScreenshotOutcome};
@@ -51,11 +37,12 @@ pub use frame_probe::{DRAWING_PART, EGUI_PART, FrameMedians, FrameProbe, FrameRe
 pub use frame_stats::{FrameStatsRequest, FrameStatsRun, FrontTab, RecordingContext, Scenario, write_frames};
 pub use from_shadertoy::FromShadertoy;
 pub use graph_edits::Refusal;
-pub use highlight::{GLSL, Language, WGSL, words_of};
 pub use history::History;
-pub use inspector::{Compare, Inspector, Split, SplitMode, texel_at};
 pub use layout::Tab;
 pub use pacing::{FRAME_BUDGET_MS, FramePacing};
+pub use panels::code_panel::CodePanel;
+pub use panels::highlight::{GLSL, Language, WGSL, words_of};
+pub use panels::inspector::{Compare, Inspector, Split, SplitMode, texel_at};
 pub use path_chooser::{PathChooser, PathPurpose};
 pub use recovery::{MAX_RECOVERIES, PanelState, Recovery, RecoverySlot, WorkbenchRecovery};
 pub use shortcuts::{SHORTCUTS, Shortcut};

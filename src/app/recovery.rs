@@ -12,12 +12,9 @@ use std::time::Instant;
 
 use egui_dock::DockState;
 
-use super::code_panel::CodePanel;
 use super::history::History;
-use super::inspector::Inspector;
 use super::layout::Tab;
-use super::pass_list::PassList;
-use super::viewport::Viewport;
+use super::panels::Panels;
 use super::workbench::{LogEntry, Wake, Workbench};
 use crate::gpu::GpuContext;
 use crate::graph::Renderer;
@@ -42,14 +39,11 @@ pub struct WorkbenchRecovery {
     time: f32,
 }
 
-/// The panels' own state, kept across a new window.
+/// The editor's state around the workbench, kept across a new window: the
+/// layout, the panels (whole), the recent presets and Play's clock.
 pub struct PanelState {
     pub dock: DockState<Tab>,
-    pub pass_list: PassList,
-    pub viewport: Viewport,
-    pub inspector: Inspector,
-    /// The code panel, its unsaved buffer included.
-    pub code: CodePanel,
+    pub panels: Panels,
     pub recent: Vec<PathBuf>,
     pub playing: bool,
     /// When Play's clock started.

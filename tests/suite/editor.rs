@@ -122,11 +122,11 @@ fn the_editor_renders_only_what_it_shows() {
     {
         let app = harness.state_mut();
         app.workbench.selected = Some("bright".to_string());
-        app.viewport.show_selected = true;
-        app.inspector.chosen = vec!["original".to_string()];
-        app.inspector.customised = true;
-        app.inspector.enlarged = None;
-        app.inspector.split = None;
+        app.panels.viewport.show_selected = true;
+        app.panels.inspector.chosen = vec!["original".to_string()];
+        app.panels.inspector.customised = true;
+        app.panels.inspector.enlarged = None;
+        app.panels.inspector.split = None;
     }
     harness.run_steps(3);
     let mut scene = harness.state().workbench.preset().scene.clone();
@@ -148,11 +148,11 @@ fn the_probe_shows_every_pass_at_the_hovered_texel() {
     harness.run_steps(3);
     harness.get_by_label("combine texture").hover();
     harness.run_steps(2);
-    let uv = harness.state().inspector.hovered.expect("the pointer is over a texture");
+    let uv = harness.state().panels.inspector.hovered.expect("the pointer is over a texture");
     let (x, y) = texel_at(uv, (64, 48));
     harness.get_by_label("combine texture").click();
     harness.run_steps(2);
-    assert!(harness.state().inspector.pinned.is_some(), "a click pins the probe");
+    assert!(harness.state().panels.inspector.pinned.is_some(), "a click pins the probe");
     let texel = harness.state_mut().workbench.texel("original", x, y).expect("a texel");
     let shown = format!("{:.5}", texel[0]);
     assert!(harness.query_all_by_label(&shown).next().is_some(), "the probe shows {shown} for original at ({x}, {y})");
@@ -298,9 +298,9 @@ fn every_shortcut_in_the_help_overlay_does_what_it_says() {
     press(&mut harness, none, Key::Num2);
     assert_eq!(harness.state().workbench.selected.as_deref(), Some("bright"), "2 selects the second pass");
     run(&mut harness, EditorCommand::ToggleSplit);
-    assert!(harness.state().inspector.split.is_some(), "B splits");
+    assert!(harness.state().panels.inspector.split.is_some(), "B splits");
     run(&mut harness, EditorCommand::ToggleSplit);
-    assert!(harness.state().inspector.split.is_none());
+    assert!(harness.state().panels.inspector.split.is_none());
     let in_front = harness.state().inspector_in_front();
     run(&mut harness, EditorCommand::ToggleInspector);
     assert_ne!(harness.state().inspector_in_front(), in_front, "I switches viewport and inspector");
@@ -429,7 +429,7 @@ fn a_bloom_node_shows_its_passes_and_its_parameters() {
     harness.run_steps(4);
     bring_inspector_to_front(&mut harness);
     harness.run_steps(2);
-    let chosen = harness.state().inspector.chosen.clone();
+    let chosen = harness.state().panels.inspector.chosen.clone();
     for level in ["bloom-blur1", "bloom-blur2", "bloom-blur3", "bloom"] {
         assert!(chosen.iter().any(|pass| pass == level), "{level} in the default grid: {chosen:?}");
     }

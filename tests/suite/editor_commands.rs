@@ -92,7 +92,7 @@ fn every_command_is_done_through_the_queue() {
     assert_eq!(state(&harness).inspector_in_front(), in_front, "ResetLayout puts the tabs back");
 
     send(&mut harness, EditorCommand::ToggleSplit);
-    assert!(state(&harness).inspector.split.is_some(), "ToggleSplit");
+    assert!(state(&harness).panels.inspector.split.is_some(), "ToggleSplit");
     send(&mut harness, EditorCommand::ToggleHelp);
     assert!(state(&harness).help_open, "ToggleHelp");
     send(&mut harness, EditorCommand::ToggleHelp);
@@ -124,10 +124,10 @@ fn every_command_is_done_through_the_queue() {
 
     let shader: PathBuf = dir.path().join("shaders/brightpass.wgsl");
     send(&mut harness, EditorCommand::ShowSource { file: shader.clone(), line: 2 });
-    assert_eq!(state(&harness).code.file.as_deref(), Some(shader.as_path()), "ShowSource");
+    assert_eq!(state(&harness).panels.code.file.as_deref(), Some(shader.as_path()), "ShowSource");
 
     send(&mut harness, EditorCommand::DebugTexel { pass: "bright".into(), texel: (3, 4) });
-    let debugged = state(&harness).debug.debugged.as_ref().expect("DebugTexel interprets the texel");
+    let debugged = state(&harness).panels.debug.debugged.as_ref().expect("DebugTexel interprets the texel");
     assert_eq!((debugged.pass.as_str(), debugged.texel), ("bright", (3, 4)));
 
     let other = small_bloom(&dir.path().join("other"));

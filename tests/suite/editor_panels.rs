@@ -23,26 +23,26 @@ fn the_difference_mode_shows_the_figures_of_b_against_a() {
     let mut harness = editor(&small_bloom(dir.path()));
     bring_inspector_to_front(&mut harness);
     let split = Split { a: "original".into(), b: Compare::Pass("combine".into()), divider: 0.5, mode: SplitMode::Wipe };
-    harness.state_mut().inspector.split = Some(split);
+    harness.state_mut().panels.inspector.split = Some(split);
     harness.run_steps(2);
     harness.get_by_label("difference").click();
     harness.run_steps(3);
-    assert_eq!(harness.state().inspector.split.as_ref().map(|split| split.mode), Some(SplitMode::Difference));
+    assert_eq!(harness.state().panels.inspector.split.as_ref().map(|split| split.mode), Some(SplitMode::Difference));
 
     let a = harness.state_mut().workbench.texture_data("original").cloned().expect("original");
     let b = harness.state_mut().workbench.texture_data("combine").cloned().expect("combine");
-    let shown = harness.state().inspector.difference.figures.expect("figures for the pair");
+    let shown = harness.state().panels.inspector.difference.figures.expect("figures for the pair");
     assert_eq!(shown, Figures::of(&a, &b), "the figures are those of the two textures");
     assert!(shown.max_abs > 0.0, "the bloom adds light");
 
     // FLIP runs on a thread and shows when done.
     let deadline = Instant::now() + Duration::from_secs(20);
-    while harness.state().inspector.difference.flip_mean().is_none() && Instant::now() < deadline {
+    while harness.state().panels.inspector.difference.flip_mean().is_none() && Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(20));
         harness.run_steps(1);
     }
     let expected = flip(&displayed(&a), &displayed(&b)).mean();
-    assert_eq!(harness.state().inspector.difference.flip_mean(), Some(expected));
+    assert_eq!(harness.state().panels.inspector.difference.flip_mean(), Some(expected));
     harness.query_by_label_contains("FLIP 0.").expect("FLIP's mean is shown");
     harness.state_mut().workbench.log.clear();
     harness.run_steps(1);
@@ -54,7 +54,7 @@ fn auto_fit_on_the_histogram_sets_black_and_white_to_the_range_shown() {
     let dir = tempfile::tempdir().expect("temp dir");
     let mut harness = editor(&small_bloom(dir.path()));
     bring_inspector_to_front(&mut harness);
-    let first = harness.state().inspector.chosen.first().cloned().expect("a pass in the grid");
+    let first = harness.state().panels.inspector.chosen.first().cloned().expect("a pass in the grid");
     harness.query_all_by_label("view").next().expect("a view menu").click();
     harness.run_steps(2);
     harness.get_by_label("histogram");
@@ -64,7 +64,7 @@ fn auto_fit_on_the_histogram_sets_black_and_white_to_the_range_shown() {
     let data = harness.state_mut().workbench.texture_data(&first).cloned().expect("its texture");
     let values = data.texels.iter().flat_map(|texel| texel[..3].to_vec()).filter(|value| value.is_finite());
     let (min, max) = values.fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    let settings = harness.state().inspector.settings.get(&first).copied().expect("settings");
+    let settings = harness.state().panels.inspector.settings.get(&first).copied().expect("settings");
     assert_eq!((settings.black, settings.white), (min, max), "{first}");
 }
 
@@ -83,16 +83,16 @@ fn the_code_panel_shows_an_engine_module_read_only() {
     // As the debug panel's "Show in the code panel" asks for a line of a trace.
     harness.state_mut().send(shaderlab::app::EditorCommand::ShowSource { file: module.clone(), line: 1 });
     harness.run_steps(2);
-    assert!(harness.state().code.is_read_only(), "{:?}", harness.state().code.file);
+    assert!(harness.state().panels.code.is_read_only(), "{:?}", harness.state().panels.code.file);
     harness.get_by_label("engine module: read-only");
     harness.get_by_label("shader source").focus();
     harness.run_steps(1);
     harness.event(egui::Event::Text("@@@ ".into()));
     harness.run_steps(2);
-    assert_eq!(harness.state().code.text, original, "typing changes nothing");
+    assert_eq!(harness.state().panels.code.text, original, "typing changes nothing");
     let app = harness.state_mut();
-    app.code.text.insert_str(0, "// edited\n");
-    app.code.save(&mut app.workbench);
+    app.panels.code.text.insert_str(0, "// edited\n");
+    app.panels.code.save(&mut app.workbench);
     assert_eq!(std::fs::read_to_string(&module).ok(), Some(original), "the module is not written");
     let last = app.workbench.log.last().expect("a refusal");
     assert!(last.text.contains("read-only"), "{}", last.text);
@@ -104,7 +104,7 @@ fn validated(harness: &mut Harness<'_, EditorApp>) {
     std::thread::sleep(Duration::from_millis(400));
     harness.run_steps(1);
     let deadline = Instant::now() + Duration::from_secs(30);
-    while harness.state().code.is_validating() && Instant::now() < deadline {
+    while harness.state().panels.code.is_validating() && Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(10));
         harness.run_steps(1);
     }
@@ -122,7 +122,7 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     harness.run_steps(2);
     harness.state_mut().show_tab(Tab::Code);
     harness.run_steps(3);
-    let shown = harness.state().code.file.clone().expect("the selected pass's shader is shown");
+    let shown = harness.state().panels.code.file.clone().expect("the selected pass's shader is shown");
     assert_eq!(shown.canonicalize().ok(), shader.canonicalize().ok());
     let original = std::fs::read_to_string(&shader).expect("reads");
     let picture = harness.state_mut().workbench.texture_data("bright").cloned();
@@ -136,7 +136,7 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     harness.event(egui::Event::Text("@@@ ".into()));
     harness.run_steps(1);
     validated(&mut harness);
-    let code = &harness.state().code;
+    let code = &harness.state().panels.code;
     assert!(code.text.starts_with("@@@ "), "typed at the start: {:?}", &code.text[..20.min(code.text.len())]);
     assert_eq!(code.diagnostic.as_ref().and_then(|d| d.line), Some(1), "{:?}", code.diagnostic);
     assert_eq!(std::fs::read_to_string(&shader).ok(), Some(original.clone()), "nothing written while typing");
@@ -168,14 +168,14 @@ fn a_syntax_error_typed_in_the_code_panel_is_marked_and_ctrl_s_saves_the_fix() {
     // The watcher's reload, and the buffer's own check once typing has paused.
     let reloaded = |harness: &Harness<'_, EditorApp>| {
         harness.state().workbench.log.iter().any(|entry| entry.text.starts_with("reloaded bright"))
-            && harness.state().code.diagnostic.is_none()
+            && harness.state().panels.code.diagnostic.is_none()
     };
     while !reloaded(&harness) && Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(50));
         harness.run_steps(1);
     }
     assert!(reloaded(&harness), "the watcher reloaded the pass: {:?}", harness.state().workbench.log);
-    assert!(harness.state().code.diagnostic.is_none() && !harness.state().code.is_modified());
+    assert!(harness.state().panels.code.diagnostic.is_none() && !harness.state().panels.code.is_modified());
 }
 
 /// Debug this pixel in the editor: a pinned texel of the selected pass,
@@ -187,15 +187,15 @@ fn a_pinned_texel_opens_its_trace_in_the_debug_panel() {
     let mut harness = editor(&small_bloom(dir.path()));
     harness.get_by_role_and_label(egui::Role::Button, "bright").click();
     bring_inspector_to_front(&mut harness);
-    harness.state_mut().inspector.pinned = Some([0.4, 0.45]);
+    harness.state_mut().panels.inspector.pinned = Some([0.4, 0.45]);
     harness.run_steps(2);
     harness.get_by_label("Debug this pixel").click();
     harness.run_steps(3);
     let (count, step, texel) = {
-        let debugged = harness.state().debug.debugged.as_ref().expect("a texel debugged");
+        let debugged = harness.state().panels.debug.debugged.as_ref().expect("a texel debugged");
         assert_eq!(debugged.pass, "bright");
         assert_eq!(debugged.texel, ((0.4f32 * 64.0) as u32, (0.45f32 * 48.0) as u32));
-        (debugged.debug.trace.len(), harness.state().debug.step, debugged.texel)
+        (debugged.debug.trace.len(), harness.state().panels.debug.step, debugged.texel)
     };
     assert!(count > 10, "{count} entries");
     assert_eq!(step, count - 1, "the trace opens at its last step");
@@ -205,11 +205,11 @@ fn a_pinned_texel_opens_its_trace_in_the_debug_panel() {
     harness.run_steps(1);
     harness.get_by_label("Next").click();
     harness.run_steps(1);
-    assert_eq!(harness.state().debug.step, count - 2);
+    assert_eq!(harness.state().panels.debug.step, count - 2);
     harness.query_by_label_contains(&format!("step {} of {count}", count - 1)).expect("the step shown");
 
     let expected = harness.state_mut().workbench.texture_data("bright").expect("bright").texel(texel.0, texel.1);
-    let debugged = harness.state().debug.debugged.as_ref().expect("a texel debugged");
+    let debugged = harness.state().panels.debug.debugged.as_ref().expect("a texel debugged");
     assert_eq!(debugged.gpu, expected, "the GPU texel shown is the texture's");
     let result = debugged.debug.result.as_ref().expect("a colour");
     for (computed, texel) in result.nums().iter().zip(expected) {
@@ -226,11 +226,11 @@ fn a_pinned_texel_opens_its_trace_in_the_debug_panel() {
     harness.run_steps(1);
     harness.get_by_label("Measure bright against exact arithmetic").click();
     let deadline = Instant::now() + Duration::from_secs(60);
-    while harness.state().inspector.exact.stats().is_none() && Instant::now() < deadline {
+    while harness.state().panels.inspector.exact.stats().is_none() && Instant::now() < deadline {
         harness.run_steps(1);
         std::thread::sleep(Duration::from_millis(20));
     }
-    let stats = harness.state().inspector.exact.stats().cloned().expect("measured");
+    let stats = harness.state().panels.inspector.exact.stats().cloned().expect("measured");
     assert!(stats.max_abs <= 1e-3 && stats.count == 64 * 48, "{stats:?}");
     harness.query_by_label_contains("bright (all 3072 texels): max abs").expect("the figures shown");
 }
@@ -270,7 +270,7 @@ fn a_glsl_pass_in_the_code_panel_is_coloured_as_glsl_and_its_error_marked_at_its
     harness.run_steps(2);
     harness.state_mut().show_tab(Tab::Code);
     harness.run_steps(3);
-    let text = harness.state().code.text.clone();
+    let text = harness.state().panels.code.text.clone();
     let line = text.lines().position(|l| l.contains("float t = params.threshold;")).expect("there") + 1;
     harness.get_by_label("Line").focus();
     harness.run_steps(1);
@@ -280,9 +280,9 @@ fn a_glsl_pass_in_the_code_panel_is_coloured_as_glsl_and_its_error_marked_at_its
     harness.event(egui::Event::Text("@ ".into()));
     harness.run_steps(1);
     validated(&mut harness);
-    let diagnostic = harness.state().code.diagnostic.clone().expect("the typed error is found");
+    let diagnostic = harness.state().panels.code.diagnostic.clone().expect("the typed error is found");
     assert_eq!(diagnostic.line, Some(line as u32), "{diagnostic:?}");
     assert!(diagnostic.path.ends_with("bright.frag"), "{diagnostic:?}");
     let app = harness.state();
-    assert_eq!(shaderlab::app::words_of(&app.code.language(&app.workbench)), shaderlab::app::GLSL);
+    assert_eq!(shaderlab::app::words_of(&app.panels.code.language(&app.workbench)), shaderlab::app::GLSL);
 }

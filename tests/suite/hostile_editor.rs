@@ -34,7 +34,7 @@ fn hostile_text_pasted_into_the_code_panel_is_an_error_and_the_ui_answers() {
     harness.run_steps(2);
     harness.state_mut().show_tab(Tab::Code);
     harness.run_steps(3);
-    assert!(harness.state().code.file.is_some(), "the pass's shader is shown");
+    assert!(harness.state().panels.code.file.is_some(), "the pass's shader is shown");
     let picture = harness.state_mut().workbench.texture_data("image").cloned();
     let mut slowest = Duration::ZERO;
 
@@ -56,7 +56,7 @@ fn hostile_text_pasted_into_the_code_panel_is_an_error_and_the_ui_answers() {
             let step = Instant::now();
             harness.run_steps(1);
             slowest = slowest.max(step.elapsed());
-            let code = &harness.state().code;
+            let code = &harness.state().panels.code;
             if let Some(diagnostic) = code.diagnostic.as_ref().filter(|d| d.message.contains(limit))
                 && !code.is_validating()
             {
@@ -69,9 +69,9 @@ fn hostile_text_pasted_into_the_code_panel_is_an_error_and_the_ui_answers() {
         println!("{case}: shown after {:.2} s: {}", pasted.elapsed().as_secs_f64(), shown.message);
         // Back to the file as it was: every pasted character undone by taking the disk's text.
         let original = std::fs::read_to_string(dir.path().join("image.glsl")).expect("reads");
-        harness.state_mut().code.text = original;
-        harness.state_mut().code.diagnostic = None;
-        while harness.state().code.is_validating() {
+        harness.state_mut().panels.code.text = original;
+        harness.state_mut().panels.code.diagnostic = None;
+        while harness.state().panels.code.is_validating() {
             harness.run_steps(1);
             std::thread::sleep(Duration::from_millis(20));
         }

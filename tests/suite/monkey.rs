@@ -211,10 +211,10 @@ fn settle(harness: &mut Harness<'_, EditorApp>, pristine: &Path) -> LiveCounts {
     copy_shaders(pristine.parent().and_then(Path::parent).expect("the pristine copy's folder"));
     let app = harness.state_mut();
     app.workbench.load(pristine);
-    app.code = Default::default();
-    app.inspector = Inspector::default();
-    app.viewport = Default::default();
-    app.pass_list = Default::default();
+    app.panels.code = Default::default();
+    app.panels.inspector = Inspector::default();
+    app.panels.viewport = Default::default();
+    app.panels.pass_list = Default::default();
     app.playing = false;
     app.help_open = false;
     app.reset_layout();

@@ -23,7 +23,7 @@ fn a_drag_over_the_viewport_is_imouse_with_the_sites_signs() {
     )
     .expect("writes");
     let mut harness = editor(&preset);
-    let rect = harness.state().viewport.picture_rect.expect("the picture is shown");
+    let rect = harness.state().panels.viewport.picture_rect.expect("the picture is shown");
     let at = |u: f32, v: f32| rect.min + egui::vec2(u * rect.width(), v * rect.height());
     let mouse = |harness: &mut egui_kittest::Harness<'_, shaderlab::app::EditorApp>| {
         harness.run_steps(3);

@@ -1,8 +1,8 @@
 //! The log: what was loaded, reloaded, refused and why, shader errors with
 //! their file:line:column and source line, shown in the code panel or opened in an external editor.
 
-use super::command::EditorCommand;
-use super::workbench::{Level, Workbench};
+use crate::app::command::EditorCommand;
+use crate::app::workbench::{Level, Workbench};
 
 /// Opens `path` at `line` in `$VISUAL`, `$EDITOR`, or the system's opener.
 pub(crate) fn open_in_editor(path: &std::path::Path, line: u32) -> std::io::Result<()> {

@@ -5,7 +5,7 @@
 
 use crate::gpu::TextureData;
 
-use super::display::DisplaySettings;
+use crate::app::display::DisplaySettings;
 
 /// Bars across the range.
 const BINS: usize = 128;

@@ -5,7 +5,7 @@
 
 use std::collections::BTreeSet;
 
-use super::workbench::Workbench;
+use crate::app::workbench::Workbench;
 use crate::effect::{BLOOM, BloomSettings, is_node};
 use crate::graph::PassStatus;
 use crate::preset::{PassDesc, PassKind};

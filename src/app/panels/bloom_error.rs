@@ -8,7 +8,7 @@
 use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Duration;
 
-use super::workbench::Workbench;
+use crate::app::workbench::Workbench;
 use crate::effect::BloomSettings;
 use crate::effect::{BloomTarget, bloom_term_error};
 use crate::preset::PassFormat;

@@ -5,8 +5,8 @@
 
 use std::collections::BTreeMap;
 
-use super::frame_probe::FrameProbe;
-use super::workbench::Workbench;
+use crate::app::frame_probe::FrameProbe;
+use crate::app::workbench::Workbench;
 
 pub fn ui(ui: &mut egui::Ui, workbench: &Workbench, probe: &FrameProbe) {
     if let Some(medians) = probe.medians() {

@@ -7,8 +7,8 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use super::command::EditorCommand;
-use super::workbench::Workbench;
+use crate::app::command::EditorCommand;
+use crate::app::workbench::Workbench;
 use crate::debug::{PixelDebug, TraceEntry, debug_filter_pixel};
 use crate::job::{debug_error, fragment_inputs};
 

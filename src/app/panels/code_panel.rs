@@ -15,7 +15,7 @@ use egui::{Key, Modifiers};
 
 use super::highlight::{ErrorMark, highlight, words_of};
 use super::live_check::{BUDGET, CheckOutcome, CheckRequest, LiveCheck};
-use super::workbench::Workbench;
+use crate::app::workbench::Workbench;
 use crate::atomic_file::write_atomically;
 use crate::preset::PassShader;
 use crate::shader::{Diagnostic, ShaderSource, resolve_shader_path, tidy};

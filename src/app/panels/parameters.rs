@@ -3,7 +3,7 @@
 //! for 0/1 integers, integer drags), and the scene's camera, light and
 //! material. Changes apply at once and mark the preset modified.
 
-use super::workbench::Workbench;
+use crate::app::workbench::Workbench;
 use crate::effect::{BloomSettings, is_node};
 use crate::shader::{ParamInfo, ParamType, ParamValue, ScalarKind};
 

@@ -5,7 +5,7 @@
 //! `Workbench::set_param` like any other: undoable, and the node's passes
 //! follow (rebuilt where their shape changes, the scene kept).
 
-use super::workbench::Workbench;
+use crate::app::workbench::Workbench;
 use crate::effect::{BloomMethod, BloomSettings};
 use crate::shader::ParamValue;
 

@@ -5,17 +5,21 @@
 //! snapshot. The probe shows the float RGBA under the pointer in every pass
 //! at once; a click pins it. Statistics per pass, and export of a texture.
 
+mod difference;
+mod exact_error;
+mod histogram;
+
 use std::collections::BTreeMap;
 
-use super::command::EditorCommand;
-use super::difference::Difference;
-use super::display::{Channel, DisplaySettings};
-use super::exact_error::ExactError;
-use super::histogram::{Histogram, histogram_ui};
-use super::image_view::{ZoomPan, fit, image_view};
-use super::path_chooser::PathPurpose;
-use super::views::{Shown, TextureCanvas, Views};
-use super::workbench::Workbench;
+use crate::app::command::EditorCommand;
+use crate::app::display::{Channel, DisplaySettings};
+use crate::app::image_view::{ZoomPan, fit, image_view};
+use crate::app::path_chooser::PathPurpose;
+use crate::app::views::{Shown, TextureCanvas, Views};
+use crate::app::workbench::Workbench;
+use difference::Difference;
+use exact_error::ExactError;
+use histogram::{Histogram, histogram_ui};
 
 /// The passes shown by default, as in the seed's Figure 4: the bloom's
 /// input, bright pass, levels and output, by the hand-wired chain's names
@@ -391,7 +395,7 @@ impl Inspector {
             if pin.on_disabled_hover_text("A is being rendered").clicked()
                 && let Some(texture) = workbench.renderer().and_then(|r| r.texture(&split.a))
             {
-                self.snapshot = Some((split.a.clone(), super::views::copy_texture(workbench, texture)));
+                self.snapshot = Some((split.a.clone(), crate::app::views::copy_texture(workbench, texture)));
                 split.b = Compare::Snapshot;
             }
             ui.selectable_value(&mut split.mode, SplitMode::Wipe, "wipe");

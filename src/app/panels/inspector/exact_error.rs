@@ -7,7 +7,7 @@
 
 use std::thread::JoinHandle;
 
-use super::workbench::Workbench;
+use crate::app::workbench::Workbench;
 use crate::debug::{PassProgram, reference_texels};
 use crate::job::fragment_inputs;
 use crate::reference::{ErrorStats, Image64, compare};

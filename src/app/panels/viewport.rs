@@ -4,11 +4,11 @@
 
 use std::path::PathBuf;
 
-use super::command::EditorCommand;
-use super::display::DisplaySettings;
-use super::image_view::{ImageResponse, ZoomPan, fit, image_view};
-use super::path_chooser::PathPurpose;
-use super::views::TextureCanvas;
+use crate::app::command::EditorCommand;
+use crate::app::display::DisplaySettings;
+use crate::app::image_view::{ImageResponse, ZoomPan, fit, image_view};
+use crate::app::path_chooser::PathPurpose;
+use crate::app::views::TextureCanvas;
 use crate::scene::{BUILTIN_MODELS, OrbitCamera};
 
 /// Output sizes the size picker offers.
@@ -41,7 +41,7 @@ fn asset_models() -> Vec<PathBuf> {
 /// The `Frame`'s pointer: where the button is held down over the image, in
 /// output pixels (y down), z = 1 while down, 0 once released.
 fn track_pointer(
-    workbench: &mut super::workbench::Workbench,
+    workbench: &mut crate::app::workbench::Workbench,
     response: &egui::Response,
     texel: Option<(u32, u32)>,
     shown: (u32, u32),
