@@ -37,7 +37,7 @@ pub struct CaseResult {
 }
 
 /// The bound on a reference comparison: rgba16float rounding of values up to
-/// a few units (see tests/suite/bloom_reference.rs), relative for larger ones.
+/// a few units (see tests/suite/reference/bloom.rs), relative for larger ones.
 const REFERENCE_BOUND: f64 = 2e-3;
 
 fn hostile_image(hostile: Hostile, (width, height): (u32, u32)) -> TextureData {

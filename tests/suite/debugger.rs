@@ -5,7 +5,7 @@
 //! and the invalid-shader corpus never panicking it.
 
 use crate::common;
-use crate::cross_check::evaluate_all_kinds;
+use crate::reference::cross_check::evaluate_all_kinds;
 
 use shaderlab::debug::{PassInputs, debug_filter_pixel};
 use shaderlab::document::Document;

@@ -5,6 +5,10 @@
 //! are checked with errors at the GLSL file's line, reload, and are
 //! debugged and referenced at GLSL lines.
 
+pub mod legacy;
+pub mod mutants;
+pub mod scene;
+
 use crate::common;
 
 use std::path::Path;

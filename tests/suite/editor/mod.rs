@@ -3,6 +3,11 @@
 //! a parameter through its widget, probe a pixel in the inspector, break a
 //! shader on disk and watch the row turn to error while the picture stays.
 
+pub mod commands;
+pub mod dialogs;
+pub mod monkey;
+pub mod panels;
+
 use crate::common;
 
 use std::path::{Path, PathBuf};

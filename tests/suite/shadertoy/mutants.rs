@@ -7,7 +7,7 @@
 //! prints how many mutants were accepted and refused.
 
 use crate::common;
-use crate::glsl_mutants::mutants;
+use crate::glsl::mutants::mutants;
 use crate::limits_measured::site_passes;
 
 use shaderlab::shader::{DriverLanguage, PassInterface, check_driver_writer, check_shader, shadertoy_channel_count};

@@ -16,7 +16,7 @@ use std::time::{Duration, Instant};
 
 use shaderlab::shader::{Language, PassInterface, ShaderSource, Shadertoy, check_shader};
 
-use crate::hostile_text::{deep_parentheses, macro_bomb, nested_ifs};
+use crate::hostile::text::{deep_parentheses, macro_bomb, nested_ifs};
 
 /// Far past what any case takes here; a case still running then is hung.
 const DEADLINE: Duration = Duration::from_secs(60);

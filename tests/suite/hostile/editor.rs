@@ -5,7 +5,7 @@
 //! while the last good picture stays. The slowest UI step is printed.
 
 use crate::editor::editor;
-use crate::hostile_text::{deep_parentheses, macro_bomb, nested_ifs};
+use crate::hostile::text::{deep_parentheses, macro_bomb, nested_ifs};
 
 use std::time::{Duration, Instant};
 

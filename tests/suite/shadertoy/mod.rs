@@ -5,6 +5,13 @@
 //! is on the author's lines (Common code's in its own file), and a broken
 //! shader is an error at its line.
 
+pub mod channels;
+pub mod corpus;
+pub mod degraded;
+pub mod editor;
+pub mod mutants;
+pub mod rewrites;
+
 use crate::common;
 
 use std::path::Path;
