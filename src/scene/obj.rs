@@ -164,7 +164,18 @@ mod tests {
     fn polygons_of_any_size_are_triangulated() {
         let mesh = load(
             "ngons.obj",
-            "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.6 0\nv -0.5 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 2 3 4 5\nf 6 7 8 9\n",
+            r#"v 0 0 0
+v 1 0 0
+v 1.5 1 0
+v 0.5 1.6 0
+v -0.5 1 0
+v 0 0 1
+v 1 0 1
+v 1 1 1
+v 0 1 1
+f 1 2 3 4 5
+f 6 7 8 9
+"#,
         );
         assert_eq!(mesh.triangle_count(), 3 + 2, "a pentagon is three triangles, a quad two");
         assert!(mesh.indices.iter().all(|&i| (i as usize) < mesh.positions.len()));

@@ -86,14 +86,18 @@ impl ComposedShader {
             vertex_start: None,
             root_segment: None,
         };
-        if let Language::Shadertoy(shadertoy) = root.language {
-            composed.compose_shadertoy(root, shadertoy)?;
-            return Ok(composed);
-        }
-        let legacy = |source: &ShaderSource| crate::shader::glsl::legacy::is_legacy(&source.text);
-        if root.language == Language::Glsl && (legacy(root) || root.vertex.as_deref().is_some_and(legacy)) {
-            composed.compose_legacy(root)?;
-            return Ok(composed);
+        let legacy_vertex = root.vertex.as_deref().is_some_and(|vertex| vertex.language == Language::LegacyGlsl);
+        match root.language {
+            Language::Shadertoy(shadertoy) => {
+                composed.compose_shadertoy(root, shadertoy)?;
+                return Ok(composed);
+            }
+            // A 4.50 fragment file with a 1.10 vertex file is refused there.
+            Language::LegacyGlsl | Language::Glsl if root.language == Language::LegacyGlsl || legacy_vertex => {
+                composed.compose_legacy(root)?;
+                return Ok(composed);
+            }
+            Language::Glsl | Language::LegacyGlsl | Language::Wgsl => {}
         }
         if root.language == Language::Glsl {
             composed.splice(root, false, &mut Vec::new())?;

@@ -137,7 +137,9 @@ fn validate_here(shader: &ComposedShader) -> Result<(naga::Module, naga::valid::
     let stage = match shader.language {
         Language::Wgsl => None,
         Language::Shadertoy(_) => Some(naga::ShaderStage::Fragment),
-        Language::Glsl => Some(glsl_stage(shader.root_name()).unwrap_or(naga::ShaderStage::Fragment)),
+        Language::Glsl | Language::LegacyGlsl => {
+            Some(glsl_stage(shader.root_name()).unwrap_or(naga::ShaderStage::Fragment))
+        }
     };
     // What the parser will meet: GLSL's tokens after its (bounded) preprocessor.
     let tokens = parser_tokens(shader).map_err(crossed)?;
@@ -286,8 +288,12 @@ mod tests {
 
     #[test]
     fn a_type_error_is_found_by_validation() {
-        let source =
-            "@fragment\nfn fs_main() -> @location(0) vec4<f32> {\n    let x: f32 = 1u;\n    return vec4<f32>(x);\n}\n";
+        let source = r#"@fragment
+fn fs_main() -> @location(0) vec4<f32> {
+    let x: f32 = 1u;
+    return vec4<f32>(x);
+}
+"#;
         let diagnostic = validate_text("typed.wgsl", source).expect_err("invalid");
         assert_eq!(diagnostic.line, Some(3), "{}", diagnostic.render());
     }

@@ -7,14 +7,18 @@
 
 use super::preprocess::preprocess;
 use crate::shader::glsl::glsl_stage;
+use crate::shader::glsl::legacy::is_legacy;
 
 /// A shader file's language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Language {
     /// WGSL, shaderlab's own (`.wgsl`).
     Wgsl,
-    /// GLSL 4.50, or 1.10/1.20 by its `#version` (`.frag`, `.vert`, `.comp`, `.glsl`).
+    /// GLSL 4.50 (`.frag`, `.vert`, `.comp`, `.glsl`).
     Glsl,
+    /// GLSL 1.10/1.20 — a GLSL file whose `#version` says 110 or 120, or
+    /// that has none —, translated to 4.50 before naga reads it (`glsl/legacy/`).
+    LegacyGlsl,
     /// A Shadertoy pass: GLSL ES defining `mainImage`, wrapped in the site's
     /// uniforms as its pass says.
     Shadertoy(Shadertoy),
@@ -50,6 +54,17 @@ impl Language {
         if glsl_stage(name).is_some() { Language::Glsl } else { Language::Wgsl }
     }
 
+    /// This language as the file's `text` says beyond its kind and name, the
+    /// last step of deciding it, taken where a file's text enters
+    /// (`ShaderSource::new`, `load_pass_shader`): GLSL whose `#version` is
+    /// 1.10/1.20, or absent, is legacy GLSL. Every other language stays.
+    pub(crate) fn read_in(self, text: &str) -> Self {
+        match self {
+            Language::Glsl if is_legacy(text) => Language::LegacyGlsl,
+            language => language,
+        }
+    }
+
     /// The language of a file named on the command line, with no preset to
     /// say: a `.glsl` file that defines `mainImage` (after its macros
     /// expand) is a Shadertoy pass, as `import` and the site take it.
@@ -60,7 +75,7 @@ impl Language {
             Language::Glsl if name.ends_with(".glsl") && defines_main_image() => {
                 Language::Shadertoy(Shadertoy::default())
             }
-            language => language,
+            language => language.read_in(text),
         }
     }
 }
@@ -75,8 +90,21 @@ mod tests {
         assert_eq!(Language::of_file("b.frag"), Language::Glsl);
         let by_macro = "#define Main void mainImage(out vec4 Q, in vec2 U)\nMain { Q = vec4(U, 0.0, 1.0); }\n";
         assert_eq!(Language::of_lone_file("x.glsl", by_macro), Language::Shadertoy(Shadertoy::default()));
-        assert_eq!(Language::of_lone_file("x.frag", by_macro), Language::Glsl, "only a .glsl can be the site's");
-        let in_a_comment = "// mainImage is not here\nvoid main() {}\n";
+        // Only a .glsl can be the site's; this .frag, with no `#version`, is GLSL 1.10.
+        assert_eq!(Language::of_lone_file("x.frag", by_macro), Language::LegacyGlsl);
+        let in_a_comment = "#version 450\n// mainImage is not here\nvoid main() {}\n";
         assert_eq!(Language::of_lone_file("x.glsl", in_a_comment), Language::Glsl);
+    }
+
+    #[test]
+    fn glsl_is_legacy_by_its_version_and_nothing_else_is() {
+        use crate::shader::ShaderSource;
+        assert_eq!(Language::Glsl.read_in("#version 450\nvoid main() {}\n"), Language::Glsl);
+        assert_eq!(Language::Glsl.read_in("#version 120\nvoid main() {}\n"), Language::LegacyGlsl);
+        assert_eq!(Language::Glsl.read_in("// no version\nvoid main() {}\n"), Language::LegacyGlsl);
+        assert_eq!(Language::Wgsl.read_in("#version 110\n"), Language::Wgsl);
+        let shadertoy = Language::Shadertoy(Shadertoy::default());
+        assert_eq!(shadertoy.read_in("void mainImage(out vec4 c, in vec2 p) {}\n"), shadertoy);
+        assert_eq!(ShaderSource::new("old.frag", "#version 110\nvoid main() {}\n").language, Language::LegacyGlsl);
     }
 }

@@ -320,7 +320,17 @@ mod tests {
         reflect_params(&module, &composed)
     }
 
-    const SHADER: &str = "struct Params {\n    /// How bright.\n    /// @range(0, 2) @default(0.7)\n    gain: f32,\n    /// @color @default(1, 0.5, 0.25)\n    tint: vec3<f32>,\n    count: u32,\n}\n@group(1) @binding(0) var<uniform> params: Params;\n@fragment fn fs_main() -> @location(0) vec4<f32> { return vec4<f32>(params.tint * params.gain, f32(params.count)); }\n";
+    const SHADER: &str = r#"struct Params {
+    /// How bright.
+    /// @range(0, 2) @default(0.7)
+    gain: f32,
+    /// @color @default(1, 0.5, 0.25)
+    tint: vec3<f32>,
+    count: u32,
+}
+@group(1) @binding(0) var<uniform> params: Params;
+@fragment fn fs_main() -> @location(0) vec4<f32> { return vec4<f32>(params.tint * params.gain, f32(params.count)); }
+"#;
 
     #[test]
     fn members_offsets_and_annotations_are_reflected() {
@@ -352,7 +362,13 @@ mod tests {
 
     #[test]
     fn an_unsupported_member_type_is_reported_at_its_line() {
-        let source = "struct Params {\n    gain: f32,\n    matrix: mat4x4<f32>,\n}\n@group(1) @binding(0) var<uniform> params: Params;\n@fragment fn fs_main() -> @location(0) vec4<f32> { return params.matrix[0] * params.gain; }\n";
+        let source = r#"struct Params {
+    gain: f32,
+    matrix: mat4x4<f32>,
+}
+@group(1) @binding(0) var<uniform> params: Params;
+@fragment fn fs_main() -> @location(0) vec4<f32> { return params.matrix[0] * params.gain; }
+"#;
         let error = layout_of(source).expect_err("unsupported");
         assert_eq!(error.line, Some(3), "{}", error.render());
     }

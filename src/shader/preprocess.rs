@@ -405,7 +405,11 @@ mod tests {
 
     #[test]
     fn macros_expand_with_their_arguments_and_never_inside_themselves() {
-        let text = "#define R iResolution\n#define A(U) texture(iChannel1, (U) / R.xy)\n#define X X + 1\nvec4 c = A(p + 1.0); X;\n";
+        let text = r#"#define R iResolution
+#define A(U) texture(iChannel1, (U) / R.xy)
+#define X X + 1
+vec4 c = A(p + 1.0); X;
+"#;
         let joined = texts(text).join(" ");
         assert_eq!(joined, "vec4 c = texture ( iChannel1 , ( p + 1.0 ) / iResolution . xy ) ; X + 1 ;");
         let invocation = text.find("A(p").expect("there");
@@ -414,7 +418,18 @@ mod tests {
 
     #[test]
     fn conditionals_choose_their_branch() {
-        let text = "#define HW 1\n#if HW == 0 && !defined(HW)\na\n#elif defined HW\nb\n#else\nc\n#endif\n#ifndef NOPE\nd\n#endif\n";
+        let text = r#"#define HW 1
+#if HW == 0 && !defined(HW)
+a
+#elif defined HW
+b
+#else
+c
+#endif
+#ifndef NOPE
+d
+#endif
+"#;
         assert_eq!(texts(text), ["b", "d"]);
         let continued = "#define LONG(a) \\\n  a + \\\n  a\nLONG(x)\n";
         assert_eq!(texts(continued), ["x", "+", "x"]);

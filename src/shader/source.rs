@@ -41,11 +41,12 @@ impl ShaderSource {
     /// (no vertex shader or Common code beside it).
     pub fn new(display_name: impl Into<String>, text: impl Into<String>) -> Self {
         let display_name = display_name.into();
+        let text = lone_cr_as_lf(&text.into()).into_owned();
         Self {
             path: None,
-            language: Language::of_file(&display_name),
+            language: Language::of_file(&display_name).read_in(&text),
             display_name,
-            text: lone_cr_as_lf(&text.into()).into_owned(),
+            text,
             vertex: None,
             common: None,
         }
@@ -224,7 +225,7 @@ pub fn load_pass_shader(
     base_dir: &Path,
 ) -> Result<ShaderSource, SourceError> {
     let mut source = load_shader(name, base_dir)?;
-    source.language = language;
+    source.language = language.read_in(&source.text);
     if let Some(vertex) = vertex {
         source.vertex = Some(Box::new(load_shader(vertex, base_dir)?));
     }

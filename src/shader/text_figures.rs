@@ -30,7 +30,7 @@ pub struct TextFigures {
 pub(super) fn parser_tokens(shader: &ComposedShader) -> Result<Vec<Token>, Crossed> {
     match shader.language {
         Language::Wgsl => Ok(tokens(&without_comments(&shader.text), 0)),
-        Language::Glsl | Language::Shadertoy(_) => preprocess(&shader.text),
+        Language::Glsl | Language::LegacyGlsl | Language::Shadertoy(_) => preprocess(&shader.text),
     }
 }
 

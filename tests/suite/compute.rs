@@ -162,7 +162,10 @@ fn a_compute_shader_writing_outside_its_texture_is_harmless() {
     let text = std::fs::read_to_string(&shader).expect("reads");
     // No bounds check, and a second store far past the edge.
     let careless = text
-        .replace("    if (f32(id.x) >= frame.resolution.x || f32(id.y) >= frame.resolution.y) {\n        return;\n    }\n", "")
+        .replace(r#"    if (f32(id.x) >= frame.resolution.x || f32(id.y) >= frame.resolution.y) {
+        return;
+    }
+"#, "")
         .replace(
             "textureStore(output, id.xy, vec4<f32>(1.0 - texel.rgb, texel.a));",
             "textureStore(output, id.xy, vec4<f32>(1.0 - texel.rgb, texel.a));\n    textureStore(output, id.xy + vec2<u32>(1000u, 70000u), vec4<f32>(9.0));",

@@ -17,12 +17,33 @@ use shaderlab::reload::{ReloadEvent, Reloader};
 use shaderlab::shader::{PassInterface, ShaderSource, check_shader};
 
 /// A filter that halves its input through a function of an imported file.
-const SHADER: &str = "#import shaderlab::guards\n#import \"lib/helpers.wgsl\"\n\n@group(2) @binding(0) var source: texture_2d<f32>;\n@group(2) @binding(1) var source_sampler: sampler;\n\n@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {\n    return scaled(texel_under(source, uv));\n}\n";
+const SHADER: &str = r#"#import shaderlab::guards
+#import "lib/helpers.wgsl"
 
-const HELPERS: &str = "// Helpers of the author's own.\n\nfn scaled(value: vec4<f32>) -> vec4<f32> {\n    return vec4<f32>(value.rgb * 0.5, value.a);\n}\n";
+@group(2) @binding(0) var source: texture_2d<f32>;
+@group(2) @binding(1) var source_sampler: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return scaled(texel_under(source, uv));
+}
+"#;
+
+const HELPERS: &str = r#"// Helpers of the author's own.
+
+fn scaled(value: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(value.rgb * 0.5, value.a);
+}
+"#;
 
 /// The same helpers with a type error on line 4.
-const BROKEN_HELPERS: &str = "// Helpers of the author's own.\n\nfn scaled(value: vec4<f32>) -> vec4<f32> {\n    let half: f32 = 1u;\n    return vec4<f32>(value.rgb * half, value.a);\n}\n";
+const BROKEN_HELPERS: &str = r#"// Helpers of the author's own.
+
+fn scaled(value: vec4<f32>) -> vec4<f32> {
+    let half: f32 = 1u;
+    return vec4<f32>(value.rgb * half, value.a);
+}
+"#;
 
 const PRESET: &str = r#"Preset(version: 1, name: "imports", size: (32, 32), passes: [
     (name: "original", scene: "phong.wgsl"),

@@ -231,7 +231,12 @@ fn a_var_initialised_with_a_constant_is_in_the_trace() {
 #[test]
 fn an_endless_or_too_long_loop_is_refused_as_too_long_at_its_line() {
     let endless = "    loop {\n    }\n    return vec4<f32>(uv, 0.0, 1.0);";
-    let long = "    var x = 0.0;\n    for (var i = 0; i < 1000000; i++) {\n        x += uv.x;\n        x *= 0.5;\n    }\n    return vec4<f32>(x);";
+    let long = r#"    var x = 0.0;
+    for (var i = 0; i < 1000000; i++) {
+        x += uv.x;
+        x *= 0.5;
+    }
+    return vec4<f32>(x);"#;
     for body in [endless, long] {
         let text =
             format!("@fragment\nfn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {{\n{body}\n}}\n");

@@ -219,11 +219,13 @@ impl CodePanel {
             let vertex = pass.vertex.as_deref().and_then(|vertex| resolve_shader_path(vertex, renderer.base_dir()));
             if root == Some(path.as_path()) {
                 let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok()).map(Box::new);
+                let language = language.read_in(&buffer.text);
                 return Some(CheckRequest { source: ShaderSource { vertex, common, language, ..buffer }, interface });
             }
             if vertex.as_ref() == Some(path)
                 && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())
             {
+                let language = language.read_in(&fragment.text);
                 let source = ShaderSource { vertex: Some(Box::new(buffer)), language, ..fragment };
                 return Some(CheckRequest { source, interface });
             }

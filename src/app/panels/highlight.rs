@@ -115,7 +115,9 @@ pub const GLSL: Language = Language {
 pub fn words_of(language: &crate::shader::Language) -> Language {
     match language {
         crate::shader::Language::Wgsl => WGSL,
-        crate::shader::Language::Glsl | crate::shader::Language::Shadertoy(_) => GLSL,
+        crate::shader::Language::Glsl | crate::shader::Language::LegacyGlsl | crate::shader::Language::Shadertoy(_) => {
+            GLSL
+        }
     }
 }
 

@@ -176,11 +176,23 @@ mod tests {
 
     #[test]
     fn array_declarations_are_split_and_sized_as_glsl_means_them() {
-        let text = "vec3 a[2], b, c;\nconst float[] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[] = float[](1., 2.), m = 1.;\n    mat2 r = mat2(1.), s[2]; // t[2], u\n}\n";
+        let text = r#"vec3 a[2], b, c;
+const float[] w = float[3](1., 2., 3.);
+void f() {
+    float k[] = float[](1., 2.), m = 1.;
+    mat2 r = mat2(1.), s[2]; // t[2], u
+}
+"#;
         let rewritten = rewrite_for_naga(text);
         assert_eq!(
             rewritten,
-            "vec3 a[2]; vec3 b, c;\nconst float[3] w = float[3](1., 2., 3.);\nvoid f() {\n    float k[2] = float[](1., 2.); float m = 1.;\n    mat2 r = sl_mat2(1.), s[2]; // t[2], u\n}\n"
+            r#"vec3 a[2]; vec3 b, c;
+const float[3] w = float[3](1., 2., 3.);
+void f() {
+    float k[2] = float[](1., 2.); float m = 1.;
+    mat2 r = sl_mat2(1.), s[2]; // t[2], u
+}
+"#
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
         let several = "float[]\n    a = float[](1., 2.),\n    b = float[](3., 4., 5.);\n";
@@ -193,17 +205,31 @@ mod tests {
             rewrite_for_naga(structs),
             "struct P { vec3 at; };\nconst P points[2] = P[](P(vec3(0)), P(vec3(1)));\nP a[2]; P b;\n"
         );
-        let untouched =
-            "float f(vec3 p[2], float q);\nvec2 g(float x) { return vec2(x); }\nfloat[2] h = float[2](1., 2.), i;\n";
+        let untouched = r#"float f(vec3 p[2], float q);
+vec2 g(float x) { return vec2(x); }
+float[2] h = float[2](1., 2.), i;
+"#;
         assert_eq!(rewrite_for_naga(untouched), untouched);
     }
 
     #[test]
     fn an_array_sized_by_a_macro_naming_its_constructor_gets_the_size() {
-        let text = "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[] taps = TAPS;\nconst float[] w = WEIGHTS;\n";
+        let text = r#"#define TAPS vec2[](          \
+    vec2(0.1), vec2(0.2),      \
+    vec2(0.3))
+#define AA \
+  const vec2[] taps = TAPS;
+const float[] w = WEIGHTS;
+"#;
         assert_eq!(
             rewrite_for_naga(text),
-            "#define TAPS vec2[](          \\\n    vec2(0.1), vec2(0.2),      \\\n    vec2(0.3))\n#define AA \\\n  const vec2[3] taps = TAPS;\nconst float[] w = WEIGHTS;\n"
+            r#"#define TAPS vec2[](          \
+    vec2(0.1), vec2(0.2),      \
+    vec2(0.3))
+#define AA \
+  const vec2[3] taps = TAPS;
+const float[] w = WEIGHTS;
+"#
         );
     }
 }

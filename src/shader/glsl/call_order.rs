@@ -107,7 +107,13 @@ mod tests {
 
     #[test]
     fn a_caller_before_its_prototyped_callee_validates_once_reordered() {
-        let text = "#version 450\nfloat twice(float x);\nfloat half_of(float x) { return x * 0.5; }\nfloat twice(float x) { return 4.0 * half_of(x); }\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = vec4(twice(1.0)); }\n";
+        let text = r#"#version 450
+float twice(float x);
+float half_of(float x) { return x * 0.5; }
+float twice(float x) { return 4.0 * half_of(x); }
+layout(location = 0) out vec4 colour;
+void main() { colour = vec4(twice(1.0)); }
+"#;
         let options = naga::front::glsl::Options::from(naga::ShaderStage::Fragment);
         let mut module = naga::front::glsl::Frontend::default().parse(&options, text).expect("parses");
         let validates = |module: &Module| {

@@ -72,9 +72,22 @@ mod tests {
 
     #[test]
     fn a_path_that_falls_off_returns_zero_and_a_written_bare_return_stays_refused() {
-        let falls_off = "#version 450\nlayout(location = 0) out vec4 c;\nvec3 pick(float x) {\n    if (x < 0.0) { return vec3(1.0); } else if (x < 1.0) { return vec3(2.0); }\n}\nvoid main() { c = vec4(pick(0.5), 1.0); }\n";
+        let falls_off = r#"#version 450
+layout(location = 0) out vec4 c;
+vec3 pick(float x) {
+    if (x < 0.0) { return vec3(1.0); } else if (x < 1.0) { return vec3(2.0); }
+}
+void main() { c = vec4(pick(0.5), 1.0); }
+"#;
         assert!(validates(&parsed(falls_off)));
-        let written = "#version 450\nlayout(location = 0) out vec4 c;\nvec3 pick(float x) {\n    if (x < 0.0) { return; }\n    return vec3(x);\n}\nvoid main() { c = vec4(pick(0.5), 1.0); }\n";
+        let written = r#"#version 450
+layout(location = 0) out vec4 c;
+vec3 pick(float x) {
+    if (x < 0.0) { return; }
+    return vec3(x);
+}
+void main() { c = vec4(pick(0.5), 1.0); }
+"#;
         assert!(!validates(&parsed(written)));
     }
 }

@@ -59,7 +59,8 @@ pub fn glsl_refusal(source: &ShaderSource, interface: PassInterface) -> Option<S
         // The site's convention makes a fragment shader of it, whatever its name.
         return None;
     }
-    let Some(stage) = glsl_stage(&source.display_name).filter(|_| source.language == Language::Glsl) else {
+    let plain_glsl = matches!(source.language, Language::Glsl | Language::LegacyGlsl);
+    let Some(stage) = glsl_stage(&source.display_name).filter(|_| plain_glsl) else {
         return vertex_stage.map(|_| {
             "a WGSL scene pass has its vertex stage (vs_main) in its own file: only a GLSL scene pass names a vertex shader"
                 .to_string()
@@ -368,7 +369,17 @@ mod tests {
 
     #[test]
     fn a_fragment_shader_gets_the_conventions_entry_point_and_its_block_comments() {
-        let text = "#version 450\nlayout(set = 1, binding = 0) uniform Params {\n    // How bright.\n    // @range(0, 2) @default(1)\n    float gain;\n    float bias;\n} params;\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = vec4(uv * params.gain + params.bias, 0.0, 1.0); }\n";
+        let text = r#"#version 450
+layout(set = 1, binding = 0) uniform Params {
+    // How bright.
+    // @range(0, 2) @default(1)
+    float gain;
+    float bias;
+} params;
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 colour;
+void main() { colour = vec4(uv * params.gain + params.bias, 0.0, 1.0); }
+"#;
         let module = parse_glsl(&composed("gain.frag", text), naga::ShaderStage::Fragment).expect("parses");
         assert_eq!(module.entry_points[0].name, "fs_main");
         let docs = module.doc_comments.expect("comments");

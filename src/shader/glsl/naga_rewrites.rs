@@ -371,11 +371,29 @@ mod tests {
 
     #[test]
     fn what_naga_refuses_is_rewritten_line_for_line() {
-        let text = "float f(const in float x) { return x; }\nvoid g() {\n    p.xz *= rot(a + b);\n    c.rgb += 0.5;\n    v.x *= 2.0;\n    q.xy /= 3.0; k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1].xyz *= s; // n.xy *= 2.0;\n}\n";
+        let text = r#"float f(const in float x) { return x; }
+void g() {
+    p.xz *= rot(a + b);
+    c.rgb += 0.5;
+    v.x *= 2.0;
+    q.xy /= 3.0; k -= 1.0;
+    //uv.xy *= rot(0.1)
+    m[i + 1].xyz *= s; // n.xy *= 2.0;
+}
+"#;
         let rewritten = rewrite_for_naga(text);
         assert_eq!(
             rewritten,
-            "float f(      in float x) { return x; }\nvoid g() {\n    p.xz = p.xz * (rot(a + b));\n    c.rgb = c.rgb + (0.5);\n    v.x *= 2.0;\n    q.xy = q.xy / (3.0); k -= 1.0;\n    //uv.xy *= rot(0.1)\n    m[i + 1] = sl_with_xyz(m[i + 1], m[i + 1].xyz * (s)); // n.xy *= 2.0;\n}\n"
+            r#"float f(      in float x) { return x; }
+void g() {
+    p.xz = p.xz * (rot(a + b));
+    c.rgb = c.rgb + (0.5);
+    v.x *= 2.0;
+    q.xy = q.xy / (3.0); k -= 1.0;
+    //uv.xy *= rot(0.1)
+    m[i + 1] = sl_with_xyz(m[i + 1], m[i + 1].xyz * (s)); // n.xy *= 2.0;
+}
+"#
         );
         assert_eq!(rewritten.lines().count(), text.lines().count());
     }
@@ -397,10 +415,26 @@ mod tests {
 
     #[test]
     fn code_after_a_return_is_blanked_to_the_end_of_its_block() {
-        let text = "vec3 f(vec3 p) {\n    if (p.x > 0.0) return p;\n    return p * 2.0;\n    g(p.xy);\n#define K 1.0\n    { p += K; }\n}\nint h(int k) { switch (k) { case 0: return 1; default: return 2; } }\n";
+        let text = r#"vec3 f(vec3 p) {
+    if (p.x > 0.0) return p;
+    return p * 2.0;
+    g(p.xy);
+#define K 1.0
+    { p += K; }
+}
+int h(int k) { switch (k) { case 0: return 1; default: return 2; } }
+"#;
         assert_eq!(
             rewrite_for_naga(text),
-            "vec3 f(vec3 p) {\n    if (p.x > 0.0) return p;\n    return p * 2.0;\n            \n#define K 1.0\n               \n}\nint h(int k) { switch (k) { case 0: return 1; default: return 2; } }\n"
+            r#"vec3 f(vec3 p) {
+    if (p.x > 0.0) return p;
+    return p * 2.0;
+            
+#define K 1.0
+               
+}
+int h(int k) { switch (k) { case 0: return 1; default: return 2; } }
+"#
         );
         // The `return` the preprocessor drops, before the code it keeps (a style of the site's).
         let chosen = "vec3 n(vec3 p) {\n#if 0\n    return p;\n#else\n    vec3 q = p * 2.0;\n    return q;\n#endif\n}\n";
@@ -409,11 +443,20 @@ mod tests {
 
     #[test]
     fn a_struct_without_a_name_is_given_one() {
-        let text =
-            "struct {\n    bool down;\n} mouse;\nstruct Named { int a; };\nstruct{ float x; } a, b; // struct { }\n";
+        let text = r#"struct {
+    bool down;
+} mouse;
+struct Named { int a; };
+struct{ float x; } a, b; // struct { }
+"#;
         assert_eq!(
             rewrite_for_naga(text),
-            "struct sl_struct1 {\n    bool down;\n} mouse;\nstruct Named { int a; };\nstruct sl_struct2{ float x; } a, b; // struct { }\n"
+            r#"struct sl_struct1 {
+    bool down;
+} mouse;
+struct Named { int a; };
+struct sl_struct2{ float x; } a, b; // struct { }
+"#
         );
     }
 
@@ -431,16 +474,33 @@ mod tests {
         let text = "#define S(x) step(0.5, x)\nconst vec3 step = vec3(1);\nfloat h = step(0., t) + S(u) + step.x;\n";
         assert_eq!(
             rewrite_for_naga(text),
-            "#define S(x) sl_step(0.5, x)\nconst vec3 step = vec3(1);\nfloat h = sl_step(0., t) + S(u) + step.x;\n"
+            r#"#define S(x) sl_step(0.5, x)
+const vec3 step = vec3(1);
+float h = sl_step(0., t) + S(u) + step.x;
+"#
         );
     }
 
     #[test]
     fn a_mat2_member_is_stored_as_mat2x3_and_read_back_as_mat2() {
-        let text = "struct Space {\n    mat2 turn;\n    float angle;\n};\nvoid build(out Space s) { s.turn = mat2(1., 2.,\n    3., 4.); }\nvec2 f(Space s, vec2 p) { return s.turn * p + s.turn[0] * s.angle; }\n";
+        let text = r#"struct Space {
+    mat2 turn;
+    float angle;
+};
+void build(out Space s) { s.turn = mat2(1., 2.,
+    3., 4.); }
+vec2 f(Space s, vec2 p) { return s.turn * p + s.turn[0] * s.angle; }
+"#;
         assert_eq!(
             rewrite_for_naga(text),
-            "struct Space {\n    mat2x3 turn;\n    float angle;\n};\nvoid build(out Space s) { s.turn = mat2x3( mat2(1., 2.,\n    3., 4.)); }\nvec2 f(Space s, vec2 p) { return mat2(s.turn) * p + mat2(s.turn)[0] * s.angle; }\n"
+            r#"struct Space {
+    mat2x3 turn;
+    float angle;
+};
+void build(out Space s) { s.turn = mat2x3( mat2(1., 2.,
+    3., 4.)); }
+vec2 f(Space s, vec2 p) { return mat2(s.turn) * p + mat2(s.turn)[0] * s.angle; }
+"#
         );
         // A member name another struct gives another type is left alone.
         let shared = "struct A { mat2 m; };\nstruct B { vec2 m; };\nvec2 g(A a) { return a.m[0]; }\n";

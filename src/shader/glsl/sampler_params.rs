@@ -271,17 +271,26 @@ mod tests {
     #[test]
     fn a_sampler_parameter_becomes_a_texture_and_a_sampler_at_every_use() {
         let common = "vec3 tex3D( sampler2D tex, in vec3 p ){\n    return texture(tex, p.yz).xyz; // tex\n}\n";
-        let image = "/* vec3 doBump( sampler2D tx, vec3 p); */\nvec3 bump(in sampler2D tx, vec3 p) { return tex3D(tx, p) + tex3D(tx, p * 2.); }\nvoid mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(iChannel0, vec3(f, 1.)) + bump(iChannel2, vec3(1.)), 1.); }\n";
+        let image = r#"/* vec3 doBump( sampler2D tx, vec3 p); */
+vec3 bump(in sampler2D tx, vec3 p) { return tex3D(tx, p) + tex3D(tx, p * 2.); }
+void mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(iChannel0, vec3(f, 1.)) + bump(iChannel2, vec3(1.)), 1.); }
+"#;
         let functions = SamplerFunctions::of(&[common, image], Default::default());
         assert_eq!(functions.functions.keys().collect::<Vec<_>>(), ["bump", "tex3D"]);
         assert_eq!(
             functions.rewrite(common),
-            "vec3 tex3D( texture2D tex_sl_t, sampler tex_sl_s, in vec3 p ){\n    return texture(sampler2D(tex_sl_t, tex_sl_s), p.yz).xyz; // tex\n}\n"
+            r#"vec3 tex3D( texture2D tex_sl_t, sampler tex_sl_s, in vec3 p ){
+    return texture(sampler2D(tex_sl_t, tex_sl_s), p.yz).xyz; // tex
+}
+"#
         );
         let rewritten = functions.rewrite(image);
         assert_eq!(
             rewritten,
-            "/* vec3 doBump( sampler2D tx, vec3 p); */\nvec3 bump(texture2D tx_sl_t, sampler tx_sl_s, vec3 p) { return tex3D(tx_sl_t, tx_sl_s, p) + tex3D(tx_sl_t, tx_sl_s, p * 2.); }\nvoid mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(sl_channel0, sl_channel0_sampler, vec3(f, 1.)) + bump(sl_channel2, sl_channel2_sampler, vec3(1.)), 1.); }\n"
+            r#"/* vec3 doBump( sampler2D tx, vec3 p); */
+vec3 bump(texture2D tx_sl_t, sampler tx_sl_s, vec3 p) { return tex3D(tx_sl_t, tx_sl_s, p) + tex3D(tx_sl_t, tx_sl_s, p * 2.); }
+void mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(sl_channel0, sl_channel0_sampler, vec3(f, 1.)) + bump(sl_channel2, sl_channel2_sampler, vec3(1.)), 1.); }
+"#
         );
         assert_eq!(rewritten.lines().count(), image.lines().count());
         assert_eq!(
@@ -293,11 +302,25 @@ mod tests {
 
     #[test]
     fn a_channel_passed_by_an_alias_and_a_parameter_named_in_a_macro_are_rewritten() {
-        let text = "#define ROCKS  iChannel1\n#define STONE ROCKS\nfloat h(sampler2D t, vec2 p) {\n    #define AT(q) texture(t, q).x\n    return AT(p);\n}\nfloat g() { return h(STONE, vec2(0.)) + h( ROCKS , vec2(1.)); }\n";
+        let text = r#"#define ROCKS  iChannel1
+#define STONE ROCKS
+float h(sampler2D t, vec2 p) {
+    #define AT(q) texture(t, q).x
+    return AT(p);
+}
+float g() { return h(STONE, vec2(0.)) + h( ROCKS , vec2(1.)); }
+"#;
         let rewritten = SamplerFunctions::of(&[text], Default::default()).rewrite(text);
         assert_eq!(
             rewritten,
-            "#define ROCKS  iChannel1\n#define STONE ROCKS\nfloat h(texture2D t_sl_t, sampler t_sl_s, vec2 p) {\n    #define AT(q) texture(sampler2D(t_sl_t, t_sl_s), q).x\n    return AT(p);\n}\nfloat g() { return h(sl_channel1, sl_channel1_sampler, vec2(0.)) + h( sl_channel1, sl_channel1_sampler , vec2(1.)); }\n"
+            r#"#define ROCKS  iChannel1
+#define STONE ROCKS
+float h(texture2D t_sl_t, sampler t_sl_s, vec2 p) {
+    #define AT(q) texture(sampler2D(t_sl_t, t_sl_s), q).x
+    return AT(p);
+}
+float g() { return h(sl_channel1, sl_channel1_sampler, vec2(0.)) + h( sl_channel1, sl_channel1_sampler , vec2(1.)); }
+"#
         );
     }
 

@@ -73,18 +73,35 @@ const BROKEN: [(&str, &str, u32); 5] = [
     ),
     (
         "types.frag",
-        "#version 450\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    vec2 a = vec2(1.0);\n    colour = a + vec3(1.0);\n}\n",
+        r#"#version 450
+layout(location = 0) out vec4 colour;
+void main() {
+    vec2 a = vec2(1.0);
+    colour = a + vec3(1.0);
+}
+"#,
         5,
     ),
     (
         "unknown.frag",
-        "#version 450\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    colour = vec4(no_such_function(1.0));\n}\n",
+        r#"#version 450
+layout(location = 0) out vec4 colour;
+void main() {
+    colour = vec4(no_such_function(1.0));
+}
+"#,
         4,
     ),
     ("old.frag", "#version 330\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n", 1),
     (
         "params_matrix.frag",
-        "#version 450\nlayout(set = 1, binding = 0) uniform Params {\n    mat4 not_a_parameter;\n} params;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = params.not_a_parameter[0]; }\n",
+        r#"#version 450
+layout(set = 1, binding = 0) uniform Params {
+    mat4 not_a_parameter;
+} params;
+layout(location = 0) out vec4 colour;
+void main() { colour = params.not_a_parameter[0]; }
+"#,
         3,
     ),
 ];
@@ -206,7 +223,11 @@ fn a_glsl_pass_is_debugged_at_glsl_lines_and_referenced() {
 
 /// GLSL that panics naga's GLSL frontend (found by mutating brightpass.frag:
 /// an index where a comma belongs in a layout qualifier).
-const PANICS_NAGA: &str = "#version 450\nlayout(set = 1[0] binding = 0) uniform Params { float threshold; } params;\nlayout(location = 0) out vec4 colour;\nvoid main() { colour = vec4(params.threshold); }\n";
+const PANICS_NAGA: &str = r#"#version 450
+layout(set = 1[0] binding = 0) uniform Params { float threshold; } params;
+layout(location = 0) out vec4 colour;
+void main() { colour = vec4(params.threshold); }
+"#;
 
 #[test]
 fn glsl_that_panics_nagas_frontend_is_an_error_in_check_render_and_the_editor() {
@@ -240,7 +261,17 @@ fn glsl_that_panics_nagas_frontend_is_an_error_in_check_render_and_the_editor() 
 
 const HELPER: &str = "// A helper of the author's, included.\nfloat halve(float x) {\n    return 0.5 * x;\n}\n";
 
-const INCLUDER: &str = "#version 450\n#include \"lib/helper.glsl\"\nlayout(set = 2, binding = 0) uniform texture2D source;\nlayout(set = 2, binding = 1) uniform sampler source_sampler;\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 colour;\nvoid main() {\n    vec4 texel = texture(sampler2D(source, source_sampler), uv);\n    colour = vec4(halve(texel.r), texel.gb, 1.0);\n}\n";
+const INCLUDER: &str = r#"#version 450
+#include "lib/helper.glsl"
+layout(set = 2, binding = 0) uniform texture2D source;
+layout(set = 2, binding = 1) uniform sampler source_sampler;
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 colour;
+void main() {
+    vec4 texel = texture(sampler2D(source, source_sampler), uv);
+    colour = vec4(halve(texel.r), texel.gb, 1.0);
+}
+"#;
 
 #[test]
 fn a_glsl_include_is_part_of_the_shader_with_every_line_in_its_own_file() {

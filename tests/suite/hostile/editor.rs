@@ -14,8 +14,12 @@ use egui_kittest::kittest::Queryable;
 /// Longer than any step or validation takes here, even beside a build.
 const PATIENCE: Duration = Duration::from_secs(60);
 
-const IMAGE: &str =
-    "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    float v = 1.0;\n    fragColor = vec4(v);\n}\n";
+const IMAGE: &str = r#"void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    float v = 1.0;
+    fragColor = vec4(v);
+}
+"#;
 
 #[test]
 fn hostile_text_pasted_into_the_code_panel_is_an_error_and_the_ui_answers() {

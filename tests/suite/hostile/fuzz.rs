@@ -116,19 +116,54 @@ fn shader(language: Language, (before, body): (String, String), draw: &mut Draw)
         Language::Shadertoy(_) => (
             "fuzz.glsl",
             format!(
-                "{before}void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{{\n    float v = 1.0;\n    {body}\n    fragColor = vec4(v);\n}}\n"
+                r#"{before}void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{{
+    float v = 1.0;
+    {body}
+    fragColor = vec4(v);
+}}
+"#
             ),
         ),
         Language::Glsl => (
             "fuzz.frag",
             format!(
-                "#version 450\n{before}layout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 colour;\nvoid main()\n{{\n    float v = 1.0;\n    {body}\n    colour = vec4(v);\n}}\n"
+                r#"#version 450
+{before}layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 colour;
+void main()
+{{
+    float v = 1.0;
+    {body}
+    colour = vec4(v);
+}}
+"#
+            ),
+        ),
+        Language::LegacyGlsl => (
+            "fuzz.frag",
+            format!(
+                r#"#version 110
+{before}varying vec2 uv;
+void main()
+{{
+    float v = 1.0;
+    {body}
+    gl_FragColor = vec4(v);
+}}
+"#
             ),
         ),
         Language::Wgsl => (
             "fuzz.wgsl",
             format!(
-                "{before}@fragment\nfn fs_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {{\n    var v = 1.0;\n    {body}\n    return vec4<f32>(v);\n}}\n"
+                r#"{before}@fragment
+fn fs_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {{
+    var v = 1.0;
+    {body}
+    return vec4<f32>(v);
+}}
+"#
             ),
         ),
     };
@@ -171,7 +206,12 @@ fn generated_hostile_text_is_accepted_or_an_error_at_a_line_in_bounded_time() {
     let mut slowest = (Duration::ZERO, 0);
     for seed in 1..=cases {
         let mut draw = Draw(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
-        let language = *draw.pick(&[Language::Shadertoy(Shadertoy::default()), Language::Glsl, Language::Wgsl]);
+        let language = *draw.pick(&[
+            Language::Shadertoy(Shadertoy::default()),
+            Language::Glsl,
+            Language::LegacyGlsl,
+            Language::Wgsl,
+        ]);
         let part = hostile_part(&mut draw, language != Language::Wgsl);
         let (name, text) = shader(language, part, &mut draw);
         if trace {

@@ -64,17 +64,39 @@ pub fn macro_bomb(levels: usize) -> String {
 fn cases() -> Vec<(&'static str, String, &'static str)> {
     let shadertoy = |body: &str, before: &str| {
         format!(
-            "{before}void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{{\n    float v = 1.0;\n    {body}\n    fragColor = vec4(v);\n}}\n"
+            r#"{before}void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{{
+    float v = 1.0;
+    {body}
+    fragColor = vec4(v);
+}}
+"#
         )
     };
     let glsl = |body: &str, before: &str| {
         format!(
-            "#version 450\n{before}layout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 colour;\nvoid main()\n{{\n    float v = 1.0;\n    {body}\n    colour = vec4(v);\n}}\n"
+            r#"#version 450
+{before}layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 colour;
+void main()
+{{
+    float v = 1.0;
+    {body}
+    colour = vec4(v);
+}}
+"#
         )
     };
     let wgsl = |body: &str| {
         format!(
-            "#import shaderlab::frame\n@fragment\nfn fs_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {{\n    var v = 1.0;\n    {body}\n    return vec4<f32>(v);\n}}\n"
+            r#"#import shaderlab::frame
+@fragment
+fn fs_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {{
+    var v = 1.0;
+    {body}
+    return vec4<f32>(v);
+}}
+"#
         )
     };
     let parens = format!("v += {};", deep_parentheses(20_000));

@@ -9,8 +9,11 @@ use crate::editor::editor;
 use egui_kittest::kittest::{NodeT, Queryable};
 
 /// iMouse over the pass's size, written to every texel.
-const MOUSE: &str =
-    "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = iMouse / iResolution.xyxy;\n}\n";
+const MOUSE: &str = r#"void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = iMouse / iResolution.xyxy;
+}
+"#;
 
 #[test]
 fn a_drag_over_the_viewport_is_imouse_with_the_sites_signs() {

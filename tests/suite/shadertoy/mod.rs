@@ -37,7 +37,11 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
 ";
 
 /// A gradient channel: green rises towards the top of the picture (y up).
-const GRADIENT: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);\n}\n";
+const GRADIENT: &str = r#"void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);
+}
+"#;
 
 fn write(dir: &Path, name: &str, text: &str) {
     std::fs::write(dir.join(name), text).expect("writes");
@@ -303,7 +307,12 @@ fn a_shadertoy_pass_is_debugged_at_the_authors_lines_with_its_first_fault() {
     write(
         dir.path(),
         "image.glsl",
-        "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    float x = fragCoord.x / iResolution.x;\n    fragColor = vec4(shade(x), x, 0.0, 1.0);\n}\n",
+        r#"void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    float x = fragCoord.x / iResolution.x;
+    fragColor = vec4(shade(x), x, 0.0, 1.0);
+}
+"#,
     );
     let preset = dir.path().join("p.ron");
     std::fs::write(
@@ -339,7 +348,14 @@ fn a_broken_shadertoy_shader_is_an_error_at_the_authors_line() {
     write(
         dir.path(),
         "broken.glsl",
-        "// The mix has a void argument.\nvoid nothing() {}\nvoid mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    vec2 uv = fragCoord / iResolution.xy;\n    fragColor = vec4(mix(vec3(uv, 0.0), nothing(), 0.5), 1.0);\n}\n",
+        r#"// The mix has a void argument.
+void nothing() {}
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec2 uv = fragCoord / iResolution.xy;
+    fragColor = vec4(mix(vec3(uv, 0.0), nothing(), 0.5), 1.0);
+}
+"#,
     );
     let preset = dir.path().join("p.ron");
     std::fs::write(

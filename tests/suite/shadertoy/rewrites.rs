@@ -31,7 +31,11 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
 }
 ";
 
-const GRADIENT: &str = "void mainImage(out vec4 fragColor, in vec2 fragCoord)\n{\n    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);\n}\n";
+const GRADIENT: &str = r#"void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    fragColor = vec4(0.0, fragCoord.y / iResolution.y, 0.0, 1.0);
+}
+"#;
 
 /// `code` as the Image pass of a 16×32 preset whose channel 0 is `GRADIENT`,
 /// rendered: the folder (kept while the preset is read), the preset and the

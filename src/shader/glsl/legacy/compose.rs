@@ -13,7 +13,7 @@ impl ComposedShader {
     /// fragment file as for GLSL 4.50.
     pub(in crate::shader) fn compose_legacy(&mut self, root: &ShaderSource) -> Result<(), Diagnostic> {
         use super::prelude::{Culprit, wrap};
-        use super::{Refusal, is_legacy, scan};
+        use super::{Refusal, scan};
         let refused = |source: &ShaderSource, refusal: Refusal| {
             Diagnostic::at(&source.display_name, &source.text, Some(refusal.span), refusal.message)
         };
@@ -23,7 +23,7 @@ impl ComposedShader {
                 "GLSL 1.10/1.20 is taken in a .frag file (a filter, or a scene pass with its .vert)".to_string();
             return Err(refused(root, Refusal { span: naga::Span::new(0, 1), message }));
         }
-        if let Some(vertex) = vertex.filter(|vertex| is_legacy(&vertex.text) != is_legacy(&root.text)) {
+        if let Some(vertex) = vertex.filter(|vertex| vertex.language != root.language) {
             let message = "a scene pass's two files are written in one GLSL: both 1.10/1.20 or both 4.50".to_string();
             return Err(refused(vertex, Refusal { span: naga::Span::new(0, 1), message }));
         }

@@ -265,7 +265,10 @@ mod tests {
         let text = "#define tex(a, b) textureLod(a, b, 0.)\n#define FC gl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n";
         assert_eq!(
             frag_coord_y_up(&flip_channel_reads(text, &[])),
-            "#define tex(a, b) textureLod(a, sl_up(b), 0.)\n#define FC sl_FragCoord.xy\nvec4 c = tex(iChannel0, FC);\n"
+            r#"#define tex(a, b) textureLod(a, sl_up(b), 0.)
+#define FC sl_FragCoord.xy
+vec4 c = tex(iChannel0, FC);
+"#
         );
         // A macro named as a sampling function keeps its parameters; its body is turned over.
         let renamed = "#define texture(s,u) textureLod(s,u,0.)\n#if defined(texture)\n#endif\n";
@@ -287,11 +290,17 @@ mod tests {
 
     #[test]
     fn channel_reads_are_turned_over_and_lines_kept() {
-        let text = "vec4 a = texture(iChannel0, uv * 2.0);\nvec4 b = texelFetch( iChannel1 , ivec2(p), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n";
+        let text = r#"vec4 a = texture(iChannel0, uv * 2.0);
+vec4 b = texelFetch( iChannel1 , ivec2(p), 0);
+vec2 s = vec2(textureSize(iChannel0, 0));
+"#;
         let flipped = flip_channel_reads(text, &[]);
         assert_eq!(
             flipped,
-            "vec4 a = texture(iChannel0, sl_up(uv * 2.0));\nvec4 b = texelFetch( iChannel1 , sl_up_texel(ivec2(p), textureSize(iChannel1, 0)), 0);\nvec2 s = vec2(textureSize(iChannel0, 0));\n"
+            r#"vec4 a = texture(iChannel0, sl_up(uv * 2.0));
+vec4 b = texelFetch( iChannel1 , sl_up_texel(ivec2(p), textureSize(iChannel1, 0)), 0);
+vec2 s = vec2(textureSize(iChannel0, 0));
+"#
         );
         assert_eq!(flipped.lines().count(), text.lines().count());
         // GLSL lets space stand between a function's name and its `(` (dr2's style on the site).
