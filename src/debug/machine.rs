@@ -138,9 +138,7 @@ impl<'m> Machine<'m> {
     /// Waits at a barrier for the rest of the workgroup; alone, there is nothing to wait for.
     fn barrier(&self) -> Result<(), DebugError> {
         match self.workgroup {
-            Some(workgroup) => workgroup
-                .barrier()
-                .map_err(|_| DebugError::Pass("another invocation of the workgroup failed before a barrier".into())),
+            Some(workgroup) => workgroup.barrier().map_err(|_| DebugError::BarrierBroken),
             None => Ok(()),
         }
     }

@@ -73,6 +73,10 @@ pub enum DebugError {
     Shader(Diagnostic),
     #[error("not supported by the debugger: {0}")]
     Pass(String),
+    /// An invocation of a compute workgroup waits at a barrier that another,
+    /// which failed, never reaches: the failure to report is that other's.
+    #[error("not supported by the debugger: another invocation of the workgroup failed before a barrier")]
+    BarrierBroken,
 }
 
 impl From<Diagnostic> for DebugError {

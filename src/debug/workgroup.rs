@@ -82,7 +82,7 @@ impl PassProgram<'_> {
                 .collect()
         });
         // The failure that broke the workgroup, not those it made at the barriers after.
-        let broken = |error: &DebugError| matches!(error, DebugError::Pass(message) if message.starts_with("another invocation"));
+        let broken = |error: &&DebugError| matches!(error, DebugError::BarrierBroken);
         if let Some(error) = outcomes.iter().filter_map(|o| o.as_ref().err()).find(|e| !broken(e)) {
             return Err(error.clone());
         }

@@ -27,6 +27,9 @@ pub(super) mod naga_rewrites;
 pub(super) mod sampler_params;
 pub(super) mod shadertoy;
 
+use naga::front::glsl::ErrorKind;
+use pp_rs::token::PreprocessorError;
+
 use crate::shader::caught::catch_panic;
 use crate::shader::statements::each_statement;
 use crate::shader::{ComposedShader, Diagnostic, Language, PassInterface, ShaderSource};
@@ -160,14 +163,13 @@ fn parse_stage(
         Ok(Ok(module)) => module,
         Ok(Err(errors)) => {
             let mut reported = errors.errors.iter().take(MAX_REPORTED_ERRORS).map(|error| {
-                let mut message = frontend_message(&error.kind);
-                let mut span = Some(error.meta).filter(naga::Span::is_defined);
+                let span = Some(error.meta).filter(naga::Span::is_defined);
                 // The preprocessor names a stray character without saying where it is.
-                if message == "UnexpectedCharacter" {
-                    message = "a character GLSL does not have".to_string();
-                    span = span.or_else(|| stray_character(text));
+                if matches!(error.kind, ErrorKind::PreprocessorError(PreprocessorError::UnexpectedCharacter)) {
+                    let span = span.or_else(|| stray_character(text));
+                    return shader.diagnostic(place(span), "a character GLSL does not have".to_string());
                 }
-                shader.diagnostic(place(span), message)
+                shader.diagnostic(place(span), frontend_message(&error.kind))
             });
             let Some(mut first) = reported.next() else {
                 return Err(shader.diagnostic(None, "naga's GLSL frontend failed".to_string()));
@@ -239,10 +241,10 @@ fn repair_spans(module: &mut naga::Module) {
 
 /// What naga's GLSL frontend's error says, in a shader author's words where
 /// naga's would mislead.
-fn frontend_message(kind: &naga::front::glsl::ErrorKind) -> String {
+fn frontend_message(kind: &ErrorKind) -> String {
     match kind {
         // Said of a plain struct too: naga lays out every struct as a std140 block.
-        naga::front::glsl::ErrorKind::UnsupportedMatrixWithTwoRowsInStd140 { columns } => format!(
+        ErrorKind::UnsupportedMatrixWithTwoRowsInStd140 { columns } => format!(
             "a struct member of type mat{columns}x2{}: naga's GLSL frontend lays out every struct as a std140 \
              block, which cannot hold one (gfx-rs/wgpu#4375); keep its columns as vec2 members instead",
             if *columns == 2 { " (mat2)" } else { "" }
