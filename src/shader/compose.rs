@@ -74,7 +74,7 @@ impl ComposedShader {
     /// be resolved is an error at its line.
     pub fn compose(root: &ShaderSource) -> Result<Self, Diagnostic> {
         // A file too large, or with a line too long, is refused before any rewrite reads it.
-        for source in [Some(root), root.vertex.as_deref(), root.common.as_deref()].into_iter().flatten() {
+        for source in [Some(root), root.vertex(), root.common()].into_iter().flatten() {
             super::limits::check_file(&source.text).map_err(|crossed| {
                 Diagnostic::at(&source.display_name, &source.text, Some(crossed.span()), crossed.message)
             })?;
@@ -86,7 +86,7 @@ impl ComposedShader {
             vertex_start: None,
             root_segment: None,
         };
-        let legacy_vertex = root.vertex.as_deref().is_some_and(|vertex| vertex.language == Language::LegacyGlsl);
+        let legacy_vertex = root.vertex().is_some_and(|vertex| vertex.language == Language::LegacyGlsl);
         match root.language {
             Language::Shadertoy(shadertoy) => {
                 composed.compose_shadertoy(root, shadertoy)?;
@@ -101,7 +101,7 @@ impl ComposedShader {
         }
         if root.language == Language::Glsl {
             composed.splice(root, false, &mut Vec::new())?;
-            if let Some(vertex) = &root.vertex {
+            if let Some(vertex) = root.vertex() {
                 if !composed.text.ends_with('\n') {
                     composed.text.push('\n');
                 }

@@ -44,8 +44,8 @@ pub use language::{ChannelDimension, Language, Shadertoy};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
 pub use source::{
-    BUILTIN_SHADERS, ShaderSource, SourceError, embedded_shader, is_engine_module, load_pass_shader, load_shader,
-    resolve_shader_path, tidy,
+    BUILTIN_SHADERS, Companion, ShaderSource, SourceError, embedded_shader, is_engine_module, load_pass_shader,
+    load_shader, resolve_shader_path, tidy,
 };
 pub use text_figures::{TextFigures, text_figures};
 pub use traits::{ShaderTraits, shader_traits};

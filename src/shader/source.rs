@@ -17,14 +17,22 @@ pub struct ShaderSource {
     /// The name shown in messages: the path, or `embedded:NAME`.
     pub display_name: String,
     pub text: String,
-    /// A GLSL scene pass's vertex shader, which GLSL keeps in a file of its
-    /// own (`vertex: "x.vert"`); `None` for every other shader.
-    pub vertex: Option<Box<ShaderSource>>,
-    /// A Shadertoy pass's Common code (the preset's `common: "x.glsl"`),
-    /// put before its own; `None` for every other shader.
-    pub common: Option<Box<ShaderSource>>,
+    /// The file read with it, where its language has one.
+    pub companion: Companion,
     /// What it is written in, decided where it entered (`language.rs`).
     pub language: Language,
+}
+
+/// The file a pass's shader is read with: a GLSL scene pass's vertex
+/// shader, which GLSL keeps in a file of its own (`vertex: "x.vert"`), or a
+/// Shadertoy pass's Common code (the preset's `common: "x.glsl"`), put
+/// before its own. No shader has both.
+#[derive(Clone, Debug, Default)]
+pub enum Companion {
+    #[default]
+    None,
+    Vertex(Box<ShaderSource>),
+    Common(Box<ShaderSource>),
 }
 
 /// Why a shader's text could not be had.
@@ -37,6 +45,30 @@ pub enum SourceError {
 }
 
 impl ShaderSource {
+    /// A GLSL scene pass's vertex shader, read with it.
+    pub fn vertex(&self) -> Option<&ShaderSource> {
+        match &self.companion {
+            Companion::Vertex(vertex) => Some(vertex),
+            _ => None,
+        }
+    }
+
+    /// The same, to change (a test mutates it).
+    pub fn vertex_mut(&mut self) -> Option<&mut ShaderSource> {
+        match &mut self.companion {
+            Companion::Vertex(vertex) => Some(vertex),
+            _ => None,
+        }
+    }
+
+    /// A Shadertoy pass's Common code, read with it.
+    pub fn common(&self) -> Option<&ShaderSource> {
+        match &self.companion {
+            Companion::Common(common) => Some(common),
+            _ => None,
+        }
+    }
+
     /// A shader of `text` called `display_name`, read from no file, alone
     /// (no vertex shader or Common code beside it).
     pub fn new(display_name: impl Into<String>, text: impl Into<String>) -> Self {
@@ -47,8 +79,7 @@ impl ShaderSource {
             language: Language::of_file(&display_name).read_in(&text),
             display_name,
             text,
-            vertex: None,
-            common: None,
+            companion: Companion::None,
         }
     }
 
@@ -226,12 +257,11 @@ pub fn load_pass_shader(
 ) -> Result<ShaderSource, SourceError> {
     let mut source = load_shader(name, base_dir)?;
     source.language = language.read_in(&source.text);
-    if let Some(vertex) = vertex {
-        source.vertex = Some(Box::new(load_shader(vertex, base_dir)?));
-    }
-    if let Some(common) = common {
-        source.common = Some(Box::new(load_shader(common, base_dir)?));
-    }
+    source.companion = match (vertex, common) {
+        (Some(vertex), _) => Companion::Vertex(Box::new(load_shader(vertex, base_dir)?)),
+        (None, Some(common)) => Companion::Common(Box::new(load_shader(common, base_dir)?)),
+        (None, None) => Companion::None,
+    };
     Ok(source)
 }
 

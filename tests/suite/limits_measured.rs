@@ -9,7 +9,7 @@ use crate::common;
 
 use std::path::Path;
 
-use shaderlab::shader::{Language, ShaderSource, Shadertoy, TextFigures, text_figures};
+use shaderlab::shader::{Companion, Language, ShaderSource, Shadertoy, TextFigures, text_figures};
 
 /// How far above the deepest real shader each limit must stay.
 const HEADROOM: usize = 4;
@@ -30,13 +30,13 @@ pub fn site_passes(folder: &Path) -> Vec<(String, ShaderSource)> {
         let common = code_of("common")
             .next()
             .and_then(|pass| pass["code"].as_str())
-            .map(|code| Box::new(ShaderSource::new("common.glsl", code)));
+            .map_or(Companion::None, |code| Companion::Common(Box::new(ShaderSource::new("common.glsl", code))));
         for pass in code_of("image").chain(code_of("buffer")) {
             let Some(code) = pass["code"].as_str() else { continue };
             let name = format!("{}:{}", file.file_stem().unwrap_or_default().to_string_lossy(), pass["name"]);
             let source = ShaderSource {
                 language: Language::Shadertoy(Shadertoy::default()),
-                common: common.clone(),
+                companion: common.clone(),
                 ..ShaderSource::new(format!("{name}.glsl"), code)
             };
             passes.push((name, source));

@@ -18,7 +18,7 @@ use super::live_check::{BUDGET, CheckOutcome, CheckRequest, LiveCheck};
 use crate::app::workbench::Workbench;
 use crate::atomic_file::write_atomically;
 use crate::preset::PassShader;
-use crate::shader::{Diagnostic, ShaderSource, resolve_shader_path, tidy};
+use crate::shader::{Companion, Diagnostic, ShaderSource, resolve_shader_path, tidy};
 
 /// How long typing must pause before the buffer is validated.
 const CHECK_DELAY: Duration = Duration::from_millis(300);
@@ -213,20 +213,24 @@ impl CodePanel {
             let common = preset
                 .common_of(pass)
                 .and_then(|common| resolve_shader_path(common, renderer.base_dir()))
-                .and_then(|common| ShaderSource::read(&common).ok())
-                .map(Box::new);
+                .and_then(|common| ShaderSource::read(&common).ok());
             let root = renderer.shader_root(&pass.name);
             let vertex = pass.vertex.as_deref().and_then(|vertex| resolve_shader_path(vertex, renderer.base_dir()));
             if root == Some(path.as_path()) {
-                let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok()).map(Box::new);
+                let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok());
+                let companion = match (vertex, common) {
+                    (Some(vertex), _) => Companion::Vertex(Box::new(vertex)),
+                    (None, Some(common)) => Companion::Common(Box::new(common)),
+                    (None, None) => Companion::None,
+                };
                 let language = language.read_in(&buffer.text);
-                return Some(CheckRequest { source: ShaderSource { vertex, common, language, ..buffer }, interface });
+                return Some(CheckRequest { source: ShaderSource { companion, language, ..buffer }, interface });
             }
             if vertex.as_ref() == Some(path)
                 && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())
             {
                 let language = language.read_in(&fragment.text);
-                let source = ShaderSource { vertex: Some(Box::new(buffer)), language, ..fragment };
+                let source = ShaderSource { companion: Companion::Vertex(Box::new(buffer)), language, ..fragment };
                 return Some(CheckRequest { source, interface });
             }
         }

@@ -57,7 +57,7 @@ pub fn glsl_stage(name: &str) -> Option<naga::ShaderStage> {
 /// Why `source` (with the vertex file it names, if any) cannot be the
 /// shader of a pass with `interface`; `None` where it can.
 pub fn glsl_refusal(source: &ShaderSource, interface: PassInterface) -> Option<String> {
-    let vertex_stage = source.vertex.as_ref().map(|vertex| glsl_stage(&vertex.display_name));
+    let vertex_stage = source.vertex().map(|vertex| glsl_stage(&vertex.display_name));
     if matches!(source.language, Language::Shadertoy(_)) {
         // The site's convention makes a fragment shader of it, whatever its name.
         return None;
@@ -362,7 +362,7 @@ pub(super) fn declared_names(line: &str) -> Vec<&str> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shader::ShaderSource;
+    use crate::shader::{Companion, ShaderSource};
 
     fn composed(name: &str, text: &str) -> ComposedShader {
         let source = ShaderSource::new(name, text);
@@ -389,26 +389,6 @@ void main() { colour = vec4(uv * params.gain + params.bias, 0.0, 1.0); }
         assert_eq!(lines.len(), 2, "{lines:?}");
         assert!(lines[0].iter().any(|line| line.contains("@range(0, 2)")), "{lines:?}");
         assert!(lines[1].is_empty(), "bias has no comment: {lines:?}");
-    }
-
-    #[test]
-    fn every_error_naga_reports_is_kept_each_at_its_line() {
-        // Two operations on matrices of different shapes: naga's frontend
-        // notes each and goes on, so both come back.
-        let text = r#"#version 450
-layout(location = 0) out vec4 colour;
-void main() {
-    mat2 a = mat2(1.0) + mat3(1.0);
-    float b = 1.0;
-    mat3 c = mat3(1.0) - mat4(1.0);
-    colour = vec4(a[0], c[0].xy * b);
-}
-"#;
-        let error = parse_glsl(&composed("two.frag", text), naga::ShaderStage::Fragment).expect_err("two errors");
-        let lines: Vec<Option<u32>> = error.all().map(|each| each.line).collect();
-        assert_eq!(lines, [Some(4), Some(6)], "{}", error.render());
-        let rendered = error.render();
-        assert!(rendered.contains("two.frag:4:") && rendered.contains("two.frag:6:"), "{rendered}");
     }
 
     #[test]
@@ -444,8 +424,10 @@ void main() {
     #[test]
     fn a_glsl_file_fits_only_its_pass_kind() {
         let file = |name: &str| ShaderSource::new(name, String::new());
-        let pair =
-            |fragment: &str, vertex: &str| ShaderSource { vertex: Some(Box::new(file(vertex))), ..file(fragment) };
+        let pair = |fragment: &str, vertex: &str| ShaderSource {
+            companion: Companion::Vertex(Box::new(file(vertex))),
+            ..file(fragment)
+        };
         assert_eq!(glsl_refusal(&file("a.frag"), PassInterface::Filter { inputs: 1 }), None);
         assert_eq!(glsl_refusal(&file("a.wgsl"), PassInterface::Scene), None);
         assert_eq!(glsl_refusal(&pair("a.frag", "a.vert"), PassInterface::Scene), None);

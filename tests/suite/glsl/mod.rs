@@ -155,6 +155,8 @@ void main() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(!output.status.success());
     assert!(stderr.contains("shapes.frag:4:") && stderr.contains("shapes.frag:6:"), "both errors:\n{stderr}");
+    let lines = stderr.lines().filter(|line| line.contains("shapes.frag:")).count();
+    assert_eq!(lines, 2, "each error once:\n{stderr}");
 }
 
 #[test]

@@ -9,7 +9,7 @@ use crate::common;
 
 use std::path::{Path, PathBuf};
 
-use shaderlab::shader::{PassInterface, ShaderSource, check_shader};
+use shaderlab::shader::{Companion, PassInterface, ShaderSource, check_shader};
 
 /// Every bundled GLSL file with the interface it is checked as, and its vertex file for a scene pair.
 fn bundled() -> Vec<(PathBuf, PassInterface, Option<PathBuf>)> {
@@ -75,8 +75,10 @@ fn mutants_of_every_bundled_glsl_shader_are_errors_at_a_line_never_a_crash() {
             let text = std::fs::read_to_string(&target).expect("reads");
             for (at, mutant) in mutants(&text, 60) {
                 let mut source = read(&path);
-                source.vertex = vertex.as_deref().map(|vertex| Box::new(read(vertex)));
-                let mutated = match (mutate_vertex, source.vertex.as_mut()) {
+                if let Some(vertex) = vertex.as_deref() {
+                    source.companion = Companion::Vertex(Box::new(read(vertex)));
+                }
+                let mutated = match (mutate_vertex, source.vertex_mut()) {
                     (true, Some(vertex)) => vertex,
                     _ => &mut source,
                 };

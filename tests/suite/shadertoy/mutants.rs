@@ -31,7 +31,7 @@ fn mutants_of_every_shared_shadertoy_pass_are_errors_never_a_crash() {
             let mut mutated = source.clone();
             mutated.text = mutant;
             // As many inputs as the mutant's code reads, as import binds them.
-            let common = mutated.common.as_ref().map_or("", |common| common.text.as_str());
+            let common = mutated.common().map_or("", |common| common.text.as_str());
             let interface = PassInterface::Filter { inputs: shadertoy_channel_count(&[common, &mutated.text]) };
             let outcome = std::panic::catch_unwind(|| {
                 check_shader(&mutated, interface)

@@ -17,7 +17,7 @@ impl ComposedShader {
         let refused = |source: &ShaderSource, refusal: Refusal| {
             Diagnostic::at(&source.display_name, &source.text, Some(refusal.span), refusal.message)
         };
-        let vertex = root.vertex.as_deref();
+        let vertex = root.vertex();
         if crate::shader::glsl::glsl_stage(&root.display_name) != Some(naga::ShaderStage::Fragment) {
             let message =
                 "GLSL 1.10/1.20 is taken in a .frag file (a filter, or a scene pass with its .vert)".to_string();

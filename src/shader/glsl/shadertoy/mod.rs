@@ -228,7 +228,7 @@ impl ComposedShader {
         root: &ShaderSource,
         shadertoy: Shadertoy,
     ) -> Result<(), Diagnostic> {
-        let common = root.common.as_deref();
+        let common = root.common();
         let mut texts: Vec<&str> = common.map(|common| common.text.as_str()).into_iter().collect();
         texts.push(root.text.as_str());
         let code = preprocessed_code(&texts);
