@@ -21,6 +21,13 @@ pub(super) struct FilterPass {
     /// shaders that `discard` all but their state texels count on it) rather
     /// than transparent black.
     pub keeps_discarded_texels: bool,
+    /// Whether the shader writes every texel of its band: it cannot
+    /// `discard`, and the full-screen triangle, unblended, covers the band.
+    /// Its target is then not cleared first: a clear would be overwritten
+    /// texel for texel, and on a software rasterizer it is not free (an
+    /// rgba32float clear at 1280×720 cost about as much as the draw, 10 ms of
+    /// 21, on llvmpipe: `render --json`, #42).
+    writes_every_texel: bool,
     label: String,
 }
 
@@ -28,7 +35,7 @@ impl FilterPass {
     /// Builds the pass over `inputs` (in binding order).
     pub fn new(build: &PassBuild, shader: CompiledShader, inputs: &[&Target]) -> Result<Self, GraphError> {
         let PassBuild { gpu, shared, name: pass, target, keeps_discarded_texels, .. } = *build;
-        let CompiledShader { module, checked, .. } = shader;
+        let CompiledShader { module, checked, discards } = shader;
         let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
         Ok(gpu.scoped(&format!("creating the pipeline of pass {pass}"), |device| {
@@ -39,7 +46,15 @@ impl FilterPass {
                 immediate_size: 0,
             });
             let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &module, target.format);
-            FilterPass { pipeline, inputs_group, uniforms, traits, keeps_discarded_texels, label: pass.to_string() }
+            FilterPass {
+                pipeline,
+                inputs_group,
+                uniforms,
+                traits,
+                keeps_discarded_texels,
+                writes_every_texel: !discards,
+                label: pass.to_string(),
+            }
         })?)
     }
 
@@ -50,7 +65,10 @@ impl FilterPass {
         band: TargetBand<'_>,
         timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> u32 {
-        let load = match self.keeps_discarded_texels {
+        // A texel a shader discards is transparent black, unless the pass
+        // keeps what the last frame left (Shadertoy's); one that cannot
+        // discard overwrites every texel, so what was there does not matter.
+        let load = match self.keeps_discarded_texels || self.writes_every_texel {
             true => wgpu::LoadOp::Load,
             false => wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
         };

@@ -200,3 +200,55 @@ fn watch_runs_a_feedback_preset_frame_after_frame() {
     let _ = child.wait();
     assert_eq!(frames, [0, 1, 2, 3], "a new frame each time, without a save");
 }
+
+/// A filter of ours that may `discard` starts each frame from transparent
+/// black (a texel it discards is zero, not what the last frame left), while
+/// one that writes every texel is not cleared first (#42: the clear cost as
+/// much as the draw on llvmpipe) and shows this frame's values everywhere.
+#[test]
+fn a_filter_that_discards_starts_each_frame_from_black_and_one_that_cannot_is_not_cleared() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let sometimes = r#"#import shaderlab::frame
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    if frame.frame_index % 2u == 1u && uv.x < 0.5 {
+        discard;
+    }
+    return vec4<f32>(1.0, f32(frame.frame_index), 0.0, 1.0);
+}
+"#;
+    let always = r#"#import shaderlab::frame
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(uv.x, f32(frame.frame_index), 0.0, 1.0);
+}
+"#;
+    std::fs::write(dir.path().join("sometimes.wgsl"), sometimes).expect("writes");
+    std::fs::write(dir.path().join("always.wgsl"), always).expect("writes");
+    let text = r#"Preset(version: 1, name: "discards", size: (8, 4), passes: [
+        (name: "sometimes", filter: "sometimes.wgsl", format: Rgba32Float),
+        (name: "always", filter: "always.wgsl", format: Rgba32Float),
+    ], output: "always")"#;
+    let preset = shaderlab::preset::parse_preset(text, &dir.path().join("p.ron")).expect("parses");
+    let gpu = common::gpu();
+    let request = RenderRequest { outputs: vec!["sometimes".into(), "always".into()], ..Default::default() };
+    let mut renderer = Document::new(preset).build(&gpu, dir.path(), &request).expect("builds");
+    for frame in 0..4u32 {
+        if frame > 0 {
+            renderer.advance_frame(frame as f32 / 60.0);
+        }
+        renderer.render(&gpu).expect("renders");
+        let sometimes = renderer.read(&gpu, "sometimes").expect("reads");
+        let always = renderer.read(&gpu, "always").expect("reads");
+        for y in 0..4 {
+            for x in 0..8 {
+                let drawn = [1.0, frame as f32, 0.0, 1.0];
+                let expected = if frame % 2 == 1 && x < 4 { [0.0; 4] } else { drawn };
+                assert_eq!(sometimes.texel(x, y), expected, "frame {frame}, texel ({x}, {y}) of the discarding pass");
+                assert_eq!(always.texel(x, y)[1], frame as f32, "frame {frame}: every texel is this frame's");
+            }
+        }
+    }
+}
