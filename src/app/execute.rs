@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use super::clip_recording::ClipRecording;
 use super::command::EditorCommand;
 use super::editor::EditorApp;
-use super::layout::{Tab, default_layout};
+use super::layout::Tab;
 use super::path_chooser::PathPurpose;
 use super::toolbar::{export_to, proceed_with, remember, request_open, save, save_to, write_pass};
 use crate::job::Job;
@@ -78,7 +78,7 @@ impl EditorApp {
                 self.panels.inspector.zoom_pan = Default::default();
             }
             EditorCommand::ToggleHelp => self.help_open = !self.help_open,
-            EditorCommand::ResetLayout => self.dock = default_layout(),
+            EditorCommand::ResetLayout => self.reset_layout(),
             EditorCommand::OpenFromShadertoy => self.from_shadertoy.open = true,
             EditorCommand::ShowSource { file, line } => {
                 self.panels.code.show_source(&mut self.workbench, &file, line);

@@ -156,8 +156,8 @@ impl Workbench {
             document: Document::new(preset),
             renderer: None,
         };
-        match workbench.build(workbench.preset()) {
-            Ok((document, renderer)) => workbench.install(document, renderer),
+        match workbench.renderer_of(&workbench.document) {
+            Ok(renderer) => workbench.show_with(renderer),
             Err(error) => workbench.error(error.to_string(), None),
         }
         workbench
@@ -238,17 +238,28 @@ impl Workbench {
 
     /// The document of `preset` and its renderer.
     pub(super) fn build(&self, preset: &Preset) -> Result<(Document, Renderer), GraphError> {
-        // Every enabled pass is built (a node's too), since the inspector may
-        // show any of them; each frame's demand is what the panels showed (`set_demand`).
         let document = Document::new(preset.clone());
+        let renderer = self.renderer_of(&document)?;
+        Ok((document, renderer))
+    }
+
+    /// The editor's renderer of `document`: every enabled pass is built (a
+    /// node's too), since the inspector may show any of them; each frame's
+    /// demand is what the panels showed (`set_demand`).
+    fn renderer_of(&self, document: &Document) -> Result<Renderer, GraphError> {
         let outputs = document.built()?.enabled_passes();
         let request = RenderRequest { outputs, skip_zero_chains: true, ..Default::default() };
-        let renderer = document.build(&self.gpu, &self.base_dir, &request)?;
-        Ok((document, renderer))
+        document.build(&self.gpu, &self.base_dir, &request)
     }
 
     /// Makes `document` the one edited, shown by `renderer`, built from it.
     pub(super) fn install(&mut self, document: Document, renderer: Renderer) {
+        self.document = document;
+        self.show_with(renderer);
+    }
+
+    /// Shows the document through `renderer`, built from it, watching its shaders.
+    fn show_with(&mut self, renderer: Renderer) {
         self.reloader = match Reloader::new(&renderer, Arc::clone(&self.wake)) {
             Ok(reloader) => Some(reloader),
             Err(error) => {
@@ -256,7 +267,6 @@ impl Workbench {
                 None
             }
         };
-        self.document = document;
         self.renderer = Some(Box::new(renderer));
         self.readbacks.clear();
     }

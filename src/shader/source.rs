@@ -35,6 +35,18 @@ pub enum Companion {
     Common(Box<ShaderSource>),
 }
 
+impl Companion {
+    /// The companion of a pass that names `vertex` and `common` files, as
+    /// read (a preset gives a pass at most one of them).
+    pub fn of(vertex: Option<ShaderSource>, common: Option<ShaderSource>) -> Self {
+        match (vertex, common) {
+            (Some(vertex), _) => Companion::Vertex(Box::new(vertex)),
+            (None, Some(common)) => Companion::Common(Box::new(common)),
+            (None, None) => Companion::None,
+        }
+    }
+}
+
 /// Why a shader's text could not be had.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum SourceError {
@@ -45,6 +57,14 @@ pub enum SourceError {
 }
 
 impl ShaderSource {
+    /// This source in `language`, as its pass says (`PassDesc::shader`),
+    /// with what its text says beyond that (`Language::read_in`): where a
+    /// pass's language reaches its source.
+    pub(crate) fn in_language(self, language: Language) -> Self {
+        let language = language.read_in(&self.text);
+        Self { language, ..self }
+    }
+
     /// A GLSL scene pass's vertex shader, read with it.
     pub fn vertex(&self) -> Option<&ShaderSource> {
         match &self.companion {
@@ -255,14 +275,10 @@ pub fn load_pass_shader(
     common: Option<&str>,
     base_dir: &Path,
 ) -> Result<ShaderSource, SourceError> {
-    let mut source = load_shader(name, base_dir)?;
-    source.language = language.read_in(&source.text);
-    source.companion = match (vertex, common) {
-        (Some(vertex), _) => Companion::Vertex(Box::new(load_shader(vertex, base_dir)?)),
-        (None, Some(common)) => Companion::Common(Box::new(load_shader(common, base_dir)?)),
-        (None, None) => Companion::None,
-    };
-    Ok(source)
+    let source = load_shader(name, base_dir)?;
+    let vertex = vertex.map(|vertex| load_shader(vertex, base_dir)).transpose()?;
+    let common = common.map(|common| load_shader(common, base_dir)).transpose()?;
+    Ok(ShaderSource { companion: Companion::of(vertex, common), ..source }.in_language(language))
 }
 
 #[cfg(test)]

@@ -218,19 +218,14 @@ impl CodePanel {
             let vertex = pass.vertex.as_deref().and_then(|vertex| resolve_shader_path(vertex, renderer.base_dir()));
             if root == Some(path.as_path()) {
                 let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok());
-                let companion = match (vertex, common) {
-                    (Some(vertex), _) => Companion::Vertex(Box::new(vertex)),
-                    (None, Some(common)) => Companion::Common(Box::new(common)),
-                    (None, None) => Companion::None,
-                };
-                let language = language.read_in(&buffer.text);
-                return Some(CheckRequest { source: ShaderSource { companion, language, ..buffer }, interface });
+                let source = ShaderSource { companion: Companion::of(vertex, common), ..buffer }.in_language(language);
+                return Some(CheckRequest { source, interface });
             }
             if vertex.as_ref() == Some(path)
                 && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())
             {
-                let language = language.read_in(&fragment.text);
-                let source = ShaderSource { companion: Companion::Vertex(Box::new(buffer)), language, ..fragment };
+                let source =
+                    ShaderSource { companion: Companion::Vertex(Box::new(buffer)), ..fragment }.in_language(language);
                 return Some(CheckRequest { source, interface });
             }
         }
