@@ -117,7 +117,8 @@ fn read_site_json(file: &Path, text: &str) -> Result<(String, Vec<SitePass>), Jo
     let mut passes = Vec::new();
     for (index, pass) in renderpasses.iter().enumerate() {
         let kind = pass["type"].as_str().unwrap_or_default().to_string();
-        let name = pass["name"].as_str().unwrap_or(&kind).to_string();
+        // The site shows a pass without a name (`"name": ""`) by its kind.
+        let name = pass["name"].as_str().filter(|name| !name.trim().is_empty()).unwrap_or(&kind).to_string();
         let at = |reason: String| refused(file, format!("renderpass {index} ({name}): {reason}"));
         match kind.as_str() {
             "image" | "buffer" | "common" | "sound" | "cubemap" => {}

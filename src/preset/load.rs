@@ -158,7 +158,21 @@ fn check(preset: &Preset) -> Result<(), String> {
             return Err(format!("{name} is {value}; it must be a finite number"));
         }
     }
-    for pass in &preset.passes {
+    for (index, pass) in preset.passes.iter().enumerate() {
+        // A pass's name names its texture and, in `render -o DIR` and an export, its files.
+        if pass.name.trim().is_empty() {
+            return Err(format!("pass {index} has no name; a pass's name names its texture and its files"));
+        }
+        if pass.name.contains(['/', '\\'])
+            || pass.name == "."
+            || pass.name == ".."
+            || pass.name.contains(char::is_control)
+        {
+            return Err(format!(
+                "pass {:?}: a pass's name names its files, so it cannot be a path or hold a separator",
+                pass.name
+            ));
+        }
         let kind = pass.kind().map_err(|error| error.to_string())?;
         if !(pass.scale.is_finite() && pass.scale > 0.0 && pass.scale <= 4.0) {
             return Err(format!("pass {}: scale {} must be above 0 and at most 4", pass.name, pass.scale));
@@ -243,6 +257,8 @@ mod tests {
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", upside_down: true"), "upside_down is for"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", srgb_colour: true"), "for a Shadertoy pass"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),
+            (&MINIMAL.replace("name: \"original\"", "name: \"\""), "pass 0 has no name"),
+            (&MINIMAL.replace("name: \"original\"", "name: \"../up\""), "cannot be a path"),
         ];
         for (text, expected) in cases {
             let message = parse(text).expect_err(text).to_string();
