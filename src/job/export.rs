@@ -8,16 +8,17 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use super::engine_export::{EngineExport, Validator, write_for_engines};
 use super::outputs::write_outputs_telling;
 use super::staging::staged;
 use super::{Job, JobError};
 use crate::atomic_file::write_atomically;
 use crate::document::Document;
 use crate::gpu::{GpuContext, TextureStats};
-use crate::graph::{PassStatus, RenderRequest};
-use crate::preset::{PassKind, Preset, load_preset, save_preset};
+use crate::graph::{GraphError, PassStatus, RenderRequest};
+use crate::preset::{PassKind, PassShader, Preset, load_preset, save_preset};
 use crate::scene::builtin_mesh;
-use crate::shader::{ComposedShader, load_shader};
+use crate::shader::{ComposedShader, Language, ShaderSource, TargetLanguage, load_pass_shader, load_shader};
 
 /// One pass in the manifest.
 #[derive(Debug, serde::Serialize)]
@@ -38,6 +39,9 @@ pub struct Manifest {
     pub adapter: String,
     pub backend: String,
     pub passes: Vec<ManifestPass>,
+    /// What `--as LANGUAGE` wrote for other engines, and what a writer refused.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub engines: Option<EngineExport>,
 }
 
 fn io_error(path: &Path, action: &'static str) -> impl FnOnce(std::io::Error) -> JobError + use<> {
@@ -51,7 +55,7 @@ fn io_error(path: &Path, action: &'static str) -> impl FnOnce(std::io::Error) ->
 /// the staging folder is removed and `dir` is as it was. A `dir` that holds
 /// anything but an earlier export is refused rather than replaced.
 pub fn export(gpu: &GpuContext, job: &Job, dir: &Path) -> Result<Manifest, JobError> {
-    export_telling(gpu, job, dir, |_| {})
+    export_telling(gpu, job, (dir, &[]), |_| {})
 }
 
 /// What an export is doing, for a progress line.
@@ -61,26 +65,29 @@ pub enum ExportProgress {
     Rendering,
     /// Writing pass `pass`, the `done + 1`-th of `total`.
     Writing { pass: String, done: usize, total: usize },
+    /// Writing every pass in the languages asked for (`export --as`).
+    Languages,
     /// Writing the manifest and moving the folder into place.
     Finishing,
 }
 
-/// As `export`, telling `progress` what it is doing.
+/// As `export`, with every pass also written in `languages` for other
+/// engines (`engine_export/`), telling `progress` what it is doing.
 pub fn export_telling(
     gpu: &GpuContext,
     job: &Job,
-    dir: &Path,
+    (dir, languages): (&Path, &[TargetLanguage]),
     mut progress: impl FnMut(ExportProgress),
 ) -> Result<Manifest, JobError> {
     let an_export = |dir: &Path| dir.join("manifest.json").is_file() && dir.join("preset.ron").is_file();
-    staged(dir, ("export", an_export), |staging| export_into(gpu, job, staging, &mut progress))
+    staged(dir, ("export", an_export), |staging| export_into(gpu, job, (staging, languages), &mut progress))
 }
 
 /// Writes the whole export into `dir`.
 fn export_into(
     gpu: &GpuContext,
     job: &Job,
-    dir: &Path,
+    (dir, languages): (&Path, &[TargetLanguage]),
     progress: &mut impl FnMut(ExportProgress),
 ) -> Result<Manifest, JobError> {
     progress(ExportProgress::Rendering);
@@ -103,6 +110,13 @@ fn export_into(
         progress(ExportProgress::Writing { pass: pass.to_string(), done, total: passes.len() });
         done += 1;
     })?;
+    let engines = match languages.is_empty() {
+        true => None,
+        false => {
+            progress(ExportProgress::Languages);
+            Some(write_for_engines(&renderer, dir, languages, &Validator::installed())?)
+        }
+    };
     progress(ExportProgress::Finishing);
 
     let mut manifest_passes = Vec::new();
@@ -125,6 +139,7 @@ fn export_into(
         adapter: gpu.adapter_name(),
         backend: gpu.backend_name(),
         passes: manifest_passes,
+        engines,
     };
     let manifest_path = dir.join("manifest.json");
     let json = serde_json::to_string_pretty(&manifest).map_err(|error| JobError::Io {
@@ -182,17 +197,51 @@ impl Placer<'_> {
     }
 
     /// Copies shader `shader` into `shaders/`, with the author's files it
-    /// imports at the same places relative to it.
+    /// imports at the same places relative to it; the path it got.
     fn place_shader(&mut self, shader: &str, base_dir: &Path) -> Result<String, JobError> {
-        let source = load_shader(shader, base_dir).map_err(|error| JobError::Io {
-            path: base_dir.join(shader),
-            action: "cannot export it",
-            reason: error.to_string(),
-        })?;
-        let origin = source.path.clone().unwrap_or_else(|| PathBuf::from(&source.display_name));
+        let source = load_shader(shader, base_dir).map_err(|error| cannot_export(&base_dir.join(shader), error))?;
+        Ok(self.place_composed(&source, (shader, None))?.0)
+    }
+
+    /// As `place_shader`, for a scene pass's `shader` with its GLSL vertex
+    /// shader `vertex` in the pass's `language`: the two compose as one (a
+    /// vertex shader alone is not a shader the engine takes), both are
+    /// copied, and the imports of either. The paths they got.
+    fn place_scene_shaders(
+        &mut self,
+        (shader, vertex): (&str, &str),
+        language: Language,
+        base_dir: &Path,
+    ) -> Result<(String, String), JobError> {
+        let source = load_pass_shader((shader, language), Some(vertex), None, base_dir)
+            .map_err(|error| cannot_export(&base_dir.join(shader), error))?;
+        let (placed, vertex_placed) = self.place_composed(&source, (shader, Some(vertex)))?;
+        Ok((placed, vertex_placed.unwrap_or_else(|| vertex.to_string())))
+    }
+
+    /// Copies `source` (and its vertex shader, where it has one), named
+    /// `names` in the preset, into `shaders/`, and the files its composition
+    /// imports beside them.
+    fn place_composed(
+        &mut self,
+        source: &ShaderSource,
+        names: (&str, Option<&str>),
+    ) -> Result<(String, Option<String>), JobError> {
+        let origin_of =
+            |source: &ShaderSource| source.path.clone().unwrap_or_else(|| PathBuf::from(&source.display_name));
+        let origin = origin_of(source);
         let placed =
-            self.place(&format!("shaders/{}", file_name(shader)), source.text.as_bytes(), origin.clone(), true)?;
-        let composed = ComposedShader::compose(&source).map_err(|diagnostic| JobError::Io {
+            self.place(&format!("shaders/{}", file_name(names.0)), source.text.as_bytes(), origin.clone(), true)?;
+        let vertex_placed = match (source.vertex(), names.1) {
+            (Some(vertex), Some(name)) => Some(self.place(
+                &format!("shaders/{}", file_name(name)),
+                vertex.text.as_bytes(),
+                origin_of(vertex),
+                true,
+            )?),
+            _ => None,
+        };
+        let composed = ComposedShader::compose(source).map_err(|diagnostic| JobError::Io {
             path: origin.clone(),
             action: "cannot export it",
             reason: diagnostic.render(),
@@ -212,8 +261,12 @@ impl Placer<'_> {
             let relative = format!("{placed_folder}/{}", relative.to_string_lossy().replace('\\', "/"));
             self.place(&relative, &bytes, imported.clone(), false)?;
         }
-        Ok(placed)
+        Ok((placed, vertex_placed))
     }
+}
+
+fn cannot_export(path: &Path, error: impl std::fmt::Display) -> JobError {
+    JobError::Io { path: path.to_path_buf(), action: "cannot export it", reason: error.to_string() }
 }
 
 fn file_name(name: &str) -> String {
@@ -229,11 +282,14 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
         portable.common = Some(placer.place_shader(common, base_dir)?);
     }
     for pass in &mut portable.passes {
-        if let Some(vertex) = pass.vertex.clone() {
-            pass.vertex = Some(placer.place_shader(&vertex, base_dir)?);
-        }
-        match pass.kind().map_err(crate::graph::GraphError::from)? {
-            PassKind::Scene(shader) => pass.scene = Some(placer.place_shader(shader, base_dir)?),
+        match pass.kind().map_err(GraphError::from)? {
+            PassKind::Scene(shader) => match (pass.vertex.as_deref(), pass.shader().map_err(GraphError::from)?) {
+                (Some(vertex), Some(PassShader { language, .. })) => {
+                    let (placed, vertex_placed) = placer.place_scene_shaders((shader, vertex), language, base_dir)?;
+                    (pass.scene, pass.vertex) = (Some(placed), Some(vertex_placed));
+                }
+                _ => pass.scene = Some(placer.place_shader(shader, base_dir)?),
+            },
             PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Shadertoy(shader) => pass.shadertoy = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
@@ -246,7 +302,7 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
     let document = Document::new(preset.clone());
     document.built()?;
     for pass in document.expansion().passes_of_every_node() {
-        if let Ok(Some(crate::preset::PassShader { file: shader, .. })) = pass.shader() {
+        if let Ok(Some(PassShader { file: shader, .. })) = pass.shader() {
             let placed = placer.place_shader(shader, base_dir)?;
             if placed != format!("shaders/{shader}") {
                 return Err(JobError::Io {
