@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 use shaderlab::commands::{bench, check, debug, diff, export, import, record, reference, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::JobOptions;
+use shaderlab::shader::TargetLanguage;
 
 /// A shader workbench: passes as data, every texture inspectable.
 #[derive(Parser)]
@@ -58,6 +59,10 @@ enum Command {
         /// Output size, WIDTHxHEIGHT.
         #[arg(long, value_parser = parse_size)]
         size: Option<(u32, u32)>,
+        /// Also every pass in this language for other engines (repeatable):
+        /// wgsl (with preset-wgsl.ron), glsl, spirv, msl or hlsl.
+        #[arg(long = "as", value_name = "LANGUAGE", value_parser = parse_language)]
+        languages: Vec<TargetLanguage>,
     },
     /// Render, then re-render on every save of a shader in use, printing one
     /// JSON line per event; errors keep the last good output.
@@ -311,6 +316,13 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
     }
 }
 
+fn parse_language(text: &str) -> Result<TargetLanguage, String> {
+    TargetLanguage::named(text).ok_or_else(|| {
+        let names: Vec<&str> = TargetLanguage::ALL.iter().map(|language| language.name()).collect();
+        format!("{text:?} is not a language export writes; it writes {}", names.join(", "))
+    })
+}
+
 /// Exit status when no GPU adapter exists at all.
 const NO_ADAPTER: u8 = 2;
 
@@ -434,10 +446,10 @@ fn main() -> ExitCode {
                 record::run(&gpu, &preset, (&output, frames, fps), &options)
             })
         }
-        Some(Command::Export { preset, dir, size }) => {
+        Some(Command::Export { preset, dir, size, languages }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
                 let options = JobOptions { size, ..Default::default() };
-                export::run(&gpu, &preset, &dir, &options)
+                export::run(&gpu, &preset, (&dir, &languages), &options)
             })
         }
         Some(Command::Render { preset, output, options, json }) => GpuContext::new_headless()

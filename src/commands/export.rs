@@ -6,12 +6,18 @@ use std::path::Path;
 
 use crate::gpu::GpuContext;
 use crate::job::{ExportProgress, Job, JobOptions, export_telling};
+use crate::shader::TargetLanguage;
 
-/// Exports `preset` (at `options`' size) to `dir`.
-pub fn run(gpu: &GpuContext, preset: &Path, dir: &Path, options: &JobOptions) -> anyhow::Result<()> {
+/// Exports `preset` (at `options`' size) to `dir`, every pass also in `languages`.
+pub fn run(
+    gpu: &GpuContext,
+    preset: &Path,
+    (dir, languages): (&Path, &[TargetLanguage]),
+    options: &JobOptions,
+) -> anyhow::Result<()> {
     let terminal = std::io::stderr().is_terminal();
     let job = Job::prepare(preset, options)?;
-    let exported = export_telling(gpu, &job, dir, |progress| {
+    let exported = export_telling(gpu, &job, (dir, languages), |progress| {
         if !terminal {
             return;
         }
@@ -20,6 +26,7 @@ pub fn run(gpu: &GpuContext, preset: &Path, dir: &Path, options: &JobOptions) ->
             ExportProgress::Writing { pass, done, total } => {
                 eprint!("\r\x1b[2K  writing {pass} ({} of {total})…", done + 1);
             }
+            ExportProgress::Languages => eprint!("\r\x1b[2K  writing the passes for other engines…"),
             ExportProgress::Finishing => eprint!("\r\x1b[2K  writing the manifest…"),
         }
     });

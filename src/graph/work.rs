@@ -50,7 +50,8 @@ pub(super) struct PassBuild<'a> {
     /// How each input is sampled.
     pub samplers: &'a [crate::preset::InputSampler],
     /// Whether a discarded fragment leaves the texel as the last frame did
-    /// (a Shadertoy pass, as on the site).
+    /// (a Shadertoy pass, as on the site, or a shader that says
+    /// `// @keeps_discarded_texels`).
     pub keeps_discarded_texels: bool,
 }
 
@@ -87,7 +88,7 @@ impl PassWork {
         let compiled = compile(gpu, pass, (shader, common), base_dir)?;
         let files = compiled.checked.files.clone();
         let shadertoy = matches!(shader.language, Language::Shadertoy(_));
-        let keeps_discarded_texels = shadertoy && compiled.discards;
+        let keeps_discarded_texels = (shadertoy || compiled.checked.traits.keeps_discarded_texels) && compiled.discards;
         let build = PassBuild {
             gpu,
             shared,

@@ -6,6 +6,7 @@
 
 mod check;
 mod debug;
+mod engine_export;
 mod export;
 mod import;
 mod import_channels;
@@ -18,6 +19,7 @@ use std::path::{Path, PathBuf};
 
 pub use check::{CheckReport, check_paths};
 pub use debug::{PixelReport, ReferenceReport, debug_error, debug_pixel, fragment_inputs, reference_of_pass};
+pub use engine_export::{EngineExport, EngineFile, EngineRefusal};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
 pub use import::{Imported, import, import_code};
 pub use outputs::{write_outputs, write_outputs_telling};

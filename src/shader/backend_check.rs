@@ -8,8 +8,8 @@
 //! panic boundary and on the deep stack; a panic is an error of the pass.
 //!
 //! Metal's and DirectX's writers are not run: shaderlab is built and tested
-//! where wgpu picks Vulkan or OpenGL, and the writers for the other two come
-//! with shader export.
+//! where wgpu picks Vulkan or OpenGL; export runs them (`writers/`), each
+//! inside the same boundary.
 
 use super::caught::catch_panic;
 use super::worker::on_deep_stack;
@@ -68,19 +68,7 @@ pub fn check_driver_writer(
 fn write(module: &naga::Module, info: &naga::valid::ModuleInfo, language: DriverLanguage, entry: &naga::EntryPoint) {
     match language {
         DriverLanguage::SpirV => {
-            // wgpu-hal 30's Vulkan options (`vulkan/adapter.rs`) where they change what is written.
-            let options = naga::back::spv::Options {
-                lang_version: (1, 3),
-                flags: naga::back::spv::WriterFlags::LABEL_VARYINGS | naga::back::spv::WriterFlags::FORCE_POINT_SIZE,
-                bounds_check_policies: naga::proc::BoundsCheckPolicies {
-                    index: naga::proc::BoundsCheckPolicy::Restrict,
-                    buffer: naga::proc::BoundsCheckPolicy::Restrict,
-                    image_load: naga::proc::BoundsCheckPolicy::Restrict,
-                    binding_array: naga::proc::BoundsCheckPolicy::Unchecked,
-                },
-                force_loop_bounding: true,
-                ..naga::back::spv::Options::default()
-            };
+            let options = super::writers::spirv_options();
             let pipeline =
                 naga::back::spv::PipelineOptions { shader_stage: entry.stage, entry_point: entry.name.clone() };
             let _ = naga::back::spv::write_vec(module, info, &options, Some(&pipeline));

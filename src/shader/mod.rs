@@ -31,6 +31,7 @@ mod text_figures;
 mod tokens;
 mod traits;
 mod worker;
+mod writers;
 
 pub use backend_check::{DriverLanguage, check_driver_writer};
 pub use check::{CheckedShader, check_shader, composed_builtin};
@@ -50,6 +51,10 @@ pub use source::{
 pub use text_figures::{TextFigures, text_figures};
 pub use traits::{ShaderTraits, shader_traits};
 pub use worker::{deep_stack_thread, on_deep_stack};
+pub use writers::{
+    Resource, ResourceRole, Slot, TargetLanguage, WrittenCode, WrittenFile, as_compiled, parse_back_wgsl, resources_of,
+    slot, write_module,
+};
 
 /// shaderlab's limits on shader text, for the docs and the test that
 /// measures real shaders against them.

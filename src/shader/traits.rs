@@ -3,12 +3,17 @@
 //! colon) — zero colour in every input
 //! gives zero colour out (a blur, a downsample, a weighted sum of its inputs).
 //! The engine uses it to skip a chain that has nothing to work on.
+//! `// @keeps_discarded_texels`: a fragment the shader discards leaves its
+//! texel as the last frame did, as the site does for a Shadertoy pass (a
+//! Shadertoy pass has it without saying; its export as WGSL says it).
 
 /// Whole-shader annotations.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ShaderTraits {
     /// `// @zero_preserving`: all-zero inputs give an all-zero output (RGB).
     pub zero_preserving: bool,
+    /// `// @keeps_discarded_texels`: a discarded fragment keeps the last frame's texel.
+    pub keeps_discarded_texels: bool,
 }
 
 /// The annotations in `text`.
@@ -21,7 +26,10 @@ pub fn shader_traits(text: &str) -> ShaderTraits {
             })
         })
     };
-    ShaderTraits { zero_preserving: annotated("zero_preserving") }
+    ShaderTraits {
+        zero_preserving: annotated("zero_preserving"),
+        keeps_discarded_texels: annotated("keeps_discarded_texels"),
+    }
 }
 
 #[cfg(test)]
@@ -35,5 +43,7 @@ mod tests {
         assert!(!shader_traits("// not @zero_preserving here\n").zero_preserving);
         assert!(!shader_traits("    // @zero_preserving_not\n").zero_preserving);
         assert!(!shader_traits("fn f() {}").zero_preserving);
+        assert!(shader_traits("// @keeps_discarded_texels\n").keeps_discarded_texels);
+        assert!(!shader_traits("// @zero_preserving\n").keeps_discarded_texels);
     }
 }

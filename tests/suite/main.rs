@@ -13,6 +13,7 @@ mod device_loss;
 mod diff;
 mod docs;
 mod editor;
+mod engine_export;
 mod feedback;
 mod full_disk;
 mod glsl;

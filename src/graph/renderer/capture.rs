@@ -84,7 +84,7 @@ impl Renderer {
             let nearest = InputSampler { filter: SamplerFilter::Nearest, ..InputSampler::default() };
             inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest, 1));
         }
-        let frame = FrameUniform::new(&self.built.scene, target.size, self.built.size, 0.0).at(&self.moment);
+        let frame = self.frame_uniform(target.size);
         let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())
             && !uniforms.layout.outline_skipped(&pass.params);
         let shown = match (&self.slots[index].work, &self.mesh) {

@@ -27,7 +27,7 @@ use super::work::PassWork;
 use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
-use crate::graph::Moment;
+use crate::graph::{FrameUniform, Moment};
 use crate::preset::Preset;
 use crate::shader::{ParamLayout, ParamValue};
 
@@ -160,6 +160,11 @@ impl Renderer {
     /// The frame counter the `Frame` uniform carries.
     pub fn frame_index(&self) -> u32 {
         self.moment.frame_index
+    }
+
+    /// The `Frame` uniform a pass of `size` gets this frame.
+    pub fn frame_uniform(&self, size: (u32, u32)) -> FrameUniform {
+        FrameUniform::new(&self.built.scene, size, self.built.size, 0.0).at(&self.moment)
     }
 
     /// The folder the preset's paths resolve against.

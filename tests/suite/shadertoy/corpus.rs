@@ -7,26 +7,37 @@
 //! crashes, not the pictures). No process may crash; a panic inside naga is
 //! counted as a refusal. The counts and the most common first errors are
 //! printed.
+//!
+//! Each one that renders is exported for other engines too (`export --as`
+//! all five languages): the export never fails, a pass a writer refuses is
+//! named with its reason, and where `preset-wgsl.ron` is written it renders
+//! the same texels as the import (max abs 0: the same IR, through WGSL).
 
 use crate::common;
 
 use std::collections::BTreeMap;
+use std::ffi::OsStr;
+
+use shaderlab::image_file::read_image;
+use shaderlab::shader::TargetLanguage;
 
 #[test]
 fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
     // 40 of 40 on 2026-12-24: a mat2 in a struct, which naga lays out as std140, is stored as mat2x3.
-    corpus("the shared Shadertoy sample", "../shared/shadertoy", 40);
+    // Exported whole (every pass in all five languages): 40 of 40.
+    corpus("the shared Shadertoy sample", "../shared/shadertoy", (40, 40));
 }
 
 #[test]
 fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
     // 75 of 76 on 2026-12-24; prince_necklace samples an untyped channel as a cube, which OpenGL refuses too.
-    corpus("the wider Shadertoy set", "../shared/shadertoy/more", 75);
+    // Exported whole: 73 of the 75; two fall through a switch's case, which WGSL cannot say.
+    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 73));
 }
 
-/// Imports and renders every JSON of `folder/json`, requiring no crash and
-/// at least `at_least` rendered.
-fn corpus(label: &str, folder: &str, at_least: usize) {
+/// Imports, renders and exports every JSON of `folder/json`, requiring no
+/// crash, at least `at_least.0` rendered and `at_least.1` exported whole.
+fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
     let sample = common::project(folder);
     let Ok(entries) = std::fs::read_dir(sample.join("json")) else {
         return common::skipped(label, &format!("{folder}/json"));
@@ -42,6 +53,7 @@ fn corpus(label: &str, folder: &str, at_least: usize) {
     let (mut imported, mut compiled, mut rendered, mut naga_panics) = (0, 0, 0, 0);
     let mut first_errors: BTreeMap<String, usize> = BTreeMap::new();
     let mut crashed = Vec::new();
+    let mut engines = EngineExports { dir: dir.path().to_path_buf(), ..Default::default() };
     for file in &files {
         let name = file.file_stem().expect("a name").to_string_lossy().into_owned();
         let json = dir.path().join(format!("{name}.json"));
@@ -69,15 +81,19 @@ fn corpus(label: &str, folder: &str, at_least: usize) {
         let preset = folder.join("preset.ron");
         let multipass = std::fs::read_to_string(&preset).is_ok_and(|text| text.contains("@prev"));
         let frames = if multipass { "3" } else { "1" };
-        let out = dir.path().join(format!("{name}.png"));
-        let args = ["render", preset.to_str().expect("utf-8"), "-o", out.to_str().expect("utf-8")];
+        let out = dir.path().join(format!("{name}.exr"));
         let clock = ["--size", "64x36", "--time", "1", "--frames", frames, "--date", "2025-01-01T12:00:00"];
-        let all: Vec<&std::ffi::OsStr> = args.iter().chain(&clock).map(|a| a.as_ref()).collect();
-        let (ok, stderr) = run(&all);
+        let (ok, stderr) = run(&as_args(&render_args((&preset, &out), &clock)));
         // A render that fails at its shaders did not compile; one that fails later did.
         let at_a_shader = stderr.contains(".glsl:");
         compiled += usize::from(ok || !at_a_shader);
-        if ok { rendered += 1 } else { failed(&stderr) }
+        if !ok {
+            failed(&stderr);
+            continue;
+        }
+        rendered += 1;
+
+        engines.check(&name, (&preset, &out), &clock, &mut run);
     }
     println!(
         "{label}: {} shaders, {imported} imported, {compiled} compiled, {rendered} rendered, {naga_panics} naga panics caught",
@@ -88,6 +104,86 @@ fn corpus(label: &str, folder: &str, at_least: usize) {
     for (message, count) in common_errors {
         println!("  {count} × {message}");
     }
+    println!("  exported for other engines: {} of {rendered} whole", engines.whole);
+    for refusal in &engines.refusals {
+        println!("    {refusal}");
+    }
     assert!(crashed.is_empty(), "crashed: {crashed:#?}");
-    assert!(rendered >= at_least, "only {rendered} of {} rendered", files.len());
+    assert!(rendered >= at_least.0, "only {rendered} of {} rendered", files.len());
+    assert!(engines.failures.is_empty(), "exports failed: {:#?}", engines.failures);
+    assert!(engines.wgsl_differs.is_empty(), "as WGSL, renders differ: {:#?}", engines.wgsl_differs);
+    assert!(engines.whole >= at_least.1, "only {} of {rendered} exported whole", engines.whole);
+}
+
+/// What exporting the imported shaders for other engines found.
+#[derive(Default)]
+struct EngineExports {
+    /// Where the exports go.
+    dir: std::path::PathBuf,
+    /// Shaders with every pass in all five languages.
+    whole: usize,
+    refusals: Vec<String>,
+    /// Exports that failed outright.
+    failures: Vec<String>,
+    /// Shaders whose `preset-wgsl.ron` renders other texels.
+    wgsl_differs: Vec<String>,
+}
+
+impl EngineExports {
+    /// Exports shader `name` (`preset`, rendered to `rendered` at `clock`)
+    /// in every language, through `run`, and renders its WGSL preset at `clock` to compare.
+    fn check(
+        &mut self,
+        name: &str,
+        (preset, rendered): (&std::path::Path, &std::path::Path),
+        clock: &[&str],
+        run: &mut impl FnMut(&[&OsStr]) -> (bool, String),
+    ) {
+        let export = self.dir.join(format!("{name}-export"));
+        let mut args = vec![OsStr::new("export"), preset.as_os_str(), OsStr::new("--dir"), export.as_os_str()];
+        args.extend(["--size", "64x36"].map(OsStr::new));
+        for language in TargetLanguage::ALL {
+            args.extend([OsStr::new("--as"), OsStr::new(language.name())]);
+        }
+        let (ok, stderr) = run(&args);
+        if !ok {
+            return self.failures.push(format!("{name}: {stderr}"));
+        }
+        let manifest: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(export.join("manifest.json")).expect("a manifest"))
+                .expect("JSON");
+        let refused = manifest["engines"]["refused"].as_array().cloned().unwrap_or_default();
+        self.whole += usize::from(refused.is_empty());
+        for refusal in refused {
+            let reason: String = refusal["reason"].as_str().unwrap_or_default().chars().take(90).collect();
+            self.refusals.push(format!("{name}: {} as {}: {reason}", refusal["pass"], refusal["language"]));
+        }
+        let wgsl_preset = export.join("preset-wgsl.ron");
+        if wgsl_preset.is_file() {
+            let wgsl_out = self.dir.join(format!("{name}-wgsl.exr"));
+            let (ok, stderr) = run(&as_args(&render_args((&wgsl_preset, &wgsl_out), clock)));
+            let same = ok && same_bits(&read_image(rendered).expect("reads"), &read_image(&wgsl_out).expect("reads"));
+            if !same {
+                self.wgsl_differs.push(format!("{name}: {}", stderr.lines().next().unwrap_or("differs")));
+            }
+        }
+    }
+}
+
+/// `render PRESET -o OUT` at `clock`.
+fn render_args((preset, out): (&std::path::Path, &std::path::Path), clock: &[&str]) -> Vec<std::ffi::OsString> {
+    let args = [OsStr::new("render"), preset.as_os_str(), OsStr::new("-o"), out.as_os_str()];
+    args.into_iter().chain(clock.iter().map(OsStr::new)).map(OsStr::to_os_string).collect()
+}
+
+/// Whether two images hold the same bits, a NaN (fractals make them) included.
+fn same_bits(a: &shaderlab::gpu::TextureData, b: &shaderlab::gpu::TextureData) -> bool {
+    let bits = |data: &shaderlab::gpu::TextureData| -> Vec<u32> {
+        data.texels.iter().flat_map(|texel| texel.map(f32::to_bits)).collect()
+    };
+    (a.width, a.height) == (b.width, b.height) && bits(a) == bits(b)
+}
+
+fn as_args(args: &[std::ffi::OsString]) -> Vec<&OsStr> {
+    args.iter().map(|arg| arg.as_os_str()).collect()
 }
