@@ -5,6 +5,7 @@
 //! can run it without shaderlab.
 
 use super::pass_facts::{PassFacts, Run};
+use crate::graph::ramp_values;
 use crate::preset::{InputSampler, SamplerFilter, SamplerWrap};
 use crate::shader::{
     CheckedShader, Resource, ResourceRole, TargetLanguage, WrittenFile, engine_frame, resources_of, slot,
@@ -213,8 +214,10 @@ fn what_fills(facts: &PassFacts, checked: &CheckedShader, resource: &Resource) -
         }
         ResourceRole::Texture(k) if matches!(facts.run, Run::Scene { .. }) => match facts.ramp_levels {
             Some(levels) => format!(
-                "the ramp: {levels} texels wide and 1 high, texel i holding i / {} in r, g and b, 1 in a",
-                (levels - 1.0).max(1.0)
+                "the ramp: an rgba8unorm texture {} texels wide and 1 high, texel i holding (i + 1) / {} \
+                 in r, g and b as 8 bits hold it, 1 in a; its values in params.json \"ramp\"",
+                ramp_values(levels).len(),
+                ramp_values(levels).len()
             ),
             None => format!("texture {k}"),
         },

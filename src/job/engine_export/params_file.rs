@@ -15,7 +15,7 @@ use serde_json::{Value, json};
 use super::pass_facts::{PassFacts, Run};
 use super::{EngineExport, JobError};
 use crate::atomic_file::write_atomically;
-use crate::graph::Renderer;
+use crate::graph::{Renderer, ramp_values};
 use crate::preset::{PassDesc, SamplerFilter, SamplerWrap};
 use crate::scene::load_model;
 use crate::shader::{CheckedShader, ScalarKind, engine_frame};
@@ -70,6 +70,11 @@ pub(super) fn write_params_file(
             .collect();
         let mut entry = pass_entry(facts, export);
         entry["params_size"] = json!(checked.layout.size);
+        // The override constants its values switch off, which the pipeline sets to false.
+        let switched_off = checked.layout.switched_off(&pass.params);
+        entry["override_constants"] = json!(
+            switched_off.iter().map(|name| (name.clone(), json!(0.0))).collect::<serde_json::Map<String, Value>>()
+        );
         entry["params"] = json!(params);
         pass_entries.push(entry);
     }
@@ -135,7 +140,7 @@ fn pass_entry(facts: &PassFacts, export: &EngineExport) -> Value {
         "inputs": inputs,
         "workgroup_size": workgroup_size,
         "outline": outline,
-        "ramp_levels": facts.ramp_levels,
+        "ramp": facts.ramp_levels.map(ramp_values),
         "keeps_discarded_texels": facts.keeps_discarded_texels,
         "files": files,
     })
