@@ -10,6 +10,7 @@ use super::clip_recording::Clips;
 use super::command::EditorCommand;
 use super::path_chooser::PathPurpose;
 use super::workbench::{Pending, Workbench};
+use crate::shader::TargetLanguage;
 
 /// Recent presets, newest first, as eframe's storage keeps them.
 pub(crate) const RECENT_KEY: &str = "shaderlab recent presets";
@@ -29,6 +30,27 @@ pub(crate) fn request_open(workbench: &mut Workbench, path: PathBuf) {
     } else {
         workbench.load(&path);
     }
+}
+
+/// The languages an export also writes every pass in, for other engines
+/// (what `shaderlab export --as` asks for).
+fn export_languages_menu(ui: &mut egui::Ui, workbench: &mut Workbench) {
+    let count = workbench.export_languages.len();
+    let title = if count == 0 { "For engines".to_string() } else { format!("For engines ({count})") };
+    ui.menu_button(title, |ui| {
+        ui.label("Export also writes every pass in:");
+        for language in TargetLanguage::ALL {
+            let mut chosen = workbench.export_languages.contains(&language);
+            if ui.checkbox(&mut chosen, language.title()).changed() {
+                workbench.export_languages.retain(|kept| *kept != language);
+                if chosen {
+                    workbench.export_languages.push(language);
+                    workbench.export_languages.sort();
+                }
+            }
+        }
+        ui.weak("with params.json; WGSL also as preset-wgsl.ron (docs: Taking a shader to your engine)");
+    });
 }
 
 /// Exports the preset to folder `dir`; an error goes to the log.
@@ -83,6 +105,7 @@ pub fn toolbar(ui: &mut egui::Ui, workbench: &mut Workbench, recent: &[PathBuf],
         if ui.button("Export…").clicked() {
             sent.push(EditorCommand::Ask(PathPurpose::ExportPreset));
         }
+        export_languages_menu(ui, workbench);
         if ui
             .button("From Shadertoy…")
             .on_hover_text("A new preset from a Shadertoy shader: its code pasted, a .glsl or the site's JSON")

@@ -19,7 +19,7 @@ use crate::graph::{FrameReport, GraphError, PassStatus, RenderRequest, Renderer}
 use crate::job::{Job, JobError};
 use crate::preset::{Preset, SceneSettings, load_preset, save_preset, to_text};
 use crate::reload::Reloader;
-use crate::shader::ParamValue;
+use crate::shader::{ParamValue, TargetLanguage};
 
 /// How many frames the timings panel keeps.
 const TIMING_HISTORY: usize = 240;
@@ -105,6 +105,8 @@ pub struct Workbench {
     pub history: History,
     /// What the editor is asked to do, by any key, button or panel.
     pub commands: CommandQueue,
+    /// The languages an export also writes every pass in, for other engines (`export --as`).
+    pub export_languages: Vec<TargetLanguage>,
     pub(super) reloader: Option<Reloader>,
     /// The loss of the device has been logged.
     device_lost_reported: bool,
@@ -149,6 +151,7 @@ impl Workbench {
             pacing: FramePacing::default(),
             history: History::default(),
             commands: CommandQueue::default(),
+            export_languages: Vec::new(),
             reloader: None,
             device_lost_reported: false,
             readbacks: HashMap::new(),
@@ -228,10 +231,15 @@ impl Workbench {
         Ok(())
     }
 
-    /// Exports the preset as edited to `dir` (see `shaderlab export`).
+    /// Exports the preset as edited to `dir` (see `shaderlab export`), every
+    /// pass also in `export_languages`; a pass a writer refused is a warning.
     pub fn export(&mut self, dir: &Path) -> Result<(), WorkbenchError> {
         let job = Job { preset: self.preset().clone(), base_dir: self.base_dir.clone() };
-        crate::job::export(&self.gpu, &job, dir).map_err(Box::new)?;
+        let languages = self.export_languages.clone();
+        let manifest = crate::job::export_telling(&self.gpu, &job, (dir, &languages), |_| {}).map_err(Box::new)?;
+        for refusal in manifest.engines.iter().flat_map(|engines| &engines.refused) {
+            self.warning(format!("pass {}: not exported as {}: {}", refusal.pass, refusal.language, refusal.reason));
+        }
         self.info(format!("exported to {}", dir.display()));
         Ok(())
     }

@@ -15,10 +15,11 @@ use egui::{Key, Modifiers};
 
 use super::highlight::{ErrorMark, highlight, words_of};
 use super::live_check::{BUDGET, CheckOutcome, CheckRequest, LiveCheck};
+use super::shown_as::ShownAs;
 use crate::app::workbench::Workbench;
 use crate::atomic_file::write_atomically;
 use crate::preset::PassShader;
-use crate::shader::{Companion, Diagnostic, ShaderSource, resolve_shader_path, tidy};
+use crate::shader::{Companion, Diagnostic, ShaderSource, TargetLanguage, resolve_shader_path, tidy};
 
 /// How long typing must pause before the buffer is validated.
 const CHECK_DELAY: Duration = Duration::from_millis(300);
@@ -63,6 +64,8 @@ pub struct CodePanel {
     /// The selected pass the panel last followed: a file picked in the list
     /// stays until the selection changes.
     followed: Option<String>,
+    /// *Show as*: the pass in another engine's language instead of the source.
+    pub(crate) shown_as: ShownAs,
 }
 
 /// How the panel names `path`: from the preset's folder where it is inside it.
@@ -258,7 +261,31 @@ impl CodePanel {
             });
         }
         self.diagnostic_line(ui);
-        self.editor(ui, workbench);
+        if self.shown_as.language.is_some() {
+            if self.interface_known() {
+                let request = self.check_request(workbench);
+                self.shown_as.update(&self.text, request);
+            }
+            self.shown_as_view(ui);
+        } else {
+            self.editor(ui, workbench);
+        }
+    }
+
+    /// The pass as *Show as* writes it, read-only.
+    fn shown_as_view(&self, ui: &mut egui::Ui) {
+        let font = egui::TextStyle::Monospace.resolve(ui.style());
+        egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| match &self.shown_as.text {
+            Some(Ok(text)) => {
+                ui.add(egui::Label::new(egui::RichText::new(text).font(font)).selectable(true).extend());
+            }
+            Some(Err(reason)) => {
+                ui.colored_label(ui.visuals().error_fg_color, reason);
+            }
+            None => {
+                ui.weak("writing…");
+            }
+        });
     }
 
     fn toolbar(&mut self, ui: &mut egui::Ui, workbench: &mut Workbench) {
@@ -294,6 +321,19 @@ impl CodePanel {
             if read_only {
                 ui.weak("engine module: read-only");
             }
+            let shown_as = ui.label("Show as");
+            let selected = self.shown_as.language.map_or("Source", TargetLanguage::title);
+            egui::ComboBox::from_id_salt("code shown as")
+                .selected_text(selected)
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut self.shown_as.language, None, "Source");
+                    for language in TargetLanguage::ALL {
+                        ui.selectable_value(&mut self.shown_as.language, Some(language), language.title());
+                    }
+                })
+                .response
+                .on_hover_text("the pass as naga writes it for another engine (read-only; Export writes the files)")
+                .labelled_by(shown_as.id);
             let find = ui.label("Find");
             let searched = ui.add(egui::TextEdit::singleline(&mut self.find).desired_width(100.0)).labelled_by(find.id);
             // Enter is taken here: the text would otherwise get it once the cursor moves there.

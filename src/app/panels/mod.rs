@@ -15,6 +15,7 @@ pub(super) mod log_panel;
 pub(super) mod node_parameters;
 pub(super) mod parameters;
 pub(super) mod pass_list;
+pub(super) mod shown_as;
 pub(super) mod timings;
 pub(super) mod viewport;
 

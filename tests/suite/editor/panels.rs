@@ -1,7 +1,8 @@
 //! The editor's panels beyond the pass list, driven as a user would with
 //! egui_kittest on the real adapter: the inspector's difference mode and
 //! histogram, the code panel (engine modules read-only, a syntax error
-//! marked at its line, Ctrl+S saving the fix) and the debug panel stepping
+//! marked at its line, Ctrl+S saving the fix, *Show as* another engine's
+//! language) and the debug panel stepping
 //! through a pinned texel's trace.
 
 use crate::common;
@@ -285,4 +286,41 @@ fn a_glsl_pass_in_the_code_panel_is_coloured_as_glsl_and_its_error_marked_at_its
     assert!(diagnostic.path.ends_with("bright.frag"), "{diagnostic:?}");
     let app = harness.state();
     assert_eq!(shaderlab::app::words_of(&app.panels.code.language(&app.workbench)), shaderlab::app::GLSL);
+}
+
+/// The code panel's *Show as*: the selected pass as naga writes it for
+/// another engine (what `export --as` writes), read-only in place of the
+/// source, and made again from the buffer when it changes.
+#[test]
+fn show_as_writes_the_selected_pass_for_another_engine_and_follows_the_buffer() {
+    use shaderlab::app::Tab;
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut harness = editor(&small_bloom(dir.path()));
+    harness.get_by_role_and_label(egui::Role::Button, "bright").click();
+    harness.run_steps(2);
+    harness.state_mut().show_tab(Tab::Code);
+    harness.run_steps(3);
+    validated(&mut harness);
+    harness.get_by_role_and_label(egui::Role::ComboBox, "Show as").click();
+    harness.run_steps(2);
+    harness.get_by_label("HLSL (shader model 5.1)").click();
+    harness.run_steps(3);
+    harness.query_by_label_contains("float threshold;").expect("the pass's Params as HLSL writes them");
+    assert!(harness.query_by_label("shader source").is_none(), "the source is not shown to edit");
+    // The book's picture of it.
+    harness.state_mut().workbench.log.clear();
+    harness.run_steps(2);
+    harness.snapshot("code_panel_show_as");
+
+    // A change of the buffer is shown once it validates.
+    let code = &mut harness.state_mut().panels.code;
+    code.text = code.text.replace("threshold", "knee");
+    validated(&mut harness);
+    harness.query_by_label_contains("float knee;").expect("made again from the buffer");
+    harness.get_by_role_and_label(egui::Role::ComboBox, "Show as").click();
+    harness.run_steps(2);
+    harness.get_by_label("Source").click();
+    harness.run_steps(2);
+    harness.get_by_label("shader source");
 }
