@@ -19,7 +19,12 @@ const SIZE: (u32, u32) = (64, 40);
 
 /// The preset at `path` at the test's size, every enabled pass rendered once.
 fn render_every_pass(gpu: &GpuContext, path: &Path) -> (Renderer, Vec<String>) {
-    let job = Job::prepare(path, &JobOptions { size: Some(SIZE), ..Default::default() }).expect("loads");
+    render_every_pass_at(gpu, path, SIZE)
+}
+
+/// The preset at `path` at `size`, every enabled pass rendered once.
+fn render_every_pass_at(gpu: &GpuContext, path: &Path, size: (u32, u32)) -> (Renderer, Vec<String>) {
+    let job = Job::prepare(path, &JobOptions { size: Some(size), ..Default::default() }).expect("loads");
     let passes = job.enabled_passes().expect("expands");
     let request = RenderRequest { outputs: passes.clone(), ..Default::default() };
     let mut renderer = job.build(gpu, &request, path).expect("builds");
@@ -94,10 +99,57 @@ fn every_bundled_preset_exports_every_pass_in_five_languages_and_its_wgsl_render
     }
 }
 
-/// A Shadertoy pass with a `switch` whose case falls through into the
-/// next: WGSL has no fall-through, and naga's WGSL writer (and so the MSL
-/// and HLSL a matrix inverse sends through it) refuses it. The export names
-/// the pass, the writer and its reason, and writes everything else.
+/// A Shadertoy pass whose `switch` cases fall into one another (WGSL has
+/// none of that: shaderlab says it as one case of several values, each body
+/// guarded, `shader/writers/wgsl_stand_ins.rs`), a conditional `break`
+/// among them: its WGSL renders the same texels as the GLSL, texel by texel
+/// over every path through the switch.
+#[test]
+fn cases_falling_into_one_another_render_the_same_as_wgsl() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(
+        dir.path().join("falls.glsl"),
+        "void mainImage(out vec4 c, in vec2 p) {\n\
+         \x20   int k = int(p.x) % 5;\n\
+         \x20   vec4 v = vec4(0.0, 0.0, 0.0, 1.0);\n\
+         \x20   switch (k) {\n\
+         \x20   case 0: v.r += 0.25;\n\
+         \x20   case 1: v.g += 0.5; if (p.y < 8.0) break;\n\
+         \x20   case 2: v.b += 0.75; break;\n\
+         \x20   case 3: { v.r = 1.0; break; }\n\
+         \x20   default: v.a = 0.5;\n\
+         \x20   }\n\
+         \x20   c = v;\n\
+         }\n",
+    )
+    .expect("writes");
+    let imported = dir.path().join("imported");
+    let output = common::import(&dir.path().join("falls.glsl"), &imported);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let export = dir.path().join("export");
+    let output = common::binary()
+        .arg("export")
+        .arg(imported.join("preset.ron"))
+        .args(["--dir", export.to_str().expect("utf-8"), "--size", "40x16", "--as", "wgsl"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(output.stderr.is_empty(), "nothing refused: {}", String::from_utf8_lossy(&output.stderr));
+    let gpu = common::gpu();
+    let (original, _) = render_every_pass_at(&gpu, &export.join("preset.ron"), (40, 16));
+    let (as_wgsl, _) = render_every_pass_at(&gpu, &export.join("preset-wgsl.ron"), (40, 16));
+    let (a, b) = (original.read(&gpu, "image").expect("reads"), as_wgsl.read(&gpu, "image").expect("reads"));
+    assert_eq!(texels_differing(&a, &b), 0, "the same texels as WGSL");
+    let distinct: std::collections::BTreeSet<[u32; 4]> = a.texels.iter().map(|texel| texel.map(f32::to_bits)).collect();
+    assert!(distinct.len() >= 6, "every path through the switch is drawn: {} colours", distinct.len());
+}
+
+/// A Shadertoy pass with a `switch` whose `default` falls through into the
+/// next case: WGSL has no fall-through, and a run of falling cases that
+/// takes in `default` is one shaderlab does not say another way
+/// (`shader/writers/wgsl_stand_ins.rs`), so naga's WGSL writer refuses it.
+/// The export names the pass, the writer and its reason, and writes
+/// everything else.
 #[test]
 fn a_pass_a_writer_refuses_is_named_and_the_rest_is_written() {
     let dir = tempfile::tempdir().expect("temp dir");
@@ -107,9 +159,9 @@ fn a_pass_a_writer_refuses_is_named_and_the_rest_is_written() {
          \x20   int k = int(p.x) % 3;\n\
          \x20   float v = 0.0;\n\
          \x20   switch (k) {\n\
-         \x20   case 0: v += 0.25;\n\
+         \x20   default: v += 0.25;\n\
          \x20   case 1: v += 0.5; break;\n\
-         \x20   default: v = 1.0;\n\
+         \x20   case 2: v = 1.0;\n\
          \x20   }\n\
          \x20   c = vec4(v);\n\
          }\n",

@@ -167,7 +167,11 @@ fn wgsl_text(module: &naga::Module, info: &naga::valid::ModuleInfo) -> Result<St
             .map_err(|error| error.to_string())
     };
     match wgsl_stand_ins::said_in_wgsl(module) {
-        Some(said) => write(&said, &validated(&said).map_err(|error| format!("with isnan as x != x: {error}"))?),
+        Some(said) => {
+            let info =
+                validated(&said).map_err(|error| format!("said as WGSL can say it, it does not validate: {error}"))?;
+            write(&said, &info)
+        }
         None => write(module, info),
     }
 }
@@ -405,5 +409,30 @@ void main() {
         }
         let glsl = write_module(&module, &info, TargetLanguage::Glsl, &[]).expect("written");
         assert_eq!(glsl[0].suffix, ".main.frag", "one file per entry point, named by it");
+    }
+
+    /// Cases that fall into one another, which WGSL cannot say; one whose
+    /// run takes in `default`, which shaderlab does not say another way.
+    #[test]
+    fn falling_cases_are_merged_for_wgsl_and_a_run_into_default_is_refused() {
+        let shader = |cases: &str| {
+            format!(
+                "#version 450\nlayout(location = 0) out vec4 colour;\n\
+                 layout(set = 1, binding = 0) uniform Params {{ int k; }} params;\n\
+                 void main() {{ float v = 0.0; switch (params.k) {{ {cases} }} colour = vec4(v); }}\n"
+            )
+        };
+        let written = |text: &str| {
+            let options = naga::front::glsl::Options::from(naga::ShaderStage::Fragment);
+            let module = naga::front::glsl::Frontend::default().parse(&options, text).expect("parses");
+            let info = validated(&module).expect("valid");
+            write_module(&module, &info, TargetLanguage::Wgsl, &[])
+        };
+        let merged = written(&shader("case 0: v += 1.0; case 1: v += 2.0; break; default: v = 9.0;")).expect("written");
+        let text = text_of(&merged);
+        parse_back_wgsl(&text).expect("parses back");
+        assert!(text.contains("case 0, 1: {") && text.contains("if (_e6.k == 0i) {"), "{text}");
+        let refused = written(&shader("case 0: v = 1.0; break; default: v += 1.0; case 2: v += 2.0;"));
+        assert!(refused.expect_err("refused").contains("fall-through"));
     }
 }

@@ -1,32 +1,193 @@
-//! What GLSL says and WGSL cannot, said in WGSL: `isnan(x)` (naga's
-//! `Relational::IsNan`, which its WGSL writer refuses, "Unsupported
-//! relational function") becomes `x != x`, true exactly where x is NaN in
-//! IEEE arithmetic. The expression keeps its handle and type, so the module
-//! stays whole; it is validated again before it is written.
+//! What GLSL says and WGSL cannot, said in WGSL before naga's WGSL writer
+//! sees it (it refuses both as they are):
+//!
+//! - `isnan(x)` (`Relational::IsNan`, "Unsupported relational function")
+//!   becomes `x != x`, true exactly where x is NaN in IEEE arithmetic; the
+//!   expression keeps its handle and type.
+//! - A `switch` case that falls through into the next ("fall-through switch
+//!   case block"): WGSL has no fall-through, but it has cases of several
+//!   values. A run of cases falling into one another becomes one case of all
+//!   their values, each body guarded by whether the selector is a value that
+//!   reaches it: `case 0: a(); case 1: b(); break;` is `case 0, 1: { if (s ==
+//!   0) { a(); } b(); }`. A `break` inside a guard still leaves the switch,
+//!   as it did. A case that ends in a `return` or a discard is not falling,
+//!   however it is marked. A run that takes in `default`, or falls out of
+//!   the switch's last case, is left as it is (and refused).
+//!
+//! The module is validated again before it is written.
 
-use naga::{BinaryOperator, Expression, Function, Module, RelationalFunction};
+use naga::{
+    Arena, BinaryOperator, Block, Expression, Function, Handle, Literal, Module, Range, RelationalFunction, Span,
+    Statement, SwitchCase, SwitchValue,
+};
 
-/// `module` with every `isnan` said as WGSL can, or `None` where it has none.
+/// `module` with what WGSL cannot say said as it can, or `None` where it has none of it.
 pub(super) fn said_in_wgsl(module: &Module) -> Option<Module> {
-    let asks = |function: &Function| {
-        function
-            .expressions
+    let functions = || {
+        module
+            .functions
             .iter()
-            .any(|(_, expression)| matches!(expression, Expression::Relational { fun: RelationalFunction::IsNan, .. }))
+            .map(|(_, function)| function)
+            .chain(module.entry_points.iter().map(|entry| &entry.function))
     };
-    if !module.functions.iter().any(|(_, function)| asks(function))
-        && !module.entry_points.iter().any(|entry| asks(&entry.function))
-    {
+    if !functions().any(|function| asks_isnan(function) || falls_through(&function.body)) {
         return None;
     }
     let mut module = module.clone();
     let functions = module.functions.iter_mut().map(|(_, function)| function);
     for function in functions.chain(module.entry_points.iter_mut().map(|entry| &mut entry.function)) {
-        for (_, expression) in function.expressions.iter_mut() {
-            if let Expression::Relational { fun: RelationalFunction::IsNan, argument } = *expression {
-                *expression = Expression::Binary { op: BinaryOperator::NotEqual, left: argument, right: argument };
-            }
-        }
+        say_isnan(function);
+        let mut body = std::mem::take(&mut function.body);
+        merge_fall_through(&mut body, &mut function.expressions);
+        function.body = body;
     }
     Some(module)
+}
+
+fn asks_isnan(function: &Function) -> bool {
+    function
+        .expressions
+        .iter()
+        .any(|(_, expression)| matches!(expression, Expression::Relational { fun: RelationalFunction::IsNan, .. }))
+}
+
+fn say_isnan(function: &mut Function) {
+    for (_, expression) in function.expressions.iter_mut() {
+        if let Expression::Relational { fun: RelationalFunction::IsNan, argument } = *expression {
+            *expression = Expression::Binary { op: BinaryOperator::NotEqual, left: argument, right: argument };
+        }
+    }
+}
+
+/// The blocks directly inside `statement`.
+fn inner_blocks(statement: &Statement) -> Vec<&Block> {
+    match statement {
+        Statement::Block(inner) => vec![inner],
+        Statement::If { accept, reject, .. } => vec![accept, reject],
+        Statement::Loop { body, continuing, .. } => vec![body, continuing],
+        Statement::Switch { cases, .. } => cases.iter().map(|case| &case.body).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Whether a `switch` in `block` has a case with code that falls through.
+fn falls_through(block: &Block) -> bool {
+    block.iter().any(|statement| {
+        let here = matches!(statement, Statement::Switch { cases, .. }
+            if cases.iter().any(|case| case.fall_through && !case.body.is_empty()));
+        here || inner_blocks(statement).into_iter().any(falls_through)
+    })
+}
+
+/// Merges every run of falling cases in `block`, inner blocks first.
+fn merge_fall_through(block: &mut Block, expressions: &mut Arena<Expression>) {
+    for (statement, _) in block.span_iter_mut() {
+        match statement {
+            Statement::Block(inner) => merge_fall_through(inner, expressions),
+            Statement::If { accept, reject, .. } => {
+                merge_fall_through(accept, expressions);
+                merge_fall_through(reject, expressions);
+            }
+            Statement::Loop { body, continuing, .. } => {
+                merge_fall_through(body, expressions);
+                merge_fall_through(continuing, expressions);
+            }
+            Statement::Switch { selector, cases } => {
+                for case in cases.iter_mut() {
+                    merge_fall_through(&mut case.body, expressions);
+                }
+                merge_runs(*selector, cases, expressions);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Each run of cases that fall into one another, ending in one that does
+/// not, as one case of all their values (see the module's comment).
+fn merge_runs(selector: Handle<Expression>, cases: &mut [SwitchCase], expressions: &mut Arena<Expression>) {
+    // A case that ends in a return (or a discard) cannot reach the next, whatever it is marked.
+    for case in cases.iter_mut() {
+        if leaves(&case.body) {
+            case.fall_through = false;
+        }
+    }
+    let mut start = 0;
+    while start < cases.len() {
+        let mut last = start;
+        while last < cases.len() && cases[last].fall_through {
+            last += 1;
+        }
+        if last == cases.len() {
+            return; // The last case falls out of the switch: left as it is.
+        }
+        let run = &cases[start..=last];
+        let has_code = run[..run.len() - 1].iter().any(|case| !case.body.is_empty());
+        let has_default = run.iter().any(|case| case.value == SwitchValue::Default);
+        if has_code && !has_default {
+            let mut merged = Block::new();
+            let mut values = Vec::new();
+            for case in &mut cases[start..last] {
+                values.push(case.value);
+                let body = std::mem::take(&mut case.body);
+                if body.is_empty() {
+                    continue;
+                }
+                let (guard, emitted) = any_of(selector, &values, expressions);
+                merged.push(Statement::Emit(emitted), Span::UNDEFINED);
+                merged.push(Statement::If { condition: guard, accept: body, reject: Block::new() }, Span::UNDEFINED);
+            }
+            merged.extend_block(std::mem::take(&mut cases[last].body));
+            cases[last].body = merged;
+        }
+        start = last + 1;
+    }
+}
+
+/// Whether every path through `block` ends in a return, a discard, a break
+/// or a continue: the code after it is never reached.
+fn leaves(block: &Block) -> bool {
+    match block.last() {
+        Some(Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue) => true,
+        Some(Statement::Block(inner)) => leaves(inner),
+        Some(Statement::If { accept, reject, .. }) => leaves(accept) && leaves(reject),
+        _ => false,
+    }
+}
+
+/// `selector == v0 || selector == v1 …`, its expressions appended to
+/// `expressions`, and the range that must be emitted before it is read.
+fn any_of(
+    selector: Handle<Expression>,
+    values: &[SwitchValue],
+    expressions: &mut Arena<Expression>,
+) -> (Handle<Expression>, Range<Expression>) {
+    // The literals first: they are in scope without being emitted.
+    let literals: Vec<Handle<Expression>> = values
+        .iter()
+        .map(|value| {
+            let literal = match *value {
+                SwitchValue::I32(value) => Literal::I32(value),
+                SwitchValue::U32(value) => Literal::U32(value),
+                SwitchValue::Default => unreachable!("a run with default is left as it is"),
+            };
+            expressions.append(Expression::Literal(literal), Span::UNDEFINED)
+        })
+        .collect();
+    let mut first = None;
+    let mut guard = None;
+    for literal in literals {
+        let equal = expressions
+            .append(Expression::Binary { op: BinaryOperator::Equal, left: selector, right: literal }, Span::UNDEFINED);
+        first.get_or_insert(equal);
+        guard = Some(match guard {
+            None => equal,
+            Some(before) => expressions.append(
+                Expression::Binary { op: BinaryOperator::LogicalOr, left: before, right: equal },
+                Span::UNDEFINED,
+            ),
+        });
+    }
+    let (first, guard) = (first.expect("a run has a value"), guard.expect("a run has a value"));
+    (guard, Range::new_from_bounds(first, guard))
 }

@@ -31,8 +31,8 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
 #[test]
 fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
     // 75 of 76 on 2026-12-24; prince_necklace samples an untyped channel as a cube, which OpenGL refuses too.
-    // Exported whole: 73 of the 75; two fall through a switch's case, which WGSL cannot say.
-    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 73));
+    // Exported whole: 75 of the 75 (two fall through a switch's case, which WGSL says another way).
+    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 75));
 }
 
 /// Imports, renders and exports every JSON of `folder/json`, requiring no
