@@ -133,7 +133,7 @@ fn merge_runs(selector: Handle<Expression>, cases: &mut [SwitchCase], expression
                 if body.is_empty() {
                     continue;
                 }
-                let (guard, emitted) = any_of(selector, &values, expressions);
+                let Some((guard, emitted)) = any_of(selector, &values, expressions) else { continue };
                 merged.push(Statement::Emit(emitted), Span::UNDEFINED);
                 merged.push(Statement::If { condition: guard, accept: body, reject: Block::new() }, Span::UNDEFINED);
             }
@@ -161,17 +161,18 @@ fn any_of(
     selector: Handle<Expression>,
     values: &[SwitchValue],
     expressions: &mut Arena<Expression>,
-) -> (Handle<Expression>, Range<Expression>) {
+) -> Option<(Handle<Expression>, Range<Expression>)> {
     // The literals first: they are in scope without being emitted.
     let literals: Vec<Handle<Expression>> = values
         .iter()
-        .map(|value| {
+        .filter_map(|value| {
             let literal = match *value {
                 SwitchValue::I32(value) => Literal::I32(value),
                 SwitchValue::U32(value) => Literal::U32(value),
-                SwitchValue::Default => unreachable!("a run with default is left as it is"),
+                // A run with `default` is left as it is.
+                SwitchValue::Default => return None,
             };
-            expressions.append(Expression::Literal(literal), Span::UNDEFINED)
+            Some(expressions.append(Expression::Literal(literal), Span::UNDEFINED))
         })
         .collect();
     let mut first = None;
@@ -188,6 +189,5 @@ fn any_of(
             ),
         });
     }
-    let (first, guard) = (first.expect("a run has a value"), guard.expect("a run has a value"));
-    (guard, Range::new_from_bounds(first, guard))
+    Some((guard?, Range::new_from_bounds(first?, guard?)))
 }
