@@ -30,7 +30,7 @@ use crate::shader::{
     embedded_shader, load_pass_shader, parse_back_wgsl, validate, write_module,
 };
 use header::header_lines;
-use pass_facts::PassFacts;
+use pass_facts::{PassFacts, Run};
 pub(crate) use validators::Validator;
 
 /// One file the export wrote for an engine.
@@ -78,7 +78,7 @@ pub(crate) fn write_for_engines(
     let built = renderer.built();
     let mut checked_passes = Vec::new();
     for pass in built.passes.iter().filter(|pass| pass.enabled) {
-        if let Some(checked) = checked_pass(pass, built.common.as_deref(), renderer.base_dir())? {
+        if let Some(checked) = checked_pass(pass, built.common_of(pass), renderer.base_dir())? {
             checked_passes.push((pass, checked));
         }
     }
@@ -89,7 +89,7 @@ pub(crate) fn write_for_engines(
     for &language in languages {
         let folder = dir.join(language.name());
         std::fs::create_dir_all(&folder).map_err(|error| io_error(&folder, "cannot create the folder", &error))?;
-        if checked_passes.iter().any(|(pass, _)| pass.scene.is_none() && pass.compute.is_none()) {
+        if facts.iter().any(|facts| matches!(facts.run, Run::Filter)) {
             let facts = PassFacts::fullscreen(built);
             write_pass(&mut export, (dir, language, validators), (&facts, &fullscreen, FULLSCREEN), &[])?;
         }
@@ -113,13 +113,13 @@ pub(crate) fn write_for_engines(
     Ok(export)
 }
 
-/// `pass`'s shader loaded and checked as the renderer did (`None` for a
-/// pass without one: an image, a given input).
+/// `pass`'s shader loaded (with the Common code `common` it is composed
+/// with) and checked as the renderer did (`None` for a pass without one:
+/// an image, a given input).
 fn checked_pass(pass: &PassDesc, common: Option<&str>, base_dir: &Path) -> Result<Option<CheckedShader>, JobError> {
     let Some(shader) = pass.shader().map_err(GraphError::from)? else {
         return Ok(None);
     };
-    let common = matches!(shader.language, crate::shader::Language::Shadertoy(_)).then_some(common).flatten();
     let source = load_pass_shader((shader.file, shader.language), pass.vertex.as_deref(), common, base_dir)
         .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
     let mut checked = check_shader(&source, shader.interface)

@@ -4,7 +4,7 @@
 //! words, `params.json` (`params_file.rs`) as data for a host.
 
 use crate::graph::Renderer;
-use crate::preset::{InputSampler, PassDesc, Preset};
+use crate::preset::{InputSampler, PassDesc, Preset, input_pass};
 use crate::shader::{CheckedShader, Language};
 
 /// What the export knows of one pass (or of the engine's full-screen stage).
@@ -70,17 +70,15 @@ impl PassFacts {
             .iter()
             .enumerate()
             .map(|(k, input)| {
-                let (name, previous_frame) = match input.strip_suffix("@prev") {
-                    Some(name) => (name.to_string(), true),
-                    None => (input.clone(), false),
-                };
-                let texture = texture_facts(renderer, &name);
-                InputFacts { name, previous_frame, sampler: pass.samplers.get(k).copied().unwrap_or_default(), texture }
+                let (name, previous_frame) = input_pass(input);
+                let texture = texture_facts(renderer, name);
+                let sampler = pass.samplers.get(k).copied().unwrap_or_default();
+                InputFacts { name: name.to_string(), previous_frame, sampler, texture }
             })
             .collect();
         let mut vertex =
             pass.vertex.as_deref().map(|vertex| format!(" with its vertex stage {vertex}")).unwrap_or_default();
-        if let Some(common) = renderer.built().common.as_deref().filter(|_| shadertoy) {
+        if let Some(common) = renderer.built().common_of(pass) {
             vertex = format!(" with the Common code {common}");
         }
         Self {
