@@ -144,6 +144,42 @@ fn cases_falling_into_one_another_render_the_same_as_wgsl() {
     assert!(distinct.len() >= 6, "every path through the switch is drawn: {} colours", distinct.len());
 }
 
+/// GLSL's `isnan` and `isinf` in a Shadertoy pass, tested by their bits
+/// (`glsl/naga_rewrites.rs`): true for a NaN and an infinity made at run
+/// time, false for a plain value, scalar and vector alike, on the GPU and as
+/// WGSL, whose writer takes no `isnan` of naga's own.
+#[test]
+fn isnan_and_isinf_see_a_nan_and_an_infinity_and_export_as_wgsl() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(
+        dir.path().join("nan.glsl"),
+        "void mainImage(out vec4 c, in vec2 p) {\n\
+         \x20   float zero = p.x - p.x;\n\
+         \x20   vec3 v = vec3(p.y, zero / zero, 1.0);\n\
+         \x20   c = vec4(isnan(zero / zero) ? 1.0 : 0.0, isinf(-1.0 / zero) ? 1.0 : 0.0,\n\
+         \x20            isnan(v).y && !isnan(v).x ? 1.0 : 0.0, isinf(p.y) || isnan(p.y) ? 0.0 : 1.0);\n\
+         }\n",
+    )
+    .expect("writes");
+    let imported = dir.path().join("imported");
+    let output = common::import(&dir.path().join("nan.glsl"), &imported);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let export = dir.path().join("export");
+    let output = common::binary()
+        .arg("export")
+        .arg(imported.join("preset.ron"))
+        .args(["--dir", export.to_str().expect("utf-8"), "--size", "8x4", "--as", "wgsl"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success() && output.stderr.is_empty(), "{}", String::from_utf8_lossy(&output.stderr));
+    let gpu = common::gpu();
+    let (original, _) = render_every_pass_at(&gpu, &export.join("preset.ron"), (8, 4));
+    let (as_wgsl, _) = render_every_pass_at(&gpu, &export.join("preset-wgsl.ron"), (8, 4));
+    let (a, b) = (original.read(&gpu, "image").expect("reads"), as_wgsl.read(&gpu, "image").expect("reads"));
+    assert!(a.texels.iter().all(|texel| *texel == [1.0; 4]), "every test true: {:?}", &a.texels[..2]);
+    assert_eq!(texels_differing(&a, &b), 0, "the same texels as WGSL");
+}
+
 /// A Shadertoy pass with a `switch` whose `default` falls through into the
 /// next case: WGSL has no fall-through, and a run of falling cases that
 /// takes in `default` is one shaderlab does not say another way

@@ -9,6 +9,7 @@ use crate::shader::{CheckedShader, Language};
 
 /// What the export knows of one pass (or of the engine's full-screen stage).
 pub(super) struct PassFacts {
+    /// The pass's name; empty for the engine's full-screen stage.
     pub pass: String,
     pub preset: String,
     /// The file and its language, as the preset names them.
@@ -100,7 +101,9 @@ impl PassFacts {
     /// The engine's full-screen vertex stage, shared by every filter pass of `preset`.
     pub fn fullscreen(preset: &Preset) -> Self {
         Self {
-            pass: super::FULLSCREEN.to_string(),
+            // No pass has an empty name (the preset loader refuses one): the
+            // stage's files are never taken for a pass's, whatever the passes are called.
+            pass: String::new(),
             preset: preset.name.clone(),
             source: "shaderlab's fullscreen.wgsl (WGSL)".to_string(),
             run: Run::Fullscreen,

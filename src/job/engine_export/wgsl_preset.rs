@@ -145,9 +145,7 @@ pub(super) fn write_wgsl_preset(
 }
 
 /// `values` under the names the writer gave `layout`'s members (the same
-/// where it kept them, as it does unless a name is a WGSL keyword); none
-/// where the pass never reads its `Params`, which the compacted module
-/// then does not declare.
+/// where it kept them, as it does unless a name is a WGSL keyword).
 fn renamed(
     layout: &crate::shader::ParamLayout,
     values: &BTreeMap<String, crate::shader::ParamValue>,

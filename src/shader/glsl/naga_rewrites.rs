@@ -47,6 +47,11 @@
 //!   in std140 block layout", gfx-rs/wgpu#4375) is stored as `mat2x3`,
 //!   whose columns std140 holds: a store to it is `s.m = mat2x3(…);` and
 //!   every read `mat2(s.m)`, the 2×2 stored;
+//! - `isnan(x)` and `isinf(x)` become `sl_isnan` and `sl_isinf`, which test
+//!   the bits (`floatBitsToUint`) in `PRELUDE`: naga's `isnan` has no WGSL
+//!   (its writer refuses the module), and `x != x`, the usual stand-in, is
+//!   false for a NaN through naga's SPIR-V (`FOrdNotEqual`); the bits give
+//!   the same answer everywhere, so a pass exported as WGSL renders as here;
 //! - a function taking a `sampler2D` (naga has no combined sampler value)
 //!   takes a texture and a sampler (`sampler_params.rs`).
 
@@ -74,7 +79,15 @@ pub(crate) const PRELUDE: &str = "float dot(float a, float b) { return a * b; }\
      vec4 sl_step(vec4 e, vec4 x) { return vec4(greaterThanEqual(x, e)); }\n\
      vec2 sl_step(float e, vec2 x) { return vec2(greaterThanEqual(x, vec2(e))); }\n\
      vec3 sl_step(float e, vec3 x) { return vec3(greaterThanEqual(x, vec3(e))); }\n\
-     vec4 sl_step(float e, vec4 x) { return vec4(greaterThanEqual(x, vec4(e))); }\n";
+     vec4 sl_step(float e, vec4 x) { return vec4(greaterThanEqual(x, vec4(e))); }\n\
+     bool sl_isnan(float x) { return (floatBitsToUint(x) & 0x7fffffffu) > 0x7f800000u; }\n\
+     bvec2 sl_isnan(vec2 x) { return greaterThan(floatBitsToUint(x) & uvec2(0x7fffffffu), uvec2(0x7f800000u)); }\n\
+     bvec3 sl_isnan(vec3 x) { return greaterThan(floatBitsToUint(x) & uvec3(0x7fffffffu), uvec3(0x7f800000u)); }\n\
+     bvec4 sl_isnan(vec4 x) { return greaterThan(floatBitsToUint(x) & uvec4(0x7fffffffu), uvec4(0x7f800000u)); }\n\
+     bool sl_isinf(float x) { return (floatBitsToUint(x) & 0x7fffffffu) == 0x7f800000u; }\n\
+     bvec2 sl_isinf(vec2 x) { return equal(floatBitsToUint(x) & uvec2(0x7fffffffu), uvec2(0x7f800000u)); }\n\
+     bvec3 sl_isinf(vec3 x) { return equal(floatBitsToUint(x) & uvec3(0x7fffffffu), uvec3(0x7f800000u)); }\n\
+     bvec4 sl_isinf(vec4 x) { return equal(floatBitsToUint(x) & uvec4(0x7fffffffu), uvec4(0x7f800000u)); }\n";
 
 /// The last of the prelude, right before the author's code: GLSL ES names
 /// that naga reads as GLSL 4.50's qualifiers.
@@ -84,7 +97,8 @@ pub(crate) const PRELUDE_NAMES: &str = "#define buffer sl_buffer\n#define shared
 /// parameters', which need every file of the pass at once.
 pub(crate) fn rewrite_for_naga(text: &str) -> String {
     // Split first, so that each declarator of an unsized array type is sized from its own initialiser.
-    let text = size_unsized_arrays(&split_array_declarations(&one_argument_mat2(&steps_as_the_site(text))));
+    let text =
+        size_unsized_arrays(&split_array_declarations(&one_argument_mat2(&steps_as_the_site(&bits_tested(text)))));
     let text = mat2_members(&name_anonymous_structs(&text));
     let text = unreachable_after_return(&text);
     swizzle_compound_assignments(&text.replace("const in ", "      in "))
@@ -281,6 +295,17 @@ fn mat2_members(text: &str) -> String {
 fn steps_as_the_site(text: &str) -> String {
     let code = with_macro_bodies(&without_comments(text));
     let edits = calls(&code, |name| name == "step").into_iter().map(|(at, _, _)| (at..at, "sl_".to_string())).collect();
+    apply_edits(text, edits)
+}
+
+/// `isnan(x)` → `sl_isnan(x)`, `isinf(x)` → `sl_isinf(x)`, in code and in
+/// what a `#define` expands to.
+fn bits_tested(text: &str) -> String {
+    let code = with_macro_bodies(&without_comments(text));
+    let edits = calls(&code, |name| name == "isnan" || name == "isinf")
+        .into_iter()
+        .map(|(at, _, _)| (at..at, "sl_".to_string()))
+        .collect();
     apply_edits(text, edits)
 }
 

@@ -366,15 +366,15 @@ pub(super) fn validated(
 mod tests {
     use super::*;
 
-    /// A fragment shader that inverts a matrix and asks whether a value is
-    /// NaN: two things naga's WGSL, MSL or HLSL writers cannot say as GLSL does.
+    /// A fragment shader that inverts a matrix, which naga's MSL and HLSL
+    /// writers cannot say as GLSL does.
     const INVERTS_AND_ASKS: &str = "#version 450
 layout(location = 0) out vec4 colour;
 layout(set = 1, binding = 0) uniform Params { float gain; } params;
 void main() {
     mat3 m = mat3(2.0, 0.0, 0.0, 0.0, 4.0, 0.0, 1.0, 0.0, 1.0) * params.gain;
     vec3 v = inverse(m) * vec3(1.0);
-    colour = isnan(v.x) ? vec4(1.0) : vec4(v, 1.0);
+    colour = vec4(v, 1.0);
 }
 ";
 
@@ -393,14 +393,14 @@ void main() {
     }
 
     #[test]
-    fn every_language_is_written_and_what_wgsl_lacks_is_said_as_it_can() {
+    fn every_language_is_written_and_an_inverse_reaches_msl_and_hlsl_through_wgsl() {
         let (module, info) = parsed();
         for language in TargetLanguage::ALL {
             let files = write_module(&module, &info, language, &[]).unwrap_or_else(|error| panic!("{error}"));
             assert!(!files.is_empty(), "{language:?}");
         }
         let wgsl = text_of(&write_module(&module, &info, TargetLanguage::Wgsl, &[]).expect("written"));
-        assert!(!wgsl.contains("isnan") && wgsl.contains("_naga_inverse_3x3"), "{wgsl}");
+        assert!(wgsl.contains("_naga_inverse_3x3"), "{wgsl}");
         parse_back_wgsl(&wgsl).expect("parses back");
         // The writers without an inverse get the module through WGSL, with naga's function for it.
         for language in [TargetLanguage::Msl, TargetLanguage::Hlsl] {
@@ -411,8 +411,9 @@ void main() {
         assert_eq!(glsl[0].suffix, ".main.frag", "one file per entry point, named by it");
     }
 
-    /// Cases that fall into one another, which WGSL cannot say; one whose
-    /// run takes in `default`, which shaderlab does not say another way.
+    /// Cases that fall into one another, which WGSL cannot say, a run
+    /// ending in `default` among them; one where `default` falls into a
+    /// later case, which shaderlab does not say another way.
     #[test]
     fn falling_cases_are_merged_for_wgsl_and_a_run_into_default_is_refused() {
         let shader = |cases: &str| {
@@ -432,6 +433,8 @@ void main() {
         let text = text_of(&merged);
         parse_back_wgsl(&text).expect("parses back");
         assert!(text.contains("case 0, 1: {") && text.contains("if (_e6.k == 0i) {"), "{text}");
+        let into_default = written(&shader("case 0: v = 1.0; break; case 1: v += 1.0; default: v += 2.0;"));
+        parse_back_wgsl(&text_of(&into_default.expect("a run may end in default"))).expect("parses back");
         let refused = written(&shader("case 0: v = 1.0; break; default: v += 1.0; case 2: v += 2.0;"));
         assert!(refused.expect_err("refused").contains("fall-through"));
     }

@@ -85,7 +85,7 @@ pub fn slot(language: TargetLanguage, resource: &Resource) -> Slot {
             ResourceRole::Output => at("image unit", 0),
         },
         // Metal counts buffers, textures and samplers apart; the output is the
-        // texture after the inputs (at most four).
+        // texture past any input's (wgpu allows 16 sampled textures a stage).
         TargetLanguage::Msl => match resource.role {
             ResourceRole::Frame => at("buffer", 0),
             ResourceRole::Params => at("buffer", 1),
@@ -108,8 +108,9 @@ pub fn slot(language: TargetLanguage, resource: &Resource) -> Slot {
     }
 }
 
-/// Metal's texture slot of a compute pass's output: past any input's.
-const OUTPUT_TEXTURE_SLOT: u32 = 8;
+/// Metal's texture slot of a compute pass's output: past any input's
+/// (`max_sampled_textures_per_shader_stage` is 16 in wgpu's default limits).
+const OUTPUT_TEXTURE_SLOT: u32 = 16;
 
 /// The GLSL writer's binding map: each resource at its slot.
 pub(super) fn glsl_binding_map(resources: &[Resource]) -> naga::back::glsl::BindingMap {

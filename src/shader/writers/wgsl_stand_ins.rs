@@ -1,27 +1,24 @@
 //! What GLSL says and WGSL cannot, said in WGSL before naga's WGSL writer
-//! sees it (it refuses both as they are):
-//!
-//! - `isnan(x)` (`Relational::IsNan`, "Unsupported relational function")
-//!   becomes `x != x`, true exactly where x is NaN in IEEE arithmetic; the
-//!   expression keeps its handle and type.
-//! - A `switch` case that falls through into the next ("fall-through switch
-//!   case block"): WGSL has no fall-through, but it has cases of several
-//!   values. A run of cases falling into one another becomes one case of all
-//!   their values, each body guarded by whether the selector is a value that
-//!   reaches it: `case 0: a(); case 1: b(); break;` is `case 0, 1: { if (s ==
-//!   0) { a(); } b(); }`. A `break` inside a guard still leaves the switch,
-//!   as it did. A case that ends in a `return` or a discard is not falling,
-//!   however it is marked. A run that takes in `default`, or falls out of
-//!   the switch's last case, is left as it is (and refused).
+//! sees it: a `switch` case that falls through into the next, which the
+//! writer refuses ("fall-through switch case block"). (GLSL's `isnan` and
+//! `isinf`, which it refuses too, a Shadertoy pass already tests by their
+//! bits, `glsl/naga_rewrites.rs`.) WGSL has no fall-through, but it has cases of several
+//! values. A run of cases falling into one another becomes one case of all
+//! their values, each body guarded by whether the selector is a value that
+//! reaches it: `case 0: a(); case 1: b(); break;` is `case 0, 1: { if (s ==
+//! 0) { a(); } b(); }`. A `break` inside a guard still leaves the switch, as
+//! it did. A case that ends in a `return` or a discard is not falling,
+//! however it is marked. A run may end in `default` (its body needs no
+//! guard); one where `default` falls into a later case, or that falls out of
+//! the switch's last case, is left as it is (and refused).
 //!
 //! The module is validated again before it is written.
 
 use naga::{
-    Arena, BinaryOperator, Block, Expression, Function, Handle, Literal, Module, Range, RelationalFunction, Span,
-    Statement, SwitchCase, SwitchValue,
+    Arena, BinaryOperator, Block, Expression, Handle, Literal, Module, Range, Span, Statement, SwitchCase, SwitchValue,
 };
 
-/// `module` with what WGSL cannot say said as it can, or `None` where it has none of it.
+/// `module` with its falling cases said as WGSL can, or `None` where it has none.
 pub(super) fn said_in_wgsl(module: &Module) -> Option<Module> {
     let functions = || {
         module
@@ -30,33 +27,17 @@ pub(super) fn said_in_wgsl(module: &Module) -> Option<Module> {
             .map(|(_, function)| function)
             .chain(module.entry_points.iter().map(|entry| &entry.function))
     };
-    if !functions().any(|function| asks_isnan(function) || falls_through(&function.body)) {
+    if !functions().any(|function| falls_through(&function.body)) {
         return None;
     }
     let mut module = module.clone();
     let functions = module.functions.iter_mut().map(|(_, function)| function);
     for function in functions.chain(module.entry_points.iter_mut().map(|entry| &mut entry.function)) {
-        say_isnan(function);
         let mut body = std::mem::take(&mut function.body);
         merge_fall_through(&mut body, &mut function.expressions);
         function.body = body;
     }
     Some(module)
-}
-
-fn asks_isnan(function: &Function) -> bool {
-    function
-        .expressions
-        .iter()
-        .any(|(_, expression)| matches!(expression, Expression::Relational { fun: RelationalFunction::IsNan, .. }))
-}
-
-fn say_isnan(function: &mut Function) {
-    for (_, expression) in function.expressions.iter_mut() {
-        if let Expression::Relational { fun: RelationalFunction::IsNan, argument } = *expression {
-            *expression = Expression::Binary { op: BinaryOperator::NotEqual, left: argument, right: argument };
-        }
-    }
 }
 
 /// The blocks directly inside `statement`.
@@ -121,19 +102,21 @@ fn merge_runs(selector: Handle<Expression>, cases: &mut [SwitchCase], expression
         if last == cases.len() {
             return; // The last case falls out of the switch: left as it is.
         }
+        // Every case but the last is guarded by its values: `default` may only end the run.
         let run = &cases[start..=last];
         let has_code = run[..run.len() - 1].iter().any(|case| !case.body.is_empty());
-        let has_default = run.iter().any(|case| case.value == SwitchValue::Default);
-        if has_code && !has_default {
+        let default_inside = run[..run.len() - 1].iter().any(|case| case.value == SwitchValue::Default);
+        if has_code && !default_inside {
             let mut merged = Block::new();
             let mut values = Vec::new();
             for case in &mut cases[start..last] {
                 values.push(case.value);
-                let body = std::mem::take(&mut case.body);
-                if body.is_empty() {
+                if case.body.is_empty() {
                     continue;
                 }
+                // The guard first: a body is taken only where it gets one.
                 let Some((guard, emitted)) = any_of(selector, &values, expressions) else { continue };
+                let body = std::mem::take(&mut case.body);
                 merged.push(Statement::Emit(emitted), Span::UNDEFINED);
                 merged.push(Statement::If { condition: guard, accept: body, reject: Block::new() }, Span::UNDEFINED);
             }
@@ -169,7 +152,7 @@ fn any_of(
             let literal = match *value {
                 SwitchValue::I32(value) => Literal::I32(value),
                 SwitchValue::U32(value) => Literal::U32(value),
-                // A run with `default` is left as it is.
+                // Only the run's last case may be `default`, and it is not guarded.
                 SwitchValue::Default => return None,
             };
             Some(expressions.append(Expression::Literal(literal), Span::UNDEFINED))

@@ -87,10 +87,11 @@ impl Export {
     /// The `Frame` block's bytes for a pass of `size` (its `resolution`).
     pub fn frame_bytes(&self, size: [u32; 2]) -> Vec<u8> {
         let mut bytes = block_bytes(self.frame.size, &self.frame.members);
-        if let Some(resolution) = self.frame.members.iter().find(|member| member.name == "resolution") {
-            let at = resolution.offset as usize;
-            bytes[at..at + 4].copy_from_slice(&(size[0] as f32).to_le_bytes());
-            bytes[at + 4..at + 8].copy_from_slice(&(size[1] as f32).to_le_bytes());
+        let resolution = self.frame.members.iter().find(|member| member.name == "resolution");
+        let at = resolution.map_or(usize::MAX, |member| member.offset as usize);
+        if let Some(slot) = bytes.get_mut(at..at.saturating_add(8)) {
+            slot[..4].copy_from_slice(&(size[0] as f32).to_le_bytes());
+            slot[4..].copy_from_slice(&(size[1] as f32).to_le_bytes());
         }
         bytes
     }
