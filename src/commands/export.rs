@@ -33,6 +33,8 @@ pub fn run(
     if terminal {
         eprint!("\r\x1b[2K");
     }
-    exported?;
+    for refusal in exported?.engines.iter().flat_map(|engines| &engines.refused) {
+        eprintln!("warning: pass {}: not exported as {}: {}", refusal.pass, refusal.language, refusal.reason);
+    }
     Ok(())
 }

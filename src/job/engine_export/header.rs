@@ -97,7 +97,7 @@ fn run_lines(facts: &PassFacts, language: TargetLanguage) -> Vec<String> {
         TargetLanguage::Glsl => format!("{}.vs_main.vert", super::FULLSCREEN),
         _ => format!("{}{}", super::FULLSCREEN, suffix_of(language)),
     };
-    match facts.run {
+    let mut lines = match facts.run {
         Run::Scene { outline } => {
             let mut lines = vec![
                 format!("How it runs: draws the preset's model into its target ({target}) and a depth32float depth"),
@@ -141,10 +141,21 @@ fn run_lines(facts: &PassFacts, language: TargetLanguage) -> Vec<String> {
             "uv: (0, 0) at the top-left texel's corner, (1, 1) at the bottom-right's, as textureSample reads it."
                 .to_string(),
         ],
+    };
+    let draws = matches!(facts.run, Run::Scene { .. } | Run::Fullscreen);
+    if language == TargetLanguage::SpirV && draws {
+        // wgpu-hal's Vulkan backend: naga writes wgpu's clip space (y up) unchanged.
+        lines.push(
+            "Its clip space is wgpu's, y up: draw with a negative-height viewport (as wgpu does on Vulkan), or the"
+                .to_string(),
+        );
+        lines.push("picture comes out upside down.".to_string());
     }
+    lines
 }
 
-/// The first file's suffix a language writes a pass to (all but GLSL write one).
+/// The suffix a language writes a pass's one file with (GLSL, one file per
+/// entry point, is named in full where it is needed).
 fn suffix_of(language: TargetLanguage) -> &'static str {
     match language {
         TargetLanguage::Wgsl => ".wgsl",

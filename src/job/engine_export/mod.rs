@@ -8,8 +8,8 @@
 //! the same passes as a preset of plain WGSL files (`wgsl_preset.rs`).
 //!
 //! A writer that refuses a pass's module (or panics on it) is named with its
-//! reason in the manifest and on stderr; the other passes and languages are
-//! still written. What was written is checked: WGSL parsed back by naga and
+//! reason in the manifest (`shaderlab export` prints each, the editor logs
+//! it); the other passes and languages are still written. What was written is checked: WGSL parsed back by naga and
 //! validated, SPIR-V by `spirv-val` and GLSL by `glslangValidator` where
 //! they are installed (`validators.rs`); MSL and HLSL are not compiled here.
 
@@ -77,9 +77,19 @@ pub(crate) fn write_for_engines(
     }
     let built = renderer.built();
     let mut checked_passes = Vec::new();
+    let mut unprepared = Vec::new();
     for pass in built.passes.iter().filter(|pass| pass.enabled) {
-        if let Some(checked) = checked_pass(pass, built.common_of(pass), renderer.base_dir())? {
-            checked_passes.push((pass, checked));
+        match checked_pass(pass, built.common_of(pass), renderer.base_dir()) {
+            Ok(Some(checked)) => checked_passes.push((pass, checked)),
+            Ok(None) => {}
+            // The renderer compiled it, so this is rare; it is that pass's refusal, not the export's.
+            Err(error) => {
+                unprepared.push(pass.name.clone());
+                for &language in languages {
+                    let reason = format!("its module could not be prepared for the writers: {error}");
+                    export.refused.push(EngineRefusal { pass: pass.name.clone(), language: language.name(), reason });
+                }
+            }
         }
     }
     let file_names = file_names(checked_passes.iter().map(|(pass, _)| pass.name.as_str()));
@@ -105,10 +115,7 @@ pub(crate) fn write_for_engines(
             .zip(&file_names)
             .map(|((pass, checked), file_name)| (*pass, checked, file_name.as_str()))
             .collect();
-        wgsl_preset::write_wgsl_preset(built, &written, &mut export, dir)?;
-    }
-    for refusal in &export.refused {
-        eprintln!("warning: pass {}: not exported as {}: {}", refusal.pass, refusal.language, refusal.reason);
+        wgsl_preset::write_wgsl_preset(built, (&written, &unprepared), &mut export, dir)?;
     }
     Ok(export)
 }

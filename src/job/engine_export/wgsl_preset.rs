@@ -105,17 +105,18 @@ pub(super) fn with_param_docs(text: &str, module: &naga::Module) -> String {
 
 /// Writes `DIR/preset-wgsl.ron` for `built` (the expanded preset), whose
 /// passes with shaders are `written` (each with its checked shader and its
-/// file name), once every one of them has its WGSL; else says which has not.
+/// file name) and `unprepared` (none written), once every one of them has
+/// its WGSL; else says which has not.
 pub(super) fn write_wgsl_preset(
     built: &Preset,
-    written: &[(&PassDesc, &CheckedShader, &str)],
+    (written, unprepared): (&[(&PassDesc, &CheckedShader, &str)], &[String]),
     export: &mut EngineExport,
     dir: &Path,
 ) -> Result<(), JobError> {
     let mut preset = built.clone();
     preset.common = None;
     preset.name = format!("{} (as WGSL)", built.name);
-    let mut missing = Vec::new();
+    let mut missing = unprepared.to_vec();
     for (pass, checked, file_name) in written {
         let relative = format!("{}/{file_name}.wgsl", TargetLanguage::Wgsl.name());
         let is_written = export.files.iter().any(|file| file.path == relative && file.checked == "naga: valid");
