@@ -99,6 +99,30 @@ fn every_bundled_preset_exports_every_pass_in_five_languages_and_its_wgsl_render
     }
 }
 
+/// Shadertoy code `code` imported, exported at `size` with `--as wgsl`
+/// (nothing refused), and its Image pass rendered from the preset and from
+/// `preset-wgsl.ron`: the two textures.
+fn image_and_its_wgsl(code: &str, size: (u32, u32)) -> (TextureData, TextureData) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("shader.glsl"), code).expect("writes");
+    let imported = dir.path().join("imported");
+    let output = common::import(&dir.path().join("shader.glsl"), &imported);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let export = dir.path().join("export");
+    let output = common::binary()
+        .arg("export")
+        .arg(imported.join("preset.ron"))
+        .args(["--dir", export.to_str().expect("utf-8"), "--size", &format!("{}x{}", size.0, size.1), "--as", "wgsl"])
+        .output()
+        .expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(output.stderr.is_empty(), "nothing refused: {}", String::from_utf8_lossy(&output.stderr));
+    let gpu = common::gpu();
+    let (original, _) = render_every_pass_at(&gpu, &export.join("preset.ron"), size);
+    let (as_wgsl, _) = render_every_pass_at(&gpu, &export.join("preset-wgsl.ron"), size);
+    (original.read(&gpu, "image").expect("reads"), as_wgsl.read(&gpu, "image").expect("reads"))
+}
+
 /// A Shadertoy pass whose `switch` cases fall into one another (WGSL has
 /// none of that: shaderlab says it as one case of several values, each body
 /// guarded, `shader/writers/wgsl_stand_ins.rs`), a conditional `break`
@@ -106,9 +130,7 @@ fn every_bundled_preset_exports_every_pass_in_five_languages_and_its_wgsl_render
 /// over every path through the switch.
 #[test]
 fn cases_falling_into_one_another_render_the_same_as_wgsl() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    std::fs::write(
-        dir.path().join("falls.glsl"),
+    let (a, b) = image_and_its_wgsl(
         "void mainImage(out vec4 c, in vec2 p) {\n\
          \x20   int k = int(p.x) % 5;\n\
          \x20   vec4 v = vec4(0.0, 0.0, 0.0, 1.0);\n\
@@ -121,24 +143,8 @@ fn cases_falling_into_one_another_render_the_same_as_wgsl() {
          \x20   }\n\
          \x20   c = v;\n\
          }\n",
-    )
-    .expect("writes");
-    let imported = dir.path().join("imported");
-    let output = common::import(&dir.path().join("falls.glsl"), &imported);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let export = dir.path().join("export");
-    let output = common::binary()
-        .arg("export")
-        .arg(imported.join("preset.ron"))
-        .args(["--dir", export.to_str().expect("utf-8"), "--size", "40x16", "--as", "wgsl"])
-        .output()
-        .expect("runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    assert!(output.stderr.is_empty(), "nothing refused: {}", String::from_utf8_lossy(&output.stderr));
-    let gpu = common::gpu();
-    let (original, _) = render_every_pass_at(&gpu, &export.join("preset.ron"), (40, 16));
-    let (as_wgsl, _) = render_every_pass_at(&gpu, &export.join("preset-wgsl.ron"), (40, 16));
-    let (a, b) = (original.read(&gpu, "image").expect("reads"), as_wgsl.read(&gpu, "image").expect("reads"));
+        (40, 16),
+    );
     assert_eq!(texels_differing(&a, &b), 0, "the same texels as WGSL");
     let distinct: std::collections::BTreeSet<[u32; 4]> = a.texels.iter().map(|texel| texel.map(f32::to_bits)).collect();
     assert!(distinct.len() >= 6, "every path through the switch is drawn: {} colours", distinct.len());
@@ -150,32 +156,15 @@ fn cases_falling_into_one_another_render_the_same_as_wgsl() {
 /// WGSL, whose writer takes no `isnan` of naga's own.
 #[test]
 fn isnan_and_isinf_see_a_nan_and_an_infinity_and_export_as_wgsl() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    std::fs::write(
-        dir.path().join("nan.glsl"),
+    let (a, b) = image_and_its_wgsl(
         "void mainImage(out vec4 c, in vec2 p) {\n\
          \x20   float zero = p.x - p.x;\n\
          \x20   vec3 v = vec3(p.y, zero / zero, 1.0);\n\
          \x20   c = vec4(isnan(zero / zero) ? 1.0 : 0.0, isinf(-1.0 / zero) ? 1.0 : 0.0,\n\
          \x20            isnan(v).y && !isnan(v).x ? 1.0 : 0.0, isinf(p.y) || isnan(p.y) ? 0.0 : 1.0);\n\
          }\n",
-    )
-    .expect("writes");
-    let imported = dir.path().join("imported");
-    let output = common::import(&dir.path().join("nan.glsl"), &imported);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let export = dir.path().join("export");
-    let output = common::binary()
-        .arg("export")
-        .arg(imported.join("preset.ron"))
-        .args(["--dir", export.to_str().expect("utf-8"), "--size", "8x4", "--as", "wgsl"])
-        .output()
-        .expect("runs");
-    assert!(output.status.success() && output.stderr.is_empty(), "{}", String::from_utf8_lossy(&output.stderr));
-    let gpu = common::gpu();
-    let (original, _) = render_every_pass_at(&gpu, &export.join("preset.ron"), (8, 4));
-    let (as_wgsl, _) = render_every_pass_at(&gpu, &export.join("preset-wgsl.ron"), (8, 4));
-    let (a, b) = (original.read(&gpu, "image").expect("reads"), as_wgsl.read(&gpu, "image").expect("reads"));
+        (8, 4),
+    );
     assert!(a.texels.iter().all(|texel| *texel == [1.0; 4]), "every test true: {:?}", &a.texels[..2]);
     assert_eq!(texels_differing(&a, &b), 0, "the same texels as WGSL");
 }
