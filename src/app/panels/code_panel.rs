@@ -222,14 +222,14 @@ impl CodePanel {
             if root == Some(path.as_path()) {
                 let vertex = vertex.and_then(|vertex| ShaderSource::read(&vertex).ok());
                 let source = ShaderSource { companion: Companion::of(vertex, common), ..buffer }.in_language(language);
-                return Some(CheckRequest { source, interface });
+                return Some(CheckRequest { source, interface, pass: pass.name.clone() });
             }
             if vertex.as_ref() == Some(path)
                 && let Some(fragment) = root.and_then(|root| ShaderSource::read(root).ok())
             {
                 let source =
                     ShaderSource { companion: Companion::Vertex(Box::new(buffer)), ..fragment }.in_language(language);
-                return Some(CheckRequest { source, interface });
+                return Some(CheckRequest { source, interface, pass: pass.name.clone() });
             }
         }
         None
@@ -264,7 +264,13 @@ impl CodePanel {
         if self.shown_as.language.is_some() {
             if self.interface_known() {
                 let request = self.check_request(workbench);
-                self.shown_as.update(&self.text, request);
+                // The override constants the pass's values switch off, as the export writes them.
+                let switched_off = request
+                    .as_ref()
+                    .and_then(|request| workbench.renderer()?.params(&request.pass))
+                    .map(|(layout, values)| layout.switched_off(values))
+                    .unwrap_or_default();
+                self.shown_as.update(request, &switched_off);
             }
             self.shown_as_view(ui);
         } else {

@@ -23,6 +23,8 @@ const MAX_ABANDONED: usize = 1;
 pub(crate) struct CheckRequest {
     pub source: ShaderSource,
     pub interface: PassInterface,
+    /// The pass whose shader it is.
+    pub pass: String,
 }
 
 /// What came of a validation.
@@ -106,7 +108,11 @@ mod tests {
     use super::*;
 
     fn request(text: &str) -> CheckRequest {
-        CheckRequest { source: ShaderSource::new("live.wgsl", text), interface: PassInterface::Filter { inputs: 0 } }
+        CheckRequest {
+            source: ShaderSource::new("live.wgsl", text),
+            interface: PassInterface::Filter { inputs: 0 },
+            pass: "live".to_string(),
+        }
     }
 
     fn settle(live: &mut LiveCheck) -> CheckOutcome {

@@ -13,33 +13,46 @@ use crate::shader::{TargetLanguage, WrittenCode, as_compiled, check_shader, writ
 pub(crate) struct ShownAs {
     /// `None`: the source itself.
     pub language: Option<TargetLanguage>,
-    /// The language and buffer the text was made from.
+    /// What the text was made from: the language, and the pass's source as
+    /// composed (its buffer, Common and vertex files) with the constants switched off.
     made_of: Option<(TargetLanguage, String)>,
     /// The pass's code in that language, or why there is none; `None` before it is made.
     pub text: Option<Result<String, String>>,
 }
 
 impl ShownAs {
-    /// Makes the text again where the language or `buffer` changed; `request`
-    /// is the buffer as its pass compiles it (`None`: no pass uses the file).
-    pub(crate) fn update(&mut self, buffer: &str, request: Option<CheckRequest>) {
+    /// Makes the text again where the language or what it is made from
+    /// changed; `request` is the buffer as its pass compiles it (`None`: no
+    /// pass uses the file), `switched_off` the override constants the pass's
+    /// values switch off.
+    pub(crate) fn update(&mut self, request: Option<CheckRequest>, switched_off: &[String]) {
         let Some(language) = self.language else { return };
-        if self.made_of.as_ref().is_some_and(|(made, text)| *made == language && text == buffer) {
+        let key = request.as_ref().map_or(String::new(), |request| {
+            let companions = [request.source.vertex(), request.source.common()];
+            let texts = companions.into_iter().flatten().map(|companion| companion.text.as_str());
+            [request.source.text.as_str()]
+                .into_iter()
+                .chain(texts)
+                .chain(switched_off.iter().map(String::as_str))
+                .collect::<Vec<_>>()
+                .join("\u{0}")
+        });
+        if self.made_of.as_ref().is_some_and(|(made, made_key)| *made == language && *made_key == key) {
             return;
         }
-        self.made_of = Some((language, buffer.to_string()));
+        self.made_of = Some((language, key));
         self.text = Some(match request {
-            Some(request) => translated(&request, language),
+            Some(request) => translated(&request, language, switched_off),
             None => Err("no pass of the preset uses this file: there is nothing to translate".to_string()),
         });
     }
 }
 
 /// `request`'s module in `language`, each file of it after a line naming it.
-fn translated(request: &CheckRequest, language: TargetLanguage) -> Result<String, String> {
+fn translated(request: &CheckRequest, language: TargetLanguage, switched_off: &[String]) -> Result<String, String> {
     let checked = check_shader(&request.source, request.interface).map_err(|diagnostic| diagnostic.render())?;
     let (module, info) = as_compiled(&checked.module)?;
-    let files = write_module(&module, &info, language, &[])?;
+    let files = write_module(&module, &info, language, switched_off)?;
     let mut text = String::new();
     for file in files {
         let entries: Vec<&str> = file.entry_points.iter().map(|(_, name)| name.as_str()).collect();

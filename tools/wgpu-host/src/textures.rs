@@ -19,13 +19,12 @@ pub fn format_named(name: &str) -> anyhow::Result<wgpu::TextureFormat> {
 
 /// A texture of `size` and `format` that passes draw into, read and copy.
 pub fn target(device: &wgpu::Device, label: &str, size: [u32; 2], format: wgpu::TextureFormat) -> wgpu::Texture {
-    let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT
+    // Every format the export names is a storage format too (a compute pass writes one).
+    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT
         | wgpu::TextureUsages::TEXTURE_BINDING
         | wgpu::TextureUsages::COPY_SRC
-        | wgpu::TextureUsages::COPY_DST;
-    if format != wgpu::TextureFormat::Rgba8Unorm {
-        usage |= wgpu::TextureUsages::STORAGE_BINDING;
-    }
+        | wgpu::TextureUsages::COPY_DST
+        | wgpu::TextureUsages::STORAGE_BINDING;
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 },
