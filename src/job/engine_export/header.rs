@@ -15,7 +15,7 @@ use crate::shader::{
 pub(super) fn header_lines(
     facts: &PassFacts,
     checked: &CheckedShader,
-    language: TargetLanguage,
+    (language, fullscreen): (TargetLanguage, Option<&str>),
     file: &WrittenFile,
 ) -> Vec<String> {
     let mut lines = vec![
@@ -41,7 +41,7 @@ pub(super) fn header_lines(
         lines.push("(GLSL names every entry point `main`: the one this file holds is named above.)".to_string());
     }
     lines.push(String::new());
-    lines.extend(run_lines(facts, language));
+    lines.extend(run_lines(facts, (language, fullscreen)));
     lines.push(String::new());
     let resources = resources_of(&checked.module);
     if resources.is_empty() {
@@ -91,12 +91,11 @@ fn size_text(texture: &Option<((u32, u32), String)>) -> String {
     }
 }
 
-fn run_lines(facts: &PassFacts, language: TargetLanguage) -> Vec<String> {
+/// How the pass runs, `fullscreen` the file the full-screen vertex stage was
+/// written to in this language.
+fn run_lines(facts: &PassFacts, (language, fullscreen): (TargetLanguage, Option<&str>)) -> Vec<String> {
     let target = size_text(&facts.target);
-    let fullscreen = match language {
-        TargetLanguage::Glsl => format!("{}.vs_main.vert", super::FULLSCREEN),
-        _ => format!("{}{}", super::FULLSCREEN, suffix_of(language)),
-    };
+    let fullscreen = fullscreen.unwrap_or("the engine's full-screen stage (not written in this language)");
     let mut lines = match facts.run {
         Run::Scene { outline } => {
             let mut lines = vec![
@@ -152,18 +151,6 @@ fn run_lines(facts: &PassFacts, language: TargetLanguage) -> Vec<String> {
         lines.push("picture comes out upside down.".to_string());
     }
     lines
-}
-
-/// The suffix a language writes a pass's one file with (GLSL, one file per
-/// entry point, is named in full where it is needed).
-fn suffix_of(language: TargetLanguage) -> &'static str {
-    match language {
-        TargetLanguage::Wgsl => ".wgsl",
-        TargetLanguage::Glsl => ".frag",
-        TargetLanguage::SpirV => ".spv",
-        TargetLanguage::Msl => ".metal",
-        TargetLanguage::Hlsl => ".hlsl",
-    }
 }
 
 fn slot_words(language: TargetLanguage) -> &'static str {

@@ -101,11 +101,18 @@ pub(crate) fn write_for_engines(
         std::fs::create_dir_all(&folder).map_err(|error| io_error(&folder, "cannot create the folder", &error))?;
         if facts.iter().any(|facts| matches!(facts.run, Run::Filter)) {
             let facts = PassFacts::fullscreen(built);
-            write_pass(&mut export, (dir, language, validators), (&facts, &fullscreen, FULLSCREEN), &[])?;
+            write_pass(&mut export, (dir, (language, None), validators), (&facts, &fullscreen, FULLSCREEN), &[])?;
         }
+        // The full-screen stage's vertex file as written, which the filter passes' headers name.
+        let fullscreen_file = export
+            .files
+            .iter()
+            .find(|file| file.pass.is_empty() && file.language == language.name())
+            .map(|file| file.path.clone());
         for (((pass, checked), file_name), facts) in checked_passes.iter().zip(&file_names).zip(&facts) {
             let switched_off = checked.layout.switched_off(&pass.params);
-            write_pass(&mut export, (dir, language, validators), (facts, checked, file_name), &switched_off)?;
+            let target = (dir, (language, fullscreen_file.as_deref()), validators);
+            write_pass(&mut export, target, (facts, checked, file_name), &switched_off)?;
         }
     }
     params_file::write_params_file(renderer, (&checked_passes, &facts), &export, dir)?;
@@ -186,7 +193,7 @@ fn file_names<'a>(passes: impl Iterator<Item = &'a str>) -> Vec<String> {
 /// with its header, and checks what was written.
 fn write_pass(
     export: &mut EngineExport,
-    (dir, language, validators): (&Path, TargetLanguage, &[Validator]),
+    (dir, (language, fullscreen), validators): (&Path, (TargetLanguage, Option<&str>), &[Validator]),
     (facts, checked, file_name): (&PassFacts, &CheckedShader, &str),
     switched_off: &[String],
 ) -> Result<(), JobError> {
@@ -200,7 +207,7 @@ fn write_pass(
     for file in files {
         let relative = format!("{}/{file_name}{}", language.name(), file.suffix);
         let path = dir.join(&relative);
-        let header = header_lines(facts, checked, language, &file);
+        let header = header_lines(facts, checked, (language, fullscreen), &file);
         let (bytes, sidecar) = match &file.code {
             WrittenCode::Text(text) => {
                 let text = match language {

@@ -62,6 +62,11 @@ impl Drawn<'_> {
         wgpu::PipelineCompilationOptions { constants: self.constants, ..Default::default() }
     }
 
+    /// The pass's one colour target, written whole and unblended.
+    fn colour_targets(&self) -> [Option<wgpu::ColorTargetState>; 1] {
+        [Some(wgpu::ColorTargetState { format: self.target.format(), blend: None, write_mask: wgpu::ColorWrites::ALL })]
+    }
+
     fn set_groups(&self, pass: &mut impl BindGroups) {
         for (index, group) in self.bindings.groups.iter().enumerate() {
             pass.set(index as u32, group);
@@ -103,11 +108,7 @@ impl Drawn<'_> {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         })];
-        let targets = [Some(wgpu::ColorTargetState {
-            format: self.target.format(),
-            blend: None,
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
+        let targets = self.colour_targets();
         let pipeline = |vertex: &str, fragment: &str, cull: wgpu::Face| {
             self.frame.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&self.pass.pass),
@@ -173,11 +174,7 @@ impl Drawn<'_> {
 
     fn filter(&self, encoder: &mut wgpu::CommandEncoder) -> anyhow::Result<()> {
         let fullscreen = module(self.frame.device, &self.frame.export.dir.join("wgsl/fullscreen.wgsl"))?;
-        let targets = [Some(wgpu::ColorTargetState {
-            format: self.target.format(),
-            blend: None,
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
+        let targets = self.colour_targets();
         let pipeline = self.frame.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(&self.pass.pass),
             layout: Some(&self.bindings.layout),
