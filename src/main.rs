@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use shaderlab::commands::{bench, check, debug, diff, export, import, record, reference, render, stress, watch};
 use shaderlab::gpu::{GpuContext, GpuError};
-use shaderlab::job::JobOptions;
+use shaderlab::job::{JobOptions, KeyScript};
 use shaderlab::shader::TargetLanguage;
 
 /// A shader workbench: passes as data, every texture inspectable.
@@ -192,6 +192,10 @@ enum Command {
         /// The date the Frame carries (iDate), UTC: YYYY-MM-DDTHH:MM:SS (default: now).
         #[arg(long, value_name = "YYYY-MM-DDTHH:MM:SS", value_parser = parse_date)]
         date: Option<[f32; 4]>,
+        /// Key presses for the keyboard passes: "t=0.5:down:32,t=0.7:up:32" (a
+        /// keyCode or a name: Space, Left, A, Num7) or a file of such lines.
+        #[arg(long, value_name = "SCRIPT", value_parser = KeyScript::from_argument, default_value = "", hide_default_value = true)]
+        keys: KeyScript,
     },
     /// A Shadertoy shader (FILE.glsl, one Image pass) or the site's JSON (all
     /// its passes) as a preset folder: DIR/preset.ron.
@@ -228,6 +232,7 @@ impl From<ReplayArgs> for JobOptions {
             frames: args.clock.frames,
             time: args.clock.time,
             date: args.clock.date,
+            keys: args.clock.keys,
             ..Default::default()
         }
     }
@@ -245,6 +250,10 @@ struct ClockArgs {
     /// The date the Frame carries (iDate), UTC: YYYY-MM-DDTHH:MM:SS (default: now).
     #[arg(long, value_name = "YYYY-MM-DDTHH:MM:SS", value_parser = parse_date)]
     date: Option<[f32; 4]>,
+    /// Key presses for the keyboard passes: "t=0.5:down:32,t=0.7:up:32" (a
+    /// keyCode or a name: Space, Left, A, Num7) or a file of such lines.
+    #[arg(long, value_name = "SCRIPT", value_parser = KeyScript::from_argument, default_value = "", hide_default_value = true)]
+    keys: KeyScript,
 }
 
 fn parse_date(text: &str) -> Result<[f32; 4], String> {
@@ -294,6 +303,7 @@ impl From<RenderArgs> for JobOptions {
             frames: args.clock.frames,
             time: args.clock.time,
             date: args.clock.date,
+            keys: args.clock.keys,
         }
     }
 }
@@ -440,9 +450,9 @@ fn main() -> ExitCode {
         Some(Command::Stress { json }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| stress::run(&gpu, json))
         }
-        Some(Command::Record { preset, output, frames, fps, size, date }) => {
+        Some(Command::Record { preset, output, frames, fps, size, date, keys }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
-                let options = JobOptions { size, date, ..Default::default() };
+                let options = JobOptions { size, date, keys, ..Default::default() };
                 record::run(&gpu, &preset, (&output, frames, fps), &options)
             })
         }

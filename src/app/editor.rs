@@ -256,7 +256,7 @@ impl EditorApp {
         if self.recover_from_loss(&ctx) {
             return;
         }
-        for command in pressed(&ctx, self.help_open) {
+        for command in pressed(&ctx, self.help_open, self.panels.viewport.keys.held(&ctx)) {
             self.send(command);
         }
         if self.playing

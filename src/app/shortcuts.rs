@@ -49,19 +49,24 @@ const NUMBERS: [Key; 9] =
     [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5, Key::Num6, Key::Num7, Key::Num8, Key::Num9];
 
 /// The commands pressed this frame, taken out of the input so nothing else
-/// sees them; none while a text field has the keyboard. Escape counts only
-/// while the overlay is open.
-pub fn pressed(ctx: &egui::Context, help_open: bool) -> Vec<EditorCommand> {
-    if ctx.egui_wants_keyboard_input() {
+/// sees them; none while a text field has the keyboard, and only those with
+/// the command key while the viewport hands the keys to a keyboard pass
+/// (`viewport_holds_keys`). Escape counts only while the overlay is open.
+pub fn pressed(ctx: &egui::Context, help_open: bool, viewport_holds_keys: bool) -> Vec<EditorCommand> {
+    if ctx.egui_wants_keyboard_input() && !viewport_holds_keys {
         return Vec::new();
     }
     ctx.input_mut(|input| {
         let mut commands: Vec<EditorCommand> = SHORTCUTS
             .iter()
             .filter(|entry| help_open || entry.shortcut.logical_key != Key::Escape)
+            .filter(|entry| !viewport_holds_keys || entry.shortcut.modifiers.command)
             .filter(|entry| input.consume_shortcut(&entry.shortcut))
             .map(|entry| entry.command.clone())
             .collect();
+        if viewport_holds_keys {
+            return commands;
+        }
         for (place, number) in NUMBERS.iter().enumerate() {
             if input.consume_shortcut(&KeyboardShortcut::new(NONE, *number)) {
                 commands.push(EditorCommand::SelectPlace(place));

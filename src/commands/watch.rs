@@ -74,6 +74,9 @@ pub fn run(
     };
     // Watch before the first frame: a save made as soon as it is reported must not be missed.
     let mut reloader = Reloader::new(&renderer, Arc::new(|| {}))?;
+    let mut keys = options.keys.player();
+    let first = renderer.time();
+    keys.play_first(&mut renderer, first, 1.0 / 60.0);
     let report = renderer.render(gpu)?;
     write_outputs(gpu, &renderer, &request.outputs, output)?;
     emit(rendered_line(&report, renderer.frame_index()))?;
@@ -88,6 +91,8 @@ pub fn run(
         let reloaded = events.iter().any(|event| matches!(event, ReloadEvent::Reloaded { .. }));
         if animating {
             renderer.next_frame();
+            let time = renderer.time();
+            keys.play_until(&mut renderer, time);
         }
         if animating || reloaded {
             let report = renderer.render(gpu)?;

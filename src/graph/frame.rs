@@ -5,6 +5,7 @@
 
 use glam::{Mat3, Mat4, Vec4};
 
+use super::Keyboard;
 use crate::preset::SceneSettings;
 
 /// The `Frame` uniform, laid out as WGSL lays out `struct Frame`.
@@ -51,8 +52,9 @@ pub struct FrameUniform {
     pub click: [f32; 4],
 }
 
-/// What changes from frame to frame in the `Frame` uniform: the clock, the
-/// frame counter, the pointer, the date.
+/// What changes from frame to frame: in the `Frame` uniform the clock, the
+/// frame counter, the pointer and the date; in the keyboard passes' texture
+/// the keys.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Moment {
     /// Seconds since the start.
@@ -67,6 +69,8 @@ pub struct Moment {
     pub click: [f32; 4],
     /// As `FrameUniform::date`.
     pub date: [f32; 4],
+    /// What the keyboard passes show.
+    pub keys: Keyboard,
 }
 
 impl Moment {

@@ -86,6 +86,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
                 }
                 continue;
             }
+            Ok(PassKind::Keyboard) => continue,
             Err(error) => {
                 problems.push(format!("{}: {error}", path.display()));
                 continue;

@@ -1,10 +1,10 @@
 //! How `import` binds each channel of a site's pass: a buffer as this
-//! frame or the last left it, a texture from the files beside the JSON,
-//! and — where the site shows black — the image pass `black`, one texel of
+//! frame or the last left it, a texture from the files beside the JSON, the
+//! keyboard as the one keyboard pass `keyboard`, and — where the site shows black — the image pass `black`, one texel of
 //! (0, 0, 0, 0), with a warning naming the pass, the channel and why: a
 //! channel the code reads and the JSON binds nothing to, a texture that is
 //! not there, a read of an output no pass writes, an input kind shaderlab
-//! does not have yet (keyboard, sound, video, cubemap, volume). A cubemap or
+//! does not have yet (sound, video, cubemap, volume). A cubemap or
 //! volume channel is marked in the pass's `channel_dimensions`, so its
 //! code, which samples it in 3D, reads a black stand-in.
 
@@ -37,11 +37,21 @@ pub(super) struct ChannelBinder<'a> {
     warnings: Vec<String>,
     /// Some channel reads `black`.
     reads_black: bool,
+    /// Some channel reads the keyboard.
+    reads_keyboard: bool,
 }
 
 impl<'a> ChannelBinder<'a> {
     pub fn new(file: &'a Path, staging: &'a Path, writers: &'a BTreeMap<&'a str, (usize, String)>) -> Self {
-        Self { file, staging, writers, textures: BTreeMap::new(), warnings: Vec::new(), reads_black: false }
+        Self {
+            file,
+            staging,
+            writers,
+            textures: BTreeMap::new(),
+            warnings: Vec::new(),
+            reads_black: false,
+            reads_keyboard: false,
+        }
     }
 
     /// The `channels` channels of `pass`, which runs `at` in the frame.
@@ -100,6 +110,10 @@ impl<'a> ChannelBinder<'a> {
                 }
             },
             "texture" => texture_input(self.file, input, place, self.staging, &mut self.textures, &mut self.warnings)?,
+            "keyboard" => {
+                self.reads_keyboard = true;
+                Some(KEYBOARD.to_string())
+            }
             "cubemap" | "volume" => {
                 *dimension = if input.kind == "cubemap" { ChannelDimension::Cube } else { ChannelDimension::D3 };
                 self.warnings.push(format!(
@@ -122,7 +136,7 @@ impl<'a> ChannelBinder<'a> {
     }
 
     /// The image passes the channels read (`black` written where one reads
-    /// it), and the warnings of the binding.
+    /// it) and the keyboard pass where one reads it, and the warnings of the binding.
     pub fn finish(self) -> Result<(Vec<PassDesc>, Vec<String>), JobError> {
         let mut images: Vec<PassDesc> = self
             .textures
@@ -142,6 +156,9 @@ impl<'a> ChannelBinder<'a> {
             let image = PassDesc::image_of(BLACK, &format!("textures/{BLACK_FILE}"));
             images.push(PassDesc { as_stored: true, ..image });
         }
+        if self.reads_keyboard {
+            images.push(PassDesc { keyboard: true, ..PassDesc::named(KEYBOARD) });
+        }
         Ok((images, self.warnings))
     }
 }
@@ -150,6 +167,8 @@ impl<'a> ChannelBinder<'a> {
 /// one texel, (0, 0, 0, 0).
 const BLACK: &str = "black";
 const BLACK_FILE: &str = "black.png";
+/// The keyboard pass every channel reading the site's keyboard reads.
+const KEYBOARD: &str = "keyboard";
 
 /// Writes `folder/black.png`, one texel of (0, 0, 0, 0).
 fn write_black(folder: &Path) -> std::io::Result<()> {

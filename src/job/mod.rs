@@ -10,6 +10,7 @@ mod engine_export;
 mod export;
 mod import;
 mod import_channels;
+mod key_script;
 mod outputs;
 mod record;
 mod staging;
@@ -22,6 +23,7 @@ pub use debug::{PixelReport, ReferenceReport, debug_error, debug_pixel, fragment
 pub use engine_export::{EngineExport, EngineFile, EngineRefusal};
 pub use export::{ExportProgress, Manifest, ManifestPass, export, export_telling};
 pub use import::{Imported, import, import_code};
+pub use key_script::{KeyEvent, KeyScript, key_code, named_key_code};
 pub use outputs::{write_outputs, write_outputs_telling};
 pub use record::{ClipKind, record};
 
@@ -52,6 +54,8 @@ pub struct JobOptions {
     pub time: Option<f32>,
     /// The date the `Frame` carries (`--date`, as `graph::shadertoy_date`); `None`: now.
     pub date: Option<[f32; 4]>,
+    /// Key presses for the keyboard passes (`--keys`), each seen from the first frame at its time.
+    pub keys: KeyScript,
 }
 
 impl JobOptions {
@@ -76,15 +80,19 @@ pub(crate) fn render_frames(
     options: &JobOptions,
 ) -> Result<crate::graph::FrameReport, JobError> {
     let last = options.frames.max(1) - 1;
+    let mut keys = options.keys.player();
+    keys.play_first(renderer, options.frame_time(0), 1.0 / 60.0);
     if !renderer.frames_carry_over() {
         for index in 1..=last {
             renderer.advance_frame_by(options.frame_time(index), 1.0 / 60.0);
+            keys.play_until(renderer, options.frame_time(index));
         }
         return Ok(renderer.render(gpu)?);
     }
     let mut report = renderer.render(gpu)?;
     for index in 1..=last {
         renderer.advance_frame_by(options.frame_time(index), 1.0 / 60.0);
+        keys.play_until(renderer, options.frame_time(index));
         report = renderer.render(gpu)?;
     }
     Ok(report)

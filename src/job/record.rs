@@ -56,9 +56,13 @@ pub fn record(
     let mut renderer = job.build(gpu, &request, output)?;
     let pass = renderer.built().output.clone();
     let mut clip = Vec::with_capacity(frames as usize);
+    let mut keys = options.keys.player();
     for index in 0..frames.max(1) {
         if index > 0 {
             renderer.advance_frame_by(index as f32 / fps, 1.0 / fps);
+            keys.play_until(&mut renderer, index as f32 / fps);
+        } else {
+            keys.play_first(&mut renderer, 0.0, 1.0 / fps);
         }
         renderer.render(gpu)?;
         clip.push(renderer.read(gpu, &pass)?);

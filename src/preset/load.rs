@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use super::{PassKind, Preset};
+use super::{PassDesc, PassFormat, PassKind, Preset};
 use crate::scene::{BUILTIN_MODELS, builtin_mesh};
 use crate::shader::{embedded_shader, resolve_shader_path};
 
@@ -73,7 +73,8 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
                 }
             }
             // Its passes use the engine's own shaders; its parameters are checked as it expands.
-            PassKind::Effect(_) => {}
+            // A keyboard pass reads no file.
+            PassKind::Effect(_) | PassKind::Keyboard => {}
         }
     }
     let model = &preset.scene.model;
@@ -159,61 +160,67 @@ fn check(preset: &Preset) -> Result<(), String> {
         }
     }
     for (index, pass) in preset.passes.iter().enumerate() {
-        // A pass's name names its texture and, in `render -o DIR` and an export, its files.
-        if pass.name.trim().is_empty() {
-            return Err(format!("pass {index} has no name; a pass's name names its texture and its files"));
-        }
-        if pass.name.contains(['/', '\\'])
-            || pass.name == "."
-            || pass.name == ".."
-            || pass.name.contains(char::is_control)
-        {
-            return Err(format!(
-                "pass {:?}: a pass's name names its files, so it cannot be a path or hold a separator",
-                pass.name
-            ));
-        }
-        let kind = pass.kind().map_err(|error| error.to_string())?;
-        if !(pass.scale.is_finite() && pass.scale > 0.0 && pass.scale <= 4.0) {
-            return Err(format!("pass {}: scale {} must be above 0 and at most 4", pass.name, pass.scale));
-        }
-        if let Some((name, value)) = pass.params.iter().find(|(_, value)| !value.is_finite()) {
-            return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
-        }
-        for (set, option) in [(pass.as_stored, "as_stored"), (pass.upside_down, "upside_down")] {
-            if set && !matches!(kind, PassKind::Image(_)) {
-                return Err(format!("pass {}: {option} is for an image pass (image: \"….png\")", pass.name));
-            }
-        }
-        if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
-            return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
-        }
-        if !pass.channel_dimensions.is_empty() && !matches!(kind, PassKind::Shadertoy(_)) {
-            return Err(format!(
-                "pass {}: channel_dimensions is for a Shadertoy pass (shadertoy: \"….glsl\")",
-                pass.name
-            ));
-        }
-        if pass.channel_dimensions.len() > pass.inputs.len() {
-            return Err(format!(
-                "pass {}: channel_dimensions gives {} channels, and the pass has {} inputs",
-                pass.name,
-                pass.channel_dimensions.len(),
-                pass.inputs.len()
-            ));
-        }
-        if pass.as_stored && pass.scale != 1.0 {
-            return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
-        }
-        if matches!(kind, PassKind::Scene(_) | PassKind::Image(_)) && !pass.inputs.is_empty() {
-            return Err(format!(
-                "pass {}: a scene or image pass reads no inputs, but it lists {:?}",
-                pass.name, pass.inputs
-            ));
-        }
+        check_pass(index, pass)?;
     }
     if preset.pass(&preset.output).is_none() {
         return Err(format!("output {:?} is not one of the passes", preset.output));
+    }
+    Ok(())
+}
+
+/// The checks each pass must pass: `index` is its place, for a pass without a name.
+fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
+    // A pass's name names its texture and, in `render -o DIR` and an export, its files.
+    if pass.name.trim().is_empty() {
+        return Err(format!("pass {index} has no name; a pass's name names its texture and its files"));
+    }
+    if pass.name.contains(['/', '\\']) || pass.name == "." || pass.name == ".." || pass.name.contains(char::is_control)
+    {
+        return Err(format!(
+            "pass {:?}: a pass's name names its files, so it cannot be a path or hold a separator",
+            pass.name
+        ));
+    }
+    let kind = pass.kind().map_err(|error| error.to_string())?;
+    if !(pass.scale.is_finite() && pass.scale > 0.0 && pass.scale <= 4.0) {
+        return Err(format!("pass {}: scale {} must be above 0 and at most 4", pass.name, pass.scale));
+    }
+    if let Some((name, value)) = pass.params.iter().find(|(_, value)| !value.is_finite()) {
+        return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
+    }
+    for (set, option) in [(pass.as_stored, "as_stored"), (pass.upside_down, "upside_down")] {
+        if set && !matches!(kind, PassKind::Image(_)) {
+            return Err(format!("pass {}: {option} is for an image pass (image: \"….png\")", pass.name));
+        }
+    }
+    if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
+        return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
+    }
+    if !pass.channel_dimensions.is_empty() && !matches!(kind, PassKind::Shadertoy(_)) {
+        return Err(format!("pass {}: channel_dimensions is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
+    }
+    if pass.channel_dimensions.len() > pass.inputs.len() {
+        return Err(format!(
+            "pass {}: channel_dimensions gives {} channels, and the pass has {} inputs",
+            pass.name,
+            pass.channel_dimensions.len(),
+            pass.inputs.len()
+        ));
+    }
+    if pass.as_stored && pass.scale != 1.0 {
+        return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
+    }
+    if pass.keyboard && (pass.scale != 1.0 || pass.format != PassFormat::default()) {
+        return Err(format!(
+            "pass {}: a keyboard pass is the site's 256×3 texture; leave out scale and format",
+            pass.name
+        ));
+    }
+    if matches!(kind, PassKind::Scene(_) | PassKind::Image(_) | PassKind::Keyboard) && !pass.inputs.is_empty() {
+        return Err(format!(
+            "pass {}: a scene, image or keyboard pass reads no inputs, but it lists {:?}",
+            pass.name, pass.inputs
+        ));
     }
     Ok(())
 }

@@ -61,8 +61,8 @@ impl Default for SceneSettings {
     }
 }
 
-/// One pass. Exactly one of `scene`, `filter`, `compute`, `image` and
-/// `effect` says its kind.
+/// One pass. Exactly one of `scene`, `filter`, `compute`, `shadertoy`,
+/// `image`, `keyboard` and `effect` says its kind.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PassDesc {
@@ -85,6 +85,13 @@ pub struct PassDesc {
     /// An image pass: the pixels of this PNG or EXR file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub image: Option<String>,
+    /// A keyboard pass: the site's keyboard input, a 256×3 texture whose
+    /// column is a key's JavaScript keyCode — row 0 1 while the key is down,
+    /// row 1 1 on the frame it went down, row 2 flipped at each press
+    /// (`crate::graph::Keyboard`). The editor fills it from the keys pressed
+    /// while the viewport has focus; `render` and `record` from `--keys`.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub keyboard: bool,
     /// An image pass's file as stored: at its own size, not the preset's,
     /// and its PNG or JPEG 8-bit codes over 255, not decoded from sRGB — a
     /// texture used as data, and what Shadertoy gives a shader's channel.
@@ -203,6 +210,7 @@ pub enum PassKind<'a> {
     Filter(&'a str),
     Shadertoy(&'a str),
     Image(&'a str),
+    Keyboard,
     Compute(&'a str),
     Effect(&'a str),
 }
@@ -215,6 +223,7 @@ impl PassDesc {
             self.filter.as_deref().map(PassKind::Filter),
             self.shadertoy.as_deref().map(PassKind::Shadertoy),
             self.image.as_deref().map(PassKind::Image),
+            self.keyboard.then_some(PassKind::Keyboard),
             self.compute.as_deref().map(PassKind::Compute),
             self.effect.as_deref().map(PassKind::Effect),
         ];
@@ -249,6 +258,7 @@ impl PassDesc {
             shadertoy: None,
             filter: None,
             image: None,
+            keyboard: false,
             as_stored: false,
             upside_down: false,
             srgb_colour: false,
@@ -301,7 +311,7 @@ impl PassDesc {
                 interface: PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
                 language: Language::of_file(file),
             }),
-            PassKind::Image(_) | PassKind::Effect(_) => None,
+            PassKind::Image(_) | PassKind::Keyboard | PassKind::Effect(_) => None,
         })
     }
 }
@@ -319,10 +329,12 @@ pub struct PassShader<'a> {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
     #[error(
-        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", image: \"….png\", effect: \"bloom\""
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", image: \"….png\", keyboard: true, effect: \"bloom\""
     )]
     None(String),
-    #[error("pass {0} has more than one kind (scene, filter, compute, shadertoy, image, effect): give exactly one")]
+    #[error(
+        "pass {0} has more than one kind (scene, filter, compute, shadertoy, image, keyboard, effect): give exactly one"
+    )]
     Several(String),
     #[error("pass {0} names a vertex shader, which only a scene pass has (scene: \"x.frag\", vertex: \"x.vert\")")]
     VertexWithoutScene(String),

@@ -29,6 +29,7 @@ mod record;
 mod reference;
 mod reload;
 mod shadertoy;
+mod site_inputs;
 mod specialisation;
 mod stress;
 mod wgsl_corpus;

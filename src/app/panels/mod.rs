@@ -18,6 +18,7 @@ pub(super) mod pass_list;
 pub(super) mod shown_as;
 pub(super) mod timings;
 pub(super) mod viewport;
+pub(super) mod viewport_keys;
 
 use code_panel::CodePanel;
 use debug_panel::DebugPanel;

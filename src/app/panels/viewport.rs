@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use crate::app::command::EditorCommand;
 use crate::app::display::DisplaySettings;
 use crate::app::image_view::{ImageResponse, ZoomPan, fit, image_view};
+use crate::app::panels::viewport_keys::ViewportKeys;
 use crate::app::path_chooser::PathPurpose;
 use crate::app::views::TextureCanvas;
 use crate::scene::{BUILTIN_MODELS, OrbitCamera};
@@ -24,6 +25,8 @@ pub struct Viewport {
     pub settings: DisplaySettings,
     /// Where the picture was drawn last frame (a scripted drag aims there).
     pub picture_rect: Option<egui::Rect>,
+    /// The keys it hands to the preset's keyboard passes.
+    pub keys: ViewportKeys,
 }
 
 /// OBJ files in the project's `assets/` folder.
@@ -151,6 +154,13 @@ impl Viewport {
                     Ok(())
                 });
             }
+            if workbench.preset().passes.iter().any(|pass| pass.keyboard) {
+                ui.label(if self.keys.held(ui.ctx()) {
+                    "Keys go to the shader (Esc gives them back)"
+                } else {
+                    "Click the picture to give the shader the keys"
+                });
+            }
         });
         let pass = if self.show_selected { workbench.selected.clone() } else { None }
             .unwrap_or_else(|| workbench.preset().output.clone());
@@ -168,6 +178,10 @@ impl Viewport {
         };
         self.picture_rect = Some(response.rect);
         track_pointer(workbench, &response, hovered_texel, shown.size);
+        let takes_keys = workbench.preset().passes.iter().any(|pass| pass.keyboard);
+        if let Some(renderer) = workbench.renderer_mut() {
+            self.keys.follow(ui, &response, takes_keys, renderer);
+        }
         let mut camera = workbench.preset().scene.camera.clone();
         if orbit(ui, &response, &mut camera) {
             let mut scene = workbench.preset().scene.clone();

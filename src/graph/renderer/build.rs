@@ -14,8 +14,8 @@ use crate::graph::target::Target;
 use crate::graph::work::{BuiltWork, PassWork};
 use crate::graph::zero_probe::ZeroProbePipeline;
 use crate::graph::{
-    GraphError, Moment, PassStatus, RenderRequest, compile_plan, date_now, load_image_input, resample_bilinear,
-    rows_reversed,
+    GraphError, Keyboard, Moment, PassStatus, RenderRequest, compile_plan, date_now, load_image_input,
+    resample_bilinear, rows_reversed,
 };
 use crate::image_file::read_stored;
 use crate::preset::{PassKind, Preset, SamplerFilter, input_pass};
@@ -88,6 +88,7 @@ impl Renderer {
             demanded,
             timer: None,
             moment: Moment { time: request.time, date: request.date.unwrap_or_else(date_now), ..Moment::default() },
+            keys_written: Keyboard::default(),
             probe_pipeline: None,
             in_progress: None,
             deferred: BTreeSet::new(),
@@ -178,12 +179,14 @@ impl Renderer {
             let name = pass.name.as_str();
             let kind = pass.kind()?;
             // An image as stored keeps its own size; anything else has the preset's, scaled.
+            // So does a keyboard's: 256×3.
             let stored = match kind {
                 PassKind::Image(path) if pass.as_stored && !self.request.injected.contains_key(name) => Some(
                     read_stored(&self.base_dir.join(path))
                         .map_err(|error| GraphError::Image { pass: name.to_string(), error })?
                         .0,
                 ),
+                PassKind::Keyboard => Some(self.keys_written.texels()),
                 _ => None,
             };
             let size = stored.as_ref().map_or_else(

@@ -7,10 +7,10 @@ use std::collections::BTreeMap;
 
 use super::Renderer;
 use crate::gpu::{GpuContext, TextureData};
-use crate::graph::GraphError;
 use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::target::Target;
 use crate::graph::work::PassWork;
+use crate::graph::{GraphError, Keyboard};
 use crate::preset::{PassDesc, PassKind, Preset, SceneSettings};
 use crate::scene::load_model;
 use crate::shader::{ParamLayout, ParamValue, check_shader, load_pass_shader};
@@ -59,8 +59,9 @@ impl Renderer {
     pub(crate) fn advance_frame_by(&mut self, time: f32, step: f32) {
         self.moment.frame_index = self.moment.frame_index.wrapping_add(1);
         self.moment.time_delta = step;
-        // A click is flagged for the one frame it happened in.
+        // A click is flagged for the one frame it happened in, as a key's press is.
         self.moment.click[2] = 0.0;
+        self.moment.keys.next_frame();
         self.set_time(time);
     }
 
@@ -111,6 +112,27 @@ impl Renderer {
             self.moment.point(pointer);
             self.mark_every_pass_dirty();
         }
+    }
+
+    /// Key `code` (a JavaScript keyCode) went down (`down`) or up: the
+    /// keyboard passes show it from the next frame, whose readers rerun.
+    pub fn set_key(&mut self, code: u8, down: bool) {
+        if self.moment.keys.set(code, down) {
+            for (slot, pass) in self.slots.iter_mut().zip(&self.built.passes) {
+                slot.dirty |= pass.keyboard;
+            }
+        }
+    }
+
+    /// The keys pressed so far went down in an earlier frame than the next
+    /// one (the frames a clip starts after): no longer "pressed".
+    pub(crate) fn keys_pressed_before(&mut self) {
+        self.moment.keys.next_frame();
+    }
+
+    /// The keys the keyboard passes show.
+    pub fn keys(&self) -> &Keyboard {
+        &self.moment.keys
     }
 
     /// Gives pass `name` — one whose texture was given (`--input`) at build

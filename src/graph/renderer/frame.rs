@@ -167,6 +167,7 @@ impl Renderer {
     /// as clean from here: a change made while it is under way marks its
     /// pass again, for the next frame.
     fn begin_frame(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
+        self.write_keys(gpu);
         let schedule = self.schedule();
         for (slot, decision) in self.slots.iter_mut().zip(&schedule.decisions) {
             if let (Action::Run, Some(PassWork::Scene(scene))) = (decision.action, &mut slot.work) {
@@ -186,6 +187,23 @@ impl Renderer {
             started: Instant::now(),
         });
         Ok(())
+    }
+
+    /// The keys as they are now, into every keyboard pass's texture (one
+    /// given by `--input` aside), where they changed since last written.
+    fn write_keys(&mut self, gpu: &GpuContext) {
+        if self.keys_written == self.moment.keys {
+            return;
+        }
+        let texels = self.moment.keys.texels();
+        for (slot, pass) in self.slots.iter().zip(&self.built.passes) {
+            if let (true, false, Some(target)) =
+                (pass.keyboard, self.request.injected.contains_key(&pass.name), &slot.target)
+            {
+                target.write(gpu, &texels);
+            }
+        }
+        self.keys_written = self.moment.keys;
     }
 
     /// Records, submits and waits for the next chunk; true when it ended the frame.

@@ -27,7 +27,7 @@ use super::work::PassWork;
 use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
-use crate::graph::{FrameUniform, Moment};
+use crate::graph::{FrameUniform, Keyboard, Moment};
 use crate::preset::Preset;
 use crate::shader::{ParamLayout, ParamValue};
 
@@ -99,8 +99,12 @@ pub struct Renderer {
     /// unless a demand was set.
     demanded: Vec<usize>,
     timer: Option<PassTimer>,
-    /// The time, frame counter, pointer and date the `Frame` uniform carries.
+    /// The time, frame counter, pointer and date the `Frame` uniform carries,
+    /// and the keys the keyboard passes show.
     moment: Moment,
+    /// The keys the keyboard passes' textures hold: written anew when a
+    /// frame begins with `moment.keys` different.
+    keys_written: Keyboard,
     probe_pipeline: Option<ZeroProbePipeline>,
     /// The frame being recorded over several calls (`render_within`), if any.
     in_progress: Option<frame::FrameInProgress>,
