@@ -4,7 +4,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use shaderlab::commands::{bench, check, debug, diff, export, import, record, reference, render, stress, watch};
+use shaderlab::commands::{
+    bench, check, debug, diff, export, import, record, reference, render, render_sound, stress, watch,
+};
 use shaderlab::gpu::{GpuContext, GpuError};
 use shaderlab::job::{JobOptions, KeyScript};
 use shaderlab::shader::TargetLanguage;
@@ -196,6 +198,23 @@ enum Command {
         /// keyCode or a name: Space, Left, A, Num7) or a file of such lines.
         #[arg(long, value_name = "SCRIPT", value_parser = KeyScript::from_argument, default_value = "", hide_default_value = true)]
         keys: KeyScript,
+        /// Also write the preset's sound (its Sound pass) for as long as the
+        /// clip lasts, a 16-bit stereo WAV; an MP4 carries it too.
+        #[arg(long, value_name = "OUT.wav")]
+        audio: Option<PathBuf>,
+    },
+    /// A preset's Sound pass (the site's mainSound) rendered on the GPU to a
+    /// 16-bit stereo WAV at 44 100 Hz.
+    RenderSound {
+        preset: PathBuf,
+        #[arg(short, long, value_name = "OUT.wav")]
+        output: PathBuf,
+        /// How many seconds, from the first sample (at most 600).
+        #[arg(long, value_name = "S", default_value_t = 10.0)]
+        seconds: f32,
+        /// The Sound pass's size, WIDTHxHEIGHT: the samples rendered at a time (default: the preset's).
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
     },
     /// A Shadertoy shader (FILE.glsl, one Image pass) or the site's JSON (all
     /// its passes) as a preset folder: DIR/preset.ron.
@@ -450,10 +469,16 @@ fn main() -> ExitCode {
         Some(Command::Stress { json }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| stress::run(&gpu, json))
         }
-        Some(Command::Record { preset, output, frames, fps, size, date, keys }) => {
+        Some(Command::Record { preset, output, frames, fps, size, date, keys, audio }) => {
             GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
                 let options = JobOptions { size, date, keys, ..Default::default() };
-                record::run(&gpu, &preset, (&output, frames, fps), &options)
+                record::run(&gpu, &preset, (&output, frames, fps), audio.as_deref(), &options)
+            })
+        }
+        Some(Command::RenderSound { preset, output, seconds, size }) => {
+            GpuContext::new_headless().map_err(anyhow::Error::from).and_then(|gpu| {
+                let options = JobOptions { size, ..Default::default() };
+                render_sound::run(&gpu, &preset, &output, seconds, &options)
             })
         }
         Some(Command::Export { preset, dir, size, languages }) => {

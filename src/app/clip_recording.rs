@@ -36,7 +36,7 @@ impl ClipRecording {
         let (gpu, counter, path) = (gpu.clone(), done_frames.clone(), output.clone());
         std::thread::spawn(move || {
             let options = JobOptions::default();
-            let result = record(&gpu, &job, &options, (&path, frames, fps), |done, _| {
+            let result = record(&gpu, &job, &options, (&path, frames, fps), None, |done, _| {
                 counter.store(done, Ordering::Relaxed);
             });
             let _ = send.send(result.map_err(|error| error.to_string()));

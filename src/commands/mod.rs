@@ -10,5 +10,6 @@ pub mod import;
 pub mod record;
 pub mod reference;
 pub mod render;
+pub mod render_sound;
 pub mod stress;
 pub mod watch;

@@ -70,6 +70,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
                 | PassKind::Filter(_)
                 | PassKind::Compute(_)
                 | PassKind::Shadertoy(_)
+                | PassKind::Sound(_)
                 | PassKind::Effect(_),
             ) => match pass.shader() {
                 Ok(Some(shader)) => shader,

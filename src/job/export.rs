@@ -292,6 +292,7 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
             },
             PassKind::Filter(shader) => pass.filter = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Shadertoy(shader) => pass.shadertoy = Some(placer.place_shader(shader, base_dir)?),
+            PassKind::Sound(shader) => pass.sound = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
             PassKind::Effect(_) | PassKind::Keyboard => {}

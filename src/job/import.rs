@@ -9,8 +9,8 @@
 //!
 //! Where the site shows black, so does the import, with a warning naming
 //! the pass, the channel and why, kept in `import.json` and shown in the
-//! editor's log (`import_channels.rs`). A Sound or Cubemap pass is left out
-//! of the picture, with a warning.
+//! editor's log (`import_channels.rs`). A Sound pass is a Sound pass of the
+//! preset, which no picture reads; a Cubemap pass is left out, with a warning.
 //!
 //! The JSON is input from strangers: a texture name with a separator or
 //! `..`, code that is megabytes long, an unknown pass type, a channel outside
@@ -199,12 +199,6 @@ fn write_preset(
     let mut imported = Imported { preset: dir.join("preset.ron"), ..Imported::default() };
     let mut preset_passes: Vec<PassDesc> = Vec::new();
     let common = passes.iter().find(|pass| pass.kind == "common");
-    for pass in passes.iter().filter(|pass| pass.kind == "sound") {
-        imported.warnings.push(format!(
-            "the {} pass is left out: shaderlab does not play a shader's sound yet, and the picture does not read it",
-            pass.name
-        ));
-    }
     for pass in passes.iter().filter(|pass| pass.kind == "cubemap") {
         imported.warnings.push(format!(
             "the {} pass is left out: shaderlab does not render cubemaps yet; a channel reading it reads black",
@@ -212,7 +206,9 @@ fn write_preset(
         ));
     }
     let mut binder = ChannelBinder::new(file, staging, &writers);
-    for (at, pass) in order.iter().enumerate() {
+    // The Sound pass after the frame's: no picture reads it; `render-sound` and `record --audio` render it.
+    let sound = passes.iter().find(|pass| pass.kind == "sound");
+    for (at, pass) in order.iter().copied().chain(sound).enumerate() {
         let name = pass_name(pass);
         let shader = format!("{name}.glsl");
         std::fs::write(staging.join(&shader), &pass.code).map_err(io(&staging.join(&shader)))?;
@@ -221,16 +217,18 @@ fn write_preset(
             common.map(|common| common.code.as_str()).into_iter().chain([pass.code.as_str()]).collect();
         let channels = crate::shader::shadertoy_channel_count(&texts);
         let ChannelBinding { inputs, samplers, dimensions } = binder.bind(pass, at, channels)?;
+        let desc = PassDesc { inputs, samplers, channel_dimensions: dimensions, ..PassDesc::named(&name) };
+        if pass.kind == "sound" {
+            preset_passes.push(PassDesc { sound: Some(shader), ..desc });
+            continue;
+        }
         imported.passes.push(name.clone());
         preset_passes.push(PassDesc {
             shadertoy: Some(shader),
             format: PassFormat::Rgba32Float,
-            inputs,
-            samplers,
             // What the Image pass writes is the site's canvas colour; a buffer's is data.
             srgb_colour: pass.kind == "image",
-            channel_dimensions: dimensions,
-            ..PassDesc::named(&name)
+            ..desc
         });
     }
     let (image_passes, warnings) = binder.finish()?;

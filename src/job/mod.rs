@@ -13,6 +13,7 @@ mod import_channels;
 mod key_script;
 mod outputs;
 mod record;
+mod sound;
 mod staging;
 
 use std::collections::BTreeMap;
@@ -26,6 +27,7 @@ pub use import::{Imported, import, import_code};
 pub use key_script::{KeyEvent, KeyScript, key_code, named_key_code};
 pub use outputs::{write_outputs, write_outputs_telling};
 pub use record::{ClipKind, record};
+pub use sound::{MAX_SECONDS, SAMPLE_RATE, render_sound, write_wav};
 
 use crate::document::Document;
 use crate::gpu::GpuContext;
@@ -126,6 +128,9 @@ pub enum JobError {
     Io { path: PathBuf, action: &'static str, reason: String },
     #[error("pass {pass}: {error}")]
     Debug { pass: String, error: Box<crate::debug::DebugError> },
+    /// The preset's sound cannot be rendered: `preset` names its file.
+    #[error("{}: {reason}", preset.display())]
+    Sound { preset: PathBuf, reason: String },
 }
 
 impl JobError {

@@ -3,12 +3,15 @@
 //! (written whole or not at all, `staging.rs`), an animated GIF, or an MP4
 //! through an `ffmpeg` found on PATH (refused with a message where there is
 //! none). Each frame is what the output pass holds, written as `render`
-//! writes a PNG: clamped and sRGB-encoded.
+//! writes a PNG: clamped and sRGB-encoded. With an audio file, the preset's
+//! Sound pass for as long as the clip lasts is written there as a WAV
+//! (`sound.rs`), and an MP4 carries it too.
 
 use std::io::Write as _;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
+use super::sound::{render_sound, sound_pass, write_wav};
 use super::staging::staged;
 use super::{Job, JobError, JobOptions};
 use crate::atomic_file::write_atomically;
@@ -35,14 +38,20 @@ impl ClipKind {
 }
 
 /// Renders `frames` frames of `job` at `fps` and writes them to `output`,
-/// telling `progress` how many are done.
+/// and where `audio` names a file its sound for as long there, telling
+/// `progress` how many frames are done.
 pub fn record(
     gpu: &GpuContext,
     job: &Job,
     options: &JobOptions,
     (output, frames, fps): (&Path, u32, f32),
+    audio: Option<&Path>,
     mut progress: impl FnMut(u32, u32),
 ) -> Result<(), JobError> {
+    if audio.is_some() {
+        // Before the frames: a preset without a Sound pass is refused at once.
+        sound_pass(job, output)?;
+    }
     let kind = ClipKind::of(output);
     if kind == ClipKind::Mp4 && Command::new("ffmpeg").arg("-version").output().is_err() {
         return Err(JobError::Io {
@@ -71,6 +80,10 @@ pub fn record(
     if let Some(parent) = output.parent().filter(|parent| kind != ClipKind::Pngs && !parent.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|error| io(parent, error))?;
     }
+    if let Some(audio) = audio {
+        let seconds = frames.max(1) as f32 / fps;
+        write_wav(audio, &render_sound(gpu, job, options, seconds, output)?)?;
+    }
     match kind {
         ClipKind::Pngs => {
             let earlier = |dir: &Path| dir.join("frame_0000.png").is_file();
@@ -83,7 +96,7 @@ pub fn record(
             })
         }
         ClipKind::Gif => write_gif(output, &clip, fps),
-        ClipKind::Mp4 => write_mp4(output, &clip, fps),
+        ClipKind::Mp4 => write_mp4(output, &clip, fps, audio),
     }
 }
 
@@ -122,12 +135,23 @@ fn write_gif(output: &Path, clip: &[TextureData], fps: f32) -> Result<(), JobErr
     .map_err(|error| io(output, error))
 }
 
-fn write_mp4(output: &Path, clip: &[TextureData], fps: f32) -> Result<(), JobError> {
+/// The clip through ffmpeg, with the WAV at `audio` as its sound where given.
+fn write_mp4(output: &Path, clip: &[TextureData], fps: f32, audio: Option<&Path>) -> Result<(), JobError> {
     let Some(first) = clip.first() else { return Ok(()) };
     let partial = output.with_extension("partial.mp4");
-    let mut ffmpeg = Command::new("ffmpeg")
-        .args(["-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgba"])
-        .args(["-s", &format!("{}x{}", first.width, first.height), "-r", &fps.to_string(), "-i", "-"])
+    let mut command = Command::new("ffmpeg");
+    command.args(["-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgba"]).args([
+        "-s",
+        &format!("{}x{}", first.width, first.height),
+        "-r",
+        &fps.to_string(),
+        "-i",
+        "-",
+    ]);
+    if let Some(audio) = audio {
+        command.arg("-i").arg(audio).args(["-c:a", "aac", "-shortest"]);
+    }
+    let mut ffmpeg = command
         // Even sizes for yuv420p.
         .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p"])
         .arg(&partial)

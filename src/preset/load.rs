@@ -58,7 +58,8 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
             PassKind::Scene(shader)
             | PassKind::Filter(shader)
             | PassKind::Compute(shader)
-            | PassKind::Shadertoy(shader) => {
+            | PassKind::Shadertoy(shader)
+            | PassKind::Sound(shader) => {
                 if resolve_shader_path(shader, base_dir).is_none() && embedded_shader(shader).is_none() {
                     return Err(format!(
                         "pass {}: shader {} does not exist",
@@ -196,8 +197,11 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
     if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
         return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
     }
-    if !pass.channel_dimensions.is_empty() && !matches!(kind, PassKind::Shadertoy(_)) {
-        return Err(format!("pass {}: channel_dimensions is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
+    if !pass.channel_dimensions.is_empty() && !matches!(kind, PassKind::Shadertoy(_) | PassKind::Sound(_)) {
+        return Err(format!(
+            "pass {}: channel_dimensions is for a Shadertoy or Sound pass (shadertoy: \"….glsl\")",
+            pass.name
+        ));
     }
     if pass.channel_dimensions.len() > pass.inputs.len() {
         return Err(format!(

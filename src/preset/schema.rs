@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::scene::{Light, Material, OrbitCamera};
-use crate::shader::{ChannelDimension, Language, ParamValue, PassInterface, Shadertoy};
+use crate::shader::{ChannelDimension, Language, ParamValue, PassInterface, Shadertoy, ShadertoyMain};
 
 /// A whole preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -62,7 +62,7 @@ impl Default for SceneSettings {
 }
 
 /// One pass. Exactly one of `scene`, `filter`, `compute`, `shadertoy`,
-/// `image`, `keyboard` and `effect` says its kind.
+/// `sound`, `image`, `keyboard` and `effect` says its kind.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PassDesc {
@@ -79,6 +79,13 @@ pub struct PassDesc {
     /// its `inputs` the channels `iChannel0..3` in order (`src/shader/glsl/shadertoy/`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shadertoy: Option<String>,
+    /// A Sound pass: a GLSL file defining the site's `mainSound`, one
+    /// stereo sample a texel (left in red, right in green), row after row
+    /// from its parameter `first_sample`, at 44 100 a second; what
+    /// `render-sound` and `record --audio` write. Its `inputs` are its
+    /// channels, as a Shadertoy pass's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sound: Option<String>,
     /// A filter pass: a full-screen pass of this WGSL file over `inputs`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub filter: Option<String>,
@@ -209,6 +216,7 @@ pub enum PassKind<'a> {
     Scene(&'a str),
     Filter(&'a str),
     Shadertoy(&'a str),
+    Sound(&'a str),
     Image(&'a str),
     Keyboard,
     Compute(&'a str),
@@ -222,6 +230,7 @@ impl PassDesc {
             self.scene.as_deref().map(PassKind::Scene),
             self.filter.as_deref().map(PassKind::Filter),
             self.shadertoy.as_deref().map(PassKind::Shadertoy),
+            self.sound.as_deref().map(PassKind::Sound),
             self.image.as_deref().map(PassKind::Image),
             self.keyboard.then_some(PassKind::Keyboard),
             self.compute.as_deref().map(PassKind::Compute),
@@ -245,7 +254,8 @@ impl PassDesc {
         for (channel, dimension) in channels.iter_mut().zip(&self.channel_dimensions) {
             *channel = *dimension;
         }
-        Shadertoy { srgb_colour: self.srgb_colour, channels }
+        let main = if self.sound.is_some() { ShadertoyMain::Sound } else { ShadertoyMain::Image };
+        Shadertoy { srgb_colour: self.srgb_colour, channels, main }
     }
 
     /// A pass `name` with no kind yet (give it one), everything else as a
@@ -256,6 +266,7 @@ impl PassDesc {
             scene: None,
             vertex: None,
             shadertoy: None,
+            sound: None,
             filter: None,
             image: None,
             keyboard: false,
@@ -287,7 +298,7 @@ impl PassDesc {
     /// The format the pass's texture has: its `format`, except that a
     /// Shadertoy pass's buffer is rgba32float, as on the site.
     pub(crate) fn texture_format(&self) -> PassFormat {
-        if self.shadertoy.is_some() { PassFormat::Rgba32Float } else { self.format }
+        if self.shadertoy.is_some() || self.sound.is_some() { PassFormat::Rgba32Float } else { self.format }
     }
 
     /// The pass's shader, what the pass offers it, and the language it is
@@ -303,7 +314,7 @@ impl PassDesc {
                 Some(PassShader { file, interface: PassInterface::Scene, language: Language::of_file(file) })
             }
             PassKind::Filter(file) => Some(PassShader { file, interface: filter, language: Language::of_file(file) }),
-            PassKind::Shadertoy(file) => {
+            PassKind::Shadertoy(file) | PassKind::Sound(file) => {
                 Some(PassShader { file, interface: filter, language: Language::Shadertoy(self.shadertoy_convention()) })
             }
             PassKind::Compute(file) => Some(PassShader {
@@ -329,11 +340,11 @@ pub struct PassShader<'a> {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
     #[error(
-        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", image: \"….png\", keyboard: true, effect: \"bloom\""
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", sound: \"….glsl\", image: \"….png\", keyboard: true, effect: \"bloom\""
     )]
     None(String),
     #[error(
-        "pass {0} has more than one kind (scene, filter, compute, shadertoy, image, keyboard, effect): give exactly one"
+        "pass {0} has more than one kind (scene, filter, compute, shadertoy, sound, image, keyboard, effect): give exactly one"
     )]
     Several(String),
     #[error("pass {0} names a vertex shader, which only a scene pass has (scene: \"x.frag\", vertex: \"x.vert\")")]
@@ -400,7 +411,9 @@ impl Preset {
     /// The Common code pass `pass` is composed with: the preset's `common`
     /// for a Shadertoy pass, nothing for any other.
     pub(crate) fn common_of(&self, pass: &PassDesc) -> Option<&str> {
-        matches!(pass.kind(), Ok(PassKind::Shadertoy(_))).then_some(self.common.as_deref()).flatten()
+        matches!(pass.kind(), Ok(PassKind::Shadertoy(_) | PassKind::Sound(_)))
+            .then_some(self.common.as_deref())
+            .flatten()
     }
 
     /// The pass called `name`.
@@ -451,7 +464,10 @@ mod tests {
         channels[1] = ChannelDimension::Cube;
         assert_eq!(
             shadertoy,
-            Some(("image.glsl".to_string(), Language::Shadertoy(Shadertoy { srgb_colour: true, channels })))
+            Some((
+                "image.glsl".to_string(),
+                Language::Shadertoy(Shadertoy { srgb_colour: true, channels, main: ShadertoyMain::Image })
+            ))
         );
         assert_eq!(pass(&|p| p.image = Some("a.png".into())), None);
         assert_eq!(pass(&|p| p.effect = Some("bloom".into())), None);

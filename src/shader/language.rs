@@ -32,6 +32,20 @@ pub struct Shadertoy {
     pub srgb_colour: bool,
     /// How its code samples each channel `iChannel0..3`.
     pub channels: [ChannelDimension; 4],
+    /// What its code defines: a picture's `mainImage` or a Sound pass's `mainSound`.
+    pub main: ShadertoyMain,
+}
+
+/// The function a Shadertoy pass's code defines, which its `main` calls.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ShadertoyMain {
+    /// `void mainImage(out vec4 fragColor, in vec2 fragCoord)`: a picture.
+    #[default]
+    Image,
+    /// `vec2 mainSound(int samp, float time)` (or the site's older
+    /// `mainSound(float time)`): one stereo sample a texel, row after row
+    /// from the pass's `first_sample` (`glsl/shadertoy/sound.rs`).
+    Sound,
 }
 
 /// How a Shadertoy pass's code samples a channel: the site's texture,

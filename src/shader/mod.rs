@@ -41,7 +41,7 @@ pub use frame_check::{FrameLayout, FrameMember, engine_frame};
 pub use glsl::shadertoy::channels_of as shadertoy_channel_count;
 pub use glsl::{glsl_refusal, glsl_stage};
 pub use interface::{InterfaceInfo, PassInterface, check_interface};
-pub use language::{ChannelDimension, Language, Shadertoy};
+pub use language::{ChannelDimension, Language, Shadertoy, ShadertoyMain};
 pub use param_value::{ParamValue, ValueSyntaxError};
 pub use params::{ParamError, ParamInfo, ParamLayout, ParamType, ScalarKind, Specialisation, reflect_params};
 pub use source::{

@@ -52,6 +52,7 @@ fn kind_label(pass: &PassDesc) -> String {
         Ok(PassKind::Scene(_)) => "scene".to_string(),
         Ok(PassKind::Filter(_)) => "filter".to_string(),
         Ok(PassKind::Shadertoy(_)) => "shadertoy".to_string(),
+        Ok(PassKind::Sound(_)) => "sound".to_string(),
         Ok(PassKind::Compute(_)) => "compute".to_string(),
         Ok(PassKind::Image(_)) => "image".to_string(),
         Ok(PassKind::Keyboard) => "keyboard".to_string(),

@@ -172,6 +172,7 @@ fn as_wgsl_pass(
         scene: None,
         vertex: None,
         shadertoy: None,
+        sound: None,
         filter: None,
         compute: None,
         srgb_colour: false,

@@ -1,7 +1,7 @@
 //! Where the site shows black, an imported shader shows black too, and says
 //! why: each JSON of `tests/shadertoy_degraded/` (an unbound channel, a
 //! missing texture, a microphone input, a read of an output no
-//! pass writes, a Sound pass, a channel read only through a Common macro)
+//! pass writes, a channel read only through a Common macro)
 //! imports with the `warning:` its `expect` field names, kept in
 //! `import.json`, and renders (1, 0.5, 0.25, 1) minus what it reads: the
 //! black channel's (0, 0, 0, 0).

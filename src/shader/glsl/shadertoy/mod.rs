@@ -1,5 +1,6 @@
 //! Shadertoy's convention (a pass `shadertoy: "x.glsl"`): the author's file
-//! defines `mainImage(out vec4 fragColor, in vec2 fragCoord)` and no `main`,
+//! defines `mainImage(out vec4 fragColor, in vec2 fragCoord)` (a Sound
+//! pass's `mainSound`, `sound.rs`) and no `main`,
 //! and reads the site's uniforms. It is composed as GLSL 4.50 by wrapping it:
 //! a prelude declares the uniforms as variables filled from the engine's
 //! `Frame` (`iResolution` the pass's size with z = 1, `iTime`, `iTimeDelta`,
@@ -16,6 +17,7 @@
 //! numbers while a changed line's later columns move (the composer opens a
 //! segment at the next line).
 
+mod sound;
 pub(in crate::shader) mod stand_ins;
 
 use std::fmt::Write as _;
@@ -27,7 +29,8 @@ use crate::shader::glsl_text::{
 };
 use crate::shader::preprocess::preprocess;
 use crate::shader::tokens::Token;
-use crate::shader::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy};
+use crate::shader::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy, ShadertoyMain};
+use sound::sound_postlude;
 use stand_ins::{channel_stand_in, stand_in_declarations};
 
 /// The tokens of a Shadertoy pass's `texts` (the Common code, then the
@@ -252,7 +255,11 @@ impl ComposedShader {
         }
         self.root_segment = Some(self.segments_len());
         self.push_translated(root, &own);
-        self.splice_generated(postlude(shadertoy.srgb_colour), root, what)
+        let postlude = match shadertoy.main {
+            ShadertoyMain::Image => postlude(shadertoy.srgb_colour),
+            ShadertoyMain::Sound => sound_postlude(&code),
+        };
+        self.splice_generated(postlude, root, what)
     }
 }
 
