@@ -16,6 +16,7 @@
 
 pub mod app;
 pub mod atomic_file;
+pub mod audio_file;
 pub mod bench;
 pub mod commands;
 pub mod compare;

@@ -36,12 +36,24 @@ pub(crate) struct ImageResponse {
     pub hovered_texel: Option<(u32, u32)>,
 }
 
-/// The largest size with `aspect` that fits in `available`.
+/// The largest size with `aspect` that fits in `available`; a texture of a
+/// few rows (the keyboard's 3, a sound's 2) has each row at least
+/// `MIN_ROW_POINTS` tall, as far as `available` allows, or a row would be a
+/// line too thin to see or hover.
 pub fn fit(available: egui::Vec2, size: (u32, u32)) -> egui::Vec2 {
     let aspect = size.0 as f32 / size.1.max(1) as f32;
     let width = available.x.min(available.y * aspect).max(16.0);
-    egui::vec2(width, width / aspect)
+    let height = if size.1 <= FEW_ROWS {
+        (width / aspect).max(size.1 as f32 * MIN_ROW_POINTS).min(available.y.max(width / aspect))
+    } else {
+        width / aspect
+    };
+    egui::vec2(width, height)
 }
+
+/// Up to this many rows a texture is shown with rows of `MIN_ROW_POINTS`.
+const FEW_ROWS: u32 = 16;
+const MIN_ROW_POINTS: f32 = 12.0;
 
 /// Shows `shown` at `display_size`, with `zoom_pan` (changed by the wheel
 /// and by dragging when `navigable`). `label` names it for screen readers.

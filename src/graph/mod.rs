@@ -3,6 +3,7 @@
 //! resources and executed, each pass writing the texture named after it,
 //! skipping what a frame does not need.
 
+mod audio_input;
 mod compute_pass;
 mod error;
 mod filter_pass;
@@ -25,6 +26,7 @@ mod work;
 mod zero_probe;
 
 pub use crate::preset::scaled_size;
+pub use audio_input::{AUDIO_TEXTURE_WIDTH, AudioInput, FFT_SIZE, SMOOTHED_FRAMES};
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform, Moment, date_now, shadertoy_date};
 pub use gbuffer_capture::capture_gbuffer;

@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use super::audio_input::AudioInput;
 use super::target::Target;
 use super::work::PassWork;
 use super::zero_probe::ZeroProbe;
@@ -28,6 +29,8 @@ pub(super) struct PassSlot {
     pub cleared: bool,
     /// Its texture as the previous frame left it, where a pass reads it so (`NAME@prev`).
     pub history: Option<Target>,
+    /// An audio pass's sound, and the time its texture shows.
+    pub audio: Option<(AudioInput, f32)>,
     /// GPU milliseconds per row of its target the last time it ran, where
     /// timed: how a frame spread over UI frames sizes its bands.
     pub ms_per_row: Option<f64>,

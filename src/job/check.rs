@@ -87,6 +87,12 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
                 }
                 continue;
             }
+            Ok(PassKind::Audio(audio)) => {
+                if let Err(error) = crate::audio_file::read_audio(&base_dir.join(audio)) {
+                    problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));
+                }
+                continue;
+            }
             Ok(PassKind::Keyboard) => continue,
             Err(error) => {
                 problems.push(format!("{}: {error}", path.display()));

@@ -295,6 +295,7 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
             PassKind::Sound(shader) => pass.sound = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
+            PassKind::Audio(audio) => pass.audio = Some(placer.place_file("audio", audio, base_dir.join(audio))?),
             PassKind::Effect(_) | PassKind::Keyboard => {}
         }
     }

@@ -1,10 +1,12 @@
 //! How `import` binds each channel of a site's pass: a buffer as this
 //! frame or the last left it, a texture from the files beside the JSON, the
-//! keyboard as the one keyboard pass `keyboard`, and — where the site shows black — the image pass `black`, one texel of
+//! keyboard as the one keyboard pass `keyboard`, a music channel as an audio
+//! pass of the file beside the JSON that its path names, and — where the site shows black — the image pass `black`, one texel of
 //! (0, 0, 0, 0), with a warning naming the pass, the channel and why: a
 //! channel the code reads and the JSON binds nothing to, a texture that is
-//! not there, a read of an output no pass writes, an input kind shaderlab
-//! does not have yet (sound, video, cubemap, volume). A cubemap or
+//! not there, a music file that is not there or is not audio, the
+//! microphone, a read of an output no pass writes, an input kind shaderlab
+//! does not have yet (video, cubemap, volume). A cubemap or
 //! volume channel is marked in the pass's `channel_dimensions`, so its
 //! code, which samples it in 3D, reads a black stand-in.
 
@@ -34,6 +36,8 @@ pub(super) struct ChannelBinder<'a> {
     writers: &'a BTreeMap<&'a str, (usize, String)>,
     /// The image pass of each texture file (and whether it is read upside down).
     textures: BTreeMap<(String, bool), String>,
+    /// The audio pass of each music file.
+    music: BTreeMap<String, String>,
     warnings: Vec<String>,
     /// Some channel reads `black`.
     reads_black: bool,
@@ -48,6 +52,7 @@ impl<'a> ChannelBinder<'a> {
             staging,
             writers,
             textures: BTreeMap::new(),
+            music: BTreeMap::new(),
             warnings: Vec::new(),
             reads_black: false,
             reads_keyboard: false,
@@ -114,6 +119,15 @@ impl<'a> ChannelBinder<'a> {
                 self.reads_keyboard = true;
                 Some(KEYBOARD.to_string())
             }
+            "mic" => {
+                self.warnings.push(format!(
+                    "{place} is the microphone, which shaderlab does not listen to: it reads black (0, 0, 0, 0); an audio pass (audio: \"x.wav\") gives it a file's sound instead"
+                ));
+                None
+            }
+            "music" | "musicstream" => {
+                music_input(self.file, input, place, self.staging, &mut self.music, &mut self.warnings)?
+            }
             "cubemap" | "volume" => {
                 *dimension = if input.kind == "cubemap" { ChannelDimension::Cube } else { ChannelDimension::D3 };
                 self.warnings.push(format!(
@@ -159,8 +173,55 @@ impl<'a> ChannelBinder<'a> {
         if self.reads_keyboard {
             images.push(PassDesc { keyboard: true, ..PassDesc::named(KEYBOARD) });
         }
+        for (file, pass) in self.music {
+            images.push(PassDesc { audio: Some(format!("{MUSIC_FOLDER}/{file}")), ..PassDesc::named(&pass) });
+        }
         Ok((images, self.warnings))
     }
+}
+
+/// Where an import keeps its music files.
+const MUSIC_FOLDER: &str = "audio";
+
+/// The audio pass a music channel reads: the file its path ends in (the
+/// site's `/media/a/FILE.mp3`, or a stream's URL) beside the JSON, or in
+/// `audio/` or `media/a/` there, copied into `staging/audio/`. One found
+/// nowhere, or that does not decode, reads black (`None`), named in
+/// `warnings`, as the site shows a stream that has not loaded.
+fn music_input(
+    file: &Path,
+    input: &SiteInput,
+    place: &str,
+    staging: &Path,
+    music: &mut BTreeMap<String, String>,
+    warnings: &mut Vec<String>,
+) -> Result<Option<String>, JobError> {
+    let name = input.source.split(['?', '#']).next().unwrap_or_default().rsplit('/').next().unwrap_or_default();
+    if let Some(pass) = music.get(name) {
+        return Ok(Some(pass.clone()));
+    }
+    let plain = !name.is_empty() && !name.starts_with('.') && !name.contains(['\\', '\0', ':']);
+    let folder = file.parent().unwrap_or(Path::new("."));
+    let found = [folder.join(name), folder.join(MUSIC_FOLDER).join(name), folder.join("media/a").join(name)]
+        .into_iter()
+        .find(|candidate| plain && candidate.is_file());
+    let Some(found) = found else {
+        warnings.push(format!(
+            "{place}: the {} {:?} is neither beside the JSON nor in {MUSIC_FOLDER}/ or media/a/ there: it reads black (0, 0, 0, 0); put the file in the imported folder and bind it as an audio pass (audio: \"{MUSIC_FOLDER}/FILE\")",
+            input.kind, input.source
+        ));
+        return Ok(None);
+    };
+    if let Err(error) = crate::audio_file::read_audio(&found) {
+        warnings.push(format!("{place}: {error}: it reads black (0, 0, 0, 0)"));
+        return Ok(None);
+    }
+    std::fs::create_dir_all(staging.join(MUSIC_FOLDER)).map_err(|error| refused(file, error.to_string()))?;
+    std::fs::copy(&found, staging.join(MUSIC_FOLDER).join(name)).map_err(|error| refused(&found, error.to_string()))?;
+    let stem: String = name.split('.').next().unwrap_or("music").chars().take(12).collect();
+    let pass = format!("audio_{stem}");
+    music.insert(name.to_string(), pass.clone());
+    Ok(Some(pass))
 }
 
 /// The image pass a channel reads where the site reads black: a texture of

@@ -73,6 +73,11 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
                     return Err(format!("pass {}: image {} does not exist", pass.name, base_dir.join(image).display()));
                 }
             }
+            PassKind::Audio(audio) => {
+                if !base_dir.join(audio).is_file() {
+                    return Err(format!("pass {}: audio {} does not exist", pass.name, base_dir.join(audio).display()));
+                }
+            }
             // Its passes use the engine's own shaders; its parameters are checked as it expands.
             // A keyboard pass reads no file.
             PassKind::Effect(_) | PassKind::Keyboard => {}
@@ -214,15 +219,19 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
     if pass.as_stored && pass.scale != 1.0 {
         return Err(format!("pass {}: an image pass as_stored has its file's size; leave out scale", pass.name));
     }
-    if pass.keyboard && (pass.scale != 1.0 || pass.format != PassFormat::default()) {
-        return Err(format!(
-            "pass {}: a keyboard pass is the site's 256×3 texture; leave out scale and format",
-            pass.name
-        ));
+    let fixed_size = match kind {
+        PassKind::Keyboard => Some("a keyboard pass is the site's 256×3 texture"),
+        PassKind::Audio(_) => Some("an audio pass is the site's 512×2 texture"),
+        _ => None,
+    };
+    if let Some(texture) = fixed_size.filter(|_| pass.scale != 1.0 || pass.format != PassFormat::default()) {
+        return Err(format!("pass {}: {texture}; leave out scale and format", pass.name));
     }
-    if matches!(kind, PassKind::Scene(_) | PassKind::Image(_) | PassKind::Keyboard) && !pass.inputs.is_empty() {
+    let reads_nothing =
+        matches!(kind, PassKind::Scene(_) | PassKind::Image(_) | PassKind::Audio(_) | PassKind::Keyboard);
+    if reads_nothing && !pass.inputs.is_empty() {
         return Err(format!(
-            "pass {}: a scene, image or keyboard pass reads no inputs, but it lists {:?}",
+            "pass {}: a scene, image, audio or keyboard pass reads no inputs, but it lists {:?}",
             pass.name, pass.inputs
         ));
     }

@@ -62,7 +62,7 @@ impl Default for SceneSettings {
 }
 
 /// One pass. Exactly one of `scene`, `filter`, `compute`, `shadertoy`,
-/// `sound`, `image`, `keyboard` and `effect` says its kind.
+/// `sound`, `image`, `audio`, `keyboard` and `effect` says its kind.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PassDesc {
@@ -92,6 +92,11 @@ pub struct PassDesc {
     /// An image pass: the pixels of this PNG or EXR file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub image: Option<String>,
+    /// An audio pass: the sound of this file (WAV, FLAC, MP3, Ogg Vorbis)
+    /// as the site gives a music channel, a 512×2 texture of its spectrum
+    /// and waveform at the frame's time (`crate::graph::AudioInput`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub audio: Option<String>,
     /// A keyboard pass: the site's keyboard input, a 256×3 texture whose
     /// column is a key's JavaScript keyCode — row 0 1 while the key is down,
     /// row 1 1 on the frame it went down, row 2 flipped at each press
@@ -218,6 +223,7 @@ pub enum PassKind<'a> {
     Shadertoy(&'a str),
     Sound(&'a str),
     Image(&'a str),
+    Audio(&'a str),
     Keyboard,
     Compute(&'a str),
     Effect(&'a str),
@@ -232,6 +238,7 @@ impl PassDesc {
             self.shadertoy.as_deref().map(PassKind::Shadertoy),
             self.sound.as_deref().map(PassKind::Sound),
             self.image.as_deref().map(PassKind::Image),
+            self.audio.as_deref().map(PassKind::Audio),
             self.keyboard.then_some(PassKind::Keyboard),
             self.compute.as_deref().map(PassKind::Compute),
             self.effect.as_deref().map(PassKind::Effect),
@@ -269,6 +276,7 @@ impl PassDesc {
             sound: None,
             filter: None,
             image: None,
+            audio: None,
             keyboard: false,
             as_stored: false,
             upside_down: false,
@@ -322,7 +330,7 @@ impl PassDesc {
                 interface: PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
                 language: Language::of_file(file),
             }),
-            PassKind::Image(_) | PassKind::Keyboard | PassKind::Effect(_) => None,
+            PassKind::Image(_) | PassKind::Audio(_) | PassKind::Keyboard | PassKind::Effect(_) => None,
         })
     }
 }
@@ -340,11 +348,11 @@ pub struct PassShader<'a> {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
     #[error(
-        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", sound: \"….glsl\", image: \"….png\", keyboard: true, effect: \"bloom\""
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", sound: \"….glsl\", image: \"….png\", audio: \"….wav\", keyboard: true, effect: \"bloom\""
     )]
     None(String),
     #[error(
-        "pass {0} has more than one kind (scene, filter, compute, shadertoy, sound, image, keyboard, effect): give exactly one"
+        "pass {0} has more than one kind (scene, filter, compute, shadertoy, sound, image, audio, keyboard, effect): give exactly one"
     )]
     Several(String),
     #[error("pass {0} names a vertex shader, which only a scene pass has (scene: \"x.frag\", vertex: \"x.vert\")")]

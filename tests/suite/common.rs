@@ -98,6 +98,18 @@ pub fn render_exr(preset: &Path, args: &[&str]) -> TextureData {
     shaderlab::image_file::read_image(&out).expect("reads")
 }
 
+/// `shaderlab check PRESET` and `shaderlab render PRESET -o DIR/out.png`, as each ended, by command.
+pub fn check_and_render(preset: &Path, dir: &Path) -> [(&'static str, std::process::Output); 2] {
+    ["check", "render"].map(|command| {
+        let mut run = binary();
+        run.arg(command).arg(preset);
+        if command == "render" {
+            run.arg("-o").arg(dir.join("out.png"));
+        }
+        (command, run.output().expect("runs"))
+    })
+}
+
 /// `shaderlab import FILE -o DIR`, as it ended.
 pub fn import(file: &Path, dir: &Path) -> std::process::Output {
     binary().arg("import").arg(file).arg("-o").arg(dir).output().expect("runs")

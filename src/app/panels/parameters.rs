@@ -152,6 +152,9 @@ pub fn ui(ui: &mut egui::Ui, workbench: &mut Workbench) {
                 Some(_) => {
                     ui.label("This pass's shader has no parameters.");
                 }
+                None if workbench.preset().pass(pass).is_some_and(|desc| matches!(desc.shader(), Ok(None))) => {
+                    ui.label("This pass runs no shader: its texture is given (an image, the keys, a sound).");
+                }
                 None => {
                     ui.label("This pass is not built (see the log).");
                 }

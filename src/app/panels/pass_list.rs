@@ -55,6 +55,7 @@ fn kind_label(pass: &PassDesc) -> String {
         Ok(PassKind::Sound(_)) => "sound".to_string(),
         Ok(PassKind::Compute(_)) => "compute".to_string(),
         Ok(PassKind::Image(_)) => "image".to_string(),
+        Ok(PassKind::Audio(_)) => "audio".to_string(),
         Ok(PassKind::Keyboard) => "keyboard".to_string(),
         Ok(PassKind::Effect(effect)) => match BloomSettings::from_params(&pass.params) {
             Ok(settings) if effect == BLOOM => format!("{effect}: {}", settings.method.name()),

@@ -6,7 +6,9 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 use super::Renderer;
+use crate::audio_file::read_audio;
 use crate::gpu::{GpuContext, PassTimer};
+use crate::graph::AudioInput;
 use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::shared::SharedLayouts;
 use crate::graph::slot::PassSlot;
@@ -187,6 +189,14 @@ impl Renderer {
                         .0,
                 ),
                 PassKind::Keyboard => Some(self.keys_written.texels()),
+                PassKind::Audio(path) if !self.request.injected.contains_key(name) => {
+                    let track = read_audio(&self.base_dir.join(path))
+                        .map_err(|error| GraphError::pass(name, error.to_string()))?;
+                    let input = AudioInput::new(track);
+                    let texels = input.texels_at(self.moment.time);
+                    self.slots[index].audio = Some((input, self.moment.time));
+                    Some(texels)
+                }
                 _ => None,
             };
             let size = stored.as_ref().map_or_else(

@@ -168,6 +168,7 @@ impl Renderer {
     /// pass again, for the next frame.
     fn begin_frame(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
         self.write_keys(gpu);
+        self.write_audio(gpu);
         let schedule = self.schedule();
         for (slot, decision) in self.slots.iter_mut().zip(&schedule.decisions) {
             if let (Action::Run, Some(PassWork::Scene(scene))) = (decision.action, &mut slot.work) {
@@ -204,6 +205,19 @@ impl Renderer {
             }
         }
         self.keys_written = self.moment.keys;
+    }
+
+    /// Every audio pass's texture at the frame's time, where it shows another.
+    fn write_audio(&mut self, gpu: &GpuContext) {
+        let time = self.moment.time;
+        for slot in &mut self.slots {
+            if let (Some((input, shown)), Some(target)) = (&mut slot.audio, &slot.target)
+                && *shown != time
+            {
+                target.write(gpu, &input.texels_at(time));
+                *shown = time;
+            }
+        }
     }
 
     /// Records, submits and waits for the next chunk; true when it ended the frame.

@@ -363,13 +363,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
         r#"Preset(version: 1, name: "p", passes: [(name: "image", shadertoy: "broken.glsl")], output: "image")"#,
     )
     .expect("writes");
-    for command in ["check", "render"] {
-        let mut run = common::binary();
-        run.arg(command).arg(&preset);
-        if command == "render" {
-            run.arg("-o").arg(dir.path().join("out.png"));
-        }
-        let output = run.output().expect("runs");
+    for (command, output) in common::check_and_render(&preset, dir.path()) {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success() && stderr.contains("broken.glsl:6:"), "{command}: {stderr}");
         assert!(!stderr.contains("panicked"), "{command}: {stderr}");
