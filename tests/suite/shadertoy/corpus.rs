@@ -12,6 +12,9 @@
 //! all five languages): the export never fails, a pass a writer refuses is
 //! named with its reason, and where `preset-wgsl.ron` is written it renders
 //! the same texels as the import (max abs 0: the same IR, through WGSL).
+//! The shaders that have every input they read (no channel black for a kind
+//! of input shaderlab lacks; a file missing from the sample aside) are
+//! counted, and the kinds still missing.
 
 use crate::common;
 
@@ -25,6 +28,7 @@ use shaderlab::shader::TargetLanguage;
 fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
     // 40 of 40 on 2026-12-24: a mat2 in a struct, which naga lays out as std140, is stored as mat2x3.
     // Exported whole (every pass in all five languages): 40 of 40.
+    // Every input they read: 40 of 40 (36 by their JSON before the keyboard, music and Sound passes).
     corpus("the shared Shadertoy sample", "../shared/shadertoy", (40, 40));
 }
 
@@ -32,6 +36,8 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
 fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
     // 75 of 76 on 2026-12-24; prince_necklace samples an untyped channel as a cube, which OpenGL refuses too.
     // Exported whole: 75 of the 75 (two fall through a switch's case, which WGSL says another way).
+    // Every input they read: 58 of 76 (25 by their JSON before the keyboard, music and Sound passes);
+    // still missing: cubemaps (12), a Cube A pass (2), volumes (6).
     corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 75));
 }
 
@@ -54,6 +60,7 @@ fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
     let mut first_errors: BTreeMap<String, usize> = BTreeMap::new();
     let mut crashed = Vec::new();
     let mut engines = EngineExports { dir: dir.path().to_path_buf(), ..Default::default() };
+    let mut inputs = SiteInputs::default();
     for file in &files {
         let name = file.file_stem().expect("a name").to_string_lossy().into_owned();
         let json = dir.path().join(format!("{name}.json"));
@@ -78,6 +85,7 @@ fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
             continue;
         }
         imported += 1;
+        inputs.count(&stderr);
         let preset = folder.join("preset.ron");
         let multipass = std::fs::read_to_string(&preset).is_ok_and(|text| text.contains("@prev"));
         let frames = if multipass { "3" } else { "1" };
@@ -105,6 +113,10 @@ fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
         println!("  {count} × {message}");
     }
     println!("  exported for other engines: {} of {rendered} whole", engines.whole);
+    println!(
+        "  every input they read, the missing files aside: {} of {imported}; the input kinds still missing: {:?}",
+        inputs.complete, inputs.missing_kinds
+    );
     for refusal in &engines.refusals {
         println!("    {refusal}");
     }
@@ -113,6 +125,47 @@ fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
     assert!(engines.failures.is_empty(), "exports failed: {:#?}", engines.failures);
     assert!(engines.wgsl_differs.is_empty(), "as WGSL, renders differ: {:#?}", engines.wgsl_differs);
     assert!(engines.whole >= at_least.1, "only {} of {rendered} exported whole", engines.whole);
+}
+
+/// Which imported shaders have every input they read: none of their
+/// channels reads black for a kind of input shaderlab does not have (a
+/// file missing from the sample, a texture's or a music stream's, aside).
+#[derive(Default)]
+struct SiteInputs {
+    complete: usize,
+    /// How many shaders miss each kind.
+    missing_kinds: BTreeMap<String, usize>,
+}
+
+impl SiteInputs {
+    /// Counts one import by its warnings (`stderr`).
+    fn count(&mut self, stderr: &str) {
+        let mut missing: Vec<String> = stderr
+            .lines()
+            .filter(|line| line.starts_with("warning: "))
+            .filter_map(|line| {
+                if let Some((_, kind)) = line.split_once(" is a ") {
+                    return kind
+                        .split_once(" input, which shaderlab does not have yet")
+                        .map(|(kind, _)| kind.to_string());
+                }
+                if line.contains("is left out") {
+                    return line
+                        .split("the ")
+                        .nth(1)
+                        .and_then(|rest| rest.split(" pass").next())
+                        .map(|p| format!("{p} pass"));
+                }
+                line.contains("is the microphone").then(|| "mic".to_string())
+            })
+            .collect();
+        missing.sort();
+        missing.dedup();
+        self.complete += usize::from(missing.is_empty());
+        for kind in missing {
+            *self.missing_kinds.entry(kind).or_default() += 1;
+        }
+    }
 }
 
 /// What exporting the imported shaders for other engines found.
