@@ -2,7 +2,9 @@
 //! edited, saved or not, at its size — written as `shaderlab record` writes
 //! one (`job::record`: numbered PNGs, a GIF, an MP4 through ffmpeg). It
 //! renders on a thread of its own, on the editor's device, so the UI keeps
-//! its frames; the toolbar shows how far it is and the log how it ended.
+//! its frames; the toolbar shows how far it is and the log how it ended. A
+//! preset with a Sound pass has its sound written beside the clip, as
+//! `record --audio` writes it (`CLIP.wav`, and inside an MP4).
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -16,6 +18,8 @@ use crate::job::{Job, JobOptions, record};
 pub struct ClipRecording {
     pub output: PathBuf,
     pub frames: u32,
+    /// Where its sound goes, where the preset has a Sound pass.
+    pub audio: Option<PathBuf>,
     done_frames: Arc<AtomicU32>,
     finished: Receiver<Result<(), String>>,
 }
@@ -29,19 +33,22 @@ pub enum ClipProgress {
 }
 
 impl ClipRecording {
-    /// Starts writing `frames` frames of `job` at `fps` to `output`.
+    /// Starts writing `frames` frames of `job` at `fps` to `output` (and
+    /// its sound beside, `sound_beside`, where it has a Sound pass).
     pub fn start(gpu: &GpuContext, job: Job, output: PathBuf, frames: u32, fps: f32) -> Self {
         let done_frames = Arc::new(AtomicU32::new(0));
         let (send, finished) = channel();
         let (gpu, counter, path) = (gpu.clone(), done_frames.clone(), output.clone());
+        let audio = sound_beside(&job, &output);
+        let audio_path = audio.clone();
         std::thread::spawn(move || {
             let options = JobOptions::default();
-            let result = record(&gpu, &job, &options, (&path, frames, fps), None, |done, _| {
+            let result = record(&gpu, &job, &options, (&path, frames, fps), audio.as_deref(), |done, _| {
                 counter.store(done, Ordering::Relaxed);
             });
             let _ = send.send(result.map_err(|error| error.to_string()));
         });
-        Self { output, frames, done_frames, finished }
+        Self { output, frames, audio: audio_path, done_frames, finished }
     }
 
     /// The frames rendered so far.
@@ -58,6 +65,13 @@ impl ClipRecording {
             Err(TryRecvError::Empty) => ClipProgress::Rendering { done: self.done_frames(), of: self.frames },
         }
     }
+}
+
+/// Where a clip at `output` of `job` has its sound: `output` with the
+/// extension `.wav` (`clip.mp4` → `clip.wav`, the folder `frames` →
+/// `frames.wav`), where the preset has a Sound pass.
+pub fn sound_beside(job: &Job, output: &std::path::Path) -> Option<PathBuf> {
+    job.preset.passes.iter().any(|pass| pass.sound.is_some()).then(|| output.with_extension("wav"))
 }
 
 /// The Record menu's settings and the recording under way, if any.

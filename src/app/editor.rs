@@ -375,7 +375,13 @@ impl EditorApp {
         match recording.progress() {
             ClipProgress::Rendering { .. } => ctx.request_repaint_after(std::time::Duration::from_millis(100)),
             ClipProgress::Written => {
-                let text = format!("recorded {} frames to {}", recording.frames, recording.output.display());
+                let sound = recording.audio.as_ref().map(|audio| format!(", its sound to {}", audio.display()));
+                let text = format!(
+                    "recorded {} frames to {}{}",
+                    recording.frames,
+                    recording.output.display(),
+                    sound.unwrap_or_default()
+                );
                 self.workbench.info(text);
                 self.clips.recording = None;
             }

@@ -78,3 +78,24 @@ fn the_editors_recording_writes_the_preset_as_edited_beside_the_ui() {
     let first = image::open(folder.join("frame_0000.png")).expect("a PNG");
     assert_eq!((first.width(), first.height()), (24, 16), "the size as edited, not the file's");
 }
+
+/// A preset with a Sound pass has the editor's clip's sound written beside
+/// it, for as long as the clip lasts.
+#[test]
+fn the_editors_recording_of_a_preset_with_sound_writes_the_sound_beside_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut preset = shaderlab::preset::load_preset(std::path::Path::new("presets/sound.ron")).expect("loads");
+    preset.size = (24, 16);
+    let job = shaderlab::job::Job { preset, base_dir: "presets".into() };
+    let folder = dir.path().join("clip");
+    let recording = shaderlab::app::ClipRecording::start(&common::gpu(), job, folder.clone(), 6, 30.0);
+    let outcome = loop {
+        match recording.progress() {
+            shaderlab::app::ClipProgress::Rendering { .. } => std::thread::sleep(std::time::Duration::from_millis(20)),
+            outcome => break outcome,
+        }
+    };
+    assert_eq!(outcome, shaderlab::app::ClipProgress::Written);
+    let wav = std::fs::metadata(dir.path().join("clip.wav")).expect("the sound beside the clip");
+    assert_eq!(wav.len(), 44 + 8_820 * 4, "6 frames at 30 fps: 0.2 s of 16-bit stereo samples");
+}
