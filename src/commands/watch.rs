@@ -80,7 +80,8 @@ pub fn run(
     let report = renderer.render(gpu)?;
     write_outputs(gpu, &renderer, &request.outputs, output)?;
     emit(rendered_line(&report, renderer.frame_index()))?;
-    let animating = renderer.reads_previous_frames();
+    // A key script plays as time goes on, so it too keeps the frames coming.
+    let animating = renderer.reads_previous_frames() || !options.keys.events().is_empty();
     loop {
         let events = reloader.poll(gpu, (&mut document, &mut renderer), frame_wait(animating))?;
         for event in &events {

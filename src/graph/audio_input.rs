@@ -15,7 +15,11 @@
 //! rows are held. The smoothing reaches back over the frames of the 60 Hz
 //! clock before the time (`SMOOTHED_FRAMES` of them, τ⁴⁰ ≈ 10⁻⁴ of a byte
 //! beyond), so a frame's texture depends on its time alone: `render --time T`
-//! gives what a clip's frame at T gives, whether or not sound plays.
+//! gives what a clip's frame at T gives, whether or not sound plays. The
+//! track loops from time 0, as the site's music does; before 0 is silence.
+//! The analyser runs at the file's own rate (the site's at its audio
+//! output's, 44.1 or 48 kHz): a file at another rate has its bins that far
+//! apart, rate / 2048 Hz.
 
 use std::sync::Arc;
 
@@ -56,16 +60,24 @@ impl AudioInput {
         self.track.rate
     }
 
-    /// The sample at `index` of the track, silence outside it.
+    /// The sample at `index` of the track, which plays over and over from
+    /// time 0 (the site loops a music channel); silence before it.
     fn sample(&self, index: i64) -> f64 {
-        usize::try_from(index).ok().and_then(|index| self.track.samples.get(index)).map_or(0.0, |&s| f64::from(s))
+        let length = self.track.samples.len() as i64;
+        match usize::try_from(index.rem_euclid(length.max(1))) {
+            Ok(at) if index >= 0 => self.track.samples.get(at).map_or(0.0, |&s| f64::from(s)),
+            _ => 0.0,
+        }
     }
 
     /// The index one past the last sample heard at `time`: the nearest
     /// sample's, so that a time a float cannot hold exactly (1.51 s) is
-    /// not a sample early.
+    /// not a sample early. A time beyond a day's samples either way (or
+    /// not a number) is held there, so no index arithmetic overflows.
     fn end_at(&self, time: f64) -> i64 {
-        (time * f64::from(self.track.rate)).round() as i64
+        let day = 86_400.0 * f64::from(self.track.rate);
+        let index = (time * f64::from(self.track.rate)).round();
+        if index.is_nan() { 0 } else { index.clamp(-day, day) as i64 }
     }
 
     /// The magnitude of each bin of the window ending at `end`, over N.

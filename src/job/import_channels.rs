@@ -213,13 +213,18 @@ fn music_input(
         return Ok(None);
     };
     if let Err(error) = crate::audio_file::read_audio(&found) {
-        warnings.push(format!("{place}: {error}: it reads black (0, 0, 0, 0)"));
+        warnings.push(format!("{place}: {error}: it does not decode, so it reads black (0, 0, 0, 0)"));
         return Ok(None);
     }
     std::fs::create_dir_all(staging.join(MUSIC_FOLDER)).map_err(|error| refused(file, error.to_string()))?;
     std::fs::copy(&found, staging.join(MUSIC_FOLDER).join(name)).map_err(|error| refused(&found, error.to_string()))?;
     let stem: String = name.split('.').next().unwrap_or("music").chars().take(12).collect();
-    let pass = format!("audio_{stem}");
+    // Two files may share the first 12 characters of their stem (song.mp3, song.ogg): a number tells them apart.
+    let taken = |pass: &String| music.values().any(|other| other == pass);
+    let pass = std::iter::once(format!("audio_{stem}"))
+        .chain((2..).map(|n| format!("audio_{stem}_{n}")))
+        .find(|pass| !taken(pass))
+        .unwrap_or_default();
     music.insert(name.to_string(), pass.clone());
     Ok(Some(pass))
 }

@@ -87,6 +87,8 @@ pub(crate) fn render_frames(
     if !renderer.frames_carry_over() {
         for index in 1..=last {
             renderer.advance_frame_by(options.frame_time(index), 1.0 / 60.0);
+            // The frame before was not drawn: what was pressed in it is not pressed in this one.
+            renderer.keys_pressed_before();
             keys.play_until(renderer, options.frame_time(index));
         }
         return Ok(renderer.render(gpu)?);

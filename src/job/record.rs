@@ -11,7 +11,7 @@ use std::io::Write as _;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use super::sound::{render_sound, sound_pass, write_wav};
+use super::sound::{render_sound, sound_pass_for, write_wav};
 use super::staging::staged;
 use super::{Job, JobError, JobOptions};
 use crate::atomic_file::write_atomically;
@@ -49,8 +49,8 @@ pub fn record(
     mut progress: impl FnMut(u32, u32),
 ) -> Result<(), JobError> {
     if audio.is_some() {
-        // Before the frames: a preset without a Sound pass is refused at once.
-        sound_pass(job, output)?;
+        // Before the frames: a preset without a Sound pass, or a clip too long, is refused at once.
+        sound_pass_for(job, frames.max(1) as f32 / fps, output)?;
     }
     let kind = ClipKind::of(output);
     if kind == ClipKind::Mp4 && Command::new("ffmpeg").arg("-version").output().is_err() {

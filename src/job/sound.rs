@@ -33,13 +33,7 @@ pub fn render_sound(
     seconds: f32,
     origin: &Path,
 ) -> Result<Vec<Sample>, JobError> {
-    if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX_SECONDS) {
-        return Err(JobError::Sound {
-            preset: origin.to_path_buf(),
-            reason: format!("{seconds} seconds: a sound is longer than 0 and at most {MAX_SECONDS} seconds"),
-        });
-    }
-    let pass = sound_pass(job, origin)?;
+    let pass = sound_pass_for(job, seconds, origin)?;
     let options = JobOptions { passes: vec![pass.clone()], ..options.clone() };
     let request = job.request(&options)?;
     let mut document = job.document();
@@ -57,8 +51,20 @@ pub fn render_sound(
     Ok(samples)
 }
 
+/// The name of `job`'s Sound pass, for a sound `seconds` long: refused
+/// before anything renders where either is wrong.
+pub(super) fn sound_pass_for(job: &Job, seconds: f32, origin: &Path) -> Result<String, JobError> {
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX_SECONDS) {
+        return Err(JobError::Sound {
+            preset: origin.to_path_buf(),
+            reason: format!("{seconds} seconds: a sound is longer than 0 and at most {MAX_SECONDS} seconds"),
+        });
+    }
+    sound_pass(job, origin)
+}
+
 /// The name of `job`'s Sound pass.
-pub(super) fn sound_pass(job: &Job, origin: &Path) -> Result<String, JobError> {
+fn sound_pass(job: &Job, origin: &Path) -> Result<String, JobError> {
     let mut sounds = job.preset.passes.iter().filter(|pass| pass.sound.is_some());
     match (sounds.next(), sounds.next()) {
         (Some(pass), None) => Ok(pass.name.clone()),
@@ -81,11 +87,12 @@ fn pcm(value: f32) -> i16 {
 /// Writes `samples` to `path` as a 16-bit stereo WAV at `SAMPLE_RATE`,
 /// whole or not at all.
 pub fn write_wav(path: &Path, samples: &[Sample]) -> Result<(), JobError> {
-    let data_bytes = u32::try_from(samples.len() * 4).map_err(|_| JobError::Io {
-        path: path.to_path_buf(),
-        action: "cannot write it",
-        reason: "more samples than a WAV holds".to_string(),
-    })?;
+    let data_bytes =
+        u32::try_from(samples.len() * 4).ok().filter(|&bytes| bytes <= u32::MAX - 36).ok_or_else(|| JobError::Io {
+            path: path.to_path_buf(),
+            action: "cannot write it",
+            reason: "more samples than a WAV holds".to_string(),
+        })?;
     write_atomically(path, |file| {
         let mut out = std::io::BufWriter::new(file);
         out.write_all(b"RIFF")?;

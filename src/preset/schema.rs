@@ -304,9 +304,11 @@ impl PassDesc {
     }
 
     /// The format the pass's texture has: its `format`, except that a
-    /// Shadertoy pass's buffer is rgba32float, as on the site.
+    /// Shadertoy pass's buffer is rgba32float, as on the site, and so are
+    /// a Sound pass's samples and the keyboard's and an audio pass's texels.
     pub(crate) fn texture_format(&self) -> PassFormat {
-        if self.shadertoy.is_some() || self.sound.is_some() { PassFormat::Rgba32Float } else { self.format }
+        let float = self.shadertoy.is_some() || self.sound.is_some() || self.audio.is_some() || self.keyboard;
+        if float { PassFormat::Rgba32Float } else { self.format }
     }
 
     /// The pass's shader, what the pass offers it, and the language it is

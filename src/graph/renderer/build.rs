@@ -90,7 +90,7 @@ impl Renderer {
             demanded,
             timer: None,
             moment: Moment { time: request.time, date: request.date.unwrap_or_else(date_now), ..Moment::default() },
-            keys_written: Keyboard::default(),
+            keys_written: Some(Keyboard::default()),
             probe_pipeline: None,
             in_progress: None,
             deferred: BTreeSet::new(),
@@ -188,7 +188,7 @@ impl Renderer {
                         .map_err(|error| GraphError::Image { pass: name.to_string(), error })?
                         .0,
                 ),
-                PassKind::Keyboard => Some(self.keys_written.texels()),
+                PassKind::Keyboard => Some(Keyboard::default().texels()),
                 PassKind::Audio(path) if !self.request.injected.contains_key(name) => {
                     let track = read_audio(&self.base_dir.join(path))
                         .map_err(|error| GraphError::pass(name, error.to_string()))?;

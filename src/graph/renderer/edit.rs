@@ -59,9 +59,9 @@ impl Renderer {
     pub(crate) fn advance_frame_by(&mut self, time: f32, step: f32) {
         self.moment.frame_index = self.moment.frame_index.wrapping_add(1);
         self.moment.time_delta = step;
-        // A click is flagged for the one frame it happened in, as a key's press is.
+        // A click is flagged for the one frame it happened in (a key's press is
+        // cleared by the frame that shows it, `write_keys`).
         self.moment.click[2] = 0.0;
-        self.moment.keys.next_frame();
         self.set_time(time);
     }
 
@@ -125,7 +125,8 @@ impl Renderer {
     }
 
     /// The keys pressed so far went down in an earlier frame than the next
-    /// one (the frames a clip starts after): no longer "pressed".
+    /// one, one that was not drawn (the frames a render starts after, or
+    /// skips): no longer "pressed".
     pub(crate) fn keys_pressed_before(&mut self) {
         self.moment.keys.next_frame();
     }
@@ -269,6 +270,8 @@ impl Renderer {
         let demanded: Vec<String> = self.demanded.iter().map(|&index| self.built.passes[index].name.clone()).collect();
         let mut rebuilt = Renderer::assemble(gpu, expanded.clone(), &self.base_dir.clone(), request, Some(self))?;
         rebuilt.moment = self.moment;
+        // Its keyboard textures are new (no keys) or this one's: write them all at its first frame.
+        rebuilt.keys_written = None;
         if self.demanded != self.requested {
             rebuilt.set_demand(demanded.iter().map(String::as_str));
         }

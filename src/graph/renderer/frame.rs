@@ -191,9 +191,11 @@ impl Renderer {
     }
 
     /// The keys as they are now, into every keyboard pass's texture (one
-    /// given by `--input` aside), where they changed since last written.
+    /// given by `--input` aside), where they changed since last written
+    /// (or a rebuild left that unknown). The frame that shows a press is the
+    /// one frame it is "pressed" in: the next written has it cleared.
     fn write_keys(&mut self, gpu: &GpuContext) {
-        if self.keys_written == self.moment.keys {
+        if self.keys_written == Some(self.moment.keys) {
             return;
         }
         let texels = self.moment.keys.texels();
@@ -204,7 +206,8 @@ impl Renderer {
                 target.write(gpu, &texels);
             }
         }
-        self.keys_written = self.moment.keys;
+        self.keys_written = Some(self.moment.keys);
+        self.moment.keys.next_frame();
     }
 
     /// Every audio pass's texture at the frame's time, where it shows another.

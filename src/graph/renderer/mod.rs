@@ -102,9 +102,9 @@ pub struct Renderer {
     /// The time, frame counter, pointer and date the `Frame` uniform carries,
     /// and the keys the keyboard passes show.
     moment: Moment,
-    /// The keys the keyboard passes' textures hold: written anew when a
-    /// frame begins with `moment.keys` different.
-    keys_written: Keyboard,
+    /// The keys the keyboard passes' textures hold (`None`: not known, after
+    /// a rebuild): written anew when a frame begins with `moment.keys` different.
+    keys_written: Option<Keyboard>,
     probe_pipeline: Option<ZeroProbePipeline>,
     /// The frame being recorded over several calls (`render_within`), if any.
     in_progress: Option<frame::FrameInProgress>,

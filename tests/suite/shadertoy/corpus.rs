@@ -29,7 +29,7 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
     // 40 of 40 on 2026-12-24: a mat2 in a struct, which naga lays out as std140, is stored as mat2x3.
     // Exported whole (every pass in all five languages): 40 of 40.
     // Every input they read: 40 of 40 (36 by their JSON before the keyboard, music and Sound passes).
-    corpus("the shared Shadertoy sample", "../shared/shadertoy", (40, 40));
+    corpus("the shared Shadertoy sample", "../shared/shadertoy", (40, 40, 40));
 }
 
 #[test]
@@ -38,12 +38,13 @@ fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
     // Exported whole: 75 of the 75 (two fall through a switch's case, which WGSL says another way).
     // Every input they read: 58 of 76 (25 by their JSON before the keyboard, music and Sound passes);
     // still missing: cubemaps (12), a Cube A pass (2), volumes (6).
-    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 75));
+    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 75, 58));
 }
 
 /// Imports, renders and exports every JSON of `folder/json`, requiring no
-/// crash, at least `at_least.0` rendered and `at_least.1` exported whole.
-fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
+/// crash, at least `at_least.0` rendered, `at_least.1` exported whole and
+/// `at_least.2` with every input they read.
+fn corpus(label: &str, folder: &str, at_least: (usize, usize, usize)) {
     let sample = common::project(folder);
     let Ok(entries) = std::fs::read_dir(sample.join("json")) else {
         return common::skipped(label, &format!("{folder}/json"));
@@ -125,6 +126,7 @@ fn corpus(label: &str, folder: &str, at_least: (usize, usize)) {
     assert!(engines.failures.is_empty(), "exports failed: {:#?}", engines.failures);
     assert!(engines.wgsl_differs.is_empty(), "as WGSL, renders differ: {:#?}", engines.wgsl_differs);
     assert!(engines.whole >= at_least.1, "only {} of {rendered} exported whole", engines.whole);
+    assert!(inputs.complete >= at_least.2, "only {} of {imported} have every input they read", inputs.complete);
 }
 
 /// Which imported shaders have every input they read: none of their
@@ -155,6 +157,9 @@ impl SiteInputs {
                         .nth(1)
                         .and_then(|rest| rest.split(" pass").next())
                         .map(|p| format!("{p} pass"));
+                }
+                if line.contains("does not decode") {
+                    return Some("music that does not decode".to_string());
                 }
                 line.contains("is the microphone").then(|| "mic".to_string())
             })

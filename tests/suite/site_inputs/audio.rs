@@ -53,7 +53,9 @@ fn quantised(sample: impl Fn(usize) -> f64, index: i64) -> f64 {
 /// The site's texture at `time` worked out here: (spectrum bytes, waveform bytes).
 fn expected(rate: u32, frames: usize, sample: &dyn Fn(usize) -> f64, time: f64) -> (Vec<u8>, Vec<u8>) {
     const N: usize = 2048;
-    let at = |index: i64| if index >= frames as i64 { 0.0 } else { quantised(sample, index) };
+    // The track loops from time 0, as the site's music does.
+    let at =
+        |index: i64| quantised(sample, index.rem_euclid(frames as i64) - if index < 0 { frames as i64 } else { 0 });
     let end = |time: f64| (time * f64::from(rate)).round() as i64;
     let blackman =
         |n: usize| 0.42 - 0.5 * (TAU * n as f64 / N as f64).cos() + 0.08 * (2.0 * TAU * n as f64 / N as f64).cos();
@@ -114,7 +116,7 @@ fn assert_within_a_byte(label: &str, got: &[u8], want: &[u8]) {
 #[test]
 fn a_tones_spectrum_and_waveform_are_the_analysers_within_a_byte() {
     let dir = tempfile::tempdir().expect("temp dir");
-    // Two tones, one loud between bins, one quiet on a bin, then silence after 1.5 s.
+    // Two tones, one loud between bins, one quiet on a bin, for 1.5 s, and again (1.51 s reads across the seam).
     let rate = 44_100;
     let frames = 66_150;
     let tone = |i: usize| {
@@ -186,13 +188,18 @@ fn import_gives_a_music_channel_the_file_beside_the_json_and_a_stream_reads_blac
     let tone = |i: usize| 0.5 * (TAU * 2000.0 * i as f64 / 44_100.0).sin();
     std::fs::create_dir_all(dir.path().join("media/a")).expect("creates");
     write_wav(&dir.path().join("media/a/song.wav"), 44_100, 1, 44_100, tone);
+    // A second file whose name begins as the first's does: a pass of its own.
+    write_wav(&dir.path().join("media/a/song.v2.wav"), 44_100, 1, 44_100, |i| {
+        0.5 * (TAU * 4000.0 * i as f64 / 44_100.0).sin()
+    });
     let sampler = serde_json::json!({"filter": "linear", "wrap": "clamp", "vflip": "true"});
     let json = serde_json::json!({"Shader": {"info": {"name": "music"}, "renderpass": [{
         "name": "Image", "type": "image",
-        "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f.x, 0), 0).x, texelFetch(iChannel1, ivec2(f.x, 0), 0).x, 0.0, 1.0); }",
+        "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f.x, 0), 0).x, texelFetch(iChannel1, ivec2(f.x, 0), 0).x, texelFetch(iChannel2, ivec2(f.x, 0), 0).x, 1.0); }",
         "inputs": [
             {"channel": 0, "type": "music", "id": "m", "filepath": "/media/a/song.wav", "sampler": sampler},
-            {"channel": 1, "type": "musicstream", "id": "s", "filepath": "https://soundcloud.com/a/b", "sampler": sampler}],
+            {"channel": 1, "type": "musicstream", "id": "s", "filepath": "https://soundcloud.com/a/b", "sampler": sampler},
+            {"channel": 2, "type": "music", "id": "m2", "filepath": "/media/a/song.v2.wav", "sampler": sampler}],
         "outputs": [{"id": "o", "channel": 0}]}]}});
     let file = dir.path().join("music.json");
     std::fs::write(&file, json.to_string()).expect("writes");
@@ -213,6 +220,9 @@ fn import_gives_a_music_channel_the_file_beside_the_json_and_a_stream_reads_blac
     let nearest = (2000.0f64 / (44_100.0 / 2048.0)).round() as u32;
     assert!(loudest > 0.5 && picture.texel(nearest, 1)[0] == loudest, "the song's tone, through the import");
     assert!((0..512).all(|x| picture.texel(x, 1)[1] == 0.0), "the stream reads black");
+    assert_ne!(reader.inputs[0], reader.inputs[2], "two files, two passes");
+    let second = (4000.0f64 / (44_100.0 / 2048.0)).round() as u32;
+    assert_eq!(picture.texel(second, 1)[2], (0..512).map(|x| picture.texel(x, 1)[2]).fold(0.0, f32::max));
 }
 
 /// The book's picture: the audio pass of `presets/music.ron` in the

@@ -206,7 +206,11 @@ fn the_viewport_hands_the_keys_to_the_shader_once_clicked_and_escape_takes_them_
     harness.key_down(egui::Key::ArrowLeft);
     let down = key_texel(&mut harness);
     assert_eq!(down[0], 1.0, "the left arrow is down: {down:?}");
+    assert_eq!(down[1], 1.0, "pressed, in the frame that shows it: {down:?}");
     assert_eq!(down[2], 1.0, "and toggled: {down:?}");
+    harness.state_mut().send(shaderlab::app::EditorCommand::Step);
+    let next = key_texel(&mut harness);
+    assert_eq!(next[..3], [1.0, 0.0, 1.0], "the next frame: still down, no longer pressed");
     harness.key_down(egui::Key::Space);
     harness.key_up(egui::Key::Space);
     harness.run_steps(2);

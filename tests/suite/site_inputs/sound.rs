@@ -134,6 +134,15 @@ fn record_writes_the_clips_sound_beside_it_and_a_preset_without_one_is_refused()
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success() && stderr.contains("has no Sound pass"), "{stderr}");
     }
+    let long = common::binary()
+        .arg("record")
+        .arg(&preset)
+        .args(["-o", dir.path().join("f3").to_str().expect("utf-8"), "--frames", "100000", "--fps", "10", "--audio"])
+        .arg(&wav)
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&long.stderr);
+    assert!(!long.status.success() && stderr.contains("at most 600 seconds"), "refused before any frame: {stderr}");
     for seconds in ["0", "-1", "1e9", "nan"] {
         let output = render_sound(&preset, &wav, &[&format!("--seconds={seconds}")]);
         let stderr = String::from_utf8_lossy(&output.stderr);

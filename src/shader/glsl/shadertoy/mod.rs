@@ -157,8 +157,9 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
         };
         let _ = writeln!(
             channels_filled,
-            // A channel's time is its media's playback time on the site, 0 for a buffer or an image:
-            // shaderlab plays no media yet (a music channel reads black), so every one is 0.
+            // A channel's time is its media's playback time on the site, 0 for a buffer or an image.
+            // A music channel's is the frame's time, but the wrapper does not know which channel is
+            // music (that is its input's kind, not the pass's): every one is 0.
             "    iChannelResolution[{k}] = {resolution};\n    iChannelTime[{k}] = 0.0;"
         );
     }

@@ -11,9 +11,16 @@
 use crate::shader::tokens::Token;
 
 /// Whether `code` (a pass's tokens, its macros expanded) defines the older
-/// `mainSound(float time)`, not `mainSound(int samp, float time)`.
+/// `mainSound(float time)`, not `mainSound(int samp, float time)`: its
+/// first parameter's type, past any qualifier (`in`, `const`, a precision).
 fn takes_time_alone(code: &[Token]) -> bool {
-    code.windows(3).any(|window| window[0].is("mainSound") && window[1].is("(") && window[2].is("float"))
+    const QUALIFIERS: [&str; 5] = ["in", "const", "highp", "mediump", "lowp"];
+    code.windows(2).enumerate().filter(|(_, pair)| pair[0].is("mainSound") && pair[1].is("(")).any(|(at, _)| {
+        code[at + 2..]
+            .iter()
+            .find(|token| !QUALIFIERS.iter().any(|q| token.is(q)))
+            .is_some_and(|token| token.is("float"))
+    })
 }
 
 /// The GLSL after a Sound pass's code.
@@ -50,6 +57,8 @@ mod tests {
         let tokens = |text: &str| preprocess(text).expect("preprocesses");
         assert!(!takes_time_alone(&tokens("vec2 mainSound(int samp, float time) { return vec2(0.); }")));
         assert!(takes_time_alone(&tokens("vec2 mainSound( float t ) { return vec2(sin(t)); }")));
+        assert!(takes_time_alone(&tokens("vec2 mainSound(in highp float t) { return vec2(t); }")));
+        assert!(!takes_time_alone(&tokens("vec2 mainSound(in int s, float t) { return vec2(t); }")));
         assert!(
             sound_postlude(&tokens("vec2 mainSound(float t) { return vec2(t); }"))
                 .contains("mainSound(float(sl_sample) / iSampleRate)")
