@@ -449,7 +449,9 @@ fn main() -> ExitCode {
             let sizes = if sizes.is_empty() { shaderlab::bench::DEFAULT_SIZES.to_vec() } else { sizes };
             let outputs = bench::BenchOutputs { csv, plot, sigma_sweep };
             shaderlab::bench::pictures_named(&pictures).map_err(anyhow::Error::from).and_then(|pictures| {
-                let options = shaderlab::bench::BenchOptions { sizes, variants, sets, input, pictures, frames };
+                let target_cache = Some(shaderlab::bench::cache_folder());
+                let options =
+                    shaderlab::bench::BenchOptions { sizes, variants, sets, input, pictures, frames, target_cache };
                 let gpu = GpuContext::new_headless()?;
                 bench::run_bench(&gpu, &options, &outputs).map(|_| ())
             })

@@ -10,6 +10,7 @@ mod plot;
 mod run;
 mod scipy;
 mod soak;
+mod target_cache;
 
 pub use error::BenchError;
 pub use pictures::{Picture, pictures_named};
@@ -18,3 +19,4 @@ pub use run::{BenchOptions, BenchProgress, BenchRow, SigmaRow, run, sigma_sweep,
 pub use run::{DEFAULT_SIZES, DEFAULT_VARIANT, VARIANTS};
 pub use scipy::{ScipyTiming, time_scipy};
 pub use soak::{LiveCounts, RESIDENT_SLACK_BYTES, SoakReport, soak};
+pub use target_cache::{TargetFile, cache_folder};

@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 
 use super::BenchError;
 use super::pictures::Picture;
+use super::target_cache::{TargetFile, computed_target};
 use crate::document::Document;
-use crate::effect::{BLOOM, BloomMethod, BloomSettings, BloomTarget, bloom_term_error, part_name};
+use crate::effect::{BLOOM, BloomMethod, BloomSettings, bloom_term_error, part_name};
 use crate::gpu::{GpuContext, TextureData};
 use crate::graph::{RenderRequest, Renderer, load_image_input};
 use crate::job::{Job, JobOptions};
@@ -43,6 +44,10 @@ pub struct BenchOptions {
     /// Timed frames per variant and size (after two warm-up frames); 0
     /// measures the errors only (the times are then NaN).
     pub frames: usize,
+    /// Where the pictures' exact targets are kept between benches
+    /// (`bench::cache_folder()` for the command line); `None` computes
+    /// them every time.
+    pub target_cache: Option<PathBuf>,
 }
 
 /// One variant at one size.
@@ -254,6 +259,9 @@ fn chosen(options: &BenchOptions) -> Result<Vec<BloomMethod>, BenchError> {
 /// How far a benchmark has come, as it goes.
 #[derive(Clone, Copy, Debug)]
 pub enum BenchProgress<'a> {
+    /// The exact target of `picture` at `size` is being made: read from the
+    /// cache (`cached`), or computed in f64 (seconds to minutes at 1080p).
+    Target { size: (u32, u32), picture: &'a str, cached: bool },
     /// `variant` at `size` is being measured on `picture` (a slow one takes tens of seconds).
     Measuring { size: (u32, u32), variant: &'a str, picture: &'a str },
     /// A row is done.
@@ -272,13 +280,25 @@ pub fn run(
         let inputs = inputs(gpu, options, size)?;
         let Some((_, timed_input)) = inputs.first() else { return Err(BenchError::NoPictures) };
         let settings = variant_preset(options, BloomMethod::Dual, size, None)?.1;
-        // Each picture's target, once for every variant; the first keeps its levels.
+        // Each picture's target, once for every variant (and kept for the next
+        // bench, `target_cache.rs`); the first keeps its levels.
         let mut first_levels = None;
         let mut targets = Vec::with_capacity(inputs.len());
-        for (index, (_, original)) in inputs.iter().enumerate() {
-            let target = BloomTarget::new(&Image64::from(original), &settings);
+        for (index, (name, original)) in inputs.iter().enumerate() {
+            let original = Image64::from(original);
+            let target = match &options.target_cache {
+                Some(folder) => {
+                    let file = TargetFile::new(&original, &settings, index == 0, folder);
+                    progress(BenchProgress::Target { size, picture: name, cached: file.is_cached() });
+                    file.load_or_compute(&original, &settings)
+                }
+                None => {
+                    progress(BenchProgress::Target { size, picture: name, cached: false });
+                    computed_target(&original, &settings, index == 0)
+                }
+            };
             if index == 0 {
-                first_levels = Some(target.levels);
+                first_levels = target.levels;
             }
             targets.push(target.bloom);
         }

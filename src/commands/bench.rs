@@ -139,6 +139,11 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
     // A slow row takes tens of seconds: say which one is running, on a terminal only.
     let terminal = std::io::stderr().is_terminal();
     let rows = run(gpu, options, |progress| match progress {
+        BenchProgress::Target { size, picture, cached } if terminal => {
+            let how = if cached { "reading the cached exact target" } else { "computing the exact target (f64)" };
+            eprint!("\r\x1b[2K  {how} at {}x{} of {picture}…", size.0, size.1);
+        }
+        BenchProgress::Target { .. } => {}
         BenchProgress::Measuring { size, variant, picture } if terminal => {
             eprint!("\r\x1b[2K  measuring {variant} at {}x{} on {picture}…", size.0, size.1);
         }

@@ -89,7 +89,7 @@ pub fn gaussian_blur(source: &Image64, sigma: f64, horizontal: bool, radius: i64
     }
     let weights: Vec<f64> = (-radius..=radius).map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp()).collect();
     let total: f64 = weights.iter().sum();
-    source.map(|x, y, _| {
+    source.map_parallel(|x, y, _| {
         let mut sum = [0.0; 4];
         for (k, weight) in (-radius..=radius).zip(&weights) {
             let tap = if horizontal {

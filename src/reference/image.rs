@@ -107,4 +107,47 @@ impl Image64 {
             .collect();
         Self { width: self.width, height: self.height, texels }
     }
+
+    /// `map` with the rows shared out among the machine's cores: the same
+    /// texels, sooner, where each takes long (a wide kernel's sum).
+    pub fn map_parallel(&self, f: impl Fn(u32, u32, [f64; 4]) -> [f64; 4] + Sync) -> Self {
+        let width = self.width as usize;
+        if width == 0 || self.texels.is_empty() {
+            return self.clone();
+        }
+        let threads = std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get);
+        let rows_each = (self.height as usize).div_ceil(threads).max(1);
+        let mut texels = vec![[0.0; 4]; self.texels.len()];
+        std::thread::scope(|scope| {
+            for (part, chunk) in texels.chunks_mut(rows_each * width).enumerate() {
+                let (f, source) = (&f, &self.texels);
+                scope.spawn(move || {
+                    let first = part * rows_each * width;
+                    for (offset, out) in chunk.iter_mut().enumerate() {
+                        let i = first + offset;
+                        *out = f((i % width) as u32, (i / width) as u32, source[i]);
+                    }
+                });
+            }
+        });
+        Self { width: self.width, height: self.height, texels }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_parallel_map_gives_the_texels_a_map_gives() {
+        for (width, height) in [(1, 1), (7, 5), (64, 3), (3, 64), (0, 0)] {
+            let image = Image64 {
+                width,
+                height,
+                texels: (0..width * height).map(|i| [f64::from(i), 0.5, -1.0, 1.0]).collect(),
+            };
+            let f = |x: u32, y: u32, texel: [f64; 4]| [texel[0] * 2.0 + f64::from(x), f64::from(y), texel[2], 1.0];
+            assert_eq!(image.map_parallel(f), image.map(f), "{width}×{height}");
+        }
+    }
 }

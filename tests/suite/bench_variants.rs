@@ -305,6 +305,8 @@ fn every_method_is_within_its_bound_on_every_picture_at_the_small_sizes() {
             input: None,
             pictures: shaderlab::bench::Picture::ALL.to_vec(),
             frames: 0,
+            // The targets computed here, not read from an earlier bench's cache.
+            target_cache: None,
         };
         let rows = shaderlab::bench::run(&gpu, &options, |_| {}).expect("measures");
         assert_eq!(rows.len(), sizes.len() * methods.len());
@@ -352,6 +354,7 @@ fn highlights_at_the_edge_bloom_from_small_levels_as_the_exact_gaussians() {
         input: Some(input),
         pictures: Vec::new(),
         frames: 0,
+        target_cache: None,
     };
     let rows = shaderlab::bench::run(&gpu, &options, |_| {}).expect("measures");
     let (picture, error) = &rows[0].pictures[0];
