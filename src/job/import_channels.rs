@@ -201,11 +201,7 @@ fn music_input(
         return Ok(Some(pass.clone()));
     }
     let plain = !name.is_empty() && !name.starts_with('.') && !name.contains(['\\', '\0', ':']);
-    let folder = file.parent().unwrap_or(Path::new("."));
-    let found = [folder.join(name), folder.join(MUSIC_FOLDER).join(name), folder.join("media/a").join(name)]
-        .into_iter()
-        .find(|candidate| plain && candidate.is_file());
-    let Some(found) = found else {
+    let Some(found) = found_beside(file, MUSIC_FOLDER, name).filter(|_| plain) else {
         warnings.push(format!(
             "{place}: the {} {:?} is neither beside the JSON nor in {MUSIC_FOLDER}/ or media/a/ there: it reads black (0, 0, 0, 0); put the file in the imported folder and bind it as an audio pass (audio: \"{MUSIC_FOLDER}/FILE\")",
             input.kind, input.source
@@ -216,15 +212,9 @@ fn music_input(
         warnings.push(format!("{place}: {error}: it does not decode, so it reads black (0, 0, 0, 0)"));
         return Ok(None);
     }
-    std::fs::create_dir_all(staging.join(MUSIC_FOLDER)).map_err(|error| refused(file, error.to_string()))?;
-    std::fs::copy(&found, staging.join(MUSIC_FOLDER).join(name)).map_err(|error| refused(&found, error.to_string()))?;
-    let stem: String = name.split('.').next().unwrap_or("music").chars().take(12).collect();
-    // Two files may share the first 12 characters of their stem (song.mp3, song.ogg): a number tells them apart.
-    let taken = |pass: &String| music.values().any(|other| other == pass);
-    let pass = std::iter::once(format!("audio_{stem}"))
-        .chain((2..).map(|n| format!("audio_{stem}_{n}")))
-        .find(|pass| !taken(pass))
-        .unwrap_or_default();
+    copy_into(staging, MUSIC_FOLDER, name, (file, &found))?;
+    let pass =
+        unused_name(&format!("audio_{}", stem_of(name, "music")), |pass| music.values().any(|other| other == pass));
     music.insert(name.to_string(), pass.clone());
     Ok(Some(pass))
 }
@@ -266,25 +256,52 @@ fn texture_input(
         ));
     }
     let upside_down = input.sampler["vflip"].as_str() == Some("false");
-    let stem: String = name.split('.').next().unwrap_or("image").chars().take(12).collect();
-    let pass = if upside_down { format!("texture_{stem}_upside_down") } else { format!("texture_{stem}") };
     if let Some(pass) = textures.get(&(name.clone(), upside_down)) {
         return Ok(Some(pass.clone()));
     }
-    let folder = file.parent().unwrap_or(Path::new("."));
-    let found = [folder.join(&name), folder.join("textures").join(&name), folder.join("media/a").join(&name)]
-        .into_iter()
-        .find(|candidate| candidate.is_file());
-    let Some(found) = found else {
+    let Some(found) = found_beside(file, "textures", &name) else {
         warnings.push(format!(
             "{place}: the texture {name} is neither beside the JSON nor in textures/ or media/a/ there: it reads black (0, 0, 0, 0); put the file at textures/{name} in the imported folder and bind it as an image pass"
         ));
         return Ok(None);
     };
-    std::fs::create_dir_all(staging.join("textures")).map_err(|error| refused(file, error.to_string()))?;
-    std::fs::copy(&found, staging.join("textures").join(&name)).map_err(|error| refused(&found, error.to_string()))?;
+    copy_into(staging, "textures", &name, (file, &found))?;
+    let stem = stem_of(&name, "image");
+    let base = if upside_down { format!("texture_{stem}_upside_down") } else { format!("texture_{stem}") };
+    let pass = unused_name(&base, |pass| textures.values().any(|other| other == pass));
     textures.insert((name, upside_down), pass.clone());
     Ok(Some(pass))
+}
+
+/// The file `name` beside the JSON `file`, or in `folder/` or `media/a/`
+/// there (the site's own path), where there is one.
+fn found_beside(file: &Path, folder: &str, name: &str) -> Option<std::path::PathBuf> {
+    let beside = file.parent().unwrap_or(Path::new("."));
+    [beside.join(name), beside.join(folder).join(name), beside.join("media/a").join(name)]
+        .into_iter()
+        .find(|candidate| candidate.is_file())
+}
+
+/// Copies `found`, a file `file` (the JSON) names, into `staging/folder/name`.
+fn copy_into(staging: &Path, folder: &str, name: &str, (file, found): (&Path, &Path)) -> Result<(), JobError> {
+    std::fs::create_dir_all(staging.join(folder)).map_err(|error| refused(file, error.to_string()))?;
+    std::fs::copy(found, staging.join(folder).join(name)).map_err(|error| refused(found, error.to_string()))?;
+    Ok(())
+}
+
+/// The first 12 characters of `name` before its first `.` (`fallback` for none): a pass's name for its file.
+fn stem_of(name: &str, fallback: &str) -> String {
+    name.split('.').next().unwrap_or(fallback).chars().take(12).collect()
+}
+
+/// `base`, or `base_2`, `base_3`, … where `taken` says it is another file's
+/// pass: two files may share their stem's first 12 characters (song.mp3,
+/// song.ogg).
+fn unused_name(base: &str, taken: impl Fn(&String) -> bool) -> String {
+    std::iter::once(base.to_string())
+        .chain((2..).map(|n| format!("{base}_{n}")))
+        .find(|name| !taken(name))
+        .unwrap_or_default()
 }
 
 /// The channel's sampler as the site sets it (filter nearest, linear or
@@ -307,4 +324,19 @@ fn site_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) -> I
     };
     let wrap = if setting("wrap").as_deref() == Some("repeat") { SamplerWrap::Repeat } else { SamplerWrap::Clamp };
     InputSampler { filter, wrap }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn files_sharing_a_stem_get_passes_of_their_own() {
+        let mut passes: Vec<String> = Vec::new();
+        for file in ["experiment_1a.mp3", "experiment_1b.mp3", "experiment_1c.ogg", "other.wav"] {
+            let pass = unused_name(&format!("audio_{}", stem_of(file, "music")), |pass| passes.contains(pass));
+            passes.push(pass);
+        }
+        assert_eq!(passes, ["audio_experiment_1", "audio_experiment_1_2", "audio_experiment_1_3", "audio_other"]);
+    }
 }

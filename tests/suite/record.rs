@@ -57,9 +57,7 @@ fn a_clip_is_recorded_as_a_gif_and_as_numbered_pngs() {
 #[test]
 fn the_editors_recording_writes_the_preset_as_edited_beside_the_ui() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let mut preset = shaderlab::preset::load_preset(std::path::Path::new("presets/shadertoy.ron")).expect("loads");
-    preset.size = (24, 16);
-    let job = shaderlab::job::Job { preset, base_dir: "presets".into() };
+    let job = edited_to_24_by_16("presets/shadertoy.ron");
     let gpu = common::gpu();
     let folder = dir.path().join("clip");
     let recording = shaderlab::app::ClipRecording::start(&gpu, job.clone(), folder.clone(), 12, 30.0);
@@ -84,9 +82,7 @@ fn the_editors_recording_writes_the_preset_as_edited_beside_the_ui() {
 #[test]
 fn the_editors_recording_of_a_preset_with_sound_writes_the_sound_beside_it() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let mut preset = shaderlab::preset::load_preset(std::path::Path::new("presets/sound.ron")).expect("loads");
-    preset.size = (24, 16);
-    let job = shaderlab::job::Job { preset, base_dir: "presets".into() };
+    let job = edited_to_24_by_16("presets/sound.ron");
     let folder = dir.path().join("clip");
     let recording = shaderlab::app::ClipRecording::start(&common::gpu(), job, folder.clone(), 6, 30.0);
     let outcome = loop {
@@ -98,4 +94,11 @@ fn the_editors_recording_of_a_preset_with_sound_writes_the_sound_beside_it() {
     assert_eq!(outcome, shaderlab::app::ClipProgress::Written);
     let wav = std::fs::metadata(dir.path().join("clip.wav")).expect("the sound beside the clip");
     assert_eq!(wav.len(), 44 + 8_820 * 4, "6 frames at 30 fps: 0.2 s of 16-bit stereo samples");
+}
+
+/// The bundled preset at `path`, as the editor would hold it after its size was changed to 24×16.
+fn edited_to_24_by_16(path: &str) -> shaderlab::job::Job {
+    let mut preset = shaderlab::preset::load_preset(std::path::Path::new(path)).expect("loads");
+    preset.size = (24, 16);
+    shaderlab::job::Job { preset, base_dir: "presets".into() }
 }

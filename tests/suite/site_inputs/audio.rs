@@ -201,17 +201,11 @@ fn import_gives_a_music_channel_the_file_beside_the_json_and_a_stream_reads_blac
             {"channel": 1, "type": "musicstream", "id": "s", "filepath": "https://soundcloud.com/a/b", "sampler": sampler},
             {"channel": 2, "type": "music", "id": "m2", "filepath": "/media/a/song.v2.wav", "sampler": sampler}],
         "outputs": [{"id": "o", "channel": 0}]}]}});
-    let file = dir.path().join("music.json");
-    std::fs::write(&file, json.to_string()).expect("writes");
-    let imported = dir.path().join("imported");
-    let output = common::import(&file, &imported);
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(output.status.success(), "{stderr}");
+    let (stderr, imported, preset) = super::imported(dir.path(), &json);
     assert!(
         stderr.contains("iChannel1") && stderr.contains("soundcloud") && stderr.contains("reads black"),
         "{stderr}"
     );
-    let preset = shaderlab::preset::load_preset(&imported.join("preset.ron")).expect("loads");
     let reader = preset.pass("image").expect("the image pass");
     let music = preset.pass(&reader.inputs[0]).expect("its channel's pass");
     assert!(music.audio.as_deref().is_some_and(|file| imported.join(file).is_file()), "{music:?}");

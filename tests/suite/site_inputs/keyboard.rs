@@ -170,13 +170,8 @@ fn import_gives_a_jsons_keyboard_channel_the_keyboard_pass() {
         "inputs": [{"channel": 0, "type": "keyboard", "id": "k", "filepath": "/presets/tex00.jpg",
                     "sampler": {"filter": "nearest", "wrap": "clamp", "vflip": "true"}}],
         "outputs": [{"id": "o", "channel": 0}]}]}});
-    let file = dir.path().join("keys.json");
-    std::fs::write(&file, json.to_string()).expect("writes");
-    let imported = dir.path().join("imported");
-    let output = common::import(&file, &imported);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    assert!(!String::from_utf8_lossy(&output.stderr).contains("keyboard"), "no warning about the keyboard");
-    let preset = shaderlab::preset::load_preset(&imported.join("preset.ron")).expect("loads");
+    let (stderr, imported, preset) = super::imported(dir.path(), &json);
+    assert!(!stderr.contains("keyboard"), "no warning about the keyboard");
     let reader = preset.pass("image").expect("the image pass");
     let keyboard = preset.pass(&reader.inputs[0]).expect("its channel's pass");
     assert!(keyboard.keyboard, "{keyboard:?}");

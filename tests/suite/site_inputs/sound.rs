@@ -56,6 +56,13 @@ fn render_sound(preset: &Path, out: &Path, args: &[&str]) -> std::process::Outpu
     common::binary().arg("render-sound").arg(preset).arg("-o").arg(out).args(args).output().expect("runs")
 }
 
+/// `shaderlab record PRESET -o FRAMES ARGS --audio WAV`, as it ended.
+fn record_with_audio(preset: &Path, frames: &Path, args: &[&str], wav: &Path) -> std::process::Output {
+    let mut record = common::binary();
+    record.arg("record").arg(preset).arg("-o").arg(frames).args(args).arg("--audio").arg(wav);
+    record.output().expect("runs")
+}
+
 /// Upward zero crossings a second.
 fn frequency(samples: &[f64], rate: f64) -> f64 {
     let crossings = samples.windows(2).filter(|pair| pair[0] < 0.0 && pair[1] >= 0.0).count();
@@ -104,13 +111,7 @@ fn record_writes_the_clips_sound_beside_it_and_a_preset_without_one_is_refused()
     let dir = tempfile::tempdir().expect("temp dir");
     let preset = sound_preset(dir.path(), TONE);
     let wav = dir.path().join("clip.wav");
-    let output = common::binary()
-        .arg("record")
-        .arg(&preset)
-        .args(["-o", dir.path().join("frames").to_str().expect("utf-8"), "--frames", "6", "--fps", "30", "--audio"])
-        .arg(&wav)
-        .output()
-        .expect("runs");
+    let output = record_with_audio(&preset, &dir.path().join("frames"), &["--frames", "6", "--fps", "30"], &wav);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let (_, samples) = read_wav(&wav);
     assert_eq!(samples.len(), 8_820, "6 frames at 30 fps are 0.2 s");
@@ -123,24 +124,12 @@ fn record_writes_the_clips_sound_beside_it_and_a_preset_without_one_is_refused()
     .expect("writes");
     for output in [
         render_sound(&silent, &wav, &["--seconds", "1"]),
-        common::binary()
-            .arg("record")
-            .arg(&silent)
-            .args(["-o", dir.path().join("f2").to_str().expect("utf-8"), "--frames", "2", "--audio"])
-            .arg(&wav)
-            .output()
-            .expect("runs"),
+        record_with_audio(&silent, &dir.path().join("f2"), &["--frames", "2"], &wav),
     ] {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success() && stderr.contains("has no Sound pass"), "{stderr}");
     }
-    let long = common::binary()
-        .arg("record")
-        .arg(&preset)
-        .args(["-o", dir.path().join("f3").to_str().expect("utf-8"), "--frames", "100000", "--fps", "10", "--audio"])
-        .arg(&wav)
-        .output()
-        .expect("runs");
+    let long = record_with_audio(&preset, &dir.path().join("f3"), &["--frames", "100000", "--fps", "10"], &wav);
     let stderr = String::from_utf8_lossy(&long.stderr);
     assert!(!long.status.success() && stderr.contains("at most 600 seconds"), "refused before any frame: {stderr}");
     for seconds in ["0", "-1", "1e9", "nan"] {
@@ -157,13 +146,8 @@ fn import_keeps_a_jsons_sound_pass_and_it_renders() {
         {"name": "Image", "type": "image", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(1.0); }",
          "inputs": [], "outputs": [{"id": "o", "channel": 0}]},
         {"name": "Sound", "type": "sound", "code": TONE, "inputs": [], "outputs": []}]}});
-    let file = dir.path().join("tone.json");
-    std::fs::write(&file, json.to_string()).expect("writes");
-    let imported = dir.path().join("imported");
-    let output = common::import(&file, &imported);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    assert!(!String::from_utf8_lossy(&output.stderr).contains("Sound"), "no warning about the Sound pass");
-    let preset = shaderlab::preset::load_preset(&imported.join("preset.ron")).expect("loads");
+    let (stderr, imported, preset) = super::imported(dir.path(), &json);
+    assert!(!stderr.contains("Sound"), "no warning about the Sound pass");
     assert_eq!(preset.output, "image");
     assert!(preset.pass("sound").is_some_and(|pass| pass.sound.is_some()), "{:?}", preset.passes);
     let wav = dir.path().join("tone.wav");
