@@ -18,7 +18,7 @@ pub struct ImageError {
 }
 
 impl ImageError {
-    fn new(path: &Path, reason: impl Into<String>) -> Self {
+    pub(crate) fn new(path: &Path, reason: impl Into<String>) -> Self {
         Self { path: path.to_path_buf(), reason: reason.into() }
     }
 }

@@ -33,3 +33,4 @@ pub mod reload;
 pub mod scene;
 pub mod shader;
 pub mod stress;
+pub mod volume_file;

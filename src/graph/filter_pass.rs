@@ -1,6 +1,8 @@
 //! A filter pass: the engine's full-screen triangle and a filter shader's
 //! `fs_main` over the pass's inputs, each bound at group 2 as a texture
-//! (binding 2k) and a sampler (2k + 1).
+//! (binding 2k) and a sampler (2k + 1). A Cubemap pass is one too, drawn
+//! over each face's cell of its cross alone, and its cells then copied into
+//! the cube its readers sample.
 
 use super::GraphError;
 use super::rows::TargetBand;
@@ -9,6 +11,7 @@ use super::target::Target;
 use super::uniforms::PassUniforms;
 use super::work::{CompiledShader, PassBuild};
 use crate::shader::ShaderTraits;
+use crate::shader::cube_faces::FACE_CELLS;
 
 pub(super) struct FilterPass {
     pipeline: wgpu::RenderPipeline,
@@ -28,13 +31,15 @@ pub(super) struct FilterPass {
     /// rgba32float clear at 1280×720 cost about as much as the draw, 10 ms of
     /// 21, on llvmpipe: `render --json`, #42).
     writes_every_texel: bool,
+    /// A Cubemap pass: it draws the six faces' cells of its cross.
+    draws_faces: bool,
     label: String,
 }
 
 impl FilterPass {
     /// Builds the pass over `inputs` (in binding order).
     pub fn new(build: &PassBuild, shader: CompiledShader, inputs: &[&Target]) -> Result<Self, GraphError> {
-        let PassBuild { gpu, shared, name: pass, target, keeps_discarded_texels, .. } = *build;
+        let PassBuild { gpu, shared, name: pass, target, keeps_discarded_texels, draws_faces, .. } = *build;
         let CompiledShader { module, checked, discards } = shader;
         let uniforms = build.uniforms(checked.layout)?;
         let traits = checked.traits;
@@ -52,7 +57,9 @@ impl FilterPass {
                 uniforms,
                 traits,
                 keeps_discarded_texels,
-                writes_every_texel: !discards,
+                // A cross's cells without a face are never drawn: they stay as cleared.
+                writes_every_texel: !discards && !draws_faces,
+                draws_faces,
                 label: pass.to_string(),
             }
         })?)
@@ -76,7 +83,22 @@ impl FilterPass {
         self.uniforms.bind(&mut render_pass);
         render_pass.set_bind_group(2, &self.inputs_group, &[]);
         render_pass.set_pipeline(&self.pipeline);
-        render_pass.draw(0..3, 0..1);
-        1
+        if !self.draws_faces {
+            render_pass.draw(0..3, 0..1);
+            return 1;
+        }
+        let face = band.target.size.0 / crate::shader::cube_faces::CROSS_CELLS.0;
+        let mut draws = 0;
+        for &(column, row) in &FACE_CELLS {
+            let (top, bottom) = (band.rows.0.start.max(row * face), band.rows.0.end.min((row + 1) * face));
+            if top < bottom {
+                render_pass.set_scissor_rect(column * face, top, face, bottom - top);
+                render_pass.draw(0..3, 0..1);
+                draws += 1;
+            }
+        }
+        drop(render_pass);
+        band.target.record_cross_to_cube(encoder, &band.rows.0);
+        draws
     }
 }

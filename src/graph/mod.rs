@@ -5,6 +5,7 @@
 
 mod audio_input;
 mod compute_pass;
+mod cube_input;
 mod error;
 mod filter_pass;
 mod frame;
@@ -22,11 +23,13 @@ mod shared;
 mod slot;
 mod target;
 mod uniforms;
+mod volume_input;
 mod work;
 mod zero_probe;
 
 pub use crate::preset::scaled_size;
 pub use audio_input::{AUDIO_TEXTURE_WIDTH, AudioInput, FFT_SIZE, SMOOTHED_FRAMES};
+pub use cube_input::{CubeFaces, cube_files};
 pub use error::GraphError;
 pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform, Moment, date_now, shadertoy_date};
 pub use gbuffer_capture::capture_gbuffer;

@@ -60,7 +60,7 @@ impl ScenePass {
         let mut scene = gpu.scoped(&format!("creating the pipelines of pass {pass}"), |device| {
             let ramp_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("ramp"),
-                entries: &[texture_entry(0, false), sampler_entry(1, false)],
+                entries: &[texture_entry(0, false, wgpu::TextureViewDimension::D2), sampler_entry(1, false)],
             });
             let mut layouts = vec![Some(&shared.uniform), Some(&shared.uniform)];
             if checked.info.has_ramp {

@@ -7,6 +7,7 @@ use super::rows::TargetBand;
 use super::target::Target;
 use crate::gpu::GpuContext;
 use crate::preset::{InputSampler, SamplerFilter, SamplerWrap};
+use crate::shader::ChannelDimension;
 
 /// The depth format of scene passes.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -131,6 +132,8 @@ impl Samplers {
                 label: Some(&format!("{filter:?} {wrap:?}")),
                 address_mode_u: address,
                 address_mode_v: address,
+                // A volume's depth; a cube's faces meet seamlessly, whatever the mode.
+                address_mode_w: address,
                 mag_filter: texels,
                 min_filter: texels,
                 mipmap_filter: levels,
@@ -157,7 +160,10 @@ pub(super) fn inputs_group(
         .enumerate()
         .flat_map(|(k, input)| {
             let filterable = shared.filterable(input.format);
-            [texture_entry(2 * k as u32, filterable), sampler_entry(2 * k as u32 + 1, filterable)]
+            [
+                texture_entry(2 * k as u32, filterable, view_dimension(input.dimension())),
+                sampler_entry(2 * k as u32 + 1, filterable),
+            ]
         })
         .collect();
     let layout =
@@ -170,7 +176,7 @@ pub(super) fn inputs_group(
             [
                 wgpu::BindGroupEntry {
                     binding: 2 * k as u32,
-                    resource: wgpu::BindingResource::TextureView(&input.view),
+                    resource: wgpu::BindingResource::TextureView(input.reader_view()),
                 },
                 wgpu::BindGroupEntry { binding: 2 * k as u32 + 1, resource: wgpu::BindingResource::Sampler(sampler) },
             ]
@@ -184,13 +190,26 @@ pub(super) fn inputs_group(
     (layout, group)
 }
 
-pub(super) fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+/// The view dimension a texture sampled as `dimension` is bound with.
+fn view_dimension(dimension: ChannelDimension) -> wgpu::TextureViewDimension {
+    match dimension {
+        ChannelDimension::D2 => wgpu::TextureViewDimension::D2,
+        ChannelDimension::Cube => wgpu::TextureViewDimension::Cube,
+        ChannelDimension::D3 => wgpu::TextureViewDimension::D3,
+    }
+}
+
+pub(super) fn texture_entry(
+    binding: u32,
+    filterable: bool,
+    view_dimension: wgpu::TextureViewDimension,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE,
         ty: wgpu::BindingType::Texture {
             sample_type: wgpu::TextureSampleType::Float { filterable },
-            view_dimension: wgpu::TextureViewDimension::D2,
+            view_dimension,
             multisampled: false,
         },
         count: None,

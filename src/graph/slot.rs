@@ -8,6 +8,7 @@ use super::audio_input::AudioInput;
 use super::target::Target;
 use super::work::PassWork;
 use super::zero_probe::ZeroProbe;
+use crate::volume_file::Volume;
 
 /// One pass of a built preset.
 #[derive(Default)]
@@ -31,6 +32,8 @@ pub(super) struct PassSlot {
     pub history: Option<Target>,
     /// An audio pass's sound, and the time its texture shows.
     pub audio: Option<(AudioInput, f32)>,
+    /// A volume pass's texels, which its picture shows a slice of.
+    pub volume: Option<Volume>,
     /// GPU milliseconds per row of its target the last time it ran, where
     /// timed: how a frame spread over UI frames sizes its bands.
     pub ms_per_row: Option<f64>,

@@ -18,7 +18,8 @@ use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
 use crate::preset::{PassDesc, PassShader};
 use crate::shader::{
-    CheckedShader, Diagnostic, DriverLanguage, Language, ParamLayout, ParamValue, PassInterface, can_discard,
+    ChannelDimension, CheckedShader, Diagnostic, DriverLanguage, InterfaceInfo, Language, ParamLayout, ParamValue,
+    PassInterface, Shadertoy, ShadertoyMain, can_discard,
     check_driver_writer, check_shader, load_pass_shader,
 };
 
@@ -53,6 +54,8 @@ pub(super) struct PassBuild<'a> {
     /// (a Shadertoy pass, as on the site, or a shader that says
     /// `// @keeps_discarded_texels`).
     pub keeps_discarded_texels: bool,
+    /// A Cubemap pass: it draws its cube's faces into their cells of its cross.
+    pub draws_faces: bool,
 }
 
 impl PassBuild<'_> {
@@ -87,7 +90,9 @@ impl PassWork {
         let interface = shader.interface;
         let compiled = compile(gpu, pass, (shader, common), base_dir)?;
         let files = compiled.checked.files.clone();
+        check_input_shapes(pass, &compiled.checked.info, inputs)?;
         let shadertoy = matches!(shader.language, Language::Shadertoy(_));
+        let draws_faces = matches!(shader.language, Language::Shadertoy(Shadertoy { main: ShadertoyMain::Cubemap, .. }));
         let keeps_discarded_texels = (shadertoy || compiled.checked.traits.keeps_discarded_texels) && compiled.discards;
         let build = PassBuild {
             gpu,
@@ -97,6 +102,7 @@ impl PassWork {
             target,
             samplers: &pass.samplers,
             keeps_discarded_texels,
+            draws_faces,
         };
         let work = match interface {
             PassInterface::Scene => PassWork::Scene(Box::new(ScenePass::new(&build, compiled)?)),
@@ -149,6 +155,36 @@ impl PassWork {
             PassWork::Filter(_) | PassWork::Compute(_) => WorkKind::Filter,
         }
     }
+}
+
+/// Each input of `pass` where its shader samples it as its texture is
+/// shaped (2D, a cube, a volume), else what differs and how to mend it.
+fn check_input_shapes(pass: &PassDesc, info: &InterfaceInfo, inputs: &[&Target]) -> Result<(), GraphError> {
+    let shape = |dimension: ChannelDimension| match dimension {
+        ChannelDimension::D2 => "a 2D texture",
+        ChannelDimension::Cube => "a cube",
+        ChannelDimension::D3 => "a volume",
+    };
+    for (k, (input, target)) in pass.inputs.iter().zip(inputs).enumerate() {
+        let (sampled, held) = (info.input_dimension(k), target.dimension());
+        if sampled != held {
+            let mend = match pass.shader() {
+                Ok(Some(PassShader { language: Language::Shadertoy(_), .. })) => {
+                    format!("give the pass channel_dimensions with {held:?} for channel {k}")
+                }
+                _ => "declare its binding as the texture it is (texture_2d, texture_cube, texture_3d)".to_string(),
+            };
+            return Err(GraphError::pass(
+                &pass.name,
+                format!(
+                    "it samples input {k} ({input}) as {}, and {input} is {}: {mend}",
+                    shape(sampled),
+                    shape(held)
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The language the adapter's backend hands its driver.

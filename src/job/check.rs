@@ -71,6 +71,7 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
                 | PassKind::Compute(_)
                 | PassKind::Shadertoy(_)
                 | PassKind::Sound(_)
+                | PassKind::Cubemap(_)
                 | PassKind::Effect(_),
             ) => match pass.shader() {
                 Ok(Some(shader)) => shader,
@@ -89,6 +90,18 @@ fn check_preset(path: &Path, report: &mut CheckReport) {
             }
             Ok(PassKind::Audio(audio)) => {
                 if let Err(error) = crate::audio_file::read_audio(&base_dir.join(audio)) {
+                    problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));
+                }
+                continue;
+            }
+            Ok(PassKind::CubeImage(faces)) => {
+                if let Err(error) = crate::graph::CubeFaces::read(&base_dir.join(faces), pass.as_stored) {
+                    problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));
+                }
+                continue;
+            }
+            Ok(PassKind::Volume(volume)) => {
+                if let Err(error) = crate::volume_file::read_volume(&base_dir.join(volume)) {
                     problems.push(format!("{}: pass {}: {error}", path.display(), pass.name));
                 }
                 continue;

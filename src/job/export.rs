@@ -15,7 +15,7 @@ use super::{Job, JobError};
 use crate::atomic_file::write_atomically;
 use crate::document::Document;
 use crate::gpu::{GpuContext, TextureStats};
-use crate::graph::{GraphError, PassStatus, RenderRequest};
+use crate::graph::{GraphError, PassStatus, RenderRequest, cube_files};
 use crate::preset::{PassKind, PassShader, Preset, load_preset, save_preset};
 use crate::scene::builtin_mesh;
 use crate::shader::{ComposedShader, Language, ShaderSource, TargetLanguage, load_pass_shader, load_shader};
@@ -196,6 +196,28 @@ impl Placer<'_> {
         self.place(&format!("{folder}/{}", file_name(name)), &bytes, path, true)
     }
 
+    /// Copies the files of the cube at `path` (`graph::cube_files`: its
+    /// faces beside one another, a folder of them, or a cross) into
+    /// `folder`, named as they were, so they read as the same cube; the
+    /// path the preset then gives.
+    fn place_cube(&mut self, folder: &str, path: &Path) -> Result<String, JobError> {
+        let files = cube_files(path).map_err(|error| JobError::Io {
+            path: path.to_path_buf(),
+            action: "cannot export it",
+            reason: error.reason,
+        })?;
+        let mut placed = Vec::new();
+        for file in files {
+            let bytes = std::fs::read(&file).map_err(io_error(&file, "cannot read it"))?;
+            placed.push(self.place(&format!("{folder}/{}", file_name(&file.to_string_lossy())), &bytes, file, false)?);
+        }
+        let first = placed.first().cloned().unwrap_or_default();
+        Ok(match path.is_dir() {
+            true => first.rsplit_once('/').map_or(first.clone(), |(folder, _)| folder.to_string()),
+            false => first,
+        })
+    }
+
     /// Copies shader `shader` into `shaders/`, with the author's files it
     /// imports at the same places relative to it; the path it got.
     fn place_shader(&mut self, shader: &str, base_dir: &Path) -> Result<String, JobError> {
@@ -296,6 +318,14 @@ fn self_contained(preset: &Preset, base_dir: &Path, dir: &Path) -> Result<Preset
             PassKind::Compute(shader) => pass.compute = Some(placer.place_shader(shader, base_dir)?),
             PassKind::Image(image) => pass.image = Some(placer.place_file("images", image, base_dir.join(image))?),
             PassKind::Audio(audio) => pass.audio = Some(placer.place_file("audio", audio, base_dir.join(audio))?),
+            PassKind::Cubemap(shader) => pass.cubemap = Some(placer.place_shader(shader, base_dir)?),
+            PassKind::CubeImage(faces) => {
+                let folder = format!("images/cube-{}", pass.name);
+                pass.cube_image = Some(placer.place_cube(&folder, &base_dir.join(faces))?);
+            }
+            PassKind::Volume(volume) => {
+                pass.volume = Some(placer.place_file("volumes", volume, base_dir.join(volume))?);
+            }
             PassKind::Effect(_) | PassKind::Keyboard => {}
         }
     }

@@ -16,6 +16,8 @@ pub const SUPPORTED_VERSION: u32 = 1;
 /// Largest width or height a preset may ask for before a device is known;
 /// the device's own limit is checked when the graph is built.
 const MAX_SIZE: u32 = 65536;
+/// The largest face a Cubemap pass may ask for (its cross is four faces wide; the device may allow less).
+const MAX_FACE_SIZE: u32 = 4096;
 
 /// RON as presets use it: `scene: "phong.wgsl"` rather than `Some("phong.wgsl")`.
 pub(super) fn ron_options() -> ron::Options {
@@ -59,7 +61,8 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
             | PassKind::Filter(shader)
             | PassKind::Compute(shader)
             | PassKind::Shadertoy(shader)
-            | PassKind::Sound(shader) => {
+            | PassKind::Sound(shader)
+            | PassKind::Cubemap(shader) => {
                 if resolve_shader_path(shader, base_dir).is_none() && embedded_shader(shader).is_none() {
                     return Err(format!(
                         "pass {}: shader {} does not exist",
@@ -71,6 +74,20 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
             PassKind::Image(image) => {
                 if !base_dir.join(image).is_file() {
                     return Err(format!("pass {}: image {} does not exist", pass.name, base_dir.join(image).display()));
+                }
+            }
+            PassKind::CubeImage(faces) => {
+                if !base_dir.join(faces).exists() {
+                    return Err(format!(
+                        "pass {}: cube image {} does not exist",
+                        pass.name,
+                        base_dir.join(faces).display()
+                    ));
+                }
+            }
+            PassKind::Volume(volume) => {
+                if !base_dir.join(volume).is_file() {
+                    return Err(format!("pass {}: volume {} does not exist", pass.name, base_dir.join(volume).display()));
                 }
             }
             PassKind::Audio(audio) => {
@@ -195,18 +212,31 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
         return Err(format!("pass {}: parameter {name} is {value}; it must be finite", pass.name));
     }
     for (set, option) in [(pass.as_stored, "as_stored"), (pass.upside_down, "upside_down")] {
-        if set && !matches!(kind, PassKind::Image(_)) {
-            return Err(format!("pass {}: {option} is for an image pass (image: \"….png\")", pass.name));
+        if set && !matches!(kind, PassKind::Image(_) | PassKind::CubeImage(_)) {
+            return Err(format!(
+                "pass {}: {option} is for an image or cube image pass (image: \"….png\", cube_image: \"….png\")",
+                pass.name
+            ));
         }
     }
     if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
         return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
     }
-    if !pass.channel_dimensions.is_empty() && !matches!(kind, PassKind::Shadertoy(_) | PassKind::Sound(_)) {
+    let shadertoy = matches!(kind, PassKind::Shadertoy(_) | PassKind::Sound(_) | PassKind::Cubemap(_));
+    if !pass.channel_dimensions.is_empty() && !shadertoy {
         return Err(format!(
-            "pass {}: channel_dimensions is for a Shadertoy or Sound pass (shadertoy: \"….glsl\")",
+            "pass {}: channel_dimensions is for a Shadertoy, Sound or Cubemap pass (shadertoy: \"….glsl\")",
             pass.name
         ));
+    }
+    match (pass.face_size, kind) {
+        (Some(size), PassKind::Cubemap(_)) if !(1..=MAX_FACE_SIZE).contains(&size) => {
+            return Err(format!("pass {}: face_size is {size}; it must be 1 to {MAX_FACE_SIZE}", pass.name));
+        }
+        (Some(_), PassKind::Cubemap(_)) | (None, _) => {}
+        (Some(_), _) => {
+            return Err(format!("pass {}: face_size is for a Cubemap pass (cubemap: \"….glsl\")", pass.name));
+        }
     }
     if pass.channel_dimensions.len() > pass.inputs.len() {
         return Err(format!(
@@ -222,16 +252,26 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
     let fixed_size = match kind {
         PassKind::Keyboard => Some("a keyboard pass is the site's 256×3 texture"),
         PassKind::Audio(_) => Some("an audio pass is the site's 512×2 texture"),
+        PassKind::CubeImage(_) => Some("a cube image pass has its faces' size"),
+        PassKind::Volume(_) => Some("a volume pass has its file's size and format"),
+        PassKind::Cubemap(_) => Some("a Cubemap pass's faces are face_size texels a side, in rgba32float"),
         _ => None,
     };
     if let Some(texture) = fixed_size.filter(|_| pass.scale != 1.0 || pass.format != PassFormat::default()) {
         return Err(format!("pass {}: {texture}; leave out scale and format", pass.name));
     }
-    let reads_nothing =
-        matches!(kind, PassKind::Scene(_) | PassKind::Image(_) | PassKind::Audio(_) | PassKind::Keyboard);
+    let reads_nothing = matches!(
+        kind,
+        PassKind::Scene(_)
+            | PassKind::Image(_)
+            | PassKind::CubeImage(_)
+            | PassKind::Volume(_)
+            | PassKind::Audio(_)
+            | PassKind::Keyboard
+    );
     if reads_nothing && !pass.inputs.is_empty() {
         return Err(format!(
-            "pass {}: a scene, image, audio or keyboard pass reads no inputs, but it lists {:?}",
+            "pass {}: a scene, image, cube image, volume, audio or keyboard pass reads no inputs, but it lists {:?}",
             pass.name, pass.inputs
         ));
     }
@@ -273,7 +313,7 @@ mod tests {
             (&MINIMAL.replace("name: \"t\"", "name: \"t\", size: (0, 10)"), "size"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"phong.wgsl\", params: {\"ka\": inf}"), "finite"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", filter: \"b.wgsl\""), "more than one kind"),
-            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"), "for an image pass"),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"), "for an image or cube image pass"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", upside_down: true"), "upside_down is for"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", srgb_colour: true"), "for a Shadertoy pass"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),

@@ -62,7 +62,8 @@ impl Default for SceneSettings {
 }
 
 /// One pass. Exactly one of `scene`, `filter`, `compute`, `shadertoy`,
-/// `sound`, `image`, `audio`, `keyboard` and `effect` says its kind.
+/// `sound`, `cubemap`, `image`, `cube_image`, `volume`, `audio`, `keyboard`
+/// and `effect` says its kind.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PassDesc {
@@ -86,12 +87,35 @@ pub struct PassDesc {
     /// channels, as a Shadertoy pass's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sound: Option<String>,
+    /// A Cubemap pass: a GLSL file defining the site's `mainCubemap`,
+    /// drawn on the six faces of a cube `face_size` texels a side. Its
+    /// texture is the cube (`texture(iChannelN, direction)`), shown as a
+    /// cross of its faces (`shader::cube_faces`); its `inputs` are its
+    /// channels, as a Shadertoy pass's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cubemap: Option<String>,
+    /// A Cubemap pass's face size in texels: the site's 1024 where not given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub face_size: Option<u32>,
     /// A filter pass: a full-screen pass of this WGSL file over `inputs`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub filter: Option<String>,
     /// An image pass: the pixels of this PNG or EXR file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub image: Option<String>,
+    /// A cube image pass: six square faces of one size, from `NAME.png` and
+    /// `NAME_1.png` … `NAME_5.png` beside it (the site's names, +X −X +Y −Y
+    /// +Z −Z), or one image of them in a cross four faces wide and three
+    /// tall (`shader::cube_faces`), or a folder of `px nx py ny pz nz`
+    /// images (`crate::graph::CubeFaces`). `as_stored` and `upside_down`
+    /// apply to each face as to an image.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cube_image: Option<String>,
+    /// A volume pass: the site's `.bin` volume (a 20-byte header, then the
+    /// texels), a 3D texture sampled with `texture(iChannelN, vec3)`
+    /// (`crate::volume_file`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub volume: Option<String>,
     /// An audio pass: the sound of this file (WAV, FLAC, MP3, Ogg Vorbis)
     /// as the site gives a music channel, a 512×2 texture of its spectrum
     /// and waveform at the frame's time (`crate::graph::AudioInput`).
@@ -222,7 +246,10 @@ pub enum PassKind<'a> {
     Filter(&'a str),
     Shadertoy(&'a str),
     Sound(&'a str),
+    Cubemap(&'a str),
     Image(&'a str),
+    CubeImage(&'a str),
+    Volume(&'a str),
     Audio(&'a str),
     Keyboard,
     Compute(&'a str),
@@ -237,7 +264,10 @@ impl PassDesc {
             self.filter.as_deref().map(PassKind::Filter),
             self.shadertoy.as_deref().map(PassKind::Shadertoy),
             self.sound.as_deref().map(PassKind::Sound),
+            self.cubemap.as_deref().map(PassKind::Cubemap),
             self.image.as_deref().map(PassKind::Image),
+            self.cube_image.as_deref().map(PassKind::CubeImage),
+            self.volume.as_deref().map(PassKind::Volume),
             self.audio.as_deref().map(PassKind::Audio),
             self.keyboard.then_some(PassKind::Keyboard),
             self.compute.as_deref().map(PassKind::Compute),
@@ -261,7 +291,11 @@ impl PassDesc {
         for (channel, dimension) in channels.iter_mut().zip(&self.channel_dimensions) {
             *channel = *dimension;
         }
-        let main = if self.sound.is_some() { ShadertoyMain::Sound } else { ShadertoyMain::Image };
+        let main = match (self.sound.is_some(), self.cubemap.is_some()) {
+            (true, _) => ShadertoyMain::Sound,
+            (_, true) => ShadertoyMain::Cubemap,
+            _ => ShadertoyMain::Image,
+        };
         Shadertoy { srgb_colour: self.srgb_colour, channels, main }
     }
 
@@ -274,8 +308,12 @@ impl PassDesc {
             vertex: None,
             shadertoy: None,
             sound: None,
+            cubemap: None,
+            face_size: None,
             filter: None,
             image: None,
+            cube_image: None,
+            volume: None,
             audio: None,
             keyboard: false,
             as_stored: false,
@@ -305,9 +343,14 @@ impl PassDesc {
 
     /// The format the pass's texture has: its `format`, except that a
     /// Shadertoy pass's buffer is rgba32float, as on the site, and so are
-    /// a Sound pass's samples and the keyboard's and an audio pass's texels.
+    /// a Sound pass's samples, a Cubemap pass's faces and the keyboard's and
+    /// an audio pass's texels.
     pub(crate) fn texture_format(&self) -> PassFormat {
-        let float = self.shadertoy.is_some() || self.sound.is_some() || self.audio.is_some() || self.keyboard;
+        let float = self.shadertoy.is_some()
+            || self.sound.is_some()
+            || self.cubemap.is_some()
+            || self.audio.is_some()
+            || self.keyboard;
         if float { PassFormat::Rgba32Float } else { self.format }
     }
 
@@ -324,7 +367,7 @@ impl PassDesc {
                 Some(PassShader { file, interface: PassInterface::Scene, language: Language::of_file(file) })
             }
             PassKind::Filter(file) => Some(PassShader { file, interface: filter, language: Language::of_file(file) }),
-            PassKind::Shadertoy(file) | PassKind::Sound(file) => {
+            PassKind::Shadertoy(file) | PassKind::Sound(file) | PassKind::Cubemap(file) => {
                 Some(PassShader { file, interface: filter, language: Language::Shadertoy(self.shadertoy_convention()) })
             }
             PassKind::Compute(file) => Some(PassShader {
@@ -332,7 +375,12 @@ impl PassDesc {
                 interface: PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },
                 language: Language::of_file(file),
             }),
-            PassKind::Image(_) | PassKind::Audio(_) | PassKind::Keyboard | PassKind::Effect(_) => None,
+            PassKind::Image(_)
+            | PassKind::CubeImage(_)
+            | PassKind::Volume(_)
+            | PassKind::Audio(_)
+            | PassKind::Keyboard
+            | PassKind::Effect(_) => None,
         })
     }
 }
@@ -350,11 +398,11 @@ pub struct PassShader<'a> {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PassKindError {
     #[error(
-        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", sound: \"….glsl\", image: \"….png\", audio: \"….wav\", keyboard: true, effect: \"bloom\""
+        "pass {0} has no kind: give one of scene: \"….wgsl\", filter: \"….wgsl\", compute: \"….wgsl\", shadertoy: \"….glsl\", sound: \"….glsl\", cubemap: \"….glsl\", image: \"….png\", cube_image: \"….png\", volume: \"….bin\", audio: \"….wav\", keyboard: true, effect: \"bloom\""
     )]
     None(String),
     #[error(
-        "pass {0} has more than one kind (scene, filter, compute, shadertoy, sound, image, audio, keyboard, effect): give exactly one"
+        "pass {0} has more than one kind (scene, filter, compute, shadertoy, sound, cubemap, image, cube_image, volume, audio, keyboard, effect): give exactly one"
     )]
     Several(String),
     #[error("pass {0} names a vertex shader, which only a scene pass has (scene: \"x.frag\", vertex: \"x.vert\")")]
@@ -421,7 +469,7 @@ impl Preset {
     /// The Common code pass `pass` is composed with: the preset's `common`
     /// for a Shadertoy pass, nothing for any other.
     pub(crate) fn common_of(&self, pass: &PassDesc) -> Option<&str> {
-        matches!(pass.kind(), Ok(PassKind::Shadertoy(_) | PassKind::Sound(_)))
+        matches!(pass.kind(), Ok(PassKind::Shadertoy(_) | PassKind::Sound(_) | PassKind::Cubemap(_)))
             .then_some(self.common.as_deref())
             .flatten()
     }

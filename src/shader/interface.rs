@@ -7,7 +7,7 @@ use naga::{AddressSpace, Binding, ImageClass, ImageDimension, ScalarKind, Shader
 
 use super::diagnostic::find_word;
 use super::frame_check::check_frame;
-use super::{ComposedShader, Diagnostic};
+use super::{ChannelDimension, ComposedShader, Diagnostic};
 
 /// What a pass offers its shader.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +53,20 @@ pub struct InterfaceInfo {
     pub has_ramp: bool,
     /// A compute shader's `@workgroup_size`.
     pub workgroup_size: Option<[u32; 3]>,
+    /// How the shader samples each input (`texture_2d`, `texture_cube`,
+    /// `texture_3d` at binding 2k), in input order: the renderer binds a
+    /// texture of that shape or says why it cannot.
+    pub input_dimensions: [ChannelDimension; MAX_INPUT_SHAPES],
+}
+
+/// The inputs whose shape `InterfaceInfo` keeps; one past them is sampled as 2D.
+pub const MAX_INPUT_SHAPES: usize = 16;
+
+impl InterfaceInfo {
+    /// How input `k` is sampled.
+    pub fn input_dimension(&self, k: usize) -> ChannelDimension {
+        self.input_dimensions.get(k).copied().unwrap_or_default()
+    }
 }
 
 /// The vertex inputs a scene pass supplies, by location.
@@ -178,20 +192,32 @@ fn check_bindings(
                     };
                     return Err(fail(span, format!("{at}: no such resource: {expected}")));
                 }
-                let fits = if wants_texture {
-                    matches!(
-                        inner,
-                        TypeInner::Image {
-                            dim: ImageDimension::D2,
-                            arrayed: false,
-                            class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false }
-                        }
-                    )
-                } else {
-                    matches!(inner, TypeInner::Sampler { comparison: false })
+                let shape = match inner {
+                    TypeInner::Image {
+                        dim,
+                        arrayed: false,
+                        class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false },
+                    } if wants_texture => match dim {
+                        ImageDimension::D2 => Some(ChannelDimension::D2),
+                        // A scene pass's ramp is 2D.
+                        ImageDimension::Cube if interface != PassInterface::Scene => Some(ChannelDimension::Cube),
+                        ImageDimension::D3 if interface != PassInterface::Scene => Some(ChannelDimension::D3),
+                        _ => None,
+                    },
+                    TypeInner::Sampler { comparison: false } if !wants_texture => Some(ChannelDimension::D2),
+                    _ => None,
                 };
-                if !fits {
-                    let wanted = if wants_texture { "texture_2d<f32>" } else { "sampler" };
+                if let (true, Some(dimension)) = (wants_texture, shape)
+                    && let Some(kept) = info.input_dimensions.get_mut(slot as usize / 2)
+                {
+                    *kept = dimension;
+                }
+                if shape.is_none() {
+                    let wanted = match (wants_texture, interface) {
+                        (true, PassInterface::Scene) => "texture_2d<f32>",
+                        (true, _) => "texture_2d<f32>, texture_cube<f32> or texture_3d<f32>",
+                        (false, _) => "sampler",
+                    };
                     return Err(fail(span, format!("{at}: expected a {wanted} here")));
                 }
                 filter_bindings_seen |= 1 << slot.min(31);

@@ -46,13 +46,16 @@ pub enum ShadertoyMain {
     /// `mainSound(float time)`): one stereo sample a texel, row after row
     /// from the pass's `first_sample` (`glsl/shadertoy/sound.rs`).
     Sound,
+    /// `void mainCubemap(out vec4 fragColor, in vec2 fragCoord, in vec3
+    /// rayOri, in vec3 rayDir)`: the six faces of a cube, drawn into a cross
+    /// of them (`glsl/shadertoy/cubemap.rs`).
+    Cubemap,
 }
 
-/// How a Shadertoy pass's code samples a channel: the site's texture,
-/// cubemap and volume inputs (`sampler2D`, `samplerCube`, `sampler3D`).
-/// shaderlab's passes are 2D, so a cubemap or volume channel reads black
-/// (0, 0, 0, 0), as the site's does before it has loaded
-/// (`glsl/shadertoy/stand_ins.rs`).
+/// How a texture is sampled: a 2D texture, a cube of six faces sampled by
+/// direction, or a volume sampled in 3D — a Shadertoy channel's texture,
+/// cubemap and volume inputs (`sampler2D`, `samplerCube`, `sampler3D`),
+/// and a WGSL pass's `texture_2d`, `texture_cube` and `texture_3d`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ChannelDimension {
     #[default]

@@ -153,11 +153,12 @@ impl Renderer {
         taken
     }
 
-    /// Whether pass `index` is an image pass that some pass samples with the
-    /// mipmap filter: its texture then has its smaller levels.
-    fn sampled_with_levels(&self, index: usize) -> bool {
+    /// Whether pass `index` is an image, cube image or volume pass that some
+    /// pass samples with the mipmap filter: its texture then has its smaller levels.
+    pub(super) fn sampled_with_levels(&self, index: usize) -> bool {
         let passes = &self.built.passes;
-        let (name, image) = (&passes[index].name, passes[index].image.is_some());
+        let pass = &passes[index];
+        let (name, image) = (&pass.name, pass.image.is_some() || pass.cube_image.is_some() || pass.volume.is_some());
         image
             && passes.iter().any(|pass| {
                 pass.inputs
@@ -175,6 +176,13 @@ impl Renderer {
         let mut given = vec![false; self.built.passes.len()];
         for index in self.plan.order.clone() {
             if reused[index] {
+                continue;
+            }
+            if self.plan.bypassed[index].is_none()
+                && let Some((target, from_file)) = self.shaped_target(gpu, index)?
+            {
+                given[index] = from_file;
+                self.keep_target(gpu, index, target)?;
                 continue;
             }
             let pass = &self.built.passes[index];
@@ -243,14 +251,21 @@ impl Renderer {
                     matches!(kind, PassKind::Compute(_)),
                 )?
             };
-            if self.plan.history[index] {
-                // What the pass left last frame: zero (wgpu clears new textures) until it has run once.
-                self.slots[index].history =
-                    Some(Target::new(gpu, &format!("{name}@prev"), target.format, target.size, false)?);
-            }
-            self.slots[index].target = Some(target);
+            self.keep_target(gpu, index, target)?;
         }
         Ok(given)
+    }
+
+    /// Gives pass `index` its `target`, and a texture like it for what it
+    /// left last frame where a pass reads that.
+    fn keep_target(&mut self, gpu: &GpuContext, index: usize, target: Target) -> Result<(), GraphError> {
+        if self.plan.history[index] {
+            // What the pass left last frame: zero (wgpu clears new textures) until it has run once.
+            let name = &self.built.passes[index].name;
+            self.slots[index].history = Some(target.like(gpu, &format!("{name}@prev"))?);
+        }
+        self.slots[index].target = Some(target);
+        Ok(())
     }
 
     /// Builds pass `index`'s work from its shader as it is now on disk.

@@ -121,11 +121,7 @@ impl Renderer {
             let slot = &self.slots[index];
             let changed = matches!(schedule.decisions[index].action, Action::Run | Action::Clear);
             if let (true, Some(target), Some(history)) = (changed, &slot.target, &slot.history) {
-                encoder.copy_texture_to_texture(
-                    target.texture.as_image_copy(),
-                    history.texture.as_image_copy(),
-                    target.texture.size(),
-                );
+                target.record_copy_to(encoder, history);
             }
         }
     }

@@ -14,6 +14,7 @@ mod capture;
 mod edit;
 mod frame;
 mod pace;
+mod shaped;
 
 pub use capture::PassCapture;
 

@@ -1,8 +1,10 @@
 //! Functions that take a `sampler2D`, as Shadertoy's code often has
-//! (`vec3 tex3D(sampler2D t, vec3 p, vec3 n)` called with `iChannel0`):
+//! (`vec3 tex3D(sampler2D t, vec3 p, vec3 n)` called with `iChannel0`), or
+//! a `samplerCube` or `sampler3D`:
 //! naga's GLSL frontend has no combined sampler value (its `sampler2D(t, s)`
 //! is only ever a texture call's first argument), so such a parameter
-//! becomes a texture and a sampler, `texture2D t_sl_t, sampler t_sl_s`; the
+//! becomes a texture and a sampler, `texture2D t_sl_t, sampler t_sl_s`
+//! (`textureCube`, `texture3D`); the
 //! function's uses of `t` become `sampler2D(t_sl_t, t_sl_s)`; and every call
 //! passes the two: `iChannelK` as the channel's texture and sampler, a
 //! sampler parameter of the calling function as its own two — also where
@@ -12,13 +14,14 @@
 //! a function (`#define writeWord(w, p, font, c) … writeChar(w[i], p, font,
 //! c)`, common in the site's text-printing code) is rewritten as one: the
 //! parameter becomes two, passed on as two, and its uses in the body
-//! `sampler2D(…)`. The lines stay where they are. One of the rewrites of
+//! `sampler2D(…)` (a macro's parameter has no type: one passed a cube or
+//! volume is read as 2D where the body samples it itself, and naga says
+//! so). The lines stay where they are. One of the rewrites of
 //! `naga_rewrites.rs`'s list.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
 
-use crate::shader::ChannelDimension;
 use crate::shader::glsl_text::{
     MacroDefinition, apply_edits, call_arguments, calls, identifiers, macro_definitions, matching_close,
     with_macro_bodies, without_comments,
@@ -32,31 +35,32 @@ use crate::shader::tokens::tokens;
 pub(crate) struct SamplerFunctions {
     functions: BTreeMap<String, Vec<usize>>,
     aliases: BTreeMap<String, String>,
-    /// The channels that are 2D textures (not a cubemap's or volume's stand-in).
-    flat_channels: [bool; 4],
 }
+
+/// The combined sampler types a parameter may have, with the texture type
+/// each becomes.
+const SAMPLER_TYPES: [(&str, &str); 3] =
+    [("sampler2D", "texture2D"), ("samplerCube", "textureCube"), ("sampler3D", "texture3D")];
 
 /// The most aliases of aliases followed to what a macro names, and the most
 /// macros of macros followed to a function taking a sampler.
 const MAX_ALIAS_CHAIN: usize = 16;
 
-/// A `sampler2D` parameter in one file: the range of its declaration
-/// (qualifiers included), its name and the body it is visible in.
+/// A sampler parameter in one file: the range of its declaration
+/// (qualifiers included), its name, its type (`SAMPLER_TYPES`) and the
+/// body it is visible in.
 struct Parameter {
     declaration: Range<usize>,
     name: String,
+    sampler_type: (&'static str, &'static str),
     body: Option<Range<usize>>,
 }
 
 impl SamplerFunctions {
-    /// The functions taking a `sampler2D` in any of `texts` (a pass's Common
-    /// code and its own: one may define what the other calls), for a pass
-    /// whose channels are sampled as `channels` say.
-    pub fn of(texts: &[&str], channels: [ChannelDimension; 4]) -> Self {
-        let mut functions = SamplerFunctions {
-            flat_channels: channels.map(|dimension| dimension == ChannelDimension::D2),
-            ..SamplerFunctions::default()
-        };
+    /// The functions taking a sampler in any of `texts` (a pass's Common
+    /// code and its own: one may define what the other calls).
+    pub fn of(texts: &[&str]) -> Self {
+        let mut functions = SamplerFunctions::default();
         for text in texts {
             let code = without_comments(text);
             for (function, index, _) in parameters(&code) {
@@ -141,7 +145,7 @@ impl SamplerFunctions {
         let mut parameters: Vec<Parameter> = parameters(&code).into_iter().map(|(_, _, parameter)| parameter).collect();
         let mut edits: Vec<(Range<usize>, String)> = parameters
             .iter()
-            .map(|p| (p.declaration.clone(), format!("texture2D {0}_sl_t, sampler {0}_sl_s", p.name)))
+            .map(|p| (p.declaration.clone(), format!("{} {1}_sl_t, sampler {1}_sl_s", p.sampler_type.1, p.name)))
             .collect();
         // A macro's sampler parameter is declared as two, and is in scope in its body as a function's is.
         for definition in macro_definitions(&code) {
@@ -155,6 +159,7 @@ impl SamplerFunctions {
                 parameters.push(Parameter {
                     declaration: place.clone(),
                     name: name.clone(),
+                    sampler_type: SAMPLER_TYPES[0],
                     body: Some(definition.body.clone()),
                 });
             }
@@ -162,8 +167,7 @@ impl SamplerFunctions {
         // Calls in what a `#define` expands to pass channels too.
         let with_macros = with_macro_bodies(&code);
         for (call, function, arguments) in calls(&with_macros, |name| self.functions.contains_key(name)) {
-            // A name passed is rewritten where it is a `sampler2D` parameter of the function the call is in:
-            // an overload may take a `sampler3D` where this one takes a `sampler2D`.
+            // A name passed is rewritten where it is a sampler parameter of the function the call is in.
             let in_scope = |name: &str| {
                 parameters.iter().any(|p| p.name == name && p.body.as_ref().is_some_and(|body| body.contains(&call)))
             };
@@ -173,9 +177,8 @@ impl SamplerFunctions {
                 let passed = self.named(code[argument.clone()].trim());
                 let channel =
                     passed.strip_prefix("iChannel").filter(|k| k.len() == 1 && k.as_bytes()[0].is_ascii_digit());
-                let flat = |k: &str| k.parse::<usize>().ok().and_then(|k| self.flat_channels.get(k).copied());
                 let pair = match channel {
-                    Some(k) if flat(k) == Some(true) => format!("sl_channel{k}, sl_channel{k}_sampler"),
+                    Some(k) => format!("sl_channel{k}, sl_channel{k}_sampler"),
                     None if in_scope(passed) => format!("{passed}_sl_t, {passed}_sl_s"),
                     _ => continue,
                 };
@@ -191,7 +194,8 @@ impl SamplerFunctions {
                 let at = token.at;
                 let taken = edits.iter().any(|(range, _)| range.start <= at && at < range.end);
                 if token.text == parameter.name && !taken {
-                    edits.push((at..at + token.text.len(), format!("sampler2D({0}_sl_t, {0}_sl_s)", parameter.name)));
+                    let combined = format!("{}({1}_sl_t, {1}_sl_s)", parameter.sampler_type.0, parameter.name);
+                    edits.push((at..at + token.text.len(), combined));
                 }
             }
         }
@@ -210,13 +214,14 @@ impl SamplerFunctions {
     }
 }
 
-/// Every `sampler2D NAME` parameter in `code` (comments blanked): its
+/// Every `sampler2D NAME` (`samplerCube`, `sampler3D`) parameter in `code` (comments blanked): its
 /// function's name, its index among the parameters, and where it is.
 fn parameters(code: &str) -> Vec<(String, usize, Parameter)> {
     let words = identifiers(code);
     let mut found = Vec::new();
     for (index, &(at, word)) in words.iter().enumerate() {
-        let Some(&(name_at, name)) = words.get(index + 1).filter(|_| word == "sampler2D") else { continue };
+        let Some(&sampler_type) = SAMPLER_TYPES.iter().find(|(combined, _)| *combined == word) else { continue };
+        let Some(&(name_at, name)) = words.get(index + 1) else { continue };
         if !code[at + word.len()..name_at].trim().is_empty()
             || !code[name_at + name.len()..].trim_start().starts_with([',', ')'])
         {
@@ -244,7 +249,7 @@ fn parameters(code: &str) -> Vec<(String, usize, Parameter)> {
             .then(|| close + 1 + (code[close + 1..].len() - after.len()))
             .and_then(|brace| matching_close(code, brace).map(|end| brace..end));
         let declaration = start..name_at + name.len();
-        found.push((function.to_string(), position, Parameter { declaration, name: name.to_string(), body }));
+        found.push((function.to_string(), position, Parameter { declaration, name: name.to_string(), sampler_type, body }));
     }
     found
 }
@@ -275,7 +280,7 @@ mod tests {
 vec3 bump(in sampler2D tx, vec3 p) { return tex3D(tx, p) + tex3D(tx, p * 2.); }
 void mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(iChannel0, vec3(f, 1.)) + bump(iChannel2, vec3(1.)), 1.); }
 "#;
-        let functions = SamplerFunctions::of(&[common, image], Default::default());
+        let functions = SamplerFunctions::of(&[common, image]);
         assert_eq!(functions.functions.keys().collect::<Vec<_>>(), ["bump", "tex3D"]);
         assert_eq!(
             functions.rewrite(common),
@@ -294,7 +299,7 @@ void mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(sl_channel0, sl_channel0_
         );
         assert_eq!(rewritten.lines().count(), image.lines().count());
         assert_eq!(
-            SamplerFunctions::of(&["vec4 f(vec2 uv) { return texture(iChannel0, uv); }"], Default::default())
+            SamplerFunctions::of(&["vec4 f(vec2 uv) { return texture(iChannel0, uv); }"])
                 .rewrite("x"),
             "x"
         );
@@ -310,7 +315,7 @@ float h(sampler2D t, vec2 p) {
 }
 float g() { return h(STONE, vec2(0.)) + h( ROCKS , vec2(1.)); }
 "#;
-        let rewritten = SamplerFunctions::of(&[text], Default::default()).rewrite(text);
+        let rewritten = SamplerFunctions::of(&[text]).rewrite(text);
         assert_eq!(
             rewritten,
             r#"#define ROCKS  iChannel1
@@ -331,7 +336,7 @@ float g() { return h(sl_channel1, sl_channel1_sampler, vec2(0.)) + h( sl_channel
                       #define putTwice(w, col, font) putWord(w, col, font); put(w[0], col, font)\n\
                       void number(float x, inout vec3 col, sampler2D font) { putTwice(int[](1, 2), col, font); }\n";
         let image = "void mainImage(out vec4 c, in vec2 f) { vec3 col; putWord(int[](3, 4), col, iChannel0); c = vec4(col, 1.); }\n";
-        let functions = SamplerFunctions::of(&[common, image], Default::default());
+        let functions = SamplerFunctions::of(&[common, image]);
         assert_eq!(functions.functions.keys().collect::<Vec<_>>(), ["number", "put", "putTwice", "putWord"]);
         assert_eq!(
             functions.rewrite(common),

@@ -3,8 +3,10 @@
 //! Sound pass.
 
 pub mod audio;
+pub mod cubemap;
 pub mod keyboard;
 pub mod sound;
+pub mod volume;
 
 use crate::common;
 

@@ -1,6 +1,7 @@
 //! Shadertoy's convention (a pass `shadertoy: "x.glsl"`): the author's file
 //! defines `mainImage(out vec4 fragColor, in vec2 fragCoord)` (a Sound
-//! pass's `mainSound`, `sound.rs`) and no `main`,
+//! pass's `mainSound`, `sound.rs`; a Cubemap pass's `mainCubemap`,
+//! `cubemap.rs`) and no `main`,
 //! and reads the site's uniforms. It is composed as GLSL 4.50 by wrapping it:
 //! a prelude declares the uniforms as variables filled from the engine's
 //! `Frame` (`iResolution` the pass's size with z = 1, `iTime`, `iTimeDelta`,
@@ -13,12 +14,13 @@
 //! shaderlab's textures stay y-down, so every read of a channel is turned
 //! upside down: the coordinate of a `texture`, `textureLod`, `textureGrad`
 //! or `texelFetch` whose first argument is `iChannelN` is wrapped in a flip
-//! (`sl_up`). That rewrite inserts text, so the author's lines keep their
+//! (`sl_up`; a cube's direction and a volume's coordinate are not turned:
+//! their faces and slices are stored as the site's are). That rewrite inserts text, so the author's lines keep their
 //! numbers while a changed line's later columns move (the composer opens a
 //! segment at the next line).
 
+mod cubemap;
 mod sound;
-pub(in crate::shader) mod stand_ins;
 
 use std::fmt::Write as _;
 
@@ -30,8 +32,8 @@ use crate::shader::glsl_text::{
 use crate::shader::preprocess::preprocess;
 use crate::shader::tokens::Token;
 use crate::shader::{ChannelDimension, ComposedShader, Diagnostic, ShaderSource, Shadertoy, ShadertoyMain};
+use cubemap::cubemap_postlude;
 use sound::sound_postlude;
-use stand_ins::{channel_stand_in, stand_in_declarations};
 
 /// The tokens of a Shadertoy pass's `texts` (the Common code, then the
 /// pass's, as they are composed) once their macros expand; none for text
@@ -111,9 +113,8 @@ fn frag_coord_y_up(text: &str) -> String {
 /// The site's uniforms are variables the postlude fills through
 /// `sl_uniforms` (defined here, before the author's macros — `#define time
 /// iTime` is common — can reach it); the channels are macros over a texture
-/// and a sampler each, or a black stand-in where the code samples a channel
-/// as a cubemap or volume (`stand_ins.rs`).
-fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -> String {
+/// and a sampler each: a 2D texture, a cube or a volume as `dimensions` say.
+fn prelude(channels: usize, dimensions: [ChannelDimension; 4]) -> String {
     let mut prelude = String::from(
         "#version 450\n\
          #include <shaderlab/frame.glsl>\n\
@@ -131,29 +132,34 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4], code: &[Token]) -
          // shaderlab's textures are y-down, the site's y-up: reads are turned over.\n\
          vec2 sl_up(vec2 uv) { return vec2(uv.x, 1.0 - uv.y); }\n\
          ivec2 sl_up_texel(ivec2 texel, ivec2 size) { return ivec2(texel.x, size.y - 1 - texel.y); }\n\
+         // A cube's faces and a volume's slices are stored as the site's are: not turned over.\n\
+         vec3 sl_up(vec3 at) { return at; }\n\
+         ivec3 sl_up_texel(ivec3 texel, ivec3 size) { return texel; }\n\
          vec4 sl_FragCoord;\n",
     );
     prelude.push_str(super::naga_rewrites::PRELUDE);
-    prelude.push_str(&stand_in_declarations(&dimensions[..channels.min(4)], code));
     for (k, dimension) in dimensions.iter().enumerate().take(channels) {
-        let read =
-            channel_stand_in(*dimension).unwrap_or_else(|| format!("sampler2D(sl_channel{k}, sl_channel{k}_sampler)"));
+        let (texture, combined) = match dimension {
+            ChannelDimension::D2 => ("texture2D", "sampler2D"),
+            ChannelDimension::Cube => ("textureCube", "samplerCube"),
+            ChannelDimension::D3 => ("texture3D", "sampler3D"),
+        };
         let _ = write!(
             prelude,
-            "layout(set = 2, binding = {}) uniform texture2D sl_channel{k};\n\
+            "layout(set = 2, binding = {}) uniform {texture} sl_channel{k};\n\
              layout(set = 2, binding = {}) uniform sampler sl_channel{k}_sampler;\n\
-             #define iChannel{k} {read}\n",
+             #define iChannel{k} {combined}(sl_channel{k}, sl_channel{k}_sampler)\n",
             2 * k,
             2 * k + 1
         );
     }
     let mut channels_filled = String::new();
     for (k, dimension) in dimensions.iter().enumerate() {
-        let resolution = match k < channels && *dimension == ChannelDimension::D2 {
-            true => format!("vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)"),
-            // A stand-in is one texel (no channel at all reads as none).
-            false if k < channels => "vec3(1.0)".to_string(),
-            false => "vec3(0.0)".to_string(),
+        let resolution = match (k < channels, dimension) {
+            (true, ChannelDimension::D3) => format!("vec3(textureSize(iChannel{k}, 0))"),
+            (true, _) => format!("vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)"),
+            // No channel at all reads as none.
+            (false, _) => "vec3(0.0)".to_string(),
         };
         let _ = writeln!(
             channels_filled,
@@ -238,7 +244,7 @@ impl ComposedShader {
         let code = preprocessed_code(&texts);
         let channels = channel_count(&code);
         let what = "what shaderlab adds for Shadertoy's convention";
-        let functions = SamplerFunctions::of(&texts, shadertoy.channels);
+        let functions = SamplerFunctions::of(&texts);
         let macros = function_like_macros(&texts);
         let translated = |source: &ShaderSource| {
             rewrite_for_naga(&functions.rewrite(&flip_channel_reads(&frag_coord_y_up(&source.text), &macros)))
@@ -248,7 +254,7 @@ impl ComposedShader {
         // The helpers the rewritten text calls go in the prelude, before anything calls them.
         let mut calling: Vec<&str> = common.iter().map(|(_, text)| text.as_str()).collect();
         calling.push(&own);
-        let mut prelude = prelude(channels, shadertoy.channels, &code);
+        let mut prelude = prelude(channels, shadertoy.channels);
         prelude.push_str(&swizzle_helpers(&calling));
         self.splice_generated(prelude, root, what)?;
         if let Some((common, text)) = &common {
@@ -259,6 +265,7 @@ impl ComposedShader {
         let postlude = match shadertoy.main {
             ShadertoyMain::Image => postlude(shadertoy.srgb_colour),
             ShadertoyMain::Sound => sound_postlude(&code),
+            ShadertoyMain::Cubemap => cubemap_postlude(),
         };
         self.splice_generated(postlude, root, what)
     }

@@ -1,0 +1,248 @@
+//! Cubes: a cube image of six faces the test makes, and a Cubemap pass
+//! drawing `mainCubemap` on six faces, each sampled by direction. The face
+//! and texel a direction meets are worked out here from the OpenGL
+//! specification's table of cube faces (4.6, table 8.19: major axis, sc,
+//! tc), apart from shaderlab's own table.
+
+use crate::common;
+
+use std::path::Path;
+
+/// The face a direction meets and where: OpenGL's table, written out here.
+fn gl_face(d: [f64; 3]) -> (usize, f64, f64) {
+    let [x, y, z] = d;
+    let (face, sc, tc, ma) = if x.abs() >= y.abs() && x.abs() >= z.abs() {
+        if x > 0.0 { (0, -z, -y, x) } else { (1, z, -y, x) }
+    } else if y.abs() >= z.abs() {
+        if y > 0.0 { (2, x, z, y) } else { (3, x, -z, y) }
+    } else if z > 0.0 {
+        (4, x, -y, z)
+    } else {
+        (5, -x, -y, z)
+    };
+    (face, (sc / ma.abs() + 1.0) / 2.0, (tc / ma.abs() + 1.0) / 2.0)
+}
+
+/// The direction of face `face`'s point (s, t): OpenGL's table run backwards.
+fn gl_direction(face: usize, s: f64, t: f64) -> [f64; 3] {
+    let (u, v) = (2.0 * s - 1.0, 2.0 * t - 1.0);
+    match face {
+        0 => [1.0, -v, -u],
+        1 => [-1.0, -v, u],
+        2 => [u, 1.0, v],
+        3 => [u, -1.0, -v],
+        4 => [u, -v, 1.0],
+        _ => [-u, -v, -1.0],
+    }
+}
+
+fn normalized(d: [f64; 3]) -> [f64; 3] {
+    let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    d.map(|c| c / length)
+}
+
+/// The directions the readers sample, one a pixel of a 16×16 picture: a
+/// spiral over the sphere, away from face edges and texel boundaries where
+/// the test's arithmetic and the GPU's might pick differently.
+const DIRECTION: &str = "vec3 direction(vec2 p) {
+    float i = floor(p.x) + 16.0 * floor(p.y);
+    float z = 1.0 - (i + 0.5) / 128.0;
+    float r = sqrt(max(0.0, 1.0 - z * z));
+    float a = i * 2.399963;
+    return vec3(r * cos(a), r * sin(a), z);
+}
+";
+
+fn direction(i: u32) -> [f64; 3] {
+    let i = f64::from(i);
+    let z = 1.0 - (i + 0.5) / 128.0;
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    let a = i * 2.399963;
+    [r * a.cos(), r * a.sin(), z]
+}
+
+/// Whether (s, t) on a face of `size` texels lies well inside one texel
+/// (and the face): where f32 and f64 pick the same texel.
+fn clear_of_edges(s: f64, t: f64, size: f64) -> bool {
+    [s, t].iter().all(|c| {
+        let texel = c * size;
+        (texel - texel.round()).abs() > 0.02
+    })
+}
+
+/// The pixel (x, y), y down, of the 16×16 picture whose fragCoord is p:
+/// index i = x + 16·(15 − y).
+fn index_of(x: u32, y: u32) -> u32 {
+    x + 16 * (15 - y)
+}
+
+const FACE: u32 = 4;
+
+/// Face k's texel (x, y): its own colour, that no other texel has.
+fn face_texel(face: usize, x: u32, y: u32) -> [u8; 4] {
+    [(face * 40 + 5) as u8, (x * 60) as u8, (y * 60) as u8, 255]
+}
+
+/// Writes a PNG of `size` from row-major RGBA8 texels.
+fn write_png(path: &Path, (width, height): (u32, u32), texels: &[[u8; 4]]) {
+    let bytes: Vec<u8> = texels.iter().flatten().copied().collect();
+    image::RgbaImage::from_raw(width, height, bytes).expect("sized").save(path).expect("writes");
+}
+
+/// A preset in `dir` whose Image pass samples cube image `faces` at the
+/// spiral's directions, nearest.
+fn cube_image_preset(dir: &Path, faces: &str) -> std::path::PathBuf {
+    std::fs::write(
+        dir.join("look.glsl"),
+        format!("{DIRECTION}void mainImage(out vec4 c, in vec2 p) {{ c = texture(iChannel0, direction(p)); }}\n"),
+    )
+    .expect("writes");
+    let preset = dir.join("cube.ron");
+    std::fs::write(
+        &preset,
+        format!(
+            r#"Preset(version: 1, name: "c", size: (16, 16), passes: [
+            (name: "sky", cube_image: "{faces}", as_stored: true),
+            (name: "image", shadertoy: "look.glsl", inputs: ["sky"], channel_dimensions: [Cube], samplers: [(filter: Nearest)])],
+          output: "image")"#
+        ),
+    )
+    .expect("writes");
+    preset
+}
+
+fn assert_reads_the_faces(picture: &shaderlab::gpu::TextureData) {
+    let mut checked = 0;
+    for y in 0..16 {
+        for x in 0..16 {
+            let (face, s, t) = gl_face(direction(index_of(x, y)));
+            if !clear_of_edges(s, t, f64::from(FACE)) {
+                continue;
+            }
+            let (tx, ty) = ((s * f64::from(FACE)) as u32, (t * f64::from(FACE)) as u32);
+            let want = face_texel(face, tx, ty).map(|c| f64::from(c) / 255.0);
+            let got = picture.texel(x, y);
+            assert!(
+                want.iter().zip(got).all(|(w, g)| (w - f64::from(g)).abs() < 1e-6),
+                "pixel ({x}, {y}) meets face {face} texel ({tx}, {ty}): {got:?}, not {want:?}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 200, "only {checked} directions were clear of texel edges");
+}
+
+#[test]
+fn six_face_files_and_a_cross_of_them_are_read_where_opengl_reads_a_cube() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let texels = |face: usize| -> Vec<[u8; 4]> {
+        (0..FACE * FACE).map(|i| face_texel(face, i % FACE, i / FACE)).collect()
+    };
+    for face in 0..6 {
+        let name = if face == 0 { "sky.png".to_string() } else { format!("sky_{face}.png") };
+        write_png(&dir.path().join(name), (FACE, FACE), &texels(face));
+    }
+    assert_reads_the_faces(&common::render_exr(&cube_image_preset(dir.path(), "sky.png"), &[]));
+    // The same faces in a cross: +Y above +Z; −X, +Z, +X, −Z across; −Y below.
+    let cells = [(2, 1), (0, 1), (1, 0), (1, 2), (1, 1), (3, 1)];
+    let mut cross = vec![[0u8; 4]; (16 * FACE * 3 * FACE) as usize];
+    for (face, (column, row)) in cells.iter().enumerate() {
+        for (i, texel) in texels(face).into_iter().enumerate() {
+            let (x, y) = (column * FACE + i as u32 % FACE, row * FACE + i as u32 / FACE);
+            cross[(y * 4 * FACE + x) as usize] = texel;
+        }
+    }
+    let crossed = dir.path().join("crossed");
+    std::fs::create_dir_all(&crossed).expect("makes");
+    write_png(&crossed.join("cross.png"), (4 * FACE, 3 * FACE), &cross);
+    assert_reads_the_faces(&common::render_exr(&cube_image_preset(&crossed, "cross.png"), &[]));
+}
+
+#[test]
+fn a_face_of_another_size_is_refused_by_its_file() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for face in 0..6 {
+        let name = if face == 0 { "sky.png".to_string() } else { format!("sky_{face}.png") };
+        let size = if face == 3 { 5 } else { FACE };
+        write_png(&dir.path().join(name), (size, size), &vec![[9, 9, 9, 255]; (size * size) as usize]);
+    }
+    let preset = cube_image_preset(dir.path(), "sky.png");
+    for (command, output) in common::check_and_render(&preset, dir.path()) {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{command} took it");
+        assert!(stderr.contains("sky_3.png") && stderr.contains("5×5"), "{command}: {stderr}");
+    }
+}
+
+/// A Cubemap pass of `FACE`-texel faces writing (rayDir, the count of
+/// frames it has run: its own last frame's alpha + 1), and an Image pass
+/// sampling it at the spiral's directions.
+fn cubemap_preset(dir: &Path) -> std::path::PathBuf {
+    std::fs::write(
+        dir.join("cube_a.glsl"),
+        "void mainCubemap(out vec4 c, in vec2 p, in vec3 o, in vec3 d) {
+    c = vec4(d, texture(iChannel0, d).a + 1.0);
+}
+",
+    )
+    .expect("writes");
+    std::fs::write(
+        dir.join("look.glsl"),
+        format!("{DIRECTION}void mainImage(out vec4 c, in vec2 p) {{ c = texture(iChannel0, direction(p)); }}\n"),
+    )
+    .expect("writes");
+    let preset = dir.join("cubemap.ron");
+    std::fs::write(
+        &preset,
+        format!(
+            r#"Preset(version: 1, name: "c", size: (16, 16), passes: [
+            (name: "cube", cubemap: "cube_a.glsl", face_size: {FACE}, inputs: ["cube@prev"], channel_dimensions: [Cube],
+             samplers: [(filter: Nearest)]),
+            (name: "image", shadertoy: "look.glsl", inputs: ["cube"], channel_dimensions: [Cube], samplers: [(filter: Nearest)])],
+          output: "image")"#
+        ),
+    )
+    .expect("writes");
+    preset
+}
+
+#[test]
+fn a_cubemap_pass_draws_each_face_texel_at_the_direction_a_reader_finds_it_and_reads_its_last_frame() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = cubemap_preset(dir.path());
+    // The cross, as the inspector shows it: each face texel holds the direction of its centre.
+    let cross = common::render_exr(&preset, &["--pass", "cube", "--frames", "3"]);
+    assert_eq!((cross.width, cross.height), (4 * FACE, 3 * FACE));
+    let cells = [(2, 1), (0, 1), (1, 0), (1, 2), (1, 1), (3, 1)];
+    for (face, (column, row)) in cells.iter().enumerate() {
+        for y in 0..FACE {
+            for x in 0..FACE {
+                let centre = |c: u32| (f64::from(c) + 0.5) / f64::from(FACE);
+                let want = normalized(gl_direction(face, centre(x), centre(y)));
+                let got = cross.texel(column * FACE + x, row * FACE + y);
+                assert!(
+                    want.iter().zip(got).all(|(w, g)| (w - f64::from(g)).abs() < 1e-5),
+                    "face {face} texel ({x}, {y}): {got:?}, not {want:?}"
+                );
+                assert_eq!(got[3], 3.0, "three frames, each its last one's count + 1");
+            }
+        }
+    }
+    // A reader finds there the direction of the texel centre its direction meets.
+    let picture = common::render_exr(&preset, &[]);
+    for y in 0..16 {
+        for x in 0..16 {
+            let (face, s, t) = gl_face(direction(index_of(x, y)));
+            if !clear_of_edges(s, t, f64::from(FACE)) {
+                continue;
+            }
+            let centre = |c: f64| ((c * f64::from(FACE)).floor() + 0.5) / f64::from(FACE);
+            let want = normalized(gl_direction(face, centre(s), centre(t)));
+            let got = picture.texel(x, y);
+            assert!(
+                want.iter().zip(got).all(|(w, g)| (w - f64::from(g)).abs() < 1e-5),
+                "pixel ({x}, {y}): {got:?}, not {want:?}"
+            );
+        }
+    }
+}

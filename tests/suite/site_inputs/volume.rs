@@ -1,0 +1,106 @@
+//! Volumes: the site's `.bin` files as 3D textures. A volume the test
+//! makes, read texel by texel and between texels, against the values the
+//! test computes from its own bytes (trilinear mixing done here, in f64);
+//! a file whose header disagrees with its length refused by name.
+
+use crate::common;
+
+use std::path::Path;
+
+const SIZE: [u32; 3] = [5, 4, 3];
+
+/// The test's volume: three byte channels of a small generator's numbers.
+fn bytes() -> Vec<u8> {
+    let mut state = 0x2545_f491_u32;
+    (0..SIZE.iter().product::<u32>() * 3)
+        .map(|_| {
+            state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (state >> 24) as u8
+        })
+        .collect()
+}
+
+/// The RGBA the site reads at texel `at`: the three channels over 255, alpha 1.
+fn texel(bytes: &[u8], [x, y, z]: [u32; 3]) -> [f64; 4] {
+    let at = (((z * SIZE[1] + y) * SIZE[0] + x) * 3) as usize;
+    [f64::from(bytes[at]) / 255.0, f64::from(bytes[at + 1]) / 255.0, f64::from(bytes[at + 2]) / 255.0, 1.0]
+}
+
+/// A preset whose Image pass shows every texel of the volume (a row of
+/// slices: x across, y and z down, texelFetch) in its first 12 rows, and
+/// below them the trilinear mix at a point between texels, wrapping in z.
+fn volume_preset(dir: &Path, file: &[u8]) -> std::path::PathBuf {
+    std::fs::write(dir.join("noise.bin"), file).expect("writes");
+    std::fs::write(
+        dir.join("show.glsl"),
+        "void mainImage(out vec4 c, in vec2 p) {
+    ivec2 q = ivec2(p);
+    int row = int(iResolution.y) - 1 - q.y;
+    if (row < 12) {
+        c = texelFetch(iChannel0, ivec3(q.x, row % 4, row / 4), 0);
+    } else {
+        // Between texels (1, 1, 2) and (2, 2, 0): z wraps from the last slice to the first.
+        c = texture(iChannel0, vec3(1.75, 2.25, 2.9) / vec3(textureSize(iChannel0, 0)));
+    }
+}
+",
+    )
+    .expect("writes");
+    let preset = dir.join("volume.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "v", size: (5, 13), passes: [
+            (name: "noise", volume: "noise.bin"),
+            (name: "image", shadertoy: "show.glsl", inputs: ["noise"], channel_dimensions: [D3],
+             samplers: [(filter: Linear, wrap: Repeat)])],
+          output: "image")"#,
+    )
+    .expect("writes");
+    preset
+}
+
+#[test]
+fn a_volume_reads_its_texels_where_they_are_and_mixes_them_trilinearly() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let texels = bytes();
+    let preset = volume_preset(dir.path(), &shaderlab::volume_file::volume_bytes(SIZE, 3, &texels));
+    let picture = common::render_exr(&preset, &[]);
+    for row in 0..12 {
+        for x in 0..SIZE[0] {
+            let expected = texel(&texels, [x, row % 4, row / 4]);
+            let found = picture.texel(x, row);
+            for (channel, (want, got)) in expected.iter().zip(found).enumerate() {
+                assert!((want - f64::from(got)).abs() < 1e-6, "texel ({x}, {}, {}) channel {channel}: {got}, not {want}", row % 4, row / 4);
+            }
+        }
+    }
+    // The mix, worked out here: texel centres sit at n + 0.5, so x = 1.75 lies 0.25 of the way from
+    // texel 1 to 2, y = 2.25 0.75 from 1 to 2, and z = 2.9 0.4 from the last slice, 2, to 0 (wrapped).
+    let mut expected = [0.0f64; 4];
+    for (z, wz) in [(2, 0.6), (0, 0.4)] {
+        for (y, wy) in [(1, 0.25), (2, 0.75)] {
+            for (x, wx) in [(1, 0.75), (2, 0.25)] {
+                let value = texel(&texels, [x, y, z]);
+                expected.iter_mut().zip(value).for_each(|(sum, v)| *sum += wx * wy * wz * v);
+            }
+        }
+    }
+    let found = picture.texel(0, 12);
+    for (channel, (want, got)) in expected.iter().zip(found).enumerate() {
+        // The GPU's filter weights have 8 bits of fraction (Vulkan's least): 1/256 of a texel's step.
+        assert!((want - f64::from(got)).abs() < 2.0 / 256.0, "the mix's channel {channel}: {got}, not {want}");
+    }
+}
+
+#[test]
+fn a_volume_whose_header_disagrees_with_its_length_is_refused_by_file_and_length() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut file = shaderlab::volume_file::volume_bytes(SIZE, 3, &bytes());
+    file.truncate(file.len() - 7);
+    let preset = volume_preset(dir.path(), &file);
+    for (command, output) in common::check_and_render(&preset, dir.path()) {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{command} took it");
+        assert!(stderr.contains("noise.bin") && stderr.contains("180 bytes after the header, and it has 173"), "{command}: {stderr}");
+    }
+}
