@@ -85,9 +85,9 @@ pub fn read_volume(path: &Path) -> Result<Volume, VolumeError> {
 
 /// A volume from a file's `bytes`, or what is wrong with them.
 pub fn parse_volume(bytes: &[u8]) -> Result<Volume, String> {
-    let header = bytes.get(..HEADER_BYTES).ok_or_else(|| {
-        format!("{} bytes, shorter than a volume's {HEADER_BYTES}-byte header", bytes.len())
-    })?;
+    let header = bytes
+        .get(..HEADER_BYTES)
+        .ok_or_else(|| format!("{} bytes, shorter than a volume's {HEADER_BYTES}-byte header", bytes.len()))?;
     if &header[..4] != MAGIC {
         return Err(format!("it does not begin with a volume's magic \"BIN\\0\" (it begins {:02x?})", &header[..4]));
     }

@@ -464,6 +464,14 @@ impl Workbench {
         self.readbacks.get(name).map(|readback| &readback.data)
     }
 
+    /// Shows slice `z` of volume pass `pass` in its picture (the
+    /// inspector's slider): the views and the probe read it afresh.
+    pub(crate) fn show_volume_slice(&mut self, pass: &str, z: u32) {
+        if self.renderer().is_some_and(|renderer| renderer.show_volume_slice(&self.gpu, pass, z)) {
+            self.generation += 1;
+        }
+    }
+
     /// The float value of pass `name` at texel (x, y), if it has one there.
     pub fn texel(&mut self, name: &str, x: u32, y: u32) -> Option<[f32; 4]> {
         let data = self.texture_data(name)?;

@@ -110,9 +110,15 @@ fn face_files(path: &Path) -> Result<Option<Vec<PathBuf>>, ImageError> {
         let files = FOLDER_FACES
             .iter()
             .map(|face| {
-                FACE_EXTENSIONS.iter().map(|extension| path.join(format!("{face}.{extension}"))).find(|file| file.is_file())
+                FACE_EXTENSIONS
+                    .iter()
+                    .map(|extension| path.join(format!("{face}.{extension}")))
+                    .find(|file| file.is_file())
                     .ok_or_else(|| {
-                        ImageError::new(path, format!("a cube's folder holds px, nx, py, ny, pz and nz images; {face} is not there"))
+                        ImageError::new(
+                            path,
+                            format!("a cube's folder holds px, nx, py, ny, pz and nz images; {face} is not there"),
+                        )
                     })
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -129,7 +135,10 @@ fn face_files(path: &Path) -> Result<Option<Vec<PathBuf>>, ImageError> {
     for k in 1..6 {
         let file = sibling(k);
         if !file.is_file() {
-            return Err(ImageError::new(&file, "a cube's six faces are NAME and NAME_1 … NAME_5; this one is not there"));
+            return Err(ImageError::new(
+                &file,
+                "a cube's six faces are NAME and NAME_1 … NAME_5; this one is not there",
+            ));
         }
         files.push(file);
     }

@@ -125,16 +125,25 @@ impl Target {
         if let Some(sampled) = &self.sampled {
             let size = sampled.texture.size();
             let shape = (size, sampled.texture.dimension());
-            copy.sampled = Some(Sampled { dimension: sampled.dimension, ..Sampled::new(gpu, name, shape, self.format, 1)? });
+            copy.sampled =
+                Some(Sampled { dimension: sampled.dimension, ..Sampled::new(gpu, name, shape, self.format, 1)? });
         }
         Ok(copy)
     }
 
     /// Records copying everything this target holds at level 0 into `other`, a texture `like` it.
     pub fn record_copy_to(&self, encoder: &mut wgpu::CommandEncoder, other: &Target) {
-        encoder.copy_texture_to_texture(self.texture.as_image_copy(), other.texture.as_image_copy(), self.texture.size());
+        encoder.copy_texture_to_texture(
+            self.texture.as_image_copy(),
+            other.texture.as_image_copy(),
+            self.texture.size(),
+        );
         if let (Some(from), Some(to)) = (&self.sampled, &other.sampled) {
-            encoder.copy_texture_to_texture(from.texture.as_image_copy(), to.texture.as_image_copy(), from.texture.size());
+            encoder.copy_texture_to_texture(
+                from.texture.as_image_copy(),
+                to.texture.as_image_copy(),
+                from.texture.size(),
+            );
         }
     }
 
@@ -188,7 +197,11 @@ impl Target {
             gpu.queue.write_texture(
                 wgpu::TexelCopyTextureInfo { mip_level: level as u32, ..volume.texture.as_image_copy() },
                 bytemuck::cast_slice(texels),
-                wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(width * 16), rows_per_image: Some(*height) },
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(width * 16),
+                    rows_per_image: Some(*height),
+                },
                 wgpu::Extent3d { width: *width, height: *height, depth_or_array_layers: *depth },
             );
         }
@@ -233,7 +246,7 @@ impl Target {
         super::shared::begin_colour_pass(encoder, label, &self.view, wgpu::Color::TRANSPARENT, None, None);
         // The cleared cells, copied into the cube, clear it (a volume is a file's: never cleared).
         self.record_cross_to_cube(encoder, &(0..self.size.1));
-}
+    }
 }
 
 impl Sampled {
@@ -275,10 +288,8 @@ impl Sampled {
                 view_formats: &[],
             })
         })?;
-        let view = texture.create_view(&wgpu::TextureViewDescriptor {
-            dimension: Some(view_dimension),
-            ..Default::default()
-        });
+        let view =
+            texture.create_view(&wgpu::TextureViewDescriptor { dimension: Some(view_dimension), ..Default::default() });
         Ok(Self { texture, view, dimension: shape })
     }
 }
@@ -292,7 +303,11 @@ fn write_layer(gpu: &GpuContext, texture: &wgpu::Texture, (level, layer): (u32, 
             ..texture.as_image_copy()
         },
         bytemuck::cast_slice(&data.texels),
-        wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(data.width * 16), rows_per_image: Some(data.height) },
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(data.width * 16),
+            rows_per_image: Some(data.height),
+        },
         wgpu::Extent3d { width: data.width, height: data.height, depth_or_array_layers: 1 },
     );
 }

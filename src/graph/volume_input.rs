@@ -15,39 +15,39 @@ pub(crate) type VolumeLevel = ([u32; 3], Vec<[f32; 4]>);
 /// power-of-two sides (its volumes' sides).
 pub(crate) fn volume_levels(volume: &Volume, levels: bool) -> Vec<VolumeLevel> {
     let mut all = vec![(volume.size, volume.texels.clone())];
-    if !levels {
-        return all;
-    }
-    loop {
-        let (size, texels) = all.last().expect("level 0 is there");
-        if size.iter().all(|&side| side == 1) {
-            break;
-        }
-        let half = size.map(|side| (side / 2).max(1));
-        let at = |[x, y, z]: [u32; 3]| texels[((z * size[1] + y) * size[0] + x) as usize];
-        let mut smaller = Vec::with_capacity(half.iter().map(|&side| side as usize).product());
-        for z in 0..half[2] {
-            for y in 0..half[1] {
-                for x in 0..half[0] {
-                    let mut sum = [0.0f32; 4];
-                    let mut count = 0.0;
-                    let span = |i: usize, n: u32| if size[i] == 1 { 0..1 } else { 2 * n..2 * n + 2 };
-                    for dz in span(2, z) {
-                        for dy in span(1, y) {
-                            for dx in span(0, x) {
-                                let texel = at([dx.min(size[0] - 1), dy.min(size[1] - 1), dz.min(size[2] - 1)]);
-                                sum.iter_mut().zip(texel).for_each(|(total, value)| *total += value);
-                                count += 1.0;
-                            }
-                        }
-                    }
-                    smaller.push(sum.map(|total| total / count));
-                }
-            }
-        }
-        all.push((half, smaller));
+    while levels && let Some((size, texels)) = all.last().filter(|(size, _)| size.iter().any(|&side| side > 1)) {
+        let smaller = half_level(*size, texels);
+        all.push(smaller);
     }
     all
+}
+
+/// The level below one of `size`: each side halved, each texel the mean
+/// of the (up to) 2×2×2 above it.
+fn half_level(size: [u32; 3], texels: &[[f32; 4]]) -> VolumeLevel {
+    let half = size.map(|side| (side / 2).max(1));
+    let at = |[x, y, z]: [u32; 3]| texels[((z * size[1] + y) * size[0] + x) as usize];
+    let span = |i: usize, n: u32| if size[i] == 1 { 0..1 } else { 2 * n..2 * n + 2 };
+    let mut smaller = Vec::with_capacity(half.iter().map(|&side| side as usize).product());
+    for z in 0..half[2] {
+        for y in 0..half[1] {
+            for x in 0..half[0] {
+                let mut sum = [0.0f32; 4];
+                let mut count = 0.0;
+                for dz in span(2, z) {
+                    for dy in span(1, y) {
+                        for dx in span(0, x) {
+                            let texel = at([dx.min(size[0] - 1), dy.min(size[1] - 1), dz.min(size[2] - 1)]);
+                            sum.iter_mut().zip(texel).for_each(|(total, value)| *total += value);
+                            count += 1.0;
+                        }
+                    }
+                }
+                smaller.push(sum.map(|total| total / count));
+            }
+        }
+    }
+    (half, smaller)
 }
 
 /// The slice `z` of `volume` (clamped to its depth) as a picture, row 0 first.

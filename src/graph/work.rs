@@ -16,11 +16,10 @@ use super::shared::SharedLayouts;
 use super::target::Target;
 use super::uniforms::PassUniforms;
 use crate::gpu::GpuContext;
-use crate::preset::{PassDesc, PassShader};
+use crate::preset::{PassDesc, PassKind, PassShader};
 use crate::shader::{
     ChannelDimension, CheckedShader, Diagnostic, DriverLanguage, InterfaceInfo, Language, ParamLayout, ParamValue,
-    PassInterface, Shadertoy, ShadertoyMain, can_discard,
-    check_driver_writer, check_shader, load_pass_shader,
+    PassInterface, can_discard, check_driver_writer, check_shader, load_pass_shader,
 };
 
 /// What a pass does each frame.
@@ -92,7 +91,7 @@ impl PassWork {
         let files = compiled.checked.files.clone();
         check_input_shapes(pass, &compiled.checked.info, inputs)?;
         let shadertoy = matches!(shader.language, Language::Shadertoy(_));
-        let draws_faces = matches!(shader.language, Language::Shadertoy(Shadertoy { main: ShadertoyMain::Cubemap, .. }));
+        let draws_faces = matches!(pass.kind(), Ok(PassKind::Cubemap(_)));
         let keeps_discarded_texels = (shadertoy || compiled.checked.traits.keeps_discarded_texels) && compiled.discards;
         let build = PassBuild {
             gpu,
@@ -176,11 +175,7 @@ fn check_input_shapes(pass: &PassDesc, info: &InterfaceInfo, inputs: &[&Target])
             };
             return Err(GraphError::pass(
                 &pass.name,
-                format!(
-                    "it samples input {k} ({input}) as {}, and {input} is {}: {mend}",
-                    shape(sampled),
-                    shape(held)
-                ),
+                format!("it samples input {k} ({input}) as {}, and {input} is {}: {mend}", shape(sampled), shape(held)),
             ));
         }
     }

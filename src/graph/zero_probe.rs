@@ -30,7 +30,10 @@ impl ZeroProbePipeline {
             let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("zero probe"),
                 entries: &[
-                    wgpu::BindGroupLayoutEntry { visibility: wgpu::ShaderStages::COMPUTE, ..texture_entry(0, false, wgpu::TextureViewDimension::D2) },
+                    wgpu::BindGroupLayoutEntry {
+                        visibility: wgpu::ShaderStages::COMPUTE,
+                        ..texture_entry(0, false, wgpu::TextureViewDimension::D2)
+                    },
                     wgpu::BindGroupLayoutEntry {
                         binding: 1,
                         visibility: wgpu::ShaderStages::COMPUTE,

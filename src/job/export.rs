@@ -209,7 +209,12 @@ impl Placer<'_> {
         let mut placed = Vec::new();
         for file in files {
             let bytes = std::fs::read(&file).map_err(io_error(&file, "cannot read it"))?;
-            placed.push(self.place(&format!("{folder}/{}", file_name(&file.to_string_lossy())), &bytes, file, false)?);
+            placed.push(self.place(
+                &format!("{folder}/{}", file_name(&file.to_string_lossy())),
+                &bytes,
+                file,
+                false,
+            )?);
         }
         let first = placed.first().cloned().unwrap_or_default();
         Ok(match path.is_dir() {

@@ -1,7 +1,7 @@
 //! `shaderlab import`: a Shadertoy shader as a preset folder that runs on its
 //! own. A `.glsl` is one Image pass; the site's JSON (its export and API
 //! form: `Shader.info`, `Shader.renderpass[]`) is all its passes, Buffers A
-//! to D then the Image pass, as the site runs them, each channel bound as the
+//! to D, the Cubemap pass, then the Image pass, as the site runs them, each channel bound as the
 //! site binds it: a buffer that runs earlier in the frame is read as this
 //! frame left it, the pass itself and later buffers as the last frame did
 //! (`NAME@prev`). Textures it names `/media/a/FILE` are taken from `FILE`
@@ -10,7 +10,8 @@
 //! Where the site shows black, so does the import, with a warning naming
 //! the pass, the channel and why, kept in `import.json` and shown in the
 //! editor's log (`import_channels.rs`). A Sound pass is a Sound pass of the
-//! preset, which no picture reads; a Cubemap pass is left out, with a warning.
+//! preset, which no picture reads; a Cubemap pass draws faces of the
+//! site's size, 1024 texels (`face_size`, written out so it can be lowered).
 //!
 //! The JSON is input from strangers: a texture name with a separator or
 //! `..`, code that is megabytes long, an unknown pass type, a channel outside
@@ -26,7 +27,7 @@ use serde_json::Value;
 use super::JobError;
 use super::import_channels::{ChannelBinder, ChannelBinding};
 use super::staging::staged;
-use crate::preset::{PassDesc, PassFormat, Preset, SceneSettings, save_preset};
+use crate::preset::{PassDesc, PassFormat, Preset, SITE_FACE_SIZE, SceneSettings, save_preset};
 
 /// The most code one pass may have.
 const MAX_CODE_BYTES: usize = 512 * 1024;
@@ -156,7 +157,7 @@ fn read_site_json(file: &Path, text: &str) -> Result<(String, Vec<SitePass>), Jo
         passes.push(SitePass { kind, name, code, inputs, output });
     }
     let mut seen = BTreeMap::new();
-    for pass in passes.iter().filter(|pass| pass.kind == "buffer") {
+    for pass in passes.iter().filter(|pass| matches!(pass.kind.as_str(), "buffer" | "cubemap")) {
         if let Some(output) = &pass.output
             && let Some(other) = seen.insert(output.clone(), pass.name.clone())
         {
@@ -187,9 +188,10 @@ fn write_preset(
         move |error: std::io::Error| JobError::Io { path, action: "cannot write it", reason: error.to_string() }
     };
     std::fs::create_dir_all(staging).map_err(io(staging))?;
-    // The site runs Buffers A to D in the order of their names, then the Image pass.
+    // The site runs Buffers A to D in the order of their names, then the Cubemap pass, then the Image pass.
     let mut order: Vec<&SitePass> = passes.iter().filter(|pass| pass.kind == "buffer").collect();
     order.sort_by_key(|pass| pass.name.clone());
+    order.extend(passes.iter().filter(|pass| pass.kind == "cubemap").take(1));
     order.extend(passes.iter().filter(|pass| pass.kind == "image").take(1));
     let writers: BTreeMap<&str, (usize, String)> = order
         .iter()
@@ -199,12 +201,6 @@ fn write_preset(
     let mut imported = Imported { preset: dir.join("preset.ron"), ..Imported::default() };
     let mut preset_passes: Vec<PassDesc> = Vec::new();
     let common = passes.iter().find(|pass| pass.kind == "common");
-    for pass in passes.iter().filter(|pass| pass.kind == "cubemap") {
-        imported.warnings.push(format!(
-            "the {} pass is left out: shaderlab does not render cubemaps yet; a channel reading it reads black",
-            pass.name
-        ));
-    }
     let mut binder = ChannelBinder::new(file, staging, &writers);
     // The Sound pass after the frame's: no picture reads it; `render-sound` and `record --audio` render it.
     let sound = passes.iter().find(|pass| pass.kind == "sound");
@@ -220,6 +216,11 @@ fn write_preset(
         let desc = PassDesc { inputs, samplers, channel_dimensions: dimensions, ..PassDesc::named(&name) };
         if pass.kind == "sound" {
             preset_passes.push(PassDesc { sound: Some(shader), ..desc });
+            continue;
+        }
+        if pass.kind == "cubemap" {
+            imported.passes.push(name.clone());
+            preset_passes.push(PassDesc { cubemap: Some(shader), face_size: Some(SITE_FACE_SIZE), ..desc });
             continue;
         }
         imported.passes.push(name.clone());

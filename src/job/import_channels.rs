@@ -6,15 +6,16 @@
 //! channel the code reads and the JSON binds nothing to, a texture that is
 //! not there, a music file that is not there or is not audio, the
 //! microphone, a read of an output no pass writes, an input kind shaderlab
-//! does not have yet (video, cubemap, volume). A cubemap or
-//! volume channel is marked in the pass's `channel_dimensions`, so its
-//! code, which samples it in 3D, reads a black stand-in.
+//! does not have yet (video). A cubemap or volume channel is marked in the
+//! pass's `channel_dimensions`, its code sampling it in 3D: a Cubemap
+//! pass's cube, bound as a buffer is, or a file's (`import_shaped.rs`).
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
 use super::JobError;
 use super::import::{SiteInput, SitePass, refused};
+use super::import_shaped::ShapedInputs;
 use crate::preset::{InputSampler, PassDesc, SamplerFilter, SamplerWrap};
 use crate::shader::ChannelDimension;
 
@@ -38,6 +39,8 @@ pub(super) struct ChannelBinder<'a> {
     textures: BTreeMap<(String, bool), String>,
     /// The audio pass of each music file.
     music: BTreeMap<String, String>,
+    /// The cube image and volume passes.
+    shaped: ShapedInputs,
     warnings: Vec<String>,
     /// Some channel reads `black`.
     reads_black: bool,
@@ -53,6 +56,7 @@ impl<'a> ChannelBinder<'a> {
             writers,
             textures: BTreeMap::new(),
             music: BTreeMap::new(),
+            shaped: ShapedInputs::default(),
             warnings: Vec::new(),
             reads_black: false,
             reads_keyboard: false,
@@ -67,7 +71,8 @@ impl<'a> ChannelBinder<'a> {
         for input in pass.inputs.iter().filter(|input| input.channel < channels) {
             let place = format!("{}'s iChannel{}", pass.name, input.channel);
             inputs[input.channel] = self.input(input, at, &place, &mut dimensions[input.channel])?;
-            samplers[input.channel] = site_sampler(&place, input, &mut self.warnings);
+            let from_file = !self.writers.contains_key(input.id.as_str());
+            samplers[input.channel] = site_sampler(&place, (input, from_file), &mut self.warnings);
         }
         let inputs = inputs
             .into_iter()
@@ -102,18 +107,7 @@ impl<'a> ChannelBinder<'a> {
         dimension: &mut ChannelDimension,
     ) -> Result<Option<String>, JobError> {
         Ok(match input.kind.as_str() {
-            "buffer" => match self.writers.get(input.id.as_str()) {
-                // Earlier in the frame: this frame's; itself or later: the last frame's.
-                Some((writer_at, writer)) if *writer_at < at => Some(writer.clone()),
-                Some((_, writer)) => Some(format!("{writer}@prev")),
-                None => {
-                    self.warnings.push(format!(
-                        "{place} reads the output {} that no pass writes: it reads black (0, 0, 0, 0)",
-                        input.id
-                    ));
-                    None
-                }
-            },
+            "buffer" => self.written(input, at, place),
             "texture" => texture_input(self.file, input, place, self.staging, &mut self.textures, &mut self.warnings)?,
             "keyboard" => {
                 self.reads_keyboard = true;
@@ -130,11 +124,11 @@ impl<'a> ChannelBinder<'a> {
             }
             "cubemap" | "volume" => {
                 *dimension = if input.kind == "cubemap" { ChannelDimension::Cube } else { ChannelDimension::D3 };
-                self.warnings.push(format!(
-                    "{place} is a {} input, which shaderlab does not have yet: it reads black (0, 0, 0, 0)",
-                    input.kind
-                ));
-                None
+                match self.writers.contains_key(input.id.as_str()) {
+                    // A Cubemap pass's cube.
+                    true => self.written(input, at, place),
+                    false => Some(self.shaped.bind((self.file, self.staging), input, place, &mut self.warnings)?),
+                }
             }
             "" => {
                 self.warnings.push(format!("{place} is an input the JSON gives no type: it reads black (0, 0, 0, 0)"));
@@ -147,6 +141,23 @@ impl<'a> ChannelBinder<'a> {
                 None
             }
         })
+    }
+
+    /// The pass writing the output `input` reads: this frame's where it
+    /// runs earlier in the frame, else (itself, a later pass) the last
+    /// frame's; `None` (black, with a warning) where no pass writes it.
+    fn written(&mut self, input: &SiteInput, at: usize, place: &str) -> Option<String> {
+        match self.writers.get(input.id.as_str()) {
+            Some((writer_at, writer)) if *writer_at < at => Some(writer.clone()),
+            Some((_, writer)) => Some(format!("{writer}@prev")),
+            None => {
+                self.warnings.push(format!(
+                    "{place} reads the output {} that no pass writes: it reads black (0, 0, 0, 0)",
+                    input.id
+                ));
+                None
+            }
+        }
     }
 
     /// The image passes the channels read (`black` written where one reads
@@ -176,6 +187,7 @@ impl<'a> ChannelBinder<'a> {
         for (file, pass) in self.music {
             images.push(PassDesc { audio: Some(format!("{MUSIC_FOLDER}/{file}")), ..PassDesc::named(&pass) });
         }
+        images.extend(self.shaped.finish(self.staging)?);
         Ok((images, self.warnings))
     }
 }
@@ -275,7 +287,7 @@ fn texture_input(
 
 /// The file `name` beside the JSON `file`, or in `folder/` or `media/a/`
 /// there (the site's own path), where there is one.
-fn found_beside(file: &Path, folder: &str, name: &str) -> Option<std::path::PathBuf> {
+pub(super) fn found_beside(file: &Path, folder: &str, name: &str) -> Option<std::path::PathBuf> {
     let beside = file.parent().unwrap_or(Path::new("."));
     [beside.join(name), beside.join(folder).join(name), beside.join("media/a").join(name)]
         .into_iter()
@@ -283,21 +295,26 @@ fn found_beside(file: &Path, folder: &str, name: &str) -> Option<std::path::Path
 }
 
 /// Copies `found`, a file `file` (the JSON) names, into `staging/folder/name`.
-fn copy_into(staging: &Path, folder: &str, name: &str, (file, found): (&Path, &Path)) -> Result<(), JobError> {
+pub(super) fn copy_into(
+    staging: &Path,
+    folder: &str,
+    name: &str,
+    (file, found): (&Path, &Path),
+) -> Result<(), JobError> {
     std::fs::create_dir_all(staging.join(folder)).map_err(|error| refused(file, error.to_string()))?;
     std::fs::copy(found, staging.join(folder).join(name)).map_err(|error| refused(found, error.to_string()))?;
     Ok(())
 }
 
 /// The first 12 characters of `name` before its first `.` (`fallback` for none): a pass's name for its file.
-fn stem_of(name: &str, fallback: &str) -> String {
+pub(super) fn stem_of(name: &str, fallback: &str) -> String {
     name.split('.').next().unwrap_or(fallback).chars().take(12).collect()
 }
 
 /// `base`, or `base_2`, `base_3`, … where `taken` says it is another file's
 /// pass: two files may share their stem's first 12 characters (song.mp3,
 /// song.ogg).
-fn unused_name(base: &str, taken: impl Fn(&String) -> bool) -> String {
+pub(super) fn unused_name(base: &str, taken: impl Fn(&String) -> bool) -> String {
     std::iter::once(base.to_string())
         .chain((2..).map(|n| format!("{base}_{n}")))
         .find(|name| !taken(name))
@@ -307,13 +324,15 @@ fn unused_name(base: &str, taken: impl Fn(&String) -> bool) -> String {
 /// The channel's sampler as the site sets it (filter nearest, linear or
 /// mipmap, wrap clamp or repeat; `vflip` is the image pass's, in
 /// `texture_input`), and a warning where shaderlab reads it otherwise: the
-/// site makes a buffer's mip levels every frame, shaderlab's buffers have
-/// level 0 alone, read linear.
-fn site_sampler(place: &str, input: &SiteInput, warnings: &mut Vec<String>) -> InputSampler {
+/// site makes a buffer's (and a Cubemap pass's) mip levels every frame,
+/// shaderlab's have level 0 alone, read linear. A file's texture, cube or
+/// volume (`from_file`) has its levels.
+fn site_sampler(place: &str, (input, from_file): (&SiteInput, bool), warnings: &mut Vec<String>) -> InputSampler {
     let setting = |key: &str| input.sampler[key].as_str().map(str::to_string);
+    let file_kind = matches!(input.kind.as_str(), "texture" | "cubemap" | "volume");
     let filter = match setting("filter").as_deref() {
         Some("nearest") => SamplerFilter::Nearest,
-        Some("mipmap") if input.kind == "texture" => SamplerFilter::Mipmap,
+        Some("mipmap") if file_kind && from_file => SamplerFilter::Mipmap,
         Some("mipmap") => {
             warnings.push(format!(
                 "{place}: the JSON's filter mipmap on a buffer is not kept (read linear from its one level)"

@@ -10,6 +10,7 @@ mod engine_export;
 mod export;
 mod import;
 mod import_channels;
+mod import_shaped;
 mod key_script;
 mod outputs;
 mod record;

@@ -87,7 +87,11 @@ fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
             }
             PassKind::Volume(volume) => {
                 if !base_dir.join(volume).is_file() {
-                    return Err(format!("pass {}: volume {} does not exist", pass.name, base_dir.join(volume).display()));
+                    return Err(format!(
+                        "pass {}: volume {} does not exist",
+                        pass.name,
+                        base_dir.join(volume).display()
+                    ));
                 }
             }
             PassKind::Audio(audio) => {
@@ -254,11 +258,13 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
         PassKind::Audio(_) => Some("an audio pass is the site's 512×2 texture"),
         PassKind::CubeImage(_) => Some("a cube image pass has its faces' size"),
         PassKind::Volume(_) => Some("a volume pass has its file's size and format"),
-        PassKind::Cubemap(_) => Some("a Cubemap pass's faces are face_size texels a side, in rgba32float"),
         _ => None,
     };
     if let Some(texture) = fixed_size.filter(|_| pass.scale != 1.0 || pass.format != PassFormat::default()) {
         return Err(format!("pass {}: {texture}; leave out scale and format", pass.name));
+    }
+    if matches!(kind, PassKind::Cubemap(_)) && pass.scale != 1.0 {
+        return Err(format!("pass {}: a Cubemap pass's faces are face_size texels a side; leave out scale", pass.name));
     }
     let reads_nothing = matches!(
         kind,
@@ -313,7 +319,10 @@ mod tests {
             (&MINIMAL.replace("name: \"t\"", "name: \"t\", size: (0, 10)"), "size"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"phong.wgsl\", params: {\"ka\": inf}"), "finite"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", filter: \"b.wgsl\""), "more than one kind"),
-            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"), "for an image or cube image pass"),
+            (
+                &MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", as_stored: true"),
+                "for an image or cube image pass",
+            ),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", upside_down: true"), "upside_down is for"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", srgb_colour: true"), "for a Shadertoy pass"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),

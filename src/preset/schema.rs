@@ -87,14 +87,15 @@ pub struct PassDesc {
     /// channels, as a Shadertoy pass's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sound: Option<String>,
-    /// A Cubemap pass: a GLSL file defining the site's `mainCubemap`,
-    /// drawn on the six faces of a cube `face_size` texels a side. Its
+    /// A Cubemap pass: a GLSL file defining the site's `mainCubemap` (or a
+    /// WGSL filter drawing a face of the cross at each texel, as an export
+    /// writes one), drawn on the six faces of a cube `face_size` texels a side. Its
     /// texture is the cube (`texture(iChannelN, direction)`), shown as a
     /// cross of its faces (`shader::cube_faces`); its `inputs` are its
     /// channels, as a Shadertoy pass's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cubemap: Option<String>,
-    /// A Cubemap pass's face size in texels: the site's 1024 where not given.
+    /// A Cubemap pass's face size in texels: the site's, `SITE_FACE_SIZE`, where not given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub face_size: Option<u32>,
     /// A filter pass: a full-screen pass of this WGSL file over `inputs`.
@@ -227,6 +228,9 @@ fn is_default_format(format: &PassFormat) -> bool {
     *format == PassFormat::default()
 }
 
+/// The face size of the site's Cubemap pass, in texels.
+pub const SITE_FACE_SIZE: u32 = 1024;
+
 /// The suffix of an input that reads a pass's texture as the previous frame
 /// left it (`"accum@prev"`): feedback.
 pub const PREVIOUS_FRAME: &str = "@prev";
@@ -336,6 +340,11 @@ impl PassDesc {
         PassDesc { image: Some(path.to_string()), ..PassDesc::named(name) }
     }
 
+    /// A Cubemap pass's face size.
+    pub fn face_size(&self) -> u32 {
+        self.face_size.unwrap_or(SITE_FACE_SIZE)
+    }
+
     /// How input `index` is sampled.
     pub(crate) fn sampler_of(&self, index: usize) -> InputSampler {
         self.samplers.get(index).copied().unwrap_or_default()
@@ -367,9 +376,18 @@ impl PassDesc {
                 Some(PassShader { file, interface: PassInterface::Scene, language: Language::of_file(file) })
             }
             PassKind::Filter(file) => Some(PassShader { file, interface: filter, language: Language::of_file(file) }),
-            PassKind::Shadertoy(file) | PassKind::Sound(file) | PassKind::Cubemap(file) => {
+            PassKind::Shadertoy(file) | PassKind::Sound(file) => {
                 Some(PassShader { file, interface: filter, language: Language::Shadertoy(self.shadertoy_convention()) })
             }
+            // The site's `mainCubemap`, or WGSL drawing a face's cell itself (what an export writes).
+            PassKind::Cubemap(file) => Some(PassShader {
+                file,
+                interface: filter,
+                language: match Language::of_file(file) {
+                    Language::Wgsl => Language::Wgsl,
+                    _ => Language::Shadertoy(self.shadertoy_convention()),
+                },
+            }),
             PassKind::Compute(file) => Some(PassShader {
                 file,
                 interface: PassInterface::Compute { inputs: self.inputs.len(), output: self.format.storage_format() },

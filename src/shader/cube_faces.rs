@@ -74,11 +74,8 @@ pub(crate) fn glsl_functions() -> String {
         cells[(row * CROSS_CELLS.0 + column) as usize] = face as i32;
     }
     let cells: Vec<String> = cells.iter().map(i32::to_string).collect();
-    let axes: Vec<String> = FACE_AXES
-        .iter()
-        .flatten()
-        .map(|[x, y, z]| format!("vec3({x:.1}, {y:.1}, {z:.1})"))
-        .collect();
+    let axes: Vec<String> =
+        FACE_AXES.iter().flatten().map(|[x, y, z]| format!("vec3({x:.1}, {y:.1}, {z:.1})")).collect();
     let mut text = String::new();
     let _ = write!(
         text,

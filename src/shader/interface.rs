@@ -44,6 +44,27 @@ fn storage_name(format: naga::StorageFormat) -> String {
     format!("{format:?}").to_lowercase()
 }
 
+/// The shape a group-2 binding of type `inner` is sampled as, where it is
+/// a texture (`wants_texture`: an even binding) or a sampler its pass
+/// takes: a scene pass's ramp is 2D, an input a 2D texture, a cube or a
+/// volume (a sampler says 2D).
+fn binding_shape(inner: &TypeInner, wants_texture: bool, interface: PassInterface) -> Option<ChannelDimension> {
+    match inner {
+        TypeInner::Image {
+            dim,
+            arrayed: false,
+            class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false },
+        } if wants_texture => match dim {
+            ImageDimension::D2 => Some(ChannelDimension::D2),
+            ImageDimension::Cube if interface != PassInterface::Scene => Some(ChannelDimension::Cube),
+            ImageDimension::D3 if interface != PassInterface::Scene => Some(ChannelDimension::D3),
+            _ => None,
+        },
+        TypeInner::Sampler { comparison: false } if !wants_texture => Some(ChannelDimension::D2),
+        _ => None,
+    }
+}
+
 /// What the check found that the engine needs to know.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct InterfaceInfo {
@@ -192,21 +213,7 @@ fn check_bindings(
                     };
                     return Err(fail(span, format!("{at}: no such resource: {expected}")));
                 }
-                let shape = match inner {
-                    TypeInner::Image {
-                        dim,
-                        arrayed: false,
-                        class: ImageClass::Sampled { kind: ScalarKind::Float, multi: false },
-                    } if wants_texture => match dim {
-                        ImageDimension::D2 => Some(ChannelDimension::D2),
-                        // A scene pass's ramp is 2D.
-                        ImageDimension::Cube if interface != PassInterface::Scene => Some(ChannelDimension::Cube),
-                        ImageDimension::D3 if interface != PassInterface::Scene => Some(ChannelDimension::D3),
-                        _ => None,
-                    },
-                    TypeInner::Sampler { comparison: false } if !wants_texture => Some(ChannelDimension::D2),
-                    _ => None,
-                };
+                let shape = binding_shape(inner, wants_texture, interface);
                 if let (true, Some(dimension)) = (wants_texture, shape)
                     && let Some(kept) = info.input_dimensions.get_mut(slot as usize / 2)
                 {

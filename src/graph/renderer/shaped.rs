@@ -10,13 +10,14 @@ use crate::graph::{CubeFaces, GraphError};
 use crate::preset::PassKind;
 use crate::volume_file::read_volume;
 
-/// A Cubemap pass's face size where its preset gives none: the site's.
-pub(crate) const SITE_FACE_SIZE: u32 = 1024;
-
 impl Renderer {
     /// Pass `index`'s target where it has a cube or volume (`None` for
     /// another kind), and whether its texels are given (a file's).
-    pub(super) fn shaped_target(&mut self, gpu: &GpuContext, index: usize) -> Result<Option<(Target, bool)>, GraphError> {
+    pub(super) fn shaped_target(
+        &mut self,
+        gpu: &GpuContext,
+        index: usize,
+    ) -> Result<Option<(Target, bool)>, GraphError> {
         let pass = &self.built.passes[index];
         let name = pass.name.as_str();
         let kind = pass.kind()?;
@@ -39,7 +40,8 @@ impl Renderer {
                 (target, true)
             }
             PassKind::Volume(path) => {
-                let volume = read_volume(&self.base_dir.join(path)).map_err(|error| GraphError::pass(name, error.to_string()))?;
+                let volume = read_volume(&self.base_dir.join(path))
+                    .map_err(|error| GraphError::pass(name, error.to_string()))?;
                 let largest = volume.size.into_iter().max().unwrap_or(1);
                 within(name, "a volume's side", largest, limit.max_texture_dimension_3d)?;
                 let levels = volume_levels(&volume, levels);
@@ -50,7 +52,7 @@ impl Renderer {
                 (target, true)
             }
             PassKind::Cubemap(_) => {
-                let face = pass.face_size.unwrap_or(SITE_FACE_SIZE);
+                let face = pass.face_size();
                 within(name, "a face", face, limit.max_texture_dimension_2d / 4)?;
                 let format = pass.texture_format().texture_format();
                 (Target::cube(gpu, name, format, face, 1)?, false)
@@ -69,6 +71,12 @@ impl Renderer {
         true
     }
 
+    /// How a reader samples pass `pass`'s texture (2D where it is not built).
+    pub fn sampled_as(&self, pass: &str) -> crate::shader::ChannelDimension {
+        let index = self.built.passes.iter().position(|p| p.name == pass);
+        index.and_then(|index| self.slots[index].target.as_ref()).map(Target::dimension).unwrap_or_default()
+    }
+
     /// The depth of volume pass `pass`, where it is one that is built.
     pub fn volume_depth(&self, pass: &str) -> Option<u32> {
         let index = self.built.passes.iter().position(|p| p.name == pass)?;
@@ -79,7 +87,10 @@ impl Renderer {
 /// `size` where it is within the device's `limit`, else why not.
 fn within(pass: &str, what: &str, size: u32, limit: u32) -> Result<(), GraphError> {
     if size > limit {
-        return Err(GraphError::pass(pass, format!("{what} of {size} texels is beyond this device's limit of {limit}")));
+        return Err(GraphError::pass(
+            pass,
+            format!("{what} of {size} texels is beyond this device's limit of {limit}"),
+        ));
     }
     Ok(())
 }

@@ -2,7 +2,8 @@
 //! Shadertoy or legacy GLSL shader becomes WGSL that still runs in
 //! shaderlab (inspect, debug, bench) and outside it. Each pass becomes the
 //! kind its interface is — a Shadertoy pass a filter pass whose file says
-//! `// @keeps_discarded_texels` — with its format written out, no Common or
+//! `// @keeps_discarded_texels`, a Cubemap pass a Cubemap pass of WGSL —
+//! with its format written out, no Common or
 //! vertex file (both are inside the module), and its values under the names
 //! the WGSL writer gave the `Params` members.
 //!
@@ -173,6 +174,7 @@ fn as_wgsl_pass(
         vertex: None,
         shadertoy: None,
         sound: None,
+        cubemap: None,
         filter: None,
         compute: None,
         srgb_colour: false,
@@ -182,6 +184,8 @@ fn as_wgsl_pass(
         ..pass.clone()
     };
     match interface {
+        // A Cubemap pass stays one: its module draws a face's cell of the cross.
+        _ if pass.cubemap.is_some() => desc.cubemap = Some(file.to_string()),
         Some(PassInterface::Scene) => desc.scene = Some(file.to_string()),
         Some(PassInterface::Compute { .. }) => desc.compute = Some(file.to_string()),
         _ => desc.filter = Some(file.to_string()),

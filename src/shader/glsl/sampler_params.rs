@@ -249,7 +249,11 @@ fn parameters(code: &str) -> Vec<(String, usize, Parameter)> {
             .then(|| close + 1 + (code[close + 1..].len() - after.len()))
             .and_then(|brace| matching_close(code, brace).map(|end| brace..end));
         let declaration = start..name_at + name.len();
-        found.push((function.to_string(), position, Parameter { declaration, name: name.to_string(), sampler_type, body }));
+        found.push((
+            function.to_string(),
+            position,
+            Parameter { declaration, name: name.to_string(), sampler_type, body },
+        ));
     }
     found
 }
@@ -298,11 +302,7 @@ void mainImage(out vec4 c, in vec2 f) { c = vec4(tex3D(sl_channel0, sl_channel0_
 "#
         );
         assert_eq!(rewritten.lines().count(), image.lines().count());
-        assert_eq!(
-            SamplerFunctions::of(&["vec4 f(vec2 uv) { return texture(iChannel0, uv); }"])
-                .rewrite("x"),
-            "x"
-        );
+        assert_eq!(SamplerFunctions::of(&["vec4 f(vec2 uv) { return texture(iChannel0, uv); }"]).rewrite("x"), "x");
     }
 
     #[test]

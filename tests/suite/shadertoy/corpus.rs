@@ -88,6 +88,12 @@ fn corpus(label: &str, folder: &str, at_least: (usize, usize, usize)) {
         imported += 1;
         inputs.count(&stderr);
         let preset = folder.join("preset.ron");
+        // The site's cube faces are 1024 texels a side; a crash does not need so many.
+        if let Ok(text) = std::fs::read_to_string(&preset)
+            && text.contains("face_size: 1024")
+        {
+            std::fs::write(&preset, text.replace("face_size: 1024", "face_size: 16")).expect("writes");
+        }
         let multipass = std::fs::read_to_string(&preset).is_ok_and(|text| text.contains("@prev"));
         let frames = if multipass { "3" } else { "1" };
         let out = dir.path().join(format!("{name}.exr"));

@@ -135,9 +135,8 @@ fn assert_reads_the_faces(picture: &shaderlab::gpu::TextureData) {
 #[test]
 fn six_face_files_and_a_cross_of_them_are_read_where_opengl_reads_a_cube() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let texels = |face: usize| -> Vec<[u8; 4]> {
-        (0..FACE * FACE).map(|i| face_texel(face, i % FACE, i / FACE)).collect()
-    };
+    let texels =
+        |face: usize| -> Vec<[u8; 4]> { (0..FACE * FACE).map(|i| face_texel(face, i % FACE, i / FACE)).collect() };
     for face in 0..6 {
         let name = if face == 0 { "sky.png".to_string() } else { format!("sky_{face}.png") };
         write_png(&dir.path().join(name), (FACE, FACE), &texels(face));
@@ -245,4 +244,86 @@ fn a_cubemap_pass_draws_each_face_texel_at_the_direction_a_reader_finds_it_and_r
             );
         }
     }
+}
+
+#[test]
+fn import_binds_a_cube_of_six_files_a_volume_and_a_cubemap_pass_and_black_for_what_is_not_there() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for face in 0..6 {
+        let name = if face == 0 { "sky.png".to_string() } else { format!("sky_{face}.png") };
+        write_png(&dir.path().join(name), (2, 2), &[[(face * 40 + 5) as u8, 100, 200, 255]; 4]);
+    }
+    std::fs::write(dir.path().join("noise.bin"), shaderlab::volume_file::volume_bytes([2, 1, 2], 1, &[10, 20, 30, 40]))
+        .expect("writes");
+    let nearest = serde_json::json!({"filter": "nearest", "wrap": "clamp", "vflip": "false"});
+    let json = serde_json::json!({"Shader": {"info": {"name": "shapes"}, "renderpass": [
+        {"type": "cubemap", "name": "Cube A", "inputs": [], "outputs": [{"id": "cubeA", "channel": 0}],
+         "code": "void mainCubemap(out vec4 c, in vec2 p, in vec3 o, in vec3 d) { c = vec4(d, 1.0); }"},
+        {"type": "image", "name": "Image", "outputs": [{"id": "image", "channel": 0}],
+         "inputs": [
+            {"channel": 0, "type": "cubemap", "id": "sky", "filepath": "/media/a/sky.png", "sampler": nearest},
+            {"channel": 1, "type": "volume", "id": "noise", "filepath": "/media/a/noise.bin", "sampler": nearest},
+            {"channel": 2, "type": "cubemap", "id": "cubeA", "filepath": "/media/previz/cubemap00.png", "sampler": nearest},
+            {"channel": 3, "type": "volume", "id": "gone", "filepath": "/media/a/gone.bin", "sampler": nearest}],
+         "code": "void mainImage(out vec4 c, in vec2 p) {
+    if (p.x < 1.0) c = texture(iChannel0, vec3(0.0, 0.0, -1.0));
+    else if (p.x < 2.0) c = texelFetch(iChannel1, ivec3(1, 0, 1), 0);
+    else if (p.x < 3.0) c = texture(iChannel2, vec3(0.3, 1.0, 0.3));
+    else c = texture(iChannel3, vec3(0.5)) + vec4(vec3(textureSize(iChannel3, 0)), 0.0);
+}"}]}});
+    let (warnings, folder, preset) = super::imported(dir.path(), &json);
+    let kinds: Vec<(String, bool, bool, bool)> = preset
+        .passes
+        .iter()
+        .map(|pass| (pass.name.clone(), pass.cube_image.is_some(), pass.volume.is_some(), pass.cubemap.is_some()))
+        .collect();
+    assert!(kinds.contains(&("cube_sky".into(), true, false, false)), "{kinds:?}");
+    assert!(kinds.contains(&("volume_noise".into(), false, true, false)), "{kinds:?}");
+    assert!(kinds.contains(&("cube_a".into(), false, false, true)), "{kinds:?}");
+    assert!(warnings.contains("gone.bin are neither beside the JSON"), "{warnings}");
+    assert!(!warnings.contains("sky") && !warnings.contains("noise"), "{warnings}");
+    let file = folder.join("preset.ron");
+    let text = std::fs::read_to_string(&file).expect("reads");
+    std::fs::write(&file, text.replace("face_size: 1024", "face_size: 8")).expect("writes");
+    let picture = common::render_exr(&file, &["--size", "4x1"]);
+    // The Image pass's colour is the site's canvas colour, stored decoded from sRGB.
+    let decoded = |c: f64| if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) };
+    let close = |got: [f32; 4], want: [f64; 4], what: &str| {
+        let want = [decoded(want[0]), decoded(want[1]), decoded(want[2]), want[3]];
+        assert!(want.iter().zip(got).all(|(w, g)| (w - f64::from(g)).abs() < 1e-5), "{what}: {got:?}, not {want:?}");
+    };
+    close(picture.texel(0, 0), [205.0 / 255.0, 100.0 / 255.0, 200.0 / 255.0, 1.0], "the cube's −Z face");
+    close(picture.texel(1, 0), [40.0 / 255.0, 0.0, 0.0, 1.0], "the volume's texel (1, 0, 1)");
+    // (0.3, 1, 0.3) meets +Y at s = t = 0.65: texel 5 of 8, whose centre looks along (0.375, 1, 0.375).
+    let [x, y, z] = normalized([0.375, 1.0, 0.375]);
+    close(picture.texel(2, 0), [x, y, z, 1.0], "the Cubemap pass's cube");
+    close(picture.texel(3, 0), [1.0, 1.0, 1.0, 0.0], "the black volume, one texel of (0, 0, 0, 0)");
+}
+
+/// The book's picture: the Cubemap pass of `presets/sky.ron` in the
+/// inspector, a cross of its six faces, beside the picture reading it.
+#[test]
+fn the_inspector_shows_a_cube_as_a_cross_of_its_faces() {
+    use egui_kittest::kittest::Queryable;
+
+    let mut harness = crate::editor::editor(Path::new("presets/sky.ron"));
+    harness.get_by_role_and_label(egui::Role::Button, "sky").click();
+    harness.run_steps(2);
+    crate::editor::bring_inspector_to_front(&mut harness);
+    harness.run_steps(3);
+    let (width, height) = {
+        let data = harness.state_mut().workbench.texture_data("sky").expect("the cube's cross");
+        (data.width, data.height)
+    };
+    assert_eq!((width, height), (4 * 128, 3 * 128));
+    // +Y's cell (column 1, row 0) holds sky; the corner cell (0, 0) no face.
+    let zenith = harness.state_mut().workbench.texel("sky", 192, 64).expect("a texel");
+    assert!(zenith[2] > zenith[0] && zenith[3] == 1.0, "{zenith:?}");
+    assert_eq!(harness.state_mut().workbench.texel("sky", 10, 10), Some([0.0; 4]));
+    harness.state_mut().workbench.log.clear();
+    for pass in harness.state_mut().workbench.last_report.iter_mut().flat_map(|report| report.passes.iter_mut()) {
+        pass.ms = None;
+    }
+    harness.run_steps(2);
+    harness.snapshot("inspector_cube_cross");
 }

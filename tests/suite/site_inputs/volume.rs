@@ -70,7 +70,12 @@ fn a_volume_reads_its_texels_where_they_are_and_mixes_them_trilinearly() {
             let expected = texel(&texels, [x, row % 4, row / 4]);
             let found = picture.texel(x, row);
             for (channel, (want, got)) in expected.iter().zip(found).enumerate() {
-                assert!((want - f64::from(got)).abs() < 1e-6, "texel ({x}, {}, {}) channel {channel}: {got}, not {want}", row % 4, row / 4);
+                assert!(
+                    (want - f64::from(got)).abs() < 1e-6,
+                    "texel ({x}, {}, {}) channel {channel}: {got}, not {want}",
+                    row % 4,
+                    row / 4
+                );
             }
         }
     }
@@ -101,6 +106,9 @@ fn a_volume_whose_header_disagrees_with_its_length_is_refused_by_file_and_length
     for (command, output) in common::check_and_render(&preset, dir.path()) {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success(), "{command} took it");
-        assert!(stderr.contains("noise.bin") && stderr.contains("180 bytes after the header, and it has 173"), "{command}: {stderr}");
+        assert!(
+            stderr.contains("noise.bin") && stderr.contains("180 bytes after the header, and it has 173"),
+            "{command}: {stderr}"
+        );
     }
 }

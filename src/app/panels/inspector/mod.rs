@@ -4,6 +4,8 @@
 //! controls. An A/B split compares two passes, or a pass with a pinned
 //! snapshot. The probe shows the float RGBA under the pointer in every pass
 //! at once; a click pins it. Statistics per pass, and export of a texture.
+//! A cube is shown as the cross of its faces (`shader::cube_faces`), the
+//! probe naming the face; a volume one slice at a time, chosen with a slider.
 
 mod difference;
 mod exact_error;
@@ -17,6 +19,8 @@ use crate::app::image_view::{ZoomPan, fit, image_view};
 use crate::app::path_chooser::PathPurpose;
 use crate::app::views::{Shown, TextureCanvas, Views};
 use crate::app::workbench::Workbench;
+use crate::shader::ChannelDimension;
+use crate::shader::cube_faces::{CROSS_CELLS, FACE_CELLS};
 use difference::Difference;
 use exact_error::ExactError;
 use histogram::{Histogram, histogram_ui};
@@ -103,6 +107,8 @@ pub struct Inspector {
     snapshot: Option<(String, wgpu::Texture)>,
     /// The selected pass's error against exact arithmetic, on request.
     pub exact: ExactError,
+    /// The slice shown of each volume pass.
+    pub slices: BTreeMap<String, u32>,
 }
 
 impl Inspector {
@@ -148,6 +154,7 @@ impl Default for Inspector {
             histograms: BTreeMap::new(),
             snapshot: None,
             exact: ExactError::default(),
+            slices: BTreeMap::new(),
         }
     }
 }
@@ -156,6 +163,16 @@ impl Default for Inspector {
 pub fn texel_at(uv: [f32; 2], size: (u32, u32)) -> (u32, u32) {
     let coordinate = |u: f32, n: u32| ((u * n as f32).floor() as i64).clamp(0, i64::from(n) - 1) as u32;
     (coordinate(uv[0], size.0), coordinate(uv[1], size.1))
+}
+
+/// The face (+X … −Z) and its texel that texel (x, y) of a cube's cross
+/// of `size` lies on; `None` in a cell without a face.
+fn cube_face_texel((x, y): (u32, u32), size: (u32, u32)) -> Option<(&'static str, u32, u32)> {
+    const NAMES: [&str; 6] = ["+X", "−X", "+Y", "−Y", "+Z", "−Z"];
+    let face = size.0 / CROSS_CELLS.0;
+    let cell = (x / face.max(1), y / face.max(1));
+    let index = FACE_CELLS.iter().position(|&at| at == cell)?;
+    Some((NAMES[index], x % face, y % face))
 }
 
 fn format_texel(texel: [f32; 4]) -> [String; 4] {
@@ -313,6 +330,15 @@ impl Inspector {
             }
         });
         self.settings.insert(pass.to_string(), settings);
+        if let Some(depth) = workbench.renderer().and_then(|renderer| renderer.volume_depth(pass)) {
+            let mut z = self.slices.get(pass).copied().unwrap_or(0).min(depth - 1);
+            let label = ui.label("slice z");
+            let slider = ui.add(egui::Slider::new(&mut z, 0..=depth - 1)).labelled_by(label.id);
+            if slider.changed() {
+                workbench.show_volume_slice(pass, z);
+            }
+            self.slices.insert(pass.to_string(), z);
+        }
         let Some(shown) = views.show(&format!("inspector {pass}"), pass, &settings, workbench, render_state) else {
             ui.label("no texture");
             return;
@@ -477,13 +503,17 @@ impl Inspector {
                 ui.end_row();
                 for pass in workbench.shown_passes() {
                     views.mark_shown(&pass);
+                    let cube = workbench.renderer().is_some_and(|r| r.sampled_as(&pass) == ChannelDimension::Cube);
                     let Some(data) = workbench.texture_data(&pass) else { continue };
                     let size = (data.width, data.height);
                     ui.label(&pass);
                     match probe {
                         Some(uv) => {
                             let (x, y) = texel_at(uv, size);
-                            ui.label(format!("({x}, {y})"));
+                            match cube.then(|| cube_face_texel((x, y), size)).flatten() {
+                                Some((face, fx, fy)) => ui.label(format!("{face} ({fx}, {fy})")),
+                                None => ui.label(format!("({x}, {y})")),
+                            };
                             for value in format_texel(data.texel(x, y)) {
                                 ui.monospace(value);
                             }
