@@ -50,6 +50,8 @@ pub struct BoundTexture {
     /// Sampled with the mipmap filter: where the GPU picks the level from
     /// the neighbouring pixels' coordinates, which one pixel's run lacks.
     pub mipmap: bool,
+    /// A cube: `texels` are the cross of its faces (`shader::cube_faces`).
+    pub cube: bool,
 }
 
 /// How a block ended.

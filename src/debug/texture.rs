@@ -1,11 +1,17 @@
 //! Textures as the pass read them: `textureLoad` exact, `textureSample*`
 //! with the bound sampler's rules (linear or nearest, clamp to edge or repeat, texel
 //! centres at half-integers, level 0) computed once in f64 from the exact
-//! coordinate and once in f32 from the GPU's, and `textureDimensions`.
+//! coordinate and once in f32 from the GPU's, and `textureDimensions`. A
+//! cube is sampled by direction as the GPU picks its face and point (the
+//! major axis, `shader::cube_faces`), then within the face as a 2D texture
+//! clamped at the face's edges: where a bilinear footprint crosses an edge,
+//! the GPU blends the neighbouring face's texels (seamless filtering) and
+//! the debugger does not, so it says so.
 
 use super::DebugError;
 use super::machine::{BoundTexture, CallFrame, Machine};
 use super::value::{Lanes, Num, Scalar, Value};
+use crate::shader::cube_faces::{CROSS_CELLS, FACE_CELLS, face_at};
 use naga::Expression as E;
 
 impl BoundTexture {
@@ -67,6 +73,31 @@ impl BoundTexture {
 }
 
 impl BoundTexture {
+    /// A cube's face `face` as a 2D texture of its own, clamped at its edges.
+    fn face(&self, face: usize) -> BoundTexture {
+        let size = self.width / CROSS_CELLS.0;
+        let (column, row) = FACE_CELLS[face];
+        let texels = (0..size)
+            .flat_map(|y| (0..size).map(move |x| (column * size + x, row * size + y)))
+            .map(|(x, y)| self.texels[(y * self.width + x) as usize])
+            .collect();
+        BoundTexture { width: size, height: size, texels, repeat: false, cube: false, ..*self }
+    }
+
+    /// `textureSample*` of a cube along `direction`, each evaluation
+    /// picking its own face and point; `None` for the zero direction, and
+    /// whether a bilinear footprint crossed the face's edge.
+    pub(super) fn sample_cube(&self, direction: [Num; 3]) -> Option<([Num; 4], bool)> {
+        let (exact_face, s, t) = face_at(direction.map(|n| n.exact))?;
+        let (gpu_face, gs, gt) = face_at(direction.map(|n| f64::from(n.gpu)))?;
+        let exact = self.face(exact_face).sample64(s, t);
+        let gpu = self.face(gpu_face).sample32(gs as f32, gt as f32);
+        let size = f64::from(self.width / CROSS_CELLS.0);
+        let near_edge = |c: f64| self.linear && (c * size < 0.5 || c * size > size - 0.5);
+        let crossed = near_edge(s) || near_edge(t);
+        Some((std::array::from_fn(|c| Num { exact: exact[c], gpu: gpu[c] }), crossed))
+    }
+
     /// `textureSample*` at (u, v), each evaluation from its own coordinate.
     pub(super) fn sample(&self, u: Num, v: Num) -> [Num; 4] {
         let (exact, gpu) = (self.sample64(u.exact, v.exact), self.sample32(u.gpu, v.gpu));
@@ -158,9 +189,27 @@ impl<'m> Machine<'m> {
 
     pub(super) fn sample(&self, image: &Value, coordinate: &Value, span: naga::Span) -> Result<Value, DebugError> {
         let texture = self.bound(image, span)?;
+        if let (true, Some([Scalar::Float(x), Scalar::Float(y), Scalar::Float(z)])) =
+            (texture.cube, coordinate.components())
+        {
+            let Some((texel, crossed)) = texture.sample_cube([*x, *y, *z]) else {
+                return Err(self.unsupported("sampling a cube along the zero direction", span));
+            };
+            if crossed {
+                return Err(self.unsupported(
+                    "a cube's bilinear sample across a face's edge (the GPU blends the faces that meet there)",
+                    span,
+                ));
+            }
+            return Ok(Value::Vector(texel.iter().map(|&num| Scalar::Float(num)).collect()));
+        }
         let uv = match coordinate.components() {
-            Some([Scalar::Float(u), Scalar::Float(v)]) => (*u, *v),
-            _ => return Err(self.unsupported("sampling other than a 2D texture at a vec2<f32>", span)),
+            Some([Scalar::Float(u), Scalar::Float(v)]) if !texture.cube => (*u, *v),
+            _ => {
+                return Err(
+                    self.unsupported("sampling other than a 2D texture at a vec2<f32> or a cube at a vec3<f32>", span)
+                );
+            }
         };
         Ok(Value::Vector(texture.sample(uv.0, uv.1).iter().map(|&num| Scalar::Float(num)).collect()))
     }
@@ -203,6 +252,11 @@ impl<'m> Machine<'m> {
             // The debugger holds level 0 only.
             naga::ImageQuery::Size { .. } if level.is_some_and(|level| level != 0.0) => {
                 Err(self.unsupported("textureDimensions of a mip level other than 0", span))
+            }
+            // A cube's size is a face's.
+            naga::ImageQuery::Size { .. } if texture.cube => {
+                let face = texture.width / CROSS_CELLS.0;
+                Ok(Value::Vector(Lanes::new(&[Scalar::Uint(face), Scalar::Uint(face)])))
             }
             naga::ImageQuery::Size { .. } => {
                 Ok(Value::Vector(Lanes::new(&[Scalar::Uint(texture.width), Scalar::Uint(texture.height)])))

@@ -106,7 +106,7 @@ pub fn fragment_inputs(
         textures: capture
             .inputs
             .into_iter()
-            .map(|(data, sampler, levels)| BoundTexture {
+            .map(|(data, sampler, levels, cube)| BoundTexture {
                 width: data.width,
                 height: data.height,
                 texels: data.texels,
@@ -114,6 +114,7 @@ pub fn fragment_inputs(
                 repeat: sampler.wrap == SamplerWrap::Repeat,
                 levels,
                 mipmap: sampler.filter == SamplerFilter::Mipmap && levels > 1,
+                cube,
             })
             .collect(),
         size: capture.size,

@@ -77,6 +77,7 @@ pub fn cpu_filter_inputs(size: (u32, u32), texel: impl Fn(usize) -> [f32; 4]) ->
                 repeat: false,
                 levels: 1,
                 mipmap: false,
+                cube: false,
             })
             .collect(),
         size,

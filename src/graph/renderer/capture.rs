@@ -7,7 +7,7 @@ use crate::gpu::{GpuContext, TextureData, read_texture};
 use crate::graph::work::PassWork;
 use crate::graph::{FrameUniform, GraphError, ramp_values};
 use crate::preset::{InputSampler, SamplerFilter, input_pass};
-use crate::shader::{Language, PassInterface};
+use crate::shader::{ChannelDimension, Language, PassInterface};
 
 /// A filter or compute pass's inputs as the GPU saw them.
 #[derive(Clone, Debug)]
@@ -33,9 +33,10 @@ pub struct PassCapture {
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
-    /// Each input's texture (level 0), how it was sampled (linear only where
-    /// its format filters here) and how many mip levels it has.
-    pub inputs: Vec<(TextureData, InputSampler, u32)>,
+    /// Each input's texture (level 0; a cube's the cross of its faces), how
+    /// it was sampled (linear only where its format filters here), how many
+    /// mip levels it has and whether it is a cube.
+    pub inputs: Vec<(TextureData, InputSampler, u32, bool)>,
     /// The pass's own size.
     pub size: (u32, u32),
 }
@@ -72,7 +73,13 @@ impl Renderer {
             if !self.shared.filterable(bound.format) {
                 sampler.filter = SamplerFilter::Nearest;
             }
-            inputs.push((read_texture(gpu, &bound.texture)?, sampler, bound.texture.mip_level_count()));
+            if bound.dimension() == ChannelDimension::D3 {
+                return Err(GraphError::pass(name, format!("the debugger does not sample a volume ({input})")));
+            }
+            // A cube's picture is the cross of its faces; its levels are the cube's.
+            let levels = bound.sampled.as_ref().map_or(&bound.texture, |sampled| &sampled.texture).mip_level_count();
+            let cube = bound.dimension() == ChannelDimension::Cube;
+            inputs.push((read_texture(gpu, &bound.texture)?, sampler, levels, cube));
         }
         // A scene pass's own resource: the ramp it generates, sampled nearest.
         if let Some(PassWork::Scene(work)) = &self.slots[index].work
@@ -82,7 +89,7 @@ impl Renderer {
             let values = ramp_values(levels);
             let texels = values.iter().map(|&v| [v as f32, v as f32, v as f32, 1.0]).collect();
             let nearest = InputSampler { filter: SamplerFilter::Nearest, ..InputSampler::default() };
-            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest, 1));
+            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest, 1, false));
         }
         let frame = self.frame_uniform(target.size);
         let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())

@@ -36,9 +36,9 @@ fn the_shared_shadertoy_sample_imports_checks_and_renders_without_a_crash() {
 fn the_wider_shadertoy_set_imports_and_renders_without_a_crash() {
     // 75 of 76 on 2026-12-24; prince_necklace samples an untyped channel as a cube, which OpenGL refuses too.
     // Exported whole: 75 of the 75 (two fall through a switch's case, which WGSL says another way).
-    // Every input they read: 58 of 76 (25 by their JSON before the keyboard, music and Sound passes);
-    // still missing: cubemaps (12), a Cube A pass (2), volumes (6).
-    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 75, 58));
+    // Every input they read: 76 of 76 (58 before cubemaps, the Cube A pass and volumes; 25 before the
+    // keyboard, music and Sound passes).
+    corpus("the wider Shadertoy set", "../shared/shadertoy/more", (75, 75, 76));
 }
 
 /// Imports, renders and exports every JSON of `folder/json`, requiring no

@@ -327,3 +327,25 @@ fn the_inspector_shows_a_cube_as_a_cross_of_its_faces() {
     harness.run_steps(2);
     harness.snapshot("inspector_cube_cross");
 }
+
+#[test]
+fn the_debugger_samples_a_cube_at_the_face_and_texel_the_gpu_does() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = cubemap_preset(dir.path());
+    let preset = preset.to_str().expect("a path");
+    let mut debugged = 0;
+    for y in 0..16 {
+        for x in 0..16 {
+            let (face, s, t) = gl_face(direction(index_of(x, y)));
+            if !clear_of_edges(s, t, f64::from(FACE)) || (x + y) % 5 != 0 {
+                continue;
+            }
+            let pixel = format!("{x},{y}");
+            // The Image pass reads the cube this frame drew: the texel of face `face` its direction meets.
+            let report = common::debug_report(&[preset, "--pass", "image", "--pixel", &pixel], 1e-6);
+            assert!(report["first_fault"].is_null(), "pixel {pixel} (face {face}): {report}");
+            debugged += 1;
+        }
+    }
+    assert!(debugged > 20, "only {debugged} pixels debugged");
+}
