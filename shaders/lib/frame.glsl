@@ -35,4 +35,10 @@ layout(set = 0, binding = 0) uniform Frame {
     // Where the pointer's button last went down, in output pixels (y down);
     // z = 1 on the frame it went down, w = 1 once it has (iMouse.zw).
     vec4 click;
+    // Each of the pass's first four inputs' media time in seconds: an
+    // audio pass's place in its track, else 0 (iChannelTime).
+    vec4 channel_time;
+    // Samples a second of the sound the pass hears: its first audio
+    // input's rate, else 44 100, a Sound pass's always (iSampleRate).
+    float sample_rate;
 } frame;

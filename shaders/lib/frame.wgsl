@@ -35,6 +35,12 @@ struct Frame {
     /// Where the pointer's button last went down, in output pixels (y down);
     /// z = 1 on the frame it went down, w = 1 once it has (iMouse.zw).
     click: vec4<f32>,
+    /// Each of the pass's first four inputs' media time in seconds: an
+    /// audio pass's place in its track, else 0 (iChannelTime).
+    channel_time: vec4<f32>,
+    /// Samples a second of the sound the pass hears: its first audio
+    /// input's rate, else 44 100, a Sound pass's always (iSampleRate).
+    sample_rate: f32,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

@@ -7,7 +7,7 @@
 use super::value::{Lanes, Place, Root, Scalar, Value};
 use super::workgroup::Workgroup;
 use super::{DebugError, Fault, Location, TraceEntry};
-use crate::shader::ComposedShader;
+use crate::shader::{ChannelDimension, ComposedShader};
 
 /// The decimal each float literal of `module` was written as, by its span
 /// in `text`: what exact arithmetic takes for `0.1`, which the GPU rounds.
@@ -38,7 +38,10 @@ pub(super) const MAX_STEPS: usize = 2_000_000;
 #[derive(Clone, Debug)]
 pub struct BoundTexture {
     pub width: u32,
+    /// A row's count of texels down (a volume's slice's).
     pub height: u32,
+    /// A volume's slices (1 for a 2D texture or a cube).
+    pub depth: u32,
     /// Row-major RGBA, y down, as read back.
     pub texels: Vec<[f32; 4]>,
     /// Sampled with the engine's linear sampler (else nearest).
@@ -50,8 +53,10 @@ pub struct BoundTexture {
     /// Sampled with the mipmap filter: where the GPU picks the level from
     /// the neighbouring pixels' coordinates, which one pixel's run lacks.
     pub mipmap: bool,
-    /// A cube: `texels` are the cross of its faces (`shader::cube_faces`).
-    pub cube: bool,
+    /// How the pass samples it: a 2D texture; a cube, whose `texels` are
+    /// the cross of its faces (`shader::cube_faces`); a volume, whose
+    /// `texels` are its `depth` slices one after another.
+    pub shape: ChannelDimension,
 }
 
 /// How a block ended.

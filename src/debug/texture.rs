@@ -6,11 +6,13 @@
 //! major axis, `shader::cube_faces`), then within the face as a 2D texture
 //! clamped at the face's edges: where a bilinear footprint crosses an edge,
 //! the GPU blends the neighbouring face's texels (seamless filtering) and
-//! the debugger does not, so it says so.
+//! the debugger does not, so it says so. A volume is sampled trilinearly
+//! (or nearest), each axis clamped or repeating, and loaded at a texel.
 
 use super::DebugError;
 use super::machine::{BoundTexture, CallFrame, Machine};
 use super::value::{Lanes, Num, Scalar, Value};
+use crate::shader::ChannelDimension;
 use crate::shader::cube_faces::{CROSS_CELLS, FACE_CELLS, face_at};
 use naga::Expression as E;
 
@@ -81,7 +83,50 @@ impl BoundTexture {
             .flat_map(|y| (0..size).map(move |x| (column * size + x, row * size + y)))
             .map(|(x, y)| self.texels[(y * self.width + x) as usize])
             .collect();
-        BoundTexture { width: size, height: size, texels, repeat: false, cube: false, ..*self }
+        BoundTexture { width: size, height: size, texels, repeat: false, shape: ChannelDimension::D2, ..*self }
+    }
+
+    /// A volume's texel at (x, y, z), each axis clamped or repeating.
+    fn voxel(&self, at: [i64; 3]) -> [f32; 4] {
+        let sides = [self.width, self.height, self.depth].map(i64::from);
+        let [x, y, z] =
+            std::array::from_fn(
+                |i| {
+                    if self.repeat { at[i].rem_euclid(sides[i]) } else { at[i].clamp(0, sides[i] - 1) }
+                },
+            );
+        self.texels[((z * sides[1] + y) * sides[0] + x) as usize]
+    }
+
+    /// A volume's filtered value at `uvw`, in the arithmetic `T` of one lane
+    /// (f64 exact, f32 as the GPU): nearest, or the trilinear mix of the
+    /// eight texels around, texel centres at half-integers.
+    fn sample_volume<T: Into<f64> + Copy>(&self, uvw: [T; 3], lane: impl Fn(f64) -> f64) -> [f64; 4] {
+        let sides = [self.width, self.height, self.depth].map(f64::from);
+        let at: [f64; 3] = std::array::from_fn(|i| lane(lane(uvw[i].into()) * sides[i]));
+        if !self.linear {
+            return self.voxel(at.map(|c| c.floor() as i64)).map(f64::from);
+        }
+        let base = at.map(|c| (c - 0.5).floor());
+        let fraction: [f64; 3] = std::array::from_fn(|i| lane(at[i] - 0.5 - base[i]));
+        let mut out = [0.0; 4];
+        for corner in 0..8 {
+            let offset = [corner & 1, (corner >> 1) & 1, (corner >> 2) & 1];
+            let weight =
+                (0..3).fold(1.0, |w, i| lane(w * if offset[i] == 1 { fraction[i] } else { lane(1.0 - fraction[i]) }));
+            let texel = self.voxel(std::array::from_fn(|i| (base[i] as i64).saturating_add(offset[i] as i64)));
+            for (sum, value) in out.iter_mut().zip(texel) {
+                *sum = lane(*sum + lane(weight * f64::from(value)));
+            }
+        }
+        out
+    }
+
+    /// `textureSample*` of a volume at `uvw`, each evaluation from its own coordinate.
+    pub(super) fn sample_3d(&self, uvw: [Num; 3]) -> [Num; 4] {
+        let exact = self.sample_volume(uvw.map(|n| n.exact), |v| v);
+        let gpu = self.sample_volume(uvw.map(|n| n.gpu), |v| f64::from(v as f32));
+        std::array::from_fn(|c| Num { exact: exact[c], gpu: gpu[c] as f32 })
     }
 
     /// `textureSample*` of a cube along `direction`, each evaluation
@@ -102,6 +147,21 @@ impl BoundTexture {
     pub(super) fn sample(&self, u: Num, v: Num) -> [Num; 4] {
         let (exact, gpu) = (self.sample64(u.exact, v.exact), self.sample32(u.gpu, v.gpu));
         std::array::from_fn(|c| Num { exact: exact[c], gpu: gpu[c] })
+    }
+
+    /// `textureLoad` of a volume at texel `at` of `level`, or the fault's
+    /// words out of bounds (the debugger holds level 0 only).
+    pub(super) fn load_3d(&self, [x, y, z]: [i64; 3], level: f64) -> Result<[f32; 4], String> {
+        let inside = [(x, self.width), (y, self.height), (z, self.depth)]
+            .iter()
+            .all(|&(c, side)| (0..i64::from(side)).contains(&c));
+        match inside && level == 0.0 {
+            true => Ok(self.voxel([x, y, z])),
+            false => Err(format!(
+                "textureLoad at ({x}, {y}, {z}) level {level} of a {}×{}×{} volume",
+                self.width, self.height, self.depth
+            )),
+        }
     }
 
     /// `textureLoad` at texel (x, y) of `level`; `None` out of bounds (the
@@ -189,8 +249,13 @@ impl<'m> Machine<'m> {
 
     pub(super) fn sample(&self, image: &Value, coordinate: &Value, span: naga::Span) -> Result<Value, DebugError> {
         let texture = self.bound(image, span)?;
-        if let (true, Some([Scalar::Float(x), Scalar::Float(y), Scalar::Float(z)])) =
-            (texture.cube, coordinate.components())
+        if let (ChannelDimension::D3, Some([Scalar::Float(u), Scalar::Float(v), Scalar::Float(w)])) =
+            (texture.shape, coordinate.components())
+        {
+            return Ok(Value::Vector(texture.sample_3d([*u, *v, *w]).iter().map(|&num| Scalar::Float(num)).collect()));
+        }
+        if let (ChannelDimension::Cube, Some([Scalar::Float(x), Scalar::Float(y), Scalar::Float(z)])) =
+            (texture.shape, coordinate.components())
         {
             let Some((texel, crossed)) = texture.sample_cube([*x, *y, *z]) else {
                 return Err(self.unsupported("sampling a cube along the zero direction", span));
@@ -204,11 +269,12 @@ impl<'m> Machine<'m> {
             return Ok(Value::Vector(texel.iter().map(|&num| Scalar::Float(num)).collect()));
         }
         let uv = match coordinate.components() {
-            Some([Scalar::Float(u), Scalar::Float(v)]) if !texture.cube => (*u, *v),
+            Some([Scalar::Float(u), Scalar::Float(v)]) if texture.shape == ChannelDimension::D2 => (*u, *v),
             _ => {
-                return Err(
-                    self.unsupported("sampling other than a 2D texture at a vec2<f32> or a cube at a vec3<f32>", span)
-                );
+                return Err(self.unsupported(
+                    "sampling other than a 2D texture at a vec2<f32>, or a cube or a volume at a vec3<f32>",
+                    span,
+                ));
             }
         };
         Ok(Value::Vector(texture.sample(uv.0, uv.1).iter().map(|&num| Scalar::Float(num)).collect()))
@@ -222,10 +288,24 @@ impl<'m> Machine<'m> {
         span: naga::Span,
     ) -> Result<Value, DebugError> {
         let texture = self.bound(image, span)?;
-        let (x, y) = match coordinate.components() {
-            Some([Scalar::Sint(x), Scalar::Sint(y)]) => (i64::from(*x), i64::from(*y)),
-            Some([Scalar::Uint(x), Scalar::Uint(y)]) => (i64::from(*x), i64::from(*y)),
-            _ => return Err(self.unsupported("textureLoad other than a 2D texture at a vec2 of integers", span)),
+        let integer = |scalar: &Scalar| match scalar {
+            Scalar::Sint(v) => Some(i64::from(*v)),
+            Scalar::Uint(v) => Some(i64::from(*v)),
+            _ => None,
+        };
+        let at: Option<Vec<i64>> = coordinate.components().map(|c| c.iter().filter_map(integer).collect());
+        let (x, y) = match (at.as_deref(), texture.shape) {
+            (Some(&[x, y]), ChannelDimension::D2) => (x, y),
+            (Some(&[x, y, z]), ChannelDimension::D3) => {
+                let texel = texture.load_3d([x, y, z], level).unwrap_or_else(|message| {
+                    self.fault("texture load out of bounds", message, span);
+                    [0.0; 4]
+                });
+                return Ok(Value::Vector(texel.iter().map(|&v| Scalar::Float(Num::both(v))).collect()));
+            }
+            _ => {
+                return Err(self.unsupported("textureLoad other than a 2D texture or a volume at integers", span));
+            }
         };
         let texel = if let Some(texel) = texture.load(x, y, level) {
             texel
@@ -254,7 +334,12 @@ impl<'m> Machine<'m> {
                 Err(self.unsupported("textureDimensions of a mip level other than 0", span))
             }
             // A cube's size is a face's.
-            naga::ImageQuery::Size { .. } if texture.cube => {
+            naga::ImageQuery::Size { .. } if texture.shape == ChannelDimension::D3 => Ok(Value::Vector(Lanes::new(&[
+                Scalar::Uint(texture.width),
+                Scalar::Uint(texture.height),
+                Scalar::Uint(texture.depth),
+            ]))),
+            naga::ImageQuery::Size { .. } if texture.shape == ChannelDimension::Cube => {
                 let face = texture.width / CROSS_CELLS.0;
                 Ok(Value::Vector(Lanes::new(&[Scalar::Uint(face), Scalar::Uint(face)])))
             }

@@ -60,6 +60,14 @@ impl AudioInput {
         self.track.rate
     }
 
+    /// Where in the track the frame at `time` is, in seconds: the site's
+    /// `iChannelTime` of a music channel (the track loops; 0 before time 0).
+    pub fn position(&self, time: f32) -> f32 {
+        let length = self.track.samples.len() as f64 / f64::from(self.track.rate.max(1));
+        let time = f64::from(time);
+        if time > 0.0 && length > 0.0 { time.rem_euclid(length) as f32 } else { 0.0 }
+    }
+
     /// The sample at `index` of the track, which plays over and over from
     /// time 0 (the site loops a music channel); silence before it.
     fn sample(&self, index: i64) -> f64 {

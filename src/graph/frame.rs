@@ -50,7 +50,18 @@ pub struct FrameUniform {
     /// Where the pointer's button last went down, in output pixels (y
     /// down); z = 1 on the frame it went down, w = 1 once it has (iMouse.zw).
     pub click: [f32; 4],
+    /// Each of the pass's first four inputs' media time in seconds: an
+    /// audio pass's place in its track, else 0 (iChannelTime).
+    pub channel_time: [f32; 4],
+    /// Samples a second of the sound the pass hears: its first audio
+    /// input's rate, else `SOUND_RATE`, a Sound pass's always (iSampleRate).
+    pub sample_rate: f32,
+    pub padding_3: [u32; 3],
 }
+
+/// The rate a Sound pass's samples are rendered at, and what a pass without
+/// an audio input hears as `iSampleRate`: the site's.
+pub const SOUND_RATE: f32 = 44_100.0;
 
 /// What changes from frame to frame: in the `Frame` uniform the clock, the
 /// frame counter, the pointer and the date; in the keyboard passes' texture
@@ -151,7 +162,15 @@ impl FrameUniform {
             padding_2: [0; 2],
             date: [0.0; 4],
             click: [0.0; 4],
+            channel_time: [0.0; 4],
+            sample_rate: SOUND_RATE,
+            padding_3: [0; 3],
         }
+    }
+
+    /// This uniform with a pass's inputs' media times and the rate it hears.
+    pub fn with_media(self, (channel_time, sample_rate): ([f32; 4], f32)) -> Self {
+        Self { channel_time, sample_rate, ..self }
     }
 
     /// This uniform at `moment`.
@@ -202,6 +221,8 @@ mod tests {
             ("frame_rate", offset_of!(FrameUniform, frame_rate)),
             ("date", offset_of!(FrameUniform, date)),
             ("click", offset_of!(FrameUniform, click)),
+            ("channel_time", offset_of!(FrameUniform, channel_time)),
+            ("sample_rate", offset_of!(FrameUniform, sample_rate)),
         ];
         let wgsl = crate::shader::engine_frame();
         let members: Vec<(&str, usize)> =

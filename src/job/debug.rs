@@ -16,7 +16,7 @@ use crate::debug::{
     reference_pass,
 };
 use crate::gpu::{GpuContext, TextureData};
-use crate::graph::{GraphError, Renderer, capture_gbuffer};
+use crate::graph::{CapturedInput, GraphError, Renderer, capture_gbuffer};
 use crate::preset::{SamplerFilter, SamplerWrap};
 use crate::reference::{ErrorStats, Image64, compare};
 use crate::scene::load_model;
@@ -106,15 +106,16 @@ pub fn fragment_inputs(
         textures: capture
             .inputs
             .into_iter()
-            .map(|(data, sampler, levels, cube)| BoundTexture {
+            .map(|CapturedInput { data, sampler, levels, shape, depth }| BoundTexture {
                 width: data.width,
-                height: data.height,
+                height: data.height / depth.max(1),
+                depth,
                 texels: data.texels,
                 linear: sampler.filter != SamplerFilter::Nearest,
                 repeat: sampler.wrap == SamplerWrap::Repeat,
                 levels,
                 mipmap: sampler.filter == SamplerFilter::Mipmap && levels > 1,
-                cube,
+                shape,
             })
             .collect(),
         size: capture.size,

@@ -72,12 +72,13 @@ pub fn cpu_filter_inputs(size: (u32, u32), texel: impl Fn(usize) -> [f32; 4]) ->
             .map(|_| shaderlab::debug::BoundTexture {
                 width: size.0,
                 height: size.1,
+                depth: 1,
                 texels: texels.clone(),
                 linear: true,
                 repeat: false,
                 levels: 1,
                 mipmap: false,
-                cube: false,
+                shape: shaderlab::shader::ChannelDimension::D2,
             })
             .collect(),
         size,

@@ -33,12 +33,26 @@ pub struct PassCapture {
     pub frame: FrameUniform,
     /// Its `Params` as packed into its uniform buffer.
     pub params: Vec<u8>,
-    /// Each input's texture (level 0; a cube's the cross of its faces), how
-    /// it was sampled (linear only where its format filters here), how many
-    /// mip levels it has and whether it is a cube.
-    pub inputs: Vec<(TextureData, InputSampler, u32, bool)>,
+    /// Each input as the pass sampled it.
+    pub inputs: Vec<CapturedInput>,
     /// The pass's own size.
     pub size: (u32, u32),
+}
+
+/// One input of a captured pass.
+#[derive(Clone, Debug)]
+pub struct CapturedInput {
+    /// Its texels at level 0: a 2D texture's, a cube's cross of its faces,
+    /// a volume's slices one below another.
+    pub data: TextureData,
+    /// How it was sampled (linear only where its format filters here).
+    pub sampler: InputSampler,
+    /// Its mip levels.
+    pub levels: u32,
+    /// How it was sampled: 2D, a cube, a volume.
+    pub shape: ChannelDimension,
+    /// A volume's depth (1 for a 2D texture or a cube).
+    pub depth: u32,
 }
 
 impl Renderer {
@@ -73,13 +87,17 @@ impl Renderer {
             if !self.shared.filterable(bound.format) {
                 sampler.filter = SamplerFilter::Nearest;
             }
-            if bound.dimension() == ChannelDimension::D3 {
-                return Err(GraphError::pass(name, format!("the debugger does not sample a volume ({input})")));
-            }
-            // A cube's picture is the cross of its faces; its levels are the cube's.
+            // A cube's picture is the cross of its faces; a volume's texels are its file's. The levels are theirs.
             let levels = bound.sampled.as_ref().map_or(&bound.texture, |sampled| &sampled.texture).mip_level_count();
-            let cube = bound.dimension() == ChannelDimension::Cube;
-            inputs.push((read_texture(gpu, &bound.texture)?, sampler, levels, cube));
+            let shape = bound.dimension();
+            let (data, depth) = match (&self.slots[source].volume, shape) {
+                (Some(volume), ChannelDimension::D3) => {
+                    let [width, height, depth] = volume.size;
+                    (TextureData { width, height: height * depth, texels: volume.texels.clone() }, depth)
+                }
+                _ => (read_texture(gpu, &bound.texture)?, 1),
+            };
+            inputs.push(CapturedInput { data, sampler, levels, shape, depth });
         }
         // A scene pass's own resource: the ramp it generates, sampled nearest.
         if let Some(PassWork::Scene(work)) = &self.slots[index].work
@@ -89,9 +107,10 @@ impl Renderer {
             let values = ramp_values(levels);
             let texels = values.iter().map(|&v| [v as f32, v as f32, v as f32, 1.0]).collect();
             let nearest = InputSampler { filter: SamplerFilter::Nearest, ..InputSampler::default() };
-            inputs.push((TextureData { width: values.len() as u32, height: 1, texels }, nearest, 1, false));
+            let data = TextureData { width: values.len() as u32, height: 1, texels };
+            inputs.push(CapturedInput { data, sampler: nearest, levels: 1, shape: ChannelDimension::D2, depth: 1 });
         }
-        let frame = self.frame_uniform(target.size);
+        let frame = self.frame_uniform(target.size).with_media(self.media_of(index, self.moment.time));
         let outline = matches!(&self.slots[index].work, Some(PassWork::Scene(work)) if work.has_outline())
             && !uniforms.layout.outline_skipped(&pass.params);
         let shown = match (&self.slots[index].work, &self.mesh) {

@@ -278,6 +278,7 @@ impl Renderer {
             while progress.next < self.plan.order.len() {
                 let index = self.plan.order[progress.next];
                 let decision = &progress.schedule.decisions[index];
+                let media = self.media_of(index, progress.moment.time);
                 let slot = &mut self.slots[index];
                 let (Some(target), Some(work)) = (&slot.target, &slot.work) else {
                     progress.next += 1;
@@ -312,8 +313,9 @@ impl Renderer {
                 if progress.row == 0 {
                     slot.cleared = false;
                     if let Some(uniforms) = work.uniforms() {
-                        let frame =
-                            FrameUniform::new(&progress.scene, target.size, self.built.size, 0.0).at(&progress.moment);
+                        let frame = FrameUniform::new(&progress.scene, target.size, self.built.size, 0.0)
+                            .at(&progress.moment)
+                            .with_media(media);
                         uniforms.write_frame(gpu, &frame);
                     }
                 }

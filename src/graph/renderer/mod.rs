@@ -16,7 +16,7 @@ mod frame;
 mod pace;
 mod shaped;
 
-pub use capture::PassCapture;
+pub use capture::{CapturedInput, PassCapture};
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -28,7 +28,7 @@ use super::work::PassWork;
 use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
-use crate::graph::{FrameUniform, Keyboard, Moment};
+use crate::graph::{FrameUniform, Keyboard, Moment, SOUND_RATE};
 use crate::preset::Preset;
 use crate::shader::{ParamLayout, ParamValue};
 
@@ -170,6 +170,23 @@ impl Renderer {
     /// The `Frame` uniform a pass of `size` gets this frame.
     pub fn frame_uniform(&self, size: (u32, u32)) -> FrameUniform {
         FrameUniform::new(&self.built.scene, size, self.built.size, 0.0).at(&self.moment)
+    }
+
+    /// What pass `index` hears at `time`: each of its first four inputs'
+    /// media time (an audio pass's place in its track, else 0) and the
+    /// rate of its first audio input (`SOUND_RATE` for none, and always
+    /// for a Sound pass, whose samples are rendered at it).
+    pub(super) fn media_of(&self, index: usize, time: f32) -> ([f32; 4], f32) {
+        let mut channel_time = [0.0; 4];
+        let mut rate = None;
+        for (k, &input) in self.inputs[index].iter().enumerate().take(4) {
+            if let Some((audio, _)) = &self.slots[input].audio {
+                channel_time[k] = audio.position(time);
+                rate = rate.or(Some(audio.rate() as f32));
+            }
+        }
+        let sound = self.built.passes[index].sound.is_some();
+        (channel_time, if sound { SOUND_RATE } else { rate.unwrap_or(SOUND_RATE) })
     }
 
     /// The folder the preset's paths resolve against.

@@ -230,9 +230,16 @@ fn the_inspector_shows_the_music_texture() {
     harness.run_steps(2);
     crate::editor::bring_inspector_to_front(&mut harness);
     // A third of a second in, a frame at a time: the window ending at 0 hears nothing yet.
+    // Each Step's frame finished before the next, however busy the cores: the status bar's count is 18 more.
     for _ in 0..18 {
+        let before = harness.state().workbench.generation;
         harness.state_mut().send(shaderlab::app::EditorCommand::Step);
-        harness.run_steps(1);
+        for _ in 0..200 {
+            harness.run_steps(1);
+            if harness.state().workbench.generation > before {
+                break;
+            }
+        }
     }
     harness.run_steps(3);
     let texel = harness.state_mut().workbench.texel("music", 12, 1).expect("the music texture");
@@ -244,4 +251,42 @@ fn the_inspector_shows_the_music_texture() {
     }
     harness.run_steps(2);
     harness.snapshot("inspector_music_texture");
+}
+
+/// The site's `iChannelTime` of a music channel is the track's place, which
+/// loops; a buffer's is 0. `iSampleRate` is the track's rate where a pass
+/// hears one (its bins are rate / 2048 apart), the site's 44 100 where none.
+#[test]
+fn a_music_channels_time_is_its_place_in_the_looping_track_and_the_rate_is_the_tracks() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // Half a second at 22 050 Hz: at 1.3 s the track is 0.3 s into its third playing.
+    write_wav(&dir.path().join("short.wav"), 22_050, 1, 11_025, |i| (i as f64 * 0.01).sin() * 0.5);
+    std::fs::write(
+        dir.path().join("times.glsl"),
+        "void mainImage(out vec4 c, in vec2 p) {
+    // Both channels read, so both are bound; the reads add nothing.
+    vec4 unread = 0.0 * (texelFetch(iChannel0, ivec2(0), 0) + texelFetch(iChannel1, ivec2(0), 0));
+    c = vec4(iChannelTime[0], iSampleRate, iChannelTime[1], 1.0) + unread;
+}
+",
+    )
+    .expect("writes");
+    std::fs::write(dir.path().join("flat.glsl"), "void mainImage(out vec4 c, in vec2 p) { c = vec4(iSampleRate); }\n")
+        .expect("writes");
+    let preset = dir.path().join("times.ron");
+    std::fs::write(
+        &preset,
+        r#"Preset(version: 1, name: "t", size: (2, 1), passes: [
+            (name: "music", audio: "short.wav"),
+            (name: "flat", shadertoy: "flat.glsl"),
+            (name: "image", shadertoy: "times.glsl", inputs: ["music", "flat"])],
+          output: "image")"#,
+    )
+    .expect("writes");
+    let picture = common::render_exr(&preset, &["--time", "1.3"]);
+    let [time, rate, buffer_time, _] = picture.texel(0, 0);
+    assert!((time - 0.3).abs() < 1e-4, "iChannelTime[0] = {time}");
+    assert_eq!((rate, buffer_time), (22_050.0, 0.0));
+    let flat = common::render_exr(&preset, &["--time", "1.3", "--pass", "flat"]);
+    assert_eq!(flat.texel(0, 0)[0], 44_100.0, "a pass that hears no track");
 }

@@ -112,3 +112,46 @@ fn a_volume_whose_header_disagrees_with_its_length_is_refused_by_file_and_length
         );
     }
 }
+
+#[test]
+fn the_debugger_loads_and_samples_a_volume_as_the_gpu_does() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = volume_preset(dir.path(), &shaderlab::volume_file::volume_bytes(SIZE, 3, &bytes()));
+    let preset = preset.to_str().expect("a path");
+    // Texel loads in the slices' rows, exactly; the trilinear mix in the last row, within the
+    // GPU's 8-bit filter weights (the debugger's f32 lane mixes with f32 weights).
+    for (pixel, tolerance) in [("0,0", 1e-7), ("4,5", 1e-7), ("2,11", 1e-7), ("1,12", 2.0 / 256.0)] {
+        let report = common::debug_report(&[preset, "--pass", "image", "--pixel", pixel], tolerance);
+        assert!(report["first_fault"].is_null(), "pixel {pixel}: {report}");
+    }
+}
+
+/// The inspector shows a volume one slice at a time: its slider's arrow
+/// keys step through the slices, and the picture and probe follow.
+#[test]
+fn the_inspectors_slider_shows_the_volumes_slices() {
+    use egui_kittest::kittest::Queryable;
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let texels = bytes();
+    let preset = volume_preset(dir.path(), &shaderlab::volume_file::volume_bytes(SIZE, 3, &texels));
+    let mut harness = crate::editor::editor(&preset);
+    harness.get_by_role_and_label(egui::Role::Button, "noise").click();
+    harness.run_steps(2);
+    crate::editor::bring_inspector_to_front(&mut harness);
+    harness.run_steps(3);
+    let at = |harness: &mut egui_kittest::Harness<'_, shaderlab::app::EditorApp>, x, y| {
+        harness.state_mut().workbench.texel("noise", x, y).map(|texel| texel.map(f64::from))
+    };
+    let same = |shown: [f64; 4], want: [f64; 4]| shown.iter().zip(want).all(|(s, w)| (s - w).abs() < 1e-6);
+    let first = at(&mut harness, 3, 2).expect("a texel");
+    assert!(same(first, texel(&texels, [3, 2, 0])), "slice 0 first: {first:?}");
+    for z in 1..3 {
+        harness.get_by_role_and_label(egui::Role::Slider, "slice z").focus();
+        harness.key_press(egui::Key::ArrowRight);
+        harness.run_steps(2);
+        let shown = at(&mut harness, 3, 2).expect("a texel");
+        let want = texel(&texels, [3, 2, z]);
+        assert!(same(shown, want), "slice {z}: {shown:?}, not {want:?}");
+    }
+}

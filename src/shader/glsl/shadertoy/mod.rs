@@ -164,9 +164,7 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4]) -> String {
         let _ = writeln!(
             channels_filled,
             // A channel's time is its media's playback time on the site, 0 for a buffer or an image.
-            // A music channel's is the frame's time, but the wrapper does not know which channel is
-            // music (that is its input's kind, not the pass's): every one is 0.
-            "    iChannelResolution[{k}] = {resolution};\n    iChannelTime[{k}] = 0.0;"
+            "    iChannelResolution[{k}] = {resolution};\n    iChannelTime[{k}] = frame.channel_time[{k}];"
         );
     }
     let _ = write!(
@@ -179,7 +177,7 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4]) -> String {
          \x20   iFrameRate = frame.frame_rate;\n\
          \x20   iFrame = int(frame.frame_index);\n\
          \x20   iDate = frame.date;\n\
-         \x20   iSampleRate = 44100.0;\n\
+         \x20   iSampleRate = frame.sample_rate;\n\
          {channels_filled}\
          \x20   // xy where the pointer is (or last was) down, zw where it went down:\n\
          \x20   // z positive while down, w positive on the frame it went down; y up.\n\
