@@ -51,6 +51,11 @@ enum Command {
         /// Print one JSON object describing the render on stdout.
         #[arg(long)]
         json: bool,
+        /// Render the first frame N times untimed before the frames proper,
+        /// which start again from zero: the passes' times are then the
+        /// driver's steady state, not its first draw of each pipeline.
+        #[arg(long, value_name = "N", default_value_t = 0)]
+        warm: u32,
     },
     /// Export a preset to a folder that renders on its own: the preset, its
     /// shaders and files, every pass as PNG and EXR, and manifest.json.
@@ -489,9 +494,9 @@ fn main() -> ExitCode {
                 export::run(&gpu, &preset, (&dir, &languages), &options)
             })
         }
-        Some(Command::Render { preset, output, options, json }) => GpuContext::new_headless()
+        Some(Command::Render { preset, output, options, json, warm }) => GpuContext::new_headless()
             .map_err(anyhow::Error::from)
-            .and_then(|gpu| render::run(&gpu, &preset, &output, &options.into(), json)),
+            .and_then(|gpu| render::run(&gpu, &preset, &output, (&options.into(), warm), json)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -91,7 +91,10 @@ def gl_texture(ctx, path, sampler):
 
 
 def render_gl(ctx, code, channels, size, out=None, frames=1):
-    """OpenGL's render of `code`, or the first error line; the seconds a frame took."""
+    """OpenGL's render of `code`, or the first error line; the seconds a frame
+    took in the steady state: one untimed draw first (llvmpipe compiles a
+    program's pipeline at its first draw, 30-50 ms for a Shadertoy pass), then
+    the median of `frames` draws, each waited for."""
     try:
         program = ctx.program(vertex_shader=VERTEX, fragment_shader=GL_PRELUDE + code + GL_MAIN)
     except Exception as error:  # moderngl raises its own Error with the driver's log
@@ -114,11 +117,16 @@ def render_gl(ctx, code, channels, size, out=None, frames=1):
     framebuffer = ctx.simple_framebuffer(size, components=4, dtype="f4")
     framebuffer.use()
     vao = ctx.vertex_array(program, [])
-    start = time.perf_counter()
+    vao.render(moderngl.TRIANGLES, vertices=3)
+    ctx.finish()
+    times = []
     for _ in range(frames):
+        start = time.perf_counter()
         vao.render(moderngl.TRIANGLES, vertices=3)
+        ctx.finish()
+        times.append(time.perf_counter() - start)
     raw = np.frombuffer(framebuffer.read(components=4, dtype="f4"), dtype=np.float32).reshape(size[1], size[0], 4)
-    seconds = (time.perf_counter() - start) / frames
+    seconds = sorted(times)[len(times) // 2]
     if out:
         canvas_png(raw, out)
     for tex in bound:
@@ -367,8 +375,9 @@ def measure_set(shaderlab, ctx, peer, json_dir, work, totals, rows, progress):
         totals["ours_match"] += ours_flip is not None and ours_flip <= MATCH
         ours_fps, gl_seconds = None, None
         if single and ours_error is None:
+            # After a round untimed, as OpenGL's: the driver's first draw of a pipeline compiles it.
             done = run([shaderlab, "render", str(folder / "preset.ron"), "-o", str(work / f"{name}.720p.png"),
-                        "--size", f"{FPS_SIZE[0]}x{FPS_SIZE[1]}", "--json"] + clock)
+                        "--size", f"{FPS_SIZE[0]}x{FPS_SIZE[1]}", "--json", "--warm", "1"] + clock)
             if done is not None and done.returncode == 0:
                 ms = sum(p.get("ms") or 0.0 for p in json.loads(done.stdout)["passes"])
                 ours_fps = 1000.0 / ms if ms > 0 else None
@@ -437,8 +446,9 @@ def write_report(report, gl_renderer, peer, sets):
         f" frames 0 to {FRAME} at iTime = frame / 60 (the last at {TIME} s), iMouse = 0, as the site runs them;"
         f" reference: OpenGL on `{gl_renderer}` (moderngl, EGL), multipass sets frame by frame with RGBA32F buffers,"
         " a channel with nothing to read black as on the site; matched: FLIP <= "
-        f"{MATCH} against it; frames per second of single-pass shaders at {FPS_SIZE[0]}x{FPS_SIZE[1]} (shaderlab: GPU"
-        " time of its passes; OpenGL: wall time of a draw and read-back). wgpu-shadertoy runs single passes only.",
+        f"{MATCH} against it; frames per second of single-pass shaders at {FPS_SIZE[0]}x{FPS_SIZE[1]} in the steady"
+        " state, each after a frame untimed that compiles its pipeline (shaderlab: GPU time of its passes, `render"
+        " --warm 1`; OpenGL: wall time of a draw waited for, the median of 3). wgpu-shadertoy runs single passes only.",
         "",
         "| set | shaders (multipass) | OpenGL renders | imported (with a warning) | shaderlab renders |"
         " of OpenGL's, matched | panics | wgpu-shadertoy renders / matched |",

@@ -103,6 +103,26 @@ pub(crate) fn render_frames(
     Ok(report)
 }
 
+/// Renders the first frame `rounds` times, every pass rerun, then starts
+/// the frames again from zero (`Renderer::reset_frames`: what feedback
+/// passes read is zero again), so what follows renders as without it. A
+/// software driver compiles a pipeline for the state of its first draw
+/// (llvmpipe: 6 ms for a bare pass, 30–50 ms for a Shadertoy pass, in
+/// Vulkan as in OpenGL): after a round, a pass's timed figure is what
+/// each later frame pays.
+pub(crate) fn warm_up(gpu: &GpuContext, renderer: &mut Renderer, options: &JobOptions, rounds: u32) -> Result<(), JobError> {
+    if rounds == 0 {
+        return Ok(());
+    }
+    for _ in 0..rounds {
+        renderer.set_time(options.frame_time(0));
+        renderer.render(gpu)?;
+    }
+    renderer.reset_frames(gpu)?;
+    renderer.set_time(options.frame_time(0));
+    Ok(())
+}
+
 /// Why a job could not be prepared, run or written.
 #[derive(Debug, thiserror::Error)]
 pub enum JobError {
@@ -254,17 +274,20 @@ pub(crate) struct RenderSummary {
     pub outputs: Vec<PathBuf>,
 }
 
-/// Renders the preset at `preset_path` with `options` once and writes the
-/// selected passes to `output` (a `.png`/`.exr` file for one pass, else a folder).
+/// Renders the preset at `preset_path` with `options` once (after `warm`
+/// untimed rounds, `warm_up`) and writes the selected passes to `output`
+/// (a `.png`/`.exr` file for one pass, else a folder).
 pub(crate) fn render_to_files(
     gpu: &GpuContext,
     preset_path: &Path,
     output: &Path,
     options: &JobOptions,
+    warm: u32,
 ) -> Result<RenderSummary, JobError> {
     let job = Job::prepare(preset_path, options)?;
     let request = job.request(options)?;
     let mut renderer = job.build(gpu, &request, preset_path)?;
+    warm_up(gpu, &mut renderer, options, warm)?;
     let report = render_frames(gpu, &mut renderer, options)?;
     let outputs = write_outputs(gpu, &renderer, &request.outputs, output)?;
     Ok(RenderSummary {

@@ -252,3 +252,20 @@ fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
         }
     }
 }
+
+/// `render --warm N` renders the first frame N times before the frames
+/// proper and starts them again from zero: a preset whose buffer reads its
+/// own last frame renders the same texels with it as without.
+#[test]
+fn warm_up_rounds_leave_the_picture_of_a_feedback_preset_as_it_was() {
+    let preset = std::path::Path::new("presets/shadertoy.ron");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let picture = |warm: &str| {
+        let out = dir.path().join(format!("warm{warm}.exr"));
+        let args = ["--size", "48x27", "--frames", "4", "--warm", warm, "-o"];
+        let output = common::binary().arg("render").arg(preset).args(args).arg(&out).output().expect("runs");
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        read_image(&out).expect("reads")
+    };
+    assert_eq!(picture("0").texels, picture("2").texels);
+}
