@@ -28,12 +28,18 @@ impl BoundTexture {
         };
         self.texels[y as usize * self.width as usize + x as usize]
     }
+}
 
-    /// The filtered value at texture coordinate (u, v) in f64.
-    fn sample64(&self, u: f64, v: f64) -> [f64; 4] {
-        let (x, y) = (u * f64::from(self.width), v * f64::from(self.height));
+/// Texels to filter: a texture's size and its texel at (x, y), outside its
+/// bounds as the texture's edge rule says.
+type Texels<'a> = ((u32, u32), &'a dyn Fn(i64, i64) -> [f32; 4]);
+
+impl BoundTexture {
+    /// The filtered value of `texels` at texture coordinate (u, v) in f64.
+    fn sample64(&self, ((width, height), texel): Texels<'_>, u: f64, v: f64) -> [f64; 4] {
+        let (x, y) = (u * f64::from(width), v * f64::from(height));
         if !self.linear {
-            return self.texel(x.floor() as i64, y.floor() as i64).map(f64::from);
+            return texel(x.floor() as i64, y.floor() as i64).map(f64::from);
         }
         let (x, y) = (x - 0.5, y - 0.5);
         let (x0, y0) = (x.floor(), y.floor());
@@ -43,7 +49,7 @@ impl BoundTexture {
         for (dx, dy, weight) in
             [(0, 0, (1.0 - fx) * (1.0 - fy)), (1, 0, fx * (1.0 - fy)), (0, 1, (1.0 - fx) * fy), (1, 1, fx * fy)]
         {
-            let texel = self.texel(x0.saturating_add(dx), y0.saturating_add(dy));
+            let texel = texel(x0.saturating_add(dx), y0.saturating_add(dy));
             for (sum, value) in out.iter_mut().zip(texel) {
                 *sum += weight * f64::from(value);
             }
@@ -52,10 +58,10 @@ impl BoundTexture {
     }
 
     /// The same in f32, as the GPU computes it.
-    fn sample32(&self, u: f32, v: f32) -> [f32; 4] {
-        let (x, y) = (u * self.width as f32, v * self.height as f32);
+    fn sample32(&self, ((width, height), texel): Texels<'_>, u: f32, v: f32) -> [f32; 4] {
+        let (x, y) = (u * width as f32, v * height as f32);
         if !self.linear {
-            return self.texel(x.floor() as i64, y.floor() as i64);
+            return texel(x.floor() as i64, y.floor() as i64);
         }
         let (x, y) = (x - 0.5, y - 0.5);
         let (x0, y0) = (x.floor(), y.floor());
@@ -65,7 +71,7 @@ impl BoundTexture {
         for (dx, dy, weight) in
             [(0, 0, (1.0 - fx) * (1.0 - fy)), (1, 0, fx * (1.0 - fy)), (0, 1, (1.0 - fx) * fy), (1, 1, fx * fy)]
         {
-            let texel = self.texel(x0.saturating_add(dx), y0.saturating_add(dy));
+            let texel = texel(x0.saturating_add(dx), y0.saturating_add(dy));
             for (sum, value) in out.iter_mut().zip(texel) {
                 *sum += weight * value;
             }
@@ -75,15 +81,18 @@ impl BoundTexture {
 }
 
 impl BoundTexture {
-    /// A cube's face `face` as a 2D texture of its own, clamped at its edges.
-    fn face(&self, face: usize) -> BoundTexture {
-        let size = self.width / CROSS_CELLS.0;
+    /// A cube's face size: a quarter of its cross's width.
+    fn face_size(&self) -> u32 {
+        (self.width / CROSS_CELLS.0).max(1)
+    }
+
+    /// Texel (x, y) of a cube's face `face`, clamped at the face's edges, read from the cross.
+    fn face_texel(&self, face: usize, x: i64, y: i64) -> [f32; 4] {
+        let size = self.face_size();
         let (column, row) = FACE_CELLS[face];
-        let texels = (0..size)
-            .flat_map(|y| (0..size).map(move |x| (column * size + x, row * size + y)))
-            .map(|(x, y)| self.texels[(y * self.width + x) as usize])
-            .collect();
-        BoundTexture { width: size, height: size, texels, repeat: false, shape: ChannelDimension::D2, ..*self }
+        let clamp = |c: i64| c.clamp(0, i64::from(size) - 1) as u32;
+        let (x, y) = (column * size + clamp(x), row * size + clamp(y));
+        self.texels.get((y * self.width + x) as usize).copied().unwrap_or_default()
     }
 
     /// A volume's texel at (x, y, z), each axis clamped or repeating.
@@ -135,17 +144,19 @@ impl BoundTexture {
     pub(super) fn sample_cube(&self, direction: [Num; 3]) -> Option<([Num; 4], bool)> {
         let (exact_face, s, t) = face_at(direction.map(|n| n.exact))?;
         let (gpu_face, gs, gt) = face_at(direction.map(|n| f64::from(n.gpu)))?;
-        let exact = self.face(exact_face).sample64(s, t);
-        let gpu = self.face(gpu_face).sample32(gs as f32, gt as f32);
-        let size = f64::from(self.width / CROSS_CELLS.0);
-        let near_edge = |c: f64| self.linear && (c * size < 0.5 || c * size > size - 0.5);
-        let crossed = near_edge(s) || near_edge(t);
+        let size = self.face_size();
+        let exact = self.sample64(((size, size), &|x, y| self.face_texel(exact_face, x, y)), s, t);
+        let gpu = self.sample32(((size, size), &|x, y| self.face_texel(gpu_face, x, y)), gs as f32, gt as f32);
+        let side = f64::from(size);
+        let near_edge = |c: f64| self.linear && (c * side < 0.5 || c * side > side - 0.5);
+        let crossed = [s, t, gs, gt].into_iter().any(near_edge);
         Some((std::array::from_fn(|c| Num { exact: exact[c], gpu: gpu[c] }), crossed))
     }
 
     /// `textureSample*` at (u, v), each evaluation from its own coordinate.
     pub(super) fn sample(&self, u: Num, v: Num) -> [Num; 4] {
-        let (exact, gpu) = (self.sample64(u.exact, v.exact), self.sample32(u.gpu, v.gpu));
+        let texels: Texels<'_> = ((self.width, self.height), &|x, y| self.texel(x, y));
+        let (exact, gpu) = (self.sample64(texels, u.exact, v.exact), self.sample32(texels, u.gpu, v.gpu));
         std::array::from_fn(|c| Num { exact: exact[c], gpu: gpu[c] })
     }
 

@@ -66,6 +66,16 @@ pub fn compile_plan(preset: &Preset, outputs: &[String], injected: &BTreeSet<Str
                 .get(name)
                 .ok_or_else(|| GraphError::UnknownInput { pass: pass.name.clone(), input: input.clone() })?;
             inputs.push(index);
+            // A file's cube or volume never changes: what it was last frame is what it is.
+            let source = &preset.passes[index];
+            if previous && (source.cube_image.is_some() || source.volume.is_some()) {
+                return Err(GraphError::pass(
+                    &pass.name,
+                    format!(
+                        "it reads {input}, the last frame of a file's cube or volume, which does not change: read {name}"
+                    ),
+                ));
+            }
             if previous {
                 previous_read[index].push(reader);
             } else {

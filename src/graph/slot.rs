@@ -34,6 +34,8 @@ pub(super) struct PassSlot {
     pub audio: Option<(AudioInput, f32)>,
     /// A volume pass's texels, which its picture shows a slice of.
     pub volume: Option<Volume>,
+    /// The slice of the volume its picture shows (0 when built).
+    pub shown_slice: std::sync::atomic::AtomicU32,
     /// GPU milliseconds per row of its target the last time it ran, where
     /// timed: how a frame spread over UI frames sizes its bands.
     pub ms_per_row: Option<f64>,

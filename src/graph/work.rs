@@ -165,19 +165,18 @@ fn check_input_shapes(pass: &PassDesc, info: &InterfaceInfo, inputs: &[&Target])
         ChannelDimension::D3 => "a volume",
     };
     for (k, (input, target)) in pass.inputs.iter().zip(inputs).enumerate() {
-        let (sampled, held) = (info.input_dimension(k), target.dimension());
-        if sampled != held {
-            let mend = match pass.shader() {
-                Ok(Some(PassShader { language: Language::Shadertoy(_), .. })) => {
-                    format!("give the pass channel_dimensions with {held:?} for channel {k}")
-                }
-                _ => "declare its binding as the texture it is (texture_2d, texture_cube, texture_3d)".to_string(),
-            };
-            return Err(GraphError::pass(
-                &pass.name,
-                format!("it samples input {k} ({input}) as {}, and {input} is {}: {mend}", shape(sampled), shape(held)),
-            ));
-        }
+        let held = target.dimension();
+        let Some(sampled) = info.input_dimension(k).filter(|&sampled| sampled != held) else { continue };
+        let mend = match pass.shader() {
+            Ok(Some(PassShader { language: Language::Shadertoy(_), .. })) => {
+                format!("give the pass channel_dimensions with {held:?} for channel {k}")
+            }
+            _ => "declare its binding as the texture it is (texture_2d, texture_cube, texture_3d)".to_string(),
+        };
+        return Err(GraphError::pass(
+            &pass.name,
+            format!("it samples input {k} ({input}) as {}, and {input} is {}: {mend}", shape(sampled), shape(held)),
+        ));
     }
     Ok(())
 }

@@ -198,28 +198,29 @@ impl Placer<'_> {
 
     /// Copies the files of the cube at `path` (`graph::cube_files`: its
     /// faces beside one another, a folder of them, or a cross) into
-    /// `folder`, named as they were, so they read as the same cube; the
-    /// path the preset then gives.
+    /// `folder` (the pass's own), all of them and named as they were, so
+    /// they read as the same cube — also where one was copied for another
+    /// pass already; the path the preset then gives.
     fn place_cube(&mut self, folder: &str, path: &Path) -> Result<String, JobError> {
         let files = cube_files(path).map_err(|error| JobError::Io {
             path: path.to_path_buf(),
             action: "cannot export it",
             reason: error.reason,
         })?;
-        let mut placed = Vec::new();
+        let target_folder = self.dir.join(folder);
+        std::fs::create_dir_all(&target_folder).map_err(io_error(&target_folder, "cannot create it"))?;
+        let mut first = None;
         for file in files {
             let bytes = std::fs::read(&file).map_err(io_error(&file, "cannot read it"))?;
-            placed.push(self.place(
-                &format!("{folder}/{}", file_name(&file.to_string_lossy())),
-                &bytes,
-                file,
-                false,
-            )?);
+            let name = file_name(&file.to_string_lossy());
+            let target = target_folder.join(&name);
+            write_atomically(&target, |out| std::io::Write::write_all(out, &bytes))
+                .map_err(io_error(&target, "cannot write it"))?;
+            first.get_or_insert(format!("{folder}/{name}"));
         }
-        let first = placed.first().cloned().unwrap_or_default();
         Ok(match path.is_dir() {
-            true => first.rsplit_once('/').map_or(first.clone(), |(folder, _)| folder.to_string()),
-            false => first,
+            true => folder.to_string(),
+            false => first.unwrap_or_default(),
         })
     }
 

@@ -53,6 +53,15 @@ impl ShapedInputs {
             ));
         }
         let cube = input.kind == "cubemap";
+        let site_media =
+            input.source.strip_suffix(name.as_str()).is_some_and(|prefix| prefix.is_empty() || prefix == "/media/a/");
+        if !site_media {
+            warnings.push(format!(
+                "{place}: the {} {:?} is not one of the site's /media/a/ files (nor a pass's output): it reads black (0, 0, 0, 0)",
+                input.kind, input.source
+            ));
+            return Ok(self.black(cube));
+        }
         let files = if cube { cube_face_names(&name) } else { vec![name.clone()] };
         let found: Vec<_> = files.iter().map(|face| found_beside(file, CUBE_FOLDER, face)).collect();
         let missing: Vec<&String> =

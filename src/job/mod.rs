@@ -110,7 +110,12 @@ pub(crate) fn render_frames(
 /// (llvmpipe: 6 ms for a bare pass, 30–50 ms for a Shadertoy pass, in
 /// Vulkan as in OpenGL): after a round, a pass's timed figure is what
 /// each later frame pays.
-pub(crate) fn warm_up(gpu: &GpuContext, renderer: &mut Renderer, options: &JobOptions, rounds: u32) -> Result<(), JobError> {
+pub(crate) fn warm_up(
+    gpu: &GpuContext,
+    renderer: &mut Renderer,
+    options: &JobOptions,
+    rounds: u32,
+) -> Result<(), JobError> {
     if rounds == 0 {
         return Ok(());
     }

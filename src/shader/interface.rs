@@ -75,18 +75,19 @@ pub struct InterfaceInfo {
     /// A compute shader's `@workgroup_size`.
     pub workgroup_size: Option<[u32; 3]>,
     /// How the shader samples each input (`texture_2d`, `texture_cube`,
-    /// `texture_3d` at binding 2k), in input order: the renderer binds a
-    /// texture of that shape or says why it cannot.
-    pub input_dimensions: [ChannelDimension; MAX_INPUT_SHAPES],
+    /// `texture_3d` at binding 2k), in input order, where it declares it:
+    /// the renderer binds a texture of that shape or says why it cannot.
+    pub input_dimensions: [Option<ChannelDimension>; MAX_INPUT_SHAPES],
 }
 
-/// The inputs whose shape `InterfaceInfo` keeps; one past them is sampled as 2D.
+/// The inputs whose shape `InterfaceInfo` keeps; one past them is bound as
+/// its texture is, and wgpu's validation is the check.
 pub const MAX_INPUT_SHAPES: usize = 16;
 
 impl InterfaceInfo {
-    /// How input `k` is sampled.
-    pub fn input_dimension(&self, k: usize) -> ChannelDimension {
-        self.input_dimensions.get(k).copied().unwrap_or_default()
+    /// How input `k` is sampled, where the shader declares it and it is among the kept.
+    pub fn input_dimension(&self, k: usize) -> Option<ChannelDimension> {
+        self.input_dimensions.get(k).copied().flatten()
     }
 }
 
@@ -217,7 +218,7 @@ fn check_bindings(
                 if let (true, Some(dimension)) = (wants_texture, shape)
                     && let Some(kept) = info.input_dimensions.get_mut(slot as usize / 2)
                 {
-                    *kept = dimension;
+                    *kept = Some(dimension);
                 }
                 if shape.is_none() {
                     let wanted = match (wants_texture, interface) {

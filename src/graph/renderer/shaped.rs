@@ -68,7 +68,15 @@ impl Renderer {
         let slot = &self.slots[index];
         let (Some(volume), Some(target)) = (&slot.volume, &slot.target) else { return false };
         target.write(gpu, &volume_slice(volume, z));
+        slot.shown_slice.store(z, std::sync::atomic::Ordering::Relaxed);
         true
+    }
+
+    /// The slice volume pass `pass`'s picture shows, where it is one that is built.
+    pub fn volume_slice(&self, pass: &str) -> Option<u32> {
+        let index = self.built.passes.iter().position(|p| p.name == pass)?;
+        let slot = &self.slots[index];
+        slot.volume.as_ref().map(|_| slot.shown_slice.load(std::sync::atomic::Ordering::Relaxed))
     }
 
     /// How a reader samples pass `pass`'s texture (2D where it is not built).

@@ -155,3 +155,18 @@ fn the_inspectors_slider_shows_the_volumes_slices() {
         assert!(same(shown, want), "slice {z}: {shown:?}, not {want:?}");
     }
 }
+
+#[test]
+fn a_files_volume_has_no_last_frame_to_read() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let preset = volume_preset(dir.path(), &shaderlab::volume_file::volume_bytes(SIZE, 3, &bytes()));
+    let text =
+        std::fs::read_to_string(&preset).expect("reads").replace("inputs: [\"noise\"]", "inputs: [\"noise@prev\"]");
+    std::fs::write(&preset, text).expect("writes");
+    let [_, (_, render)] = common::check_and_render(&preset, dir.path());
+    let stderr = String::from_utf8_lossy(&render.stderr);
+    assert!(
+        !render.status.success() && stderr.contains("noise@prev") && stderr.contains("does not change"),
+        "{stderr}"
+    );
+}

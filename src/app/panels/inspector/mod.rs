@@ -169,8 +169,8 @@ pub fn texel_at(uv: [f32; 2], size: (u32, u32)) -> (u32, u32) {
 /// of `size` lies on; `None` in a cell without a face.
 fn cube_face_texel((x, y): (u32, u32), size: (u32, u32)) -> Option<(&'static str, u32, u32)> {
     const NAMES: [&str; 6] = ["+X", "−X", "+Y", "−Y", "+Z", "−Z"];
-    let face = size.0 / CROSS_CELLS.0;
-    let cell = (x / face.max(1), y / face.max(1));
+    let face = (size.0 / CROSS_CELLS.0).max(1);
+    let cell = (x / face, y / face);
     let index = FACE_CELLS.iter().position(|&at| at == cell)?;
     Some((NAMES[index], x % face, y % face))
 }
@@ -334,7 +334,9 @@ impl Inspector {
             let mut z = self.slices.get(pass).copied().unwrap_or(0).min(depth - 1);
             let label = ui.label("slice z");
             let slider = ui.add(egui::Slider::new(&mut z, 0..=depth - 1)).labelled_by(label.id);
-            if slider.changed() {
+            // A rebuilt volume shows its first slice: it is shown the slider's again.
+            let shown = workbench.renderer().and_then(|renderer| renderer.volume_slice(pass));
+            if slider.changed() || shown.is_some_and(|shown| shown != z) {
                 workbench.show_volume_slice(pass, z);
             }
             self.slices.insert(pass.to_string(), z);
