@@ -148,8 +148,8 @@ pub struct PassDesc {
     pub srgb_colour: bool,
     /// How a Shadertoy pass's code samples its channels, in the order of
     /// its inputs: `D2` (the default), `Cube` or `D3`, as the site's
-    /// texture, cubemap and volume inputs. A cubemap or volume channel
-    /// reads black for now (`shader::ChannelDimension`).
+    /// texture, cubemap and volume inputs; each input must be a texture of
+    /// that shape (a cube image or Cubemap pass, a volume pass).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub channel_dimensions: Vec<ChannelDimension>,
     /// A compute shader (`cs_main`) writing the pass's texture as storage.
