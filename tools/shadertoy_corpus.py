@@ -471,8 +471,8 @@ def write_report(report, gl_renderer, peer, sets):
         for name, kind, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip in rows:
             gl_fps = 1.0 / gl_seconds if gl_seconds else None
             lines.append(
-                f"| {name} | {kind} | {cell(gl_error, 'ok', '{}')} | {cell(None, gl_fps, '{:.1f}')} |"
-                f" {cell(ours_error, ours_flip, '{:.3f}')} | {cell(None, ours_fps, '{:.1f}')} |"
+                f"| {name} | {kind} | {cell(gl_error, 'ok', '{}')} | {cell(None, gl_fps, '{:.3g}')} |"
+                f" {cell(ours_error, ours_flip, '{:.3f}')} | {cell(None, ours_fps, '{:.3g}')} |"
                 f" {cell(peer_error, peer_flip, '{:.3f}')} |"
             )
     Path(report).write_text("\n".join(lines) + "\n")
