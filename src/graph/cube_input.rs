@@ -28,7 +28,7 @@ impl CubeFaces {
     pub fn read(path: &Path, as_stored: bool) -> Result<Self, ImageError> {
         let read = |file: &Path| if as_stored { read_stored(file).map(|(data, _)| data) } else { read_image(file) };
         let files = face_files(path)?;
-        let faces = match files {
+        match files {
             Some(files) => {
                 let read: Vec<TextureData> = files.iter().map(|file| read(file)).collect::<Result<_, _>>()?;
                 let size = read[0].width;
@@ -45,11 +45,11 @@ impl CubeFaces {
                         ));
                     }
                 }
-                read.try_into().map_err(|_| ImageError::new(path, "a cube has six faces"))?
+                let faces = read.try_into().map_err(|_| ImageError::new(path, "a cube has six faces"))?;
+                Ok(Self { size, faces })
             }
-            None => return Self::from_cross(&read(path)?).map_err(|reason| ImageError::new(path, reason)),
-        };
-        Ok(Self { size: faces_size(&faces), faces })
+            None => Self::from_cross(&read(path)?).map_err(|reason| ImageError::new(path, reason)),
+        }
     }
 
     /// The faces of a cross of them, or why `cross` is not one.
@@ -96,10 +96,6 @@ impl CubeFaces {
 /// The files a cube at `path` is read from: its six faces' or its cross.
 pub fn cube_files(path: &Path) -> Result<Vec<PathBuf>, ImageError> {
     Ok(face_files(path)?.unwrap_or_else(|| vec![path.to_path_buf()]))
-}
-
-fn faces_size(faces: &[TextureData; 6]) -> u32 {
-    faces[0].width
 }
 
 /// The six files of a cube at `path`: a folder's `px` … `nz`, or the

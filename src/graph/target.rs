@@ -123,10 +123,8 @@ impl Target {
     pub fn like(&self, gpu: &GpuContext, name: &str) -> Result<Self, GraphError> {
         let mut copy = Self::new(gpu, name, self.format, self.size, false)?;
         if let Some(sampled) = &self.sampled {
-            let size = sampled.texture.size();
-            let shape = (size, sampled.texture.dimension());
-            copy.sampled =
-                Some(Sampled { dimension: sampled.dimension, ..Sampled::new(gpu, name, shape, self.format, 1)? });
+            let shape = (sampled.texture.size(), sampled.texture.dimension());
+            copy.sampled = Some(Sampled::new(gpu, name, shape, self.format, 1)?);
         }
         Ok(copy)
     }
@@ -182,10 +180,7 @@ impl Target {
         self.write(gpu, cross);
         let Some(cube) = &self.sampled else { return };
         for (layer, face) in faces.iter().enumerate() {
-            let smaller = if cube.texture.mip_level_count() > 1 { smaller_levels(face) } else { Vec::new() };
-            for (level, data) in std::iter::once(face).chain(&smaller).enumerate() {
-                write_layer(gpu, &cube.texture, (level as u32, layer as u32), data);
-            }
+            write_layer(gpu, &cube.texture, layer as u32, face);
         }
     }
 
@@ -225,19 +220,7 @@ impl Target {
     /// Writes `data` (rgba32float, the target's size) over the texels, and
     /// the levels made from it where the texture has smaller levels.
     pub fn write(&self, gpu: &GpuContext, data: &TextureData) {
-        let smaller = if self.texture.mip_level_count() > 1 { smaller_levels(data) } else { Vec::new() };
-        for (level, data) in std::iter::once(data).chain(&smaller).enumerate() {
-            gpu.queue.write_texture(
-                wgpu::TexelCopyTextureInfo { mip_level: level as u32, ..self.texture.as_image_copy() },
-                bytemuck::cast_slice(&data.texels),
-                wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(data.width * 16),
-                    rows_per_image: Some(data.height),
-                },
-                wgpu::Extent3d { width: data.width, height: data.height, depth_or_array_layers: 1 },
-            );
-        }
+        write_layer(gpu, &self.texture, 0, data);
     }
 
     /// Records a render pass that only clears the texture to transparent black
@@ -294,20 +277,24 @@ impl Sampled {
     }
 }
 
-/// Writes `data` (rgba32float) into level `level`, layer `layer` of `texture`.
-fn write_layer(gpu: &GpuContext, texture: &wgpu::Texture, (level, layer): (u32, u32), data: &TextureData) {
-    gpu.queue.write_texture(
-        wgpu::TexelCopyTextureInfo {
-            mip_level: level,
-            origin: wgpu::Origin3d { x: 0, y: 0, z: layer },
-            ..texture.as_image_copy()
-        },
-        bytemuck::cast_slice(&data.texels),
-        wgpu::TexelCopyBufferLayout {
-            offset: 0,
-            bytes_per_row: Some(data.width * 16),
-            rows_per_image: Some(data.height),
-        },
-        wgpu::Extent3d { width: data.width, height: data.height, depth_or_array_layers: 1 },
-    );
+/// Writes `data` (rgba32float, level 0's size) into layer `layer` of
+/// `texture`, and the levels made from it where the texture has smaller levels.
+fn write_layer(gpu: &GpuContext, texture: &wgpu::Texture, layer: u32, data: &TextureData) {
+    let smaller = if texture.mip_level_count() > 1 { smaller_levels(data) } else { Vec::new() };
+    for (level, data) in std::iter::once(data).chain(&smaller).enumerate() {
+        gpu.queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                mip_level: level as u32,
+                origin: wgpu::Origin3d { x: 0, y: 0, z: layer },
+                ..texture.as_image_copy()
+            },
+            bytemuck::cast_slice(&data.texels),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(data.width * 16),
+                rows_per_image: Some(data.height),
+            },
+            wgpu::Extent3d { width: data.width, height: data.height, depth_or_array_layers: 1 },
+        );
+    }
 }

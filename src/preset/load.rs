@@ -56,7 +56,8 @@ pub fn load_preset(path: &Path) -> Result<Preset, PresetError> {
 /// the path as resolved.
 fn check_files(preset: &Preset, base_dir: &Path) -> Result<(), String> {
     for pass in &preset.passes {
-        match pass.kind().map_err(|error| error.to_string())? {
+        let kind = pass.kind().map_err(|error| error.to_string())?;
+        match kind {
             PassKind::Scene(shader)
             | PassKind::Filter(shader)
             | PassKind::Compute(shader)

@@ -64,7 +64,7 @@ impl Renderer {
     /// Shows slice `z` of volume pass `pass`'s texture in its picture (the
     /// inspector's slider); false where `pass` is not a built volume.
     pub fn show_volume_slice(&self, gpu: &GpuContext, pass: &str, z: u32) -> bool {
-        let Some(index) = self.built.passes.iter().position(|p| p.name == pass) else { return false };
+        let Some(index) = self.index_of(pass) else { return false };
         let slot = &self.slots[index];
         let (Some(volume), Some(target)) = (&slot.volume, &slot.target) else { return false };
         target.write(gpu, &volume_slice(volume, z));
@@ -74,20 +74,20 @@ impl Renderer {
 
     /// The slice volume pass `pass`'s picture shows, where it is one that is built.
     pub fn volume_slice(&self, pass: &str) -> Option<u32> {
-        let index = self.built.passes.iter().position(|p| p.name == pass)?;
+        let index = self.index_of(pass)?;
         let slot = &self.slots[index];
         slot.volume.as_ref().map(|_| slot.shown_slice.load(std::sync::atomic::Ordering::Relaxed))
     }
 
     /// How a reader samples pass `pass`'s texture (2D where it is not built).
     pub fn sampled_as(&self, pass: &str) -> crate::shader::ChannelDimension {
-        let index = self.built.passes.iter().position(|p| p.name == pass);
+        let index = self.index_of(pass);
         index.and_then(|index| self.slots[index].target.as_ref()).map(Target::dimension).unwrap_or_default()
     }
 
     /// The depth of volume pass `pass`, where it is one that is built.
     pub fn volume_depth(&self, pass: &str) -> Option<u32> {
-        let index = self.built.passes.iter().position(|p| p.name == pass)?;
+        let index = self.index_of(pass)?;
         self.slots[index].volume.as_ref().map(|volume| volume.size[2])
     }
 }

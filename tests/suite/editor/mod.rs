@@ -375,6 +375,17 @@ pub fn bring_inspector_to_front(harness: &mut Harness<'_, EditorApp>) {
     }
 }
 
+/// The book's picture `name` of the editor as it stands, its log cleared
+/// and its GPU times left out: they differ from run to run.
+pub fn snapshot_without_timings(harness: &mut Harness<'_, EditorApp>, name: &str) {
+    harness.state_mut().workbench.log.clear();
+    for pass in harness.state_mut().workbench.last_report.iter_mut().flat_map(|report| report.passes.iter_mut()) {
+        pass.ms = None;
+    }
+    harness.run_steps(2);
+    harness.snapshot(name);
+}
+
 /// The bloom node's σ as the preset holds it.
 fn harness_sigma(harness: &Harness<'_, EditorApp>) -> Vec<f64> {
     match harness.state().workbench.preset().pass("bloom").and_then(|p| p.params.get("sigma")) {

@@ -244,13 +244,7 @@ fn the_inspector_shows_the_music_texture() {
     harness.run_steps(3);
     let texel = harness.state_mut().workbench.texel("music", 12, 1).expect("the music texture");
     assert!(texel[0] > 0.5, "the chord's root in its bin: {texel:?}");
-    harness.state_mut().workbench.log.clear();
-    // GPU times differ from run to run: the picture shows none.
-    for pass in harness.state_mut().workbench.last_report.iter_mut().flat_map(|report| report.passes.iter_mut()) {
-        pass.ms = None;
-    }
-    harness.run_steps(2);
-    harness.snapshot("inspector_music_texture");
+    crate::editor::snapshot_without_timings(&mut harness, "inspector_music_texture");
 }
 
 /// The site's `iChannelTime` of a music channel is the track's place, which

@@ -89,14 +89,19 @@ fn write_png(path: &Path, (width, height): (u32, u32), texels: &[[u8; 4]]) {
     image::RgbaImage::from_raw(width, height, bytes).expect("sized").save(path).expect("writes");
 }
 
-/// A preset in `dir` whose Image pass samples cube image `faces` at the
-/// spiral's directions, nearest.
-fn cube_image_preset(dir: &Path, faces: &str) -> std::path::PathBuf {
+/// Writes `dir/look.glsl`: an Image pass sampling its cube channel at the spiral's directions.
+fn write_look(dir: &Path) {
     std::fs::write(
         dir.join("look.glsl"),
         format!("{DIRECTION}void mainImage(out vec4 c, in vec2 p) {{ c = texture(iChannel0, direction(p)); }}\n"),
     )
     .expect("writes");
+}
+
+/// A preset in `dir` whose Image pass samples cube image `faces` at the
+/// spiral's directions, nearest.
+fn cube_image_preset(dir: &Path, faces: &str) -> std::path::PathBuf {
+    write_look(dir);
     let preset = dir.join("cube.ron");
     std::fs::write(
         &preset,
@@ -185,11 +190,7 @@ fn cubemap_preset(dir: &Path) -> std::path::PathBuf {
 ",
     )
     .expect("writes");
-    std::fs::write(
-        dir.join("look.glsl"),
-        format!("{DIRECTION}void mainImage(out vec4 c, in vec2 p) {{ c = texture(iChannel0, direction(p)); }}\n"),
-    )
-    .expect("writes");
+    write_look(dir);
     let preset = dir.join("cubemap.ron");
     std::fs::write(
         &preset,
@@ -320,12 +321,7 @@ fn the_inspector_shows_a_cube_as_a_cross_of_its_faces() {
     let zenith = harness.state_mut().workbench.texel("sky", 192, 64).expect("a texel");
     assert!(zenith[2] > zenith[0] && zenith[3] == 1.0, "{zenith:?}");
     assert_eq!(harness.state_mut().workbench.texel("sky", 10, 10), Some([0.0; 4]));
-    harness.state_mut().workbench.log.clear();
-    for pass in harness.state_mut().workbench.last_report.iter_mut().flat_map(|report| report.passes.iter_mut()) {
-        pass.ms = None;
-    }
-    harness.run_steps(2);
-    harness.snapshot("inspector_cube_cross");
+    crate::editor::snapshot_without_timings(&mut harness, "inspector_cube_cross");
 }
 
 #[test]
