@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 use crate::atomic_file::write_atomically;
 use crate::gpu::TextureData;
+use crate::srgb::{linear_to_srgb, srgb_to_linear};
 
 /// Why an image could not be read or written: the file and the reason.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -42,16 +43,6 @@ impl ImageKind {
             _ => None,
         }
     }
-}
-
-/// The sRGB transfer function, linear → encoded, for values in 0…1.
-pub fn linear_to_srgb(linear: f32) -> f32 {
-    if linear <= 0.003_130_8 { 12.92 * linear } else { 1.055 * linear.powf(1.0 / 2.4) - 0.055 }
-}
-
-/// The sRGB transfer function, encoded → linear.
-pub(crate) fn srgb_to_linear(encoded: f32) -> f32 {
-    if encoded <= 0.040_45 { encoded / 12.92 } else { ((encoded + 0.055) / 1.055).powf(2.4) }
 }
 
 /// A linear value as a display shows it: clamped to 0…1 (NaN as 0, ±∞ at
@@ -165,13 +156,5 @@ mod tests {
             assert!((read - written).abs() < 4e-3);
         }
         assert_eq!(back.texel(1, 0)[0], 1.0, "values above 1 clamp");
-    }
-
-    #[test]
-    fn the_transfer_functions_invert_each_other() {
-        for i in 0..=100 {
-            let x = i as f32 / 100.0;
-            assert!((srgb_to_linear(linear_to_srgb(x)) - x).abs() < 1e-5);
-        }
     }
 }

@@ -32,5 +32,6 @@ pub mod reference;
 pub mod reload;
 pub mod scene;
 pub mod shader;
+pub mod srgb;
 pub mod stress;
 pub mod volume_file;

@@ -1,8 +1,10 @@
 """A light pass's cost at 1280x720, first frame and steady state, in
 shaderlab (Vulkan, GPU time of `render --json`, with `--warm 0` and `--warm
 1`) and in OpenGL on the same Mesa (moderngl on EGL, each draw waited for):
-a bare pass, and the trivial Shadertoy shader with and without the site's
-sRGB decode (#42; figures/pass-cost.md). Run by tools/pass-cost.sh.
+a bare pass, and the trivial Shadertoy shader stored as the site's canvas
+(`srgb_colour`, as `import` makes the Image pass: rgba8unorm-srgb) and as
+linear rgba32float; in OpenGL the same shader with and without an sRGB
+decode in the shader (#42; figures/pass-cost.md). Run by tools/pass-cost.sh.
 
     python tools/pass-cost.py SHADERLAB WORK [ROUNDS]
 """
@@ -37,7 +39,8 @@ def shaderlab_presets(work):
         path = work / f"trivial_{srgb}.ron"
         path.write_text(f'Preset(version: 1, name: "t", size: (1280, 720), passes: [(name: "image", shadertoy: '
                         f'"trivial.glsl", srgb_colour: {srgb})], output: "image")\n')
-        presets["trivial Shadertoy pass" + (", sRGB decoded" if srgb == "true" else "")] = path
+        presets["trivial Shadertoy pass, " + ("the site's canvas (srgb_colour)" if srgb == "true"
+                                              else "rgba32float")] = path
     return presets
 
 

@@ -101,6 +101,10 @@ pub struct PassInputs {
     pub size: (u32, u32),
     /// For a scene pass, the mesh it drew and which triangle covers each texel.
     pub scene: Option<SceneGeometry>,
+    /// The pass's texture is the site's canvas (`srgb_colour`): the colour
+    /// written is stored as each channel's nearest 8-bit sRGB code and read
+    /// decoded, so a whole pass's reference is the colour so stored.
+    pub canvas: bool,
 }
 
 /// One pixel evaluated.

@@ -233,6 +233,7 @@ fn call_every_function(program: &Program) -> Result<(usize, usize), String> {
         textures: Vec::new(),
         size: (4, 4),
         scene: None,
+        canvas: false,
     };
     let globals = bind_globals(&module, &inputs);
     let literals = super::machine::written_literals(&module, &composed.text);

@@ -23,6 +23,16 @@ fn texel_colour(
     runner: &mut Option<Runner>,
     pixel: (u32, u32),
 ) -> Result<(Option<[f64; 4]>, Option<Fault>), DebugError> {
+    let (colour, fault) = written_colour(program, runner, pixel)?;
+    Ok((colour.map(|colour| if program.inputs.canvas { canvas_stored(colour) } else { colour }), fault))
+}
+
+/// The colour the pass writes at `pixel` (`texel_colour`, before its texture stores it).
+fn written_colour(
+    program: &PassProgram,
+    runner: &mut Option<Runner>,
+    pixel: (u32, u32),
+) -> Result<(Option<[f64; 4]>, Option<Fault>), DebugError> {
     if let Some(runner) = runner {
         match program.run_compiled(runner, pixel) {
             Outcome::Returned(value) => return Ok((Some(exact_colour(Some(&value))), None)),
@@ -113,6 +123,16 @@ pub fn reference_pass(program: &PassProgram) -> Result<PassReference, DebugError
         compiled += by_compiled_code;
     }
     Ok(PassReference { image, first_fault, discarded, compiled })
+}
+
+/// An exact colour as the site's canvas holds it and a reader samples it:
+/// each channel's nearest 8-bit code (clamped to 0…1, NaN as 0, as the GPU
+/// converts it), the colour's three decoded from sRGB.
+fn canvas_stored(colour: [f64; 4]) -> [f64; 4] {
+    let code = |value: f64| (if value.is_nan() { 0.0 } else { value.clamp(0.0, 1.0) } * 255.0).round() as usize;
+    let [r, g, b, a] = colour.map(code);
+    let decoded = crate::srgb::decoded_codes();
+    [f64::from(decoded[r]), f64::from(decoded[g]), f64::from(decoded[b]), a as f64 / 255.0]
 }
 
 /// The exact colour of a stored value, black where nothing was stored.

@@ -76,7 +76,7 @@ impl TextureData {
 /// Bytes per texel of the colour formats a pass may write.
 fn bytes_per_texel(format: wgpu::TextureFormat) -> Option<u32> {
     match format {
-        wgpu::TextureFormat::Rgba8Unorm => Some(4),
+        wgpu::TextureFormat::Rgba8Unorm | wgpu::TextureFormat::Rgba8UnormSrgb => Some(4),
         wgpu::TextureFormat::Rgba16Float => Some(8),
         wgpu::TextureFormat::Rgba32Float => Some(16),
         _ => None,
@@ -152,6 +152,17 @@ pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture) -> Result<Texture
                     texels.extend(
                         row.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]].map(|byte| f32::from(byte) / 255.0)),
                     );
+                }
+                wgpu::TextureFormat::Rgba8UnormSrgb => {
+                    let decoded = crate::srgb::decoded_codes();
+                    texels.extend(row.chunks_exact(4).map(|t| {
+                        [
+                            decoded[usize::from(t[0])],
+                            decoded[usize::from(t[1])],
+                            decoded[usize::from(t[2])],
+                            f32::from(t[3]) / 255.0,
+                        ]
+                    }));
                 }
                 wgpu::TextureFormat::Rgba16Float => texels.extend(row.chunks_exact(8).map(|t| {
                     let channel = |i: usize| half::f16::from_le_bytes([t[2 * i], t[2 * i + 1]]).to_f32();

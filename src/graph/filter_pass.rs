@@ -50,7 +50,7 @@ impl FilterPass {
                 bind_group_layouts: &[Some(&shared.uniform), Some(&shared.uniform), Some(&inputs_layout)],
                 immediate_size: 0,
             });
-            let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &module, target.format);
+            let pipeline = fullscreen_pipeline(device, pass, &layout, &shared.fullscreen, &module, target.drawn_format);
             FilterPass {
                 pipeline,
                 inputs_group,

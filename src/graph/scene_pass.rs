@@ -92,7 +92,7 @@ impl ScenePass {
                 module,
                 layout,
                 ramp_layout,
-                format: target.format,
+                format: target.drawn_format,
                 has_outline,
                 label: pass.to_string(),
             }

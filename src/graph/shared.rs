@@ -283,7 +283,7 @@ pub(super) fn begin_band_pass<'encoder>(
     timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) -> wgpu::RenderPass<'encoder> {
     let load = if rows.is_first() { first } else { wgpu::LoadOp::Load };
-    let mut pass = begin_render_pass(encoder, label, &target.view, load, depth, timestamp_writes);
+    let mut pass = begin_render_pass(encoder, label, &target.drawn, load, depth, timestamp_writes);
     if let Some([x, y, width, height]) = rows.scissor(target.size) {
         pass.set_scissor_rect(x, y, width, height);
     }

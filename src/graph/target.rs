@@ -16,6 +16,11 @@ pub(super) struct Target {
     pub texture: wgpu::Texture,
     pub view: wgpu::TextureView,
     pub format: wgpu::TextureFormat,
+    /// The view a pass draws through and its format: the texture's own,
+    /// except on a canvas (`Target::canvas`), drawn through its format
+    /// without the sRGB step.
+    pub drawn: wgpu::TextureView,
+    pub drawn_format: wgpu::TextureFormat,
     pub size: (u32, u32),
     /// The cube or volume readers sample, where the picture is not what they read.
     pub sampled: Option<Sampled>,
@@ -38,14 +43,25 @@ impl Target {
         size: (u32, u32),
         storage: bool,
     ) -> Result<Self, GraphError> {
-        Self::with_levels(gpu, name, format, size, storage, 1)
+        Self::with_levels(gpu, name, (format, format), size, storage, 1)
     }
 
-    /// A target with `levels` mip levels (1: level 0 alone); its view sees them all.
+    /// The target of a pass whose colour is the site's canvas colour,
+    /// already sRGB-encoded: an rgba8unorm-srgb texture, as the canvas is,
+    /// drawn through an rgba8unorm view so that the colour is stored as it
+    /// is written; readers sample it decoded, as linear values.
+    pub fn canvas(gpu: &GpuContext, name: &str, size: (u32, u32)) -> Result<Self, GraphError> {
+        let formats = (wgpu::TextureFormat::Rgba8UnormSrgb, wgpu::TextureFormat::Rgba8Unorm);
+        Self::with_levels(gpu, name, formats, size, false, 1)
+    }
+
+    /// A target of `format`, drawn through `drawn_format` (the same, or it
+    /// without the sRGB step), with `levels` mip levels (1: level 0 alone);
+    /// its view sees them all.
     fn with_levels(
         gpu: &GpuContext,
         name: &str,
-        format: wgpu::TextureFormat,
+        (format, drawn_format): (wgpu::TextureFormat, wgpu::TextureFormat),
         size: (u32, u32),
         storage: bool,
         levels: u32,
@@ -74,11 +90,13 @@ impl Target {
                     | wgpu::TextureUsages::COPY_SRC
                     | wgpu::TextureUsages::COPY_DST
                     | storage,
-                view_formats: &[],
+                view_formats: if drawn_format == format { &[] } else { std::slice::from_ref(&drawn_format) },
             })
         })?;
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        Ok(Self { texture, view, format, size, sampled: None })
+        let drawn =
+            texture.create_view(&wgpu::TextureViewDescriptor { format: Some(drawn_format), ..Default::default() });
+        Ok(Self { texture, view, format, drawn, drawn_format, size, sampled: None })
     }
 
     /// A cube's target: a picture of its faces in a cross (`FACE_CELLS`),
@@ -118,10 +136,10 @@ impl Target {
         self.sampled.as_ref().map_or(ChannelDimension::D2, |sampled| sampled.dimension)
     }
 
-    /// A texture like this one (its picture and what readers sample, no
-    /// smaller levels), for what it held the last frame.
+    /// A texture like this one (its picture, drawn as it is, and what
+    /// readers sample; no smaller levels), for what it held the last frame.
     pub fn like(&self, gpu: &GpuContext, name: &str) -> Result<Self, GraphError> {
-        let mut copy = Self::new(gpu, name, self.format, self.size, false)?;
+        let mut copy = Self::with_levels(gpu, name, (self.format, self.drawn_format), self.size, false, 1)?;
         if let Some(sampled) = &self.sampled {
             let shape = (sampled.texture.size(), sampled.texture.dimension());
             copy.sampled = Some(Sampled::new(gpu, name, shape, self.format, 1)?);
@@ -212,7 +230,7 @@ impl Target {
     ) -> Result<Self, GraphError> {
         let format = wgpu::TextureFormat::Rgba32Float;
         let count = if levels { data.width.max(data.height).max(1).ilog2() + 1 } else { 1 };
-        let target = Self::with_levels(gpu, name, format, (data.width, data.height), false, count)?;
+        let target = Self::with_levels(gpu, name, (format, format), (data.width, data.height), false, count)?;
         target.write(gpu, data);
         Ok(target)
     }
@@ -226,7 +244,7 @@ impl Target {
     /// Records a render pass that only clears the texture to transparent black
     /// (a cube's picture, and the cube from it).
     pub(crate) fn record_clear(&self, encoder: &mut wgpu::CommandEncoder, label: &str) {
-        super::shared::begin_colour_pass(encoder, label, &self.view, wgpu::Color::TRANSPARENT, None, None);
+        super::shared::begin_colour_pass(encoder, label, &self.drawn, wgpu::Color::TRANSPARENT, None, None);
         // The cleared cells, copied into the cube, clear it (a volume is a file's: never cleared).
         self.record_cross_to_cube(encoder, &(0..self.size.1));
     }

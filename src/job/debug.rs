@@ -28,7 +28,9 @@ pub struct PixelReport {
     pub pass: String,
     pub pixel: (u32, u32),
     pub debug: PixelDebug,
-    /// The texel the GPU wrote there.
+    /// The texel the GPU wrote there, as the shader wrote it: on the site's
+    /// canvas (`srgb_colour`) its 8-bit codes over 255, before they are
+    /// decoded for readers.
     pub gpu: [f32; 4],
 }
 
@@ -119,6 +121,7 @@ pub fn fragment_inputs(
             })
             .collect(),
         size: capture.size,
+        canvas: capture.canvas,
     };
     Ok((inputs, source))
 }
@@ -186,7 +189,12 @@ pub fn debug_pixel(
         .into());
     }
     let debug = debug_filter_pixel(&source, &inputs, pixel).map_err(debug_error(pass))?;
-    let gpu_texel = renderer.read(gpu, pass)?.texel(pixel.0, pixel.1);
+    let mut gpu_texel = renderer.read(gpu, pass)?.texel(pixel.0, pixel.1);
+    if inputs.canvas {
+        for channel in &mut gpu_texel[..3] {
+            *channel = (crate::srgb::linear_to_srgb(*channel) * 255.0).round() / 255.0;
+        }
+    }
     Ok(PixelReport { pass: pass.to_string(), pixel, debug, gpu: gpu_texel })
 }
 

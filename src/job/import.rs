@@ -226,8 +226,9 @@ fn write_preset(
         imported.passes.push(name.clone());
         preset_passes.push(PassDesc {
             shadertoy: Some(shader),
-            format: PassFormat::Rgba32Float,
-            // What the Image pass writes is the site's canvas colour; a buffer's is data.
+            // What the Image pass writes is the site's canvas colour, kept as the canvas
+            // keeps it; a buffer's is data, in floats as on the site.
+            format: if pass.kind == "image" { PassFormat::Rgba8UnormSrgb } else { PassFormat::Rgba32Float },
             srgb_colour: pass.kind == "image",
             ..desc
         });

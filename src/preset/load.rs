@@ -224,8 +224,24 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
             ));
         }
     }
-    if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_)) {
-        return Err(format!("pass {}: srgb_colour is for a Shadertoy pass (shadertoy: \"….glsl\")", pass.name));
+    if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_) | PassKind::Filter(_)) {
+        return Err(format!(
+            "pass {}: srgb_colour is for a Shadertoy or filter pass (shadertoy: \"….glsl\", filter: \"….wgsl\")",
+            pass.name
+        ));
+    }
+    if pass.srgb_colour && !matches!(pass.format, PassFormat::Rgba16Float | PassFormat::Rgba8UnormSrgb) {
+        return Err(format!(
+            "pass {}: srgb_colour stores the pass as the site's canvas, Rgba8UnormSrgb; leave out format",
+            pass.name
+        ));
+    }
+    if matches!(kind, PassKind::Compute(_)) && pass.format == PassFormat::Rgba8UnormSrgb {
+        return Err(format!(
+            "pass {}: a compute pass writes its texture as storage, which an sRGB texture cannot be; \
+             give it Rgba8Unorm, Rgba16Float or Rgba32Float",
+            pass.name
+        ));
     }
     let shadertoy = matches!(kind, PassKind::Shadertoy(_) | PassKind::Sound(_) | PassKind::Cubemap(_));
     if !pass.channel_dimensions.is_empty() && !shadertoy {
@@ -325,7 +341,15 @@ mod tests {
                 "for an image or cube image pass",
             ),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", upside_down: true"), "upside_down is for"),
-            (&MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", srgb_colour: true"), "for a Shadertoy pass"),
+            (
+                &MINIMAL.replace("scene: \"phong.wgsl\"", "scene: \"a.wgsl\", srgb_colour: true"),
+                "for a Shadertoy or filter pass",
+            ),
+            (
+                &MINIMAL.replace("scene: \"phong.wgsl\"", "filter: \"a.wgsl\", srgb_colour: true, format: Rgba32Float"),
+                "leave out format",
+            ),
+            (&MINIMAL.replace("scene: \"phong.wgsl\"", "compute: \"a.wgsl\", format: Rgba8UnormSrgb"), "cannot be"),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),
             (&MINIMAL.replace("name: \"original\"", "name: \"\""), "pass 0 has no name"),
             (&MINIMAL.replace("name: \"original\"", "name: \"../up\""), "cannot be a path"),

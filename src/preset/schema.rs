@@ -139,11 +139,12 @@ pub struct PassDesc {
     /// coordinates meet the file's first row at the bottom).
     #[serde(default, skip_serializing_if = "is_false")]
     pub upside_down: bool,
-    /// A Shadertoy pass whose `fragColor` is what the site puts on its
-    /// canvas — sRGB-encoded, as a browser shows it — rather than a linear
-    /// value: stored decoded to linear, so that the viewport, a PNG and a
-    /// clip show what the site shows (`import` sets it on the Image pass;
-    /// a pass reading it reads the decoded values).
+    /// A pass whose colour is what the site puts on its canvas —
+    /// sRGB-encoded, as a browser shows it — rather than a linear value:
+    /// stored as the canvas stores it, in an `Rgba8UnormSrgb` texture, so
+    /// that the viewport, a PNG and a clip show what the site shows and a
+    /// pass reading it reads linear values (`import` sets it on the Image
+    /// pass).
     #[serde(default, skip_serializing_if = "is_false")]
     pub srgb_colour: bool,
     /// How a Shadertoy pass's code samples its channels, in the order of
@@ -300,7 +301,7 @@ impl PassDesc {
             (_, true) => ShadertoyMain::Cubemap,
             _ => ShadertoyMain::Image,
         };
-        Shadertoy { srgb_colour: self.srgb_colour, channels, main }
+        Shadertoy { channels, main }
     }
 
     /// A pass `name` with no kind yet (give it one), everything else as a
@@ -350,11 +351,15 @@ impl PassDesc {
         self.samplers.get(index).copied().unwrap_or_default()
     }
 
-    /// The format the pass's texture has: its `format`, except that a
-    /// Shadertoy pass's buffer is rgba32float, as on the site, and so are
-    /// a Sound pass's samples, a Cubemap pass's faces and the keyboard's and
-    /// an audio pass's texels.
+    /// The format the pass's texture has: its `format`, except that a pass
+    /// of canvas colour (`srgb_colour`) is the site's canvas,
+    /// rgba8unorm-srgb, a Shadertoy pass's buffer is rgba32float, as on the
+    /// site, and so are a Sound pass's samples, a Cubemap pass's faces and
+    /// the keyboard's and an audio pass's texels.
     pub(crate) fn texture_format(&self) -> PassFormat {
+        if self.srgb_colour {
+            return PassFormat::Rgba8UnormSrgb;
+        }
         let float = self.shadertoy.is_some()
             || self.sound.is_some()
             || self.cubemap.is_some()
@@ -437,6 +442,11 @@ pub enum PassFormat {
     Rgba32Float,
     /// 8 bits per channel, values 0…1.
     Rgba8Unorm,
+    /// 8 bits per channel sRGB-encoded, as a browser's canvas and a PNG
+    /// hold colour: readers sample linear values 0…1. A pass writes linear
+    /// values, which the GPU encodes — except one marked `srgb_colour`,
+    /// whose colour is already encoded and is stored as it is.
+    Rgba8UnormSrgb,
 }
 
 impl PassFormat {
@@ -446,15 +456,18 @@ impl PassFormat {
             PassFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
             PassFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
             PassFormat::Rgba8Unorm => wgpu::TextureFormat::Rgba8Unorm,
+            PassFormat::Rgba8UnormSrgb => wgpu::TextureFormat::Rgba8UnormSrgb,
         }
     }
 
     /// The format a compute pass declares its output storage texture with.
+    /// An sRGB texture cannot be written as storage: a compute pass of that
+    /// format is refused when the preset is read, before it is composed.
     pub(crate) fn storage_format(self) -> naga::StorageFormat {
         match self {
             PassFormat::Rgba16Float => naga::StorageFormat::Rgba16Float,
             PassFormat::Rgba32Float => naga::StorageFormat::Rgba32Float,
-            PassFormat::Rgba8Unorm => naga::StorageFormat::Rgba8Unorm,
+            PassFormat::Rgba8Unorm | PassFormat::Rgba8UnormSrgb => naga::StorageFormat::Rgba8Unorm,
         }
     }
 
@@ -464,6 +477,7 @@ impl PassFormat {
             PassFormat::Rgba16Float => "rgba16float",
             PassFormat::Rgba32Float => "rgba32float",
             PassFormat::Rgba8Unorm => "rgba8unorm",
+            PassFormat::Rgba8UnormSrgb => "rgba8unorm-srgb",
         }
     }
 
@@ -472,7 +486,7 @@ impl PassFormat {
         match self {
             PassFormat::Rgba16Float => 65504.0,
             PassFormat::Rgba32Float => f32::MAX,
-            PassFormat::Rgba8Unorm => 1.0,
+            PassFormat::Rgba8Unorm | PassFormat::Rgba8UnormSrgb => 1.0,
         }
     }
 }
@@ -540,10 +554,7 @@ mod tests {
         channels[1] = ChannelDimension::Cube;
         assert_eq!(
             shadertoy,
-            Some((
-                "image.glsl".to_string(),
-                Language::Shadertoy(Shadertoy { srgb_colour: true, channels, main: ShadertoyMain::Image })
-            ))
+            Some(("image.glsl".to_string(), Language::Shadertoy(Shadertoy { channels, main: ShadertoyMain::Image })))
         );
         assert_eq!(pass(&|p| p.image = Some("a.png".into())), None);
         assert_eq!(pass(&|p| p.effect = Some("bloom".into())), None);

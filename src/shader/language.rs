@@ -27,9 +27,6 @@ pub enum Language {
 /// How a Shadertoy pass is wrapped: what its preset says beyond its file.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Shadertoy {
-    /// Its colour is the site's canvas colour, sRGB-encoded (the Image
-    /// pass's `srgb_colour`): composed to store it decoded to linear.
-    pub srgb_colour: bool,
     /// How its code samples each channel `iChannel0..3`.
     pub channels: [ChannelDimension; 4],
     /// What its code defines: a picture's `mainImage` or a Sound pass's `mainSound`.

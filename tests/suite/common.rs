@@ -65,6 +65,7 @@ pub fn cpu_filter_inputs(size: (u32, u32), texel: impl Fn(usize) -> [f32; 4]) ->
     let texels: Vec<[f32; 4]> = (0..(size.0 * size.1) as usize).map(texel).collect();
     shaderlab::debug::PassInputs {
         scene: None,
+        canvas: false,
         compute: false,
         frame: vec![0; 512],
         params: vec![0; 256],

@@ -242,6 +242,8 @@ impl Renderer {
                 given[index] = true;
                 let data = if pass.upside_down { rows_reversed(&data) } else { data };
                 Target::from_data(gpu, name, &data, levels)?
+            } else if pass.srgb_colour {
+                Target::canvas(gpu, name, size)?
             } else {
                 Target::new(
                     gpu,

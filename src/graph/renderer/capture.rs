@@ -37,6 +37,9 @@ pub struct PassCapture {
     pub inputs: Vec<CapturedInput>,
     /// The pass's own size.
     pub size: (u32, u32),
+    /// Its texture is the site's canvas (`Target::canvas`): it stores the
+    /// colour written as 8-bit sRGB codes, read back decoded.
+    pub canvas: bool,
 }
 
 /// One input of a captured pass.
@@ -136,6 +139,7 @@ impl Renderer {
             params,
             inputs,
             size,
+            canvas: target.drawn_format != target.format,
         })
     }
 }

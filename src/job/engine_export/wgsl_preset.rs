@@ -177,7 +177,6 @@ fn as_wgsl_pass(
         cubemap: None,
         filter: None,
         compute: None,
-        srgb_colour: false,
         channel_dimensions: Vec::new(),
         format: pass.texture_format(),
         params,

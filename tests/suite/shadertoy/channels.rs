@@ -154,14 +154,47 @@ fn an_image_pass_with_the_sites_canvas_colour_writes_the_same_bytes_to_a_png_as_
     let (preset, bytes) = render_png(true);
     // 0.5 and 0.2 of 255, rounded; 1.5 clamped, as the site's 8-bit canvas holds them.
     assert_eq!(bytes, [128, 51, 255, 255], "the canvas colour's own bytes");
+    // Readers, an EXR among them, see those codes decoded, as a sampler decodes them.
     let linear = common::render_exr(&preset, &[]).texel(1, 1);
-    let decoded = |c: f32| ((c + 0.055) / 1.055).powf(2.4);
-    for (stored, written) in linear.iter().zip([0.5f32, 0.2, 1.5]) {
-        assert!((stored - decoded(written)).abs() < 1e-5, "stored decoded: {linear:?}");
+    let decoded = |code: f32| ((code / 255.0 + 0.055) / 1.055).powf(2.4);
+    for (stored, code) in linear.iter().zip([128.0f32, 51.0, 255.0]) {
+        assert!((stored - decoded(code)).abs() < 1e-6, "stored decoded: {linear:?}");
     }
-    // The f64 reference includes the decoding.
+    // The f64 reference is the colour as the canvas stores it.
     let figures = common::reference_report(&preset, "image", &[]);
     assert!(figures["max_abs"].as_f64().is_some_and(|e| e < 1e-5), "{figures}");
     let (_, linear_bytes) = render_png(false);
     assert_eq!(linear_bytes[0], 188, "without it 0.5 is a linear value, encoded for the PNG: {linear_bytes:?}");
+}
+
+const A_QUARTER_AND_A_FIFTH: &str = "@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(0.25, 0.2, 0.0, 1.0);
+}
+";
+
+#[test]
+fn an_srgb_texture_encodes_what_a_pass_writes_unless_the_pass_writes_canvas_colour() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("quarter.wgsl"), A_QUARTER_AND_A_FIFTH).expect("writes");
+    let render = |options: &str| {
+        let preset = dir.path().join(format!("p{}.ron", options.len()));
+        let text = format!(
+            r#"Preset(version: 1, name: "c", size: (4, 4), passes: [
+            (name: "quarter", filter: "quarter.wgsl", {options})], output: "quarter")"#
+        );
+        std::fs::write(&preset, text).expect("writes");
+        common::render_exr(&preset, &[]).texel(1, 1)
+    };
+    let decoded = |code: f32| ((code / 255.0 + 0.055) / 1.055).powf(2.4);
+    // Linear values, encoded by the GPU to the nearest code: 0.25 is 137 (136.96), 0.2 is 124 (123.60).
+    let linear = render("format: Rgba8UnormSrgb");
+    for (read, code) in linear.iter().zip([137.0, 124.0]) {
+        assert!((read - decoded(code)).abs() < 1e-6, "{linear:?}");
+    }
+    // Canvas colour, kept as written: 0.25 is code 64 (63.75), 0.2 code 51, read decoded.
+    let canvas = render("srgb_colour: true");
+    for (read, code) in canvas.iter().zip([64.0, 51.0]) {
+        assert!((read - decoded(code)).abs() < 1e-6, "{canvas:?}");
+    }
 }

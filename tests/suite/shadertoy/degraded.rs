@@ -30,10 +30,15 @@ fn what_the_site_shows_black_imports_with_a_warning_and_renders_black() {
 
         let image = common::render_exr(&target.join("preset.ron"), &["--frames", "2", "--size", "8x8"]);
         let [red, green, blue, alpha] = image.texel(3, 3);
-        let [red, green, blue] = [red, green, blue].map(shaderlab::image_file::linear_to_srgb);
+        let [red, green, blue] = [red, green, blue].map(shaderlab::srgb::linear_to_srgb);
         let expected = [1.0, 0.5, 0.25, 1.0];
+        // The canvas keeps 8-bit codes: within half of one.
         for (got, want) in [red, green, blue, alpha].into_iter().zip(expected) {
-            assert!((got - want).abs() < 1e-3, "{stem}: {:?} against {expected:?}", [red, green, blue, alpha]);
+            assert!(
+                (got - want).abs() < 0.5 / 255.0 + 1e-4,
+                "{stem}: {:?} against {expected:?}",
+                [red, green, blue, alpha]
+            );
         }
     }
 }

@@ -78,7 +78,7 @@ fn code_pasted_into_from_shadertoy_becomes_a_preset_that_renders() {
     let workbench = &mut harness.state_mut().workbench;
     assert_eq!(workbench.preset_path.as_deref(), Some(dir.path().join("pasted/preset.ron").as_path()));
     let texel = workbench.texel("image", 0, 0).expect("the pasted pass rendered");
-    // The site's canvas colour, stored decoded from sRGB.
-    let blue = shaderlab::image_file::linear_to_srgb(texel[2]);
-    assert!((blue - 0.25).abs() < 1e-5, "{texel:?}");
+    // The site's canvas colour, kept as its 8-bit code, read decoded from sRGB.
+    let blue = shaderlab::srgb::linear_to_srgb(texel[2]);
+    assert!((blue * 255.0 - (0.25f32 * 255.0).round()).abs() < 1e-3, "{texel:?}");
 }

@@ -234,7 +234,7 @@ fn a_game_clock_summing_i_time_delta_keeps_the_pace_of_sixtieths() {
 /// pass, the buffers listed after the image as the site's export lists them.
 const SITE_JSON: &str = r#"{"Shader": {"ver": "0.1", "info": {"name": "Two buffers", "username": "shaderlab"},
   "renderpass": [
-    {"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(p), 0).r, texelFetch(iChannel1, ivec2(p), 0).r, 0.0, 1.0); }",
+    {"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(p), 0).r, texelFetch(iChannel1, ivec2(p), 0).r, 0.0, 8.0) / 8.0; }",
      "inputs": [{"channel": 0, "ctype": "buffer", "id": "257", "sampler": {"filter": "mipmap", "wrap": "clamp", "vflip": "true"}},
                 {"channel": 1, "ctype": "buffer", "id": "258", "sampler": {"filter": "nearest", "wrap": "clamp", "vflip": "true"}}],
      "outputs": [{"id": "37", "channel": 0}]},
@@ -262,9 +262,9 @@ fn an_import_of_the_sites_json_renders_in_the_sites_order() {
     assert!(preset.contains(r#""buffer_a@prev""#) && preset.contains(r#""buffer_b@prev""#), "{preset}");
     let image = common::render_exr(&folder.join("preset.ron"), &["--frames", "3", "--size", "4x4"]);
     // A counts frames: 1, 2, 3; B sums this frame's A onto itself: 1, 3, 6 —
-    // the Image pass's canvas colour, stored decoded from sRGB.
-    let [red, green, ..] = image.texel(1, 1).map(shaderlab::image_file::linear_to_srgb);
-    assert!((red - 3.0).abs() < 1e-4 && (green - 6.0).abs() < 1e-4, "{red}, {green}");
+    // over 8, the Image pass's canvas colour, kept as the canvas's 8-bit codes.
+    let codes = image.texel(1, 1).map(|c| (shaderlab::srgb::linear_to_srgb(c) * 255.0).round());
+    assert_eq!(codes[..2], [(3.0f32 / 8.0 * 255.0).round(), (6.0f32 / 8.0 * 255.0).round()], "{codes:?}");
 }
 
 #[test]

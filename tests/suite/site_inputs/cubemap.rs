@@ -287,11 +287,12 @@ fn import_binds_a_cube_of_six_files_a_volume_and_a_cubemap_pass_and_black_for_wh
     let text = std::fs::read_to_string(&file).expect("reads");
     std::fs::write(&file, text.replace("face_size: 1024", "face_size: 8")).expect("writes");
     let picture = common::render_exr(&file, &["--size", "4x1"]);
-    // The Image pass's colour is the site's canvas colour, stored decoded from sRGB.
-    let decoded = |c: f64| if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) };
+    // The Image pass's colour is the site's canvas colour, kept as 8-bit codes: within half of one.
     let close = |got: [f32; 4], want: [f64; 4], what: &str| {
-        let want = [decoded(want[0]), decoded(want[1]), decoded(want[2]), want[3]];
-        assert!(want.iter().zip(got).all(|(w, g)| (w - f64::from(g)).abs() < 1e-5), "{what}: {got:?}, not {want:?}");
+        let [r, g, b, a] = got;
+        let got = [r, g, b].map(shaderlab::srgb::linear_to_srgb).into_iter().chain([a]);
+        let near = want.iter().zip(got).all(|(w, g)| (w - f64::from(g)).abs() < 0.5 / 255.0 + 1e-5);
+        assert!(near, "{what}: {:?}, not {want:?}", [r, g, b, a]);
     };
     close(picture.texel(0, 0), [205.0 / 255.0, 100.0 / 255.0, 200.0 / 255.0, 1.0], "the cube's −Z face");
     close(picture.texel(1, 0), [40.0 / 255.0, 0.0, 0.0, 1.0], "the volume's texel (1, 0, 1)");

@@ -198,35 +198,16 @@ fn prelude(channels: usize, dimensions: [ChannelDimension; 4]) -> String {
 
 /// The GLSL after it: `main`, which fills the uniforms and calls `mainImage`
 /// as the site does, its colour starting at zero (WebGL's, not every
-/// driver's, value of an unwritten `out`). With `srgb_colour` the colour is
-/// the site's canvas colour, sRGB-encoded: it is stored decoded (the sRGB
-/// curve, extended beyond 0…1 with its sign), so that encoding it for the
-/// screen or a PNG gives it back.
-fn postlude(srgb_colour: bool) -> String {
-    let (decode, stored) = if srgb_colour {
-        (
-            "// The site's canvas colour is sRGB-encoded; shaderlab's textures hold linear values.\n\
-             vec3 sl_srgb_decoded(vec3 c) {\n\
-             \x20   vec3 a = abs(c);\n\
-             \x20   vec3 curve = mix(pow((a + 0.055) / 1.055, vec3(2.4)), a / 12.92, vec3(lessThanEqual(a, vec3(0.04045))));\n\
-             \x20   return sign(c) * curve;\n\
-             }\n",
-            "vec4(sl_srgb_decoded(sl_out.rgb), sl_out.a)",
-        )
-    } else {
-        ("", "sl_out")
-    };
-    format!(
-        "layout(location = 0) out vec4 sl_colour;\n\
-         {decode}\
-         void main() {{\n\
-         \x20   vec2 sl_coord = sl_uniforms();\n\
-         \x20   vec4 sl_out = vec4(0.0);\n\
-         \x20   mainImage(sl_out, sl_coord);\n\
-         \x20   sl_colour = {stored};\n\
-         }}\n"
-    )
-}
+/// driver's, value of an unwritten `out`). The colour is written as the
+/// code leaves it: where it is the site's canvas colour (`srgb_colour`),
+/// the pass's texture is an sRGB canvas that stores it so.
+const IMAGE_POSTLUDE: &str = "layout(location = 0) out vec4 sl_colour;\n\
+     void main() {\n\
+     \x20   vec2 sl_coord = sl_uniforms();\n\
+     \x20   vec4 sl_out = vec4(0.0);\n\
+     \x20   mainImage(sl_out, sl_coord);\n\
+     \x20   sl_colour = sl_out;\n\
+     }\n";
 
 impl ComposedShader {
     /// A Shadertoy pass (`Language::Shadertoy`): the prelude, the Common code, the
@@ -261,7 +242,7 @@ impl ComposedShader {
         self.root_segment = Some(self.segments_len());
         self.push_translated(root, &own);
         let postlude = match shadertoy.main {
-            ShadertoyMain::Image => postlude(shadertoy.srgb_colour),
+            ShadertoyMain::Image => IMAGE_POSTLUDE.to_string(),
             ShadertoyMain::Sound => sound_postlude(&code),
             ShadertoyMain::Cubemap => cubemap_postlude(),
         };
