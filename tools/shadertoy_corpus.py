@@ -322,6 +322,27 @@ def peer_render(code, out, size):
     return None
 
 
+def peer_fps(code, work, name):
+    """wgpu-shadertoy's frames per second at FPS_SIZE: the wall time of its
+    second snapshot (the first compiles the pipeline), readback included —
+    it has no other way to wait for a frame; None where it fails."""
+    script = (
+        "import sys, time\nfrom wgpu_shadertoy import Shadertoy\n"
+        f"shader = Shadertoy(open(sys.argv[1]).read(), resolution={FPS_SIZE}, offscreen=True)\n"
+        f"shader.snapshot(time_float={TIME}, frame={FRAME})\n"
+        "start = time.perf_counter()\n"
+        f"shader.snapshot(time_float={TIME}, frame={FRAME})\n"
+        "print(time.perf_counter() - start)\n"
+    )
+    source = work / f"{name}.peer-fps.glsl"
+    source.write_text(code)
+    done = run([sys.executable, "-c", script, str(source)], timeout=300)
+    if done is None or done.returncode != 0:
+        return None
+    seconds = float(done.stdout.split()[-1])
+    return 1.0 / seconds if seconds > 0 else None
+
+
 def peer_available():
     done = run([sys.executable, "-c", "import wgpu_shadertoy"])
     return done is not None and done.returncode == 0
@@ -387,16 +408,20 @@ def measure_set(shaderlab, ctx, peer, json_dir, work, totals, rows, progress):
                       if (c.get("ctype") or c.get("type")) == "texture"}
             if all(texture.is_file() for texture, _ in inputs.values()):
                 _, gl_seconds = render_gl(ctx, passes[0]["code"], inputs, FPS_SIZE, frames=3)
-        peer_error, peer_flip = ("not installed" if not peer else "multipass: not run"), None
+        peer_error, peer_flip, peer_speed = ("not installed" if not peer else "multipass: not run"), None, None
         if peer and single:
             peer_png = work / f"{name}.wgpu-shadertoy.png"
             peer_error = peer_render(passes[0]["code"], peer_png, SIZE)
             if peer_error is None and gl_error is None:
                 peer_flip = flip(shaderlab, peer_png, gl_png)
+            if peer_error is None:
+                peer_speed = peer_fps(passes[0]["code"], work, name)
             totals["peer"] += peer_error is None
             totals["peer_match"] += peer_flip is not None and peer_flip <= MATCH
-        rows.append((name, "multipass" if not single else "single", gl_error, gl_seconds, ours_error, ours_flip,
-                     ours_fps, peer_error, peer_flip))
+        # wgpu-shadertoy leaves HW_PERFORMANCE undefined: a shader testing it renders less there.
+        kind = "multipass" if not single else ("single†" if "HW_PERFORMANCE" in passes[0]["code"] else "single")
+        rows.append((name, kind, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip,
+                     peer_speed))
         print(name, "gl:", gl_error or "ok", "| shaderlab:", ours_error or f"FLIP {ours_flip}", "| peer:",
               peer_error or f"FLIP {peer_flip}", flush=True)
         progress()
@@ -448,7 +473,9 @@ def write_report(report, gl_renderer, peer, sets):
         " a channel with nothing to read black as on the site; matched: FLIP <= "
         f"{MATCH} against it; frames per second of single-pass shaders at {FPS_SIZE[0]}x{FPS_SIZE[1]} in the steady"
         " state, each after a frame untimed that compiles its pipeline (shaderlab: GPU time of its passes, `render"
-        " --warm 1`; OpenGL: wall time of a draw waited for, the median of 3). wgpu-shadertoy runs single passes only.",
+        " --warm 1`; OpenGL: wall time of a draw waited for, the median of 3; wgpu-shadertoy: wall time of its second"
+        " snapshot, readback included). wgpu-shadertoy runs single passes only, and leaves `HW_PERFORMANCE` undefined:"
+        " a shader marked † tests it and renders less there than in the other two.",
         "",
         "| set | shaders (multipass) | OpenGL renders | imported (with a warning) | shaderlab renders |"
         " of OpenGL's, matched | panics | wgpu-shadertoy renders / matched |",
@@ -465,15 +492,16 @@ def write_report(report, gl_renderer, peer, sets):
             "",
             f"## {label}",
             "",
-            "| shader | passes | OpenGL | OpenGL fps | shaderlab FLIP | shaderlab fps | wgpu-shadertoy FLIP |",
-            "|---|---|---|---|---|---|---|",
+            "| shader | passes | OpenGL | OpenGL fps | shaderlab FLIP | shaderlab fps | wgpu-shadertoy FLIP"
+            " | wgpu-shadertoy fps |",
+            "|---|---|---|---|---|---|---|---|",
         ]
-        for name, kind, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip in rows:
+        for name, kind, gl_error, gl_seconds, ours_error, ours_flip, ours_fps, peer_error, peer_flip, peer_speed in rows:
             gl_fps = 1.0 / gl_seconds if gl_seconds else None
             lines.append(
                 f"| {name} | {kind} | {cell(gl_error, 'ok', '{}')} | {cell(None, gl_fps, '{:.3g}')} |"
                 f" {cell(ours_error, ours_flip, '{:.3f}')} | {cell(None, ours_fps, '{:.3g}')} |"
-                f" {cell(peer_error, peer_flip, '{:.3f}')} |"
+                f" {cell(peer_error, peer_flip, '{:.3f}')} | {cell(None, peer_speed, '{:.3g}')} |"
             )
     Path(report).write_text("\n".join(lines) + "\n")
     print(f"wrote {report}")
