@@ -175,8 +175,14 @@ pub(crate) fn status_bar(ui: &mut egui::Ui, workbench: &Workbench) {
                 let count = |status| report.passes.iter().filter(|p| p.status == status).count();
                 let draws: u32 = report.passes.iter().map(|p| p.draws).sum();
                 let specialised = report.passes.iter().filter(|p| !p.specialised.is_empty()).count();
+                let (drawn, tiles) = report
+                    .passes
+                    .iter()
+                    .filter_map(|p| p.tiles)
+                    .fold((0, 0), |(drawn, tiles), [d, t]| (drawn + d, tiles + t));
+                let on_tiles = if tiles > 0 { format!(", {drawn} of {tiles} tiles drawn") } else { String::new() };
                 ui.label(format!(
-                    "last frame: {} passes run, {} cached, {} skipped, {} culled, {draws} draws, {specialised} specialised",
+                    "last frame: {} passes run, {} cached, {} skipped, {} culled, {draws} draws, {specialised} specialised{on_tiles}",
                     count(crate::graph::PassStatus::Ran),
                     count(crate::graph::PassStatus::Cached),
                     count(crate::graph::PassStatus::Skipped),

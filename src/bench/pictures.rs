@@ -67,7 +67,7 @@ impl Picture {
     }
 
     /// The picture at `size`; `None` for the scene, which is rendered.
-    pub(crate) fn generate(self, (width, height): (u32, u32)) -> Option<TextureData> {
+    pub fn generate(self, (width, height): (u32, u32)) -> Option<TextureData> {
         let scale = f64::from(height) / 1080.0;
         let mut random = Random(0x5eed_0000 + self as u64);
         let mut picture = Canvas::new(width, height);

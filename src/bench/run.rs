@@ -151,6 +151,10 @@ fn time_frames(
         }
         walls.push(report.wall_ms);
         for pass in report.passes {
+            // The census of a pass's tiles is the work of the passes on them, counted beside it.
+            if let Some(ms) = pass.census_ms {
+                per_pass.entry(format!("{}.census", pass.name)).or_default().push(ms);
+            }
             if let Some(ms) = pass.ms {
                 per_pass.entry(pass.name).or_default().push(ms);
             }

@@ -140,6 +140,10 @@ pub struct BloomSettings {
     pub threshold: f64,
     /// Scale of the whole bloom term: output = input + intensity × Σ weight × level.
     pub intensity: f64,
+    /// The levels are drawn only on the tiles their kernels can reach from
+    /// the bright pass's colour (gaussian-mip's; `live_tiles: 0` draws every
+    /// texel, to compare): the same texels either way.
+    pub live_tiles: bool,
 }
 
 impl Default for BloomSettings {
@@ -150,6 +154,7 @@ impl Default for BloomSettings {
             weights: [1.0; 3],
             threshold: 0.8,
             intensity: 1.0,
+            live_tiles: true,
         }
     }
 }
@@ -160,7 +165,7 @@ const MAX_SIGMA: f64 = 1.0;
 
 impl BloomSettings {
     /// The parameter names a bloom node takes.
-    pub(crate) const PARAMS: [&'static str; 5] = ["method", "sigma", "weights", "threshold", "intensity"];
+    pub(crate) const PARAMS: [&'static str; 6] = ["method", "sigma", "weights", "threshold", "intensity", "live_tiles"];
 
     /// The settings `params` give, or why they give none.
     pub fn from_params(params: &BTreeMap<String, ParamValue>) -> Result<Self, String> {
@@ -182,6 +187,15 @@ impl BloomSettings {
                 }
                 "threshold" => settings.threshold = number(name, value)?,
                 "intensity" => settings.intensity = number(name, value)?,
+                "live_tiles" => {
+                    settings.live_tiles = match number(name, value)? {
+                        0.0 => false,
+                        1.0 => true,
+                        other => {
+                            return Err(format!("live_tiles is 1 (on live tiles) or 0 (every texel), not {other}"));
+                        }
+                    }
+                }
                 other => {
                     return Err(format!(
                         "the bloom effect has no parameter {other:?} (its parameters: {})",
@@ -202,6 +216,7 @@ impl BloomSettings {
             ("weights".to_string(), ParamValue::Vector(self.weights.to_vec())),
             ("threshold".to_string(), ParamValue::Number(self.threshold)),
             ("intensity".to_string(), ParamValue::Number(self.intensity)),
+            ("live_tiles".to_string(), ParamValue::Number(f64::from(u8::from(self.live_tiles)))),
         ])
     }
 
@@ -249,6 +264,7 @@ mod tests {
             weights: [1.0, 0.5, 0.0],
             threshold: 0.6,
             intensity: 2.0,
+            live_tiles: false,
         };
         assert_eq!(BloomSettings::from_params(&settings.to_params()), Ok(settings));
         assert_eq!(BloomSettings::from_params(&BTreeMap::new()), Ok(BloomSettings::default()));

@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use super::bloom::{BLOOM, BloomMethod, BloomSettings};
 use super::pyramid::{chain_passes, fit_pyramid, halvings_for, level_scale};
 use super::{EffectError, compute, filter, part_name, single_input};
-use crate::preset::PassDesc;
+use crate::preset::{LiveTiles, PassDesc};
 use crate::reference::PyramidKernel;
 use crate::shader::ParamValue;
 
@@ -104,6 +104,9 @@ struct Node<'a> {
     /// the first gaussian-mip level under `CUBIC_BELOW_TEXELS` at half size.
     cubic: Option<usize>,
     passes: Vec<PassDesc>,
+    /// How far (in pixels, across and down) each gaussian-mip pass made so
+    /// far reads the bright pass, through the passes between.
+    reach: BTreeMap<String, [f64; 2]>,
 }
 
 impl Node<'_> {
@@ -203,7 +206,10 @@ impl Node<'_> {
             let name = self.name(&format!("down{step}"));
             if !self.passes.iter().any(|pass| pass.name == name) {
                 let scale = level_scale(0, step as usize);
-                self.passes.push(filter(name.clone(), "tent_down.wgsl", vec![source], BTreeMap::new(), scale));
+                self.passes.push(filter(name.clone(), "tent_down.wgsl", vec![source.clone()], BTreeMap::new(), scale));
+                // Its tents and their bilinear taps read within 3 texels of its input (4, to spare).
+                let texels = 4.0 * f64::from(1u32 << (step - 1));
+                self.on_live_tiles(bright, &name, &source, [texels, texels]);
             }
             source = name;
         }
@@ -214,7 +220,31 @@ impl Node<'_> {
         let resampled = if cubic { 2.0 } else { f64::from(u8::from(factor > 1)) };
         let params =
             BTreeMap::from([("sigma".to_string(), number(sigma)), ("resampled".to_string(), number(resampled))]);
-        self.blur_pair(level, "blur_gaussian_linear.wgsl", source, &params, 1.0 / factor as f32)
+        let vertical = self.blur_pair(level, "blur_gaussian_linear.wgsl", source.clone(), &params, 1.0 / factor as f32);
+        // The shader's taps reach ceil(4σ) texels of the level, σ in its texels at most σ / factor
+        // (`level_sigma`), and a bilinear tap one texel more (two, to spare).
+        let texels = f64::from(factor);
+        let along = ((4.0 * sigma / texels).ceil() + 2.0) * texels;
+        let horizontal = self.name(&format!("blur{level}_h"));
+        self.on_live_tiles(bright, &horizontal, &source, [along, 0.0]);
+        self.on_live_tiles(bright, &vertical, &horizontal, [0.0, along]);
+        vertical
+    }
+
+    /// Draws the pass called `name`, which reads `source` within `added`
+    /// pixels, on the live tiles of `bright` (where the node asks for them).
+    fn on_live_tiles(&mut self, bright: &str, name: &str, source: &str, added: [f64; 2]) {
+        let before = self.reach.get(source).copied().unwrap_or([0.0; 2]);
+        let reach = [before[0] + added[0], before[1] + added[1]];
+        self.reach.insert(name.to_string(), reach);
+        if !self.settings.live_tiles {
+            return;
+        }
+        if let Some(pass) = self.passes.iter_mut().find(|pass| pass.name == name) {
+            // A pixel more, for the rounding of the tiles' edges in f32.
+            let reach = reach.map(|pixels| (pixels + 1.0) as f32);
+            pass.live_tiles = Some(LiveTiles { of: bright.to_string(), reach });
+        }
     }
 
     /// A pyramid method's passes: the levels too narrow for its chain blurred
@@ -287,7 +317,16 @@ pub(super) fn passes(node: &PassDesc, size: (u32, u32)) -> Result<Vec<PassDesc>,
         ));
     }
     let sigmas = settings.sigma_pixels(size.1);
-    let mut made = Node { node, input: input.clone(), settings, size, sigmas, cubic: None, passes: Vec::new() };
+    let mut made = Node {
+        node,
+        input: input.clone(),
+        settings,
+        size,
+        sigmas,
+        cubic: None,
+        passes: Vec::new(),
+        reach: BTreeMap::new(),
+    };
     let (mut levels, mut weights) = match made.settings.method {
         BloomMethod::Pyramid => made.pyramid(PyramidKernel::CallOfDuty),
         BloomMethod::Dual => made.pyramid(PyramidKernel::Dual),

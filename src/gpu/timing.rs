@@ -63,6 +63,26 @@ impl PassTimer {
         }
     }
 
+    /// Slot `slot` timed from the start of a render pass to the end of a
+    /// compute pass after it: the writes of each.
+    pub(crate) fn split_writes(
+        &self,
+        slot: u32,
+    ) -> (wgpu::RenderPassTimestampWrites<'_>, wgpu::ComputePassTimestampWrites<'_>) {
+        (
+            wgpu::RenderPassTimestampWrites {
+                query_set: &self.query_set,
+                beginning_of_pass_write_index: Some(slot * 2),
+                end_of_pass_write_index: None,
+            },
+            wgpu::ComputePassTimestampWrites {
+                query_set: &self.query_set,
+                beginning_of_pass_write_index: None,
+                end_of_pass_write_index: Some(slot * 2 + 1),
+            },
+        )
+    }
+
     /// Records the copy of the first `used` slots' timestamps for reading.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder, used: u32) {
         if used == 0 {

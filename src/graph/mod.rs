@@ -12,6 +12,7 @@ mod frame;
 mod gbuffer_capture;
 mod image_input;
 mod keyboard;
+mod live_tiles;
 mod mesh_buffers;
 mod plan;
 mod ramp;

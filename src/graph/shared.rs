@@ -33,6 +33,18 @@ pub fn fullscreen_pipeline(
     fragment: &wgpu::ShaderModule,
     format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
+    masked_fullscreen_pipeline(device, label, layout, (fullscreen, fragment), format, None)
+}
+
+/// `fullscreen_pipeline` with the depth test `depth` (a live tiles' mask).
+pub(super) fn masked_fullscreen_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    (fullscreen, fragment): (&wgpu::ShaderModule, &wgpu::ShaderModule),
+    format: wgpu::TextureFormat,
+    depth: Option<wgpu::DepthStencilState>,
+) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(label),
         layout: Some(layout),
@@ -43,7 +55,7 @@ pub fn fullscreen_pipeline(
             buffers: &[],
         },
         primitive: Default::default(),
-        depth_stencil: None,
+        depth_stencil: depth,
         multisample: Default::default(),
         fragment: Some(wgpu::FragmentState {
             module: fragment,
@@ -315,4 +327,20 @@ fn begin_render_pass<'encoder>(
         occlusion_query_set: None,
         multiview_mask: None,
     })
+}
+
+/// A buffer of one 32-bit word that `usage` asks for, and copies into it
+/// (a flag or a count the CPU reads back).
+pub(super) fn word_buffer(device: &wgpu::Device, label: &str, usage: wgpu::BufferUsages) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: 4,
+        usage: usage | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// The word a `word_buffer` holds, once the frame that copied it there has finished.
+pub(super) fn read_word(gpu: &GpuContext, buffer: &wgpu::Buffer) -> Result<u32, GraphError> {
+    Ok(crate::gpu::read_mapped(gpu, buffer, 4, |bytes| u32::from_le_bytes(bytes[..4].try_into().unwrap_or_default()))?)
 }

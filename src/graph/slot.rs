@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use super::audio_input::AudioInput;
+use super::live_tiles::TileCensus;
 use super::target::Target;
 use super::work::PassWork;
 use super::zero_probe::ZeroProbe;
@@ -26,6 +27,8 @@ pub(super) struct PassSlot {
     pub probe: Option<ZeroProbe>,
     /// The probe found its texture all zero the last time the pass ran.
     pub probed_zero: bool,
+    /// The census of its tiles, where another pass is drawn on the live tiles of it.
+    pub census: Option<TileCensus>,
     /// Its texture was cleared to zero since it last ran.
     pub cleared: bool,
     /// Its texture as the previous frame left it, where a pass reads it so (`NAME@prev`).

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use super::GraphError;
 use super::compute_pass::ComputePass;
 use super::filter_pass::FilterPass;
+use super::live_tiles::{LiveTilesPipelines, TileCensus};
 use super::scene_pass::ScenePass;
 use super::schedule::WorkKind;
 use super::shared::SharedLayouts;
@@ -38,6 +39,9 @@ pub(super) struct CompiledShader {
     pub checked: CheckedShader,
     /// Whether it can discard a fragment.
     pub discards: bool,
+    /// Its `fs_main` marks the tiles it gives colour (`mark_tiles`): the
+    /// census of its tiles is taken as it draws.
+    pub marks_tiles: bool,
 }
 
 /// What building one pass's work takes besides its shader.
@@ -55,6 +59,19 @@ pub(super) struct PassBuild<'a> {
     pub keeps_discarded_texels: bool,
     /// A Cubemap pass: it draws its cube's faces into their cells of its cross.
     pub draws_faces: bool,
+    /// Where it is drawn on live tiles (`live_tiles`): the census of the
+    /// pass they are of, and how far on it the pass reads.
+    pub tiles: Option<TilesOf<'a>>,
+    /// Where other passes are drawn on the live tiles of this one: its census.
+    pub census: Option<(&'a LiveTilesPipelines, &'a TileCensus)>,
+}
+
+/// What a pass drawn on live tiles is built with.
+#[derive(Clone, Copy)]
+pub(super) struct TilesOf<'a> {
+    pub pipelines: &'a LiveTilesPipelines,
+    pub census: &'a TileCensus,
+    pub reach: [f32; 2],
 }
 
 impl PassBuild<'_> {
@@ -79,15 +96,18 @@ impl PassWork {
         shared: &SharedLayouts,
         (pass, common): (&PassDesc, Option<&str>),
         base_dir: &Path,
-        target: &Target,
-        inputs: &[&Target],
+        (target, inputs): (&Target, &[&Target]),
+        (tiles, census): (Option<TilesOf<'_>>, Option<(&LiveTilesPipelines, &TileCensus)>),
     ) -> Result<BuiltWork, GraphError> {
         let name = pass.name.as_str();
         let Some(shader) = pass.shader()? else {
             return Ok(BuiltWork { work: PassWork::Source, files: Vec::new() });
         };
         let interface = shader.interface;
-        let compiled = compile(gpu, pass, (shader, common), base_dir)?;
+        // A filter whose tiles are censused marks them itself where it can.
+        let marks =
+            census.filter(|_| matches!(interface, PassInterface::Filter { .. })).map(|(_, census)| census.width());
+        let compiled = compile(gpu, pass, (shader, common), base_dir, marks)?;
         let files = compiled.checked.files.clone();
         check_input_shapes(pass, &compiled.checked.info, inputs)?;
         let shadertoy = matches!(shader.language, Language::Shadertoy(_));
@@ -102,7 +122,19 @@ impl PassWork {
             samplers: &pass.samplers,
             keeps_discarded_texels,
             draws_faces,
+            tiles,
+            census,
         };
+        let tiled_filter = matches!(interface, PassInterface::Filter { .. })
+            && !draws_faces
+            && compiled.checked.traits.zero_preserving;
+        if tiles.is_some() && !tiled_filter {
+            return Err(GraphError::pass(
+                name,
+                "live_tiles is for a zero-preserving filter (its shader says // @zero_preserving): \
+                 only there is a texel far from any colour known to be zero",
+            ));
+        }
         let work = match interface {
             PassInterface::Scene => PassWork::Scene(Box::new(ScenePass::new(&build, compiled)?)),
             PassInterface::Filter { .. } => PassWork::Filter(Box::new(FilterPass::new(&build, compiled, inputs)?)),
@@ -197,6 +229,7 @@ fn compile(
     pass: &PassDesc,
     (shader, common): (PassShader<'_>, Option<&str>),
     base_dir: &Path,
+    marks: Option<u32>,
 ) -> Result<CompiledShader, GraphError> {
     let source = load_pass_shader((shader.file, shader.language), pass.vertex.as_deref(), common, base_dir)
         .map_err(|error| GraphError::Source { pass: pass.name.clone(), error })?;
@@ -213,6 +246,7 @@ fn compile(
     // What the imports brought and the pass does not use is not compiled:
     // llvmpipe's cold compile grows with the module, and reloads pay it.
     naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
+    let marks_tiles = marks.is_some_and(|width| crate::shader::mark_tiles(&mut module, "fs_main", width));
     // naga has checked it already; the scope catches whatever wgpu still refuses.
     let module = gpu.scoped(&format!("compiling {} for pass {pass}", checked.name), |device| {
         device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -220,5 +254,5 @@ fn compile(
             source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
         })
     })?;
-    Ok(CompiledShader { module, checked, discards })
+    Ok(CompiledShader { module, checked, discards, marks_tiles })
 }

@@ -7,7 +7,7 @@
 use crate::gpu::GpuContext;
 
 use super::GraphError;
-use super::shared::texture_entry;
+use super::shared::{read_word, texture_entry, word_buffer};
 use super::target::Target;
 
 /// The probe's pipeline, shared by every probed pass.
@@ -70,18 +70,9 @@ impl ZeroProbePipeline {
     /// A probe of `target`.
     pub fn probe(&self, gpu: &GpuContext, name: &str, target: &Target) -> Result<ZeroProbe, GraphError> {
         Ok(gpu.scoped(&format!("building the zero probe of pass {name}"), |device| {
-            let flag = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("zero probe flag"),
-                size: 4,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let readback = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("zero probe readback"),
-                size: 4,
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
+            let flag =
+                word_buffer(device, "zero probe flag", wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC);
+            let readback = word_buffer(device, "zero probe readback", wgpu::BufferUsages::MAP_READ);
             let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("zero probe"),
                 layout: &self.layout,
@@ -112,9 +103,7 @@ impl ZeroProbe {
     /// Whether the probed texture was all zero, once the frame that recorded
     /// the probe has finished on the GPU.
     pub(crate) fn read_all_zero(&self, gpu: &GpuContext) -> Result<bool, GraphError> {
-        let found = crate::gpu::read_mapped(gpu, &self.readback, 4, |bytes| {
-            u32::from_le_bytes(bytes[..4].try_into().unwrap_or_default())
-        })?;
+        let found = read_word(gpu, &self.readback)?;
         Ok(found == 0)
     }
 }

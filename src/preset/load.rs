@@ -193,6 +193,47 @@ fn check(preset: &Preset) -> Result<(), String> {
     if preset.pass(&preset.output).is_none() {
         return Err(format!("output {:?} is not one of the passes", preset.output));
     }
+    for pass in &preset.passes {
+        if let Some(tiles) = pass.live_tiles.as_ref().filter(|tiles| preset.pass(&tiles.of).is_none()) {
+            return Err(format!("pass {}: live_tiles of {:?}, which is not one of the passes", pass.name, tiles.of));
+        }
+    }
+    Ok(())
+}
+
+/// The checks of what a pass's texture holds and how it is drawn: canvas
+/// colour, an sRGB format, live tiles.
+fn check_texture(pass: &PassDesc, kind: &PassKind<'_>) -> Result<(), String> {
+    if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_) | PassKind::Filter(_)) {
+        return Err(format!(
+            "pass {}: srgb_colour is for a Shadertoy or filter pass (shadertoy: \"….glsl\", filter: \"….wgsl\")",
+            pass.name
+        ));
+    }
+    if pass.srgb_colour && !matches!(pass.format, PassFormat::Rgba16Float | PassFormat::Rgba8UnormSrgb) {
+        return Err(format!(
+            "pass {}: srgb_colour stores the pass as the site's canvas, Rgba8UnormSrgb; leave out format",
+            pass.name
+        ));
+    }
+    if let Some(tiles) = &pass.live_tiles {
+        if !matches!(kind, PassKind::Filter(_)) {
+            return Err(format!("pass {}: live_tiles is for a filter pass (filter: \"….wgsl\")", pass.name));
+        }
+        if !tiles.reach.iter().all(|reach| reach.is_finite() && (0.0..=MAX_SIZE as f32).contains(reach)) {
+            return Err(format!(
+                "pass {}: live_tiles' reach {:?} must be 0 to {MAX_SIZE} texels of {}",
+                pass.name, tiles.reach, tiles.of
+            ));
+        }
+    }
+    if matches!(kind, PassKind::Compute(_)) && pass.format == PassFormat::Rgba8UnormSrgb {
+        return Err(format!(
+            "pass {}: a compute pass writes its texture as storage, which an sRGB texture cannot be; \
+             give it Rgba8Unorm, Rgba16Float or Rgba32Float",
+            pass.name
+        ));
+    }
     Ok(())
 }
 
@@ -224,25 +265,7 @@ fn check_pass(index: usize, pass: &PassDesc) -> Result<(), String> {
             ));
         }
     }
-    if pass.srgb_colour && !matches!(kind, PassKind::Shadertoy(_) | PassKind::Filter(_)) {
-        return Err(format!(
-            "pass {}: srgb_colour is for a Shadertoy or filter pass (shadertoy: \"….glsl\", filter: \"….wgsl\")",
-            pass.name
-        ));
-    }
-    if pass.srgb_colour && !matches!(pass.format, PassFormat::Rgba16Float | PassFormat::Rgba8UnormSrgb) {
-        return Err(format!(
-            "pass {}: srgb_colour stores the pass as the site's canvas, Rgba8UnormSrgb; leave out format",
-            pass.name
-        ));
-    }
-    if matches!(kind, PassKind::Compute(_)) && pass.format == PassFormat::Rgba8UnormSrgb {
-        return Err(format!(
-            "pass {}: a compute pass writes its texture as storage, which an sRGB texture cannot be; \
-             give it Rgba8Unorm, Rgba16Float or Rgba32Float",
-            pass.name
-        ));
-    }
+    check_texture(pass, &kind)?;
     let shadertoy = matches!(kind, PassKind::Shadertoy(_) | PassKind::Sound(_) | PassKind::Cubemap(_));
     if !pass.channel_dimensions.is_empty() && !shadertoy {
         return Err(format!(
@@ -350,6 +373,25 @@ mod tests {
                 "leave out format",
             ),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "compute: \"a.wgsl\", format: Rgba8UnormSrgb"), "cannot be"),
+            (
+                &MINIMAL.replace(
+                    "scene: \"phong.wgsl\"",
+                    "scene: \"a.wgsl\", live_tiles: (of: \"original\", reach: (1, 1))",
+                ),
+                "live_tiles is for a filter pass",
+            ),
+            (
+                &MINIMAL.replace(
+                    "scene: \"phong.wgsl\"",
+                    "filter: \"a.wgsl\", live_tiles: (of: \"original\", reach: (-1, 1))",
+                ),
+                "must be 0 to",
+            ),
+            (
+                &MINIMAL
+                    .replace("scene: \"phong.wgsl\"", "filter: \"a.wgsl\", live_tiles: (of: \"gone\", reach: (1, 1))"),
+                "which is not one of the passes",
+            ),
             (&MINIMAL.replace("scene: \"phong.wgsl\"", "image: \"a.png\", as_stored: true, scale: 0.5"), "file's size"),
             (&MINIMAL.replace("name: \"original\"", "name: \"\""), "pass 0 has no name"),
             (&MINIMAL.replace("name: \"original\"", "name: \"../up\""), "cannot be a path"),

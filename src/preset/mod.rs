@@ -11,6 +11,6 @@ pub use load::{PresetError, SUPPORTED_VERSION, load_preset, parse_preset};
 pub use overrides::{SettingError, apply_setting};
 pub use save::{save_preset, to_text};
 pub use schema::{
-    InputSampler, PREVIOUS_FRAME, PassDesc, PassFormat, PassKind, PassKindError, PassShader, Preset, SITE_FACE_SIZE,
-    SamplerFilter, SamplerWrap, SceneSettings, input_pass, scaled_size,
+    InputSampler, LiveTiles, PREVIOUS_FRAME, PassDesc, PassFormat, PassKind, PassKindError, PassShader, Preset,
+    SITE_FACE_SIZE, SamplerFilter, SamplerWrap, SceneSettings, input_pass, scaled_size,
 };

@@ -179,6 +179,24 @@ pub struct PassDesc {
     /// Size relative to the preset's size (0.5 = half resolution).
     #[serde(default = "full_scale", skip_serializing_if = "is_full_scale")]
     pub scale: f32,
+    /// A zero-preserving filter drawn only on the tiles of its texture
+    /// that something non-zero in pass `of` can reach: the rest is zero.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub live_tiles: Option<LiveTiles>,
+}
+
+/// Where a zero-preserving filter pass has work: each texel of its output
+/// is zero unless a texel of pass `of` within `reach` of it (in `of`'s
+/// texels, across and down) has colour. The engine marks `of`'s 16×16
+/// tiles holding colour each frame, widens them by `reach`, and draws the
+/// pass only on its own tiles they touch, clearing the rest: the same
+/// texels as drawing it all, where `reach` is at least the pass's footprint
+/// on `of` (a bloom's levels set it from their kernels).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LiveTiles {
+    pub of: String,
+    pub reach: [f32; 2],
 }
 
 /// How a pass samples one of its inputs.
@@ -333,6 +351,7 @@ impl PassDesc {
             enabled: true,
             format: PassFormat::default(),
             scale: 1.0,
+            live_tiles: None,
         }
     }
 

@@ -29,6 +29,7 @@ mod source;
 mod statements;
 pub use statements::can_discard;
 mod text_figures;
+mod tile_marks;
 mod tokens;
 mod traits;
 mod worker;
@@ -50,6 +51,7 @@ pub use source::{
     load_shader, resolve_shader_path, tidy,
 };
 pub use text_figures::{TextFigures, text_figures};
+pub use tile_marks::{TILE_MARKS_GROUP, mark_tiles};
 pub use traits::{ShaderTraits, shader_traits};
 pub use worker::{deep_stack_thread, on_deep_stack};
 pub use writers::{

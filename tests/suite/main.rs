@@ -22,6 +22,7 @@ mod imports;
 mod incremental;
 mod invalid_shaders;
 mod limits_measured;
+mod live_tiles;
 mod naga_inputs;
 mod pacing;
 mod presets;

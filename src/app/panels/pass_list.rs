@@ -37,6 +37,11 @@ fn badge(status: Option<PassStatus>, error: bool) -> (&'static str, egui::Color3
     }
 }
 
+/// The live tiles pass `name` drew in the last frame, of how many, where it is drawn on them.
+fn tiles_drawn(workbench: &Workbench, name: &str) -> Option<[u32; 2]> {
+    workbench.last_report.as_ref()?.passes.iter().find(|p| p.name == name)?.tiles
+}
+
 /// What a row shows of a pass as it ran: its status and GPU time.
 fn row_status(workbench: &Workbench, name: &str) -> (Option<PassStatus>, Option<f64>) {
     let report = workbench.last_report.as_ref().and_then(|r| r.passes.iter().find(|p| p.name == name));
@@ -77,7 +82,16 @@ impl PassList {
         if let Some(message) = error {
             badge.on_hover_text(message);
         }
-        ui.label(ms.map(|ms| format!("{ms:.2}")).unwrap_or_default());
+        let ms = ms.map(|ms| format!("{ms:.2}")).unwrap_or_default();
+        match tiles_drawn(workbench, name) {
+            Some([drawn, of]) => {
+                ui.label(format!("{ms} ({drawn}/{of} tiles)"))
+                    .on_hover_text(format!("drawn on {drawn} of its {of} tiles: the others are zero"));
+            }
+            None => {
+                ui.label(ms);
+            }
+        }
     }
 
     /// A selectable pass name.

@@ -9,10 +9,12 @@ use super::Renderer;
 use crate::audio_file::read_audio;
 use crate::gpu::{GpuContext, PassTimer};
 use crate::graph::AudioInput;
+use crate::graph::live_tiles::LiveTilesPipelines;
 use crate::graph::mesh_buffers::upload_mesh;
 use crate::graph::shared::SharedLayouts;
 use crate::graph::slot::PassSlot;
 use crate::graph::target::Target;
+use crate::graph::work::TilesOf;
 use crate::graph::work::{BuiltWork, PassWork};
 use crate::graph::zero_probe::ZeroProbePipeline;
 use crate::graph::{
@@ -92,6 +94,7 @@ impl Renderer {
             moment: Moment { time: request.time, date: request.date.unwrap_or_else(date_now), ..Moment::default() },
             keys_written: Some(Keyboard::default()),
             probe_pipeline: None,
+            tiles_pipelines: old.as_mut().and_then(|old| old.tiles_pipelines.take()),
             in_progress: None,
             deferred: BTreeSet::new(),
             plan,
@@ -104,6 +107,7 @@ impl Renderer {
             None => vec![false; renderer.slots.len()],
         };
         let given = renderer.build_targets(gpu, &reused)?;
+        renderer.build_censuses(gpu)?;
         for index in renderer.plan.order.clone() {
             if renderer.plan.bypassed[index].is_some() || reused[index] {
                 continue;
@@ -121,7 +125,8 @@ impl Renderer {
             .iter()
             .filter(|slot| matches!(slot.work, Some(PassWork::Scene(_) | PassWork::Filter(_) | PassWork::Compute(_))))
             .count();
-        renderer.timer = PassTimer::new(gpu, runnable as u32);
+        let censuses = renderer.slots.iter().filter(|slot| slot.census.is_some()).count();
+        renderer.timer = PassTimer::new(gpu, (runnable + censuses) as u32);
         if renderer.request.skip_zero_chains {
             renderer.build_probes(gpu)?;
         }
@@ -290,7 +295,62 @@ impl Renderer {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let common = self.built.common_of(pass);
-        PassWork::build(gpu, &self.shared, (pass, common), &self.base_dir, target, &inputs)
+        let tiles = match (&pass.live_tiles, &self.tiles_pipelines) {
+            (Some(tiles), Some(pipelines)) => {
+                let census = self.index_of(&tiles.of).and_then(|of| self.slots[of].census.as_ref());
+                let Some(census) = census else {
+                    return Err(GraphError::pass(name, format!("live_tiles of {}: it has no census", tiles.of)));
+                };
+                Some(TilesOf { pipelines, census, reach: tiles.reach })
+            }
+            // Where the adapter has no live tiles' pipelines (`LiveTilesPipelines::new`): drawn whole.
+            _ => None,
+        };
+        let census = self.slots[index].census.as_ref().zip(self.tiles_pipelines.as_ref()).map(|(c, p)| (p, c));
+        PassWork::build(gpu, &self.shared, (pass, common), &self.base_dir, (target, &inputs), (tiles, census))
+    }
+
+    /// A census of the tiles of each pass that another is drawn on the live
+    /// tiles of, where it has none (one kept with its pass's slot is still
+    /// that texture's). The pass they are of must be one the other reads,
+    /// directly or through others: its census is then recorded before it.
+    fn build_censuses(&mut self, gpu: &GpuContext) -> Result<(), GraphError> {
+        for index in self.plan.order.clone() {
+            let Some(tiles) = self.built.passes[index].live_tiles.clone() else { continue };
+            let name = &self.built.passes[index].name;
+            let of = self.index_of(&tiles.of).filter(|&of| self.reads_through(index, of)).ok_or_else(|| {
+                GraphError::pass(
+                    name,
+                    format!("live_tiles of {}: it is not a pass this one reads, directly or through others", tiles.of),
+                )
+            })?;
+            if self.slots[of].census.is_some() {
+                continue;
+            }
+            if self.tiles_pipelines.is_none() {
+                self.tiles_pipelines = LiveTilesPipelines::new(gpu)?;
+            }
+            let (Some(pipelines), Some(target)) = (&self.tiles_pipelines, &self.slots[of].target) else { continue };
+            self.slots[of].census = Some(pipelines.census(gpu, &tiles.of, target)?);
+        }
+        Ok(())
+    }
+
+    /// Whether pass `index` reads pass `of`, directly or through others.
+    fn reads_through(&self, index: usize, of: usize) -> bool {
+        let mut waiting = vec![index];
+        let mut seen = vec![false; self.inputs.len()];
+        while let Some(pass) = waiting.pop() {
+            for &input in &self.inputs[pass] {
+                if input == of {
+                    return true;
+                }
+                if !std::mem::replace(&mut seen[input], true) {
+                    waiting.push(input);
+                }
+            }
+        }
+        false
     }
 
     /// A probe for each pass that runs a shader and is read by a
@@ -309,7 +369,9 @@ impl Renderer {
                 );
                 let read_by_preserving =
                     self.plan.order.iter().any(|&reader| self.inputs[reader].contains(&index) && preserving(reader));
-                runs && !preserving(index) && read_by_preserving
+                // A census of its tiles answers what a probe would.
+                let census = self.slots[index].census.is_some();
+                runs && !preserving(index) && read_by_preserving && !census
             })
             .collect();
         if probed.is_empty() {

@@ -17,8 +17,10 @@ use super::pace::{Band, next_band};
 use super::{FrameReport, PassReport, Renderer};
 use crate::gpu::GpuContext;
 use crate::graph::GraphError;
-use crate::graph::rows::TargetBand;
-use crate::graph::schedule::{Action, PassFacts, Schedule, WorkKind, schedule};
+use crate::graph::live_tiles::{LiveTilesPipelines, TileCensus};
+use crate::graph::mesh_buffers::MeshBuffers;
+use crate::graph::rows::{Rows, TargetBand};
+use crate::graph::schedule::{Action, Decision, PassFacts, Schedule, WorkKind, schedule};
 use crate::graph::work::PassWork;
 use crate::graph::{FrameUniform, Moment};
 use crate::preset::{SceneSettings, input_pass};
@@ -110,6 +112,8 @@ impl Renderer {
                 draws: 0,
                 specialised: decision.variant.clone(),
                 workgroup_size: slot.work.as_ref().and_then(PassWork::workgroup_size),
+                tiles: None,
+                census_ms: None,
             })
             .collect()
     }
@@ -248,15 +252,27 @@ impl Renderer {
         let mut times = times.into_iter();
         for band in &bands {
             let slot = &mut self.slots[band.index];
-            if let Some(ms) = band.timed.then(|| times.next()).flatten() {
-                let report = &mut progress.reports[band.index];
-                report.ms = Some(report.ms.unwrap_or(0.0) + ms);
-                slot.ms_per_row = Some(ms / f64::from(band.rows.len().max(1)));
+            let report = &mut progress.reports[band.index];
+            match band.timed.then(|| times.next()).flatten() {
+                Some(ms) if band.census => report.census_ms = Some(report.census_ms.unwrap_or(0.0) + ms),
+                Some(ms) => {
+                    report.ms = Some(report.ms.unwrap_or(0.0) + ms);
+                    slot.ms_per_row = Some(ms / f64::from(band.rows.len().max(1)));
+                }
+                None => {}
             }
             // Read a frame late: the next frame's skips follow what this one found.
             // A probe that cannot be read counts as having found colour: never a skip.
-            if band.probed {
+            if band.probed && band.census {
+                slot.probed_zero =
+                    slot.census.as_ref().is_some_and(|census| census.read_all_zero(gpu).unwrap_or(false));
+            } else if band.probed {
                 slot.probed_zero = slot.probe.as_ref().is_some_and(|probe| probe.read_all_zero(gpu).unwrap_or(false));
+            }
+            if let (true, Some(PassWork::Filter(filter))) = (band.counted, &slot.work)
+                && let Some(mask) = &filter.tiles
+            {
+                progress.reports[band.index].tiles = mask.read_live(gpu).ok();
             }
         }
         Ok(finished)
@@ -288,11 +304,29 @@ impl Renderer {
                     Action::Clear => {
                         // Zero in, zero out: a clear instead of the pass, once.
                         target.record_clear(&mut encoder, &self.built.passes[index].name);
+                        if let (Some(census), Some(pipelines)) = (&slot.census, &self.tiles_pipelines) {
+                            pipelines.record_census(&mut encoder, census, false, None);
+                        }
                         slot.cleared = true;
                         progress.next += 1;
                         continue;
                     }
                     Action::Run if work.uniforms().is_some() => {}
+                    Action::Run => {
+                        // A pass that runs no shader (an image's): its texels, as they now are, censused.
+                        if let (Some(census), Some(pipelines)) = (&slot.census, &self.tiles_pipelines) {
+                            let probed = self.request.skip_zero_chains;
+                            let timer = self.timer.as_ref();
+                            record_census_after(
+                                &mut encoder,
+                                (pipelines, census, false),
+                                (timer, &mut bands),
+                                (index, probed),
+                            );
+                        }
+                        progress.next += 1;
+                        continue;
+                    }
                     _ => {
                         progress.next += 1;
                         continue;
@@ -320,27 +354,11 @@ impl Renderer {
                     }
                 }
                 let slot_index = timed_so_far;
+                let tiles = self.tiles_pipelines.as_ref().map(|pipelines| (pipelines, slot.census.as_ref()));
+                let (marks, counted) = record_tiles_before(&mut encoder, work, tiles, progress.row == 0);
                 let band = TargetBand { target, rows: &rows };
-                let draws = match work {
-                    PassWork::Scene(scene) => match &self.mesh {
-                        Some(mesh) => scene.record(
-                            &mut encoder,
-                            band,
-                            mesh,
-                            progress.scene.background,
-                            decision,
-                            timer.map(|timer| timer.writes(slot_index)),
-                        ),
-                        None => 0,
-                    },
-                    PassWork::Filter(filter) => {
-                        filter.record(&mut encoder, band, timer.map(|timer| timer.writes(slot_index)))
-                    }
-                    PassWork::Compute(compute) => {
-                        compute.record(&mut encoder, target, timer.map(|timer| timer.compute_writes(slot_index)))
-                    }
-                    PassWork::Source => 0,
-                };
+                let scene = self.mesh.as_ref().map(|mesh| (mesh, progress.scene.background, decision));
+                let draws = record_work(&mut encoder, work, band, scene, timer.map(|timer| (timer, slot_index)));
                 progress.reports[index].draws = draws;
                 spent_ms += cost_ms;
                 progress.row = rows.0.end;
@@ -349,7 +367,13 @@ impl Renderer {
                 if let (true, Some(probe), Some(pipeline)) = (probed, &slot.probe, &self.probe_pipeline) {
                     pipeline.record(&mut encoder, probe);
                 }
-                bands.push(Band { index, rows, timed: timer.is_some(), probed });
+                bands.push(Band { index, rows, timed: timer.is_some(), probed, counted, census: false });
+                if let (true, Some(census), Some(pipelines)) = (finished_pass, &slot.census, &self.tiles_pipelines) {
+                    // In place of a zero probe, where the renderer probes (`build_probes`).
+                    let probed = self.request.skip_zero_chains;
+                    let timer = self.timer.as_ref();
+                    record_census_after(&mut encoder, (pipelines, census, marks), (timer, &mut bands), (index, probed));
+                }
                 if finished_pass {
                     progress.next += 1;
                     progress.row = 0;
@@ -394,5 +418,71 @@ impl Renderer {
     /// True while a frame is under way (its values must not change on the GPU).
     pub(super) fn frame_under_way(&self) -> bool {
         self.in_progress.is_some()
+    }
+}
+
+/// What a pass's first band (`first_band`) records before it, where live
+/// tiles are built (`tiles`: their pipelines and the pass's own census): its
+/// census's table emptied where it marks its own tiles, and its live tiles
+/// counted where it is drawn on them. Returns whether it marks its tiles
+/// and whether it counted.
+fn record_tiles_before(
+    encoder: &mut wgpu::CommandEncoder,
+    work: &PassWork,
+    tiles: Option<(&LiveTilesPipelines, Option<&TileCensus>)>,
+    first_band: bool,
+) -> (bool, bool) {
+    let PassWork::Filter(filter) = work else { return (false, false) };
+    let Some((pipelines, census)) = tiles else { return (false, false) };
+    let marks = filter.marks_tiles();
+    if let (true, true, Some(census)) = (first_band, marks, census) {
+        census.clear(encoder);
+    }
+    let counted = first_band && filter.tiles.is_some();
+    if let (true, Some(mask)) = (counted, &filter.tiles) {
+        pipelines.record_count(encoder, mask);
+    }
+    (marks, counted)
+}
+
+/// Records the census of pass `index`'s tiles after its last band (the
+/// sums alone where it `marked` them as it drew), timed in the next free
+/// slot of `timer` where one is left, as a band of its own in `bands`;
+/// `probed`: its answer stands for the pass's zero probe.
+fn record_census_after(
+    encoder: &mut wgpu::CommandEncoder,
+    (pipelines, census, marked): (&LiveTilesPipelines, &TileCensus, bool),
+    (timer, bands): (Option<&crate::gpu::PassTimer>, &mut Vec<Band>),
+    (index, probed): (usize, bool),
+) {
+    let timed_so_far = bands.iter().filter(|band| band.timed).count() as u32;
+    let timer = timer.filter(|timer| timed_so_far < timer.capacity());
+    pipelines.record_census(encoder, census, marked, timer.map(|timer| (timer, timed_so_far)));
+    let rows = Rows(0..0);
+    bands.push(Band { index, rows, timed: timer.is_some(), probed, counted: false, census: true });
+}
+
+/// Records `work` over `band`, timed in `timer`'s slot where given; a scene
+/// pass draws `scene`'s mesh over its background as `decision` says.
+/// Returns the draws recorded.
+fn record_work(
+    encoder: &mut wgpu::CommandEncoder,
+    work: &PassWork,
+    band: TargetBand<'_>,
+    scene: Option<(&MeshBuffers, [f32; 4], &Decision)>,
+    timer: Option<(&crate::gpu::PassTimer, u32)>,
+) -> u32 {
+    match work {
+        PassWork::Scene(pass) => match scene {
+            Some((mesh, background, decision)) => {
+                pass.record(encoder, band, mesh, background, decision, timer.map(|(timer, slot)| timer.writes(slot)))
+            }
+            None => 0,
+        },
+        PassWork::Filter(filter) => filter.record(encoder, band, timer.map(|(timer, slot)| timer.writes(slot))),
+        PassWork::Compute(compute) => {
+            compute.record(encoder, band.target, timer.map(|(timer, slot)| timer.compute_writes(slot)))
+        }
+        PassWork::Source => 0,
     }
 }

@@ -21,6 +21,7 @@ pub use capture::{CapturedInput, PassCapture};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
+use super::live_tiles::LiveTilesPipelines;
 use super::mesh_buffers::MeshBuffers;
 use super::shared::SharedLayouts;
 use super::slot::PassSlot;
@@ -66,6 +67,13 @@ pub struct PassReport {
     /// A compute pass's `@workgroup_size`; it dispatched ceil(size / it) workgroups.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub workgroup_size: Option<[u32; 3]>,
+    /// A pass on live tiles: how many of its tiles it drew, of how many.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tiles: Option<[u32; 2]>,
+    /// GPU time of the census of its tiles, where passes are drawn on the
+    /// live tiles of it: their work, not this pass's (`ms`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub census_ms: Option<f64>,
 }
 
 /// What a frame did.
@@ -107,6 +115,9 @@ pub struct Renderer {
     /// a rebuild): written anew when a frame begins with `moment.keys` different.
     keys_written: Option<Keyboard>,
     probe_pipeline: Option<ZeroProbePipeline>,
+    /// The live tiles' pipelines, where a pass is drawn on them (kept from
+    /// the renderer before: the censuses of the passes it gives are theirs).
+    tiles_pipelines: Option<LiveTilesPipelines>,
     /// The frame being recorded over several calls (`render_within`), if any.
     in_progress: Option<frame::FrameInProgress>,
     /// Passes whose values changed while a frame was under way: written to

@@ -19,6 +19,10 @@ pub(super) struct Band {
     pub rows: Rows,
     pub timed: bool,
     pub probed: bool,
+    /// It counted its live tiles (its first band, on live tiles).
+    pub counted: bool,
+    /// Not a band: the census of the pass's tiles after its last band.
+    pub census: bool,
 }
 
 /// The next band of a pass whose target is `size` and which has drawn the

@@ -1,0 +1,449 @@
+//! Drawing a zero-preserving filter pass only where it has work (a pass's
+//! `live_tiles`): the bloom's levels are zero farther than their kernels
+//! reach from the bright pass's colour, and on most pictures that is most
+//! of each level. After pass `of` draws, a census marks its 16×16 tiles
+//! that hold colour, each fragment of a triangle over its texture storing
+//! its tile's mark, and sums them into a table (`TileCensus`); a pass on
+//! live tiles then first draws a quad into a depth mask over each of its
+//! own tiles that can see a marked one (`TileMask`), and its full-screen
+//! triangle's depth test skips the rest, which keep the clear: zero. The
+//! texels drawn are drawn by the same triangle and shader as without the
+//! mask, so the texture is the same texel for texel (`shaders/live_tiles.wgsl`).
+
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+
+use crate::gpu::GpuContext;
+
+use super::GraphError;
+use super::shared::{read_word, texture_entry, word_buffer};
+use super::target::Target;
+
+/// The side of a tile, in texels (the WGSL's `TILE`).
+const TILE: u32 = 16;
+
+/// The mask's depth format: 0 on a live tile, 1 elsewhere.
+pub(super) const MASK_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth16Unorm;
+
+/// How the pass's triangle meets the mask: it is drawn at depth 0, so it
+/// passes where a tile's quad left 0 and fails where the clear left 1.
+pub(super) fn mask_test() -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: MASK_FORMAT,
+        depth_write_enabled: Some(false),
+        depth_compare: Some(wgpu::CompareFunction::GreaterEqual),
+        stencil: Default::default(),
+        bias: Default::default(),
+    }
+}
+
+/// How many tiles cover `size` texels, across and down.
+fn tiles_of((width, height): (u32, u32)) -> (u32, u32) {
+    (width.div_ceil(TILE), height.div_ceil(TILE))
+}
+
+/// The pipelines every census and mask share.
+pub(super) struct LiveTilesPipelines {
+    census_layout: wgpu::BindGroupLayout,
+    mask_layout: wgpu::BindGroupLayout,
+    /// The table a pass that marks its own tiles stores into (`TILE_MARKS_GROUP`).
+    pub marks_layout: wgpu::BindGroupLayout,
+    mark: wgpu::RenderPipeline,
+    rows: wgpu::ComputePipeline,
+    columns: wgpu::ComputePipeline,
+    count: wgpu::ComputePipeline,
+    module: wgpu::ShaderModule,
+    mask_pipeline_layout: wgpu::PipelineLayout,
+}
+
+/// Pass `of`'s marked tiles, summed: what its census writes each frame.
+pub(super) struct TileCensus {
+    group: wgpu::BindGroup,
+    /// The table bound for a pass that marks its own tiles.
+    pub marks_group: wgpu::BindGroup,
+    table: wgpu::Buffer,
+    /// What the marking triangle is drawn into: a depth texture of the
+    /// pass's size, never written (the fragments only store marks).
+    attachment: wgpu::TextureView,
+    /// The table's last sum, the count of marked tiles, copied for the CPU:
+    /// the pass's zero probe (`ZeroProbe`'s answer, which it replaces).
+    readback: wgpu::Buffer,
+    size: (u32, u32),
+}
+
+/// A pass's depth mask of its live tiles, and the count of them.
+pub(super) struct TileMask {
+    pipeline: wgpu::RenderPipeline,
+    group: wgpu::BindGroup,
+    pub depth: wgpu::TextureView,
+    tiles: u32,
+    live: wgpu::Buffer,
+    readback: wgpu::Buffer,
+    /// The live tiles the last count found (`u32::MAX` before one), which
+    /// decides whether the next frame draws through the mask.
+    last_live: AtomicU32,
+    /// Whether the frame last recorded drew through the mask.
+    masked: AtomicBool,
+}
+
+/// Above this share of live tiles a pass is drawn whole: the mask's quads
+/// and every fragment's depth test then cost more than the few tiles they
+/// leave out (on noise, every tile live, the masked levels took 1.1–1.16×
+/// the whole ones at 1920×1080 on llvmpipe). Both draw the same texels.
+const MASKED_UP_TO: f64 = 0.75;
+
+/// A depth texture of `size` to draw into (the mask's format), and its view.
+fn depth_view(device: &wgpu::Device, label: &str, size: (u32, u32)) -> wgpu::TextureView {
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: MASK_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    });
+    texture.create_view(&Default::default())
+}
+
+fn storage_entry(binding: u32, read_only: bool, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: wgpu::BufferSize::new(4),
+        },
+        count: None,
+    }
+}
+
+impl LiveTilesPipelines {
+    /// The pipelines, where the adapter lets a fragment shader store into a
+    /// buffer (every Vulkan, Metal and DX12 adapter does); `None` where it
+    /// cannot, and passes on live tiles are then drawn whole.
+    pub fn new(gpu: &GpuContext) -> Result<Option<Self>, GraphError> {
+        let flags = gpu.adapter.get_downlevel_capabilities().flags;
+        if !flags.contains(wgpu::DownlevelFlags::FRAGMENT_WRITABLE_STORAGE) {
+            return Ok(None);
+        }
+        Ok(Some(gpu.scoped("building the live tiles' pipelines", |device| {
+            let census_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("tile census"),
+                entries: &[
+                    texture_entry(0, false, wgpu::TextureViewDimension::D2),
+                    storage_entry(1, false, wgpu::ShaderStages::FRAGMENT | wgpu::ShaderStages::COMPUTE),
+                ],
+            });
+            let both = wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::COMPUTE;
+            let mask_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("tile mask"),
+                entries: &[
+                    storage_entry(0, true, both),
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 1,
+                        visibility: both,
+                        ty: wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Uniform,
+                            has_dynamic_offset: false,
+                            min_binding_size: None,
+                        },
+                        count: None,
+                    },
+                    storage_entry(2, false, wgpu::ShaderStages::COMPUTE),
+                ],
+            });
+            let marks_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("tile marks"),
+                entries: &[storage_entry(0, false, wgpu::ShaderStages::FRAGMENT)],
+            });
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("live_tiles.wgsl"),
+                source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/live_tiles.wgsl").into()),
+            });
+            let census_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("tile census"),
+                bind_group_layouts: &[Some(&census_layout)],
+                immediate_size: 0,
+            });
+            let mask_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("tile mask"),
+                bind_group_layouts: &[None, Some(&mask_layout)],
+                immediate_size: 0,
+            });
+            let compute = |layout: &wgpu::PipelineLayout, entry: &str| {
+                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(entry),
+                    layout: Some(layout),
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    cache: None,
+                })
+            };
+            let mark = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("tile census"),
+                layout: Some(&census_pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_census"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    depth_write_enabled: Some(false),
+                    depth_compare: Some(wgpu::CompareFunction::Always),
+                    ..mask_test()
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_mark"),
+                    compilation_options: Default::default(),
+                    targets: &[],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            Self {
+                mark,
+                rows: compute(&census_pipeline_layout, "rows"),
+                columns: compute(&census_pipeline_layout, "columns"),
+                count: compute(&mask_pipeline_layout, "count"),
+                census_layout,
+                mask_layout,
+                marks_layout,
+                module,
+                mask_pipeline_layout,
+            }
+        })?))
+    }
+
+    /// The census of pass `name`'s `target`.
+    pub fn census(&self, gpu: &GpuContext, name: &str, target: &Target) -> Result<TileCensus, GraphError> {
+        let (across, down) = tiles_of(target.size);
+        Ok(gpu.scoped(&format!("building the tile census of pass {name}"), |device| {
+            // Cleared before each census: row 0 and column 0 stay zero.
+            let table = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("tile census"),
+                size: u64::from(across + 1) * u64::from(down + 1) * 4,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            });
+            let attachment = depth_view(device, "tile census", target.size);
+            let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("tile census"),
+                layout: &self.census_layout,
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&target.view) },
+                    wgpu::BindGroupEntry { binding: 1, resource: table.as_entire_binding() },
+                ],
+            });
+            let readback = word_buffer(device, "tile census readback", wgpu::BufferUsages::MAP_READ);
+            let marks_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("tile marks"),
+                layout: &self.marks_layout,
+                entries: &[wgpu::BindGroupEntry { binding: 0, resource: table.as_entire_binding() }],
+            });
+            TileCensus { group, marks_group, table, attachment, readback, size: target.size }
+        })?)
+    }
+
+    /// Records `census` of its pass's texture as it now is, timed from the
+    /// marking's start to the sums' end in `timer`'s slot `slot`, where
+    /// given. Where the pass `marked` its tiles as it drew (into the table
+    /// `TileCensus::clear` emptied first), only the sums are left to do.
+    pub fn record_census(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        census: &TileCensus,
+        marked: bool,
+        timer: Option<(&crate::gpu::PassTimer, u32)>,
+    ) {
+        let (across, down) = tiles_of(census.size);
+        let (start, end) = match timer {
+            Some((timer, slot)) if marked => (None, Some(timer.compute_writes(slot))),
+            Some((timer, slot)) => {
+                let (start, end) = timer.split_writes(slot);
+                (Some(start), Some(end))
+            }
+            None => (None, None),
+        };
+        if !marked {
+            census.clear(encoder);
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("tile census"),
+                color_attachments: &[],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &census.attachment,
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: start,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.mark);
+            pass.set_bind_group(0, &census.group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        let mut pass = encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("tile sums"), timestamp_writes: end });
+        pass.set_bind_group(0, &census.group, &[]);
+        pass.set_pipeline(&self.rows);
+        pass.dispatch_workgroups(down.div_ceil(64), 1, 1);
+        pass.set_pipeline(&self.columns);
+        pass.dispatch_workgroups(across.div_ceil(64), 1, 1);
+        drop(pass);
+        let last = (u64::from(across + 1) * u64::from(down + 1) - 1) * 4;
+        encoder.copy_buffer_to_buffer(&census.table, last, &census.readback, 0, 4);
+    }
+
+    /// The mask of pass `name`, whose `target` reads `census`'s pass
+    /// within `reach` of its texels, drawn into `format`.
+    pub fn mask(
+        &self,
+        gpu: &GpuContext,
+        name: &str,
+        target: &Target,
+        census: &TileCensus,
+        reach: [f32; 2],
+    ) -> Result<TileMask, GraphError> {
+        let (across, down) = tiles_of(target.size);
+        Ok(gpu.scoped(&format!("building the tile mask of pass {name}"), |device| {
+            let mut facts = Vec::with_capacity(24);
+            for value in [target.size.0, target.size.1, census.size.0, census.size.1] {
+                facts.extend_from_slice(&value.to_le_bytes());
+            }
+            for value in reach {
+                facts.extend_from_slice(&value.to_le_bytes());
+            }
+            let uniform = wgpu::util::DeviceExt::create_buffer_init(
+                device,
+                &wgpu::util::BufferInitDescriptor {
+                    label: Some("tile mask"),
+                    contents: &facts,
+                    usage: wgpu::BufferUsages::UNIFORM,
+                },
+            );
+            let live = word_buffer(device, "live tiles", wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC);
+            let readback = word_buffer(device, "live tiles readback", wgpu::BufferUsages::MAP_READ);
+            let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("tile mask"),
+                layout: &self.mask_layout,
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: census.table.as_entire_binding() },
+                    wgpu::BindGroupEntry { binding: 1, resource: uniform.as_entire_binding() },
+                    wgpu::BindGroupEntry { binding: 2, resource: live.as_entire_binding() },
+                ],
+            });
+            let depth = depth_view(device, "tile mask", target.size);
+            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("tile mask"),
+                layout: Some(&self.mask_pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &self.module,
+                    entry_point: Some("vs_tile"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Always),
+                    ..mask_test()
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &self.module,
+                    entry_point: Some("fs_tile"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: target.drawn_format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::empty(),
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            TileMask {
+                pipeline,
+                group,
+                depth,
+                tiles: across * down,
+                live,
+                readback,
+                last_live: AtomicU32::new(u32::MAX),
+                masked: AtomicBool::new(true),
+            }
+        })?)
+    }
+
+    /// Records counting `mask`'s live tiles, for `TileMask::read_live` after the frame.
+    pub fn record_count(&self, encoder: &mut wgpu::CommandEncoder, mask: &TileMask) {
+        encoder.clear_buffer(&mask.live, 0, None);
+        {
+            let mut pass = encoder
+                .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("live tiles"), timestamp_writes: None });
+            pass.set_pipeline(&self.count);
+            pass.set_bind_group(1, &mask.group, &[]);
+            pass.dispatch_workgroups(mask.tiles.div_ceil(64), 1, 1);
+        }
+        encoder.copy_buffer_to_buffer(&mask.live, 0, &mask.readback, 0, 4);
+    }
+}
+
+impl TileCensus {
+    /// How many entries a row of its table holds: its tiles across, and one.
+    pub fn width(&self) -> u32 {
+        tiles_of(self.size).0 + 1
+    }
+
+    /// Records emptying the table: before its pass draws, where the pass marks its own tiles.
+    pub fn clear(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.clear_buffer(&self.table, 0, None);
+    }
+
+    /// Whether no tile had colour, once the frame that recorded the census has finished.
+    pub fn read_all_zero(&self, gpu: &GpuContext) -> Result<bool, GraphError> {
+        let marked = read_word(gpu, &self.readback)?;
+        Ok(marked == 0)
+    }
+}
+
+impl TileMask {
+    /// Whether this frame draws through the mask: unless the last count
+    /// found more than `MASKED_UP_TO` of the tiles live. Decided at the
+    /// frame's `first_band` and kept for its others (a frame drawn whole
+    /// may not clear its texture, which the mask's bands count on) and for
+    /// the report.
+    pub fn masks_this_frame(&self, first_band: bool) -> bool {
+        if !first_band {
+            return self.masked.load(Ordering::Relaxed);
+        }
+        let live = self.last_live.load(Ordering::Relaxed);
+        let masked = live == u32::MAX || f64::from(live) <= MASKED_UP_TO * f64::from(self.tiles);
+        self.masked.store(masked, Ordering::Relaxed);
+        masked
+    }
+
+    /// Draws the mask into the depth attachment of `pass`, which must then
+    /// draw with `mask_test`.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(1, &self.group, &[]);
+        pass.draw(0..6, 0..self.tiles);
+    }
+
+    /// How many of its tiles the last frame that counted them drew (all
+    /// where it drew whole), and of how many; the count decides the next frame's drawing.
+    pub fn read_live(&self, gpu: &GpuContext) -> Result<[u32; 2], GraphError> {
+        let live = read_word(gpu, &self.readback)?;
+        self.last_live.store(live, Ordering::Relaxed);
+        let drawn = if self.masked.load(Ordering::Relaxed) { live } else { self.tiles };
+        Ok([drawn, self.tiles])
+    }
+}
