@@ -106,7 +106,7 @@ impl FilterPass {
         // keeps what the last frame left (Shadertoy's); one that cannot
         // discard overwrites every texel, so what was there does not matter
         // — except on live tiles, where the texels off them are the clear's.
-        let mask = self.tiles.as_ref().filter(|tiles| tiles.masks_this_frame(band.rows.is_first()));
+        let mask = self.tiles.as_ref().filter(|tiles| tiles.masks_this_frame());
         let keeps = self.keeps_discarded_texels || (self.writes_every_texel && mask.is_none());
         let load = if keeps { wgpu::LoadOp::Load } else { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) };
         let mut render_pass =

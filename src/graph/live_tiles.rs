@@ -1,9 +1,10 @@
 //! Drawing a zero-preserving filter pass only where it has work (a pass's
 //! `live_tiles`): the bloom's levels are zero farther than their kernels
 //! reach from the bright pass's colour, and on most pictures that is most
-//! of each level. After pass `of` draws, a census marks its 16×16 tiles
-//! that hold colour, each fragment of a triangle over its texture storing
-//! its tile's mark, and sums them into a table (`TileCensus`); a pass on
+//! of each level. Pass `of`'s 16×16 tiles that hold colour are marked —
+//! by its own `fs_main` as it draws, where `shader::mark_tiles` could give
+//! it the store, else by the fragments of a triangle over its texture after
+//! it — and summed into a table (`TileCensus`); a pass on
 //! live tiles then first draws a quad into a depth mask over each of its
 //! own tiles that can see a marked one (`TileMask`), and its full-screen
 //! triangle's depth test skips the rest, which keep the clear: zero. The
@@ -18,8 +19,8 @@ use super::GraphError;
 use super::shared::{read_word, texture_entry, word_buffer};
 use super::target::Target;
 
-/// The side of a tile, in texels (the WGSL's `TILE`).
-const TILE: u32 = 16;
+/// The side of a tile, in texels (the WGSL's `TILE` too).
+const TILE: u32 = crate::shader::TILE_SIDE;
 
 /// The mask's depth format: 0 on a live tile, 1 elsewhere.
 pub(super) const MASK_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth16Unorm;
@@ -83,7 +84,14 @@ pub(super) struct TileMask {
     last_live: AtomicU32,
     /// Whether the frame last recorded drew through the mask.
     masked: AtomicBool,
+    /// Frames drawn whole since the mask was last drawn through.
+    whole_frames: AtomicU32,
 }
+
+/// While a pass is drawn whole its tiles are counted every this many
+/// frames only (to see when the mask pays again): on noise the counts were
+/// most of what drawing on live tiles cost over drawing whole.
+const WHOLE_FRAMES_PER_COUNT: u32 = 8;
 
 /// Above this share of live tiles a pass is drawn whole: the mask's quads
 /// and every fragment's depth test then cost more than the few tiles they
@@ -378,6 +386,7 @@ impl LiveTilesPipelines {
                 readback,
                 last_live: AtomicU32::new(u32::MAX),
                 masked: AtomicBool::new(true),
+                whole_frames: AtomicU32::new(0),
             }
         })?)
     }
@@ -415,19 +424,33 @@ impl TileCensus {
 }
 
 impl TileMask {
-    /// Whether this frame draws through the mask: unless the last count
-    /// found more than `MASKED_UP_TO` of the tiles live. Decided at the
-    /// frame's `first_band` and kept for its others (a frame drawn whole
-    /// may not clear its texture, which the mask's bands count on) and for
-    /// the report.
-    pub fn masks_this_frame(&self, first_band: bool) -> bool {
-        if !first_band {
-            return self.masked.load(Ordering::Relaxed);
-        }
+    /// Decides, before the frame's first band, whether the frame draws
+    /// through the mask: unless the last count found more than
+    /// `MASKED_UP_TO` of the tiles live. Kept for its other bands (a frame
+    /// drawn whole may not clear its texture, which the mask's bands count
+    /// on) and for the report: `masks_this_frame`.
+    pub fn decide_drawing(&self) {
         let live = self.last_live.load(Ordering::Relaxed);
         let masked = live == u32::MAX || f64::from(live) <= MASKED_UP_TO * f64::from(self.tiles);
         self.masked.store(masked, Ordering::Relaxed);
-        masked
+        let whole = if masked { 0 } else { self.whole_frames.load(Ordering::Relaxed) + 1 };
+        self.whole_frames.store(whole, Ordering::Relaxed);
+    }
+
+    /// Whether this frame draws through the mask (`decide_drawing`).
+    pub fn masks_this_frame(&self) -> bool {
+        self.masked.load(Ordering::Relaxed)
+    }
+
+    /// Whether this frame counts its live tiles: through the mask every
+    /// frame, drawn whole every `WHOLE_FRAMES_PER_COUNT`th (after `decide_drawing`).
+    pub fn counts_this_frame(&self) -> bool {
+        self.whole_frames.load(Ordering::Relaxed).is_multiple_of(WHOLE_FRAMES_PER_COUNT)
+    }
+
+    /// What a frame drawn whole without counting reports: every tile.
+    pub fn drawn_whole(&self) -> Option<[u32; 2]> {
+        (!self.masked.load(Ordering::Relaxed)).then_some([self.tiles, self.tiles])
     }
 
     /// Draws the mask into the depth attachment of `pass`, which must then

@@ -51,7 +51,7 @@ pub use source::{
     load_shader, resolve_shader_path, tidy,
 };
 pub use text_figures::{TextFigures, text_figures};
-pub use tile_marks::{TILE_MARKS_GROUP, mark_tiles};
+pub use tile_marks::{TILE_MARKS_GROUP, TILE_SIDE, mark_tiles};
 pub use traits::{ShaderTraits, shader_traits};
 pub use worker::{deep_stack_thread, on_deep_stack};
 pub use writers::{

@@ -15,8 +15,8 @@ use naga::{
 /// The bind group the marks' storage array is bound at (a filter's are 0–2).
 pub const TILE_MARKS_GROUP: u32 = 3;
 
-/// The side of a tile in texels, as `graph::live_tiles` counts them.
-const TILE: u32 = 16;
+/// The side of a tile in texels, as the marks and `graph::live_tiles` count them.
+pub const TILE_SIDE: u32 = 16;
 
 /// What each `return` of the entry point is preceded by.
 struct Marking {
@@ -145,7 +145,7 @@ fn mark_statements(function: &mut Function, marking: &Marking, colour: Handle<Ex
     let expressions = &mut function.expressions;
     let mut literal = |value: u32| expressions.append(Expression::Literal(Literal::U32(value)), Span::UNDEFINED);
     let (magnitude, zero, tile, one, width) =
-        (literal(0x7fff_ffff), literal(0), literal(TILE), literal(1), literal(marking.width));
+        (literal(0x7fff_ffff), literal(0), literal(TILE_SIDE), literal(1), literal(marking.width));
     let first = expressions.len();
     let mut add = |expression: Expression| expressions.append(expression, Span::UNDEFINED);
     let binary = |op, left, right| Expression::Binary { op, left, right };

@@ -269,10 +269,15 @@ impl Renderer {
             } else if band.probed {
                 slot.probed_zero = slot.probe.as_ref().is_some_and(|probe| probe.read_all_zero(gpu).unwrap_or(false));
             }
-            if let (true, Some(PassWork::Filter(filter))) = (band.counted, &slot.work)
+            if let Some(PassWork::Filter(filter)) = &slot.work
                 && let Some(mask) = &filter.tiles
             {
-                progress.reports[band.index].tiles = mask.read_live(gpu).ok();
+                let report = &mut progress.reports[band.index];
+                if band.counted {
+                    report.tiles = mask.read_live(gpu).ok();
+                } else if report.tiles.is_none() {
+                    report.tiles = mask.drawn_whole();
+                }
             }
         }
         Ok(finished)
@@ -423,9 +428,10 @@ impl Renderer {
 
 /// What a pass's first band (`first_band`) records before it, where live
 /// tiles are built (`tiles`: their pipelines and the pass's own census): its
-/// census's table emptied where it marks its own tiles, and its live tiles
-/// counted where it is drawn on them. Returns whether it marks its tiles
-/// and whether it counted.
+/// census's table emptied where it marks its own tiles; where it is drawn
+/// on live tiles, whether the frame draws through its mask decided and its
+/// tiles counted when the frame counts them. Returns whether it marks its
+/// tiles and whether it counted.
 fn record_tiles_before(
     encoder: &mut wgpu::CommandEncoder,
     work: &PassWork,
@@ -438,7 +444,12 @@ fn record_tiles_before(
     if let (true, true, Some(census)) = (first_band, marks, census) {
         census.clear(encoder);
     }
-    let counted = first_band && filter.tiles.is_some();
+    // The frame's choice of drawing (`FilterPass::record` follows it), then whether it counts.
+    let counted = first_band
+        && filter.tiles.as_ref().is_some_and(|mask| {
+            mask.decide_drawing();
+            mask.counts_this_frame()
+        });
     if let (true, Some(mask)) = (counted, &filter.tiles) {
         pipelines.record_count(encoder, mask);
     }
