@@ -9,7 +9,9 @@
 //! own tiles that can see a marked one (`TileMask`), and its full-screen
 //! triangle's depth test skips the rest, which keep the clear: zero. The
 //! texels drawn are drawn by the same triangle and shader as without the
-//! mask, so the texture is the same texel for texel (`shaders/live_tiles.wgsl`).
+//! mask, so the texture's colour is the same texel for texel; off the live
+//! tiles it is transparent black, as a zero-preserving pass cleared for
+//! zero input has it (its promise is its colour's) (`shaders/live_tiles.wgsl`).
 
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 
@@ -73,6 +75,8 @@ pub(super) struct TileCensus {
 
 /// A pass's depth mask of its live tiles, and the count of them.
 pub(super) struct TileMask {
+    /// Its pass's size, the size of the pass it reads, and how far.
+    geometry: TileGeometry,
     pipeline: wgpu::RenderPipeline,
     group: wgpu::BindGroup,
     pub depth: wgpu::TextureView,
@@ -92,6 +96,61 @@ pub(super) struct TileMask {
 /// frames only (to see when the mask pays again): on noise the counts were
 /// most of what drawing on live tiles cost over drawing whole.
 const WHOLE_FRAMES_PER_COUNT: u32 = 8;
+
+/// Where a pass on live tiles reads the pass they are of: what `vs_tile`'s
+/// `Mask` uniform holds.
+#[derive(Clone, Copy, Debug)]
+struct TileGeometry {
+    size: (u32, u32),
+    of_size: (u32, u32),
+    reach: [f32; 2],
+}
+
+impl TileGeometry {
+    /// Whether `tile` of the pass can see a marked tile in `table` (the
+    /// census's summed-area table): `is_live` of `shaders/live_tiles.wgsl`,
+    /// in the same f32 arithmetic.
+    fn is_live(&self, table: &[u32], (x, y): (u32, u32)) -> bool {
+        let of_tiles = tiles_of(self.of_size);
+        let axis = |tile: u32, size: u32, of_size: u32, reach: f32, of_tiles: u32| {
+            let scale = of_size as f32 / size as f32;
+            let low = (tile * TILE) as f32 * scale - reach;
+            let high = ((tile + 1) * TILE).min(size) as f32 * scale + reach;
+            let first = (low / TILE as f32).floor().max(0.0) as u32;
+            let end = (high / TILE as f32).ceil().min(of_tiles as f32) as u32;
+            (first, end)
+        };
+        let (x0, x1) = axis(x, self.size.0, self.of_size.0, self.reach[0], of_tiles.0);
+        let (y0, y1) = axis(y, self.size.1, self.of_size.1, self.reach[1], of_tiles.1);
+        if x1 <= x0 || y1 <= y0 {
+            return false;
+        }
+        let width = of_tiles.0 as usize + 1;
+        let at = |x: u32, y: u32| table.get(y as usize * width + x as usize).copied().unwrap_or(0);
+        at(x1, y1).wrapping_add(at(x0, y0)).wrapping_sub(at(x1, y0)).wrapping_sub(at(x0, y1)) > 0
+    }
+}
+
+/// Which of a pass's tiles are live: those its mask draws, as the last
+/// census of the pass they are of found them (the inspector's overlay).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LiveTileMap {
+    /// The pass's size in texels.
+    pub size: (u32, u32),
+    /// A tile's side in texels.
+    pub tile: u32,
+    /// Each tile, row-major: live.
+    pub live: Vec<bool>,
+    /// The last frame drew the pass whole (its tiles were mostly live).
+    pub drawn_whole: bool,
+}
+
+impl LiveTileMap {
+    /// The tiles across and down.
+    pub fn tiles(&self) -> (u32, u32) {
+        tiles_of(self.size)
+    }
+}
 
 /// Above this share of live tiles a pass is drawn whole: the mask's quads
 /// and every fragment's depth test then cost more than the few tiles they
@@ -320,6 +379,7 @@ impl LiveTilesPipelines {
         reach: [f32; 2],
     ) -> Result<TileMask, GraphError> {
         let (across, down) = tiles_of(target.size);
+        let geometry = TileGeometry { size: target.size, of_size: census.size, reach };
         Ok(gpu.scoped(&format!("building the tile mask of pass {name}"), |device| {
             let mut facts = Vec::with_capacity(24);
             for value in [target.size.0, target.size.1, census.size.0, census.size.1] {
@@ -378,6 +438,7 @@ impl LiveTilesPipelines {
                 cache: None,
             });
             TileMask {
+                geometry,
                 pipeline,
                 group,
                 depth,
@@ -406,6 +467,24 @@ impl LiveTilesPipelines {
 }
 
 impl TileCensus {
+    /// Reads its table back (after the frame that recorded it has finished).
+    fn read_table(&self, gpu: &GpuContext) -> Result<Vec<u32>, GraphError> {
+        let bytes = self.table.size();
+        let buffer = gpu.scoped("copying a tile census for reading", |device| {
+            let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("tile census copy"),
+                size: bytes,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let mut encoder = device.create_command_encoder(&Default::default());
+            encoder.copy_buffer_to_buffer(&self.table, 0, &buffer, 0, bytes);
+            gpu.queue.submit([encoder.finish()]);
+            buffer
+        })?;
+        Ok(crate::gpu::read_mapped(gpu, &buffer, bytes, |mapped| bytemuck::cast_slice(mapped).to_vec())?)
+    }
+
     /// How many entries a row of its table holds: its tiles across, and one.
     pub fn width(&self) -> u32 {
         tiles_of(self.size).0 + 1
@@ -424,6 +503,20 @@ impl TileCensus {
 }
 
 impl TileMask {
+    /// Which of its tiles `census` (of the pass it reads) makes live.
+    pub fn map(&self, gpu: &GpuContext, census: &TileCensus) -> Result<LiveTileMap, GraphError> {
+        let table = census.read_table(gpu)?;
+        let (across, down) = tiles_of(self.geometry.size);
+        let live =
+            (0..down).flat_map(|y| (0..across).map(move |x| (x, y))).map(|tile| self.geometry.is_live(&table, tile));
+        Ok(LiveTileMap {
+            size: self.geometry.size,
+            tile: TILE,
+            live: live.collect(),
+            drawn_whole: !self.masks_this_frame(),
+        })
+    }
+
     /// Decides, before the frame's first band, whether the frame draws
     /// through the mask: unless the last count found more than
     /// `MASKED_UP_TO` of the tiles live. Kept for its other bands (a frame

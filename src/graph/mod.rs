@@ -36,6 +36,7 @@ pub use frame::{FRAME_UNIFORM_SIZE, FrameUniform, Moment, SOUND_RATE, date_now, 
 pub use gbuffer_capture::capture_gbuffer;
 pub use image_input::{load_image_input, resample_bilinear, rows_reversed};
 pub use keyboard::{KEY_CODES, KEYBOARD_ROWS, Keyboard};
+pub use live_tiles::LiveTileMap;
 pub use mesh_buffers::{MeshBuffers, upload_mesh};
 pub use plan::{PassStatus, Plan, compile_plan};
 pub use ramp::ramp_values;

@@ -1,5 +1,6 @@
 //! A bloom's levels drawn on live tiles alone (`live_tiles`) are the levels
-//! drawn whole, texel for texel: on every picture of the bench's set, at
+//! drawn whole, their colour texel for texel (off the tiles alpha is 0, as
+//! a zero-preserving pass cleared for zero input has it): on every picture of the bench's set, at
 //! sizes whose tiles fall differently, with the default σ and with wide
 //! ones (whose levels sit at a half, a quarter and an eighth), and the
 //! tiles left out are counted.
@@ -39,7 +40,13 @@ fn bloomed(
         renderer.built().passes.iter().map(|pass| pass.name.clone()).filter(|name| name.starts_with("bloom")).collect();
     let textures =
         names.into_iter().map(|name| (name.clone(), renderer.read(gpu, &name).expect("reads").texels)).collect();
-    let tiles = report.passes.iter().filter_map(|pass| Some((pass.name.clone(), pass.tiles?))).collect();
+    let tiles: TileCounts = report.passes.iter().filter_map(|pass| Some((pass.name.clone(), pass.tiles?))).collect();
+    // The inspector's map of each pass's live tiles is the mask the GPU counted.
+    for (name, [drawn, of]) in &tiles {
+        let map = renderer.live_tiles(gpu, name).expect("reads").expect("a pass on live tiles");
+        let live = map.live.iter().filter(|live| **live).count() as u32;
+        assert_eq!((map.live.len() as u32, map.drawn_whole || live == *drawn), (*of, true), "{name}: {live} live");
+    }
     (textures, tiles)
 }
 

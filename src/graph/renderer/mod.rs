@@ -21,7 +21,7 @@ pub use capture::{CapturedInput, PassCapture};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use super::live_tiles::LiveTilesPipelines;
+use super::live_tiles::{LiveTileMap, LiveTilesPipelines};
 use super::mesh_buffers::MeshBuffers;
 use super::shared::SharedLayouts;
 use super::slot::PassSlot;
@@ -242,6 +242,20 @@ impl Renderer {
     /// The texture of pass `name`, where the plan gave it one.
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
         self.slots[self.index_of(name)?].target.as_ref().map(|target| &target.texture)
+    }
+
+    /// Which tiles of pass `name` are live, where it is drawn on live tiles:
+    /// what its mask drew in the last frame (or would have, drawn whole).
+    pub fn live_tiles(&self, gpu: &GpuContext, name: &str) -> Result<Option<LiveTileMap>, GraphError> {
+        let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
+        let Some(PassWork::Filter(filter)) = &self.slots[index].work else { return Ok(None) };
+        let Some(mask) = &filter.tiles else { return Ok(None) };
+        let census = self.built.passes[index]
+            .live_tiles
+            .as_ref()
+            .and_then(|tiles| self.index_of(&tiles.of))
+            .and_then(|of| self.slots[of].census.as_ref());
+        census.map(|census| mask.map(gpu, census)).transpose()
     }
 
     /// Reads the texture of pass `name` back to the CPU.

@@ -324,3 +324,30 @@ fn show_as_writes_the_selected_pass_for_another_engine_and_follows_the_buffer() 
     harness.run_steps(2);
     harness.get_by_label("shader source");
 }
+
+/// The book's picture: the bloom's first level in the inspector with its
+/// live tiles outlined, beside the bright pass they are of.
+#[test]
+fn the_inspector_outlines_the_live_tiles_of_a_level() {
+    let mut harness = editor(std::path::Path::new("presets/bloom.ron"));
+    {
+        let app = harness.state_mut();
+        app.panels.inspector.chosen = vec!["bloom-bright".to_string(), "bloom-blur1".to_string()];
+        app.panels.inspector.customised = true;
+        app.panels.inspector.tiles.shown.insert("bloom-blur1".to_string());
+    }
+    bring_inspector_to_front(&mut harness);
+    harness.run_steps(4);
+    let report = harness.state().workbench.last_report.clone().expect("a frame");
+    let blur = report.passes.iter().find(|pass| pass.name == "bloom-blur1").expect("reported");
+    let [drawn, of] = blur.tiles.expect("on live tiles");
+    assert!(0 < drawn && drawn < of / 4, "{drawn} of {of}");
+    let map = {
+        let workbench = &harness.state().workbench;
+        workbench.renderer().expect("built").live_tiles(&workbench.gpu, "bloom-blur1").expect("reads")
+    };
+    assert_eq!(map.map(|map| map.live.iter().filter(|live| **live).count() as u32), Some(drawn));
+    // Off the live tiles the level is transparent black, as a zero-preserving pass cleared for zero input.
+    assert_eq!(harness.state_mut().workbench.texel("bloom-blur1", 0, 0), Some([0.0; 4]));
+    crate::editor::snapshot_without_timings(&mut harness, "inspector_live_tiles");
+}

@@ -10,6 +10,7 @@
 mod difference;
 mod exact_error;
 mod histogram;
+mod tile_overlay;
 
 use std::collections::BTreeMap;
 
@@ -24,6 +25,7 @@ use crate::shader::cube_faces::{CROSS_CELLS, FACE_CELLS};
 use difference::Difference;
 use exact_error::ExactError;
 use histogram::{Histogram, histogram_ui};
+use tile_overlay::TileOverlay;
 
 /// The passes shown by default, as in the seed's Figure 4: the bloom's
 /// input, bright pass, levels and output, by the hand-wired chain's names
@@ -109,6 +111,8 @@ pub struct Inspector {
     pub exact: ExactError,
     /// The slice shown of each volume pass.
     pub slices: BTreeMap<String, u32>,
+    /// The live tiles outlined over the passes drawn on them.
+    pub tiles: TileOverlay,
 }
 
 impl Inspector {
@@ -155,6 +159,7 @@ impl Default for Inspector {
             snapshot: None,
             exact: ExactError::default(),
             slices: BTreeMap::new(),
+            tiles: TileOverlay::default(),
         }
     }
 }
@@ -320,6 +325,7 @@ impl Inspector {
             ui.strong(pass);
             ui.menu_button("view", |ui| {
                 Self::display_controls(ui, pass, &mut settings);
+                self.tiles.controls(ui, workbench, pass);
                 ui.separator();
                 self.histogram_controls(ui, workbench, pass, &mut settings);
             })
@@ -353,6 +359,7 @@ impl Inspector {
             true,
             &format!("{pass} texture"),
         );
+        self.tiles.paint(ui, workbench, pass, (view.response.rect, self.zoom_pan.uv_rect()));
         self.track_probe(&view.response, shown, view.hovered_texel);
         if view.response.clicked() {
             self.pinned = self.hovered;
