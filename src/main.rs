@@ -108,8 +108,9 @@ enum Command {
         /// Write a log-log plot of time against error.
         #[arg(long, value_name = "FILE.png")]
         plot: Option<PathBuf>,
-        /// Timed frames per variant and size, after two warm-up frames; 0
-        /// measures the errors only.
+        /// Timed frames per variant and size, after two warm-up frames (one
+        /// for a variant slower than 2 s a frame); a variant's frames stop
+        /// past 15 s of them, three at least; 0 measures the errors only.
         #[arg(long, default_value_t = 10)]
         frames: usize,
         /// Also sweep σ from 2 to 64 pixels at the first size.

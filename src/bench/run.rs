@@ -4,6 +4,7 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 use super::BenchError;
 use super::pictures::Picture;
@@ -41,8 +42,9 @@ pub struct BenchOptions {
     /// The pictures each variant's error is measured on, the worst reported
     /// (`Picture::ALL` is the set; the first is also the one timed).
     pub pictures: Vec<Picture>,
-    /// Timed frames per variant and size (after two warm-up frames); 0
-    /// measures the errors only (the times are then NaN).
+    /// Timed frames per variant and size (after two warm-up frames, one for
+    /// a slow variant; fewer, three at least, past 15 s of them); 0 measures
+    /// the errors only (the times are then NaN).
     pub frames: usize,
     /// Where the pictures' exact targets are kept between benches
     /// (`bench::cache_folder()` for the command line); `None` computes
@@ -134,7 +136,18 @@ fn inputs(
     Ok(inputs)
 }
 
-/// Median GPU ms per pass and median wall ms over `frames` frames after two warm-up ones.
+/// A variant slower than this a frame is warmed up once, not twice: its
+/// first frame's pipeline compile is a small part of it.
+const SLOW_FRAME: Duration = Duration::from_secs(2);
+
+/// The time a variant's timed frames may take before they stop (at three
+/// at least): at 1920x1080 here the exact Gaussian takes 28 s a frame, and
+/// its twelve frames alone would hold a bench for six minutes.
+const TIMED_BUDGET: Duration = Duration::from_secs(15);
+
+/// Median GPU ms per pass and median wall ms over `frames` frames after two
+/// warm-up ones (one for a frame slower than `SLOW_FRAME`), fewer where they
+/// pass `TIMED_BUDGET`.
 fn time_frames(
     gpu: &GpuContext,
     renderer: &mut Renderer,
@@ -142,11 +155,24 @@ fn time_frames(
 ) -> Result<(BTreeMap<String, f64>, f64), BenchError> {
     let mut per_pass: BTreeMap<String, Vec<f64>> = BTreeMap::new();
     let mut walls = Vec::new();
+    let mut warm_ups = 2;
+    let mut timed_since = None;
     for frame in 0..frames + 2 {
+        if walls.len() >= frames
+            || walls.len() >= 3 && timed_since.is_some_and(|since: Instant| since.elapsed() > TIMED_BUDGET)
+        {
+            break;
+        }
+        if frame == warm_ups {
+            timed_since = Some(Instant::now());
+        }
         // A new time dirties every pass: each frame reruns the whole chain.
         renderer.set_time(frame as f32);
         let report = renderer.render(gpu)?;
-        if frame < 2 {
+        if frame == 0 && report.wall_ms > SLOW_FRAME.as_secs_f64() * 1e3 {
+            warm_ups = 1;
+        }
+        if frame < warm_ups {
             continue;
         }
         walls.push(report.wall_ms);
