@@ -141,8 +141,9 @@ pub struct BloomSettings {
     /// Scale of the whole bloom term: output = input + intensity × Σ weight × level.
     pub intensity: f64,
     /// The levels are drawn only on the tiles their kernels can reach from
-    /// the bright pass's colour (gaussian-mip's; `live_tiles: 0` draws every
-    /// texel, to compare): the same texels either way.
+    /// the bright pass's colour (gaussian-mip's, and the full-size pairs of
+    /// seed, gaussian and gaussian-linear; `live_tiles: 0` draws every
+    /// texel, to compare): the same colour either way.
     pub live_tiles: bool,
 }
 

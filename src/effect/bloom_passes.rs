@@ -165,7 +165,13 @@ impl Node<'_> {
                     // Each level blurs the one before: the seed's "small kernel applied multiple times".
                     let source = levels.last().cloned().unwrap_or_else(|| bright.clone());
                     let params = BTreeMap::from([("sample_distance".to_string(), number(distances[level - 1]))]);
-                    self.blur_pair(level, "blur_box.wgsl", source, &params, 1.0)
+                    let vertical = self.blur_pair(level, "blur_box.wgsl", source.clone(), &params, 1.0);
+                    // Its taps reach 0.6 × sample_distance of the texture across (and down), and a
+                    // bilinear tap a texel more (two, to spare).
+                    let along = |extent: u32| (0.6 * distances[level - 1] * f64::from(extent)).ceil() + 2.0;
+                    let (width, height) = self.size;
+                    self.on_live_tiles_of_pair(&bright, (level, &source, &vertical), [along(width), along(height)]);
+                    vertical
                 }
                 BloomMethod::GaussianCompute => {
                     let (horizontal, vertical) =
@@ -183,10 +189,17 @@ impl Node<'_> {
                     vertical
                 }
                 BloomMethod::GaussianMip => self.mip_level(level, &bright),
-                BloomMethod::GaussianLinear => {
-                    self.blur_pair(level, "blur_gaussian_linear.wgsl", bright.clone(), &sigma_params, 1.0)
+                _ => {
+                    let shader = match method {
+                        BloomMethod::GaussianLinear => "blur_gaussian_linear.wgsl",
+                        _ => "blur_gaussian.wgsl",
+                    };
+                    let vertical = self.blur_pair(level, shader, bright.clone(), &sigma_params, 1.0);
+                    // Both shaders' taps reach ceil(4σ) texels, and a bilinear one a texel more (two, to spare).
+                    let along = (4.0 * sigma).ceil() + 2.0;
+                    self.on_live_tiles_of_pair(&bright, (level, &bright, &vertical), [along, along]);
+                    vertical
                 }
-                _ => self.blur_pair(level, "blur_gaussian.wgsl", bright.clone(), &sigma_params, 1.0),
             };
             levels.push(made);
         }
@@ -225,10 +238,17 @@ impl Node<'_> {
         // (`level_sigma`), and a bilinear tap one texel more (two, to spare).
         let texels = f64::from(factor);
         let along = ((4.0 * sigma / texels).ceil() + 2.0) * texels;
-        let horizontal = self.name(&format!("blur{level}_h"));
-        self.on_live_tiles(bright, &horizontal, &source, [along, 0.0]);
-        self.on_live_tiles(bright, &vertical, &horizontal, [0.0, along]);
+        self.on_live_tiles_of_pair(bright, (level, &source, &vertical), [along, along]);
         vertical
+    }
+
+    /// Draws level `level`'s separable pair over `source` (its vertical
+    /// half `vertical`) on the live tiles of `bright`, the horizontal half
+    /// reading `reach[0]` pixels across, the vertical one `reach[1]` down.
+    fn on_live_tiles_of_pair(&mut self, bright: &str, (level, source, vertical): (usize, &str, &str), reach: [f64; 2]) {
+        let horizontal = self.name(&format!("blur{level}_h"));
+        self.on_live_tiles(bright, &horizontal, source, [reach[0], 0.0]);
+        self.on_live_tiles(bright, vertical, &horizontal, [0.0, reach[1]]);
     }
 
     /// Draws the pass called `name`, which reads `source` within `added`

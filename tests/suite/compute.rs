@@ -215,7 +215,8 @@ fn the_bundled_compute_vignette_matches_its_f64_reference() {
 fn the_compute_gaussian_gives_the_fragment_gaussians_picture_bit_for_bit() {
     let gpu = common::gpu();
     let render = |name: &str| {
-        let job = common::preset(name, (320, 180), &[], None);
+        // Every texel drawn: off its live tiles the fragment Gaussian's alpha is 0, the compute one's 1.
+        let job = common::preset(name, (320, 180), &["bloom.live_tiles=0"], None);
         let mut outputs: Vec<String> = (1..=3).map(|level| common::part(&format!("blur{level}"))).collect();
         outputs.push("bloom".to_string());
         let request = RenderRequest { outputs: outputs.clone(), ..Default::default() };

@@ -2,8 +2,9 @@
 //! drawn whole, their colour texel for texel (off the tiles alpha is 0, as
 //! a zero-preserving pass cleared for zero input has it): on every picture of the bench's set, at
 //! sizes whose tiles fall differently, with the default σ and with wide
-//! ones (whose levels sit at a half, a quarter and an eighth), and the
-//! tiles left out are counted.
+//! ones (whose levels sit at a half, a quarter and an eighth), for
+//! gaussian-mip and the methods of full-size pairs (seed, gaussian,
+//! gaussian-linear), and the tiles left out are counted.
 
 use crate::common;
 
@@ -23,14 +24,14 @@ fn bloomed(
     gpu: &shaderlab::gpu::GpuContext,
     dir: &std::path::Path,
     (width, height): (u32, u32),
-    sigma: &str,
+    (method, sigma): (&str, &str),
     live_tiles: u8,
 ) -> (Textures, TileCounts) {
     let text = format!(
         r#"Preset(version: 1, name: "tiles", size: ({width}, {height}), passes: [
             (name: "picture", image: "picture.exr"),
             (name: "bloom", effect: "bloom", inputs: ["picture"],
-             params: {{"sigma": {sigma}, "live_tiles": {live_tiles}}}),
+             params: {{"method": "{method}", "sigma": {sigma}, "live_tiles": {live_tiles}}}),
         ], output: "bloom")"#
     );
     let preset = parse_preset(&text, &dir.join("tiles.ron")).expect("parses");
@@ -55,17 +56,21 @@ fn the_levels_on_live_tiles_are_the_levels_drawn_whole_texel_for_texel() {
     let gpu = common::gpu();
     let dir = tempfile::tempdir().expect("a temporary folder");
     let cases = [
-        ((320, 180), "(0.0037, 0.0111, 0.0333)"),
-        ((256, 144), "(0.02, 0.06, 0.2)"),
-        ((203, 117), "(0.03, 0.08, 0.25)"),
+        ((320, 180), ("gaussian-mip", "(0.0037, 0.0111, 0.0333)")),
+        ((256, 144), ("gaussian-mip", "(0.02, 0.06, 0.2)")),
+        ((203, 117), ("gaussian-mip", "(0.03, 0.08, 0.25)")),
+        // The methods whose levels are full-size separable pairs: the seed's chained boxes among them.
+        ((160, 90), ("seed", "(0.02, 0.06, 0.2)")),
+        ((160, 90), ("gaussian", "(0.02, 0.06, 0.2)")),
+        ((160, 90), ("gaussian-linear", "(0.02, 0.06, 0.2)")),
     ];
     let mut skipped_somewhere = false;
-    for (size, sigma) in cases {
+    for (size, method) in cases {
         for picture in Picture::ALL.into_iter().filter(|picture| *picture != Picture::Scene) {
             let texels = picture.generate(size).expect("generated");
             shaderlab::image_file::write_image(&dir.path().join("picture.exr"), &texels).expect("writes");
-            let (whole, no_tiles) = bloomed(&gpu, dir.path(), size, sigma, 0);
-            let (tiled, tiles) = bloomed(&gpu, dir.path(), size, sigma, 1);
+            let (whole, no_tiles) = bloomed(&gpu, dir.path(), size, method, 0);
+            let (tiled, tiles) = bloomed(&gpu, dir.path(), size, method, 1);
             assert!(no_tiles.is_empty(), "live_tiles 0 draws every texel: {no_tiles:?}");
             assert!(!tiles.is_empty(), "{} at {size:?}: the levels are on live tiles", picture.name());
             for ((name, whole), (_, tiled)) in whole.iter().zip(&tiled) {
@@ -75,7 +80,7 @@ fn the_levels_on_live_tiles_are_the_levels_drawn_whole_texel_for_texel() {
                     .position(|(a, b)| a[..3].iter().zip(&b[..3]).any(|(a, b)| a.to_bits() != b.to_bits()));
                 assert!(
                     differs.is_none(),
-                    "{} at {size:?} σ {sigma}: {name} differs at texel {differs:?}",
+                    "{} at {size:?} {method:?}: {name} differs at texel {differs:?}",
                     picture.name()
                 );
             }

@@ -332,6 +332,8 @@ impl Renderer {
             }
             let (Some(pipelines), Some(target)) = (&self.tiles_pipelines, &self.slots[of].target) else { continue };
             self.slots[of].census = Some(pipelines.census(gpu, &tiles.of, target)?);
+            // A pass kept from the renderer before has not been censused: it runs again, and is.
+            self.slots[of].dirty = true;
         }
         Ok(())
     }
