@@ -18,7 +18,7 @@ use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use crate::gpu::GpuContext;
 
 use super::GraphError;
-use super::shared::{read_word, texture_entry, word_buffer};
+use super::shared::{read_word, storage_entry, texture_entry, word_buffer};
 use super::target::Target;
 
 /// The side of a tile, in texels (the WGSL's `TILE` too).
@@ -158,6 +158,43 @@ impl LiveTileMap {
 /// the whole ones at 1920×1080 on llvmpipe). Both draw the same texels.
 const MASKED_UP_TO: f64 = 0.75;
 
+/// A pipeline of `module`'s `vertex` and `fragment` entry points drawing
+/// into the mask's depth format, passing every depth test, writing depth
+/// where `writes_depth`; `colour` the pass's colour targets it leaves alone.
+fn depth_pipeline(
+    device: &wgpu::Device,
+    (layout, module): (&wgpu::PipelineLayout, &wgpu::ShaderModule),
+    (vertex, fragment): (&str, &str),
+    writes_depth: bool,
+    colour: &[Option<wgpu::ColorTargetState>],
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(vertex),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some(vertex),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: Default::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            depth_write_enabled: Some(writes_depth),
+            depth_compare: Some(wgpu::CompareFunction::Always),
+            ..mask_test()
+        }),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some(fragment),
+            compilation_options: Default::default(),
+            targets: colour,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 /// A depth texture of `size` to draw into (the mask's format), and its view.
 fn depth_view(device: &wgpu::Device, label: &str, size: (u32, u32)) -> wgpu::TextureView {
     let texture = device.create_texture(&wgpu::TextureDescriptor {
@@ -171,19 +208,6 @@ fn depth_view(device: &wgpu::Device, label: &str, size: (u32, u32)) -> wgpu::Tex
         view_formats: &[],
     });
     texture.create_view(&Default::default())
-}
-
-fn storage_entry(binding: u32, read_only: bool, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
-            min_binding_size: wgpu::BufferSize::new(4),
-        },
-        count: None,
-    }
 }
 
 impl LiveTilesPipelines {
@@ -249,31 +273,7 @@ impl LiveTilesPipelines {
                     cache: None,
                 })
             };
-            let mark = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("tile census"),
-                layout: Some(&census_pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_census"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    depth_write_enabled: Some(false),
-                    depth_compare: Some(wgpu::CompareFunction::Always),
-                    ..mask_test()
-                }),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_mark"),
-                    compilation_options: Default::default(),
-                    targets: &[],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
+            let mark = depth_pipeline(device, (&census_pipeline_layout, &module), ("vs_census", "fs_mark"), false, &[]);
             Self {
                 mark,
                 rows: compute(&census_pipeline_layout, "rows"),
@@ -408,35 +408,14 @@ impl LiveTilesPipelines {
                 ],
             });
             let depth = depth_view(device, "tile mask", target.size);
-            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("tile mask"),
-                layout: Some(&self.mask_pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &self.module,
-                    entry_point: Some("vs_tile"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Always),
-                    ..mask_test()
-                }),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &self.module,
-                    entry_point: Some("fs_tile"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: target.drawn_format,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::empty(),
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
+            // The pass's colour attachment is in the pass: the quads leave it alone.
+            let colour = wgpu::ColorTargetState {
+                format: target.drawn_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::empty(),
+            };
+            let shaders = (&self.mask_pipeline_layout, &self.module);
+            let pipeline = depth_pipeline(device, shaders, ("vs_tile", "fs_tile"), true, &[Some(colour)]);
             TileMask {
                 geometry,
                 pipeline,

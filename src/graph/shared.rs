@@ -344,3 +344,21 @@ pub(super) fn word_buffer(device: &wgpu::Device, label: &str, usage: wgpu::Buffe
 pub(super) fn read_word(gpu: &GpuContext, buffer: &wgpu::Buffer) -> Result<u32, GraphError> {
     Ok(crate::gpu::read_mapped(gpu, buffer, 4, |bytes| u32::from_le_bytes(bytes[..4].try_into().unwrap_or_default()))?)
 }
+
+/// A storage buffer of 32-bit words at `binding`, seen by `visibility`.
+pub(super) fn storage_entry(
+    binding: u32,
+    read_only: bool,
+    visibility: wgpu::ShaderStages,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: wgpu::BufferSize::new(4),
+        },
+        count: None,
+    }
+}

@@ -7,7 +7,7 @@
 use crate::gpu::GpuContext;
 
 use super::GraphError;
-use super::shared::{read_word, texture_entry, word_buffer};
+use super::shared::{read_word, storage_entry, texture_entry, word_buffer};
 use super::target::Target;
 
 /// The probe's pipeline, shared by every probed pass.
@@ -34,16 +34,7 @@ impl ZeroProbePipeline {
                         visibility: wgpu::ShaderStages::COMPUTE,
                         ..texture_entry(0, false, wgpu::TextureViewDimension::D2)
                     },
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 1,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::Buffer {
-                            ty: wgpu::BufferBindingType::Storage { read_only: false },
-                            has_dynamic_offset: false,
-                            min_binding_size: wgpu::BufferSize::new(4),
-                        },
-                        count: None,
-                    },
+                    storage_entry(1, false, wgpu::ShaderStages::COMPUTE),
                 ],
             });
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {

@@ -297,8 +297,7 @@ impl Renderer {
         let common = self.built.common_of(pass);
         let tiles = match (&pass.live_tiles, &self.tiles_pipelines) {
             (Some(tiles), Some(pipelines)) => {
-                let census = self.index_of(&tiles.of).and_then(|of| self.slots[of].census.as_ref());
-                let Some(census) = census else {
+                let Some(census) = self.census_of(tiles) else {
                     return Err(GraphError::pass(name, format!("live_tiles of {}: it has no census", tiles.of)));
                 };
                 Some(TilesOf { pipelines, census, reach: tiles.reach })

@@ -272,7 +272,6 @@ impl Renderer {
             if let Some(PassWork::Filter(filter)) = &slot.work
                 && let Some(mask) = &filter.tiles
             {
-                let report = &mut progress.reports[band.index];
                 if band.counted {
                     report.tiles = mask.read_live(gpu).ok();
                 } else if report.tiles.is_none() {

@@ -21,7 +21,7 @@ pub use capture::{CapturedInput, PassCapture};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use super::live_tiles::{LiveTileMap, LiveTilesPipelines};
+use super::live_tiles::{LiveTileMap, LiveTilesPipelines, TileCensus};
 use super::mesh_buffers::MeshBuffers;
 use super::shared::SharedLayouts;
 use super::slot::PassSlot;
@@ -30,7 +30,7 @@ use super::zero_probe::ZeroProbePipeline;
 use super::{GraphError, PassStatus, Plan};
 use crate::gpu::{GpuContext, PassTimer, TextureData, read_texture};
 use crate::graph::{FrameUniform, Keyboard, Moment, SOUND_RATE};
-use crate::preset::Preset;
+use crate::preset::{LiveTiles, Preset};
 use crate::shader::{ParamLayout, ParamValue};
 
 /// What to render.
@@ -250,12 +250,13 @@ impl Renderer {
         let index = self.index_of(name).ok_or_else(|| self.unknown_pass(name))?;
         let Some(PassWork::Filter(filter)) = &self.slots[index].work else { return Ok(None) };
         let Some(mask) = &filter.tiles else { return Ok(None) };
-        let census = self.built.passes[index]
-            .live_tiles
-            .as_ref()
-            .and_then(|tiles| self.index_of(&tiles.of))
-            .and_then(|of| self.slots[of].census.as_ref());
+        let census = self.built.passes[index].live_tiles.as_ref().and_then(|tiles| self.census_of(tiles));
         census.map(|census| mask.map(gpu, census)).transpose()
+    }
+
+    /// The census of the pass `tiles` are of, where it has one.
+    pub(super) fn census_of(&self, tiles: &LiveTiles) -> Option<&TileCensus> {
+        self.slots[self.index_of(&tiles.of)?].census.as_ref()
     }
 
     /// Reads the texture of pass `name` back to the CPU.
