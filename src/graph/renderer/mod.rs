@@ -244,6 +244,13 @@ impl Renderer {
         self.slots[self.index_of(name)?].target.as_ref().map(|target| &target.texture)
     }
 
+    /// The format pass `name` is drawn through, where the plan gave it a
+    /// texture: its texture's own, or `rgba8unorm` for a pass stored as the
+    /// site's canvas (an `rgba8unorm-srgb` texture whose codes the shader writes).
+    pub fn drawn_format(&self, name: &str) -> Option<wgpu::TextureFormat> {
+        self.slots[self.index_of(name)?].target.as_ref().map(|target| target.drawn_format)
+    }
+
     /// Which tiles of pass `name` are live, where it is drawn on live tiles:
     /// what its mask drew in the last frame (or would have, drawn whole).
     pub fn live_tiles(&self, gpu: &GpuContext, name: &str) -> Result<Option<LiveTileMap>, GraphError> {

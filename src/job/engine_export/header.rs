@@ -141,6 +141,12 @@ fn run_lines(facts: &PassFacts, (language, fullscreen): (TargetLanguage, Option<
                 .to_string(),
         ],
     };
+    if let (Some(drawn), Some((_, stored))) = (&facts.drawn_through, &facts.target) {
+        lines.push(format!(
+            "Its {stored} texture is drawn through an {drawn} view: the colour written is kept as its 8-bit code, as"
+        ));
+        lines.push("the site's canvas keeps it, and every reader samples it decoded.".to_string());
+    }
     let draws = matches!(facts.run, Run::Scene { .. } | Run::Fullscreen);
     if language == TargetLanguage::SpirV && draws {
         // wgpu-hal's Vulkan backend: naga writes wgpu's clip space (y up) unchanged.

@@ -137,6 +137,7 @@ fn pass_entry(facts: &PassFacts, export: &EngineExport) -> Value {
         "kind": kind,
         "size": facts.target.as_ref().map(|(size, _)| [size.0, size.1]),
         "format": facts.target.as_ref().map(|(_, format)| format.clone()),
+        "drawn_format": facts.drawn_through.clone().or_else(|| facts.target.as_ref().map(|(_, format)| format.clone())),
         "inputs": inputs,
         "workgroup_size": workgroup_size,
         "outline": outline,

@@ -17,6 +17,9 @@ pub(super) struct PassFacts {
     pub run: Run,
     /// Its texture's size and format.
     pub target: Option<((u32, u32), String)>,
+    /// The format it is drawn through, where that is not its texture's:
+    /// `rgba8unorm` for a pass stored as the site's canvas.
+    pub drawn_through: Option<String>,
     pub inputs: Vec<InputFacts>,
     /// Where the pass reads a ramp, its width.
     pub ramp_levels: Option<f64>,
@@ -48,9 +51,18 @@ pub(super) struct InputFacts {
     pub texture: Option<((u32, u32), String)>,
 }
 
+fn format_name(format: wgpu::TextureFormat) -> String {
+    format!("{format:?}").to_lowercase()
+}
+
 fn texture_facts(renderer: &Renderer, name: &str) -> Option<((u32, u32), String)> {
     let texture = renderer.texture(name)?;
-    Some(((texture.width(), texture.height()), format!("{:?}", texture.format()).to_lowercase()))
+    Some(((texture.width(), texture.height()), format_name(texture.format())))
+}
+
+fn drawn_through(renderer: &Renderer, name: &str) -> Option<String> {
+    let (stored, drawn) = (renderer.texture(name)?.format(), renderer.drawn_format(name)?);
+    (drawn != stored).then(|| format_name(drawn))
 }
 
 impl PassFacts {
@@ -91,6 +103,7 @@ impl PassFacts {
             },
             run,
             target: texture_facts(renderer, &pass.name),
+            drawn_through: drawn_through(renderer, &pass.name),
             inputs,
             ramp_levels: checked.layout.ramp_levels(&pass.params),
             keeps_discarded_texels: shadertoy || checked.traits.keeps_discarded_texels,
@@ -108,6 +121,7 @@ impl PassFacts {
             source: "shaderlab's fullscreen.wgsl (WGSL)".to_string(),
             run: Run::Fullscreen,
             target: None,
+            drawn_through: None,
             inputs: Vec::new(),
             ramp_levels: None,
             keeps_discarded_texels: false,

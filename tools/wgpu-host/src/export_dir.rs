@@ -45,6 +45,11 @@ pub struct Pass {
     pub kind: String,
     pub size: [u32; 2],
     pub format: String,
+    /// The format its target is drawn through: `rgba8unorm` for a pass
+    /// stored as the site's canvas, whose `rgba8unormsrgb` texture keeps the
+    /// codes the shader writes (an export from before this field: its `format`).
+    #[serde(default)]
+    pub drawn_format: Option<String>,
     pub inputs: Vec<Input>,
     pub workgroup_size: Option<[u32; 3]>,
     pub outline: Option<bool>,
@@ -97,6 +102,13 @@ impl Export {
     }
 
     /// The WGSL file of `pass`.
+    /// The texture format of `pass` and the one it is drawn through.
+    pub fn formats_of(pass: &Pass) -> anyhow::Result<(wgpu::TextureFormat, wgpu::TextureFormat)> {
+        let format = crate::textures::format_named(&pass.format)?;
+        let drawn = pass.drawn_format.as_deref().map_or(Ok(format), crate::textures::format_named)?;
+        Ok((format, drawn))
+    }
+
     pub fn wgsl_of(&self, pass: &Pass) -> anyhow::Result<PathBuf> {
         let file = pass.files.get("wgsl").and_then(|files| files.first());
         let file = file.with_context(|| format!("pass {} has no WGSL file (export with --as wgsl)", pass.pass))?;

@@ -77,16 +77,15 @@ fn run(dir: &Path, out: &Path) -> anyhow::Result<()> {
     // and a pass's previous frame, zero on the first.
     let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
     for pass in &export.passes {
-        let format = textures::format_named(&pass.format)?;
-        textures.insert(pass.pass.clone(), textures::target(&device, &pass.pass, pass.size, format));
+        textures.insert(pass.pass.clone(), textures::target(&device, &pass.pass, pass.size, Export::formats_of(pass)?));
     }
     let mut previous: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
     for input in export.passes.iter().flat_map(|pass| &pass.inputs) {
         if input.previous_frame {
             let written =
                 export.passes.iter().find(|pass| pass.pass == input.pass).context("a previous frame of no pass")?;
-            let format = textures::format_named(&written.format)?;
-            previous.insert(input.pass.clone(), textures::target(&device, "previous frame", written.size, format));
+            let formats = Export::formats_of(written)?;
+            previous.insert(input.pass.clone(), textures::target(&device, "previous frame", written.size, formats));
         } else if !textures.contains_key(&input.pass) {
             let format =
                 formats.get(&input.pass).with_context(|| format!("the manifest has no pass {}", input.pass))?;

@@ -35,7 +35,9 @@ pub fn draw(frame: &Frame<'_>, pass: &Pass, target: &wgpu::Texture, inputs: &[&w
     let constants: Vec<(&str, f64)> =
         pass.override_constants.iter().map(|(name, value)| (name.as_str(), *value)).collect();
     let shader = module(frame.device, &frame.export.wgsl_of(pass)?)?;
-    let drawn = Drawn { frame, pass, target, bindings: &bindings, shader: &shader, constants: &constants };
+    let (_, drawn_format) = Export::formats_of(pass)?;
+    let drawn =
+        Drawn { frame, pass, target, drawn_format, bindings: &bindings, shader: &shader, constants: &constants };
     let mut encoder = frame.device.create_command_encoder(&Default::default());
     match pass.kind.as_str() {
         "compute" => drawn.compute(&mut encoder),
@@ -51,6 +53,8 @@ struct Drawn<'a> {
     frame: &'a Frame<'a>,
     pass: &'a Pass,
     target: &'a wgpu::Texture,
+    /// The format `target` is drawn through (a pass stored as the site's canvas: `rgba8unorm`).
+    drawn_format: wgpu::TextureFormat,
     bindings: &'a Bindings,
     shader: &'a wgpu::ShaderModule,
     /// The override constants its values switch off.
@@ -64,7 +68,12 @@ impl Drawn<'_> {
 
     /// The pass's one colour target, written whole and unblended.
     fn colour_targets(&self) -> [Option<wgpu::ColorTargetState>; 1] {
-        [Some(wgpu::ColorTargetState { format: self.target.format(), blend: None, write_mask: wgpu::ColorWrites::ALL })]
+        [Some(wgpu::ColorTargetState { format: self.drawn_format, blend: None, write_mask: wgpu::ColorWrites::ALL })]
+    }
+
+    /// The view of the target a draw writes.
+    fn drawn_view(&self) -> wgpu::TextureView {
+        self.target.create_view(&wgpu::TextureViewDescriptor { format: Some(self.drawn_format), ..Default::default() })
     }
 
     fn set_groups(&self, pass: &mut impl BindGroups) {
@@ -147,7 +156,7 @@ impl Drawn<'_> {
         let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(&self.pass.pass),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &self.target.create_view(&Default::default()),
+                view: &self.drawn_view(),
                 depth_slice: None,
                 resolve_target: None,
                 ops: wgpu::Operations {
@@ -205,7 +214,7 @@ impl Drawn<'_> {
         let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(&self.pass.pass),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &self.target.create_view(&Default::default()),
+                view: &self.drawn_view(),
                 depth_slice: None,
                 resolve_target: None,
                 ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
