@@ -247,12 +247,41 @@ fn compile(
     // llvmpipe's cold compile grows with the module, and reloads pay it.
     naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
     let marks_tiles = marks.is_some_and(|width| crate::shader::mark_tiles(&mut module, "fs_main", width));
+    // Its short loops marked for the driver to unroll, where the device takes SPIR-V as written.
+    let written = if gpu.takes_written_spirv() {
+        crate::shader::driver_spirv(&module).map_err(|message| {
+            let diagnostic = Box::new(Diagnostic::at(&checked.name, "", None, message));
+            GraphError::Shader { pass: pass.to_string(), diagnostic }
+        })?
+    } else {
+        None
+    };
     // naga has checked it already; the scope catches whatever wgpu still refuses.
-    let module = gpu.scoped(&format!("compiling {} for pass {pass}", checked.name), |device| {
-        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+    let module = gpu.scoped(&format!("compiling {} for pass {pass}", checked.name), |device| match written {
+        Some(words) => {
+            let entry_points = module
+                .entry_points
+                .iter()
+                .map(|entry| {
+                    let [x, y, z] = entry.workgroup_size;
+                    wgpu::PassthroughShaderEntryPoint { name: entry.name.clone().into(), workgroup_size: (x, y, z) }
+                })
+                .collect();
+            let descriptor = wgpu::ShaderModuleDescriptorPassthrough {
+                label: Some(&checked.name),
+                entry_points,
+                spirv: Some(std::borrow::Cow::Owned(words)),
+                ..Default::default()
+            };
+            // SAFETY: the words are naga's SPIR-V writer's, from a module naga validated, with the
+            // options wgpu's Vulkan backend gives it (bounds clamped, loops bounded); the one change,
+            // a loop-control hint, does not change what the module computes.
+            unsafe { device.create_shader_module_passthrough(descriptor) }
+        }
+        None => device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(&checked.name),
             source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
-        })
+        }),
     })?;
     Ok(CompiledShader { module, checked, discards, marks_tiles })
 }

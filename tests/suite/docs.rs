@@ -3,8 +3,9 @@
 //! the book is the binary's own, and every relative link and image resolves.
 //!
 //! An example is a fenced ```` ```console ```` block: a line `$ shaderlab …`
-//! is a command, run in a scratch folder (one per Markdown file, so a page's
-//! examples may build on each other) where the project's `presets/`,
+//! is a command (after any `NAME=VALUE` words, its environment), run in a
+//! scratch folder (one per Markdown file, so a page's examples may build
+//! on each other) where the project's `presets/`,
 //! `shaders/`, `assets/` and `tests/` are visible under those names; the
 //! lines after it are its output (stdout, then stderr), where a line `...`
 //! alone stands for any lines and `[..]` for any text within a line, and a
@@ -235,10 +236,14 @@ fn scratch() -> tempfile::TempDir {
 /// taken out; and whether it succeeded.
 fn run(command: &str, folder: &Path) -> (Vec<String>, bool) {
     let words = words(command);
-    let (program, arguments) = words.split_first().expect("a command");
+    let is_setting = |word: &&String| word.split_once('=').is_some_and(|(name, _)| is_variable_name(name));
+    let settings: Vec<(&str, &str)> =
+        words.iter().take_while(is_setting).filter_map(|word| word.split_once('=')).collect();
+    let (program, arguments) = words[settings.len()..].split_first().expect("a command");
     assert_eq!(program, "shaderlab", "only shaderlab's own commands are run: {command}");
     let output = std::process::Command::new(env!("CARGO_BIN_EXE_shaderlab"))
         .args(arguments)
+        .envs(settings)
         .current_dir(folder)
         .output()
         .expect("runs");
@@ -247,6 +252,12 @@ fn run(command: &str, folder: &Path) -> (Vec<String>, bool) {
     let lines: Vec<String> = printed.replace(&place, "").lines().map(|line| line.trim_end().to_string()).collect();
     let end = lines.iter().rposition(|line| !line.is_empty()).map_or(0, |last| last + 1);
     (lines[..end].to_vec(), output.status.success())
+}
+
+/// An environment variable's name as a shell takes one before a command.
+fn is_variable_name(name: &str) -> bool {
+    name.chars().next().is_some_and(|first| first.is_ascii_uppercase() || first == '_')
+        && name.chars().all(|c| c.is_ascii_uppercase() || c.is_ascii_digit() || c == '_')
 }
 
 #[test]

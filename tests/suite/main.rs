@@ -12,6 +12,7 @@ mod debugger;
 mod device_loss;
 mod diff;
 mod docs;
+mod driver_spirv;
 mod editor;
 mod engine_export;
 mod feedback;

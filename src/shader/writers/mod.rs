@@ -209,7 +209,9 @@ fn restricted() -> naga::proc::BoundsCheckPolicies {
 }
 
 fn write_spirv(module: &naga::Module, info: &naga::valid::ModuleInfo) -> Result<Vec<WrittenFile>, String> {
-    let words = naga::back::spv::write_vec(module, info, &spirv_options(), None).map_err(|error| error.to_string())?;
+    let mut words =
+        naga::back::spv::write_vec(module, info, &spirv_options(), None).map_err(|error| error.to_string())?;
+    super::driver_spirv::mark_short_loops(&mut words, module);
     Ok(vec![WrittenFile {
         suffix: ".spv".to_string(),
         entry_points: entry_points(module),
