@@ -397,11 +397,17 @@ def measure_set(shaderlab, ctx, peer, json_dir, work, totals, rows, progress):
         ours_fps, gl_seconds = None, None
         if single and ours_error is None:
             # After a round untimed, as OpenGL's: the driver's first draw of a pipeline compiles it.
-            done = run([shaderlab, "render", str(folder / "preset.ron"), "-o", str(work / f"{name}.720p.png"),
-                        "--size", f"{FPS_SIZE[0]}x{FPS_SIZE[1]}", "--json", "--warm", "1"] + clock)
-            if done is not None and done.returncode == 0:
-                ms = sum(p.get("ms") or 0.0 for p in json.loads(done.stdout)["passes"])
-                ours_fps = 1000.0 / ms if ms > 0 else None
+            # The median of three renders, as OpenGL's of three draws: one render alone is at this
+            # machine's mercy (a frame of one run took 1.5x another's).
+            times = []
+            for _ in range(3):
+                done = run([shaderlab, "render", str(folder / "preset.ron"), "-o", str(work / f"{name}.720p.png"),
+                            "--size", f"{FPS_SIZE[0]}x{FPS_SIZE[1]}", "--json", "--warm", "1"] + clock)
+                if done is None or done.returncode != 0:
+                    break
+                times.append(sum(p.get("ms") or 0.0 for p in json.loads(done.stdout)["passes"]))
+            ms = sorted(times)[len(times) // 2] if len(times) == 3 else 0.0
+            ours_fps = 1000.0 / ms if ms > 0 else None
         if single and gl_error is None:
             inputs = {f"iChannel{c['channel']}": (work / "textures" / Path(c.get("src") or c.get("filepath", "")).name,
                                                   c.get("sampler", {})) for c in passes[0]["inputs"]
@@ -473,8 +479,8 @@ def write_report(report, gl_renderer, peer, sets):
         " a channel with nothing to read black as on the site; matched: FLIP <= "
         f"{MATCH} against it; frames per second of single-pass shaders at {FPS_SIZE[0]}x{FPS_SIZE[1]} in the steady"
         " state, each after a frame untimed that compiles its pipeline (shaderlab: GPU time of its passes, `render"
-        " --warm 1`; OpenGL: wall time of a draw waited for, the median of 3; wgpu-shadertoy: wall time of its second"
-        " snapshot, readback included). wgpu-shadertoy runs single passes only, and leaves `HW_PERFORMANCE` undefined:"
+        " --warm 1`, the median of 3 renders; OpenGL: wall time of a draw waited for, the median of 3;"
+        " wgpu-shadertoy: wall time of its second snapshot, readback included). wgpu-shadertoy runs single passes only, and leaves `HW_PERFORMANCE` undefined:"
         " a shader marked † tests it and renders less there than in the other two.",
         "",
         "| set | shaders (multipass) | OpenGL renders | imported (with a warning) | shaderlab renders |"
