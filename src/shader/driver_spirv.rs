@@ -148,6 +148,15 @@ mod tests {
     }
 
     #[test]
+    fn a_bound_named_by_a_constant_is_known() {
+        let (module, _) = module_of(
+            "#version 450\nlayout(location = 0) out vec4 colour;\nconst int BOUNCES = 3;\n\
+             void main() { float s = 0.0; for (int i = 0; i < BOUNCES; i++) { s += sin(s); } colour = vec4(s); }\n",
+        );
+        assert_eq!(loop_controls(&driver_spirv(&module).expect("written").expect("a short loop")), [1]);
+    }
+
+    #[test]
     fn a_loop_whose_count_is_not_known_from_the_text_is_not_marked() {
         // The limit is a uniform-like value, the body moves the counter, the counter is lent.
         assert_eq!(controls_of("for (int i = 0; i < int(uv.x * 4.0); i++) { c += 0.1; }"), [0, 0]);

@@ -30,7 +30,7 @@ pub fn short_loops(module: &Module) -> Vec<bool> {
     let mut marks = Vec::new();
     let functions = module.functions.iter().map(|(_, function)| function);
     for function in functions.chain(module.entry_points.iter().map(|entry| &entry.function)) {
-        walk(&Context { function, costs: &costs }, &function.body, &mut marks);
+        walk(&Context { module, function, costs: &costs }, &function.body, &mut marks);
     }
     marks
 }
@@ -93,6 +93,7 @@ impl FunctionCosts {
 }
 
 struct Context<'a> {
+    module: &'a Module,
     function: &'a Function,
     costs: &'a FunctionCosts,
 }
@@ -125,7 +126,9 @@ fn is_short(
     if break_if.is_some() {
         return false;
     }
-    let Some(trips) = counted_trips(context.function, (before, body, continuing)) else { return false };
+    let Some(trips) = counted_trips((context.module, context.function), (before, body, continuing)) else {
+        return false;
+    };
     let (body_cost, body_loops) = context.costs.block_cost(body);
     let (continuing_cost, continuing_loops) = context.costs.block_cost(continuing);
     let cost = body_cost.saturating_add(continuing_cost);
@@ -148,19 +151,22 @@ enum Counter {
 /// breaking), whose continuing block is only `counter = counter ± step`,
 /// whose counter is a local variable given a constant just before the loop
 /// (or by its initialiser) and neither written nor lent by the body.
-fn counted_trips(function: &Function, (before, body, continuing): (&[Statement], &Block, &Block)) -> Option<u32> {
+fn counted_trips(
+    (module, function): (&Module, &Function),
+    (before, body, continuing): (&[Statement], &Block, &Block),
+) -> Option<u32> {
     let (test, stays) = loop_test(function, body)?;
     let Expression::Binary { op, left, right } = function.expressions[test] else { return None };
     let (counter, limit, op) = match (load_of(function, left), load_of(function, right)) {
-        (Some(counter), None) => (counter, constant(function, right)?, op),
-        (None, Some(counter)) => (counter, constant(function, left)?, mirrored(op)?),
+        (Some(counter), None) => (counter, constant(module, function, right)?, op),
+        (None, Some(counter)) => (counter, constant(module, function, left)?, mirrored(op)?),
         _ => return None,
     };
-    let step = step_of(function, continuing, counter)?;
+    let step = step_of((module, function), continuing, counter)?;
     if !body_leaves(function, counter, body) {
         return None;
     }
-    let mut value = start_of(function, before, counter)?;
+    let mut value = start_of((module, function), before, counter)?;
     let mut trips = 0;
     while holds(op, value, limit)? == stays {
         trips += 1;
@@ -212,21 +218,30 @@ fn mirrored(op: BinaryOperator) -> Option<BinaryOperator> {
     })
 }
 
-/// A scalar literal, itself or as a constant's value.
-fn constant(function: &Function, expression: Handle<Expression>) -> Option<Counter> {
-    match function.expressions[expression] {
-        Expression::Literal(literal) => Some(match literal {
-            Literal::F32(value) => Counter::Float(value),
-            Literal::I32(value) => Counter::Signed(value),
-            Literal::U32(value) => Counter::Unsigned(value),
+/// A scalar literal, itself or as a named constant's value (`const int N = 3;`).
+fn constant(module: &Module, function: &Function, expression: Handle<Expression>) -> Option<Counter> {
+    let literal = match function.expressions[expression] {
+        Expression::Literal(literal) => literal,
+        Expression::Constant(named) => match module.global_expressions[module.constants[named].init] {
+            Expression::Literal(literal) => literal,
             _ => return None,
-        }),
-        _ => None,
-    }
+        },
+        _ => return None,
+    };
+    Some(match literal {
+        Literal::F32(value) => Counter::Float(value),
+        Literal::I32(value) => Counter::Signed(value),
+        Literal::U32(value) => Counter::Unsigned(value),
+        _ => return None,
+    })
 }
 
 /// The step of a continuing block that is only `counter = counter ± step`.
-fn step_of(function: &Function, continuing: &Block, counter: Handle<naga::LocalVariable>) -> Option<Counter> {
+fn step_of(
+    (module, function): (&Module, &Function),
+    continuing: &Block,
+    counter: Handle<naga::LocalVariable>,
+) -> Option<Counter> {
     let mut stores = continuing.iter().filter(|statement| !matches!(statement, Statement::Emit(_)));
     let Some(Statement::Store { pointer, value }) = stores.next() else { return None };
     if stores.next().is_some()
@@ -238,7 +253,7 @@ fn step_of(function: &Function, continuing: &Block, counter: Handle<naga::LocalV
     if load_of(function, left) != Some(counter) {
         return None;
     }
-    let step = constant(function, right)?;
+    let step = constant(module, function, right)?;
     match op {
         BinaryOperator::Add => Some(step),
         BinaryOperator::Subtract => Some(match step {
@@ -284,19 +299,23 @@ fn writes_through(block: &Block, pointers: &[Handle<Expression>]) -> bool {
 /// statement before the loop, in its block, that stores to it, with no
 /// statement between that could change it; or its initialiser where no
 /// statement of the block before the loop touches it.
-fn start_of(function: &Function, before: &[Statement], counter: Handle<naga::LocalVariable>) -> Option<Counter> {
+fn start_of(
+    (module, function): (&Module, &Function),
+    before: &[Statement],
+    counter: Handle<naga::LocalVariable>,
+) -> Option<Counter> {
     for statement in before.iter().rev() {
         match statement {
             Statement::Store { pointer, value } if matches!(function.expressions[*pointer], Expression::LocalVariable(v) if v == counter) =>
             {
-                return constant(function, *value);
+                return constant(module, function, *value);
             }
             Statement::Emit(_) | Statement::Store { .. } => {}
             // Control flow, calls and the rest: the counter may have been written inside.
             _ => return None,
         }
     }
-    constant(function, function.local_variables[counter].init?)
+    constant(module, function, function.local_variables[counter].init?)
 }
 
 fn holds(op: BinaryOperator, value: Counter, limit: Counter) -> Option<bool> {
