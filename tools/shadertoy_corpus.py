@@ -480,7 +480,8 @@ def write_report(report, gl_renderer, peer, sets):
         f"{MATCH} against it; frames per second of single-pass shaders at {FPS_SIZE[0]}x{FPS_SIZE[1]} in the steady"
         " state, each after a frame untimed that compiles its pipeline (shaderlab: GPU time of its passes, `render"
         " --warm 1`, the median of 3 renders; OpenGL: wall time of a draw waited for, the median of 3;"
-        " wgpu-shadertoy: wall time of its second snapshot, readback included). wgpu-shadertoy runs single passes only, and leaves `HW_PERFORMANCE` undefined:"
+        " wgpu-shadertoy: wall time of its second snapshot, readback included). wgpu-shadertoy runs single passes"
+        " only, and leaves `HW_PERFORMANCE` undefined:"
         " a shader marked † tests it and renders less there than in the other two.",
         "",
         "| set | shaders (multipass) | OpenGL renders | imported (with a warning) | shaderlab renders |"

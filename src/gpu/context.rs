@@ -33,7 +33,8 @@ pub enum GpuError {
 
 /// The device the passes need from `adapter`: timestamp queries (pass
 /// timing), filterable 32-bit float textures and, on Vulkan, SPIR-V taken
-/// as written, where the adapter has them, and its own texture size limit. The editor asks eframe for the same.
+/// as written, where the adapter has them, and its own texture size limit.
+/// The editor asks eframe for the same.
 pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
     let mut wanted = wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::FLOAT32_FILTERABLE;
     // SPIR-V handed to the driver as written, where a pass's short loops are marked (`shader::driver_spirv`).
@@ -185,9 +186,6 @@ impl GpuContext {
         self.adapter.get_info().device_type == wgpu::DeviceType::Cpu
     }
 
-    /// Runs `work` inside a validation and an out-of-memory scope and turns
-    /// any error they catch, or any uncaptured error since the last call,
-    /// into a `GpuError::Validation` naming `action`.
     /// Whether a pass's module may reach the driver as SPIR-V written here
     /// (`shader::driver_spirv`): a Vulkan device that takes it as written,
     /// unless `SHADERLAB_DRIVER_SPIRV=wgpu` asks for wgpu's writing alone
@@ -198,6 +196,9 @@ impl GpuContext {
             && std::env::var("SHADERLAB_DRIVER_SPIRV").as_deref() != Ok("wgpu")
     }
 
+    /// Runs `work` inside a validation and an out-of-memory scope and turns
+    /// any error they catch, or any uncaptured error since the last call,
+    /// into a `GpuError::Validation` naming `action`.
     pub fn scoped<T>(&self, action: &str, work: impl FnOnce(&wgpu::Device) -> T) -> Result<T, GpuError> {
         self.check_alive()?;
         let out_of_memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);

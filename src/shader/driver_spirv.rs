@@ -53,23 +53,11 @@ pub(super) fn mark_short_loops(words: &mut [u32], module: &naga::Module) {
     mark_unrolled(words, &short_loops(module));
 }
 
-/// What wgpu's Vulkan backend gives naga's writer (`wgpu-hal`'s
-/// `vulkan/adapter.rs`), for SPIR-V 1.0, which every Vulkan takes.
+/// What wgpu's Vulkan backend gives naga's writer (the options the driver
+/// check and the export use: bounds clamped, loops bounded, integer division
+/// checked), for SPIR-V 1.0, which every Vulkan takes.
 fn options() -> naga::back::spv::Options<'static> {
-    use naga::proc::{BoundsCheckPolicies, BoundsCheckPolicy};
-    naga::back::spv::Options {
-        lang_version: (1, 0),
-        flags: naga::back::spv::WriterFlags::LABEL_VARYINGS | naga::back::spv::WriterFlags::FORCE_POINT_SIZE,
-        bounds_check_policies: BoundsCheckPolicies {
-            index: BoundsCheckPolicy::Restrict,
-            buffer: BoundsCheckPolicy::Restrict,
-            image_load: BoundsCheckPolicy::Restrict,
-            binding_array: BoundsCheckPolicy::Unchecked,
-        },
-        force_loop_bounding: true,
-        emit_int_div_checks: true,
-        ..naga::back::spv::Options::default()
-    }
+    naga::back::spv::Options { lang_version: (1, 0), ..super::writers::spirv_options() }
 }
 
 /// Sets `Unroll` on the loop-control mask of each `OpLoopMerge` whose loop

@@ -13,13 +13,14 @@
 //! cheap: few iterations, no loop inside (after inlining, none in a
 //! function it calls), and a bounded body.
 
+use super::statements::any_statement;
 use naga::{BinaryOperator, Block, Expression, Function, Handle, Literal, Module, Statement, UnaryOperator};
 
 /// The most iterations of a loop marked to unroll.
-pub const MAX_UNROLLED_TRIPS: u32 = 8;
+const MAX_UNROLLED_TRIPS: u32 = 8;
 /// The most expressions the unrolled copies may hold together (the body's
 /// and those of the functions it calls, once per call).
-pub const MAX_UNROLLED_EXPRESSIONS: usize = 4096;
+const MAX_UNROLLED_EXPRESSIONS: usize = 4096;
 
 /// For every loop of `module`, in the order naga's SPIR-V writer emits them
 /// when it writes the whole module (its functions in order, then its entry
@@ -197,6 +198,11 @@ fn loop_test(function: &Function, body: &Block) -> Option<(Handle<Expression>, b
     Some((condition, stays))
 }
 
+/// Whether `pointer` is the counter's variable itself.
+fn is_counter(function: &Function, pointer: Handle<Expression>, counter: Handle<naga::LocalVariable>) -> bool {
+    matches!(function.expressions[pointer], Expression::LocalVariable(variable) if variable == counter)
+}
+
 /// The local variable `expression` loads, where it is a plain load of one.
 fn load_of(function: &Function, expression: Handle<Expression>) -> Option<Handle<naga::LocalVariable>> {
     let Expression::Load { pointer } = function.expressions[expression] else { return None };
@@ -244,9 +250,7 @@ fn step_of(
 ) -> Option<Counter> {
     let mut stores = continuing.iter().filter(|statement| !matches!(statement, Statement::Emit(_)));
     let Some(Statement::Store { pointer, value }) = stores.next() else { return None };
-    if stores.next().is_some()
-        || !matches!(function.expressions[*pointer], Expression::LocalVariable(v) if v == counter)
-    {
+    if stores.next().is_some() || !is_counter(function, *pointer, counter) {
         return None;
     }
     let Expression::Binary { op, left, right } = function.expressions[*value] else { return None };
@@ -270,27 +274,17 @@ fn step_of(
 /// in the loop's test, so loads, stores and call arguments are the only
 /// ways to reach it.)
 fn body_leaves(function: &Function, counter: Handle<naga::LocalVariable>, body: &Block) -> bool {
-    let pointers: Vec<Handle<Expression>> = function
-        .expressions
-        .iter()
-        .filter(|(_, expression)| matches!(expression, Expression::LocalVariable(v) if *v == counter))
-        .map(|(handle, _)| handle)
-        .collect();
+    let pointers: Vec<Handle<Expression>> =
+        function.expressions.iter().map(|(handle, _)| handle).filter(|&at| is_counter(function, at, counter)).collect();
     !writes_through(body, &pointers)
 }
 
 /// Whether a statement of `block`, at any depth, stores through one of
 /// `pointers` or passes one to a call.
 fn writes_through(block: &Block, pointers: &[Handle<Expression>]) -> bool {
-    block.iter().any(|statement| match statement {
+    any_statement(block, &mut |statement| match statement {
         Statement::Store { pointer, .. } => pointers.contains(pointer),
         Statement::Call { arguments, .. } => arguments.iter().any(|argument| pointers.contains(argument)),
-        Statement::Block(inner) => writes_through(inner, pointers),
-        Statement::If { accept, reject, .. } => writes_through(accept, pointers) || writes_through(reject, pointers),
-        Statement::Switch { cases, .. } => cases.iter().any(|case| writes_through(&case.body, pointers)),
-        Statement::Loop { body, continuing, .. } => {
-            writes_through(body, pointers) || writes_through(continuing, pointers)
-        }
         _ => false,
     })
 }
@@ -306,8 +300,7 @@ fn start_of(
 ) -> Option<Counter> {
     for statement in before.iter().rev() {
         match statement {
-            Statement::Store { pointer, value } if matches!(function.expressions[*pointer], Expression::LocalVariable(v) if v == counter) =>
-            {
+            Statement::Store { pointer, value } if is_counter(function, *pointer, counter) => {
                 return constant(module, function, *value);
             }
             Statement::Emit(_) | Statement::Store { .. } => {}
