@@ -8,17 +8,18 @@
 // from a small level as the exact Gaussian gives it. `#import shaderlab::edges`.
 
 // Index `i` of a line `length` texels long, mirrored into it (any distance
-// out). One reflection serves every tap within a length of the line; only
-// farther ones (a wide blur on a level a few texels long) pay for the
-// remainder, which a software rasterizer computes lane by lane.
+// out): `i` taken modulo the mirror's period, twice the length, then the
+// second half of the period read backwards. The quotient is a float
+// division and one correction either way, not an integer remainder, which a
+// software rasterizer computes lane by lane (and wgpu wraps in checks): the
+// bloom's taps and loads call this once or twice each.
 fn mirrored_index(i: i32, length: i32) -> i32 {
-    var folded = i;
-    if folded < -length || folded >= 2 * length {
-        let period = 2 * length;
-        folded = ((folded % period) + period) % period;
-    }
-    let reflected = select(folded, -1 - folded, folded < 0);
-    return select(reflected, 2 * length - 1 - reflected, reflected >= length);
+    let period = 2 * length;
+    // Within one of the true quotient for any texel index (under 2^24 apart from 0).
+    var folded = i - period * i32(floor(f32(i) / f32(period)));
+    folded = select(folded, folded + period, folded < 0);
+    folded = select(folded, folded - period, folded >= period);
+    return select(folded, period - 1 - folded, folded >= length);
 }
 
 fn mirrored_texel(texel: vec2<i32>, size: vec2<i32>) -> vec2<i32> {
