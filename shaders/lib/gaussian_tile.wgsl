@@ -4,7 +4,12 @@
 // cut at 4σ, σ in full-resolution pixels — but each workgroup of TILE
 // invocations first loads its line of texels and the kernel's reach on both
 // sides into workgroup memory once, and every tap then reads from there
-// instead of the texture. The importing file gives only the entry point: its
+// instead of the texture. A workgroup whose loaded texels have no colour
+// (every red, green and blue ±0) stores transparent black and takes no tap:
+// its colour would be +0 all the same, and alpha is no part of the promise
+// (a zero-preserving pass promises its colour, as the engine's live tiles
+// do), so on a picture whose colour is a few spots most of a level costs
+// its loads alone. The importing file gives only the entry point: its
 // workgroup's shape and the axis it blurs along.
 
 #import shaderlab::edges
@@ -28,6 +33,14 @@ struct Params {
 @group(3) @binding(0) var output: texture_storage_2d<rgba16float, write>;
 
 var<workgroup> line: array<vec4<f32>, 640>;
+/// Non-zero once an invocation has loaded a texel with colour (workgroup
+/// memory starts at zero).
+var<workgroup> colour_seen: atomic<u32>;
+
+/// Whether `texel` has colour: its red, green or blue is not ±0 (a NaN is colour).
+fn has_colour(texel: vec4<f32>) -> bool {
+    return any(texel.rgb != vec3<f32>(0.0));
+}
 
 /// Blurs along `axis` the TILE texels from `origin`, this invocation the
 /// `local`-th of them. Every invocation of the workgroup calls it.
@@ -45,14 +58,23 @@ fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
     let line_of = clamp(dot(origin, across), 0, dot(size, across) - 1);
     for (var i = local; i < TILE + 2 * radius; i += TILE) {
         let along = mirrored_index(start + i, length);
-        line[i] = textureLoad(source, line_of * across + along * axis, 0);
+        let texel = textureLoad(source, line_of * across + along * axis, 0);
+        line[i] = texel;
+        if has_colour(texel) {
+            atomicStore(&colour_seen, 1u);
+        }
     }
+    let falloff = -0.5 / max(sigma * sigma, 1e-12);
     workgroupBarrier();
     let centre = dot(origin, axis) + local;
     if centre >= length || dot(origin, across) >= dot(size, across) {
         return;
     }
-    let falloff = -0.5 / max(sigma * sigma, 1e-12);
+    let texel = line_of * across + centre * axis;
+    if atomicLoad(&colour_seen) == 0u {
+        textureStore(output, texel, vec4<f32>(0.0));
+        return;
+    }
     var sum = vec4<f32>(0.0);
     var weight_sum = 0.0;
     for (var k = -radius; k <= radius; k++) {
@@ -61,5 +83,5 @@ fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
         weight_sum += weight;
     }
     // weight_sum >= 1: the centre tap alone weighs exp(0).
-    textureStore(output, line_of * across + centre * axis, sum / weight_sum);
+    textureStore(output, texel, sum / weight_sum);
 }

@@ -246,7 +246,8 @@ impl<'m> Machine<'m> {
     /// The zero value of type `ty` (a `var` without an initialiser).
     pub(super) fn zero(&self, ty: Handle<naga::Type>, span: naga::Span) -> Result<Value, DebugError> {
         Ok(match &self.module.types[ty].inner {
-            TypeInner::Scalar(scalar) => Value::scalar(self.scalar_zero(*scalar, span)?),
+            // An atomic holds its scalar: `atomicLoad` and `atomicStore` are a load and a store.
+            TypeInner::Scalar(scalar) | TypeInner::Atomic(scalar) => Value::scalar(self.scalar_zero(*scalar, span)?),
             TypeInner::Vector { size, scalar } => {
                 Value::Vector(Lanes::splat(self.scalar_zero(*scalar, span)?, *size as usize))
             }

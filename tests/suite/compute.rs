@@ -211,11 +211,16 @@ fn the_bundled_compute_vignette_matches_its_f64_reference() {
     }
 }
 
+/// The compute Gaussian takes the fragment one's taps in the same order, so
+/// its colour is the same, bit for bit, and so is the node's output; a
+/// workgroup whose line holds no colour within its reach takes no tap and
+/// stores transparent black, where the fragment Gaussian drawing every
+/// texel blurs the alpha (which no pass reads) and gives the same +0 colour.
 #[test]
 fn the_compute_gaussian_gives_the_fragment_gaussians_picture_bit_for_bit() {
     let gpu = common::gpu();
     let render = |name: &str| {
-        // Every texel drawn: off its live tiles the fragment Gaussian's alpha is 0, the compute one's 1.
+        // Every texel drawn: the fragment Gaussian's alpha is then blurred everywhere.
         let job = common::preset(name, (320, 180), &["bloom.live_tiles=0"], None);
         let mut outputs: Vec<String> = (1..=3).map(|level| common::part(&format!("blur{level}"))).collect();
         outputs.push("bloom".to_string());
@@ -226,7 +231,16 @@ fn the_compute_gaussian_gives_the_fragment_gaussians_picture_bit_for_bit() {
         outputs.iter().map(|pass| renderer.read(&gpu, pass).expect("reads")).collect::<Vec<_>>()
     };
     let (fragment, compute) = (render("bloom-gaussian.ron"), render("bloom-compute.ron"));
-    for (level, (fragment, compute)) in fragment.iter().zip(&compute).enumerate() {
-        assert!(fragment == compute, "level {level}: the same weights in the same order give the same texels");
+    let colour = |texel: &[f32; 4]| [texel[0], texel[1], texel[2]].map(f32::to_bits);
+    let node = fragment.len() - 1;
+    for level in 0..node {
+        let (fragment, compute) = (&fragment[level].texels, &compute[level].texels);
+        let differing = fragment.iter().zip(compute).filter(|(f, c)| colour(f) != colour(c)).count();
+        assert_eq!(differing, 0, "level {}: the same taps in the same order give the same colour", level + 1);
+        let skipped = compute.iter().zip(fragment).filter(|(c, f)| c[3] == 0.0 && f[3] != 0.0).count();
+        assert!(skipped > 0, "level {}: the lines without colour were skipped", level + 1);
+        let coloured = compute.iter().filter(|c| c[3] == 0.0 && colour(c) != [0; 3]).count();
+        assert_eq!(coloured, 0, "level {}: a skipped texel has no colour", level + 1);
     }
+    assert!(fragment[node] == compute[node], "the node's output, alpha too, texel for texel");
 }
