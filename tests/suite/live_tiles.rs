@@ -4,7 +4,10 @@
 //! sizes whose tiles fall differently, with the default σ and with wide
 //! ones (whose levels sit at a half, a quarter and an eighth), for
 //! gaussian-mip and the methods of full-size pairs (seed, gaussian,
-//! gaussian-linear), and the tiles left out are counted.
+//! gaussian-linear), and the tiles left out are counted. The suite keeps to
+//! small sizes; `SHADERLAB_TILE_SIZES=1920x1080,3840x2160` adds each method
+//! at those sizes with the node's default σ, the bench's larger sizes (some
+//! minutes in release).
 
 use crate::common;
 
@@ -51,11 +54,31 @@ fn bloomed(
     (textures, tiles)
 }
 
+/// The methods on live tiles: gaussian-mip's halvings and the full-size separable pairs.
+const TILED_METHODS: [&str; 4] = ["gaussian-mip", "seed", "gaussian", "gaussian-linear"];
+
+/// A size, and a method with its σ (the node's `sigma`, as RON).
+type Case = ((u32, u32), (&'static str, String));
+
+/// The sizes `SHADERLAB_TILE_SIZES` names (`WIDTHxHEIGHT`, comma-separated), each method at each.
+fn sizes_asked_for() -> Vec<Case> {
+    let Ok(sizes) = std::env::var("SHADERLAB_TILE_SIZES") else { return Vec::new() };
+    let sigma = shaderlab::effect::DEFAULT_SIGMA.map(|sigma| sigma.to_string()).join(", ");
+    sizes
+        .split(',')
+        .map(|size| {
+            let (width, height) = size.trim().split_once('x').expect("WIDTHxHEIGHT");
+            (width.parse().expect("a width"), height.parse().expect("a height"))
+        })
+        .flat_map(|size| TILED_METHODS.map(|method| (size, (method, format!("({sigma})")))))
+        .collect()
+}
+
 #[test]
 fn the_levels_on_live_tiles_are_the_levels_drawn_whole_texel_for_texel() {
     let gpu = common::gpu();
     let dir = tempfile::tempdir().expect("a temporary folder");
-    let cases = [
+    let small = [
         ((320, 180), ("gaussian-mip", "(0.0037, 0.0111, 0.0333)")),
         ((256, 144), ("gaussian-mip", "(0.02, 0.06, 0.2)")),
         ((203, 117), ("gaussian-mip", "(0.03, 0.08, 0.25)")),
@@ -64,8 +87,11 @@ fn the_levels_on_live_tiles_are_the_levels_drawn_whole_texel_for_texel() {
         ((160, 90), ("gaussian", "(0.02, 0.06, 0.2)")),
         ((160, 90), ("gaussian-linear", "(0.02, 0.06, 0.2)")),
     ];
+    let cases =
+        small.map(|(size, (method, sigma))| (size, (method, sigma.to_string()))).into_iter().chain(sizes_asked_for());
     let mut skipped_somewhere = false;
-    for (size, method) in cases {
+    for (size, (method, sigma)) in cases {
+        let method = (method, sigma.as_str());
         for picture in Picture::ALL.into_iter().filter(|picture| *picture != Picture::Scene) {
             let texels = picture.generate(size).expect("generated");
             shaderlab::image_file::write_image(&dir.path().join("picture.exr"), &texels).expect("writes");
