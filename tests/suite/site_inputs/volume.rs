@@ -127,7 +127,8 @@ fn the_debugger_loads_and_samples_a_volume_as_the_gpu_does() {
 }
 
 /// The inspector shows a volume one slice at a time: its slider's arrow
-/// keys step through the slices, and the picture and probe follow.
+/// keys step through the slices, one press after another, and the picture
+/// and probe follow.
 #[test]
 fn the_inspectors_slider_shows_the_volumes_slices() {
     use egui_kittest::kittest::Queryable;
@@ -146,8 +147,11 @@ fn the_inspectors_slider_shows_the_volumes_slices() {
     let same = |shown: [f64; 4], want: [f64; 4]| shown.iter().zip(want).all(|(s, w)| (s - w).abs() < 1e-6);
     let first = at(&mut harness, 3, 2).expect("a texel");
     assert!(same(first, texel(&texels, [3, 2, 0])), "slice 0 first: {first:?}");
+    // Focused once, as a click focuses it: egui lets a slider hold the arrow keys from the frame
+    // after it gained the focus (before, an arrow also moves the focus on, to its number field).
+    harness.get_by_role_and_label(egui::Role::Slider, "slice z").focus();
+    harness.run_steps(2);
     for z in 1..3 {
-        harness.get_by_role_and_label(egui::Role::Slider, "slice z").focus();
         harness.key_press(egui::Key::ArrowRight);
         harness.run_steps(2);
         let shown = at(&mut harness, 3, 2).expect("a texel");
