@@ -15,7 +15,7 @@
 // bloom's taps and loads call this once or twice each.
 fn mirrored_index(i: i32, length: i32) -> i32 {
     let period = 2 * length;
-    // Within one of the true quotient for any texel index (under 2^24 apart from 0).
+    // f32 holds any index under 2^24 exactly, and the floor of its quotient is then within one.
     var folded = i - period * i32(floor(f32(i) / f32(period)));
     folded = select(folded, folded + period, folded < 0);
     folded = select(folded, folded - period, folded >= period);

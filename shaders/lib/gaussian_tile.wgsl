@@ -64,7 +64,6 @@ fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
             atomicStore(&colour_seen, 1u);
         }
     }
-    let falloff = -0.5 / max(sigma * sigma, 1e-12);
     workgroupBarrier();
     let centre = dot(origin, axis) + local;
     if centre >= length || dot(origin, across) >= dot(size, across) {
@@ -75,6 +74,7 @@ fn blur_tile(origin: vec2<i32>, axis: vec2<i32>, local: i32) {
         textureStore(output, texel, vec4<f32>(0.0));
         return;
     }
+    let falloff = -0.5 / max(sigma * sigma, 1e-12);
     var sum = vec4<f32>(0.0);
     var weight_sum = 0.0;
     for (var k = -radius; k <= radius; k++) {
