@@ -101,7 +101,6 @@ impl Export {
         bytes
     }
 
-    /// The WGSL file of `pass`.
     /// The texture format of `pass` and the one it is drawn through.
     pub fn formats_of(pass: &Pass) -> anyhow::Result<(wgpu::TextureFormat, wgpu::TextureFormat)> {
         let format = crate::textures::format_named(&pass.format)?;
@@ -109,6 +108,7 @@ impl Export {
         Ok((format, drawn))
     }
 
+    /// The WGSL file of `pass`.
     pub fn wgsl_of(&self, pass: &Pass) -> anyhow::Result<PathBuf> {
         let file = pass.files.get("wgsl").and_then(|files| files.first());
         let file = file.with_context(|| format!("pass {} has no WGSL file (export with --as wgsl)", pass.pass))?;
