@@ -105,6 +105,42 @@ fn print_accuracy_goals(rows: &[BenchRow]) {
     }
 }
 
+/// A row whose frames took this many times their timestamps by the clock is
+/// named under the table: other rows keep within a few % of theirs.
+const TIMESTAMP_GAP: f64 = 2.0;
+
+/// The least gap that counts, ms: a small frame's submit and read-back alone
+/// can be twice its GPU time.
+const TIMESTAMP_GAP_MS: f64 = 50.0;
+
+/// The rows whose wall time is far past their timestamps, one line each:
+/// there the adapter's timestamps miss work (llvmpipe's around a compute
+/// dispatch), and their `GPU ms` and copies understate them.
+fn timestamp_gaps(rows: &[BenchRow]) -> Vec<String> {
+    rows.iter()
+        .filter(|row| row.wall_ms > TIMESTAMP_GAP * row.ms && row.wall_ms - row.ms > TIMESTAMP_GAP_MS)
+        .map(|row| {
+            format!(
+                "timestamps: {} at {}x{} took {:.1}× its GPU ms by the clock ({:.0} against {:.0} ms): \
+                 this adapter's timestamps miss part of its work, so its GPU ms and copies understate it",
+                row.variant,
+                row.size.0,
+                row.size.1,
+                row.wall_ms / row.ms,
+                row.wall_ms,
+                row.ms
+            )
+        })
+        .collect()
+}
+
+fn print_timestamp_gaps(rows: &[BenchRow]) {
+    let gaps = timestamp_gaps(rows);
+    if !gaps.is_empty() {
+        println!("\n{}", gaps.join("\n"));
+    }
+}
+
 /// SciPy's time for the three levels at `size`, against the default variant's.
 fn print_scipy(size: (u32, u32), rows: &[BenchRow]) {
     let label = format!("SciPy gaussian_filter, the three levels at {}x{} (f32, CPU)", size.0, size.1);
@@ -155,6 +191,7 @@ pub fn run_bench(gpu: &GpuContext, options: &BenchOptions, outputs: &BenchOutput
             print_row(row);
         }
     })?;
+    print_timestamp_gaps(&rows);
     print_accuracy_goals(&rows);
     if options.sizes.contains(&GOAL_SIZE) {
         print_speed_goals(GOAL_SIZE, &rows);
@@ -221,4 +258,39 @@ fn soak_one(
     );
     println!("mean wall time per frame: {:.2} ms\n", report.mean_frame_ms);
     Ok(report.growth())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(variant: &str, ms: f64, wall_ms: f64) -> BenchRow {
+        BenchRow {
+            size: (960, 540),
+            variant: variant.to_string(),
+            ms,
+            wall_ms,
+            copy_ms: 1.0,
+            copies: ms,
+            bloom: crate::reference::ErrorStats::default(),
+            worst_picture: "noise".to_string(),
+            median_rel_rms: 0.0,
+            pictures: Vec::new(),
+            level_rel_rms: None,
+            passes: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn only_rows_far_past_their_timestamps_are_named() {
+        let rows = [
+            row("gaussian", 700.0, 714.0),
+            row("gaussian-compute", 1500.0, 4700.0),
+            // Twice its timestamps, but by less than a frame's fixed costs.
+            row("copy", 2.0, 9.0),
+        ];
+        let gaps = timestamp_gaps(&rows);
+        assert_eq!(gaps.len(), 1, "{gaps:?}");
+        assert!(gaps[0].starts_with("timestamps: gaussian-compute at 960x540 took 3.1× its GPU ms"), "{}", gaps[0]);
+    }
 }
