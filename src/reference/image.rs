@@ -34,12 +34,7 @@ impl Image64 {
     /// The texel at (x, y), the image mirrored past its edges (half-sample
     /// symmetric, any distance out): lib/edges.wgsl's `mirrored_texel`.
     pub(crate) fn load_mirrored(&self, x: i64, y: i64) -> [f64; 4] {
-        let mirrored = |i: i64, length: u32| {
-            let period = 2 * i64::from(length);
-            let folded = i.rem_euclid(period);
-            if folded >= i64::from(length) { period - 1 - folded } else { folded }
-        };
-        self.load(mirrored(x, self.width), mirrored(y, self.height))
+        self.load(mirrored_index(x, self.width), mirrored_index(y, self.height))
     }
 
     /// `sample_bilinear` at (u, v) mirrored into 0…1, as lib/edges.wgsl's
@@ -132,6 +127,15 @@ impl Image64 {
         });
         Self { width: self.width, height: self.height, texels }
     }
+}
+
+/// Index `i` of a line `length` texels long, mirrored into it half-sample
+/// symmetric (SciPy's "reflect"), any distance out: lib/edges.wgsl's
+/// `mirrored_index`, which the suite holds to this.
+pub fn mirrored_index(i: i64, length: u32) -> i64 {
+    let period = 2 * i64::from(length);
+    let folded = i.rem_euclid(period);
+    if folded >= i64::from(length) { period - 1 - folded } else { folded }
 }
 
 #[cfg(test)]

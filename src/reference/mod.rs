@@ -19,7 +19,7 @@ pub use bloom::{
 };
 pub use compare::{ErrorStats, compare};
 pub use gbuffer::{GBuffer, SceneFrame};
-pub use image::Image64;
+pub use image::{Image64, mirrored_index};
 pub use pyramid::{
     PyramidKernel, cod_downsample, dual_downsample, dual_upsample, pyramid_bloom, pyramid_downs, tent_upsample,
 };

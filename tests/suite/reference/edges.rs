@@ -1,20 +1,16 @@
 //! The bloom's edge rule on the GPU against the references' mirror: the
 //! WGSL `mirrored_index` (`shaders/lib/edges.wgsl`) folds every index as
-//! `Image64::load_mirrored` folds it — inside, one reflection out, and many
-//! periods out either side, lines one texel long included — since every
-//! Gaussian and tent of the bloom reads past the edge through it.
+//! `reference::mirrored_index` (`Image64::load_mirrored`'s) folds it —
+//! inside, one reflection out, and many periods out either side, lines one
+//! texel long included — since every Gaussian and tent of the bloom reads
+//! past the edge through it.
 
 use crate::common;
 
 use shaderlab::document::Document;
 use shaderlab::graph::RenderRequest;
 use shaderlab::preset::parse_preset;
-
-/// Index `i` of a line `length` long mirrored half-sample symmetric, as SciPy's "reflect".
-fn mirrored(i: i64, length: i64) -> i64 {
-    let folded = i.rem_euclid(2 * length);
-    if folded >= length { 2 * length - 1 - folded } else { folded }
-}
+use shaderlab::reference::mirrored_index;
 
 /// Texel (x, y) asks for index `(x − 128) × 37` in red and `x − 128` in
 /// green of a line `y + 1` long.
@@ -46,8 +42,8 @@ fn the_edge_mirror_folds_every_index_as_the_reference_does() {
     for y in 0..data.height {
         for x in 0..data.width {
             let texel = data.texels[(y * data.width + x) as usize];
-            let (i, length) = (i64::from(x) - 128, i64::from(y) + 1);
-            let expected = [mirrored(i * 37, length), mirrored(i, length)];
+            let (i, length) = (i64::from(x) - 128, y + 1);
+            let expected = [mirrored_index(i * 37, length), mirrored_index(i, length)];
             if [f64::from(texel[0]), f64::from(texel[1])] != expected.map(|e| e as f64) {
                 wrong.push(format!("({}, {length}) → {:?}, not {expected:?}", i, &texel[..2]));
             }
