@@ -37,9 +37,11 @@ var<workgroup> line: array<vec4<f32>, 640>;
 /// memory starts at zero).
 var<workgroup> colour_seen: atomic<u32>;
 
-/// Whether `texel` has colour: its red, green or blue is not ±0 (a NaN is colour).
+/// Whether `texel` has colour: its red, green or blue is not ±0 (a NaN is
+/// colour). Bits, not comparisons, as the engine's live tiles test a texel
+/// (shaders/live_tiles.wgsl): a NaN must not compare as a zero.
 fn has_colour(texel: vec4<f32>) -> bool {
-    return any(texel.rgb != vec3<f32>(0.0));
+    return any((bitcast<vec3<u32>>(texel.rgb) & vec3<u32>(0x7fffffffu)) != vec3<u32>(0u));
 }
 
 /// Blurs along `axis` the TILE texels from `origin`, this invocation the
